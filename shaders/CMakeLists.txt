@@ -1,0 +1,5 @@
+airclay_add_shaders(airclay_shaders
+  mesh.vert
+  mesh.frag
+  line.vert
+  line.frag)

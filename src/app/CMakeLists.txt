@@ -1,0 +1,12 @@
+add_library(airclay_app STATIC
+  cli_info.cpp
+  cli_render.cpp
+  cli_run.cpp
+  common.cpp
+  window_app.cpp)
+target_link_libraries(airclay_app PUBLIC airclay_render glfw CLI11::CLI11)
+target_compile_definitions(airclay_app PRIVATE AIRCLAY_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+
+add_executable(airclay main.cpp)
+target_link_libraries(airclay PRIVATE airclay_app)
+set_target_properties(airclay PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)

@@ -1,0 +1,42 @@
+#include <chrono>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "app/commands.hpp"
+#include "render/frame.hpp"
+#include "render/png.hpp"
+#include "scene/scene_file.hpp"
+
+namespace airclay::app {
+
+int run_render(const RenderCliOptions& options) {
+  const Size size = parse_size(options.size);
+  const auto start = std::chrono::steady_clock::now();
+  const Scene scene = load_scene(options.input);
+  const double aspect = double(size.width) / size.height;
+  CameraState camera = default_camera(scene, aspect);
+  if (!options.camera.empty()) camera = parse_camera(options.camera, camera);
+  RenderOptions render;
+  render.grid = !options.no_grid;
+  render.outlines = !options.no_outlines;
+  render.points = options.points;
+
+  HeadlessRenderer renderer({{size.width, size.height}, options.samples, options.device});
+  const RgbaImage image = renderer.render(scene, camera, render);
+  write_png(image, options.output);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (options.json) {
+    nlohmann::json j{{"output", options.output},
+                     {"width", size.width},
+                     {"height", size.height},
+                     {"device", renderer.context().device_name()},
+                     {"objects", scene.objects().size()},
+                     {"seconds", seconds},
+                     {"validation_messages", renderer.context().validation_messages()}};
+    std::cout << j.dump() << '\n';
+  }
+  return validation_status(renderer.context().validation_messages());
+}
+
+}  // namespace airclay::app

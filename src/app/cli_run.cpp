@@ -1,0 +1,86 @@
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "app/commands.hpp"
+#include "app/window_app.hpp"
+#include "core/error.hpp"
+#include "render/frame.hpp"
+#include "render/png.hpp"
+#include "scene/scene_file.hpp"
+#include "scene/systems.hpp"
+
+namespace airclay::app {
+namespace {
+
+bool has_display() {
+  const char* x = std::getenv("DISPLAY");
+  const char* wayland = std::getenv("WAYLAND_DISPLAY");
+  return (x && *x) || (wayland && *wayland);
+}
+
+int run_headless(const Scene& loaded, const RunOptions& options, const Size& size) {
+  namespace fs = std::filesystem;
+  Scene scene = loaded;  // the systems run on a working copy, as in the window
+  const fs::path out(options.out);
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (!fs::is_directory(out)) throw InputError(out.string() + ": cannot create the output folder");
+  HeadlessRenderer renderer({{size.width, size.height}, options.samples, options.device});
+  SystemSchedule systems;
+  systems.add("bounds", update_bounds_system);
+  const CameraState camera = default_camera(scene, double(size.width) / size.height);
+  const int frames = options.frames < 0 ? 1 : options.frames;
+  std::vector<double> frame_ms;
+  std::vector<std::string> files;
+  for (int i = 0; i < frames; ++i) {
+    const auto start = std::chrono::steady_clock::now();
+    systems.run(scene, 1.0 / 60.0);
+    const RgbaImage image = renderer.render(scene, camera, RenderOptions{});
+    frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    char name[32];
+    std::snprintf(name, sizeof name, "frame-%04d.png", i);
+    write_png(image, out / name);
+    files.push_back((out / name).string());
+  }
+  if (options.json) {
+    std::cout << nlohmann::json{{"frames", files},
+                                {"frame_ms", frame_ms},
+                                {"device", renderer.context().device_name()},
+                                {"validation_messages", renderer.context().validation_messages()}}
+                     .dump()
+              << '\n';
+  } else {
+    std::cout << "airclay: rendered " << frames << " frame(s) of " << options.scene << " on "
+              << renderer.context().device_name() << " to " << fs::absolute(out).string() << "/\n";
+  }
+  return validation_status(renderer.context().validation_messages());
+}
+
+}  // namespace
+
+int run_app(RunOptions options) {
+  const Size size = parse_size(options.size);
+  if (options.frames < -1 || options.frames == 0) throw UsageError("--frames: expected a positive number of frames");
+  if (options.scene.empty()) options.scene = default_scene_path();
+  Scene scene = load_scene(options.scene);
+  if (!options.headless && !has_display()) {
+    std::cerr << "airclay: no display (DISPLAY is not set): rendering headlessly instead\n";
+    options.headless = true;
+  }
+  if (options.headless) return run_headless(scene, options, size);
+  WindowOptions window;
+  window.scene_path = is_scene_path(options.scene) ? options.scene : "airclay-scene.json";
+  window.width = size.width;
+  window.height = size.height;
+  window.frames = options.frames;
+  window.vsync = !options.no_vsync;
+  window.samples = options.samples;
+  window.device = options.device;
+  return run_window(std::move(scene), window);
+}
+
+}  // namespace airclay::app

@@ -1,0 +1,54 @@
+// The `airclay` verbs. Each returns the process exit status: 0 success, 1 bad input, 2 bad usage,
+// 3 when the Vulkan validation layer reported messages.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+namespace airclay::app {
+
+struct InfoOptions {
+  std::string mesh;
+  bool json = false;
+};
+int run_info(const InfoOptions& options);
+
+struct RenderCliOptions {
+  std::string input;
+  std::string output;
+  std::string size = "1280x720";
+  std::string camera;
+  std::string device;
+  unsigned samples = 4;
+  bool no_grid = false;
+  bool no_outlines = false;
+  bool points = false;
+  bool json = false;
+};
+int run_render(const RenderCliOptions& options);
+
+struct RunOptions {
+  std::string scene;  // empty: the default scene in assets/
+  bool headless = false;
+  int frames = -1;  // -1: until the window closes (headless: 1)
+  std::string out = "airclay-frames";
+  std::string size = "1280x720";
+  std::string device;
+  unsigned samples = 4;
+  bool no_vsync = false;
+  bool json = false;
+};
+int run_app(RunOptions options);
+
+// Helpers shared by the verbs.
+struct Size {
+  unsigned width, height;
+};
+Size parse_size(const std::string& text);  // "WxH"; throws UsageError
+std::string default_scene_path();
+// Exit status 3 with a line on stderr if validation reported anything, else 0.
+int validation_status(unsigned messages);
+
+}  // namespace airclay::app

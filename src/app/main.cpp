@@ -1,0 +1,96 @@
+// airclay: the application and its command-line verbs (../shared/design.md, "The command line is the
+// contract"). Errors print one line on stderr; exit 1 for bad input, 2 for bad usage.
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "app/commands.hpp"
+#include "app/window_app.hpp"
+#include "core/error.hpp"
+#include "render/vk/check.hpp"
+#include "render/vk/context.hpp"
+
+namespace {
+
+using namespace airclay;
+
+void add_device_options(CLI::App& cmd, std::string& device, unsigned& samples) {
+  cmd.add_option("--device", device, "Vulkan device name substring (default: best; env AIRCLAY_DEVICE)");
+  cmd.add_option("--samples", samples, "multisample count, clamped to the device (1 or 4 on lavapipe)")
+      ->check(CLI::IsMember({1u, 2u, 4u, 8u}));
+}
+
+int dispatch(int argc, char** argv) {
+  CLI::App cli{"airclay: immersive 3D modelling for people who have never used CAD.\n\n" +
+               std::string(app::window_bindings_help()) + "\n"};
+  cli.require_subcommand(0, 1);
+  cli.failure_message(CLI::FailureMessage::simple);
+
+  app::InfoOptions info;
+  auto* info_cmd = cli.add_subcommand("info", "mesh measures: counts, face degrees, boundary, manifold, volume, genus");
+  info_cmd->add_option("mesh", info.mesh, "mesh file (.off .obj .ply .stl)")->required();
+  info_cmd->add_flag("--json", info.json, "one JSON object on stdout");
+
+  app::RenderCliOptions render;
+  auto* render_cmd = cli.add_subcommand("render", "headless render of a mesh or scene to PNG");
+  render_cmd->add_option("input", render.input, "mesh file or scene .json")->required();
+  render_cmd->add_option("-o,--output", render.output, "PNG file to write")->required();
+  render_cmd->add_option("--size", render.size, "WIDTHxHEIGHT (default 1280x720)");
+  render_cmd->add_option("--camera", render.camera, "eye:x,y,z,target:x,y,z,fov:deg (each part optional)");
+  render_cmd->add_flag("--no-grid", render.no_grid, "leave out the ground grid");
+  render_cmd->add_flag("--no-outlines", render.no_outlines, "leave out the polygon outlines");
+  render_cmd->add_flag("--points", render.points, "draw the vertices");
+  render_cmd->add_flag("--json", render.json, "one JSON object on stdout");
+  add_device_options(*render_cmd, render.device, render.samples);
+
+  app::RunOptions run;
+  auto* run_cmd = cli.add_subcommand("run", "the interactive application (the default verb)");
+  run_cmd->add_option("scene", run.scene, "scene .json or mesh file (default: assets/default_scene.json)");
+  run_cmd->add_flag("--headless", run.headless, "render offscreen to PNG files instead of a window");
+  run_cmd->add_option("--frames", run.frames, "quit after N frames (headless default 1)");
+  run_cmd->add_option("--out", run.out, "folder for headless frames (default airclay-frames)");
+  run_cmd->add_option("--size", run.size, "WIDTHxHEIGHT (default 1280x720)");
+  run_cmd->add_flag("--no-vsync", run.no_vsync, "present without waiting for vertical sync");
+  run_cmd->add_flag("--json", run.json, "headless: one JSON object on stdout");
+  add_device_options(*run_cmd, run.device, run.samples);
+
+  auto* devices_cmd = cli.add_subcommand("devices", "list the Vulkan devices, best first");
+
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return cli.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return cli.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "airclay: " << e.what() << " (see airclay --help)\n";
+    return 2;
+  }
+  if (*info_cmd) return app::run_info(info);
+  if (*render_cmd) return app::run_render(render);
+  if (*devices_cmd) {
+    for (const auto& name : vk::list_devices()) std::cout << name << '\n';
+    return 0;
+  }
+  return app::run_app(run);  // `airclay` alone runs the application
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return dispatch(argc, argv);
+  } catch (const airclay::UsageError& e) {
+    std::cerr << "airclay: " << e.what() << '\n';
+    return 2;
+  } catch (const airclay::InputError& e) {
+    std::cerr << "airclay: " << e.what() << '\n';
+    return 1;
+  } catch (const airclay::vk::VulkanError& e) {
+    std::cerr << "airclay: vulkan: " << e.what() << '\n';
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "airclay: internal error: " << e.what() << '\n';
+    return 1;
+  }
+}

@@ -1,0 +1,215 @@
+#include "app/window_app.hpp"
+
+#define GLFW_INCLUDE_VULKAN
+#include <GLFW/glfw3.h>
+
+#include <chrono>
+#include <cmath>
+#include <set>
+#include <iostream>
+
+#include "app/commands.hpp"
+#include "core/error.hpp"
+#include "core/log.hpp"
+#include "render/frame.hpp"
+#include "render/swapchain_target.hpp"
+#include "render/vk/check.hpp"
+#include "scene/picking.hpp"
+#include "scene/scene_commands.hpp"
+#include "scene/scene_file.hpp"
+#include "scene/systems.hpp"
+
+namespace airclay::app {
+
+const char* window_bindings_help() {
+  return "Mouse: left drag orbits, right or middle drag (or shift + left drag) pans, wheel zooms,\n"
+         "       left click selects the object under the cursor (shift adds), click on empty space clears.\n"
+         "Keys:  F frame all, W outlines on/off, P vertex points on/off, G grid on/off,\n"
+         "       Delete removes the selection, Ctrl+Z undo, Ctrl+Y or Ctrl+Shift+Z redo,\n"
+         "       Ctrl+S save the scene, Esc or Q quit.";
+}
+
+namespace {
+
+struct WindowState {
+  Scene scene;
+  CommandStack commands;
+  Picker picker;
+  OrbitCamera camera;
+  RenderOptions render;
+  SwapchainTarget* target = nullptr;
+  std::string scene_path;
+  double last_x = 0, last_y = 0, press_x = 0, press_y = 0;
+  bool orbiting = false, panning = false, moved = false;
+  unsigned width = 1, height = 1;
+};
+
+WindowState& state_of(GLFWwindow* w) { return *static_cast<WindowState*>(glfwGetWindowUserPointer(w)); }
+
+void frame_all(WindowState& s) {
+  s.camera.set_state(frame_bounds(scene_bounds(s.scene), s.camera.state().fov_deg, double(s.width) / s.height));
+}
+
+void select_at(WindowState& s, double x, double y, bool add) {
+  const CameraView view =
+      make_camera_view(s.camera.state(), double(s.width) / s.height, scene_bounds(s.scene));
+  const glm::dmat4 inverse = glm::inverse(view.view_projection());
+  const double ndc_x = 2.0 * x / s.width - 1.0, ndc_y = 2.0 * y / s.height - 1.0;
+  const glm::dvec4 near_point = inverse * glm::dvec4(ndc_x, ndc_y, 0.0, 1.0);
+  const glm::dvec4 far_point = inverse * glm::dvec4(ndc_x, ndc_y, 1.0, 1.0);
+  const glm::dvec3 a = glm::dvec3(near_point) / near_point.w, b = glm::dvec3(far_point) / far_point.w;
+  std::set<Entity> selection = add ? selected_entities(s.scene) : std::set<Entity>{};
+  if (auto hit = s.picker.pick(s.scene, a, b - a)) {
+    if (add && selection.count(hit->entity)) selection.erase(hit->entity);
+    else selection.insert(hit->entity);
+  }
+  if (selection != selected_entities(s.scene))
+    s.commands.execute(std::make_unique<SelectCommand>(selection), s.scene);
+}
+
+void on_key(GLFWwindow* w, int key, int, int action, int mods) {
+  if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
+  WindowState& s = state_of(w);
+  const bool ctrl = mods & GLFW_MOD_CONTROL, shift = mods & GLFW_MOD_SHIFT;
+  if (key == GLFW_KEY_ESCAPE || (key == GLFW_KEY_Q && !ctrl)) glfwSetWindowShouldClose(w, GLFW_TRUE);
+  else if (key == GLFW_KEY_F) frame_all(s);
+  else if (key == GLFW_KEY_W && !ctrl) s.render.outlines = !s.render.outlines;
+  else if (key == GLFW_KEY_P) s.render.points = !s.render.points;
+  else if (key == GLFW_KEY_G) s.render.grid = !s.render.grid;
+  else if (ctrl && key == GLFW_KEY_Z && !shift) s.commands.undo(s.scene);
+  else if (ctrl && (key == GLFW_KEY_Y || (key == GLFW_KEY_Z && shift))) s.commands.redo(s.scene);
+  else if (key == GLFW_KEY_DELETE || key == GLFW_KEY_BACKSPACE) {
+    for (Entity e : selected_entities(s.scene)) s.commands.execute(std::make_unique<RemoveObjectCommand>(e), s.scene);
+  } else if (ctrl && key == GLFW_KEY_S) {
+    try {
+      s.scene.camera = s.camera.state();
+      save_scene(s.scene, s.scene_path);
+      log::info("saved " + s.scene_path);
+    } catch (const std::exception& e) {
+      log::warn(std::string("could not save: ") + e.what());
+    }
+  }
+}
+
+void on_mouse_button(GLFWwindow* w, int button, int action, int mods) {
+  WindowState& s = state_of(w);
+  double x, y;
+  glfwGetCursorPos(w, &x, &y);
+  if (action == GLFW_PRESS) {
+    s.last_x = s.press_x = x;
+    s.last_y = s.press_y = y;
+    s.moved = false;
+    if (button == GLFW_MOUSE_BUTTON_LEFT && !(mods & GLFW_MOD_SHIFT)) s.orbiting = true;
+    else s.panning = true;
+  } else if (action == GLFW_RELEASE) {
+    if (button == GLFW_MOUSE_BUTTON_LEFT && !s.moved) select_at(s, x, y, mods & GLFW_MOD_SHIFT);
+    s.orbiting = s.panning = false;
+  }
+}
+
+void on_cursor(GLFWwindow* w, double x, double y) {
+  WindowState& s = state_of(w);
+  const double dx = x - s.last_x, dy = y - s.last_y;
+  s.last_x = x;
+  s.last_y = y;
+  if (std::abs(x - s.press_x) + std::abs(y - s.press_y) > 3) s.moved = true;
+  if (s.orbiting) s.camera.orbit(dx * 0.008, dy * 0.008);
+  if (s.panning) s.camera.pan(2.0 * dx / s.height, 2.0 * dy / s.height);
+}
+
+void on_scroll(GLFWwindow* w, double, double dy) { state_of(w).camera.zoom(std::pow(0.88, dy)); }
+
+void on_resize(GLFWwindow* w, int, int) {
+  if (state_of(w).target) state_of(w).target->request_resize();
+}
+
+std::string title(const WindowState& s) {
+  std::string t = "airclay — " + s.scene_path;
+  if (s.commands.can_undo()) t += "   (undo: " + s.commands.undo_name() + ")";
+  return t;
+}
+
+}  // namespace
+
+int run_window(Scene scene, const WindowOptions& options) {
+  if (!glfwInit()) throw InputError("cannot open a window: GLFW could not initialise (no display?)");
+  struct GlfwGuard {
+    ~GlfwGuard() { glfwTerminate(); }
+  } guard;
+  if (!glfwVulkanSupported()) throw InputError("cannot open a window: GLFW finds no Vulkan loader");
+  glfwWindowHint(GLFW_CLIENT_API, GLFW_NO_API);
+  GLFWwindow* window = glfwCreateWindow(int(options.width), int(options.height), "airclay", nullptr, nullptr);
+  if (!window) throw InputError("cannot open a window: GLFW could not create it");
+
+  WindowState s;
+  s.scene = std::move(scene);
+  s.scene_path = options.scene_path;
+  s.width = options.width;
+  s.height = options.height;
+  s.camera = OrbitCamera(default_camera(s.scene, double(options.width) / options.height));
+  glfwSetWindowUserPointer(window, &s);
+  glfwSetKeyCallback(window, on_key);
+  glfwSetMouseButtonCallback(window, on_mouse_button);
+  glfwSetCursorPosCallback(window, on_cursor);
+  glfwSetScrollCallback(window, on_scroll);
+  glfwSetFramebufferSizeCallback(window, on_resize);
+
+  vk::ContextCreateInfo info;
+  info.device_name = options.device;
+  uint32_t count = 0;
+  const char** names = glfwGetRequiredInstanceExtensions(&count);
+  for (uint32_t i = 0; i < count; ++i) info.instance_extensions.emplace_back(names[i]);
+  info.make_surface = [window](VkInstance instance) {
+    VkSurfaceKHR surface;
+    if (glfwCreateWindowSurface(instance, window, nullptr, &surface) != VK_SUCCESS)
+      throw vk::VulkanError("glfwCreateWindowSurface failed");
+    return surface;
+  };
+  unsigned messages = 0;
+  {
+    vk::Context context(info);
+    log::info("rendering on " + context.device_name());
+    SwapchainTarget target(
+        context,
+        [window] {
+          int w = 0, h = 0;
+          glfwGetFramebufferSize(window, &w, &h);
+          return VkExtent2D{uint32_t(std::max(w, 0)), uint32_t(std::max(h, 0))};
+        },
+        options.vsync, context.clamp_samples(options.samples));
+    s.target = &target;
+    SceneRenderer renderer(context, target.format());
+    SystemSchedule systems;
+    systems.add("bounds", update_bounds_system);
+
+    int frames = 0;
+    auto last = std::chrono::steady_clock::now();
+    std::string shown_title;
+    while (!glfwWindowShouldClose(window) && (options.frames < 0 || frames < options.frames)) {
+      glfwPollEvents();
+      const auto now = std::chrono::steady_clock::now();
+      systems.run(s.scene, std::chrono::duration<double>(now - last).count());
+      last = now;
+      int w = 0, h = 0;
+      glfwGetFramebufferSize(window, &w, &h);
+      if (w == 0 || h == 0) {
+        glfwWaitEventsTimeout(0.1);  // minimised: sleep instead of spinning
+        continue;
+      }
+      s.width = unsigned(w);
+      s.height = unsigned(h);
+      if (render_frame(target, renderer, s.scene, s.camera.state(), s.render)) ++frames;
+      if (const std::string t = title(s); t != shown_title) {
+        glfwSetWindowTitle(window, t.c_str());
+        shown_title = t;
+      }
+    }
+    context.wait_idle();
+    messages = context.validation_messages();
+    s.target = nullptr;
+  }
+  glfwDestroyWindow(window);
+  return validation_status(messages);
+}
+
+}  // namespace airclay::app

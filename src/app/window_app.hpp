@@ -1,0 +1,25 @@
+// The interactive application window: GLFW, a Vulkan swapchain, the mouse camera, picking, undo.
+#pragma once
+
+#include <string>
+
+#include "scene/scene.hpp"
+
+namespace airclay::app {
+
+struct WindowOptions {
+  std::string scene_path;  // where Ctrl+S saves
+  unsigned width = 1280, height = 720;
+  int frames = -1;  // quit after this many frames; -1: run until closed
+  bool vsync = true;
+  unsigned samples = 4;
+  std::string device;
+};
+
+// Runs until the window closes (or frames are done). Returns the exit status.
+int run_window(Scene scene, const WindowOptions& options);
+
+// The key and mouse bindings, as shown by --help and the README.
+const char* window_bindings_help();
+
+}  // namespace airclay::app

@@ -1,0 +1,15 @@
+// Writes that never leave a partial output: write to a temporary file beside the target, then rename.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+
+namespace airclay {
+
+// Calls write(tmp) with a temporary path in the target's folder that keeps the target's extension (so
+// extension-driven writers pick the right format), then renames it onto target. If write throws or
+// returns false the temporary is removed and the target is untouched. Throws InputError on failure.
+void write_atomically(const std::filesystem::path& target,
+                      const std::function<bool(const std::filesystem::path& tmp)>& write);
+
+}  // namespace airclay

@@ -1,0 +1,36 @@
+// A strict first reading of a mesh file, before OpenMesh's lax readers see it (see
+// ../shared/environment.md: they report success on garbage, truncated files and unexpected headers).
+// The scan states what the file declares, rejects what is malformed with the file and line, and for OFF
+// produces a normalised text that OpenMesh reads correctly (comments removed, counts on their own line).
+#pragma once
+
+#include <cstddef>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <array>
+#include <vector>
+
+namespace airclay {
+
+enum class MeshFormat { Off, Obj, Ply, Stl };
+
+struct DeclaredContent {
+  MeshFormat format = MeshFormat::Off;
+  std::optional<std::size_t> vertices;  // unknown for STL (its vertices are merged on reading)
+  std::size_t faces = 0;
+  std::optional<std::string> normalised_text;  // set where OpenMesh must read this text, not the file
+  // The vertex coordinates in full double precision, in file order, where the scan parsed them
+  // (OFF, OBJ). OpenMesh's text readers parse single-precision floats; these restore the digits.
+  std::vector<std::array<double, 3>> points;
+};
+
+// The format named by the path's extension (case-insensitive); throws InputError if it is none we read.
+MeshFormat mesh_format_from_path(const std::filesystem::path& path);
+
+// Reads the whole file and checks it: exists, not empty, right magic, counts consistent with the data,
+// every coordinate finite, every face index inside the vertex list. Throws InputError naming the file
+// and, where it applies, the line.
+DeclaredContent scan_mesh_file(const std::filesystem::path& path);
+
+}  // namespace airclay

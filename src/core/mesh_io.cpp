@@ -1,0 +1,134 @@
+#include "core/mesh_io.hpp"
+
+#include <OpenMesh/Core/IO/MeshIO.hh>
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+#include "core/mesh_file_scan.hpp"
+
+namespace airclay {
+namespace {
+
+// OpenMesh reports rejected faces on its own error stream; airclay reports them itself, in one line.
+void silence_openmesh() {
+  static const bool done = [] {
+    omerr().disable();
+    omlog().disable();
+    return true;
+  }();
+  (void)done;
+}
+
+// Puts back the double-precision coordinates the scan parsed, if OpenMesh kept the file's vertex order
+// (checked point by point against its single-precision reading).
+void restore_precision(Mesh& mesh, const std::vector<std::array<double, 3>>& points) {
+  if (points.size() != mesh.n_vertices()) return;
+  for (auto v : mesh.vertices()) {
+    const auto& p = mesh.point(v);
+    const auto& q = points[std::size_t(v.idx())];
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(p[k] - q[k]) > 1e-5 * (1.0 + std::abs(q[k]))) return;
+  }
+  for (auto v : mesh.vertices()) {
+    const auto& q = points[std::size_t(v.idx())];
+    mesh.set_point(v, Vec3(q[0], q[1], q[2]));
+  }
+}
+
+// OpenMesh 9's ASCII OFF and OBJ writers convert points to single precision; these keep all 17
+// significant digits so a write-read round trip is exact (docs/architecture.md).
+bool write_text_polygons(const Mesh& mesh, const std::filesystem::path& path, MeshFormat format) {
+  std::FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) return false;
+  if (format == MeshFormat::Off) std::fprintf(f, "OFF\n%zu %zu 0\n", mesh.n_vertices(), mesh.n_faces());
+  else std::fprintf(f, "# airclay\n");
+  const char* vertex = format == MeshFormat::Off ? "%.17g %.17g %.17g\n" : "v %.17g %.17g %.17g\n";
+  for (auto v : mesh.vertices()) {
+    const auto& p = mesh.point(v);
+    std::fprintf(f, vertex, p[0], p[1], p[2]);
+  }
+  const int base = format == MeshFormat::Off ? 0 : 1;
+  for (auto face : mesh.faces()) {
+    if (format == MeshFormat::Off) std::fprintf(f, "%u", mesh.valence(face));
+    else std::fputc('f', f);
+    for (auto v : mesh.fv_range(face)) std::fprintf(f, " %d", v.idx() + base);
+    std::fputc('\n', f);
+  }
+  const bool ok = std::ferror(f) == 0;
+  return std::fclose(f) == 0 && ok;
+}
+
+}  // namespace
+
+Mesh read_mesh(const std::filesystem::path& path) {
+  silence_openmesh();
+  const DeclaredContent declared = scan_mesh_file(path);
+  Mesh mesh;
+  OpenMesh::IO::Options options;
+  bool ok = false;
+  if (declared.normalised_text) {
+    std::istringstream in(*declared.normalised_text);
+    ok = OpenMesh::IO::read_mesh(mesh, in, ".off", options);
+  } else {
+    ok = OpenMesh::IO::read_mesh(mesh, path.string(), options);
+  }
+  if (!ok) throw InputError(path.string() + ": OpenMesh could not read the file");
+
+  if (declared.vertices && mesh.n_vertices() > *declared.vertices) {
+    // OpenMesh keeps a face it cannot attach (complex edge or vertex) by giving it copies of its
+    // vertices: the model is no longer what the file says.
+    std::size_t split = 0;
+    for (auto f : mesh.faces())
+      for (auto v : mesh.fv_range(f))
+        if (std::size_t(v.idx()) >= *declared.vertices) {
+          ++split;
+          break;
+        }
+    throw InputError(path.string() + ": " + std::to_string(split) + " of " + std::to_string(declared.faces) +
+                     " faces have non-manifold (complex) edges or vertices; OpenMesh could only keep them by "
+                     "duplicating " + std::to_string(mesh.n_vertices() - *declared.vertices) + " vertices");
+  }
+  if (declared.vertices && mesh.n_vertices() != *declared.vertices)
+    throw InputError(path.string() + ": read " + std::to_string(mesh.n_vertices()) + " of the " +
+                     std::to_string(*declared.vertices) + " vertices the file declares");
+  if (mesh.n_faces() != declared.faces) {
+    const std::size_t dropped = declared.faces - std::min(declared.faces, mesh.n_faces());
+    throw InputError(path.string() + ": " + std::to_string(dropped) + " of " + std::to_string(declared.faces) +
+                     " faces dropped: non-manifold (complex) edges, repeated or degenerate vertices");
+  }
+  restore_precision(mesh, declared.points);
+  for (auto v : mesh.vertices()) {
+    const auto& p = mesh.point(v);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+      throw InputError(path.string() + ": vertex " + std::to_string(v.idx()) + " has a non-finite coordinate");
+  }
+  mesh.update_normals();
+  return mesh;
+}
+
+void write_mesh(const Mesh& mesh, const std::filesystem::path& path) {
+  silence_openmesh();
+  const MeshFormat format = mesh_format_from_path(path);
+  OpenMesh::IO::Options options;
+  if (format == MeshFormat::Stl) {
+    // STL holds triangles only: the user asked for that format, so the copy written is triangulated.
+    options += OpenMesh::IO::Options::Binary;
+    Mesh triangles = mesh;
+    triangles.triangulate();
+    triangles.update_face_normals();
+    write_atomically(path, [&](const std::filesystem::path& tmp) {
+      return OpenMesh::IO::write_mesh(triangles, tmp.string(), options, 17);
+    });
+    return;
+  }
+  write_atomically(path, [&](const std::filesystem::path& tmp) {
+    if (format == MeshFormat::Off || format == MeshFormat::Obj) return write_text_polygons(mesh, tmp, format);
+    return OpenMesh::IO::write_mesh(mesh, tmp.string(), options, 17);
+  });
+}
+
+}  // namespace airclay

@@ -1,0 +1,20 @@
+// Reading and writing meshes (OFF, OBJ, PLY, STL) through OpenMesh's I/O, with a strict scan first
+// (mesh_file_scan.hpp) and a check afterwards that OpenMesh read everything the file declares.
+#pragma once
+
+#include <filesystem>
+
+#include "core/mesh.hpp"
+
+namespace airclay {
+
+// Reads a mesh, keeping its polygon faces. Throws InputError with one line naming the file and what is
+// wrong: missing, empty, truncated or garbage file, non-finite coordinates, face indices past the
+// vertex count, faces OpenMesh rejects (complex / non-manifold edges), with how many were dropped.
+Mesh read_mesh(const std::filesystem::path& path);
+
+// Writes a mesh in the format of the path's extension, through a temporary file that is renamed onto
+// path, so a failed write never leaves a partial file. Face normals are updated. Throws InputError.
+void write_mesh(const Mesh& mesh, const std::filesystem::path& path);
+
+}  // namespace airclay

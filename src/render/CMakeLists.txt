@@ -1,0 +1,16 @@
+add_library(airclay_render STATIC
+  camera.cpp
+  frame.cpp
+  frame_images.cpp
+  grid.cpp
+  mesh_geometry.cpp
+  offscreen_target.cpp
+  png.cpp
+  scene_renderer.cpp
+  swapchain_target.cpp
+  vk/buffer.cpp
+  vk/check.cpp
+  vk/context.cpp
+  vk/image.cpp
+  vk/pipeline.cpp)
+target_link_libraries(airclay_render PUBLIC airclay_scene Vulkan::Vulkan PRIVATE airclay_shaders PkgConfig::STB)

@@ -1,0 +1,245 @@
+#include "render/scene_renderer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "render/mesh_geometry.hpp"
+#include "render/vk/check.hpp"
+#include "render/vk/context.hpp"
+#include "shaders/line.frag.h"
+#include "shaders/line.vert.h"
+#include "shaders/mesh.frag.h"
+#include "shaders/mesh.vert.h"
+
+namespace airclay {
+namespace {
+
+struct FacePush {
+  glm::mat4 mvp;
+  glm::vec4 normal_col0;  // .w: selection highlight
+  glm::vec4 normal_col1;
+  glm::vec4 normal_col2;
+  glm::vec4 color;
+};
+static_assert(sizeof(FacePush) == 128, "push constants must fit the 128 bytes every device offers");
+
+struct LinePush {
+  glm::mat4 mvp;
+  glm::vec4 color;
+  glm::vec4 params;
+};
+
+template <size_t N>
+std::span<const uint32_t> words(const uint32_t (&code)[N]) {
+  return {code, N};
+}
+
+vk::Buffer make_vertex_buffer(const vk::Context& context, const std::vector<float>& data) {
+  if (data.empty()) return {};
+  vk::Buffer b(context, {data.size() * sizeof(float), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT});
+  b.upload(data.data(), data.size() * sizeof(float));
+  return b;
+}
+
+}  // namespace
+
+SceneRenderer::SceneRenderer(vk::Context& context, const TargetFormat& format) : context_(context), format_(format) {
+  vk::GraphicsPipelineCreateInfo faces;
+  faces.vertex_spirv = words(mesh_vert);
+  faces.fragment_spirv = words(mesh_frag);
+  faces.bindings = {{0, 6 * sizeof(float), VK_VERTEX_INPUT_RATE_VERTEX}};
+  faces.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}, {1, 0, VK_FORMAT_R32G32B32_SFLOAT, 3 * sizeof(float)}};
+  faces.depth_bias_constant = 1.0f;
+  faces.depth_bias_slope = 1.0f;
+  faces.push_constant_bytes = sizeof(FacePush);
+  faces.color_format = format.color;
+  faces.depth_format = format.depth;
+  faces.samples = format.samples;
+  faces_ = vk::GraphicsPipeline(context, faces);
+
+  vk::GraphicsPipelineCreateInfo lines;
+  lines.vertex_spirv = words(line_vert);
+  lines.fragment_spirv = words(line_frag);
+  lines.bindings = {{0, 3 * sizeof(float), VK_VERTEX_INPUT_RATE_VERTEX}};
+  lines.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}};
+  lines.topology = VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
+  lines.depth_write = false;
+  lines.blend = true;
+  lines.push_constant_bytes = sizeof(LinePush);
+  lines.color_format = format.color;
+  lines.depth_format = format.depth;
+  lines.samples = format.samples;
+  lines_ = vk::GraphicsPipeline(context, lines);
+
+  lines.topology = VK_PRIMITIVE_TOPOLOGY_POINT_LIST;
+  points_ = vk::GraphicsPipeline(context, lines);
+}
+
+SceneRenderer::~SceneRenderer() { context_.wait_idle(); }
+
+void SceneRenderer::upload(GpuMesh& gpu, const MeshAsset& asset) {
+  const MeshGeometry g = build_mesh_geometry(asset.mesh);
+  gpu.triangles = make_vertex_buffer(context_, g.triangles);
+  gpu.edges = make_vertex_buffer(context_, g.edges);
+  gpu.points = make_vertex_buffer(context_, g.points);
+  gpu.triangle_vertices = g.triangle_vertices();
+  gpu.edge_vertices = g.edge_vertices();
+  gpu.point_count = g.point_count();
+  double total = 0;
+  for (auto e : asset.mesh.edges()) total += asset.mesh.calc_edge_length(e);
+  gpu.mean_edge_length = asset.mesh.n_edges() ? total / double(asset.mesh.n_edges()) : 0;
+  gpu.revision = asset.revision;
+  ++uploads_;
+}
+
+void SceneRenderer::prepare(const Scene& scene) {
+  std::set<const MeshAsset*> present;
+  bool waited = false;
+  auto wait_once = [&] {
+    if (!waited) context_.wait_idle();  // buffers being replaced may still be read by a frame in flight
+    waited = true;
+  };
+  for (Entity e : scene.objects()) {
+    const auto* m = scene.registry.get<MeshComponent>(e);
+    const MeshAsset* key = m->asset.get();
+    present.insert(key);
+    auto it = meshes_.find(key);
+    if (it != meshes_.end() && !it->second.asset.expired() && it->second.revision == m->asset->revision) continue;
+    if (it != meshes_.end()) wait_once();
+    GpuMesh& gpu = meshes_[key];
+    gpu.asset = m->asset;
+    upload(gpu, *m->asset);
+  }
+  for (auto it = meshes_.begin(); it != meshes_.end();) {
+    if (present.count(it->first)) {
+      ++it;
+      continue;
+    }
+    wait_once();
+    it = meshes_.erase(it);
+  }
+  const Bounds bounds = scene_bounds(scene);
+  const bool same = bounds.empty == grid_bounds_.empty &&
+                    (bounds.empty || (bounds.min == grid_bounds_.min && bounds.max == grid_bounds_.max));
+  if (!grid_horizontal_ || !same) {
+    if (grid_horizontal_) wait_once();
+    upload_grid(bounds);
+  }
+}
+
+void SceneRenderer::upload_grid(const Bounds& bounds) {
+  const GridLines g = build_grid(bounds);
+  grid_horizontal_ = make_vertex_buffer(context_, g.horizontal);
+  grid_front_ = make_vertex_buffer(context_, g.front);
+  grid_horizontal_count_ = uint32_t(g.horizontal.size() / 3);
+  grid_front_count_ = uint32_t(g.front.size() / 3);
+  grid_bounds_ = bounds;
+}
+
+void SceneRenderer::record(const FrameAttachments& frame, const Scene& scene, const CameraView& camera,
+                           const RenderOptions& options) {
+  VkCommandBuffer cmd = frame.cmd;
+  VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  color.imageView = frame.color;
+  color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  color.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  color.storeOp = frame.resolve ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE;
+  color.clearValue.color = {{options.background.r, options.background.g, options.background.b, 1.0f}};
+  if (frame.resolve) {
+    color.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
+    color.resolveImageView = frame.resolve;
+    color.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+  }
+  VkRenderingAttachmentInfo depth{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+  depth.imageView = frame.depth;
+  depth.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+  depth.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+  depth.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+  depth.clearValue.depthStencil = {1.0f, 0};
+  VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
+  rendering.renderArea = {{0, 0}, frame.extent};
+  rendering.layerCount = 1;
+  rendering.colorAttachmentCount = 1;
+  rendering.pColorAttachments = &color;
+  rendering.pDepthAttachment = &depth;
+  vkCmdBeginRendering(cmd, &rendering);
+
+  const VkViewport viewport{0, 0, float(frame.extent.width), float(frame.extent.height), 0, 1};
+  const VkRect2D scissor{{0, 0}, frame.extent};
+  vkCmdSetViewport(cmd, 0, 1, &viewport);
+  vkCmdSetScissor(cmd, 0, 1, &scissor);
+  const VkDeviceSize zero = 0;
+  const glm::dmat4 vp = camera.view_projection();
+
+  auto draw_lines = [&](const vk::Buffer& buffer, uint32_t count, const glm::dmat4& mvp, glm::vec4 rgba) {
+    if (!buffer || count == 0) return;
+    LinePush push{glm::mat4(mvp), rgba, glm::vec4(options.point_size, 0, 0, 0)};
+    vkCmdPushConstants(cmd, lines_.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                       sizeof push, &push);
+    VkBuffer b = buffer.handle();
+    vkCmdBindVertexBuffers(cmd, 0, 1, &b, &zero);
+    vkCmdDraw(cmd, count, 1, 0, 0);
+  };
+
+  if (options.grid) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, lines_.handle());
+    draw_lines(grid_horizontal_, grid_horizontal_count_, vp, {0.80f, 0.16f, 0.14f, 0.85f});
+    draw_lines(grid_front_, grid_front_count_, vp, {0.85f, 0.85f, 0.85f, 0.55f});
+  }
+
+  struct Item {
+    const GpuMesh* gpu;
+    glm::dmat4 model;
+    glm::vec3 color;
+    bool selected;
+  };
+  std::vector<Item> items;
+  for (Entity e : scene.objects()) {
+    const auto* m = scene.registry.get<MeshComponent>(e);
+    auto it = meshes_.find(m->asset.get());
+    if (it == meshes_.end()) continue;  // prepare() was not called for this object yet
+    const auto* t = scene.registry.get<Transform>(e);
+    const auto* c = scene.registry.get<Material>(e);
+    items.push_back({&it->second, t ? t->matrix() : glm::dmat4(1.0), c ? c->color : glm::vec3(0.8f),
+                     scene.registry.has<Selected>(e)});
+  }
+
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, faces_.handle());
+  for (const Item& item : items) {
+    if (!item.gpu->triangles) continue;
+    const glm::dmat3 normal = glm::transpose(glm::inverse(glm::dmat3(camera.view * item.model)));
+    FacePush push{glm::mat4(vp * item.model), glm::vec4(glm::vec3(normal[0]), item.selected ? 1.f : 0.f),
+                  glm::vec4(glm::vec3(normal[1]), 0.f), glm::vec4(glm::vec3(normal[2]), 0.f),
+                  glm::vec4(item.color, 1.f)};
+    vkCmdPushConstants(cmd, faces_.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                       sizeof push, &push);
+    VkBuffer b = item.gpu->triangles.handle();
+    vkCmdBindVertexBuffers(cmd, 0, 1, &b, &zero);
+    vkCmdDraw(cmd, item.gpu->triangle_vertices, 1, 0, 0);
+  }
+  if (options.outlines) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, lines_.handle());
+    const double focal_px = camera.projection[1][1] * 0.5 * frame.extent.height;  // |P11| * height / 2
+    for (const Item& item : items) {
+      // Dense meshes far away would turn into a grey felt of lines: fade outlines whose edges are only
+      // a few pixels long on screen (they come back as the user zooms in).
+      const glm::dvec3 center = glm::dvec3(item.model[3]);
+      const double scale = std::cbrt(std::abs(glm::determinant(glm::dmat3(item.model))));
+      const double distance = std::max(glm::length(center - camera.eye), 1e-6);
+      const double edge_px = item.gpu->mean_edge_length * scale * std::abs(focal_px) / distance;
+      const float alpha = float(std::clamp((edge_px - 2.0) / 10.0, 0.2, 0.9));
+      const glm::vec4 rgba = item.selected ? glm::vec4(1.0f, 0.6f, 0.15f, std::max(alpha, 0.6f))
+                                           : glm::vec4(options.outline_color, alpha);
+      draw_lines(item.gpu->edges, item.gpu->edge_vertices, vp * item.model, rgba);
+    }
+  }
+  if (options.points) {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, points_.handle());
+    for (const Item& item : items)
+      draw_lines(item.gpu->points, item.gpu->point_count, vp * item.model, {0.1f, 0.35f, 0.95f, 1.0f});
+  }
+  vkCmdEndRendering(cmd);
+}
+
+}  // namespace airclay

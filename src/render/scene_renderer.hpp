@@ -1,0 +1,67 @@
+// Draws a scene: each object's faces shaded by a headlight, its true polygon outlines on top, optional
+// vertex points, a selection highlight, and the ground grid. Meshes are uploaded once and again only
+// when their revision changes.
+#pragma once
+
+#include <map>
+#include <memory>
+
+#include "render/camera.hpp"
+#include "render/grid.hpp"
+#include "render/render_target.hpp"
+#include "render/vk/buffer.hpp"
+#include "render/vk/pipeline.hpp"
+#include "scene/scene.hpp"
+
+namespace airclay {
+
+namespace vk {
+class Context;
+}
+
+struct RenderOptions {
+  bool outlines = true;
+  bool points = false;
+  bool grid = true;
+  glm::vec3 background{0.018f, 0.021f, 0.028f};  // linear; about #24272d on screen
+  glm::vec3 outline_color{0.05f, 0.05f, 0.06f};
+  float point_size = 4.f;
+};
+
+class SceneRenderer {
+ public:
+  SceneRenderer(vk::Context& context, const TargetFormat& format);
+  ~SceneRenderer();
+
+  // Uploads meshes that are new or changed since the last call; frees those no longer in the scene.
+  // Call outside a frame.
+  void prepare(const Scene& scene);
+  // Records the whole frame into the target's attachments (begin/end rendering included).
+  void record(const FrameAttachments& frame, const Scene& scene, const CameraView& camera,
+              const RenderOptions& options);
+
+  std::size_t uploaded_meshes() const { return meshes_.size(); }
+  std::size_t upload_count() const { return uploads_; }  // total uploads since creation
+
+ private:
+  struct GpuMesh {
+    vk::Buffer triangles, edges, points;
+    uint32_t triangle_vertices = 0, edge_vertices = 0, point_count = 0;
+    double mean_edge_length = 0;  // object space, mm: sets how strongly outlines show at a distance
+    uint64_t revision = 0;
+    std::weak_ptr<MeshAsset> asset;
+  };
+  void upload(GpuMesh& gpu, const MeshAsset& asset);
+  void upload_grid(const Bounds& bounds);
+
+  vk::Context& context_;
+  TargetFormat format_;
+  vk::GraphicsPipeline faces_, lines_, points_;
+  std::map<const MeshAsset*, GpuMesh> meshes_;
+  std::size_t uploads_ = 0;
+  vk::Buffer grid_horizontal_, grid_front_;
+  uint32_t grid_horizontal_count_ = 0, grid_front_count_ = 0;
+  Bounds grid_bounds_;
+};
+
+}  // namespace airclay

@@ -1,0 +1,152 @@
+#include "scene/scene_file.hpp"
+
+#include <fstream>
+#include <map>
+#include <set>
+
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+#include "core/mesh_io.hpp"
+
+namespace airclay {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+[[noreturn]] void bad(const fs::path& path, const std::string& where, const std::string& what) {
+  throw InputError(path.string() + ": " + where + ": " + what);
+}
+
+glm::dvec3 read_vec3(const fs::path& path, const std::string& where, const json& j, glm::dvec3 fallback) {
+  if (j.is_null()) return fallback;
+  if (!j.is_array() || j.size() != 3) bad(path, where, "expected an array of 3 numbers");
+  glm::dvec3 v;
+  for (int k = 0; k < 3; ++k) {
+    if (!j[k].is_number()) bad(path, where, "expected an array of 3 numbers");
+    v[k] = j[k].get<double>();
+    if (!std::isfinite(v[k])) bad(path, where, "non-finite number");
+  }
+  return v;
+}
+
+json write_vec3(const glm::dvec3& v) { return json::array({v.x, v.y, v.z}); }
+
+std::string sanitised(const std::string& name) {
+  std::string out;
+  for (char c : name) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_') ? c : '_';
+  return out.empty() ? "object" : out;
+}
+
+}  // namespace
+
+bool is_scene_path(const fs::path& path) { return path.extension() == ".json"; }
+
+Scene load_scene(const fs::path& path) {
+  Scene scene;
+  if (!is_scene_path(path)) {
+    auto asset = std::make_shared<MeshAsset>();
+    asset->mesh = read_mesh(path);
+    asset->source = fs::absolute(path);
+    assign_object(scene.registry, scene.registry.create(),
+                  ObjectSpec{path.stem().string(), asset, Transform{}, {0.8f, 0.8f, 0.8f}, false});
+    return scene;
+  }
+  std::ifstream in(path);
+  if (!in) throw InputError(path.string() + ": " + (fs::exists(path) ? "cannot open the file" : "no such file"));
+  json doc;
+  try {
+    doc = json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw InputError(path.string() + ": not valid JSON (byte " + std::to_string(e.byte) + ")");
+  }
+  if (!doc.is_object() || !doc.contains("objects") || !doc["objects"].is_array())
+    bad(path, "top level", "expected an object with an \"objects\" array");
+  const fs::path base = path.has_parent_path() ? path.parent_path() : fs::path(".");
+  std::map<fs::path, MeshAssetPtr> loaded;  // objects naming one file share one mesh
+  std::size_t index = 0;
+  for (const json& o : doc["objects"]) {
+    const std::string where = "objects[" + std::to_string(index++) + "]";
+    if (!o.is_object() || !o.contains("mesh") || !o["mesh"].is_string())
+      bad(path, where, "expected an object with a \"mesh\" path");
+    const fs::path mesh_path = fs::absolute(base / o["mesh"].get<std::string>()).lexically_normal();
+    auto& asset = loaded[mesh_path];
+    if (!asset) {
+      asset = std::make_shared<MeshAsset>();
+      asset->mesh = read_mesh(mesh_path);
+      asset->source = mesh_path;
+    }
+    ObjectSpec spec;
+    spec.mesh = asset;
+    spec.name = o.value("name", mesh_path.stem().string());
+    spec.transform.translation = read_vec3(path, where + ".translation", o.value("translation", json()), glm::dvec3(0.0));
+    spec.transform.scale = read_vec3(path, where + ".scale", o.value("scale", json()), glm::dvec3(1.0));
+    if (o.contains("rotation")) {
+      const json& r = o["rotation"];
+      if (!r.is_array() || r.size() != 4) bad(path, where + ".rotation", "expected [w, x, y, z]");
+      glm::dquat q(r[0].get<double>(), r[1].get<double>(), r[2].get<double>(), r[3].get<double>());
+      if (glm::length(q) < 1e-12) bad(path, where + ".rotation", "zero quaternion");
+      spec.transform.rotation = glm::normalize(q);
+    }
+    if (o.contains("color")) spec.color = glm::vec3(read_vec3(path, where + ".color", o["color"], glm::dvec3(0.8)));
+    spec.selected = o.value("selected", false);
+    assign_object(scene.registry, scene.registry.create(), spec);
+  }
+  if (doc.contains("camera") && doc["camera"].is_object()) {
+    const json& c = doc["camera"];
+    CameraState camera;
+    camera.eye = read_vec3(path, "camera.eye", c.value("eye", json()), camera.eye);
+    camera.target = read_vec3(path, "camera.target", c.value("target", json()), camera.target);
+    camera.fov_deg = c.value("fov", camera.fov_deg);
+    if (!(camera.fov_deg > 1 && camera.fov_deg < 179)) bad(path, "camera.fov", "must be between 1 and 179 degrees");
+    scene.camera = camera;
+  }
+  if (doc.contains("settings") && doc["settings"].is_object()) scene.settings = doc["settings"];
+  return scene;
+}
+
+void save_scene(const Scene& scene, const fs::path& path) {
+  const fs::path base = fs::absolute(path.has_parent_path() ? path.parent_path() : fs::path("."));
+  json doc;
+  doc["objects"] = json::array();
+  std::map<const MeshAsset*, std::string> written;
+  std::set<std::string> used_names;
+  for (Entity e : scene.objects()) {
+    const ObjectSpec spec = snapshot_object(scene.registry, e);
+    std::string& rel = written[spec.mesh.get()];
+    if (rel.empty()) {
+      if (spec.mesh->matches_source()) {
+        rel = spec.mesh->source.lexically_relative(base).string();
+        if (rel.empty()) rel = spec.mesh->source.string();
+      } else {
+        std::string file = path.stem().string() + "-" + sanitised(spec.name);
+        while (!used_names.insert(file).second) file += "_";
+        rel = file + ".off";
+        write_mesh(spec.mesh->mesh, base / rel);
+      }
+    }
+    json o;
+    o["name"] = spec.name;
+    o["mesh"] = rel;
+    o["translation"] = write_vec3(spec.transform.translation);
+    const auto& q = spec.transform.rotation;
+    o["rotation"] = json::array({q.w, q.x, q.y, q.z});
+    o["scale"] = write_vec3(spec.transform.scale);
+    o["color"] = json::array({spec.color.r, spec.color.g, spec.color.b});
+    if (spec.selected) o["selected"] = true;
+    doc["objects"].push_back(o);
+  }
+  if (scene.camera) {
+    doc["camera"] = {{"eye", write_vec3(scene.camera->eye)},
+                     {"target", write_vec3(scene.camera->target)},
+                     {"fov", scene.camera->fov_deg}};
+  }
+  doc["settings"] = scene.settings;
+  write_atomically(path, [&](const fs::path& tmp) {
+    std::ofstream out(tmp);
+    out << doc.dump(2) << '\n';
+    return bool(out);
+  });
+}
+
+}  // namespace airclay

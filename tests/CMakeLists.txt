@@ -1,0 +1,73 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# CGAL's sample meshes (Debian package libcgal-demo), unpacked into the build tree, never copied into
+# the repository.
+set(CGAL_DATA_TARBALL /usr/share/doc/libcgal-dev/data.tar.gz)
+set(CGAL_DATA_DIR ${CMAKE_BINARY_DIR}/cgal-data/data/meshes)
+if(NOT EXISTS ${CGAL_DATA_DIR}/cow.off)
+  if(NOT EXISTS ${CGAL_DATA_TARBALL})
+    message(FATAL_ERROR "tests need CGAL's sample meshes: install libcgal-demo (scripts/install-deps.sh)")
+  endif()
+  file(ARCHIVE_EXTRACT INPUT ${CGAL_DATA_TARBALL} DESTINATION ${CMAKE_BINARY_DIR}/cgal-data PATTERNS data/meshes)
+endif()
+get_filename_component(SHARED_DATA_DIR ${PROJECT_SOURCE_DIR}/../shared/data ABSOLUTE)
+
+# Tests render through lavapipe with the Khronos validation layer forced on (for the GoogleTest
+# executables test_main.cpp sets the same).
+set(AIRCLAY_TEST_ENV
+  "VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json"
+  "AIRCLAY_VALIDATION=1"
+  "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime")
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/xdg-runtime)
+file(CHMOD ${CMAKE_BINARY_DIR}/xdg-runtime DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
+
+function(airclay_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/test_main.cpp)
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE
+    AIRCLAY_CGAL_DATA="${CGAL_DATA_DIR}"
+    AIRCLAY_SHARED_DATA="${SHARED_DATA_DIR}"
+    AIRCLAY_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    AIRCLAY_GOLDEN_DIR="${CMAKE_CURRENT_SOURCE_DIR}/golden"
+    AIRCLAY_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
+    AIRCLAY_BINARY="$<TARGET_FILE:airclay>"
+    AIRCLAY_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output"
+    AIRCLAY_XDG_RUNTIME="${CMAKE_BINARY_DIR}/xdg-runtime")
+  # The environment (lavapipe, validation) is set by test_main.cpp: gtest_discover_tests cannot pass
+  # a list-valued ENVIRONMENT property.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
+endfunction()
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test-output)
+
+airclay_test(unit_core
+  SOURCES unit/mesh_io_test.cpp unit/mesh_checks_test.cpp unit/bad_input_test.cpp unit/bvh_test.cpp
+  LIBS airclay_core)
+airclay_test(unit_scene
+  SOURCES unit/registry_test.cpp unit/commands_test.cpp unit/scene_file_test.cpp unit/picking_test.cpp
+  LIBS airclay_scene)
+airclay_test(unit_render
+  SOURCES unit/camera_test.cpp unit/mesh_geometry_test.cpp
+  LIBS airclay_render)
+airclay_test(render_tests
+  SOURCES render/render_test.cpp render/image_compare.cpp
+  LIBS airclay_render)
+add_dependencies(render_tests airclay)
+airclay_test(cli_tests
+  SOURCES cli/cli_test.cpp
+  LIBS airclay_scene)
+add_dependencies(cli_tests airclay)
+
+# The window: the application starts under a virtual X server, draws frames, exits 0.
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  add_test(NAME window.starts_draws_and_exits
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" $<TARGET_FILE:airclay> run --frames 30 --size 800x600)
+  set_tests_properties(window.starts_draws_and_exits PROPERTIES ENVIRONMENT "${AIRCLAY_TEST_ENV}" TIMEOUT 120)
+else()
+  message(WARNING "xvfb-run not found: the window test is not registered (install xvfb)")
+endif()
+
+add_subdirectory(bench)

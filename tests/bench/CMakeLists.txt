@@ -1,0 +1,12 @@
+find_package(benchmark REQUIRED)
+
+# Benchmarks are built with the tests but run by hand (docs/benchmarks.md gives the commands).
+add_executable(bench_core bench_core.cpp)
+target_link_libraries(bench_core PRIVATE airclay_core benchmark::benchmark)
+target_compile_definitions(bench_core PRIVATE AIRCLAY_CGAL_DATA="${CGAL_DATA_DIR}")
+
+add_executable(bench_render bench_render.cpp)
+target_link_libraries(bench_render PRIVATE airclay_render benchmark::benchmark)
+target_compile_definitions(bench_render PRIVATE AIRCLAY_CGAL_DATA="${CGAL_DATA_DIR}")
+target_include_directories(bench_core PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_include_directories(bench_render PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -1,0 +1,115 @@
+// The command line is the contract: exit statuses, one-line errors, JSON output.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cstdlib>
+#include <fstream>
+#include <sys/wait.h>
+
+#include "unit/test_paths.hpp"
+
+namespace airclay {
+namespace {
+
+struct Result {
+  int status = -1;
+  std::string out, err;
+};
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+Result run(const std::string& args, const std::string& env_prefix = "") {
+  static int counter = 0;
+  // One folder per test and call: ctest runs the tests of this file in parallel processes.
+  const auto dir = test::output_dir(std::string("cli_run_") + ::testing::UnitTest::GetInstance()->current_test_info()->name() +
+                                    "_" + std::to_string(counter++));
+  const std::string cmd = env_prefix + std::string(AIRCLAY_BINARY) + " " + args + " >" + (dir / "out").string() + " 2>" +
+                          (dir / "err").string();
+  const int raw = std::system(cmd.c_str());
+  Result r;
+  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  r.out = slurp(dir / "out");
+  r.err = slurp(dir / "err");
+  return r;
+}
+
+size_t lines(const std::string& s) { return size_t(std::count(s.begin(), s.end(), '\n')); }
+
+TEST(Cli, InfoJsonHasTheContractKeys) {
+  const Result r = run("info " + test::cgal("elephant-with-holes.off").string() + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"vertices", "faces", "face_degrees", "boundary_loops", "manifold", "closed", "volume", "area",
+                          "genus", "bbox"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["vertices"], 2798);
+  EXPECT_EQ(j["faces"], 4463);
+  EXPECT_EQ(j["closed"], false);
+  EXPECT_GT(j["boundary_loops"].get<int>(), 0);
+  EXPECT_EQ(j["face_degrees"]["3"], 4463);
+}
+
+TEST(Cli, BadInputIsOneLineAndExitStatusOne) {
+  const auto dir = test::output_dir("cli_bad");
+  std::ofstream(dir / "empty.off");
+  { std::ofstream(dir / "nan.off") << "OFF\n3 1 0\n0 0 0\nnan 1 0\n0 1 0\n3 0 1 2\n"; }
+  for (const std::string& file : {(dir / "missing.off").string(), (dir / "empty.off").string(), (dir / "nan.off").string()}) {
+    const Result r = run("info " + file);
+    EXPECT_EQ(r.status, 1) << file;
+    EXPECT_EQ(lines(r.err), 1u) << r.err;
+    EXPECT_NE(r.err.find(file), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty());
+  }
+}
+
+TEST(Cli, BadUsageIsExitStatusTwo) {
+  EXPECT_EQ(run("info").status, 2);
+  EXPECT_EQ(run("frobnicate").status, 2);
+  EXPECT_EQ(run("render " + test::cgal("cow.off").string() + " -o x.png --size 12by4").status, 2);
+  EXPECT_EQ(run("render " + test::cgal("cow.off").string() + " -o x.png --camera eye:1").status, 2);
+  EXPECT_EQ(run("--help").status, 0);
+}
+
+TEST(Cli, RenderWritesAPngAndReportsJson) {
+  const auto dir = test::output_dir("cli_render");
+  const auto png = dir / "cow.png";
+  const Result r = run("render " + test::cgal("cow.off").string() + " -o " + png.string() + " --size 320x240 --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["width"], 320);
+  EXPECT_EQ(j["validation_messages"], 0);
+  EXPECT_GT(std::filesystem::file_size(png), 1000u);
+}
+
+TEST(Cli, FailedRenderLeavesNoPartialFile) {
+  const auto dir = test::output_dir("cli_render_fail");
+  const auto png = dir / "out.png";
+  const Result r = run("render " + (dir / "missing.off").string() + " -o " + png.string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_FALSE(std::filesystem::exists(png));
+}
+
+TEST(Cli, HeadlessRunWritesFrames) {
+  const auto dir = test::output_dir("cli_headless");
+  const Result r = run("run --headless --frames 3 --size 320x240 --out " + dir.string() + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["frames"].size(), 3u);
+  for (const auto& f : j["frames"]) EXPECT_TRUE(std::filesystem::exists(f.get<std::string>()));
+}
+
+TEST(Cli, RunWithoutDisplayFallsBackToHeadlessAndSaysWhere) {
+  const auto dir = test::output_dir("cli_nodisplay");
+  const Result r = run("run --frames 1 --size 320x240 --out " + dir.string(), "env -u DISPLAY -u WAYLAND_DISPLAY ");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("no display"), std::string::npos) << r.err;
+  EXPECT_NE(r.out.find(std::filesystem::absolute(dir).string()), std::string::npos) << "says where: " << r.out;
+  EXPECT_TRUE(std::filesystem::exists(dir / "frame-0000.png"));
+}
+
+}  // namespace
+}  // namespace airclay

@@ -1,0 +1,140 @@
+// Every kind of bad mesh file gives one InputError line naming the file and what is wrong.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <random>
+
+#include "core/error.hpp"
+#include "core/mesh_io.hpp"
+#include "unit/test_paths.hpp"
+
+namespace airclay {
+namespace {
+
+std::filesystem::path write_file(const std::string& name, const std::string& content) {
+  static const auto dir = test::output_dir("bad_input");
+  const auto path = dir / name;
+  std::ofstream(path, std::ios::binary) << content;
+  return path;
+}
+
+std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+// The error for path must mention the file, contain every fragment, and be a single line.
+void expect_input_error(const std::filesystem::path& path, std::initializer_list<const char*> fragments) {
+  try {
+    read_mesh(path);
+    ADD_FAILURE() << path << " was accepted";
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find(path.string()), std::string::npos) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << "one line: " << message;
+    for (const char* f : fragments) EXPECT_NE(message.find(f), std::string::npos) << "'" << f << "' in: " << message;
+  }
+}
+
+const char* kCube =
+    "OFF\n8 6 0\n-1 -1 -1\n-1 1 -1\n1 1 -1\n1 -1 -1\n-1 -1 1\n-1 1 1\n1 1 1\n1 -1 1\n"
+    "4 0 1 2 3\n4 7 6 5 4\n4 0 4 5 1\n4 1 5 6 2\n4 2 6 7 3\n4 3 7 4 0\n";
+
+TEST(BadInput, MissingFile) { expect_input_error(test::output_dir("missing") / "nothing.off", {"no such file"}); }
+
+TEST(BadInput, EmptyFile) { expect_input_error(write_file("empty.off", ""), {"empty"}); }
+
+TEST(BadInput, TruncatedCow) {
+  const std::string cow = read_text(test::cgal("cow.off"));
+  expect_input_error(write_file("truncated_cow.off", cow.substr(0, cow.size() / 2)), {"truncated", "5804 faces"});
+}
+
+TEST(BadInput, TruncatedInsideVertices) {
+  const std::string cow = read_text(test::cgal("cow.off"));
+  expect_input_error(write_file("truncated_cow_vertices.off", cow.substr(0, 200)), {"truncated", "2904 vertices"});
+}
+
+TEST(BadInput, GarbageBytesAsObj) {
+  std::mt19937 rng(7);
+  std::string bytes(4096, '\0');
+  for (char& c : bytes) c = char(rng() & 0xff);
+  expect_input_error(write_file("garbage.obj", bytes), {"not a text OBJ file"});
+}
+
+TEST(BadInput, GarbageBytesAsOff) {
+  std::mt19937 rng(8);
+  std::string bytes(4096, '\0');
+  for (char& c : bytes) c = char(rng() & 0xff);
+  expect_input_error(write_file("garbage.off", bytes), {"not a text OFF file"});
+}
+
+TEST(BadInput, TextThatIsNotOff) { expect_input_error(write_file("prose.off", "hello world\n1 2 3\n"), {"not an OFF file"}); }
+
+TEST(BadInput, TextThatIsNotObj) {
+  expect_input_error(write_file("prose.obj", "v 0 0 0\nhello world\n"), {":2:", "unknown OBJ statement"});
+}
+
+TEST(BadInput, NanCoordinate) {
+  std::string text = kCube;
+  text.replace(text.find("\n1 1 -1\n"), 8, "\n1 nan -1\n");
+  expect_input_error(write_file("nan.off", text), {":5:", "vertex 2", "non-finite"});
+}
+
+TEST(BadInput, InfiniteCoordinateObj) {
+  expect_input_error(write_file("inf.obj", "v 0 0 0\nv 1 0 0\nv 0 inf 0\nf 1 2 3\n"), {":3:", "non-finite"});
+}
+
+TEST(BadInput, FaceIndexPastVertexCount) {
+  std::string text = kCube;
+  text.replace(text.find("4 0 1 2 3"), 9, "4 0 1 2 9");
+  expect_input_error(write_file("index.off", text), {":11:", "vertex index 9", "past the 8 vertices"});
+}
+
+TEST(BadInput, ObjFaceIndexPastVertexCount) {
+  expect_input_error(write_file("index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n"), {":4:", "past the 3 vertices"});
+}
+
+TEST(BadInput, ComplexEdgeFacesAreCountedAndReported) {
+  // Three triangles on one edge (0-1): OpenMesh can keep two, the third is a complex edge.
+  const std::string text = "OFF\n5 3 0\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n";
+  expect_input_error(write_file("complex.off", text), {"1 of 3 faces", "non-manifold"});
+}
+
+TEST(BadInput, UnknownExtension) { expect_input_error(write_file("mesh.xyz", "1 2 3\n"), {"unknown mesh format"}); }
+
+TEST(BadInput, TruncatedBinaryStl) {
+  const std::string stl = read_text(test::cgal("sphere.stl"));
+  expect_input_error(write_file("truncated.stl", stl.substr(0, stl.size() - 60)), {"truncated", "320 triangles"});
+}
+
+TEST(BadInput, TruncatedAsciiPly) {
+  const std::string ply = read_text(test::cgal("sphere.ply"));
+  expect_input_error(write_file("truncated.ply", ply.substr(0, ply.size() / 2)), {"truncated"});
+}
+
+TEST(BadInput, PlyWithoutEndHeader) {
+  expect_input_error(write_file("header.ply", "ply\nformat ascii 1.0\nelement vertex 3\n"), {"end_header"});
+}
+
+TEST(BadInput, FileThatIsAFolder) {
+  const auto dir = test::output_dir("folder.off");
+  expect_input_error(dir, {"folder"});
+}
+
+// Headers that OpenMesh alone misreads (../shared/environment.md) are read right.
+TEST(LaxHeaders, CountsOnTheMagicLine) {
+  std::string text = kCube;
+  text.replace(0, 10, "OFF 8 6 0\n");
+  const Mesh mesh = read_mesh(write_file("one_line_header.off", text));
+  EXPECT_EQ(mesh.n_vertices(), 8u);
+  EXPECT_EQ(mesh.n_faces(), 6u);
+}
+
+TEST(LaxHeaders, CommentsBetweenSections) {
+  const Mesh mesh = read_mesh(test::cgal("cube_poly.off"));
+  EXPECT_EQ(mesh.n_vertices(), 8u);
+  EXPECT_EQ(mesh.n_faces(), 7u);
+}
+
+}  // namespace
+}  // namespace airclay

@@ -1,0 +1,128 @@
+// The face BVH answers exactly what a brute-force search over all faces answers.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "core/bvh.hpp"
+#include "core/mesh_io.hpp"
+#include "unit/test_paths.hpp"
+
+namespace airclay {
+namespace {
+
+// Brute force: every fan triangle of every face.
+template <class Fn>
+void for_each_triangle(const Mesh& mesh, Fn&& fn) {
+  for (auto f : mesh.faces()) {
+    std::vector<Vec3> p;
+    for (auto v : mesh.fv_range(f)) p.push_back(mesh.point(v));
+    for (size_t i = 1; i + 1 < p.size(); ++i) fn(f, p[0], p[i], p[i + 1]);
+  }
+}
+
+class BvhOnBunny : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { mesh_ = new Mesh(read_mesh(test::cgal("bunny00.off"))); }
+  static void TearDownTestSuite() { delete mesh_; }
+  static Mesh* mesh_;
+};
+Mesh* BvhOnBunny::mesh_ = nullptr;
+
+TEST_F(BvhOnBunny, RayCastMatchesBruteForce) {
+  const FaceBvh bvh(*mesh_);
+  const Bounds box = mesh_bounds(*mesh_);
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> u(0, 1);
+  int hits = 0;
+  for (int i = 0; i < 200; ++i) {
+    Ray ray;
+    const Vec3 target(box.min[0] + u(rng) * box.size()[0], box.min[1] + u(rng) * box.size()[1],
+                      box.min[2] + u(rng) * box.size()[2]);
+    ray.origin = box.center() + Vec3(u(rng) - 0.5, u(rng) - 0.5, 1.0) * box.size().norm() * 2;
+    ray.direction = target - ray.origin;
+    double best = std::numeric_limits<double>::infinity();
+    for_each_triangle(*mesh_, [&](Mesh::FaceHandle, const Vec3& a, const Vec3& b, const Vec3& c) {
+      const Vec3 e1 = b - a, e2 = c - a, p = OpenMesh::cross(ray.direction, e2);
+      const double det = OpenMesh::dot(e1, p);
+      if (std::abs(det) < 1e-300) return;
+      const Vec3 s = ray.origin - a;
+      const double uu = OpenMesh::dot(s, p) / det;
+      const Vec3 q = OpenMesh::cross(s, e1);
+      const double vv = OpenMesh::dot(ray.direction, q) / det;
+      const double t = OpenMesh::dot(e2, q) / det;
+      if (uu >= 0 && vv >= 0 && uu + vv <= 1 && t >= 0) best = std::min(best, t);
+    });
+    const auto hit = bvh.ray_cast(ray);
+    ASSERT_EQ(hit.has_value(), std::isfinite(best)) << "ray " << i;
+    if (hit) {
+      ++hits;
+      EXPECT_NEAR(hit->t, best, 1e-12);
+    }
+  }
+  EXPECT_GT(hits, 50) << "the rays aim at the bunny's box: many must hit";
+}
+
+TEST_F(BvhOnBunny, ClosestPointMatchesBruteForceDistance) {
+  const FaceBvh bvh(*mesh_);
+  const Bounds box = mesh_bounds(*mesh_);
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> u(-0.25, 1.25);
+  for (int i = 0; i < 30; ++i) {
+    const Vec3 p(box.min[0] + u(rng) * box.size()[0], box.min[1] + u(rng) * box.size()[1],
+                 box.min[2] + u(rng) * box.size()[2]);
+    double best = std::numeric_limits<double>::infinity();
+    // Brute force over vertices gives an upper bound; the BVH must not be farther, and its point must lie
+    // on the face it names.
+    for (auto v : mesh_->vertices()) best = std::min(best, (mesh_->point(v) - p).norm());
+    const auto cp = bvh.closest_point(p);
+    ASSERT_TRUE(cp.has_value());
+    EXPECT_LE(cp->distance, best + 1e-12);
+    EXPECT_NEAR((cp->point - p).norm(), cp->distance, 1e-12);
+    std::vector<Vec3> corners;
+    for (auto v : mesh_->fv_range(cp->face)) corners.push_back(mesh_->point(v));
+    const Vec3 n = OpenMesh::cross(corners[1] - corners[0], corners[2] - corners[0]).normalized();
+    EXPECT_NEAR(OpenMesh::dot(cp->point - corners[0], n), 0.0, 1e-9);
+  }
+}
+
+TEST_F(BvhOnBunny, BoxQueryMatchesBruteForce) {
+  const FaceBvh bvh(*mesh_);
+  const Bounds box = mesh_bounds(*mesh_);
+  Bounds query;
+  query.extend(box.min + box.size() * 0.3);
+  query.extend(box.min + box.size() * 0.55);
+  std::vector<Mesh::FaceHandle> expected;
+  for (auto f : mesh_->faces()) {
+    Bounds fb;
+    for (auto v : mesh_->fv_range(f)) fb.extend(mesh_->point(v));
+    bool overlap = true;
+    for (int k = 0; k < 3; ++k) overlap &= fb.min[k] <= query.max[k] && fb.max[k] >= query.min[k];
+    if (overlap) expected.push_back(f);
+  }
+  EXPECT_EQ(bvh.faces_in_box(query), expected);
+  EXPECT_GT(expected.size(), 100u);
+}
+
+TEST(Bvh, PolygonFacesAreNamedByTheirOriginalFace) {
+  const Mesh mesh = read_mesh(test::cgal("cube_poly.off"));
+  const FaceBvh bvh(mesh);
+  EXPECT_EQ(bvh.triangle_count(), 2u + 5u * 2u);
+  // Straight down onto the top (y = 1) face; cube_poly's quad "4 6 5 1 2" spans y = 1.
+  Ray ray;
+  ray.origin = Vec3(0.2, 5, 0.3);
+  ray.direction = Vec3(0, -1, 0);
+  const auto hit = bvh.ray_cast(ray);
+  ASSERT_TRUE(hit.has_value());
+  EXPECT_NEAR(hit->t, 4.0, 1e-12);
+  EXPECT_EQ(mesh.valence(hit->face), 4u);
+  for (auto v : mesh.fv_range(hit->face)) EXPECT_DOUBLE_EQ(mesh.point(v)[1], 1.0);
+}
+
+TEST(Bvh, EmptyMeshAnswersNothing) {
+  const FaceBvh bvh(Mesh{});
+  EXPECT_FALSE(bvh.ray_cast(Ray{}).has_value());
+  EXPECT_FALSE(bvh.closest_point(Vec3(0, 0, 0)).has_value());
+}
+
+}  // namespace
+}  // namespace airclay
