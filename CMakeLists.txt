@@ -20,7 +20,8 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(Dependencies)
 include(Shaders)
 
-add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# Vulkan structs are initialised as `VkXxx info{VK_STRUCTURE_TYPE_XXX}`: the rest zero on purpose.
+add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initializers)
 
 add_subdirectory(shaders)
 add_subdirectory(src/core)

@@ -21,7 +21,7 @@ void main() {
   float specular = pow(abs(dot(n, half_vector)), 48.0) * 0.12;
   vec3 base = pc.color.rgb;
   float highlight = pc.normal_col0.w;
-  base = mix(base, vec3(1.0, 0.55, 0.1), 0.35 * highlight);
+  base = mix(base, vec3(1.0, 0.55, 0.1), 0.5 * highlight);
   vec3 lit = base * (0.14 + 0.76 * lambert) + vec3(specular);
   out_color = vec4(lit, 1.0);
 }

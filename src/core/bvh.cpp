@@ -16,7 +16,7 @@ inline Vec3 vmax(const Vec3& a, const Vec3& b) {
 }
 
 // Slab test; returns the entry distance or +inf when the ray misses the box within [t0, t1].
-inline double ray_box(const Vec3& origin, const Vec3& inv_dir, const Vec3& lo, const Vec3& hi, double t0,
+inline double ray_box(const Vec3& origin, const Vec3& inv_dir, const float* lo, const float* hi, double t0,
                       double t1) {
   for (int k = 0; k < 3; ++k) {
     double near = (lo[k] - origin[k]) * inv_dir[k];
@@ -68,10 +68,10 @@ Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3
   return a + ab * (vb * denom) + ac * (vc * denom);
 }
 
-inline double box_distance_sq(const Vec3& p, const Vec3& lo, const Vec3& hi) {
+inline double box_distance_sq(const Vec3& p, const float* lo, const float* hi) {
   double d = 0;
   for (int k = 0; k < 3; ++k) {
-    const double e = std::max({lo[k] - p[k], 0.0, p[k] - hi[k]});
+    const double e = std::max({double(lo[k]) - p[k], 0.0, p[k] - double(hi[k])});
     d += e * e;
   }
   return d;
@@ -100,74 +100,135 @@ FaceBvh::FaceBvh(const Mesh& mesh) {
 void FaceBvh::build() {
   const std::size_t n = triangles_.size();
   if (n == 0) return;
-  std::vector<Vec3> centroid(n), lo(n), hi(n);
+  // Splitting works on compact float centroids that move with their triangle index (sequential
+  // memory, no double bounds per level); exact double bounds are computed bottom-up at the end.
+  struct Item {
+    float c[3];
+    std::uint32_t triangle;
+  };
+  std::vector<Item, HugePageAllocator<Item>> items(n);
   for (std::size_t i = 0; i < n; ++i) {
     const auto& t = triangles_[i];
-    const Vec3 &a = points_[t.a], &b = points_[t.b], &c = points_[t.c];
-    lo[i] = vmin(vmin(a, b), c);
-    hi[i] = vmax(vmax(a, b), c);
-    centroid[i] = (lo[i] + hi[i]) * 0.5;
+    const Vec3 c = (points_[t.a] + points_[t.b] + points_[t.c]) / 3.0;
+    items[i] = {{float(c[0]), float(c[1]), float(c[2])}, std::uint32_t(i)};
   }
-  std::vector<std::uint32_t> order(n);
-  for (std::size_t i = 0; i < n; ++i) order[i] = std::uint32_t(i);
-  nodes_.reserve(2 * n / kLeafSize + 1);
+  nodes_.clear();
+  nodes_.reserve(n);
 
+  // Each task carries the bounds of its centroids, computed by its parent's partition pass, so every
+  // level of the build reads the items once.
   struct Task {
     std::uint32_t node, begin, end;
+    float lo[3], hi[3];
+  };
+  auto centroid_bounds = [&](Task& t) {
+    for (int k = 0; k < 3; ++k) t.lo[k] = t.hi[k] = items[t.begin].c[k];
+    for (std::uint32_t i = t.begin + 1; i < t.end; ++i)
+      for (int k = 0; k < 3; ++k) {
+        t.lo[k] = std::min(t.lo[k], items[i].c[k]);
+        t.hi[k] = std::max(t.hi[k], items[i].c[k]);
+      }
   };
   std::vector<Task> stack;
   nodes_.push_back({});
-  stack.push_back({0, 0, std::uint32_t(n)});
+  Task root{0, 0, std::uint32_t(n), {}, {}};
+  centroid_bounds(root);
+  stack.push_back(root);
   while (!stack.empty()) {
     const Task task = stack.back();
     stack.pop_back();
-    Vec3 bmin = lo[order[task.begin]], bmax = hi[order[task.begin]];
-    Vec3 cmin = centroid[order[task.begin]], cmax = cmin;
-    for (std::uint32_t i = task.begin; i < task.end; ++i) {
-      const std::uint32_t t = order[i];
-      bmin = vmin(bmin, lo[t]);
-      bmax = vmax(bmax, hi[t]);
-      cmin = vmin(cmin, centroid[t]);
-      cmax = vmax(cmax, centroid[t]);
-    }
-    nodes_[task.node].min = bmin;
-    nodes_[task.node].max = bmax;
     const std::uint32_t count = task.end - task.begin;
-    const Vec3 extent = cmax - cmin;
-    const int axis = extent[0] > extent[1] ? (extent[0] > extent[2] ? 0 : 2) : (extent[1] > extent[2] ? 1 : 2);
-    if (count <= kLeafSize || extent[axis] <= 0) {
+    const float ex = task.hi[0] - task.lo[0], ey = task.hi[1] - task.lo[1], ez = task.hi[2] - task.lo[2];
+    const int axis = ex > ey ? (ex > ez ? 0 : 2) : (ey > ez ? 1 : 2);
+    if (count <= kLeafSize || !(task.hi[axis] > task.lo[axis])) {
       nodes_[task.node].first = task.begin;
       nodes_[task.node].count = count;
       continue;
     }
-    const std::uint32_t mid = task.begin + count / 2;
-    std::nth_element(order.begin() + task.begin, order.begin() + mid, order.begin() + task.end,
-                     [&](std::uint32_t x, std::uint32_t y) { return centroid[x][axis] < centroid[y][axis]; });
-    const std::uint32_t left = std::uint32_t(nodes_.size());
+    // Spatial median of the centroids (two-pointer partition that also gathers both sides' bounds);
+    // an object median where that leaves one side nearly empty.
+    const float middle = 0.5f * (task.lo[axis] + task.hi[axis]);
+    const std::uint32_t left_node = std::uint32_t(nodes_.size());
+    Task left{left_node, task.begin, 0, {}, {}}, right{left_node + 1, 0, task.end, {}, {}};
+    for (int k = 0; k < 3; ++k) {
+      left.lo[k] = right.lo[k] = std::numeric_limits<float>::max();
+      left.hi[k] = right.hi[k] = std::numeric_limits<float>::lowest();
+    }
+    std::uint32_t i = task.begin, j = task.end;
+    while (i < j) {
+      if (items[i].c[axis] < middle) {
+        for (int k = 0; k < 3; ++k) {
+          left.lo[k] = std::min(left.lo[k], items[i].c[k]);
+          left.hi[k] = std::max(left.hi[k], items[i].c[k]);
+        }
+        ++i;
+      } else {
+        --j;
+        std::swap(items[i], items[j]);
+        for (int k = 0; k < 3; ++k) {
+          right.lo[k] = std::min(right.lo[k], items[j].c[k]);
+          right.hi[k] = std::max(right.hi[k], items[j].c[k]);
+        }
+      }
+    }
+    std::uint32_t mid = i;
+    if (mid - task.begin < count / 8 || task.end - mid < count / 8) {
+      mid = task.begin + count / 2;
+      std::nth_element(items.begin() + task.begin, items.begin() + mid, items.begin() + task.end,
+                       [&](const Item& a, const Item& b) { return a.c[axis] < b.c[axis]; });
+      left.end = right.begin = mid;
+      centroid_bounds(left);
+      centroid_bounds(right);
+    }
+    left.end = right.begin = mid;
     nodes_.push_back({});
-    const std::uint32_t right = std::uint32_t(nodes_.size());
     nodes_.push_back({});
-    nodes_[task.node].first = left;  // children are allocated side by side: right == left + 1
+    nodes_[task.node].first = left_node;  // children are allocated side by side: right == left + 1
     nodes_[task.node].count = 0;
-    stack.push_back({right, mid, task.end});
-    stack.push_back({left, task.begin, mid});
+    stack.push_back(right);
+    stack.push_back(left);
   }
-  std::vector<Triangle> sorted(n);
-  for (std::size_t i = 0; i < n; ++i) sorted[i] = triangles_[order[i]];
+  Array<Triangle> sorted(n);
+  for (std::size_t i = 0; i < n; ++i) sorted[i] = triangles_[items[i].triangle];
   triangles_ = std::move(sorted);
+  // Children always come after their parent: one backward pass fills every box.
+  for (std::size_t i = nodes_.size(); i-- > 0;) {
+    Node& node = nodes_[i];
+    if (node.count > 0) {
+      Vec3 lo = points_[triangles_[node.first].a], hi = lo;
+      for (std::uint32_t k = node.first; k < node.first + node.count; ++k) {
+        const auto& t = triangles_[k];
+        for (std::uint32_t v : {t.a, t.b, t.c}) {
+          lo = vmin(lo, points_[v]);
+          hi = vmax(hi, points_[v]);
+        }
+      }
+      for (int k = 0; k < 3; ++k) {
+        node.min[k] = std::nextafter(float(lo[k]), -std::numeric_limits<float>::infinity());
+        node.max[k] = std::nextafter(float(hi[k]), std::numeric_limits<float>::infinity());
+      }
+    } else {
+      const Node &a = nodes_[node.first], &b = nodes_[node.first + 1];
+      for (int k = 0; k < 3; ++k) {
+        node.min[k] = std::min(a.min[k], b.min[k]);
+        node.max[k] = std::max(a.max[k], b.max[k]);
+      }
+    }
+  }
 }
 
 std::optional<RayHit> FaceBvh::ray_cast(const Ray& ray) const {
   if (nodes_.empty()) return std::nullopt;
   const Vec3 inv{1.0 / ray.direction[0], 1.0 / ray.direction[1], 1.0 / ray.direction[2]};
+  constexpr double kMiss = std::numeric_limits<double>::infinity();
   double best = ray.t_max;
   std::optional<RayHit> hit;
   std::uint32_t stack[128];
   int top = 0;
+  if (ray_box(ray.origin, inv, nodes_[0].min, nodes_[0].max, ray.t_min, best) == kMiss) return std::nullopt;
   stack[top++] = 0;
   while (top > 0) {
     const Node& node = nodes_[stack[--top]];
-    if (ray_box(ray.origin, inv, node.min, node.max, ray.t_min, best) > best) continue;
     if (node.count > 0) {
       for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
         const auto& t = triangles_[i];
@@ -179,8 +240,16 @@ std::optional<RayHit> FaceBvh::ray_cast(const Ray& ray) const {
       }
       continue;
     }
-    stack[top++] = node.first + 1;
-    stack[top++] = node.first;
+    // Enter the nearer child first; a child the ray misses, or meets beyond the best hit, is skipped.
+    std::uint32_t a = node.first, b = node.first + 1;
+    double ta = ray_box(ray.origin, inv, nodes_[a].min, nodes_[a].max, ray.t_min, best);
+    double tb = ray_box(ray.origin, inv, nodes_[b].min, nodes_[b].max, ray.t_min, best);
+    if (tb < ta) {
+      std::swap(a, b);
+      std::swap(ta, tb);
+    }
+    if (tb != kMiss) stack[top++] = b;
+    if (ta != kMiss) stack[top++] = a;
   }
   return hit;
 }
@@ -222,9 +291,9 @@ std::optional<ClosestPoint> FaceBvh::closest_point(const Vec3& p) const {
 std::vector<Mesh::FaceHandle> FaceBvh::faces_in_box(const Bounds& box) const {
   std::vector<std::uint32_t> found;
   if (nodes_.empty() || box.empty) return {};
-  auto overlaps = [&](const Vec3& lo, const Vec3& hi) {
+  auto overlaps = [&](const auto& lo, const auto& hi) {
     for (int k = 0; k < 3; ++k)
-      if (lo[k] > box.max[k] || hi[k] < box.min[k]) return false;
+      if (double(lo[k]) > box.max[k] || double(hi[k]) < box.min[k]) return false;
     return true;
   };
   std::uint32_t stack[128];

@@ -11,6 +11,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/huge_page_allocator.hpp"
 #include "core/mesh.hpp"
 #include "core/mesh_checks.hpp"
 
@@ -53,17 +54,20 @@ class FaceBvh {
   struct Triangle {
     std::uint32_t a, b, c, face;
   };
+  // Boxes in single precision, rounded outwards, so a node is 32 bytes; triangle tests stay in double.
   struct Node {
-    Vec3 min, max;
+    float min[3], max[3];
     std::uint32_t first = 0;  // leaf: first triangle; inner: left child (right is left + 1)
     std::uint32_t count = 0;  // triangles in a leaf, 0 for inner nodes
   };
 
   void build();
 
-  std::vector<Vec3> points_;
-  std::vector<Triangle> triangles_;
-  std::vector<Node> nodes_;
+  template <class T>
+  using Array = std::vector<T, HugePageAllocator<T>>;
+  Array<Vec3> points_;
+  Array<Triangle> triangles_;
+  Array<Node> nodes_;
 };
 
 }  // namespace airclay

@@ -54,18 +54,19 @@ TEST(BadInput, TruncatedInsideVertices) {
   expect_input_error(write_file("truncated_cow_vertices.off", cow.substr(0, 200)), {"truncated", "2904 vertices"});
 }
 
-TEST(BadInput, GarbageBytesAsObj) {
-  std::mt19937 rng(7);
+std::string random_bytes(unsigned seed) {
+  std::mt19937 rng(seed);
   std::string bytes(4096, '\0');
   for (char& c : bytes) c = char(rng() & 0xff);
-  expect_input_error(write_file("garbage.obj", bytes), {"not a text OBJ file"});
+  return bytes;
+}
+
+TEST(BadInput, GarbageBytesAsObj) {
+  expect_input_error(write_file("garbage.obj", random_bytes(7)), {"not a text OBJ file"});
 }
 
 TEST(BadInput, GarbageBytesAsOff) {
-  std::mt19937 rng(8);
-  std::string bytes(4096, '\0');
-  for (char& c : bytes) c = char(rng() & 0xff);
-  expect_input_error(write_file("garbage.off", bytes), {"not a text OFF file"});
+  expect_input_error(write_file("garbage.off", random_bytes(8)), {"not a text OFF file"});
 }
 
 TEST(BadInput, TextThatIsNotOff) { expect_input_error(write_file("prose.off", "hello world\n1 2 3\n"), {"not an OFF file"}); }

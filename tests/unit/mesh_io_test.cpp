@@ -56,7 +56,9 @@ TEST_P(CgalMeshes, ReadMatchesHeaderAndModel) {
   EXPECT_EQ(s.boundary_loops, c.boundary_loops);
   EXPECT_EQ(s.genus, c.genus);
   EXPECT_TRUE(s.manifold);
-  if (c.closed) EXPECT_GT(s.volume, 0.0) << "closed meshes are outward oriented";
+  if (c.closed) {
+    EXPECT_GT(s.volume, 0.0) << "closed meshes are outward oriented";
+  }
   EXPECT_GT(s.area, 0.0);
   EXPECT_FALSE(s.bbox.empty);
 }
