@@ -66,6 +66,11 @@ if(XVFB_RUN)
   add_test(NAME window.starts_draws_and_exits
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" $<TARGET_FILE:airclay> run --frames 30 --size 800x600)
   set_tests_properties(window.starts_draws_and_exits PROPERTIES ENVIRONMENT "${AIRCLAY_TEST_ENV}" TIMEOUT 120)
+  # Swapchain recreation: the window is resized (and nearly closed to a point) while it draws.
+  add_test(NAME window.survives_resizing
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" ${CMAKE_CURRENT_SOURCE_DIR}/window/resize_test.sh
+                   $<TARGET_FILE:airclay>)
+  set_tests_properties(window.survives_resizing PROPERTIES ENVIRONMENT "${AIRCLAY_TEST_ENV}" TIMEOUT 180)
 else()
   message(WARNING "xvfb-run not found: the window test is not registered (install xvfb)")
 endif()

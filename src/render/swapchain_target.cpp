@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/log.hpp"
 #include "render/vk/check.hpp"
 #include "render/vk/context.hpp"
 
@@ -112,6 +113,8 @@ void SwapchainTarget::create_swapchain() {
     rendered_.push_back(s);
   }
   frame_images_ = FrameImages(context_, format_, extent);
+  log::debug("swapchain " + std::to_string(extent.width) + "x" + std::to_string(extent.height) + ", " +
+             std::to_string(images_.size()) + " images");
 }
 
 void SwapchainTarget::destroy_swapchain() {

@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Runs inside xvfb-run: starts the app in a window, resizes it several times (down to 1 x 1 and back),
+# quits with Esc, and checks that it survived each size and exits 0 with no validation message.
+set -euo pipefail
+airclay="$1"
+log="$(mktemp)"
+"$airclay" run --size 640x480 2>"$log" &
+pid=$!
+for _ in $(seq 50); do
+  wid="$(xdotool search --name '^airclay' 2>/dev/null | head -1 || true)"
+  [ -n "$wid" ] && break
+  sleep 0.1
+done
+[ -n "$wid" ] || { echo "no airclay window appeared"; cat "$log"; kill "$pid"; exit 1; }
+for size in "1024 600" "320 200" "1 1" "800 800"; do
+  xdotool windowsize "$wid" $size
+  sleep 0.7
+  kill -0 "$pid" 2>/dev/null || { echo "airclay died after resizing to $size"; cat "$log"; exit 1; }
+done
+xdotool key --window "$wid" Escape
+status=0
+wait "$pid" || status=$?
+cat "$log"
+if grep -q "validation" "$log"; then echo "validation messages while resizing"; exit 1; fi
+exit "$status"
