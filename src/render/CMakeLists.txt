@@ -4,6 +4,7 @@ add_library(airclay_render STATIC
   frame_images.cpp
   grid.cpp
   mesh_geometry.cpp
+  stereo_camera.cpp
   offscreen_target.cpp
   png.cpp
   scene_renderer.cpp
