@@ -1,5 +1,9 @@
 airclay_add_shaders(airclay_shaders
   mesh.vert
+  mesh.vert:multiview
   mesh.frag
   line.vert
-  line.frag)
+  line.vert:multiview
+  line.frag
+  fullscreen.vert
+  composite.frag)

@@ -1,6 +1,6 @@
 #version 450
 layout(push_constant) uniform Push {
-  mat4 mvp;
+  mat4 model;
   vec4 color;
   vec4 params;
 } pc;

@@ -5,6 +5,9 @@ add_library(airclay_render STATIC
   grid.cpp
   mesh_geometry.cpp
   stereo_camera.cpp
+  view_settings.cpp
+  eye_images.cpp
+  compositor.cpp
   offscreen_target.cpp
   png.cpp
   scene_renderer.cpp
@@ -12,6 +15,8 @@ add_library(airclay_render STATIC
   vk/buffer.cpp
   vk/check.cpp
   vk/context.cpp
+  vk/descriptors.cpp
+  vk/sampler.cpp
   vk/image.cpp
   vk/pipeline.cpp)
 target_link_libraries(airclay_render PUBLIC airclay_scene Vulkan::Vulkan PRIVATE airclay_shaders PkgConfig::STB)

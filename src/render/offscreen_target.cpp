@@ -43,6 +43,7 @@ std::optional<FrameAttachments> OffscreenTarget::begin_frame() {
   frame.cmd = cmd_;
   frame.extent = extent_;
   frame.depth = frame_images_.depth();
+  frame.output = resolved_.view();
   if (format_.samples == VK_SAMPLE_COUNT_1_BIT) {
     frame.color = resolved_.view();
   } else {

@@ -21,7 +21,9 @@ struct FrameAttachments {
   VkImageView color = VK_NULL_HANDLE;
   VkImageView resolve = VK_NULL_HANDLE;
   VkImageView depth = VK_NULL_HANDLE;
+  VkImageView output = VK_NULL_HANDLE;  // the single-sample image shown or read back (resolve or color)
   VkExtent2D extent{0, 0};
+  uint32_t view_mask = 0;  // 0b11: color and depth are 2-layer arrays rendered with multiview
 };
 
 class RenderTarget {

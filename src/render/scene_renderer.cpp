@@ -9,15 +9,26 @@
 #include "render/vk/context.hpp"
 #include "shaders/line.frag.h"
 #include "shaders/line.vert.h"
+#include "shaders/line.vert.multiview.h"
 #include "shaders/mesh.frag.h"
 #include "shaders/mesh.vert.h"
+#include "shaders/mesh.vert.multiview.h"
 
 namespace airclay {
 namespace {
 
+// Slots of the per-view uniform ring: enough for every pane of two frames in flight.
+constexpr uint32_t kViewSlots = 64;
+
+struct GpuViews {
+  glm::mat4 view_projection[2];
+  glm::vec4 light[2];
+  glm::vec4 half_vector[2];
+};
+
 struct FacePush {
-  glm::mat4 mvp;
-  glm::vec4 normal_col0;  // .w: selection highlight
+  glm::mat4 model;
+  glm::vec4 normal_col0;  // object-to-world normal matrix; .w: selection highlight
   glm::vec4 normal_col1;
   glm::vec4 normal_col2;
   glm::vec4 color;
@@ -25,7 +36,7 @@ struct FacePush {
 static_assert(sizeof(FacePush) == 128, "push constants must fit the 128 bytes every device offers");
 
 struct LinePush {
-  glm::mat4 mvp;
+  glm::mat4 model;
   glm::vec4 color;
   glm::vec4 params;
 };
@@ -44,36 +55,68 @@ vk::Buffer make_vertex_buffer(const vk::Context& context, const std::vector<floa
 
 }  // namespace
 
-SceneRenderer::SceneRenderer(vk::Context& context, const TargetFormat& format) : context_(context), format_(format) {
-  vk::GraphicsPipelineCreateInfo faces;
-  faces.vertex_spirv = words(mesh_vert);
-  faces.fragment_spirv = words(mesh_frag);
-  faces.bindings = {{0, 6 * sizeof(float), VK_VERTEX_INPUT_RATE_VERTEX}};
-  faces.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}, {1, 0, VK_FORMAT_R32G32B32_SFLOAT, 3 * sizeof(float)}};
-  faces.depth_bias_constant = 1.0f;
-  faces.depth_bias_slope = 1.0f;
-  faces.push_constant_bytes = sizeof(FacePush);
-  faces.color_format = format.color;
-  faces.depth_format = format.depth;
-  faces.samples = format.samples;
-  faces_ = vk::GraphicsPipeline(context, faces);
+SceneRenderer::SceneRenderer(vk::Context& context, const TargetFormat& format)
+    : context_(context), format_(format), view_sets_(context, {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC}}) {
+  const uint32_t align = uint32_t(context.properties().limits.minUniformBufferOffsetAlignment);
+  view_stride_ = (uint32_t(sizeof(GpuViews)) + align - 1) / align * align;
+  view_uniforms_ = vk::Buffer(context, {VkDeviceSize(view_stride_) * kViewSlots, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT});
+  view_sets_.write_buffer(0, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER_DYNAMIC, view_uniforms_.handle(), sizeof(GpuViews));
 
-  vk::GraphicsPipelineCreateInfo lines;
-  lines.vertex_spirv = words(line_vert);
-  lines.fragment_spirv = words(line_frag);
-  lines.bindings = {{0, 3 * sizeof(float), VK_VERTEX_INPUT_RATE_VERTEX}};
-  lines.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}};
-  lines.topology = VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
-  lines.depth_write = false;
-  lines.blend = true;
-  lines.push_constant_bytes = sizeof(LinePush);
-  lines.color_format = format.color;
-  lines.depth_format = format.depth;
-  lines.samples = format.samples;
-  lines_ = vk::GraphicsPipeline(context, lines);
+  auto build = [&](uint32_t view_mask, std::span<const uint32_t> mesh_vs, std::span<const uint32_t> line_vs) {
+    Pipelines p;
+    vk::GraphicsPipelineCreateInfo faces;
+    faces.vertex_spirv = mesh_vs;
+    faces.fragment_spirv = words(mesh_frag);
+    faces.bindings = {{0, 6 * sizeof(float), VK_VERTEX_INPUT_RATE_VERTEX}};
+    faces.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}, {1, 0, VK_FORMAT_R32G32B32_SFLOAT, 3 * sizeof(float)}};
+    faces.depth_bias_constant = 1.0f;
+    faces.depth_bias_slope = 1.0f;
+    faces.push_constant_bytes = sizeof(FacePush);
+    faces.set_layouts = {view_sets_.layout()};
+    faces.color_format = format.color;
+    faces.depth_format = format.depth;
+    faces.samples = format.samples;
+    faces.view_mask = view_mask;
+    p.faces = vk::GraphicsPipeline(context, faces);
 
-  lines.topology = VK_PRIMITIVE_TOPOLOGY_POINT_LIST;
-  points_ = vk::GraphicsPipeline(context, lines);
+    vk::GraphicsPipelineCreateInfo lines;
+    lines.vertex_spirv = line_vs;
+    lines.fragment_spirv = words(line_frag);
+    lines.bindings = {{0, 3 * sizeof(float), VK_VERTEX_INPUT_RATE_VERTEX}};
+    lines.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}};
+    lines.topology = VK_PRIMITIVE_TOPOLOGY_LINE_LIST;
+    lines.depth_write = false;
+    lines.blend = true;
+    lines.push_constant_bytes = sizeof(FacePush);  // one layout shape for all: compatible for set 0
+    lines.set_layouts = {view_sets_.layout()};
+    lines.color_format = format.color;
+    lines.depth_format = format.depth;
+    lines.samples = format.samples;
+    lines.view_mask = view_mask;
+    p.lines = vk::GraphicsPipeline(context, lines);
+    lines.topology = VK_PRIMITIVE_TOPOLOGY_POINT_LIST;
+    p.points = vk::GraphicsPipeline(context, lines);
+    return p;
+  };
+  single_ = build(0, words(mesh_vert), words(line_vert));
+  if (context.supports_multiview()) multiview_ = build(0b11, words(mesh_vert_multiview), words(line_vert_multiview));
+}
+
+uint32_t SceneRenderer::push_views(const ViewSet& views) {
+  GpuViews g{};
+  const glm::dvec3 light_view = glm::normalize(glm::dvec3(-0.35, 0.45, 1.0));
+  const glm::dvec3 half_view = glm::normalize(light_view + glm::dvec3(0, 0, 1));
+  for (uint32_t i = 0; i < 2; ++i) {
+    const CameraView& v = views.view[std::min(i, views.count - 1)];
+    g.view_projection[i] = glm::mat4(v.view_projection());
+    const glm::dmat3 to_world = glm::transpose(glm::dmat3(v.view));  // the view's rotation, inverted
+    g.light[i] = glm::vec4(glm::vec3(glm::normalize(to_world * light_view)), 0.f);
+    g.half_vector[i] = glm::vec4(glm::vec3(glm::normalize(to_world * half_view)), 0.f);
+  }
+  const uint32_t offset = view_slot_ * view_stride_;
+  view_uniforms_.upload(&g, sizeof g, offset);
+  view_slot_ = (view_slot_ + 1) % kViewSlots;
+  return offset;
 }
 
 SceneRenderer::~SceneRenderer() { context_.wait_idle(); }
@@ -137,9 +180,7 @@ void SceneRenderer::upload_grid(const Bounds& bounds) {
   grid_bounds_ = bounds;
 }
 
-void SceneRenderer::record(const FrameAttachments& frame, const Scene& scene, const CameraView& camera,
-                           const RenderOptions& options) {
-  VkCommandBuffer cmd = frame.cmd;
+void SceneRenderer::begin(const FrameAttachments& frame, const RenderOptions& options) {
   VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   color.imageView = frame.color;
   color.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
@@ -160,22 +201,43 @@ void SceneRenderer::record(const FrameAttachments& frame, const Scene& scene, co
   VkRenderingInfo rendering{VK_STRUCTURE_TYPE_RENDERING_INFO};
   rendering.renderArea = {{0, 0}, frame.extent};
   rendering.layerCount = 1;
+  rendering.viewMask = frame.view_mask;
   rendering.colorAttachmentCount = 1;
   rendering.pColorAttachments = &color;
   rendering.pDepthAttachment = &depth;
-  vkCmdBeginRendering(cmd, &rendering);
+  vkCmdBeginRendering(frame.cmd, &rendering);
+}
 
-  const VkViewport viewport{0, 0, float(frame.extent.width), float(frame.extent.height), 0, 1};
-  const VkRect2D scissor{{0, 0}, frame.extent};
+void SceneRenderer::end(const FrameAttachments& frame) { vkCmdEndRendering(frame.cmd); }
+
+void SceneRenderer::record(const FrameAttachments& frame, const Scene& scene, const CameraView& camera,
+                           const RenderOptions& options) {
+  begin(frame, options);
+  ViewSet views;
+  views.view[0] = camera;
+  draw(frame, views, {{0, 0}, frame.extent}, scene, options);
+  end(frame);
+}
+
+void SceneRenderer::draw(const FrameAttachments& frame, const ViewSet& views, VkRect2D area, const Scene& scene,
+                         const RenderOptions& options) {
+  VkCommandBuffer cmd = frame.cmd;
+  const Pipelines& pipes = pipelines_for(frame.view_mask);
+  const VkViewport viewport{float(area.offset.x), float(area.offset.y), float(area.extent.width),
+                            float(area.extent.height), 0, 1};
   vkCmdSetViewport(cmd, 0, 1, &viewport);
-  vkCmdSetScissor(cmd, 0, 1, &scissor);
+  vkCmdSetScissor(cmd, 0, 1, &area);
+  const uint32_t views_offset = push_views(views);
+  const VkDescriptorSet set = view_sets_.set();
+  // All pipelines share one layout shape (set 0: views, push constants up to 128 bytes).
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipes.faces.layout(), 0, 1, &set, 1, &views_offset);
   const VkDeviceSize zero = 0;
-  const glm::dmat4 vp = camera.view_projection();
+  const CameraView& camera = views.view[0];
 
-  auto draw_lines = [&](const vk::Buffer& buffer, uint32_t count, const glm::dmat4& mvp, glm::vec4 rgba) {
+  auto draw_lines = [&](const vk::Buffer& buffer, uint32_t count, const glm::dmat4& model, glm::vec4 rgba) {
     if (!buffer || count == 0) return;
-    LinePush push{glm::mat4(mvp), rgba, glm::vec4(options.point_size, 0, 0, 0)};
-    vkCmdPushConstants(cmd, lines_.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+    LinePush push{glm::mat4(model), rgba, glm::vec4(options.point_size, 0, 0, 0)};
+    vkCmdPushConstants(cmd, pipes.lines.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                        sizeof push, &push);
     VkBuffer b = buffer.handle();
     vkCmdBindVertexBuffers(cmd, 0, 1, &b, &zero);
@@ -183,9 +245,9 @@ void SceneRenderer::record(const FrameAttachments& frame, const Scene& scene, co
   };
 
   if (options.grid) {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, lines_.handle());
-    draw_lines(grid_horizontal_, grid_horizontal_count_, vp, {0.80f, 0.16f, 0.14f, 0.85f});
-    draw_lines(grid_front_, grid_front_count_, vp, {0.85f, 0.85f, 0.85f, 0.55f});
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipes.lines.handle());
+    draw_lines(grid_horizontal_, grid_horizontal_count_, glm::dmat4(1.0), {0.80f, 0.16f, 0.14f, 0.85f});
+    draw_lines(grid_front_, grid_front_count_, glm::dmat4(1.0), {0.85f, 0.85f, 0.85f, 0.55f});
   }
 
   struct Item {
@@ -205,41 +267,43 @@ void SceneRenderer::record(const FrameAttachments& frame, const Scene& scene, co
                      scene.registry.has<Selected>(e)});
   }
 
-  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, faces_.handle());
+  vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipes.faces.handle());
   for (const Item& item : items) {
     if (!item.gpu->triangles) continue;
-    const glm::dmat3 normal = glm::transpose(glm::inverse(glm::dmat3(camera.view * item.model)));
-    FacePush push{glm::mat4(vp * item.model), glm::vec4(glm::vec3(normal[0]), item.selected ? 1.f : 0.f),
+    const glm::dmat3 normal = glm::transpose(glm::inverse(glm::dmat3(item.model)));
+    FacePush push{glm::mat4(item.model), glm::vec4(glm::vec3(normal[0]), item.selected ? 1.f : 0.f),
                   glm::vec4(glm::vec3(normal[1]), 0.f), glm::vec4(glm::vec3(normal[2]), 0.f),
                   glm::vec4(item.color, 1.f)};
-    vkCmdPushConstants(cmd, faces_.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+    vkCmdPushConstants(cmd, pipes.faces.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                        sizeof push, &push);
     VkBuffer b = item.gpu->triangles.handle();
     vkCmdBindVertexBuffers(cmd, 0, 1, &b, &zero);
     vkCmdDraw(cmd, item.gpu->triangle_vertices, 1, 0, 0);
   }
   if (options.outlines) {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, lines_.handle());
-    const double focal_px = camera.projection[1][1] * 0.5 * frame.extent.height;  // |P11| * height / 2
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipes.lines.handle());
+    // Pixels per millimetre at unit distance; for an orthographic view P11 * height / 2 is already
+    // pixels per millimetre at any distance.
+    const double focal_px = std::abs(camera.projection[1][1]) * 0.5 * area.extent.height;
+    const bool orthographic = camera.projection[3][3] == 1.0;
     for (const Item& item : items) {
       // Dense meshes far away would turn into a grey felt of lines: fade outlines whose edges are only
       // a few pixels long on screen (they come back as the user zooms in).
       const glm::dvec3 center = glm::dvec3(item.model[3]);
       const double scale = std::cbrt(std::abs(glm::determinant(glm::dmat3(item.model))));
-      const double distance = std::max(glm::length(center - camera.eye), 1e-6);
-      const double edge_px = item.gpu->mean_edge_length * scale * std::abs(focal_px) / distance;
+      const double distance = orthographic ? 1.0 : std::max(glm::length(center - camera.eye), 1e-6);
+      const double edge_px = item.gpu->mean_edge_length * scale * focal_px / distance;
       const float alpha = float(std::clamp((edge_px - 2.0) / 10.0, 0.2, 0.9));
       const glm::vec4 rgba = item.selected ? glm::vec4(1.0f, 0.6f, 0.15f, std::max(alpha, 0.6f))
                                            : glm::vec4(options.outline_color, alpha);
-      draw_lines(item.gpu->edges, item.gpu->edge_vertices, vp * item.model, rgba);
+      draw_lines(item.gpu->edges, item.gpu->edge_vertices, item.model, rgba);
     }
   }
   if (options.points) {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, points_.handle());
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipes.points.handle());
     for (const Item& item : items)
-      draw_lines(item.gpu->points, item.gpu->point_count, vp * item.model, {0.1f, 0.35f, 0.95f, 1.0f});
+      draw_lines(item.gpu->points, item.gpu->point_count, item.model, {0.1f, 0.35f, 0.95f, 1.0f});
   }
-  vkCmdEndRendering(cmd);
 }
 
 }  // namespace airclay

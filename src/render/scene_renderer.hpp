@@ -10,6 +10,7 @@
 #include "render/grid.hpp"
 #include "render/render_target.hpp"
 #include "render/vk/buffer.hpp"
+#include "render/vk/descriptors.hpp"
 #include "render/vk/pipeline.hpp"
 #include "scene/scene.hpp"
 
@@ -28,6 +29,12 @@ struct RenderOptions {
   float point_size = 4.f;
 };
 
+// The cameras one draw renders with: one view, or both eyes at once into multiview attachments.
+struct ViewSet {
+  CameraView view[2];
+  uint32_t count = 1;
+};
+
 class SceneRenderer {
  public:
   SceneRenderer(vk::Context& context, const TargetFormat& format);
@@ -36,7 +43,15 @@ class SceneRenderer {
   // Uploads meshes that are new or changed since the last call; frees those no longer in the scene.
   // Call outside a frame.
   void prepare(const Scene& scene);
-  // Records the whole frame into the target's attachments (begin/end rendering included).
+
+  // Starts rendering into the attachments (cleared to the background), draws views, ends.
+  void begin(const FrameAttachments& frame, const RenderOptions& options);
+  // Draws the scene in the area (viewport and scissor) with the views; with frame.view_mask 0b11 the
+  // set must hold both eyes.
+  void draw(const FrameAttachments& frame, const ViewSet& views, VkRect2D area, const Scene& scene,
+            const RenderOptions& options);
+  void end(const FrameAttachments& frame);
+  // begin + one full-frame draw + end, for a single camera.
   void record(const FrameAttachments& frame, const Scene& scene, const CameraView& camera,
               const RenderOptions& options);
 
@@ -54,9 +69,20 @@ class SceneRenderer {
   void upload(GpuMesh& gpu, const MeshAsset& asset);
   void upload_grid(const Bounds& bounds);
 
+  struct Pipelines {
+    vk::GraphicsPipeline faces, lines, points;
+  };
+  const Pipelines& pipelines_for(uint32_t view_mask) const { return view_mask ? multiview_ : single_; }
+  // Writes the views into the next slot of the uniform ring; returns its dynamic offset.
+  uint32_t push_views(const ViewSet& views);
+
   vk::Context& context_;
   TargetFormat format_;
-  vk::GraphicsPipeline faces_, lines_, points_;
+  vk::DescriptorSets view_sets_;
+  vk::Buffer view_uniforms_;
+  uint32_t view_stride_ = 256;
+  uint32_t view_slot_ = 0;
+  Pipelines single_, multiview_;
   std::map<const MeshAsset*, GpuMesh> meshes_;
   std::size_t uploads_ = 0;
   vk::Buffer grid_horizontal_, grid_front_;

@@ -158,6 +158,7 @@ std::optional<FrameAttachments> SwapchainTarget::begin_frame() {
   frame.cmd = f.cmd;
   frame.extent = extent_;
   frame.depth = frame_images_.depth();
+  frame.output = views_[image_index_];
   if (format_.samples == VK_SAMPLE_COUNT_1_BIT) {
     frame.color = views_[image_index_];
   } else {

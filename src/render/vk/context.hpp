@@ -39,6 +39,7 @@ class Context {
   VkCommandPool command_pool() const { return pool_; }
   const std::string& device_name() const { return device_name_; }
   const VkPhysicalDeviceProperties& properties() const { return properties_; }
+  bool supports_multiview() const { return multiview_; }  // VK_KHR_multiview (core since 1.1)
   bool validation_enabled() const { return messenger_ != VK_NULL_HANDLE; }
   // Validation warnings and errors seen so far (each also printed to stderr).
   unsigned validation_messages() const { return validation_messages_.load(); }
@@ -65,6 +66,7 @@ class Context {
   uint32_t queue_family_ = 0;
   VkCommandPool pool_ = VK_NULL_HANDLE;
   std::string device_name_;
+  bool multiview_ = false;
   std::atomic<unsigned> validation_messages_{0};
 };
 

@@ -8,13 +8,13 @@
 namespace airclay::vk {
 
 Image::Image(const Context& context, const ImageCreateInfo& info)
-    : device_(context.device()), format_(info.format), extent_(info.extent), aspect_(info.aspect) {
+    : device_(context.device()), layers_(info.layers), format_(info.format), extent_(info.extent), aspect_(info.aspect) {
   VkImageCreateInfo create{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
   create.imageType = VK_IMAGE_TYPE_2D;
   create.format = info.format;
   create.extent = {info.extent.width, info.extent.height, 1};
   create.mipLevels = 1;
-  create.arrayLayers = 1;
+  create.arrayLayers = info.layers;
   create.samples = info.samples;
   create.tiling = VK_IMAGE_TILING_OPTIMAL;
   create.usage = info.usage;
@@ -30,10 +30,19 @@ Image::Image(const Context& context, const ImageCreateInfo& info)
   AIRCLAY_VK(vkBindImageMemory(device_, image_, memory_, 0));
   VkImageViewCreateInfo view{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
   view.image = image_;
-  view.viewType = VK_IMAGE_VIEW_TYPE_2D;
+  view.viewType = info.layers > 1 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D;
   view.format = info.format;
-  view.subresourceRange = {info.aspect, 0, 1, 0, 1};
+  view.subresourceRange = {info.aspect, 0, 1, 0, info.layers};
   AIRCLAY_VK(vkCreateImageView(device_, &view, nullptr, &view_));
+  if (info.layers > 1) {
+    for (uint32_t layer = 0; layer < info.layers; ++layer) {
+      view.viewType = VK_IMAGE_VIEW_TYPE_2D;
+      view.subresourceRange = {info.aspect, 0, 1, layer, 1};
+      VkImageView v;
+      AIRCLAY_VK(vkCreateImageView(device_, &view, nullptr, &v));
+      layer_views_.push_back(v);
+    }
+  }
 }
 
 Image::~Image() { release(); }
@@ -45,6 +54,9 @@ Image& Image::operator=(Image&& other) noexcept {
     image_ = std::exchange(other.image_, VK_NULL_HANDLE);
     memory_ = std::exchange(other.memory_, VK_NULL_HANDLE);
     view_ = std::exchange(other.view_, VK_NULL_HANDLE);
+    layer_views_ = std::move(other.layer_views_);
+    other.layer_views_.clear();
+    layers_ = other.layers_;
     format_ = other.format_;
     extent_ = other.extent_;
     aspect_ = other.aspect_;
@@ -54,6 +66,8 @@ Image& Image::operator=(Image&& other) noexcept {
 
 void Image::release() {
   if (!device_) return;
+  for (VkImageView v : layer_views_) vkDestroyImageView(device_, v, nullptr);
+  layer_views_.clear();
   if (view_) vkDestroyImageView(device_, view_, nullptr);
   if (image_) vkDestroyImage(device_, image_, nullptr);
   if (memory_) vkFreeMemory(device_, memory_, nullptr);
@@ -75,7 +89,7 @@ void transition(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect, V
   barrier.srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
   barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
   barrier.image = image;
-  barrier.subresourceRange = {aspect, 0, 1, 0, 1};
+  barrier.subresourceRange = {aspect, 0, 1, 0, VK_REMAINING_ARRAY_LAYERS};
   VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
   dep.imageMemoryBarrierCount = 1;
   dep.pImageMemoryBarriers = &barrier;

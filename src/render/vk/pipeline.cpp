@@ -25,6 +25,8 @@ GraphicsPipeline::GraphicsPipeline(const Context& context, const GraphicsPipelin
   VkPipelineLayoutCreateInfo layout{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
   layout.pushConstantRangeCount = info.push_constant_bytes ? 1 : 0;
   layout.pPushConstantRanges = &push;
+  layout.setLayoutCount = uint32_t(info.set_layouts.size());
+  layout.pSetLayouts = info.set_layouts.data();
   AIRCLAY_VK(vkCreatePipelineLayout(device_, &layout, nullptr, &layout_));
 
   VkShaderModule vert = make_module(device_, info.vertex_spirv);
@@ -59,8 +61,9 @@ GraphicsPipeline::GraphicsPipeline(const Context& context, const GraphicsPipelin
   multisample.rasterizationSamples = info.samples;
 
   VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
-  depth.depthTestEnable = info.depth_test;
-  depth.depthWriteEnable = info.depth_write;
+  const bool has_depth = info.depth_format != VK_FORMAT_UNDEFINED;
+  depth.depthTestEnable = has_depth && info.depth_test;
+  depth.depthWriteEnable = has_depth && info.depth_write;
   depth.depthCompareOp = VK_COMPARE_OP_LESS_OR_EQUAL;
 
   VkPipelineColorBlendAttachmentState attachment{};
@@ -88,6 +91,7 @@ GraphicsPipeline::GraphicsPipeline(const Context& context, const GraphicsPipelin
   rendering.colorAttachmentCount = 1;
   rendering.pColorAttachmentFormats = &info.color_format;
   rendering.depthAttachmentFormat = info.depth_format;
+  rendering.viewMask = info.view_mask;
 
   VkGraphicsPipelineCreateInfo create{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO};
   create.pNext = &rendering;

@@ -27,9 +27,11 @@ struct GraphicsPipelineCreateInfo {
   float depth_bias_slope = 0.f;
   bool blend = false;
   uint32_t push_constant_bytes = 0;
+  std::vector<VkDescriptorSetLayout> set_layouts;
   VkFormat color_format = VK_FORMAT_R8G8B8A8_SRGB;
-  VkFormat depth_format = VK_FORMAT_D32_SFLOAT;
+  VkFormat depth_format = VK_FORMAT_D32_SFLOAT;  // VK_FORMAT_UNDEFINED: no depth attachment
   VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+  uint32_t view_mask = 0;  // VK_KHR_multiview: 0b11 renders both eyes in one pass
 };
 
 class GraphicsPipeline {
