@@ -1,8 +1,9 @@
 #version 450
-// Composes the two eye images (layers 0 = left, 1 = right of one array image) into the output mode.
+// Composes the two eye images (binding 0 left, 1 right) into the output mode.
 // Colours are linear here: the eye images and the target are sRGB formats, decoded and encoded by the
 // hardware, so the anaglyph matrices apply in linear colour as Dubois defines them.
-layout(set = 0, binding = 0) uniform sampler2DArray eyes;
+layout(set = 0, binding = 0) uniform sampler2D left_eye;
+layout(set = 0, binding = 1) uniform sampler2D right_eye;
 
 layout(push_constant) uniform Push {
   ivec4 mode;    // x: mode (see render/output_mode.hpp), y: swap eyes, z: eye width, w: eye height
@@ -21,7 +22,7 @@ const int kInterlaced = 7;
 
 vec3 eye_texel(int eye, ivec2 p) {
   p = clamp(p, ivec2(0), ivec2(pc.mode.z - 1, pc.mode.w - 1));
-  return texelFetch(eyes, ivec3(p, eye), 0).rgb;
+  return eye == 0 ? texelFetch(left_eye, p, 0).rgb : texelFetch(right_eye, p, 0).rgb;
 }
 
 float luminance(vec3 c) { return dot(c, vec3(0.2126, 0.7152, 0.0722)); }

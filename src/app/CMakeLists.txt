@@ -3,9 +3,11 @@ add_library(airclay_app STATIC
   cli_render.cpp
   cli_run.cpp
   common.cpp
+  view_options.cpp
   window_app.cpp)
 target_link_libraries(airclay_app PUBLIC airclay_render glfw CLI11::CLI11)
-target_compile_definitions(airclay_app PRIVATE AIRCLAY_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
+target_compile_definitions(airclay_app PRIVATE AIRCLAY_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
+                                               AIRCLAY_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 
 add_executable(airclay main.cpp)
 target_link_libraries(airclay PRIVATE airclay_app)

@@ -22,8 +22,9 @@ int run_render(const RenderCliOptions& options) {
   render.outlines = !options.no_outlines;
   render.points = options.points;
 
+  const ViewSettings view = resolve_view_settings(scene, options.view);
   HeadlessRenderer renderer({{size.width, size.height}, options.samples, options.device});
-  const RgbaImage image = renderer.render(scene, camera, render);
+  const RgbaImage image = renderer.render(scene, camera, render, view);
   write_png(image, options.output);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (options.json) {
@@ -33,7 +34,19 @@ int run_render(const RenderCliOptions& options) {
                      {"device", renderer.context().device_name()},
                      {"objects", scene.objects().size()},
                      {"seconds", seconds},
-                     {"validation_messages", renderer.context().validation_messages()}};
+                     {"validation_messages", renderer.context().validation_messages()},
+                     {"view", to_json(view)}};
+    if (const FrameInfo& f = renderer.last_frame(); f.stereo) {
+      const StereoParams& p = f.stereo_frame.params;
+      j["stereo"] = {{"multiview", f.multiview},
+                     {"convergence_mm", p.convergence},
+                     {"eye_separation_mm", p.eye_separation},
+                     {"wanted_eye_separation_mm", f.stereo_frame.wanted_separation},
+                     {"fov_deg", p.fov_deg},
+                     {"aspect", p.aspect},
+                     {"parallax_crossed_screen_mm", f.stereo_frame.parallax.crossed_mm},
+                     {"parallax_uncrossed_screen_mm", f.stereo_frame.parallax.uncrossed_mm}};
+    }
     std::cout << j.dump() << '\n';
   }
   return validation_status(renderer.context().validation_messages());

@@ -33,13 +33,14 @@ int run_headless(const Scene& loaded, const RunOptions& options, const Size& siz
   SystemSchedule systems;
   systems.add("bounds", update_bounds_system);
   const CameraState camera = default_camera(scene, double(size.width) / size.height);
+  const ViewSettings view = resolve_view_settings(scene, options.view);
   const int frames = options.frames < 0 ? 1 : options.frames;
   std::vector<double> frame_ms;
   std::vector<std::string> files;
   for (int i = 0; i < frames; ++i) {
     const auto start = std::chrono::steady_clock::now();
     systems.run(scene, 1.0 / 60.0);
-    const RgbaImage image = renderer.render(scene, camera, RenderOptions{});
+    const RgbaImage image = renderer.render(scene, camera, RenderOptions{}, view);
     frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     char name[32];
     std::snprintf(name, sizeof name, "frame-%04d.png", i);
@@ -80,6 +81,7 @@ int run_app(RunOptions options) {
   window.vsync = !options.no_vsync;
   window.samples = options.samples;
   window.device = options.device;
+  window.view = resolve_view_settings(scene, options.view);
   return run_window(std::move(scene), window);
 }
 

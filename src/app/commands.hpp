@@ -7,6 +7,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/view_options.hpp"
+
 namespace airclay::app {
 
 struct InfoOptions {
@@ -26,6 +28,7 @@ struct RenderCliOptions {
   bool no_outlines = false;
   bool points = false;
   bool json = false;
+  ViewCliOptions view;
 };
 int run_render(const RenderCliOptions& options);
 
@@ -39,6 +42,7 @@ struct RunOptions {
   unsigned samples = 4;
   bool no_vsync = false;
   bool json = false;
+  ViewCliOptions view;
 };
 int run_app(RunOptions options);
 

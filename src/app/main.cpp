@@ -42,6 +42,7 @@ int dispatch(int argc, char** argv) {
   render_cmd->add_flag("--points", render.points, "draw the vertices");
   render_cmd->add_flag("--json", render.json, "one JSON object on stdout");
   add_device_options(*render_cmd, render.device, render.samples);
+  app::add_view_options(*render_cmd, render.view);
 
   app::RunOptions run;
   auto* run_cmd = cli.add_subcommand("run", "the interactive application (the default verb)");
@@ -53,6 +54,7 @@ int dispatch(int argc, char** argv) {
   run_cmd->add_flag("--no-vsync", run.no_vsync, "present without waiting for vertical sync");
   run_cmd->add_flag("--json", run.json, "headless: one JSON object on stdout");
   add_device_options(*run_cmd, run.device, run.samples);
+  app::add_view_options(*run_cmd, run.view);
 
   auto* devices_cmd = cli.add_subcommand("devices", "list the Vulkan devices, best first");
 

@@ -37,6 +37,7 @@ struct WindowState {
   Picker picker;
   OrbitCamera camera;
   RenderOptions render;
+  ViewSettings view;
   SwapchainTarget* target = nullptr;
   std::string scene_path;
   double last_x = 0, last_y = 0, press_x = 0, press_y = 0;
@@ -144,6 +145,7 @@ int run_window(Scene scene, const WindowOptions& options) {
   WindowState s;
   s.scene = std::move(scene);
   s.scene_path = options.scene_path;
+  s.view = options.view;
   s.width = options.width;
   s.height = options.height;
   s.camera = OrbitCamera(default_camera(s.scene, double(options.width) / options.height));
@@ -178,7 +180,7 @@ int run_window(Scene scene, const WindowOptions& options) {
         },
         options.vsync, context.clamp_samples(options.samples));
     s.target = &target;
-    SceneRenderer renderer(context, target.format());
+    Viewer viewer(context, target.format());
     SystemSchedule systems;
     systems.add("bounds", update_bounds_system);
 
@@ -198,7 +200,7 @@ int run_window(Scene scene, const WindowOptions& options) {
       }
       s.width = unsigned(w);
       s.height = unsigned(h);
-      if (render_frame(target, renderer, s.scene, s.camera.state(), s.render)) ++frames;
+      if (viewer.render(target, s.scene, s.camera.state(), s.view, s.render).drawn) ++frames;
       if (const std::string t = title(s); t != shown_title) {
         glfwSetWindowTitle(window, t.c_str());
         shown_title = t;

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "render/view_settings.hpp"
 #include "scene/scene.hpp"
 
 namespace airclay::app {
@@ -14,6 +15,7 @@ struct WindowOptions {
   bool vsync = true;
   unsigned samples = 4;
   std::string device;
+  ViewSettings view;
 };
 
 // Runs until the window closes (or frames are done). Returns the exit status.

@@ -5,6 +5,7 @@ add_library(airclay_render STATIC
   grid.cpp
   mesh_geometry.cpp
   stereo_camera.cpp
+  stereo_setup.cpp
   view_settings.cpp
   eye_images.cpp
   compositor.cpp

@@ -11,15 +11,10 @@
 
 namespace airclay {
 
-CameraView make_camera_view(const CameraState& camera, double aspect, const Bounds& visible) {
-  CameraView v;
-  v.eye = camera.eye;
+DepthRange depth_range(const CameraState& camera, const Bounds& visible) {
   glm::dvec3 forward = camera.target - camera.eye;
   if (glm::length(forward) < 1e-9) forward = glm::dvec3(0, 0, -1);
   forward = glm::normalize(forward);
-  const glm::dvec3 up = std::abs(forward.y) > 0.999 ? glm::dvec3(0, 0, -1) : glm::dvec3(0, 1, 0);
-  v.view = glm::lookAt(camera.eye, camera.eye + forward, up);
-
   double near_plane = 1.0, far_plane = 10000.0;
   if (!visible.empty) {
     const glm::dvec3 c = to_glm(visible.center());
@@ -30,7 +25,19 @@ CameraView make_camera_view(const CameraState& camera, double aspect, const Boun
     near_plane = std::max(near_plane, 0.5);
     if (near_plane >= far_plane) near_plane = far_plane * 0.01;
   }
-  v.projection = glm::perspective(glm::radians(camera.fov_deg), aspect, near_plane, far_plane);
+  return {near_plane, far_plane};
+}
+
+CameraView make_camera_view(const CameraState& camera, double aspect, const Bounds& visible) {
+  CameraView v;
+  v.eye = camera.eye;
+  glm::dvec3 forward = camera.target - camera.eye;
+  if (glm::length(forward) < 1e-9) forward = glm::dvec3(0, 0, -1);
+  forward = glm::normalize(forward);
+  const glm::dvec3 up = std::abs(forward.y) > 0.999 ? glm::dvec3(0, 0, -1) : glm::dvec3(0, 1, 0);
+  v.view = glm::lookAt(camera.eye, camera.eye + forward, up);
+  const DepthRange range = depth_range(camera, visible);
+  v.projection = glm::perspective(glm::radians(camera.fov_deg), aspect, range.near_plane, range.far_plane);
   v.projection[1][1] *= -1.0;  // Vulkan clip space has y pointing down
   return v;
 }

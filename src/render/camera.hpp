@@ -15,6 +15,12 @@ struct CameraView {
   glm::dmat4 view_projection() const { return projection * view; }
 };
 
+// Near and far planes for a camera that must see `visible` (depth precision spent where the model is).
+struct DepthRange {
+  double near_plane = 1, far_plane = 10000;
+};
+DepthRange depth_range(const CameraState& camera, const Bounds& visible);
+
 // Near and far planes are fitted to what must be visible (the scene bounds and the grid), so depth
 // precision is spent where the model is.
 CameraView make_camera_view(const CameraState& camera, double aspect, const Bounds& visible);

@@ -15,7 +15,8 @@ struct CompositePush {
 Compositor::Compositor(vk::Context& context, VkFormat output_format)
     : context_(context),
       sampler_(context),
-      sets_(context, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}}) {
+      sets_(context, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT},
+                      {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_SHADER_STAGE_FRAGMENT_BIT}}) {
   vk::GraphicsPipelineCreateInfo info;
   info.vertex_spirv = {fullscreen_vert, sizeof fullscreen_vert / sizeof(uint32_t)};
   info.fragment_spirv = {composite_frag, sizeof composite_frag / sizeof(uint32_t)};
@@ -27,10 +28,10 @@ Compositor::Compositor(vk::Context& context, VkFormat output_format)
 }
 
 void Compositor::bind(const EyeImages& eyes) {
-  if (bound_ == eyes.resolved_view()) return;
   context_.wait_idle();  // the set may be in use by a frame in flight
-  sets_.write_image(0, 0, sampler_.handle(), eyes.resolved_view());
-  bound_ = eyes.resolved_view();
+  for (uint32_t i = 0; i < 2; ++i) {
+    sets_.write_image(0, i, sampler_.handle(), eyes.sampled_view(i));
+  }
 }
 
 void Compositor::record(VkCommandBuffer cmd, VkImageView output, VkExtent2D extent, const EyeImages& eyes,

@@ -24,7 +24,6 @@ class Compositor {
   vk::Sampler sampler_;
   vk::DescriptorSets sets_;
   vk::GraphicsPipeline pipeline_;
-  VkImageView bound_ = VK_NULL_HANDLE;
 };
 
 // The size and aspect ratio of each eye's image for an output of the given size.

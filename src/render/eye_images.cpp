@@ -4,63 +4,87 @@
 
 namespace airclay {
 
-EyeImages::EyeImages(const vk::Context& context, const TargetFormat& format, VkExtent2D extent) : format_(format) {
+EyeImages::Set EyeImages::make_set(const vk::Context& context, const TargetFormat& format, VkExtent2D extent,
+                                   uint32_t layers) {
+  Set s;
   if (format.samples != VK_SAMPLE_COUNT_1_BIT)
-    msaa_ = vk::Image(context, {extent, format.color,
-                                VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
-                                format.samples, VK_IMAGE_ASPECT_COLOR_BIT, 2});
-  depth_ = vk::Image(context, {extent, format.depth,
-                               VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
-                               format.samples, VK_IMAGE_ASPECT_DEPTH_BIT, 2});
-  resolved_ = vk::Image(context, {extent, format.color, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
-                                  VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_ASPECT_COLOR_BIT, 2});
+    s.msaa = vk::Image(context, {extent, format.color,
+                                 VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
+                                 format.samples, VK_IMAGE_ASPECT_COLOR_BIT, layers});
+  s.depth = vk::Image(context, {extent, format.depth,
+                                VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
+                                format.samples, VK_IMAGE_ASPECT_DEPTH_BIT, layers});
+  s.resolved = vk::Image(context, {extent, format.color, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
+                                   VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_ASPECT_COLOR_BIT, layers});
+  return s;
+}
+
+EyeImages::EyeImages(const vk::Context& context, const TargetFormat& format, VkExtent2D extent, bool multiview)
+    : format_(format), extent_(extent), multiview_(multiview) {
+  if (multiview) {
+    sets_[0] = make_set(context, format, extent, 2);
+  } else {
+    sets_[0] = make_set(context, format, extent, 1);
+    sets_[1] = make_set(context, format, extent, 1);
+  }
 }
 
 void EyeImages::begin(VkCommandBuffer cmd) const {
   const VkAccessFlags2 color_rw = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT;
-  if (msaa_)
-    vk::transition(cmd, msaa_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                   VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                   VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, color_rw);
   const VkPipelineStageFlags2 tests =
       VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
-  vk::transition(cmd, depth_.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                 VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, tests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, tests,
-                 VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
-  // The previous frame's composite pass may still read the resolved image.
-  vk::transition(cmd, resolved_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                 VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                 VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, color_rw);
+  for (const Set& s : sets_) {
+    if (!s.resolved) continue;
+    if (s.msaa)
+      vk::transition(cmd, s.msaa.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, color_rw);
+    vk::transition(cmd, s.depth.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                   VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, tests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                   tests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+    // The previous frame's composite pass may still read the resolved image.
+    vk::transition(cmd, s.resolved.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                   VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                   VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, color_rw);
+  }
 }
 
 void EyeImages::end(VkCommandBuffer cmd) const {
-  vk::transition(cmd, resolved_.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
-                 VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                 VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                 VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+  for (const Set& s : sets_) {
+    if (!s.resolved) continue;
+    vk::transition(cmd, s.resolved.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                   VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                   VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                   VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+  }
 }
 
-FrameAttachments EyeImages::both(VkCommandBuffer cmd) const {
+namespace {
+FrameAttachments attachments(VkCommandBuffer cmd, VkExtent2D extent, const vk::Image& msaa, const vk::Image& depth,
+                             const vk::Image& resolved) {
   FrameAttachments a;
   a.cmd = cmd;
-  a.extent = extent();
-  a.depth = depth_.view();
-  a.color = msaa_ ? msaa_.view() : resolved_.view();
-  a.resolve = msaa_ ? resolved_.view() : VK_NULL_HANDLE;
-  a.output = resolved_.view();
+  a.extent = extent;
+  a.depth = depth.view();
+  a.color = msaa ? msaa.view() : resolved.view();
+  a.resolve = msaa ? resolved.view() : VK_NULL_HANDLE;
+  a.output = resolved.view();
+  return a;
+}
+}  // namespace
+
+FrameAttachments EyeImages::both(VkCommandBuffer cmd) const {
+  FrameAttachments a = attachments(cmd, extent_, sets_[0].msaa, sets_[0].depth, sets_[0].resolved);
   a.view_mask = 0b11;
   return a;
 }
 
-FrameAttachments EyeImages::eye(VkCommandBuffer cmd, uint32_t layer) const {
-  FrameAttachments a;
-  a.cmd = cmd;
-  a.extent = extent();
-  a.depth = depth_.layer_view(layer);
-  a.color = msaa_ ? msaa_.layer_view(layer) : resolved_.layer_view(layer);
-  a.resolve = msaa_ ? resolved_.layer_view(layer) : VK_NULL_HANDLE;
-  a.output = resolved_.layer_view(layer);
-  return a;
+FrameAttachments EyeImages::eye(VkCommandBuffer cmd, uint32_t eye) const {
+  return attachments(cmd, extent_, sets_[eye].msaa, sets_[eye].depth, sets_[eye].resolved);
+}
+
+VkImageView EyeImages::sampled_view(uint32_t eye) const {
+  return multiview_ ? sets_[0].resolved.layer_view(eye) : sets_[eye].resolved.view();
 }
 
 }  // namespace airclay

@@ -1,5 +1,7 @@
-// The images both eyes render into: 2-layer arrays (layer 0 left, 1 right) of multisampled colour and
-// depth, resolved into a sampled 2-layer image that the composite pass reads.
+// The images both eyes render into, resolved into single-sample images that the composite pass reads.
+// Multiview renders both eyes at once into 2-layer arrays (layer 0 left, 1 right); two-pass renders
+// each eye into images of its own. (Two-pass does not use layers of one array: lavapipe 22.3 resolves
+// a multisampled layer 1 into layer 0, docs/architecture.md.)
 #pragma once
 
 #include "render/render_target.hpp"
@@ -14,22 +16,31 @@ class Context;
 class EyeImages {
  public:
   EyeImages() = default;
-  EyeImages(const vk::Context& context, const TargetFormat& format, VkExtent2D extent);
-  VkExtent2D extent() const { return resolved_.extent(); }
-  explicit operator bool() const { return bool(resolved_); }
+  EyeImages(const vk::Context& context, const TargetFormat& format, VkExtent2D extent, bool multiview);
+  VkExtent2D extent() const { return extent_; }
+  bool multiview() const { return multiview_; }
+  explicit operator bool() const { return extent_.width != 0; }
 
-  // Layouts for rendering (all layers).
+  // Layouts for rendering.
   void begin(VkCommandBuffer cmd) const;
-  // Layouts for the composite pass to sample the resolved image.
+  // Layouts for the composite pass to sample the resolved images.
   void end(VkCommandBuffer cmd) const;
-  // Attachments for both eyes at once (multiview, view mask 0b11) or one eye's layer.
+  // Attachments for both eyes at once (multiview, view mask 0b11; multiview images only).
   FrameAttachments both(VkCommandBuffer cmd) const;
-  FrameAttachments eye(VkCommandBuffer cmd, uint32_t layer) const;
-  VkImageView resolved_view() const { return resolved_.view(); }
+  // Attachments for one eye (two-pass images only).
+  FrameAttachments eye(VkCommandBuffer cmd, uint32_t eye) const;
+  // The resolved image of one eye, as a 2D view for sampling.
+  VkImageView sampled_view(uint32_t eye) const;
 
  private:
+  struct Set {
+    vk::Image msaa, depth, resolved;
+  };
+  static Set make_set(const vk::Context& context, const TargetFormat& format, VkExtent2D extent, uint32_t layers);
   TargetFormat format_;
-  vk::Image msaa_, depth_, resolved_;
+  VkExtent2D extent_{0, 0};
+  bool multiview_ = false;
+  Set sets_[2];  // multiview: sets_[0] holds both layers; two-pass: one set per eye
 };
 
 }  // namespace airclay

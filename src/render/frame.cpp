@@ -1,19 +1,80 @@
 #include "render/frame.hpp"
 
+#include <cstdlib>
+#include <cstring>
+
+#include "core/log.hpp"
 #include "render/grid.hpp"
 
 namespace airclay {
 
-bool render_frame(RenderTarget& target, SceneRenderer& renderer, const Scene& scene, const CameraState& camera,
-                  const RenderOptions& options) {
-  renderer.prepare(scene);
-  auto frame = target.begin_frame();
-  if (!frame) return false;
-  const double aspect = double(frame->extent.width) / double(frame->extent.height);
-  const CameraView view = make_camera_view(camera, aspect, visible_bounds(scene_bounds(scene)));
-  renderer.record(*frame, scene, view, options);
-  target.end_frame();
+Viewer::Viewer(vk::Context& context, const TargetFormat& format)
+    : context_(context), format_(format), renderer_(context, format), compositor_(context, format.color) {}
+
+bool Viewer::multiview_usable() const {
+  if (!context_.supports_multiview()) return false;
+  if (const char* force = std::getenv("AIRCLAY_FORCE_MULTIVIEW"); force && std::strcmp(force, "1") == 0) return true;
+  if (context_.driver_id() == VK_DRIVER_ID_MESA_LLVMPIPE) {
+    static bool said = false;
+    if (!said) log::debug("lavapipe: multiview mis-routes clipped primitives; stereo renders the eyes in two passes");
+    said = true;
+    return false;
+  }
   return true;
+}
+
+FrameInfo Viewer::render(RenderTarget& target, const Scene& scene, const CameraState& camera,
+                         const ViewSettings& view, const RenderOptions& options) {
+  FrameInfo info;
+  renderer_.prepare(scene);
+  auto frame = target.begin_frame();
+  if (!frame) return info;
+  info.drawn = true;
+  if (is_stereo(view.stereo.mode)) {
+    record_stereo(*frame, scene, camera, view, options, info);
+  } else {
+    const double aspect = double(frame->extent.width) / double(frame->extent.height);
+    renderer_.record(*frame, scene, make_camera_view(camera, aspect, visible_bounds(scene_bounds(scene))), options);
+  }
+  target.end_frame();
+  return info;
+}
+
+void Viewer::record_stereo(const FrameAttachments& frame, const Scene& scene, const CameraState& camera,
+                           const ViewSettings& view, const RenderOptions& options, FrameInfo& info) {
+  const EyeLayout layout = eye_layout(view.stereo.mode, frame.extent);
+  const bool multiview = view.stereo.multiview && multiview_usable();
+  if (!eyes_ || eyes_.extent().width != layout.extent.width || eyes_.extent().height != layout.extent.height ||
+      eyes_.multiview() != multiview) {
+    context_.wait_idle();  // frames in flight may still read the old eye images
+    eyes_ = EyeImages(context_, format_, layout.extent, multiview);
+    compositor_.bind(eyes_);  // before this frame's commands use the set
+  }
+  const Bounds objects = scene_bounds(scene);
+  info.stereo = true;
+  info.stereo_frame = stereo_frame(camera, layout.aspect, objects, visible_bounds(objects), view.stereo);
+  const StereoViews views = stereo_views(camera, info.stereo_frame.params, view.stereo.method);
+  const VkRect2D full{{0, 0}, layout.extent};
+
+  eyes_.begin(frame.cmd);
+  info.multiview = multiview;
+  if (info.multiview) {
+    const FrameAttachments both = eyes_.both(frame.cmd);
+    ViewSet set;
+    set.view[0] = views.eye[0];
+    set.view[1] = views.eye[1];
+    set.count = 2;
+    renderer_.begin(both, options);
+    renderer_.draw(both, set, full, scene, options);
+    renderer_.end(both);
+  } else {
+    for (uint32_t i = 0; i < 2; ++i) {
+      const FrameAttachments one = eyes_.eye(frame.cmd, i);
+      renderer_.record(one, scene, views.eye[i], options);
+    }
+  }
+  eyes_.end(frame.cmd);
+  compositor_.record(frame.cmd, frame.output, frame.extent, eyes_, view.stereo.mode, view.stereo.swap_eyes);
 }
 
 CameraState default_camera(const Scene& scene, double aspect) {
@@ -26,11 +87,12 @@ HeadlessRenderer::HeadlessRenderer(const HeadlessCreateInfo& info) {
   create.device_name = info.device;
   context_ = std::make_unique<vk::Context>(create);
   target_ = std::make_unique<OffscreenTarget>(*context_, info.size, context_->clamp_samples(info.samples));
-  renderer_ = std::make_unique<SceneRenderer>(*context_, target_->format());
+  viewer_ = std::make_unique<Viewer>(*context_, target_->format());
 }
 
-RgbaImage HeadlessRenderer::render(const Scene& scene, const CameraState& camera, const RenderOptions& options) {
-  render_frame(*target_, *renderer_, scene, camera, options);
+RgbaImage HeadlessRenderer::render(const Scene& scene, const CameraState& camera, const RenderOptions& options,
+                                   const ViewSettings& view) {
+  last_ = viewer_->render(*target_, scene, camera, view, options);
   return target_->pixels();
 }
 

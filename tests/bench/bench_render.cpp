@@ -34,10 +34,9 @@ void BM_LoadUploadFirstFrame(benchmark::State& state) {
   auto& r = renderer();
   for (auto _ : state) {
     const Scene scene = load(int(state.range(0)));
-    SceneRenderer fresh(r.context(), TargetFormat{VK_FORMAT_R8G8B8A8_SRGB, VK_FORMAT_D32_SFLOAT,
-                                                  r.context().clamp_samples(4)});
     OffscreenTarget target(r.context(), {1280, 720}, r.context().clamp_samples(4));
-    render_frame(target, fresh, scene, default_camera(scene, 1280.0 / 720.0), RenderOptions{});
+    Viewer fresh(r.context(), target.format());
+    fresh.render(target, scene, default_camera(scene, 1280.0 / 720.0), ViewSettings{}, RenderOptions{});
   }
   state.SetLabel(label(int(state.range(0))));
 }

@@ -190,6 +190,11 @@ void Context::create_device() {
   have.pNext = &have11;
   vkGetPhysicalDeviceFeatures2(physical_, &have);
   multiview_ = have11.multiview == VK_TRUE;
+  VkPhysicalDeviceVulkan12Properties props12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_PROPERTIES};
+  VkPhysicalDeviceProperties2 props{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
+  props.pNext = &props12;
+  vkGetPhysicalDeviceProperties2(physical_, &props);
+  driver_id_ = props12.driverID;
 
   VkPhysicalDeviceVulkan13Features v13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
   v13.dynamicRendering = VK_TRUE;
