@@ -49,10 +49,10 @@ airclay_test(unit_scene
   SOURCES unit/registry_test.cpp unit/commands_test.cpp unit/scene_file_test.cpp unit/picking_test.cpp
   LIBS airclay_scene)
 airclay_test(unit_render
-  SOURCES unit/camera_test.cpp unit/mesh_geometry_test.cpp unit/stereo_camera_test.cpp
+  SOURCES unit/camera_test.cpp unit/mesh_geometry_test.cpp unit/stereo_camera_test.cpp unit/hands_test.cpp
   LIBS airclay_render)
 airclay_test(render_tests
-  SOURCES render/render_test.cpp render/stereo_render_test.cpp render/image_compare.cpp
+  SOURCES render/render_test.cpp render/stereo_render_test.cpp render/cues_render_test.cpp render/image_compare.cpp
   LIBS airclay_render)
 add_dependencies(render_tests airclay)
 airclay_test(cli_tests

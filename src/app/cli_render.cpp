@@ -1,10 +1,12 @@
 #include <chrono>
+#include <optional>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
 #include "render/frame.hpp"
+#include "input/hand_recording.hpp"
 #include "render/png.hpp"
 #include "scene/scene_file.hpp"
 
@@ -23,8 +25,11 @@ int run_render(const RenderCliOptions& options) {
   render.points = options.points;
 
   const ViewSettings view = resolve_view_settings(scene, options.view);
+  std::optional<HandRecording> hands;
+  if (!options.hands.empty()) hands = read_hand_recording(options.hands);
+  const HandFrame* frame = hands ? hands->at(options.at) : nullptr;
   HeadlessRenderer renderer({{size.width, size.height}, options.samples, options.device});
-  const RgbaImage image = renderer.render(scene, camera, render, view);
+  const RgbaImage image = renderer.render(scene, camera, render, view, frame);
   write_png(image, options.output);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (options.json) {
@@ -36,6 +41,11 @@ int run_render(const RenderCliOptions& options) {
                      {"seconds", seconds},
                      {"validation_messages", renderer.context().validation_messages()},
                      {"view", to_json(view)}};
+    if (frame) {
+      j["hands"] = {{"t", frame->t}, {"tips", renderer.last_frame().cues.tips.size()}, {"touched", nlohmann::json::array()}};
+      for (const CaptureSphere& s : renderer.last_frame().cues.spheres)
+        if (s.touched) j["hands"]["touched"].push_back(scene.registry.get<Name>(s.entity)->value);
+    }
     if (const FrameInfo& f = renderer.last_frame(); f.stereo) {
       const StereoParams& p = f.stereo_frame.params;
       j["stereo"] = {{"multiview", f.multiview},

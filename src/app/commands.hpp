@@ -29,6 +29,8 @@ struct RenderCliOptions {
   bool points = false;
   bool json = false;
   ViewCliOptions view;
+  std::string hands;  // hand recording (.jsonl) whose frame at `at` is drawn as cues
+  double at = 0;
 };
 int run_render(const RenderCliOptions& options);
 

@@ -43,6 +43,8 @@ int dispatch(int argc, char** argv) {
   render_cmd->add_flag("--json", render.json, "one JSON object on stdout");
   add_device_options(*render_cmd, render.device, render.samples);
   app::add_view_options(*render_cmd, render.view);
+  render_cmd->add_option("--hands", render.hands, "hand recording (.jsonl): draw its fingertip cues and avatar");
+  render_cmd->add_option("--at", render.at, "time in the hand recording, seconds (default 0)");
 
   app::RunOptions run;
   auto* run_cmd = cli.add_subcommand("run", "the interactive application (the default verb)");

@@ -9,6 +9,8 @@
 #include <iostream>
 
 #include "app/commands.hpp"
+#include "app/view_controls.hpp"
+#include "app/view_options.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "render/frame.hpp"
@@ -26,7 +28,11 @@ const char* window_bindings_help() {
          "       left click selects the object under the cursor (shift adds), click on empty space clears.\n"
          "Keys:  F frame all, W outlines on/off, P vertex points on/off, G grid on/off,\n"
          "       Delete removes the selection, Ctrl+Z undo, Ctrl+Y or Ctrl+Shift+Z redo,\n"
-         "       Ctrl+S save the scene, Esc or Q quit.";
+         "       Ctrl+S save the scene (with its view settings), Esc or Q quit.\n"
+         "View:  M / Shift+M next / previous output mode (mono, anaglyphs, side-by-side, top-bottom, interlaced),\n"
+         "       L layout (single, ortho-cues), C converge on the selection (nothing selected: automatic),\n"
+         "       [ and ] eye separation, V multiview / two passes, X swap eyes, B parallax budget on/off,\n"
+         "       Ctrl+Shift+S save the view settings as your default (user config), Tab panel on/off.";
 }
 
 namespace {
@@ -38,6 +44,8 @@ struct WindowState {
   OrbitCamera camera;
   RenderOptions render;
   ViewSettings view;
+  FrameInfo last_frame;
+  bool show_panel = true;
   SwapchainTarget* target = nullptr;
   std::string scene_path;
   double last_x = 0, last_y = 0, press_x = 0, press_y = 0;
@@ -81,9 +89,26 @@ void on_key(GLFWwindow* w, int key, int, int action, int mods) {
   else if (ctrl && (key == GLFW_KEY_Y || (key == GLFW_KEY_Z && shift))) s.commands.redo(s.scene);
   else if (key == GLFW_KEY_DELETE || key == GLFW_KEY_BACKSPACE) {
     for (Entity e : selected_entities(s.scene)) s.commands.execute(std::make_unique<RemoveObjectCommand>(e), s.scene);
+  } else if (key == GLFW_KEY_M) cycle_output_mode(s.view, shift ? -1 : 1);
+  else if (key == GLFW_KEY_L) toggle_layout(s.view);
+  else if (key == GLFW_KEY_C) focus_convergence(s.view, s.scene, s.camera.state());
+  else if (key == GLFW_KEY_LEFT_BRACKET) scale_eye_separation(s.view, s.last_frame, 1 / 1.25);
+  else if (key == GLFW_KEY_RIGHT_BRACKET) scale_eye_separation(s.view, s.last_frame, 1.25);
+  else if (key == GLFW_KEY_V) s.view.stereo.multiview = !s.view.stereo.multiview;
+  else if (key == GLFW_KEY_X) s.view.stereo.swap_eyes = !s.view.stereo.swap_eyes;
+  else if (key == GLFW_KEY_B) s.view.stereo.parallax_budget = !s.view.stereo.parallax_budget;
+  else if (key == GLFW_KEY_TAB) s.show_panel = !s.show_panel;
+  else if (ctrl && shift && key == GLFW_KEY_S) {
+    try {
+      save_user_view_settings(s.view);
+      log::info("saved the view settings to " + user_config_path());
+    } catch (const std::exception& e) {
+      log::warn(std::string("could not save the config: ") + e.what());
+    }
   } else if (ctrl && key == GLFW_KEY_S) {
     try {
       s.scene.camera = s.camera.state();
+      s.scene.settings["view"] = to_json(s.view);
       save_scene(s.scene, s.scene_path);
       log::info("saved " + s.scene_path);
     } catch (const std::exception& e) {
@@ -125,7 +150,7 @@ void on_resize(GLFWwindow* w, int, int) {
 }
 
 std::string title(const WindowState& s) {
-  std::string t = "airclay — " + s.scene_path;
+  std::string t = "airclay — " + s.scene_path + "   [" + to_string(s.view.stereo.mode) + ", " + to_string(s.view.layout) + "]";
   if (s.commands.can_undo()) t += "   (undo: " + s.commands.undo_name() + ")";
   return t;
 }
@@ -200,7 +225,8 @@ int run_window(Scene scene, const WindowOptions& options) {
       }
       s.width = unsigned(w);
       s.height = unsigned(h);
-      if (viewer.render(target, s.scene, s.camera.state(), s.view, s.render).drawn) ++frames;
+      s.last_frame = viewer.render(target, s.scene, s.camera.state(), s.view, s.render);
+      if (s.last_frame.drawn) ++frames;
       if (const std::string t = title(s); t != shown_title) {
         glfwSetWindowTitle(window, t.c_str());
         shown_title = t;

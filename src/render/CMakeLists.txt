@@ -9,6 +9,8 @@ add_library(airclay_render STATIC
   view_settings.cpp
   eye_images.cpp
   compositor.cpp
+  cues.cpp
+  ortho_layout.cpp
   offscreen_target.cpp
   png.cpp
   scene_renderer.cpp
@@ -20,4 +22,4 @@ add_library(airclay_render STATIC
   vk/sampler.cpp
   vk/image.cpp
   vk/pipeline.cpp)
-target_link_libraries(airclay_render PUBLIC airclay_scene Vulkan::Vulkan PRIVATE airclay_shaders PkgConfig::STB)
+target_link_libraries(airclay_render PUBLIC airclay_scene airclay_input Vulkan::Vulkan PRIVATE airclay_shaders PkgConfig::STB)

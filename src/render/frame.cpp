@@ -4,6 +4,7 @@
 #include <cstring>
 
 #include "core/log.hpp"
+#include "input/working_volume.hpp"
 #include "render/grid.hpp"
 
 namespace airclay {
@@ -24,24 +25,52 @@ bool Viewer::multiview_usable() const {
 }
 
 FrameInfo Viewer::render(RenderTarget& target, const Scene& scene, const CameraState& camera,
-                         const ViewSettings& view, const RenderOptions& options) {
+                         const ViewSettings& view, const RenderOptions& options, const HandFrame* hands) {
   FrameInfo info;
   renderer_.prepare(scene);
+  const bool cue_layout = view.layout == Layout::OrthoCues;
+  if (hands || cue_layout)
+    info.cues = build_cues(scene, hands, camera_yaw(camera.eye, camera.target), build_grid(scene_bounds(scene)), cue_layout);
   auto frame = target.begin_frame();
   if (!frame) return info;
   info.drawn = true;
-  if (is_stereo(view.stereo.mode)) {
-    record_stereo(*frame, scene, camera, view, options, info);
+  if (cue_layout) {
+    // The cue layout is the thesis's alternative to stereo: its views are mono.
+    record_ortho_cues(*frame, scene, camera, options, info.cues, info);
+  } else if (is_stereo(view.stereo.mode)) {
+    record_stereo(*frame, scene, camera, view, options, hands ? &info.cues : nullptr, info);
   } else {
     const double aspect = double(frame->extent.width) / double(frame->extent.height);
-    renderer_.record(*frame, scene, make_camera_view(camera, aspect, visible_bounds(scene_bounds(scene))), options);
+    ViewSet views;
+    views.view[0] = make_camera_view(camera, aspect, visible_bounds(scene_bounds(scene)));
+    const VkRect2D full{{0, 0}, frame->extent};
+    renderer_.begin(*frame, options);
+    renderer_.draw(*frame, views, full, scene, options);
+    if (hands) renderer_.draw_cues(*frame, views, full, info.cues, true);
+    renderer_.end(*frame);
   }
   target.end_frame();
   return info;
 }
 
+void Viewer::record_ortho_cues(const FrameAttachments& frame, const Scene& scene, const CameraState& camera,
+                               const RenderOptions& options, const Cues& cues, FrameInfo& info) {
+  info.panes = ortho_cue_panes(frame.extent, camera, visible_bounds(scene_bounds(scene)));
+  RenderOptions pane_options = options;
+  pane_options.side_grid = true;
+  renderer_.begin(frame, options);
+  for (const Pane& pane : info.panes) {
+    ViewSet views;
+    views.view[0] = pane.view;
+    renderer_.draw(frame, views, pane.area, scene, pane_options);
+    renderer_.draw_cues(frame, views, pane.area, cues, pane.kind == PaneKind::Perspective);
+  }
+  renderer_.end(frame);
+}
+
 void Viewer::record_stereo(const FrameAttachments& frame, const Scene& scene, const CameraState& camera,
-                           const ViewSettings& view, const RenderOptions& options, FrameInfo& info) {
+                           const ViewSettings& view, const RenderOptions& options, const Cues* cues,
+                           FrameInfo& info) {
   const EyeLayout layout = eye_layout(view.stereo.mode, frame.extent);
   const bool multiview = view.stereo.multiview && multiview_usable();
   if (!eyes_ || eyes_.extent().width != layout.extent.width || eyes_.extent().height != layout.extent.height ||
@@ -66,11 +95,17 @@ void Viewer::record_stereo(const FrameAttachments& frame, const Scene& scene, co
     set.count = 2;
     renderer_.begin(both, options);
     renderer_.draw(both, set, full, scene, options);
+    if (cues) renderer_.draw_cues(both, set, full, *cues, true);
     renderer_.end(both);
   } else {
     for (uint32_t i = 0; i < 2; ++i) {
       const FrameAttachments one = eyes_.eye(frame.cmd, i);
-      renderer_.record(one, scene, views.eye[i], options);
+      ViewSet set;
+      set.view[0] = views.eye[i];
+      renderer_.begin(one, options);
+      renderer_.draw(one, set, full, scene, options);
+      if (cues) renderer_.draw_cues(one, set, full, *cues, true);
+      renderer_.end(one);
     }
   }
   eyes_.end(frame.cmd);
@@ -91,8 +126,8 @@ HeadlessRenderer::HeadlessRenderer(const HeadlessCreateInfo& info) {
 }
 
 RgbaImage HeadlessRenderer::render(const Scene& scene, const CameraState& camera, const RenderOptions& options,
-                                   const ViewSettings& view) {
-  last_ = viewer_->render(*target_, scene, camera, view, options);
+                                   const ViewSettings& view, const HandFrame* hands) {
+  last_ = viewer_->render(*target_, scene, camera, view, options, hands);
   return target_->pixels();
 }
 

@@ -7,7 +7,9 @@
 #include <memory>
 
 #include "render/compositor.hpp"
+#include "render/cues.hpp"
 #include "render/eye_images.hpp"
+#include "render/ortho_layout.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/scene_renderer.hpp"
 #include "render/stereo_setup.hpp"
@@ -21,13 +23,16 @@ struct FrameInfo {
   bool stereo = false;
   bool multiview = false;  // both eyes in one pass
   StereoFrame stereo_frame;
+  std::vector<Pane> panes;  // the orthogonal-view cue layout's panes, when it was drawn
+  Cues cues;                // the cues drawn, if hands were given
 };
 
 class Viewer {
  public:
   Viewer(vk::Context& context, const TargetFormat& format);
+  // hands: the tracked hands in device space (cues and avatar), or none.
   FrameInfo render(RenderTarget& target, const Scene& scene, const CameraState& camera, const ViewSettings& view,
-                   const RenderOptions& options);
+                   const RenderOptions& options, const HandFrame* hands = nullptr);
   SceneRenderer& scene_renderer() { return renderer_; }
   // Whether stereo frames may use one multiview pass on this device. Not on lavapipe (Mesa llvmpipe):
   // its multiview sends every primitive of a draw that needs clipping to view 0, so both eyes of a
@@ -37,7 +42,9 @@ class Viewer {
 
  private:
   void record_stereo(const FrameAttachments& frame, const Scene& scene, const CameraState& camera,
-                     const ViewSettings& view, const RenderOptions& options, FrameInfo& info);
+                     const ViewSettings& view, const RenderOptions& options, const Cues* cues, FrameInfo& info);
+  void record_ortho_cues(const FrameAttachments& frame, const Scene& scene, const CameraState& camera,
+                         const RenderOptions& options, const Cues& cues, FrameInfo& info);
 
   vk::Context& context_;
   TargetFormat format_;
@@ -60,7 +67,7 @@ class HeadlessRenderer {
  public:
   explicit HeadlessRenderer(const HeadlessCreateInfo& info);
   RgbaImage render(const Scene& scene, const CameraState& camera, const RenderOptions& options,
-                   const ViewSettings& view = {});
+                   const ViewSettings& view = {}, const HandFrame* hands = nullptr);
   vk::Context& context() { return *context_; }
   SceneRenderer& scene_renderer() { return viewer_->scene_renderer(); }
   Viewer& viewer() { return *viewer_; }

@@ -45,6 +45,17 @@ GridLines build_grid(const Bounds& scene) {
   const int rows = int(std::round(height / g.spacing));
   for (int j = 0; j <= rows; ++j)
     line(g.front, cx - half, g.floor_y + j * g.spacing, back, cx + half, g.floor_y + j * g.spacing, back);
+  const double side = cx - half;
+  for (int i = -n; i <= n; ++i)
+    line(g.side, side, g.floor_y, cz + i * g.spacing, side, g.floor_y + height, cz + i * g.spacing);
+  for (int j = 0; j <= rows; ++j)
+    line(g.side, side, g.floor_y + j * g.spacing, cz - half, side, g.floor_y + j * g.spacing, cz + half);
+  g.back_z = back;
+  g.side_x = side;
+  g.center_x = cx;
+  g.center_z = cz;
+  g.half = half;
+  g.height = height;
   return g;
 }
 

@@ -12,8 +12,12 @@ namespace airclay {
 struct GridLines {
   std::vector<float> horizontal;  // line list, xyz per vertex
   std::vector<float> front;
+  std::vector<float> side;  // the left wall, drawn in the orthogonal-view cue mode only
   double spacing = 20;
-  double floor_y = 0;
+  double floor_y = 0;  // the horizontal plane
+  double back_z = -200;  // the front plane (behind the scene, facing the viewer)
+  double side_x = -200;  // the side plane (left)
+  double center_x = 0, center_z = 0, half = 200, height = 450;
 };
 
 GridLines build_grid(const Bounds& scene);

@@ -96,6 +96,8 @@ SceneRenderer::SceneRenderer(vk::Context& context, const TargetFormat& format)
     p.lines = vk::GraphicsPipeline(context, lines);
     lines.topology = VK_PRIMITIVE_TOPOLOGY_POINT_LIST;
     p.points = vk::GraphicsPipeline(context, lines);
+    lines.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+    p.flat = vk::GraphicsPipeline(context, lines);
     return p;
   };
   single_ = build(0, words(mesh_vert), words(line_vert));
@@ -175,8 +177,10 @@ void SceneRenderer::upload_grid(const Bounds& bounds) {
   const GridLines g = build_grid(bounds);
   grid_horizontal_ = make_vertex_buffer(context_, g.horizontal);
   grid_front_ = make_vertex_buffer(context_, g.front);
+  grid_side_ = make_vertex_buffer(context_, g.side);
   grid_horizontal_count_ = uint32_t(g.horizontal.size() / 3);
   grid_front_count_ = uint32_t(g.front.size() / 3);
+  grid_side_count_ = uint32_t(g.side.size() / 3);
   grid_bounds_ = bounds;
 }
 
@@ -209,6 +213,44 @@ void SceneRenderer::begin(const FrameAttachments& frame, const RenderOptions& op
 }
 
 void SceneRenderer::end(const FrameAttachments& frame) { vkCmdEndRendering(frame.cmd); }
+
+void SceneRenderer::draw_cues(const FrameAttachments& frame, const ViewSet& views, VkRect2D area, const Cues& cues,
+                              bool perspective) {
+  size_t floats = 0;
+  for (const CueBatch& b : cues.batches)
+    if (perspective || !b.avatar) floats += b.vertices.size();
+  if (floats == 0) return;
+  vk::Buffer& buffer = cue_buffers_[cue_slot_];
+  cue_slot_ = (cue_slot_ + 1) % kCueSlots;
+  if (!buffer || buffer.size() < floats * sizeof(float)) {
+    context_.wait_idle();  // an older frame may still read this slot
+    buffer = vk::Buffer(context_, {std::max<VkDeviceSize>(floats * sizeof(float) * 2, 1 << 16), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT});
+  }
+  VkCommandBuffer cmd = frame.cmd;
+  const Pipelines& pipes = pipelines_for(frame.view_mask);
+  const VkViewport viewport{float(area.offset.x), float(area.offset.y), float(area.extent.width),
+                            float(area.extent.height), 0, 1};
+  vkCmdSetViewport(cmd, 0, 1, &viewport);
+  vkCmdSetScissor(cmd, 0, 1, &area);
+  const uint32_t views_offset = push_views(views);
+  const VkDescriptorSet set = view_sets_.set();
+  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipes.faces.layout(), 0, 1, &set, 1, &views_offset);
+  VkBuffer handle = buffer.handle();
+  size_t offset = 0;
+  for (const CueBatch& b : cues.batches) {
+    if (b.vertices.empty() || (b.avatar && !perspective)) continue;
+    buffer.upload(b.vertices.data(), b.vertices.size() * sizeof(float), offset * sizeof(float));
+    const bool lines = b.kind == CueBatch::Kind::Lines;
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, lines ? pipes.lines.handle() : pipes.flat.handle());
+    LinePush push{glm::mat4(1.0f), b.color, glm::vec4(1, 0, 0, 0)};
+    vkCmdPushConstants(cmd, pipes.lines.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
+                       sizeof push, &push);
+    const VkDeviceSize byte_offset = offset * sizeof(float);
+    vkCmdBindVertexBuffers(cmd, 0, 1, &handle, &byte_offset);
+    vkCmdDraw(cmd, uint32_t(b.vertices.size() / 3), 1, 0, 0);
+    offset += b.vertices.size();
+  }
+}
 
 void SceneRenderer::record(const FrameAttachments& frame, const Scene& scene, const CameraView& camera,
                            const RenderOptions& options) {
@@ -248,7 +290,9 @@ void SceneRenderer::draw(const FrameAttachments& frame, const ViewSet& views, Vk
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipes.lines.handle());
     draw_lines(grid_horizontal_, grid_horizontal_count_, glm::dmat4(1.0), {0.80f, 0.16f, 0.14f, 0.85f});
     draw_lines(grid_front_, grid_front_count_, glm::dmat4(1.0), {0.85f, 0.85f, 0.85f, 0.55f});
+    if (options.side_grid) draw_lines(grid_side_, grid_side_count_, glm::dmat4(1.0), {0.55f, 0.75f, 0.95f, 0.45f});
   }
+  if (!options.meshes) return;
 
   struct Item {
     const GpuMesh* gpu;

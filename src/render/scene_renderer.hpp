@@ -7,6 +7,7 @@
 #include <memory>
 
 #include "render/camera.hpp"
+#include "render/cues.hpp"
 #include "render/grid.hpp"
 #include "render/render_target.hpp"
 #include "render/vk/buffer.hpp"
@@ -24,6 +25,8 @@ struct RenderOptions {
   bool outlines = true;
   bool points = false;
   bool grid = true;
+  bool side_grid = false;  // the left wall's grid (orthogonal-view cue mode)
+  bool meshes = true;      // false: only grid and cues (tests measure cues alone)
   glm::vec3 background{0.018f, 0.021f, 0.028f};  // linear; about #24272d on screen
   glm::vec3 outline_color{0.05f, 0.05f, 0.06f};
   float point_size = 4.f;
@@ -50,6 +53,8 @@ class SceneRenderer {
   // set must hold both eyes.
   void draw(const FrameAttachments& frame, const ViewSet& views, VkRect2D area, const Scene& scene,
             const RenderOptions& options);
+  // Draws cues (transparent, after the scene) in the area; avatar batches only when perspective.
+  void draw_cues(const FrameAttachments& frame, const ViewSet& views, VkRect2D area, const Cues& cues, bool perspective);
   void end(const FrameAttachments& frame);
   // begin + one full-frame draw + end, for a single camera.
   void record(const FrameAttachments& frame, const Scene& scene, const CameraView& camera,
@@ -70,7 +75,7 @@ class SceneRenderer {
   void upload_grid(const Bounds& bounds);
 
   struct Pipelines {
-    vk::GraphicsPipeline faces, lines, points;
+    vk::GraphicsPipeline faces, lines, points, flat;  // flat: unlit transparent triangles (cue disks)
   };
   const Pipelines& pipelines_for(uint32_t view_mask) const { return view_mask ? multiview_ : single_; }
   // Writes the views into the next slot of the uniform ring; returns its dynamic offset.
@@ -85,8 +90,12 @@ class SceneRenderer {
   Pipelines single_, multiview_;
   std::map<const MeshAsset*, GpuMesh> meshes_;
   std::size_t uploads_ = 0;
-  vk::Buffer grid_horizontal_, grid_front_;
-  uint32_t grid_horizontal_count_ = 0, grid_front_count_ = 0;
+  vk::Buffer grid_horizontal_, grid_front_, grid_side_;
+  uint32_t grid_horizontal_count_ = 0, grid_front_count_ = 0, grid_side_count_ = 0;
+  // Per-draw cue geometry: a ring of host-visible buffers, so a frame in flight keeps its own.
+  static constexpr uint32_t kCueSlots = 16;
+  vk::Buffer cue_buffers_[kCueSlots];
+  uint32_t cue_slot_ = 0;
   Bounds grid_bounds_;
 };
 

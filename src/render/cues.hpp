@@ -1,0 +1,49 @@
+// The visual cues of the orthogonal-view cue mode (thesis figures 3.19, 3.20), built on the CPU in
+// world space: for every fingertip its orthogonal projections on the grid planes and a straight line
+// from each projection to the tip; for every object the projection of its capture volume (bounding
+// sphere) as a transparent disk on each plane, one colour per object, in another colour and larger
+// while a fingertip is inside it; and a simple hand avatar (palm and finger segments).
+#pragma once
+
+#include <vector>
+
+#include "input/hand_frame.hpp"
+#include "render/grid.hpp"
+#include "scene/scene.hpp"
+
+namespace airclay {
+
+struct CueBatch {
+  enum class Kind { Lines, Triangles } kind = Kind::Lines;
+  glm::vec4 color{1.0f};
+  std::vector<float> vertices;  // xyz per vertex, world space
+  bool avatar = false;          // drawn in the perspective view only
+};
+
+struct CaptureSphere {
+  Entity entity = kNoEntity;
+  glm::dvec3 center{0.0};
+  double radius = 0;
+  bool touched = false;  // a fingertip is inside
+};
+
+struct Cues {
+  std::vector<CueBatch> batches;
+  std::vector<CaptureSphere> spheres;
+  std::vector<glm::dvec3> tips;  // world space
+};
+
+// The sphere an object is captured in: its local bounding box's centre and half diagonal, transformed.
+CaptureSphere capture_sphere(const Registry& registry, Entity e);
+
+// hands: device space (mm), mapped to the scene with the camera's yaw (input/working_volume.hpp).
+// side_plane: also project onto the side plane (the cue layout shows it; the single view does not).
+Cues build_cues(const Scene& scene, const HandFrame* hands, double camera_yaw, const GridLines& grid, bool side_plane);
+
+inline constexpr glm::vec4 kTipColor{1.0f, 0.85f, 0.1f, 1.0f};
+inline constexpr glm::vec4 kTouchedDiskColor{1.0f, 0.95f, 0.35f, 0.6f};
+inline constexpr double kTouchedDiskScale = 1.2;
+// The disk colour of the i-th object.
+glm::vec4 disk_color(size_t object_index);
+
+}  // namespace airclay
