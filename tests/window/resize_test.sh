@@ -6,7 +6,7 @@ airclay="$1"
 log="$(mktemp)"
 "$airclay" run --size 640x480 2>"$log" &
 pid=$!
-for _ in $(seq 50); do
+for _ in $(seq 300); do
   wid="$(xdotool search --name '^airclay' 2>/dev/null | head -1 || true)"
   [ -n "$wid" ] && break
   sleep 0.1
