@@ -18,7 +18,8 @@ get_filename_component(SHARED_DATA_DIR ${PROJECT_SOURCE_DIR}/../shared/data ABSO
 set(AIRCLAY_TEST_ENV
   "VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json"
   "AIRCLAY_VALIDATION=1"
-  "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime")
+  "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime"
+  "XDG_CONFIG_HOME=${CMAKE_BINARY_DIR}/test-output/config-home")
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/xdg-runtime)
 file(CHMOD ${CMAKE_BINARY_DIR}/xdg-runtime DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
 

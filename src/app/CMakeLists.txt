@@ -3,10 +3,11 @@ add_library(airclay_app STATIC
   cli_render.cpp
   cli_run.cpp
   common.cpp
+  panel.cpp
   view_controls.cpp
   view_options.cpp
   window_app.cpp)
-target_link_libraries(airclay_app PUBLIC airclay_render airclay_input glfw CLI11::CLI11)
+target_link_libraries(airclay_app PUBLIC airclay_render airclay_input glfw CLI11::CLI11 PkgConfig::IMGUI)
 target_compile_definitions(airclay_app PRIVATE AIRCLAY_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
                                                AIRCLAY_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 

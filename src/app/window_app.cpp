@@ -2,19 +2,25 @@
 
 #define GLFW_INCLUDE_VULKAN
 #include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_vulkan.h>
+#include <imgui.h>
 
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <set>
 #include <iostream>
 
 #include "app/commands.hpp"
+#include "app/panel.hpp"
 #include "app/view_controls.hpp"
 #include "app/view_options.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "render/frame.hpp"
 #include "render/swapchain_target.hpp"
+#include "render/ui_overlay.hpp"
 #include "render/vk/check.hpp"
 #include "scene/picking.hpp"
 #include "scene/scene_commands.hpp"
@@ -76,8 +82,12 @@ void select_at(WindowState& s, double x, double y, bool add) {
     s.commands.execute(std::make_unique<SelectCommand>(selection), s.scene);
 }
 
+bool ui_wants_mouse() { return ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse; }
+bool ui_wants_keyboard() { return ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureKeyboard; }
+
 void on_key(GLFWwindow* w, int key, int, int action, int mods) {
   if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
+  if (ui_wants_keyboard()) return;
   WindowState& s = state_of(w);
   const bool ctrl = mods & GLFW_MOD_CONTROL, shift = mods & GLFW_MOD_SHIFT;
   if (key == GLFW_KEY_ESCAPE || (key == GLFW_KEY_Q && !ctrl)) glfwSetWindowShouldClose(w, GLFW_TRUE);
@@ -121,6 +131,7 @@ void on_mouse_button(GLFWwindow* w, int button, int action, int mods) {
   WindowState& s = state_of(w);
   double x, y;
   glfwGetCursorPos(w, &x, &y);
+  if (action == GLFW_PRESS && ui_wants_mouse()) return;
   if (action == GLFW_PRESS) {
     s.last_x = s.press_x = x;
     s.last_y = s.press_y = y;
@@ -143,7 +154,9 @@ void on_cursor(GLFWwindow* w, double x, double y) {
   if (s.panning) s.camera.pan(2.0 * dx / s.height, 2.0 * dy / s.height);
 }
 
-void on_scroll(GLFWwindow* w, double, double dy) { state_of(w).camera.zoom(std::pow(0.88, dy)); }
+void on_scroll(GLFWwindow* w, double, double dy) {
+  if (!ui_wants_mouse()) state_of(w).camera.zoom(std::pow(0.88, dy));
+}
 
 void on_resize(GLFWwindow* w, int, int) {
   if (state_of(w).target) state_of(w).target->request_resize();
@@ -206,6 +219,25 @@ int run_window(Scene scene, const WindowOptions& options) {
         options.vsync, context.clamp_samples(options.samples));
     s.target = &target;
     Viewer viewer(context, target.format());
+    // The panel: ImGui's GLFW backend chains to the callbacks set above.
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini in the user's folder
+    ImGui::StyleColorsDark();
+    ImGui_ImplGlfw_InitForVulkan(window, true);
+    struct ImGuiGuard {
+      std::unique_ptr<UiOverlay> overlay;
+      ~ImGuiGuard() {
+        overlay.reset();
+        ImGui_ImplGlfw_Shutdown();
+        ImGui::DestroyContext();
+      }
+    } imgui;
+    imgui.overlay = std::make_unique<UiOverlay>(context, target.format().color, 3);
+    ImDrawData* draw_data = nullptr;
+    viewer.set_overlay([&](VkCommandBuffer cmd, VkImageView output, VkExtent2D extent) {
+      if (s.show_panel) imgui.overlay->record(cmd, output, extent, draw_data);
+    });
+    double frame_ms = 0;
     SystemSchedule systems;
     systems.add("bounds", update_bounds_system);
 
@@ -225,7 +257,26 @@ int run_window(Scene scene, const WindowOptions& options) {
       }
       s.width = unsigned(w);
       s.height = unsigned(h);
+      ImGui_ImplVulkan_NewFrame();
+      ImGui_ImplGlfw_NewFrame();
+      ImGui::NewFrame();
+      if (s.show_panel) {
+        const PanelContext pc{s.scene, s.camera.state(), s.last_frame, context.device_name(), frame_ms,
+                              s.commands.undo_name()};
+        if (draw_view_panel(s.view, pc)) {
+          try {
+            save_user_view_settings(s.view);
+            log::info("saved the view settings to " + user_config_path());
+          } catch (const std::exception& e) {
+            log::warn(std::string("could not save the config: ") + e.what());
+          }
+        }
+      }
+      ImGui::Render();
+      draw_data = ImGui::GetDrawData();
+      const auto frame_start = std::chrono::steady_clock::now();
       s.last_frame = viewer.render(target, s.scene, s.camera.state(), s.view, s.render);
+      frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start).count();
       if (s.last_frame.drawn) ++frames;
       if (const std::string t = title(s); t != shown_title) {
         glfwSetWindowTitle(window, t.c_str());

@@ -15,6 +15,7 @@ add_library(airclay_render STATIC
   png.cpp
   scene_renderer.cpp
   swapchain_target.cpp
+  ui_overlay.cpp
   vk/buffer.cpp
   vk/check.cpp
   vk/context.cpp
@@ -22,4 +23,4 @@ add_library(airclay_render STATIC
   vk/sampler.cpp
   vk/image.cpp
   vk/pipeline.cpp)
-target_link_libraries(airclay_render PUBLIC airclay_scene airclay_input Vulkan::Vulkan PRIVATE airclay_shaders PkgConfig::STB)
+target_link_libraries(airclay_render PUBLIC airclay_scene airclay_input Vulkan::Vulkan PRIVATE airclay_shaders PkgConfig::STB PkgConfig::IMGUI)

@@ -49,6 +49,7 @@ FrameInfo Viewer::render(RenderTarget& target, const Scene& scene, const CameraS
     if (hands) renderer_.draw_cues(*frame, views, full, info.cues, true);
     renderer_.end(*frame);
   }
+  if (overlay_) overlay_(frame->cmd, frame->output, frame->extent);
   target.end_frame();
   return info;
 }

@@ -4,6 +4,7 @@
 // through Viewer.
 #pragma once
 
+#include <functional>
 #include <memory>
 
 #include "render/compositor.hpp"
@@ -34,6 +35,9 @@ class Viewer {
   FrameInfo render(RenderTarget& target, const Scene& scene, const CameraState& camera, const ViewSettings& view,
                    const RenderOptions& options, const HandFrame* hands = nullptr);
   SceneRenderer& scene_renderer() { return renderer_; }
+  // Called after the scene (and the stereo composite) with the frame's single-sample output, for a UI.
+  using Overlay = std::function<void(VkCommandBuffer cmd, VkImageView output, VkExtent2D extent)>;
+  void set_overlay(Overlay overlay) { overlay_ = std::move(overlay); }
   // Whether stereo frames may use one multiview pass on this device. Not on lavapipe (Mesa llvmpipe):
   // its multiview sends every primitive of a draw that needs clipping to view 0, so both eyes of a
   // clipped mesh land in the left image (docs/architecture.md). AIRCLAY_FORCE_MULTIVIEW=1 overrides,
@@ -51,6 +55,7 @@ class Viewer {
   SceneRenderer renderer_;
   Compositor compositor_;
   EyeImages eyes_;
+  Overlay overlay_;
 };
 
 // The camera a scene is shown with when it has none saved: framing all objects.

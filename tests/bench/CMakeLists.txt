@@ -10,3 +10,7 @@ target_link_libraries(bench_render PRIVATE airclay_render benchmark::benchmark)
 target_compile_definitions(bench_render PRIVATE AIRCLAY_CGAL_DATA="${CGAL_DATA_DIR}")
 target_include_directories(bench_core PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_include_directories(bench_render PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
+add_executable(bench_stereo bench_stereo.cpp)
+target_link_libraries(bench_stereo PRIVATE airclay_render benchmark::benchmark)
+target_include_directories(bench_stereo PRIVATE ${PROJECT_SOURCE_DIR}/tests)

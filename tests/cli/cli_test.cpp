@@ -113,3 +113,59 @@ TEST(Cli, RunWithoutDisplayFallsBackToHeadlessAndSaysWhere) {
 
 }  // namespace
 }  // namespace airclay
+
+namespace airclay {
+namespace {
+
+TEST(CliView, SceneSettingsThenCommandLineChooseTheView) {
+  const auto dir = test::output_dir("cli_view");
+  {
+    std::ofstream(dir / "scene.json") << "{\"objects\": [{\"mesh\": \"" << test::asset("cube.obj").string()
+                                      << "\"}], \"settings\": {\"view\": {\"stereo\": {\"mode\": \"interlaced\"}}}}";
+  }
+  const std::string base = "render " + (dir / "scene.json").string() + " -o " + (dir / "out.png").string() +
+                           " --size 320x240 --json";
+  Result r = run(base);
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["view"]["stereo"]["mode"], "interlaced") << "from the scene";
+  EXPECT_TRUE(j.contains("stereo"));
+  r = run(base + " --stereo anaglyph-dubois --layout single --two-pass --eye-separation 12 --no-parallax-budget");
+  ASSERT_EQ(r.status, 0) << r.err;
+  j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["view"]["stereo"]["mode"], "anaglyph-dubois") << "the command line wins";
+  EXPECT_EQ(j["stereo"]["multiview"], false);
+  EXPECT_DOUBLE_EQ(j["stereo"]["eye_separation_mm"].get<double>(), 12.0);
+}
+
+TEST(CliView, BadViewOptionsAreUsageOrInputErrors) {
+  const auto dir = test::output_dir("cli_view_bad");
+  const std::string mesh = test::asset("cube.obj").string(), out = (dir / "x.png").string();
+  Result r = run("render " + mesh + " -o " + out + " --stereo sideways");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("anaglyph-red-blue"), std::string::npos) << "lists the modes: " << r.err;
+  EXPECT_EQ(run("render " + mesh + " -o " + out + " --layout quad").status, 2);
+  { std::ofstream(dir / "bad.json") << "{\"objects\": [], \"settings\": {\"view\": {\"stereo\": {\"convergence_mm\": -5}}}}"; }
+  r = run("render " + (dir / "bad.json").string() + " -o " + out);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("convergence_mm"), std::string::npos) << r.err;
+  r = run("render " + mesh + " -o " + out + " --hands " + (dir / "none.jsonl").string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("no such file"), std::string::npos) << r.err;
+}
+
+TEST(CliView, RecordedHandTouchesTheCubeAtTheEndOfTheReach) {
+  const auto dir = test::output_dir("cli_hands");
+  const std::string base = "render " + test::asset("default_scene.json").string() + " -o " + (dir / "c.png").string() +
+                           " --size 480x360 --layout ortho-cues --hands " + test::asset("hands/reach_cube.jsonl").string() +
+                           " --json --at ";
+  Result r = run(base + "0");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(nlohmann::json::parse(r.out)["hands"]["touched"].empty());
+  r = run(base + "3");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(r.out)["hands"]["touched"], nlohmann::json::array({"cube"}));
+}
+
+}  // namespace
+}  // namespace airclay

@@ -186,10 +186,13 @@ void Context::create_device() {
   features.largePoints = available.largePoints;
 
   VkPhysicalDeviceVulkan11Features have11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES};
+  VkPhysicalDeviceVulkan12Features have12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+  have11.pNext = &have12;
   VkPhysicalDeviceFeatures2 have{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2};
   have.pNext = &have11;
   vkGetPhysicalDeviceFeatures2(physical_, &have);
   multiview_ = have11.multiview == VK_TRUE;
+  imageless_framebuffer_ = have12.imagelessFramebuffer == VK_TRUE;
   VkPhysicalDeviceVulkan12Properties props12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_PROPERTIES};
   VkPhysicalDeviceProperties2 props{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2};
   props.pNext = &props12;
@@ -201,6 +204,9 @@ void Context::create_device() {
   v13.synchronization2 = VK_TRUE;
   VkPhysicalDeviceVulkan11Features v11{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_1_FEATURES};
   v11.multiview = have11.multiview;
+  VkPhysicalDeviceVulkan12Features v12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+  v12.imagelessFramebuffer = have12.imagelessFramebuffer;
+  v11.pNext = &v12;
   v13.pNext = &v11;
 
   const float priority = 1.0f;

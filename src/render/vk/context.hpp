@@ -41,6 +41,7 @@ class Context {
   const VkPhysicalDeviceProperties& properties() const { return properties_; }
   bool supports_multiview() const { return multiview_; }  // VK_KHR_multiview (core since 1.1)
   VkDriverId driver_id() const { return driver_id_; }
+  bool supports_imageless_framebuffer() const { return imageless_framebuffer_; }
   bool validation_enabled() const { return messenger_ != VK_NULL_HANDLE; }
   // Validation warnings and errors seen so far (each also printed to stderr).
   unsigned validation_messages() const { return validation_messages_.load(); }
@@ -68,6 +69,7 @@ class Context {
   VkCommandPool pool_ = VK_NULL_HANDLE;
   std::string device_name_;
   bool multiview_ = false;
+  bool imageless_framebuffer_ = false;
   VkDriverId driver_id_ = VkDriverId(0);
   std::atomic<unsigned> validation_messages_{0};
 };

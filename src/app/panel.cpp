@@ -1,0 +1,77 @@
+#include "app/panel.hpp"
+
+#include <imgui.h>
+
+#include "app/view_controls.hpp"
+
+namespace airclay::app {
+
+bool draw_view_panel(ViewSettings& view, const PanelContext& c) {
+  bool save = false;
+  // Bottom left, where neither the orthographic row nor the middle of the perspective view is.
+  ImGui::SetNextWindowPos(ImVec2(10, ImGui::GetIO().DisplaySize.y - 10), ImGuiCond_FirstUseEver, ImVec2(0, 1));
+  ImGui::SetNextWindowSize(ImVec2(390, 0), ImGuiCond_FirstUseEver);
+  ImGui::Begin("View (Tab hides)");
+  ImGui::Text("%s  %.1f ms", c.device.c_str(), c.frame_ms);
+
+  int layout = view.layout == Layout::Single ? 0 : 1;
+  ImGui::RadioButton("single view", &layout, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("ortho views + cues", &layout, 1);
+  view.layout = layout == 0 ? Layout::Single : Layout::OrthoCues;
+
+  const auto& names = output_mode_names();
+  int mode = int(view.stereo.mode);
+  if (ImGui::BeginCombo("output", names[size_t(mode)].c_str())) {
+    for (int i = 0; i < int(names.size()); ++i)
+      if (ImGui::Selectable(names[size_t(i)].c_str(), i == mode)) mode = i;
+    ImGui::EndCombo();
+  }
+  view.stereo.mode = OutputMode(mode);
+  if (view.layout == Layout::OrthoCues && is_stereo(view.stereo.mode))
+    ImGui::TextDisabled("the cue layout is drawn in mono");
+
+  if (ImGui::CollapsingHeader("stereo", ImGuiTreeNodeFlags_DefaultOpen)) {
+    bool off_axis = view.stereo.method == StereoMethod::OffAxis;
+    ImGui::Checkbox("off-axis (toe-in when off)", &off_axis);
+    view.stereo.method = off_axis ? StereoMethod::OffAxis : StereoMethod::ToeIn;
+    ImGui::Checkbox("multiview (one pass)", &view.stereo.multiview);
+    ImGui::SameLine();
+    ImGui::Checkbox("swap eyes", &view.stereo.swap_eyes);
+    float convergence = float(view.stereo.convergence_mm);
+    if (ImGui::SliderFloat("convergence mm", &convergence, 0.f, 3000.f, convergence == 0 ? "automatic" : "%.0f"))
+      view.stereo.convergence_mm = convergence;
+    if (ImGui::Button("converge on selection")) focus_convergence(view, c.scene, c.camera);
+    float separation = float(view.stereo.eye_separation_mm);
+    if (ImGui::SliderFloat("eye separation mm", &separation, 0.f, 200.f, separation == 0 ? "convergence / 30" : "%.1f"))
+      view.stereo.eye_separation_mm = separation;
+    ImGui::Checkbox("parallax budget", &view.stereo.parallax_budget);
+    if (c.last_frame.stereo) {
+      const StereoFrame& f = c.last_frame.stereo_frame;
+      ImGui::Text("in use: convergence %.0f mm, separation %.1f mm", f.params.convergence, f.params.eye_separation);
+      if (f.params.eye_separation < f.wanted_separation - 1e-9)
+        ImGui::Text("budget cut the separation from %.1f mm", f.wanted_separation);
+      ImGui::Text("parallax on screen: %.1f .. %.1f mm", f.parallax.crossed_mm, f.parallax.uncrossed_mm);
+      ImGui::Text("(limits: -%.1f crossed, +%.1f uncrossed)",
+                  view.stereo.max_crossed_mm > 0 ? view.stereo.max_crossed_mm : view.stereo.setup.max_crossed_mm(),
+                  view.stereo.setup.interocular_mm);
+      ImGui::Text("%s", c.last_frame.multiview ? "eyes in one multiview pass" : "eyes in two passes");
+    }
+  }
+  if (ImGui::CollapsingHeader("display")) {
+    float w = float(view.stereo.setup.screen_width_mm), d = float(view.stereo.setup.viewer_distance_mm),
+          io = float(view.stereo.setup.interocular_mm);
+    if (ImGui::InputFloat("screen width mm", &w) && w > 10) view.stereo.setup.screen_width_mm = w;
+    if (ImGui::InputFloat("viewer distance mm", &d) && d > 10) view.stereo.setup.viewer_distance_mm = d;
+    if (ImGui::InputFloat("interocular mm", &io) && io > 10) view.stereo.setup.interocular_mm = io;
+  }
+  if (ImGui::Button("save as my default")) save = true;
+  if (!c.undo_name.empty()) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("undo: %s", c.undo_name.c_str());
+  }
+  ImGui::End();
+  return save;
+}
+
+}  // namespace airclay::app

@@ -1,0 +1,25 @@
+// The view panel (Dear ImGui): output mode, layout, stereo parameters, the parallax range in use.
+#pragma once
+
+#include <string>
+
+#include "render/frame.hpp"
+#include "render/view_settings.hpp"
+#include "scene/scene.hpp"
+
+namespace airclay::app {
+
+struct PanelContext {
+  const Scene& scene;
+  CameraState camera;
+  const FrameInfo& last_frame;
+  const std::string& device;
+  double frame_ms;
+  std::string undo_name;
+};
+
+// Builds the panel for this frame (between ImGui::NewFrame and ImGui::Render), changing view in place.
+// Returns true when the user asked to save the view settings as the default.
+bool draw_view_panel(ViewSettings& view, const PanelContext& context);
+
+}  // namespace airclay::app
