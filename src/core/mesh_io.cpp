@@ -65,9 +65,15 @@ bool write_text_polygons(const Mesh& mesh, const std::filesystem::path& path, Me
 }  // namespace
 
 Mesh read_mesh(const std::filesystem::path& path) {
+  Mesh mesh;
+  read_mesh(path, mesh);
+  return mesh;
+}
+
+void read_mesh(const std::filesystem::path& path, Mesh& mesh) {
   silence_openmesh();
   const DeclaredContent declared = scan_mesh_file(path);
-  Mesh mesh;
+  mesh.clear();
   OpenMesh::IO::Options options;
   bool ok = false;
   if (declared.normalised_text) {
@@ -107,7 +113,6 @@ Mesh read_mesh(const std::filesystem::path& path) {
       throw InputError(path.string() + ": vertex " + std::to_string(v.idx()) + " has a non-finite coordinate");
   }
   mesh.update_normals();
-  return mesh;
 }
 
 void write_mesh(const Mesh& mesh, const std::filesystem::path& path) {

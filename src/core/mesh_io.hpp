@@ -12,6 +12,9 @@ namespace airclay {
 // wrong: missing, empty, truncated or garbage file, non-finite coordinates, face indices past the
 // vertex count, faces OpenMesh rejects (complex / non-manifold edges), with how many were dropped.
 Mesh read_mesh(const std::filesystem::path& path);
+// The same, into an existing mesh (cleared first): OpenMesh meshes have no move assignment, so this
+// saves a copy of a large mesh where it is stored in place (a scene's mesh asset).
+void read_mesh(const std::filesystem::path& path, Mesh& out);
 
 // Writes a mesh in the format of the path's extension, through a temporary file that is renamed onto
 // path, so a failed write never leaves a partial file. Face normals are updated. Throws InputError.

@@ -46,7 +46,7 @@ Scene load_scene(const fs::path& path) {
   Scene scene;
   if (!is_scene_path(path)) {
     auto asset = std::make_shared<MeshAsset>();
-    asset->mesh = read_mesh(path);
+    read_mesh(path, asset->mesh);
     asset->source = fs::absolute(path);
     assign_object(scene.registry, scene.registry.create(),
                   ObjectSpec{path.stem().string(), asset, Transform{}, {0.8f, 0.8f, 0.8f}, false});
@@ -73,7 +73,7 @@ Scene load_scene(const fs::path& path) {
     auto& asset = loaded[mesh_path];
     if (!asset) {
       asset = std::make_shared<MeshAsset>();
-      asset->mesh = read_mesh(mesh_path);
+      read_mesh(mesh_path, asset->mesh);
       asset->source = mesh_path;
     }
     ObjectSpec spec;
