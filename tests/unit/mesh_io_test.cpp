@@ -66,8 +66,9 @@ TEST_P(CgalMeshes, ReadMatchesHeaderAndModel) {
 TEST_P(CgalMeshes, OffRoundTripKeepsFacesAndPoints) {
   const MeshCase& c = GetParam();
   const Mesh mesh = read_mesh(test::cgal(c.file));
+  // One folder per file (not per stem: sphere.ply and sphere.stl run in parallel).
   const std::string stem = std::filesystem::path(c.file).stem().string();
-  const auto out = test::output_dir("roundtrip_" + stem) / (stem + ".off");
+  const auto out = test::output_dir("roundtrip_" + c.file) / (stem + ".off");
   write_mesh(mesh, out);
   const Mesh again = read_mesh(out);
   ASSERT_EQ(again.n_vertices(), mesh.n_vertices());
