@@ -52,6 +52,9 @@ airclay_test(unit_scene
 airclay_test(unit_render
   SOURCES unit/camera_test.cpp unit/mesh_geometry_test.cpp unit/stereo_camera_test.cpp unit/hands_test.cpp
   LIBS airclay_render)
+airclay_test(unit_app
+  SOURCES unit/view_controls_test.cpp
+  LIBS airclay_app)
 airclay_test(render_tests
   SOURCES render/render_test.cpp render/stereo_render_test.cpp render/cues_render_test.cpp render/image_compare.cpp
   LIBS airclay_render)
