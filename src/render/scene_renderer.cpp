@@ -184,6 +184,21 @@ void SceneRenderer::upload_grid(const Bounds& bounds) {
   grid_bounds_ = bounds;
 }
 
+const SceneRenderer::Pipelines& SceneRenderer::bind_area(const FrameAttachments& frame, const ViewSet& views,
+                                                         VkRect2D area) {
+  const Pipelines& pipes = pipelines_for(frame.view_mask);
+  const VkViewport viewport{float(area.offset.x), float(area.offset.y), float(area.extent.width),
+                            float(area.extent.height), 0, 1};
+  vkCmdSetViewport(frame.cmd, 0, 1, &viewport);
+  vkCmdSetScissor(frame.cmd, 0, 1, &area);
+  const uint32_t views_offset = push_views(views);
+  const VkDescriptorSet set = view_sets_.set();
+  // All pipelines share one layout shape (set 0: views, push constants up to 128 bytes).
+  vkCmdBindDescriptorSets(frame.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipes.faces.layout(), 0, 1, &set, 1,
+                          &views_offset);
+  return pipes;
+}
+
 void SceneRenderer::begin(const FrameAttachments& frame, const RenderOptions& options) {
   VkRenderingAttachmentInfo color{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
   color.imageView = frame.color;
@@ -227,14 +242,7 @@ void SceneRenderer::draw_cues(const FrameAttachments& frame, const ViewSet& view
     buffer = vk::Buffer(context_, {std::max<VkDeviceSize>(floats * sizeof(float) * 2, 1 << 16), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT});
   }
   VkCommandBuffer cmd = frame.cmd;
-  const Pipelines& pipes = pipelines_for(frame.view_mask);
-  const VkViewport viewport{float(area.offset.x), float(area.offset.y), float(area.extent.width),
-                            float(area.extent.height), 0, 1};
-  vkCmdSetViewport(cmd, 0, 1, &viewport);
-  vkCmdSetScissor(cmd, 0, 1, &area);
-  const uint32_t views_offset = push_views(views);
-  const VkDescriptorSet set = view_sets_.set();
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipes.faces.layout(), 0, 1, &set, 1, &views_offset);
+  const Pipelines& pipes = bind_area(frame, views, area);
   VkBuffer handle = buffer.handle();
   size_t offset = 0;
   for (const CueBatch& b : cues.batches) {
@@ -264,15 +272,7 @@ void SceneRenderer::record(const FrameAttachments& frame, const Scene& scene, co
 void SceneRenderer::draw(const FrameAttachments& frame, const ViewSet& views, VkRect2D area, const Scene& scene,
                          const RenderOptions& options) {
   VkCommandBuffer cmd = frame.cmd;
-  const Pipelines& pipes = pipelines_for(frame.view_mask);
-  const VkViewport viewport{float(area.offset.x), float(area.offset.y), float(area.extent.width),
-                            float(area.extent.height), 0, 1};
-  vkCmdSetViewport(cmd, 0, 1, &viewport);
-  vkCmdSetScissor(cmd, 0, 1, &area);
-  const uint32_t views_offset = push_views(views);
-  const VkDescriptorSet set = view_sets_.set();
-  // All pipelines share one layout shape (set 0: views, push constants up to 128 bytes).
-  vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipes.faces.layout(), 0, 1, &set, 1, &views_offset);
+  const Pipelines& pipes = bind_area(frame, views, area);
   const VkDeviceSize zero = 0;
   const CameraView& camera = views.view[0];
 

@@ -78,6 +78,8 @@ class SceneRenderer {
     vk::GraphicsPipeline faces, lines, points, flat;  // flat: unlit transparent triangles (cue disks)
   };
   const Pipelines& pipelines_for(uint32_t view_mask) const { return view_mask ? multiview_ : single_; }
+  // Sets viewport and scissor to the area and binds the views; returns the pipelines for the frame.
+  const Pipelines& bind_area(const FrameAttachments& frame, const ViewSet& views, VkRect2D area);
   // Writes the views into the next slot of the uniform ring; returns its dynamic offset.
   uint32_t push_views(const ViewSet& views);
 

@@ -7,6 +7,7 @@
 #include "input/working_volume.hpp"
 #include "render/frame.hpp"
 #include "render/image_compare.hpp"
+#include "render/render_fixture.hpp"
 #include "scene/scene_file.hpp"
 #include "unit/test_paths.hpp"
 
@@ -15,21 +16,7 @@ namespace {
 
 constexpr uint32_t kWidth = 960, kHeight = 720;
 
-class CueLayout : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() { renderer_ = new HeadlessRenderer({{kWidth, kHeight}, 4, ""}); }
-  static void TearDownTestSuite() {
-    delete renderer_;
-    renderer_ = nullptr;
-  }
-  void SetUp() override { messages_before_ = renderer_->context().validation_messages(); }
-  void TearDown() override {
-    EXPECT_EQ(renderer_->context().validation_messages(), messages_before_) << "validation layer messages";
-  }
-  static HeadlessRenderer* renderer_;
-  unsigned messages_before_ = 0;
-};
-HeadlessRenderer* CueLayout::renderer_ = nullptr;
+class CueLayout : public test::RenderFixture<kWidth, kHeight> {};
 
 ViewSettings cue_layout() {
   ViewSettings v;

@@ -7,6 +7,7 @@
 #include "core/mesh_io.hpp"
 #include "render/frame.hpp"
 #include "render/image_compare.hpp"
+#include "render/render_fixture.hpp"
 #include "scene/scene_file.hpp"
 #include "unit/test_paths.hpp"
 
@@ -15,28 +16,13 @@ namespace {
 
 constexpr uint32_t kWidth = 640, kHeight = 480;
 
-class Render : public ::testing::Test {
+class Render : public test::RenderFixture<kWidth, kHeight> {
  protected:
-  static void SetUpTestSuite() { renderer_ = new HeadlessRenderer({{kWidth, kHeight}, 4, ""}); }
-  static void TearDownTestSuite() {
-    delete renderer_;
-    renderer_ = nullptr;
-  }
-  void SetUp() override {
-    ASSERT_TRUE(renderer_->context().validation_enabled()) << "tests run with AIRCLAY_VALIDATION=1";
-    messages_before_ = renderer_->context().validation_messages();
-  }
-  void TearDown() override {
-    EXPECT_EQ(renderer_->context().validation_messages(), messages_before_) << "validation layer messages";
-  }
   RgbaImage render(const Scene& scene, const CameraState& camera, const RenderOptions& options = {}) {
     return renderer_->render(scene, camera, options);
   }
   static CameraState framed(const Scene& scene) { return default_camera(scene, double(kWidth) / kHeight); }
-  static HeadlessRenderer* renderer_;
-  unsigned messages_before_ = 0;
 };
-HeadlessRenderer* Render::renderer_ = nullptr;
 
 // sRGB encoding of a linear colour channel, as the SRGB target stores it.
 int to_srgb8(float linear) {

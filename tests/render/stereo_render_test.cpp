@@ -8,6 +8,7 @@
 #include "render/frame.hpp"
 #include "render/grid.hpp"
 #include "render/image_compare.hpp"
+#include "render/render_fixture.hpp"
 #include "scene/scene_file.hpp"
 #include "unit/test_paths.hpp"
 
@@ -16,22 +17,13 @@ namespace {
 
 constexpr uint32_t kWidth = 640, kHeight = 360;
 
-class Stereo : public ::testing::Test {
+class Stereo : public test::RenderFixture<kWidth, kHeight> {
  protected:
-  static void SetUpTestSuite() { renderer_ = new HeadlessRenderer({{kWidth, kHeight}, 4, ""}); }
-  static void TearDownTestSuite() {
-    delete renderer_;
-    renderer_ = nullptr;
-  }
-  void SetUp() override { messages_before_ = renderer_->context().validation_messages(); }
   void TearDown() override {
-    EXPECT_EQ(renderer_->context().validation_messages(), messages_before_) << "validation layer messages";
+    RenderFixture::TearDown();
     unsetenv("AIRCLAY_FORCE_MULTIVIEW");
   }
-  static HeadlessRenderer* renderer_;
-  unsigned messages_before_ = 0;
 };
-HeadlessRenderer* Stereo::renderer_ = nullptr;
 
 RenderOptions black() {
   RenderOptions o;
