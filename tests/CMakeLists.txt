@@ -52,6 +52,9 @@ airclay_test(unit_scene
 airclay_test(unit_render
   SOURCES unit/camera_test.cpp unit/mesh_geometry_test.cpp unit/stereo_camera_test.cpp unit/hands_test.cpp
   LIBS airclay_render)
+airclay_test(unit_input
+  SOURCES unit/gestures_test.cpp
+  LIBS airclay_input nlohmann_json::nlohmann_json)
 airclay_test(unit_app
   SOURCES unit/view_controls_test.cpp
   LIBS airclay_app)

@@ -1,5 +1,8 @@
 add_library(airclay_input STATIC
+  gesture_thresholds.cpp
+  gestures.cpp
   hand_frame.cpp
+  hand_pose.cpp
   hand_recording.cpp
   working_volume.cpp)
 target_link_libraries(airclay_input PUBLIC airclay_core PRIVATE nlohmann_json::nlohmann_json)

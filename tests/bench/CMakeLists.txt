@@ -14,3 +14,6 @@ target_include_directories(bench_render PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 add_executable(bench_stereo bench_stereo.cpp)
 target_link_libraries(bench_stereo PRIVATE airclay_render benchmark::benchmark)
 target_include_directories(bench_stereo PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+
+add_executable(bench_input bench_input.cpp)
+target_link_libraries(bench_input PRIVATE airclay_input benchmark::benchmark)
