@@ -27,6 +27,7 @@ add_subdirectory(shaders)
 add_subdirectory(src/core)
 add_subdirectory(src/input)
 add_subdirectory(src/scene)
+add_subdirectory(src/interaction)
 add_subdirectory(src/render)
 add_subdirectory(src/app)
 

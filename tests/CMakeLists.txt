@@ -55,6 +55,9 @@ airclay_test(unit_render
 airclay_test(unit_input
   SOURCES unit/gestures_test.cpp
   LIBS airclay_input nlohmann_json::nlohmann_json)
+airclay_test(unit_interaction
+  SOURCES unit/grab_test.cpp
+  LIBS airclay_interaction)
 airclay_test(unit_app
   SOURCES unit/view_controls_test.cpp
   LIBS airclay_app)

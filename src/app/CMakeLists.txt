@@ -1,13 +1,14 @@
 add_library(airclay_app STATIC
   cli_info.cpp
   cli_render.cpp
+  cli_replay.cpp
   cli_run.cpp
   common.cpp
   panel.cpp
   view_controls.cpp
   view_options.cpp
   window_app.cpp)
-target_link_libraries(airclay_app PUBLIC airclay_render airclay_input glfw CLI11::CLI11 PkgConfig::IMGUI)
+target_link_libraries(airclay_app PUBLIC airclay_render airclay_interaction airclay_input glfw CLI11::CLI11 PkgConfig::IMGUI)
 target_compile_definitions(airclay_app PRIVATE AIRCLAY_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
                                                AIRCLAY_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
 

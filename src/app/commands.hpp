@@ -34,6 +34,14 @@ struct RenderCliOptions {
 };
 int run_render(const RenderCliOptions& options);
 
+struct ReplayOptions {
+  std::string session;  // hand recording (.jsonl)
+  std::string scene;    // scene .json or mesh file
+  std::string output;   // scene .json to write (meshes beside it)
+  bool json = false;
+};
+int run_replay(const ReplayOptions& options);
+
 struct RunOptions {
   std::string scene;  // empty: the default scene in assets/
   bool headless = false;

@@ -58,6 +58,13 @@ int dispatch(int argc, char** argv) {
   add_device_options(*run_cmd, run.device, run.samples);
   app::add_view_options(*run_cmd, run.view);
 
+  app::ReplayOptions replay;
+  auto* replay_cmd = cli.add_subcommand("replay", "replay a recorded hand session against a scene, write the result");
+  replay_cmd->add_option("session", replay.session, "hand recording (.jsonl)")->required();
+  replay_cmd->add_option("--scene", replay.scene, "scene .json or mesh file")->required();
+  replay_cmd->add_option("-o,--output", replay.output, "scene .json to write")->required();
+  replay_cmd->add_flag("--json", replay.json, "one JSON object on stdout");
+
   auto* devices_cmd = cli.add_subcommand("devices", "list the Vulkan devices, best first");
 
   try {
@@ -72,6 +79,7 @@ int dispatch(int argc, char** argv) {
   }
   if (*info_cmd) return app::run_info(info);
   if (*render_cmd) return app::run_render(render);
+  if (*replay_cmd) return app::run_replay(replay);
   if (*devices_cmd) {
     for (const auto& name : vk::list_devices()) std::cout << name << '\n';
     return 0;

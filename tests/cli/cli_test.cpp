@@ -169,3 +169,46 @@ TEST(CliView, RecordedHandTouchesTheCubeAtTheEndOfTheReach) {
 
 }  // namespace
 }  // namespace airclay
+
+namespace airclay {
+namespace {
+
+TEST(CliReplay, WritesTheResultingSceneAndReportsTheEvents) {
+  const auto dir = test::output_dir("cli_replay");
+  const Result r = run("replay " + test::asset("sessions/grab_move_release.jsonl").string() + " --scene " +
+                       test::asset("default_scene.json").string() + " -o " + (dir / "after.json").string() + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["events"].size(), 2u);
+  EXPECT_EQ(j["events"][0]["kind"], "capture");
+  EXPECT_EQ(j["events"][0]["object"], "cube");
+  std::ifstream in(dir / "after.json");
+  const auto scene = nlohmann::json::parse(in);
+  EXPECT_EQ(scene["objects"][0]["name"], "cube");
+  EXPECT_NEAR(scene["objects"][0]["translation"][0].get<double>(), -70.0, 1e-6);
+  EXPECT_NEAR(scene["objects"][0]["translation"][1].get<double>(), 20.0, 1e-6);
+}
+
+TEST(CliReplay, BadSessionsAreOneLineErrorsAndWriteNothing) {
+  const auto dir = test::output_dir("cli_replay_bad");
+  { std::ofstream(dir / "nan.jsonl") << "{\"t\": 0, \"hands\": [{\"palm\": {\"position\": [0, NaN, 0]}}]}\n"; }
+  { std::ofstream(dir / "back.jsonl") << "{\"t\": 1}\n{\"t\": 0.5}\n"; }
+  std::string truncated;
+  {
+    std::ifstream in(test::asset("sessions/grab_move_release.jsonl"));
+    truncated.assign(std::istreambuf_iterator<char>(in), {});
+    truncated.resize(truncated.size() / 2);
+  }
+  { std::ofstream(dir / "truncated.jsonl") << truncated; }
+  for (const char* name : {"nan.jsonl", "back.jsonl", "truncated.jsonl"}) {
+    const Result r = run("replay " + (dir / name).string() + " --scene " + test::asset("default_scene.json").string() +
+                         " -o " + (dir / "out.json").string());
+    EXPECT_EQ(r.status, 1) << name << ": " << r.err;
+    EXPECT_EQ(lines(r.err), 1u) << r.err;
+    EXPECT_NE(r.err.find(name), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "out.json")) << name;
+  }
+}
+
+}  // namespace
+}  // namespace airclay

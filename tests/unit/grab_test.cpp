@@ -1,0 +1,85 @@
+// The grab system on the recorded sessions in assets/sessions: capture by the space key with the
+// fingertip in the bounding box, a fist moves the object with the palm, release commits one undoable
+// move, a lost hand leaves the object where it was.
+#include <gtest/gtest.h>
+
+#include "input/hand_recording.hpp"
+#include "interaction/grab_system.hpp"
+#include "scene/scene_file.hpp"
+#include "unit/test_paths.hpp"
+
+namespace airclay {
+namespace {
+
+Entity named(const Scene& scene, const std::string& name) {
+  for (Entity e : scene.objects())
+    if (scene.registry.get<Name>(e)->value == name) return e;
+  return kNoEntity;
+}
+
+struct Replayed {
+  Scene scene;
+  CommandStack commands;
+  GrabSystem grabs;
+};
+
+void replay(Replayed& r, const std::string& session) {
+  r.scene = load_scene(test::asset("default_scene.json"));
+  const HandRecording rec = read_hand_recording(test::asset("sessions/" + session));
+  for (const HandFrame& f : rec.frames) r.grabs.update(f, r.scene, r.commands);
+  r.grabs.release_all(r.scene, r.commands, rec.frames.back().t);
+}
+
+TEST(Grab, CaptureMoveReleaseMovesTheCubeByThePalmsPath) {
+  Replayed r;
+  replay(r, "grab_move_release.jsonl");
+  const Entity cube = named(r.scene, "cube");
+  EXPECT_NEAR(glm::length(r.scene.registry.get<Transform>(cube)->translation - glm::dvec3(-120 + 50, 20, 10)), 0, 1e-6);
+  for (const char* other : {"prism", "vase", "torus"})
+    EXPECT_EQ(r.scene.registry.get<Transform>(named(r.scene, other))->translation,
+              load_scene(test::asset("default_scene.json")).registry.get<Transform>(named(r.scene, other))->translation);
+  ASSERT_EQ(r.grabs.events().size(), 2u);
+  EXPECT_EQ(r.grabs.events()[0].kind, GrabEvent::Kind::Capture);
+  EXPECT_EQ(r.grabs.events()[1].kind, GrabEvent::Kind::Release);
+  EXPECT_EQ(r.commands.size(), 1u) << "one undoable step for the whole move";
+  r.commands.undo(r.scene);
+  EXPECT_EQ(r.scene.registry.get<Transform>(cube)->translation, glm::dvec3(-120, 0, 10));
+  r.commands.redo(r.scene);
+  EXPECT_NEAR(r.scene.registry.get<Transform>(cube)->translation.x, -70, 1e-6);
+}
+
+TEST(Grab, AHandLostMidGrabLeavesTheObjectWhereItWas) {
+  Replayed r;
+  replay(r, "grab_hand_lost.jsonl");
+  const Entity cube = named(r.scene, "cube");
+  // The last frame with the hand is t = 77/60 s; the palm had moved 50 mm * (77/60 - 0.8) by then.
+  const double moved = (77.0 / 60.0 - 0.8);
+  EXPECT_NEAR(glm::length(r.scene.registry.get<Transform>(cube)->translation -
+                          glm::dvec3(-120 + 50 * moved, 20 * moved, 10)),
+              0, 1e-3);
+  ASSERT_EQ(r.grabs.events().size(), 2u);
+  EXPECT_EQ(r.grabs.events()[1].kind, GrabEvent::Kind::Lost);
+  EXPECT_EQ(r.commands.size(), 1u);
+  EXPECT_TRUE(r.grabs.held().empty());
+}
+
+TEST(Grab, SpaceOutsideEveryBoxCapturesNothing) {
+  Scene scene = load_scene(test::asset("default_scene.json"));
+  CommandStack commands;
+  GrabSystem grabs;
+  HandFrame f;
+  Hand h;
+  h.id = 1;
+  Finger index;
+  index.type = FingerType::Index;
+  index.tip = {0, 600, 0};  // high above everything
+  h.fingers.push_back(index);
+  f.hands.push_back(h);
+  f.keys = {"space"};
+  grabs.update(f, scene, commands);
+  EXPECT_TRUE(grabs.events().empty());
+  EXPECT_TRUE(grabs.held().empty());
+}
+
+}  // namespace
+}  // namespace airclay
