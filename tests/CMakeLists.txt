@@ -63,7 +63,7 @@ airclay_test(unit_app
   LIBS airclay_app)
 airclay_test(render_tests
   SOURCES render/render_test.cpp render/stereo_render_test.cpp render/cues_render_test.cpp render/image_compare.cpp
-  LIBS airclay_render)
+  LIBS airclay_render airclay_interaction)
 add_dependencies(render_tests airclay)
 airclay_test(cli_tests
   SOURCES cli/cli_test.cpp

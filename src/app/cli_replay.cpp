@@ -5,6 +5,8 @@
 #include "app/commands.hpp"
 #include "input/hand_recording.hpp"
 #include "interaction/grab_system.hpp"
+#include "render/frame.hpp"
+#include "render/png.hpp"
 #include "scene/scene_file.hpp"
 #include "scene/systems.hpp"
 
@@ -17,11 +19,26 @@ int run_replay(const ReplayOptions& options) {
   GrabSystem grabs;
   SystemSchedule systems;
   systems.add("bounds", update_bounds_system);
+  const Size size = parse_size(options.size);  // checked before the work
   double last_t = recording.frames.front().t;
+  const HandFrame* last_frame = nullptr;
   for (const HandFrame& frame : recording.frames) {
+    if (options.at >= 0 && frame.t > options.at) break;
     systems.run(scene, frame.t - last_t);
     grabs.update(frame, scene, commands);
     last_t = frame.t;
+    last_frame = &frame;
+  }
+  unsigned validation = 0;
+  if (!options.snapshot.empty()) {
+    // The moment the replay stopped: the scene as it is, the hand, and what each hand holds.
+    std::vector<CueLink> links;
+    for (const auto& h : grabs.held()) links.push_back({h.entity, h.palm});
+    const ViewSettings view = resolve_view_settings(scene, options.view);
+    HeadlessRenderer renderer({{size.width, size.height}, 4, ""});
+    const CameraState camera = default_camera(scene, double(size.width) / size.height);
+    write_png(renderer.render(scene, camera, RenderOptions{}, view, last_frame, links), options.snapshot);
+    validation = renderer.context().validation_messages();
   }
   grabs.release_all(scene, commands, last_t);  // the recording ended: let go where things are
   save_scene(scene, options.output);
@@ -35,7 +52,7 @@ int run_replay(const ReplayOptions& options) {
     }
     std::cout << j.dump() << '\n';
   }
-  return 0;
+  return validation_status(validation);
 }
 
 }  // namespace airclay::app

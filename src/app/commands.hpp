@@ -39,6 +39,10 @@ struct ReplayOptions {
   std::string scene;    // scene .json or mesh file
   std::string output;   // scene .json to write (meshes beside it)
   bool json = false;
+  std::string snapshot;  // PNG of the scene, hands and cues at `at` (optional)
+  double at = -1;        // seconds; -1: the end
+  std::string size = "1280x720";
+  ViewCliOptions view;
 };
 int run_replay(const ReplayOptions& options);
 

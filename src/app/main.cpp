@@ -64,6 +64,10 @@ int dispatch(int argc, char** argv) {
   replay_cmd->add_option("--scene", replay.scene, "scene .json or mesh file")->required();
   replay_cmd->add_option("-o,--output", replay.output, "scene .json to write")->required();
   replay_cmd->add_flag("--json", replay.json, "one JSON object on stdout");
+  replay_cmd->add_option("--snapshot", replay.snapshot, "also render the scene, hands and cues at --at to this PNG");
+  replay_cmd->add_option("--at", replay.at, "time of the snapshot in seconds (default: the end); replay stops there");
+  replay_cmd->add_option("--size", replay.size, "snapshot size WIDTHxHEIGHT");
+  app::add_view_options(*replay_cmd, replay.view);
 
   auto* devices_cmd = cli.add_subcommand("devices", "list the Vulkan devices, best first");
 

@@ -65,7 +65,8 @@ CaptureSphere capture_sphere(const Registry& registry, Entity e) {
   return s;
 }
 
-Cues build_cues(const Scene& scene, const HandFrame* hands, double yaw, const GridLines& grid, bool side_plane) {
+Cues build_cues(const Scene& scene, const HandFrame* hands, double yaw, const GridLines& grid, bool side_plane,
+                const std::vector<CueLink>& links) {
   Cues cues;
   std::vector<Plane> planes = {{1, grid.floor_y + kLift}, {2, grid.back_z + kLift}};
   if (side_plane) planes.push_back({0, grid.side_x + kLift});
@@ -81,6 +82,7 @@ Cues build_cues(const Scene& scene, const HandFrame* hands, double yaw, const Gr
   for (Entity e : scene.objects()) {
     CaptureSphere s = capture_sphere(scene.registry, e);
     for (const glm::dvec3& tip : cues.tips) s.touched |= glm::length(tip - s.center) <= s.radius;
+    for (const CueLink& link : links) s.touched |= link.entity == e;
     CueBatch batch;
     batch.kind = CueBatch::Kind::Triangles;
     batch.color = s.touched ? kTouchedDiskColor : disk_color(index);
@@ -110,6 +112,17 @@ Cues build_cues(const Scene& scene, const HandFrame* hands, double yaw, const Gr
       }
     cues.batches.push_back(std::move(lines));
     cues.batches.push_back(std::move(marks));
+  }
+
+  if (!links.empty()) {
+    CueBatch batch;
+    batch.color = kLinkColor;
+    for (const CueLink& link : links) {
+      if (!scene.registry.alive(link.entity)) continue;
+      push(batch.vertices, link.palm);
+      push(batch.vertices, capture_sphere(scene.registry, link.entity).center);
+    }
+    cues.batches.push_back(std::move(batch));
   }
 
   for (const Hand* h : tracked) {

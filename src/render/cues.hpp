@@ -24,7 +24,7 @@ struct CaptureSphere {
   Entity entity = kNoEntity;
   glm::dvec3 center{0.0};
   double radius = 0;
-  bool touched = false;  // a fingertip is inside
+  bool touched = false;  // a fingertip is inside, or a hand holds the object
 };
 
 struct Cues {
@@ -33,12 +33,22 @@ struct Cues {
   std::vector<glm::dvec3> tips;  // world space
 };
 
+// A hand holding an object: the link line runs from the palm (scene mm) to the object.
+struct CueLink {
+  Entity entity = kNoEntity;
+  glm::dvec3 palm{0.0};
+};
+
+inline constexpr glm::vec4 kLinkColor{0.3f, 0.95f, 1.0f, 1.0f};
+
 // The sphere an object is captured in: its local bounding box's centre and half diagonal, transformed.
 CaptureSphere capture_sphere(const Registry& registry, Entity e);
 
 // hands: device space (mm), mapped to the scene with the camera's yaw (input/working_volume.hpp).
 // side_plane: also project onto the side plane (the cue layout shows it; the single view does not).
-Cues build_cues(const Scene& scene, const HandFrame* hands, double camera_yaw, const GridLines& grid, bool side_plane);
+// links: objects held by hands; each gets a link line and its disk is shown highlighted.
+Cues build_cues(const Scene& scene, const HandFrame* hands, double camera_yaw, const GridLines& grid, bool side_plane,
+                const std::vector<CueLink>& links = {});
 
 inline constexpr glm::vec4 kTipColor{1.0f, 0.85f, 0.1f, 1.0f};
 inline constexpr glm::vec4 kTouchedDiskColor{1.0f, 0.95f, 0.35f, 0.6f};

@@ -25,12 +25,14 @@ bool Viewer::multiview_usable() const {
 }
 
 FrameInfo Viewer::render(RenderTarget& target, const Scene& scene, const CameraState& camera,
-                         const ViewSettings& view, const RenderOptions& options, const HandFrame* hands) {
+                         const ViewSettings& view, const RenderOptions& options, const HandFrame* hands,
+                         const std::vector<CueLink>& links) {
   FrameInfo info;
   renderer_.prepare(scene);
   const bool cue_layout = view.layout == Layout::OrthoCues;
-  if (hands || cue_layout)
-    info.cues = build_cues(scene, hands, camera_yaw(camera.eye, camera.target), build_grid(scene_bounds(scene)), cue_layout);
+  if (hands || cue_layout || !links.empty())
+    info.cues = build_cues(scene, hands, camera_yaw(camera.eye, camera.target), build_grid(scene_bounds(scene)),
+                           cue_layout, links);
   auto frame = target.begin_frame();
   if (!frame) return info;
   info.drawn = true;
@@ -38,7 +40,7 @@ FrameInfo Viewer::render(RenderTarget& target, const Scene& scene, const CameraS
     // The cue layout is the thesis's alternative to stereo: its views are mono.
     record_ortho_cues(*frame, scene, camera, options, info.cues, info);
   } else if (is_stereo(view.stereo.mode)) {
-    record_stereo(*frame, scene, camera, view, options, hands ? &info.cues : nullptr, info);
+    record_stereo(*frame, scene, camera, view, options, (hands || !links.empty()) ? &info.cues : nullptr, info);
   } else {
     const double aspect = double(frame->extent.width) / double(frame->extent.height);
     ViewSet views;
@@ -46,7 +48,7 @@ FrameInfo Viewer::render(RenderTarget& target, const Scene& scene, const CameraS
     const VkRect2D full{{0, 0}, frame->extent};
     renderer_.begin(*frame, options);
     renderer_.draw(*frame, views, full, scene, options);
-    if (hands) renderer_.draw_cues(*frame, views, full, info.cues, true);
+    if (hands || !links.empty()) renderer_.draw_cues(*frame, views, full, info.cues, true);
     renderer_.end(*frame);
   }
   if (overlay_) overlay_(frame->cmd, frame->output, frame->extent);
@@ -127,8 +129,9 @@ HeadlessRenderer::HeadlessRenderer(const HeadlessCreateInfo& info) {
 }
 
 RgbaImage HeadlessRenderer::render(const Scene& scene, const CameraState& camera, const RenderOptions& options,
-                                   const ViewSettings& view, const HandFrame* hands) {
-  last_ = viewer_->render(*target_, scene, camera, view, options, hands);
+                                   const ViewSettings& view, const HandFrame* hands,
+                                   const std::vector<CueLink>& links) {
+  last_ = viewer_->render(*target_, scene, camera, view, options, hands, links);
   return target_->pixels();
 }
 

@@ -191,3 +191,54 @@ TEST_F(CueLayout, GoldenDefaultSceneWithHands) {
 
 }  // namespace
 }  // namespace airclay
+
+#include "interaction/grab_system.hpp"
+
+namespace airclay {
+namespace {
+
+// A replayed grab, frozen mid-move: the held cube's disk is highlighted and the link line runs from
+// the palm to the cube.
+TEST_F(CueLayout, ReplayedGrabShowsTheLinkLineAndTheHighlightedDisk) {
+  Scene scene = load_scene(test::asset("default_scene.json"));
+  const HandRecording rec = read_hand_recording(test::asset("sessions/grab_move_release.jsonl"));
+  CommandStack commands;
+  GrabSystem grabs;
+  const HandFrame* last = nullptr;
+  for (const HandFrame& f : rec.frames) {
+    if (f.t > 1.3) break;
+    grabs.update(f, scene, commands);
+    last = &f;
+  }
+  ASSERT_EQ(grabs.held().size(), 1u);
+  const GrabSystem::Held held = grabs.held()[0];
+  const CameraState camera = default_camera(scene, double(kWidth) / kHeight);
+  const RgbaImage img = renderer_->render(scene, camera, RenderOptions{}, cue_layout(), last, {{held.entity, held.palm}});
+  write_png(img, test::output_dir("cue_grab") / "grab.png");
+  const FrameInfo& f = renderer_->last_frame();
+  const auto sphere = std::find_if(f.cues.spheres.begin(), f.cues.spheres.end(),
+                                   [&](const CaptureSphere& s) { return s.entity == held.entity; });
+  ASSERT_NE(sphere, f.cues.spheres.end());
+  EXPECT_TRUE(sphere->touched) << "a held object's disk is highlighted";
+  // In the top view the link runs from the cube's centre towards the palm, in front of the cube.
+  const Pane& top = f.panes[2];
+  int cyan = 0, samples = 0;
+  for (double u = 0.75; u <= 0.96; u += 0.03, ++samples) {
+    const glm::dvec2 p = to_pixels(top, sphere->center + u * (held.palm - sphere->center));
+    bool hit = false;
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const uint8_t* c = img.at(uint32_t(p.x + dx), uint32_t(p.y + dy));
+        hit |= c[0] < 150 && c[1] > 170 && c[2] > 170;
+      }
+    cyan += hit;
+  }
+  EXPECT_GE(cyan, samples - 1) << "the link line is drawn";
+  // The highlighted floor disk shows beside the cube, on the side away from the link.
+  const glm::dvec2 beside = to_pixels(top, {sphere->center.x, 0, sphere->center.z - 0.9 * sphere->radius * kTouchedDiskScale});
+  const uint8_t* c = img.at(uint32_t(beside.x), uint32_t(beside.y));
+  EXPECT_GT(int(c[1]), int(c[2]) + 30) << "yellow-white, the touched colour";
+}
+
+}  // namespace
+}  // namespace airclay
