@@ -8,6 +8,7 @@ constexpr int kSmoothing = 5;            // samples averaged for the smoothed ti
 constexpr double kVelocityWindow = 0.03;  // s, over which speeds are measured
 constexpr double kTapReturn = 2.0;        // mm back from the deepest point that ends a tap
 constexpr double kTapRefractory = 0.15;   // s after a tap before the next can start
+constexpr double kStill = 20.0;           // mm/s: a tip slower than this is resting, not drawing
 }  // namespace
 
 const char* to_string(GestureType type) {
@@ -41,6 +42,14 @@ std::vector<Gesture> GestureRecognizer::update(const HandFrame& frame) {
         velocity = (s.p - it->p) / (frame.t - it->t);
         break;
       }
+    // A resting tip ends the path a circle is looked for in: a pause before or after drawing must not
+    // bias the circle's centre.
+    track.path.push_back(s);
+    while (!track.path.empty() && track.path.front().t < frame.t - t_.circle_window_s) track.path.pop_front();
+    if (glm::length(velocity) < kStill) {
+      track.path.clear();
+      track.path.push_back(s);
+    }
     tap(track, track.key_tap, {0, -1, 0}, GestureType::KeyTap, s, h.id, out);
     tap(track, track.screen_tap, {0, 0, -1}, GestureType::ScreenTap, s, h.id, out);
     swipe(track, s, glm::length(velocity), h.id, out);
@@ -148,7 +157,7 @@ void GestureRecognizer::swipe(Track& track, const Sample& s, double speed, int h
 
 void GestureRecognizer::circle(Track& track, const Sample& s, const glm::dvec3& finger_direction, int hand,
                                std::vector<Gesture>& out) const {
-  const auto& h = track.smoothed;
+  const auto& h = track.path;
   if (h.size() < 16) return;
   glm::dvec3 c(0.0);
   for (const Sample& x : h) c += x.p;
@@ -186,7 +195,7 @@ void GestureRecognizer::circle(Track& track, const Sample& s, const glm::dvec3& 
   g.turns = turns;
   g.clockwise = glm::dot(n, finger_direction) > 0;
   out.push_back(g);
-  track.smoothed.clear();  // count the next turn afresh
+  track.path.clear();  // count the next turn afresh
 }
 
 }  // namespace airclay

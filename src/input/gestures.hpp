@@ -48,7 +48,8 @@ class GestureRecognizer {
   };
   struct Track {
     std::deque<Sample> raw;       // the last few raw tip positions, for smoothing
-    std::deque<Sample> smoothed;  // the circle window
+    std::deque<Sample> smoothed;  // the last circle window of smoothed samples (speeds, taps, swipes)
+    std::deque<Sample> path;      // the moving part of it: a circle is looked for here
     Tap key_tap, screen_tap;
     bool stroking = false;
     std::vector<glm::dvec3> stroke;

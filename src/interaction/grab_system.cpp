@@ -1,6 +1,7 @@
 #include "interaction/grab_system.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "input/working_volume.hpp"
 
@@ -16,7 +17,81 @@ bool inside(const Bounds& b, const glm::dvec3& p) {
          p.z <= b.max[2];
 }
 
+// Turns or scales an object's transform about a world point, keeping that point fixed.
+void about_point(Transform& t, const glm::dvec3& centre, const glm::dquat& rotation) {
+  t.translation = centre + rotation * (t.translation - centre);
+  t.rotation = glm::normalize(rotation * t.rotation);
+}
+
+glm::dvec3 object_centre(const Registry& registry, Entity e) {
+  const auto* local = registry.get<LocalBounds>(e);
+  const auto* t = registry.get<Transform>(e);
+  if (!local || local->box.empty || !t) return t ? t->translation : glm::dvec3(0.0);
+  return glm::dvec3(t->matrix() * glm::dvec4(to_glm(local->box.center()), 1.0));
+}
+
 }  // namespace
+
+PalmTilt palm_tilt(const Hand& hand) {
+  PalmTilt tilt;
+  const glm::dvec3 d = glm::length(hand.direction) > 0 ? glm::normalize(hand.direction) : glm::dvec3(0, 0, -1);
+  const glm::dvec3 n = glm::length(hand.palm_normal) > 0 ? glm::normalize(hand.palm_normal) : glm::dvec3(0, -1, 0);
+  tilt.pitch = std::asin(std::clamp(d.y, -1.0, 1.0));
+  tilt.yaw = std::atan2(-d.x, -d.z);
+  tilt.roll = std::atan2(n.x, -n.y);
+  return tilt;
+}
+
+void GrabSystem::rotate(Grab& grab, const Hand& hand, double yaw, double dt, Scene& scene) const {
+  const PalmTilt tilt = palm_tilt(hand);
+  // The largest tilt picks the axis (device axes turned into the scene with the camera's yaw).
+  double angle = tilt.pitch;
+  glm::dvec3 axis(1, 0, 0);
+  if (std::abs(tilt.roll) > std::abs(angle)) {
+    angle = tilt.roll;
+    axis = {0, 0, -1};  // rolling the palm to the right turns the object clockwise as the user sees it
+  }
+  if (std::abs(tilt.yaw) > std::abs(angle)) {
+    angle = tilt.yaw;
+    axis = {0, 1, 0};
+  }
+  const double beyond = std::abs(angle) - kRotationDeadZone;
+  if (beyond <= 0 || dt <= 0) return;
+  const double turn = (angle > 0 ? 1 : -1) * kRotationGain * beyond * dt;
+  Transform* t = scene.registry.get<Transform>(grab.entity);
+  about_point(*t, object_centre(scene.registry, grab.entity),
+              glm::angleAxis(turn, device_direction_to_scene(axis, yaw)));
+}
+
+void GrabSystem::scale(Grab& grab, const Gesture& circle, const Hand& hand, double yaw, Scene& scene) const {
+  double factor = 1.0 + circle.radius / kScaleRadius;
+  if (!circle.clockwise) factor = 1.0 / factor;
+  Transform* t = scene.registry.get<Transform>(grab.entity);
+  const glm::dvec3 centre = object_centre(scene.registry, grab.entity);
+  glm::dvec3 s(factor);
+  if (poses_.pose(hand.id) == HandPose::TwoFingers) {
+    // Along the object's local axis nearest to the scene axis the fingers point along.
+    const Finger* index = hand.finger(FingerType::Index);
+    const glm::dvec3 along = device_direction_to_scene(index ? index->direction : glm::dvec3(0, 0, -1), yaw);
+    int best = 0;
+    double best_dot = -1;
+    for (int k = 0; k < 3; ++k) {
+      glm::dvec3 local(0.0);
+      local[k] = 1;
+      const double d = std::abs(glm::dot(t->rotation * local, glm::normalize(along)));
+      if (d > best_dot) {
+        best_dot = d;
+        best = k;
+      }
+    }
+    s = glm::dvec3(1.0);
+    s[best] = factor;
+  }
+  // Scale about the centre: the centre's offset from the origin scales in the object's frame.
+  const glm::dvec3 offset = glm::inverse(t->rotation) * (t->translation - centre);
+  t->scale *= s;
+  t->translation = centre + t->rotation * (offset * s);
+}
 
 void MoveCommand::apply(Scene& scene) {
   if (scene.registry.alive(entity_)) scene.registry.emplace(entity_, to_);
@@ -46,6 +121,7 @@ void GrabSystem::capture_or_release(int hand_id, const glm::dvec3& tip, Scene& s
     Grab g;
     g.entity = e;
     g.start = *scene.registry.get<Transform>(e);
+    g.last_t = t;
     grabs_[hand_id] = g;
     events_.push_back({GrabEvent::Kind::Capture, hand_id, e, t});
     return;
@@ -83,13 +159,19 @@ void GrabSystem::update(const HandFrame& frame, Scene& scene, CommandStack& comm
     auto it = grabs_.find(h.id);
     if (it == grabs_.end()) continue;
     Grab& grab = it->second;
-    const bool fist = poses_.pose(h.id) == HandPose::Fist;
-    if (fist && grab.was_fist && scene.registry.alive(grab.entity)) {
-      Transform* t = scene.registry.get<Transform>(grab.entity);
-      t->translation += palm - grab.last_palm;  // live; committed as one command on release
-    }
+    if (!scene.registry.alive(grab.entity)) continue;
+    const HandPose pose = poses_.pose(h.id);
+    const bool fist = pose == HandPose::Fist;
+    // All live; committed as one command on release.
+    if (fist && grab.was_fist) scene.registry.get<Transform>(grab.entity)->translation += palm - grab.last_palm;
+    if (pose == HandPose::FourFingers) rotate(grab, h, yaw, frame.t - grab.last_t, scene);
+    for (const Gesture& g : gestures)
+      if (g.hand_id == h.id && g.type == GestureType::Circle &&
+          (pose == HandPose::Pointing || pose == HandPose::TwoFingers))
+        scale(grab, g, h, yaw, scene);
     grab.was_fist = fist;
     grab.last_palm = palm;
+    grab.last_t = frame.t;
   }
 }
 

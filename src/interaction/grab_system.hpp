@@ -1,7 +1,11 @@
 // Global operations on whole objects, the thesis's second design (section 3.3.2): a hand captures the
 // object whose bounding box holds its index fingertip with a key tap (or the space key), and releases
 // it with a second tap; while captured, a fist translates the object with the palm. Each hand binds its
-// own object. The object moves live; releasing it (or losing the hand) commits one undoable command
+// own object. Four open fingers (thumb hidden) rotate it about its centre: the largest of the palm's
+// pitch, roll and yaw picks the axis, and the angle beyond a dead zone sets the speed (figure 3.8). A
+// circle gesture by the holding hand scales it about its centre: one finger uniformly, two fingers
+// along the scene axis the fingers point to; clockwise enlarges, anticlockwise shrinks, a larger
+// radius scales more (figure 3.9). The object moves live; releasing it (or losing the hand) commits one undoable command
 // from where the grab began, so a lost hand never teleports the object.
 #pragma once
 
@@ -13,6 +17,20 @@
 #include "scene/command.hpp"
 
 namespace airclay {
+
+// Rotation: no turn inside the dead zone, then kRotationGain rad/s per radian of tilt beyond it.
+inline constexpr double kRotationDeadZone = 0.17;  // about 10 degrees
+inline constexpr double kRotationGain = 1.5;
+// Scale per circle: 1 + radius / kScaleRadius (a 30 mm circle scales by 1.3), or its inverse.
+inline constexpr double kScaleRadius = 100.0;
+
+// The palm's tilt from the neutral hand (palm down, pointing at the screen), radians, device frame.
+struct PalmTilt {
+  double pitch = 0;  // about x: the fingers up (+) or down
+  double roll = 0;   // about z
+  double yaw = 0;    // about y: the fingers turned left (+) or right
+};
+PalmTilt palm_tilt(const Hand& hand);
 
 struct GrabEvent {
   enum class Kind { Capture, Release, Lost } kind;
@@ -44,7 +62,10 @@ class GrabSystem {
     Transform start;           // the object's transform when captured
     glm::dvec3 last_palm{0.0};  // scene space
     bool was_fist = false;
+    double last_t = 0;
   };
+  void rotate(Grab& grab, const Hand& hand, double yaw, double dt, Scene& scene) const;
+  void scale(Grab& grab, const Gesture& circle, const Hand& hand, double yaw, Scene& scene) const;
   void capture_or_release(int hand_id, const glm::dvec3& tip, Scene& scene, CommandStack& commands, double t);
   void commit(Grab& grab, Scene& scene, CommandStack& commands);
 

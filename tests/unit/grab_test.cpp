@@ -3,6 +3,8 @@
 // move, a lost hand leaves the object where it was.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "input/hand_recording.hpp"
 #include "interaction/grab_system.hpp"
 #include "scene/scene_file.hpp"
@@ -79,6 +81,61 @@ TEST(Grab, SpaceOutsideEveryBoxCapturesNothing) {
   grabs.update(f, scene, commands);
   EXPECT_TRUE(grabs.events().empty());
   EXPECT_TRUE(grabs.held().empty());
+}
+
+}  // namespace
+}  // namespace airclay
+
+namespace airclay {
+namespace {
+
+double yaw_of(const glm::dquat& q) { return 2 * std::atan2(q.y, q.w); }  // for rotations about +y only
+
+TEST(GrabRotate, FourFingersTurnedLeftRotateTheCubeAboutTheVertical) {
+  Replayed r;
+  replay(r, "rotate_yaw.jsonl");
+  const Entity cube = named(r.scene, "cube");
+  const Transform& t = *r.scene.registry.get<Transform>(cube);
+  const double start = yaw_of(load_scene(test::asset("default_scene.json")).registry.get<Transform>(cube)->rotation);
+  // 30 degrees of yaw, 10 beyond... held about 1 s (less the pose's 3-frame hysteresis at each end).
+  const double expected = kRotationGain * (30 * M_PI / 180 - kRotationDeadZone) * 1.0;
+  EXPECT_NEAR(yaw_of(t.rotation) - start, expected, 0.05);
+  EXPECT_NEAR(std::abs(t.rotation.x) + std::abs(t.rotation.z), 0, 1e-9) << "about the vertical only";
+  EXPECT_EQ(t.scale, glm::dvec3(1.0));
+  EXPECT_EQ(r.commands.size(), 1u);
+}
+
+TEST(GrabScale, AClockwiseCircleEnlargesUniformlyAboutTheCentre) {
+  Replayed r;
+  replay(r, "scale_circle.jsonl");
+  const Entity cube = named(r.scene, "cube");
+  const Transform& t = *r.scene.registry.get<Transform>(cube);
+  EXPECT_NEAR(t.scale.x, 1 + 30 / kScaleRadius, 0.02) << "a 30 mm circle";
+  EXPECT_EQ(t.scale.x, t.scale.y);
+  EXPECT_EQ(t.scale.x, t.scale.z);
+  // The centre (30 mm above the base) stays put: the base moves down.
+  EXPECT_NEAR(t.translation.y, 30 - 30 * t.scale.y, 1e-9);
+}
+
+TEST(GrabScale, ATwoFingerCircleScalesAlongTheFingers) {
+  Replayed r;
+  replay(r, "scale_axial.jsonl");
+  const Transform& t = *r.scene.registry.get<Transform>(named(r.scene, "cube"));
+  EXPECT_NEAR(t.scale.x, 1 + 30 / kScaleRadius, 0.02) << "the cube's local x is nearest the fingers' +x";
+  EXPECT_EQ(t.scale.y, 1.0);
+  EXPECT_EQ(t.scale.z, 1.0);
+}
+
+TEST(PalmTilt, NeutralHandHasNoTilt) {
+  Hand h;
+  const PalmTilt neutral = palm_tilt(h);
+  EXPECT_NEAR(neutral.pitch, 0, 1e-12);
+  EXPECT_NEAR(neutral.yaw, 0, 1e-12);
+  EXPECT_NEAR(neutral.roll, 0, 1e-12);
+  h.direction = {-std::sin(0.4), 0, -std::cos(0.4)};
+  EXPECT_NEAR(palm_tilt(h).yaw, 0.4, 1e-12);
+  h.direction = {0, std::sin(0.3), -std::cos(0.3)};
+  EXPECT_NEAR(palm_tilt(h).pitch, 0.3, 1e-12);
 }
 
 }  // namespace
