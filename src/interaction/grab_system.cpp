@@ -93,6 +93,19 @@ void GrabSystem::scale(Grab& grab, const Gesture& circle, const Hand& hand, doub
   t->translation = centre + t->rotation * (offset * s);
 }
 
+void GrabSystem::align(Grab& grab, const Hand& hand, double yaw, Scene& scene) const {
+  // The hand's plane: its up side is opposite the palm normal. Turn that up onto the world's up.
+  const glm::dvec3 n = device_direction_to_scene(hand.palm_normal, yaw);
+  if (glm::length(n) < 1e-9) return;
+  const glm::dvec3 hand_up = -glm::normalize(n), up(0, 1, 0);
+  const glm::dvec3 axis = glm::cross(hand_up, up);
+  const double angle = std::atan2(glm::length(axis), glm::dot(hand_up, up));
+  if (angle < 1e-9) return;
+  const glm::dquat turn =
+      glm::length(axis) > 1e-12 ? glm::angleAxis(angle, glm::normalize(axis)) : glm::angleAxis(M_PI, glm::dvec3(1, 0, 0));
+  about_point(*scene.registry.get<Transform>(grab.entity), object_centre(scene.registry, grab.entity), turn);
+}
+
 void MoveCommand::apply(Scene& scene) {
   if (scene.registry.alive(entity_)) scene.registry.emplace(entity_, to_);
 }
@@ -165,6 +178,8 @@ void GrabSystem::update(const HandFrame& frame, Scene& scene, CommandStack& comm
     // All live; committed as one command on release.
     if (fist && grab.was_fist) scene.registry.get<Transform>(grab.entity)->translation += palm - grab.last_palm;
     if (pose == HandPose::FourFingers) rotate(grab, h, yaw, frame.t - grab.last_t, scene);
+    if (pose == HandPose::OpenHand && std::find(frame.keys.begin(), frame.keys.end(), "a") != frame.keys.end())
+      align(grab, h, yaw, scene);
     for (const Gesture& g : gestures)
       if (g.hand_id == h.id && g.type == GestureType::Circle &&
           (pose == HandPose::Pointing || pose == HandPose::TwoFingers))

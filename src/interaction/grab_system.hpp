@@ -5,7 +5,9 @@
 // pitch, roll and yaw picks the axis, and the angle beyond a dead zone sets the speed (figure 3.8). A
 // circle gesture by the holding hand scales it about its centre: one finger uniformly, two fingers
 // along the scene axis the fingers point to; clockwise enlarges, anticlockwise shrinks, a larger
-// radius scales more (figure 3.9). The object moves live; releasing it (or losing the hand) commits one undoable command
+// radius scales more (figure 3.9). With the open hand held in the plane that should become the
+// object's horizontal plane, the "a" key turns the object so that plane is horizontal (figure 3.10).
+// The object moves live; releasing it (or losing the hand) commits one undoable command
 // from where the grab began, so a lost hand never teleports the object.
 #pragma once
 
@@ -66,6 +68,7 @@ class GrabSystem {
   };
   void rotate(Grab& grab, const Hand& hand, double yaw, double dt, Scene& scene) const;
   void scale(Grab& grab, const Gesture& circle, const Hand& hand, double yaw, Scene& scene) const;
+  void align(Grab& grab, const Hand& hand, double yaw, Scene& scene) const;
   void capture_or_release(int hand_id, const glm::dvec3& tip, Scene& scene, CommandStack& commands, double t);
   void commit(Grab& grab, Scene& scene, CommandStack& commands);
 

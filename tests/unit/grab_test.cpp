@@ -140,3 +140,46 @@ TEST(PalmTilt, NeutralHandHasNoTilt) {
 
 }  // namespace
 }  // namespace airclay
+
+namespace airclay {
+namespace {
+
+TEST(GrabAlign, TheOpenHandsPlaneBecomesTheObjectsHorizontal) {
+  Scene scene = load_scene(test::asset("default_scene.json"));
+  const Entity cube = named(scene, "cube");
+  CommandStack commands;
+  GrabSystem grabs;
+  auto frame = [](double t, bool open, glm::dvec3 normal, std::vector<std::string> keys) {
+    HandFrame f;
+    f.t = t;
+    f.keys = std::move(keys);
+    Hand h;
+    h.id = 1;
+    h.palm_position = {-105, 245, 85};
+    h.palm_normal = normal;
+    for (int k = 0; k < 5; ++k) {
+      Finger finger;
+      finger.type = FingerType(k);
+      finger.tip = k == 1 ? glm::dvec3(-120, 230, 10) : h.palm_position + glm::dvec3(10 * k - 20, -5, -60);
+      finger.extended = open || k == 1;
+      h.fingers.push_back(finger);
+    }
+    f.hands.push_back(h);
+    return f;
+  };
+  grabs.update(frame(0.0, false, {0, -1, 0}, {"space"}), scene, commands);
+  ASSERT_EQ(grabs.held().size(), 1u);
+  const double tilt = 0.35;
+  const glm::dvec3 normal(std::sin(tilt), -std::cos(tilt), 0);  // the palm tilted about z
+  const glm::dquat before = scene.registry.get<Transform>(cube)->rotation;
+  for (int i = 1; i <= 5; ++i) grabs.update(frame(i / 60.0, true, normal, {}), scene, commands);
+  grabs.update(frame(6 / 60.0, true, normal, {"a"}), scene, commands);
+  const glm::dquat after = scene.registry.get<Transform>(cube)->rotation;
+  const glm::dquat turn = after * glm::inverse(before);
+  EXPECT_NEAR(glm::length(turn * (-normal) - glm::dvec3(0, 1, 0)), 0, 1e-9) << "the hand's up is now the world's up";
+  grabs.update(frame(7 / 60.0, true, normal, {"space"}), scene, commands);
+  EXPECT_EQ(commands.size(), 1u);
+}
+
+}  // namespace
+}  // namespace airclay
