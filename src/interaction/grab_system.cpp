@@ -106,17 +106,11 @@ void GrabSystem::align(Grab& grab, const Hand& hand, double yaw, Scene& scene) c
   about_point(*scene.registry.get<Transform>(grab.entity), object_centre(scene.registry, grab.entity), turn);
 }
 
-void MoveCommand::apply(Scene& scene) {
-  if (scene.registry.alive(entity_)) scene.registry.emplace(entity_, to_);
-}
-void MoveCommand::undo(Scene& scene) {
-  if (scene.registry.alive(entity_)) scene.registry.emplace(entity_, from_);
-}
-
 void GrabSystem::commit(Grab& grab, Scene& scene, CommandStack& commands) {
   if (!scene.registry.alive(grab.entity)) return;
   const Transform now = *scene.registry.get<Transform>(grab.entity);
-  if (!(now == grab.start)) commands.execute(std::make_unique<MoveCommand>(grab.entity, grab.start, now), scene);
+  if (!(now == grab.start))
+    commands.execute(std::make_unique<SetTransformCommand>(grab.entity, grab.start, now, "move with the hand"), scene);
 }
 
 void GrabSystem::capture_or_release(int hand_id, const glm::dvec3& tip, Scene& scene, CommandStack& commands,

@@ -8,7 +8,7 @@
 // radius scales more (figure 3.9). With the open hand held in the plane that should become the
 // object's horizontal plane, the "a" key turns the object so that plane is horizontal (figure 3.10).
 // The object moves live; releasing it (or losing the hand) commits one undoable command
-// from where the grab began, so a lost hand never teleports the object.
+// (a SetTransformCommand) from where the grab began, so a lost hand never teleports the object.
 #pragma once
 
 #include <map>
@@ -16,7 +16,7 @@
 
 #include "input/gestures.hpp"
 #include "input/hand_pose.hpp"
-#include "scene/command.hpp"
+#include "scene/scene_commands.hpp"
 
 namespace airclay {
 
@@ -76,19 +76,6 @@ class GrabSystem {
   GestureRecognizer gestures_;
   std::map<int, Grab> grabs_;
   std::vector<GrabEvent> events_;
-};
-
-// The transform a hand-driven move starts from and ends at, as one undoable step.
-class MoveCommand : public Command {
- public:
-  MoveCommand(Entity e, Transform from, Transform to) : entity_(e), from_(from), to_(to) {}
-  void apply(Scene& scene) override;
-  void undo(Scene& scene) override;
-  std::string name() const override { return "move with the hand"; }
-
- private:
-  Entity entity_;
-  Transform from_, to_;
 };
 
 }  // namespace airclay

@@ -34,10 +34,13 @@ void RemoveObjectCommand::undo(Scene& scene) {
 
 void SetTransformCommand::apply(Scene& scene) {
   require_alive(scene, entity_, "move");
-  from_ = *scene.registry.get<Transform>(entity_);
+  if (!known_from_) from_ = *scene.registry.get<Transform>(entity_);
   scene.registry.emplace(entity_, to_);
 }
-void SetTransformCommand::undo(Scene& scene) { scene.registry.emplace(entity_, from_); }
+void SetTransformCommand::undo(Scene& scene) {
+  require_alive(scene, entity_, "move");
+  scene.registry.emplace(entity_, from_);
+}
 
 void SetColorCommand::apply(Scene& scene) {
   require_alive(scene, entity_, "colour");

@@ -35,14 +35,20 @@ class RemoveObjectCommand : public Command {
 
 class SetTransformCommand : public Command {
  public:
+  // Sets the transform; undo restores the one it had when applied.
   SetTransformCommand(Entity e, Transform to) : entity_(e), to_(to) {}
+  // For a change already shown live (a hand drag): undo restores `from`, where the change began.
+  SetTransformCommand(Entity e, Transform from, Transform to, std::string name)
+      : entity_(e), to_(to), from_(from), known_from_(true), name_(std::move(name)) {}
   void apply(Scene& scene) override;
   void undo(Scene& scene) override;
-  std::string name() const override { return "move"; }
+  std::string name() const override { return name_; }
 
  private:
   Entity entity_;
   Transform to_, from_;
+  bool known_from_ = false;
+  std::string name_ = "move";
 };
 
 class SetColorCommand : public Command {
