@@ -76,6 +76,11 @@ if(XVFB_RUN)
   add_test(NAME window.starts_draws_and_exits
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" $<TARGET_FILE:airclay> run --frames 30 --size 800x600)
   set_tests_properties(window.starts_draws_and_exits PROPERTIES ENVIRONMENT "${AIRCLAY_TEST_ENV}" TIMEOUT 120)
+  # A recorded session played in the window: the grab moves the cube live, cues and link are drawn.
+  add_test(NAME window.plays_recorded_hands
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" $<TARGET_FILE:airclay> run --frames 40 --size 640x480
+                   --layout ortho-cues --hands ${PROJECT_SOURCE_DIR}/assets/sessions/grab_move_release.jsonl)
+  set_tests_properties(window.plays_recorded_hands PROPERTIES ENVIRONMENT "${AIRCLAY_TEST_ENV}" TIMEOUT 120)
   # Swapchain recreation: the window is resized (and nearly closed to a point) while it draws.
   add_test(NAME window.survives_resizing
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" ${CMAKE_CURRENT_SOURCE_DIR}/window/resize_test.sh

@@ -72,6 +72,8 @@ int run_app(RunOptions options) {
     std::cerr << "airclay: no display (DISPLAY is not set): rendering headlessly instead\n";
     options.headless = true;
   }
+  if (options.headless && !options.hands.empty())
+    throw UsageError("--hands plays in the window; for a headless picture use airclay replay --snapshot");
   if (options.headless) return run_headless(scene, options, size);
   WindowOptions window;
   window.scene_path = is_scene_path(options.scene) ? options.scene : "airclay-scene.json";
@@ -82,6 +84,7 @@ int run_app(RunOptions options) {
   window.samples = options.samples;
   window.device = options.device;
   window.view = resolve_view_settings(scene, options.view);
+  window.hands = options.hands;
   return run_window(std::move(scene), window);
 }
 

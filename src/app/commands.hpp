@@ -57,6 +57,7 @@ struct RunOptions {
   bool no_vsync = false;
   bool json = false;
   ViewCliOptions view;
+  std::string hands;  // a hand recording to play in the window (looping): its hands grab and show cues
 };
 int run_app(RunOptions options);
 

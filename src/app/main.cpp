@@ -57,6 +57,7 @@ int dispatch(int argc, char** argv) {
   run_cmd->add_flag("--json", run.json, "headless: one JSON object on stdout");
   add_device_options(*run_cmd, run.device, run.samples);
   app::add_view_options(*run_cmd, run.view);
+  run_cmd->add_option("--hands", run.hands, "play a hand recording (.jsonl) in the window, looping");
 
   app::ReplayOptions replay;
   auto* replay_cmd = cli.add_subcommand("replay", "replay a recorded hand session against a scene, write the result");

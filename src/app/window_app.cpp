@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <set>
 #include <iostream>
 
@@ -21,6 +22,8 @@
 #include "render/frame.hpp"
 #include "render/swapchain_target.hpp"
 #include "render/ui_overlay.hpp"
+#include "input/hand_source.hpp"
+#include "interaction/grab_system.hpp"
 #include "render/vk/check.hpp"
 #include "scene/picking.hpp"
 #include "scene/scene_commands.hpp"
@@ -187,6 +190,10 @@ int run_window(Scene scene, const WindowOptions& options) {
   s.width = options.width;
   s.height = options.height;
   s.camera = OrbitCamera(default_camera(s.scene, double(options.width) / options.height));
+  // Hands: a recording played in real time drives the grab system; what it holds is linked in the cues.
+  std::unique_ptr<HandSource> hands;
+  if (!options.hands.empty()) hands = std::make_unique<RecordingSource>(read_hand_recording(options.hands), true);
+  GrabSystem grabs;
   glfwSetWindowUserPointer(window, &s);
   glfwSetKeyCallback(window, on_key);
   glfwSetMouseButtonCallback(window, on_mouse_button);
@@ -243,12 +250,21 @@ int run_window(Scene scene, const WindowOptions& options) {
 
     int frames = 0;
     auto last = std::chrono::steady_clock::now();
+    const auto started = last;
+    std::optional<HandFrame> hand_frame;
     std::string shown_title;
     while (!glfwWindowShouldClose(window) && (options.frames < 0 || frames < options.frames)) {
       glfwPollEvents();
       const auto now = std::chrono::steady_clock::now();
       systems.run(s.scene, std::chrono::duration<double>(now - last).count());
       last = now;
+      std::vector<CueLink> links;
+      if (hands) {
+        hand_frame = hands->poll(std::chrono::duration<double>(now - started).count());
+        if (hand_frame) grabs.update(*hand_frame, s.scene, s.commands);
+        else grabs.release_all(s.scene, s.commands, std::chrono::duration<double>(now - started).count());
+        for (const auto& h : grabs.held()) links.push_back({h.entity, h.palm});
+      }
       int w = 0, h = 0;
       glfwGetFramebufferSize(window, &w, &h);
       if (w == 0 || h == 0) {
@@ -275,7 +291,8 @@ int run_window(Scene scene, const WindowOptions& options) {
       ImGui::Render();
       draw_data = ImGui::GetDrawData();
       const auto frame_start = std::chrono::steady_clock::now();
-      s.last_frame = viewer.render(target, s.scene, s.camera.state(), s.view, s.render);
+      s.last_frame = viewer.render(target, s.scene, s.camera.state(), s.view, s.render,
+                                   hand_frame ? &*hand_frame : nullptr, links);
       frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start).count();
       if (s.last_frame.drawn) ++frames;
       if (const std::string t = title(s); t != shown_title) {

@@ -16,6 +16,7 @@ struct WindowOptions {
   unsigned samples = 4;
   std::string device;
   ViewSettings view;
+  std::string hands;  // hand recording to play, empty: none
 };
 
 // Runs until the window closes (or frames are done). Returns the exit status.

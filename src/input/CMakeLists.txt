@@ -3,6 +3,7 @@ add_library(airclay_input STATIC
   gestures.cpp
   hand_frame.cpp
   hand_pose.cpp
+  hand_source.cpp
   hand_recording.cpp
   working_volume.cpp)
 target_link_libraries(airclay_input PUBLIC airclay_core PRIVATE nlohmann_json::nlohmann_json)

@@ -102,3 +102,24 @@ TEST(Cues, DisksSitUnderTheirObjectsAndLightUpWhenATipIsInside) {
 
 }  // namespace
 }  // namespace airclay
+
+#include "input/hand_source.hpp"
+
+namespace airclay {
+namespace {
+
+TEST(RecordingSource, PlaysInRealTimeStopsOrLoopsWithTimeGoingOn) {
+  const HandRecording rec = read_hand_recording(test::asset("hands/reach_cube.jsonl"));
+  RecordingSource once(rec, false);
+  ASSERT_TRUE(once.poll(0.0).has_value());
+  EXPECT_NEAR(once.poll(1.5)->t, 1.5, 1.0 / 30 + 1e-9);
+  EXPECT_FALSE(once.poll(3.5).has_value()) << "a finished recording has stopped";
+  RecordingSource looping(rec, true);
+  const auto a = looping.poll(2.9), b = looping.poll(3.2);
+  ASSERT_TRUE(a && b);
+  EXPECT_GT(b->t, a->t) << "time goes on across the loop";
+  EXPECT_EQ(b->hands[0].finger(FingerType::Index)->tip, rec.at(0.2)->hands[0].finger(FingerType::Index)->tip);
+}
+
+}  // namespace
+}  // namespace airclay

@@ -1,6 +1,8 @@
 // Where the tests find their data (set by tests/CMakeLists.txt).
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
 #include <string>
 
@@ -14,9 +16,16 @@ inline std::filesystem::path test_data(const std::string& name) {
   return std::filesystem::path(AIRCLAY_TEST_DATA) / name;
 }
 inline std::filesystem::path asset(const std::string& name) { return std::filesystem::path(AIRCLAY_ASSET_DIR) / name; }
-// A fresh folder for one test's output files.
-inline std::filesystem::path output_dir(const std::string& test) {
-  const auto dir = std::filesystem::path(AIRCLAY_TEST_OUTPUT) / test;
+// A fresh folder for output files, inside a folder of the running test's own: ctest runs every test
+// in a process of its own, two at a time, so tests must never share a folder they empty.
+inline std::filesystem::path output_dir(const std::string& name) {
+  std::string test = "no-test";
+  if (const auto* info = ::testing::UnitTest::GetInstance()->current_test_info()) {
+    test = std::string(info->test_suite_name()) + "." + info->name();
+    for (char& c : test)
+      if (c == '/') c = '_';
+  }
+  const auto dir = std::filesystem::path(AIRCLAY_TEST_OUTPUT) / test / name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

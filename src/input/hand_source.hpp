@@ -1,0 +1,35 @@
+// Where hand frames come from, behind one interface: a recording played back in real time now; the
+// simulated hand, OpenXR and Ultraleap sources of issue 4 plug in here.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "input/hand_recording.hpp"
+
+namespace airclay {
+
+class HandSource {
+ public:
+  virtual ~HandSource() = default;
+  // The newest frame at time `now` (seconds since the source started); nullopt when the source has
+  // stopped (a recording that ended, a sensor unplugged). Callers release what the hands held then.
+  virtual std::optional<HandFrame> poll(double now) = 0;
+  virtual std::string name() const = 0;
+};
+
+// Plays a recording from its first frame; with loop, starts over at the end.
+class RecordingSource : public HandSource {
+ public:
+  RecordingSource(HandRecording recording, bool loop) : recording_(std::move(recording)), loop_(loop) {}
+  std::optional<HandFrame> poll(double now) override;
+  std::string name() const override { return "recording"; }
+
+ private:
+  HandRecording recording_;
+  bool loop_;
+  double offset_ = 0;  // added to frame times after each loop, so time never goes backwards
+};
+
+}  // namespace airclay
