@@ -7,6 +7,7 @@
 #include <imgui.h>
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <optional>
@@ -23,6 +24,7 @@
 #include "render/swapchain_target.hpp"
 #include "render/ui_overlay.hpp"
 #include "input/hand_source.hpp"
+#include "input/simulated_hand.hpp"
 #include "interaction/grab_system.hpp"
 #include "render/vk/check.hpp"
 #include "scene/picking.hpp"
@@ -41,7 +43,10 @@ const char* window_bindings_help() {
          "View:  M / Shift+M next / previous output mode (mono, anaglyphs, side-by-side, top-bottom, interlaced),\n"
          "       L layout (single, ortho-cues), C converge on the selection (nothing selected: automatic),\n"
          "       [ and ] eye separation, V multiview / two passes, X swap eyes, B parallax budget on/off,\n"
-         "       Ctrl+Shift+S save the view settings as your default (user config), Tab panel on/off.";
+         "       Ctrl+Shift+S save the view settings as your default (user config), Tab panel on/off.\n"
+         "Hand:  H the simulated hand on/off: the mouse moves its fingertip, the wheel moves it in depth,\n"
+         "       1 pointing, 2 fist, 3 four fingers, 4 open hand, 5 two fingers, arrows tilt the palm,\n"
+         "       Space captures / releases the object the fingertip is in, A aligns it to the open hand.";
 }
 
 namespace {
@@ -55,6 +60,8 @@ struct WindowState {
   ViewSettings view;
   FrameInfo last_frame;
   bool show_panel = true;
+  bool simulated_hand = false;
+  SimulatedHandState hand;
   SwapchainTarget* target = nullptr;
   std::string scene_path;
   double last_x = 0, last_y = 0, press_x = 0, press_y = 0;
@@ -111,6 +118,17 @@ void on_key(GLFWwindow* w, int key, int, int action, int mods) {
   else if (key == GLFW_KEY_X) s.view.stereo.swap_eyes = !s.view.stereo.swap_eyes;
   else if (key == GLFW_KEY_B) s.view.stereo.parallax_budget = !s.view.stereo.parallax_budget;
   else if (key == GLFW_KEY_TAB) s.show_panel = !s.show_panel;
+  else if (key == GLFW_KEY_H) s.simulated_hand = !s.simulated_hand;
+  else if (s.simulated_hand && key >= GLFW_KEY_1 && key <= GLFW_KEY_5) {
+    const HandPose poses[] = {HandPose::Pointing, HandPose::Fist, HandPose::FourFingers, HandPose::OpenHand,
+                              HandPose::TwoFingers};
+    s.hand.pose = poses[key - GLFW_KEY_1];
+  } else if (s.simulated_hand && key == GLFW_KEY_SPACE) s.hand.keys.push_back("space");
+  else if (s.simulated_hand && key == GLFW_KEY_A) s.hand.keys.push_back("a");
+  else if (s.simulated_hand && key == GLFW_KEY_LEFT) s.hand.yaw += 0.1;
+  else if (s.simulated_hand && key == GLFW_KEY_RIGHT) s.hand.yaw -= 0.1;
+  else if (s.simulated_hand && key == GLFW_KEY_UP) s.hand.pitch += 0.1;
+  else if (s.simulated_hand && key == GLFW_KEY_DOWN) s.hand.pitch -= 0.1;
   else if (ctrl && shift && key == GLFW_KEY_S) {
     try {
       save_user_view_settings(s.view);
@@ -139,6 +157,7 @@ void on_mouse_button(GLFWwindow* w, int button, int action, int mods) {
     s.last_x = s.press_x = x;
     s.last_y = s.press_y = y;
     s.moved = false;
+    if (s.simulated_hand) return;  // the mouse moves the hand, not the camera
     if (button == GLFW_MOUSE_BUTTON_LEFT && !(mods & GLFW_MOD_SHIFT)) s.orbiting = true;
     else s.panning = true;
   } else if (action == GLFW_RELEASE) {
@@ -153,12 +172,20 @@ void on_cursor(GLFWwindow* w, double x, double y) {
   s.last_x = x;
   s.last_y = y;
   if (std::abs(x - s.press_x) + std::abs(y - s.press_y) > 3) s.moved = true;
+  if (s.simulated_hand) {
+    // The window spans the working volume: 400 mm across, 450 mm from the sensor up.
+    s.hand.tip.x = (x / std::max(1u, s.width) - 0.5) * 400.0;
+    s.hand.tip.y = (1.0 - y / std::max(1u, s.height)) * 450.0;
+  }
   if (s.orbiting) s.camera.orbit(dx * 0.008, dy * 0.008);
   if (s.panning) s.camera.pan(2.0 * dx / s.height, 2.0 * dy / s.height);
 }
 
 void on_scroll(GLFWwindow* w, double, double dy) {
-  if (!ui_wants_mouse()) state_of(w).camera.zoom(std::pow(0.88, dy));
+  if (ui_wants_mouse()) return;
+  WindowState& s = state_of(w);
+  if (s.simulated_hand) s.hand.tip.z = std::clamp(s.hand.tip.z - 10.0 * dy, -200.0, 200.0);
+  else s.camera.zoom(std::pow(0.88, dy));
 }
 
 void on_resize(GLFWwindow* w, int, int) {
@@ -259,11 +286,20 @@ int run_window(Scene scene, const WindowOptions& options) {
       systems.run(s.scene, std::chrono::duration<double>(now - last).count());
       last = now;
       std::vector<CueLink> links;
-      if (hands) {
-        hand_frame = hands->poll(std::chrono::duration<double>(now - started).count());
-        if (hand_frame) grabs.update(*hand_frame, s.scene, s.commands);
-        else grabs.release_all(s.scene, s.commands, std::chrono::duration<double>(now - started).count());
+      const double t_now = std::chrono::duration<double>(now - started).count();
+      if (s.simulated_hand) {
+        hand_frame = simulated_hand_frame(s.hand, t_now);
+        s.hand.keys.clear();  // a key press counts in one frame
+        grabs.update(*hand_frame, s.scene, s.commands);
         for (const auto& h : grabs.held()) links.push_back({h.entity, h.palm});
+      } else if (hands) {
+        hand_frame = hands->poll(t_now);
+        if (hand_frame) grabs.update(*hand_frame, s.scene, s.commands);
+        else grabs.release_all(s.scene, s.commands, t_now);
+        for (const auto& h : grabs.held()) links.push_back({h.entity, h.palm});
+      } else {
+        if (hand_frame) grabs.release_all(s.scene, s.commands, t_now);  // the simulated hand was switched off
+        hand_frame.reset();
       }
       int w = 0, h = 0;
       glfwGetFramebufferSize(window, &w, &h);

@@ -185,3 +185,28 @@ TEST(GestureThresholdsConfig, TheShippedConfigHoldsTheDefaults) {
 
 }  // namespace
 }  // namespace airclay
+
+#include "input/simulated_hand.hpp"
+
+namespace airclay {
+namespace {
+
+TEST(SimulatedHand, ShowsThePoseItIsGivenAndPointsWhereItIsTurned) {
+  for (HandPose pose : {HandPose::Pointing, HandPose::Fist, HandPose::FourFingers, HandPose::OpenHand, HandPose::TwoFingers}) {
+    SimulatedHandState s;
+    s.pose = pose;
+    EXPECT_EQ(classify_pose(simulated_hand_frame(s, 0).hands[0]), pose) << to_string(pose);
+  }
+  SimulatedHandState s;
+  s.tip = {10, 200, -30};
+  s.yaw = 0.4;
+  s.keys = {"space"};
+  const HandFrame f = simulated_hand_frame(s, 1.5);
+  EXPECT_EQ(f.t, 1.5);
+  EXPECT_EQ(f.keys, std::vector<std::string>{"space"});
+  EXPECT_EQ(f.hands[0].finger(FingerType::Index)->tip, s.tip);
+  EXPECT_NEAR(std::atan2(-f.hands[0].direction.x, -f.hands[0].direction.z), 0.4, 1e-12);
+}
+
+}  // namespace
+}  // namespace airclay

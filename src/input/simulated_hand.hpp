@@ -1,0 +1,25 @@
+// A hand for people without a sensor: its state (position, pose, palm tilt, keys) is set by the mouse
+// and keyboard in the application, and it produces ordinary HandFrames, so every recogniser and tool
+// works with it as with a real hand.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "input/hand_frame.hpp"
+#include "input/hand_pose.hpp"
+
+namespace airclay {
+
+struct SimulatedHandState {
+  glm::dvec3 tip{0, 250, 0};  // device mm: the index fingertip
+  HandPose pose = HandPose::Pointing;
+  double yaw = 0;    // radians: the fingers turned left (+)
+  double pitch = 0;  // radians: the fingers up (+)
+  std::vector<std::string> keys;  // keys pressed this frame (GLFW names), e.g. "space"
+};
+
+// The frame the simulated right hand (id 100) shows at time t.
+HandFrame simulated_hand_frame(const SimulatedHandState& state, double t);
+
+}  // namespace airclay
