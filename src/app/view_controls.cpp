@@ -28,9 +28,7 @@ double focus_convergence(ViewSettings& view, const Scene& scene, const CameraSta
     view.stereo.convergence_mm = 0;
     return 0;
   }
-  glm::dvec3 forward = camera.target - camera.eye;
-  forward = glm::length(forward) < 1e-9 ? glm::dvec3(0, 0, -1) : glm::normalize(forward);
-  view.stereo.convergence_mm = std::max(1.0, glm::dot(to_glm(selected.center()) - camera.eye, forward));
+  view.stereo.convergence_mm = std::max(1.0, glm::dot(to_glm(selected.center()) - camera.eye, camera.forward()));
   return view.stereo.convergence_mm;
 }
 

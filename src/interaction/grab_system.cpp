@@ -23,13 +23,6 @@ void about_point(Transform& t, const glm::dvec3& centre, const glm::dquat& rotat
   t.rotation = glm::normalize(rotation * t.rotation);
 }
 
-glm::dvec3 object_centre(const Registry& registry, Entity e) {
-  const auto* local = registry.get<LocalBounds>(e);
-  const auto* t = registry.get<Transform>(e);
-  if (!local || local->box.empty || !t) return t ? t->translation : glm::dvec3(0.0);
-  return glm::dvec3(t->matrix() * glm::dvec4(to_glm(local->box.center()), 1.0));
-}
-
 }  // namespace
 
 PalmTilt palm_tilt(const Hand& hand) {
@@ -59,7 +52,7 @@ void GrabSystem::rotate(Grab& grab, const Hand& hand, double yaw, double dt, Sce
   if (beyond <= 0 || dt <= 0) return;
   const double turn = (angle > 0 ? 1 : -1) * kRotationGain * beyond * dt;
   Transform* t = scene.registry.get<Transform>(grab.entity);
-  about_point(*t, object_centre(scene.registry, grab.entity),
+  about_point(*t, world_center(scene.registry, grab.entity),
               glm::angleAxis(turn, device_direction_to_scene(axis, yaw)));
 }
 
@@ -67,7 +60,7 @@ void GrabSystem::scale(Grab& grab, const Gesture& circle, const Hand& hand, doub
   double factor = 1.0 + circle.radius / kScaleRadius;
   if (!circle.clockwise) factor = 1.0 / factor;
   Transform* t = scene.registry.get<Transform>(grab.entity);
-  const glm::dvec3 centre = object_centre(scene.registry, grab.entity);
+  const glm::dvec3 centre = world_center(scene.registry, grab.entity);
   glm::dvec3 s(factor);
   if (poses_.pose(hand.id) == HandPose::TwoFingers) {
     // Along the object's local axis nearest to the scene axis the fingers point along.
@@ -103,7 +96,7 @@ void GrabSystem::align(Grab& grab, const Hand& hand, double yaw, Scene& scene) c
   if (angle < 1e-9) return;
   const glm::dquat turn =
       glm::length(axis) > 1e-12 ? glm::angleAxis(angle, glm::normalize(axis)) : glm::angleAxis(M_PI, glm::dvec3(1, 0, 0));
-  about_point(*scene.registry.get<Transform>(grab.entity), object_centre(scene.registry, grab.entity), turn);
+  about_point(*scene.registry.get<Transform>(grab.entity), world_center(scene.registry, grab.entity), turn);
 }
 
 void GrabSystem::commit(Grab& grab, Scene& scene, CommandStack& commands) {

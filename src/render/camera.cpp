@@ -12,9 +12,7 @@
 namespace airclay {
 
 DepthRange depth_range(const CameraState& camera, const Bounds& visible) {
-  glm::dvec3 forward = camera.target - camera.eye;
-  if (glm::length(forward) < 1e-9) forward = glm::dvec3(0, 0, -1);
-  forward = glm::normalize(forward);
+  const glm::dvec3 forward = camera.forward();
   double near_plane = 1.0, far_plane = 10000.0;
   if (!visible.empty) {
     const glm::dvec3 c = to_glm(visible.center());
@@ -31,9 +29,7 @@ DepthRange depth_range(const CameraState& camera, const Bounds& visible) {
 CameraView make_camera_view(const CameraState& camera, double aspect, const Bounds& visible) {
   CameraView v;
   v.eye = camera.eye;
-  glm::dvec3 forward = camera.target - camera.eye;
-  if (glm::length(forward) < 1e-9) forward = glm::dvec3(0, 0, -1);
-  forward = glm::normalize(forward);
+  const glm::dvec3 forward = camera.forward();
   const glm::dvec3 up = std::abs(forward.y) > 0.999 ? glm::dvec3(0, 0, -1) : glm::dvec3(0, 1, 0);
   v.view = glm::lookAt(camera.eye, camera.eye + forward, up);
   const DepthRange range = depth_range(camera, visible);
@@ -130,7 +126,7 @@ void OrbitCamera::orbit(double dx, double dy) {
 
 void OrbitCamera::pan(double dx, double dy) {
   const CameraState s = state();
-  const glm::dvec3 forward = glm::normalize(s.target - s.eye);
+  const glm::dvec3 forward = s.forward();
   const glm::dvec3 right = glm::normalize(glm::cross(forward, glm::dvec3(0, 1, 0)));
   const glm::dvec3 up = glm::cross(right, forward);
   const double view_height = 2.0 * distance_ * std::tan(glm::radians(fov_deg_) * 0.5);

@@ -58,8 +58,7 @@ CaptureSphere capture_sphere(const Registry& registry, Entity e) {
   const auto* local = registry.get<LocalBounds>(e);
   const auto* t = registry.get<Transform>(e);
   if (!local || local->box.empty) return s;
-  const glm::dmat4 m = t ? t->matrix() : glm::dmat4(1.0);
-  s.center = glm::dvec3(m * glm::dvec4(to_glm(local->box.center()), 1.0));
+  s.center = world_center(registry, e);
   const glm::dvec3 scale = t ? glm::abs(t->scale) : glm::dvec3(1.0);
   s.radius = 0.5 * glm::length(to_glm(local->box.size())) * std::max({scale.x, scale.y, scale.z});
   return s;

@@ -36,9 +36,7 @@ struct Basis {
 
 Basis camera_basis(const CameraState& c) {
   Basis b;
-  b.forward = c.target - c.eye;
-  if (glm::length(b.forward) < 1e-9) b.forward = {0, 0, -1};
-  b.forward = glm::normalize(b.forward);
+  b.forward = c.forward();
   const glm::dvec3 world_up = std::abs(b.forward.y) > 0.999 ? glm::dvec3(0, 0, -1) : glm::dvec3(0, 1, 0);
   b.right = glm::normalize(glm::cross(b.forward, world_up));
   b.up = glm::cross(b.right, b.forward);

@@ -16,8 +16,7 @@ StereoFrame stereo_frame(const CameraState& camera, double aspect, const Bounds&
   p.near_plane = range.near_plane;
   p.far_plane = range.far_plane;
 
-  glm::dvec3 forward = camera.target - camera.eye;
-  forward = glm::length(forward) < 1e-9 ? glm::dvec3(0, 0, -1) : glm::normalize(forward);
+  const glm::dvec3 forward = camera.forward();
   // Depths of the objects' bounding sphere along the view direction.
   double nearest = glm::length(camera.target - camera.eye), farthest = nearest;
   if (!objects.empty) {

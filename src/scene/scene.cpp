@@ -47,6 +47,14 @@ Bounds world_bounds(const Registry& registry, Entity e) {
   return out;
 }
 
+glm::dvec3 world_center(const Registry& registry, Entity e) {
+  const auto* local = registry.get<LocalBounds>(e);
+  const auto* t = registry.get<Transform>(e);
+  const glm::dmat4 m = t ? t->matrix() : glm::dmat4(1.0);
+  if (!local || local->box.empty) return glm::dvec3(m[3]);
+  return glm::dvec3(m * glm::dvec4(to_glm(local->box.center()), 1.0));
+}
+
 Bounds scene_bounds(const Scene& scene) {
   Bounds out;
   for (Entity e : scene.objects()) {

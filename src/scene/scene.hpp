@@ -17,6 +17,11 @@ struct CameraState {
   glm::dvec3 eye{0.0, 150.0, 600.0};
   glm::dvec3 target{0.0};
   double fov_deg = 50.0;
+  // The unit view direction; looking along -z when eye and target coincide.
+  glm::dvec3 forward() const {
+    const glm::dvec3 d = target - eye;
+    return glm::length(d) < 1e-9 ? glm::dvec3(0, 0, -1) : glm::normalize(d);
+  }
 };
 
 // What describes one object, for creating it and for snapshots (undo of removal).
@@ -43,6 +48,8 @@ ObjectSpec snapshot_object(const Registry& registry, Entity e);
 
 // Bounds of every object's mesh in world space (its transformed local box corners).
 Bounds world_bounds(const Registry& registry, Entity e);
+// The centre of an object's local bounding box, in world space (its translation when it has no box).
+glm::dvec3 world_center(const Registry& registry, Entity e);
 Bounds scene_bounds(const Scene& scene);
 
 }  // namespace airclay

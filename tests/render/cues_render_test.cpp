@@ -162,10 +162,7 @@ TEST_F(CueLayout, DiskHighlightsExactlyWhenTheTipIsInsideTheCaptureSphere) {
     // Pixels of exactly the disk's colour (blended over black, sRGB-encoded), not its anti-aliased rim
     // nor the lines over it.
     const glm::vec4 disk = k < 1 ? kTouchedDiskColor : disk_color(0);
-    auto srgb = [](float linear) {
-      return int(std::lround(255 * (linear <= 0.0031308f ? 12.92f * linear : 1.055f * std::pow(linear, 1 / 2.4f) - 0.055f)));
-    };
-    const int want[3] = {srgb(disk.r * disk.a), srgb(disk.g * disk.a), srgb(disk.b * disk.a)};
+    const int want[3] = {test::srgb8(disk.r * disk.a), test::srgb8(disk.g * disk.a), test::srgb8(disk.b * disk.a)};
     const Blob b = blob(img, around, [&](const uint8_t* p) {
       return std::abs(p[0] - want[0]) <= 3 && std::abs(p[1] - want[1]) <= 3 && std::abs(p[2] - want[2]) <= 3;
     });

@@ -1,5 +1,6 @@
 #include "render/image_compare.hpp"
 
+#include <cmath>
 #include <cstdlib>
 #include <sstream>
 
@@ -24,6 +25,11 @@ ImageDifference compare_images(const RgbaImage& a, const RgbaImage& b) {
   d.differing_fraction = differing / pixels;
   d.mean_difference = total / (pixels * 3);
   return d;
+}
+
+int srgb8(float linear) {
+  const double s = linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1 / 2.4) - 0.055;
+  return int(std::lround(s * 255));
 }
 
 std::string check_golden(const RgbaImage& image, const std::string& name) {

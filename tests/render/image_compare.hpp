@@ -26,6 +26,9 @@ struct ImageDifference {
 
 ImageDifference compare_images(const RgbaImage& a, const RgbaImage& b);
 
+// The 8-bit sRGB encoding of a linear channel value, as an SRGB render target stores it.
+int srgb8(float linear);
+
 // Compares image with tests/golden/<name>.png. With AIRCLAY_BLESS=1 in the environment the golden is
 // (re)written instead. The render is always saved to the test output folder for inspection, and on a
 // mismatch a difference image beside it. Returns a description of the failure, empty on success.

@@ -24,15 +24,9 @@ class Render : public test::RenderFixture<kWidth, kHeight> {
   static CameraState framed(const Scene& scene) { return default_camera(scene, double(kWidth) / kHeight); }
 };
 
-// sRGB encoding of a linear colour channel, as the SRGB target stores it.
-int to_srgb8(float linear) {
-  const double s = linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1 / 2.4) - 0.055;
-  return int(std::lround(s * 255));
-}
-
 bool is_background(const uint8_t* p, const RenderOptions& o) {
-  return std::abs(p[0] - to_srgb8(o.background.r)) <= 1 && std::abs(p[1] - to_srgb8(o.background.g)) <= 1 &&
-         std::abs(p[2] - to_srgb8(o.background.b)) <= 1;
+  return std::abs(p[0] - test::srgb8(o.background.r)) <= 1 && std::abs(p[1] - test::srgb8(o.background.g)) <= 1 &&
+         std::abs(p[2] - test::srgb8(o.background.b)) <= 1;
 }
 
 size_t covered_pixels(const RgbaImage& image, const RenderOptions& o) {
