@@ -7,13 +7,7 @@ namespace airclay {
 EyeImages::Set EyeImages::make_set(const vk::Context& context, const TargetFormat& format, VkExtent2D extent,
                                    uint32_t layers) {
   Set s;
-  if (format.samples != VK_SAMPLE_COUNT_1_BIT)
-    s.msaa = vk::Image(context, {extent, format.color,
-                                 VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
-                                 format.samples, VK_IMAGE_ASPECT_COLOR_BIT, layers});
-  s.depth = vk::Image(context, {extent, format.depth,
-                                VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
-                                format.samples, VK_IMAGE_ASPECT_DEPTH_BIT, layers});
+  s.attachments = FrameImages(context, format, extent, layers);
   s.resolved = vk::Image(context, {extent, format.color, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT,
                                    VK_SAMPLE_COUNT_1_BIT, VK_IMAGE_ASPECT_COLOR_BIT, layers});
   return s;
@@ -31,17 +25,9 @@ EyeImages::EyeImages(const vk::Context& context, const TargetFormat& format, VkE
 
 void EyeImages::begin(VkCommandBuffer cmd) const {
   const VkAccessFlags2 color_rw = VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT;
-  const VkPipelineStageFlags2 tests =
-      VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
   for (const Set& s : sets_) {
     if (!s.resolved) continue;
-    if (s.msaa)
-      vk::transition(cmd, s.msaa.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
-                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, color_rw);
-    vk::transition(cmd, s.depth.handle(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                   VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, tests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
-                   tests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+    s.attachments.begin(cmd);
     // The previous frame's composite pass may still read the resolved image.
     vk::transition(cmd, s.resolved.handle(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                    VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
@@ -60,27 +46,27 @@ void EyeImages::end(VkCommandBuffer cmd) const {
 }
 
 namespace {
-FrameAttachments attachments(VkCommandBuffer cmd, VkExtent2D extent, const vk::Image& msaa, const vk::Image& depth,
+FrameAttachments attachments(VkCommandBuffer cmd, VkExtent2D extent, const FrameImages& images,
                              const vk::Image& resolved) {
   FrameAttachments a;
   a.cmd = cmd;
   a.extent = extent;
-  a.depth = depth.view();
-  a.color = msaa ? msaa.view() : resolved.view();
-  a.resolve = msaa ? resolved.view() : VK_NULL_HANDLE;
+  a.depth = images.depth();
+  a.color = images.msaa_color() ? images.msaa_color() : resolved.view();
+  a.resolve = images.msaa_color() ? resolved.view() : VK_NULL_HANDLE;
   a.output = resolved.view();
   return a;
 }
 }  // namespace
 
 FrameAttachments EyeImages::both(VkCommandBuffer cmd) const {
-  FrameAttachments a = attachments(cmd, extent_, sets_[0].msaa, sets_[0].depth, sets_[0].resolved);
+  FrameAttachments a = attachments(cmd, extent_, sets_[0].attachments, sets_[0].resolved);
   a.view_mask = 0b11;
   return a;
 }
 
 FrameAttachments EyeImages::eye(VkCommandBuffer cmd, uint32_t eye) const {
-  return attachments(cmd, extent_, sets_[eye].msaa, sets_[eye].depth, sets_[eye].resolved);
+  return attachments(cmd, extent_, sets_[eye].attachments, sets_[eye].resolved);
 }
 
 VkImageView EyeImages::sampled_view(uint32_t eye) const {

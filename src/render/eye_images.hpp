@@ -4,6 +4,7 @@
 // a multisampled layer 1 into layer 0, docs/architecture.md.)
 #pragma once
 
+#include "render/frame_images.hpp"
 #include "render/render_target.hpp"
 #include "render/vk/image.hpp"
 
@@ -34,7 +35,8 @@ class EyeImages {
 
  private:
   struct Set {
-    vk::Image msaa, depth, resolved;
+    FrameImages attachments;  // multisampled colour and depth
+    vk::Image resolved;
   };
   static Set make_set(const vk::Context& context, const TargetFormat& format, VkExtent2D extent, uint32_t layers);
   TargetFormat format_;

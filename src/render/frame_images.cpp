@@ -4,15 +4,15 @@
 
 namespace airclay {
 
-FrameImages::FrameImages(const vk::Context& context, const TargetFormat& format, VkExtent2D extent) {
+FrameImages::FrameImages(const vk::Context& context, const TargetFormat& format, VkExtent2D extent, uint32_t layers) {
   if (format.samples != VK_SAMPLE_COUNT_1_BIT) {
     msaa_ = vk::Image(context, {extent, format.color,
                                 VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
-                                format.samples, VK_IMAGE_ASPECT_COLOR_BIT});
+                                format.samples, VK_IMAGE_ASPECT_COLOR_BIT, layers});
   }
   depth_ = vk::Image(context, {extent, format.depth,
                                VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT,
-                               format.samples, VK_IMAGE_ASPECT_DEPTH_BIT});
+                               format.samples, VK_IMAGE_ASPECT_DEPTH_BIT, layers});
 }
 
 void FrameImages::begin(VkCommandBuffer cmd) const {

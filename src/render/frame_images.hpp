@@ -14,7 +14,8 @@ class Context;
 class FrameImages {
  public:
   FrameImages() = default;
-  FrameImages(const vk::Context& context, const TargetFormat& format, VkExtent2D extent);
+  // layers > 1: 2D arrays, one layer an eye (multiview).
+  FrameImages(const vk::Context& context, const TargetFormat& format, VkExtent2D extent, uint32_t layers = 1);
   // Records the transitions of the msaa colour and depth images into attachment layouts.
   void begin(VkCommandBuffer cmd) const;
   VkImageView msaa_color() const { return msaa_ ? msaa_.view() : VK_NULL_HANDLE; }
