@@ -86,6 +86,10 @@ if(XVFB_RUN)
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" ${CMAKE_CURRENT_SOURCE_DIR}/window/resize_test.sh
                    $<TARGET_FILE:airclay>)
   set_tests_properties(window.survives_resizing PROPERTIES ENVIRONMENT "${AIRCLAY_TEST_ENV}" TIMEOUT 180)
+  # xvfb-run -a picks a free display by looking, so two starting at once can pick the same one: the
+  # window tests take turns.
+  set_tests_properties(window.starts_draws_and_exits window.plays_recorded_hands window.survives_resizing
+                       PROPERTIES RESOURCE_LOCK xvfb)
 else()
   message(WARNING "xvfb-run not found: the window test is not registered (install xvfb)")
 endif()

@@ -30,21 +30,24 @@ FrameInfo Viewer::render(RenderTarget& target, const Scene& scene, const CameraS
   FrameInfo info;
   renderer_.prepare(scene);
   const bool cue_layout = view.layout == Layout::OrthoCues;
+  const Bounds objects = scene_bounds(scene);
+  const GridLines grid = build_grid(objects);
+  const Bounds visible = visible_bounds(objects, grid);
   if (hands || cue_layout || !links.empty())
-    info.cues = build_cues(scene, hands, camera_yaw(camera.eye, camera.target), build_grid(scene_bounds(scene)),
-                           cue_layout, links);
+    info.cues = build_cues(scene, hands, camera_yaw(camera.eye, camera.target), grid, cue_layout, links);
   auto frame = target.begin_frame();
   if (!frame) return info;
   info.drawn = true;
   if (cue_layout) {
     // The cue layout is the thesis's alternative to stereo: its views are mono.
-    record_ortho_cues(*frame, scene, camera, options, info.cues, info);
+    record_ortho_cues(*frame, scene, camera, options, info.cues, visible, info);
   } else if (is_stereo(view.stereo.mode)) {
-    record_stereo(*frame, scene, camera, view, options, (hands || !links.empty()) ? &info.cues : nullptr, info);
+    record_stereo(*frame, scene, camera, view, options, (hands || !links.empty()) ? &info.cues : nullptr, objects,
+                  visible, info);
   } else {
     const double aspect = double(frame->extent.width) / double(frame->extent.height);
     ViewSet views;
-    views.view[0] = make_camera_view(camera, aspect, visible_bounds(scene_bounds(scene)));
+    views.view[0] = make_camera_view(camera, aspect, visible);
     const VkRect2D full{{0, 0}, frame->extent};
     renderer_.begin(*frame, options);
     renderer_.draw(*frame, views, full, scene, options);
@@ -57,8 +60,9 @@ FrameInfo Viewer::render(RenderTarget& target, const Scene& scene, const CameraS
 }
 
 void Viewer::record_ortho_cues(const FrameAttachments& frame, const Scene& scene, const CameraState& camera,
-                               const RenderOptions& options, const Cues& cues, FrameInfo& info) {
-  info.panes = ortho_cue_panes(frame.extent, camera, visible_bounds(scene_bounds(scene)));
+                               const RenderOptions& options, const Cues& cues, const Bounds& visible,
+                               FrameInfo& info) {
+  info.panes = ortho_cue_panes(frame.extent, camera, visible);
   RenderOptions pane_options = options;
   pane_options.side_grid = true;
   renderer_.begin(frame, options);
@@ -73,7 +77,7 @@ void Viewer::record_ortho_cues(const FrameAttachments& frame, const Scene& scene
 
 void Viewer::record_stereo(const FrameAttachments& frame, const Scene& scene, const CameraState& camera,
                            const ViewSettings& view, const RenderOptions& options, const Cues* cues,
-                           FrameInfo& info) {
+                           const Bounds& objects, const Bounds& visible, FrameInfo& info) {
   const EyeLayout layout = eye_layout(view.stereo.mode, frame.extent);
   const bool multiview = view.stereo.multiview && multiview_usable();
   if (!eyes_ || eyes_.extent().width != layout.extent.width || eyes_.extent().height != layout.extent.height ||
@@ -82,9 +86,8 @@ void Viewer::record_stereo(const FrameAttachments& frame, const Scene& scene, co
     eyes_ = EyeImages(context_, format_, layout.extent, multiview);
     compositor_.bind(eyes_);  // before this frame's commands use the set
   }
-  const Bounds objects = scene_bounds(scene);
   info.stereo = true;
-  info.stereo_frame = stereo_frame(camera, layout.aspect, objects, visible_bounds(objects), view.stereo);
+  info.stereo_frame = stereo_frame(camera, layout.aspect, objects, visible, view.stereo);
   const StereoViews views = stereo_views(camera, info.stereo_frame.params, view.stereo.method);
   const VkRect2D full{{0, 0}, layout.extent};
 

@@ -46,10 +46,12 @@ class Viewer {
   bool multiview_usable() const;
 
  private:
+  // objects: the scene's bounds; visible: with the grid (both computed once a frame).
   void record_stereo(const FrameAttachments& frame, const Scene& scene, const CameraState& camera,
-                     const ViewSettings& view, const RenderOptions& options, const Cues* cues, FrameInfo& info);
+                     const ViewSettings& view, const RenderOptions& options, const Cues* cues, const Bounds& objects,
+                     const Bounds& visible, FrameInfo& info);
   void record_ortho_cues(const FrameAttachments& frame, const Scene& scene, const CameraState& camera,
-                         const RenderOptions& options, const Cues& cues, FrameInfo& info);
+                         const RenderOptions& options, const Cues& cues, const Bounds& visible, FrameInfo& info);
 
   vk::Context& context_;
   TargetFormat format_;

@@ -62,9 +62,10 @@ GridLines build_grid(const Bounds& scene) {
 }  // namespace airclay
 
 namespace airclay {
-Bounds visible_bounds(const Bounds& scene) {
+Bounds visible_bounds(const Bounds& scene) { return visible_bounds(scene, build_grid(scene)); }
+
+Bounds visible_bounds(const Bounds& scene, const GridLines& g) {
   Bounds out = scene;
-  const GridLines g = build_grid(scene);
   for (const auto* lines : {&g.horizontal, &g.front})
     for (size_t i = 0; i + 2 < lines->size(); i += 3) out.extend(Vec3((*lines)[i], (*lines)[i + 1], (*lines)[i + 2]));
   return out;

@@ -28,4 +28,6 @@ namespace airclay {
 // The box the grid of this scene occupies, joined with the scene's own bounds: what a camera must keep
 // between its near and far planes.
 Bounds visible_bounds(const Bounds& scene);
+// The same for a grid already built for this scene.
+Bounds visible_bounds(const Bounds& scene, const GridLines& grid);
 }  // namespace airclay
