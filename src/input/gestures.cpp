@@ -35,10 +35,12 @@ std::vector<Gesture> GestureRecognizer::update(const HandFrame& frame) {
     track.smoothed.push_back(s);
     while (!track.smoothed.empty() && track.smoothed.front().t < frame.t - t_.circle_window_s) track.smoothed.pop_front();
 
-    // Velocity over the last kVelocityWindow seconds of smoothed samples.
+    // Velocity over the last kVelocityWindow seconds of smoothed samples, from window_start to s.
+    Sample window_start = s;
     glm::dvec3 velocity(0.0);
     for (auto it = track.smoothed.rbegin(); it != track.smoothed.rend(); ++it)
       if (frame.t - it->t >= kVelocityWindow) {
+        window_start = *it;
         velocity = (s.p - it->p) / (frame.t - it->t);
         break;
       }
@@ -50,9 +52,9 @@ std::vector<Gesture> GestureRecognizer::update(const HandFrame& frame) {
       track.path.clear();
       track.path.push_back(s);
     }
-    tap(track, track.key_tap, {0, -1, 0}, GestureType::KeyTap, s, h.id, out);
-    tap(track, track.screen_tap, {0, 0, -1}, GestureType::ScreenTap, s, h.id, out);
-    swipe(track, s, glm::length(velocity), h.id, out);
+    tap(track.key_tap, {0, -1, 0}, GestureType::KeyTap, s, window_start, velocity, h.id, out);
+    tap(track.screen_tap, {0, 0, -1}, GestureType::ScreenTap, s, window_start, velocity, h.id, out);
+    swipe(track, s, window_start, glm::length(velocity), h.id, out);
     circle(track, s, index->direction, h.id, out);
     next[h.id] = std::move(track);
   }
@@ -60,17 +62,10 @@ std::vector<Gesture> GestureRecognizer::update(const HandFrame& frame) {
   return out;
 }
 
-void GestureRecognizer::tap(Track& track, Tap& tap, const glm::dvec3& axis, GestureType type, const Sample& s,
-                            int hand, std::vector<Gesture>& out) const {
-  // Speed along the tap's axis over the velocity window.
-  double along = 0;
-  Sample window_start = s;  // where the movement measured by `along` began
-  for (auto it = track.smoothed.rbegin(); it != track.smoothed.rend(); ++it)
-    if (s.t - it->t >= kVelocityWindow) {
-      along = glm::dot(s.p - it->p, axis) / (s.t - it->t);
-      window_start = *it;
-      break;
-    }
+void GestureRecognizer::tap(Tap& tap, const glm::dvec3& axis, GestureType type, const Sample& s,
+                            const Sample& window_start, const glm::dvec3& velocity, int hand,
+                            std::vector<Gesture>& out) const {
+  const double along = glm::dot(velocity, axis);  // speed along the tap's axis
   switch (tap.phase) {
     case TapPhase::Refractory:
       if (s.t - tap.t0 >= kTapRefractory) tap.phase = TapPhase::Idle;
@@ -115,19 +110,14 @@ void GestureRecognizer::tap(Track& track, Tap& tap, const glm::dvec3& axis, Gest
   }
 }
 
-void GestureRecognizer::swipe(Track& track, const Sample& s, double speed, int hand, std::vector<Gesture>& out) const {
+void GestureRecognizer::swipe(Track& track, const Sample& s, const Sample& window_start, double speed, int hand,
+                              std::vector<Gesture>& out) const {
   if (!track.stroking) {
     if (speed >= t_.swipe_min_speed_mm_s) {
       track.stroking = true;
       track.stroke_t0 = s.t;
       // The stroke starts where the fast movement began: the sample a velocity window ago.
-      glm::dvec3 start = s.p;
-      for (auto it = track.smoothed.rbegin(); it != track.smoothed.rend(); ++it)
-        if (s.t - it->t >= kVelocityWindow) {
-          start = it->p;
-          break;
-        }
-      track.stroke = {start, s.p};
+      track.stroke = {window_start.p, s.p};
     }
     return;
   }

@@ -55,9 +55,11 @@ class GestureRecognizer {
     std::vector<glm::dvec3> stroke;
     double stroke_t0 = 0;
   };
-  void tap(Track& track, Tap& tap, const glm::dvec3& axis, GestureType type, const Sample& s, int hand,
-           std::vector<Gesture>& out) const;
-  void swipe(Track& track, const Sample& s, double speed, int hand, std::vector<Gesture>& out) const;
+  // window_start: the smoothed sample a velocity window before s; velocity: from it to s.
+  void tap(Tap& tap, const glm::dvec3& axis, GestureType type, const Sample& s, const Sample& window_start,
+           const glm::dvec3& velocity, int hand, std::vector<Gesture>& out) const;
+  void swipe(Track& track, const Sample& s, const Sample& window_start, double speed, int hand,
+             std::vector<Gesture>& out) const;
   void circle(Track& track, const Sample& s, const glm::dvec3& finger_direction, int hand,
               std::vector<Gesture>& out) const;
 

@@ -44,7 +44,7 @@ void BM_RecognisersPerFrame(benchmark::State& state) {
     poses.update(f);
     ++i;
   }
-  state.counters["gestures"] = double(recognised);
+  state.counters["gestures_per_frame"] = double(recognised) / double(i);
 }
 BENCHMARK(BM_RecognisersPerFrame)->Unit(benchmark::kMicrosecond);
 
