@@ -115,7 +115,6 @@ void GestureRecognizer::swipe(Track& track, const Sample& s, const Sample& windo
   if (!track.stroking) {
     if (speed >= t_.swipe_min_speed_mm_s) {
       track.stroking = true;
-      track.stroke_t0 = s.t;
       // The stroke starts where the fast movement began: the sample a velocity window ago.
       track.stroke = {window_start.p, s.p};
     }

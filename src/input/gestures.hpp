@@ -53,7 +53,6 @@ class GestureRecognizer {
     Tap key_tap, screen_tap;
     bool stroking = false;
     std::vector<glm::dvec3> stroke;
-    double stroke_t0 = 0;
   };
   // window_start: the smoothed sample a velocity window before s; velocity: from it to s.
   void tap(Tap& tap, const glm::dvec3& axis, GestureType type, const Sample& s, const Sample& window_start,

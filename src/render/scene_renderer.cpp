@@ -260,15 +260,6 @@ void SceneRenderer::draw_cues(const FrameAttachments& frame, const ViewSet& view
   }
 }
 
-void SceneRenderer::record(const FrameAttachments& frame, const Scene& scene, const CameraView& camera,
-                           const RenderOptions& options) {
-  begin(frame, options);
-  ViewSet views;
-  views.view[0] = camera;
-  draw(frame, views, {{0, 0}, frame.extent}, scene, options);
-  end(frame);
-}
-
 void SceneRenderer::draw(const FrameAttachments& frame, const ViewSet& views, VkRect2D area, const Scene& scene,
                          const RenderOptions& options) {
   VkCommandBuffer cmd = frame.cmd;

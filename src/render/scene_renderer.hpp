@@ -56,9 +56,6 @@ class SceneRenderer {
   // Draws cues (transparent, after the scene) in the area; avatar batches only when perspective.
   void draw_cues(const FrameAttachments& frame, const ViewSet& views, VkRect2D area, const Cues& cues, bool perspective);
   void end(const FrameAttachments& frame);
-  // begin + one full-frame draw + end, for a single camera.
-  void record(const FrameAttachments& frame, const Scene& scene, const CameraView& camera,
-              const RenderOptions& options);
 
   std::size_t uploaded_meshes() const { return meshes_.size(); }
   std::size_t upload_count() const { return uploads_; }  // total uploads since creation
