@@ -47,7 +47,7 @@ class SceneRenderer {
   // Call outside a frame.
   void prepare(const Scene& scene);
 
-  // Starts rendering into the attachments (cleared to the background), draws views, ends.
+  // Starts rendering into the attachments, cleared to the background; then draw(), draw_cues(), end().
   void begin(const FrameAttachments& frame, const RenderOptions& options);
   // Draws the scene in the area (viewport and scissor) with the views; with frame.view_mask 0b11 the
   // set must hold both eyes.
