@@ -25,6 +25,7 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-missing-field-initi
 
 add_subdirectory(shaders)
 add_subdirectory(src/core)
+add_subdirectory(src/modelling)
 add_subdirectory(src/input)
 add_subdirectory(src/scene)
 add_subdirectory(src/interaction)

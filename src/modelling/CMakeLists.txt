@@ -1,0 +1,7 @@
+add_library(airclay_modelling STATIC
+  cut_out.cpp
+  local_normals.cpp
+  magnet.cpp
+  patch_transform.cpp
+  vertex_selection.cpp)
+target_link_libraries(airclay_modelling PUBLIC airclay_core)
