@@ -4,7 +4,7 @@
 
 #include "app/commands.hpp"
 #include "input/hand_recording.hpp"
-#include "interaction/grab_system.hpp"
+#include "interaction/hand_tools.hpp"
 #include "render/frame.hpp"
 #include "render/png.hpp"
 #include "scene/scene_file.hpp"
@@ -16,16 +16,26 @@ int run_replay(const ReplayOptions& options) {
   Scene scene = load_scene(options.scene);
   const HandRecording recording = read_hand_recording(options.session);
   CommandStack commands;
-  GrabSystem grabs;
+  HandTools grabs;
   SystemSchedule systems;
   systems.add("bounds", update_bounds_system);
   const Size size = parse_size(options.size);  // checked before the work
+  systems.run(scene, 0);  // bounds for the default camera
+  std::vector<std::string> notices;
+  auto report = [&] {
+    for (std::string& n : grabs.take_notices()) {
+      std::cerr << "airclay replay: " << options.session << ": " << n << '\n';
+      notices.push_back(std::move(n));
+    }
+  };
   double last_t = recording.frames.front().t;
   const HandFrame* last_frame = nullptr;
   for (const HandFrame& frame : recording.frames) {
     if (options.at >= 0 && frame.t > options.at) break;
     systems.run(scene, frame.t - last_t);
+    grabs.set_view_camera(default_camera(scene, double(size.width) / size.height));
     grabs.update(frame, scene, commands);
+    report();
     last_t = frame.t;
     last_frame = &frame;
   }
@@ -37,14 +47,18 @@ int run_replay(const ReplayOptions& options) {
     const ViewSettings view = resolve_view_settings(scene, options.view);
     HeadlessRenderer renderer({{size.width, size.height}, 4, ""});
     const CameraState camera = default_camera(scene, double(size.width) / size.height);
-    write_png(renderer.render(scene, camera, RenderOptions{}, view, last_frame, links), options.snapshot);
+    write_png(renderer.render(scene, camera, RenderOptions{}, view, last_frame, links, grabs.shapes()),
+              options.snapshot);
     validation = renderer.context().validation_messages();
   }
   grabs.release_all(scene, commands, last_t);  // the recording ended: let go where things are
+  report();
   save_scene(scene, options.output);
   if (options.json) {
     nlohmann::json j{{"frames", recording.frames.size()}, {"duration", recording.duration()},
-                     {"commands", commands.size()}, {"events", nlohmann::json::array()}, {"output", options.output}};
+                     {"commands", commands.size()}, {"events", nlohmann::json::array()}, {"output", options.output},
+                     {"tool", to_string(grabs.tool())}, {"sphere_radius", grabs.sphere_radius()},
+                     {"notices", notices}};
     for (const GrabEvent& e : grabs.events()) {
       const char* kind = e.kind == GrabEvent::Kind::Capture ? "capture" : e.kind == GrabEvent::Kind::Release ? "release" : "lost";
       const auto* name = scene.registry.get<Name>(e.entity);

@@ -16,6 +16,8 @@ struct PanelContext {
   const std::string& device;
   double frame_ms;
   std::string undo_name;
+  std::string tool;  // the hand tool, empty without a hand
+  double sphere_radius = 0;
 };
 
 // Builds the panel for this frame (between ImGui::NewFrame and ImGui::Render), changing view in place.

@@ -25,7 +25,7 @@
 #include "render/ui_overlay.hpp"
 #include "input/hand_source.hpp"
 #include "input/simulated_hand.hpp"
-#include "interaction/grab_system.hpp"
+#include "interaction/hand_tools.hpp"
 #include "render/vk/check.hpp"
 #include "scene/picking.hpp"
 #include "scene/scene_commands.hpp"
@@ -46,7 +46,10 @@ const char* window_bindings_help() {
          "       Ctrl+Shift+S save the view settings as your default (user config), Tab panel on/off.\n"
          "Hand:  H the simulated hand on/off: the mouse moves its fingertip, the wheel moves it in depth,\n"
          "       1 pointing, 2 fist, 3 four fingers, 4 open hand, 5 two fingers, arrows tilt the palm,\n"
-         "       Space captures / releases the object the fingertip is in, A aligns it to the open hand.";
+         "       Space captures / releases the object the fingertip is in, A aligns it to the open hand.\n"
+         "Tools (with a hand): F1 grab, F2 navigate, F3 select by plane, F4 select by sphere, F5 patch transform,\n"
+         "       F6 sculpt, F7 extrude; Enter selects (plane: the palm's side; sphere: held, paints),\n"
+         "       U clears the vertex selection, K cuts the selected faces out, D splits them off as an object.";
 }
 
 namespace {
@@ -61,7 +64,9 @@ struct WindowState {
   FrameInfo last_frame;
   bool show_panel = true;
   bool simulated_hand = false;
+  bool recorded_hands = false;
   SimulatedHandState hand;
+  std::vector<std::string> hand_keys;  // tool keys pressed since the last hand frame
   SwapchainTarget* target = nullptr;
   std::string scene_path;
   double last_x = 0, last_y = 0, press_x = 0, press_y = 0;
@@ -119,6 +124,13 @@ void on_key(GLFWwindow* w, int key, int, int action, int mods) {
   else if (key == GLFW_KEY_B) s.view.stereo.parallax_budget = !s.view.stereo.parallax_budget;
   else if (key == GLFW_KEY_TAB) s.show_panel = !s.show_panel;
   else if (key == GLFW_KEY_H) s.simulated_hand = !s.simulated_hand;
+  else if ((s.simulated_hand || s.recorded_hands) && key >= GLFW_KEY_F1 && key <= GLFW_KEY_F7)
+    s.hand_keys.push_back("f" + std::to_string(key - GLFW_KEY_F1 + 1));
+  else if ((s.simulated_hand || s.recorded_hands) && (key == GLFW_KEY_ENTER || key == GLFW_KEY_KP_ENTER))
+    s.hand_keys.push_back(kSelectKey);
+  else if ((s.simulated_hand || s.recorded_hands) && key == GLFW_KEY_U) s.hand_keys.push_back(kClearSelectionKey);
+  else if ((s.simulated_hand || s.recorded_hands) && key == GLFW_KEY_K) s.hand_keys.push_back(kCutRemoveKey);
+  else if ((s.simulated_hand || s.recorded_hands) && key == GLFW_KEY_D) s.hand_keys.push_back(kCutSplitKey);
   else if (s.simulated_hand && key >= GLFW_KEY_1 && key <= GLFW_KEY_5) {
     const HandPose poses[] = {HandPose::Pointing, HandPose::Fist, HandPose::FourFingers, HandPose::OpenHand,
                               HandPose::TwoFingers};
@@ -220,7 +232,9 @@ int run_window(Scene scene, const WindowOptions& options) {
   // Hands: a recording played in real time drives the grab system; what it holds is linked in the cues.
   std::unique_ptr<HandSource> hands;
   if (!options.hands.empty()) hands = std::make_unique<RecordingSource>(read_hand_recording(options.hands), true);
-  GrabSystem grabs;
+  s.recorded_hands = hands != nullptr;
+  HandTools grabs;
+  std::optional<CameraState> synced_camera = s.scene.camera;  // the scene camera the orbit camera last took
   glfwSetWindowUserPointer(window, &s);
   glfwSetKeyCallback(window, on_key);
   glfwSetMouseButtonCallback(window, on_mouse_button);
@@ -287,20 +301,32 @@ int run_window(Scene scene, const WindowOptions& options) {
       last = now;
       std::vector<CueLink> links;
       const double t_now = std::chrono::duration<double>(now - started).count();
+      grabs.set_view_camera(s.camera.state());
+      auto drive = [&](HandFrame& frame) {
+        frame.keys.insert(frame.keys.end(), s.hand_keys.begin(), s.hand_keys.end());
+        s.hand_keys.clear();  // a key press counts in one frame
+        grabs.update(frame, s.scene, s.commands);
+      };
       if (s.simulated_hand) {
         hand_frame = simulated_hand_frame(s.hand, t_now);
-        s.hand.keys.clear();  // a key press counts in one frame
-        grabs.update(*hand_frame, s.scene, s.commands);
+        s.hand.keys.clear();
+        drive(*hand_frame);
         for (const auto& h : grabs.held()) links.push_back({h.entity, h.palm});
       } else if (hands) {
         hand_frame = hands->poll(t_now);
-        if (hand_frame) grabs.update(*hand_frame, s.scene, s.commands);
+        if (hand_frame) drive(*hand_frame);
         else grabs.release_all(s.scene, s.commands, t_now);
         for (const auto& h : grabs.held()) links.push_back({h.entity, h.palm});
       } else {
         if (hand_frame) grabs.release_all(s.scene, s.commands, t_now);  // the simulated hand was switched off
         hand_frame.reset();
       }
+      for (const std::string& n : grabs.take_notices()) log::warn(n);
+      // A hand flight (or its undo) moved the scene's camera: the orbit camera follows.
+      if (s.scene.camera && (!synced_camera || synced_camera->eye != s.scene.camera->eye ||
+                             synced_camera->target != s.scene.camera->target))
+        s.camera.set_state(*s.scene.camera);
+      synced_camera = s.scene.camera;
       int w = 0, h = 0;
       glfwGetFramebufferSize(window, &w, &h);
       if (w == 0 || h == 0) {
@@ -313,8 +339,10 @@ int run_window(Scene scene, const WindowOptions& options) {
       ImGui_ImplGlfw_NewFrame();
       ImGui::NewFrame();
       if (s.show_panel) {
+        const bool hand_on = s.simulated_hand || s.recorded_hands;
         const PanelContext pc{s.scene, s.camera.state(), s.last_frame, context.device_name(), frame_ms,
-                              s.commands.undo_name()};
+                              s.commands.undo_name(), hand_on ? to_string(grabs.tool()) : "",
+                              grabs.sphere_radius()};
         if (draw_view_panel(s.view, pc)) {
           try {
             save_user_view_settings(s.view);
@@ -328,7 +356,8 @@ int run_window(Scene scene, const WindowOptions& options) {
       draw_data = ImGui::GetDrawData();
       const auto frame_start = std::chrono::steady_clock::now();
       s.last_frame = viewer.render(target, s.scene, s.camera.state(), s.view, s.render,
-                                   hand_frame ? &*hand_frame : nullptr, links);
+                                   hand_frame ? &*hand_frame : nullptr, links,
+                                   hand_frame ? grabs.shapes() : std::vector<ToolShape>{});
       frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start).count();
       if (s.last_frame.drawn) ++frames;
       if (const std::string t = title(s); t != shown_title) {

@@ -1,4 +1,5 @@
 add_library(airclay_input STATIC
+  frame_checks.cpp
   gesture_thresholds.cpp
   gestures.cpp
   hand_frame.cpp

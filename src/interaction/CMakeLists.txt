@@ -1,3 +1,7 @@
 add_library(airclay_interaction STATIC
-  grab_system.cpp)
+  grab_system.cpp
+  hand_tools.cpp
+  local_edit_system.cpp
+  navigation_system.cpp
+  tools.cpp)
 target_link_libraries(airclay_interaction PUBLIC airclay_scene airclay_input airclay_modelling)

@@ -4,18 +4,10 @@
 #include <cmath>
 
 #include "input/working_volume.hpp"
+#include "interaction/hand_space.hpp"
 
 namespace airclay {
 namespace {
-
-double scene_yaw(const Scene& scene) {
-  return scene.camera ? camera_yaw(scene.camera->eye, scene.camera->target) : 0.0;
-}
-
-bool inside(const Bounds& b, const glm::dvec3& p) {
-  return !b.empty && p.x >= b.min[0] && p.x <= b.max[0] && p.y >= b.min[1] && p.y <= b.max[1] && p.z >= b.min[2] &&
-         p.z <= b.max[2];
-}
 
 // Turns or scales an object's transform about a world point, keeping that point fixed.
 void about_point(Transform& t, const glm::dvec3& centre, const glm::dquat& rotation) {
@@ -35,7 +27,7 @@ PalmTilt palm_tilt(const Hand& hand) {
   return tilt;
 }
 
-void GrabSystem::rotate(Grab& grab, const Hand& hand, double yaw, double dt, Scene& scene) const {
+glm::dquat tilt_rotation(const Hand& hand, double yaw, double dt) {
   const PalmTilt tilt = palm_tilt(hand);
   // The largest tilt picks the axis (device axes turned into the scene with the camera's yaw).
   double angle = tilt.pitch;
@@ -49,23 +41,38 @@ void GrabSystem::rotate(Grab& grab, const Hand& hand, double yaw, double dt, Sce
     axis = {0, 1, 0};
   }
   const double beyond = std::abs(angle) - kRotationDeadZone;
-  if (beyond <= 0 || dt <= 0) return;
+  if (beyond <= 0 || dt <= 0) return glm::dquat(1, 0, 0, 0);
   const double turn = (angle > 0 ? 1 : -1) * kRotationGain * beyond * dt;
-  Transform* t = scene.registry.get<Transform>(grab.entity);
-  about_point(*t, world_center(scene.registry, grab.entity),
-              glm::angleAxis(turn, device_direction_to_scene(axis, yaw)));
+  return glm::angleAxis(turn, device_direction_to_scene(axis, yaw));
 }
 
-void GrabSystem::scale(Grab& grab, const Gesture& circle, const Hand& hand, double yaw, Scene& scene) const {
-  double factor = 1.0 + circle.radius / kScaleRadius;
-  if (!circle.clockwise) factor = 1.0 / factor;
+double circle_factor(const Gesture& circle) {
+  const double factor = 1.0 + circle.radius / kScaleRadius;
+  return circle.clockwise ? factor : 1.0 / factor;
+}
+
+glm::dvec3 pointing_axis(const Hand& hand, double yaw) {
+  const Finger* index = hand.finger(FingerType::Index);
+  const glm::dvec3 along = device_direction_to_scene(index ? index->direction : glm::dvec3(0, 0, -1), yaw);
+  return glm::length(along) > 0 ? glm::normalize(along) : glm::dvec3(0, 0, -1);
+}
+
+void GrabSystem::rotate(Grab& grab, const Hand& hand, double yaw, double dt, Scene& scene) const {
+  const glm::dquat turn = tilt_rotation(hand, yaw, dt);
+  if (turn == glm::dquat(1, 0, 0, 0)) return;
+  Transform* t = scene.registry.get<Transform>(grab.entity);
+  about_point(*t, world_center(scene.registry, grab.entity), turn);
+}
+
+void GrabSystem::scale(Grab& grab, const Gesture& circle, const Hand& hand, HandPose pose, double yaw,
+                       Scene& scene) const {
+  const double factor = circle_factor(circle);
   Transform* t = scene.registry.get<Transform>(grab.entity);
   const glm::dvec3 centre = world_center(scene.registry, grab.entity);
   glm::dvec3 s(factor);
-  if (poses_.pose(hand.id) == HandPose::TwoFingers) {
+  if (pose == HandPose::TwoFingers) {
     // Along the object's local axis nearest to the scene axis the fingers point along.
-    const Finger* index = hand.finger(FingerType::Index);
-    const glm::dvec3 along = device_direction_to_scene(index ? index->direction : glm::dvec3(0, 0, -1), yaw);
+    const glm::dvec3 along = pointing_axis(hand, yaw);
     int best = 0;
     double best_dot = -1;
     for (int k = 0; k < 3; ++k) {
@@ -128,10 +135,9 @@ void GrabSystem::capture_or_release(int hand_id, const glm::dvec3& tip, Scene& s
   }
 }
 
-void GrabSystem::update(const HandFrame& frame, Scene& scene, CommandStack& commands) {
+void GrabSystem::update(const HandFrame& frame, const PoseTracker& poses, const std::vector<Gesture>& gestures,
+                        Scene& scene, CommandStack& commands) {
   const double yaw = scene_yaw(scene);
-  poses_.update(frame);
-  const std::vector<Gesture> gestures = gestures_.update(frame);
   const bool space = std::find(frame.keys.begin(), frame.keys.end(), "space") != frame.keys.end();
 
   // Hands that left the frame let go of what they held, where it is now.
@@ -160,7 +166,7 @@ void GrabSystem::update(const HandFrame& frame, Scene& scene, CommandStack& comm
     if (it == grabs_.end()) continue;
     Grab& grab = it->second;
     if (!scene.registry.alive(grab.entity)) continue;
-    const HandPose pose = poses_.pose(h.id);
+    const HandPose pose = poses.pose(h.id);
     const bool fist = pose == HandPose::Fist;
     // All live; committed as one command on release.
     if (fist && grab.was_fist) scene.registry.get<Transform>(grab.entity)->translation += palm - grab.last_palm;
@@ -170,7 +176,7 @@ void GrabSystem::update(const HandFrame& frame, Scene& scene, CommandStack& comm
     for (const Gesture& g : gestures)
       if (g.hand_id == h.id && g.type == GestureType::Circle &&
           (pose == HandPose::Pointing || pose == HandPose::TwoFingers))
-        scale(grab, g, h, yaw, scene);
+        scale(grab, g, h, pose, yaw, scene);
     grab.was_fist = fist;
     grab.last_palm = palm;
     grab.last_t = frame.t;

@@ -20,6 +20,15 @@
 
 namespace airclay {
 
+// The rotation four open fingers ask for over dt seconds (thesis figure 3.8): the largest of the palm's
+// pitch, roll and yaw picks the axis (scene space), the tilt beyond the dead zone the speed. Identity
+// inside the dead zone.
+glm::dquat tilt_rotation(const Hand& hand, double yaw, double dt);
+// The scale factor of a circle gesture (figure 3.9): clockwise enlarges, anticlockwise shrinks.
+double circle_factor(const Gesture& circle);
+// The scene axis two fingers point along, as the index of the largest component of the direction.
+glm::dvec3 pointing_axis(const Hand& hand, double yaw);
+
 // Rotation: no turn inside the dead zone, then kRotationGain rad/s per radian of tilt beyond it.
 inline constexpr double kRotationDeadZone = 0.17;  // about 10 degrees
 inline constexpr double kRotationGain = 1.5;
@@ -43,10 +52,10 @@ struct GrabEvent {
 
 class GrabSystem {
  public:
-  explicit GrabSystem(const GestureThresholds& thresholds = {}) : poses_(thresholds), gestures_(thresholds) {}
-
-  // One frame: recognise, capture or release, move what is held. Commands go through the stack.
-  void update(const HandFrame& frame, Scene& scene, CommandStack& commands);
+  // One frame, with the poses and gestures recognised on it (HandTools runs the recognisers once for
+  // every tool): capture or release, move what is held. Commands go through the stack.
+  void update(const HandFrame& frame, const PoseTracker& poses, const std::vector<Gesture>& gestures, Scene& scene,
+              CommandStack& commands);
   // Releases everything held (committing the moves), e.g. when the source stops.
   void release_all(Scene& scene, CommandStack& commands, double t);
 
@@ -67,13 +76,11 @@ class GrabSystem {
     double last_t = 0;
   };
   void rotate(Grab& grab, const Hand& hand, double yaw, double dt, Scene& scene) const;
-  void scale(Grab& grab, const Gesture& circle, const Hand& hand, double yaw, Scene& scene) const;
+  void scale(Grab& grab, const Gesture& circle, const Hand& hand, HandPose pose, double yaw, Scene& scene) const;
   void align(Grab& grab, const Hand& hand, double yaw, Scene& scene) const;
   void capture_or_release(int hand_id, const glm::dvec3& tip, Scene& scene, CommandStack& commands, double t);
   void commit(Grab& grab, Scene& scene, CommandStack& commands);
 
-  PoseTracker poses_;
-  GestureRecognizer gestures_;
   std::map<int, Grab> grabs_;
   std::vector<GrabEvent> events_;
 };

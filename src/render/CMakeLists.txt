@@ -23,4 +23,4 @@ add_library(airclay_render STATIC
   vk/sampler.cpp
   vk/image.cpp
   vk/pipeline.cpp)
-target_link_libraries(airclay_render PUBLIC airclay_scene airclay_input Vulkan::Vulkan PRIVATE airclay_shaders PkgConfig::STB PkgConfig::IMGUI)
+target_link_libraries(airclay_render PUBLIC airclay_scene airclay_input airclay_interaction Vulkan::Vulkan PRIVATE airclay_shaders PkgConfig::STB PkgConfig::IMGUI)

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "input/working_volume.hpp"
+#include "scene/edit_commands.hpp"
 
 namespace airclay {
 namespace {
@@ -44,7 +45,77 @@ void plane_axes(const Plane& plane, glm::dvec3& u, glm::dvec3& w) {
   w[(plane.axis + 2) % 3] = 1;
 }
 
+// Any unit vector perpendicular to the unit vector n.
+glm::dvec3 perpendicular(const glm::dvec3& n) {
+  const glm::dvec3 a = std::abs(n.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+  return glm::normalize(glm::cross(n, a));
+}
+
+void circle(std::vector<float>& lines, const glm::dvec3& c, const glm::dvec3& u, const glm::dvec3& w, double r) {
+  for (int i = 0; i < kDiskSegments; ++i) {
+    const double a0 = 2 * M_PI * i / kDiskSegments, a1 = 2 * M_PI * (i + 1) / kDiskSegments;
+    push(lines, c + r * (std::cos(a0) * u + std::sin(a0) * w));
+    push(lines, c + r * (std::cos(a1) * u + std::sin(a1) * w));
+  }
+}
+
+// The selection plane as a translucent square with its outline and a short stroke along its normal;
+// the sphere as three great circles.
+void tool_cues(Cues& cues, const ToolShape& shape) {
+  CueBatch fill, outline;
+  fill.kind = CueBatch::Kind::Triangles;
+  fill.color = shape.active ? kToolActiveColor : kToolColor;
+  outline.color = glm::vec4(glm::vec3(fill.color), 1.0f);
+  const glm::dvec3 n = glm::length(shape.normal) > 0 ? glm::normalize(shape.normal) : glm::dvec3(0, 1, 0);
+  const glm::dvec3 u = perpendicular(n), w = glm::cross(n, u);
+  const double r = shape.radius;
+  if (shape.kind == ToolShape::Kind::Plane) {
+    const glm::dvec3 c = shape.center;
+    const glm::dvec3 corners[4] = {c + r * (u + w), c + r * (-u + w), c + r * (-u - w), c + r * (u - w)};
+    for (int k : {0, 1, 2, 0, 2, 3}) push(fill.vertices, corners[k]);
+    for (int k = 0; k < 4; ++k) {
+      push(outline.vertices, corners[k]);
+      push(outline.vertices, corners[(k + 1) % 4]);
+    }
+    push(outline.vertices, c);
+    push(outline.vertices, c + 0.3 * r * n);
+    cues.batches.push_back(std::move(fill));
+  } else {
+    circle(outline.vertices, shape.center, glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0), r);
+    circle(outline.vertices, shape.center, glm::dvec3(0, 1, 0), glm::dvec3(0, 0, 1), r);
+    circle(outline.vertices, shape.center, glm::dvec3(0, 0, 1), glm::dvec3(1, 0, 0), r);
+  }
+  cues.batches.push_back(std::move(outline));
+}
+
+// The selected vertices of every object, as points in world space.
+void selected_vertex_cues(Cues& cues, const Scene& scene) {
+  CueBatch points;
+  points.kind = CueBatch::Kind::Points;
+  points.color = kSelectedVertexColor;
+  for (Entity e : scene.objects()) {
+    const VertexSelection* s = selected_vertices(scene.registry, e);
+    if (!s) continue;
+    const auto* t = scene.registry.get<Transform>(e);
+    const glm::dmat4 model = t ? t->matrix() : glm::dmat4(1.0);
+    const Mesh& mesh = scene.registry.get<MeshComponent>(e)->asset->mesh;
+    for (int i : *s) {
+      const auto& p = mesh.point(Mesh::VertexHandle(i));
+      push(points.vertices, glm::dvec3(model * glm::dvec4(p[0], p[1], p[2], 1.0)));
+    }
+  }
+  if (!points.vertices.empty()) cues.batches.push_back(std::move(points));
+}
+
 }  // namespace
+
+bool wants_cues(const Scene& scene, const HandFrame* hands, const std::vector<CueLink>& links,
+                const std::vector<ToolShape>& shapes) {
+  if (hands || !links.empty() || !shapes.empty()) return true;
+  for (Entity e : scene.objects())
+    if (selected_vertices(scene.registry, e)) return true;
+  return false;
+}
 
 glm::vec4 disk_color(size_t i) {
   static const glm::vec4 palette[] = {{0.95f, 0.2f, 0.2f, 0.35f}, {0.2f, 0.85f, 0.3f, 0.35f}, {0.25f, 0.45f, 1.0f, 0.35f},
@@ -65,8 +136,10 @@ CaptureSphere capture_sphere(const Registry& registry, Entity e) {
 }
 
 Cues build_cues(const Scene& scene, const HandFrame* hands, double yaw, const GridLines& grid, bool side_plane,
-                const std::vector<CueLink>& links) {
+                const std::vector<CueLink>& links, const std::vector<ToolShape>& shapes) {
   Cues cues;
+  selected_vertex_cues(cues, scene);
+  for (const ToolShape& shape : shapes) tool_cues(cues, shape);
   std::vector<Plane> planes = {{1, grid.floor_y + kLift}, {2, grid.back_z + kLift}};
   if (side_plane) planes.push_back({0, grid.side_x + kLift});
 

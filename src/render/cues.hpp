@@ -8,13 +8,14 @@
 #include <vector>
 
 #include "input/hand_frame.hpp"
+#include "interaction/tool_shape.hpp"
 #include "render/grid.hpp"
 #include "scene/scene.hpp"
 
 namespace airclay {
 
 struct CueBatch {
-  enum class Kind { Lines, Triangles } kind = Kind::Lines;
+  enum class Kind { Lines, Triangles, Points } kind = Kind::Lines;
   glm::vec4 color{1.0f};
   std::vector<float> vertices;  // xyz per vertex, world space
   bool avatar = false;          // drawn in the perspective view only
@@ -47,9 +48,18 @@ CaptureSphere capture_sphere(const Registry& registry, Entity e);
 // hands: device space (mm), mapped to the scene with the camera's yaw (input/working_volume.hpp).
 // side_plane: also project onto the side plane (the cue layout shows it; the single view does not).
 // links: objects held by hands; each gets a link line and its disk is shown highlighted.
+// shapes: the local tool's plane or sphere (scene space). Selected vertices are always highlighted.
 Cues build_cues(const Scene& scene, const HandFrame* hands, double camera_yaw, const GridLines& grid, bool side_plane,
-                const std::vector<CueLink>& links = {});
+                const std::vector<CueLink>& links = {}, const std::vector<ToolShape>& shapes = {});
 
+// Whether the frame has cues to draw outside the cue layout: hands, links, tool shapes or selected vertices.
+bool wants_cues(const Scene& scene, const HandFrame* hands, const std::vector<CueLink>& links,
+                const std::vector<ToolShape>& shapes);
+
+inline constexpr glm::vec4 kSelectedVertexColor{1.0f, 0.9f, 0.05f, 1.0f};  // the thesis's yellow dots
+inline constexpr float kSelectedVertexSize = 5.f;                           // pixels
+inline constexpr glm::vec4 kToolColor{1.0f, 0.62f, 0.3f, 0.3f};             // light orange (figure 3.10)
+inline constexpr glm::vec4 kToolActiveColor{1.0f, 0.35f, 0.2f, 0.45f};
 inline constexpr glm::vec4 kTipColor{1.0f, 0.85f, 0.1f, 1.0f};
 inline constexpr glm::vec4 kTouchedDiskColor{1.0f, 0.95f, 0.35f, 0.6f};
 inline constexpr double kTouchedDiskScale = 1.2;

@@ -26,15 +26,16 @@ bool Viewer::multiview_usable() const {
 
 FrameInfo Viewer::render(RenderTarget& target, const Scene& scene, const CameraState& camera,
                          const ViewSettings& view, const RenderOptions& options, const HandFrame* hands,
-                         const std::vector<CueLink>& links) {
+                         const std::vector<CueLink>& links, const std::vector<ToolShape>& shapes) {
   FrameInfo info;
   renderer_.prepare(scene);
   const bool cue_layout = view.layout == Layout::OrthoCues;
   const Bounds objects = scene_bounds(scene);
   const GridLines grid = build_grid(objects);
   const Bounds visible = visible_bounds(objects, grid);
-  if (hands || cue_layout || !links.empty())
-    info.cues = build_cues(scene, hands, camera_yaw(camera.eye, camera.target), grid, cue_layout, links);
+  const bool cues = wants_cues(scene, hands, links, shapes);
+  if (cues || cue_layout)
+    info.cues = build_cues(scene, hands, camera_yaw(camera.eye, camera.target), grid, cue_layout, links, shapes);
   auto frame = target.begin_frame();
   if (!frame) return info;
   info.drawn = true;
@@ -42,7 +43,7 @@ FrameInfo Viewer::render(RenderTarget& target, const Scene& scene, const CameraS
     // The cue layout is the thesis's alternative to stereo: its views are mono.
     record_ortho_cues(*frame, scene, camera, options, info.cues, visible, info);
   } else if (is_stereo(view.stereo.mode)) {
-    record_stereo(*frame, scene, camera, view, options, (hands || !links.empty()) ? &info.cues : nullptr, objects,
+    record_stereo(*frame, scene, camera, view, options, cues ? &info.cues : nullptr, objects,
                   visible, info);
   } else {
     const double aspect = double(frame->extent.width) / double(frame->extent.height);
@@ -51,7 +52,7 @@ FrameInfo Viewer::render(RenderTarget& target, const Scene& scene, const CameraS
     const VkRect2D full{{0, 0}, frame->extent};
     renderer_.begin(*frame, options);
     renderer_.draw(*frame, views, full, scene, options);
-    if (hands || !links.empty()) renderer_.draw_cues(*frame, views, full, info.cues, true);
+    if (cues) renderer_.draw_cues(*frame, views, full, info.cues, true);
     renderer_.end(*frame);
   }
   if (overlay_) overlay_(frame->cmd, frame->output, frame->extent);
@@ -133,8 +134,8 @@ HeadlessRenderer::HeadlessRenderer(const HeadlessCreateInfo& info) {
 
 RgbaImage HeadlessRenderer::render(const Scene& scene, const CameraState& camera, const RenderOptions& options,
                                    const ViewSettings& view, const HandFrame* hands,
-                                   const std::vector<CueLink>& links) {
-  last_ = viewer_->render(*target_, scene, camera, view, options, hands, links);
+                                   const std::vector<CueLink>& links, const std::vector<ToolShape>& shapes) {
+  last_ = viewer_->render(*target_, scene, camera, view, options, hands, links, shapes);
   return target_->pixels();
 }
 

@@ -34,7 +34,7 @@ class Viewer {
   // hands: the tracked hands in device space (cues and avatar), or none.
   FrameInfo render(RenderTarget& target, const Scene& scene, const CameraState& camera, const ViewSettings& view,
                    const RenderOptions& options, const HandFrame* hands = nullptr,
-                   const std::vector<CueLink>& links = {});
+                   const std::vector<CueLink>& links = {}, const std::vector<ToolShape>& shapes = {});
   SceneRenderer& scene_renderer() { return renderer_; }
   // Called after the scene (and the stereo composite) with the frame's single-sample output, for a UI.
   using Overlay = std::function<void(VkCommandBuffer cmd, VkImageView output, VkExtent2D extent)>;
@@ -76,7 +76,7 @@ class HeadlessRenderer {
   explicit HeadlessRenderer(const HeadlessCreateInfo& info);
   RgbaImage render(const Scene& scene, const CameraState& camera, const RenderOptions& options,
                    const ViewSettings& view = {}, const HandFrame* hands = nullptr,
-                   const std::vector<CueLink>& links = {});
+                   const std::vector<CueLink>& links = {}, const std::vector<ToolShape>& shapes = {});
   vk::Context& context() { return *context_; }
   SceneRenderer& scene_renderer() { return viewer_->scene_renderer(); }
   Viewer& viewer() { return *viewer_; }

@@ -248,9 +248,11 @@ void SceneRenderer::draw_cues(const FrameAttachments& frame, const ViewSet& view
   for (const CueBatch& b : cues.batches) {
     if (b.vertices.empty() || (b.avatar && !perspective)) continue;
     buffer.upload(b.vertices.data(), b.vertices.size() * sizeof(float), offset * sizeof(float));
-    const bool lines = b.kind == CueBatch::Kind::Lines;
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, lines ? pipes.lines.handle() : pipes.flat.handle());
-    LinePush push{glm::mat4(1.0f), b.color, glm::vec4(1, 0, 0, 0)};
+    const VkPipeline pipeline = b.kind == CueBatch::Kind::Lines    ? pipes.lines.handle()
+                                : b.kind == CueBatch::Kind::Points ? pipes.points.handle()
+                                                                   : pipes.flat.handle();
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline);
+    LinePush push{glm::mat4(1.0f), b.color, glm::vec4(kSelectedVertexSize, 0, 0, 0)};
     vkCmdPushConstants(cmd, pipes.lines.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                        sizeof push, &push);
     const VkDeviceSize byte_offset = offset * sizeof(float);

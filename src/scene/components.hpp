@@ -10,6 +10,7 @@
 #include "core/math.hpp"
 #include "core/mesh.hpp"
 #include "core/mesh_checks.hpp"
+#include "modelling/vertex_selection.hpp"
 
 namespace airclay {
 
@@ -50,5 +51,12 @@ struct Name {
 
 // Tag: the object is selected.
 struct Selected {};
+
+// Vertices of the object's mesh picked by a local selection tool (drawn highlighted). Edits that keep
+// the connectivity (patch transforms, sculpting) keep the indices valid; a command that changes it (a
+// cut) clears the selection in the same undo step.
+struct SelectedVertices {
+  VertexSelection vertices;
+};
 
 }  // namespace airclay

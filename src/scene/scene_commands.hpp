@@ -75,6 +75,19 @@ class SelectCommand : public Command {
   std::set<Entity> to_, from_;
 };
 
+// Sets the scene's camera (a hand navigation, committed when it ends); undo restores the one before.
+class SetCameraCommand : public Command {
+ public:
+  SetCameraCommand(std::optional<CameraState> from, CameraState to) : from_(from), to_(to) {}
+  void apply(Scene& scene) override { scene.camera = to_; }
+  void undo(Scene& scene) override { scene.camera = from_; }
+  std::string name() const override { return "navigate"; }
+
+ private:
+  std::optional<CameraState> from_;
+  CameraState to_;
+};
+
 std::set<Entity> selected_entities(const Scene& scene);
 
 }  // namespace airclay

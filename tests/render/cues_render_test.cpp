@@ -189,7 +189,7 @@ TEST_F(CueLayout, GoldenDefaultSceneWithHands) {
 }  // namespace
 }  // namespace airclay
 
-#include "interaction/grab_system.hpp"
+#include "interaction/hand_tools.hpp"
 
 namespace airclay {
 namespace {
@@ -200,7 +200,7 @@ TEST_F(CueLayout, ReplayedGrabShowsTheLinkLineAndTheHighlightedDisk) {
   Scene scene = load_scene(test::asset("default_scene.json"));
   const HandRecording rec = read_hand_recording(test::asset("sessions/grab_move_release.jsonl"));
   CommandStack commands;
-  GrabSystem grabs;
+  HandTools grabs;
   const HandFrame* last = nullptr;
   for (const HandFrame& f : rec.frames) {
     if (f.t > 1.3) break;

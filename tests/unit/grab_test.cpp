@@ -6,7 +6,7 @@
 #include <cmath>
 
 #include "input/hand_recording.hpp"
-#include "interaction/grab_system.hpp"
+#include "interaction/hand_tools.hpp"
 #include "scene/scene_file.hpp"
 #include "unit/test_paths.hpp"
 
@@ -22,7 +22,7 @@ Entity named(const Scene& scene, const std::string& name) {
 struct Replayed {
   Scene scene;
   CommandStack commands;
-  GrabSystem grabs;
+  HandTools grabs;
 };
 
 void replay(Replayed& r, const std::string& session) {
@@ -68,7 +68,7 @@ TEST(Grab, AHandLostMidGrabLeavesTheObjectWhereItWas) {
 TEST(Grab, SpaceOutsideEveryBoxCapturesNothing) {
   Scene scene = load_scene(test::asset("default_scene.json"));
   CommandStack commands;
-  GrabSystem grabs;
+  HandTools grabs;
   HandFrame f;
   Hand h;
   h.id = 1;
@@ -148,7 +148,7 @@ TEST(GrabAlign, TheOpenHandsPlaneBecomesTheObjectsHorizontal) {
   Scene scene = load_scene(test::asset("default_scene.json"));
   const Entity cube = named(scene, "cube");
   CommandStack commands;
-  GrabSystem grabs;
+  HandTools grabs;
   auto frame = [](double t, bool open, glm::dvec3 normal, std::vector<std::string> keys) {
     HandFrame f;
     f.t = t;

@@ -1,0 +1,31 @@
+// The hand tools and the keys that pick them. Keys travel in hand frames (GLFW names, lower case), so a
+// recording holds the tool changes its user made, and the window sends the same names.
+#pragma once
+
+#include <optional>
+#include <string>
+
+namespace airclay {
+
+enum class Tool {
+  Grab,          // F1: capture, move, turn, scale and align whole objects (the default)
+  Navigate,      // F2: the pointing finger flies the camera, the open hand zooms
+  SelectPlane,   // F3: a plane on the palm; Enter selects the vertices on the palm's side
+  SelectSphere,  // F4: a sphere on the fingertip; Enter (held) adds the vertices inside it
+  Patch,         // F5: the grab gestures move, turn and scale the selected vertices
+  Sculpt,        // F6: the fingertip sphere pushes the surface in
+  Extrude,       // F7: the fingertip sphere pulls the surface out
+};
+
+inline constexpr const char* kSelectKey = "enter";
+inline constexpr const char* kClearSelectionKey = "u";  // unselect
+inline constexpr const char* kCutRemoveKey = "k";       // knife: cut the selection out and drop it
+inline constexpr const char* kCutSplitKey = "d";        // detach: cut it out as an object of its own
+
+const char* to_string(Tool tool);
+// The tool a key picks ("f1" ... "f7"), if it picks one.
+std::optional<Tool> tool_for_key(const std::string& key);
+// Whether the tool draws the fingertip sphere (and a circle gesture resizes it).
+inline bool uses_sphere(Tool t) { return t == Tool::SelectSphere || t == Tool::Sculpt || t == Tool::Extrude; }
+
+}  // namespace airclay
