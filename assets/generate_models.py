@@ -83,8 +83,43 @@ def torus(major=45.0, minor=14.0, nu=32, nv=12):
     return v, faces
 
 
+def ball(radius=50.0, n=16):
+    """A quad ball: a cube's faces cut into n x n quads, pushed onto the sphere, resting on y = 0.
+    Dense enough (edges about 5 mm) for the local tools: selections, cuts, sculpting."""
+    index = {}
+    v = []
+
+    def vertex(p):
+        key = tuple(round(c, 9) for c in p)
+        if key not in index:
+            length = math.sqrt(sum(c * c for c in p))
+            index[key] = len(v)
+            v.append(tuple(radius * c / length + (radius if k == 1 else 0.0) for k, c in enumerate(p)))
+        return index[key]
+
+    faces = []
+    # Each cube face: its normal axis, sign and two in-plane axes ordered so the quads face outwards.
+    for axis in range(3):
+        for sign in (-1.0, 1.0):
+            u_axis, w_axis = (axis + 1) % 3, (axis + 2) % 3
+            if sign < 0:
+                u_axis, w_axis = w_axis, u_axis
+            for i in range(n):
+                for j in range(n):
+                    quad = []
+                    for di, dj in ((0, 0), (1, 0), (1, 1), (0, 1)):
+                        p = [0.0, 0.0, 0.0]
+                        p[axis] = sign
+                        p[u_axis] = -1 + 2 * (i + di) / n
+                        p[w_axis] = -1 + 2 * (j + dj) / n
+                        quad.append(vertex(p))
+                    faces.append(quad)
+    return v, faces
+
+
 if __name__ == "__main__":
     write_obj("cube.obj", "airclay sample: 60 mm cube, 6 quads", *cube())
     write_off("prism.off", *prism())
     write_obj("vase.obj", "airclay sample: lathed vase, quads and 16-gon caps", *vase())
     write_obj("torus.obj", "airclay sample: quad torus", *torus())
+    write_obj("ball.obj", "airclay sample: quad ball, 50 mm radius, 1536 quads", *ball())

@@ -59,7 +59,7 @@ airclay_test(unit_input
   SOURCES unit/gestures_test.cpp
   LIBS airclay_input nlohmann_json::nlohmann_json)
 airclay_test(unit_interaction
-  SOURCES unit/grab_test.cpp
+  SOURCES unit/grab_test.cpp unit/local_tools_test.cpp
   LIBS airclay_interaction)
 airclay_test(unit_app
   SOURCES unit/view_controls_test.cpp

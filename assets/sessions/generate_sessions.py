@@ -98,3 +98,117 @@ for name, frames in outputs:
     with open(name, "w") as out:
         for f in frames:
             out.write(json.dumps(f) + "\n")
+
+
+# Sessions for the other tools, against assets/local_scene.json (a 50 mm quad ball resting on the
+# origin, its top at scene y = 100; the 60 mm cube at x = -120; the camera looks along -z, so a device
+# point (x, y, z) is the scene point (x, y - 200, z)).
+# navigate_fly.jsonl: F2, a pointing finger moves 60 mm right, then turns 20 degrees left, then a fist.
+# navigate_zoom.jsonl: F2, an open hand rises 100 mm, then a fist.
+# select_plane_cut.jsonl: F3, the open hand palm up inside the cube at y = 40, Enter, then K (cut out).
+# select_sphere_split.jsonl: F4, a clockwise 30 mm circle grows the sphere, Enter held on the ball's top
+#   while moving 10 mm right, then D (split off).
+# patch_move.jsonl: F3 with the palm up at the ball's centre height, Enter (the upper half), F5, a fist
+#   lifts 30 mm, then the open hand ends the move.
+# sculpt.jsonl: F6, the fingertip sphere (20 mm) comes down to 10 mm above the ball's top, goes back up.
+# extrude.jsonl: F7, the sphere sunk 5 mm into the ball's top rises by 30 mm, then a fist.
+
+FINGERS = ["thumb", "index", "middle", "ring", "pinky"]
+
+def tool_hand(tip, extended, direction=(0, 0, -1), normal=(0, -1, 0), palm=None):
+    """A right hand whose index tip is at tip; curled fingers sit under the palm."""
+    if palm is None:
+        palm = [tip[0] + 15, tip[1] + 15, tip[2] + 75]
+    fingers = []
+    for k, name in enumerate(FINGERS):
+        if name == "index":
+            t = tip
+        elif extended[k]:
+            t = [tip[0] + 12 * (k - 1), tip[1], tip[2] + 5 * k]
+        else:
+            t = [palm[0] + 10 * k - 20, palm[1] - 12, palm[2] - 25]
+        fingers.append({"type": name, "tip": [round(c, 4) for c in t], "direction": [round(c, 6) for c in direction],
+                        "extended": extended[k]})
+    return {"id": 3, "side": "right",
+            "palm": {"position": [round(c, 4) for c in palm], "normal": list(normal),
+                     "direction": [round(c, 6) for c in direction]},
+            "fingers": fingers}
+
+POINT = [False, True, False, False, False]
+FIST = [False] * 5
+OPEN = [True] * 5
+
+def frames_for(duration, make):
+    out = []
+    for i in range(int(round(duration * RATE)) + 1):
+        t = i / RATE
+        hands, keys = make(t)
+        out.append({"t": round(t, 6), "hands": hands, "keys": keys})
+    return out
+
+def at(t, when):
+    return abs(t - when) < 0.5 / RATE
+
+def ramp(t, t0, t1):
+    return min(1.0, max(0.0, (t - t0) / (t1 - t0)))
+
+def navigate_fly(t):
+    import math
+    a = math.radians(20) * ramp(t, 1.2, 1.7)
+    direction = (-math.sin(a), 0, -math.cos(a))
+    tip = [60 * ramp(t, 0.2, 1.2), 250, 100]
+    keys = ["f2"] if at(t, 0) else []
+    return [tool_hand(tip, FIST if t >= 1.75 else POINT, direction)], keys
+
+def navigate_zoom(t):
+    palm = [0, 250 + 100 * ramp(t, 0.2, 1.2), 80]
+    tip = [palm[0] - 15, palm[1] - 15, palm[2] - 75]
+    keys = ["f2"] if at(t, 0) else []
+    return [tool_hand(tip, FIST if t >= 1.25 else OPEN, palm=palm)], keys
+
+def select_plane_cut(t):
+    palm = [-120, 240, 10]
+    tip = [palm[0], palm[1], palm[2] - 60]
+    keys = ["f3"] if at(t, 0) else ["enter"] if at(t, 0.4) else ["k"] if at(t, 0.7) else []
+    return [tool_hand(tip, OPEN, normal=(0, 1, 0), palm=palm)], keys
+
+def select_sphere_split(t):
+    import math
+    if t < 1.2:
+        u = ramp(t, 0.2, 1.2)
+        a = -2 * math.pi * 1.1 * u  # clockwise as the user sees it, looking along the finger (-z)
+        tip = [30 * math.cos(a) - 30, 420 + 30 * math.sin(a), 100]
+    else:
+        u = ramp(t, 1.2, 1.5)
+        start = [30 * math.cos(-2 * math.pi * 1.1) - 30, 420 + 30 * math.sin(-2 * math.pi * 1.1), 100]
+        end = [10 * ramp(t, 1.5, 1.8), 300, 0]
+        tip = [start[k] + (end[k] - start[k]) * u for k in range(3)] if t < 1.5 else end
+    keys = ["f4"] if at(t, 0) else ["enter"] if 1.5 <= t <= 1.8 else ["d"] if at(t, 2.0) else []
+    return [tool_hand(tip, POINT)], keys
+
+def patch_move(t):
+    lift = 30 * ramp(t, 0.8, 1.8)
+    palm = [0, 250 + lift, 0]
+    tip = [palm[0], palm[1], palm[2] - 60]
+    keys = ["f3"] if at(t, 0) else ["enter"] if at(t, 0.3) else ["f5"] if at(t, 0.5) else []
+    shape = OPEN if t < 0.5 or t >= 2.0 else FIST
+    return [tool_hand(tip, shape, normal=(0, 1, 0), palm=palm)], keys
+
+def sculpt(t):
+    y = 340 - 30 * ramp(t, 0.3, 0.8) + 50 * ramp(t, 1.0, 1.3)
+    keys = ["f6"] if at(t, 0) else []
+    return [tool_hand([0, y, 0], POINT)], keys
+
+def extrude(t):
+    y = 295 + 30 * ramp(t, 0.3, 0.8)
+    keys = ["f7"] if at(t, 0) else []
+    return [tool_hand([0, y, 0], FIST if t >= 0.9 else POINT)], keys
+
+for name, duration, make in [("navigate_fly.jsonl", 1.9, navigate_fly), ("navigate_zoom.jsonl", 1.4, navigate_zoom),
+                             ("select_plane_cut.jsonl", 0.9, select_plane_cut),
+                             ("select_sphere_split.jsonl", 2.2, select_sphere_split),
+                             ("patch_move.jsonl", 2.2, patch_move), ("sculpt.jsonl", 1.8, sculpt),
+                             ("extrude.jsonl", 1.1, extrude)]:
+    with open(name, "w") as out:
+        for f in frames_for(duration, make):
+            out.write(json.dumps(f) + "\n")

@@ -280,7 +280,10 @@ void LocalEditSystem::update(const HandFrame& frame, Tool tool, const PoseTracke
     case Tool::Patch: patch(frame, *hand, pose, gestures, yaw, scene, commands); break;
     case Tool::Sculpt:
     case Tool::Extrude:
-      if (pose == HandPose::Pointing) magnet(tip, tool == Tool::Sculpt ? MagnetMode::Sculpt : MagnetMode::Extrude, frame.t, scene, commands);
+      if (pose == HandPose::Pointing && classify_pose(*hand) == HandPose::Pointing)
+        magnet(tip, tool == Tool::Sculpt ? MagnetMode::Sculpt : MagnetMode::Extrude, frame.t, scene, commands);
+      else if (pose == HandPose::Pointing)  // the fingers are changing shape: hold still
+        shapes_.push_back({ToolShape::Kind::Sphere, tip, {0, 1, 0}, radius_, false});
       else {
         finish(scene, commands);
         shapes_.push_back({ToolShape::Kind::Sphere, tip, {0, 1, 0}, radius_, false});

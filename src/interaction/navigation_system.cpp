@@ -51,6 +51,8 @@ void NavigationSystem::update(const HandFrame& frame, const PoseTracker& poses, 
   }
   if (flight_ && (!hand || hand->id != flight_->hand_id || pose != flight_->pose)) finish(scene, commands);
   if (!hand) return;
+  // While the fingers change shape the stable pose lags behind: hold the camera still.
+  if (classify_pose(*hand) != pose) return;
   const Finger* index = hand->finger(FingerType::Index);
   if (!flight_) {
     Flight f;

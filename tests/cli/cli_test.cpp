@@ -210,5 +210,53 @@ TEST(CliReplay, BadSessionsAreOneLineErrorsAndWriteNothing) {
   }
 }
 
+// A local tool through the CLI: the sculpted ball is written beside the scene and reads back.
+TEST(CliReplay, SculptSessionWritesTheEditedMeshBesideTheScene) {
+  const auto dir = test::output_dir("cli_replay_sculpt");
+  const Result r = run("replay " + test::asset("sessions/sculpt.jsonl").string() + " --scene " +
+                       test::asset("local_scene.json").string() + " -o " + (dir / "after.json").string() + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["tool"], "sculpt");
+  EXPECT_EQ(j["commands"], 1);
+  std::ifstream in(dir / "after.json");
+  const auto scene = nlohmann::json::parse(in);
+  const std::string ball = scene["objects"][0]["mesh"];
+  EXPECT_NE(ball, "ball.obj") << "the edited mesh is a new file";
+  const Result info = run("info " + (dir / ball).string() + " --json");
+  ASSERT_EQ(info.status, 0) << info.err;
+  const auto stats = nlohmann::json::parse(info.out);
+  EXPECT_EQ(stats["faces"], 1536);
+  EXPECT_TRUE(stats["closed"].get<bool>());
+  EXPECT_LT(stats["volume"].get<double>(), 521115.0) << "the dent took volume away";
+}
+
+// Absurd values in a frame of an otherwise valid recording: warned about once, the hand counts as
+// lost for that frame, the replay finishes.
+TEST(CliReplay, AbsurdValuesInAFrameAreReportedAndSkipped) {
+  const auto dir = test::output_dir("cli_replay_absurd");
+  std::ifstream in(test::asset("sessions/grab_move_release.jsonl"));
+  std::ofstream out(dir / "absurd.jsonl");
+  std::string line;
+  for (int n = 0; std::getline(in, line); ++n) {
+    if (n == 70) {  // mid-move: one frame with the palm a thousand kilometres away
+      auto j = nlohmann::json::parse(line);
+      j["hands"][0]["palm"]["position"][0] = 1e9;
+      line = j.dump();
+    }
+    out << line << '\n';
+  }
+  out.close();
+  const Result r = run("replay " + (dir / "absurd.jsonl").string() + " --scene " +
+                       test::asset("default_scene.json").string() + " -o " + (dir / "after.json").string() + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(lines(r.err), 1u) << r.err;
+  EXPECT_NE(r.err.find("out-of-range"), std::string::npos) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_GE(j["events"].size(), 2u);
+  EXPECT_EQ(j["events"][1]["kind"], "lost");
+  EXPECT_TRUE(std::filesystem::exists(dir / "after.json"));
+}
+
 }  // namespace
 }  // namespace airclay

@@ -9,6 +9,8 @@
 #include "render/image_compare.hpp"
 #include "render/render_fixture.hpp"
 #include "scene/scene_file.hpp"
+#include "scene/edit_commands.hpp"
+#include "scene/systems.hpp"
 #include "unit/test_paths.hpp"
 
 namespace airclay {
@@ -235,6 +237,46 @@ TEST_F(CueLayout, ReplayedGrabShowsTheLinkLineAndTheHighlightedDisk) {
   const glm::dvec2 beside = to_pixels(top, {sphere->center.x, 0, sphere->center.z - 0.9 * sphere->radius * kTouchedDiskScale});
   const uint8_t* c = img.at(uint32_t(beside.x), uint32_t(beside.y));
   EXPECT_GT(int(c[1]), int(c[2]) + 30) << "yellow-white, the touched colour";
+}
+
+}  // namespace
+}  // namespace airclay
+
+namespace airclay {
+namespace {
+
+// Selected vertices show as yellow dots; the sphere tool as orange circles around the fingertip.
+TEST_F(CueLayout, ReplayedSphereSelectionShowsTheSelectedVertices) {
+  Scene scene = load_scene(test::asset("local_scene.json"));
+  const HandRecording rec = read_hand_recording(test::asset("sessions/select_sphere_split.jsonl"));
+  CommandStack commands;
+  HandTools tools;
+  const HandFrame* last = nullptr;
+  for (const HandFrame& f : rec.frames) {
+    if (f.t > 1.9) break;  // after the painting, before the split
+    update_bounds_system(scene, 0);
+    tools.update(f, scene, commands);
+    last = &f;
+  }
+  const Entity ball = scene.objects().front();
+  ASSERT_NE(selected_vertices(scene.registry, ball), nullptr);
+  const CameraState camera = default_camera(scene, double(kWidth) / kHeight);
+  auto yellow_pixels = [&](const RgbaImage& img) {
+    std::size_t n = 0;
+    for (uint32_t y = 0; y < img.height; ++y)
+      for (uint32_t x = 0; x < img.width; ++x) {
+        const uint8_t* c = img.at(x, y);
+        n += c[0] > 230 && c[1] > 200 && c[2] < 110;  // sRGB of the linear yellow (1, 0.9, 0.05)
+      }
+    return n;
+  };
+  const RgbaImage with = renderer_->render(scene, camera, RenderOptions{}, cue_layout(), last, {}, tools.shapes());
+  write_png(with, test::output_dir("cue_selection") / "selection.png");
+  EXPECT_EQ(renderer_->context().validation_messages(), 0u);
+  scene.registry.remove<SelectedVertices>(ball);
+  const RgbaImage without = renderer_->render(scene, camera, RenderOptions{}, cue_layout(), last, {}, tools.shapes());
+  const std::size_t a = yellow_pixels(with), b = yellow_pixels(without);
+  EXPECT_GT(a, b + 100) << "with " << a << " yellow pixels, without " << b;
 }
 
 }  // namespace
