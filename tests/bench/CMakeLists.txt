@@ -16,4 +16,6 @@ target_link_libraries(bench_stereo PRIVATE airclay_render benchmark::benchmark)
 target_include_directories(bench_stereo PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 add_executable(bench_input bench_input.cpp)
-target_link_libraries(bench_input PRIVATE airclay_input benchmark::benchmark)
+target_link_libraries(bench_input PRIVATE airclay_interaction benchmark::benchmark)
+target_include_directories(bench_input PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(bench_input PRIVATE AIRCLAY_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")

@@ -4,8 +4,13 @@
 
 #include <cmath>
 
+#include "bench/synthetic_mesh.hpp"
 #include "input/gestures.hpp"
 #include "input/hand_pose.hpp"
+#include "interaction/hand_tools.hpp"
+#include "modelling/magnet.hpp"
+#include "scene/scene_file.hpp"
+#include "scene/systems.hpp"
 
 namespace airclay {
 namespace {
@@ -47,6 +52,71 @@ void BM_RecognisersPerFrame(benchmark::State& state) {
   state.counters["gestures_per_frame"] = double(recognised) / double(i);
 }
 BENCHMARK(BM_RecognisersPerFrame)->Unit(benchmark::kMicrosecond);
+
+// Two hands that each capture an object of the default scene (the cube and the prism) with the space
+// key, then hold a fist and move it in a slow circle: recognisers, grab system and local-edit
+// bookkeeping, per 300 Hz frame.
+HandFrame two_holding_hands(int i) {
+  HandFrame f;
+  f.t = i / 300.0;
+  const glm::dvec3 tips[2] = {{-120, 230, 10}, {-20, 225, 50}};  // inside the cube, inside the prism
+  for (int id = 1; id <= 2; ++id) {
+    Hand h;
+    h.id = id;
+    h.side = id == 1 ? HandSide::Left : HandSide::Right;
+    const double a = f.t * 2 * M_PI * 0.5;
+    const glm::dvec3 drift = i < 30 ? glm::dvec3(0.0) : glm::dvec3(20 * std::sin(a), 10 * std::cos(a) - 10, 0);
+    const glm::dvec3 tip = tips[id - 1] + drift;
+    h.palm_position = tip + glm::dvec3(15, 15, 75);
+    for (int k = 0; k < 5; ++k) {
+      Finger finger;
+      finger.type = FingerType(k);
+      finger.tip = k == 1 ? tip : h.palm_position + glm::dvec3(10 * k - 20, -12, -25);
+      finger.extended = i < 30 && k == 1;  // pointing, then a fist
+      h.fingers.push_back(finger);
+    }
+    f.hands.push_back(h);
+  }
+  if (i == 10) f.keys = {"space"};  // both fingertips are in their objects: both capture
+  return f;
+}
+
+void BM_HandToolsPerFrame(benchmark::State& state) {
+  Scene scene = load_scene(std::string(AIRCLAY_ASSET_DIR) + "/default_scene.json");
+  update_bounds_system(scene, 0);
+  CommandStack commands;
+  HandTools tools;
+  tools.set_view_camera(CameraState{});
+  std::vector<HandFrame> frames;
+  for (int i = 0; i < 3000; ++i) frames.push_back(two_holding_hands(i));
+  for (int i = 0; i < 40; ++i) tools.update(frames[i], scene, commands);  // capture
+  if (tools.held().size() != 2) state.SkipWithError("the two hands did not capture two objects");
+  size_t i = 40;
+  for (auto _ : state) {
+    HandFrame f = frames[40 + (i - 40) % (frames.size() - 40)];
+    f.t = i / 300.0;
+    tools.update(std::move(f), scene, commands);
+    ++i;
+  }
+  state.counters["held"] = double(tools.held().size());
+}
+BENCHMARK(BM_HandToolsPerFrame)->Unit(benchmark::kMicrosecond);
+
+// One sculpt update on a mesh of about 100k vertices: the magnet over every vertex, then the normals
+// of what moved. The sphere slides along the surface so every update carves something.
+void BM_SculptUpdate100k(benchmark::State& state) {
+  Mesh mesh = bench::quad_torus(100000);
+  size_t i = 0, moved = 0;
+  for (auto _ : state) {
+    const double a = 0.002 * double(i++);
+    const SphereRegion sphere{{130 * std::cos(a), 8, -130 * std::sin(a)}, 8};  // just above the outer rim
+    moved += apply_magnet(mesh, glm::dmat4(1.0), sphere, MagnetMode::Sculpt).moved.size();
+  }
+  state.counters["vertices"] = double(mesh.n_vertices());
+  state.counters["moved_per_update"] = double(moved) / double(i);
+  state.counters["updates_per_s"] = benchmark::Counter(double(i), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_SculptUpdate100k)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace airclay

@@ -4,6 +4,8 @@
 
 #include "bench/synthetic_mesh.hpp"
 #include "core/mesh_io.hpp"
+#include "modelling/magnet.hpp"
+#include "render/mesh_geometry.hpp"
 #include "render/frame.hpp"
 #include "scene/scene_file.hpp"
 
@@ -52,6 +54,34 @@ void BM_FrameTime(benchmark::State& state) {
   state.SetLabel(std::string(label(int(state.range(0)))) + " on " + r.context().device_name());
 }
 BENCHMARK(BM_FrameTime)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->MinTime(2.0);
+
+// What the window pays on top of the sculpt kernel for every changed frame: the whole mesh is
+// re-triangulated for the GPU (the renderer uploads a changed mesh in full).
+void BM_SculptGeometryRebuild100k(benchmark::State& state) {
+  const Mesh mesh = bench::quad_torus(100000);
+  for (auto _ : state) benchmark::DoNotOptimize(build_mesh_geometry(mesh));
+  state.counters["vertices"] = double(mesh.n_vertices());
+}
+BENCHMARK(BM_SculptGeometryRebuild100k)->Unit(benchmark::kMillisecond);
+
+// A sculpt stroke as the window runs it: carve, then a frame (re-upload and draw) at 1280 x 720.
+void BM_SculptStrokeFrame100k(benchmark::State& state) {
+  auto& r = renderer();
+  Scene scene = one_object(bench::quad_torus(100000));
+  MeshAsset& asset = *scene.registry.get<MeshComponent>(scene.objects().front())->asset;
+  const CameraState camera = default_camera(scene, 1280.0 / 720.0);
+  r.render(scene, camera, RenderOptions{});
+  size_t i = 0;
+  for (auto _ : state) {
+    const double a = 0.002 * double(i++);
+    apply_magnet(asset.mesh, glm::dmat4(1.0), SphereRegion{{130 * std::cos(a), 8, -130 * std::sin(a)}, 8},
+                 MagnetMode::Sculpt);
+    ++asset.revision;
+    benchmark::DoNotOptimize(r.render(scene, camera, RenderOptions{}));
+  }
+  state.SetLabel("on " + r.context().device_name());
+}
+BENCHMARK(BM_SculptStrokeFrame100k)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 }  // namespace
 }  // namespace airclay
