@@ -19,6 +19,7 @@ find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HIDAPI REQUIRED IMPORTED_TARGET hidapi-hidraw)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+pkg_check_modules(OPENXR REQUIRED IMPORTED_TARGET openxr)
 
 # stb (PNG write and read for renders and golden images), compiled library from libstb-dev.
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)

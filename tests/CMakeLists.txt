@@ -89,10 +89,15 @@ if(XVFB_RUN)
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" ${CMAKE_CURRENT_SOURCE_DIR}/window/resize_test.sh
                    $<TARGET_FILE:airclay>)
   set_tests_properties(window.survives_resizing PROPERTIES ENVIRONMENT "${AIRCLAY_TEST_ENV}" TIMEOUT 180)
+  # No hand sensor here: --hands sensor says so once per sensor and falls back to the simulated hand.
+  add_test(NAME window.sensor_fallback_and_recording
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${CMAKE_CURRENT_SOURCE_DIR}/window/sensor_fallback_test.sh
+                   $<TARGET_FILE:airclay>)
+  set_tests_properties(window.sensor_fallback_and_recording PROPERTIES ENVIRONMENT "${AIRCLAY_TEST_ENV}" TIMEOUT 120)
   # xvfb-run -a picks a free display by looking, so two starting at once can pick the same one: the
   # window tests take turns.
   set_tests_properties(window.starts_draws_and_exits window.plays_recorded_hands window.survives_resizing
-                       PROPERTIES RESOURCE_LOCK xvfb)
+                       window.sensor_fallback_and_recording PROPERTIES RESOURCE_LOCK xvfb)
 else()
   message(WARNING "xvfb-run not found: the window test is not registered (install xvfb)")
 endif()

@@ -72,6 +72,8 @@ int run_app(RunOptions options) {
     std::cerr << "airclay: no display (DISPLAY is not set): rendering headlessly instead\n";
     options.headless = true;
   }
+  if (options.headless && !options.record.empty())
+    throw UsageError("--record records the window's hands; it does nothing with --headless");
   if (options.headless && !options.hands.empty())
     throw UsageError("--hands plays in the window; for a headless picture use airclay replay --snapshot");
   if (options.headless) return run_headless(scene, options, size);
@@ -85,6 +87,7 @@ int run_app(RunOptions options) {
   window.device = options.device;
   window.view = resolve_view_settings(scene, options.view);
   window.hands = options.hands;
+  window.record = options.record;
   return run_window(std::move(scene), window);
 }
 

@@ -58,6 +58,7 @@ struct RunOptions {
   bool json = false;
   ViewCliOptions view;
   std::string hands;  // a hand recording to play in the window (looping): its hands grab and show cues
+  std::string record;  // where to write the session's hand frames, empty: nowhere
 };
 int run_app(RunOptions options);
 

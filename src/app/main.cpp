@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "input/live_sources.hpp"
 #include "app/commands.hpp"
 #include "app/window_app.hpp"
 #include "core/error.hpp"
@@ -57,7 +58,10 @@ int dispatch(int argc, char** argv) {
   run_cmd->add_flag("--json", run.json, "headless: one JSON object on stdout");
   add_device_options(*run_cmd, run.device, run.samples);
   app::add_view_options(*run_cmd, run.view);
-  run_cmd->add_option("--hands", run.hands, "play a hand recording (.jsonl) in the window, looping");
+  run_cmd->add_option("--hands", run.hands,
+                      "play a hand recording (.jsonl) in the window, looping; 'sensor': a live hand sensor "
+                      "(falls back to the simulated hand)");
+  run_cmd->add_option("--record", run.record, "write the hand frames of the session to this recording (.jsonl)");
 
   app::ReplayOptions replay;
   auto* replay_cmd = cli.add_subcommand("replay", "replay a recorded hand session against a scene, write the result");
@@ -87,6 +91,8 @@ int dispatch(int argc, char** argv) {
   if (*replay_cmd) return app::run_replay(replay);
   if (*devices_cmd) {
     for (const auto& name : vk::list_devices()) std::cout << name << '\n';
+    for (const SensorProbe& p : probe_hand_sensors())
+      std::cout << "hand sensor " << p.name << ": " << (p.present ? "present, " : "absent, ") << p.detail << '\n';
     return 0;
   }
   return app::run_app(run);  // `airclay` alone runs the application

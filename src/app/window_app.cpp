@@ -24,6 +24,7 @@
 #include "render/swapchain_target.hpp"
 #include "render/ui_overlay.hpp"
 #include "input/hand_source.hpp"
+#include "input/live_sources.hpp"
 #include "input/simulated_hand.hpp"
 #include "interaction/hand_tools.hpp"
 #include "render/vk/check.hpp"
@@ -231,7 +232,15 @@ int run_window(Scene scene, const WindowOptions& options) {
   s.camera = OrbitCamera(default_camera(s.scene, double(options.width) / options.height));
   // Hands: a recording played in real time drives the grab system; what it holds is linked in the cues.
   std::unique_ptr<HandSource> hands;
-  if (!options.hands.empty()) hands = std::make_unique<RecordingSource>(read_hand_recording(options.hands), true);
+  if (options.hands == "sensor") {
+    // Each sensor that is not usable is named once; then the simulated hand stands in.
+    for (const SensorProbe& p : probe_hand_sensors()) log::warn("hand sensor " + p.name + ": " + p.detail);
+    log::warn("no hand sensor is usable: the simulated hand is on (H toggles it)");
+    s.simulated_hand = true;
+  } else if (!options.hands.empty()) {
+    hands = std::make_unique<RecordingSource>(read_hand_recording(options.hands), true);
+  }
+  HandRecording recorded;  // --record: every hand frame the tools saw
   s.recorded_hands = hands != nullptr;
   HandTools grabs;
   std::optional<CameraState> synced_camera = s.scene.camera;  // the scene camera the orbit camera last took
@@ -305,6 +314,7 @@ int run_window(Scene scene, const WindowOptions& options) {
       auto drive = [&](HandFrame& frame) {
         frame.keys.insert(frame.keys.end(), s.hand_keys.begin(), s.hand_keys.end());
         s.hand_keys.clear();  // a key press counts in one frame
+        if (!options.record.empty()) recorded.frames.push_back(frame);
         grabs.update(frame, s.scene, s.commands);
       };
       if (s.simulated_hand) {
@@ -367,6 +377,14 @@ int run_window(Scene scene, const WindowOptions& options) {
     }
     context.wait_idle();
     messages = context.validation_messages();
+    if (!options.record.empty()) {
+      if (recorded.frames.empty()) {
+        log::warn("--record: no hand was active, nothing recorded (H switches the simulated hand on)");
+      } else {
+        write_hand_recording(recorded, options.record);
+        log::info("recorded " + std::to_string(recorded.frames.size()) + " hand frames to " + options.record);
+      }
+    }
     s.target = nullptr;
   }
   glfwDestroyWindow(window);

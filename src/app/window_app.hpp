@@ -16,7 +16,8 @@ struct WindowOptions {
   unsigned samples = 4;
   std::string device;
   ViewSettings view;
-  std::string hands;  // hand recording to play, empty: none
+  std::string hands;  // hand recording to play, "sensor" for a live sensor, empty: none
+  std::string record;  // write the hand frames of the session here, empty: do not record
 };
 
 // Runs until the window closes (or frames are done). Returns the exit status.

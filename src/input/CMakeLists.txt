@@ -5,7 +5,8 @@ add_library(airclay_input STATIC
   hand_frame.cpp
   hand_pose.cpp
   hand_source.cpp
+  live_sources.cpp
   simulated_hand.cpp
   hand_recording.cpp
   working_volume.cpp)
-target_link_libraries(airclay_input PUBLIC airclay_core PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(airclay_input PUBLIC airclay_core PRIVATE nlohmann_json::nlohmann_json PkgConfig::OPENXR ${CMAKE_DL_LIBS})

@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Runs inside xvfb-run: `airclay run --hands sensor` on a machine without a hand sensor names each
+# missing sensor once, turns the simulated hand on, and --record writes the frames it produced; the
+# tool keys reach the hand (F4 picks the sphere selection) and the recording replays.
+set -euo pipefail
+airclay="$1"
+dir="$(mktemp -d)"
+"$airclay" run --size 640x480 --hands sensor --record "$dir/rec.jsonl" 2>"$dir/log" &
+pid=$!
+for _ in $(seq 300); do
+  wid="$(xdotool search --name '^airclay' 2>/dev/null | head -1 || true)"
+  [ -n "$wid" ] && break
+  sleep 0.1
+done
+[ -n "$wid" ] || { echo "no airclay window appeared"; cat "$dir/log"; kill "$pid"; exit 1; }
+sleep 1
+for key in F4 Return F6 F1; do
+  xdotool key --window "$wid" "$key"
+  sleep 0.4
+done
+xdotool key --window "$wid" Escape
+wait "$pid"
+cat "$dir/log"
+[ "$(grep -c 'hand sensor Ultraleap' "$dir/log")" = 1 ] || { echo "the LeapC message is not there once"; exit 1; }
+[ "$(grep -c 'hand sensor OpenXR' "$dir/log")" = 1 ] || { echo "the OpenXR message is not there once"; exit 1; }
+grep -q "simulated hand is on" "$dir/log" || { echo "no fallback message"; exit 1; }
+if grep -q -i "validation\|OpenXR-Loader" "$dir/log"; then echo "noise on stderr"; exit 1; fi
+frames="$(wc -l <"$dir/rec.jsonl")"
+[ "$frames" -gt 10 ] || { echo "only $frames frames recorded"; exit 1; }
+grep -q '"f4"' "$dir/rec.jsonl" || { echo "the F4 key did not reach the hand frames"; exit 1; }
+"$airclay" replay "$dir/rec.jsonl" --scene "$(dirname "$0")/../../assets/default_scene.json" -o "$dir/out.json" --json \
+  | grep -q '"tool":"grab"' || { echo "the recording does not replay to the last tool (F1: grab)"; exit 1; }
+echo "sensor fallback ok: $frames frames recorded"
