@@ -8,29 +8,15 @@
 #include "input/hand_recording.hpp"
 #include "interaction/hand_tools.hpp"
 #include "scene/scene_file.hpp"
-#include "unit/test_paths.hpp"
+#include "unit/replay_helpers.hpp"
 
 namespace airclay {
 namespace {
 
-Entity named(const Scene& scene, const std::string& name) {
-  for (Entity e : scene.objects())
-    if (scene.registry.get<Name>(e)->value == name) return e;
-  return kNoEntity;
-}
+using test::named;
+using test::Replayed;
 
-struct Replayed {
-  Scene scene;
-  CommandStack commands;
-  HandTools grabs;
-};
-
-void replay(Replayed& r, const std::string& session) {
-  r.scene = load_scene(test::asset("default_scene.json"));
-  const HandRecording rec = read_hand_recording(test::asset("sessions/" + session));
-  for (const HandFrame& f : rec.frames) r.grabs.update(f, r.scene, r.commands);
-  r.grabs.release_all(r.scene, r.commands, rec.frames.back().t);
-}
+void replay(Replayed& r, const std::string& session) { test::replay(r, session, "default_scene.json"); }
 
 TEST(Grab, CaptureMoveReleaseMovesTheCubeByThePalmsPath) {
   Replayed r;
@@ -40,9 +26,9 @@ TEST(Grab, CaptureMoveReleaseMovesTheCubeByThePalmsPath) {
   for (const char* other : {"prism", "vase", "torus"})
     EXPECT_EQ(r.scene.registry.get<Transform>(named(r.scene, other))->translation,
               load_scene(test::asset("default_scene.json")).registry.get<Transform>(named(r.scene, other))->translation);
-  ASSERT_EQ(r.grabs.events().size(), 2u);
-  EXPECT_EQ(r.grabs.events()[0].kind, GrabEvent::Kind::Capture);
-  EXPECT_EQ(r.grabs.events()[1].kind, GrabEvent::Kind::Release);
+  ASSERT_EQ(r.tools.events().size(), 2u);
+  EXPECT_EQ(r.tools.events()[0].kind, GrabEvent::Kind::Capture);
+  EXPECT_EQ(r.tools.events()[1].kind, GrabEvent::Kind::Release);
   EXPECT_EQ(r.commands.size(), 1u) << "one undoable step for the whole move";
   r.commands.undo(r.scene);
   EXPECT_EQ(r.scene.registry.get<Transform>(cube)->translation, glm::dvec3(-120, 0, 10));
@@ -59,10 +45,10 @@ TEST(Grab, AHandLostMidGrabLeavesTheObjectWhereItWas) {
   EXPECT_NEAR(glm::length(r.scene.registry.get<Transform>(cube)->translation -
                           glm::dvec3(-120 + 50 * moved, 20 * moved, 10)),
               0, 1e-3);
-  ASSERT_EQ(r.grabs.events().size(), 2u);
-  EXPECT_EQ(r.grabs.events()[1].kind, GrabEvent::Kind::Lost);
+  ASSERT_EQ(r.tools.events().size(), 2u);
+  EXPECT_EQ(r.tools.events()[1].kind, GrabEvent::Kind::Lost);
   EXPECT_EQ(r.commands.size(), 1u);
-  EXPECT_TRUE(r.grabs.held().empty());
+  EXPECT_TRUE(r.tools.held().empty());
 }
 
 TEST(Grab, SpaceOutsideEveryBoxCapturesNothing) {

@@ -11,37 +11,18 @@
 #include "interaction/hand_tools.hpp"
 #include "scene/scene_file.hpp"
 #include "scene/systems.hpp"
-#include "unit/test_paths.hpp"
+#include "unit/replay_helpers.hpp"
 
 namespace airclay {
 namespace {
 
-Entity named(const Scene& scene, const std::string& name) {
-  for (Entity e : scene.objects())
-    if (scene.registry.get<Name>(e)->value == name) return e;
-  return kNoEntity;
-}
+using test::named;
+using test::Replayed;
+
+void replay(Replayed& r, const std::string& session) { test::replay(r, session, "local_scene.json"); }
 
 const Mesh& mesh(const Scene& scene, const std::string& name) {
   return scene.registry.get<MeshComponent>(named(scene, name))->asset->mesh;
-}
-
-struct Replayed {
-  Scene scene;
-  CommandStack commands;
-  HandTools tools;
-};
-
-void replay(Replayed& r, const std::string& session) {
-  r.scene = load_scene(test::asset("local_scene.json"));
-  update_bounds_system(r.scene, 0);
-  const HandRecording rec = read_hand_recording(test::asset("sessions/" + session));
-  for (const HandFrame& f : rec.frames) {
-    r.tools.set_view_camera(*r.scene.camera);
-    update_bounds_system(r.scene, 0);
-    r.tools.update(f, r.scene, r.commands);
-  }
-  r.tools.release_all(r.scene, r.commands, rec.frames.back().t);
 }
 
 double max_y(const Mesh& m) {

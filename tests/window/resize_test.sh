@@ -6,12 +6,7 @@ airclay="$1"
 log="$(mktemp)"
 "$airclay" run --size 640x480 2>"$log" &
 pid=$!
-for _ in $(seq 300); do
-  wid="$(xdotool search --name '^airclay' 2>/dev/null | head -1 || true)"
-  [ -n "$wid" ] && break
-  sleep 0.1
-done
-[ -n "$wid" ] || { echo "no airclay window appeared"; cat "$log"; kill "$pid"; exit 1; }
+source "$(dirname "$0")/wait_for_window.sh"
 for size in "1024 600" "320 200" "1 1" "800 800"; do
   xdotool windowsize "$wid" $size
   sleep 0.7

@@ -7,12 +7,8 @@ airclay="$1"
 dir="$(mktemp -d)"
 "$airclay" run --size 640x480 --hands sensor --record "$dir/rec.jsonl" 2>"$dir/log" &
 pid=$!
-for _ in $(seq 300); do
-  wid="$(xdotool search --name '^airclay' 2>/dev/null | head -1 || true)"
-  [ -n "$wid" ] && break
-  sleep 0.1
-done
-[ -n "$wid" ] || { echo "no airclay window appeared"; cat "$dir/log"; kill "$pid"; exit 1; }
+log="$dir/log"
+source "$(dirname "$0")/wait_for_window.sh"
 sleep 1
 for key in F4 Return F6 F1; do
   xdotool key --window "$wid" "$key"

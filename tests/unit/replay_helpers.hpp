@@ -1,0 +1,39 @@
+// Replaying a recorded hand session through HandTools against a scene, for the interaction tests.
+#pragma once
+
+#include <string>
+
+#include "input/hand_recording.hpp"
+#include "interaction/hand_tools.hpp"
+#include "scene/scene_file.hpp"
+#include "scene/systems.hpp"
+#include "unit/test_paths.hpp"
+
+namespace airclay::test {
+
+inline Entity named(const Scene& scene, const std::string& name) {
+  for (Entity e : scene.objects())
+    if (scene.registry.get<Name>(e)->value == name) return e;
+  return kNoEntity;
+}
+
+struct Replayed {
+  Scene scene;
+  CommandStack commands;
+  HandTools tools;
+};
+
+// Plays assets/sessions/SESSION against assets/SCENE frame by frame (bounds kept current, the view
+// camera the scene's own or the default), then lets go as the end of a recording does.
+inline void replay(Replayed& r, const std::string& session, const std::string& scene) {
+  r.scene = load_scene(asset(scene));
+  const HandRecording rec = read_hand_recording(asset("sessions/" + session));
+  for (const HandFrame& f : rec.frames) {
+    update_bounds_system(r.scene, 0);
+    r.tools.set_view_camera(r.scene.camera.value_or(CameraState{}));
+    r.tools.update(f, r.scene, r.commands);
+  }
+  r.tools.release_all(r.scene, r.commands, rec.frames.back().t);
+}
+
+}  // namespace airclay::test
