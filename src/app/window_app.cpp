@@ -49,7 +49,7 @@ const char* window_bindings_help() {
          "       1 pointing, 2 fist, 3 four fingers, 4 open hand, 5 two fingers, arrows tilt the palm,\n"
          "       Space captures / releases the object the fingertip is in, A aligns it to the open hand.\n"
          "Tools (with a hand): F1 grab, F2 navigate, F3 select by plane, F4 select by sphere, F5 patch transform,\n"
-         "       F6 sculpt, F7 extrude; Enter selects (plane: the palm's side; sphere: held, paints),\n"
+         "       F6 sculpt, F7 extrude, F8 three-finger grasp (the thesis's first design); Enter selects (plane: the palm's side; sphere: held, paints),\n"
          "       U clears the vertex selection, K cuts the selected faces out, D splits them off as an object.";
 }
 
@@ -125,7 +125,7 @@ void on_key(GLFWwindow* w, int key, int, int action, int mods) {
   else if (key == GLFW_KEY_B) s.view.stereo.parallax_budget = !s.view.stereo.parallax_budget;
   else if (key == GLFW_KEY_TAB) s.show_panel = !s.show_panel;
   else if (key == GLFW_KEY_H) s.simulated_hand = !s.simulated_hand;
-  else if ((s.simulated_hand || s.recorded_hands) && key >= GLFW_KEY_F1 && key <= GLFW_KEY_F7)
+  else if ((s.simulated_hand || s.recorded_hands) && key >= GLFW_KEY_F1 && key <= GLFW_KEY_F8)
     s.hand_keys.push_back("f" + std::to_string(key - GLFW_KEY_F1 + 1));
   else if ((s.simulated_hand || s.recorded_hands) && (key == GLFW_KEY_ENTER || key == GLFW_KEY_KP_ENTER))
     s.hand_keys.push_back(kSelectKey);

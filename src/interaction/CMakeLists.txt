@@ -1,5 +1,6 @@
 add_library(airclay_interaction STATIC
   grab_system.cpp
+  grasp_system.cpp
   hand_tools.cpp
   local_edit_system.cpp
   navigation_system.cpp

@@ -8,6 +8,7 @@ void HandTools::set_tool(Tool tool, Scene& scene, CommandStack& commands) {
   if (tool == tool_) return;
   // Whatever the old tool was doing ends here, committed where it is.
   if (tool_ == Tool::Grab) grabs_.release_all(scene, commands, last_t_);
+  grasps_.release_all(scene, commands);
   navigation_.finish(scene, commands);
   edits_.finish(scene, commands);
   tool_ = tool;
@@ -31,6 +32,7 @@ void HandTools::update(HandFrame frame, Scene& scene, CommandStack& commands) {
   poses_.update(frame);
   const std::vector<Gesture> gestures = gestures_.update(frame);
   if (tool_ == Tool::Grab) grabs_.update(frame, poses_, gestures, scene, commands);
+  if (tool_ == Tool::Grasp) grasps_.update(frame, gestures, scene, commands);
   if (tool_ == Tool::Navigate) navigation_.update(frame, poses_, view_camera_, scene, commands);
   // Local edits see every frame: the cut and clear keys work whatever the tool.
   edits_.update(frame, tool_, poses_, gestures, scene, commands);
@@ -38,6 +40,7 @@ void HandTools::update(HandFrame frame, Scene& scene, CommandStack& commands) {
 
 void HandTools::release_all(Scene& scene, CommandStack& commands, double t) {
   grabs_.release_all(scene, commands, t);
+  grasps_.release_all(scene, commands);
   navigation_.finish(scene, commands);
   edits_.finish(scene, commands);
 }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "interaction/grab_system.hpp"
+#include "interaction/grasp_system.hpp"
 #include "interaction/local_edit_system.hpp"
 #include "interaction/navigation_system.hpp"
 #include "interaction/tools.hpp"
@@ -32,6 +33,7 @@ class HandTools {
   const std::vector<ToolShape>& shapes() const { return edits_.shapes(); }
   double sphere_radius() const { return edits_.sphere_radius(); }
   const PoseTracker& poses() const { return poses_; }
+  std::size_t grasped() const { return grasps_.grasped(); }
   // Messages for the user since the last call (bad frames, cuts that found nothing), each once.
   std::vector<std::string> take_notices();
 
@@ -39,6 +41,7 @@ class HandTools {
   PoseTracker poses_;
   GestureRecognizer gestures_;
   GrabSystem grabs_;
+  GraspSystem grasps_;
   NavigationSystem navigation_;
   LocalEditSystem edits_;
   Tool tool_ = Tool::Grab;

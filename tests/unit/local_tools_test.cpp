@@ -240,3 +240,54 @@ TEST(HandFaults, CuttingWithNothingSelectedSaysSoAndChangesNothing) {
 
 }  // namespace
 }  // namespace airclay
+
+namespace airclay {
+namespace {
+
+// The first design: thumb, index and middle tips close together inside the cube grasp it, the object
+// follows their barycentre and turns with their plane, opening the fingers lets go.
+HandFrame three_fingers(double t, glm::dvec3 centre, double spread, double turn, std::vector<std::string> keys = {}) {
+  HandFrame f;
+  f.t = t;
+  f.keys = std::move(keys);
+  Hand h;
+  h.id = 4;
+  h.palm_position = centre + glm::dvec3(0, 40, 60);
+  const glm::dquat q = glm::angleAxis(turn, glm::dvec3(0, 1, 0));
+  const glm::dvec3 offsets[3] = {{-1, 0, 0}, {1, 0, 0}, {0, 0, -1}};  // thumb, index, middle
+  for (int k = 0; k < 5; ++k) {
+    Finger finger;
+    finger.type = FingerType(k);
+    finger.tip = k < 3 ? centre + q * (spread * offsets[k]) : h.palm_position;
+    h.fingers.push_back(finger);
+  }
+  f.hands.push_back(h);
+  return f;
+}
+
+TEST(Grasp, ThreeFingersGraspMoveTurnAndReleaseTheCube) {
+  Scene scene = load_scene(test::asset("local_scene.json"));
+  update_bounds_system(scene, 0);
+  CommandStack commands;
+  HandTools tools;
+  const Entity cube = named(scene, "cube");
+  const glm::dvec3 inside(-120, 230, 10);  // device: the cube's centre is at scene (-120, 30, 10)
+  tools.update(three_fingers(0, inside, 50, 0, {"f8"}), scene, commands);
+  EXPECT_EQ(tools.grasped(), 0u) << "fingers 50 mm apart (D = 241 mm) do not grasp";
+  tools.update(three_fingers(0.1, inside, 12, 0), scene, commands);
+  ASSERT_EQ(tools.grasped(), 1u);
+  for (int i = 1; i <= 10; ++i)
+    tools.update(three_fingers(0.1 + i / 60.0, inside + glm::dvec3(3.0 * i, 0, 0), 12, 0.05 * i), scene, commands);
+  const Transform* t = scene.registry.get<Transform>(cube);
+  EXPECT_NEAR(glm::angle(t->rotation), 0.5, 1e-9) << "turned with the tips' plane";
+  // It followed the tips' barycentre, which sits 4 mm in front of `inside` and turned with the tips.
+  const glm::dvec3 b0(0, 0, -4), b1 = glm::angleAxis(0.5, glm::dvec3(0, 1, 0)) * b0;
+  EXPECT_NEAR(glm::length(world_center(scene.registry, cube) - (glm::dvec3(-90, 30, 10) + b1 - b0)), 0, 1e-9);
+  tools.update(three_fingers(0.4, inside + glm::dvec3(30, 0, 0), 50, 0.5), scene, commands);
+  EXPECT_EQ(tools.grasped(), 0u) << "opened: released";
+  EXPECT_EQ(commands.size(), 1u);
+  EXPECT_EQ(commands.undo_name(), "grasp");
+}
+
+}  // namespace
+}  // namespace airclay
