@@ -23,6 +23,14 @@ set(AIRCLAY_TEST_ENV
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/xdg-runtime)
 file(CHMOD ${CMAKE_BINARY_DIR}/xdg-runtime DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
 
+# A scripted OpenXR runtime (tests/xr_runtime) for the OpenXR hand source: the tests point the real
+# loader at its manifest with XR_RUNTIME_JSON.
+add_library(airclay_fake_xr_runtime MODULE xr_runtime/fake_xr_runtime.cpp)
+target_link_libraries(airclay_fake_xr_runtime PRIVATE PkgConfig::OPENXR)
+set_target_properties(airclay_fake_xr_runtime PROPERTIES CXX_VISIBILITY_PRESET hidden)
+file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/fake_xr_runtime.json
+     CONTENT "{\"file_format_version\": \"1.0.0\", \"runtime\": {\"name\": \"airclay test runtime\", \"library_path\": \"$<TARGET_FILE:airclay_fake_xr_runtime>\"}}\n")
+
 function(airclay_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/test_main.cpp)
@@ -36,7 +44,8 @@ function(airclay_test name)
     AIRCLAY_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
     AIRCLAY_BINARY="$<TARGET_FILE:airclay>"
     AIRCLAY_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output"
-    AIRCLAY_XDG_RUNTIME="${CMAKE_BINARY_DIR}/xdg-runtime")
+    AIRCLAY_XDG_RUNTIME="${CMAKE_BINARY_DIR}/xdg-runtime"
+    AIRCLAY_FAKE_XR_RUNTIME="${CMAKE_BINARY_DIR}/fake_xr_runtime.json")
   # The environment (lavapipe, validation) is set by test_main.cpp: gtest_discover_tests cannot pass
   # a list-valued ENVIRONMENT property.
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
@@ -56,8 +65,9 @@ airclay_test(unit_render
   SOURCES unit/camera_test.cpp unit/mesh_geometry_test.cpp unit/stereo_camera_test.cpp unit/hands_test.cpp
   LIBS airclay_render)
 airclay_test(unit_input
-  SOURCES unit/gestures_test.cpp
+  SOURCES unit/gestures_test.cpp unit/openxr_test.cpp
   LIBS airclay_input nlohmann_json::nlohmann_json)
+add_dependencies(unit_input airclay_fake_xr_runtime)
 airclay_test(unit_interaction
   SOURCES unit/grab_test.cpp unit/local_tools_test.cpp
   LIBS airclay_interaction)
@@ -89,10 +99,11 @@ if(XVFB_RUN)
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" ${CMAKE_CURRENT_SOURCE_DIR}/window/resize_test.sh
                    $<TARGET_FILE:airclay>)
   set_tests_properties(window.survives_resizing PROPERTIES ENVIRONMENT "${AIRCLAY_TEST_ENV}" TIMEOUT 180)
-  # No hand sensor here: --hands sensor says so once per sensor and falls back to the simulated hand.
+  # No hand sensor here: --hands sensor says so once per sensor and falls back to the simulated hand;
+  # with the scripted OpenXR runtime it takes OpenXR's hands until the runtime ends the session.
   add_test(NAME window.sensor_fallback_and_recording
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${CMAKE_CURRENT_SOURCE_DIR}/window/sensor_fallback_test.sh
-                   $<TARGET_FILE:airclay>)
+                   $<TARGET_FILE:airclay> ${CMAKE_BINARY_DIR}/fake_xr_runtime.json)
   set_tests_properties(window.sensor_fallback_and_recording PROPERTIES ENVIRONMENT "${AIRCLAY_TEST_ENV}" TIMEOUT 120)
   # xvfb-run -a picks a free display by looking, so two starting at once can pick the same one: the
   # window tests take turns.

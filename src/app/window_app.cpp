@@ -25,6 +25,7 @@
 #include "render/ui_overlay.hpp"
 #include "input/hand_source.hpp"
 #include "input/live_sources.hpp"
+#include "input/openxr_source.hpp"
 #include "input/simulated_hand.hpp"
 #include "interaction/hand_tools.hpp"
 #include "render/vk/check.hpp"
@@ -232,11 +233,19 @@ int run_window(Scene scene, const WindowOptions& options) {
   s.camera = OrbitCamera(default_camera(s.scene, double(options.width) / options.height));
   // Hands: a recording played in real time drives the grab system; what it holds is linked in the cues.
   std::unique_ptr<HandSource> hands;
-  if (options.hands == "sensor") {
-    // Each sensor that is not usable is named once; then the simulated hand stands in.
-    for (const SensorProbe& p : probe_hand_sensors()) log::warn("hand sensor " + p.name + ": " + p.detail);
-    log::warn("no hand sensor is usable: the simulated hand is on (H toggles it)");
-    s.simulated_hand = true;
+  const bool sensor = options.hands == "sensor";
+  if (sensor) {
+    // The first usable sensor drives the hands; each one that is not usable is named once, and
+    // without any the simulated hand stands in.
+    std::string why;
+    if (auto xr = OpenXrHandSource::open(why)) {
+      log::info("hands: OpenXR hand tracking");
+      hands = std::move(xr);
+    } else {
+      for (const SensorProbe& p : probe_hand_sensors()) log::warn("hand sensor " + p.name + ": " + p.detail);
+      log::warn("no hand sensor is usable: the simulated hand is on (H toggles it)");
+      s.simulated_hand = true;
+    }
   } else if (!options.hands.empty()) {
     hands = std::make_unique<RecordingSource>(read_hand_recording(options.hands), true);
   }
@@ -324,8 +333,17 @@ int run_window(Scene scene, const WindowOptions& options) {
         for (const auto& h : grabs.held()) links.push_back({h.entity, h.palm});
       } else if (hands) {
         hand_frame = hands->poll(t_now);
-        if (hand_frame) drive(*hand_frame);
-        else grabs.release_all(s.scene, s.commands, t_now);
+        if (hand_frame) {
+          drive(*hand_frame);
+        } else {
+          grabs.release_all(s.scene, s.commands, t_now);  // the source stopped: let go where things are
+          if (sensor) {
+            log::warn("the " + hands->name() + " session ended: the simulated hand is on (H toggles it)");
+            hands.reset();
+            s.recorded_hands = false;
+            s.simulated_hand = true;
+          }
+        }
         for (const auto& h : grabs.held()) links.push_back({h.entity, h.palm});
       } else {
         if (hand_frame) grabs.release_all(s.scene, s.commands, t_now);  // the simulated hand was switched off

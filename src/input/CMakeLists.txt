@@ -6,7 +6,9 @@ add_library(airclay_input STATIC
   hand_pose.cpp
   hand_source.cpp
   live_sources.cpp
+  openxr_source.cpp
   simulated_hand.cpp
   hand_recording.cpp
-  working_volume.cpp)
+  working_volume.cpp
+  xr_hand_joints.cpp)
 target_link_libraries(airclay_input PUBLIC airclay_core PRIVATE nlohmann_json::nlohmann_json PkgConfig::OPENXR ${CMAKE_DL_LIBS})

@@ -1,9 +1,8 @@
 // Live hand sensors: the Ultraleap LeapC library (loaded with dlopen when installed) and an OpenXR
-// runtime with XR_EXT_hand_tracking (through the Khronos loader). This build can find out whether
-// either is there and say why not; it cannot yet read hands from them (see docs/architecture.md:
-// neither a LeapC header nor an OpenXR runtime exists on the machines airclay is built and tested
-// on, and code that has never met its device is not shipped as if it worked). The application
-// reports each missing sensor once and falls back to the simulated hand.
+// runtime with XR_EXT_hand_tracking (input/openxr_source.hpp). Hands are read from OpenXR; LeapC is
+// only found and named: no LeapC header is packaged for Debian, and declaring its structs from
+// memory risks a wrong layout on real hardware (docs/architecture.md). The application reports each
+// missing sensor once and falls back to the simulated hand.
 #pragma once
 
 #include <string>

@@ -27,3 +27,17 @@ grep -q '"f4"' "$dir/rec.jsonl" || { echo "the F4 key did not reach the hand fra
 "$airclay" replay "$dir/rec.jsonl" --scene "$(dirname "$0")/../../assets/default_scene.json" -o "$dir/out.json" --json \
   | grep -q '"tool":"grab"' || { echo "the recording does not replay to the last tool (F1: grab)"; exit 1; }
 echo "sensor fallback ok: $frames frames recorded"
+
+# With the scripted OpenXR runtime (tests/xr_runtime) the hands come from OpenXR until the runtime
+# stops the session after 2 s; then the simulated hand takes over. The recording holds OpenXR's hand.
+XR_RUNTIME_JSON="$2" AIRCLAY_FAKE_XR_END_S=2 "$airclay" run --size 640x480 --hands sensor \
+  --record "$dir/xr.jsonl" --frames 400 2>"$dir/xr.log" &
+pid=$!
+log="$dir/xr.log"
+source "$(dirname "$0")/wait_for_window.sh"
+wait "$pid"
+cat "$dir/xr.log"
+grep -q "hands: OpenXR hand tracking" "$dir/xr.log" || { echo "OpenXR was not used"; exit 1; }
+grep -q "OpenXR session ended: the simulated hand is on" "$dir/xr.log" || { echo "no fallback when the session ended"; exit 1; }
+grep -q '"side":"right"' "$dir/xr.jsonl" || { echo "no OpenXR hand in the recording"; exit 1; }
+echo "OpenXR hands ok: $(wc -l <"$dir/xr.jsonl") frames recorded"
