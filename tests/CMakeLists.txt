@@ -31,6 +31,11 @@ set_target_properties(airclay_fake_xr_runtime PROPERTIES CXX_VISIBILITY_PRESET h
 file(GENERATE OUTPUT ${CMAKE_BINARY_DIR}/fake_xr_runtime.json
      CONTENT "{\"file_format_version\": \"1.0.0\", \"runtime\": {\"name\": \"airclay test runtime\", \"library_path\": \"$<TARGET_FILE:airclay_fake_xr_runtime>\"}}\n")
 
+# A stand-in libLeapC.so (tests/leapc_fake) for the Ultraleap hand source, found through AIRCLAY_LEAPC.
+add_library(airclay_fake_leapc MODULE leapc_fake/fake_leapc.cpp)
+target_include_directories(airclay_fake_leapc PRIVATE ${PROJECT_SOURCE_DIR}/src)
+set_target_properties(airclay_fake_leapc PROPERTIES CXX_VISIBILITY_PRESET hidden)
+
 function(airclay_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES} ${CMAKE_CURRENT_SOURCE_DIR}/test_main.cpp)
@@ -45,7 +50,8 @@ function(airclay_test name)
     AIRCLAY_BINARY="$<TARGET_FILE:airclay>"
     AIRCLAY_TEST_OUTPUT="${CMAKE_BINARY_DIR}/test-output"
     AIRCLAY_XDG_RUNTIME="${CMAKE_BINARY_DIR}/xdg-runtime"
-    AIRCLAY_FAKE_XR_RUNTIME="${CMAKE_BINARY_DIR}/fake_xr_runtime.json")
+    AIRCLAY_FAKE_XR_RUNTIME="${CMAKE_BINARY_DIR}/fake_xr_runtime.json"
+    AIRCLAY_FAKE_LEAPC="$<TARGET_FILE:airclay_fake_leapc>")
   # The environment (lavapipe, validation) is set by test_main.cpp: gtest_discover_tests cannot pass
   # a list-valued ENVIRONMENT property.
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 30)
@@ -65,9 +71,9 @@ airclay_test(unit_render
   SOURCES unit/camera_test.cpp unit/mesh_geometry_test.cpp unit/stereo_camera_test.cpp unit/hands_test.cpp
   LIBS airclay_render)
 airclay_test(unit_input
-  SOURCES unit/gestures_test.cpp unit/openxr_test.cpp
+  SOURCES unit/gestures_test.cpp unit/openxr_test.cpp unit/leapc_test.cpp
   LIBS airclay_input nlohmann_json::nlohmann_json)
-add_dependencies(unit_input airclay_fake_xr_runtime)
+add_dependencies(unit_input airclay_fake_xr_runtime airclay_fake_leapc)
 airclay_test(unit_interaction
   SOURCES unit/grab_test.cpp unit/local_tools_test.cpp
   LIBS airclay_interaction)
@@ -103,7 +109,7 @@ if(XVFB_RUN)
   # with the scripted OpenXR runtime it takes OpenXR's hands until the runtime ends the session.
   add_test(NAME window.sensor_fallback_and_recording
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${CMAKE_CURRENT_SOURCE_DIR}/window/sensor_fallback_test.sh
-                   $<TARGET_FILE:airclay> ${CMAKE_BINARY_DIR}/fake_xr_runtime.json)
+                   $<TARGET_FILE:airclay> ${CMAKE_BINARY_DIR}/fake_xr_runtime.json $<TARGET_FILE:airclay_fake_leapc>)
   set_tests_properties(window.sensor_fallback_and_recording PROPERTIES ENVIRONMENT "${AIRCLAY_TEST_ENV}" TIMEOUT 120)
   # xvfb-run -a picks a free display by looking, so two starting at once can pick the same one: the
   # window tests take turns.

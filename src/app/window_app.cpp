@@ -25,6 +25,7 @@
 #include "render/ui_overlay.hpp"
 #include "input/hand_source.hpp"
 #include "input/live_sources.hpp"
+#include "input/leapc_source.hpp"
 #include "input/openxr_source.hpp"
 #include "input/simulated_hand.hpp"
 #include "interaction/hand_tools.hpp"
@@ -237,12 +238,16 @@ int run_window(Scene scene, const WindowOptions& options) {
   if (sensor) {
     // The first usable sensor drives the hands; each one that is not usable is named once, and
     // without any the simulated hand stands in.
-    std::string why;
-    if (auto xr = OpenXrHandSource::open(why)) {
+    std::string why_leap, why_xr;
+    if (auto leap = LeapcHandSource::open(why_leap)) {
+      log::info("hands: Ultraleap (LeapC)");
+      hands = std::move(leap);
+    } else if (auto xr = OpenXrHandSource::open(why_xr)) {
       log::info("hands: OpenXR hand tracking");
       hands = std::move(xr);
     } else {
-      for (const SensorProbe& p : probe_hand_sensors()) log::warn("hand sensor " + p.name + ": " + p.detail);
+      log::warn("hand sensor Ultraleap (LeapC): " + why_leap);
+      log::warn("hand sensor OpenXR hand tracking: " + why_xr);
       log::warn("no hand sensor is usable: the simulated hand is on (H toggles it)");
       s.simulated_hand = true;
     }

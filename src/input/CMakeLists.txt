@@ -5,6 +5,7 @@ add_library(airclay_input STATIC
   hand_frame.cpp
   hand_pose.cpp
   hand_source.cpp
+  leapc_source.cpp
   live_sources.cpp
   openxr_source.cpp
   simulated_hand.cpp

@@ -1,7 +1,6 @@
 #include "input/live_sources.hpp"
 
-#include <dlfcn.h>
-
+#include "input/leapc_source.hpp"
 #include "input/openxr_source.hpp"
 
 namespace airclay {
@@ -9,17 +8,9 @@ namespace {
 
 SensorProbe probe_leapc() {
   SensorProbe p{"Ultraleap (LeapC)", false, ""};
-  for (const char* name : {"libLeapC.so", "libLeapC.so.5", "/usr/lib/ultraleap-hand-tracking-service/libLeapC.so"}) {
-    if (void* lib = dlopen(name, RTLD_NOW | RTLD_LOCAL)) {
-      const bool has_api = dlsym(lib, "LeapCreateConnection") && dlsym(lib, "LeapPollConnection");
-      dlclose(lib);
-      p.present = has_api;
-      p.detail = has_api ? std::string("found ") + name + ", but this build has no LeapC frame reader yet"
-                         : std::string(name) + " lacks LeapCreateConnection / LeapPollConnection";
-      return p;
-    }
-  }
-  p.detail = "libLeapC.so not installed (Ultraleap's Hand Tracking Software)";
+  std::string why;
+  p.present = LeapcHandSource::open(why) != nullptr;  // connected and closed again
+  p.detail = p.present ? "the tracking service answered" : why;
   return p;
 }
 

@@ -1,8 +1,7 @@
-// Live hand sensors: the Ultraleap LeapC library (loaded with dlopen when installed) and an OpenXR
-// runtime with XR_EXT_hand_tracking (input/openxr_source.hpp). Hands are read from OpenXR; LeapC is
-// only found and named: no LeapC header is packaged for Debian, and declaring its structs from
-// memory risks a wrong layout on real hardware (docs/architecture.md). The application reports each
-// missing sensor once and falls back to the simulated hand.
+// Live hand sensors: Ultraleap through the LeapC library (input/leapc_source.hpp, loaded with dlopen
+// when installed) and an OpenXR runtime with XR_EXT_hand_tracking (input/openxr_source.hpp). The
+// application uses the first that answers, reports each missing one once and falls back to the
+// simulated hand.
 #pragma once
 
 #include <string>

@@ -41,3 +41,11 @@ grep -q "hands: OpenXR hand tracking" "$dir/xr.log" || { echo "OpenXR was not us
 grep -q "OpenXR session ended: the simulated hand is on" "$dir/xr.log" || { echo "no fallback when the session ended"; exit 1; }
 grep -q '"side":"right"' "$dir/xr.jsonl" || { echo "no OpenXR hand in the recording"; exit 1; }
 echo "OpenXR hands ok: $(wc -l <"$dir/xr.jsonl") frames recorded"
+
+# With the stand-in LeapC library the hands come from Ultraleap, which wins over OpenXR.
+AIRCLAY_LEAPC="$3" XR_RUNTIME_JSON="$2" "$airclay" run --size 640x480 --hands sensor --record "$dir/leap.jsonl" \
+  --frames 60 2>"$dir/leap.log"
+cat "$dir/leap.log"
+grep -q "hands: Ultraleap (LeapC)" "$dir/leap.log" || { echo "LeapC was not used"; exit 1; }
+grep -q '"id":7' "$dir/leap.jsonl" || { echo "no LeapC hand in the recording"; exit 1; }
+echo "LeapC hands ok"
