@@ -212,3 +212,24 @@ for name, duration, make in [("navigate_fly.jsonl", 1.9, navigate_fly), ("naviga
     with open(name, "w") as out:
         for f in frames_for(duration, make):
             out.write(json.dumps(f) + "\n")
+
+# align.jsonl (against assets/default_scene.json): point into the cube, space captures at 0.6 s, the
+# open hand tilted 20 degrees about z (rolled right) from 0.8 s, "a" aligns at 1.0 s, space releases
+# at 1.3 s: the cube turns so the hand's plane is its horizontal.
+def align(t):
+    import math
+    inside = [-120.0, 230.0, 10.0]
+    if t < 0.5:
+        u = t / 0.5
+        tip = [-60 + (inside[0] + 60) * u, 250 + (inside[1] - 250) * u, 80 + (inside[2] - 80) * u]
+    else:
+        tip = inside
+    a = math.radians(20) if t >= 0.8 else 0.0
+    normal = (round(math.sin(a), 9), round(-math.cos(a), 9), 0)
+    shape = OPEN if t >= 0.8 else POINT
+    keys = ["space"] if at(t, 0.6) or at(t, 1.3) else ["a"] if at(t, 1.0) else []
+    return [tool_hand(tip, shape, normal=normal)], keys
+
+with open("align.jsonl", "w") as out:
+    for f in frames_for(1.5, align):
+        out.write(json.dumps(f) + "\n")

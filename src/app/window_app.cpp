@@ -49,7 +49,8 @@ const char* window_bindings_help() {
          "       Ctrl+Shift+S save the view settings as your default (user config), Tab panel on/off.\n"
          "Hand:  H the simulated hand on/off: the mouse moves its fingertip, the wheel moves it in depth,\n"
          "       1 pointing, 2 fist, 3 four fingers, 4 open hand, 5 two fingers, arrows tilt the palm,\n"
-         "       Space captures / releases the object the fingertip is in, A aligns it to the open hand.\n"
+         "       Space captures / releases the object the fingertip is in, A aligns it to the open hand,\n"
+         "       T taps (a key tap), O / Shift+O draws a clockwise / anticlockwise circle (scale, sphere size).\n"
          "Tools (with a hand): F1 grab, F2 navigate, F3 select by plane, F4 select by sphere, F5 patch transform,\n"
          "       F6 sculpt, F7 extrude, F8 three-finger grasp (the thesis's first design); Enter selects (plane: the palm's side; sphere: held, paints),\n"
          "       U clears the vertex selection, K cuts the selected faces out, D splits them off as an object.";
@@ -70,6 +71,7 @@ struct WindowState {
   bool recorded_hands = false;
   SimulatedHandState hand;
   std::vector<std::string> hand_keys;  // tool keys pressed since the last hand frame
+  double clock_start = 0;              // glfwGetTime() when the frame clock (hand frames' t) was 0
   SwapchainTarget* target = nullptr;
   std::string scene_path;
   double last_x = 0, last_y = 0, press_x = 0, press_y = 0;
@@ -140,6 +142,11 @@ void on_key(GLFWwindow* w, int key, int, int action, int mods) {
     s.hand.pose = poses[key - GLFW_KEY_1];
   } else if (s.simulated_hand && key == GLFW_KEY_SPACE) s.hand.keys.push_back("space");
   else if (s.simulated_hand && key == GLFW_KEY_A) s.hand.keys.push_back("a");
+  else if (s.simulated_hand && key == GLFW_KEY_T) s.hand.tap_started = glfwGetTime() - s.clock_start;
+  else if (s.simulated_hand && key == GLFW_KEY_O) {
+    s.hand.circle_started = glfwGetTime() - s.clock_start;
+    s.hand.circle_clockwise = !shift;
+  }
   else if (s.simulated_hand && key == GLFW_KEY_LEFT) s.hand.yaw += 0.1;
   else if (s.simulated_hand && key == GLFW_KEY_RIGHT) s.hand.yaw -= 0.1;
   else if (s.simulated_hand && key == GLFW_KEY_UP) s.hand.pitch += 0.1;
@@ -315,6 +322,7 @@ int run_window(Scene scene, const WindowOptions& options) {
     int frames = 0;
     auto last = std::chrono::steady_clock::now();
     const auto started = last;
+    s.clock_start = glfwGetTime();  // the hand frames' clock starts now too
     std::optional<HandFrame> hand_frame;
     std::string shown_title;
     while (!glfwWindowShouldClose(window) && (options.frames < 0 || frames < options.frames)) {

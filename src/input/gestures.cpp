@@ -55,7 +55,16 @@ std::vector<Gesture> GestureRecognizer::update(const HandFrame& frame) {
     tap(track.key_tap, {0, -1, 0}, GestureType::KeyTap, s, window_start, velocity, h.id, out);
     tap(track.screen_tap, {0, 0, -1}, GestureType::ScreenTap, s, window_start, velocity, h.id, out);
     swipe(track, s, window_start, glm::length(velocity), h.id, out);
+    const std::size_t before = out.size();
     circle(track, s, index->direction, h.id, out);
+    if (out.size() > before) {
+      // The end of a circle often dips like a tap: no tap may start from it (a tap would release
+      // what the hand holds in the middle of scaling it).
+      for (Tap* t : {&track.key_tap, &track.screen_tap}) {
+        t->phase = TapPhase::Refractory;
+        t->t0 = s.t;
+      }
+    }
     next[h.id] = std::move(track);
   }
   tracks_ = std::move(next);  // a hand that left the frame starts afresh when it comes back

@@ -4,7 +4,29 @@
 
 namespace airclay {
 
-HandFrame simulated_hand_frame(const SimulatedHandState& s, double t) {
+namespace {
+
+// Where a playing tap or circle moves the fingertip from where the mouse put it.
+glm::dvec3 gesture_offset(const SimulatedHandState& s, double t) {
+  glm::dvec3 offset(0.0);
+  if (s.tap_started >= 0 && t >= s.tap_started && t < s.tap_started + kSimulatedTapDuration) {
+    const double u = (t - s.tap_started) / kSimulatedTapDuration;
+    offset.y -= kSimulatedTapDepth * std::sin(M_PI * u);
+  }
+  if (s.circle_started >= 0 && t >= s.circle_started && t < s.circle_started + kSimulatedCircleDuration) {
+    const double u = (t - s.circle_started) / kSimulatedCircleDuration;
+    // In the screen plane, starting and ending (after a whole turn) where the tip was.
+    const double a = (s.circle_clockwise ? -1 : 1) * 2 * M_PI * kSimulatedCircleTurns * u;
+    offset += kSimulatedCircleRadius * glm::dvec3(std::cos(a) - 1, std::sin(a), 0);
+  }
+  return offset;
+}
+
+}  // namespace
+
+HandFrame simulated_hand_frame(const SimulatedHandState& state, double t) {
+  SimulatedHandState s = state;
+  s.tip += gesture_offset(state, t);
   HandFrame frame;
   frame.t = t;
   frame.keys = s.keys;

@@ -17,9 +17,18 @@ struct SimulatedHandState {
   double yaw = 0;    // radians: the fingers turned left (+)
   double pitch = 0;  // radians: the fingers up (+)
   std::vector<std::string> keys;  // keys pressed this frame (GLFW names), e.g. "space"
+  // Gestures played on keys, so they need no steady mouse hand: a key tap (the fingertip dips
+  // kSimulatedTapDepth and comes back) and one circle of kSimulatedCircleRadius. Start times in the
+  // frame clock; negative: not playing.
+  double tap_started = -1;
+  double circle_started = -1;
+  bool circle_clockwise = true;  // as the user, looking at the screen, sees it
 };
 
-// The frame the simulated right hand (id 100) shows at time t.
+inline constexpr double kSimulatedTapDepth = 30.0, kSimulatedTapDuration = 0.3;  // mm, s
+inline constexpr double kSimulatedCircleRadius = 30.0, kSimulatedCircleDuration = 0.8, kSimulatedCircleTurns = 1.1;
+
+// The frame the simulated right hand (id 100) shows at time t, with any tap or circle under way.
 HandFrame simulated_hand_frame(const SimulatedHandState& state, double t);
 
 }  // namespace airclay

@@ -210,3 +210,41 @@ TEST(SimulatedHand, ShowsThePoseItIsGivenAndPointsWhereItIsTurned) {
 
 }  // namespace
 }  // namespace airclay
+
+namespace airclay {
+namespace {
+
+// The simulated hand's T and O keys play gestures the ordinary recognisers see.
+std::vector<Gesture> play_simulated(SimulatedHandState s, double seconds) {
+  GestureRecognizer recognizer;
+  std::vector<Gesture> out;
+  for (int i = 0; i <= int(seconds * 60); ++i) {
+    const auto g = recognizer.update(simulated_hand_frame(s, i / 60.0));
+    out.insert(out.end(), g.begin(), g.end());
+  }
+  return out;
+}
+
+TEST(SimulatedHand, TheTapKeyMakesOneKeyTap) {
+  SimulatedHandState s;
+  s.tap_started = 0.5;
+  const auto g = play_simulated(s, 1.5);
+  ASSERT_EQ(g.size(), 1u);
+  EXPECT_EQ(g[0].type, GestureType::KeyTap);
+}
+
+TEST(SimulatedHand, TheCircleKeysMakeOneCircleEachWay) {
+  for (bool clockwise : {true, false}) {
+    SimulatedHandState s;
+    s.circle_started = 0.5;
+    s.circle_clockwise = clockwise;
+    const auto g = play_simulated(s, 2.0);
+    ASSERT_EQ(g.size(), 1u) << clockwise;
+    EXPECT_EQ(g[0].type, GestureType::Circle);
+    EXPECT_EQ(g[0].clockwise, clockwise);
+    EXPECT_NEAR(g[0].radius, kSimulatedCircleRadius, 3.0);
+  }
+}
+
+}  // namespace
+}  // namespace airclay

@@ -169,3 +169,24 @@ TEST(GrabAlign, TheOpenHandsPlaneBecomesTheObjectsHorizontal) {
 
 }  // namespace
 }  // namespace airclay
+
+namespace airclay {
+namespace {
+
+TEST(GrabAlign, TheRecordedAlignSessionLevelsTheCubeToTheHandsPlane) {
+  const Scene original = load_scene(test::asset("default_scene.json"));
+  test::Replayed r;
+  test::replay(r, "align.jsonl", "default_scene.json");
+  const Entity cube = test::named(r.scene, "cube");
+  const glm::dquat before = original.registry.get<Transform>(test::named(original, "cube"))->rotation;
+  const glm::dquat turn = r.scene.registry.get<Transform>(cube)->rotation * glm::inverse(before);
+  const double a = glm::radians(20.0);
+  const glm::dvec3 hand_up = -glm::dvec3(std::sin(a), -std::cos(a), 0);  // the back of the hand
+  EXPECT_NEAR(glm::length(turn * hand_up - glm::dvec3(0, 1, 0)), 0, 1e-6) << "the hand's plane became horizontal";
+  EXPECT_NEAR(glm::angle(turn), a, 1e-6);
+  ASSERT_EQ(r.tools.events().size(), 2u);
+  EXPECT_EQ(r.commands.size(), 1u);
+}
+
+}  // namespace
+}  // namespace airclay
