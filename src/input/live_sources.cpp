@@ -6,24 +6,21 @@
 namespace airclay {
 namespace {
 
-SensorProbe probe_leapc() {
-  SensorProbe p{"Ultraleap (LeapC)", false, ""};
+// Opens the source and closes it again: present when it opened, else why not.
+template <class Source>
+SensorProbe probe(const char* name, const char* when_present) {
+  SensorProbe p{name, false, ""};
   std::string why;
-  p.present = LeapcHandSource::open(why) != nullptr;  // connected and closed again
-  p.detail = p.present ? "the tracking service answered" : why;
-  return p;
-}
-
-SensorProbe probe_openxr() {
-  SensorProbe p{"OpenXR hand tracking", false, ""};
-  std::string why;
-  p.present = OpenXrHandSource::open(why) != nullptr;  // opened and closed again
-  p.detail = p.present ? "a runtime with XR_EXT_hand_tracking and a headless session" : why;
+  p.present = Source::open(why) != nullptr;
+  p.detail = p.present ? when_present : why;
   return p;
 }
 
 }  // namespace
 
-std::vector<SensorProbe> probe_hand_sensors() { return {probe_leapc(), probe_openxr()}; }
+std::vector<SensorProbe> probe_hand_sensors() {
+  return {probe<LeapcHandSource>("Ultraleap (LeapC)", "the tracking service answered"),
+          probe<OpenXrHandSource>("OpenXR hand tracking", "a runtime with XR_EXT_hand_tracking and a headless session")};
+}
 
 }  // namespace airclay
