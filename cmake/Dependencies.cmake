@@ -15,6 +15,10 @@ set_target_properties(OpenSubdiv::osdCPU PROPERTIES IMPORTED_LOCATION ${OSD_CPU_
                                                     INTERFACE_INCLUDE_DIRECTORIES ${OSD_INCLUDE_DIR})
 find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d videoio)
 find_package(nlohmann_json 3.10 REQUIRED)
+# CGAL 5.5 (header-only): exact geometric predicates for the Booleans (modelling/exact_predicates.cpp
+# only); its corefinement is the Boolean peer in tests and benchmarks.
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+find_package(CGAL 5.5 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HIDAPI REQUIRED IMPORTED_TARGET hidapi-hidraw)

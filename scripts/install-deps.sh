@@ -15,8 +15,8 @@ packages=(
   libopencv-dev libhidapi-dev libopenxr-dev
   # text formats and CLI
   nlohmann-json3-dev libcli11-dev
-  # tests, benchmarks, sample meshes
-  libgtest-dev libgmock-dev libbenchmark-dev libcgal-demo
+  # tests, benchmarks, sample meshes; CGAL for exact predicates (Booleans)
+  libgtest-dev libgmock-dev libbenchmark-dev libcgal-demo libcgal-dev libgmp-dev libmpfr-dev
 )
 
 missing=()

@@ -4,7 +4,8 @@ add_library(airclay_core STATIC
   log.cpp
   mesh_checks.cpp
   mesh_file_scan.cpp
-  mesh_io.cpp)
+  mesh_io.cpp
+  polygon.cpp)
 target_include_directories(airclay_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(airclay_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_ENABLE_EXPERIMENTAL)
 target_link_libraries(airclay_core PUBLIC OpenMeshCore glm::glm)

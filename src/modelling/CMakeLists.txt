@@ -1,7 +1,9 @@
 add_library(airclay_modelling STATIC
   cut_out.cpp
+  exact_predicates.cpp
+  mesh_intersection.cpp
   local_normals.cpp
   magnet.cpp
   patch_transform.cpp
   vertex_selection.cpp)
-target_link_libraries(airclay_modelling PUBLIC airclay_core)
+target_link_libraries(airclay_modelling PUBLIC airclay_core PRIVATE CGAL::CGAL)

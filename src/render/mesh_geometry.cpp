@@ -1,21 +1,11 @@
 #include "render/mesh_geometry.hpp"
 
+#include "core/polygon.hpp"
+
 #include <cmath>
 
 namespace airclay {
 namespace {
-
-Vec3 newell_normal(const std::vector<Vec3>& p) {
-  Vec3 n(0, 0, 0);
-  for (size_t i = 0; i < p.size(); ++i) {
-    const Vec3& a = p[i];
-    const Vec3& b = p[(i + 1) % p.size()];
-    n[0] += (a[1] - b[1]) * (a[2] + b[2]);
-    n[1] += (a[2] - b[2]) * (a[0] + b[0]);
-    n[2] += (a[0] - b[0]) * (a[1] + b[1]);
-  }
-  return n;
-}
 
 void push(std::vector<float>& out, const Vec3& v) {
   out.push_back(float(v[0]));
@@ -23,74 +13,7 @@ void push(std::vector<float>& out, const Vec3& v) {
   out.push_back(float(v[2]));
 }
 
-// Every corner turns the same way about the face normal: a fan is a correct triangulation.
-bool is_convex(const std::vector<Vec3>& p, const Vec3& normal) {
-  const size_t n = p.size();
-  if (n == 3) return true;
-  for (size_t i = 0; i < n; ++i) {
-    const Vec3& a = p[i];
-    const Vec3& b = p[(i + 1) % n];
-    const Vec3& c = p[(i + 2) % n];
-    if (OpenMesh::dot(OpenMesh::cross(b - a, c - b), normal) <= 0) return false;
-  }
-  return true;
-}
-
 }  // namespace
-
-std::vector<uint32_t> triangulate_polygon(const std::vector<Vec3>& corners) {
-  const size_t n = corners.size();
-  std::vector<uint32_t> out;
-  if (n < 3) return out;
-  if (n == 3) return {0, 1, 2};
-  const Vec3 normal = newell_normal(corners);
-  const double len = normal.norm();
-  auto fan = [&] {
-    std::vector<uint32_t> f;
-    for (uint32_t i = 1; i + 1 < n; ++i) f.insert(f.end(), {0, i, i + 1});
-    return f;
-  };
-  if (len <= 0) return fan();
-  const Vec3 nz = normal / len;
-  // 2D coordinates in the polygon's plane.
-  Vec3 ux = std::abs(nz[0]) < 0.9 ? OpenMesh::cross(nz, Vec3(1, 0, 0)) : OpenMesh::cross(nz, Vec3(0, 1, 0));
-  ux.normalize();
-  const Vec3 uy = OpenMesh::cross(nz, ux);
-  std::vector<double> x(n), y(n);
-  for (size_t i = 0; i < n; ++i) {
-    x[i] = OpenMesh::dot(corners[i], ux);
-    y[i] = OpenMesh::dot(corners[i], uy);
-  }
-  auto cross2 = [&](uint32_t a, uint32_t b, uint32_t c) {
-    return (x[b] - x[a]) * (y[c] - y[a]) - (y[b] - y[a]) * (x[c] - x[a]);
-  };
-  std::vector<uint32_t> ring(n);
-  for (uint32_t i = 0; i < n; ++i) ring[i] = i;
-  size_t guard = 0;
-  while (ring.size() > 3 && guard++ < n * n) {
-    bool clipped = false;
-    for (size_t i = 0; i < ring.size(); ++i) {
-      const uint32_t a = ring[(i + ring.size() - 1) % ring.size()], b = ring[i], c = ring[(i + 1) % ring.size()];
-      if (cross2(a, b, c) <= 0) continue;  // reflex or degenerate corner (the ring is counter-clockwise)
-      bool inside = false;
-      for (uint32_t p : ring) {
-        if (p == a || p == b || p == c) continue;
-        if (cross2(a, b, p) >= 0 && cross2(b, c, p) >= 0 && cross2(c, a, p) >= 0) {
-          inside = true;
-          break;
-        }
-      }
-      if (inside) continue;
-      out.insert(out.end(), {a, b, c});
-      ring.erase(ring.begin() + long(i));
-      clipped = true;
-      break;
-    }
-    if (!clipped) return fan();
-  }
-  if (ring.size() == 3) out.insert(out.end(), {ring[0], ring[1], ring[2]});
-  return out;
-}
 
 MeshGeometry build_mesh_geometry(const Mesh& mesh) {
   MeshGeometry g;

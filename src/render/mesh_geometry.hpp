@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/mesh.hpp"
+#include "core/polygon.hpp"
 
 namespace airclay {
 
@@ -20,10 +21,5 @@ struct MeshGeometry {
 };
 
 MeshGeometry build_mesh_geometry(const Mesh& mesh);
-
-// Triangulates one polygon (given by its corners, in order) by ear clipping in the plane of its Newell
-// normal, so concave polygons fill correctly; returns index triples into corners. A polygon that
-// cannot be clipped (self-intersecting) falls back to a fan.
-std::vector<uint32_t> triangulate_polygon(const std::vector<Vec3>& corners);
 
 }  // namespace airclay

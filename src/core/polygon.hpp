@@ -1,0 +1,23 @@
+// Polygon helpers shared by the renderer (triangles for the GPU) and the modelling kernels (virtual
+// triangles of non-planar faces, inside tests of concave ones).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "core/mesh.hpp"
+
+namespace airclay {
+
+// The Newell normal of a polygon: its area vector, robust for non-planar and concave polygons.
+Vec3 newell_normal(const std::vector<Vec3>& corners);
+
+// Whether every corner turns the same way about the normal (a fan is then a correct triangulation).
+bool is_convex(const std::vector<Vec3>& corners, const Vec3& normal);
+
+// Triangulates one polygon (given by its corners, in order) by ear clipping in the plane of its Newell
+// normal, so concave polygons fill correctly; returns index triples into corners. A polygon that
+// cannot be clipped (self-intersecting) falls back to a fan.
+std::vector<uint32_t> triangulate_polygon(const std::vector<Vec3>& corners);
+
+}  // namespace airclay

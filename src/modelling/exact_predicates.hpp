@@ -1,0 +1,19 @@
+// Exact geometric predicates for the Booleans, so that no two decisions about the same points can
+// contradict each other: the sign of an orientation is computed exactly (CGAL's filtered predicates:
+// double arithmetic when it is provably right, exact arithmetic otherwise). CGAL stays inside the .cpp.
+#pragma once
+
+#include "core/mesh.hpp"
+
+namespace airclay {
+
+// +1 when d lies on the side of the plane through a, b, c that (b - a) x (c - a) points to, -1 on the
+// other side, 0 exactly in the plane.
+int orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
+
+// The same in 2D, for points given by two of their coordinates (axis i and j): +1 counter-clockwise.
+int orient2d(const Vec3& a, const Vec3& b, const Vec3& c, int i, int j);
+
+bool collinear(const Vec3& a, const Vec3& b, const Vec3& c);
+
+}  // namespace airclay

@@ -1,0 +1,49 @@
+// The first phase of the Booleans (thesis section 4.4, "intersection detection" and "profile
+// reconstruction"): where two polygon meshes cross, as points and the segments between them, chained
+// into loops. Every decision is an exact orientation sign (modelling/exact_predicates.hpp), so no two
+// tests can disagree; only the points' coordinates are computed in floating point, once per
+// edge-face pair and shared by every face that meets there.
+//
+// Faces stay polygons: an exactly planar face is tested whole (concave ones through a triangulation
+// whose diagonals do not count as edges); a non-planar face is split into virtual triangles for this
+// phase only, and their diagonals are edges like the real ones. Contacts that are not transversal —
+// a vertex on a face, two edges meeting, coplanar faces touching — are reported as DegenerateContact:
+// this step does not resolve them yet.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/mesh.hpp"
+
+namespace airclay {
+
+struct IntersectionPoint {
+  Vec3 position{0, 0, 0};
+  int edge_mesh = 0;  // 0: an edge of A crosses a face of B; 1: an edge of B crosses a face of A
+  int edge = -1;      // that mesh's edge index, or n_edges + k for the k-th virtual edge
+  int face = -1;      // the face of the other mesh it crosses
+};
+
+struct IntersectionSegment {
+  int face_a = -1, face_b = -1;  // the faces whose crossing it is
+  int from = -1, to = -1;        // point indices
+};
+
+struct MeshIntersection {
+  std::vector<IntersectionPoint> points;
+  std::vector<IntersectionSegment> segments;
+  std::vector<std::vector<int>> loops;   // closed chains of point indices (first not repeated)
+  std::vector<std::vector<int>> chains;  // open chains: they end where a boundary edge crosses
+};
+
+class DegenerateContact : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// A and B in the same space (apply the objects' transforms first). Throws DegenerateContact.
+MeshIntersection intersect_meshes(const Mesh& a, const Mesh& b);
+
+}  // namespace airclay
