@@ -62,7 +62,7 @@ airclay_test(unit_core
   SOURCES unit/mesh_io_test.cpp unit/mesh_checks_test.cpp unit/bad_input_test.cpp unit/bvh_test.cpp
   LIBS airclay_core)
 airclay_test(unit_modelling
-  SOURCES unit/local_edits_test.cpp unit/mesh_intersection_test.cpp
+  SOURCES unit/local_edits_test.cpp unit/mesh_intersection_test.cpp unit/boolean_test.cpp
   LIBS airclay_modelling)
 airclay_test(unit_scene
   SOURCES unit/registry_test.cpp unit/commands_test.cpp unit/scene_file_test.cpp unit/picking_test.cpp

@@ -1,4 +1,5 @@
 add_library(airclay_modelling STATIC
+  boolean.cpp
   cut_out.cpp
   exact_predicates.cpp
   mesh_intersection.cpp

@@ -1,0 +1,390 @@
+#include "modelling/boolean.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+#include "core/polygon.hpp"
+
+namespace airclay {
+namespace {
+
+// A vertex of the results: an input vertex of A (side 0) or B (side 1), or a crossing point (side 2).
+struct Node {
+  int side, index;
+  bool operator<(const Node& o) const { return side != o.side ? side < o.side : index < o.index; }
+  bool operator==(const Node& o) const = default;
+};
+
+struct Polygon {
+  std::vector<Node> nodes;  // in the input face's orientation
+  int face = -1;
+};
+
+// One mesh's faces, cut along the curve: the polygons and, for the classification, their patches.
+struct SplitMesh {
+  std::vector<Polygon> polygons;
+  std::vector<int> patch;      // per polygon
+  std::vector<char> inside;    // per polygon: inside the other mesh
+};
+
+class Splitter {
+ public:
+  Splitter(const Mesh& mesh, int side, const MeshIntersection& x) : mesh_(mesh), side_(side), x_(x) {
+    for (std::size_t i = 0; i < x.points.size(); ++i)
+      if (x.points[i].edge_mesh == side && x.points[i].edge < int(mesh.n_edges()))
+        on_edge_[x.points[i].edge].push_back(int(i));
+    for (std::size_t s = 0; s < x.segments.size(); ++s)
+      in_face_[side == 0 ? x.segments[s].face_a : x.segments[s].face_b].push_back(int(s));
+  }
+
+  std::vector<Polygon> split() {
+    std::vector<Polygon> out;
+    for (auto f : mesh_.faces()) {
+      std::vector<Node> boundary;
+      for (auto h : mesh_.fh_range(f)) {
+        const auto from = mesh_.from_vertex_handle(h), to = mesh_.to_vertex_handle(h);
+        boundary.push_back({side_, from.idx()});
+        // The crossing points on this side, in order from `from` to `to`.
+        auto it = on_edge_.find(mesh_.edge_handle(h).idx());
+        if (it == on_edge_.end()) continue;
+        std::vector<int> pts = it->second;
+        const Vec3 a = mesh_.point(from), d = mesh_.point(to) - a;
+        std::sort(pts.begin(), pts.end(), [&](int p, int q) {
+          return OpenMesh::dot(x_.points[p].position - a, d) < OpenMesh::dot(x_.points[q].position - a, d);
+        });
+        for (int p : pts) boundary.push_back({2, p});
+      }
+      std::vector<std::vector<Node>> regions{boundary};
+      auto seg = in_face_.find(f.idx());
+      if (seg != in_face_.end()) {
+        std::vector<std::vector<Node>> loops;
+        for (const std::vector<Node>& chord : chords(f.idx(), seg->second, boundary, loops)) cut(regions, chord);
+        for (const std::vector<Node>& loop : loops) bridge(f, regions, loop);
+      }
+      for (auto& r : regions) out.push_back({std::move(r), f.idx()});
+    }
+    return out;
+  }
+
+ private:
+  // The face's curve pieces, each from one boundary point to another.
+  std::vector<std::vector<Node>> chords(int face, const std::vector<int>& segments, const std::vector<Node>& boundary,
+                                        std::vector<std::vector<Node>>& loops) {
+    std::map<int, std::vector<int>> at;  // point -> segments in this face
+    for (int s : segments) {
+      at[x_.segments[s].from].push_back(s);
+      at[x_.segments[s].to].push_back(s);
+    }
+    std::set<int> on_boundary;
+    for (const Node& n : boundary)
+      if (n.side == 2) on_boundary.insert(n.index);
+    std::set<int> used;
+    std::vector<std::vector<Node>> out;
+    for (const auto& [start, list] : at) {
+      if (!on_boundary.count(start) || list.size() != 1 || used.count(list[0])) continue;
+      std::vector<Node> chord{{2, start}};
+      int point = start, s = list[0];
+      while (s >= 0 && !used.count(s)) {
+        used.insert(s);
+        point = x_.segments[s].from == point ? x_.segments[s].to : x_.segments[s].from;
+        chord.push_back({2, point});
+        int next = -1;
+        for (int t : at[point])
+          if (!used.count(t)) next = t;
+        s = on_boundary.count(point) ? -1 : next;
+      }
+      if (!on_boundary.count(point))
+        throw DegenerateContact("a crossing curve ends inside face " + std::to_string(face) + " of " +
+                                (side_ == 0 ? "A" : "B") + ": the input is not closed there");
+      out.push_back(std::move(chord));
+    }
+    // What is left are loops wholly inside the face.
+    for (int s : segments) {
+      if (used.count(s)) continue;
+      std::vector<Node> loop;
+      int point = x_.segments[s].from, t = s;
+      while (t >= 0 && !used.count(t)) {
+        used.insert(t);
+        loop.push_back({2, point});
+        point = x_.segments[t].from == point ? x_.segments[t].to : x_.segments[t].from;
+        int next = -1;
+        for (int u : at[point])
+          if (!used.count(u)) next = u;
+        t = next;
+      }
+      loops.push_back(std::move(loop));
+    }
+    return out;
+  }
+
+  // Splits the region holding both ends of the chord into two, keeping the orientation.
+  static void cut(std::vector<std::vector<Node>>& regions, const std::vector<Node>& chord) {
+    for (std::size_t r = 0; r < regions.size(); ++r) {
+      std::vector<Node>& cycle = regions[r];
+      const auto iu = std::find(cycle.begin(), cycle.end(), chord.front());
+      const auto iv = std::find(cycle.begin(), cycle.end(), chord.back());
+      if (iu == cycle.end() || iv == cycle.end()) continue;
+      const std::size_t n = cycle.size(), i = std::size_t(iu - cycle.begin()), j = std::size_t(iv - cycle.begin());
+      std::vector<Node> first, second;
+      for (std::size_t k = i;; k = (k + 1) % n) {  // u ... v along the boundary, back along the chord
+        first.push_back(cycle[k]);
+        if (k == j) break;
+      }
+      for (std::size_t k = chord.size() - 2; k >= 1; --k) first.push_back(chord[k]);
+      for (std::size_t k = j;; k = (k + 1) % n) {  // v ... u along the boundary, back along the chord
+        second.push_back(cycle[k]);
+        if (k == i) break;
+      }
+      for (std::size_t k = 1; k + 1 < chord.size(); ++k) second.push_back(chord[k]);
+      regions[r] = std::move(first);
+      regions.push_back(std::move(second));
+      return;
+    }
+  }
+
+  Vec3 at(const Node& n) const {
+    return n.side == 2 ? x_.points[n.index].position : mesh_.point(Mesh::VertexHandle(n.index));
+  }
+
+  // A loop wholly inside a face: the region holding it becomes the loop's polygon and, instead of a
+  // polygon with a hole, two simple polygons joined to the loop by two bridge edges (no new vertex).
+  // The bridges are chosen in the face's plane (floating point: they shape the output polygons, they
+  // decide nothing about inside and outside).
+  void bridge(Mesh::FaceHandle f, std::vector<std::vector<Node>>& regions, std::vector<Node> loop) {
+    std::vector<Vec3> face_points;
+    for (auto v : mesh_.fv_range(f)) face_points.push_back(mesh_.point(v));
+    const Vec3 n = newell_normal(face_points);
+    int k = 0;
+    for (int i = 1; i < 3; ++i)
+      if (std::abs(n[i]) > std::abs(n[k])) k = i;
+    const int ia = (k + 1) % 3, ib = (k + 2) % 3;
+    const double flip = n[k] < 0 ? -1.0 : 1.0;  // so counter-clockwise in 2D is the face's orientation
+    auto p2 = [&](const Node& node) {
+      const Vec3 p = at(node);
+      return std::array<double, 2>{p[ia], flip * p[ib]};
+    };
+    auto area = [&](const std::vector<Node>& c) {
+      double a = 0;
+      for (std::size_t i = 0; i < c.size(); ++i) {
+        const auto p = p2(c[i]), q = p2(c[(i + 1) % c.size()]);
+        a += p[0] * q[1] - q[0] * p[1];
+      }
+      return a / 2;
+    };
+    auto inside = [&](const std::vector<Node>& c, std::array<double, 2> w) {
+      bool in = false;
+      for (std::size_t i = 0, j = c.size() - 1; i < c.size(); j = i++) {
+        const auto a = p2(c[i]), b = p2(c[j]);
+        if ((a[1] > w[1]) != (b[1] > w[1]) && w[0] < (b[0] - a[0]) * (w[1] - a[1]) / (b[1] - a[1]) + a[0]) in = !in;
+      }
+      return in;
+    };
+    auto crosses = [&](std::array<double, 2> a, std::array<double, 2> b, std::array<double, 2> c, std::array<double, 2> d) {
+      auto o = [](std::array<double, 2> p, std::array<double, 2> q, std::array<double, 2> r) {
+        return (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]);
+      };
+      return o(a, b, c) * o(a, b, d) < 0 && o(c, d, a) * o(c, d, b) < 0;
+    };
+    if (area(loop) < 0) std::reverse(loop.begin(), loop.end());  // the loop's polygon keeps the face's turn
+    std::size_t r = 0;
+    while (r < regions.size() && !inside(regions[r], p2(loop[0]))) ++r;
+    if (r == regions.size()) throw DegenerateContact("a crossing loop inside a face lies in none of its parts");
+    const std::vector<Node> outer = regions[r];
+    // A bridge from loop vertex li to outer vertex oj that crosses no edge of either.
+    auto clear = [&](std::size_t li, std::size_t oj, const std::array<double, 2>* other_a, const std::array<double, 2>* other_b) {
+      const auto a = p2(loop[li]), b = p2(outer[oj]);
+      for (const std::vector<Node>* c : {static_cast<const std::vector<Node>*>(&loop), &outer})
+        for (std::size_t i = 0; i < c->size(); ++i) {
+          const Node& u = (*c)[i];
+          const Node& v = (*c)[(i + 1) % c->size()];
+          if (u == loop[li] || v == loop[li] || u == outer[oj] || v == outer[oj]) continue;
+          if (crosses(a, b, p2(u), p2(v))) return false;
+        }
+      return !(other_a && crosses(a, b, *other_a, *other_b));
+    };
+    auto nearest = [&](std::size_t li, const std::array<double, 2>* oa, const std::array<double, 2>* ob, std::size_t skip) {
+      std::size_t best = outer.size();
+      double best_d = 1e300;
+      for (std::size_t j = 0; j < outer.size(); ++j) {
+        if (j == skip) continue;
+        const auto a = p2(loop[li]), b = p2(outer[j]);
+        const double d = (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]);
+        if (d < best_d && clear(li, j, oa, ob)) best_d = d, best = j;
+      }
+      return best;
+    };
+    const std::size_t l1 = 0, l2 = loop.size() / 2;
+    const std::size_t o1 = nearest(l1, nullptr, nullptr, outer.size());
+    if (o1 == outer.size()) throw DegenerateContact("no bridge from a crossing loop to its face's boundary");
+    const auto a1 = p2(loop[l1]), b1 = p2(outer[o1]);
+    const std::size_t o2 = nearest(l2, &a1, &b1, o1);
+    if (o2 == outer.size()) throw DegenerateContact("no second bridge from a crossing loop to its face's boundary");
+    // Outer boundary o1 -> o2 forward, bridge to l2, the loop backwards to l1, bridge back to o1; and
+    // the same from o2 round to o1.
+    auto piece = [&](std::size_t from_o, std::size_t to_o, std::size_t from_l, std::size_t to_l) {
+      std::vector<Node> c;
+      for (std::size_t j = from_o;; j = (j + 1) % outer.size()) {
+        c.push_back(outer[j]);
+        if (j == to_o) break;
+      }
+      for (std::size_t i = from_l;; i = (i + loop.size() - 1) % loop.size()) {
+        c.push_back(loop[i]);
+        if (i == to_l) break;
+      }
+      return c;
+    };
+    regions[r] = piece(o1, o2, l2, l1);
+    regions.push_back(piece(o2, o1, l1, l2));
+    regions.push_back(loop);
+  }
+
+  const Mesh& mesh_;
+  int side_;
+  const MeshIntersection& x_;
+  std::map<int, std::vector<int>> on_edge_;  // mesh edge -> crossing points on it
+  std::map<int, std::vector<int>> in_face_;  // face -> segments in it
+};
+
+Vec3 position(const Node& n, const Mesh* mesh[2], const MeshIntersection& x) {
+  return n.side == 2 ? x.points[n.index].position : mesh[n.side]->point(Mesh::VertexHandle(n.index));
+}
+
+// Patches: polygons joined by an edge that is not part of the curve.
+std::vector<int> patches(const std::vector<Polygon>& polygons, const std::set<std::pair<Node, Node>>& curve) {
+  std::vector<int> parent(polygons.size());
+  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = int(i);
+  auto find = [&](int i) {
+    while (parent[i] != i) i = parent[i] = parent[parent[i]];
+    return i;
+  };
+  std::map<std::pair<Node, Node>, int> first_owner;
+  for (std::size_t p = 0; p < polygons.size(); ++p) {
+    const auto& c = polygons[p].nodes;
+    for (std::size_t k = 0; k < c.size(); ++k) {
+      Node u = c[k], v = c[(k + 1) % c.size()];
+      if (v < u) std::swap(u, v);
+      if (curve.count({u, v})) continue;
+      auto [it, fresh] = first_owner.emplace(std::make_pair(u, v), int(p));
+      if (!fresh) parent[find(int(p))] = find(it->second);
+    }
+  }
+  std::vector<int> out(polygons.size());
+  for (std::size_t p = 0; p < polygons.size(); ++p) out[p] = find(int(p));
+  return out;
+}
+
+// A point strictly inside the polygon: the centroid of one of its triangles.
+Vec3 sample_point(const Polygon& p, const Mesh* mesh[2], const MeshIntersection& x) {
+  std::vector<Vec3> at;
+  for (const Node& n : p.nodes) at.push_back(position(n, mesh, x));
+  const std::vector<uint32_t> t = triangulate_polygon(at);
+  // The largest triangle: farthest from the polygon's edges, so from the other surface too.
+  std::size_t best = 0;
+  double best_area = -1;
+  for (std::size_t k = 0; k + 2 < t.size(); k += 3) {
+    const double area = OpenMesh::cross(at[t[k + 1]] - at[t[k]], at[t[k + 2]] - at[t[k]]).norm();
+    if (area > best_area) best_area = area, best = k;
+  }
+  return (at[t[best]] + at[t[best + 1]] + at[t[best + 2]]) / 3.0;
+}
+
+Mesh assemble(const std::vector<std::pair<const SplitMesh*, std::pair<bool, bool>>>& parts, const Mesh* mesh[2],
+              const MeshIntersection& x) {
+  // parts: (split mesh, (take inside polygons?, reverse them?))
+  Mesh out;
+  std::map<Node, Mesh::VertexHandle> vertex;
+  std::vector<Mesh::VertexHandle> corners;
+  for (const auto& [split, how] : parts) {
+    const auto [take_inside, reverse] = how;
+    for (std::size_t p = 0; p < split->polygons.size(); ++p) {
+      if (bool(split->inside[p]) != take_inside) continue;
+      corners.clear();
+      for (const Node& n : split->polygons[p].nodes) {
+        auto it = vertex.find(n);
+        if (it == vertex.end()) it = vertex.emplace(n, out.add_vertex(position(n, mesh, x))).first;
+        corners.push_back(it->second);
+      }
+      if (reverse) std::reverse(corners.begin(), corners.end());
+      out.add_face(corners);
+    }
+  }
+  out.update_normals();
+  return out;
+}
+
+}  // namespace
+
+const char* to_string(BooleanOp op) {
+  switch (op) {
+    case BooleanOp::Union: return "union";
+    case BooleanOp::Intersection: return "intersection";
+    case BooleanOp::AMinusB: return "a-minus-b";
+    case BooleanOp::BMinusA: return "b-minus-a";
+  }
+  return "?";
+}
+
+const Mesh& BooleanResults::get(BooleanOp op) const {
+  switch (op) {
+    case BooleanOp::Union: return union_of;
+    case BooleanOp::Intersection: return intersection;
+    case BooleanOp::AMinusB: return a_minus_b;
+    case BooleanOp::BMinusA: return b_minus_a;
+  }
+  return union_of;
+}
+
+double winding_number(const Mesh& mesh, const Vec3& p) {
+  double total = 0;
+  for (auto f : mesh.faces()) {
+    auto it = mesh.cfv_begin(f);
+    const Vec3 a = mesh.point(*it) - p;
+    ++it;
+    Vec3 b = mesh.point(*it) - p;
+    for (++it; it.is_valid(); ++it) {  // a fan: any triangulation gives the same solid angle sum
+      const Vec3 c = mesh.point(*it) - p;
+      const double la = a.norm(), lb = b.norm(), lc = c.norm();
+      const double det = OpenMesh::dot(a, OpenMesh::cross(b, c));
+      const double den = la * lb * lc + OpenMesh::dot(a, b) * lc + OpenMesh::dot(a, c) * lb + OpenMesh::dot(b, c) * la;
+      total += 2.0 * std::atan2(det, den);
+      b = c;
+    }
+  }
+  return total / (4.0 * M_PI);
+}
+
+BooleanResults boolean_all(const Mesh& a, const Mesh& b) {
+  const MeshIntersection x = intersect_meshes(a, b);
+  const Mesh* mesh[2] = {&a, &b};
+  std::set<std::pair<Node, Node>> curve;
+  for (const auto& s : x.segments) {
+    Node u{2, s.from}, v{2, s.to};
+    if (v < u) std::swap(u, v);
+    curve.insert({u, v});
+  }
+  SplitMesh split[2];
+  for (int side = 0; side < 2; ++side) {
+    SplitMesh& m = split[side];
+    m.polygons = Splitter(*mesh[side], side, x).split();
+    m.patch = patches(m.polygons, curve);
+    // One winding number per patch: every polygon of a patch is on the same side.
+    std::map<int, bool> inside_patch;
+    m.inside.resize(m.polygons.size());
+    for (std::size_t p = 0; p < m.polygons.size(); ++p) {
+      auto it = inside_patch.find(m.patch[p]);
+      if (it == inside_patch.end())
+        it = inside_patch.emplace(m.patch[p], winding_number(*mesh[1 - side], sample_point(m.polygons[p], mesh, x)) > 0.5).first;
+      m.inside[p] = it->second;
+    }
+  }
+  BooleanResults r;
+  r.union_of = assemble({{&split[0], {false, false}}, {&split[1], {false, false}}}, mesh, x);
+  r.intersection = assemble({{&split[0], {true, false}}, {&split[1], {true, false}}}, mesh, x);
+  r.a_minus_b = assemble({{&split[0], {false, false}}, {&split[1], {true, true}}}, mesh, x);
+  r.b_minus_a = assemble({{&split[1], {false, false}}, {&split[0], {true, true}}}, mesh, x);
+  return r;
+}
+
+}  // namespace airclay

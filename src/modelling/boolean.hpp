@@ -1,0 +1,29 @@
+// Booleans on polygon meshes (thesis section 4.4, table 4.2): A ∪ B, A ∩ B, A \ B and B \ A from one
+// computation. The crossing curve (modelling/mesh_intersection.hpp) is inserted into the faces it
+// crosses, which are split along it into polygons — untouched faces come out unchanged, nothing is
+// triangulated; each patch between curves is classified inside or outside the other mesh by its
+// generalised winding number (so open meshes work too); the results are assembled from the patches,
+// sharing the curve's points.
+//
+// Not handled yet (DegenerateContact): touching and coplanar contacts, and a crossing loop lying
+// wholly inside one face (it would need a face with a hole).
+#pragma once
+
+#include "modelling/mesh_intersection.hpp"
+
+namespace airclay {
+
+enum class BooleanOp { Union, Intersection, AMinusB, BMinusA };
+const char* to_string(BooleanOp op);
+
+struct BooleanResults {
+  Mesh union_of, intersection, a_minus_b, b_minus_a;
+  const Mesh& get(BooleanOp op) const;
+};
+
+BooleanResults boolean_all(const Mesh& a, const Mesh& b);
+
+// The generalised winding number of the mesh's surface around p (1 inside a closed, outward mesh).
+double winding_number(const Mesh& mesh, const Vec3& p);
+
+}  // namespace airclay

@@ -1,0 +1,118 @@
+// Booleans on polygon meshes: the structure the issue states for two offset unit cubes, the volume
+// identities on CGAL's sample meshes and on non-planar faces, and the winding number.
+#include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "core/mesh_checks.hpp"
+#include "core/mesh_io.hpp"
+#include "modelling/boolean.hpp"
+#include <set>
+
+#include "unit/test_paths.hpp"
+
+namespace airclay {
+namespace {
+
+Mesh transformed(Mesh m, const glm::dmat4& t) {
+  for (auto v : m.vertices()) {
+    const auto& p = m.point(v);
+    const glm::dvec4 q = t * glm::dvec4(p[0], p[1], p[2], 1.0);
+    m.set_point(v, Vec3(q.x, q.y, q.z));
+  }
+  m.update_normals();
+  return m;
+}
+
+Mesh unit_cube(glm::dvec3 offset = glm::dvec3(0.0)) {
+  return transformed(read_mesh(test::cgal("cube_quad.off")),
+                     glm::translate(glm::dmat4(1.0), offset + glm::dvec3(0.5)) * glm::scale(glm::dmat4(1.0), glm::dvec3(0.5)));
+}
+
+void expect_closed_manifold(const Mesh& m, const char* what) {
+  const MeshStats s = mesh_stats(m);
+  EXPECT_TRUE(s.closed) << what;
+  EXPECT_TRUE(s.manifold) << what;
+  EXPECT_EQ(s.isolated_vertices, 0u) << what;
+}
+
+TEST(WindingNumber, OneInsideZeroOutsideAHalfOnTheSurfaceNearby) {
+  const Mesh cube = unit_cube();
+  EXPECT_NEAR(winding_number(cube, Vec3(0.5, 0.5, 0.5)), 1.0, 1e-12);
+  EXPECT_NEAR(winding_number(cube, Vec3(1.5, 0.5, 0.5)), 0.0, 1e-12);
+  EXPECT_NEAR(winding_number(cube, Vec3(0.5, 0.5, 1.0 - 1e-9)), 1.0, 1e-6);
+}
+
+TEST(Boolean, OffsetUnitCubesGiveTheFacesTheIssueStates) {
+  const Mesh a = unit_cube(), b = unit_cube({0.5, 0.5, 0.5});
+  const BooleanResults r = boolean_all(a, b);
+  const MeshStats u = mesh_stats(r.union_of);
+  EXPECT_EQ(u.vertices, 20u);
+  EXPECT_EQ(u.faces, 12u);
+  EXPECT_EQ(u.face_degrees, (std::map<std::size_t, std::size_t>{{4, 6}, {6, 6}})) << "three quads and three L-shaped hexagons from each";
+  EXPECT_NEAR(u.volume, 1.875, 1e-12);
+  const MeshStats i = mesh_stats(r.intersection);
+  EXPECT_EQ(i.vertices, 8u);
+  EXPECT_EQ(i.face_degrees, (std::map<std::size_t, std::size_t>{{4, 6}}));
+  EXPECT_NEAR(i.volume, 0.125, 1e-12);
+  EXPECT_NEAR(mesh_stats(r.a_minus_b).volume, 0.875, 1e-12);
+  EXPECT_NEAR(mesh_stats(r.b_minus_a).volume, 0.875, 1e-12);
+  for (const Mesh* m : {&r.union_of, &r.intersection, &r.a_minus_b, &r.b_minus_a}) expect_closed_manifold(*m, "result");
+  // A's faces the curve does not touch (x = 0, y = 0, z = 0) come out unchanged.
+  std::size_t untouched = 0;
+  for (auto f : r.union_of.faces()) {
+    bool all_zero_plane = false;
+    for (int axis = 0; axis < 3; ++axis) {
+      bool on = true;
+      for (auto v : r.union_of.fv_range(f)) on = on && r.union_of.point(v)[axis] == 0.0;
+      all_zero_plane = all_zero_plane || on;
+    }
+    untouched += all_zero_plane && r.union_of.valence(f) == 4;
+  }
+  EXPECT_EQ(untouched, 3u);
+}
+
+void expect_volume_identities(const Mesh& a, const Mesh& b) {
+  const BooleanResults r = boolean_all(a, b);
+  const double va = mesh_stats(a).volume, vb = mesh_stats(b).volume;
+  const double vu = mesh_stats(r.union_of).volume, vi = mesh_stats(r.intersection).volume;
+  const double vab = mesh_stats(r.a_minus_b).volume, vba = mesh_stats(r.b_minus_a).volume;
+  const double scale = std::max(va, vb);
+  EXPECT_GT(vi, 0.0);
+  EXPECT_NEAR((vu + vi) / scale, (va + vb) / scale, 1e-9);
+  EXPECT_NEAR(vab / scale, (va - vi) / scale, 1e-9);
+  EXPECT_NEAR(vba / scale, (vb - vi) / scale, 1e-9);
+  for (const Mesh* m : {&r.union_of, &r.intersection, &r.a_minus_b, &r.b_minus_a}) expect_closed_manifold(*m, "result");
+}
+
+TEST(Boolean, TwoCowsKeepTheVolumeIdentities) {
+  const Mesh cow = read_mesh(test::cgal("cow.off"));
+  expect_volume_identities(cow, transformed(cow, glm::translate(glm::dmat4(1.0), glm::dvec3(0.05, 0.031, 0.017)) *
+                                                     glm::rotate(glm::dmat4(1.0), 0.3, glm::dvec3(0.2, 1, 0.1))));
+}
+
+TEST(Boolean, NonPlanarQuadsKeepTheVolumeIdentities) {
+  expect_volume_identities(transformed(unit_cube(), glm::rotate(glm::dmat4(1.0), 0.4, glm::dvec3(1, 2, 3))),
+                           unit_cube({0.45, 0.37, 0.29}));
+}
+
+TEST(Boolean, ALoopInsideOneNGonSplitsItIntoSimplePolygons) {
+  // A 20 mm cube poking up through the vase's 16-gon lip cap: the crossing is one loop inside that
+  // single face, which becomes the loop's polygon and two bridged polygons instead of a face with a hole.
+  const Mesh vase = read_mesh(test::asset("vase.obj"));
+  const Mesh cube = transformed(read_mesh(test::cgal("cube_quad.off")),
+                                glm::translate(glm::dmat4(1.0), glm::dvec3(3.1, 86.3, 2.7)) * glm::scale(glm::dmat4(1.0), glm::dvec3(10.0)));
+  const MeshIntersection x = intersect_meshes(vase, cube);
+  ASSERT_EQ(x.loops.size(), 1u);
+  std::set<int> vase_faces;
+  for (const auto& s : x.segments) vase_faces.insert(s.face_a);
+  ASSERT_EQ(vase_faces.size(), 1u) << "the whole loop lies in the cap";
+  EXPECT_EQ(vase.valence(Mesh::FaceHandle(*vase_faces.begin())), 16u);
+  expect_volume_identities(vase, cube);
+  const MeshStats u = mesh_stats(boolean_all(vase, cube).union_of);
+  // The cap in two bridged polygons; of the cube, its top and the upper parts of its four sides.
+  EXPECT_EQ(u.faces, vase.n_faces() - 1 + 2 + 5);
+}
+
+}  // namespace
+}  // namespace airclay
