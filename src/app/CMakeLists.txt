@@ -1,4 +1,5 @@
 add_library(airclay_app STATIC
+  cli_boolean.cpp
   cli_info.cpp
   cli_render.cpp
   cli_replay.cpp

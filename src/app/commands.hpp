@@ -17,6 +17,14 @@ struct InfoOptions {
 };
 int run_info(const InfoOptions& options);
 
+struct BooleanCliOptions {
+  std::string a, b;
+  std::string op = "union";  // union | intersection | a-minus-b | b-minus-a | all
+  std::string output;        // a mesh file, or with all a folder
+  bool json = false;
+};
+int run_boolean(const BooleanCliOptions& options);
+
 struct RenderCliOptions {
   std::string input;
   std::string output;

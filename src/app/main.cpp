@@ -27,6 +27,14 @@ int dispatch(int argc, char** argv) {
   cli.require_subcommand(0, 1);
   cli.failure_message(CLI::FailureMessage::simple);
 
+  app::BooleanCliOptions boolean;
+  auto* boolean_cmd = cli.add_subcommand("boolean", "Booleans of two polygon meshes, faces kept: union, intersection, differences");
+  boolean_cmd->add_option("a", boolean.a, "mesh A")->required();
+  boolean_cmd->add_option("b", boolean.b, "mesh B")->required();
+  boolean_cmd->add_option("--op", boolean.op, "union, intersection, a-minus-b, b-minus-a or all (default union)");
+  boolean_cmd->add_option("-o,--output", boolean.output, "mesh file to write; with --op all a folder")->required();
+  boolean_cmd->add_flag("--json", boolean.json, "one JSON object on stdout: each result's counts, closed, manifold, volume");
+
   app::InfoOptions info;
   auto* info_cmd = cli.add_subcommand("info", "mesh measures: counts, face degrees, boundary, manifold, volume, genus");
   info_cmd->add_option("mesh", info.mesh, "mesh file (.off .obj .ply .stl)")->required();
@@ -87,6 +95,7 @@ int dispatch(int argc, char** argv) {
     return 2;
   }
   if (*info_cmd) return app::run_info(info);
+  if (*boolean_cmd) return app::run_boolean(boolean);
   if (*render_cmd) return app::run_render(render);
   if (*replay_cmd) return app::run_replay(replay);
   if (*devices_cmd) {

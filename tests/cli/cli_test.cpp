@@ -258,5 +258,55 @@ TEST(CliReplay, AbsurdValuesInAFrameAreReportedAndSkipped) {
   EXPECT_TRUE(std::filesystem::exists(dir / "after.json"));
 }
 
+// The Boolean verb: all four results into a folder in the input's format, JSON per result.
+void write_cube(const std::filesystem::path& path, double x, double y, double z, double size = 1) {
+  std::ofstream out(path);
+  out << "OFF\n8 6 0\n";
+  for (int i = 0; i < 8; ++i)
+    out << x + size * (i >> 2 & 1) << ' ' << y + size * (i >> 1 & 1) << ' ' << z + size * (i & 1) << '\n';
+  out << "4 0 1 3 2\n4 4 6 7 5\n4 0 4 5 1\n4 2 3 7 6\n4 0 2 6 4\n4 1 5 7 3\n";
+}
+
+TEST(CliBoolean, AllFourResultsWithTheirMeasures) {
+  const auto dir = test::output_dir("cli_boolean");
+  write_cube(dir / "a.off", 0, 0, 0);
+  write_cube(dir / "b.off", 0.5, 0.5, 0.5);
+  const Result r = run("boolean " + (dir / "a.off").string() + " " + (dir / "b.off").string() + " --op all -o " +
+                       (dir / "out").string() + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["results"]["union"]["vertices"], 20);
+  EXPECT_EQ(j["results"]["union"]["faces"], 12);
+  EXPECT_NEAR(j["results"]["intersection"]["volume"].get<double>(), 0.125, 1e-12);
+  for (const char* name : {"union", "intersection", "a-minus-b", "b-minus-a"}) {
+    EXPECT_TRUE(j["results"][name]["closed"].get<bool>()) << name;
+    EXPECT_TRUE(std::filesystem::exists(dir / "out" / (std::string(name) + ".off"))) << name;
+  }
+  const Result info = run("info " + (dir / "out" / "a-minus-b.off").string() + " --json");
+  ASSERT_EQ(info.status, 0) << info.err;
+  EXPECT_NEAR(nlohmann::json::parse(info.out)["volume"].get<double>(), 0.875, 1e-12);
+}
+
+TEST(CliBoolean, TouchingMeshesAndBadUsageAreOneLineErrors) {
+  const auto dir = test::output_dir("cli_boolean_bad");
+  write_cube(dir / "a.off", 0, 0, 0);
+  write_cube(dir / "b.off", 1, 1, 0);  // sharing only an edge
+  const Result touching =
+      run("boolean " + (dir / "a.off").string() + " " + (dir / "b.off").string() + " -o " + (dir / "u.off").string());
+  EXPECT_EQ(touching.status, 1);
+  EXPECT_EQ(lines(touching.err), 1u) << touching.err;
+  EXPECT_NE(touching.err.find("touch"), std::string::npos) << touching.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "u.off"));
+  const Result op = run("boolean " + (dir / "a.off").string() + " " + (dir / "b.off").string() + " --op xor -o " +
+                        (dir / "u.off").string());
+  EXPECT_EQ(op.status, 2);
+  EXPECT_NE(op.err.find("--op"), std::string::npos) << op.err;
+  { std::ofstream(dir / "nan.off") << "OFF\n3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n"; }
+  const Result nan = run("boolean " + (dir / "nan.off").string() + " " + (dir / "b.off").string() + " -o " +
+                         (dir / "u.off").string());
+  EXPECT_EQ(nan.status, 1) << nan.err;
+  EXPECT_EQ(lines(nan.err), 1u) << nan.err;
+}
+
 }  // namespace
 }  // namespace airclay

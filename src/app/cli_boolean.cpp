@@ -1,0 +1,63 @@
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "app/commands.hpp"
+#include "core/error.hpp"
+#include "core/mesh_checks.hpp"
+#include "core/mesh_io.hpp"
+#include "modelling/boolean.hpp"
+
+namespace airclay::app {
+namespace {
+
+// The results keep the input's format where airclay writes it (OFF, OBJ); PLY and STL inputs give OFF
+// (STL would have to triangulate the polygons).
+std::string output_extension(const std::filesystem::path& input) {
+  std::string ext = input.extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext == ".obj" ? ".obj" : ".off";
+}
+
+nlohmann::json describe(const Mesh& m, const std::string& file) {
+  const MeshStats s = mesh_stats(m);
+  nlohmann::json degrees = nlohmann::json::object();
+  for (auto [degree, count] : s.face_degrees) degrees[std::to_string(degree)] = count;
+  return {{"file", file},         {"vertices", s.vertices}, {"faces", s.faces},   {"face_degrees", degrees},
+          {"closed", s.closed}, {"manifold", s.manifold}, {"volume", s.volume}};
+}
+
+}  // namespace
+
+int run_boolean(const BooleanCliOptions& options) {
+  static const std::pair<const char*, BooleanOp> kOps[] = {{"union", BooleanOp::Union},
+                                                            {"intersection", BooleanOp::Intersection},
+                                                            {"a-minus-b", BooleanOp::AMinusB},
+                                                            {"b-minus-a", BooleanOp::BMinusA}};
+  const bool all = options.op == "all";
+  std::vector<BooleanOp> ops;
+  for (const auto& [name, op] : kOps)
+    if (all || options.op == name) ops.push_back(op);
+  if (ops.empty())
+    throw UsageError("--op must be union, intersection, a-minus-b, b-minus-a or all, not '" + options.op + "'");
+  const Mesh a = read_mesh(options.a), b = read_mesh(options.b);
+  BooleanResults results;
+  try {
+    results = boolean_all(a, b);
+  } catch (const DegenerateContact& e) {
+    throw InputError(options.a + " and " + options.b + ": " + e.what());
+  }
+  namespace fs = std::filesystem;
+  const std::string ext = output_extension(options.a);
+  if (all) fs::create_directories(options.output);
+  nlohmann::json j{{"a", options.a}, {"b", options.b}, {"results", nlohmann::json::object()}};
+  for (BooleanOp op : ops) {
+    const fs::path file = all ? fs::path(options.output) / (std::string(to_string(op)) + ext) : fs::path(options.output);
+    write_mesh(results.get(op), file);
+    j["results"][to_string(op)] = describe(results.get(op), file.string());
+  }
+  if (options.json) std::cout << j.dump() << '\n';
+  return 0;
+}
+
+}  // namespace airclay::app
