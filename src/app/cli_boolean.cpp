@@ -43,7 +43,8 @@ int run_boolean(const BooleanCliOptions& options) {
   const Mesh a = read_mesh(options.a), b = read_mesh(options.b);
   BooleanResults results;
   try {
-    results = boolean_all(a, b);
+    if (all) results = boolean_all(a, b);
+    else results.get(ops[0]) = boolean(a, b, ops[0]);  // one result: one assembly
   } catch (const DegenerateContact& e) {
     throw InputError(options.a + " and " + options.b + ": " + e.what());
   }

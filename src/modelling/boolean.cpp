@@ -4,6 +4,8 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <unordered_map>
+#include <unordered_set>
 
 #include "core/polygon.hpp"
 
@@ -251,22 +253,35 @@ Vec3 position(const Node& n, const Mesh* mesh[2], const MeshIntersection& x) {
   return n.side == 2 ? x.points[n.index].position : mesh[n.side]->point(Mesh::VertexHandle(n.index));
 }
 
+// Nodes numbered densely (A's vertices, B's vertices, the crossing points), so an edge is one 64-bit key.
+struct NodeIds {
+  std::size_t a = 0, b = 0;
+  std::uint64_t operator()(const Node& n) const {
+    return n.side == 0 ? std::uint64_t(n.index) : n.side == 1 ? a + std::uint64_t(n.index) : a + b + std::uint64_t(n.index);
+  }
+  std::uint64_t edge(const Node& u, const Node& v) const {
+    const std::uint64_t p = (*this)(u), q = (*this)(v);
+    return p < q ? p << 32 | q : q << 32 | p;
+  }
+};
+
 // Patches: polygons joined by an edge that is not part of the curve.
-std::vector<int> patches(const std::vector<Polygon>& polygons, const std::set<std::pair<Node, Node>>& curve) {
+std::vector<int> patches(const std::vector<Polygon>& polygons, const std::unordered_set<std::uint64_t>& curve,
+                         const NodeIds& ids) {
   std::vector<int> parent(polygons.size());
   for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = int(i);
   auto find = [&](int i) {
     while (parent[i] != i) i = parent[i] = parent[parent[i]];
     return i;
   };
-  std::map<std::pair<Node, Node>, int> first_owner;
+  std::unordered_map<std::uint64_t, int> first_owner;
+  first_owner.reserve(polygons.size() * 4);
   for (std::size_t p = 0; p < polygons.size(); ++p) {
     const auto& c = polygons[p].nodes;
     for (std::size_t k = 0; k < c.size(); ++k) {
-      Node u = c[k], v = c[(k + 1) % c.size()];
-      if (v < u) std::swap(u, v);
-      if (curve.count({u, v})) continue;
-      auto [it, fresh] = first_owner.emplace(std::make_pair(u, v), int(p));
+      const std::uint64_t key = ids.edge(c[k], c[(k + 1) % c.size()]);
+      if (curve.count(key)) continue;
+      auto [it, fresh] = first_owner.emplace(key, int(p));
       if (!fresh) parent[find(int(p))] = find(it->second);
     }
   }
@@ -290,11 +305,15 @@ Vec3 sample_point(const Polygon& p, const Mesh* mesh[2], const MeshIntersection&
   return (at[t[best]] + at[t[best + 1]] + at[t[best + 2]]) / 3.0;
 }
 
-Mesh assemble(const std::vector<std::pair<const SplitMesh*, std::pair<bool, bool>>>& parts, const Mesh* mesh[2],
-              const MeshIntersection& x) {
+void assemble(Mesh& out, const std::vector<std::pair<const SplitMesh*, std::pair<bool, bool>>>& parts,
+              const Mesh* mesh[2], const MeshIntersection& x, const NodeIds& ids) {
   // parts: (split mesh, (take inside polygons?, reverse them?))
-  Mesh out;
-  std::map<Node, Mesh::VertexHandle> vertex;
+  std::size_t faces = 0, corners_total = 0;
+  for (const auto& [split, how] : parts)
+    for (std::size_t p = 0; p < split->polygons.size(); ++p)
+      if (bool(split->inside[p]) == how.first) ++faces, corners_total += split->polygons[p].nodes.size();
+  out.reserve(corners_total / 2 + 8, corners_total / 2 + faces + 8, faces);
+  std::vector<int> vertex(ids.a + ids.b + x.points.size(), -1);
   std::vector<Mesh::VertexHandle> corners;
   for (const auto& [split, how] : parts) {
     const auto [take_inside, reverse] = how;
@@ -302,16 +321,15 @@ Mesh assemble(const std::vector<std::pair<const SplitMesh*, std::pair<bool, bool
       if (bool(split->inside[p]) != take_inside) continue;
       corners.clear();
       for (const Node& n : split->polygons[p].nodes) {
-        auto it = vertex.find(n);
-        if (it == vertex.end()) it = vertex.emplace(n, out.add_vertex(position(n, mesh, x))).first;
-        corners.push_back(it->second);
+        int& v = vertex[ids(n)];
+        if (v < 0) v = out.add_vertex(position(n, mesh, x)).idx();
+        corners.push_back(Mesh::VertexHandle(v));
       }
       if (reverse) std::reverse(corners.begin(), corners.end());
       out.add_face(corners);
     }
   }
   out.update_normals();
-  return out;
 }
 
 }  // namespace
@@ -355,36 +373,67 @@ double winding_number(const Mesh& mesh, const Vec3& p) {
   return total / (4.0 * M_PI);
 }
 
-BooleanResults boolean_all(const Mesh& a, const Mesh& b) {
-  const MeshIntersection x = intersect_meshes(a, b);
-  const Mesh* mesh[2] = {&a, &b};
-  std::set<std::pair<Node, Node>> curve;
-  for (const auto& s : x.segments) {
-    Node u{2, s.from}, v{2, s.to};
-    if (v < u) std::swap(u, v);
-    curve.insert({u, v});
-  }
+namespace {
+
+// The curve, both meshes split along it and classified: what every result is assembled from.
+struct Classified {
+  MeshIntersection x;
+  NodeIds ids;
   SplitMesh split[2];
+};
+
+Classified classify(const Mesh& a, const Mesh& b) {
+  Classified c;
+  c.x = intersect_meshes(a, b);
+  const Mesh* mesh[2] = {&a, &b};
+  c.ids = NodeIds{a.n_vertices(), b.n_vertices()};
+  std::unordered_set<std::uint64_t> curve;
+  for (const auto& s : c.x.segments) curve.insert(c.ids.edge({2, s.from}, {2, s.to}));
   for (int side = 0; side < 2; ++side) {
-    SplitMesh& m = split[side];
-    m.polygons = Splitter(*mesh[side], side, x).split();
-    m.patch = patches(m.polygons, curve);
+    SplitMesh& m = c.split[side];
+    m.polygons = Splitter(*mesh[side], side, c.x).split();
+    m.patch = patches(m.polygons, curve, c.ids);
     // One winding number per patch: every polygon of a patch is on the same side.
     std::map<int, bool> inside_patch;
     m.inside.resize(m.polygons.size());
     for (std::size_t p = 0; p < m.polygons.size(); ++p) {
       auto it = inside_patch.find(m.patch[p]);
       if (it == inside_patch.end())
-        it = inside_patch.emplace(m.patch[p], winding_number(*mesh[1 - side], sample_point(m.polygons[p], mesh, x)) > 0.5).first;
+        it = inside_patch.emplace(m.patch[p], winding_number(*mesh[1 - side], sample_point(m.polygons[p], mesh, c.x)) > 0.5).first;
       m.inside[p] = it->second;
     }
   }
+  return c;
+}
+
+void assemble_op(Mesh& out, BooleanOp op, const Classified& c, const Mesh& a, const Mesh& b) {
+  const Mesh* mesh[2] = {&a, &b};
+  const SplitMesh* s = c.split;
+  switch (op) {
+    case BooleanOp::Union: assemble(out, {{&s[0], {false, false}}, {&s[1], {false, false}}}, mesh, c.x, c.ids); break;
+    case BooleanOp::Intersection: assemble(out, {{&s[0], {true, false}}, {&s[1], {true, false}}}, mesh, c.x, c.ids); break;
+    case BooleanOp::AMinusB: assemble(out, {{&s[0], {false, false}}, {&s[1], {true, true}}}, mesh, c.x, c.ids); break;
+    case BooleanOp::BMinusA: assemble(out, {{&s[1], {false, false}}, {&s[0], {true, true}}}, mesh, c.x, c.ids); break;
+  }
+}
+
+}  // namespace
+
+BooleanResults boolean_all(const Mesh& a, const Mesh& b) {
+  const Classified c = classify(a, b);
   BooleanResults r;
-  r.union_of = assemble({{&split[0], {false, false}}, {&split[1], {false, false}}}, mesh, x);
-  r.intersection = assemble({{&split[0], {true, false}}, {&split[1], {true, false}}}, mesh, x);
-  r.a_minus_b = assemble({{&split[0], {false, false}}, {&split[1], {true, true}}}, mesh, x);
-  r.b_minus_a = assemble({{&split[1], {false, false}}, {&split[0], {true, true}}}, mesh, x);
+  assemble_op(r.union_of, BooleanOp::Union, c, a, b);
+  assemble_op(r.intersection, BooleanOp::Intersection, c, a, b);
+  assemble_op(r.a_minus_b, BooleanOp::AMinusB, c, a, b);
+  assemble_op(r.b_minus_a, BooleanOp::BMinusA, c, a, b);
   return r;
+}
+
+Mesh boolean(const Mesh& a, const Mesh& b, BooleanOp op) {
+  const Classified c = classify(a, b);
+  Mesh out;
+  assemble_op(out, op, c, a, b);
+  return out;
 }
 
 }  // namespace airclay

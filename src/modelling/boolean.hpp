@@ -9,6 +9,8 @@
 // wholly inside one face (it would need a face with a hole).
 #pragma once
 
+#include <utility>
+
 #include "modelling/mesh_intersection.hpp"
 
 namespace airclay {
@@ -19,9 +21,12 @@ const char* to_string(BooleanOp op);
 struct BooleanResults {
   Mesh union_of, intersection, a_minus_b, b_minus_a;
   const Mesh& get(BooleanOp op) const;
+  Mesh& get(BooleanOp op) { return const_cast<Mesh&>(std::as_const(*this).get(op)); }
 };
 
 BooleanResults boolean_all(const Mesh& a, const Mesh& b);
+// One result: the same curve, splitting and classification, one assembly.
+Mesh boolean(const Mesh& a, const Mesh& b, BooleanOp op);
 
 // The generalised winding number of the mesh's surface around p (1 inside a closed, outward mesh).
 double winding_number(const Mesh& mesh, const Vec3& p);

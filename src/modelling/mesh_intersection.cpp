@@ -27,11 +27,15 @@ struct Piece {
   }
 };
 
+// A mesh as the intersection sees it. Faces are cut into pieces only when a face of the other mesh
+// comes near them: most of a large mesh is never looked at.
 struct Prepared {
   std::vector<Vec3> points;
   std::vector<Piece> pieces;
   std::vector<std::vector<int>> face_pieces;
+  std::vector<char> face_ready;
   std::vector<std::array<int, 2>> edges;  // every edge id's two vertices (real, then virtual)
+  std::map<std::pair<int, int>, int> virtual_edges;
 };
 
 std::optional<std::array<int, 3>> spanning_corners(const std::vector<Vec3>& p, const std::vector<int>& c) {
@@ -43,69 +47,87 @@ std::optional<std::array<int, 3>> spanning_corners(const std::vector<Vec3>& p, c
 
 Prepared prepare(const Mesh& mesh) {
   Prepared m;
+  m.points.reserve(mesh.n_vertices());
   for (auto v : mesh.vertices()) m.points.push_back(mesh.point(v));
+  m.edges.reserve(mesh.n_edges());
   for (auto e : mesh.edges()) {
     const auto h = mesh.halfedge_handle(e, 0);
     m.edges.push_back({mesh.from_vertex_handle(h).idx(), mesh.to_vertex_handle(h).idx()});
   }
   m.face_pieces.resize(mesh.n_faces());
-  std::map<std::pair<int, int>, int> virtual_edges;
-  for (auto f : mesh.faces()) {
-    std::vector<int> corners, sides;
-    for (auto h : mesh.fh_range(f)) {
-      corners.push_back(mesh.from_vertex_handle(h).idx());
-      sides.push_back(mesh.edge_handle(h).idx());
-    }
-    const auto base = spanning_corners(m.points, corners);
-    if (!base) continue;  // a face of no area crosses nothing
-    bool planar = true;
-    for (int c : corners)
-      planar = planar && orient3d(m.points[corners[(*base)[0]]], m.points[corners[(*base)[1]]],
-                                  m.points[corners[(*base)[2]]], m.points[c]) == 0;
-    std::vector<Vec3> at;
-    for (int c : corners) at.push_back(m.points[c]);
-    const std::vector<uint32_t> tri = triangulate_polygon(at);
-    auto add = [&](Piece p) {
-      for (int c : p.corners) p.box.extend(m.points[c]);
-      m.face_pieces[f.idx()].push_back(int(m.pieces.size()));
-      m.pieces.push_back(std::move(p));
-    };
-    if (planar) {
-      Piece p;
-      p.face = f.idx();
-      p.corners = corners;
-      p.side_edges = sides;
-      p.base = *base;
-      for (std::size_t k = 0; k + 2 < tri.size(); k += 3) p.triangles.push_back({int(tri[k]), int(tri[k + 1]), int(tri[k + 2])});
-      add(std::move(p));
-      continue;
-    }
-    const int n = int(corners.size());
-    for (std::size_t k = 0; k + 2 < tri.size(); k += 3) {
-      Piece p;
-      p.face = f.idx();
-      const int local[3] = {int(tri[k]), int(tri[k + 1]), int(tri[k + 2])};
-      for (int s = 0; s < 3; ++s) {
-        const int u = local[s], v = local[(s + 1) % 3];
-        p.corners.push_back(corners[u]);
-        if ((u + 1) % n == v) p.side_edges.push_back(sides[u]);
-        else if ((v + 1) % n == u) p.side_edges.push_back(sides[v]);
-        else {  // a diagonal: a virtual edge shared by the two triangles beside it
-          const auto key = std::make_pair(f.idx(), std::min(u, v) * n + std::max(u, v));
-          auto it = virtual_edges.find(key);
-          if (it == virtual_edges.end()) {
-            it = virtual_edges.emplace(key, int(m.edges.size())).first;
-            m.edges.push_back({corners[u], corners[v]});
-          }
-          p.side_edges.push_back(it->second);
-        }
-      }
-      p.triangles.push_back({0, 1, 2});
-      if (collinear(m.points[p.corners[0]], m.points[p.corners[1]], m.points[p.corners[2]])) continue;
-      add(std::move(p));
-    }
-  }
+  m.face_ready.assign(mesh.n_faces(), 0);
   return m;
+}
+
+// Cuts face f into its pieces (once).
+void prepare_face(Prepared& m, const Mesh& mesh, int face) {
+  if (m.face_ready[face]) return;
+  m.face_ready[face] = 1;
+  const auto f = Mesh::FaceHandle(face);
+  std::vector<int> corners, sides;
+  for (auto h : mesh.fh_range(f)) {
+    corners.push_back(mesh.from_vertex_handle(h).idx());
+    sides.push_back(mesh.edge_handle(h).idx());
+  }
+  const auto base = spanning_corners(m.points, corners);
+  if (!base) return;  // a face of no area crosses nothing
+  bool planar = true;  // a triangle is; a polygon when every other corner is in its base's plane
+  for (std::size_t c = 1; c < corners.size() && planar; ++c)
+    if (int(c) != (*base)[1] && int(c) != (*base)[2])
+      planar = orient3d(m.points[corners[(*base)[0]]], m.points[corners[(*base)[1]]], m.points[corners[(*base)[2]]],
+                        m.points[corners[c]]) == 0;
+  auto add = [&](Piece p) {
+    for (int c : p.corners) p.box.extend(m.points[c]);
+    m.face_pieces[face].push_back(int(m.pieces.size()));
+    m.pieces.push_back(std::move(p));
+  };
+  if (corners.size() == 3) {
+    Piece p;
+    p.face = face;
+    p.corners = corners;
+    p.side_edges = sides;
+    p.base = *base;
+    p.triangles.push_back({0, 1, 2});
+    add(std::move(p));
+    return;
+  }
+  std::vector<Vec3> at;
+  for (int c : corners) at.push_back(m.points[c]);
+  const std::vector<uint32_t> tri = triangulate_polygon(at);
+  if (planar) {
+    Piece p;
+    p.face = face;
+    p.corners = corners;
+    p.side_edges = sides;
+    p.base = *base;
+    for (std::size_t k = 0; k + 2 < tri.size(); k += 3) p.triangles.push_back({int(tri[k]), int(tri[k + 1]), int(tri[k + 2])});
+    add(std::move(p));
+    return;
+  }
+  const int n = int(corners.size());
+  for (std::size_t k = 0; k + 2 < tri.size(); k += 3) {
+    Piece p;
+    p.face = face;
+    const int local[3] = {int(tri[k]), int(tri[k + 1]), int(tri[k + 2])};
+    for (int s = 0; s < 3; ++s) {
+      const int u = local[s], v = local[(s + 1) % 3];
+      p.corners.push_back(corners[u]);
+      if ((u + 1) % n == v) p.side_edges.push_back(sides[u]);
+      else if ((v + 1) % n == u) p.side_edges.push_back(sides[v]);
+      else {  // a diagonal: a virtual edge shared by the two triangles beside it
+        const auto key = std::make_pair(face, std::min(u, v) * n + std::max(u, v));
+        auto it = m.virtual_edges.find(key);
+        if (it == m.virtual_edges.end()) {
+          it = m.virtual_edges.emplace(key, int(m.edges.size())).first;
+          m.edges.push_back({corners[u], corners[v]});
+        }
+        p.side_edges.push_back(it->second);
+      }
+    }
+    p.triangles.push_back({0, 1, 2});
+    if (collinear(m.points[p.corners[0]], m.points[p.corners[1]], m.points[p.corners[2]])) continue;
+    add(std::move(p));
+  }
 }
 
 // The coordinate plane a piece is projected on for 2D tests: the one its normal is most along.
@@ -150,20 +172,21 @@ bool segments_touch_2d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& 
 
 class Intersector {
  public:
-  Intersector(const Mesh& a, const Mesh& b) : mesh_{prepare(a), prepare(b)}, bvh_b_(b) {}
+  Intersector(const Mesh& a, const Mesh& b) : input_{&a, &b}, mesh_{prepare(a), prepare(b)}, bvh_b_(b) {}
 
   MeshIntersection run() {
-    const Prepared& a = mesh_[0];
-    for (std::size_t fa = 0; fa < a.face_pieces.size(); ++fa) {
-      if (a.face_pieces[fa].empty()) continue;
+    const Mesh& a = *input_[0];
+    for (auto f : a.faces()) {
       Bounds box;
-      for (int p : a.face_pieces[fa]) {
-        box.extend(a.pieces[p].box.min);
-        box.extend(a.pieces[p].box.max);
-      }
-      for (auto fb : bvh_b_.faces_in_box(box))
-        for (int pa : a.face_pieces[fa])
+      for (auto v : a.fv_range(f)) box.extend(a.point(v));
+      const std::vector<Mesh::FaceHandle> near = bvh_b_.faces_in_box(box);
+      if (near.empty()) continue;
+      prepare_face(mesh_[0], a, f.idx());
+      for (auto fb : near) {
+        prepare_face(mesh_[1], *input_[1], fb.idx());
+        for (int pa : mesh_[0].face_pieces[f.idx()])
           for (int pb : mesh_[1].face_pieces[fb.idx()]) cross_pieces(pa, pb);
+      }
     }
     chain();
     return std::move(out_);
@@ -309,6 +332,7 @@ class Intersector {
       }
   }
 
+  const Mesh* input_[2];
   Prepared mesh_[2];
   FaceBvh bvh_b_;
   std::map<std::tuple<int, int, int>, std::optional<int>> cache_;

@@ -1,0 +1,142 @@
+// Booleans against the named peer, CGAL 5.5's corefinement (Epick), in the same run: two unit
+// spheres offset by (0.5, 0.3, 0.2), triangulated cube-spheres of about 8k, 32k, 131k and 524k
+// triangles each (CGAL gets the same triangles); and quad spheres, where airclay keeps the quads and
+// CGAL gets a triangulated copy (its triangulation timed apart).
+#include <benchmark/benchmark.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/corefinement.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <cmath>
+
+#include "modelling/boolean.hpp"
+
+namespace airclay {
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using CgalMesh = CGAL::Surface_mesh<Kernel::Point_3>;
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+// A unit sphere from a cube's faces cut into n x n quads (triangulated when asked), centred at c.
+Mesh cube_sphere(int n, Vec3 c, bool triangles) {
+  Mesh m;
+  std::map<std::array<long, 3>, Mesh::VertexHandle> index;
+  auto vertex = [&](std::array<double, 3> p) {
+    const std::array<long, 3> key{std::lround(p[0] * n), std::lround(p[1] * n), std::lround(p[2] * n)};
+    auto it = index.find(key);
+    if (it != index.end()) return it->second;
+    const double l = std::sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]);
+    return index[key] = m.add_vertex(Vec3(p[0] / l, p[1] / l, p[2] / l) + c);
+  };
+  for (int axis = 0; axis < 3; ++axis)
+    for (double sign : {-1.0, 1.0}) {
+      int u = (axis + 1) % 3, w = (axis + 2) % 3;
+      if (sign < 0) std::swap(u, w);
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+          Mesh::VertexHandle q[4];
+          const int di[4] = {0, 1, 1, 0}, dj[4] = {0, 0, 1, 1};
+          for (int k = 0; k < 4; ++k) {
+            std::array<double, 3> p{};
+            p[axis] = sign;
+            p[u] = -1 + 2.0 * (i + di[k]) / n;
+            p[w] = -1 + 2.0 * (j + dj[k]) / n;
+            q[k] = vertex(p);
+          }
+          if (triangles) {
+            m.add_face(q[0], q[1], q[2]);
+            m.add_face(q[0], q[2], q[3]);
+          } else {
+            m.add_face(q[0], q[1], q[2], q[3]);
+          }
+        }
+    }
+  return m;
+}
+
+CgalMesh to_cgal(const Mesh& m) {
+  CgalMesh out;
+  std::vector<CgalMesh::Vertex_index> v;
+  for (auto h : m.vertices()) v.push_back(out.add_vertex({m.point(h)[0], m.point(h)[1], m.point(h)[2]}));
+  for (auto f : m.faces()) {
+    std::vector<CgalMesh::Vertex_index> c;
+    for (auto h : m.fv_range(f)) c.push_back(v[h.idx()]);
+    out.add_face(c);
+  }
+  return out;
+}
+
+int side_for(std::int64_t triangles) { return int(std::lround(std::sqrt(double(triangles) / 12.0))); }
+
+void label(benchmark::State& state, const Mesh& a) {
+  state.counters["faces_each"] = double(a.n_faces());
+}
+
+void BM_AirclayBooleanAllFour_Triangles(benchmark::State& state) {
+  const int n = side_for(state.range(0));
+  const Mesh a = cube_sphere(n, Vec3(0, 0, 0), true), b = cube_sphere(n, Vec3(0.5, 0.3, 0.2), true);
+  for (auto _ : state) benchmark::DoNotOptimize(boolean_all(a, b));
+  label(state, a);
+}
+
+void BM_AirclayUnion_Triangles(benchmark::State& state) {
+  const int n = side_for(state.range(0));
+  const Mesh a = cube_sphere(n, Vec3(0, 0, 0), true), b = cube_sphere(n, Vec3(0.5, 0.3, 0.2), true);
+  for (auto _ : state) benchmark::DoNotOptimize(boolean(a, b, BooleanOp::Union));
+  label(state, a);
+}
+
+void BM_CgalCorefineUnion_Triangles(benchmark::State& state) {
+  const int n = side_for(state.range(0));
+  const CgalMesh a = to_cgal(cube_sphere(n, Vec3(0, 0, 0), true)), b = to_cgal(cube_sphere(n, Vec3(0.5, 0.3, 0.2), true));
+  for (auto _ : state) {
+    state.PauseTiming();
+    CgalMesh a2 = a, b2 = b, out;  // corefinement changes its inputs
+    state.ResumeTiming();
+    benchmark::DoNotOptimize(PMP::corefine_and_compute_union(a2, b2, out));
+  }
+  state.counters["faces_each"] = double(a.number_of_faces());
+}
+
+void BM_AirclayBooleanAllFour_Quads(benchmark::State& state) {
+  const int n = int(std::lround(std::sqrt(double(state.range(0)) / 6.0)));
+  const Mesh a = cube_sphere(n, Vec3(0, 0, 0), false), b = cube_sphere(n, Vec3(0.5, 0.3, 0.2), false);
+  for (auto _ : state) benchmark::DoNotOptimize(boolean_all(a, b));
+  label(state, a);
+}
+
+void BM_AirclayUnion_Quads(benchmark::State& state) {
+  const int n = int(std::lround(std::sqrt(double(state.range(0)) / 6.0)));
+  const Mesh a = cube_sphere(n, Vec3(0, 0, 0), false), b = cube_sphere(n, Vec3(0.5, 0.3, 0.2), false);
+  for (auto _ : state) benchmark::DoNotOptimize(boolean(a, b, BooleanOp::Union));
+  label(state, a);
+}
+
+void BM_CgalTriangulateAndCorefineUnion_Quads(benchmark::State& state) {
+  const int n = int(std::lround(std::sqrt(double(state.range(0)) / 6.0)));
+  const CgalMesh a = to_cgal(cube_sphere(n, Vec3(0, 0, 0), false)), b = to_cgal(cube_sphere(n, Vec3(0.5, 0.3, 0.2), false));
+  for (auto _ : state) {
+    state.PauseTiming();
+    CgalMesh a2 = a, b2 = b, out;
+    state.ResumeTiming();
+    PMP::triangulate_faces(a2);  // CGAL works on triangles: the triangulation is part of its cost here
+    PMP::triangulate_faces(b2);
+    benchmark::DoNotOptimize(PMP::corefine_and_compute_union(a2, b2, out));
+  }
+  state.counters["faces_each"] = double(a.number_of_faces());
+}
+
+BENCHMARK(BM_AirclayBooleanAllFour_Triangles)->Arg(8192)->Arg(32768)->Arg(131072)->Arg(524288)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AirclayUnion_Triangles)->Arg(8192)->Arg(32768)->Arg(131072)->Arg(524288)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CgalCorefineUnion_Triangles)->Arg(8192)->Arg(32768)->Arg(131072)->Arg(524288)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AirclayBooleanAllFour_Quads)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AirclayUnion_Quads)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CgalTriangulateAndCorefineUnion_Quads)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace airclay
+
+BENCHMARK_MAIN();
