@@ -172,7 +172,9 @@ void FaceBvh::build() {
       }
     }
     std::uint32_t mid = i;
-    if (mid - task.begin < count / 8 || task.end - mid < count / 8) {
+    // (Also when a side is empty: for small counts count / 8 is 0, and centroids one float apart can
+    // all fall on one side of their midpoint, which would split a node into itself forever.)
+    if (mid == task.begin || mid == task.end || mid - task.begin < count / 8 || task.end - mid < count / 8) {
       mid = task.begin + count / 2;
       std::nth_element(items.begin() + task.begin, items.begin() + mid, items.begin() + task.end,
                        [&](const Item& a, const Item& b) { return a.c[axis] < b.c[axis]; });

@@ -80,6 +80,10 @@ MeshStats mesh_stats(const Mesh& mesh) {
   s.vertices = mesh.n_vertices();
   s.edges = mesh.n_edges();
   s.faces = mesh.n_faces();
+  // Volume about the box's centre, not the origin: the same for closed meshes, and no cancellation
+  // for models far from the origin (survey coordinates).
+  const Bounds box = mesh_bounds(mesh);
+  const Vec3 centre = box.empty ? Vec3(0, 0, 0) : box.center();
   for (auto f : mesh.faces()) {
     std::size_t degree = mesh.valence(f);
     ++s.face_degrees[degree];
@@ -91,7 +95,7 @@ MeshStats mesh_stats(const Mesh& mesh) {
     for (++fv; fv.is_valid(); ++fv) {
       const Vec3 cur = mesh.point(*fv);
       s.area += 0.5 * OpenMesh::cross(prev - p0, cur - p0).norm();
-      s.volume += OpenMesh::dot(p0, OpenMesh::cross(prev, cur)) / 6.0;
+      s.volume += OpenMesh::dot(p0 - centre, OpenMesh::cross(prev - centre, cur - centre)) / 6.0;
       prev = cur;
     }
   }

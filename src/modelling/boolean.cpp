@@ -7,6 +7,8 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include <OpenMesh/Core/System/omstream.hh>
+
 #include "core/polygon.hpp"
 
 namespace airclay {
@@ -65,7 +67,12 @@ class Splitter {
         for (const std::vector<Node>& chord : chords(f.idx(), seg->second, boundary, loops)) cut(regions, chord);
         for (const std::vector<Node>& loop : loops) bridge(f, regions, loop);
       }
-      for (auto& r : regions) out.push_back({std::move(r), f.idx()});
+      for (auto& r : regions) {
+        if (r.size() < 3)
+          throw DegenerateContact("cutting face " + std::to_string(f.idx()) + " of " + (side_ == 0 ? "A" : "B") +
+                                  " leaves a sliver with fewer than three corners (a touching contact)");
+        out.push_back({std::move(r), f.idx()});
+      }
     }
     return out;
   }
@@ -144,6 +151,9 @@ class Splitter {
       regions.push_back(std::move(second));
       return;
     }
+    // Crossing points at one place on one edge (tangent surfaces) are ordered by their computed
+    // positions, which cannot tell them apart; the perturbation that decided them is not used here yet.
+    throw DegenerateContact("tangent contact: pieces of the crossing curve meet inside one face");
   }
 
   Vec3 at(const Node& n) const {
@@ -295,6 +305,7 @@ Vec3 sample_point(const Polygon& p, const Mesh* mesh[2], const MeshIntersection&
   std::vector<Vec3> at;
   for (const Node& n : p.nodes) at.push_back(position(n, mesh, x));
   const std::vector<uint32_t> t = triangulate_polygon(at);
+  if (t.size() < 3) throw DegenerateContact("a polygon of no area in the split faces");
   // The largest triangle: farthest from the polygon's edges, so from the other surface too.
   std::size_t best = 0;
   double best_area = -1;
@@ -307,6 +318,11 @@ Vec3 sample_point(const Polygon& p, const Mesh* mesh[2], const MeshIntersection&
 
 void assemble(Mesh& out, const std::vector<std::pair<const SplitMesh*, std::pair<bool, bool>>>& parts,
               const Mesh* mesh[2], const MeshIntersection& x, const NodeIds& ids) {
+  // A face OpenMesh refuses is reported below in one line; its own message would be a second one.
+  struct Quiet {
+    Quiet() { omerr().disable(); }
+    ~Quiet() { omerr().enable(); }
+  } quiet;
   // parts: (split mesh, (take inside polygons?, reverse them?))
   std::size_t faces = 0, corners_total = 0;
   for (const auto& [split, how] : parts)
@@ -326,7 +342,8 @@ void assemble(Mesh& out, const std::vector<std::pair<const SplitMesh*, std::pair
         corners.push_back(Mesh::VertexHandle(v));
       }
       if (reverse) std::reverse(corners.begin(), corners.end());
-      out.add_face(corners);
+      if (!out.add_face(corners).is_valid())
+        throw DegenerateContact("a result would not be a manifold (faces meet at a touching contact)");
     }
   }
   out.update_normals();

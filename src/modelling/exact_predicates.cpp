@@ -1,6 +1,7 @@
 #include "modelling/exact_predicates.hpp"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Exact_rational.h>
 
 namespace airclay {
 namespace {
@@ -21,5 +22,39 @@ int orient2d(const Vec3& a, const Vec3& b, const Vec3& c, int i, int j) {
 }
 
 bool collinear(const Vec3& a, const Vec3& b, const Vec3& c) { return CGAL::collinear(p3(a), p3(b), p3(c)); }
+
+namespace {
+
+using Exact = CGAL::Exact_rational;
+using ExactVec = std::array<Exact, 3>;
+
+ExactVec exact(const Vec3& v) { return {Exact(v[0]), Exact(v[1]), Exact(v[2])}; }
+ExactVec minus(const ExactVec& x, const ExactVec& y) { return {x[0] - y[0], x[1] - y[1], x[2] - y[2]}; }
+Exact det(const ExactVec& x, const ExactVec& y, const ExactVec& z) {
+  return x[0] * (y[1] * z[2] - y[2] * z[1]) - x[1] * (y[0] * z[2] - y[2] * z[0]) + x[2] * (y[0] * z[1] - y[1] * z[0]);
+}
+
+// Generic directions (exact binary fractions with no simple relation to each other or to mesh data).
+const Vec3 kDirections[3] = {Vec3(1.0, 0.3725006103515625, 0.1739501953125),
+                             Vec3(-0.2210693359375, 1.0, 0.4581298828125),
+                             Vec3(0.3309326171875, -0.6873779296875, 1.0)};
+
+}  // namespace
+
+int orient3d_perturbed(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const std::array<bool, 4>& moved) {
+  if (const int s = orient3d(a, b, c, d); s != 0) return s;
+  // With B moved by t v the determinant is exactly O + t L(v), where, for columns u1 = b - a,
+  // u2 = c - a, u3 = d - a, L(v) = (mb - ma) det(v, u2, u3) + (mc - ma) det(u1, v, u3) + (md - ma) det(u1, u2, v).
+  // O is zero here; the next direction decides when L of the previous one vanishes too.
+  const ExactVec A = exact(a), u1 = minus(exact(b), A), u2 = minus(exact(c), A), u3 = minus(exact(d), A);
+  const int ma = moved[0], mb = moved[1], mc = moved[2], md = moved[3];
+  for (const Vec3& direction : kDirections) {
+    const ExactVec v = exact(direction);
+    const Exact l = Exact(mb - ma) * det(v, u2, u3) + Exact(mc - ma) * det(u1, v, u3) + Exact(md - ma) * det(u1, u2, v);
+    if (l > 0) return 1;
+    if (l < 0) return -1;
+  }
+  return 0;
+}
 
 }  // namespace airclay

@@ -3,6 +3,8 @@
 // double arithmetic when it is provably right, exact arithmetic otherwise). CGAL stays inside the .cpp.
 #pragma once
 
+#include <array>
+
 #include "core/mesh.hpp"
 
 namespace airclay {
@@ -15,5 +17,12 @@ int orient3d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 int orient2d(const Vec3& a, const Vec3& b, const Vec3& c, int i, int j);
 
 bool collinear(const Vec3& a, const Vec3& b, const Vec3& c);
+
+// orient3d with mesh B translated by an infinitesimal, generic vector (a symbolic perturbation): the
+// points flagged `moved` belong to B. Where the exact orientation is zero — a vertex on a face, two
+// edges meeting — the sign the translation gives decides, the same way for every test, so touching
+// contacts resolve into one consistent crossing. Zero only if the three points spanning the plane
+// coincide or are collinear.
+int orient3d_perturbed(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d, const std::array<bool, 4>& moved);
 
 }  // namespace airclay

@@ -170,6 +170,28 @@ bool segments_touch_2d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& 
          on_segment_2d(c, d, b, i, j);
 }
 
+// Where the line p q crosses the plane through b0, b1, b2, computed in long double.
+Vec3 plane_crossing(const Vec3& b0, const Vec3& b1, const Vec3& b2, const Vec3& p, const Vec3& q) {
+  using L = long double;
+  L u[3], v[3], n[3], dp = 0, dq = 0;
+  for (int k = 0; k < 3; ++k) {
+    u[k] = L(b1[k]) - L(b0[k]);
+    v[k] = L(b2[k]) - L(b0[k]);
+  }
+  n[0] = u[1] * v[2] - u[2] * v[1];
+  n[1] = u[2] * v[0] - u[0] * v[2];
+  n[2] = u[0] * v[1] - u[1] * v[0];
+  for (int k = 0; k < 3; ++k) {
+    dp += n[k] * (L(p[k]) - L(b0[k]));
+    dq += n[k] * (L(q[k]) - L(b0[k]));
+  }
+  if (dp == dq) return p;
+  const L t = dp / (dp - dq);
+  Vec3 x;
+  for (int k = 0; k < 3; ++k) x[k] = double(L(p[k]) + t * (L(q[k]) - L(p[k])));
+  return x;
+}
+
 class Intersector {
  public:
   Intersector(const Mesh& a, const Mesh& b) : input_{&a, &b}, mesh_{prepare(a), prepare(b)}, bvh_b_(b) {}
@@ -219,9 +241,10 @@ class Intersector {
     const Vec3& b0 = f_mesh.points[pc.corners[pc.base[0]]];
     const Vec3& b1 = f_mesh.points[pc.corners[pc.base[1]]];
     const Vec3& b2 = f_mesh.points[pc.corners[pc.base[2]]];
-    const int sp = orient3d(b0, b1, b2, p), sq = orient3d(b0, b1, b2, q);
-    if (sp == 0 && sq == 0) {
-      // The edge lies in the piece's plane: a contact if it meets the piece at all.
+    const int rp = orient3d(b0, b1, b2, p), rq = orient3d(b0, b1, b2, q);
+    if (rp == 0 && rq == 0) {
+      // The edge lies in the piece's plane: a coplanar contact if it meets the piece at all. This one
+      // is not perturbed away: a perturbation would turn it into a sliver, not the pure union.
       const auto [i, j] = projection_axes(f_mesh, pc);
       bool touch = touches_piece(f_mesh, pc, p) || touches_piece(f_mesh, pc, q);
       const int n = int(pc.corners.size());
@@ -230,33 +253,28 @@ class Intersector {
       if (touch) degenerate("an edge lies in a face", side, edge, piece);
       return std::nullopt;
     }
-    if (sp == 0 || sq == 0) {
-      if (touches_piece(f_mesh, pc, sp == 0 ? p : q)) degenerate("a vertex lies on a face", side, edge, piece);
-      return std::nullopt;
-    }
+    // Every other contact (a vertex on a face, edges meeting) is decided as if B were moved by an
+    // infinitesimal generic vector: the same way in every test, so the curve stays consistent.
+    const bool em = side == 1, fm = side == 0;
+    const int sp = orient3d_perturbed(b0, b1, b2, p, {fm, fm, fm, em});
+    const int sq = orient3d_perturbed(b0, b1, b2, q, {fm, fm, fm, em});
+    if (sp == 0 || sq == 0) degenerate("an orientation no perturbation decides", side, edge, piece);
     if (sp == sq) return std::nullopt;
     // The edge's line crosses the plane inside the piece when it passes every triangle side the same way.
     for (const auto& t : pc.triangles) {
-      int signs[3], zeros = 0, pos = 0, neg = 0;
-      bool zero_on_real_side = false;
+      int pos = 0, neg = 0;
       for (int s = 0; s < 3; ++s) {
-        const int u = t[s], v = t[(s + 1) % 3];
-        signs[s] = orient3d(p, q, f_mesh.points[pc.corners[u]], f_mesh.points[pc.corners[v]]);
-        pos += signs[s] > 0;
-        neg += signs[s] < 0;
-        if (signs[s] == 0) {
-          ++zeros;
-          zero_on_real_side = zero_on_real_side || pc.is_side(u, v);
-        }
+        const int sign = orient3d_perturbed(p, q, f_mesh.points[pc.corners[t[s]]], f_mesh.points[pc.corners[t[(s + 1) % 3]]],
+                                            {em, em, fm, fm});
+        if (sign == 0) degenerate("an orientation no perturbation decides", side, edge, piece);
+        pos += sign > 0;
+        neg += sign < 0;
       }
       if (pos > 0 && neg > 0) continue;  // misses this triangle
-      if (zeros >= 2) degenerate("an edge passes through a vertex", side, edge, piece);
-      if (zero_on_real_side) degenerate("two edges meet", side, edge, piece);
-      // Inside (on a diagonal of a planar face counts as inside). The point, in floating point.
-      const Vec3 normal = OpenMesh::cross(b1 - b0, b2 - b0);
-      const double dp = OpenMesh::dot(normal, p - b0), dq = OpenMesh::dot(normal, q - b0);
+      // Inside. The point, in extended precision rounded once to double, so both meshes' faces meet
+      // it as closely as a double can (on a contact it is the contact point itself).
       IntersectionPoint ip;
-      ip.position = p + (dp / (dp - dq)) * (q - p);
+      ip.position = plane_crossing(b0, b1, b2, p, q);
       ip.edge_mesh = side;
       ip.edge = edge;
       ip.face = pc.face;

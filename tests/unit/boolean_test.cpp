@@ -7,6 +7,11 @@
 #include "core/mesh_checks.hpp"
 #include "core/mesh_io.hpp"
 #include "modelling/boolean.hpp"
+#include "modelling/exact_predicates.hpp"
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
 #include <set>
 
 #include "unit/test_paths.hpp"
@@ -96,6 +101,19 @@ TEST(Boolean, NonPlanarQuadsKeepTheVolumeIdentities) {
                            unit_cube({0.45, 0.37, 0.29}));
 }
 
+// Touching contacts the symbolic perturbation resolves (vertices on faces, edges through edges), on
+// the Boolean test data in ../shared/data/boolean: two triangulated spheres (Cherchi et al.) and
+// mcut's bunny against its armadillo.
+TEST(Boolean, SpheresThatTouchAtEdgesKeepTheVolumeIdentities) {
+  expect_volume_identities(read_mesh(test::shared("boolean/cherchi/sphere1.obj")),
+                           read_mesh(test::shared("boolean/cherchi/sphere2.obj")));
+}
+
+TEST(Boolean, BunnyAndArmadilloKeepTheVolumeIdentities) {
+  expect_volume_identities(read_mesh(test::shared("boolean/mcut/bunny.off")),
+                           read_mesh(test::shared("boolean/mcut/armadillo.off")));
+}
+
 TEST(Boolean, ALoopInsideOneNGonSplitsItIntoSimplePolygons) {
   // A 20 mm cube poking up through the vase's 16-gon lip cap: the crossing is one loop inside that
   // single face, which becomes the loop's polygon and two bridged polygons instead of a face with a hole.
@@ -112,6 +130,59 @@ TEST(Boolean, ALoopInsideOneNGonSplitsItIntoSimplePolygons) {
   const MeshStats u = mesh_stats(boolean_all(vase, cube).union_of);
   // The cap in two bridged polygons; of the cube, its top and the upper parts of its four sides.
   EXPECT_EQ(u.faces, vase.n_faces() - 1 + 2 + 5);
+}
+
+}  // namespace
+}  // namespace airclay
+
+namespace airclay {
+namespace {
+
+// Whether every face is exactly planar: the volume of a non-planar polygon depends on how it is
+// triangulated, so splitting one changes its measured volume slightly.
+bool all_faces_planar(const Mesh& m) {
+  for (auto f : m.faces()) {
+    std::vector<Vec3> c;
+    for (auto v : m.fv_range(f)) c.push_back(m.point(v));
+    for (std::size_t k = 3; k < c.size(); ++k)
+      if (orient3d(c[0], c[1], c[2], c[k]) != 0) return false;
+  }
+  return true;
+}
+
+// mcut's 64 benchmark pairs (many touching, coplanar or open): every pair either gives four results
+// or a DegenerateContact naming the contact — never a crash, another exception or a hang — and every
+// result from two closed inputs keeps the volume identities.
+TEST(Boolean, McutBenchmarkPairsGiveResultsOrAClearRefusal) {
+  int results = 0, refused = 0, identities_checked = 0;
+  for (int i = 0; i < 64; ++i) {
+    char name[64];
+    std::snprintf(name, sizeof name, "boolean/mcut-benchmarks/src-mesh%03d.off", i);
+    const auto a_path = test::shared(name);
+    std::snprintf(name, sizeof name, "boolean/mcut-benchmarks/cut-mesh%03d.off", i);
+    const auto b_path = test::shared(name);
+    if (!std::filesystem::exists(a_path) || !std::filesystem::exists(b_path)) continue;
+    const Mesh a = read_mesh(a_path), b = read_mesh(b_path);
+    try {
+      const BooleanResults r = boolean_all(a, b);
+      ++results;
+      const MeshStats sa = mesh_stats(a), sb = mesh_stats(b);
+      if (!sa.closed || !sb.closed) continue;
+      const double vi = mesh_stats(r.intersection).volume, scale = std::max(std::abs(sa.volume), std::abs(sb.volume));
+      const double tolerance = all_faces_planar(a) && all_faces_planar(b) ? 1e-9 : 1e-6;
+      EXPECT_NEAR((mesh_stats(r.union_of).volume + vi) / scale, (sa.volume + sb.volume) / scale, tolerance) << i;
+      EXPECT_NEAR(mesh_stats(r.a_minus_b).volume / scale, (sa.volume - vi) / scale, tolerance) << i;
+      ++identities_checked;
+    } catch (const DegenerateContact& e) {
+      ++refused;
+      EXPECT_GT(std::string(e.what()).size(), 20u) << i;
+      if (std::getenv("AIRCLAY_VERBOSE")) std::cout << i << ": " << e.what() << "\n";
+    }
+  }
+  EXPECT_EQ(results + refused, 64);
+  EXPECT_GE(results, 15) << "fewer pairs than this version handled on 2026-12-14 (15): " << results;
+  std::cout << results << " pairs with results (" << identities_checked << " closed pairs with identities checked), "
+            << refused << " refused\n";
 }
 
 }  // namespace

@@ -126,3 +126,25 @@ TEST(Bvh, EmptyMeshAnswersNothing) {
 
 }  // namespace
 }  // namespace airclay
+
+namespace airclay {
+namespace {
+
+// Far from the origin (a survey model in metres: x, y near 7e6) float centroids of neighbouring
+// faces coincide or sit one float apart; the build must still end (it once split a node into itself).
+TEST(FaceBvh, BuildsForMeshesFarFromTheOrigin) {
+  Mesh m;
+  std::vector<Mesh::VertexHandle> v;
+  for (int i = 0; i <= 40; ++i)
+    for (int j = 0; j <= 40; ++j) v.push_back(m.add_vertex(Vec3(689295.2 + 0.01 * i, 7361610.0 + 0.01 * j, 1e-10 * i)));
+  for (int i = 0; i < 40; ++i)
+    for (int j = 0; j < 40; ++j) m.add_face(v[i * 41 + j], v[(i + 1) * 41 + j], v[(i + 1) * 41 + j + 1], v[i * 41 + j + 1]);
+  const FaceBvh bvh(m);
+  EXPECT_EQ(bvh.triangle_count(), 2u * 40 * 40);
+  Bounds all;
+  for (auto u : m.vertices()) all.extend(m.point(u));
+  EXPECT_EQ(bvh.faces_in_box(all).size(), m.n_faces());
+}
+
+}  // namespace
+}  // namespace airclay
