@@ -330,6 +330,26 @@ void assemble(Mesh& out, const std::vector<std::pair<const SplitMesh*, std::pair
       if (bool(split->inside[p]) == how.first) ++faces, corners_total += split->polygons[p].nodes.size();
   out.reserve(corners_total / 2 + 8, corners_total / 2 + faces + 8, faces);
   std::vector<int> vertex(ids.a + ids.b + x.points.size(), -1);
+  // At a touching contact crossing points land exactly on each other or on an input vertex: they are
+  // one vertex of the result (their zero-length edges disappear, and so do faces left with < 3 corners).
+  struct PositionHash {
+    std::size_t operator()(const Vec3& p) const {
+      std::size_t h = 0;
+      for (int k = 0; k < 3; ++k) h = h * 1000003u ^ std::hash<double>()(p[k] + 0.0);
+      return h;
+    }
+  };
+  std::unordered_map<Vec3, int, PositionHash> crossing_at;
+  for (const auto& [split, how] : parts)
+    for (std::size_t p = 0; p < split->polygons.size(); ++p)
+      if (bool(split->inside[p]) == how.first)
+        for (const Node& n : split->polygons[p].nodes)
+          if (n.side == 2 && vertex[ids(n)] < 0) {
+            const Vec3 at = x.points[n.index].position;
+            auto [it, fresh] = crossing_at.emplace(at, -1);
+            if (fresh) it->second = out.add_vertex(at).idx();
+            vertex[ids(n)] = it->second;
+          }
   std::vector<Mesh::VertexHandle> corners;
   for (const auto& [split, how] : parts) {
     const auto [take_inside, reverse] = how;
@@ -338,14 +358,25 @@ void assemble(Mesh& out, const std::vector<std::pair<const SplitMesh*, std::pair
       corners.clear();
       for (const Node& n : split->polygons[p].nodes) {
         int& v = vertex[ids(n)];
-        if (v < 0) v = out.add_vertex(position(n, mesh, x)).idx();
-        corners.push_back(Mesh::VertexHandle(v));
+        if (v < 0) {
+          const Vec3 at = position(n, mesh, x);
+          auto it = crossing_at.find(at);
+          v = it != crossing_at.end() ? it->second : out.add_vertex(at).idx();
+        }
+        if (corners.empty() || corners.back().idx() != v) corners.push_back(Mesh::VertexHandle(v));
       }
+      while (corners.size() > 1 && corners.front() == corners.back()) corners.pop_back();
+      if (corners.size() < 3) continue;  // collapsed onto a contact point or edge
       if (reverse) std::reverse(corners.begin(), corners.end());
       if (!out.add_face(corners).is_valid())
         throw DegenerateContact("a result would not be a manifold (faces meet at a touching contact)");
     }
   }
+  // Vertices only collapsed faces used are left over: drop them.
+  out.request_vertex_status();
+  for (auto v : out.vertices())
+    if (out.is_isolated(v)) out.delete_vertex(v, false);
+  out.garbage_collection();
   out.update_normals();
 }
 

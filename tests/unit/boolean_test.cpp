@@ -105,8 +105,15 @@ TEST(Boolean, NonPlanarQuadsKeepTheVolumeIdentities) {
 // the Boolean test data in ../shared/data/boolean: two triangulated spheres (Cherchi et al.) and
 // mcut's bunny against its armadillo.
 TEST(Boolean, SpheresThatTouchAtEdgesKeepTheVolumeIdentities) {
-  expect_volume_identities(read_mesh(test::shared("boolean/cherchi/sphere1.obj")),
-                           read_mesh(test::shared("boolean/cherchi/sphere2.obj")));
+  const Mesh a = read_mesh(test::shared("boolean/cherchi/sphere1.obj")), b = read_mesh(test::shared("boolean/cherchi/sphere2.obj"));
+  expect_volume_identities(a, b);
+  // The contact points the perturbation produced are single vertices: no two vertices share a place.
+  const BooleanResults r = boolean_all(a, b);
+  for (const Mesh* m : {&r.union_of, &r.intersection, &r.a_minus_b, &r.b_minus_a}) {
+    std::set<std::array<double, 3>> at;
+    for (auto v : m->vertices()) at.insert({m->point(v)[0], m->point(v)[1], m->point(v)[2]});
+    EXPECT_EQ(at.size(), m->n_vertices());
+  }
 }
 
 TEST(Boolean, BunnyAndArmadilloKeepTheVolumeIdentities) {
