@@ -63,6 +63,7 @@ airclay_test(unit_core
   LIBS airclay_core)
 airclay_test(unit_modelling
   SOURCES unit/local_edits_test.cpp unit/mesh_intersection_test.cpp unit/boolean_test.cpp
+          unit/subdivision_test.cpp
   LIBS airclay_modelling)
 airclay_test(unit_scene
   SOURCES unit/registry_test.cpp unit/commands_test.cpp unit/scene_file_test.cpp unit/picking_test.cpp

@@ -25,6 +25,14 @@ struct BooleanCliOptions {
 };
 int run_boolean(const BooleanCliOptions& options);
 
+struct SubdivideCliOptions {
+  std::string mesh, output;
+  int levels = 1;
+  double crease_angle = -1;  // degrees; negative: no creases
+  bool json = false;
+};
+int run_subdivide(const SubdivideCliOptions& options);
+
 struct RenderCliOptions {
   std::string input;
   std::string output;

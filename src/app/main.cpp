@@ -35,6 +35,15 @@ int dispatch(int argc, char** argv) {
   boolean_cmd->add_option("-o,--output", boolean.output, "mesh file to write; with --op all a folder")->required();
   boolean_cmd->add_flag("--json", boolean.json, "one JSON object on stdout: each result's counts, closed, manifold, volume");
 
+  app::SubdivideCliOptions subdivide;
+  auto* subdivide_cmd = cli.add_subcommand("subdivide", "Catmull-Clark subdivision (OpenSubdiv), optional sharp creases");
+  subdivide_cmd->add_option("mesh", subdivide.mesh, "mesh file")->required();
+  subdivide_cmd->add_option("--levels", subdivide.levels, "subdivision steps, 1 to 6 (default 1)");
+  subdivide_cmd->add_option("--crease-angle", subdivide.crease_angle,
+                            "keep edges bent more than this many degrees as sharp creases (default: none)");
+  subdivide_cmd->add_option("-o,--output", subdivide.output, "mesh file to write")->required();
+  subdivide_cmd->add_flag("--json", subdivide.json, "one JSON object on stdout");
+
   app::InfoOptions info;
   auto* info_cmd = cli.add_subcommand("info", "mesh measures: counts, face degrees, boundary, manifold, volume, genus");
   info_cmd->add_option("mesh", info.mesh, "mesh file (.off .obj .ply .stl)")->required();
@@ -96,6 +105,7 @@ int dispatch(int argc, char** argv) {
   }
   if (*info_cmd) return app::run_info(info);
   if (*boolean_cmd) return app::run_boolean(boolean);
+  if (*subdivide_cmd) return app::run_subdivide(subdivide);
   if (*render_cmd) return app::run_render(render);
   if (*replay_cmd) return app::run_replay(replay);
   if (*devices_cmd) {

@@ -6,5 +6,6 @@ add_library(airclay_modelling STATIC
   local_normals.cpp
   magnet.cpp
   patch_transform.cpp
+  subdivision.cpp
   vertex_selection.cpp)
-target_link_libraries(airclay_modelling PUBLIC airclay_core PRIVATE CGAL::CGAL)
+target_link_libraries(airclay_modelling PUBLIC airclay_core PRIVATE CGAL::CGAL OpenSubdiv::osdCPU)

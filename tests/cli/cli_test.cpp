@@ -308,5 +308,20 @@ TEST(CliBoolean, TouchingMeshesAndBadUsageAreOneLineErrors) {
   EXPECT_EQ(lines(nan.err), 1u) << nan.err;
 }
 
+TEST(CliSubdivide, WritesTheSubdividedMeshAndRefusesBadLevels) {
+  const auto dir = test::output_dir("cli_subdivide");
+  write_cube(dir / "a.off", 0, 0, 0);
+  const Result r = run("subdivide " + (dir / "a.off").string() + " --levels 2 -o " + (dir / "s.obj").string() + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["faces"], 96);
+  EXPECT_TRUE(j["closed"].get<bool>());
+  EXPECT_TRUE(std::filesystem::exists(dir / "s.obj"));
+  const Result bad = run("subdivide " + (dir / "a.off").string() + " --levels 9 -o " + (dir / "t.obj").string());
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_EQ(lines(bad.err), 1u) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "t.obj"));
+}
+
 }  // namespace
 }  // namespace airclay
