@@ -76,7 +76,7 @@ airclay_test(unit_input
   LIBS airclay_input nlohmann_json::nlohmann_json)
 add_dependencies(unit_input airclay_fake_xr_runtime airclay_fake_leapc)
 airclay_test(unit_interaction
-  SOURCES unit/grab_test.cpp unit/local_tools_test.cpp
+  SOURCES unit/grab_test.cpp unit/local_tools_test.cpp unit/boolean_tool_test.cpp
   LIBS airclay_interaction)
 airclay_test(unit_app
   SOURCES unit/view_controls_test.cpp
@@ -112,10 +112,15 @@ if(XVFB_RUN)
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${CMAKE_CURRENT_SOURCE_DIR}/window/sensor_fallback_test.sh
                    $<TARGET_FILE:airclay> ${CMAKE_BINARY_DIR}/fake_xr_runtime.json $<TARGET_FILE:airclay_fake_leapc>)
   set_tests_properties(window.sensor_fallback_and_recording PROPERTIES ENVIRONMENT "${AIRCLAY_TEST_ENV}" TIMEOUT 120)
+  # A Boolean in the window: select two, compute in the background, preview, apply, save.
+  add_test(NAME window.boolean_preview_and_apply
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${CMAKE_CURRENT_SOURCE_DIR}/window/boolean_test.sh
+                   $<TARGET_FILE:airclay>)
+  set_tests_properties(window.boolean_preview_and_apply PROPERTIES ENVIRONMENT "${AIRCLAY_TEST_ENV}" TIMEOUT 120)
   # xvfb-run -a picks a free display by looking, so two starting at once can pick the same one: the
   # window tests take turns.
   set_tests_properties(window.starts_draws_and_exits window.plays_recorded_hands window.survives_resizing
-                       window.sensor_fallback_and_recording PROPERTIES RESOURCE_LOCK xvfb)
+                       window.sensor_fallback_and_recording window.boolean_preview_and_apply PROPERTIES RESOURCE_LOCK xvfb)
 else()
   message(WARNING "xvfb-run not found: the window test is not registered (install xvfb)")
 endif()

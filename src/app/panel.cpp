@@ -1,3 +1,5 @@
+#include <cmath>
+#include <cstdio>
 #include "app/panel.hpp"
 
 #include <imgui.h>
@@ -76,6 +78,34 @@ bool draw_view_panel(ViewSettings& view, const PanelContext& c) {
   }
   ImGui::End();
   return save;
+}
+
+BooleanPanelAction draw_boolean_panel(BooleanTool& tool) {
+  if (tool.state() == BooleanTool::State::Idle) return BooleanPanelAction::None;
+  BooleanPanelAction action = BooleanPanelAction::None;
+  ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Boolean", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+  if (tool.state() == BooleanTool::State::Computing) {
+    // The kernel reports no fraction yet: the bar shows that work goes on, and for how long.
+    const float phase = float(std::fmod(tool.seconds_running(), 2.0) / 2.0);
+    ImGui::ProgressBar(phase, ImVec2(220, 0), "computing...");
+    ImGui::Text("%.1f s", tool.seconds_running());
+    if (ImGui::Button("cancel (Esc)")) action = BooleanPanelAction::Cancel;
+  } else if (tool.state() == BooleanTool::State::Ready) {
+    static const BooleanOp ops[] = {BooleanOp::Union, BooleanOp::Intersection, BooleanOp::AMinusB, BooleanOp::BMinusA};
+    for (BooleanOp op : ops) {
+      const Mesh& m = tool.result(op);
+      char label[96];
+      std::snprintf(label, sizeof label, "%s (%zu faces)", to_string(op), std::size_t(m.n_faces()));
+      if (ImGui::RadioButton(label, tool.shown() == op)) tool.show(op);
+    }
+    ImGui::TextDisabled("J: next result");
+    if (ImGui::Button("apply (Enter)")) action = BooleanPanelAction::Apply;
+    ImGui::SameLine();
+    if (ImGui::Button("cancel (Esc)")) action = BooleanPanelAction::Cancel;
+  }
+  ImGui::End();
+  return action;
 }
 
 }  // namespace airclay::app

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "interaction/boolean_tool.hpp"
 #include "render/frame.hpp"
 #include "render/view_settings.hpp"
 #include "scene/scene.hpp"
@@ -23,5 +24,9 @@ struct PanelContext {
 // Builds the panel for this frame (between ImGui::NewFrame and ImGui::Render), changing view in place.
 // Returns true when the user asked to save the view settings as the default.
 bool draw_view_panel(ViewSettings& view, const PanelContext& context);
+
+// The Boolean window while one is under way: progress, the four results to choose from, apply/cancel.
+enum class BooleanPanelAction { None, Apply, Cancel };
+BooleanPanelAction draw_boolean_panel(BooleanTool& tool);
 
 }  // namespace airclay::app

@@ -41,7 +41,7 @@ const char* window_bindings_help() {
   return "Mouse: left drag orbits, right or middle drag (or shift + left drag) pans, wheel zooms,\n"
          "       left click selects the object under the cursor (shift adds), click on empty space clears.\n"
          "Keys:  F frame all, W outlines on/off, P vertex points on/off, G grid on/off,\n"
-         "       Delete removes the selection, Ctrl+Z undo, Ctrl+Y or Ctrl+Shift+Z redo,\n"
+         "       Ctrl+A selects all, Delete removes the selection, Ctrl+Z undo, Ctrl+Y or Ctrl+Shift+Z redo,\n"
          "       Ctrl+S save the scene (with its view settings), Esc or Q quit.\n"
          "View:  M / Shift+M next / previous output mode (mono, anaglyphs, side-by-side, top-bottom, interlaced),\n"
          "       L layout (single, ortho-cues), C converge on the selection (nothing selected: automatic),\n"
@@ -53,7 +53,9 @@ const char* window_bindings_help() {
          "       T taps (a key tap), O / Shift+O draws a clockwise / anticlockwise circle (scale, sphere size).\n"
          "Tools (with a hand): F1 grab, F2 navigate, F3 select by plane, F4 select by sphere, F5 patch transform,\n"
          "       F6 sculpt, F7 extrude, F8 three-finger grasp (the thesis's first design); Enter selects (plane: the palm's side; sphere: held, paints),\n"
-         "       U clears the vertex selection, K cuts the selected faces out, D splits them off as an object.";
+         "       U clears the vertex selection, K cuts the selected faces out, D splits them off as an object.\n"
+         "Boolean: select two objects, J computes union, intersection and both differences in the background;\n"
+         "       J shows the next, Enter applies the one shown (undoable), Esc cancels.";
 }
 
 namespace {
@@ -71,6 +73,9 @@ struct WindowState {
   bool recorded_hands = false;
   SimulatedHandState hand;
   std::vector<std::string> hand_keys;  // tool keys pressed since the last hand frame
+  BooleanTool boolean;                 // J: a Boolean of the two selected objects, previewed
+  std::optional<Scene> boolean_preview;
+  BooleanOp previewed = BooleanOp::Union;
   double clock_start = 0;              // glfwGetTime() when the frame clock (hand frames' t) was 0
   SwapchainTarget* target = nullptr;
   std::string scene_path;
@@ -110,6 +115,40 @@ void on_key(GLFWwindow* w, int key, int, int action, int mods) {
   if (ui_wants_keyboard()) return;
   WindowState& s = state_of(w);
   const bool ctrl = mods & GLFW_MOD_CONTROL, shift = mods & GLFW_MOD_SHIFT;
+  if (s.boolean.state() != BooleanTool::State::Idle) {  // a Boolean is on screen: its keys come first
+    if (key == GLFW_KEY_ESCAPE) {
+      s.boolean.cancel();
+      s.boolean_preview.reset();
+      return;
+    }
+    if (s.boolean.state() == BooleanTool::State::Ready && (key == GLFW_KEY_ENTER || key == GLFW_KEY_KP_ENTER)) {
+      log::info(std::string("Boolean: applied the ") + to_string(s.boolean.shown()) + " (" +
+                std::to_string(s.boolean.result(s.boolean.shown()).n_faces()) + " faces); Ctrl+Z undoes it");
+      s.boolean.apply(s.scene, s.commands);
+      s.boolean_preview.reset();
+      return;
+    }
+    if (s.boolean.state() == BooleanTool::State::Ready && key == GLFW_KEY_J) {
+      s.boolean.show(BooleanOp((int(s.boolean.shown()) + 1) % 4));
+      return;
+    }
+  }
+  if (ctrl && key == GLFW_KEY_A) {  // select all
+    std::set<Entity> all;
+    for (Entity e : s.scene.objects()) all.insert(e);
+    if (all != selected_entities(s.scene)) s.commands.execute(std::make_unique<SelectCommand>(all), s.scene);
+    return;
+  }
+  if (key == GLFW_KEY_J && s.boolean.state() == BooleanTool::State::Idle) {
+    const std::set<Entity> picked = selected_entities(s.scene);
+    if (picked.size() != 2) {
+      log::warn("Boolean: select exactly two objects (click, then shift-click), then press J");
+      return;
+    }
+    s.boolean.start(s.scene, *picked.begin(), *picked.rbegin());
+    log::info("Boolean: computing...");
+    return;
+  }
   if (key == GLFW_KEY_ESCAPE || (key == GLFW_KEY_Q && !ctrl)) glfwSetWindowShouldClose(w, GLFW_TRUE);
   else if (key == GLFW_KEY_F) frame_all(s);
   else if (key == GLFW_KEY_W && !ctrl) s.render.outlines = !s.render.outlines;
@@ -363,6 +402,15 @@ int run_window(Scene scene, const WindowOptions& options) {
         hand_frame.reset();
       }
       for (const std::string& n : grabs.take_notices()) log::warn(n);
+      const BooleanTool::State was = s.boolean.state();
+      if (s.boolean.poll() == BooleanTool::State::Failed) {
+        log::warn("Boolean: " + s.boolean.error());
+        s.boolean.cancel();
+      } else if (s.boolean.state() == BooleanTool::State::Ready &&
+                 (was != BooleanTool::State::Ready || !s.boolean_preview || s.previewed != s.boolean.shown())) {
+        s.boolean_preview = s.boolean.preview(s.scene);  // rebuilt only when the result shown changes
+        s.previewed = s.boolean.shown();
+      }
       // A hand flight (or its undo) moved the scene's camera: the orbit camera follows.
       if (s.scene.camera && (!synced_camera || synced_camera->eye != s.scene.camera->eye ||
                              synced_camera->target != s.scene.camera->target))
@@ -384,6 +432,17 @@ int run_window(Scene scene, const WindowOptions& options) {
         const PanelContext pc{s.scene, s.camera.state(), s.last_frame, context.device_name(), frame_ms,
                               s.commands.undo_name(), hand_on ? to_string(grabs.tool()) : "",
                               grabs.sphere_radius()};
+        switch (draw_boolean_panel(s.boolean)) {
+          case BooleanPanelAction::Apply:
+            s.boolean.apply(s.scene, s.commands);
+            s.boolean_preview.reset();
+            break;
+          case BooleanPanelAction::Cancel:
+            s.boolean.cancel();
+            s.boolean_preview.reset();
+            break;
+          default: break;
+        }
         if (draw_view_panel(s.view, pc)) {
           try {
             save_user_view_settings(s.view);
@@ -396,7 +455,8 @@ int run_window(Scene scene, const WindowOptions& options) {
       ImGui::Render();
       draw_data = ImGui::GetDrawData();
       const auto frame_start = std::chrono::steady_clock::now();
-      s.last_frame = viewer.render(target, s.scene, s.camera.state(), s.view, s.render,
+      const Scene& shown_scene = s.boolean_preview ? *s.boolean_preview : s.scene;
+      s.last_frame = viewer.render(target, shown_scene, s.camera.state(), s.view, s.render,
                                    hand_frame ? &*hand_frame : nullptr, links,
                                    hand_frame ? grabs.shapes() : std::vector<ToolShape>{});
       frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start).count();

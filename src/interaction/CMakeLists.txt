@@ -1,8 +1,9 @@
 add_library(airclay_interaction STATIC
+  boolean_tool.cpp
   grab_system.cpp
   grasp_system.cpp
   hand_tools.cpp
   local_edit_system.cpp
   navigation_system.cpp
   tools.cpp)
-target_link_libraries(airclay_interaction PUBLIC airclay_scene airclay_input airclay_modelling)
+target_link_libraries(airclay_interaction PUBLIC airclay_scene airclay_input airclay_modelling Threads::Threads)

@@ -1,0 +1,108 @@
+#include "interaction/boolean_tool.hpp"
+
+#include <algorithm>
+
+#include "scene/edit_commands.hpp"
+#include "scene/scene_commands.hpp"
+
+namespace airclay {
+
+Mesh world_mesh(const Scene& scene, Entity e) {
+  Mesh m = scene.registry.get<MeshComponent>(e)->asset->mesh;
+  const auto* t = scene.registry.get<Transform>(e);
+  const glm::dmat4 model = t ? t->matrix() : glm::dmat4(1.0);
+  for (auto v : m.vertices()) {
+    const auto& p = m.point(v);
+    const glm::dvec4 q = model * glm::dvec4(p[0], p[1], p[2], 1.0);
+    m.set_point(v, Vec3(q.x, q.y, q.z));
+  }
+  // A mirroring transform turns the faces inside out: turn them back so the mesh stays outward.
+  if (t && glm::determinant(glm::dmat3(model)) < 0) {
+    Mesh flipped;
+    for (auto v : m.vertices()) flipped.add_vertex(m.point(v));
+    std::vector<Mesh::VertexHandle> c;
+    for (auto f : m.faces()) {
+      c.clear();
+      for (auto v : m.fv_range(f)) c.push_back(Mesh::VertexHandle(v.idx()));
+      std::reverse(c.begin(), c.end());
+      flipped.add_face(c);
+    }
+    m = std::move(flipped);
+  }
+  m.update_normals();
+  return m;
+}
+
+BooleanTool::~BooleanTool() {
+  if (job_.valid()) job_.wait();  // the worker holds only its own copies; let it finish
+}
+
+void BooleanTool::start(const Scene& scene, Entity a, Entity b) {
+  cancel();
+  a_ = a;
+  b_ = b;
+  started_ = std::chrono::steady_clock::now();
+  job_ = std::async(std::launch::async, [ma = world_mesh(scene, a), mb = world_mesh(scene, b)] { return boolean_all(ma, mb); });
+  state_ = State::Computing;
+}
+
+BooleanTool::State BooleanTool::poll() {
+  if (state_ != State::Computing || job_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return state_;
+  try {
+    results_ = job_.get();
+    state_ = State::Ready;
+  } catch (const std::exception& e) {
+    error_ = e.what();
+    state_ = State::Failed;
+  }
+  return state_;
+}
+
+double BooleanTool::seconds_running() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+}
+
+ObjectSpec BooleanTool::result_spec(const Scene& scene) const {
+  ObjectSpec spec = snapshot_object(scene.registry, a_);
+  const auto* nb = scene.registry.get<Name>(b_);
+  const char* sign = shown_ == BooleanOp::Union ? " + " : shown_ == BooleanOp::Intersection ? " & " : " - ";
+  spec.name = shown_ == BooleanOp::BMinusA ? (nb ? nb->value : "b") + sign + spec.name
+                                           : spec.name + sign + (nb ? nb->value : "b");
+  spec.mesh = std::make_shared<MeshAsset>();
+  spec.mesh->mesh = results_->get(shown_);
+  spec.transform = Transform{};  // the result is in world space
+  spec.selected = true;
+  return spec;
+}
+
+Scene BooleanTool::preview(const Scene& scene) const {
+  Scene out;
+  out.camera = scene.camera;
+  out.settings = scene.settings;
+  const bool ready = state_ == State::Ready && scene.registry.alive(a_) && scene.registry.alive(b_);
+  for (Entity e : scene.objects())
+    if (!ready || (e != a_ && e != b_)) assign_object(out.registry, out.registry.create(), snapshot_object(scene.registry, e));
+  if (ready) assign_object(out.registry, out.registry.create(), result_spec(scene));
+  return out;
+}
+
+void BooleanTool::apply(Scene& scene, CommandStack& commands) {
+  if (state_ != State::Ready || !scene.registry.alive(a_) || !scene.registry.alive(b_)) return;
+  auto group = std::make_unique<CommandGroup>(std::string("boolean ") + to_string(shown_));
+  const ObjectSpec spec = result_spec(scene);
+  group->add(std::make_unique<RemoveObjectCommand>(a_));
+  group->add(std::make_unique<RemoveObjectCommand>(b_));
+  group->add(std::make_unique<AddObjectCommand>(spec));
+  commands.execute(std::move(group), scene);
+  cancel();
+}
+
+void BooleanTool::cancel() {
+  if (job_.valid()) job_.wait();  // cannot stop a kernel midway; it is only its own copies
+  job_ = {};
+  results_.reset();
+  error_.clear();
+  state_ = State::Idle;
+}
+
+}  // namespace airclay

@@ -1,0 +1,58 @@
+// Booleans in the application: two objects picked, the four results computed in the background (the
+// window keeps drawing), each shown as a preview in place of the two, one applied as a single
+// undoable step (the two objects go, the result comes in their place), or all of it cancelled.
+#pragma once
+
+#include <chrono>
+#include <future>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "modelling/boolean.hpp"
+#include "scene/command.hpp"
+
+namespace airclay {
+
+class BooleanTool {
+ public:
+  enum class State { Idle, Computing, Ready, Failed };
+
+  ~BooleanTool();
+  // Starts on two objects of the scene (their world-space meshes are copied: the scene may change).
+  void start(const Scene& scene, Entity a, Entity b);
+  // Call once a frame: picks up a finished job.
+  State poll();
+  State state() const { return state_; }
+  double seconds_running() const;
+  const std::string& error() const { return error_; }
+  Entity a() const { return a_; }
+  Entity b() const { return b_; }
+
+  // The result shown (Ready): which one, and the scene as it would look with it applied (the scene
+  // as it is while computing or after a failure).
+  void show(BooleanOp op) { shown_ = op; }
+  BooleanOp shown() const { return shown_; }
+  const Mesh& result(BooleanOp op) const { return results_->get(op); }
+  Scene preview(const Scene& scene) const;
+
+  // Applies the shown result (one command: remove both, add the result); back to Idle.
+  void apply(Scene& scene, CommandStack& commands);
+  void cancel();
+
+ private:
+  ObjectSpec result_spec(const Scene& scene) const;
+
+  State state_ = State::Idle;
+  Entity a_ = kNoEntity, b_ = kNoEntity;
+  std::future<BooleanResults> job_;
+  std::optional<BooleanResults> results_;
+  BooleanOp shown_ = BooleanOp::Union;
+  std::string error_;
+  std::chrono::steady_clock::time_point started_;
+};
+
+// An object's mesh with its transform applied (what Booleans between placed objects work on).
+Mesh world_mesh(const Scene& scene, Entity e);
+
+}  // namespace airclay

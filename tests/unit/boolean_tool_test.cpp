@@ -1,0 +1,80 @@
+// Booleans in the application: computed in the background, previewed in place of the two objects,
+// applied as one undoable step.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+
+#include "core/mesh_checks.hpp"
+#include "core/mesh_io.hpp"
+#include "interaction/boolean_tool.hpp"
+#include "scene/scene_commands.hpp"
+#include "unit/test_paths.hpp"
+
+namespace airclay {
+namespace {
+
+Scene two_cubes(glm::dvec3 offset) {
+  Scene scene;
+  auto asset = std::make_shared<MeshAsset>();
+  asset->mesh = read_mesh(test::asset("cube.obj"));  // 60 mm, resting on y = 0
+  for (int k = 0; k < 2; ++k) {
+    ObjectSpec spec{k == 0 ? "left" : "right", asset, Transform{}, {0.8f, 0.5f, 0.3f}, false};
+    spec.transform.translation = k == 0 ? glm::dvec3(0.0) : offset;
+    assign_object(scene.registry, scene.registry.create(), spec);
+  }
+  return scene;
+}
+
+BooleanTool::State wait(BooleanTool& tool) {
+  for (int i = 0; i < 1000 && tool.poll() == BooleanTool::State::Computing; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  return tool.state();
+}
+
+TEST(BooleanTool, PreviewsInPlaceAndAppliesAsOneUndoableStep) {
+  Scene scene = two_cubes({30, 30, 30});
+  const auto objects = scene.objects();
+  CommandStack commands;
+  BooleanTool tool;
+  tool.start(scene, objects[0], objects[1]);
+  ASSERT_EQ(wait(tool), BooleanTool::State::Ready) << tool.error();
+  tool.show(BooleanOp::Intersection);
+  const Scene preview = tool.preview(scene);
+  ASSERT_EQ(preview.objects().size(), 1u) << "the two objects give way to the result";
+  const MeshAsset& shown = *preview.registry.get<MeshComponent>(preview.objects()[0])->asset;
+  EXPECT_NEAR(mesh_stats(shown.mesh).volume, 30.0 * 30 * 30, 1e-6);
+  EXPECT_EQ(scene.objects().size(), 2u) << "previewing changes nothing";
+  tool.show(BooleanOp::Union);
+  tool.apply(scene, commands);
+  EXPECT_EQ(tool.state(), BooleanTool::State::Idle);
+  ASSERT_EQ(scene.objects().size(), 1u);
+  const Entity result = scene.objects()[0];
+  EXPECT_EQ(scene.registry.get<Name>(result)->value, "left + right");
+  EXPECT_NEAR(mesh_stats(scene.registry.get<MeshComponent>(result)->asset->mesh).volume, 2 * 216000.0 - 27000.0, 1e-6);
+  EXPECT_EQ(commands.size(), 1u);
+  commands.undo(scene);
+  ASSERT_EQ(scene.objects().size(), 2u);
+  EXPECT_EQ(scene.registry.get<Transform>(scene.objects()[1])->translation, glm::dvec3(30, 30, 30));
+}
+
+TEST(BooleanTool, TouchingObjectsFailWithTheReasonAndLeaveTheSceneAlone) {
+  Scene scene = two_cubes({60, 0, 0});  // side by side, sharing a face
+  BooleanTool tool;
+  tool.start(scene, scene.objects()[0], scene.objects()[1]);
+  ASSERT_EQ(wait(tool), BooleanTool::State::Failed);
+  EXPECT_NE(tool.error().find("touch"), std::string::npos) << tool.error();
+  EXPECT_EQ(tool.preview(scene).objects().size(), 2u) << "no result to show: both objects stay in view";
+  tool.cancel();
+  EXPECT_EQ(scene.objects().size(), 2u);
+}
+
+TEST(BooleanTool, WorldMeshesCarryTheTransform) {
+  Scene scene = two_cubes({10, 0, 0});
+  const Mesh m = world_mesh(scene, scene.objects()[1]);
+  EXPECT_NEAR(mesh_bounds(m).min[0], 10.0 - 30.0, 1e-12);
+  EXPECT_NEAR(mesh_stats(m).volume, 216000.0, 1e-6);
+}
+
+}  // namespace
+}  // namespace airclay
