@@ -14,25 +14,14 @@
 #include <iostream>
 #include <set>
 
+#include "unit/test_meshes.hpp"
 #include "unit/test_paths.hpp"
 
 namespace airclay {
 namespace {
 
-Mesh transformed(Mesh m, const glm::dmat4& t) {
-  for (auto v : m.vertices()) {
-    const auto& p = m.point(v);
-    const glm::dvec4 q = t * glm::dvec4(p[0], p[1], p[2], 1.0);
-    m.set_point(v, Vec3(q.x, q.y, q.z));
-  }
-  m.update_normals();
-  return m;
-}
-
-Mesh unit_cube(glm::dvec3 offset = glm::dvec3(0.0)) {
-  return transformed(read_mesh(test::cgal("cube_quad.off")),
-                     glm::translate(glm::dmat4(1.0), offset + glm::dvec3(0.5)) * glm::scale(glm::dmat4(1.0), glm::dvec3(0.5)));
-}
+using test::transformed;
+using test::unit_cube;
 
 void expect_closed_manifold(const Mesh& m, const char* what) {
   const MeshStats s = mesh_stats(m);

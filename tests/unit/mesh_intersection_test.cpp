@@ -10,26 +10,14 @@
 #include "core/mesh_io.hpp"
 #include "modelling/exact_predicates.hpp"
 #include "modelling/mesh_intersection.hpp"
+#include "unit/test_meshes.hpp"
 #include "unit/test_paths.hpp"
 
 namespace airclay {
 namespace {
 
-Mesh transformed(Mesh m, const glm::dmat4& t) {
-  for (auto v : m.vertices()) {
-    const auto& p = m.point(v);
-    const glm::dvec4 q = t * glm::dvec4(p[0], p[1], p[2], 1.0);
-    m.set_point(v, Vec3(q.x, q.y, q.z));
-  }
-  m.update_normals();
-  return m;
-}
-
-// The unit cube [0, 1]^3 from CGAL's quad cube ([-1, 1]^3).
-Mesh unit_cube(glm::dvec3 offset = glm::dvec3(0.0)) {
-  return transformed(read_mesh(test::cgal("cube_quad.off")),
-                     glm::translate(glm::dmat4(1.0), offset + glm::dvec3(0.5)) * glm::scale(glm::dmat4(1.0), glm::dvec3(0.5)));
-}
+using test::transformed;
+using test::unit_cube;
 
 TEST(ExactPredicates, SignsFollowTheNormalAndZeroIsExact) {
   EXPECT_EQ(orient3d(Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)), 1);

@@ -1,0 +1,27 @@
+// Meshes the Boolean tests build from CGAL's samples: moved copies and the unit quad cube.
+#pragma once
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "core/mesh_io.hpp"
+#include "unit/test_paths.hpp"
+
+namespace airclay::test {
+
+inline Mesh transformed(Mesh m, const glm::dmat4& t) {
+  for (auto v : m.vertices()) {
+    const auto& p = m.point(v);
+    const glm::dvec4 q = t * glm::dvec4(p[0], p[1], p[2], 1.0);
+    m.set_point(v, Vec3(q.x, q.y, q.z));
+  }
+  m.update_normals();
+  return m;
+}
+
+// The unit cube [0, 1]^3 (moved by offset) from CGAL's quad cube ([-1, 1]^3).
+inline Mesh unit_cube(glm::dvec3 offset = glm::dvec3(0.0)) {
+  return transformed(read_mesh(cgal("cube_quad.off")),
+                     glm::translate(glm::dmat4(1.0), offset + glm::dvec3(0.5)) * glm::scale(glm::dmat4(1.0), glm::dvec3(0.5)));
+}
+
+}  // namespace airclay::test
