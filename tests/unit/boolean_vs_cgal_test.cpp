@@ -1,0 +1,74 @@
+// The Boolean volumes against the peer, CGAL's corefinement (a test-only use of CGAL's Booleans):
+// within 1e-6 relative for the union, intersection and both differences.
+#include <gtest/gtest.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/corefinement.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/Surface_mesh.h>
+
+#include "core/mesh_checks.hpp"
+#include "modelling/boolean.hpp"
+#include "unit/test_meshes.hpp"
+
+namespace airclay {
+namespace {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using CgalMesh = CGAL::Surface_mesh<Kernel::Point_3>;
+namespace PMP = CGAL::Polygon_mesh_processing;
+
+CgalMesh to_cgal(const Mesh& m) {
+  CgalMesh out;
+  std::vector<CgalMesh::Vertex_index> v;
+  for (auto h : m.vertices()) v.push_back(out.add_vertex({m.point(h)[0], m.point(h)[1], m.point(h)[2]}));
+  for (auto f : m.faces()) {
+    std::vector<CgalMesh::Vertex_index> c;
+    for (auto h : m.fv_range(f)) c.push_back(v[h.idx()]);
+    out.add_face(c);
+  }
+  PMP::triangulate_faces(out);
+  return out;
+}
+
+void expect_volumes_match_cgal(const Mesh& a, const Mesh& b) {
+  const BooleanResults ours = boolean_all(a, b);
+  const double scale = std::max(mesh_stats(a).volume, mesh_stats(b).volume);
+  struct Op {
+    BooleanOp op;
+    bool (*cgal)(CgalMesh&, CgalMesh&, CgalMesh&);
+  };
+  const Op ops[] = {
+      {BooleanOp::Union, [](CgalMesh& x, CgalMesh& y, CgalMesh& o) { return PMP::corefine_and_compute_union(x, y, o); }},
+      {BooleanOp::Intersection, [](CgalMesh& x, CgalMesh& y, CgalMesh& o) { return PMP::corefine_and_compute_intersection(x, y, o); }},
+      {BooleanOp::AMinusB, [](CgalMesh& x, CgalMesh& y, CgalMesh& o) { return PMP::corefine_and_compute_difference(x, y, o); }},
+      {BooleanOp::BMinusA, [](CgalMesh& x, CgalMesh& y, CgalMesh& o) { return PMP::corefine_and_compute_difference(y, x, o); }},
+  };
+  for (const Op& op : ops) {
+    CgalMesh ca = to_cgal(a), cb = to_cgal(b), out;
+    ASSERT_TRUE(op.cgal(ca, cb, out)) << to_string(op.op);
+    const double theirs = CGAL::to_double(PMP::volume(out));
+    EXPECT_NEAR(mesh_stats(ours.get(op.op)).volume / scale, theirs / scale, 1e-6) << to_string(op.op);
+  }
+}
+
+TEST(BooleanVsCgal, OffsetUnitCubes) { expect_volumes_match_cgal(test::unit_cube(), test::unit_cube({0.5, 0.5, 0.5})); }
+
+TEST(BooleanVsCgal, TwoCows) {
+  const Mesh cow = read_mesh(test::cgal("cow.off"));
+  expect_volumes_match_cgal(cow, test::transformed(cow, glm::translate(glm::dmat4(1.0), glm::dvec3(0.05, 0.031, 0.017)) *
+                                                            glm::rotate(glm::dmat4(1.0), 0.3, glm::dvec3(0.2, 1, 0.1))));
+}
+
+TEST(BooleanVsCgal, TouchingSpheres) {
+  expect_volumes_match_cgal(read_mesh(test::shared("boolean/cherchi/sphere1.obj")),
+                            read_mesh(test::shared("boolean/cherchi/sphere2.obj")));
+}
+
+TEST(BooleanVsCgal, BunnyAndArmadillo) {
+  expect_volumes_match_cgal(read_mesh(test::shared("boolean/mcut/bunny.off")), read_mesh(test::shared("boolean/mcut/armadillo.off")));
+}
+
+}  // namespace
+}  // namespace airclay
