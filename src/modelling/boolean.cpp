@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <future>
 #include <map>
 #include <set>
 #include <unordered_map>
@@ -318,11 +319,6 @@ Vec3 sample_point(const Polygon& p, const Mesh* mesh[2], const MeshIntersection&
 
 void assemble(Mesh& out, const std::vector<std::pair<const SplitMesh*, std::pair<bool, bool>>>& parts,
               const Mesh* mesh[2], const MeshIntersection& x, const NodeIds& ids) {
-  // A face OpenMesh refuses is reported below in one line; its own message would be a second one.
-  struct Quiet {
-    Quiet() { omerr().disable(); }
-    ~Quiet() { omerr().enable(); }
-  } quiet;
   // parts: (split mesh, (take inside polygons?, reverse them?))
   std::size_t faces = 0, corners_total = 0;
   for (const auto& [split, how] : parts)
@@ -379,6 +375,13 @@ void assemble(Mesh& out, const std::vector<std::pair<const SplitMesh*, std::pair
   out.garbage_collection();
   out.update_normals();
 }
+
+// A face OpenMesh refuses is reported in one line (DegenerateContact); its own message would be a
+// second one. Held around all assemblies (they may run side by side).
+struct QuietOpenMesh {
+  QuietOpenMesh() { omerr().disable(); }
+  ~QuietOpenMesh() { omerr().enable(); }
+};
 
 }  // namespace
 
@@ -469,16 +472,26 @@ void assemble_op(Mesh& out, BooleanOp op, const Classified& c, const Mesh& a, co
 
 BooleanResults boolean_all(const Mesh& a, const Mesh& b) {
   const Classified c = classify(a, b);
+  const QuietOpenMesh quiet;
   BooleanResults r;
+  // The four assemblies only read what classify() made: build them side by side (most of the cost
+  // of four results is making four meshes).
+  auto in_background = [&](Mesh& out, BooleanOp op) {
+    return std::async(std::launch::async, [&out, op, &c, &a, &b] { assemble_op(out, op, c, a, b); });
+  };
+  auto intersection = in_background(r.intersection, BooleanOp::Intersection);
+  auto a_minus_b = in_background(r.a_minus_b, BooleanOp::AMinusB);
+  auto b_minus_a = in_background(r.b_minus_a, BooleanOp::BMinusA);
   assemble_op(r.union_of, BooleanOp::Union, c, a, b);
-  assemble_op(r.intersection, BooleanOp::Intersection, c, a, b);
-  assemble_op(r.a_minus_b, BooleanOp::AMinusB, c, a, b);
-  assemble_op(r.b_minus_a, BooleanOp::BMinusA, c, a, b);
+  intersection.get();  // rethrows a DegenerateContact from that assembly
+  a_minus_b.get();
+  b_minus_a.get();
   return r;
 }
 
 Mesh boolean(const Mesh& a, const Mesh& b, BooleanOp op) {
   const Classified c = classify(a, b);
+  const QuietOpenMesh quiet;
   Mesh out;
   assemble_op(out, op, c, a, b);
   return out;
