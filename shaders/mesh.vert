@@ -10,6 +10,7 @@
 
 layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
+layout(location = 2) in vec3 in_color;  // a colour map's colour (used when normal_col1.w is 1)
 
 layout(set = 0, binding = 0) uniform Views {
   mat4 view_projection[2];
@@ -27,10 +28,12 @@ layout(push_constant) uniform Push {
 
 layout(location = 0) out vec3 world_normal;
 layout(location = 1) flat out int view_index;
+layout(location = 2) out vec3 vertex_color;
 
 void main() {
   mat3 normal_matrix = mat3(pc.normal_col0.xyz, pc.normal_col1.xyz, pc.normal_col2.xyz);
   world_normal = normal_matrix * in_normal;
   view_index = VIEW;
+  vertex_color = in_color;
   gl_Position = views.view_projection[VIEW] * pc.model * vec4(in_position, 1.0);
 }

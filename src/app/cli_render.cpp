@@ -23,6 +23,7 @@ int run_render(const RenderCliOptions& options) {
   render.grid = !options.no_grid;
   render.outlines = !options.no_outlines;
   render.points = options.points;
+  render.curvature = options.curvature;
 
   const ViewSettings view = resolve_view_settings(scene, options.view);
   std::optional<HandRecording> hands;

@@ -43,6 +43,7 @@ struct RenderCliOptions {
   bool no_grid = false;
   bool no_outlines = false;
   bool points = false;
+  bool curvature = false;
   bool json = false;
   ViewCliOptions view;
   std::string hands;  // hand recording (.jsonl) whose frame at `at` is drawn as cues

@@ -58,6 +58,7 @@ int dispatch(int argc, char** argv) {
   render_cmd->add_flag("--no-grid", render.no_grid, "leave out the ground grid");
   render_cmd->add_flag("--no-outlines", render.no_outlines, "leave out the polygon outlines");
   render_cmd->add_flag("--points", render.points, "draw the vertices");
+  render_cmd->add_flag("--curvature", render.curvature, "colour faces by Gaussian curvature (red positive, blue saddles)");
   render_cmd->add_flag("--json", render.json, "one JSON object on stdout");
   add_device_options(*render_cmd, render.device, render.samples);
   app::add_view_options(*render_cmd, render.view);

@@ -40,7 +40,7 @@ namespace airclay::app {
 const char* window_bindings_help() {
   return "Mouse: left drag orbits, right or middle drag (or shift + left drag) pans, wheel zooms,\n"
          "       left click selects the object under the cursor (shift adds), click on empty space clears.\n"
-         "Keys:  F frame all, W outlines on/off, P vertex points on/off, G grid on/off,\n"
+         "Keys:  F frame all, W outlines on/off, P vertex points on/off, G grid on/off, Y curvature colours on/off,\n"
          "       Ctrl+A selects all, Delete removes the selection, Ctrl+Z undo, Ctrl+Y or Ctrl+Shift+Z redo,\n"
          "       Ctrl+S save the scene (with its view settings), Esc or Q quit.\n"
          "View:  M / Shift+M next / previous output mode (mono, anaglyphs, side-by-side, top-bottom, interlaced),\n"
@@ -154,6 +154,7 @@ void on_key(GLFWwindow* w, int key, int, int action, int mods) {
   else if (key == GLFW_KEY_W && !ctrl) s.render.outlines = !s.render.outlines;
   else if (key == GLFW_KEY_P) s.render.points = !s.render.points;
   else if (key == GLFW_KEY_G) s.render.grid = !s.render.grid;
+  else if (key == GLFW_KEY_Y) s.render.curvature = !s.render.curvature;
   else if (ctrl && key == GLFW_KEY_Z && !shift) s.commands.undo(s.scene);
   else if (ctrl && (key == GLFW_KEY_Y || (key == GLFW_KEY_Z && shift))) s.commands.redo(s.scene);
   else if (key == GLFW_KEY_DELETE || key == GLFW_KEY_BACKSPACE) {

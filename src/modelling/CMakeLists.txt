@@ -1,5 +1,6 @@
 add_library(airclay_modelling STATIC
   boolean.cpp
+  curvature.cpp
   cut_out.cpp
   exact_predicates.cpp
   mesh_intersection.cpp

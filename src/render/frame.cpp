@@ -28,7 +28,7 @@ FrameInfo Viewer::render(RenderTarget& target, const Scene& scene, const CameraS
                          const ViewSettings& view, const RenderOptions& options, const HandFrame* hands,
                          const std::vector<CueLink>& links, const std::vector<ToolShape>& shapes) {
   FrameInfo info;
-  renderer_.prepare(scene);
+  renderer_.prepare(scene, options);
   const bool cue_layout = view.layout == Layout::OrthoCues;
   const Bounds objects = scene_bounds(scene);
   const GridLines grid = build_grid(objects);

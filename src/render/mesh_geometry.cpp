@@ -19,15 +19,21 @@ MeshGeometry build_mesh_geometry(const Mesh& mesh) {
   MeshGeometry g;
   g.triangles.reserve(mesh.n_faces() * 2 * 3 * 6);
   std::vector<Vec3> corners;
+  std::vector<uint32_t> ids;
   for (auto f : mesh.faces()) {
     corners.clear();
-    for (auto v : mesh.fv_range(f)) corners.push_back(mesh.point(v));
+    ids.clear();
+    for (auto v : mesh.fv_range(f)) {
+      corners.push_back(mesh.point(v));
+      ids.push_back(uint32_t(v.idx()));
+    }
     Vec3 n = newell_normal(corners);
     const double len = n.norm();
     n = len > 0 ? n / len : Vec3(0, 0, 1);
     auto emit = [&](uint32_t i) {
       push(g.triangles, corners[i]);
       push(g.triangles, n);
+      g.triangle_vertex_ids.push_back(ids[i]);
     };
     if (is_convex(corners, n)) {
       for (uint32_t i = 1; i + 1 < corners.size(); ++i) {

@@ -1,6 +1,10 @@
 #include "render/scene_renderer.hpp"
 
 #include <algorithm>
+
+#include "modelling/curvature.hpp"
+
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -67,8 +71,12 @@ SceneRenderer::SceneRenderer(vk::Context& context, const TargetFormat& format)
     vk::GraphicsPipelineCreateInfo faces;
     faces.vertex_spirv = mesh_vs;
     faces.fragment_spirv = words(mesh_frag);
-    faces.bindings = {{0, 6 * sizeof(float), VK_VERTEX_INPUT_RATE_VERTEX}};
-    faces.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0}, {1, 0, VK_FORMAT_R32G32B32_SFLOAT, 3 * sizeof(float)}};
+    // Binding 1: a colour per triangle vertex (the curvature map); drawn without it, the positions
+    // buffer stands in and the shader ignores what it reads.
+    faces.bindings = {{0, 6 * sizeof(float), VK_VERTEX_INPUT_RATE_VERTEX}, {1, 3 * sizeof(float), VK_VERTEX_INPUT_RATE_VERTEX}};
+    faces.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0},
+                        {1, 0, VK_FORMAT_R32G32B32_SFLOAT, 3 * sizeof(float)},
+                        {2, 1, VK_FORMAT_R32G32B32_SFLOAT, 0}};
     faces.depth_bias_constant = 1.0f;
     faces.depth_bias_slope = 1.0f;
     faces.push_constant_bytes = sizeof(FacePush);
@@ -135,10 +143,37 @@ void SceneRenderer::upload(GpuMesh& gpu, const MeshAsset& asset) {
   for (auto e : asset.mesh.edges()) total += asset.mesh.calc_edge_length(e);
   gpu.mean_edge_length = asset.mesh.n_edges() ? total / double(asset.mesh.n_edges()) : 0;
   gpu.revision = asset.revision;
+  gpu.triangle_vertex_ids = g.triangle_vertex_ids;
+  gpu.curvature_colors = {};
+  gpu.curvature_revision = ~0ull;
   ++uploads_;
 }
 
-void SceneRenderer::prepare(const Scene& scene) {
+void SceneRenderer::upload_curvature(GpuMesh& gpu, const MeshAsset& asset) {
+  const std::vector<double> k = gaussian_curvature(asset.mesh);
+  // The colour scale: the 90th percentile of |K| reaches full colour, so a few sharp corners do not
+  // wash out the rest.
+  std::vector<double> magnitude;
+  for (double x : k) magnitude.push_back(std::abs(x));
+  double scale = 0;
+  if (!magnitude.empty()) {
+    auto at = magnitude.begin() + long(magnitude.size() * 9 / 10);
+    std::nth_element(magnitude.begin(), at, magnitude.end());
+    scale = *at;
+  }
+  const glm::vec3 white(0.85f), red(0.85f, 0.08f, 0.06f), blue(0.08f, 0.22f, 0.9f);
+  std::vector<float> colors;
+  colors.reserve(gpu.triangle_vertex_ids.size() * 3);
+  for (uint32_t id : gpu.triangle_vertex_ids) {
+    const float t = scale > 0 ? float(std::clamp(k[id] / scale, -1.0, 1.0)) : 0.f;
+    const glm::vec3 c = t >= 0 ? glm::mix(white, red, t) : glm::mix(white, blue, -t);
+    colors.insert(colors.end(), {c.r, c.g, c.b});
+  }
+  gpu.curvature_colors = make_vertex_buffer(context_, colors);
+  gpu.curvature_revision = asset.revision;
+}
+
+void SceneRenderer::prepare(const Scene& scene, const RenderOptions& options) {
   std::set<const MeshAsset*> present;
   bool waited = false;
   auto wait_once = [&] {
@@ -150,11 +185,15 @@ void SceneRenderer::prepare(const Scene& scene) {
     const MeshAsset* key = m->asset.get();
     present.insert(key);
     auto it = meshes_.find(key);
-    if (it != meshes_.end() && !it->second.asset.expired() && it->second.revision == m->asset->revision) continue;
-    if (it != meshes_.end()) wait_once();
+    const bool current = it != meshes_.end() && !it->second.asset.expired() && it->second.revision == m->asset->revision;
+    if (!current) {
+      if (it != meshes_.end()) wait_once();
+      GpuMesh& gpu = meshes_[key];
+      gpu.asset = m->asset;
+      upload(gpu, *m->asset);
+    }
     GpuMesh& gpu = meshes_[key];
-    gpu.asset = m->asset;
-    upload(gpu, *m->asset);
+    if (options.curvature && gpu.curvature_revision != m->asset->revision && gpu.triangles) upload_curvature(gpu, *m->asset);
   }
   for (auto it = meshes_.begin(); it != meshes_.end();) {
     if (present.count(it->first)) {
@@ -308,13 +347,16 @@ void SceneRenderer::draw(const FrameAttachments& frame, const ViewSet& views, Vk
   for (const Item& item : items) {
     if (!item.gpu->triangles) continue;
     const glm::dmat3 normal = glm::transpose(glm::inverse(glm::dmat3(item.model)));
+    const bool colored = options.curvature && item.gpu->curvature_colors;
     FacePush push{glm::mat4(item.model), glm::vec4(glm::vec3(normal[0]), item.selected ? 1.f : 0.f),
-                  glm::vec4(glm::vec3(normal[1]), 0.f), glm::vec4(glm::vec3(normal[2]), 0.f),
+                  glm::vec4(glm::vec3(normal[1]), colored ? 1.f : 0.f), glm::vec4(glm::vec3(normal[2]), 0.f),
                   glm::vec4(item.color, 1.f)};
     vkCmdPushConstants(cmd, pipes.faces.layout(), VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0,
                        sizeof push, &push);
-    VkBuffer b = item.gpu->triangles.handle();
-    vkCmdBindVertexBuffers(cmd, 0, 1, &b, &zero);
+    const VkBuffer b[2] = {item.gpu->triangles.handle(),
+                           colored ? item.gpu->curvature_colors.handle() : item.gpu->triangles.handle()};
+    const VkDeviceSize offsets[2] = {0, 0};
+    vkCmdBindVertexBuffers(cmd, 0, 2, b, offsets);
     vkCmdDraw(cmd, item.gpu->triangle_vertices, 1, 0, 0);
   }
   if (options.outlines) {

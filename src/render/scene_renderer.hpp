@@ -27,6 +27,7 @@ struct RenderOptions {
   bool grid = true;
   bool side_grid = false;  // the left wall's grid (orthogonal-view cue mode)
   bool meshes = true;      // false: only grid and cues (tests measure cues alone)
+  bool curvature = false;  // faces coloured by Gaussian curvature: red positive, blue negative (saddles)
   glm::vec3 background{0.018f, 0.021f, 0.028f};  // linear; about #24272d on screen
   glm::vec3 outline_color{0.05f, 0.05f, 0.06f};
   float point_size = 4.f;
@@ -45,7 +46,7 @@ class SceneRenderer {
 
   // Uploads meshes that are new or changed since the last call; frees those no longer in the scene.
   // Call outside a frame.
-  void prepare(const Scene& scene);
+  void prepare(const Scene& scene, const RenderOptions& options = {});
 
   // Starts rendering into the attachments, cleared to the background; then draw(), draw_cues(), end().
   void begin(const FrameAttachments& frame, const RenderOptions& options);
@@ -63,12 +64,16 @@ class SceneRenderer {
  private:
   struct GpuMesh {
     vk::Buffer triangles, edges, points;
+    vk::Buffer curvature_colors;  // per triangle vertex, built when the curvature colours are first asked for
+    uint64_t curvature_revision = ~0ull;
+    std::vector<uint32_t> triangle_vertex_ids;
     uint32_t triangle_vertices = 0, edge_vertices = 0, point_count = 0;
     double mean_edge_length = 0;  // object space, mm: sets how strongly outlines show at a distance
     uint64_t revision = 0;
     std::weak_ptr<MeshAsset> asset;
   };
   void upload(GpuMesh& gpu, const MeshAsset& asset);
+  void upload_curvature(GpuMesh& gpu, const MeshAsset& asset);
   void upload_grid(const Bounds& bounds);
 
   struct Pipelines {

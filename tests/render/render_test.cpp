@@ -137,3 +137,36 @@ TEST_F(Render, SelectionHighlightChangesTheObjectsColour) {
 
 }  // namespace
 }  // namespace airclay
+
+namespace airclay {
+namespace {
+
+// The curvature colour map: the torus's outside (positive Gaussian curvature) turns red, its inside
+// (saddles) blue; without the map neither colour appears.
+TEST_F(Render, CurvatureColoursShowTheTorusBothWays) {
+  const Scene scene = load_scene(test::asset("torus.obj"));
+  RenderOptions options;
+  options.grid = false;
+  auto count = [&](const RgbaImage& img) {
+    std::size_t red = 0, blue = 0;
+    for (uint32_t y = 0; y < img.height; ++y)
+      for (uint32_t x = 0; x < img.width; ++x) {
+        const uint8_t* c = img.at(x, y);
+        red += c[0] > c[2] + 60 && c[0] > c[1] + 40;
+        blue += c[2] > c[0] + 60 && c[2] > c[1] + 30;
+      }
+    return std::pair{red, blue};
+  };
+  const auto plain = count(render(scene, framed(scene), options));
+  options.curvature = true;
+  const RgbaImage img = render(scene, framed(scene), options);
+  write_png(img, test::output_dir("curvature") / "torus.png");
+  const auto colored = count(img);
+  EXPECT_EQ(plain.first + plain.second, 0u);
+  EXPECT_GT(colored.first, 2000u) << "red outside";
+  EXPECT_GT(colored.second, 1000u) << "blue inside";
+  EXPECT_EQ(renderer_->context().validation_messages(), 0u);
+}
+
+}  // namespace
+}  // namespace airclay

@@ -2,6 +2,8 @@
 // creases kept sharp, and a Boolean's polygon union subdivided.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "core/mesh_checks.hpp"
@@ -52,6 +54,32 @@ TEST(Subdivision, LevelsOutOfRangeAreRefused) {
   const Mesh cube = read_mesh(test::cgal("cube_quad.off"));
   EXPECT_THROW(subdivide_catmull_clark(cube, {0}), std::invalid_argument);
   EXPECT_THROW(subdivide_catmull_clark(cube, {kMaxSubdivisionLevels + 1}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace airclay
+
+#include "modelling/curvature.hpp"
+
+namespace airclay {
+namespace {
+
+TEST(Curvature, AngleDefectsObeyGaussBonnet) {
+  double sphere = 0, torus = 0;
+  for (double d : angle_defects(read_mesh(test::asset("ball.obj")))) sphere += d;
+  for (double d : angle_defects(read_mesh(test::asset("torus.obj")))) torus += d;
+  EXPECT_NEAR(sphere, 4 * M_PI, 1e-9) << "genus 0: 2 pi chi = 4 pi";
+  EXPECT_NEAR(torus, 0.0, 1e-9) << "genus 1";
+}
+
+TEST(Curvature, TheBallIsCurvedLikeItsSphereTheTorusBothWays) {
+  const std::vector<double> k = gaussian_curvature(read_mesh(test::asset("ball.obj")));  // radius 50 mm
+  double mean = 0;
+  for (double x : k) mean += x / double(k.size());
+  EXPECT_NEAR(mean, 1.0 / 2500.0, 0.15 / 2500.0);
+  const std::vector<double> t = gaussian_curvature(read_mesh(test::asset("torus.obj")));
+  EXPECT_LT(*std::min_element(t.begin(), t.end()), 0.0) << "saddles on the inside";
+  EXPECT_GT(*std::max_element(t.begin(), t.end()), 0.0);
 }
 
 }  // namespace
