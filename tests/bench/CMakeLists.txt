@@ -23,3 +23,4 @@ target_compile_definitions(bench_input PRIVATE AIRCLAY_ASSET_DIR="${PROJECT_SOUR
 # Booleans against CGAL's corefinement (the peer) in one binary.
 add_executable(bench_boolean bench_boolean.cpp)
 target_link_libraries(bench_boolean PRIVATE airclay_modelling CGAL::CGAL benchmark::benchmark)
+target_include_directories(bench_boolean PRIVATE ${PROJECT_SOURCE_DIR}/tests)

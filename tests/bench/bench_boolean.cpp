@@ -4,20 +4,18 @@
 // CGAL gets a triangulated copy (its triangulation timed apart).
 #include <benchmark/benchmark.h>
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
-#include <CGAL/Surface_mesh.h>
 
 #include <cmath>
 
 #include "modelling/boolean.hpp"
+#include "peer/cgal_mesh.hpp"
 
 namespace airclay {
 namespace {
 
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using CgalMesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using peer::CgalMesh;
 namespace PMP = CGAL::Polygon_mesh_processing;
 
 // A unit sphere from a cube's faces cut into n x n quads (triangulated when asked), centred at c.
@@ -57,17 +55,7 @@ Mesh cube_sphere(int n, Vec3 c, bool triangles) {
   return m;
 }
 
-CgalMesh to_cgal(const Mesh& m) {
-  CgalMesh out;
-  std::vector<CgalMesh::Vertex_index> v;
-  for (auto h : m.vertices()) v.push_back(out.add_vertex({m.point(h)[0], m.point(h)[1], m.point(h)[2]}));
-  for (auto f : m.faces()) {
-    std::vector<CgalMesh::Vertex_index> c;
-    for (auto h : m.fv_range(f)) c.push_back(v[h.idx()]);
-    out.add_face(c);
-  }
-  return out;
-}
+CgalMesh to_cgal(const Mesh& m) { return peer::to_cgal(m, false); }
 
 int side_for(std::int64_t triangles) { return int(std::lround(std::sqrt(double(triangles) / 12.0))); }
 

@@ -2,35 +2,21 @@
 // within 1e-6 relative for the union, intersection and both differences.
 #include <gtest/gtest.h>
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
-#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
-#include <CGAL/Surface_mesh.h>
 
 #include "core/mesh_checks.hpp"
 #include "modelling/boolean.hpp"
+#include "peer/cgal_mesh.hpp"
 #include "unit/test_meshes.hpp"
 
 namespace airclay {
 namespace {
 
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using CgalMesh = CGAL::Surface_mesh<Kernel::Point_3>;
+using peer::CgalMesh;
 namespace PMP = CGAL::Polygon_mesh_processing;
 
-CgalMesh to_cgal(const Mesh& m) {
-  CgalMesh out;
-  std::vector<CgalMesh::Vertex_index> v;
-  for (auto h : m.vertices()) v.push_back(out.add_vertex({m.point(h)[0], m.point(h)[1], m.point(h)[2]}));
-  for (auto f : m.faces()) {
-    std::vector<CgalMesh::Vertex_index> c;
-    for (auto h : m.fv_range(f)) c.push_back(v[h.idx()]);
-    out.add_face(c);
-  }
-  PMP::triangulate_faces(out);
-  return out;
-}
+CgalMesh to_cgal(const Mesh& m) { return peer::to_cgal(m, true); }
 
 void expect_volumes_match_cgal(const Mesh& a, const Mesh& b) {
   const BooleanResults ours = boolean_all(a, b);

@@ -1,0 +1,32 @@
+// airclay meshes as CGAL Surface_meshes, for comparing with the peer (CGAL's corefinement) in tests
+// and benchmarks. CGAL's Booleans work on triangles: triangulate says whether to triangulate here.
+#pragma once
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <vector>
+
+#include "core/mesh.hpp"
+
+namespace airclay::peer {
+
+using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+using CgalMesh = CGAL::Surface_mesh<Kernel::Point_3>;
+
+inline CgalMesh to_cgal(const Mesh& m, bool triangulate) {
+  CgalMesh out;
+  std::vector<CgalMesh::Vertex_index> v;
+  for (auto h : m.vertices()) v.push_back(out.add_vertex({m.point(h)[0], m.point(h)[1], m.point(h)[2]}));
+  std::vector<CgalMesh::Vertex_index> c;
+  for (auto f : m.faces()) {
+    c.clear();
+    for (auto h : m.fv_range(f)) c.push_back(v[h.idx()]);
+    out.add_face(c);
+  }
+  if (triangulate) CGAL::Polygon_mesh_processing::triangulate_faces(out);
+  return out;
+}
+
+}  // namespace airclay::peer
