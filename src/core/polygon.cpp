@@ -16,6 +16,13 @@ bool is_convex(const std::vector<Vec3>& p, const Vec3& normal) {
   return true;
 }
 
+int dominant_axis(const Vec3& n) {
+  int k = 0;
+  for (int i = 1; i < 3; ++i)
+    if (std::abs(n[i]) > std::abs(n[k])) k = i;
+  return k;
+}
+
 Vec3 newell_normal(const std::vector<Vec3>& p) {
   Vec3 n(0, 0, 0);
   for (size_t i = 0; i < p.size(); ++i) {

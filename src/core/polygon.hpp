@@ -12,6 +12,10 @@ namespace airclay {
 // The Newell normal of a polygon: its area vector, robust for non-planar and concave polygons.
 Vec3 newell_normal(const std::vector<Vec3>& corners);
 
+// The axis (0, 1, 2) a normal is most along: dropping it projects a polygon onto the coordinate
+// plane that keeps it largest.
+int dominant_axis(const Vec3& normal);
+
 // Whether every corner turns the same way about the normal (a fan is then a correct triangulation).
 bool is_convex(const std::vector<Vec3>& corners, const Vec3& normal);
 

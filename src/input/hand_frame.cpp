@@ -1,5 +1,7 @@
 #include "input/hand_frame.hpp"
 
+#include <algorithm>
+
 namespace airclay {
 
 const Finger* Hand::finger(FingerType type) const {
@@ -7,5 +9,7 @@ const Finger* Hand::finger(FingerType type) const {
     if (f.type == type) return &f;
   return nullptr;
 }
+
+bool HandFrame::pressed(const std::string& key) const { return std::find(keys.begin(), keys.end(), key) != keys.end(); }
 
 }  // namespace airclay

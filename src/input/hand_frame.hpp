@@ -38,6 +38,8 @@ struct HandFrame {
   double t = 0;  // seconds
   std::vector<Hand> hands;
   std::vector<std::string> keys;  // GLFW key names pressed in this frame, lower case
+
+  bool pressed(const std::string& key) const;
 };
 
 }  // namespace airclay

@@ -138,7 +138,7 @@ void GrabSystem::capture_or_release(int hand_id, const glm::dvec3& tip, Scene& s
 void GrabSystem::update(const HandFrame& frame, const PoseTracker& poses, const std::vector<Gesture>& gestures,
                         Scene& scene, CommandStack& commands) {
   const double yaw = scene_yaw(scene);
-  const bool space = std::find(frame.keys.begin(), frame.keys.end(), "space") != frame.keys.end();
+  const bool space = frame.pressed("space");
 
   // Hands that left the frame let go of what they held, where it is now.
   for (auto it = grabs_.begin(); it != grabs_.end();) {
@@ -171,7 +171,7 @@ void GrabSystem::update(const HandFrame& frame, const PoseTracker& poses, const 
     // All live; committed as one command on release.
     if (fist && grab.was_fist) scene.registry.get<Transform>(grab.entity)->translation += palm - grab.last_palm;
     if (pose == HandPose::FourFingers) rotate(grab, h, yaw, frame.t - grab.last_t, scene);
-    if (pose == HandPose::OpenHand && std::find(frame.keys.begin(), frame.keys.end(), "a") != frame.keys.end())
+    if (pose == HandPose::OpenHand && frame.pressed("a"))
       align(grab, h, yaw, scene);
     for (const Gesture& g : gestures)
       if (g.hand_id == h.id && g.type == GestureType::Circle &&

@@ -1,5 +1,7 @@
 #include "interaction/hand_tools.hpp"
 
+#include <utility>
+
 #include "input/frame_checks.hpp"
 
 namespace airclay {
@@ -46,8 +48,7 @@ void HandTools::release_all(Scene& scene, CommandStack& commands, double t) {
 }
 
 std::vector<std::string> HandTools::take_notices() {
-  std::vector<std::string> out = std::move(notices_);
-  notices_.clear();
+  std::vector<std::string> out = std::exchange(notices_, {});
   for (std::string& n : edits_.take_notices()) out.push_back(std::move(n));
   return out;
 }

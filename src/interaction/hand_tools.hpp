@@ -32,7 +32,6 @@ class HandTools {
   std::vector<GrabSystem::Held> held() const { return grabs_.held(); }
   const std::vector<ToolShape>& shapes() const { return edits_.shapes(); }
   double sphere_radius() const { return edits_.sphere_radius(); }
-  const PoseTracker& poses() const { return poses_; }
   std::size_t grasped() const { return grasps_.grasped(); }
   // Messages for the user since the last call (bad frames, cuts that found nothing), each once.
   std::vector<std::string> take_notices();

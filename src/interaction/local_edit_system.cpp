@@ -15,10 +15,6 @@
 namespace airclay {
 namespace {
 
-bool pressed(const HandFrame& frame, const char* key) {
-  return std::find(frame.keys.begin(), frame.keys.end(), key) != frame.keys.end();
-}
-
 std::string name_of(const Scene& scene, Entity e) {
   const auto* n = scene.registry.get<Name>(e);
   return n && !n->value.empty() ? n->value : "the object";
@@ -251,9 +247,9 @@ void LocalEditSystem::update(const HandFrame& frame, Tool tool, const PoseTracke
       hand = &h;
       break;
     }
-  if (pressed(frame, kClearSelectionKey) || pressed(frame, kCutRemoveKey) || pressed(frame, kCutSplitKey))
+  if (frame.pressed(kClearSelectionKey) || frame.pressed(kCutRemoveKey) || frame.pressed(kCutSplitKey))
     finish(scene, commands);
-  if (pressed(frame, kClearSelectionKey)) {
+  if (frame.pressed(kClearSelectionKey)) {
     auto group = std::make_unique<CommandGroup>("clear vertex selection");
     std::size_t n = 0;
     for (Entity e : objects_with_selection(scene)) {
@@ -262,8 +258,8 @@ void LocalEditSystem::update(const HandFrame& frame, Tool tool, const PoseTracke
     }
     execute(commands, scene, std::move(group), n);
   }
-  if (pressed(frame, kCutRemoveKey)) cut(false, scene, commands);
-  if (pressed(frame, kCutSplitKey)) cut(true, scene, commands);
+  if (frame.pressed(kCutRemoveKey)) cut(false, scene, commands);
+  if (frame.pressed(kCutSplitKey)) cut(true, scene, commands);
   if (!hand) {
     finish(scene, commands);  // the hand left: commit what it was doing, where it is
     return;
@@ -275,8 +271,8 @@ void LocalEditSystem::update(const HandFrame& frame, Tool tool, const PoseTracke
       if (g.hand_id == hand->id && g.type == GestureType::Circle) set_sphere_radius(radius_ * circle_factor(g));
   if (tool != Tool::SelectSphere) end_painting(scene, commands);
   switch (tool) {
-    case Tool::SelectPlane: select_plane(*hand, yaw, pressed(frame, kSelectKey), scene, commands); break;
-    case Tool::SelectSphere: select_sphere(tip, pressed(frame, kSelectKey), scene, commands); break;
+    case Tool::SelectPlane: select_plane(*hand, yaw, frame.pressed(kSelectKey), scene, commands); break;
+    case Tool::SelectSphere: select_sphere(tip, frame.pressed(kSelectKey), scene, commands); break;
     case Tool::Patch: patch(frame, *hand, pose, gestures, yaw, scene, commands); break;
     case Tool::Sculpt:
     case Tool::Extrude:

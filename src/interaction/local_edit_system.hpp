@@ -8,6 +8,7 @@
 
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "input/gestures.hpp"
@@ -37,7 +38,7 @@ class LocalEditSystem {
   // The shapes the tool shows this frame (empty with no hand or a tool without one).
   const std::vector<ToolShape>& shapes() const { return shapes_; }
   // Things the user should be told (a cut that found nothing to cut); the caller takes them.
-  std::vector<std::string> take_notices() { return std::move(notices_); }
+  std::vector<std::string> take_notices() { return std::exchange(notices_, {}); }
 
  private:
   // A live edit of one object's mesh: the asset it began on and the copy being changed.

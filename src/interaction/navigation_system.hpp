@@ -25,7 +25,6 @@ class NavigationSystem {
               CommandStack& commands);
   // Ends a flight (the tool changed, the hand left): commits it.
   void finish(Scene& scene, CommandStack& commands);
-  bool flying() const { return flight_.has_value(); }
 
  private:
   struct Flight {

@@ -169,9 +169,7 @@ class Splitter {
     std::vector<Vec3> face_points;
     for (auto v : mesh_.fv_range(f)) face_points.push_back(mesh_.point(v));
     const Vec3 n = newell_normal(face_points);
-    int k = 0;
-    for (int i = 1; i < 3; ++i)
-      if (std::abs(n[i]) > std::abs(n[k])) k = i;
+    const int k = dominant_axis(n);
     const int ia = (k + 1) % 3, ib = (k + 2) % 3;
     const double flip = n[k] < 0 ? -1.0 : 1.0;  // so counter-clockwise in 2D is the face's orientation
     auto p2 = [&](const Node& node) {

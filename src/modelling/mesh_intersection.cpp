@@ -130,13 +130,15 @@ void prepare_face(Prepared& m, const Mesh& mesh, int face) {
   }
 }
 
+// A piece's plane normal, from its spanning corners (floating point: used for directions only).
+Vec3 piece_normal(const Prepared& m, const Piece& p) {
+  return OpenMesh::cross(m.points[p.corners[p.base[1]]] - m.points[p.corners[p.base[0]]],
+                         m.points[p.corners[p.base[2]]] - m.points[p.corners[p.base[0]]]);
+}
+
 // The coordinate plane a piece is projected on for 2D tests: the one its normal is most along.
 std::pair<int, int> projection_axes(const Prepared& m, const Piece& p) {
-  const Vec3 n = OpenMesh::cross(m.points[p.corners[p.base[1]]] - m.points[p.corners[p.base[0]]],
-                                 m.points[p.corners[p.base[2]]] - m.points[p.corners[p.base[0]]]);
-  int k = 0;
-  for (int i = 1; i < 3; ++i)
-    if (std::abs(n[i]) > std::abs(n[k])) k = i;
+  const int k = dominant_axis(piece_normal(m, p));
   return {(k + 1) % 3, (k + 2) % 3};
 }
 
@@ -301,11 +303,7 @@ class Intersector {
                               std::to_string(B.face) + ": the input is not a closed crossing there");
     if (found.size() > 2) {
       // Concave faces: several intervals on the planes' common line; pair them in order along it.
-      const auto normal = [&](const Prepared& m, const Piece& p) {
-        return OpenMesh::cross(m.points[p.corners[p.base[1]]] - m.points[p.corners[p.base[0]]],
-                               m.points[p.corners[p.base[2]]] - m.points[p.corners[p.base[0]]]);
-      };
-      const Vec3 d = OpenMesh::cross(normal(mesh_[0], A), normal(mesh_[1], B));
+      const Vec3 d = OpenMesh::cross(piece_normal(mesh_[0], A), piece_normal(mesh_[1], B));
       std::sort(found.begin(), found.end(), [&](int x, int y) {
         return OpenMesh::dot(out_.points[x].position, d) < OpenMesh::dot(out_.points[y].position, d);
       });

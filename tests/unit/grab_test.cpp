@@ -201,20 +201,6 @@ TEST(Grab, TwoHandsHoldAndMoveTwoObjectsAtOnce) {
   update_bounds_system(scene, 0);
   CommandStack commands;
   HandTools tools;
-  auto hand = [](int id, glm::dvec3 tip, bool fist) {
-    Hand h;
-    h.id = id;
-    h.side = id == 1 ? HandSide::Left : HandSide::Right;
-    h.palm_position = tip + glm::dvec3(15, 15, 75);
-    for (int k = 0; k < 5; ++k) {
-      Finger f;
-      f.type = FingerType(k);
-      f.tip = k == 1 ? tip : h.palm_position + glm::dvec3(10 * k - 20, -12, -25);
-      f.extended = !fist && k == 1;
-      h.fingers.push_back(f);
-    }
-    return h;
-  };
   const glm::dvec3 in_cube(-120, 230, 10), in_prism(-20, 225, 50);
   const glm::dvec3 left_move(0, 0, 30), right_move(40, 0, 0);
   for (int i = 0; i <= 60; ++i) {
@@ -222,7 +208,7 @@ TEST(Grab, TwoHandsHoldAndMoveTwoObjectsAtOnce) {
     f.t = i / 60.0;
     const bool fist = i >= 10;
     const double u = std::clamp((i - 20) / 30.0, 0.0, 1.0);
-    f.hands = {hand(1, in_cube + u * left_move, fist), hand(2, in_prism + u * right_move, fist)};
+    f.hands = {test::pointing_hand(1, in_cube + u * left_move, fist), test::pointing_hand(2, in_prism + u * right_move, fist)};
     if (i == 5 || i == 55) f.keys = {"space"};  // both capture, both release
     tools.update(f, scene, commands);
     if (i == 30) EXPECT_EQ(tools.held().size(), 2u);

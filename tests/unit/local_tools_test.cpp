@@ -166,17 +166,7 @@ HandFrame frame_at(double t, glm::dvec3 palm, bool fist, std::vector<std::string
   HandFrame f;
   f.t = t;
   f.keys = std::move(keys);
-  Hand h;
-  h.id = 7;
-  h.palm_position = palm;
-  for (int k = 0; k < 5; ++k) {
-    Finger finger;
-    finger.type = FingerType(k);
-    finger.tip = k == 1 ? palm + glm::dvec3(-15, -15, -75) : palm + glm::dvec3(10 * k - 20, -12, -25);
-    finger.extended = !fist && k == 1;
-    h.fingers.push_back(finger);
-  }
-  f.hands.push_back(h);
+  f.hands.push_back(test::pointing_hand(7, palm - glm::dvec3(15, 15, 75), fist));
   return f;
 }
 

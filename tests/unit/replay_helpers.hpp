@@ -17,6 +17,23 @@ inline Entity named(const Scene& scene, const std::string& name) {
   return kNoEntity;
 }
 
+// A right hand (left for id 1) whose index fingertip is at tip, pointing, or a fist; its palm 15, 15,
+// 75 mm from the tip, the other fingertips curled under the palm.
+inline Hand pointing_hand(int id, const glm::dvec3& tip, bool fist) {
+  Hand h;
+  h.id = id;
+  h.side = id == 1 ? HandSide::Left : HandSide::Right;
+  h.palm_position = tip + glm::dvec3(15, 15, 75);
+  for (int k = 0; k < 5; ++k) {
+    Finger f;
+    f.type = FingerType(k);
+    f.tip = k == 1 ? tip : h.palm_position + glm::dvec3(10 * k - 20, -12, -25);
+    f.extended = !fist && k == 1;
+    h.fingers.push_back(f);
+  }
+  return h;
+}
+
 struct Replayed {
   Scene scene;
   CommandStack commands;
