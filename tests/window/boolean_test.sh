@@ -32,10 +32,7 @@ xdotool key --window "$wid" Escape
 wait "$pid"
 cat "$log"
 grep -q "Boolean: applied the intersection" "$log" || { echo "the intersection was not applied"; exit 1; }
-python3 - "$dir/two.json" <<'PY'
-import json, sys
-scene = json.load(open(sys.argv[1]))
-names = [o["name"] for o in scene["objects"]]
-assert names == ["left & right"], names
-print("boolean in the window ok:", names)
-PY
+# The saved scene holds one object, the intersection (checked without tools the setup does not install).
+names="$(grep -o '"name": *"[^"]*"' "$dir/two.json" | sed 's/"name": *//')"
+[ "$names" = '"left & right"' ] || { echo "the saved scene holds $names, not the intersection alone"; exit 1; }
+echo "boolean in the window ok: $names"
