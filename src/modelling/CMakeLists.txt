@@ -1,5 +1,6 @@
 add_library(airclay_modelling STATIC
   boolean.cpp
+  coplanar_contact.cpp
   curvature.cpp
   cut_out.cpp
   exact_predicates.cpp

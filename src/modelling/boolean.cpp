@@ -1,6 +1,7 @@
 #include "modelling/boolean.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <future>
 #include <map>
@@ -11,6 +12,7 @@
 #include <OpenMesh/Core/System/omstream.hh>
 
 #include "core/polygon.hpp"
+#include "modelling/coplanar_contact.hpp"
 
 namespace airclay {
 namespace {
@@ -27,21 +29,41 @@ struct Polygon {
   int face = -1;
 };
 
+// Where a polygon of one mesh is with respect to the other mesh.
+enum Place : char {
+  Outside,
+  Inside,
+  ContactSame,      // in a coplanar contact whose faces point the same way
+  ContactOpposite,  // in a coplanar contact whose faces point opposite ways
+};
+
 // One mesh's faces, cut along the curve: the polygons and, for the classification, their patches.
 struct SplitMesh {
   std::vector<Polygon> polygons;
-  std::vector<int> patch;      // per polygon
-  std::vector<char> inside;    // per polygon: inside the other mesh
+  std::vector<int> patch;    // per polygon
+  std::vector<Place> place;  // per polygon
 };
+
+// The node a curve point is in one mesh's polygons: that mesh's vertex where it is one (coplanar
+// contacts), else the point itself.
+Node node_of(const MeshIntersection& x, int point, int side) {
+  const int v = x.points[point].vertex[side];
+  return v >= 0 ? Node{side, v} : Node{2, point};
+}
 
 class Splitter {
  public:
   Splitter(const Mesh& mesh, int side, const MeshIntersection& x) : mesh_(mesh), side_(side), x_(x) {
-    for (std::size_t i = 0; i < x.points.size(); ++i)
-      if (x.points[i].edge_mesh == side && x.points[i].edge < int(mesh.n_edges()))
-        on_edge_[x.points[i].edge].push_back(int(i));
-    for (std::size_t s = 0; s < x.segments.size(); ++s)
-      in_face_[side == 0 ? x.segments[s].face_a : x.segments[s].face_b].push_back(int(s));
+    for (std::size_t i = 0; i < x.points.size(); ++i) {
+      const IntersectionPoint& p = x.points[i];
+      const int edge = p.edge_mesh == side ? p.edge : p.other_edge;  // inside one of this mesh's real edges
+      if (edge >= 0 && edge < int(mesh.n_edges())) on_edge_[edge].push_back(int(i));
+      if (p.vertex[side] >= 0) point_at_vertex_[p.vertex[side]] = int(i);
+    }
+    for (std::size_t s = 0; s < x.segments.size(); ++s) {
+      const int face = side == 0 ? x.segments[s].face_a : x.segments[s].face_b;
+      if (face >= 0) in_face_[face].push_back(int(s));
+    }
   }
 
   std::vector<Polygon> split() {
@@ -87,28 +109,32 @@ class Splitter {
       at[x_.segments[s].from].push_back(s);
       at[x_.segments[s].to].push_back(s);
     }
-    std::set<int> on_boundary;
+    std::set<int> on_boundary;  // curve points on the face's boundary, its own corners included
     for (const Node& n : boundary)
       if (n.side == 2) on_boundary.insert(n.index);
+      else if (auto it = point_at_vertex_.find(n.index); it != point_at_vertex_.end()) on_boundary.insert(it->second);
     std::set<int> used;
     std::vector<std::vector<Node>> out;
     for (const auto& [start, list] : at) {
-      if (!on_boundary.count(start) || list.size() != 1 || used.count(list[0])) continue;
-      std::vector<Node> chord{{2, start}};
-      int point = start, s = list[0];
-      while (s >= 0 && !used.count(s)) {
-        used.insert(s);
-        point = x_.segments[s].from == point ? x_.segments[s].to : x_.segments[s].from;
-        chord.push_back({2, point});
-        int next = -1;
-        for (int t : at[point])
-          if (!used.count(t)) next = t;
-        s = on_boundary.count(point) ? -1 : next;
+      if (!on_boundary.count(start)) continue;
+      for (const int first : list) {  // a corner of the face may start several chords
+        if (used.count(first)) continue;
+        std::vector<Node> chord{node_of(x_, start, side_)};
+        int point = start, s = first;
+        while (s >= 0 && !used.count(s)) {
+          used.insert(s);
+          point = x_.segments[s].from == point ? x_.segments[s].to : x_.segments[s].from;
+          chord.push_back(node_of(x_, point, side_));
+          int next = -1;
+          for (int t : at[point])
+            if (!used.count(t)) next = t;
+          s = on_boundary.count(point) ? -1 : next;
+        }
+        if (!on_boundary.count(point))
+          throw DegenerateContact("a crossing curve ends inside face " + std::to_string(face) + " of " +
+                                  (side_ == 0 ? "A" : "B") + ": the input is not closed there");
+        out.push_back(std::move(chord));
       }
-      if (!on_boundary.count(point))
-        throw DegenerateContact("a crossing curve ends inside face " + std::to_string(face) + " of " +
-                                (side_ == 0 ? "A" : "B") + ": the input is not closed there");
-      out.push_back(std::move(chord));
     }
     // What is left are loops wholly inside the face.
     for (int s : segments) {
@@ -117,7 +143,7 @@ class Splitter {
       int point = x_.segments[s].from, t = s;
       while (t >= 0 && !used.count(t)) {
         used.insert(t);
-        loop.push_back({2, point});
+        loop.push_back(node_of(x_, point, side_));
         point = x_.segments[t].from == point ? x_.segments[t].to : x_.segments[t].from;
         int next = -1;
         for (int u : at[point])
@@ -256,6 +282,7 @@ class Splitter {
   const MeshIntersection& x_;
   std::map<int, std::vector<int>> on_edge_;  // mesh edge -> crossing points on it
   std::map<int, std::vector<int>> in_face_;  // face -> segments in it
+  std::map<int, int> point_at_vertex_;       // this mesh's vertex -> the curve point it is
 };
 
 Vec3 position(const Node& n, const Mesh* mesh[2], const MeshIntersection& x) {
@@ -274,9 +301,9 @@ struct NodeIds {
   }
 };
 
-// Patches: polygons joined by an edge that is not part of the curve.
-std::vector<int> patches(const std::vector<Polygon>& polygons, const std::unordered_set<std::uint64_t>& curve,
-                         const NodeIds& ids) {
+// Patches: polygons joined by an edge that is not part of the curve. Contact polygons join none.
+std::vector<int> patches(const std::vector<Polygon>& polygons, const std::vector<Place>& place,
+                         const std::unordered_set<std::uint64_t>& curve, const NodeIds& ids) {
   std::vector<int> parent(polygons.size());
   for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = int(i);
   auto find = [&](int i) {
@@ -286,6 +313,7 @@ std::vector<int> patches(const std::vector<Polygon>& polygons, const std::unorde
   std::unordered_map<std::uint64_t, int> first_owner;
   first_owner.reserve(polygons.size() * 4);
   for (std::size_t p = 0; p < polygons.size(); ++p) {
+    if (place[p] == ContactSame || place[p] == ContactOpposite) continue;
     const auto& c = polygons[p].nodes;
     for (std::size_t k = 0; k < c.size(); ++k) {
       const std::uint64_t key = ids.edge(c[k], c[(k + 1) % c.size()]);
@@ -315,17 +343,25 @@ Vec3 sample_point(const Polygon& p, const Mesh* mesh[2], const MeshIntersection&
   return (at[t[best]] + at[t[best + 1]] + at[t[best + 2]]) / 3.0;
 }
 
-void assemble(Mesh& out, const std::vector<std::pair<const SplitMesh*, std::pair<bool, bool>>>& parts,
-              const Mesh* mesh[2], const MeshIntersection& x, const NodeIds& ids) {
-  // parts: (split mesh, (take inside polygons?, reverse them?))
+// Which polygons of one split mesh go into a result, and whether they are turned round.
+struct Part {
+  const SplitMesh* split;
+  std::array<bool, 4> take;  // by Place
+  bool reverse = false;
+  bool takes(std::size_t polygon) const { return take[split->place[polygon]]; }
+};
+
+void assemble(Mesh& out, const std::vector<Part>& parts, const Mesh* mesh[2], const MeshIntersection& x,
+              const NodeIds& ids, bool merge_by_position) {
   std::size_t faces = 0, corners_total = 0;
-  for (const auto& [split, how] : parts)
-    for (std::size_t p = 0; p < split->polygons.size(); ++p)
-      if (bool(split->inside[p]) == how.first) ++faces, corners_total += split->polygons[p].nodes.size();
+  for (const Part& part : parts)
+    for (std::size_t p = 0; p < part.split->polygons.size(); ++p)
+      if (part.takes(p)) ++faces, corners_total += part.split->polygons[p].nodes.size();
   out.reserve(corners_total / 2 + 8, corners_total / 2 + faces + 8, faces);
   std::vector<int> vertex(ids.a + ids.b + x.points.size(), -1);
   // At a touching contact crossing points land exactly on each other or on an input vertex: they are
   // one vertex of the result (their zero-length edges disappear, and so do faces left with < 3 corners).
+  // At a coplanar contact the two meshes' vertices meet too: then every vertex is merged by position.
   struct PositionHash {
     std::size_t operator()(const Vec3& p) const {
       std::size_t h = 0;
@@ -334,10 +370,10 @@ void assemble(Mesh& out, const std::vector<std::pair<const SplitMesh*, std::pair
     }
   };
   std::unordered_map<Vec3, int, PositionHash> crossing_at;
-  for (const auto& [split, how] : parts)
-    for (std::size_t p = 0; p < split->polygons.size(); ++p)
-      if (bool(split->inside[p]) == how.first)
-        for (const Node& n : split->polygons[p].nodes)
+  for (const Part& part : parts)
+    for (std::size_t p = 0; p < part.split->polygons.size(); ++p)
+      if (part.takes(p))
+        for (const Node& n : part.split->polygons[p].nodes)
           if (n.side == 2 && vertex[ids(n)] < 0) {
             const Vec3 at = x.points[n.index].position;
             auto [it, fresh] = crossing_at.emplace(at, -1);
@@ -345,23 +381,28 @@ void assemble(Mesh& out, const std::vector<std::pair<const SplitMesh*, std::pair
             vertex[ids(n)] = it->second;
           }
   std::vector<Mesh::VertexHandle> corners;
-  for (const auto& [split, how] : parts) {
-    const auto [take_inside, reverse] = how;
-    for (std::size_t p = 0; p < split->polygons.size(); ++p) {
-      if (bool(split->inside[p]) != take_inside) continue;
+  for (const Part& part : parts) {
+    for (std::size_t p = 0; p < part.split->polygons.size(); ++p) {
+      if (!part.takes(p)) continue;
       corners.clear();
-      for (const Node& n : split->polygons[p].nodes) {
+      for (const Node& n : part.split->polygons[p].nodes) {
         int& v = vertex[ids(n)];
         if (v < 0) {
           const Vec3 at = position(n, mesh, x);
-          auto it = crossing_at.find(at);
-          v = it != crossing_at.end() ? it->second : out.add_vertex(at).idx();
+          if (merge_by_position) {
+            auto [it, fresh] = crossing_at.emplace(at, -1);
+            if (fresh) it->second = out.add_vertex(at).idx();
+            v = it->second;
+          } else {
+            auto it = crossing_at.find(at);
+            v = it != crossing_at.end() ? it->second : out.add_vertex(at).idx();
+          }
         }
         if (corners.empty() || corners.back().idx() != v) corners.push_back(Mesh::VertexHandle(v));
       }
       while (corners.size() > 1 && corners.front() == corners.back()) corners.pop_back();
       if (corners.size() < 3) continue;  // collapsed onto a contact point or edge
-      if (reverse) std::reverse(corners.begin(), corners.end());
+      if (part.reverse) std::reverse(corners.begin(), corners.end());
       if (!out.add_face(corners).is_valid())
         throw DegenerateContact("a result would not be a manifold (faces meet at a touching contact)");
     }
@@ -429,41 +470,118 @@ struct Classified {
   MeshIntersection x;
   NodeIds ids;
   SplitMesh split[2];
+  bool merge_by_position = false;  // coplanar contacts: the meshes' vertices meet
 };
+
+// The overlaps' outlines become part of the curve.
+void add_contacts(MeshIntersection& x, const CoplanarContacts& contacts) {
+  const int offset = int(x.points.size());
+  x.points.insert(x.points.end(), contacts.points.begin(), contacts.points.end());
+  for (IntersectionSegment s : contacts.segments) {
+    s.from += offset;
+    s.to += offset;
+    x.segments.push_back(s);
+  }
+}
+
+// Contact polygons: those of a face in a coplanar overlap that lie inside the overlap.
+void mark_contacts(SplitMesh& m, int side, const CoplanarContacts& contacts, const Mesh* mesh[2],
+                   const MeshIntersection& x) {
+  std::multimap<int, const CoplanarOverlap*> by_face;
+  for (const CoplanarOverlap& o : contacts.overlaps) by_face.emplace(side == 0 ? o.face_a : o.face_b, &o);
+  if (by_face.empty()) return;
+  for (std::size_t p = 0; p < m.polygons.size(); ++p) {
+    const auto [first, last] = by_face.equal_range(m.polygons[p].face);
+    if (first == last) continue;
+    const Vec3 at = sample_point(m.polygons[p], mesh, x);
+    for (auto it = first; it != last; ++it)
+      if (inside_outline(*it->second, at)) {
+        m.place[p] = it->second->same_orientation ? ContactSame : ContactOpposite;
+        break;
+      }
+  }
+}
+
+// With coplanar contacts only the crossings through faces' insides are curve; a crossing through a
+// contact point would leave a patch that is partly inside and partly outside. Polygons at the contact
+// are checked against their patch's side, and every winding number must be clearly in or out.
+void check_contact_patches(const SplitMesh& m, int side, const Mesh* mesh[2], const MeshIntersection& x,
+                           const std::map<int, double>& patch_winding) {
+  for (const auto& [patch, w] : patch_winding)
+    if (std::abs(w - 0.5) < 0.25)
+      throw DegenerateContact(std::string("a patch of ") + (side == 0 ? "A" : "B") +
+                              " is neither inside nor outside the other mesh (winding number " + std::to_string(w) +
+                              "): an open mesh or a crossing at a coplanar contact, not handled yet");
+  std::set<Node> contact_nodes;
+  for (std::size_t p = 0; p < m.polygons.size(); ++p)
+    if (m.place[p] == ContactSame || m.place[p] == ContactOpposite)
+      contact_nodes.insert(m.polygons[p].nodes.begin(), m.polygons[p].nodes.end());
+  int checked = 0;
+  for (std::size_t p = 0; p < m.polygons.size() && checked < 64; ++p) {
+    if (m.place[p] != Inside && m.place[p] != Outside) continue;
+    const auto& nodes = m.polygons[p].nodes;
+    if (std::none_of(nodes.begin(), nodes.end(), [&](const Node& n) { return contact_nodes.count(n) > 0; })) continue;
+    ++checked;
+    const double w = winding_number(*mesh[1 - side], sample_point(m.polygons[p], mesh, x));
+    if ((w > 0.5) != (m.place[p] == Inside) || std::abs(w - 0.5) < 0.25)
+      throw DegenerateContact(std::string("face ") + std::to_string(m.polygons[p].face) + " of " + (side == 0 ? "A" : "B") +
+                              " crosses the other mesh where the two touch in a plane: crossings that meet a "
+                              "coplanar contact are not handled yet");
+  }
+}
 
 Classified classify(const Mesh& a, const Mesh& b) {
   Classified c;
-  c.x = intersect_meshes(a, b);
+  CoplanarContacts contacts;
+  try {
+    c.x = intersect_meshes(a, b);
+  } catch (const CoplanarContact&) {
+    // Faces lie in one plane: imprint their overlaps, and take only the strict crossings.
+    contacts = find_coplanar_contacts(a, b);
+    c.x = intersect_meshes(a, b, IntersectionMode::Contacts);
+    add_contacts(c.x, contacts);
+    c.merge_by_position = true;
+  }
   const Mesh* mesh[2] = {&a, &b};
   c.ids = NodeIds{a.n_vertices(), b.n_vertices()};
-  std::unordered_set<std::uint64_t> curve;
-  for (const auto& s : c.x.segments) curve.insert(c.ids.edge({2, s.from}, {2, s.to}));
   for (int side = 0; side < 2; ++side) {
+    std::unordered_set<std::uint64_t> curve;
+    for (const auto& s : c.x.segments) curve.insert(c.ids.edge(node_of(c.x, s.from, side), node_of(c.x, s.to, side)));
     SplitMesh& m = c.split[side];
     m.polygons = Splitter(*mesh[side], side, c.x).split();
-    m.patch = patches(m.polygons, curve, c.ids);
+    m.place.assign(m.polygons.size(), Outside);
+    mark_contacts(m, side, contacts, mesh, c.x);
+    m.patch = patches(m.polygons, m.place, curve, c.ids);
     // One winding number per patch: every polygon of a patch is on the same side.
-    std::map<int, bool> inside_patch;
-    m.inside.resize(m.polygons.size());
+    std::map<int, double> patch_winding;
     for (std::size_t p = 0; p < m.polygons.size(); ++p) {
-      auto it = inside_patch.find(m.patch[p]);
-      if (it == inside_patch.end())
-        it = inside_patch.emplace(m.patch[p], winding_number(*mesh[1 - side], sample_point(m.polygons[p], mesh, c.x)) > 0.5).first;
-      m.inside[p] = it->second;
+      if (m.place[p] != Outside) continue;  // a contact polygon
+      auto it = patch_winding.find(m.patch[p]);
+      if (it == patch_winding.end())
+        it = patch_winding.emplace(m.patch[p], winding_number(*mesh[1 - side], sample_point(m.polygons[p], mesh, c.x))).first;
+      m.place[p] = it->second > 0.5 ? Inside : Outside;
     }
+    if (c.merge_by_position) check_contact_patches(m, side, mesh, c.x, patch_winding);
   }
   return c;
 }
 
+// Which polygons each result takes (table 4.2). A coplanar contact is kept once where both solids
+// are on one side of it (union, intersection) and by the difference whose solid it bounds where they
+// are on opposite sides; the pure union keeps nothing of it.
 void assemble_op(Mesh& out, BooleanOp op, const Classified& c, const Mesh& a, const Mesh& b) {
   const Mesh* mesh[2] = {&a, &b};
   const SplitMesh* s = c.split;
+  //                        Outside, Inside, ContactSame, ContactOpposite
+  constexpr std::array<bool, 4> outside{true, false, false, false}, inside{false, true, false, false};
+  std::vector<Part> parts;
   switch (op) {
-    case BooleanOp::Union: assemble(out, {{&s[0], {false, false}}, {&s[1], {false, false}}}, mesh, c.x, c.ids); break;
-    case BooleanOp::Intersection: assemble(out, {{&s[0], {true, false}}, {&s[1], {true, false}}}, mesh, c.x, c.ids); break;
-    case BooleanOp::AMinusB: assemble(out, {{&s[0], {false, false}}, {&s[1], {true, true}}}, mesh, c.x, c.ids); break;
-    case BooleanOp::BMinusA: assemble(out, {{&s[1], {false, false}}, {&s[0], {true, true}}}, mesh, c.x, c.ids); break;
+    case BooleanOp::Union: parts = {{&s[0], {true, false, true, false}}, {&s[1], outside}}; break;
+    case BooleanOp::Intersection: parts = {{&s[0], {false, true, true, false}}, {&s[1], inside}}; break;
+    case BooleanOp::AMinusB: parts = {{&s[0], {true, false, false, true}}, {&s[1], inside, true}}; break;
+    case BooleanOp::BMinusA: parts = {{&s[1], {true, false, false, true}}, {&s[0], inside, true}}; break;
   }
+  assemble(out, parts, mesh, c.x, c.ids, c.merge_by_position);
 }
 
 }  // namespace

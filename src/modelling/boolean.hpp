@@ -5,8 +5,9 @@
 // generalised winding number (so open meshes work too); the results are assembled from the patches,
 // sharing the curve's points.
 //
-// Not handled yet (DegenerateContact): touching and coplanar contacts, and a crossing loop lying
-// wholly inside one face (it would need a face with a hole).
+// Coplanar contacts are imprinted (modelling/coplanar_contact.hpp) and their polygons kept or dropped
+// by orientation: the pure union of the thesis (figure 4.12). Refused (DegenerateContact): tangent
+// contacts, crossings through a coplanar contact, results that would not be manifold.
 #pragma once
 
 #include <utility>

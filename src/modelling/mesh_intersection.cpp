@@ -38,13 +38,6 @@ struct Prepared {
   std::map<std::pair<int, int>, int> virtual_edges;
 };
 
-std::optional<std::array<int, 3>> spanning_corners(const std::vector<Vec3>& p, const std::vector<int>& c) {
-  for (std::size_t i = 1; i < c.size(); ++i)
-    for (std::size_t j = i + 1; j < c.size(); ++j)
-      if (!collinear(p[c[0]], p[c[i]], p[c[j]])) return std::array<int, 3>{0, int(i), int(j)};
-  return std::nullopt;
-}
-
 Prepared prepare(const Mesh& mesh) {
   Prepared m;
   m.points.reserve(mesh.n_vertices());
@@ -71,11 +64,7 @@ void prepare_face(Prepared& m, const Mesh& mesh, int face) {
   }
   const auto base = spanning_corners(m.points, corners);
   if (!base) return;  // a face of no area crosses nothing
-  bool planar = true;  // a triangle is; a polygon when every other corner is in its base's plane
-  for (std::size_t c = 1; c < corners.size() && planar; ++c)
-    if (int(c) != (*base)[1] && int(c) != (*base)[2])
-      planar = orient3d(m.points[corners[(*base)[0]]], m.points[corners[(*base)[1]]], m.points[corners[(*base)[2]]],
-                        m.points[corners[c]]) == 0;
+  const bool planar = is_planar(m.points, corners, *base);
   auto add = [&](Piece p) {
     for (int c : p.corners) p.box.extend(m.points[c]);
     m.face_pieces[face].push_back(int(m.pieces.size()));
@@ -196,7 +185,8 @@ Vec3 plane_crossing(const Vec3& b0, const Vec3& b1, const Vec3& b2, const Vec3& 
 
 class Intersector {
  public:
-  Intersector(const Mesh& a, const Mesh& b) : input_{&a, &b}, mesh_{prepare(a), prepare(b)}, bvh_b_(b) {}
+  Intersector(const Mesh& a, const Mesh& b, IntersectionMode mode)
+      : input_{&a, &b}, mesh_{prepare(a), prepare(b)}, bvh_b_(b), strict_(mode == IntersectionMode::Contacts) {}
 
   MeshIntersection run() {
     const Mesh& a = *input_[0];
@@ -217,12 +207,15 @@ class Intersector {
   }
 
  private:
-  [[noreturn]] void degenerate(const std::string& what, int side, int edge, int piece) const {
+  std::string where(int side, int edge, int piece) const {
     const char* names[2] = {"A", "B"};
-    throw DegenerateContact("the meshes touch without crossing (" + what + ": " + names[side] + " edge " +
-                            std::to_string(edge) + ", " + names[1 - side] + " face " +
-                            std::to_string(mesh_[1 - side].pieces[piece].face) +
-                            "); touching and coplanar contacts are not handled yet");
+    return std::string(names[side]) + " edge " + std::to_string(edge) + ", " + names[1 - side] + " face " +
+           std::to_string(mesh_[1 - side].pieces[piece].face);
+  }
+
+  [[noreturn]] void degenerate(const std::string& what, int side, int edge, int piece) const {
+    throw DegenerateContact("the meshes touch without crossing (" + what + ": " + where(side, edge, piece) +
+                            "); this contact is not handled yet");
   }
 
   // Where edge `edge` of mesh `side` crosses piece `piece` of the other mesh, as a point index.
@@ -252,27 +245,34 @@ class Intersector {
       const int n = int(pc.corners.size());
       for (int k = 0; k < n && !touch; ++k)
         touch = segments_touch_2d(p, q, f_mesh.points[pc.corners[k]], f_mesh.points[pc.corners[(k + 1) % n]], i, j);
-      if (touch) degenerate("an edge lies in a face", side, edge, piece);
+      if (touch && !strict_) throw CoplanarContact("an edge lies in a face (" + where(side, edge, piece) + ")");
       return std::nullopt;
     }
     // Every other contact (a vertex on a face, edges meeting) is decided as if B were moved by an
-    // infinitesimal generic vector: the same way in every test, so the curve stays consistent.
+    // infinitesimal generic vector: the same way in every test, so the curve stays consistent. In
+    // contact mode it is no crossing at all: only an edge through a piece's inside counts.
     const bool em = side == 1, fm = side == 0;
-    const int sp = orient3d_perturbed(b0, b1, b2, p, {fm, fm, fm, em});
-    const int sq = orient3d_perturbed(b0, b1, b2, q, {fm, fm, fm, em});
+    auto sign = [&](const Vec3& w, const Vec3& x, const Vec3& y, const Vec3& z, const std::array<bool, 4>& moved) {
+      return strict_ ? orient3d(w, x, y, z) : orient3d_perturbed(w, x, y, z, moved);
+    };
+    const int sp = strict_ ? rp : sign(b0, b1, b2, p, {fm, fm, fm, em});
+    const int sq = strict_ ? rq : sign(b0, b1, b2, q, {fm, fm, fm, em});
+    if (strict_ && (sp == 0 || sq == 0)) return std::nullopt;
     if (sp == 0 || sq == 0) degenerate("an orientation no perturbation decides", side, edge, piece);
     if (sp == sq) return std::nullopt;
     // The edge's line crosses the plane inside the piece when it passes every triangle side the same way.
     for (const auto& t : pc.triangles) {
       int pos = 0, neg = 0;
+      bool on_boundary = false;
       for (int s = 0; s < 3; ++s) {
-        const int sign = orient3d_perturbed(p, q, f_mesh.points[pc.corners[t[s]]], f_mesh.points[pc.corners[t[(s + 1) % 3]]],
-                                            {em, em, fm, fm});
-        if (sign == 0) degenerate("an orientation no perturbation decides", side, edge, piece);
-        pos += sign > 0;
-        neg += sign < 0;
+        const int o = sign(p, q, f_mesh.points[pc.corners[t[s]]], f_mesh.points[pc.corners[t[(s + 1) % 3]]], {em, em, fm, fm});
+        if (o == 0 && !strict_) degenerate("an orientation no perturbation decides", side, edge, piece);
+        if (o == 0 && pc.is_side(t[s], t[(s + 1) % 3])) on_boundary = true;  // contact mode: a touch
+        pos += o > 0;
+        neg += o < 0;
       }
       if (pos > 0 && neg > 0) continue;  // misses this triangle
+      if (on_boundary) return std::nullopt;
       // Inside. The point, in extended precision rounded once to double, so both meshes' faces meet
       // it as closely as a double can (on a contact it is the contact point itself).
       IntersectionPoint ip;
@@ -298,6 +298,10 @@ class Intersector {
     for (int e : B.side_edges)
       if (auto i = pierce(1, e, pa)) found.push_back(*i);
     if (found.empty()) return;
+    if (found.size() % 2 == 1 && strict_)
+      throw DegenerateContact("A face " + std::to_string(A.face) + " and B face " + std::to_string(B.face) +
+                              " cross through a point where the meshes also touch: crossings that meet a "
+                              "coplanar contact are not handled yet");
     if (found.size() % 2 == 1)
       throw DegenerateContact("an odd number of crossings between A face " + std::to_string(A.face) + " and B face " +
                               std::to_string(B.face) + ": the input is not a closed crossing there");
@@ -351,12 +355,15 @@ class Intersector {
   const Mesh* input_[2];
   Prepared mesh_[2];
   FaceBvh bvh_b_;
+  bool strict_ = false;
   std::map<std::tuple<int, int, int>, std::optional<int>> cache_;
   MeshIntersection out_;
 };
 
 }  // namespace
 
-MeshIntersection intersect_meshes(const Mesh& a, const Mesh& b) { return Intersector(a, b).run(); }
+MeshIntersection intersect_meshes(const Mesh& a, const Mesh& b, IntersectionMode mode) {
+  return Intersector(a, b, mode).run();
+}
 
 }  // namespace airclay

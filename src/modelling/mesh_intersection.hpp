@@ -7,10 +7,13 @@
 // Faces stay polygons: an exactly planar face is tested whole (concave ones through a triangulation
 // whose diagonals do not count as edges); a non-planar face is split into virtual triangles for this
 // phase only, and their diagonals are edges like the real ones. Contacts that are not transversal —
-// a vertex on a face, two edges meeting, coplanar faces touching — are reported as DegenerateContact:
-// this step does not resolve them yet.
+// a vertex on a face, two edges meeting — are decided by a symbolic perturbation (B moved by an
+// infinitesimal generic vector). Coplanar faces touching cannot be: a perturbation would leave slivers
+// where the pure union has no face. They throw CoplanarContact, and the Booleans then run the
+// intersection again in contact mode (IntersectionMode::Contacts) next to modelling/coplanar_contact.hpp.
 #pragma once
 
+#include <array>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -22,12 +25,16 @@ namespace airclay {
 struct IntersectionPoint {
   Vec3 position{0, 0, 0};
   int edge_mesh = 0;  // 0: an edge of A crosses a face of B; 1: an edge of B crosses a face of A
-  int edge = -1;      // that mesh's edge index, or n_edges + k for the k-th virtual edge
+  int edge = -1;      // that mesh's edge index, or n_edges + k for the k-th virtual edge; -1: none
   int face = -1;      // the face of the other mesh it crosses
+  // Coplanar contacts only: the edge of the other mesh (1 - edge_mesh) the point also lies inside,
+  // and the input vertices of A and B the point is.
+  int other_edge = -1;
+  std::array<int, 2> vertex{-1, -1};
 };
 
 struct IntersectionSegment {
-  int face_a = -1, face_b = -1;  // the faces whose crossing it is
+  int face_a = -1, face_b = -1;  // the faces whose crossing it is; -1 where it is an edge of that mesh
   int from = -1, to = -1;        // point indices
 };
 
@@ -43,7 +50,21 @@ class DegenerateContact : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Faces of A and B lie in one plane and touch.
+class CoplanarContact : public DegenerateContact {
+ public:
+  using DegenerateContact::DegenerateContact;
+};
+
+enum class IntersectionMode {
+  Perturbed,  // the default: touching contacts decided by the perturbation, coplanar ones thrown
+  // For meshes with coplanar contacts: only strict crossings count (an edge through a face's inside,
+  // no orientation zero); an edge lying in a face's plane or a vertex on a face is a contact, which
+  // the coplanar imprint and the Booleans' checks deal with.
+  Contacts,
+};
+
 // A and B in the same space (apply the objects' transforms first). Throws DegenerateContact.
-MeshIntersection intersect_meshes(const Mesh& a, const Mesh& b);
+MeshIntersection intersect_meshes(const Mesh& a, const Mesh& b, IntersectionMode mode = IntersectionMode::Perturbed);
 
 }  // namespace airclay

@@ -176,7 +176,7 @@ TEST(Boolean, McutBenchmarkPairsGiveResultsOrAClearRefusal) {
     }
   }
   EXPECT_EQ(results + refused, 64);
-  EXPECT_GE(results, 15) << "fewer pairs than this version handled on 2026-12-14 (15): " << results;
+  EXPECT_GE(results, 18) << "fewer pairs than this version handled on 2026-12-14 (18, with coplanar contacts): " << results;
   std::cout << results << " pairs with results (" << identities_checked << " closed pairs with identities checked), "
             << refused << " refused\n";
 }

@@ -58,12 +58,26 @@ TEST(BooleanTool, PreviewsInPlaceAndAppliesAsOneUndoableStep) {
   EXPECT_EQ(scene.registry.get<Transform>(scene.objects()[1])->translation, glm::dvec3(30, 30, 30));
 }
 
-TEST(BooleanTool, TouchingObjectsFailWithTheReasonAndLeaveTheSceneAlone) {
-  Scene scene = two_cubes({60, 0, 0});  // side by side, sharing a face
+TEST(BooleanTool, ObjectsSideBySideGiveThePureUnion) {
+  Scene scene = two_cubes({60, 0, 0});  // sharing a face
+  BooleanTool tool;
+  tool.start(scene, scene.objects()[0], scene.objects()[1]);
+  ASSERT_EQ(wait(tool), BooleanTool::State::Ready) << tool.error();
+  tool.show(BooleanOp::Union);
+  const Scene preview = tool.preview(scene);
+  ASSERT_EQ(preview.objects().size(), 1u);
+  const MeshStats u = mesh_stats(preview.registry.get<MeshComponent>(preview.objects()[0])->asset->mesh);
+  EXPECT_TRUE(u.closed && u.manifold);
+  EXPECT_EQ(u.faces, 10u) << "the shared faces are gone";
+  EXPECT_NEAR(u.volume, 2 * 216000.0, 1e-6);
+}
+
+TEST(BooleanTool, ObjectsSharingOnlyAnEdgeFailWithTheReasonAndLeaveTheSceneAlone) {
+  Scene scene = two_cubes({60, 60, 0});  // their union would not be a manifold
   BooleanTool tool;
   tool.start(scene, scene.objects()[0], scene.objects()[1]);
   ASSERT_EQ(wait(tool), BooleanTool::State::Failed);
-  EXPECT_NE(tool.error().find("touch"), std::string::npos) << tool.error();
+  EXPECT_NE(tool.error().find("manifold"), std::string::npos) << tool.error();
   EXPECT_EQ(tool.preview(scene).objects().size(), 2u) << "no result to show: both objects stay in view";
   tool.cancel();
   EXPECT_EQ(scene.objects().size(), 2u);

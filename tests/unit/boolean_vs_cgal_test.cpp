@@ -56,5 +56,23 @@ TEST(BooleanVsCgal, BunnyAndArmadillo) {
   expect_volumes_match_cgal(read_mesh(test::shared("boolean/mcut/bunny.off")), read_mesh(test::shared("boolean/mcut/armadillo.off")));
 }
 
+// Coplanar contacts (the pure union, a flush pocket, a differently meshed copy).
+TEST(BooleanVsCgal, CubesSharingAFace) { expect_volumes_match_cgal(test::unit_cube(), test::unit_cube({1, 0, 0})); }
+
+TEST(BooleanVsCgal, CubeOverlappingACubesTopInACorner) {
+  expect_volumes_match_cgal(test::unit_cube(), test::unit_cube({0.5, 0.5, 1.0}));
+}
+
+TEST(BooleanVsCgal, FlushPocket) {
+  const Mesh big = test::transformed(test::unit_cube(), glm::scale(glm::dmat4(1.0), glm::dvec3(2.0)));
+  expect_volumes_match_cgal(big, test::unit_cube({0.5, 0.5, 1.0}));
+}
+
+TEST(BooleanVsCgal, MeshedCubeAgainstATriangulatedOne) {
+  const glm::dmat4 to_unit = glm::translate(glm::dmat4(1.0), glm::dvec3(0.5)) * glm::scale(glm::dmat4(1.0), glm::dvec3(0.5));
+  expect_volumes_match_cgal(test::transformed(read_mesh(test::cgal("cube-meshed.off")), to_unit),
+                            test::transformed(read_mesh(test::cgal("cube.off")), to_unit));
+}
+
 }  // namespace
 }  // namespace airclay

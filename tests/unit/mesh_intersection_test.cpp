@@ -55,16 +55,21 @@ TEST(MeshIntersection, DisjointMeshesDoNotCross) {
   EXPECT_TRUE(x.loops.empty());
 }
 
-TEST(MeshIntersection, TouchingContactsAreReportedNotGuessed) {
-  EXPECT_THROW(intersect_meshes(unit_cube(), unit_cube()), DegenerateContact) << "a cube against itself";
-  EXPECT_THROW(intersect_meshes(unit_cube(), unit_cube({1, 0, 0})), DegenerateContact) << "sharing a face";
-  EXPECT_THROW(intersect_meshes(unit_cube(), unit_cube({1, 1, 0})), DegenerateContact) << "sharing an edge";
-  try {
-    intersect_meshes(unit_cube(), unit_cube({0.5, 0.5, 0}));  // coplanar bottoms
-    FAIL() << "coplanar faces were not noticed";
-  } catch (const DegenerateContact& e) {
-    EXPECT_NE(std::string(e.what()).find("not handled yet"), std::string::npos) << e.what();
-  }
+TEST(MeshIntersection, CoplanarContactsAreReportedNotPerturbed) {
+  // A perturbation would turn them into slivers; the Booleans imprint them instead (contact mode).
+  EXPECT_THROW(intersect_meshes(unit_cube(), unit_cube()), CoplanarContact) << "a cube against itself";
+  EXPECT_THROW(intersect_meshes(unit_cube(), unit_cube({1, 0, 0})), CoplanarContact) << "sharing a face";
+  EXPECT_THROW(intersect_meshes(unit_cube(), unit_cube({1, 1, 0})), CoplanarContact) << "sharing an edge";
+  EXPECT_THROW(intersect_meshes(unit_cube(), unit_cube({0.5, 0.5, 0})), CoplanarContact) << "coplanar bottoms";
+}
+
+TEST(MeshIntersection, ContactModeTakesOnlyStrictCrossings) {
+  // Sharing a face: nothing crosses strictly. Offset cubes without any contact: the same one loop of
+  // six points as the default mode finds.
+  EXPECT_TRUE(intersect_meshes(unit_cube(), unit_cube({1, 0, 0}), IntersectionMode::Contacts).segments.empty());
+  const MeshIntersection x = intersect_meshes(unit_cube(), unit_cube({0.5, 0.5, 0.5}), IntersectionMode::Contacts);
+  EXPECT_EQ(x.loops.size(), 1u);
+  EXPECT_EQ(x.points.size(), 6u);
 }
 
 // Every point lies on its edge and in the plane of the face it crosses; every point joins two segments.

@@ -1,0 +1,153 @@
+// Booleans where faces of the two meshes lie in one plane (thesis figure 4.12, the pure union): cubes
+// sharing a face, a cube on a bigger cube's top, a flush pocket, a cube against itself and against a
+// differently meshed copy of itself, on CGAL's sample cubes; and the refusal where a crossing meets
+// the contact.
+#include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "core/mesh_checks.hpp"
+#include "core/mesh_io.hpp"
+#include "modelling/boolean.hpp"
+#include "unit/test_meshes.hpp"
+#include "unit/test_paths.hpp"
+
+namespace airclay {
+namespace {
+
+using test::transformed;
+using test::unit_cube;
+
+// A CGAL sample cube ([-1, 1]^3) as [0, size]^3 moved by offset.
+Mesh cube(const char* file, double size, glm::dvec3 offset) {
+  return transformed(read_mesh(test::cgal(file)), glm::translate(glm::dmat4(1.0), offset + glm::dvec3(size / 2)) *
+                                                      glm::scale(glm::dmat4(1.0), glm::dvec3(size / 2)));
+}
+
+void expect_solid(const Mesh& m, double volume, const char* what) {
+  const MeshStats s = mesh_stats(m);
+  EXPECT_TRUE(s.closed) << what;
+  EXPECT_TRUE(s.manifold) << what;
+  EXPECT_EQ(s.isolated_vertices, 0u) << what;
+  EXPECT_NEAR(s.volume, volume, 1e-12) << what;
+}
+
+void expect_empty(const Mesh& m, const char* what) { EXPECT_EQ(m.n_faces(), 0u) << what; }
+
+// Faces of m lying wholly in the plane coordinate[axis] = value.
+std::size_t faces_in_plane(const Mesh& m, int axis, double value) {
+  std::size_t n = 0;
+  for (auto f : m.faces()) {
+    bool all = true;
+    for (auto v : m.fv_range(f)) all = all && m.point(v)[axis] == value;
+    n += all;
+  }
+  return n;
+}
+
+TEST(CoplanarBoolean, CubesSharingAFaceGiveThePureUnion) {
+  const Mesh a = unit_cube(), b = unit_cube({1, 0, 0});
+  const BooleanResults r = boolean_all(a, b);
+  expect_solid(r.union_of, 2.0, "union");
+  EXPECT_EQ(r.union_of.n_vertices(), 12u);
+  EXPECT_EQ(r.union_of.n_faces(), 10u) << "five faces of each cube, none added";
+  EXPECT_EQ(faces_in_plane(r.union_of, 0, 1.0), 0u) << "no face in the shared plane";
+  expect_empty(r.intersection, "intersection");
+  expect_solid(r.a_minus_b, 1.0, "A \\ B");
+  expect_solid(r.b_minus_a, 1.0, "B \\ A");
+  EXPECT_EQ(r.a_minus_b.n_faces(), 6u);
+}
+
+TEST(CoplanarBoolean, ACubeOnABiggerCubesTopFace) {
+  const Mesh a = cube("cube_quad.off", 2.0, {0, 0, 0}), b = unit_cube({0.5, 0.5, 2.0});
+  const BooleanResults r = boolean_all(a, b);
+  expect_solid(r.union_of, 9.0, "union");
+  EXPECT_EQ(r.union_of.n_vertices(), 16u) << "nothing added";
+  // The big top face loses the small square: it cannot have a hole, so it becomes two polygons.
+  EXPECT_EQ(faces_in_plane(r.union_of, 2, 2.0), 2u);
+  EXPECT_EQ(r.union_of.n_faces(), 12u);
+  expect_empty(r.intersection, "intersection");
+  expect_solid(r.a_minus_b, 8.0, "A \\ B");
+  expect_solid(r.b_minus_a, 1.0, "B \\ A");
+}
+
+TEST(CoplanarBoolean, ACubeOverlappingAnotherCubesTopFaceInACorner) {
+  const Mesh a = unit_cube(), b = unit_cube({0.5, 0.5, 1.0});
+  const BooleanResults r = boolean_all(a, b);
+  expect_solid(r.union_of, 2.0, "union");
+  // Both tops become an L-shaped hexagon; the two crossings of their edges are the only new vertices.
+  EXPECT_EQ(r.union_of.n_vertices(), 18u);
+  EXPECT_EQ(faces_in_plane(r.union_of, 2, 1.0), 2u);
+  expect_empty(r.intersection, "intersection");
+  expect_solid(r.a_minus_b, 1.0, "A \\ B");
+  expect_solid(r.b_minus_a, 1.0, "B \\ A");
+}
+
+TEST(CoplanarBoolean, AFlushPocket) {
+  // B's top lies in A's top face: A \ B is a pocket open at the top.
+  const Mesh a = cube("cube_quad.off", 2.0, {0, 0, 0}), b = unit_cube({0.5, 0.5, 1.0});
+  const BooleanResults r = boolean_all(a, b);
+  expect_solid(r.union_of, 8.0, "union");
+  expect_solid(r.intersection, 1.0, "intersection");
+  expect_solid(r.a_minus_b, 7.0, "A \\ B");
+  EXPECT_EQ(r.a_minus_b.n_vertices(), 16u);
+  expect_empty(r.b_minus_a, "B \\ A");
+}
+
+TEST(CoplanarBoolean, ACubeAgainstItself) {
+  const Mesh a = unit_cube();
+  const BooleanResults r = boolean_all(a, a);
+  expect_solid(r.union_of, 1.0, "union");
+  EXPECT_EQ(r.union_of.n_faces(), 6u);
+  expect_solid(r.intersection, 1.0, "intersection");
+  expect_empty(r.a_minus_b, "A \\ B");
+  expect_empty(r.b_minus_a, "B \\ A");
+}
+
+TEST(CoplanarBoolean, AMeshedCubeAgainstATriangulatedOne) {
+  // The same cube, 1728 triangles against 12: every face overlaps many others partly.
+  const Mesh a = cube("cube-meshed.off", 1.0, {0, 0, 0}), b = cube("cube.off", 1.0, {0, 0, 0});
+  const BooleanResults r = boolean_all(a, b);
+  expect_solid(r.union_of, 1.0, "union");
+  expect_solid(r.intersection, 1.0, "intersection");
+  expect_empty(r.a_minus_b, "A \\ B");
+  expect_empty(r.b_minus_a, "B \\ A");
+}
+
+TEST(CoplanarBoolean, AMeshedCubeOnAQuadCube) {
+  // Triangles of B's bottom lie on A's top quad: they are one contact, and the union drops both.
+  const Mesh a = unit_cube(), b = cube("cube-meshed.off", 1.0, {0, 0, 1});
+  const BooleanResults r = boolean_all(a, b);
+  expect_solid(r.union_of, 2.0, "union");
+  EXPECT_EQ(faces_in_plane(r.union_of, 2, 1.0), 0u);
+  expect_empty(r.intersection, "intersection");
+  expect_solid(r.b_minus_a, 1.0, "B \\ A");
+}
+
+TEST(CoplanarBoolean, ACrossingThatMeetsTheContactIsRefusedClearly) {
+  // Offset in x and y only: tops and bottoms are coplanar and the side faces cross through the
+  // contact's corners, which contact mode does not resolve yet.
+  const Mesh a = unit_cube(), b = unit_cube({0.5, 0.5, 0.0});
+  try {
+    boolean_all(a, b);
+    FAIL() << "expected a DegenerateContact";
+  } catch (const DegenerateContact& e) {
+    EXPECT_NE(std::string(e.what()).find("coplanar contact"), std::string::npos) << e.what();
+  }
+}
+
+TEST(CoplanarBoolean, CubesSharingOnlyAnEdgeAreReportedAsNoManifold) {
+  // Their union would have four faces at one edge: reported, as CGAL does, not made.
+  const Mesh a = unit_cube(), b = unit_cube({1, 1, 0});
+  try {
+    boolean(a, b, BooleanOp::Union);
+    FAIL() << "expected a DegenerateContact";
+  } catch (const DegenerateContact& e) {
+    EXPECT_NE(std::string(e.what()).find("manifold"), std::string::npos) << e.what();
+  }
+  expect_empty(boolean(a, b, BooleanOp::Intersection), "intersection");
+  expect_solid(boolean(a, b, BooleanOp::AMinusB), 1.0, "A \\ B");
+}
+
+}  // namespace
+}  // namespace airclay
