@@ -1,13 +1,16 @@
 add_library(airclay_modelling STATIC
   boolean.cpp
+  contact_intersection.cpp
   coplanar_contact.cpp
   curvature.cpp
   cut_out.cpp
   exact_predicates.cpp
+  intersection_pieces.cpp
   mesh_intersection.cpp
   local_normals.cpp
   magnet.cpp
   patch_transform.cpp
+  pinched_vertices.cpp
   subdivision.cpp
   vertex_selection.cpp)
 target_link_libraries(airclay_modelling PUBLIC airclay_core PRIVATE CGAL::CGAL OpenSubdiv::osdCPU)

@@ -13,6 +13,7 @@
 
 #include "core/polygon.hpp"
 #include "modelling/coplanar_contact.hpp"
+#include "modelling/pinched_vertices.hpp"
 
 namespace airclay {
 namespace {
@@ -381,6 +382,7 @@ void assemble(Mesh& out, const std::vector<Part>& parts, const Mesh* mesh[2], co
             vertex[ids(n)] = it->second;
           }
   std::vector<Mesh::VertexHandle> corners;
+  std::vector<std::vector<int>> held;  // merging by position: faces wait for pinched vertices to split
   for (const Part& part : parts) {
     for (std::size_t p = 0; p < part.split->polygons.size(); ++p) {
       if (!part.takes(p)) continue;
@@ -403,6 +405,19 @@ void assemble(Mesh& out, const std::vector<Part>& parts, const Mesh* mesh[2], co
       while (corners.size() > 1 && corners.front() == corners.back()) corners.pop_back();
       if (corners.size() < 3) continue;  // collapsed onto a contact point or edge
       if (part.reverse) std::reverse(corners.begin(), corners.end());
+      if (merge_by_position) {
+        held.emplace_back();
+        for (auto v : corners) held.back().push_back(v.idx());
+      } else if (!out.add_face(corners).is_valid()) {
+        throw DegenerateContact("a result would not be a manifold (faces meet at a touching contact)");
+      }
+    }
+  }
+  if (merge_by_position) {  // solids touching at a point keep one vertex each there
+    for (int v : split_pinched_vertices(held, int(out.n_vertices()))) out.add_vertex(out.point(Mesh::VertexHandle(v)));
+    for (const auto& face : held) {
+      corners.clear();
+      for (int v : face) corners.push_back(Mesh::VertexHandle(v));
       if (!out.add_face(corners).is_valid())
         throw DegenerateContact("a result would not be a manifold (faces meet at a touching contact)");
     }
@@ -473,22 +488,10 @@ struct Classified {
   bool merge_by_position = false;  // coplanar contacts: the meshes' vertices meet
 };
 
-// The overlaps' outlines become part of the curve.
-void add_contacts(MeshIntersection& x, const CoplanarContacts& contacts) {
-  const int offset = int(x.points.size());
-  x.points.insert(x.points.end(), contacts.points.begin(), contacts.points.end());
-  for (IntersectionSegment s : contacts.segments) {
-    s.from += offset;
-    s.to += offset;
-    x.segments.push_back(s);
-  }
-}
-
 // Contact polygons: those of a face in a coplanar overlap that lie inside the overlap.
-void mark_contacts(SplitMesh& m, int side, const CoplanarContacts& contacts, const Mesh* mesh[2],
-                   const MeshIntersection& x) {
+void mark_contacts(SplitMesh& m, int side, const Mesh* mesh[2], const MeshIntersection& x) {
   std::multimap<int, const CoplanarOverlap*> by_face;
-  for (const CoplanarOverlap& o : contacts.overlaps) by_face.emplace(side == 0 ? o.face_a : o.face_b, &o);
+  for (const CoplanarOverlap& o : x.overlaps) by_face.emplace(side == 0 ? o.face_a : o.face_b, &o);
   if (by_face.empty()) return;
   for (std::size_t p = 0; p < m.polygons.size(); ++p) {
     const auto [first, last] = by_face.equal_range(m.polygons[p].face);
@@ -532,14 +535,10 @@ void check_contact_patches(const SplitMesh& m, int side, const Mesh* mesh[2], co
 
 Classified classify(const Mesh& a, const Mesh& b) {
   Classified c;
-  CoplanarContacts contacts;
   try {
     c.x = intersect_meshes(a, b);
-  } catch (const CoplanarContact&) {
-    // Faces lie in one plane: imprint their overlaps, and take only the strict crossings.
-    contacts = find_coplanar_contacts(a, b);
+  } catch (const CoplanarContact&) {  // faces lie in one plane: imprint their overlaps, cut exactly
     c.x = intersect_meshes(a, b, IntersectionMode::Contacts);
-    add_contacts(c.x, contacts);
     c.merge_by_position = true;
   }
   const Mesh* mesh[2] = {&a, &b};
@@ -550,7 +549,7 @@ Classified classify(const Mesh& a, const Mesh& b) {
     SplitMesh& m = c.split[side];
     m.polygons = Splitter(*mesh[side], side, c.x).split();
     m.place.assign(m.polygons.size(), Outside);
-    mark_contacts(m, side, contacts, mesh, c.x);
+    mark_contacts(m, side, mesh, c.x);
     m.patch = patches(m.polygons, m.place, curve, c.ids);
     // One winding number per patch: every polygon of a patch is on the same side.
     std::map<int, double> patch_winding;

@@ -7,7 +7,7 @@
 //
 // Coplanar contacts are imprinted (modelling/coplanar_contact.hpp) and their polygons kept or dropped
 // by orientation: the pure union of the thesis (figure 4.12). Refused (DegenerateContact): tangent
-// contacts, crossings through a coplanar contact, results that would not be manifold.
+// contacts, results that would not be manifold (two boxes sharing only an edge).
 #pragma once
 
 #include <utility>

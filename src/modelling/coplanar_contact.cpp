@@ -118,7 +118,7 @@ class ContactFinder {
  public:
   ContactFinder(const Mesh& a, const Mesh& b) : mesh_{&a, &b}, points_{points_of(a), points_of(b)} {}
 
-  CoplanarContacts run() {
+  MeshIntersection run() {
     const FaceBvh bvh_b(*mesh_[1]);
     std::map<int, FaceInfo> info_b;
     for (auto fa : mesh_[0]->faces()) {
@@ -318,12 +318,12 @@ class ContactFinder {
   std::map<std::tuple<int, int, int>, int> point_index_;
   std::map<int, int> b_vertex_point_;
   std::map<std::tuple<int, int, int, int>, int> chord_count_;  // (side, face, point, point) -> overlaps
-  CoplanarContacts out_;
+  MeshIntersection out_;
 };
 
 }  // namespace
 
-CoplanarContacts find_coplanar_contacts(const Mesh& a, const Mesh& b) { return ContactFinder(a, b).run(); }
+MeshIntersection find_coplanar_contacts(const Mesh& a, const Mesh& b) { return ContactFinder(a, b).run(); }
 
 bool inside_outline(const CoplanarOverlap& overlap, const Vec3& p) {
   const Vec3 n = newell_normal(overlap.outline);

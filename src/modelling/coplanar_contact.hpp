@@ -17,23 +17,16 @@
 
 namespace airclay {
 
-struct CoplanarOverlap {
-  int face_a = -1, face_b = -1;
-  bool same_orientation = false;  // the faces' normals agree (both solids on one side of the plane)
-  std::vector<Vec3> outline;      // the overlap, a convex polygon in the plane
-};
+// The overlaps' outlines as curve: points (with the input vertices and edges they are, or lie on)
+// and segments, each to be split into one mesh's face (the other side's face is -1: there the
+// segment runs along an edge already), and the overlaps. Outline pieces shared by two overlaps in one
+// face are not curve: they are inside the contact.
+MeshIntersection find_coplanar_contacts(const Mesh& a, const Mesh& b);
 
-struct CoplanarContacts {
-  // The overlaps' outlines as curve: points (with the input vertices and edges they are, or lie on)
-  // and segments, each to be split into one mesh's face (the other side's face is -1: there the
-  // segment runs along an edge already). Outline pieces shared by two overlaps in one face are not
-  // curve: they are inside the contact.
-  std::vector<IntersectionPoint> points;
-  std::vector<IntersectionSegment> segments;
-  std::vector<CoplanarOverlap> overlaps;  // with positive area only
-};
-
-CoplanarContacts find_coplanar_contacts(const Mesh& a, const Mesh& b);
+// The whole intersection in contact mode: the coplanar imprint, then every other pair of faces near
+// each other cut exactly, each point named by the input elements it is (intersect_meshes with
+// IntersectionMode::Contacts).
+MeshIntersection intersect_with_contacts(const Mesh& a, const Mesh& b);
 
 // Whether p (a point of the overlap's plane) lies inside the outline or on it: for telling which of a
 // split face's polygons are contact polygons, from a point well inside the polygon (floating point).

@@ -7,129 +7,14 @@
 #include <tuple>
 
 #include "core/bvh.hpp"
-#include "core/polygon.hpp"
+#include "modelling/coplanar_contact.hpp"
 #include "modelling/exact_predicates.hpp"
+#include "modelling/intersection_pieces.hpp"
 
 namespace airclay {
 namespace {
 
-// A planar part of a face: the whole face when it is exactly planar, else one virtual triangle.
-struct Piece {
-  int face = -1;
-  std::vector<int> corners;              // vertex indices in order
-  std::vector<int> side_edges;           // side k (corners[k] -> corners[k+1]): its edge id
-  std::vector<std::array<int, 3>> triangles;  // for the inside test, indices into corners
-  std::array<int, 3> base{0, 1, 2};      // three non-collinear corners spanning the plane
-  Bounds box;
-  bool is_side(int u, int v) const {
-    const int n = int(corners.size());
-    return (u + 1) % n == v || (v + 1) % n == u;
-  }
-};
-
-// A mesh as the intersection sees it. Faces are cut into pieces only when a face of the other mesh
-// comes near them: most of a large mesh is never looked at.
-struct Prepared {
-  std::vector<Vec3> points;
-  std::vector<Piece> pieces;
-  std::vector<std::vector<int>> face_pieces;
-  std::vector<char> face_ready;
-  std::vector<std::array<int, 2>> edges;  // every edge id's two vertices (real, then virtual)
-  std::map<std::pair<int, int>, int> virtual_edges;
-};
-
-Prepared prepare(const Mesh& mesh) {
-  Prepared m;
-  m.points.reserve(mesh.n_vertices());
-  for (auto v : mesh.vertices()) m.points.push_back(mesh.point(v));
-  m.edges.reserve(mesh.n_edges());
-  for (auto e : mesh.edges()) {
-    const auto h = mesh.halfedge_handle(e, 0);
-    m.edges.push_back({mesh.from_vertex_handle(h).idx(), mesh.to_vertex_handle(h).idx()});
-  }
-  m.face_pieces.resize(mesh.n_faces());
-  m.face_ready.assign(mesh.n_faces(), 0);
-  return m;
-}
-
-// Cuts face f into its pieces (once).
-void prepare_face(Prepared& m, const Mesh& mesh, int face) {
-  if (m.face_ready[face]) return;
-  m.face_ready[face] = 1;
-  const auto f = Mesh::FaceHandle(face);
-  std::vector<int> corners, sides;
-  for (auto h : mesh.fh_range(f)) {
-    corners.push_back(mesh.from_vertex_handle(h).idx());
-    sides.push_back(mesh.edge_handle(h).idx());
-  }
-  const auto base = spanning_corners(m.points, corners);
-  if (!base) return;  // a face of no area crosses nothing
-  const bool planar = is_planar(m.points, corners, *base);
-  auto add = [&](Piece p) {
-    for (int c : p.corners) p.box.extend(m.points[c]);
-    m.face_pieces[face].push_back(int(m.pieces.size()));
-    m.pieces.push_back(std::move(p));
-  };
-  if (corners.size() == 3) {
-    Piece p;
-    p.face = face;
-    p.corners = corners;
-    p.side_edges = sides;
-    p.base = *base;
-    p.triangles.push_back({0, 1, 2});
-    add(std::move(p));
-    return;
-  }
-  std::vector<Vec3> at;
-  for (int c : corners) at.push_back(m.points[c]);
-  const std::vector<uint32_t> tri = triangulate_polygon(at);
-  if (planar) {
-    Piece p;
-    p.face = face;
-    p.corners = corners;
-    p.side_edges = sides;
-    p.base = *base;
-    for (std::size_t k = 0; k + 2 < tri.size(); k += 3) p.triangles.push_back({int(tri[k]), int(tri[k + 1]), int(tri[k + 2])});
-    add(std::move(p));
-    return;
-  }
-  const int n = int(corners.size());
-  for (std::size_t k = 0; k + 2 < tri.size(); k += 3) {
-    Piece p;
-    p.face = face;
-    const int local[3] = {int(tri[k]), int(tri[k + 1]), int(tri[k + 2])};
-    for (int s = 0; s < 3; ++s) {
-      const int u = local[s], v = local[(s + 1) % 3];
-      p.corners.push_back(corners[u]);
-      if ((u + 1) % n == v) p.side_edges.push_back(sides[u]);
-      else if ((v + 1) % n == u) p.side_edges.push_back(sides[v]);
-      else {  // a diagonal: a virtual edge shared by the two triangles beside it
-        const auto key = std::make_pair(face, std::min(u, v) * n + std::max(u, v));
-        auto it = m.virtual_edges.find(key);
-        if (it == m.virtual_edges.end()) {
-          it = m.virtual_edges.emplace(key, int(m.edges.size())).first;
-          m.edges.push_back({corners[u], corners[v]});
-        }
-        p.side_edges.push_back(it->second);
-      }
-    }
-    p.triangles.push_back({0, 1, 2});
-    if (collinear(m.points[p.corners[0]], m.points[p.corners[1]], m.points[p.corners[2]])) continue;
-    add(std::move(p));
-  }
-}
-
-// A piece's plane normal, from its spanning corners (floating point: used for directions only).
-Vec3 piece_normal(const Prepared& m, const Piece& p) {
-  return OpenMesh::cross(m.points[p.corners[p.base[1]]] - m.points[p.corners[p.base[0]]],
-                         m.points[p.corners[p.base[2]]] - m.points[p.corners[p.base[0]]]);
-}
-
-// The coordinate plane a piece is projected on for 2D tests: the one its normal is most along.
-std::pair<int, int> projection_axes(const Prepared& m, const Piece& p) {
-  const int k = dominant_axis(piece_normal(m, p));
-  return {(k + 1) % 3, (k + 2) % 3};
-}
+using namespace intersection;
 
 bool on_segment_2d(const Vec3& a, const Vec3& b, const Vec3& w, int i, int j) {
   return orient2d(a, b, w, i, j) == 0 && std::min(a[i], b[i]) <= w[i] && w[i] <= std::max(a[i], b[i]) &&
@@ -161,32 +46,9 @@ bool segments_touch_2d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& 
          on_segment_2d(c, d, b, i, j);
 }
 
-// Where the line p q crosses the plane through b0, b1, b2, computed in long double.
-Vec3 plane_crossing(const Vec3& b0, const Vec3& b1, const Vec3& b2, const Vec3& p, const Vec3& q) {
-  using L = long double;
-  L u[3], v[3], n[3], dp = 0, dq = 0;
-  for (int k = 0; k < 3; ++k) {
-    u[k] = L(b1[k]) - L(b0[k]);
-    v[k] = L(b2[k]) - L(b0[k]);
-  }
-  n[0] = u[1] * v[2] - u[2] * v[1];
-  n[1] = u[2] * v[0] - u[0] * v[2];
-  n[2] = u[0] * v[1] - u[1] * v[0];
-  for (int k = 0; k < 3; ++k) {
-    dp += n[k] * (L(p[k]) - L(b0[k]));
-    dq += n[k] * (L(q[k]) - L(b0[k]));
-  }
-  if (dp == dq) return p;
-  const L t = dp / (dp - dq);
-  Vec3 x;
-  for (int k = 0; k < 3; ++k) x[k] = double(L(p[k]) + t * (L(q[k]) - L(p[k])));
-  return x;
-}
-
 class Intersector {
  public:
-  Intersector(const Mesh& a, const Mesh& b, IntersectionMode mode)
-      : input_{&a, &b}, mesh_{prepare(a), prepare(b)}, bvh_b_(b), strict_(mode == IntersectionMode::Contacts) {}
+  Intersector(const Mesh& a, const Mesh& b) : input_{&a, &b}, mesh_{prepare(a), prepare(b)}, bvh_b_(b) {}
 
   MeshIntersection run() {
     const Mesh& a = *input_[0];
@@ -245,34 +107,27 @@ class Intersector {
       const int n = int(pc.corners.size());
       for (int k = 0; k < n && !touch; ++k)
         touch = segments_touch_2d(p, q, f_mesh.points[pc.corners[k]], f_mesh.points[pc.corners[(k + 1) % n]], i, j);
-      if (touch && !strict_) throw CoplanarContact("an edge lies in a face (" + where(side, edge, piece) + ")");
+      if (touch) throw CoplanarContact("an edge lies in a face (" + where(side, edge, piece) + ")");
       return std::nullopt;
     }
     // Every other contact (a vertex on a face, edges meeting) is decided as if B were moved by an
-    // infinitesimal generic vector: the same way in every test, so the curve stays consistent. In
-    // contact mode it is no crossing at all: only an edge through a piece's inside counts.
+    // infinitesimal generic vector: the same way in every test, so the curve stays consistent.
     const bool em = side == 1, fm = side == 0;
-    auto sign = [&](const Vec3& w, const Vec3& x, const Vec3& y, const Vec3& z, const std::array<bool, 4>& moved) {
-      return strict_ ? orient3d(w, x, y, z) : orient3d_perturbed(w, x, y, z, moved);
-    };
-    const int sp = strict_ ? rp : sign(b0, b1, b2, p, {fm, fm, fm, em});
-    const int sq = strict_ ? rq : sign(b0, b1, b2, q, {fm, fm, fm, em});
-    if (strict_ && (sp == 0 || sq == 0)) return std::nullopt;
+    const int sp = orient3d_perturbed(b0, b1, b2, p, {fm, fm, fm, em});
+    const int sq = orient3d_perturbed(b0, b1, b2, q, {fm, fm, fm, em});
     if (sp == 0 || sq == 0) degenerate("an orientation no perturbation decides", side, edge, piece);
     if (sp == sq) return std::nullopt;
     // The edge's line crosses the plane inside the piece when it passes every triangle side the same way.
     for (const auto& t : pc.triangles) {
       int pos = 0, neg = 0;
-      bool on_boundary = false;
       for (int s = 0; s < 3; ++s) {
-        const int o = sign(p, q, f_mesh.points[pc.corners[t[s]]], f_mesh.points[pc.corners[t[(s + 1) % 3]]], {em, em, fm, fm});
-        if (o == 0 && !strict_) degenerate("an orientation no perturbation decides", side, edge, piece);
-        if (o == 0 && pc.is_side(t[s], t[(s + 1) % 3])) on_boundary = true;  // contact mode: a touch
-        pos += o > 0;
-        neg += o < 0;
+        const int sign = orient3d_perturbed(p, q, f_mesh.points[pc.corners[t[s]]], f_mesh.points[pc.corners[t[(s + 1) % 3]]],
+                                            {em, em, fm, fm});
+        if (sign == 0) degenerate("an orientation no perturbation decides", side, edge, piece);
+        pos += sign > 0;
+        neg += sign < 0;
       }
       if (pos > 0 && neg > 0) continue;  // misses this triangle
-      if (on_boundary) return std::nullopt;
       // Inside. The point, in extended precision rounded once to double, so both meshes' faces meet
       // it as closely as a double can (on a contact it is the contact point itself).
       IntersectionPoint ip;
@@ -298,10 +153,6 @@ class Intersector {
     for (int e : B.side_edges)
       if (auto i = pierce(1, e, pa)) found.push_back(*i);
     if (found.empty()) return;
-    if (found.size() % 2 == 1 && strict_)
-      throw DegenerateContact("A face " + std::to_string(A.face) + " and B face " + std::to_string(B.face) +
-                              " cross through a point where the meshes also touch: crossings that meet a "
-                              "coplanar contact are not handled yet");
     if (found.size() % 2 == 1)
       throw DegenerateContact("an odd number of crossings between A face " + std::to_string(A.face) + " and B face " +
                               std::to_string(B.face) + ": the input is not a closed crossing there");
@@ -355,7 +206,6 @@ class Intersector {
   const Mesh* input_[2];
   Prepared mesh_[2];
   FaceBvh bvh_b_;
-  bool strict_ = false;
   std::map<std::tuple<int, int, int>, std::optional<int>> cache_;
   MeshIntersection out_;
 };
@@ -363,7 +213,7 @@ class Intersector {
 }  // namespace
 
 MeshIntersection intersect_meshes(const Mesh& a, const Mesh& b, IntersectionMode mode) {
-  return Intersector(a, b, mode).run();
+  return mode == IntersectionMode::Contacts ? intersect_with_contacts(a, b) : Intersector(a, b).run();
 }
 
 }  // namespace airclay

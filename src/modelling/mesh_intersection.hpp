@@ -38,11 +38,20 @@ struct IntersectionSegment {
   int from = -1, to = -1;        // point indices
 };
 
+// Contact mode: a face of A and a face of B in one plane, overlapping with positive area.
+struct CoplanarOverlap {
+  int face_a = -1, face_b = -1;
+  bool same_orientation = false;  // the faces' normals agree (both solids on one side of the plane)
+  std::vector<Vec3> outline;      // the overlap, a convex polygon in the plane
+};
+
 struct MeshIntersection {
   std::vector<IntersectionPoint> points;
   std::vector<IntersectionSegment> segments;
+  // Perturbed mode only (contact mode leaves them empty: there the curve may branch at contacts).
   std::vector<std::vector<int>> loops;   // closed chains of point indices (first not repeated)
   std::vector<std::vector<int>> chains;  // open chains: they end where a boundary edge crosses
+  std::vector<CoplanarOverlap> overlaps;  // contact mode only
 };
 
 class DegenerateContact : public std::runtime_error {
@@ -58,9 +67,9 @@ class CoplanarContact : public DegenerateContact {
 
 enum class IntersectionMode {
   Perturbed,  // the default: touching contacts decided by the perturbation, coplanar ones thrown
-  // For meshes with coplanar contacts: only strict crossings count (an edge through a face's inside,
-  // no orientation zero); an edge lying in a face's plane or a vertex on a face is a contact, which
-  // the coplanar imprint and the Booleans' checks deal with.
+  // For meshes with coplanar contacts (modelling/coplanar_contact.hpp): the coplanar overlaps are
+  // imprinted, and every other contact — a vertex on a face, edges meeting, an edge lying in a face —
+  // is a point of the curve named by the input elements it is (no perturbation).
   Contacts,
 };
 

@@ -5,6 +5,9 @@
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 
+#include <iostream>
+#include <optional>
+
 #include "core/mesh_checks.hpp"
 #include "modelling/boolean.hpp"
 #include "peer/cgal_mesh.hpp"
@@ -18,24 +21,31 @@ namespace PMP = CGAL::Polygon_mesh_processing;
 
 CgalMesh to_cgal(const Mesh& m) { return peer::to_cgal(m, true); }
 
+struct CgalOp {
+  BooleanOp op;
+  bool (*cgal)(CgalMesh&, CgalMesh&, CgalMesh&);
+};
+const CgalOp kOps[] = {
+    {BooleanOp::Union, [](CgalMesh& x, CgalMesh& y, CgalMesh& o) { return PMP::corefine_and_compute_union(x, y, o); }},
+    {BooleanOp::Intersection, [](CgalMesh& x, CgalMesh& y, CgalMesh& o) { return PMP::corefine_and_compute_intersection(x, y, o); }},
+    {BooleanOp::AMinusB, [](CgalMesh& x, CgalMesh& y, CgalMesh& o) { return PMP::corefine_and_compute_difference(x, y, o); }},
+    {BooleanOp::BMinusA, [](CgalMesh& x, CgalMesh& y, CgalMesh& o) { return PMP::corefine_and_compute_difference(y, x, o); }},
+};
+
+// CGAL's volume of one result, or none where CGAL reports that it cannot be a manifold.
+std::optional<double> cgal_volume(const Mesh& a, const Mesh& b, const CgalOp& op) {
+  CgalMesh ca = to_cgal(a), cb = to_cgal(b), out;
+  if (!op.cgal(ca, cb, out)) return std::nullopt;
+  return CGAL::to_double(PMP::volume(out));
+}
+
 void expect_volumes_match_cgal(const Mesh& a, const Mesh& b) {
   const BooleanResults ours = boolean_all(a, b);
   const double scale = std::max(mesh_stats(a).volume, mesh_stats(b).volume);
-  struct Op {
-    BooleanOp op;
-    bool (*cgal)(CgalMesh&, CgalMesh&, CgalMesh&);
-  };
-  const Op ops[] = {
-      {BooleanOp::Union, [](CgalMesh& x, CgalMesh& y, CgalMesh& o) { return PMP::corefine_and_compute_union(x, y, o); }},
-      {BooleanOp::Intersection, [](CgalMesh& x, CgalMesh& y, CgalMesh& o) { return PMP::corefine_and_compute_intersection(x, y, o); }},
-      {BooleanOp::AMinusB, [](CgalMesh& x, CgalMesh& y, CgalMesh& o) { return PMP::corefine_and_compute_difference(x, y, o); }},
-      {BooleanOp::BMinusA, [](CgalMesh& x, CgalMesh& y, CgalMesh& o) { return PMP::corefine_and_compute_difference(y, x, o); }},
-  };
-  for (const Op& op : ops) {
-    CgalMesh ca = to_cgal(a), cb = to_cgal(b), out;
-    ASSERT_TRUE(op.cgal(ca, cb, out)) << to_string(op.op);
-    const double theirs = CGAL::to_double(PMP::volume(out));
-    EXPECT_NEAR(mesh_stats(ours.get(op.op)).volume / scale, theirs / scale, 1e-6) << to_string(op.op);
+  for (const CgalOp& op : kOps) {
+    const std::optional<double> theirs = cgal_volume(a, b, op);
+    ASSERT_TRUE(theirs) << to_string(op.op);
+    EXPECT_NEAR(mesh_stats(ours.get(op.op)).volume / scale, *theirs / scale, 1e-6) << to_string(op.op);
   }
 }
 
@@ -72,6 +82,57 @@ TEST(BooleanVsCgal, MeshedCubeAgainstATriangulatedOne) {
   const glm::dmat4 to_unit = glm::translate(glm::dmat4(1.0), glm::dvec3(0.5)) * glm::scale(glm::dmat4(1.0), glm::dvec3(0.5));
   expect_volumes_match_cgal(test::transformed(read_mesh(test::cgal("cube-meshed.off")), to_unit),
                             test::transformed(read_mesh(test::cgal("cube.off")), to_unit));
+}
+
+TEST(BooleanVsCgal, CubesOnOneFloorOverlappingInACorner) {
+  expect_volumes_match_cgal(test::unit_cube(), test::unit_cube({0.5, 0.5, 0.0}));
+}
+
+// Boxes on a half-unit grid, quads against CGAL's triangulated cube: coplanar overlaps, edges on
+// edges and vertices on vertices everywhere. Each result either matches CGAL's volume and is a closed
+// manifold, or both refuse it (it could not be a manifold: boxes sharing only an edge).
+TEST(BooleanVsCgal, BoxesOnAHalfUnitGrid) {
+  const Mesh quad = test::unit_cube();
+  const Mesh tri = test::transformed(read_mesh(test::cgal("cube.off")),
+                                     glm::translate(glm::dmat4(1.0), glm::dvec3(0.5)) * glm::scale(glm::dmat4(1.0), glm::dvec3(0.5)));
+  std::uint32_t seed = 12345;
+  auto next = [&] { return seed = seed * 1664525u + 1013904223u; };
+  auto box = [&](const Mesh& unit, unsigned spread) {
+    glm::dvec3 size, at;
+    for (int k = 0; k < 3; ++k) size[k] = 0.5 * double(1 + next() % 4), at[k] = 0.5 * double(next() % spread);
+    return test::transformed(unit, glm::translate(glm::dmat4(1.0), at) * glm::scale(glm::dmat4(1.0), size));
+  };
+  int matched = 0, both_refused = 0, overlapping = 0;
+  for (int pair = 0; pair < 200; ++pair) {
+    const unsigned spread = pair < 100 ? 4 : 5;  // the first half overlap, the second also touch
+    const Mesh a = box(quad, spread), b = box(pair % 2 ? tri : quad, spread);
+    const double scale = std::max(mesh_stats(a).volume, mesh_stats(b).volume);
+    for (const CgalOp& op : kOps) {
+      SCOPED_TRACE("pair " + std::to_string(pair) + " " + to_string(op.op));
+      const std::optional<double> theirs = cgal_volume(a, b, op);
+      std::optional<Mesh> ours;
+      std::string refusal;
+      try {
+        ours = boolean(a, b, op.op);
+      } catch (const DegenerateContact& e) {
+        refusal = e.what();
+      }
+      ASSERT_EQ(bool(ours), bool(theirs)) << (ours ? "CGAL refused, we did not" : "we refused: " + refusal);
+      if (!ours) {
+        ++both_refused;
+        continue;
+      }
+      const MeshStats st = mesh_stats(*ours);
+      EXPECT_NEAR(st.volume / scale, *theirs / scale, 1e-6);
+      EXPECT_TRUE(ours->n_faces() == 0 || (st.closed && st.manifold && st.isolated_vertices == 0));
+      overlapping += op.op == BooleanOp::Intersection && st.volume > 0;
+      ++matched;
+    }
+  }
+  std::cout << matched << " box results matched CGAL (" << overlapping << " pairs overlapping), " << both_refused
+            << " refused by both as not manifold\n";
+  EXPECT_GE(overlapping, 100);
+  EXPECT_GE(both_refused, 1);
 }
 
 }  // namespace

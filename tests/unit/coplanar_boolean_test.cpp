@@ -124,16 +124,41 @@ TEST(CoplanarBoolean, AMeshedCubeOnAQuadCube) {
   expect_solid(r.b_minus_a, 1.0, "B \\ A");
 }
 
-TEST(CoplanarBoolean, ACrossingThatMeetsTheContactIsRefusedClearly) {
-  // Offset in x and y only: tops and bottoms are coplanar and the side faces cross through the
-  // contact's corners, which contact mode does not resolve yet.
+TEST(CoplanarBoolean, CubesOnOneFloorOverlappingInACorner) {
+  // Offset in x and y only: tops and bottoms overlap in a quarter, and the side faces cross exactly
+  // through the corners of those overlaps.
   const Mesh a = unit_cube(), b = unit_cube({0.5, 0.5, 0.0});
-  try {
-    boolean_all(a, b);
-    FAIL() << "expected a DegenerateContact";
-  } catch (const DegenerateContact& e) {
-    EXPECT_NE(std::string(e.what()).find("coplanar contact"), std::string::npos) << e.what();
-  }
+  const BooleanResults r = boolean_all(a, b);
+  expect_solid(r.union_of, 1.75, "union");
+  expect_solid(r.intersection, 0.25, "intersection");
+  expect_solid(r.a_minus_b, 0.75, "A \\ B");
+  expect_solid(r.b_minus_a, 0.75, "B \\ A");
+  // The union's top: two L-shaped hexagons and the shared quarter once; the intersection is a cube.
+  EXPECT_EQ(faces_in_plane(r.union_of, 2, 1.0), 3u);
+  EXPECT_EQ(r.intersection.n_faces(), 6u);
+  EXPECT_EQ(r.intersection.n_vertices(), 8u);
+}
+
+TEST(CoplanarBoolean, BoxesAlignedOnTwoPlanes) {
+  // Aligned on the floor and on the back wall, crossing in the middle: coplanar overlaps on two
+  // planes meeting at an edge, and crossings along a coplanar edge.
+  const Mesh a = transformed(unit_cube(), glm::scale(glm::dmat4(1.0), glm::dvec3(2.0, 1.0, 1.0)));
+  const Mesh b = transformed(unit_cube({0.5, 0.0, 0.0}), glm::scale(glm::dmat4(1.0), glm::dvec3(1.0, 1.0, 2.0)));
+  const BooleanResults r = boolean_all(a, b);
+  // A = [0,2]x[0,1]x[0,1], B = [0.5,1.5]x[0,1]x[0,2]
+  expect_solid(r.union_of, 3.0, "union");
+  expect_solid(r.intersection, 1.0, "intersection");
+  expect_solid(r.a_minus_b, 1.0, "A \\ B");
+  expect_solid(r.b_minus_a, 1.0, "B \\ A");
+}
+
+TEST(CoplanarBoolean, CubesTouchingAtAVertexKeepAVertexEach) {
+  // As CGAL does: the union is two solids meeting at a point, each with its own vertex there.
+  const Mesh a = unit_cube(), b = unit_cube({1, 1, 1});
+  const Mesh u = boolean(a, b, BooleanOp::Union);
+  expect_solid(u, 2.0, "union");
+  EXPECT_EQ(u.n_vertices(), 16u);
+  expect_empty(boolean(a, b, BooleanOp::Intersection), "intersection");
 }
 
 TEST(CoplanarBoolean, CubesSharingOnlyAnEdgeAreReportedAsNoManifold) {

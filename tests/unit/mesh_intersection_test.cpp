@@ -63,13 +63,23 @@ TEST(MeshIntersection, CoplanarContactsAreReportedNotPerturbed) {
   EXPECT_THROW(intersect_meshes(unit_cube(), unit_cube({0.5, 0.5, 0})), CoplanarContact) << "coplanar bottoms";
 }
 
-TEST(MeshIntersection, ContactModeTakesOnlyStrictCrossings) {
-  // Sharing a face: nothing crosses strictly. Offset cubes without any contact: the same one loop of
-  // six points as the default mode finds.
-  EXPECT_TRUE(intersect_meshes(unit_cube(), unit_cube({1, 0, 0}), IntersectionMode::Contacts).segments.empty());
+TEST(MeshIntersection, ContactModeNamesEveryContactPointOnce) {
+  // Without contacts it finds what the default mode finds: six points, six segments.
   const MeshIntersection x = intersect_meshes(unit_cube(), unit_cube({0.5, 0.5, 0.5}), IntersectionMode::Contacts);
-  EXPECT_EQ(x.loops.size(), 1u);
   EXPECT_EQ(x.points.size(), 6u);
+  EXPECT_EQ(x.segments.size(), 6u);
+  // Sharing a face: the face's four corners are each one point, a vertex of both meshes, and the
+  // curve runs along the face's four edges (no face is cut).
+  const MeshIntersection touching = intersect_meshes(unit_cube(), unit_cube({1, 0, 0}), IntersectionMode::Contacts);
+  ASSERT_EQ(touching.points.size(), 4u);
+  for (const IntersectionPoint& p : touching.points) {
+    EXPECT_GE(p.vertex[0], 0);
+    EXPECT_GE(p.vertex[1], 0);
+  }
+  EXPECT_EQ(touching.segments.size(), 4u);
+  for (const IntersectionSegment& s : touching.segments) EXPECT_TRUE(s.face_a < 0 && s.face_b < 0) << "along edges";
+  ASSERT_EQ(touching.overlaps.size(), 1u);
+  EXPECT_FALSE(touching.overlaps[0].same_orientation);
 }
 
 // Every point lies on its edge and in the plane of the face it crosses; every point joins two segments.
