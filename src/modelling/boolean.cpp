@@ -5,6 +5,7 @@
 #include <cmath>
 #include <future>
 #include <map>
+#include <optional>
 #include <set>
 #include <unordered_map>
 #include <unordered_set>
@@ -54,7 +55,8 @@ Node node_of(const MeshIntersection& x, int point, int side) {
 
 class Splitter {
  public:
-  Splitter(const Mesh& mesh, int side, const MeshIntersection& x) : mesh_(mesh), side_(side), x_(x) {
+  Splitter(const Mesh& mesh, int side, const MeshIntersection& x, bool contacts)
+      : mesh_(mesh), side_(side), x_(x), contacts_(contacts) {
     for (std::size_t i = 0; i < x.points.size(); ++i) {
       const IntersectionPoint& p = x.points[i];
       const int edge = p.edge_mesh == side ? p.edge : p.other_edge;  // inside one of this mesh's real edges
@@ -88,7 +90,14 @@ class Splitter {
       auto seg = in_face_.find(f.idx());
       if (seg != in_face_.end()) {
         std::vector<std::vector<Node>> loops;
-        for (const std::vector<Node>& chord : chords(f.idx(), seg->second, boundary, loops)) cut(regions, chord);
+        for (std::vector<Node>& chord : chords(f.idx(), seg->second, boundary, loops)) {
+          if (chord.front() == chord.back()) {  // pinned to the boundary: bridged like a loop, in turn
+            chord.pop_back();
+            bridge(f, regions, std::move(chord));
+          } else {
+            cut(f, regions, chord);
+          }
+        }
         for (const std::vector<Node>& loop : loops) bridge(f, regions, loop);
       }
       for (auto& r : regions) {
@@ -115,26 +124,58 @@ class Splitter {
       if (n.side == 2) on_boundary.insert(n.index);
       else if (auto it = point_at_vertex_.find(n.index); it != point_at_vertex_.end()) on_boundary.insert(it->second);
     std::set<int> used;
-    std::vector<std::vector<Node>> out;
-    for (const auto& [start, list] : at) {
-      if (!on_boundary.count(start)) continue;
-      for (const int first : list) {  // a corner of the face may start several chords
-        if (used.count(first)) continue;
-        std::vector<Node> chord{node_of(x_, start, side_)};
-        int point = start, s = first;
-        while (s >= 0 && !used.count(s)) {
-          used.insert(s);
-          point = x_.segments[s].from == point ? x_.segments[s].to : x_.segments[s].from;
-          chord.push_back(node_of(x_, point, side_));
-          int next = -1;
-          for (int t : at[point])
-            if (!used.count(t)) next = t;
-          s = on_boundary.count(point) ? -1 : next;
+    // Contact mode: curve that ends inside the face — where the surfaces touch along a line without
+    // crossing — separates nothing and is left out. (With the perturbation a dead end is a contact
+    // the perturbation moved apart, whose other end would be missing: it is refused, and contact mode
+    // takes over.)
+    std::vector<int> dead_ends;
+    auto live_degree = [&](int point) {
+      int d = 0;
+      for (int t : at[point]) d += !used.count(t);
+      return d;
+    };
+    for (const auto& [point, list] : at)
+      if (contacts_ && !on_boundary.count(point) && live_degree(point) == 1) dead_ends.push_back(point);
+    while (!dead_ends.empty()) {
+      const int point = dead_ends.back();
+      dead_ends.pop_back();
+      for (int t : at[point])
+        if (!used.count(t)) {
+          used.insert(t);
+          const int other = x_.segments[t].from == point ? x_.segments[t].to : x_.segments[t].from;
+          if (!on_boundary.count(other) && live_degree(other) == 1) dead_ends.push_back(other);
         }
-        if (!on_boundary.count(point))
-          throw DegenerateContact("a crossing curve ends inside face " + std::to_string(face) + " of " +
-                                  (side_ == 0 ? "A" : "B") + ": the input is not closed there");
-        out.push_back(std::move(chord));
+    }
+    std::vector<std::vector<Node>> out;
+    // Chords run from boundary to boundary; once cut, a chord's points are boundary too, so the curve
+    // may branch where the surfaces touch (contact mode) and later chords end on earlier ones.
+    for (bool more = true; more;) {
+      more = false;
+      for (const auto& [start, list] : at) {
+        if (!on_boundary.count(start)) continue;
+        for (const int first : list) {  // a corner of the face may start several chords
+          if (used.count(first)) continue;
+          std::vector<Node> chord{node_of(x_, start, side_)};
+          std::vector<int> passed;
+          int point = start, s = first;
+          while (s >= 0 && !used.count(s)) {
+            used.insert(s);
+            point = x_.segments[s].from == point ? x_.segments[s].to : x_.segments[s].from;
+            chord.push_back(node_of(x_, point, side_));
+            if (on_boundary.count(point)) break;
+            passed.push_back(point);
+            int next = -1;
+            for (int t : at[point])
+              if (!used.count(t)) next = t;
+            s = next;
+          }
+          if (!on_boundary.count(point))
+            throw DegenerateContact("a crossing curve ends inside face " + std::to_string(face) + " of " +
+                                    (side_ == 0 ? "A" : "B") + ": the input is not closed there");
+          on_boundary.insert(passed.begin(), passed.end());
+          out.push_back(std::move(chord));  // back at its start: a loop touching the boundary at one point
+          more = true;
+        }
       }
     }
     // What is left are loops wholly inside the face.
@@ -157,12 +198,23 @@ class Splitter {
   }
 
   // Splits the region holding both ends of the chord into two, keeping the orientation.
-  static void cut(std::vector<std::vector<Node>>& regions, const std::vector<Node>& chord) {
-    for (std::size_t r = 0; r < regions.size(); ++r) {
+  // Splits the region holding the chord into two, keeping the orientation. Where several regions
+  // hold both ends (chords ending on earlier chords), the one around the chord's first step does.
+  void cut(Mesh::FaceHandle f, std::vector<std::vector<Node>>& regions, const std::vector<Node>& chord) const {
+    std::vector<std::size_t> holding;
+    for (std::size_t r = 0; r < regions.size(); ++r)
+      if (std::find(regions[r].begin(), regions[r].end(), chord.front()) != regions[r].end() &&
+          std::find(regions[r].begin(), regions[r].end(), chord.back()) != regions[r].end())
+        holding.push_back(r);
+    if (holding.size() > 1) {
+      const FacePlane plane = face_plane(f);
+      const auto step = plane.p2((at(chord[0]) + at(chord[1])) / 2.0);
+      std::erase_if(holding, [&](std::size_t r) { return !inside(plane, regions[r], step); });
+    }
+    for (std::size_t r : holding) {
       std::vector<Node>& cycle = regions[r];
       const auto iu = std::find(cycle.begin(), cycle.end(), chord.front());
       const auto iv = std::find(cycle.begin(), cycle.end(), chord.back());
-      if (iu == cycle.end() || iv == cycle.end()) continue;
       const std::size_t n = cycle.size(), i = std::size_t(iu - cycle.begin()), j = std::size_t(iv - cycle.begin());
       std::vector<Node> first, second;
       for (std::size_t k = i;; k = (k + 1) % n) {  // u ... v along the boundary, back along the chord
@@ -188,21 +240,38 @@ class Splitter {
     return n.side == 2 ? x_.points[n.index].position : mesh_.point(Mesh::VertexHandle(n.index));
   }
 
+  // A face's plane seen along its dominant axis, turned so that counter-clockwise is the face's
+  // orientation (floating point: it shapes polygons, it decides nothing about inside and outside).
+  struct FacePlane {
+    int ia = 0, ib = 1;
+    double flip = 1;
+    std::array<double, 2> p2(const Vec3& p) const { return {p[ia], flip * p[ib]}; }
+  };
+
+  FacePlane face_plane(Mesh::FaceHandle f) const {
+    std::vector<Vec3> face_points;
+    for (auto v : mesh_.fv_range(f)) face_points.push_back(mesh_.point(v));
+    const Vec3 n = newell_normal(face_points);
+    const int k = dominant_axis(n);
+    return {(k + 1) % 3, (k + 2) % 3, n[k] < 0 ? -1.0 : 1.0};
+  }
+
+  bool inside(const FacePlane& plane, const std::vector<Node>& c, std::array<double, 2> w) const {
+    bool in = false;
+    for (std::size_t i = 0, j = c.size() - 1; i < c.size(); j = i++) {
+      const auto a = plane.p2(at(c[i])), b = plane.p2(at(c[j]));
+      if ((a[1] > w[1]) != (b[1] > w[1]) && w[0] < (b[0] - a[0]) * (w[1] - a[1]) / (b[1] - a[1]) + a[0]) in = !in;
+    }
+    return in;
+  }
+
   // A loop wholly inside a face: the region holding it becomes the loop's polygon and, instead of a
   // polygon with a hole, two simple polygons joined to the loop by two bridge edges (no new vertex).
   // The bridges are chosen in the face's plane (floating point: they shape the output polygons, they
   // decide nothing about inside and outside).
   void bridge(Mesh::FaceHandle f, std::vector<std::vector<Node>>& regions, std::vector<Node> loop) {
-    std::vector<Vec3> face_points;
-    for (auto v : mesh_.fv_range(f)) face_points.push_back(mesh_.point(v));
-    const Vec3 n = newell_normal(face_points);
-    const int k = dominant_axis(n);
-    const int ia = (k + 1) % 3, ib = (k + 2) % 3;
-    const double flip = n[k] < 0 ? -1.0 : 1.0;  // so counter-clockwise in 2D is the face's orientation
-    auto p2 = [&](const Node& node) {
-      const Vec3 p = at(node);
-      return std::array<double, 2>{p[ia], flip * p[ib]};
-    };
+    const FacePlane plane = face_plane(f);
+    auto p2 = [&](const Node& node) { return plane.p2(at(node)); };
     auto area = [&](const std::vector<Node>& c) {
       double a = 0;
       for (std::size_t i = 0; i < c.size(); ++i) {
@@ -211,14 +280,6 @@ class Splitter {
       }
       return a / 2;
     };
-    auto inside = [&](const std::vector<Node>& c, std::array<double, 2> w) {
-      bool in = false;
-      for (std::size_t i = 0, j = c.size() - 1; i < c.size(); j = i++) {
-        const auto a = p2(c[i]), b = p2(c[j]);
-        if ((a[1] > w[1]) != (b[1] > w[1]) && w[0] < (b[0] - a[0]) * (w[1] - a[1]) / (b[1] - a[1]) + a[0]) in = !in;
-      }
-      return in;
-    };
     auto crosses = [&](std::array<double, 2> a, std::array<double, 2> b, std::array<double, 2> c, std::array<double, 2> d) {
       auto o = [](std::array<double, 2> p, std::array<double, 2> q, std::array<double, 2> r) {
         return (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]);
@@ -226,8 +287,17 @@ class Splitter {
       return o(a, b, c) * o(a, b, d) < 0 && o(c, d, a) * o(c, d, b) < 0;
     };
     if (area(loop) < 0) std::reverse(loop.begin(), loop.end());  // the loop's polygon keeps the face's turn
-    std::size_t r = 0;
-    while (r < regions.size() && !inside(regions[r], p2(loop[0]))) ++r;
+    // A loop pinned to a region's boundary at one of its points has its first bridge there already.
+    std::size_t r = regions.size(), pin = loop.size();
+    for (std::size_t k = 0; k < loop.size() && r == regions.size(); ++k)
+      for (std::size_t q = 0; q < regions.size() && r == regions.size(); ++q)
+        if (std::find(regions[q].begin(), regions[q].end(), loop[k]) != regions[q].end() &&
+            inside(plane, regions[q], plane.p2((at(loop[k]) + at(loop[(k + 1) % loop.size()])) / 2.0)))
+          r = q, pin = k;
+    if (r == regions.size()) {
+      r = 0;
+      while (r < regions.size() && !inside(plane, regions[r], p2(loop[0]))) ++r;
+    }
     if (r == regions.size()) throw DegenerateContact("a crossing loop inside a face lies in none of its parts");
     const std::vector<Node> outer = regions[r];
     // A bridge from loop vertex li to outer vertex oj that crosses no edge of either.
@@ -253,11 +323,13 @@ class Splitter {
       }
       return best;
     };
-    const std::size_t l1 = 0, l2 = loop.size() / 2;
-    const std::size_t o1 = nearest(l1, nullptr, nullptr, outer.size());
+    const bool pinned = pin < loop.size();
+    const std::size_t l1 = pinned ? pin : 0, l2 = (l1 + loop.size() / 2) % loop.size();
+    const std::size_t o1 = pinned ? std::size_t(std::find(outer.begin(), outer.end(), loop[pin]) - outer.begin())
+                                  : nearest(l1, nullptr, nullptr, outer.size());
     if (o1 == outer.size()) throw DegenerateContact("no bridge from a crossing loop to its face's boundary");
     const auto a1 = p2(loop[l1]), b1 = p2(outer[o1]);
-    const std::size_t o2 = nearest(l2, &a1, &b1, o1);
+    const std::size_t o2 = nearest(l2, pinned ? nullptr : &a1, pinned ? nullptr : &b1, o1);
     if (o2 == outer.size()) throw DegenerateContact("no second bridge from a crossing loop to its face's boundary");
     // Outer boundary o1 -> o2 forward, bridge to l2, the loop backwards to l1, bridge back to o1; and
     // the same from o2 round to o1.
@@ -268,9 +340,10 @@ class Splitter {
         if (j == to_o) break;
       }
       for (std::size_t i = from_l;; i = (i + loop.size() - 1) % loop.size()) {
-        c.push_back(loop[i]);
+        if (!(c.back() == loop[i])) c.push_back(loop[i]);  // a pinned loop's bridge has no length
         if (i == to_l) break;
       }
+      if (c.size() > 1 && c.back() == c.front()) c.pop_back();
       return c;
     };
     regions[r] = piece(o1, o2, l2, l1);
@@ -281,6 +354,7 @@ class Splitter {
   const Mesh& mesh_;
   int side_;
   const MeshIntersection& x_;
+  bool contacts_;
   std::map<int, std::vector<int>> on_edge_;  // mesh edge -> crossing points on it
   std::map<int, std::vector<int>> in_face_;  // face -> segments in it
   std::map<int, int> point_at_vertex_;       // this mesh's vertex -> the curve point it is
@@ -304,7 +378,7 @@ struct NodeIds {
 
 // Patches: polygons joined by an edge that is not part of the curve. Contact polygons join none.
 std::vector<int> patches(const std::vector<Polygon>& polygons, const std::vector<Place>& place,
-                         const std::unordered_set<std::uint64_t>& curve, const NodeIds& ids) {
+                         const std::unordered_map<std::uint64_t, int>& curve, const NodeIds& ids) {
   std::vector<int> parent(polygons.size());
   for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = int(i);
   auto find = [&](int i) {
@@ -533,26 +607,58 @@ void check_contact_patches(const SplitMesh& m, int side, const Mesh* mesh[2], co
   }
 }
 
-Classified classify(const Mesh& a, const Mesh& b) {
-  Classified c;
-  try {
-    c.x = intersect_meshes(a, b);
-  } catch (const CoplanarContact&) {  // faces lie in one plane: imprint their overlaps, cut exactly
-    c.x = intersect_meshes(a, b, IntersectionMode::Contacts);
-    c.merge_by_position = true;
+bool is_closed(const Mesh& m) {
+  for (auto h : m.halfedges())
+    if (m.is_boundary(h)) return false;
+  return true;
+}
+
+// Against an open mesh a winding number is fractional; a patch that meets the curve inside one of
+// the other mesh's faces is then inside where it lies behind that face (its normal points out), as
+// CGAL's corefinement decides. None where the patch's polygon has no such curve edge.
+std::optional<bool> behind_face_at_curve(const Polygon& polygon, int side, const Mesh* mesh[2], const MeshIntersection& x,
+                                         const std::unordered_map<std::uint64_t, int>& curve, const NodeIds& ids) {
+  const auto& c = polygon.nodes;
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    auto it = curve.find(ids.edge(c[k], c[(k + 1) % c.size()]));
+    if (it == curve.end()) continue;
+    const IntersectionSegment& s = x.segments[it->second];
+    const int face = side == 0 ? s.face_b : s.face_a;
+    if (face < 0) continue;  // along an edge of the other mesh: its two faces there would both count
+    const Mesh& other = *mesh[1 - side];
+    std::vector<Vec3> corners;
+    for (auto v : other.fv_range(Mesh::FaceHandle(face))) corners.push_back(other.point(v));
+    Vec3 centre(0, 0, 0);
+    for (const Vec3& q : corners) centre += q;
+    centre /= double(corners.size());
+    const double d = OpenMesh::dot(newell_normal(corners), sample_point(polygon, mesh, x) - centre);
+    if (d != 0) return d < 0;
   }
+  return std::nullopt;
+}
+
+Classified classify(const Mesh& a, const Mesh& b, IntersectionMode mode) {
+  Classified c;
+  c.x = intersect_meshes(a, b, mode);
+  c.merge_by_position = mode == IntersectionMode::Contacts;
   const Mesh* mesh[2] = {&a, &b};
   c.ids = NodeIds{a.n_vertices(), b.n_vertices()};
   for (int side = 0; side < 2; ++side) {
-    std::unordered_set<std::uint64_t> curve;
-    for (const auto& s : c.x.segments) curve.insert(c.ids.edge(node_of(c.x, s.from, side), node_of(c.x, s.to, side)));
+    std::unordered_map<std::uint64_t, int> curve;  // curve edge -> its segment
+    for (std::size_t s = 0; s < c.x.segments.size(); ++s)
+      curve.emplace(c.ids.edge(node_of(c.x, c.x.segments[s].from, side), node_of(c.x, c.x.segments[s].to, side)), int(s));
     SplitMesh& m = c.split[side];
-    m.polygons = Splitter(*mesh[side], side, c.x).split();
+    m.polygons = Splitter(*mesh[side], side, c.x, c.merge_by_position).split();
     m.place.assign(m.polygons.size(), Outside);
     mark_contacts(m, side, mesh, c.x);
     m.patch = patches(m.polygons, m.place, curve, c.ids);
-    // One winding number per patch: every polygon of a patch is on the same side.
-    std::map<int, double> patch_winding;
+    // One decision per patch: every polygon of a patch is on the same side.
+    std::map<int, double> patch_winding;  // 0 or 1 where decided at the curve (open meshes)
+    if (!is_closed(*mesh[1 - side]))
+      for (std::size_t p = 0; p < m.polygons.size(); ++p)
+        if (m.place[p] == Outside && !patch_winding.count(m.patch[p]))
+          if (const auto behind = behind_face_at_curve(m.polygons[p], side, mesh, c.x, curve, c.ids))
+            patch_winding[m.patch[p]] = *behind ? 1.0 : 0.0;
     for (std::size_t p = 0; p < m.polygons.size(); ++p) {
       if (m.place[p] != Outside) continue;  // a contact polygon
       auto it = patch_winding.find(m.patch[p]);
@@ -560,9 +666,21 @@ Classified classify(const Mesh& a, const Mesh& b) {
         it = patch_winding.emplace(m.patch[p], winding_number(*mesh[1 - side], sample_point(m.polygons[p], mesh, c.x))).first;
       m.place[p] = it->second > 0.5 ? Inside : Outside;
     }
-    if (c.merge_by_position) check_contact_patches(m, side, mesh, c.x, patch_winding);
+    if (c.merge_by_position && is_closed(*mesh[1 - side])) check_contact_patches(m, side, mesh, c.x, patch_winding);
   }
   return c;
+}
+
+// The perturbed intersection first (the fast path, and every contact it can decide); where it
+// cannot — coplanar faces, or contacts the perturbation moves apart so that the curve would end
+// inside a face or meet itself (tangent surfaces, open meshes ending on the other's edges) — contact
+// mode takes over, which names every contact exactly.
+Classified classify(const Mesh& a, const Mesh& b) {
+  try {
+    return classify(a, b, IntersectionMode::Perturbed);
+  } catch (const DegenerateContact&) {
+    return classify(a, b, IntersectionMode::Contacts);
+  }
 }
 
 // Which polygons each result takes (table 4.2). A coplanar contact is kept once where both solids

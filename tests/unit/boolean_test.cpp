@@ -146,6 +146,23 @@ bool all_faces_planar(const Mesh& m) {
   return true;
 }
 
+// Figure 4.15: an open surface cuts a closed one. CGAL's elephant cut by the three planes of its
+// corefinement suite: A \\ B and A ∩ B are the two closed halves, and their volumes add up to A's.
+TEST(Boolean, AnOpenPlaneCutsTheElephantIntoTwoClosedParts) {
+  const Mesh elephant = read_mesh(test::cgal("elephant.off"));
+  const double v = mesh_stats(elephant).volume;
+  for (const char* plane : {"plane_1.off", "plane_2.off", "plane_3.off"}) {
+    SCOPED_TRACE(plane);
+    const BooleanResults r = boolean_all(elephant, read_mesh(test::shared(std::string("boolean/cgal-coref/elephant_plane/") + plane)));
+    expect_closed_manifold(r.a_minus_b, "A \\ B");
+    expect_closed_manifold(r.intersection, "A ∩ B");
+    const double front = mesh_stats(r.a_minus_b).volume, back = mesh_stats(r.intersection).volume;
+    EXPECT_GT(front, 0.05 * v);
+    EXPECT_GT(back, 0.05 * v);
+    EXPECT_NEAR((front + back) / v, 1.0, 1e-9);
+  }
+}
+
 // mcut's 64 benchmark pairs (many touching, coplanar or open): every pair either gives four results
 // or a DegenerateContact naming the contact — never a crash, another exception or a hang — and every
 // result from two closed inputs keeps the volume identities.
@@ -176,7 +193,7 @@ TEST(Boolean, McutBenchmarkPairsGiveResultsOrAClearRefusal) {
     }
   }
   EXPECT_EQ(results + refused, 64);
-  EXPECT_GE(results, 18) << "fewer pairs than this version handled on 2026-12-14 (18, with coplanar contacts): " << results;
+  EXPECT_GE(results, 54) << "fewer pairs than this version handled on 2026-12-14 (54, with contact mode): " << results;
   std::cout << results << " pairs with results (" << identities_checked << " closed pairs with identities checked), "
             << refused << " refused\n";
 }

@@ -5,7 +5,9 @@
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 
+#include <fstream>
 #include <iostream>
+#include <sstream>
 #include <optional>
 
 #include "core/mesh_checks.hpp"
@@ -37,6 +39,16 @@ std::optional<double> cgal_volume(const Mesh& a, const Mesh& b, const CgalOp& op
   CgalMesh ca = to_cgal(a), cb = to_cgal(b), out;
   if (!op.cgal(ca, cb, out)) return std::nullopt;
   return CGAL::to_double(PMP::volume(out));
+}
+
+// Our result, or none with the refusal's message.
+std::optional<Mesh> boolean_or_refusal(const Mesh& a, const Mesh& b, BooleanOp op, std::string& refusal) {
+  try {
+    return boolean(a, b, op);
+  } catch (const DegenerateContact& e) {
+    refusal = e.what();
+    return std::nullopt;
+  }
 }
 
 void expect_volumes_match_cgal(const Mesh& a, const Mesh& b) {
@@ -110,13 +122,8 @@ TEST(BooleanVsCgal, BoxesOnAHalfUnitGrid) {
     for (const CgalOp& op : kOps) {
       SCOPED_TRACE("pair " + std::to_string(pair) + " " + to_string(op.op));
       const std::optional<double> theirs = cgal_volume(a, b, op);
-      std::optional<Mesh> ours;
       std::string refusal;
-      try {
-        ours = boolean(a, b, op.op);
-      } catch (const DegenerateContact& e) {
-        refusal = e.what();
-      }
+      const std::optional<Mesh> ours = boolean_or_refusal(a, b, op.op, refusal);
       ASSERT_EQ(bool(ours), bool(theirs)) << (ours ? "CGAL refused, we did not" : "we refused: " + refusal);
       if (!ours) {
         ++both_refused;
@@ -133,6 +140,52 @@ TEST(BooleanVsCgal, BoxesOnAHalfUnitGrid) {
             << " refused by both as not manifold\n";
   EXPECT_GE(overlapping, 100);
   EXPECT_GE(both_refused, 1);
+}
+
+// CGAL's own corefinement suite (shared/data/boolean/cgal-coref/pairs.txt) with CGAL's expected
+// success flags: where CGAL succeeds we do, with CGAL's volume for closed inputs and a closed manifold;
+// where CGAL reports that a result cannot be a manifold we refuse it too. One known difference, kept
+// visible: edge_tangent_to_cube's B touches A's top from inside along an edge, and our A \\ B is a
+// mesh that touches itself there (combinatorially manifold: the touching line is not an edge of A's
+// face), where CGAL refuses.
+TEST(BooleanVsCgal, CgalCorefinementSuiteWithItsExpectedFlags) {
+  const auto folder = test::shared("boolean/cgal-coref");
+  std::ifstream list(folder / "pairs.txt");
+  ASSERT_TRUE(list) << "missing " << (folder / "pairs.txt");
+  std::string line;
+  int pairs = 0, agreed = 0;
+  while (std::getline(list, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    std::string a_name, b_name;
+    int flags[4];
+    fields >> a_name >> b_name >> flags[0] >> flags[1] >> flags[2] >> flags[3];
+    const Mesh a = read_mesh(folder / a_name), b = read_mesh(folder / b_name);
+    const bool closed = mesh_stats(a).closed && mesh_stats(b).closed;
+    const double scale = std::max(std::abs(mesh_stats(a).volume), std::abs(mesh_stats(b).volume));
+    ++pairs;
+    for (int k = 0; k < 4; ++k) {
+      const CgalOp& op = kOps[k];
+      SCOPED_TRACE(a_name + " " + b_name + " " + to_string(op.op));
+      std::string refusal;
+      const std::optional<Mesh> ours = boolean_or_refusal(a, b, op.op, refusal);
+      const bool known_difference = b_name == "edge_tangent_to_cube.off" && op.op == BooleanOp::AMinusB;
+      if (known_difference) {
+        EXPECT_TRUE(ours && flags[k] == 0) << "the known difference changed: update the comment and the docs";
+        continue;
+      }
+      ASSERT_EQ(bool(ours), flags[k] == 1) << (ours ? "CGAL expects a refusal" : "we refused: " + refusal);
+      ++agreed;
+      if (!ours || !closed) continue;
+      const MeshStats st = mesh_stats(*ours);
+      EXPECT_TRUE(ours->n_faces() == 0 || (st.closed && st.manifold && st.isolated_vertices == 0));
+      const std::optional<double> theirs = cgal_volume(a, b, op);
+      ASSERT_TRUE(theirs);
+      EXPECT_NEAR(st.volume / scale, *theirs / scale, 1e-6);
+    }
+  }
+  EXPECT_EQ(pairs, 14);
+  std::cout << agreed << " of " << 4 * pairs << " results agree with CGAL's expected flags (1 known difference)\n";
 }
 
 }  // namespace
