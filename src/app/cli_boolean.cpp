@@ -52,13 +52,21 @@ int run_boolean(const BooleanCliOptions& options) {
   const std::string ext = output_extension(options.a);
   if (all) fs::create_directories(options.output);
   nlohmann::json j{{"a", options.a}, {"b", options.b}, {"results", nlohmann::json::object()}};
+  int not_made = 0;
   for (BooleanOp op : ops) {
+    if (!results.made(op)) {  // cannot be a manifold (as CGAL reports it): the others are still written
+      std::cerr << "airclay: " << to_string(op) << " of " << options.a << " and " << options.b << ": "
+                << results.errors[int(op)] << '\n';
+      j["results"][to_string(op)] = {{"error", results.errors[int(op)]}};
+      ++not_made;
+      continue;
+    }
     const fs::path file = all ? fs::path(options.output) / (std::string(to_string(op)) + ext) : fs::path(options.output);
     write_mesh(results.get(op), file);
     j["results"][to_string(op)] = describe(results.get(op), file.string());
   }
   if (options.json) std::cout << j.dump() << '\n';
-  return 0;
+  return not_made == 0 ? 0 : 1;
 }
 
 }  // namespace airclay::app

@@ -86,17 +86,19 @@ BooleanPanelAction draw_boolean_panel(BooleanTool& tool) {
   ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
   ImGui::Begin("Boolean", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
   if (tool.state() == BooleanTool::State::Computing) {
-    // The kernel reports no fraction yet: the bar shows that work goes on, and for how long.
-    const float phase = float(std::fmod(tool.seconds_running(), 2.0) / 2.0);
-    ImGui::ProgressBar(phase, ImVec2(220, 0), "computing...");
-    ImGui::Text("%.1f s", tool.seconds_running());
+    ImGui::ProgressBar(float(tool.fraction_done()), ImVec2(220, 0));
+    ImGui::Text("computing, %.1f s", tool.seconds_running());
     if (ImGui::Button("cancel (Esc)")) action = BooleanPanelAction::Cancel;
   } else if (tool.state() == BooleanTool::State::Ready) {
     static const BooleanOp ops[] = {BooleanOp::Union, BooleanOp::Intersection, BooleanOp::AMinusB, BooleanOp::BMinusA};
     for (BooleanOp op : ops) {
-      const Mesh& m = tool.result(op);
       char label[96];
-      std::snprintf(label, sizeof label, "%s (%zu faces)", to_string(op), std::size_t(m.n_faces()));
+      if (!tool.made(op)) {  // e.g. two objects sharing only an edge: their union is no manifold
+        ImGui::TextDisabled("%s: not a manifold", to_string(op));
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tool.why_not(op).c_str());
+        continue;
+      }
+      std::snprintf(label, sizeof label, "%s (%zu faces)", to_string(op), std::size_t(tool.result(op).n_faces()));
       if (ImGui::RadioButton(label, tool.shown() == op)) tool.show(op);
     }
     ImGui::TextDisabled("J: next result");

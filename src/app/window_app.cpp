@@ -129,7 +129,7 @@ void on_key(GLFWwindow* w, int key, int, int action, int mods) {
       return;
     }
     if (s.boolean.state() == BooleanTool::State::Ready && key == GLFW_KEY_J) {
-      s.boolean.show(BooleanOp((int(s.boolean.shown()) + 1) % 4));
+      s.boolean.show_next();
       return;
     }
   }

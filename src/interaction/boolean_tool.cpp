@@ -33,16 +33,17 @@ Mesh world_mesh(const Scene& scene, Entity e) {
   return m;
 }
 
-BooleanTool::~BooleanTool() {
-  if (job_.valid()) job_.wait();  // the worker holds only its own copies; let it finish
-}
+BooleanTool::~BooleanTool() { cancel(); }
 
 void BooleanTool::start(const Scene& scene, Entity a, Entity b) {
   cancel();
   a_ = a;
   b_ = b;
   started_ = std::chrono::steady_clock::now();
-  job_ = std::async(std::launch::async, [ma = world_mesh(scene, a), mb = world_mesh(scene, b)] { return boolean_all(ma, mb); });
+  progress_ = std::make_shared<BooleanProgress>();
+  job_ = std::async(std::launch::async, [ma = world_mesh(scene, a), mb = world_mesh(scene, b), progress = progress_] {
+    return boolean_all(ma, mb, progress.get());
+  });
   state_ = State::Computing;
 }
 
@@ -51,11 +52,30 @@ BooleanTool::State BooleanTool::poll() {
   try {
     results_ = job_.get();
     state_ = State::Ready;
+    static const BooleanOp ops[] = {BooleanOp::Union, BooleanOp::Intersection, BooleanOp::AMinusB, BooleanOp::BMinusA};
+    if (std::none_of(std::begin(ops), std::end(ops), [&](BooleanOp op) { return results_->made(op); })) {
+      error_ = results_->errors[0];
+      state_ = State::Failed;
+    } else if (!results_->made(shown_)) {
+      show_next();
+    }
   } catch (const std::exception& e) {
     error_ = e.what();
     state_ = State::Failed;
   }
   return state_;
+}
+
+void BooleanTool::show(BooleanOp op) {
+  if (made(op)) shown_ = op;
+}
+
+void BooleanTool::show_next() {
+  for (int k = 1; k <= 4; ++k)
+    if (const auto op = BooleanOp((int(shown_) + k) % 4); made(op)) {
+      shown_ = op;
+      return;
+    }
 }
 
 double BooleanTool::seconds_running() const {
@@ -98,8 +118,10 @@ void BooleanTool::apply(Scene& scene, CommandStack& commands) {
 }
 
 void BooleanTool::cancel() {
-  if (job_.valid()) job_.wait();  // cannot stop a kernel midway; it is only its own copies
+  if (progress_) progress_->cancel = true;
+  if (job_.valid()) job_.wait();  // the kernel stops at its next check
   job_ = {};
+  progress_.reset();
   results_.reset();
   error_.clear();
   state_ = State::Idle;

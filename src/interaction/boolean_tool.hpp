@@ -25,19 +25,25 @@ class BooleanTool {
   State poll();
   State state() const { return state_; }
   double seconds_running() const;
+  double fraction_done() const { return progress_ ? progress_->fraction.load() : 0.0; }
   const std::string& error() const { return error_; }
   Entity a() const { return a_; }
   Entity b() const { return b_; }
 
   // The result shown (Ready): which one, and the scene as it would look with it applied (the scene
-  // as it is while computing or after a failure).
-  void show(BooleanOp op) { shown_ = op; }
+  // as it is while computing or after a failure). A result that could not be made (it would not be
+  // a manifold) is named with its reason and cannot be shown.
+  void show(BooleanOp op);
+  void show_next();
   BooleanOp shown() const { return shown_; }
   const Mesh& result(BooleanOp op) const { return results_->get(op); }
+  bool made(BooleanOp op) const { return results_ && results_->made(op); }
+  const std::string& why_not(BooleanOp op) const { return results_->errors[int(op)]; }
   Scene preview(const Scene& scene) const;
 
   // Applies the shown result (one command: remove both, add the result); back to Idle.
   void apply(Scene& scene, CommandStack& commands);
+  // Stops a running job at its next check (within a fraction of a second) and goes back to Idle.
   void cancel();
 
  private:
@@ -46,6 +52,7 @@ class BooleanTool {
   State state_ = State::Idle;
   Entity a_ = kNoEntity, b_ = kNoEntity;
   std::future<BooleanResults> job_;
+  std::shared_ptr<BooleanProgress> progress_;
   std::optional<BooleanResults> results_;
   BooleanOp shown_ = BooleanOp::Union;
   std::string error_;

@@ -637,9 +637,23 @@ std::optional<bool> behind_face_at_curve(const Polygon& polygon, int side, const
   return std::nullopt;
 }
 
-Classified classify(const Mesh& a, const Mesh& b, IntersectionMode mode) {
+// Reports the fraction of the whole done, from the fraction of one step, and stops when asked.
+struct Reporter {
+  BooleanProgress* progress = nullptr;
+  void at(double fraction) const {
+    if (!progress) return;
+    if (progress->cancel) throw BooleanCancelled();
+    progress->fraction = fraction;
+  }
+  ProgressTick step(double from, double to) const {
+    if (!progress) return {};
+    return [this, from, to](double f) { at(from + (to - from) * f); };
+  }
+};
+
+Classified classify(const Mesh& a, const Mesh& b, IntersectionMode mode, const Reporter& report) {
   Classified c;
-  c.x = intersect_meshes(a, b, mode);
+  c.x = intersect_meshes(a, b, mode, report.step(0.0, 0.5));
   c.merge_by_position = mode == IntersectionMode::Contacts;
   const Mesh* mesh[2] = {&a, &b};
   c.ids = NodeIds{a.n_vertices(), b.n_vertices()};
@@ -648,6 +662,7 @@ Classified classify(const Mesh& a, const Mesh& b, IntersectionMode mode) {
     for (std::size_t s = 0; s < c.x.segments.size(); ++s)
       curve.emplace(c.ids.edge(node_of(c.x, c.x.segments[s].from, side), node_of(c.x, c.x.segments[s].to, side)), int(s));
     SplitMesh& m = c.split[side];
+    report.at(0.5 + 0.15 * side);
     m.polygons = Splitter(*mesh[side], side, c.x, c.merge_by_position).split();
     m.place.assign(m.polygons.size(), Outside);
     mark_contacts(m, side, mesh, c.x);
@@ -662,8 +677,10 @@ Classified classify(const Mesh& a, const Mesh& b, IntersectionMode mode) {
     for (std::size_t p = 0; p < m.polygons.size(); ++p) {
       if (m.place[p] != Outside) continue;  // a contact polygon
       auto it = patch_winding.find(m.patch[p]);
-      if (it == patch_winding.end())
+      if (it == patch_winding.end()) {
+        report.at(0.55 + 0.15 * side + 0.1 * double(p) / double(m.polygons.size()));
         it = patch_winding.emplace(m.patch[p], winding_number(*mesh[1 - side], sample_point(m.polygons[p], mesh, c.x))).first;
+      }
       m.place[p] = it->second > 0.5 ? Inside : Outside;
     }
     if (c.merge_by_position && is_closed(*mesh[1 - side])) check_contact_patches(m, side, mesh, c.x, patch_winding);
@@ -675,11 +692,11 @@ Classified classify(const Mesh& a, const Mesh& b, IntersectionMode mode) {
 // cannot — coplanar faces, or contacts the perturbation moves apart so that the curve would end
 // inside a face or meet itself (tangent surfaces, open meshes ending on the other's edges) — contact
 // mode takes over, which names every contact exactly.
-Classified classify(const Mesh& a, const Mesh& b) {
+Classified classify(const Mesh& a, const Mesh& b, const Reporter& report = {}) {
   try {
-    return classify(a, b, IntersectionMode::Perturbed);
+    return classify(a, b, IntersectionMode::Perturbed, report);
   } catch (const DegenerateContact&) {
-    return classify(a, b, IntersectionMode::Contacts);
+    return classify(a, b, IntersectionMode::Contacts, report);
   }
 }
 
@@ -703,22 +720,30 @@ void assemble_op(Mesh& out, BooleanOp op, const Classified& c, const Mesh& a, co
 
 }  // namespace
 
-BooleanResults boolean_all(const Mesh& a, const Mesh& b) {
-  const Classified c = classify(a, b);
+BooleanResults boolean_all(const Mesh& a, const Mesh& b, BooleanProgress* progress) {
+  const Reporter report{progress};
+  const Classified c = classify(a, b, report);
+  report.at(0.8);
   const QuietOpenMesh quiet;
   BooleanResults r;
   // The four assemblies only read what classify() made: build them side by side (most of the cost
-  // of four results is making four meshes).
-  auto in_background = [&](Mesh& out, BooleanOp op) {
-    return std::async(std::launch::async, [&out, op, &c, &a, &b] { assemble_op(out, op, c, a, b); });
+  // of four results is making four meshes). One that cannot be a manifold is named, not made.
+  auto make = [&r, &c, &a, &b](BooleanOp op) {
+    try {
+      assemble_op(r.get(op), op, c, a, b);
+    } catch (const DegenerateContact& e) {
+      r.get(op) = Mesh();
+      r.errors[int(op)] = e.what();
+    }
   };
-  auto intersection = in_background(r.intersection, BooleanOp::Intersection);
-  auto a_minus_b = in_background(r.a_minus_b, BooleanOp::AMinusB);
-  auto b_minus_a = in_background(r.b_minus_a, BooleanOp::BMinusA);
-  assemble_op(r.union_of, BooleanOp::Union, c, a, b);
-  intersection.get();  // rethrows a DegenerateContact from that assembly
+  auto intersection = std::async(std::launch::async, make, BooleanOp::Intersection);
+  auto a_minus_b = std::async(std::launch::async, make, BooleanOp::AMinusB);
+  auto b_minus_a = std::async(std::launch::async, make, BooleanOp::BMinusA);
+  make(BooleanOp::Union);
+  intersection.get();
   a_minus_b.get();
   b_minus_a.get();
+  if (progress) progress->fraction = 1.0;
   return r;
 }
 

@@ -6,10 +6,15 @@
 // sharing the curve's points.
 //
 // Coplanar contacts are imprinted (modelling/coplanar_contact.hpp) and their polygons kept or dropped
-// by orientation: the pure union of the thesis (figure 4.12). Refused (DegenerateContact): tangent
-// contacts, results that would not be manifold (two boxes sharing only an edge).
+// by orientation: the pure union of the thesis (figure 4.12). A result that cannot be a manifold (two
+// boxes sharing only an edge) is refused, as CGAL does: boolean() throws DegenerateContact,
+// boolean_all() names it in `errors` and makes the others.
 #pragma once
 
+#include <array>
+#include <atomic>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 #include "modelling/mesh_intersection.hpp"
@@ -21,11 +26,26 @@ const char* to_string(BooleanOp op);
 
 struct BooleanResults {
   Mesh union_of, intersection, a_minus_b, b_minus_a;
+  std::array<std::string, 4> errors;  // by BooleanOp: why that result could not be made, or empty
   const Mesh& get(BooleanOp op) const;
   Mesh& get(BooleanOp op) { return const_cast<Mesh&>(std::as_const(*this).get(op)); }
+  bool made(BooleanOp op) const { return errors[int(op)].empty(); }
 };
 
-BooleanResults boolean_all(const Mesh& a, const Mesh& b);
+// Progress of a Boolean running on another thread: the fraction done, and a request to stop (the work
+// then ends at its next check by throwing BooleanCancelled).
+struct BooleanProgress {
+  std::atomic<double> fraction{0.0};
+  std::atomic<bool> cancel{false};
+};
+
+class BooleanCancelled : public std::runtime_error {
+ public:
+  BooleanCancelled() : std::runtime_error("the Boolean was cancelled") {}
+};
+
+// Throws DegenerateContact where no result can be made (the meshes' contact is not handled).
+BooleanResults boolean_all(const Mesh& a, const Mesh& b, BooleanProgress* progress = nullptr);
 // One result: the same curve, splitting and classification, one assembly.
 Mesh boolean(const Mesh& a, const Mesh& b, BooleanOp op);
 

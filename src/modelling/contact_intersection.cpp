@@ -27,9 +27,9 @@ struct Found {
 
 class ContactIntersector {
  public:
-  ContactIntersector(const Mesh& a, const Mesh& b)
+  ContactIntersector(const Mesh& a, const Mesh& b, const ProgressTick& tick)
       : input_{&a, &b}, mesh_{prepare(a), prepare(b)}, real_edges_{int(a.n_edges()), int(b.n_edges())},
-        out_(find_coplanar_contacts(a, b)) {
+        out_(find_coplanar_contacts(a, b)), tick_(tick) {
     for (std::size_t i = 0; i < out_.points.size(); ++i) {
       const IntersectionPoint& p = out_.points[i];
       if (p.vertex[0] >= 0) key_[{0, p.vertex[0], 0, 0}] = int(i);
@@ -44,6 +44,7 @@ class ContactIntersector {
   MeshIntersection run() {
     const FaceBvh bvh_b(*input_[1]);
     for (auto fa : input_[0]->faces()) {
+      if (tick_ && fa.idx() % 1024 == 0) tick_(double(fa.idx()) / double(input_[0]->n_faces()));
       Bounds box;
       for (auto v : input_[0]->fv_range(fa)) box.extend(input_[0]->point(v));
       const std::vector<Mesh::FaceHandle> near = bvh_b.faces_in_box(box);
@@ -273,10 +274,13 @@ class ContactIntersector {
   std::map<Key, int> key_;
   std::map<std::pair<int, int>, std::array<int, 2>> segments_;  // (point, point) -> (face of A, face of B)
   std::set<std::pair<int, int>> overlapping_;
+  const ProgressTick& tick_;
 };
 
 }  // namespace
 
-MeshIntersection intersect_with_contacts(const Mesh& a, const Mesh& b) { return ContactIntersector(a, b).run(); }
+MeshIntersection intersect_with_contacts(const Mesh& a, const Mesh& b, const ProgressTick& tick) {
+  return ContactIntersector(a, b, tick).run();
+}
 
 }  // namespace airclay

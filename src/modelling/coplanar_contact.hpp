@@ -26,7 +26,7 @@ MeshIntersection find_coplanar_contacts(const Mesh& a, const Mesh& b);
 // The whole intersection in contact mode: the coplanar imprint, then every other pair of faces near
 // each other cut exactly, each point named by the input elements it is (intersect_meshes with
 // IntersectionMode::Contacts).
-MeshIntersection intersect_with_contacts(const Mesh& a, const Mesh& b);
+MeshIntersection intersect_with_contacts(const Mesh& a, const Mesh& b, const ProgressTick& tick = {});
 
 // Whether p (a point of the overlap's plane) lies inside the outline or on it: for telling which of a
 // split face's polygons are contact polygons, from a point well inside the polygon (floating point).

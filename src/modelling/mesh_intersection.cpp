@@ -48,11 +48,13 @@ bool segments_touch_2d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& 
 
 class Intersector {
  public:
-  Intersector(const Mesh& a, const Mesh& b) : input_{&a, &b}, mesh_{prepare(a), prepare(b)}, bvh_b_(b) {}
+  Intersector(const Mesh& a, const Mesh& b, const ProgressTick& tick)
+      : input_{&a, &b}, mesh_{prepare(a), prepare(b)}, bvh_b_(b), tick_(tick) {}
 
   MeshIntersection run() {
     const Mesh& a = *input_[0];
     for (auto f : a.faces()) {
+      if (tick_ && f.idx() % 1024 == 0) tick_(double(f.idx()) / double(a.n_faces()));
       Bounds box;
       for (auto v : a.fv_range(f)) box.extend(a.point(v));
       const std::vector<Mesh::FaceHandle> near = bvh_b_.faces_in_box(box);
@@ -206,14 +208,15 @@ class Intersector {
   const Mesh* input_[2];
   Prepared mesh_[2];
   FaceBvh bvh_b_;
+  const ProgressTick& tick_;
   std::map<std::tuple<int, int, int>, std::optional<int>> cache_;
   MeshIntersection out_;
 };
 
 }  // namespace
 
-MeshIntersection intersect_meshes(const Mesh& a, const Mesh& b, IntersectionMode mode) {
-  return mode == IntersectionMode::Contacts ? intersect_with_contacts(a, b) : Intersector(a, b).run();
+MeshIntersection intersect_meshes(const Mesh& a, const Mesh& b, IntersectionMode mode, const ProgressTick& tick) {
+  return mode == IntersectionMode::Contacts ? intersect_with_contacts(a, b, tick) : Intersector(a, b, tick).run();
 }
 
 }  // namespace airclay

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <array>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -73,7 +74,11 @@ enum class IntersectionMode {
   Contacts,
 };
 
+// Called now and then with the fraction of the work done (0 to 1); it may throw to stop the work.
+using ProgressTick = std::function<void(double)>;
+
 // A and B in the same space (apply the objects' transforms first). Throws DegenerateContact.
-MeshIntersection intersect_meshes(const Mesh& a, const Mesh& b, IntersectionMode mode = IntersectionMode::Perturbed);
+MeshIntersection intersect_meshes(const Mesh& a, const Mesh& b, IntersectionMode mode = IntersectionMode::Perturbed,
+                                  const ProgressTick& tick = {});
 
 }  // namespace airclay

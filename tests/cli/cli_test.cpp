@@ -308,6 +308,25 @@ TEST(CliBoolean, TouchingMeshesAndBadUsageAreOneLineErrors) {
   EXPECT_EQ(lines(nan.err), 1u) << nan.err;
 }
 
+TEST(CliBoolean, AllWritesWhatCanBeMadeAndNamesWhatCannot) {
+  // Sharing only an edge: the union would not be a manifold (CGAL refuses it too); the other three are
+  // written, the union is named in one line and in the JSON, and the exit status says not all were made.
+  const auto dir = test::output_dir("cli_boolean_partial");
+  write_cube(dir / "a.off", 0, 0, 0);
+  write_cube(dir / "b.off", 1, 1, 0);
+  const Result r = run("boolean " + (dir / "a.off").string() + " " + (dir / "b.off").string() + " --op all -o " +
+                       (dir / "out").string() + " --json");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(lines(r.err), 1u) << r.err;
+  EXPECT_NE(r.err.find("union"), std::string::npos) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NE(j["results"]["union"]["error"].get<std::string>().find("manifold"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(dir / "out" / "union.off"));
+  EXPECT_NEAR(j["results"]["a-minus-b"]["volume"].get<double>(), 1.0, 1e-12);
+  for (const char* name : {"intersection", "a-minus-b", "b-minus-a"})
+    EXPECT_TRUE(std::filesystem::exists(dir / "out" / (std::string(name) + ".off"))) << name;
+}
+
 TEST(CliSubdivide, WritesTheSubdividedMeshAndRefusesBadLevels) {
   const auto dir = test::output_dir("cli_subdivide");
   write_cube(dir / "a.off", 0, 0, 0);

@@ -68,6 +68,7 @@ TEST(Boolean, OffsetUnitCubesGiveTheFacesTheIssueStates) {
 
 void expect_volume_identities(const Mesh& a, const Mesh& b) {
   const BooleanResults r = boolean_all(a, b);
+  for (const std::string& e : r.errors) EXPECT_TRUE(e.empty()) << e;
   const double va = mesh_stats(a).volume, vb = mesh_stats(b).volume;
   const double vu = mesh_stats(r.union_of).volume, vi = mesh_stats(r.intersection).volume;
   const double vab = mesh_stats(r.a_minus_b).volume, vba = mesh_stats(r.b_minus_a).volume;
@@ -178,6 +179,12 @@ TEST(Boolean, McutBenchmarkPairsGiveResultsOrAClearRefusal) {
     const Mesh a = read_mesh(a_path), b = read_mesh(b_path);
     try {
       const BooleanResults r = boolean_all(a, b);
+      if (!r.made(BooleanOp::Union) || !r.made(BooleanOp::Intersection) || !r.made(BooleanOp::AMinusB) ||
+          !r.made(BooleanOp::BMinusA)) {  // some result would not be a manifold: named, not made
+        for (const std::string& e : r.errors) EXPECT_TRUE(e.empty() || e.size() > 20u) << i;
+        ++refused;
+        continue;
+      }
       ++results;
       const MeshStats sa = mesh_stats(a), sb = mesh_stats(b);
       if (!sa.closed || !sb.closed) continue;

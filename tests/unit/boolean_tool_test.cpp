@@ -72,15 +72,54 @@ TEST(BooleanTool, ObjectsSideBySideGiveThePureUnion) {
   EXPECT_NEAR(u.volume, 2 * 216000.0, 1e-6);
 }
 
-TEST(BooleanTool, ObjectsSharingOnlyAnEdgeFailWithTheReasonAndLeaveTheSceneAlone) {
-  Scene scene = two_cubes({60, 60, 0});  // their union would not be a manifold
+TEST(BooleanTool, AResultThatCannotBeAManifoldIsNamedAndTheOthersShown) {
+  Scene scene = two_cubes({60, 60, 0});  // sharing only an edge: the union would not be a manifold
   BooleanTool tool;
   tool.start(scene, scene.objects()[0], scene.objects()[1]);
-  ASSERT_EQ(wait(tool), BooleanTool::State::Failed);
-  EXPECT_NE(tool.error().find("manifold"), std::string::npos) << tool.error();
-  EXPECT_EQ(tool.preview(scene).objects().size(), 2u) << "no result to show: both objects stay in view";
+  ASSERT_EQ(wait(tool), BooleanTool::State::Ready) << tool.error();
+  EXPECT_FALSE(tool.made(BooleanOp::Union));
+  EXPECT_NE(tool.why_not(BooleanOp::Union).find("manifold"), std::string::npos) << tool.why_not(BooleanOp::Union);
+  EXPECT_NE(tool.shown(), BooleanOp::Union) << "the first result shown is one that was made";
+  tool.show(BooleanOp::Union);
+  EXPECT_NE(tool.shown(), BooleanOp::Union) << "the union cannot be shown";
+  tool.show(BooleanOp::AMinusB);
+  const Scene preview = tool.preview(scene);
+  ASSERT_EQ(preview.objects().size(), 1u);
+  EXPECT_NEAR(mesh_stats(preview.registry.get<MeshComponent>(preview.objects()[0])->asset->mesh).volume, 216000.0, 1e-6)
+      << "A minus B is A itself";
   tool.cancel();
   EXPECT_EQ(scene.objects().size(), 2u);
+}
+
+TEST(BooleanTool, ReportsItsProgressAndStopsWhenCancelled) {
+  Scene scene;
+  auto elephant = std::make_shared<MeshAsset>();
+  elephant->mesh = read_mesh(test::cgal("elephant.off"));
+  for (int k = 0; k < 2; ++k) {
+    ObjectSpec spec{k == 0 ? "a" : "b", elephant, Transform{}, {0.8f, 0.5f, 0.3f}, false};
+    spec.transform.translation = glm::dvec3(0.013 * k, 0.021 * k, 0.007 * k);
+    assign_object(scene.registry, scene.registry.create(), spec);
+  }
+  BooleanTool tool;
+  tool.start(scene, scene.objects()[0], scene.objects()[1]);
+  double last = 0;
+  bool monotone = true, between = false;
+  while (tool.poll() == BooleanTool::State::Computing) {
+    monotone = monotone && tool.fraction_done() >= last;
+    last = tool.fraction_done();
+    between = between || (last > 0 && last < 1);
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  ASSERT_EQ(tool.state(), BooleanTool::State::Ready) << tool.error();
+  EXPECT_TRUE(monotone);
+  EXPECT_TRUE(between) << "some fraction between none and all was seen (the job takes a tenth of a second)";
+  EXPECT_EQ(tool.fraction_done(), 1.0);
+  // Cancelled right away: back to Idle, no result, and the job is gone.
+  tool.start(scene, scene.objects()[0], scene.objects()[1]);
+  const auto t0 = std::chrono::steady_clock::now();
+  tool.cancel();
+  EXPECT_EQ(tool.state(), BooleanTool::State::Idle);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 5.0);
 }
 
 TEST(BooleanTool, WorldMeshesCarryTheTransform) {

@@ -57,6 +57,7 @@ void expect_volumes_match_cgal(const Mesh& a, const Mesh& b) {
   for (const CgalOp& op : kOps) {
     const std::optional<double> theirs = cgal_volume(a, b, op);
     ASSERT_TRUE(theirs) << to_string(op.op);
+    EXPECT_TRUE(ours.made(op.op)) << to_string(op.op) << ": " << ours.errors[int(op.op)];
     EXPECT_NEAR(mesh_stats(ours.get(op.op)).volume / scale, *theirs / scale, 1e-6) << to_string(op.op);
   }
 }
