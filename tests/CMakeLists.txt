@@ -82,7 +82,7 @@ airclay_test(unit_input
   LIBS airclay_input nlohmann_json::nlohmann_json)
 add_dependencies(unit_input airclay_fake_xr_runtime airclay_fake_leapc)
 airclay_test(unit_interaction
-  SOURCES unit/grab_test.cpp unit/local_tools_test.cpp unit/boolean_tool_test.cpp
+  SOURCES unit/grab_test.cpp unit/local_tools_test.cpp unit/boolean_tool_test.cpp unit/boolean_hands_test.cpp
   LIBS airclay_interaction)
 airclay_test(unit_app
   SOURCES unit/view_controls_test.cpp

@@ -68,7 +68,7 @@ bool draw_view_panel(ViewSettings& view, const PanelContext& c) {
     if (ImGui::InputFloat("interocular mm", &io) && io > 10) view.stereo.setup.interocular_mm = io;
   }
   if (!c.tool.empty()) {
-    ImGui::Text("hand tool: %s (F1-F8)", c.tool.c_str());
+    ImGui::Text("hand tool: %s (F1-F9)", c.tool.c_str());
     ImGui::TextDisabled("sphere radius %.0f mm (circle gesture resizes)", c.sphere_radius);
   }
   if (ImGui::Button("save as my default")) save = true;

@@ -55,7 +55,8 @@ const char* window_bindings_help() {
          "       F6 sculpt, F7 extrude, F8 three-finger grasp (the thesis's first design); Enter selects (plane: the palm's side; sphere: held, paints),\n"
          "       U clears the vertex selection, K cuts the selected faces out, D splits them off as an object.\n"
          "Boolean: select two objects, J computes union, intersection and both differences in the background;\n"
-         "       J shows the next, Enter applies the one shown (undoable), Esc cancels.";
+         "       J shows the next, Enter applies the one shown (undoable), Esc cancels. With a hand, F9: point\n"
+         "       at an object and tap to select it, a circle computes (then shows the next), a tap applies, a swipe cancels.";
 }
 
 namespace {
@@ -169,7 +170,7 @@ void on_key(GLFWwindow* w, int key, int, int action, int mods) {
   else if (key == GLFW_KEY_B) s.view.stereo.parallax_budget = !s.view.stereo.parallax_budget;
   else if (key == GLFW_KEY_TAB) s.show_panel = !s.show_panel;
   else if (key == GLFW_KEY_H) s.simulated_hand = !s.simulated_hand;
-  else if ((s.simulated_hand || s.recorded_hands) && key >= GLFW_KEY_F1 && key <= GLFW_KEY_F8)
+  else if ((s.simulated_hand || s.recorded_hands) && key >= GLFW_KEY_F1 && key <= GLFW_KEY_F9)
     s.hand_keys.push_back("f" + std::to_string(key - GLFW_KEY_F1 + 1));
   else if ((s.simulated_hand || s.recorded_hands) && (key == GLFW_KEY_ENTER || key == GLFW_KEY_KP_ENTER))
     s.hand_keys.push_back(kSelectKey);
@@ -304,6 +305,7 @@ int run_window(Scene scene, const WindowOptions& options) {
   HandRecording recorded;  // --record: every hand frame the tools saw
   s.recorded_hands = hands != nullptr;
   HandTools grabs;
+  grabs.attach(&s.boolean);  // the Boolean hand tool drives the window's Boolean, panel and keys alike
   std::optional<CameraState> synced_camera = s.scene.camera;  // the scene camera the orbit camera last took
   glfwSetWindowUserPointer(window, &s);
   glfwSetKeyCallback(window, on_key);
@@ -404,6 +406,7 @@ int run_window(Scene scene, const WindowOptions& options) {
       }
       for (const std::string& n : grabs.take_notices()) log::warn(n);
       const BooleanTool::State was = s.boolean.state();
+      if (s.boolean.state() == BooleanTool::State::Idle) s.boolean_preview.reset();  // applied or cancelled by hand
       if (s.boolean.poll() == BooleanTool::State::Failed) {
         log::warn("Boolean: " + s.boolean.error());
         s.boolean.cancel();

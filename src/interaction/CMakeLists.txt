@@ -1,4 +1,5 @@
 add_library(airclay_interaction STATIC
+  boolean_hand_system.cpp
   boolean_tool.cpp
   grab_system.cpp
   grasp_system.cpp

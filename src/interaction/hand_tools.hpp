@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "interaction/boolean_hand_system.hpp"
 #include "interaction/grab_system.hpp"
 #include "interaction/grasp_system.hpp"
 #include "interaction/local_edit_system.hpp"
@@ -20,6 +21,10 @@ class HandTools {
   explicit HandTools(const GestureThresholds& thresholds = {}) : poses_(thresholds), gestures_(thresholds) {}
 
   void update(HandFrame frame, Scene& scene, CommandStack& commands);
+  // The Booleans the Boolean tool (F9) starts, shows and applies: the window attaches its own, so the
+  // panel and the keys see the same job; otherwise (replay, tests) the tools keep one, polled each frame.
+  void attach(BooleanTool* boolean) { boolean_ = boolean; }
+  BooleanTool& boolean() { return boolean_ ? *boolean_ : own_boolean_; }
   // The source stopped: let go of everything, commit what is live.
   void release_all(Scene& scene, CommandStack& commands, double t);
 
@@ -30,7 +35,9 @@ class HandTools {
 
   const std::vector<GrabEvent>& events() const { return grabs_.events(); }
   std::vector<GrabSystem::Held> held() const { return grabs_.held(); }
-  const std::vector<ToolShape>& shapes() const { return edits_.shapes(); }
+  const std::vector<ToolShape>& shapes() const {
+    return tool_ == Tool::Boolean ? boolean_hands_.shapes() : edits_.shapes();
+  }
   double sphere_radius() const { return edits_.sphere_radius(); }
   std::size_t grasped() const { return grasps_.grasped(); }
   // Messages for the user since the last call (bad frames, cuts that found nothing), each once.
@@ -43,6 +50,9 @@ class HandTools {
   GraspSystem grasps_;
   NavigationSystem navigation_;
   LocalEditSystem edits_;
+  BooleanHandSystem boolean_hands_;
+  BooleanTool* boolean_ = nullptr;
+  BooleanTool own_boolean_;
   Tool tool_ = Tool::Grab;
   CameraState view_camera_;
   double last_t_ = -1e300;

@@ -12,14 +12,15 @@ const char* to_string(Tool tool) {
     case Tool::Sculpt: return "sculpt";
     case Tool::Extrude: return "extrude";
     case Tool::Grasp: return "three-finger grasp";
+    case Tool::Boolean: return "boolean";
   }
   return "?";
 }
 
 std::optional<Tool> tool_for_key(const std::string& key) {
-  static constexpr Tool kTools[] = {Tool::Grab,  Tool::Navigate, Tool::SelectPlane, Tool::SelectSphere,
-                                    Tool::Patch, Tool::Sculpt,   Tool::Extrude, Tool::Grasp};
-  if (key.size() == 2 && key[0] == 'f' && key[1] >= '1' && key[1] <= '8') return kTools[key[1] - '1'];
+  static constexpr Tool kTools[] = {Tool::Grab,  Tool::Navigate, Tool::SelectPlane, Tool::SelectSphere, Tool::Patch,
+                                    Tool::Sculpt, Tool::Extrude, Tool::Grasp,       Tool::Boolean};
+  if (key.size() == 2 && key[0] == 'f' && key[1] >= '1' && key[1] <= '9') return kTools[key[1] - '1'];
   return std::nullopt;
 }
 

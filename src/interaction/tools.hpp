@@ -16,6 +16,7 @@ enum class Tool {
   Sculpt,        // F6: the fingertip sphere pushes the surface in
   Extrude,       // F7: the fingertip sphere pulls the surface out
   Grasp,         // F8: the thesis's first design: a three-finger grasp moves and turns objects
+  Boolean,       // F9: point and tap to pick two objects, circle for their Booleans (boolean_hand_system)
 };
 
 inline constexpr const char* kSelectKey = "enter";
@@ -24,7 +25,7 @@ inline constexpr const char* kCutRemoveKey = "k";       // knife: cut the select
 inline constexpr const char* kCutSplitKey = "d";        // detach: cut it out as an object of its own
 
 const char* to_string(Tool tool);
-// The tool a key picks ("f1" ... "f8"), if it picks one.
+// The tool a key picks ("f1" ... "f9"), if it picks one.
 std::optional<Tool> tool_for_key(const std::string& key);
 // Whether the tool draws the fingertip sphere (and a circle gesture resizes it).
 inline bool uses_sphere(Tool t) { return t == Tool::SelectSphere || t == Tool::Sculpt || t == Tool::Extrude; }
