@@ -69,7 +69,7 @@ airclay_test(unit_modelling
 # Against the peer: CGAL's corefinement, a test-only dependency (its own binary: CGAL's Boolean headers
 # are slow to compile).
 airclay_test(boolean_vs_cgal
-  SOURCES unit/boolean_vs_cgal_test.cpp
+  SOURCES unit/boolean_vs_cgal_test.cpp unit/figure_4_14_test.cpp
   LIBS airclay_modelling CGAL::CGAL)
 airclay_test(unit_scene
   SOURCES unit/registry_test.cpp unit/commands_test.cpp unit/scene_file_test.cpp unit/picking_test.cpp

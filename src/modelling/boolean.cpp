@@ -7,6 +7,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <span>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -26,9 +27,35 @@ struct Node {
   bool operator==(const Node& o) const = default;
 };
 
+// A polygon of the split meshes: its corners (in the input face's orientation) and that face.
 struct Polygon {
-  std::vector<Node> nodes;  // in the input face's orientation
+  std::span<const Node> nodes;
   int face = -1;
+};
+
+// Polygons stored flat: one allocation for all their corners, not one per polygon (a large mesh has a
+// million faces, each a polygon here).
+class PolygonList {
+ public:
+  void add(const std::vector<Node>& nodes, int face) {
+    nodes_.insert(nodes_.end(), nodes.begin(), nodes.end());
+    start_.push_back(std::uint32_t(nodes_.size()));
+    face_.push_back(face);
+  }
+  void reserve(std::size_t polygons, std::size_t corners) {
+    nodes_.reserve(corners);
+    start_.reserve(polygons + 1);
+    face_.reserve(polygons);
+  }
+  std::size_t size() const { return face_.size(); }
+  Polygon operator[](std::size_t p) const {
+    return {std::span<const Node>(nodes_.data() + start_[p], start_[p + 1] - start_[p]), face_[p]};
+  }
+
+ private:
+  std::vector<Node> nodes_;
+  std::vector<std::uint32_t> start_{0};
+  std::vector<int> face_;
 };
 
 // Where a polygon of one mesh is with respect to the other mesh.
@@ -41,7 +68,8 @@ enum Place : char {
 
 // One mesh's faces, cut along the curve: the polygons and, for the classification, their patches.
 struct SplitMesh {
-  std::vector<Polygon> polygons;
+  PolygonList polygons;
+  std::vector<int> whole;    // per input face: its polygon where it came through unchanged, else -1
   std::vector<int> patch;    // per polygon
   std::vector<Place> place;  // per polygon
 };
@@ -69,16 +97,23 @@ class Splitter {
     }
   }
 
-  std::vector<Polygon> split() {
-    std::vector<Polygon> out;
+  PolygonList split(std::vector<int>& whole) {
+    PolygonList out;
+    whole.assign(mesh_.n_faces(), -1);
+    std::vector<Node> boundary;
+    // Every face's corners (twice the edges of a closed mesh) and, at most, each curve point in the
+    // two regions on either side of it in each of the two faces at its edge.
+    out.reserve(mesh_.n_faces() + x_.segments.size(), 2 * mesh_.n_edges() + 4 * x_.points.size());
     for (auto f : mesh_.faces()) {
-      std::vector<Node> boundary;
+      boundary.clear();
+      bool touched = false;
       for (auto h : mesh_.fh_range(f)) {
         const auto from = mesh_.from_vertex_handle(h), to = mesh_.to_vertex_handle(h);
         boundary.push_back({side_, from.idx()});
         // The crossing points on this side, in order from `from` to `to`.
         auto it = on_edge_.find(mesh_.edge_handle(h).idx());
         if (it == on_edge_.end()) continue;
+        touched = true;
         std::vector<int> pts = it->second;
         const Vec3 a = mesh_.point(from), d = mesh_.point(to) - a;
         std::sort(pts.begin(), pts.end(), [&](int p, int q) {
@@ -86,9 +121,14 @@ class Splitter {
         });
         for (int p : pts) boundary.push_back({2, p});
       }
-      std::vector<std::vector<Node>> regions{boundary};
       auto seg = in_face_.find(f.idx());
-      if (seg != in_face_.end()) {
+      if (seg == in_face_.end()) {  // not cut (most faces): one polygon, and no copies made
+        if (!touched) whole[f.idx()] = int(out.size());
+        out.add(boundary, f.idx());
+        continue;
+      }
+      std::vector<std::vector<Node>> regions{boundary};
+      {
         std::vector<std::vector<Node>> loops;
         for (std::vector<Node>& chord : chords(f.idx(), seg->second, boundary, loops)) {
           if (chord.front() == chord.back()) {  // pinned to the boundary: bridged like a loop, in turn
@@ -104,7 +144,7 @@ class Splitter {
         if (r.size() < 3)
           throw DegenerateContact("cutting face " + std::to_string(f.idx()) + " of " + (side_ == 0 ? "A" : "B") +
                                   " leaves a sliver with fewer than three corners (a touching contact)");
-        out.push_back({std::move(r), f.idx()});
+        out.add(r, f.idx());
       }
     }
     return out;
@@ -377,25 +417,42 @@ struct NodeIds {
 };
 
 // Patches: polygons joined by an edge that is not part of the curve. Contact polygons join none.
-std::vector<int> patches(const std::vector<Polygon>& polygons, const std::vector<Place>& place,
+// Faces that came through whole are joined through the mesh's own edges; only the polygons of cut
+// faces, and the sides of whole faces next to them, are matched by their corners.
+std::vector<int> patches(const Mesh& mesh, int side, const SplitMesh& m,
                          const std::unordered_map<std::uint64_t, int>& curve, const NodeIds& ids) {
+  const PolygonList& polygons = m.polygons;
   std::vector<int> parent(polygons.size());
   for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = int(i);
   auto find = [&](int i) {
     while (parent[i] != i) i = parent[i] = parent[parent[i]];
     return i;
   };
+  auto joins = [&](int p) { return m.place[p] != ContactSame && m.place[p] != ContactOpposite; };
   std::unordered_map<std::uint64_t, int> first_owner;
-  first_owner.reserve(polygons.size() * 4);
-  for (std::size_t p = 0; p < polygons.size(); ++p) {
-    if (place[p] == ContactSame || place[p] == ContactOpposite) continue;
-    const auto& c = polygons[p].nodes;
-    for (std::size_t k = 0; k < c.size(); ++k) {
-      const std::uint64_t key = ids.edge(c[k], c[(k + 1) % c.size()]);
-      if (curve.count(key)) continue;
-      auto [it, fresh] = first_owner.emplace(key, int(p));
-      if (!fresh) parent[find(int(p))] = find(it->second);
+  auto meet = [&](std::uint64_t key, int p) {
+    if (curve.count(key)) return;
+    auto [it, fresh] = first_owner.emplace(key, p);
+    if (!fresh) parent[find(p)] = find(it->second);
+  };
+  for (auto e : mesh.edges()) {
+    const auto h0 = mesh.halfedge_handle(e, 0), h1 = mesh.halfedge_handle(e, 1);
+    const auto f0 = mesh.face_handle(h0), f1 = mesh.face_handle(h1);
+    if (!f0.is_valid() || !f1.is_valid()) continue;
+    const int p0 = m.whole[f0.idx()], p1 = m.whole[f1.idx()];
+    if (p0 < 0 && p1 < 0) continue;
+    const std::uint64_t key = ids.edge({side, mesh.from_vertex_handle(h0).idx()}, {side, mesh.to_vertex_handle(h0).idx()});
+    if (p0 >= 0 && p1 >= 0) {
+      if (joins(p0) && joins(p1) && !curve.count(key)) parent[find(p0)] = find(p1);
+    } else {
+      const int p = p0 >= 0 ? p0 : p1;
+      if (joins(p)) meet(key, p);
     }
+  }
+  for (std::size_t p = 0; p < polygons.size(); ++p) {
+    if (!joins(int(p)) || m.whole[polygons[p].face] == int(p)) continue;
+    const auto c = polygons[p].nodes;
+    for (std::size_t k = 0; k < c.size(); ++k) meet(ids.edge(c[k], c[(k + 1) % c.size()]), int(p));
   }
   std::vector<int> out(polygons.size());
   for (std::size_t p = 0; p < polygons.size(); ++p) out[p] = find(int(p));
@@ -496,11 +553,16 @@ void assemble(Mesh& out, const std::vector<Part>& parts, const Mesh* mesh[2], co
         throw DegenerateContact("a result would not be a manifold (faces meet at a touching contact)");
     }
   }
-  // Vertices only collapsed faces used are left over: drop them.
-  out.request_vertex_status();
-  for (auto v : out.vertices())
-    if (out.is_isolated(v)) out.delete_vertex(v, false);
-  out.garbage_collection();
+  // Vertices only collapsed faces used are left over: drop them (rare: only then is the mesh compacted).
+  bool isolated = false;
+  for (auto v : out.vertices()) isolated = isolated || out.is_isolated(v);
+  if (isolated) {
+    out.request_vertex_status();
+    for (auto v : out.vertices())
+      if (out.is_isolated(v)) out.delete_vertex(v, false);
+    out.garbage_collection();
+    out.release_vertex_status();
+  }
   out.update_normals();
 }
 
@@ -592,11 +654,11 @@ void check_contact_patches(const SplitMesh& m, int side, const Mesh* mesh[2], co
   std::set<Node> contact_nodes;
   for (std::size_t p = 0; p < m.polygons.size(); ++p)
     if (m.place[p] == ContactSame || m.place[p] == ContactOpposite)
-      contact_nodes.insert(m.polygons[p].nodes.begin(), m.polygons[p].nodes.end());
+      for (const Node& n : m.polygons[p].nodes) contact_nodes.insert(n);
   int checked = 0;
   for (std::size_t p = 0; p < m.polygons.size() && checked < 64; ++p) {
     if (m.place[p] != Inside && m.place[p] != Outside) continue;
-    const auto& nodes = m.polygons[p].nodes;
+    const auto nodes = m.polygons[p].nodes;
     if (std::none_of(nodes.begin(), nodes.end(), [&](const Node& n) { return contact_nodes.count(n) > 0; })) continue;
     ++checked;
     const double w = winding_number(*mesh[1 - side], sample_point(m.polygons[p], mesh, x));
@@ -618,7 +680,7 @@ bool is_closed(const Mesh& m) {
 // CGAL's corefinement decides. None where the patch's polygon has no such curve edge.
 std::optional<bool> behind_face_at_curve(const Polygon& polygon, int side, const Mesh* mesh[2], const MeshIntersection& x,
                                          const std::unordered_map<std::uint64_t, int>& curve, const NodeIds& ids) {
-  const auto& c = polygon.nodes;
+  const auto c = polygon.nodes;
   for (std::size_t k = 0; k < c.size(); ++k) {
     auto it = curve.find(ids.edge(c[k], c[(k + 1) % c.size()]));
     if (it == curve.end()) continue;
@@ -663,10 +725,10 @@ Classified classify(const Mesh& a, const Mesh& b, IntersectionMode mode, const R
       curve.emplace(c.ids.edge(node_of(c.x, c.x.segments[s].from, side), node_of(c.x, c.x.segments[s].to, side)), int(s));
     SplitMesh& m = c.split[side];
     report.at(0.5 + 0.15 * side);
-    m.polygons = Splitter(*mesh[side], side, c.x, c.merge_by_position).split();
+    m.polygons = Splitter(*mesh[side], side, c.x, c.merge_by_position).split(m.whole);
     m.place.assign(m.polygons.size(), Outside);
     mark_contacts(m, side, mesh, c.x);
-    m.patch = patches(m.polygons, m.place, curve, c.ids);
+    m.patch = patches(*mesh[side], side, m, curve, c.ids);
     // One decision per patch: every polygon of a patch is on the same side.
     std::map<int, double> patch_winding;  // 0 or 1 where decided at the curve (open meshes)
     if (!is_closed(*mesh[1 - side]))

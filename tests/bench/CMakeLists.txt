@@ -21,6 +21,6 @@ target_include_directories(bench_input PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(bench_input PRIVATE AIRCLAY_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 
 # Booleans against CGAL's corefinement (the peer) in one binary.
-add_executable(bench_boolean bench_boolean.cpp)
+add_executable(bench_boolean bench_boolean.cpp heap_peak.cpp)
 target_link_libraries(bench_boolean PRIVATE airclay_modelling CGAL::CGAL benchmark::benchmark)
 target_include_directories(bench_boolean PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -8,7 +8,9 @@
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 
 #include <cmath>
+#include <functional>
 
+#include "heap_peak.hpp"
 #include "modelling/boolean.hpp"
 #include "peer/cgal_mesh.hpp"
 
@@ -63,11 +65,17 @@ void label(benchmark::State& state, const Mesh& a) {
   state.counters["faces_each"] = double(a.n_faces());
 }
 
+// One more run, untimed, for the most heap the work holds at once.
+void peak_memory(benchmark::State& state, const std::function<void()>& fn) {
+  state.counters["peak_MiB"] = double(bench::peak_heap_bytes(fn)) / (1024.0 * 1024.0);
+}
+
 void BM_AirclayBooleanAllFour_Triangles(benchmark::State& state) {
   const int n = side_for(state.range(0));
   const Mesh a = cube_sphere(n, Vec3(0, 0, 0), true), b = cube_sphere(n, Vec3(0.5, 0.3, 0.2), true);
   for (auto _ : state) benchmark::DoNotOptimize(boolean_all(a, b));
   label(state, a);
+  peak_memory(state, [&] { benchmark::DoNotOptimize(boolean_all(a, b)); });
 }
 
 void BM_AirclayUnion_Triangles(benchmark::State& state) {
@@ -75,6 +83,7 @@ void BM_AirclayUnion_Triangles(benchmark::State& state) {
   const Mesh a = cube_sphere(n, Vec3(0, 0, 0), true), b = cube_sphere(n, Vec3(0.5, 0.3, 0.2), true);
   for (auto _ : state) benchmark::DoNotOptimize(boolean(a, b, BooleanOp::Union));
   label(state, a);
+  peak_memory(state, [&] { benchmark::DoNotOptimize(boolean(a, b, BooleanOp::Union)); });
 }
 
 void BM_CgalCorefineUnion_Triangles(benchmark::State& state) {
@@ -87,6 +96,11 @@ void BM_CgalCorefineUnion_Triangles(benchmark::State& state) {
     benchmark::DoNotOptimize(PMP::corefine_and_compute_union(a2, b2, out));
   }
   state.counters["faces_each"] = double(a.number_of_faces());
+  CgalMesh a2 = a, b2 = b;
+  peak_memory(state, [&] {
+    CgalMesh out;
+    benchmark::DoNotOptimize(PMP::corefine_and_compute_union(a2, b2, out));
+  });
 }
 
 void BM_AirclayBooleanAllFour_Quads(benchmark::State& state) {
@@ -94,6 +108,7 @@ void BM_AirclayBooleanAllFour_Quads(benchmark::State& state) {
   const Mesh a = cube_sphere(n, Vec3(0, 0, 0), false), b = cube_sphere(n, Vec3(0.5, 0.3, 0.2), false);
   for (auto _ : state) benchmark::DoNotOptimize(boolean_all(a, b));
   label(state, a);
+  peak_memory(state, [&] { benchmark::DoNotOptimize(boolean_all(a, b)); });
 }
 
 void BM_AirclayUnion_Quads(benchmark::State& state) {
@@ -101,6 +116,7 @@ void BM_AirclayUnion_Quads(benchmark::State& state) {
   const Mesh a = cube_sphere(n, Vec3(0, 0, 0), false), b = cube_sphere(n, Vec3(0.5, 0.3, 0.2), false);
   for (auto _ : state) benchmark::DoNotOptimize(boolean(a, b, BooleanOp::Union));
   label(state, a);
+  peak_memory(state, [&] { benchmark::DoNotOptimize(boolean(a, b, BooleanOp::Union)); });
 }
 
 void BM_CgalTriangulateAndCorefineUnion_Quads(benchmark::State& state) {
@@ -115,6 +131,13 @@ void BM_CgalTriangulateAndCorefineUnion_Quads(benchmark::State& state) {
     benchmark::DoNotOptimize(PMP::corefine_and_compute_union(a2, b2, out));
   }
   state.counters["faces_each"] = double(a.number_of_faces());
+  CgalMesh a2 = a, b2 = b;
+  peak_memory(state, [&] {
+    CgalMesh out;
+    PMP::triangulate_faces(a2);
+    PMP::triangulate_faces(b2);
+    benchmark::DoNotOptimize(PMP::corefine_and_compute_union(a2, b2, out));
+  });
 }
 
 BENCHMARK(BM_AirclayBooleanAllFour_Triangles)->Arg(8192)->Arg(32768)->Arg(131072)->Arg(524288)->Unit(benchmark::kMillisecond);

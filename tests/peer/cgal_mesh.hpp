@@ -29,4 +29,21 @@ inline CgalMesh to_cgal(const Mesh& m, bool triangulate) {
   return out;
 }
 
+inline Mesh from_cgal(const CgalMesh& m) {
+  Mesh out;
+  std::vector<Mesh::VertexHandle> v(m.number_of_vertices() + m.number_of_removed_vertices());
+  for (auto h : m.vertices()) {
+    const auto& p = m.point(h);
+    v[std::size_t(h)] = out.add_vertex(Vec3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())));
+  }
+  std::vector<Mesh::VertexHandle> c;
+  for (auto f : m.faces()) {
+    c.clear();
+    for (auto h : CGAL::vertices_around_face(m.halfedge(f), m)) c.push_back(v[std::size_t(h)]);
+    out.add_face(c);
+  }
+  out.update_normals();
+  return out;
+}
+
 }  // namespace airclay::peer
