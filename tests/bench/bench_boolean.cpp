@@ -143,9 +143,9 @@ void BM_CgalTriangulateAndCorefineUnion_Quads(benchmark::State& state) {
 BENCHMARK(BM_AirclayBooleanAllFour_Triangles)->Arg(8192)->Arg(32768)->Arg(131072)->Arg(524288)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AirclayUnion_Triangles)->Arg(8192)->Arg(32768)->Arg(131072)->Arg(524288)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CgalCorefineUnion_Triangles)->Arg(8192)->Arg(32768)->Arg(131072)->Arg(524288)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_AirclayBooleanAllFour_Quads)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_AirclayUnion_Quads)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_CgalTriangulateAndCorefineUnion_Quads)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AirclayBooleanAllFour_Quads)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AirclayUnion_Quads)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CgalTriangulateAndCorefineUnion_Quads)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace airclay
