@@ -106,6 +106,38 @@ TEST(Boolean, SpheresThatTouchAtEdgesKeepTheVolumeIdentities) {
   }
 }
 
+// libigl's quad horse against itself turned and moved. Its quads are far from planar, and a
+// non-planar polygon's volume depends on how it is triangulated: the pieces of a cut quad span another
+// surface than the quad did, so the identities hold only to 0.3 % on the quads, and to 1e-9 on the
+// same horse triangulated (measured: 2.3e-3 and 1.5e-15). The results are closed manifolds either way.
+TEST(Boolean, TheQuadHorseAgainstItselfMovedGivesClosedResults) {
+  const Mesh quads = read_mesh(test::shared("boolean/libigl/horse_quad.obj"));  // about 0.18 long
+  Mesh triangles;
+  for (auto v : quads.vertices()) triangles.add_vertex(quads.point(v));
+  for (auto f : quads.faces()) {
+    std::vector<Mesh::VertexHandle> c;
+    for (auto v : quads.fv_range(f)) c.push_back(Mesh::VertexHandle(v.idx()));
+    for (std::size_t k = 1; k + 1 < c.size(); ++k) triangles.add_face(c[0], c[k], c[k + 1]);
+  }
+  const glm::dmat4 move = glm::translate(glm::dmat4(1.0), glm::dvec3(0.013, 0.021, -0.017)) *
+                          glm::rotate(glm::dmat4(1.0), 0.2, glm::dvec3(0.3, 1, 0.2));
+  for (const Mesh* horse : {static_cast<const Mesh*>(&quads), static_cast<const Mesh*>(&triangles)}) {
+    const bool planar = horse == &triangles;
+    SCOPED_TRACE(planar ? "triangles" : "quads");
+    const Mesh moved = transformed(*horse, move);
+    const BooleanResults r = boolean_all(*horse, moved);
+    for (const std::string& e : r.errors) EXPECT_TRUE(e.empty()) << e;
+    const double va = mesh_stats(*horse).volume, vb = mesh_stats(moved).volume;
+    const double vu = mesh_stats(r.union_of).volume, vi = mesh_stats(r.intersection).volume;
+    EXPECT_GT(vi, 0.2 * va);
+    const double tolerance = planar ? 1e-9 : 3e-3;
+    EXPECT_NEAR((vu + vi) / va, (va + vb) / va, tolerance);
+    EXPECT_NEAR(mesh_stats(r.a_minus_b).volume / va, (va - vi) / va, tolerance);
+    for (const Mesh* m : {&r.union_of, &r.intersection, &r.a_minus_b, &r.b_minus_a}) expect_closed_manifold(*m, "result");
+    if (!planar) EXPECT_GT(mesh_stats(r.union_of).face_degrees.at(4), mesh_stats(r.union_of).faces / 2) << "mostly quads still";
+  }
+}
+
 TEST(Boolean, BunnyAndArmadilloKeepTheVolumeIdentities) {
   expect_volume_identities(read_mesh(test::shared("boolean/mcut/bunny.off")),
                            read_mesh(test::shared("boolean/mcut/armadillo.off")));

@@ -79,6 +79,12 @@ TEST(BooleanVsCgal, BunnyAndArmadillo) {
   expect_volumes_match_cgal(read_mesh(test::shared("boolean/mcut/bunny.off")), read_mesh(test::shared("boolean/mcut/armadillo.off")));
 }
 
+// libigl's Boolean pair (its tutorial's cheburashka and knight).
+TEST(BooleanVsCgal, CheburashkaAndKnight) {
+  expect_volumes_match_cgal(read_mesh(test::shared("boolean/libigl/cheburashka.off")),
+                            read_mesh(test::shared("boolean/libigl/decimated-knight.off")));
+}
+
 // Coplanar contacts (the pure union, a flush pocket, a differently meshed copy).
 TEST(BooleanVsCgal, CubesSharingAFace) { expect_volumes_match_cgal(test::unit_cube(), test::unit_cube({1, 0, 0})); }
 
