@@ -7,6 +7,7 @@
 #include "core/mesh_checks.hpp"
 #include "core/mesh_io.hpp"
 #include "modelling/boolean.hpp"
+#include "modelling/self_intersection.hpp"
 
 namespace airclay::app {
 namespace {
@@ -41,6 +42,12 @@ int run_boolean(const BooleanCliOptions& options) {
   if (ops.empty())
     throw UsageError("--op must be union, intersection, a-minus-b, b-minus-a or all, not '" + options.op + "'");
   const Mesh a = read_mesh(options.a), b = read_mesh(options.b);
+  if (!options.allow_self_intersections)
+    for (const auto& [mesh, name] : {std::pair{&a, &options.a}, std::pair{&b, &options.b}})
+      if (const auto crossing = find_self_intersection(*mesh))
+        throw InputError(*name + ": crosses itself (faces " + std::to_string(crossing->first) + " and " +
+                         std::to_string(crossing->second) + "); a Boolean of it would carry the crossing along "
+                         "(--allow-self-intersections to go on anyway)");
   BooleanResults results;
   try {
     if (all) results = boolean_all(a, b);

@@ -22,6 +22,7 @@ struct BooleanCliOptions {
   std::string op = "union";  // union | intersection | a-minus-b | b-minus-a | all
   std::string output;        // a mesh file, or with all a folder
   bool json = false;
+  bool allow_self_intersections = false;  // skip the check of the inputs (their crossings carry over)
 };
 int run_boolean(const BooleanCliOptions& options);
 

@@ -34,6 +34,8 @@ int dispatch(int argc, char** argv) {
   boolean_cmd->add_option("--op", boolean.op, "union, intersection, a-minus-b, b-minus-a or all (default union)");
   boolean_cmd->add_option("-o,--output", boolean.output, "mesh file to write; with --op all a folder")->required();
   boolean_cmd->add_flag("--json", boolean.json, "one JSON object on stdout: each result's counts, closed, manifold, volume");
+  boolean_cmd->add_flag("--allow-self-intersections", boolean.allow_self_intersections,
+                        "skip checking that neither input crosses itself (the crossings are then carried into the results)");
 
   app::SubdivideCliOptions subdivide;
   auto* subdivide_cmd = cli.add_subcommand("subdivide", "Catmull-Clark subdivision (OpenSubdiv), optional sharp creases");

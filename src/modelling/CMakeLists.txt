@@ -11,6 +11,7 @@ add_library(airclay_modelling STATIC
   magnet.cpp
   patch_transform.cpp
   pinched_vertices.cpp
+  self_intersection.cpp
   subdivision.cpp
   vertex_selection.cpp)
 target_link_libraries(airclay_modelling PUBLIC airclay_core PRIVATE CGAL::CGAL OpenSubdiv::osdCPU)

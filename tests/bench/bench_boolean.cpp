@@ -12,6 +12,7 @@
 
 #include "heap_peak.hpp"
 #include "modelling/boolean.hpp"
+#include "modelling/self_intersection.hpp"
 #include "peer/cgal_mesh.hpp"
 
 namespace airclay {
@@ -140,6 +141,14 @@ void BM_CgalTriangulateAndCorefineUnion_Quads(benchmark::State& state) {
   });
 }
 
+// What `airclay boolean` adds before the Boolean: checking that the inputs do not cross themselves.
+void BM_SelfIntersectionCheck_Triangles(benchmark::State& state) {
+  const Mesh a = cube_sphere(side_for(state.range(0)), Vec3(0, 0, 0), true);
+  for (auto _ : state) benchmark::DoNotOptimize(find_self_intersection(a));
+  label(state, a);
+}
+
+BENCHMARK(BM_SelfIntersectionCheck_Triangles)->Arg(131072)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AirclayBooleanAllFour_Triangles)->Arg(8192)->Arg(32768)->Arg(131072)->Arg(524288)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AirclayUnion_Triangles)->Arg(8192)->Arg(32768)->Arg(131072)->Arg(524288)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CgalCorefineUnion_Triangles)->Arg(8192)->Arg(32768)->Arg(131072)->Arg(524288)->Unit(benchmark::kMillisecond);

@@ -5,6 +5,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <sstream>
 #include <sys/wait.h>
 
 #include "unit/test_paths.hpp"
@@ -325,6 +326,34 @@ TEST(CliBoolean, AllWritesWhatCanBeMadeAndNamesWhatCannot) {
   EXPECT_NEAR(j["results"]["a-minus-b"]["volume"].get<double>(), 1.0, 1e-12);
   for (const char* name : {"intersection", "a-minus-b", "b-minus-a"})
     EXPECT_TRUE(std::filesystem::exists(dir / "out" / (std::string(name) + ".off"))) << name;
+}
+
+TEST(CliBoolean, AnInputThatCrossesItselfIsRefusedUnlessAllowed) {
+  const auto dir = test::output_dir("cli_boolean_self");
+  {  // two overlapping cubes in one file
+    std::ofstream out(dir / "twice.off");
+    out << "OFF\n16 12 0\n";
+    for (double o : {0.0, 0.5})
+      for (int i = 0; i < 8; ++i) out << o + (i >> 2 & 1) << ' ' << o + (i >> 1 & 1) << ' ' << o + (i & 1) << '\n';
+    for (int o : {0, 8})
+      for (const char* q : {"0 1 3 2", "4 6 7 5", "0 4 5 1", "2 3 7 6", "0 2 6 4", "1 5 7 3"}) {
+        std::istringstream in(q);
+        out << 4;
+        for (int k; in >> k;) out << ' ' << k + o;
+        out << '\n';
+      }
+  }
+  write_cube(dir / "b.off", 2, 0, 0);
+  const Result refused = run("boolean " + (dir / "twice.off").string() + " " + (dir / "b.off").string() + " -o " +
+                             (dir / "u.off").string());
+  EXPECT_EQ(refused.status, 1);
+  EXPECT_EQ(lines(refused.err), 1u) << refused.err;
+  EXPECT_NE(refused.err.find("crosses itself"), std::string::npos) << refused.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "u.off"));
+  const Result allowed = run("boolean " + (dir / "twice.off").string() + " " + (dir / "b.off").string() + " -o " +
+                             (dir / "u.off").string() + " --allow-self-intersections");
+  EXPECT_EQ(allowed.status, 0) << allowed.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "u.off")) << "B lies apart: the union is both, crossing carried along";
 }
 
 TEST(CliSubdivide, WritesTheSubdividedMeshAndRefusesBadLevels) {

@@ -8,6 +8,7 @@
 #include "core/mesh_io.hpp"
 #include "modelling/boolean.hpp"
 #include "modelling/exact_predicates.hpp"
+#include "modelling/self_intersection.hpp"
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -104,6 +105,25 @@ TEST(Boolean, SpheresThatTouchAtEdgesKeepTheVolumeIdentities) {
     for (auto v : m->vertices()) at.insert({m->point(v)[0], m->point(v)[1], m->point(v)[2]});
     EXPECT_EQ(at.size(), m->n_vertices());
   }
+}
+
+// Inputs that cross themselves: found (the CLI refuses them), and clean meshes pass.
+TEST(SelfIntersection, TwoCubesInOneMeshCrossEachOtherCleanMeshesDoNot) {
+  EXPECT_FALSE(find_self_intersection(unit_cube()));
+  EXPECT_FALSE(find_self_intersection(read_mesh(test::cgal("elephant.off"))));
+  EXPECT_FALSE(find_self_intersection(read_mesh(test::shared("boolean/libigl/horse_quad.obj"))));
+  Mesh both = unit_cube();
+  const Mesh other = unit_cube({0.5, 0.5, 0.5});
+  std::vector<Mesh::VertexHandle> v;
+  for (auto h : other.vertices()) v.push_back(both.add_vertex(other.point(h)));
+  for (auto f : other.faces()) {
+    std::vector<Mesh::VertexHandle> c;
+    for (auto h : other.fv_range(f)) c.push_back(v[h.idx()]);
+    both.add_face(c);
+  }
+  const auto crossing = find_self_intersection(both);
+  ASSERT_TRUE(crossing);
+  EXPECT_NE(crossing->first < 6, crossing->second < 6) << "one face of each cube";
 }
 
 // libigl's quad horse against itself turned and moved. Its quads are far from planar, and a

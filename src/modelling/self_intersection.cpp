@@ -1,0 +1,36 @@
+#include "modelling/self_intersection.hpp"
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <iterator>
+#include <vector>
+
+namespace airclay {
+
+std::optional<std::pair<int, int>> find_self_intersection(const Mesh& mesh) {
+  using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using Triangles = CGAL::Surface_mesh<Kernel::Point_3>;
+  Triangles t;
+  std::vector<Triangles::Vertex_index> v;
+  v.reserve(mesh.n_vertices());
+  for (auto h : mesh.vertices()) v.push_back(t.add_vertex({mesh.point(h)[0], mesh.point(h)[1], mesh.point(h)[2]}));
+  std::vector<int> face_of;  // triangle -> the mesh's face
+  std::vector<Triangles::Vertex_index> c;
+  for (auto f : mesh.faces()) {
+    c.clear();
+    for (auto h : mesh.fv_range(f)) c.push_back(v[h.idx()]);
+    for (std::size_t k = 1; k + 1 < c.size(); ++k)
+      if (t.add_face(c[0], c[k], c[k + 1]) != Triangles::null_face()) face_of.push_back(f.idx());
+  }
+  std::vector<std::pair<Triangles::Face_index, Triangles::Face_index>> pairs;
+  CGAL::Polygon_mesh_processing::self_intersections(t, std::back_inserter(pairs));
+  for (const auto& [x, y] : pairs) {
+    const int fx = face_of[std::size_t(x)], fy = face_of[std::size_t(y)];
+    if (fx != fy) return std::make_pair(fx, fy);  // a non-planar polygon's own fan may fold: not a crossing
+  }
+  return std::nullopt;
+}
+
+}  // namespace airclay
