@@ -4,6 +4,7 @@ add_library(airclay_app STATIC
   cli_render.cpp
   cli_replay.cpp
   cli_run.cpp
+  cli_deform.cpp
   cli_subdivide.cpp
   common.cpp
   panel.cpp

@@ -26,6 +26,15 @@ struct BooleanCliOptions {
 };
 int run_boolean(const BooleanCliOptions& options);
 
+struct DeformCliOptions {
+  std::string mesh, fixed, handle, transform, output;
+  std::string energy = "bending";        // membrane | bending | combined
+  std::string constraints = "linear";    // linear (detail-preserving: not yet)
+  double soft = 0;                       // > 0: soft positional constraints of this weight
+  bool json = false;
+};
+int run_deform(const DeformCliOptions& options);
+
 struct SubdivideCliOptions {
   std::string mesh, output;
   int levels = 1;

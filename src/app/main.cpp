@@ -37,6 +37,18 @@ int dispatch(int argc, char** argv) {
   boolean_cmd->add_flag("--allow-self-intersections", boolean.allow_self_intersections,
                         "skip checking that neither input crosses itself (the crossings are then carried into the results)");
 
+  app::DeformCliOptions deform;
+  auto* deform_cmd = cli.add_subcommand("deform", "variational deformation: fix a region, move a handle, the rest follows");
+  deform_cmd->add_option("mesh", deform.mesh, "mesh file")->required();
+  deform_cmd->add_option("--fixed", deform.fixed, "the region that stays: sphere:x,y,z,r | plane:nx,ny,nz,d | indices:FILE | sel:FILE:LABEL")->required();
+  deform_cmd->add_option("--handle", deform.handle, "the region moved, in the same forms")->required();
+  deform_cmd->add_option("--transform", deform.transform, "the handle's motion: translate:x,y,z | rotate:ax,ay,az,deg[,cx,cy,cz] | def:FILE")->required();
+  deform_cmd->add_option("--energy", deform.energy, "membrane, bending or combined (default bending)");
+  deform_cmd->add_option("--constraints", deform.constraints, "linear (default; detail-preserving is not built yet)");
+  deform_cmd->add_option("--soft", deform.soft, "soft positional constraints of this weight instead of hard ones");
+  deform_cmd->add_option("-o,--output", deform.output, "mesh file to write")->required();
+  deform_cmd->add_flag("--json", deform.json, "one JSON object on stdout: times, constraint residuals, measures");
+
   app::SubdivideCliOptions subdivide;
   auto* subdivide_cmd = cli.add_subcommand("subdivide", "Catmull-Clark subdivision (OpenSubdiv), optional sharp creases");
   subdivide_cmd->add_option("mesh", subdivide.mesh, "mesh file")->required();
@@ -108,6 +120,7 @@ int dispatch(int argc, char** argv) {
   }
   if (*info_cmd) return app::run_info(info);
   if (*boolean_cmd) return app::run_boolean(boolean);
+  if (*deform_cmd) return app::run_deform(deform);
   if (*subdivide_cmd) return app::run_subdivide(subdivide);
   if (*render_cmd) return app::run_render(render);
   if (*replay_cmd) return app::run_replay(replay);

@@ -1,6 +1,7 @@
 add_library(airclay_core STATIC
   atomic_file.cpp
   bvh.cpp
+  deformation_files.cpp
   log.cpp
   mesh_checks.cpp
   mesh_file_scan.cpp

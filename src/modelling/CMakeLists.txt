@@ -4,8 +4,10 @@ add_library(airclay_modelling STATIC
   coplanar_contact.cpp
   curvature.cpp
   cut_out.cpp
+  deformation.cpp
   exact_predicates.cpp
   intersection_pieces.cpp
+  laplacian.cpp
   mesh_intersection.cpp
   local_normals.cpp
   magnet.cpp
@@ -14,4 +16,4 @@ add_library(airclay_modelling STATIC
   self_intersection.cpp
   subdivision.cpp
   vertex_selection.cpp)
-target_link_libraries(airclay_modelling PUBLIC airclay_core PRIVATE CGAL::CGAL OpenSubdiv::osdCPU)
+target_link_libraries(airclay_modelling PUBLIC airclay_core Eigen3::Eigen PRIVATE CGAL::CGAL OpenSubdiv::osdCPU)

@@ -356,6 +356,38 @@ TEST(CliBoolean, AnInputThatCrossesItselfIsRefusedUnlessAllowed) {
   EXPECT_TRUE(std::filesystem::exists(dir / "u.off")) << "B lies apart: the union is both, crossing carried along";
 }
 
+// The deform verb on the survey's twisted bar, in its own file forms, and its refusals.
+TEST(CliDeform, TheSurveysBarWithItsSelectionAndTransformFiles) {
+  const auto dir = test::output_dir("cli_deform");
+  const std::string survey = test::shared("deformation-survey").string();
+  const Result r = run("deform " + survey + "/bar.off --fixed sel:" + survey + "/bar.sel:0 --handle sel:" + survey +
+                       "/bar.sel:2 --transform def:" + survey + "/bar.def --energy bending -o " +
+                       (dir / "bar.off").string() + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["fixed"], 382);
+  EXPECT_EQ(j["handle"], 580);
+  EXPECT_EQ(j["fixed_residual"].get<double>(), 0.0);
+  EXPECT_LT(j["handle_residual"].get<double>(), 1e-9);
+  EXPECT_TRUE(std::filesystem::exists(dir / "bar.off"));
+  const Result planes = run("deform " + survey + "/cylinder.off --fixed plane:0,0,-1,-1 --handle plane:0,0,1,11 "
+                            "--transform translate:0,3,0 --energy membrane -o " + (dir / "cyl.off").string());
+  EXPECT_EQ(planes.status, 0) << planes.err;
+  const std::string base = "deform " + survey + "/bar.off --fixed sel:" + survey + "/bar.sel:0 --handle sel:" + survey +
+                           "/bar.sel:2 -o " + (dir / "x.off").string();
+  const Result detail = run(base + " --transform def:" + survey + "/bar.def --constraints detail");
+  EXPECT_EQ(detail.status, 2);
+  EXPECT_NE(detail.err.find("not built yet"), std::string::npos) << detail.err;
+  const Result bad = run(base + " --transform twist:3");
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_EQ(lines(bad.err), 1u) << bad.err;
+  const Result overlap = run("deform " + survey + "/bar.off --fixed sel:" + survey + "/bar.sel:2 --handle sel:" +
+                             survey + "/bar.sel:2 --transform translate:1,0,0 -o " + (dir / "x.off").string());
+  EXPECT_EQ(overlap.status, 1);
+  EXPECT_NE(overlap.err.find("share"), std::string::npos) << overlap.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.off"));
+}
+
 TEST(CliSubdivide, WritesTheSubdividedMeshAndRefusesBadLevels) {
   const auto dir = test::output_dir("cli_subdivide");
   write_cube(dir / "a.off", 0, 0, 0);

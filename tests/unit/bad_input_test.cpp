@@ -2,8 +2,10 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <functional>
 #include <random>
 
+#include "core/deformation_files.hpp"
 #include "core/error.hpp"
 #include "core/mesh_io.hpp"
 #include "unit/test_paths.hpp"
@@ -123,6 +125,23 @@ TEST(BadInput, FileThatIsAFolder) {
 }
 
 // Headers that OpenMesh alone misreads (../shared/environment.md) are read right.
+// The deformation survey's files: one clear line for what cannot be read.
+void expect_survey_error(const std::function<void()>& read, const char* fragment) {
+  try {
+    read();
+    FAIL() << "expected an InputError with '" << fragment << "'";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+  }
+}
+
+TEST(BadInput, SurveyFilesWithWrongContent) {
+  expect_survey_error([] { read_handle_transform(write_file("short.def", "1 0 0 0\n0 1 0 0\n0 0 1 0\n0 0 0\n")); }, "15 numbers");
+  expect_survey_error([] { read_vertex_labels(write_file("labels.sel", "# labels\n0\n3\n")); }, "label 3");
+  expect_survey_error([] { read_vertex_labels(write_file("word.sel", "0\nfixed\n")); }, ":2: 'fixed'");
+  EXPECT_EQ(read_vertex_labels(write_file("ok.sel", "# per vertex status\n0\n1\n2\n")), (std::vector<int>{0, 1, 2}));
+}
+
 TEST(LaxHeaders, CountsOnTheMagicLine) {
   std::string text = kCube;
   text.replace(0, 10, "OFF 8 6 0\n");

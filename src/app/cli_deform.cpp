@@ -1,0 +1,156 @@
+// `airclay deform`: the selection and transform forms of the design (sphere:, plane:, indices:, sel:;
+// translate:, rotate:, def:) turned into a Deformer's regions and handle motion.
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "app/commands.hpp"
+#include "core/deformation_files.hpp"
+#include "core/error.hpp"
+#include "core/mesh_checks.hpp"
+#include "core/mesh_io.hpp"
+#include "modelling/deformation.hpp"
+#include "modelling/vertex_selection.hpp"
+
+namespace airclay::app {
+namespace {
+
+// "a,b,c" -> numbers; exactly `count` of them (or any of `counts`).
+std::vector<double> numbers_of(const std::string& what, const std::string& text, std::initializer_list<std::size_t> counts) {
+  std::vector<double> out;
+  std::stringstream in(text);
+  for (std::string part; std::getline(in, part, ',');) {
+    char* end = nullptr;
+    const double x = std::strtod(part.c_str(), &end);
+    if (part.empty() || *end != '\0' || !std::isfinite(x)) throw UsageError(what + ": '" + part + "' is not a number");
+    out.push_back(x);
+  }
+  if (std::find(counts.begin(), counts.end(), out.size()) == counts.end())
+    throw UsageError(what + ": " + std::to_string(out.size()) + " numbers in '" + text + "'");
+  return out;
+}
+
+std::vector<int> region(const std::string& option, const std::string& spec, const Mesh& mesh) {
+  const auto colon = spec.find(':');
+  const std::string kind = spec.substr(0, colon), rest = colon == std::string::npos ? "" : spec.substr(colon + 1);
+  if (kind == "sphere") {
+    const auto x = numbers_of(option, rest, {4});
+    return select_vertices(mesh, glm::dmat4(1.0), SphereRegion{{x[0], x[1], x[2]}, x[3]});
+  }
+  if (kind == "plane") {
+    const auto x = numbers_of(option, rest, {4});
+    const glm::dvec3 n(x[0], x[1], x[2]);
+    if (glm::length(n) == 0) throw UsageError(option + ": the plane's normal is zero");
+    return select_vertices(mesh, glm::dmat4(1.0), PlaneRegion{n, x[3]});
+  }
+  if (kind == "indices") return read_vertex_indices(rest);
+  if (kind == "sel") {
+    const auto last = rest.rfind(':');
+    if (last == std::string::npos) throw UsageError(option + ": sel:FILE:LABEL, the label is missing in '" + spec + "'");
+    const std::string file = rest.substr(0, last);
+    const int label = int(numbers_of(option, rest.substr(last + 1), {1})[0]);
+    const std::vector<int> labels = read_vertex_labels(file);
+    if (labels.size() != mesh.n_vertices())
+      throw InputError(file + ": " + std::to_string(labels.size()) + " labels for a mesh of " +
+                       std::to_string(mesh.n_vertices()) + " vertices");
+    std::vector<int> out;
+    for (std::size_t v = 0; v < labels.size(); ++v)
+      if (labels[v] == label) out.push_back(int(v));
+    return out;
+  }
+  throw UsageError(option + ": '" + spec + "' is not sphere:, plane:, indices: or sel:");
+}
+
+glm::dmat4 motion(const std::string& spec) {
+  const auto colon = spec.find(':');
+  const std::string kind = spec.substr(0, colon), rest = colon == std::string::npos ? "" : spec.substr(colon + 1);
+  if (kind == "translate") {
+    const auto x = numbers_of("--transform", rest, {3});
+    return glm::translate(glm::dmat4(1.0), {x[0], x[1], x[2]});
+  }
+  if (kind == "rotate") {
+    const auto x = numbers_of("--transform", rest, {4, 7});
+    const glm::dvec3 axis(x[0], x[1], x[2]), centre = x.size() == 7 ? glm::dvec3(x[4], x[5], x[6]) : glm::dvec3(0.0);
+    if (glm::length(axis) == 0) throw UsageError("--transform: the rotation axis is zero");
+    return glm::translate(glm::dmat4(1.0), centre) * glm::rotate(glm::dmat4(1.0), glm::radians(x[3]), glm::normalize(axis)) *
+           glm::translate(glm::dmat4(1.0), -centre);
+  }
+  if (kind == "def") return read_handle_transform(rest);
+  throw UsageError("--transform: '" + spec + "' is not translate:, rotate: or def:");
+}
+
+DeformationEnergy energy_of(const std::string& name) {
+  if (name == "membrane") return DeformationEnergy::Membrane;
+  if (name == "bending") return DeformationEnergy::Bending;
+  if (name == "combined") return DeformationEnergy::Combined;
+  if (name == "total") throw UsageError("--energy total: the total-curvature energy is not built yet (membrane, bending, combined)");
+  throw UsageError("--energy must be membrane, bending or combined, not '" + name + "'");
+}
+
+double ms_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+}  // namespace
+
+int run_deform(const DeformCliOptions& options) {
+  if (options.constraints != "linear")
+    throw UsageError(options.constraints == "detail"
+                         ? "--constraints detail: the detail-preserving constraints are not built yet (linear)"
+                         : "--constraints must be linear, not '" + options.constraints + "'");
+  if (options.soft < 0) throw UsageError("--soft must be positive");
+  DeformationOptions o;
+  o.energy = energy_of(options.energy);
+  o.soft_weight = options.soft;
+  const glm::dmat4 t = motion(options.transform);
+  Mesh mesh = read_mesh(options.mesh);
+  const std::vector<int> fixed = region("--fixed", options.fixed, mesh), handle = region("--handle", options.handle, mesh);
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<Vec3> moved;
+  double setup_ms = 0;
+  std::size_t free_count = 0;
+  try {
+    const Deformer deformer(mesh, fixed, handle, o);
+    setup_ms = ms_since(t0);
+    free_count = deformer.free_count();
+    moved = deformer.deform(t);
+  } catch (const DeformationError& e) {
+    throw InputError(options.mesh + ": " + e.what());
+  }
+  const double total_ms = ms_since(t0);
+  // How exactly the constraints hold: F's largest motion, H's largest distance from its target.
+  double fixed_residual = 0, handle_residual = 0;
+  for (int v : fixed) fixed_residual = std::max(fixed_residual, (moved[v] - mesh.point(Mesh::VertexHandle(v))).norm());
+  for (int v : handle) {
+    const Vec3 p = mesh.point(Mesh::VertexHandle(v));
+    const glm::dvec3 q = glm::dvec3(t * glm::dvec4(p[0], p[1], p[2], 1.0));
+    handle_residual = std::max(handle_residual, (moved[v] - Vec3(q.x, q.y, q.z)).norm());
+  }
+  const double volume_before = mesh_stats(mesh).volume;
+  for (auto v : mesh.vertices()) mesh.set_point(v, moved[v.idx()]);
+  mesh.update_normals();
+  write_mesh(mesh, options.output);
+  if (options.json)
+    std::cout << nlohmann::json{{"output", options.output},
+                                {"energy", to_string(o.energy)},
+                                {"constraints", o.soft_weight > 0 ? "soft" : "hard"},
+                                {"vertices", mesh.n_vertices()},
+                                {"fixed", fixed.size()},
+                                {"handle", handle.size()},
+                                {"free", free_count},
+                                {"iterations", 1},
+                                {"setup_ms", setup_ms},
+                                {"solve_ms", total_ms - setup_ms},
+                                {"fixed_residual", fixed_residual},
+                                {"handle_residual", handle_residual},
+                                {"volume_before", volume_before},
+                                {"volume_after", mesh_stats(mesh).volume}}
+                     .dump()
+              << '\n';
+  return 0;
+}
+
+}  // namespace airclay::app

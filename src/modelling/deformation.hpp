@@ -1,0 +1,66 @@
+// Deformation by variational energies (thesis section 4.3, table 4.1): the user fixes a region F and
+// moves a handle region H; the displacement d of the free vertices minimises an energy of the surface
+// — membrane E_S (∫|∇d|², the Laplace equation L d = 0), bending E_B (∫|Δd|², L² d = 0) or their
+// combination k_s E_S + k_b E_B — with F and H as hard constraints (eliminated from the unknowns, so
+// F stays put and H lands exactly on its target) or soft ones (weight λ: 4.21).
+//
+// The system matrix depends only on the mesh, the energy and which vertices are constrained: it is
+// factorised once (sparse Cholesky, Eigen's SimplicialLDLT) and each new handle position costs two
+// triangular solves, which is what dragging a handle live needs.
+//
+// Not yet (issue 6): the total-curvature energy E_T and the detail-preserving non-linear constraints
+// (per-vertex rotations and scales, alternating minimisation 4.23).
+#pragma once
+
+#include <Eigen/SparseCholesky>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/math.hpp"
+#include "core/mesh.hpp"
+#include "modelling/laplacian.hpp"
+
+namespace airclay {
+
+enum class DeformationEnergy { Membrane, Bending, Combined };
+const char* to_string(DeformationEnergy e);
+
+struct DeformationOptions {
+  DeformationEnergy energy = DeformationEnergy::Bending;
+  double k_membrane = 1.0, k_bending = 1.0;  // the combined energy's weights
+  double soft_weight = 0;                    // > 0: F and H as soft constraints of this weight (λ1)
+};
+
+class DeformationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class Deformer {
+ public:
+  // Factorises the system for this mesh, the fixed and the handle vertices (sorted unique indices,
+  // disjoint). Throws DeformationError for empty or overlapping regions, or a system that cannot be
+  // factorised (a free part with no constrained vertex, e.g. another component).
+  Deformer(const Mesh& mesh, std::vector<int> fixed, std::vector<int> handle, const DeformationOptions& options);
+
+  // The mesh's vertex positions with the handle moved by `transform` (a 4x4 affine matrix applied to
+  // the handle's rest positions); F stays at rest.
+  std::vector<Vec3> deform(const glm::dmat4& transform) const;
+
+  std::size_t free_count() const { return free_.size(); }
+
+ private:
+  Eigen::MatrixXd targets(const glm::dmat4& transform) const;  // constrained vertices' positions
+
+  std::vector<Vec3> rest_;
+  std::vector<int> fixed_, handle_, free_, constrained_;  // constrained_ = fixed_ then handle_
+  std::vector<int> slot_;                                 // vertex -> index among free_ (or -1)
+  DeformationOptions options_;
+  Eigen::SparseMatrix<double> system_;    // energy's matrix: free x free (hard) or n x n (soft)
+  Eigen::SparseMatrix<double> coupling_;  // free x constrained (hard)
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver_;
+};
+
+}  // namespace airclay

@@ -1,0 +1,140 @@
+// Variational deformation (thesis section 4.3) on the deformation survey's meshes: the cotangent
+// Laplacian's identities, hard constraints holding exactly, the membrane solution's maximum principle,
+// soft constraints approaching hard ones, and refusals of bad regions.
+#include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
+
+#include "core/deformation_files.hpp"
+#include "core/mesh_checks.hpp"
+#include "core/mesh_io.hpp"
+#include "modelling/deformation.hpp"
+#include "modelling/laplacian.hpp"
+#include "unit/test_paths.hpp"
+
+namespace airclay {
+namespace {
+
+struct Survey {
+  Mesh mesh;
+  std::vector<int> fixed, handle;
+  glm::dmat4 transform;
+};
+
+Survey survey(const std::string& name) {
+  const auto dir = test::shared("deformation-survey");
+  Survey s{read_mesh(dir / (name + ".off")), {}, {}, read_handle_transform(dir / (name + ".def"))};
+  const std::vector<int> labels = read_vertex_labels(dir / (name + ".sel"));
+  for (std::size_t v = 0; v < labels.size(); ++v) {
+    if (labels[v] == 0) s.fixed.push_back(int(v));
+    if (labels[v] == 2) s.handle.push_back(int(v));
+  }
+  return s;
+}
+
+TEST(Laplacian, RowsSumToZeroAndTheAreasToTheSurfaceArea) {
+  const Mesh bar = survey("bar").mesh;
+  const Laplacian l = cotangent_laplacian(bar);
+  const Eigen::VectorXd ones = Eigen::VectorXd::Ones(l.stiffness.cols());
+  EXPECT_LT((l.stiffness * ones).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_NEAR(l.area.sum(), mesh_stats(bar).area, 1e-9 * mesh_stats(bar).area);
+  const Eigen::SparseMatrix<double> asymmetry = l.stiffness - Eigen::SparseMatrix<double>(l.stiffness.transpose());
+  EXPECT_LT(asymmetry.norm(), 1e-12);
+}
+
+TEST(Laplacian, LinearFunctionsAreHarmonicInsideAFlatMesh) {
+  // A flat grid of quads, its inner vertices shifted in the plane: the cotangent weights' linear
+  // precision makes C x vanish at every inner vertex, quads and all (through their fans).
+  Mesh grid;
+  const int n = 8;
+  std::vector<Mesh::VertexHandle> v;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) {
+      const bool inner = i > 0 && j > 0 && i < n && j < n;
+      const double dx = inner ? 0.2 * std::sin(3.0 * i + 7.0 * j) : 0, dy = inner ? 0.2 * std::cos(5.0 * i + 2.0 * j) : 0;
+      v.push_back(grid.add_vertex(Vec3(i + dx, j + dy, 0.0)));
+    }
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+      grid.add_face(v[j * (n + 1) + i], v[j * (n + 1) + i + 1], v[(j + 1) * (n + 1) + i + 1], v[(j + 1) * (n + 1) + i]);
+  const Laplacian l = cotangent_laplacian(grid);
+  for (int axis = 0; axis < 2; ++axis) {
+    Eigen::VectorXd x(grid.n_vertices());
+    for (auto h : grid.vertices()) x[h.idx()] = grid.point(h)[axis];
+    const Eigen::VectorXd cx = l.stiffness * x;
+    for (auto h : grid.vertices())
+      if (!grid.is_boundary(h)) EXPECT_NEAR(cx[h.idx()], 0.0, 1e-12);
+  }
+  EXPECT_NEAR(l.area.sum(), mesh_stats(grid).area, 1e-12 * mesh_stats(grid).area);
+}
+
+TEST(Deformation, TheIdentityChangesNothing) {
+  const Survey s = survey("cylinder");
+  for (DeformationEnergy e : {DeformationEnergy::Membrane, DeformationEnergy::Bending, DeformationEnergy::Combined}) {
+    const std::vector<Vec3> out = Deformer(s.mesh, s.fixed, s.handle, {e}).deform(glm::dmat4(1.0));
+    double worst = 0;
+    for (auto v : s.mesh.vertices()) worst = std::max(worst, (out[v.idx()] - s.mesh.point(v)).norm());
+    EXPECT_LT(worst, 1e-9) << to_string(e);
+  }
+}
+
+TEST(Deformation, HardConstraintsHoldExactlyOnTheTwistedBar) {
+  const Survey s = survey("bar");  // the survey's 135-degree twist
+  const std::vector<Vec3> out = Deformer(s.mesh, s.fixed, s.handle, {DeformationEnergy::Bending}).deform(s.transform);
+  for (int v : s.fixed) EXPECT_EQ(out[v], s.mesh.point(Mesh::VertexHandle(v)));
+  double worst = 0, moved = 0;
+  for (int v : s.handle) {
+    const Vec3 p = s.mesh.point(Mesh::VertexHandle(v));
+    const glm::dvec3 q(s.transform * glm::dvec4(p[0], p[1], p[2], 1.0));
+    worst = std::max(worst, (out[v] - Vec3(q.x, q.y, q.z)).norm());
+  }
+  for (auto v : s.mesh.vertices()) moved = std::max(moved, (out[v.idx()] - s.mesh.point(v)).norm());
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_GT(moved, 5.0) << "the handle did move (mm)";
+}
+
+TEST(Deformation, TheMembraneSolutionKeepsBetweenItsConstraints) {
+  // Harmonic displacement: a handle moved 10 along z moves every free vertex between 0 and 10 along
+  // z, and not at all sideways (the maximum principle of the Laplace equation).
+  const Survey s = survey("cylinder");
+  const std::vector<Vec3> out = Deformer(s.mesh, s.fixed, s.handle, {DeformationEnergy::Membrane})
+                                    .deform(glm::translate(glm::dmat4(1.0), glm::dvec3(0, 0, 10)));
+  for (auto v : s.mesh.vertices()) {
+    const Vec3 d = out[v.idx()] - s.mesh.point(v);
+    EXPECT_GE(d[2], -1e-9);
+    EXPECT_LE(d[2], 10 + 1e-9);
+    EXPECT_NEAR(d[0], 0, 1e-12);
+    EXPECT_NEAR(d[1], 0, 1e-12);
+  }
+}
+
+TEST(Deformation, SoftConstraintsApproachTheHardOnes) {
+  const Survey s = survey("cylinder");
+  auto handle_error = [&](double weight) {
+    DeformationOptions o{DeformationEnergy::Bending};
+    o.soft_weight = weight;
+    const std::vector<Vec3> out = Deformer(s.mesh, s.fixed, s.handle, o).deform(s.transform);
+    double worst = 0;
+    for (int v : s.handle) {
+      const Vec3 p = s.mesh.point(Mesh::VertexHandle(v));
+      const glm::dvec3 q(s.transform * glm::dvec4(p[0], p[1], p[2], 1.0));
+      worst = std::max(worst, (out[v] - Vec3(q.x, q.y, q.z)).norm());
+    }
+    return worst;
+  };
+  const double loose = handle_error(1.0), firm = handle_error(1e4);
+  EXPECT_GT(loose, 10 * firm);
+  EXPECT_LT(firm, 0.1);
+}
+
+TEST(Deformation, BadRegionsAreRefused) {
+  const Survey s = survey("cylinder");
+  EXPECT_THROW(Deformer(s.mesh, {}, s.handle, {}), DeformationError);
+  EXPECT_THROW(Deformer(s.mesh, s.fixed, {int(s.mesh.n_vertices())}, {}), DeformationError);
+  EXPECT_THROW(Deformer(s.mesh, s.fixed, {s.fixed[0]}, {}), DeformationError);
+}
+
+}  // namespace
+}  // namespace airclay
