@@ -97,14 +97,15 @@ double ms_since(std::chrono::steady_clock::time_point t) {
 }  // namespace
 
 int run_deform(const DeformCliOptions& options) {
-  if (options.constraints != "linear")
-    throw UsageError(options.constraints == "detail"
-                         ? "--constraints detail: the detail-preserving constraints are not built yet (linear)"
-                         : "--constraints must be linear, not '" + options.constraints + "'");
+  if (options.constraints != "linear" && options.constraints != "detail")
+    throw UsageError("--constraints must be linear or detail, not '" + options.constraints + "'");
   if (options.soft < 0) throw UsageError("--soft must be positive");
+  if (options.steps < 1 || options.steps > 1000) throw UsageError("--steps must be 1 to 1000");
   DeformationOptions o;
   o.energy = energy_of(options.energy);
   o.soft_weight = options.soft;
+  o.detail = options.constraints == "detail";
+  o.steps = options.steps;
   const glm::dmat4 t = motion(options.transform);
   Mesh mesh = read_mesh(options.mesh);
   const std::vector<int> fixed = region("--fixed", options.fixed, mesh), handle = region("--handle", options.handle, mesh);
@@ -112,11 +113,12 @@ int run_deform(const DeformCliOptions& options) {
   std::vector<Vec3> moved;
   double setup_ms = 0;
   std::size_t free_count = 0;
+  DeformationReport report;
   try {
     const Deformer deformer(mesh, fixed, handle, o);
     setup_ms = ms_since(t0);
     free_count = deformer.free_count();
-    moved = deformer.deform(t);
+    moved = deformer.deform(t, &report);
   } catch (const DeformationError& e) {
     throw InputError(options.mesh + ": " + e.what());
   }
@@ -141,7 +143,10 @@ int run_deform(const DeformCliOptions& options) {
                                 {"fixed", fixed.size()},
                                 {"handle", handle.size()},
                                 {"free", free_count},
-                                {"iterations", 1},
+                                {"detail", o.detail},
+                                {"steps", o.detail ? o.steps : 1},
+                                {"iterations", report.iterations},
+                                {"last_change", report.last_change},
                                 {"setup_ms", setup_ms},
                                 {"solve_ms", total_ms - setup_ms},
                                 {"fixed_residual", fixed_residual},

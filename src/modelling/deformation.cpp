@@ -2,6 +2,10 @@
 
 #include <algorithm>
 
+#include <Eigen/LU>
+#include <Eigen/SVD>
+#include <glm/gtc/quaternion.hpp>
+
 namespace airclay {
 
 const char* to_string(DeformationEnergy e) {
@@ -15,16 +19,36 @@ const char* to_string(DeformationEnergy e) {
 
 namespace {
 
+double mesh_diagonal(const std::vector<Vec3>& p) {
+  if (p.empty()) return 0;
+  Vec3 lo = p[0], hi = p[0];
+  for (const Vec3& q : p) lo.minimize(q), hi.maximize(q);
+  return (hi - lo).norm();
+}
+
+Eigen::VectorXd inverse(const Eigen::VectorXd& area) {
+  Eigen::VectorXd out = area;
+  for (Eigen::Index i = 0; i < out.size(); ++i) out[i] = area[i] > 0 ? 1.0 / area[i] : 0.0;
+  return out;
+}
+
 // The energy's matrix A (d^T A d), symmetric positive semi-definite: membrane -C, bending C M^-1 C.
-Eigen::SparseMatrix<double> energy_matrix(const Mesh& mesh, const DeformationOptions& o) {
-  const Laplacian l = cotangent_laplacian(mesh);
+Eigen::SparseMatrix<double> energy_matrix(const Laplacian& l, const DeformationOptions& o) {
   const Eigen::SparseMatrix<double> membrane = -l.stiffness;
   if (o.energy == DeformationEnergy::Membrane) return membrane;
-  Eigen::VectorXd inverse_area = l.area;
-  for (Eigen::Index i = 0; i < inverse_area.size(); ++i) inverse_area[i] = l.area[i] > 0 ? 1.0 / l.area[i] : 0.0;
+  const Eigen::VectorXd inverse_area = inverse(l.area);
   const Eigen::SparseMatrix<double> bending = l.stiffness * inverse_area.asDiagonal() * l.stiffness;
   if (o.energy == DeformationEnergy::Bending) return bending;
   return o.k_membrane * membrane + o.k_bending * bending;
+}
+
+// The rotation nearest to the 3x3 matrix m (its polar part), a proper one.
+Eigen::Matrix3d nearest_rotation(const Eigen::Matrix3d& m) {
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d u = svd.matrixU();
+  const Eigen::Matrix3d v = svd.matrixV();
+  if (Eigen::Matrix3d(u * v.transpose()).determinant() < 0) u.col(2) *= -1;
+  return u * v.transpose();
 }
 
 void check_region(const Mesh& mesh, const std::vector<int>& r, const char* what) {
@@ -52,6 +76,17 @@ Deformer::Deformer(const Mesh& mesh, std::vector<int> fixed, std::vector<int> ha
                            std::to_string(both[0]) + ")");
   const int n = int(mesh.n_vertices());
   for (auto v : mesh.vertices()) rest_.push_back(mesh.point(v));
+  rest_matrix_.resize(n, 3);
+  for (int v = 0; v < n; ++v) rest_matrix_.row(v) << rest_[v][0], rest_[v][1], rest_[v][2];
+  laplacian_ = cotangent_laplacian(mesh);
+  size_ = std::max(mesh_diagonal(rest_), 1e-300);
+  if (options_.detail) {
+    delta_ = inverse(laplacian_.area).asDiagonal() * (laplacian_.stiffness * rest_matrix_);
+    ring_.resize(n);
+    for (int k = 0; k < laplacian_.stiffness.outerSize(); ++k)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(laplacian_.stiffness, k); it; ++it)
+        if (it.row() != it.col()) ring_[it.row()].push_back({int(it.col()), it.value()});
+  }
   constrained_ = fixed_;
   constrained_.insert(constrained_.end(), handle_.begin(), handle_.end());
   std::vector<int> constrained_slot(n, -1);
@@ -59,7 +94,7 @@ Deformer::Deformer(const Mesh& mesh, std::vector<int> fixed, std::vector<int> ha
   slot_.assign(n, -1);
   for (int v = 0; v < n; ++v)
     if (constrained_slot[v] < 0) slot_[v] = int(free_.size()), free_.push_back(v);
-  const Eigen::SparseMatrix<double> a = energy_matrix(mesh, options_);
+  const Eigen::SparseMatrix<double> a = energy_matrix(laplacian_, options_);
   if (options_.soft_weight > 0) {  // (A + λ S) d = λ S t over all vertices
     system_ = a;
     for (int v : constrained_) system_.coeffRef(v, v) += options_.soft_weight;
@@ -96,23 +131,91 @@ Eigen::MatrixXd Deformer::targets(const glm::dmat4& transform) const {
   return d;
 }
 
-std::vector<Vec3> Deformer::deform(const glm::dmat4& transform) const {
-  const Eigen::MatrixXd dc = targets(transform);
-  std::vector<Vec3> out = rest_;
-  if (options_.soft_weight > 0) {
-    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(Eigen::Index(rest_.size()), 3);
-    for (std::size_t k = 0; k < constrained_.size(); ++k) rhs.row(constrained_[k]) = options_.soft_weight * dc.row(Eigen::Index(k));
-    const Eigen::MatrixXd d = solver_.solve(rhs);
-    for (std::size_t v = 0; v < out.size(); ++v) out[v] += Vec3(d(Eigen::Index(v), 0), d(Eigen::Index(v), 1), d(Eigen::Index(v), 2));
-    return out;
+Eigen::MatrixXd Deformer::solve(const Eigen::MatrixXd& dc, const Eigen::MatrixXd& b) const {
+  const Eigen::Index n = Eigen::Index(rest_.size());
+  Eigen::MatrixXd d = Eigen::MatrixXd::Zero(n, 3);
+  if (options_.soft_weight > 0) {  // (A + λ S) d = λ S t + b
+    Eigen::MatrixXd rhs = b;
+    for (std::size_t k = 0; k < constrained_.size(); ++k) rhs.row(constrained_[k]) += options_.soft_weight * dc.row(Eigen::Index(k));
+    return solver_.solve(rhs);
   }
-  for (std::size_t k = 0; k < constrained_.size(); ++k)
-    out[constrained_[k]] += Vec3(dc(Eigen::Index(k), 0), dc(Eigen::Index(k), 1), dc(Eigen::Index(k), 2));
-  if (free_.empty()) return out;
-  const Eigen::MatrixXd rhs = -(coupling_ * dc);
-  const Eigen::MatrixXd d = solver_.solve(rhs);
-  for (std::size_t k = 0; k < free_.size(); ++k)
-    out[free_[k]] += Vec3(d(Eigen::Index(k), 0), d(Eigen::Index(k), 1), d(Eigen::Index(k), 2));
+  for (std::size_t k = 0; k < constrained_.size(); ++k) d.row(constrained_[k]) = dc.row(Eigen::Index(k));
+  if (free_.empty()) return d;
+  Eigen::MatrixXd rhs = -(coupling_ * dc);  // A_ff d_f = b_f - A_fc d_c
+  for (std::size_t k = 0; k < free_.size(); ++k) rhs.row(Eigen::Index(k)) += b.row(free_[k]);
+  const Eigen::MatrixXd df = solver_.solve(rhs);
+  for (std::size_t k = 0; k < free_.size(); ++k) d.row(free_[k]) = df.row(Eigen::Index(k));
+  return d;
+}
+
+Eigen::MatrixXd Deformer::detail_rhs(const Eigen::MatrixXd& d) const {
+  const Eigen::Index n = Eigen::Index(rest_.size());
+  const Eigen::MatrixXd x = rest_matrix_ + d;
+  // Per vertex: the rotation and isotropic scale taking its rest edges to its current ones (cotan
+  // weights, their size: obtuse corners give negative ones).
+  std::vector<Eigen::Matrix3d> turn(std::size_t(n), Eigen::Matrix3d::Identity());
+  for (Eigen::Index i = 0; i < n; ++i) {
+    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+    double rest_length = 0, length = 0;
+    for (const auto& [j, w] : ring_[std::size_t(i)]) {
+      const Eigen::Vector3d e = (rest_matrix_.row(j) - rest_matrix_.row(i)).transpose();
+      const Eigen::Vector3d f = (x.row(j) - x.row(i)).transpose();
+      covariance += std::abs(w) * f * e.transpose();
+      rest_length += std::abs(w) * e.squaredNorm();
+      length += std::abs(w) * f.squaredNorm();
+    }
+    if (rest_length <= 0) continue;
+    turn[std::size_t(i)] = std::sqrt(length / rest_length) * nearest_rotation(covariance);
+  }
+  Eigen::MatrixXd b = Eigen::MatrixXd::Zero(n, 3);
+  const bool membrane = options_.energy != DeformationEnergy::Bending;
+  const bool bending = options_.energy != DeformationEnergy::Membrane;
+  const double ks = options_.energy == DeformationEnergy::Combined ? options_.k_membrane : 1.0;
+  const double kb = options_.energy == DeformationEnergy::Combined ? options_.k_bending : 1.0;
+  if (membrane)  // ARAP: -C d = sum_j w_ij ((T_i + T_j)/2 - I)(x_i - x_j)
+    for (Eigen::Index i = 0; i < n; ++i)
+      for (const auto& [j, w] : ring_[std::size_t(i)]) {
+        const Eigen::Vector3d e = (rest_matrix_.row(i) - rest_matrix_.row(j)).transpose();
+        const Eigen::Matrix3d avg = 0.5 * (turn[std::size_t(i)] + turn[std::size_t(j)]) - Eigen::Matrix3d::Identity();
+        b.row(i) += ks * w * (avg * e).transpose();
+      }
+  if (bending) {  // Laplacian editing: C M^-1 C d = C (T delta - delta)
+    Eigen::MatrixXd turned(n, 3);
+    for (Eigen::Index i = 0; i < n; ++i)
+      turned.row(i) = (turn[std::size_t(i)] * delta_.row(i).transpose() - delta_.row(i).transpose()).transpose();
+    b += kb * (laplacian_.stiffness * turned);
+  }
+  return b;
+}
+
+std::vector<Vec3> Deformer::deform(const glm::dmat4& transform, DeformationReport* report) const {
+  DeformationReport r;
+  const Eigen::Index n = Eigen::Index(rest_.size());
+  const Eigen::MatrixXd zero = Eigen::MatrixXd::Zero(n, 3);
+  Eigen::MatrixXd d;
+  const int steps = options_.detail ? std::max(1, options_.steps) : 1;
+  // A large motion in steps: the handle's rotation and translation each a fraction further.
+  const glm::dquat full = glm::quat_cast(glm::dmat3(transform));
+  const glm::dvec3 shift(transform[3]);
+  for (int step = 1; step <= steps; ++step) {
+    const double f = double(step) / steps;
+    const glm::dmat4 partial = step == steps ? transform
+                                             : glm::translate(glm::dmat4(1.0), f * shift) *
+                                                   glm::dmat4(glm::mat3_cast(glm::slerp(glm::dquat(1, 0, 0, 0), full, f)));
+    const Eigen::MatrixXd dc = targets(partial);
+    if (step == 1) d = solve(dc, zero), ++r.iterations;  // the linear solution starts the alternation
+    if (!options_.detail) break;
+    for (int it = 0; it < options_.max_iterations; ++it) {
+      const Eigen::MatrixXd next = solve(dc, detail_rhs(d));
+      ++r.iterations;
+      r.last_change = (next - d).rowwise().norm().maxCoeff() / size_;
+      d = next;
+      if (r.last_change < options_.tolerance) break;
+    }
+  }
+  std::vector<Vec3> out = rest_;
+  for (Eigen::Index v = 0; v < n; ++v) out[std::size_t(v)] += Vec3(d(v, 0), d(v, 1), d(v, 2));
+  if (report) *report = r;
   return out;
 }
 

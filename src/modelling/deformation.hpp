@@ -8,8 +8,13 @@
 // factorised once (sparse Cholesky, Eigen's SimplicialLDLT) and each new handle position costs two
 // triangular solves, which is what dragging a handle live needs.
 //
-// Not yet (issue 6): the total-curvature energy E_T and the detail-preserving non-linear constraints
-// (per-vertex rotations and scales, alternating minimisation 4.23).
+// Detail-preserving constraints (4.16, 4.22, 4.23), on request: the surface's details are kept in their
+// natural orientation by per-vertex rotations and isotropic scales, alternating between fitting them
+// to the current shape (one 3x3 SVD per vertex) and solving with the rotated details as right-hand
+// side — the same factorised matrix every time. For the membrane energy that is ARAP (edges rotated),
+// for the bending energy Laplacian editing (differential coordinates rotated), combined: both.
+//
+// Not yet (issue 6): the total-curvature energy E_T.
 #pragma once
 
 #include <Eigen/SparseCholesky>
@@ -31,6 +36,15 @@ struct DeformationOptions {
   DeformationEnergy energy = DeformationEnergy::Bending;
   double k_membrane = 1.0, k_bending = 1.0;  // the combined energy's weights
   double soft_weight = 0;                    // > 0: F and H as soft constraints of this weight (λ1)
+  bool detail = false;                       // detail-preserving constraints (non-linear)
+  double tolerance = 1e-4;                   // detail: stop when no vertex moves more than this x the size
+  int max_iterations = 50;                   // detail: at most this many alternations per step
+  int steps = 1;                             // detail: reach the handle's transform in this many steps
+};
+
+struct DeformationReport {
+  int iterations = 0;        // solves, over all steps
+  double last_change = 0;    // detail: the largest vertex motion of the last iteration, / the size
 };
 
 class DeformationError : public std::runtime_error {
@@ -47,14 +61,23 @@ class Deformer {
 
   // The mesh's vertex positions with the handle moved by `transform` (a 4x4 affine matrix applied to
   // the handle's rest positions); F stays at rest.
-  std::vector<Vec3> deform(const glm::dmat4& transform) const;
+  std::vector<Vec3> deform(const glm::dmat4& transform, DeformationReport* report = nullptr) const;
 
   std::size_t free_count() const { return free_.size(); }
 
  private:
-  Eigen::MatrixXd targets(const glm::dmat4& transform) const;  // constrained vertices' positions
+  Eigen::MatrixXd targets(const glm::dmat4& transform) const;  // constrained vertices' displacements
+  // The displacement solving the system with right-hand side b (n x 3, zero for the linear energies).
+  Eigen::MatrixXd solve(const Eigen::MatrixXd& constrained, const Eigen::MatrixXd& b) const;
+  // The detail right-hand side for the current displacement: rotations and scales fitted per vertex.
+  Eigen::MatrixXd detail_rhs(const Eigen::MatrixXd& d) const;
 
   std::vector<Vec3> rest_;
+  Eigen::MatrixXd rest_matrix_;                 // n x 3
+  Laplacian laplacian_;
+  Eigen::MatrixXd delta_;                       // rest differential coordinates M^-1 C x
+  std::vector<std::vector<std::pair<int, double>>> ring_;  // per vertex: neighbours and cotan weights
+  double size_ = 1;                             // bounding-box diagonal
   std::vector<int> fixed_, handle_, free_, constrained_;  // constrained_ = fixed_ then handle_
   std::vector<int> slot_;                                 // vertex -> index among free_ (or -1)
   DeformationOptions options_;

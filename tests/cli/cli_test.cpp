@@ -361,10 +361,12 @@ TEST(CliDeform, TheSurveysBarWithItsSelectionAndTransformFiles) {
   const auto dir = test::output_dir("cli_deform");
   const std::string survey = test::shared("deformation-survey").string();
   const Result r = run("deform " + survey + "/bar.off --fixed sel:" + survey + "/bar.sel:0 --handle sel:" + survey +
-                       "/bar.sel:2 --transform def:" + survey + "/bar.def --energy bending -o " +
+                       "/bar.sel:2 --transform def:" + survey + "/bar.def --energy bending --steps 2 -o " +
                        (dir / "bar.off").string() + " --json");
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["detail"].get<bool>()) << "detail-preserving by default";
+  EXPECT_GT(j["iterations"].get<int>(), 2);
   EXPECT_EQ(j["fixed"], 382);
   EXPECT_EQ(j["handle"], 580);
   EXPECT_EQ(j["fixed_residual"].get<double>(), 0.0);
@@ -375,9 +377,9 @@ TEST(CliDeform, TheSurveysBarWithItsSelectionAndTransformFiles) {
   EXPECT_EQ(planes.status, 0) << planes.err;
   const std::string base = "deform " + survey + "/bar.off --fixed sel:" + survey + "/bar.sel:0 --handle sel:" + survey +
                            "/bar.sel:2 -o " + (dir / "x.off").string();
-  const Result detail = run(base + " --transform def:" + survey + "/bar.def --constraints detail");
-  EXPECT_EQ(detail.status, 2);
-  EXPECT_NE(detail.err.find("not built yet"), std::string::npos) << detail.err;
+  const Result total = run(base + " --transform def:" + survey + "/bar.def --energy total");
+  EXPECT_EQ(total.status, 2);
+  EXPECT_NE(total.err.find("not built yet"), std::string::npos) << total.err;
   const Result bad = run(base + " --transform twist:3");
   EXPECT_EQ(bad.status, 2);
   EXPECT_EQ(lines(bad.err), 1u) << bad.err;

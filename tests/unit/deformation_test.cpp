@@ -129,6 +129,41 @@ TEST(Deformation, SoftConstraintsApproachTheHardOnes) {
   EXPECT_LT(firm, 0.1);
 }
 
+// Mean relative change of the edge lengths.
+double edge_strain(const Mesh& rest, const std::vector<Vec3>& moved) {
+  double sum = 0;
+  for (auto e : rest.edges()) {
+    const auto h = rest.halfedge_handle(e, 0);
+    const int a = rest.from_vertex_handle(h).idx(), b = rest.to_vertex_handle(h).idx();
+    const double l0 = (rest.point(Mesh::VertexHandle(a)) - rest.point(Mesh::VertexHandle(b))).norm();
+    sum += std::abs((moved[a] - moved[b]).norm() - l0) / l0;
+  }
+  return sum / double(rest.n_edges());
+}
+
+TEST(Deformation, DetailConstraintsKeepTheTwistedBarsShape) {
+  // The survey's 135-degree twist: the linear solution shrinks the bar's middle (its details keep
+  // their rest orientation); rotating them with the surface keeps edge lengths and volume far better.
+  const Survey s = survey("bar");
+  const std::vector<Vec3> linear = Deformer(s.mesh, s.fixed, s.handle, {DeformationEnergy::Bending}).deform(s.transform);
+  DeformationOptions o{DeformationEnergy::Bending};
+  o.detail = true;
+  o.steps = 3;
+  DeformationReport report;
+  const std::vector<Vec3> detail = Deformer(s.mesh, s.fixed, s.handle, o).deform(s.transform, &report);
+  EXPECT_GT(report.iterations, 3);
+  const double linear_strain = edge_strain(s.mesh, linear), detail_strain = edge_strain(s.mesh, detail);
+  EXPECT_LT(detail_strain, 0.7 * linear_strain) << linear_strain << " vs " << detail_strain;  // measured 0.63
+  auto volume = [&](const std::vector<Vec3>& p) {
+    Mesh m = s.mesh;
+    for (auto v : m.vertices()) m.set_point(v, p[v.idx()]);
+    return mesh_stats(m).volume;
+  };
+  const double v0 = mesh_stats(s.mesh).volume;
+  EXPECT_LT(std::abs(volume(detail) - v0), 0.5 * std::abs(volume(linear) - v0));
+  for (int v : s.fixed) EXPECT_EQ(detail[v], s.mesh.point(Mesh::VertexHandle(v))) << "hard constraints still exact";
+}
+
 TEST(Deformation, BadRegionsAreRefused) {
   const Survey s = survey("cylinder");
   EXPECT_THROW(Deformer(s.mesh, {}, s.handle, {}), DeformationError);
