@@ -1,0 +1,143 @@
+// Deformation against the named peer, CGAL 5.5's Surface_mesh_deformation (ARAP, cotangent weights), in
+// the same run: set-up (factorisation) and the work per handle position, on the deformation survey's
+// bar, cylinder, cactus and plane (their .sel regions and .def transforms) and CGAL's dino (the 15 %
+// lowest in x fixed, the 15 % highest the handle, moved up by a tenth of its size).
+#include <benchmark/benchmark.h>
+
+#include <CGAL/Surface_mesh_deformation.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <string>
+
+#include "core/deformation_files.hpp"
+#include "core/mesh_checks.hpp"
+#include "core/mesh_io.hpp"
+#include "modelling/deformation.hpp"
+#include "peer/cgal_mesh.hpp"
+
+#ifndef AIRCLAY_SHARED_DATA
+#error "AIRCLAY_SHARED_DATA must name ../shared/data"
+#endif
+
+namespace airclay {
+namespace {
+
+struct Case {
+  Mesh mesh;
+  std::vector<int> labels;  // 0 fixed, 1 free, 2 handle
+  glm::dmat4 transform{1.0};
+};
+
+const char* kNames[] = {"bar", "cylinder", "cactus", "plane", "dino"};
+
+Case load(int which) {
+  Case c;
+  const std::string name = kNames[which];
+  if (name == "dino") {
+    c.mesh = read_mesh(std::string(AIRCLAY_CGAL_DATA) + "/dino.off");
+    const Bounds b = mesh_bounds(c.mesh);
+    const double w = b.max[0] - b.min[0];
+    for (auto v : c.mesh.vertices()) {
+      const double x = c.mesh.point(v)[0];
+      c.labels.push_back(x < b.min[0] + 0.15 * w ? 0 : x > b.max[0] - 0.15 * w ? 2 : 1);
+    }
+    c.transform = glm::translate(glm::dmat4(1.0), glm::dvec3(0, 0.1 * w, 0));
+    return c;
+  }
+  const std::string dir = std::string(AIRCLAY_SHARED_DATA) + "/deformation-survey/";
+  c.mesh = read_mesh(dir + name + ".off");
+  c.labels = read_vertex_labels(dir + name + ".sel");
+  c.transform = read_handle_transform(dir + name + ".def");
+  return c;
+}
+
+std::vector<int> with_label(const Case& c, int label) {
+  std::vector<int> out;
+  for (std::size_t v = 0; v < c.labels.size(); ++v)
+    if (c.labels[v] == label) out.push_back(int(v));
+  return out;
+}
+
+DeformationOptions options(bool detail) {
+  DeformationOptions o{DeformationEnergy::Bending};
+  o.detail = detail;
+  o.max_iterations = 10;
+  o.tolerance = 0;  // exactly ten alternations, as CGAL's ten ARAP iterations
+  return o;
+}
+
+void BM_AirclaySetup(benchmark::State& state) {
+  const Case c = load(int(state.range(0)));
+  const auto fixed = with_label(c, 0), handle = with_label(c, 2);
+  for (auto _ : state) benchmark::DoNotOptimize(Deformer(c.mesh, fixed, handle, options(true)));
+  state.SetLabel(kNames[state.range(0)]);
+  state.counters["vertices"] = double(c.mesh.n_vertices());
+}
+
+void BM_AirclayLinearUpdate(benchmark::State& state) {  // one handle position, linear constraints
+  const Case c = load(int(state.range(0)));
+  const Deformer d(c.mesh, with_label(c, 0), with_label(c, 2), options(false));
+  for (auto _ : state) benchmark::DoNotOptimize(d.deform(c.transform));
+  state.SetLabel(kNames[state.range(0)]);
+}
+
+void BM_AirclayDetailUpdate10(benchmark::State& state) {  // one handle position, ten alternations
+  const Case c = load(int(state.range(0)));
+  const Deformer d(c.mesh, with_label(c, 0), with_label(c, 2), options(true));
+  for (auto _ : state) benchmark::DoNotOptimize(d.deform(c.transform));
+  state.SetLabel(kNames[state.range(0)]);
+}
+
+using CgalMesh = peer::CgalMesh;
+using CgalDeformation = CGAL::Surface_mesh_deformation<CgalMesh>;
+
+void cgal_regions(const Case& c, CgalDeformation& d) {
+  for (std::size_t v = 0; v < c.labels.size(); ++v)
+    if (c.labels[v] != 0) d.insert_roi_vertex(CgalMesh::Vertex_index(std::uint32_t(v)));
+  for (std::size_t v = 0; v < c.labels.size(); ++v)
+    if (c.labels[v] == 2) d.insert_control_vertex(CgalMesh::Vertex_index(std::uint32_t(v)));
+}
+
+void BM_CgalArapSetup(benchmark::State& state) {
+  const Case c = load(int(state.range(0)));
+  CgalMesh m = peer::to_cgal(c.mesh, false);
+  for (auto _ : state) {
+    CgalDeformation d(m);
+    cgal_regions(c, d);
+    benchmark::DoNotOptimize(d.preprocess());
+  }
+  state.SetLabel(kNames[state.range(0)]);
+}
+
+void BM_CgalArapDeform10(benchmark::State& state) {
+  const Case c = load(int(state.range(0)));
+  CgalMesh m = peer::to_cgal(c.mesh, false);
+  CgalDeformation d(m);
+  cgal_regions(c, d);
+  d.preprocess();
+  for (std::size_t v = 0; v < c.labels.size(); ++v)
+    if (c.labels[v] == 2) {
+      const Vec3 p = c.mesh.point(Mesh::VertexHandle(int(v)));
+      const glm::dvec3 q(c.transform * glm::dvec4(p[0], p[1], p[2], 1.0));
+      d.set_target_position(CgalMesh::Vertex_index(std::uint32_t(v)), peer::Kernel::Point_3(q.x, q.y, q.z));
+    }
+  for (auto _ : state) {
+    d.deform(10, 0.0);
+    state.PauseTiming();
+    d.reset();  // back to the rest shape, so every run does the same work
+    state.ResumeTiming();
+  }
+  state.SetLabel(kNames[state.range(0)]);
+}
+
+BENCHMARK(BM_AirclaySetup)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CgalArapSetup)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AirclayLinearUpdate)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AirclayDetailUpdate10)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CgalArapDeform10)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace airclay
+
+BENCHMARK_MAIN();
