@@ -86,8 +86,8 @@ DeformationEnergy energy_of(const std::string& name) {
   if (name == "membrane") return DeformationEnergy::Membrane;
   if (name == "bending") return DeformationEnergy::Bending;
   if (name == "combined") return DeformationEnergy::Combined;
-  if (name == "total") throw UsageError("--energy total: the total-curvature energy is not built yet (membrane, bending, combined)");
-  throw UsageError("--energy must be membrane, bending or combined, not '" + name + "'");
+  if (name == "total") return DeformationEnergy::Total;
+  throw UsageError("--energy must be membrane, bending, combined or total, not '" + name + "'");
 }
 
 double ms_since(std::chrono::steady_clock::time_point t) {

@@ -28,7 +28,7 @@ int run_boolean(const BooleanCliOptions& options);
 
 struct DeformCliOptions {
   std::string mesh, fixed, handle, transform, output;
-  std::string energy = "bending";        // membrane | bending | combined
+  std::string energy = "total";          // membrane | bending | combined | total
   std::string constraints = "detail";    // linear | detail
   double soft = 0;                       // > 0: soft positional constraints of this weight
   int steps = 1;                         // detail: the transform reached in this many steps

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "modelling/curvature.hpp"
+
 #include <Eigen/LU>
 #include <Eigen/SVD>
 #include <glm/gtc/quaternion.hpp>
@@ -13,6 +15,7 @@ const char* to_string(DeformationEnergy e) {
     case DeformationEnergy::Membrane: return "membrane";
     case DeformationEnergy::Bending: return "bending";
     case DeformationEnergy::Combined: return "combined";
+    case DeformationEnergy::Total: return "total";
   }
   return "?";
 }
@@ -32,13 +35,36 @@ Eigen::VectorXd inverse(const Eigen::VectorXd& area) {
   return out;
 }
 
-// The energy's matrix A (d^T A d), symmetric positive semi-definite: membrane -C, bending C M^-1 C.
-Eigen::SparseMatrix<double> energy_matrix(const Laplacian& l, const DeformationOptions& o) {
+// G = H² − K per vertex of the rest surface (mean curvature H = |L x| / 2, Gaussian K = angle defect
+// over area); 0 on the boundary, where neither is the surface's.
+Eigen::VectorXd anisotropy(const Mesh& mesh, const Laplacian& l) {
+  const int n = int(mesh.n_vertices());
+  Eigen::MatrixXd x(n, 3);
+  for (auto v : mesh.vertices()) x.row(v.idx()) << mesh.point(v)[0], mesh.point(v)[1], mesh.point(v)[2];
+  const Eigen::MatrixXd lx = inverse(l.area).asDiagonal() * (l.stiffness * x);
+  const std::vector<double> defect = angle_defects(mesh);
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(n);
+  for (auto v : mesh.vertices()) {
+    const int i = v.idx();
+    if (mesh.is_boundary(v) || l.area[i] <= 0) continue;
+    const double h = 0.5 * lx.row(i).norm(), k = defect[std::size_t(i)] / l.area[i];
+    g[i] = std::max(h * h - k, 0.0);
+  }
+  return g;
+}
+
+// The energy's matrix A: membrane -C, bending C M^-1 C (symmetric positive semi-definite), combined
+// their weighted sum, total C M^-1 C - 2 C G (M times L² - 2 L G: not symmetric).
+Eigen::SparseMatrix<double> energy_matrix(const Mesh& mesh, const Laplacian& l, const DeformationOptions& o) {
   const Eigen::SparseMatrix<double> membrane = -l.stiffness;
   if (o.energy == DeformationEnergy::Membrane) return membrane;
   const Eigen::VectorXd inverse_area = inverse(l.area);
   const Eigen::SparseMatrix<double> bending = l.stiffness * inverse_area.asDiagonal() * l.stiffness;
   if (o.energy == DeformationEnergy::Bending) return bending;
+  if (o.energy == DeformationEnergy::Total) {
+    const Eigen::VectorXd g = anisotropy(mesh, l);
+    return bending - 2.0 * Eigen::SparseMatrix<double>(l.stiffness * g.asDiagonal());
+  }
   return o.k_membrane * membrane + o.k_bending * bending;
 }
 
@@ -94,7 +120,7 @@ Deformer::Deformer(const Mesh& mesh, std::vector<int> fixed, std::vector<int> ha
   slot_.assign(n, -1);
   for (int v = 0; v < n; ++v)
     if (constrained_slot[v] < 0) slot_[v] = int(free_.size()), free_.push_back(v);
-  const Eigen::SparseMatrix<double> a = energy_matrix(laplacian_, options_);
+  const Eigen::SparseMatrix<double> a = energy_matrix(mesh, laplacian_, options_);
   if (options_.soft_weight > 0) {  // (A + λ S) d = λ S t over all vertices
     system_ = a;
     for (int v : constrained_) system_.coeffRef(v, v) += options_.soft_weight;
@@ -113,8 +139,16 @@ Deformer::Deformer(const Mesh& mesh, std::vector<int> fixed, std::vector<int> ha
     coupling_.setFromTriplets(fc.begin(), fc.end());
   }
   if (system_.rows() > 0) {
-    solver_.compute(system_);
-    if (solver_.info() != Eigen::Success)
+    Eigen::ComputationInfo info;
+    if (options_.energy == DeformationEnergy::Total) {
+      system_.makeCompressed();
+      lu_.compute(system_);
+      info = lu_.info();
+    } else {
+      solver_.compute(system_);
+      info = solver_.info();
+    }
+    if (info != Eigen::Success)
       throw DeformationError("the deformation system cannot be factorised: is every part of the mesh joined to a "
                              "fixed or handle vertex?");
   }
@@ -137,13 +171,13 @@ Eigen::MatrixXd Deformer::solve(const Eigen::MatrixXd& dc, const Eigen::MatrixXd
   if (options_.soft_weight > 0) {  // (A + λ S) d = λ S t + b
     Eigen::MatrixXd rhs = b;
     for (std::size_t k = 0; k < constrained_.size(); ++k) rhs.row(constrained_[k]) += options_.soft_weight * dc.row(Eigen::Index(k));
-    return solver_.solve(rhs);
+    return factor_solve(rhs);
   }
   for (std::size_t k = 0; k < constrained_.size(); ++k) d.row(constrained_[k]) = dc.row(Eigen::Index(k));
   if (free_.empty()) return d;
   Eigen::MatrixXd rhs = -(coupling_ * dc);  // A_ff d_f = b_f - A_fc d_c
   for (std::size_t k = 0; k < free_.size(); ++k) rhs.row(Eigen::Index(k)) += b.row(free_[k]);
-  const Eigen::MatrixXd df = solver_.solve(rhs);
+  const Eigen::MatrixXd df = factor_solve(rhs);
   for (std::size_t k = 0; k < free_.size(); ++k) d.row(free_[k]) = df.row(Eigen::Index(k));
   return d;
 }
@@ -168,8 +202,8 @@ Eigen::MatrixXd Deformer::detail_rhs(const Eigen::MatrixXd& d) const {
     turn[std::size_t(i)] = std::sqrt(length / rest_length) * nearest_rotation(covariance);
   }
   Eigen::MatrixXd b = Eigen::MatrixXd::Zero(n, 3);
-  const bool membrane = options_.energy != DeformationEnergy::Bending;
-  const bool bending = options_.energy != DeformationEnergy::Membrane;
+  const bool membrane = options_.energy == DeformationEnergy::Membrane || options_.energy == DeformationEnergy::Combined;
+  const bool bending = !membrane || options_.energy == DeformationEnergy::Combined;  // bending, combined, total
   const double ks = options_.energy == DeformationEnergy::Combined ? options_.k_membrane : 1.0;
   const double kb = options_.energy == DeformationEnergy::Combined ? options_.k_bending : 1.0;
   if (membrane)  // ARAP: -C d = sum_j w_ij ((T_i + T_j)/2 - I)(x_i - x_j)

@@ -14,10 +14,15 @@
 // side — the same factorised matrix every time. For the membrane energy that is ARAP (edges rotated),
 // for the bending energy Laplacian editing (differential coordinates rotated), combined: both.
 //
-// Not yet (issue 6): the total-curvature energy E_T.
+// The total-curvature energy E_T = ∫(k1² + k2²) (4.10) linearised as the thesis's table 4.1 gives it:
+// (L² − 2 L G) d = 0 with G = H² − K per vertex of the rest surface (mean and Gaussian curvature); its
+// matrix is not symmetric, so it is factorised by sparse LU (the thesis uses conjugate gradients on the
+// least-squares form, 4.25). Multiplied by M it is C M^-1 C − 2 C G: the bending matrix stiffened where
+// the surface curves unevenly.
 #pragma once
 
 #include <Eigen/SparseCholesky>
+#include <Eigen/SparseLU>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -29,11 +34,11 @@
 
 namespace airclay {
 
-enum class DeformationEnergy { Membrane, Bending, Combined };
+enum class DeformationEnergy { Membrane, Bending, Combined, Total };
 const char* to_string(DeformationEnergy e);
 
 struct DeformationOptions {
-  DeformationEnergy energy = DeformationEnergy::Bending;
+  DeformationEnergy energy = DeformationEnergy::Total;
   double k_membrane = 1.0, k_bending = 1.0;  // the combined energy's weights
   double soft_weight = 0;                    // > 0: F and H as soft constraints of this weight (λ1)
   bool detail = false;                       // detail-preserving constraints (non-linear)
@@ -83,7 +88,12 @@ class Deformer {
   DeformationOptions options_;
   Eigen::SparseMatrix<double> system_;    // energy's matrix: free x free (hard) or n x n (soft)
   Eigen::SparseMatrix<double> coupling_;  // free x constrained (hard)
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver_;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver_;  // the symmetric energies
+  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu_;               // the total-curvature energy
+  template <typename Rhs>
+  Eigen::MatrixXd factor_solve(const Rhs& rhs) const {
+    return options_.energy == DeformationEnergy::Total ? Eigen::MatrixXd(lu_.solve(rhs)) : Eigen::MatrixXd(solver_.solve(rhs));
+  }
 };
 
 }  // namespace airclay

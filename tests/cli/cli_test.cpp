@@ -377,9 +377,12 @@ TEST(CliDeform, TheSurveysBarWithItsSelectionAndTransformFiles) {
   EXPECT_EQ(planes.status, 0) << planes.err;
   const std::string base = "deform " + survey + "/bar.off --fixed sel:" + survey + "/bar.sel:0 --handle sel:" + survey +
                            "/bar.sel:2 -o " + (dir / "x.off").string();
-  const Result total = run(base + " --transform def:" + survey + "/bar.def --energy total");
-  EXPECT_EQ(total.status, 2);
-  EXPECT_NE(total.err.find("not built yet"), std::string::npos) << total.err;
+  const Result total = run("deform " + survey + "/bar.off --fixed sel:" + survey + "/bar.sel:0 --handle sel:" + survey +
+                           "/bar.sel:2 -o " + (dir / "total.off").string() + " --transform def:" + survey + "/bar.def --json");
+  ASSERT_EQ(total.status, 0) << total.err;
+  EXPECT_EQ(nlohmann::json::parse(total.out)["energy"], "total") << "the total-curvature energy by default";
+  const Result energy = run(base + " --transform def:" + survey + "/bar.def --energy elastic");
+  EXPECT_EQ(energy.status, 2);
   const Result bad = run(base + " --transform twist:3");
   EXPECT_EQ(bad.status, 2);
   EXPECT_EQ(lines(bad.err), 1u) << bad.err;

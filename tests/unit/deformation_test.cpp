@@ -164,6 +164,51 @@ TEST(Deformation, DetailConstraintsKeepTheTwistedBarsShape) {
   for (int v : s.fixed) EXPECT_EQ(detail[v], s.mesh.point(Mesh::VertexHandle(v))) << "hard constraints still exact";
 }
 
+TEST(Deformation, TheTotalCurvatureEnergyIsTheBendingOneWhereTheSurfaceIsFlat) {
+  // G = H² − K vanishes on a flat sheet: E_T's matrix is the bending one there.
+  Mesh grid;
+  const int n = 10;
+  std::vector<Mesh::VertexHandle> v;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) v.push_back(grid.add_vertex(Vec3(i, j, 0.0)));
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i)
+      grid.add_face(v[j * (n + 1) + i], v[j * (n + 1) + i + 1], v[(j + 1) * (n + 1) + i + 1], v[(j + 1) * (n + 1) + i]);
+  std::vector<int> fixed, handle;
+  for (int j = 0; j <= n; ++j) fixed.push_back(j * (n + 1)), handle.push_back(j * (n + 1) + n);
+  const glm::dmat4 lift = glm::translate(glm::dmat4(1.0), glm::dvec3(0, 0, 3));
+  const auto total = Deformer(grid, fixed, handle, {DeformationEnergy::Total}).deform(lift);
+  const auto bending = Deformer(grid, fixed, handle, {DeformationEnergy::Bending}).deform(lift);
+  double worst = 0, lifted = 0;
+  for (std::size_t k = 0; k < total.size(); ++k) worst = std::max(worst, (total[k] - bending[k]).norm()), lifted = std::max(lifted, total[k][2]);
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_NEAR(lifted, 3.0, 1e-9);
+}
+
+TEST(Deformation, TheTotalCurvatureEnergyWithDetailsBendsTheCylinder) {
+  // The survey's 120-degree bend: E_T adds 2 G times the membrane term where the surface curves
+  // unevenly (G = H² − K = 1/4 on a unit cylinder), so it differs from the bending energy; constraints
+  // stay exact and the detail alternation converges.
+  const Survey s = survey("cylinder");
+  DeformationOptions o;  // the defaults: total curvature, detail constraints off here, then on
+  ASSERT_EQ(o.energy, DeformationEnergy::Total);
+  o.detail = true;
+  DeformationReport report;
+  const std::vector<Vec3> total = Deformer(s.mesh, s.fixed, s.handle, o).deform(s.transform, &report);
+  o.energy = DeformationEnergy::Bending;
+  const std::vector<Vec3> bending = Deformer(s.mesh, s.fixed, s.handle, o).deform(s.transform);
+  EXPECT_LT(report.last_change, 1e-4) << "converged in " << report.iterations;
+  double apart = 0;
+  for (std::size_t k = 0; k < total.size(); ++k) apart = std::max(apart, (total[k] - bending[k]).norm());
+  EXPECT_GT(apart, 0.05);
+  for (int v : s.fixed) EXPECT_EQ(total[v], s.mesh.point(Mesh::VertexHandle(v)));
+  for (int v : s.handle) {
+    const Vec3 p = s.mesh.point(Mesh::VertexHandle(v));
+    const glm::dvec3 q(s.transform * glm::dvec4(p[0], p[1], p[2], 1.0));
+    EXPECT_LT((total[v] - Vec3(q.x, q.y, q.z)).norm(), 1e-9);
+  }
+}
+
 TEST(Deformation, BadRegionsAreRefused) {
   const Survey s = survey("cylinder");
   EXPECT_THROW(Deformer(s.mesh, {}, s.handle, {}), DeformationError);
