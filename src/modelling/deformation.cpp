@@ -154,12 +154,12 @@ Deformer::Deformer(const Mesh& mesh, std::vector<int> fixed, std::vector<int> ha
   }
 }
 
-Eigen::MatrixXd Deformer::targets(const glm::dmat4& transform) const {
+Eigen::MatrixXd Deformer::targets(const glm::dmat4& transform, const glm::dmat4& fixed) const {
   Eigen::MatrixXd d(Eigen::Index(constrained_.size()), 3);  // displacements of the constrained vertices
   for (std::size_t k = 0; k < constrained_.size(); ++k) {
     const Vec3& p = rest_[constrained_[k]];
     glm::dvec3 moved(p[0], p[1], p[2]);
-    if (k >= fixed_.size()) moved = glm::dvec3(transform * glm::dvec4(moved, 1.0));
+    moved = glm::dvec3((k >= fixed_.size() ? transform : fixed) * glm::dvec4(moved, 1.0));
     for (int c = 0; c < 3; ++c) d(Eigen::Index(k), c) = moved[c] - p[c];
   }
   return d;
@@ -222,7 +222,8 @@ Eigen::MatrixXd Deformer::detail_rhs(const Eigen::MatrixXd& d) const {
   return b;
 }
 
-std::vector<Vec3> Deformer::deform(const glm::dmat4& transform, DeformationReport* report) const {
+std::vector<Vec3> Deformer::deform(const glm::dmat4& transform, DeformationReport* report,
+                                   const glm::dmat4& fixed_transform) const {
   DeformationReport r;
   const Eigen::Index n = Eigen::Index(rest_.size());
   const Eigen::MatrixXd zero = Eigen::MatrixXd::Zero(n, 3);
@@ -236,7 +237,7 @@ std::vector<Vec3> Deformer::deform(const glm::dmat4& transform, DeformationRepor
     const glm::dmat4 partial = step == steps ? transform
                                              : glm::translate(glm::dmat4(1.0), f * shift) *
                                                    glm::dmat4(glm::mat3_cast(glm::slerp(glm::dquat(1, 0, 0, 0), full, f)));
-    const Eigen::MatrixXd dc = targets(partial);
+    const Eigen::MatrixXd dc = targets(partial, fixed_transform);
     if (step == 1) d = solve(dc, zero), ++r.iterations;  // the linear solution starts the alternation
     if (!options_.detail) break;
     for (int it = 0; it < options_.max_iterations; ++it) {

@@ -65,13 +65,14 @@ class Deformer {
   Deformer(const Mesh& mesh, std::vector<int> fixed, std::vector<int> handle, const DeformationOptions& options);
 
   // The mesh's vertex positions with the handle moved by `transform` (a 4x4 affine matrix applied to
-  // the handle's rest positions); F stays at rest.
-  std::vector<Vec3> deform(const glm::dmat4& transform, DeformationReport* report = nullptr) const;
+  // the handle's rest positions); F stays at rest, or is moved by `fixed_transform` (all at once).
+  std::vector<Vec3> deform(const glm::dmat4& transform, DeformationReport* report = nullptr,
+                           const glm::dmat4& fixed_transform = glm::dmat4(1.0)) const;
 
   std::size_t free_count() const { return free_.size(); }
 
  private:
-  Eigen::MatrixXd targets(const glm::dmat4& transform) const;  // constrained vertices' displacements
+  Eigen::MatrixXd targets(const glm::dmat4& handle, const glm::dmat4& fixed) const;  // constrained displacements
   // The displacement solving the system with right-hand side b (n x 3, zero for the linear energies).
   Eigen::MatrixXd solve(const Eigen::MatrixXd& constrained, const Eigen::MatrixXd& b) const;
   // The detail right-hand side for the current displacement: rotations and scales fitted per vertex.

@@ -209,6 +209,38 @@ TEST(Deformation, TheTotalCurvatureEnergyWithDetailsBendsTheCylinder) {
   }
 }
 
+TEST(Deformation, ARigidMotionOfBothRegionsMovesTheWholeMeshRigidlyWithDetailConstraints) {
+  // Turned 40 degrees and shifted, F and H alike: the details turn with the surface, so with the
+  // bending energy the free region follows as a rigid body (the linear solution shears it). The
+  // total-curvature energy as table 4.1 linearises it is not invariant under rigid motions (its G term
+  // acts on the displacement itself): it stays 0.26 off rigid on this 12-long cylinder (written down in
+  // docs/architecture.md), still far closer than its linear solution.
+  const Survey s = survey("cylinder");
+  const glm::dmat4 motion = glm::translate(glm::dmat4(1.0), glm::dvec3(2, -1, 3)) *
+                            glm::rotate(glm::dmat4(1.0), glm::radians(40.0), glm::normalize(glm::dvec3(1, 2, 0.5)));
+  auto off_rigid = [&](const std::vector<Vec3>& out) {
+    double worst = 0;
+    for (auto v : s.mesh.vertices()) {
+      const Vec3 p = s.mesh.point(v);
+      const glm::dvec3 q(motion * glm::dvec4(p[0], p[1], p[2], 1.0));
+      worst = std::max(worst, (out[v.idx()] - Vec3(q.x, q.y, q.z)).norm());
+    }
+    return worst;
+  };
+  for (DeformationEnergy e : {DeformationEnergy::Bending, DeformationEnergy::Total}) {
+    DeformationOptions o{e};
+    const double linear = off_rigid(Deformer(s.mesh, s.fixed, s.handle, o).deform(motion, nullptr, motion));
+    o.detail = true;
+    o.tolerance = 1e-7;
+    o.max_iterations = 200;
+    DeformationReport report;
+    const double detail = off_rigid(Deformer(s.mesh, s.fixed, s.handle, o).deform(motion, &report, motion));
+    EXPECT_GT(linear, 0.05) << to_string(e) << ": the linear solution is not rigid";
+    if (e == DeformationEnergy::Bending) EXPECT_LT(detail, 1e-3) << "after " << report.iterations << " iterations";
+    else EXPECT_LT(detail, 0.5 * linear) << "total: " << detail << " vs linear " << linear;
+  }
+}
+
 TEST(Deformation, BadRegionsAreRefused) {
   const Survey s = survey("cylinder");
   EXPECT_THROW(Deformer(s.mesh, {}, s.handle, {}), DeformationError);
