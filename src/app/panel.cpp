@@ -69,7 +69,7 @@ bool draw_view_panel(ViewSettings& view, const PanelContext& c) {
   }
   if (!c.tool.empty()) {
     ImGui::Text("hand tool: %s (F1-F9)", c.tool.c_str());
-    ImGui::TextDisabled("sphere radius %.0f mm (circle gesture resizes)", c.sphere_radius);
+    if (!c.tool_hint.empty()) ImGui::TextDisabled("%s", c.tool_hint.c_str());
   }
   if (ImGui::Button("save as my default")) save = true;
   if (!c.undo_name.empty()) {

@@ -19,6 +19,7 @@ struct PanelContext {
   std::string undo_name;
   std::string tool;  // the hand tool, empty without a hand
   double sphere_radius = 0;
+  std::string tool_hint;  // what the hand tool's gestures do, under its name
 };
 
 // Builds the panel for this frame (between ImGui::NewFrame and ImGui::Render), changing view in place.

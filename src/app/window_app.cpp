@@ -61,6 +61,15 @@ const char* window_bindings_help() {
 
 namespace {
 
+// The panel's line under the hand tool's name: what its gestures do now.
+std::string tool_hint(const HandTools& tools) {
+  if (uses_sphere(tools.tool()))
+    return "sphere radius " + std::to_string(int(std::lround(tools.sphere_radius()))) + " mm (circle gesture resizes)";
+  if (tools.tool() == Tool::Boolean)
+    return "point + tap: select; circle: compute, then next; tap: apply; swipe: cancel";
+  return "";
+}
+
 struct WindowState {
   Scene scene;
   CommandStack commands;
@@ -435,7 +444,7 @@ int run_window(Scene scene, const WindowOptions& options) {
         const bool hand_on = s.simulated_hand || s.recorded_hands;
         const PanelContext pc{s.scene, s.camera.state(), s.last_frame, context.device_name(), frame_ms,
                               s.commands.undo_name(), hand_on ? to_string(grabs.tool()) : "",
-                              grabs.sphere_radius()};
+                              grabs.sphere_radius(), hand_on ? tool_hint(grabs) : ""};
         switch (draw_boolean_panel(s.boolean)) {
           case BooleanPanelAction::Apply:
             s.boolean.apply(s.scene, s.commands);

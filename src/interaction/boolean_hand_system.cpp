@@ -11,7 +11,7 @@ namespace airclay {
 namespace {
 
 constexpr double kAimMemory = 0.6;      // s: a tap picks what the ray met this recently
-constexpr double kMarkerRadius = 4.0;   // mm
+constexpr double kMarkerRadius = 6.0;   // mm: seen at arm's length
 
 }  // namespace
 
