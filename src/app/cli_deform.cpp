@@ -13,6 +13,7 @@
 #include "core/mesh_checks.hpp"
 #include "core/mesh_io.hpp"
 #include "modelling/deformation.hpp"
+#include "modelling/deformation_quality.hpp"
 #include "modelling/vertex_selection.hpp"
 
 namespace airclay::app {
@@ -132,6 +133,7 @@ int run_deform(const DeformCliOptions& options) {
     handle_residual = std::max(handle_residual, (moved[v] - Vec3(q.x, q.y, q.z)).norm());
   }
   const double volume_before = mesh_stats(mesh).volume;
+  const DeformationQuality quality = deformation_quality(mesh, moved);
   for (auto v : mesh.vertices()) mesh.set_point(v, moved[v.idx()]);
   mesh.update_normals();
   write_mesh(mesh, options.output);
@@ -152,7 +154,11 @@ int run_deform(const DeformCliOptions& options) {
                                 {"fixed_residual", fixed_residual},
                                 {"handle_residual", handle_residual},
                                 {"volume_before", volume_before},
-                                {"volume_after", mesh_stats(mesh).volume}}
+                                {"volume_after", mesh_stats(mesh).volume},
+                                {"arap_energy", quality.arap_energy},
+                                {"mean_strain", quality.mean_strain},
+                                {"max_strain", quality.max_strain},
+                                {"mean_dihedral_change", quality.mean_dihedral_change}}
                      .dump()
               << '\n';
   return 0;

@@ -5,6 +5,7 @@ add_library(airclay_modelling STATIC
   curvature.cpp
   cut_out.cpp
   deformation.cpp
+  deformation_quality.cpp
   exact_predicates.cpp
   intersection_pieces.cpp
   laplacian.cpp

@@ -366,6 +366,8 @@ TEST(CliDeform, TheSurveysBarWithItsSelectionAndTransformFiles) {
   ASSERT_EQ(r.status, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_TRUE(j["detail"].get<bool>()) << "detail-preserving by default";
+  EXPECT_GT(j["mean_strain"].get<double>(), 0.0) << "the quality measures are reported";
+  EXPECT_GT(j["arap_energy"].get<double>(), 0.0);
   EXPECT_GT(j["iterations"].get<int>(), 2);
   EXPECT_EQ(j["fixed"], 382);
   EXPECT_EQ(j["handle"], 580);

@@ -11,6 +11,7 @@
 #include "core/mesh_checks.hpp"
 #include "core/mesh_io.hpp"
 #include "modelling/deformation.hpp"
+#include "modelling/deformation_quality.hpp"
 #include "modelling/laplacian.hpp"
 #include "unit/test_paths.hpp"
 
@@ -162,6 +163,30 @@ TEST(Deformation, DetailConstraintsKeepTheTwistedBarsShape) {
   const double v0 = mesh_stats(s.mesh).volume;
   EXPECT_LT(std::abs(volume(detail) - v0), 0.5 * std::abs(volume(linear) - v0));
   for (int v : s.fixed) EXPECT_EQ(detail[v], s.mesh.point(Mesh::VertexHandle(v))) << "hard constraints still exact";
+  // The quality module agrees: less ARAP energy, strain and bending of the dihedral angles.
+  const DeformationQuality ql = deformation_quality(s.mesh, linear), qd = deformation_quality(s.mesh, detail);
+  EXPECT_NEAR(ql.mean_strain, linear_strain, 1e-12);
+  EXPECT_LT(qd.arap_energy, ql.arap_energy);
+  EXPECT_LT(qd.mean_dihedral_change, ql.mean_dihedral_change);
+}
+
+TEST(DeformationQuality, NothingForTheRestShapeOrARigidMotion) {
+  const Survey s = survey("bar");
+  std::vector<Vec3> same, turned;
+  const glm::dmat4 motion = glm::translate(glm::dmat4(1.0), glm::dvec3(5, 0, -2)) *
+                            glm::rotate(glm::dmat4(1.0), glm::radians(70.0), glm::dvec3(0, 1, 0));
+  for (auto v : s.mesh.vertices()) {
+    const Vec3 p = s.mesh.point(v);
+    same.push_back(p);
+    const glm::dvec3 q(motion * glm::dvec4(p[0], p[1], p[2], 1.0));
+    turned.push_back(Vec3(q.x, q.y, q.z));
+  }
+  for (const auto* moved : {&same, &turned}) {
+    const DeformationQuality q = deformation_quality(s.mesh, *moved);
+    EXPECT_LT(q.arap_energy, 1e-9);
+    EXPECT_LT(q.max_strain, 1e-12);
+    EXPECT_LT(q.mean_dihedral_change, 1e-6);
+  }
 }
 
 TEST(Deformation, TheTotalCurvatureEnergyIsTheBendingOneWhereTheSurfaceIsFlat) {
