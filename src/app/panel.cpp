@@ -90,8 +90,7 @@ BooleanPanelAction draw_boolean_panel(BooleanTool& tool) {
     ImGui::Text("computing, %.1f s", tool.seconds_running());
     if (ImGui::Button("cancel (Esc)")) action = BooleanPanelAction::Cancel;
   } else if (tool.state() == BooleanTool::State::Ready) {
-    static const BooleanOp ops[] = {BooleanOp::Union, BooleanOp::Intersection, BooleanOp::AMinusB, BooleanOp::BMinusA};
-    for (BooleanOp op : ops) {
+    for (BooleanOp op : kBooleanOps) {
       char label[96];
       if (!tool.made(op)) {  // e.g. two objects sharing only an edge: their union is no manifold
         ImGui::TextDisabled("%s: not a manifold", to_string(op));

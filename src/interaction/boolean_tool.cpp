@@ -52,8 +52,7 @@ BooleanTool::State BooleanTool::poll() {
   try {
     results_ = job_.get();
     state_ = State::Ready;
-    static const BooleanOp ops[] = {BooleanOp::Union, BooleanOp::Intersection, BooleanOp::AMinusB, BooleanOp::BMinusA};
-    if (std::none_of(std::begin(ops), std::end(ops), [&](BooleanOp op) { return results_->made(op); })) {
+    if (std::none_of(std::begin(kBooleanOps), std::end(kBooleanOps), [&](BooleanOp op) { return results_->made(op); })) {
       error_ = results_->errors[0];
       state_ = State::Failed;
     } else if (!results_->made(shown_)) {

@@ -502,16 +502,16 @@ void assemble(Mesh& out, const std::vector<Part>& parts, const Mesh* mesh[2], co
     }
   };
   std::unordered_map<Vec3, int, PositionHash> crossing_at;
+  auto shared_vertex = [&](const Vec3& at) {  // the result's one vertex at this position
+    auto [it, fresh] = crossing_at.emplace(at, -1);
+    if (fresh) it->second = out.add_vertex(at).idx();
+    return it->second;
+  };
   for (const Part& part : parts)
     for (std::size_t p = 0; p < part.split->polygons.size(); ++p)
       if (part.takes(p))
         for (const Node& n : part.split->polygons[p].nodes)
-          if (n.side == 2 && vertex[ids(n)] < 0) {
-            const Vec3 at = x.points[n.index].position;
-            auto [it, fresh] = crossing_at.emplace(at, -1);
-            if (fresh) it->second = out.add_vertex(at).idx();
-            vertex[ids(n)] = it->second;
-          }
+          if (n.side == 2 && vertex[ids(n)] < 0) vertex[ids(n)] = shared_vertex(x.points[n.index].position);
   std::vector<Mesh::VertexHandle> corners;
   std::vector<std::vector<int>> held;  // merging by position: faces wait for pinched vertices to split
   for (const Part& part : parts) {
@@ -523,9 +523,7 @@ void assemble(Mesh& out, const std::vector<Part>& parts, const Mesh* mesh[2], co
         if (v < 0) {
           const Vec3 at = position(n, mesh, x);
           if (merge_by_position) {
-            auto [it, fresh] = crossing_at.emplace(at, -1);
-            if (fresh) it->second = out.add_vertex(at).idx();
-            v = it->second;
+            v = shared_vertex(at);
           } else {
             auto it = crossing_at.find(at);
             v = it != crossing_at.end() ? it->second : out.add_vertex(at).idx();
@@ -731,7 +729,8 @@ Classified classify(const Mesh& a, const Mesh& b, IntersectionMode mode, const R
     m.patch = patches(*mesh[side], side, m, curve, c.ids);
     // One decision per patch: every polygon of a patch is on the same side.
     std::map<int, double> patch_winding;  // 0 or 1 where decided at the curve (open meshes)
-    if (!is_closed(*mesh[1 - side]))
+    const bool other_closed = is_closed(*mesh[1 - side]);
+    if (!other_closed)
       for (std::size_t p = 0; p < m.polygons.size(); ++p)
         if (m.place[p] == Outside && !patch_winding.count(m.patch[p]))
           if (const auto behind = behind_face_at_curve(m.polygons[p], side, mesh, c.x, curve, c.ids))
@@ -745,7 +744,7 @@ Classified classify(const Mesh& a, const Mesh& b, IntersectionMode mode, const R
       }
       m.place[p] = it->second > 0.5 ? Inside : Outside;
     }
-    if (c.merge_by_position && is_closed(*mesh[1 - side])) check_contact_patches(m, side, mesh, c.x, patch_winding);
+    if (c.merge_by_position && other_closed) check_contact_patches(m, side, mesh, c.x, patch_winding);
   }
   return c;
 }

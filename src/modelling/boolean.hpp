@@ -22,6 +22,8 @@
 namespace airclay {
 
 enum class BooleanOp { Union, Intersection, AMinusB, BMinusA };
+inline constexpr BooleanOp kBooleanOps[] = {BooleanOp::Union, BooleanOp::Intersection, BooleanOp::AMinusB,
+                                            BooleanOp::BMinusA};
 const char* to_string(BooleanOp op);
 
 struct BooleanResults {

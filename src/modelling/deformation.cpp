@@ -3,9 +3,8 @@
 #include <algorithm>
 
 #include "modelling/curvature.hpp"
+#include "modelling/nearest_rotation.hpp"
 
-#include <Eigen/LU>
-#include <Eigen/SVD>
 #include <glm/gtc/quaternion.hpp>
 
 namespace airclay {
@@ -66,15 +65,6 @@ Eigen::SparseMatrix<double> energy_matrix(const Mesh& mesh, const Laplacian& l, 
     return bending - 2.0 * Eigen::SparseMatrix<double>(l.stiffness * g.asDiagonal());
   }
   return o.k_membrane * membrane + o.k_bending * bending;
-}
-
-// The rotation nearest to the 3x3 matrix m (its polar part), a proper one.
-Eigen::Matrix3d nearest_rotation(const Eigen::Matrix3d& m) {
-  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(m, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  Eigen::Matrix3d u = svd.matrixU();
-  const Eigen::Matrix3d v = svd.matrixV();
-  if (Eigen::Matrix3d(u * v.transpose()).determinant() < 0) u.col(2) *= -1;
-  return u * v.transpose();
 }
 
 void check_region(const Mesh& mesh, const std::vector<int>& r, const char* what) {

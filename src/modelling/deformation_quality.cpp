@@ -2,11 +2,10 @@
 
 #include <algorithm>
 
-#include <Eigen/LU>
-#include <Eigen/SVD>
 #include <cmath>
 
 #include "modelling/laplacian.hpp"
+#include "modelling/nearest_rotation.hpp"
 
 namespace airclay {
 namespace {
@@ -51,10 +50,7 @@ DeformationQuality deformation_quality(const Mesh& rest, const std::vector<Vec3>
       const Vec3 f = moved[it.row()] - moved[i];
       covariance += std::abs(it.value()) * Eigen::Vector3d(f[0], f[1], f[2]) * Eigen::Vector3d(e[0], e[1], e[2]).transpose();
     }
-    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(covariance, Eigen::ComputeFullU | Eigen::ComputeFullV);
-    Eigen::Matrix3d u = svd.matrixU();
-    if (Eigen::Matrix3d(u * svd.matrixV().transpose()).determinant() < 0) u.col(2) *= -1;
-    const Eigen::Matrix3d r = u * svd.matrixV().transpose();
+    const Eigen::Matrix3d r = nearest_rotation(covariance);
     for (Eigen::SparseMatrix<double>::InnerIterator it(l.stiffness, i); it; ++it) {
       if (it.row() == it.col()) continue;
       const Vec3 e = rest.point(Mesh::VertexHandle(int(it.row()))) - rest.point(Mesh::VertexHandle(i));
