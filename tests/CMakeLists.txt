@@ -71,6 +71,10 @@ airclay_test(unit_modelling
 airclay_test(boolean_vs_cgal
   SOURCES unit/boolean_vs_cgal_test.cpp unit/figure_4_14_test.cpp
   LIBS airclay_modelling CGAL::CGAL)
+# The deformation beside CGAL's Surface_mesh_deformation (ARAP, SRE-ARAP): the quality table.
+airclay_test(deformation_vs_cgal
+  SOURCES unit/deformation_vs_cgal_test.cpp
+  LIBS airclay_modelling CGAL::CGAL)
 airclay_test(unit_scene
   SOURCES unit/registry_test.cpp unit/commands_test.cpp unit/scene_file_test.cpp unit/picking_test.cpp
   LIBS airclay_scene)
@@ -83,6 +87,7 @@ airclay_test(unit_input
 add_dependencies(unit_input airclay_fake_xr_runtime airclay_fake_leapc)
 airclay_test(unit_interaction
   SOURCES unit/grab_test.cpp unit/local_tools_test.cpp unit/boolean_tool_test.cpp unit/boolean_hands_test.cpp
+          unit/deform_hands_test.cpp
   LIBS airclay_interaction)
 airclay_test(unit_app
   SOURCES unit/view_controls_test.cpp

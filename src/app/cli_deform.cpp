@@ -88,7 +88,8 @@ DeformationEnergy energy_of(const std::string& name) {
   if (name == "bending") return DeformationEnergy::Bending;
   if (name == "combined") return DeformationEnergy::Combined;
   if (name == "total") return DeformationEnergy::Total;
-  throw UsageError("--energy must be membrane, bending, combined or total, not '" + name + "'");
+  if (name == "total-thesis") return DeformationEnergy::TotalThesis;
+  throw UsageError("--energy must be membrane, bending, combined, total or total-thesis, not '" + name + "'");
 }
 
 double ms_since(std::chrono::steady_clock::time_point t) {
@@ -102,11 +103,14 @@ int run_deform(const DeformCliOptions& options) {
     throw UsageError("--constraints must be linear or detail, not '" + options.constraints + "'");
   if (options.soft < 0) throw UsageError("--soft must be positive");
   if (options.steps < 1 || options.steps > 1000) throw UsageError("--steps must be 1 to 1000");
+  if (options.solver != "direct" && options.solver != "cg")
+    throw UsageError("--solver must be direct or cg, not '" + options.solver + "'");
   DeformationOptions o;
   o.energy = energy_of(options.energy);
   o.soft_weight = options.soft;
   o.detail = options.constraints == "detail";
   o.steps = options.steps;
+  o.solver = options.solver == "cg" ? DeformationSolver::ConjugateGradient : DeformationSolver::Direct;
   const glm::dmat4 t = motion(options.transform);
   Mesh mesh = read_mesh(options.mesh);
   const std::vector<int> fixed = region("--fixed", options.fixed, mesh), handle = region("--handle", options.handle, mesh);
@@ -124,16 +128,9 @@ int run_deform(const DeformCliOptions& options) {
     throw InputError(options.mesh + ": " + e.what());
   }
   const double total_ms = ms_since(t0);
-  // How exactly the constraints hold: F's largest motion, H's largest distance from its target.
-  double fixed_residual = 0, handle_residual = 0;
-  for (int v : fixed) fixed_residual = std::max(fixed_residual, (moved[v] - mesh.point(Mesh::VertexHandle(v))).norm());
-  for (int v : handle) {
-    const Vec3 p = mesh.point(Mesh::VertexHandle(v));
-    const glm::dvec3 q = glm::dvec3(t * glm::dvec4(p[0], p[1], p[2], 1.0));
-    handle_residual = std::max(handle_residual, (moved[v] - Vec3(q.x, q.y, q.z)).norm());
-  }
   const double volume_before = mesh_stats(mesh).volume;
-  const DeformationQuality quality = deformation_quality(mesh, moved);
+  const DeformationTargets targets{fixed, handle, glm::dmat4(1.0), t};
+  const DeformationQuality quality = deformation_quality(mesh, moved, &targets);
   for (auto v : mesh.vertices()) mesh.set_point(v, moved[v.idx()]);
   mesh.update_normals();
   write_mesh(mesh, options.output);
@@ -149,16 +146,22 @@ int run_deform(const DeformCliOptions& options) {
                                 {"steps", o.detail ? o.steps : 1},
                                 {"iterations", report.iterations},
                                 {"last_change", report.last_change},
+                                {"solver", to_string(o.solver)},
+                                {"cg_iterations", report.cg_iterations},
+                                {"cg_residual", report.cg_residual},
                                 {"setup_ms", setup_ms},
                                 {"solve_ms", total_ms - setup_ms},
-                                {"fixed_residual", fixed_residual},
-                                {"handle_residual", handle_residual},
+                                {"fixed_residual", quality.fixed_residual},
+                                {"handle_residual", quality.handle_residual},
                                 {"volume_before", volume_before},
                                 {"volume_after", mesh_stats(mesh).volume},
                                 {"arap_energy", quality.arap_energy},
                                 {"mean_strain", quality.mean_strain},
                                 {"max_strain", quality.max_strain},
-                                {"mean_dihedral_change", quality.mean_dihedral_change}}
+                                {"mean_dihedral_change", quality.mean_dihedral_change},
+                                {"detail_residual", quality.detail_residual},
+                                {"total_curvature", quality.total_curvature},
+                                {"rest_total_curvature", quality.rest_total_curvature}}
                      .dump()
               << '\n';
   return 0;

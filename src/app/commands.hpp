@@ -32,6 +32,7 @@ struct DeformCliOptions {
   std::string constraints = "detail";    // linear | detail
   double soft = 0;                       // > 0: soft positional constraints of this weight
   int steps = 1;                         // detail: the transform reached in this many steps
+  std::string solver = "direct";         // direct (prefactored) or cg (conjugate gradients, residual 1e-4)
   bool json = false;
 };
 int run_deform(const DeformCliOptions& options);

@@ -43,9 +43,10 @@ int dispatch(int argc, char** argv) {
   deform_cmd->add_option("--fixed", deform.fixed, "the region that stays: sphere:x,y,z,r | plane:nx,ny,nz,d | indices:FILE | sel:FILE:LABEL")->required();
   deform_cmd->add_option("--handle", deform.handle, "the region moved, in the same forms")->required();
   deform_cmd->add_option("--transform", deform.transform, "the handle's motion: translate:x,y,z | rotate:ax,ay,az,deg[,cx,cy,cz] | def:FILE")->required();
-  deform_cmd->add_option("--energy", deform.energy, "membrane, bending, combined or total (default total curvature)");
+  deform_cmd->add_option("--energy", deform.energy, "membrane, bending, combined, total (default: total curvature, symmetrised) or total-thesis (the thesis's L² − 2LG)");
   deform_cmd->add_option("--constraints", deform.constraints, "detail (default: details keep their orientation) or linear");
   deform_cmd->add_option("--steps", deform.steps, "detail: reach the transform in this many steps (large twists and bends)");
+  deform_cmd->add_option("--solver", deform.solver, "direct (prefactored, the default) or cg (conjugate gradients to a relative residual of 1e-4)");
   deform_cmd->add_option("--soft", deform.soft, "soft positional constraints of this weight instead of hard ones");
   deform_cmd->add_option("-o,--output", deform.output, "mesh file to write")->required();
   deform_cmd->add_flag("--json", deform.json, "one JSON object on stdout: times, constraint residuals, measures");

@@ -68,7 +68,7 @@ bool draw_view_panel(ViewSettings& view, const PanelContext& c) {
     if (ImGui::InputFloat("interocular mm", &io) && io > 10) view.stereo.setup.interocular_mm = io;
   }
   if (!c.tool.empty()) {
-    ImGui::Text("hand tool: %s (F1-F9)", c.tool.c_str());
+    ImGui::Text("hand tool: %s (F1-F10)", c.tool.c_str());
     if (!c.tool_hint.empty()) ImGui::TextDisabled("%s", c.tool_hint.c_str());
   }
   if (ImGui::Button("save as my default")) save = true;

@@ -56,7 +56,9 @@ const char* window_bindings_help() {
          "       U clears the vertex selection, K cuts the selected faces out, D splits them off as an object.\n"
          "Boolean: select two objects, J computes union, intersection and both differences in the background;\n"
          "       J shows the next, Enter applies the one shown (undoable), Esc cancels. With a hand, F9: point\n"
-         "       at an object and tap to select it, a circle computes (then shows the next), a tap applies, a swipe cancels.";
+         "       at an object and tap to select it, a circle computes (then shows the next), a tap applies, a swipe cancels.\n"
+         "Deform (F10, with a hand): select vertices (F3, F4), then R makes them the fixed region (red), Enter the\n"
+         "       handle (blue); a fist drags and turns the handle, the mesh follows (undoable); N next energy, E detail / linear.";
 }
 
 namespace {
@@ -67,6 +69,7 @@ std::string tool_hint(const HandTools& tools) {
     return "sphere radius " + std::to_string(int(std::lround(tools.sphere_radius()))) + " mm (circle gesture resizes)";
   if (tools.tool() == Tool::Boolean)
     return "point + tap: select; circle: compute, then next; tap: apply; swipe: cancel";
+  if (tools.tool() == Tool::Deform) return "R: selection fixed, Enter: handle, fist drags; " + tools.deform().status();
   return "";
 }
 
@@ -179,8 +182,11 @@ void on_key(GLFWwindow* w, int key, int, int action, int mods) {
   else if (key == GLFW_KEY_B) s.view.stereo.parallax_budget = !s.view.stereo.parallax_budget;
   else if (key == GLFW_KEY_TAB) s.show_panel = !s.show_panel;
   else if (key == GLFW_KEY_H) s.simulated_hand = !s.simulated_hand;
-  else if ((s.simulated_hand || s.recorded_hands) && key >= GLFW_KEY_F1 && key <= GLFW_KEY_F9)
+  else if ((s.simulated_hand || s.recorded_hands) && key >= GLFW_KEY_F1 && key <= GLFW_KEY_F10)
     s.hand_keys.push_back("f" + std::to_string(key - GLFW_KEY_F1 + 1));
+  else if ((s.simulated_hand || s.recorded_hands) && key == GLFW_KEY_R) s.hand_keys.push_back(kFixedRegionKey);
+  else if ((s.simulated_hand || s.recorded_hands) && key == GLFW_KEY_N) s.hand_keys.push_back(kNextEnergyKey);
+  else if ((s.simulated_hand || s.recorded_hands) && key == GLFW_KEY_E) s.hand_keys.push_back(kDetailKey);
   else if ((s.simulated_hand || s.recorded_hands) && (key == GLFW_KEY_ENTER || key == GLFW_KEY_KP_ENTER))
     s.hand_keys.push_back(kSelectKey);
   else if ((s.simulated_hand || s.recorded_hands) && key == GLFW_KEY_U) s.hand_keys.push_back(kClearSelectionKey);

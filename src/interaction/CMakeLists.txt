@@ -1,6 +1,7 @@
 add_library(airclay_interaction STATIC
   boolean_hand_system.cpp
   boolean_tool.cpp
+  deform_system.cpp
   grab_system.cpp
   grasp_system.cpp
   hand_tools.cpp

@@ -14,6 +14,7 @@ void HandTools::set_tool(Tool tool, Scene& scene, CommandStack& commands) {
   navigation_.finish(scene, commands);
   edits_.finish(scene, commands);
   boolean_hands_.finish();
+  deform_.finish(scene, commands);
   tool_ = tool;
 }
 
@@ -39,6 +40,7 @@ void HandTools::update(HandFrame frame, Scene& scene, CommandStack& commands) {
   if (tool_ == Tool::Navigate) navigation_.update(frame, poses_, view_camera_, scene, commands);
   if (!boolean_) own_boolean_.poll();
   if (tool_ == Tool::Boolean) boolean_hands_.update(frame, gestures, scene, commands, boolean());
+  if (tool_ == Tool::Deform) deform_.update(frame, poses_, scene, commands);
   // Local edits see every frame: the cut and clear keys work whatever the tool.
   edits_.update(frame, tool_, poses_, gestures, scene, commands);
 }
@@ -48,12 +50,14 @@ void HandTools::release_all(Scene& scene, CommandStack& commands, double t) {
   grasps_.release_all(scene, commands);
   navigation_.finish(scene, commands);
   edits_.finish(scene, commands);
+  deform_.finish(scene, commands);
 }
 
 std::vector<std::string> HandTools::take_notices() {
   std::vector<std::string> out = std::exchange(notices_, {});
   for (std::string& n : edits_.take_notices()) out.push_back(std::move(n));
   for (std::string& n : boolean_hands_.take_notices()) out.push_back(std::move(n));
+  for (std::string& n : deform_.take_notices()) out.push_back(std::move(n));
   return out;
 }
 

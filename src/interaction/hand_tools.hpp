@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "interaction/boolean_hand_system.hpp"
+#include "interaction/deform_system.hpp"
 #include "interaction/grab_system.hpp"
 #include "interaction/grasp_system.hpp"
 #include "interaction/local_edit_system.hpp"
@@ -39,6 +40,7 @@ class HandTools {
     return tool_ == Tool::Boolean ? boolean_hands_.shapes() : edits_.shapes();
   }
   double sphere_radius() const { return edits_.sphere_radius(); }
+  const DeformSystem& deform() const { return deform_; }
   std::size_t grasped() const { return grasps_.grasped(); }
   // Messages for the user since the last call (bad frames, cuts that found nothing), each once.
   std::vector<std::string> take_notices();
@@ -51,6 +53,7 @@ class HandTools {
   NavigationSystem navigation_;
   LocalEditSystem edits_;
   BooleanHandSystem boolean_hands_;
+  DeformSystem deform_;
   BooleanTool* boolean_ = nullptr;
   BooleanTool own_boolean_;
   Tool tool_ = Tool::Grab;

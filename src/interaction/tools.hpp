@@ -17,15 +17,21 @@ enum class Tool {
   Extrude,       // F7: the fingertip sphere pulls the surface out
   Grasp,         // F8: the thesis's first design: a three-finger grasp moves and turns objects
   Boolean,       // F9: point and tap to pick two objects, circle for their Booleans (boolean_hand_system)
+  Deform,        // F10: R / Enter make the vertex selection the fixed / handle region, a fist drags the handle
 };
 
 inline constexpr const char* kSelectKey = "enter";
 inline constexpr const char* kClearSelectionKey = "u";  // unselect
 inline constexpr const char* kCutRemoveKey = "k";       // knife: cut the selection out and drop it
 inline constexpr const char* kCutSplitKey = "d";        // detach: cut it out as an object of its own
+// The deformation tool's: the selection becomes the fixed region (red; Enter: the handle, blue); the
+// next energy; detail-preserving or linear constraints.
+inline constexpr const char* kFixedRegionKey = "r";
+inline constexpr const char* kNextEnergyKey = "n";
+inline constexpr const char* kDetailKey = "e";
 
 const char* to_string(Tool tool);
-// The tool a key picks ("f1" ... "f9"), if it picks one.
+// The tool a key picks ("f1" ... "f10"), if it picks one.
 std::optional<Tool> tool_for_key(const std::string& key);
 // Whether the tool draws the fingertip sphere (and a circle gesture resizes it).
 inline bool uses_sphere(Tool t) { return t == Tool::SelectSphere || t == Tool::Sculpt || t == Tool::Extrude; }

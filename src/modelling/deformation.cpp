@@ -15,11 +15,24 @@ const char* to_string(DeformationEnergy e) {
     case DeformationEnergy::Bending: return "bending";
     case DeformationEnergy::Combined: return "combined";
     case DeformationEnergy::Total: return "total";
+    case DeformationEnergy::TotalThesis: return "total-thesis";
   }
   return "?";
 }
 
+glm::dmat4 partial_motion(const glm::dmat4& transform, double f) {
+  const glm::dquat full = glm::quat_cast(glm::dmat3(transform));
+  const glm::dvec3 shift(transform[3]);
+  return glm::translate(glm::dmat4(1.0), f * shift) * glm::dmat4(glm::mat3_cast(glm::slerp(glm::dquat(1, 0, 0, 0), full, f)));
+}
+
+const char* to_string(DeformationSolver s) {
+  return s == DeformationSolver::Direct ? "direct" : "cg";
+}
+
 namespace {
+
+bool symmetric(DeformationEnergy e) { return e != DeformationEnergy::TotalThesis; }
 
 double mesh_diagonal(const std::vector<Vec3>& p) {
   if (p.empty()) return 0;
@@ -52,18 +65,37 @@ Eigen::VectorXd anisotropy(const Mesh& mesh, const Laplacian& l) {
   return g;
 }
 
+// -C with each edge's weight scaled by (G_i + G_j) / 2: the membrane matrix of a surface whose
+// stiffness varies as G does (symmetric, rows summing to zero). Negative cotan weights (obtuse
+// corners) are dropped here: times a large G they would make the matrix indefinite (measured on CGAL's
+// dino, 16 % of whose weights are negative: the detail alternation diverged).
+Eigen::SparseMatrix<double> weighted_membrane(const Laplacian& l, const Eigen::VectorXd& g) {
+  std::vector<Eigen::Triplet<double>> t;
+  Eigen::VectorXd diagonal = Eigen::VectorXd::Zero(l.stiffness.rows());
+  for (int k = 0; k < l.stiffness.outerSize(); ++k)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(l.stiffness, k); it; ++it) {
+      if (it.row() == it.col()) continue;
+      const double w = std::max(it.value(), 0.0) * 0.5 * (g[it.row()] + g[it.col()]);
+      t.emplace_back(int(it.row()), int(it.col()), -w);
+      diagonal[it.row()] += w;
+    }
+  for (Eigen::Index i = 0; i < diagonal.size(); ++i) t.emplace_back(int(i), int(i), diagonal[i]);
+  Eigen::SparseMatrix<double> out(l.stiffness.rows(), l.stiffness.cols());
+  out.setFromTriplets(t.begin(), t.end());
+  return out;
+}
+
 // The energy's matrix A: membrane -C, bending C M^-1 C (symmetric positive semi-definite), combined
-// their weighted sum, total C M^-1 C - 2 C G (M times L² - 2 L G: not symmetric).
-Eigen::SparseMatrix<double> energy_matrix(const Mesh& mesh, const Laplacian& l, const DeformationOptions& o) {
+// their weighted sum; total: C M^-1 C + 2 (-C_G), the G-weighted membrane term (symmetric); the
+// thesis's total C M^-1 C - 2 C G (M times L² - 2 L G: not symmetric).
+Eigen::SparseMatrix<double> energy_matrix(const Laplacian& l, const Eigen::VectorXd& g, const DeformationOptions& o) {
   const Eigen::SparseMatrix<double> membrane = -l.stiffness;
   if (o.energy == DeformationEnergy::Membrane) return membrane;
   const Eigen::VectorXd inverse_area = inverse(l.area);
   const Eigen::SparseMatrix<double> bending = l.stiffness * inverse_area.asDiagonal() * l.stiffness;
   if (o.energy == DeformationEnergy::Bending) return bending;
-  if (o.energy == DeformationEnergy::Total) {
-    const Eigen::VectorXd g = anisotropy(mesh, l);
-    return bending - 2.0 * Eigen::SparseMatrix<double>(l.stiffness * g.asDiagonal());
-  }
+  if (o.energy == DeformationEnergy::Total) return bending + 2.0 * weighted_membrane(l, g);
+  if (o.energy == DeformationEnergy::TotalThesis) return bending - 2.0 * Eigen::SparseMatrix<double>(l.stiffness * g.asDiagonal());
   return o.k_membrane * membrane + o.k_bending * bending;
 }
 
@@ -98,10 +130,16 @@ Deformer::Deformer(const Mesh& mesh, std::vector<int> fixed, std::vector<int> ha
   size_ = std::max(mesh_diagonal(rest_), 1e-300);
   if (options_.detail) {
     delta_ = inverse(laplacian_.area).asDiagonal() * (laplacian_.stiffness * rest_matrix_);
-    ring_.resize(n);
-    for (int k = 0; k < laplacian_.stiffness.outerSize(); ++k)
-      for (Eigen::SparseMatrix<double>::InnerIterator it(laplacian_.stiffness, k); it; ++it)
-        if (it.row() != it.col()) ring_[it.row()].push_back({int(it.col()), it.value()});
+    ring_start_.assign(std::size_t(n) + 1, 0);
+    for (int k = 0; k < laplacian_.stiffness.outerSize(); ++k) {  // column k: vertex k's neighbours (C symmetric)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(laplacian_.stiffness, k); it; ++it) {
+        if (it.row() == it.col()) continue;
+        ring_vertex_.push_back(int(it.row()));
+        ring_weight_.push_back(it.value());
+        ring_edge_.push_back((rest_matrix_.row(it.row()) - rest_matrix_.row(k)).transpose());
+      }
+      ring_start_[std::size_t(k) + 1] = int(ring_vertex_.size());
+    }
   }
   constrained_ = fixed_;
   constrained_.insert(constrained_.end(), handle_.begin(), handle_.end());
@@ -110,7 +148,9 @@ Deformer::Deformer(const Mesh& mesh, std::vector<int> fixed, std::vector<int> ha
   slot_.assign(n, -1);
   for (int v = 0; v < n; ++v)
     if (constrained_slot[v] < 0) slot_[v] = int(free_.size()), free_.push_back(v);
-  const Eigen::SparseMatrix<double> a = energy_matrix(mesh, laplacian_, options_);
+  if (options_.energy == DeformationEnergy::Total || options_.energy == DeformationEnergy::TotalThesis)
+    anisotropy_ = anisotropy(mesh, laplacian_);
+  const Eigen::SparseMatrix<double> a = energy_matrix(laplacian_, anisotropy_, options_);
   if (options_.soft_weight > 0) {  // (A + λ S) d = λ S t over all vertices
     system_ = a;
     for (int v : constrained_) system_.coeffRef(v, v) += options_.soft_weight;
@@ -130,8 +170,18 @@ Deformer::Deformer(const Mesh& mesh, std::vector<int> fixed, std::vector<int> ha
   }
   if (system_.rows() > 0) {
     Eigen::ComputationInfo info;
-    if (options_.energy == DeformationEnergy::Total) {
-      system_.makeCompressed();
+    system_.makeCompressed();
+    if (options_.solver == DeformationSolver::ConjugateGradient) {
+      if (!symmetric(options_.energy)) {
+        bicgstab_.setTolerance(options_.cg_tolerance);
+        bicgstab_.compute(system_);
+        info = bicgstab_.info();
+      } else {
+        cg_.setTolerance(options_.cg_tolerance);
+        cg_.compute(system_);
+        info = cg_.info();
+      }
+    } else if (!symmetric(options_.energy)) {
       lu_.compute(system_);
       info = lu_.info();
     } else {
@@ -155,53 +205,87 @@ Eigen::MatrixXd Deformer::targets(const glm::dmat4& transform, const glm::dmat4&
   return d;
 }
 
-Eigen::MatrixXd Deformer::solve(const Eigen::MatrixXd& dc, const Eigen::MatrixXd& b) const {
+Eigen::MatrixXd Deformer::system_solve(const Eigen::MatrixXd& rhs, const Eigen::MatrixXd& guess,
+                                       DeformationReport& report) const {
+  if (options_.solver == DeformationSolver::Direct)
+    return !symmetric(options_.energy) ? Eigen::MatrixXd(lu_.solve(rhs)) : Eigen::MatrixXd(solver_.solve(rhs));
+  Eigen::MatrixXd out(rhs.rows(), rhs.cols());
+  for (Eigen::Index c = 0; c < rhs.cols(); ++c) {
+    const Eigen::VectorXd start = guess.size() ? Eigen::VectorXd(guess.col(c)) : Eigen::VectorXd::Zero(rhs.rows());
+    if (!symmetric(options_.energy)) {
+      out.col(c) = bicgstab_.solveWithGuess(rhs.col(c), start);
+      report.cg_iterations += int(bicgstab_.iterations());
+      report.cg_residual = std::max(report.cg_residual, bicgstab_.error());
+    } else {
+      out.col(c) = cg_.solveWithGuess(rhs.col(c), start);
+      report.cg_iterations += int(cg_.iterations());
+      report.cg_residual = std::max(report.cg_residual, cg_.error());
+    }
+  }
+  return out;
+}
+
+Eigen::MatrixXd Deformer::solve(const Eigen::MatrixXd& dc, const Eigen::MatrixXd& b, const Eigen::MatrixXd& guess,
+                                DeformationReport& report) const {
   const Eigen::Index n = Eigen::Index(rest_.size());
   Eigen::MatrixXd d = Eigen::MatrixXd::Zero(n, 3);
   if (options_.soft_weight > 0) {  // (A + λ S) d = λ S t + b
     Eigen::MatrixXd rhs = b;
     for (std::size_t k = 0; k < constrained_.size(); ++k) rhs.row(constrained_[k]) += options_.soft_weight * dc.row(Eigen::Index(k));
-    return factor_solve(rhs);
+    return system_solve(rhs, guess, report);
   }
   for (std::size_t k = 0; k < constrained_.size(); ++k) d.row(constrained_[k]) = dc.row(Eigen::Index(k));
   if (free_.empty()) return d;
   Eigen::MatrixXd rhs = -(coupling_ * dc);  // A_ff d_f = b_f - A_fc d_c
-  for (std::size_t k = 0; k < free_.size(); ++k) rhs.row(Eigen::Index(k)) += b.row(free_[k]);
-  const Eigen::MatrixXd df = factor_solve(rhs);
+  Eigen::MatrixXd guess_free;
+  if (guess.size()) guess_free.resize(Eigen::Index(free_.size()), 3);
+  for (std::size_t k = 0; k < free_.size(); ++k) {
+    rhs.row(Eigen::Index(k)) += b.row(free_[k]);
+    if (guess.size()) guess_free.row(Eigen::Index(k)) = guess.row(free_[k]);
+  }
+  const Eigen::MatrixXd df = system_solve(rhs, guess_free, report);
   for (std::size_t k = 0; k < free_.size(); ++k) d.row(free_[k]) = df.row(Eigen::Index(k));
   return d;
 }
 
 Eigen::MatrixXd Deformer::detail_rhs(const Eigen::MatrixXd& d) const {
   const Eigen::Index n = Eigen::Index(rest_.size());
-  const Eigen::MatrixXd x = rest_matrix_ + d;
+  using Rows = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;  // one vertex a row, contiguous
+  const Rows x = rest_matrix_ + d;
   // Per vertex: the rotation and isotropic scale taking its rest edges to its current ones (cotan
   // weights, their size: obtuse corners give negative ones).
   std::vector<Eigen::Matrix3d> turn(std::size_t(n), Eigen::Matrix3d::Identity());
   for (Eigen::Index i = 0; i < n; ++i) {
     Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
     double rest_length = 0, length = 0;
-    for (const auto& [j, w] : ring_[std::size_t(i)]) {
-      const Eigen::Vector3d e = (rest_matrix_.row(j) - rest_matrix_.row(i)).transpose();
-      const Eigen::Vector3d f = (x.row(j) - x.row(i)).transpose();
-      covariance += std::abs(w) * f * e.transpose();
-      rest_length += std::abs(w) * e.squaredNorm();
-      length += std::abs(w) * f.squaredNorm();
+    for (int k = ring_start_[std::size_t(i)]; k < ring_start_[std::size_t(i) + 1]; ++k) {
+      const Eigen::Vector3d& e = ring_edge_[std::size_t(k)];
+      const Eigen::Vector3d f = (x.row(ring_vertex_[std::size_t(k)]) - x.row(i)).transpose();
+      const double w = std::abs(ring_weight_[std::size_t(k)]);
+      covariance.noalias() += w * f * e.transpose();
+      rest_length += w * e.squaredNorm();
+      length += w * f.squaredNorm();
     }
     if (rest_length <= 0) continue;
     turn[std::size_t(i)] = std::sqrt(length / rest_length) * nearest_rotation(covariance);
   }
-  Eigen::MatrixXd b = Eigen::MatrixXd::Zero(n, 3);
-  const bool membrane = options_.energy == DeformationEnergy::Membrane || options_.energy == DeformationEnergy::Combined;
-  const bool bending = !membrane || options_.energy == DeformationEnergy::Combined;  // bending, combined, total
-  const double ks = options_.energy == DeformationEnergy::Combined ? options_.k_membrane : 1.0;
-  const double kb = options_.energy == DeformationEnergy::Combined ? options_.k_bending : 1.0;
-  if (membrane)  // ARAP: -C d = sum_j w_ij ((T_i + T_j)/2 - I)(x_i - x_j)
+  Rows b = Rows::Zero(n, 3);
+  const DeformationEnergy e = options_.energy;
+  const bool combined = e == DeformationEnergy::Combined, total = e == DeformationEnergy::Total;
+  const bool membrane = e == DeformationEnergy::Membrane || combined || total;
+  const bool bending = e != DeformationEnergy::Membrane;  // bending, combined, both totals
+  const double ks = combined ? options_.k_membrane : 1.0, kb = combined ? options_.k_bending : 1.0;
+  // ARAP: -C d = sum_j w_ij ((T_i + T_j)/2 - I)(x_i - x_j), and x_i - x_j = -e_ij; the total energy's
+  // G-weighted membrane term has the weights w_ij (G_i + G_j) (twice the mean G).
+  if (membrane)
     for (Eigen::Index i = 0; i < n; ++i)
-      for (const auto& [j, w] : ring_[std::size_t(i)]) {
-        const Eigen::Vector3d e = (rest_matrix_.row(i) - rest_matrix_.row(j)).transpose();
-        const Eigen::Matrix3d avg = 0.5 * (turn[std::size_t(i)] + turn[std::size_t(j)]) - Eigen::Matrix3d::Identity();
-        b.row(i) += ks * w * (avg * e).transpose();
+      for (int k = ring_start_[std::size_t(i)]; k < ring_start_[std::size_t(i) + 1]; ++k) {
+        const int j = ring_vertex_[std::size_t(k)];
+        const double w = total ? std::max(ring_weight_[std::size_t(k)], 0.0) * (anisotropy_[i] + anisotropy_[j])
+                               : ring_weight_[std::size_t(k)] * ks;
+        const Eigen::Vector3d& rest_edge = ring_edge_[std::size_t(k)];
+        const Eigen::Vector3d turned = 0.5 * (turn[std::size_t(i)] * rest_edge + turn[std::size_t(j)] * rest_edge) - rest_edge;
+        b.row(i) -= w * turned.transpose();
       }
   if (bending) {  // Laplacian editing: C M^-1 C d = C (T delta - delta)
     Eigen::MatrixXd turned(n, 3);
@@ -212,6 +296,24 @@ Eigen::MatrixXd Deformer::detail_rhs(const Eigen::MatrixXd& d) const {
   return b;
 }
 
+double Deformer::alternate(const Eigen::MatrixXd& dc, Eigen::MatrixXd& d, int alternations, double tolerance,
+                           DeformationReport& report) const {
+  for (int it = 0; it < alternations; ++it) {
+    Eigen::MatrixXd next = solve(dc, detail_rhs(d), d, report);
+    ++report.iterations;
+    report.last_change = (next - d).rowwise().norm().maxCoeff() / size_;
+    d = std::move(next);
+    if (report.last_change < tolerance) break;
+  }
+  return report.last_change;
+}
+
+std::vector<Vec3> Deformer::positions(const Eigen::MatrixXd& d) const {
+  std::vector<Vec3> out = rest_;
+  for (Eigen::Index v = 0; v < d.rows(); ++v) out[std::size_t(v)] += Vec3(d(v, 0), d(v, 1), d(v, 2));
+  return out;
+}
+
 std::vector<Vec3> Deformer::deform(const glm::dmat4& transform, DeformationReport* report,
                                    const glm::dmat4& fixed_transform) const {
   DeformationReport r;
@@ -219,29 +321,28 @@ std::vector<Vec3> Deformer::deform(const glm::dmat4& transform, DeformationRepor
   const Eigen::MatrixXd zero = Eigen::MatrixXd::Zero(n, 3);
   Eigen::MatrixXd d;
   const int steps = options_.detail ? std::max(1, options_.steps) : 1;
-  // A large motion in steps: the handle's rotation and translation each a fraction further.
-  const glm::dquat full = glm::quat_cast(glm::dmat3(transform));
-  const glm::dvec3 shift(transform[3]);
-  for (int step = 1; step <= steps; ++step) {
-    const double f = double(step) / steps;
-    const glm::dmat4 partial = step == steps ? transform
-                                             : glm::translate(glm::dmat4(1.0), f * shift) *
-                                                   glm::dmat4(glm::mat3_cast(glm::slerp(glm::dquat(1, 0, 0, 0), full, f)));
+  for (int step = 1; step <= steps; ++step) {  // a large motion in steps, each a fraction further
+    const glm::dmat4 partial = step == steps ? transform : partial_motion(transform, double(step) / steps);
     const Eigen::MatrixXd dc = targets(partial, fixed_transform);
-    if (step == 1) d = solve(dc, zero), ++r.iterations;  // the linear solution starts the alternation
+    if (step == 1) d = solve(dc, zero, Eigen::MatrixXd(), r), ++r.iterations;  // the linear solution starts the alternation
     if (!options_.detail) break;
-    for (int it = 0; it < options_.max_iterations; ++it) {
-      const Eigen::MatrixXd next = solve(dc, detail_rhs(d));
-      ++r.iterations;
-      r.last_change = (next - d).rowwise().norm().maxCoeff() / size_;
-      d = next;
-      if (r.last_change < options_.tolerance) break;
-    }
+    alternate(dc, d, options_.max_iterations, options_.tolerance, r);
   }
-  std::vector<Vec3> out = rest_;
-  for (Eigen::Index v = 0; v < n; ++v) out[std::size_t(v)] += Vec3(d(v, 0), d(v, 1), d(v, 2));
   if (report) *report = r;
-  return out;
+  return positions(d);
+}
+
+std::vector<Vec3> Deformer::update(const glm::dmat4& transform, DeformationDrag& drag, int alternations,
+                                   DeformationReport* report) const {
+  DeformationReport r;
+  const Eigen::MatrixXd dc = targets(transform, glm::dmat4(1.0));
+  if (drag.displacement.size() == 0 || !options_.detail) {
+    drag.displacement = solve(dc, Eigen::MatrixXd::Zero(Eigen::Index(rest_.size()), 3), drag.displacement, r);
+    ++r.iterations;
+  }
+  if (options_.detail) alternate(dc, drag.displacement, alternations, options_.tolerance, r);
+  if (report) *report = r;
+  return positions(drag.displacement);
 }
 
 }  // namespace airclay

@@ -14,13 +14,33 @@
 // side — the same factorised matrix every time. For the membrane energy that is ARAP (edges rotated),
 // for the bending energy Laplacian editing (differential coordinates rotated), combined: both.
 //
-// The total-curvature energy E_T = ∫(k1² + k2²) (4.10) linearised as the thesis's table 4.1 gives it:
-// (L² − 2 L G) d = 0 with G = H² − K per vertex of the rest surface (mean and Gaussian curvature); its
-// matrix is not symmetric, so it is factorised by sparse LU (the thesis uses conjugate gradients on the
-// least-squares form, 4.25). Multiplied by M it is C M^-1 C − 2 C G: the bending matrix stiffened where
-// the surface curves unevenly.
+// The total-curvature energy E_T = ∫(k1² + k2²) (4.10). The thesis's table 4.1 linearises it as
+// (L² − 2 L G) d = 0 with G = H² − K per vertex of the rest surface (mean and Gaussian curvature):
+// `TotalThesis`, kept for comparison. That operator is not symmetric and charges a translated surface
+// energy wherever G varies (L(G t) ≠ 0 for a constant t), so a rigid motion of F and H does not give a
+// rigid result, and with detail constraints, whose right-hand side is rotation-consistent, the
+// alternation fights it: the survey bar twisted 135° ends with edges stretched 16-fold (measured).
+// `Total` (the default) keeps what that term does — stiffen the surface against stretching where it
+// curves unevenly — in the part of −2 L G that sees ∇d: the G-weighted membrane term
+// 2 ∫ G |∇d|², matrix C M⁻¹ C − 2 C_G, with C_G the cotan matrix whose edge weights are scaled by
+// (G_i + G_j) / 2. It is symmetric positive semi-definite (Cholesky again), blind to translations, and its
+// detail form is G-weighted ARAP beside the bending term's Laplacian editing. On a flat sheet (G = 0)
+// both totals are the bending energy.
+//
+// Two ways to solve: the prefactored direct solvers above (the default: each solve is two triangular
+// solves), or Krylov iterations to a relative residual |A d - b| / |b| of 1e-4 as the thesis does
+// (4.25): conjugate gradients (incomplete-Cholesky preconditioned) on the symmetric energies, BiCGSTAB
+// (incomplete LU) on the non-symmetric total-curvature one. (The thesis runs CG on the least-squares
+// form; measured on the survey bar, least-squares CG stopping at 1e-4 on the normal equations ends 17 %
+// of the mesh's size away from the solution, BiCGSTAB at 1e-4 on the system itself 0.6 %.)
+// CG needs no factorisation (set-up is only the matrix) and starts from the last solution, which is
+// what a live drag has; a direct solve does not get cheaper with a good guess.
+//
+// Live drags: `update` moves the handle from where the last update left the surface and runs a few
+// detail alternations, so each frame costs a fixed amount while the shape keeps converging.
 #pragma once
 
+#include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
 #include <memory>
@@ -34,8 +54,10 @@
 
 namespace airclay {
 
-enum class DeformationEnergy { Membrane, Bending, Combined, Total };
+enum class DeformationEnergy { Membrane, Bending, Combined, Total, TotalThesis };
 const char* to_string(DeformationEnergy e);
+enum class DeformationSolver { Direct, ConjugateGradient };
+const char* to_string(DeformationSolver s);
 
 struct DeformationOptions {
   DeformationEnergy energy = DeformationEnergy::Total;
@@ -45,12 +67,28 @@ struct DeformationOptions {
   double tolerance = 1e-4;                   // detail: stop when no vertex moves more than this x the size
   int max_iterations = 50;                   // detail: at most this many alternations per step
   int steps = 1;                             // detail: reach the handle's transform in this many steps
+  DeformationSolver solver = DeformationSolver::Direct;
+  double cg_tolerance = 1e-4;                // conjugate gradients: relative residual (4.25)
 };
 
 struct DeformationReport {
   int iterations = 0;        // solves, over all steps
   double last_change = 0;    // detail: the largest vertex motion of the last iteration, / the size
+  int cg_iterations = 0;     // conjugate gradients: iterations over all solves
+  double cg_residual = 0;    // conjugate gradients: the largest relative residual a solve ended with
 };
+
+// Detail alternations a frame of a live drag runs (the deformation tool; its benchmark).
+inline constexpr int kLiveAlternations = 2;
+
+// A drag in progress: the displacement (n x 3) the last update reached; empty before the first.
+struct DeformationDrag {
+  Eigen::MatrixXd displacement;
+};
+
+// The fraction f in [0, 1] of an affine motion (rotation by slerp, translation linearly; its rotation
+// part is taken as a rotation): how a large deformation is reached in steps, or a drag replayed.
+glm::dmat4 partial_motion(const glm::dmat4& transform, double f);
 
 class DeformationError : public std::runtime_error {
  public:
@@ -69,20 +107,40 @@ class Deformer {
   std::vector<Vec3> deform(const glm::dmat4& transform, DeformationReport* report = nullptr,
                            const glm::dmat4& fixed_transform = glm::dmat4(1.0)) const;
 
+  // One live update of a drag: the handle at `transform`, then `alternations` detail alternations
+  // starting from where the drag's last update left the surface (the linear solution at the first).
+  // Without detail constraints it is the linear solve, whatever `alternations` says.
+  std::vector<Vec3> update(const glm::dmat4& transform, DeformationDrag& drag, int alternations,
+                           DeformationReport* report = nullptr) const;
+
   std::size_t free_count() const { return free_.size(); }
+  const std::vector<int>& fixed() const { return fixed_; }
+  const std::vector<int>& handle() const { return handle_; }
+  const DeformationOptions& options() const { return options_; }
 
  private:
   Eigen::MatrixXd targets(const glm::dmat4& handle, const glm::dmat4& fixed) const;  // constrained displacements
-  // The displacement solving the system with right-hand side b (n x 3, zero for the linear energies).
-  Eigen::MatrixXd solve(const Eigen::MatrixXd& constrained, const Eigen::MatrixXd& b) const;
+  // The displacement solving the system with right-hand side b (n x 3, zero for the linear energies);
+  // `guess` (a displacement, or empty) starts conjugate gradients.
+  Eigen::MatrixXd solve(const Eigen::MatrixXd& constrained, const Eigen::MatrixXd& b, const Eigen::MatrixXd& guess,
+                        DeformationReport& report) const;
   // The detail right-hand side for the current displacement: rotations and scales fitted per vertex.
   Eigen::MatrixXd detail_rhs(const Eigen::MatrixXd& d) const;
+  // `alternations` detail alternations from d toward the constraints dc; returns the last change.
+  double alternate(const Eigen::MatrixXd& dc, Eigen::MatrixXd& d, int alternations, double tolerance,
+                   DeformationReport& report) const;
+  std::vector<Vec3> positions(const Eigen::MatrixXd& d) const;
 
   std::vector<Vec3> rest_;
   Eigen::MatrixXd rest_matrix_;                 // n x 3
   Laplacian laplacian_;
   Eigen::MatrixXd delta_;                       // rest differential coordinates M^-1 C x
-  std::vector<std::vector<std::pair<int, double>>> ring_;  // per vertex: neighbours and cotan weights
+  Eigen::VectorXd anisotropy_;                  // the total energies' G = H² − K per vertex
+  // One-rings, flat: vertex i's neighbours are ring_vertex_[ring_start_[i] .. ring_start_[i + 1]), with
+  // their cotan weights and rest edges x_j - x_i (the detail fit reads them every alternation).
+  std::vector<int> ring_start_, ring_vertex_;
+  std::vector<double> ring_weight_;
+  std::vector<Eigen::Vector3d> ring_edge_;
   double size_ = 1;                             // bounding-box diagonal
   std::vector<int> fixed_, handle_, free_, constrained_;  // constrained_ = fixed_ then handle_
   std::vector<int> slot_;                                 // vertex -> index among free_ (or -1)
@@ -91,10 +149,11 @@ class Deformer {
   Eigen::SparseMatrix<double> coupling_;  // free x constrained (hard)
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver_;  // the symmetric energies
   Eigen::SparseLU<Eigen::SparseMatrix<double>> lu_;               // the total-curvature energy
-  template <typename Rhs>
-  Eigen::MatrixXd factor_solve(const Rhs& rhs) const {
-    return options_.energy == DeformationEnergy::Total ? Eigen::MatrixXd(lu_.solve(rhs)) : Eigen::MatrixXd(solver_.solve(rhs));
-  }
+  Eigen::ConjugateGradient<Eigen::SparseMatrix<double>, Eigen::Lower | Eigen::Upper,
+                           Eigen::IncompleteCholesky<double>> cg_;                              // symmetric, CG
+  Eigen::BiCGSTAB<Eigen::SparseMatrix<double>, Eigen::IncompleteLUT<double>> bicgstab_;       // total, iterative
+  // The system solved for rhs (rows: the unknowns), from `guess` (same shape, or empty) under CG.
+  Eigen::MatrixXd system_solve(const Eigen::MatrixXd& rhs, const Eigen::MatrixXd& guess, DeformationReport& report) const;
 };
 
 }  // namespace airclay

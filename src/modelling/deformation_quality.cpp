@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "modelling/curvature.hpp"
 #include "modelling/laplacian.hpp"
 #include "modelling/nearest_rotation.hpp"
 
@@ -16,9 +17,40 @@ double dihedral(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d) {  /
   return l > 0 ? std::acos(std::clamp(OpenMesh::dot(n1, n2) / l, -1.0, 1.0)) : 0.0;
 }
 
+Eigen::Vector3d to_eigen(const Vec3& p) { return {p[0], p[1], p[2]}; }
+
+// Σ A_i (4 H² − 2 K) over interior vertices, with L x = M^-1 C x (|L x| = 2H) given.
+double total_curvature(const Mesh& mesh, const Laplacian& l, const Eigen::MatrixXd& lx) {
+  const std::vector<double> defect = angle_defects(mesh);
+  double e = 0;
+  for (auto v : mesh.vertices()) {
+    if (mesh.is_boundary(v) || l.area[v.idx()] <= 0) continue;
+    e += l.area[v.idx()] * lx.row(v.idx()).squaredNorm() - 2 * defect[std::size_t(v.idx())];
+  }
+  return e;
+}
+
+Eigen::MatrixXd laplace(const Laplacian& l, const Eigen::MatrixXd& x) {
+  Eigen::VectorXd inverse_area = l.area;
+  for (Eigen::Index i = 0; i < inverse_area.size(); ++i) inverse_area[i] = l.area[i] > 0 ? 1 / l.area[i] : 0;
+  return inverse_area.asDiagonal() * (l.stiffness * x);
+}
+
+double largest_miss(const std::vector<Vec3>& moved, const Mesh& rest, const std::vector<int>& region, const glm::dmat4& t) {
+  double worst = 0;
+  for (int v : region) {
+    if (v < 0 || v >= int(moved.size())) continue;
+    const Vec3& p = rest.point(Mesh::VertexHandle(v));
+    const glm::dvec3 target(t * glm::dvec4(p[0], p[1], p[2], 1.0));
+    worst = std::max(worst, glm::length(target - glm::dvec3(moved[v][0], moved[v][1], moved[v][2])));
+  }
+  return worst;
+}
+
 }  // namespace
 
-DeformationQuality deformation_quality(const Mesh& rest, const std::vector<Vec3>& moved) {
+DeformationQuality deformation_quality(const Mesh& rest, const std::vector<Vec3>& moved,
+                                       const DeformationTargets* targets) {
   DeformationQuality q;
   std::size_t edges = 0, interior = 0;
   for (auto e : rest.edges()) {
@@ -42,21 +74,44 @@ DeformationQuality deformation_quality(const Mesh& rest, const std::vector<Vec3>
   if (edges) q.mean_strain /= double(edges);
   if (interior) q.mean_dihedral_change /= double(interior);
   const Laplacian l = cotangent_laplacian(rest);
+  const Eigen::Index n = Eigen::Index(rest.n_vertices());
+  Eigen::MatrixXd x(n, 3), y(n, 3);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    x.row(i) = to_eigen(rest.point(Mesh::VertexHandle(int(i)))).transpose();
+    y.row(i) = to_eigen(moved[std::size_t(i)]).transpose();
+  }
+  const Eigen::MatrixXd delta = laplace(l, x), moved_delta = laplace(l, y);
+  double detail_error = 0, detail_size = 0;
   for (int i = 0; i < l.stiffness.outerSize(); ++i) {
     Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+    double rest_length = 0, length = 0;
     for (Eigen::SparseMatrix<double>::InnerIterator it(l.stiffness, i); it; ++it) {
       if (it.row() == it.col()) continue;
-      const Vec3 e = rest.point(Mesh::VertexHandle(int(it.row()))) - rest.point(Mesh::VertexHandle(i));
-      const Vec3 f = moved[it.row()] - moved[i];
-      covariance += std::abs(it.value()) * Eigen::Vector3d(f[0], f[1], f[2]) * Eigen::Vector3d(e[0], e[1], e[2]).transpose();
+      const Eigen::Vector3d e = (x.row(it.row()) - x.row(i)).transpose(), f = (y.row(it.row()) - y.row(i)).transpose();
+      covariance += std::abs(it.value()) * f * e.transpose();
+      rest_length += std::abs(it.value()) * e.squaredNorm();
+      length += std::abs(it.value()) * f.squaredNorm();
     }
     const Eigen::Matrix3d r = nearest_rotation(covariance);
     for (Eigen::SparseMatrix<double>::InnerIterator it(l.stiffness, i); it; ++it) {
       if (it.row() == it.col()) continue;
-      const Vec3 e = rest.point(Mesh::VertexHandle(int(it.row()))) - rest.point(Mesh::VertexHandle(i));
-      const Vec3 f = moved[it.row()] - moved[i];
-      q.arap_energy += std::abs(it.value()) * (Eigen::Vector3d(f[0], f[1], f[2]) - r * Eigen::Vector3d(e[0], e[1], e[2])).squaredNorm();
+      const Eigen::Vector3d e = (x.row(it.row()) - x.row(i)).transpose(), f = (y.row(it.row()) - y.row(i)).transpose();
+      q.arap_energy += std::abs(it.value()) * (f - r * e).squaredNorm();
     }
+    const double scale = rest_length > 0 ? std::sqrt(length / rest_length) : 1.0;
+    const Eigen::Vector3d miss = moved_delta.row(i).transpose() - scale * r * delta.row(i).transpose();
+    detail_error += l.area[i] * miss.squaredNorm();
+    detail_size += l.area[i] * delta.row(i).squaredNorm();
+  }
+  q.detail_residual = detail_size > 0 ? std::sqrt(detail_error / detail_size) : std::sqrt(detail_error);
+  Mesh result = rest;
+  for (auto v : result.vertices()) result.set_point(v, moved[std::size_t(v.idx())]);
+  q.rest_total_curvature = total_curvature(rest, l, delta);
+  const Laplacian moved_l = cotangent_laplacian(result);
+  q.total_curvature = total_curvature(result, moved_l, laplace(moved_l, y));
+  if (targets) {
+    q.fixed_residual = largest_miss(moved, rest, targets->fixed, targets->fixed_transform);
+    q.handle_residual = largest_miss(moved, rest, targets->handle, targets->handle_transform);
   }
   return q;
 }

@@ -88,23 +88,31 @@ void tool_cues(Cues& cues, const ToolShape& shape) {
   cues.batches.push_back(std::move(outline));
 }
 
-// The selected vertices of every object, as points in world space.
-void selected_vertex_cues(Cues& cues, const Scene& scene) {
+// Vertices of an object's mesh as points in world space, in one colour.
+void vertex_points(Cues& cues, const Scene& scene, Entity e, const VertexSelection& vertices, const glm::vec4& color) {
+  if (vertices.empty()) return;
   CueBatch points;
   points.kind = CueBatch::Kind::Points;
-  points.color = kSelectedVertexColor;
-  for (Entity e : scene.objects()) {
-    const VertexSelection* s = selected_vertices(scene.registry, e);
-    if (!s) continue;
-    const auto* t = scene.registry.get<Transform>(e);
-    const glm::dmat4 model = t ? t->matrix() : glm::dmat4(1.0);
-    const Mesh& mesh = scene.registry.get<MeshComponent>(e)->asset->mesh;
-    for (int i : *s) {
-      const auto& p = mesh.point(Mesh::VertexHandle(i));
-      push(points.vertices, glm::dvec3(model * glm::dvec4(p[0], p[1], p[2], 1.0)));
-    }
+  points.color = color;
+  const auto* t = scene.registry.get<Transform>(e);
+  const glm::dmat4 model = t ? t->matrix() : glm::dmat4(1.0);
+  const Mesh& mesh = scene.registry.get<MeshComponent>(e)->asset->mesh;
+  for (int i : vertices) {
+    const auto& p = mesh.point(Mesh::VertexHandle(i));
+    push(points.vertices, glm::dvec3(model * glm::dvec4(p[0], p[1], p[2], 1.0)));
   }
-  if (!points.vertices.empty()) cues.batches.push_back(std::move(points));
+  cues.batches.push_back(std::move(points));
+}
+
+// The selected vertices of every object, and the deformation regions (under the selection).
+void selected_vertex_cues(Cues& cues, const Scene& scene) {
+  for (Entity e : scene.objects())
+    if (const DeformationRegions* r = deformation_regions(scene.registry, e)) {
+      vertex_points(cues, scene, e, r->fixed, kFixedRegionColor);
+      vertex_points(cues, scene, e, r->handle, kHandleRegionColor);
+    }
+  for (Entity e : scene.objects())
+    if (const VertexSelection* s = selected_vertices(scene.registry, e)) vertex_points(cues, scene, e, *s, kSelectedVertexColor);
 }
 
 }  // namespace
@@ -113,7 +121,7 @@ bool wants_cues(const Scene& scene, const HandFrame* hands, const std::vector<Cu
                 const std::vector<ToolShape>& shapes) {
   if (hands || !links.empty() || !shapes.empty()) return true;
   for (Entity e : scene.objects())
-    if (selected_vertices(scene.registry, e)) return true;
+    if (selected_vertices(scene.registry, e) || deformation_regions(scene.registry, e)) return true;
   return false;
 }
 

@@ -57,6 +57,9 @@ bool wants_cues(const Scene& scene, const HandFrame* hands, const std::vector<Cu
                 const std::vector<ToolShape>& shapes);
 
 inline constexpr glm::vec4 kSelectedVertexColor{1.0f, 0.9f, 0.05f, 1.0f};  // the thesis's yellow dots
+// The deformation's regions: fixed red, handle blue (thesis figures 4.3-4.10).
+inline constexpr glm::vec4 kFixedRegionColor{0.95f, 0.15f, 0.1f, 1.0f};
+inline constexpr glm::vec4 kHandleRegionColor{0.15f, 0.35f, 1.0f, 1.0f};
 inline constexpr float kSelectedVertexSize = 5.f;                           // pixels
 inline constexpr glm::vec4 kToolColor{1.0f, 0.62f, 0.3f, 0.3f};             // light orange (figure 3.10)
 inline constexpr glm::vec4 kToolActiveColor{1.0f, 0.35f, 0.2f, 0.45f};

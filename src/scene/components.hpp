@@ -59,4 +59,14 @@ struct SelectedVertices {
   VertexSelection vertices;
 };
 
+// The regions of the elastic deformation (thesis section 4.3): F stays put (drawn red), the handle H
+// is moved by the hand (drawn blue); the vertices between follow. Indices of the object's mesh, like
+// SelectedVertices; both sorted, disjoint. The vertex count of the mesh they were made on tells them
+// apart from a mesh whose connectivity changed since (a cut), where the indices mean other vertices.
+struct DeformationRegions {
+  VertexSelection fixed, handle;
+  std::size_t vertex_count = 0;
+  bool operator==(const DeformationRegions&) const = default;
+};
+
 }  // namespace airclay

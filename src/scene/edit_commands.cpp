@@ -34,6 +34,20 @@ void SetVertexSelectionCommand::undo(Scene& scene) {
   else scene.registry.remove<SelectedVertices>(entity_);
 }
 
+void SetDeformationRegionsCommand::apply(Scene& scene) {
+  require_alive(scene, entity_, "set deformation regions");
+  const auto* current = scene.registry.get<DeformationRegions>(entity_);
+  had_ = current != nullptr;
+  if (current) from_ = *current;
+  if (to_.fixed.empty() && to_.handle.empty()) scene.registry.remove<DeformationRegions>(entity_);
+  else scene.registry.emplace(entity_, DeformationRegions{to_});
+}
+void SetDeformationRegionsCommand::undo(Scene& scene) {
+  require_alive(scene, entity_, "set deformation regions");
+  if (had_) scene.registry.emplace(entity_, DeformationRegions{from_});
+  else scene.registry.remove<DeformationRegions>(entity_);
+}
+
 void CommandGroup::apply(Scene& scene) {
   for (auto& c : commands_) c->apply(scene);
 }
@@ -46,6 +60,15 @@ const VertexSelection* selected_vertices(const Registry& registry, Entity e) {
   const auto* m = registry.get<MeshComponent>(e);
   if (!s || !m || !m->asset || s->vertices.empty() || !selection_fits(m->asset->mesh, s->vertices)) return nullptr;
   return &s->vertices;
+}
+
+const DeformationRegions* deformation_regions(const Registry& registry, Entity e) {
+  const auto* r = registry.get<DeformationRegions>(e);
+  const auto* m = registry.get<MeshComponent>(e);
+  if (!r || !m || !m->asset || r->vertex_count != m->asset->mesh.n_vertices() ||
+      !selection_fits(m->asset->mesh, r->fixed) || !selection_fits(m->asset->mesh, r->handle))
+    return nullptr;
+  return r;
 }
 
 MeshAssetPtr editable_copy(const MeshAsset& asset) {

@@ -40,11 +40,26 @@ class SetVertexSelectionCommand : public Command {
   bool had_ = false;
 };
 
+// Replaces an object's deformation regions (both empty: none).
+class SetDeformationRegionsCommand : public Command {
+ public:
+  SetDeformationRegionsCommand(Entity e, DeformationRegions to) : entity_(e), to_(std::move(to)) {}
+  void apply(Scene& scene) override;
+  void undo(Scene& scene) override;
+  std::string name() const override { return "set deformation regions"; }
+
+ private:
+  Entity entity_;
+  DeformationRegions to_, from_;
+  bool had_ = false;
+};
+
 // Several commands as one step: applied in order, undone in reverse.
 class CommandGroup : public Command {
  public:
   explicit CommandGroup(std::string name) : name_(std::move(name)) {}
   void add(std::unique_ptr<Command> command) { commands_.push_back(std::move(command)); }
+  bool empty() const { return commands_.empty(); }
   void apply(Scene& scene) override;
   void undo(Scene& scene) override;
   std::string name() const override { return name_; }
@@ -56,6 +71,9 @@ class CommandGroup : public Command {
 
 // The vertices selected on an object's current mesh (none when nothing is, or the indices do not fit).
 const VertexSelection* selected_vertices(const Registry& registry, Entity e);
+
+// An object's deformation regions on its current mesh (none when it has none or they do not fit).
+const DeformationRegions* deformation_regions(const Registry& registry, Entity e);
 
 // A copy of an object's mesh asset that the caller may edit, marked as made in this session.
 MeshAssetPtr editable_copy(const MeshAsset& asset);

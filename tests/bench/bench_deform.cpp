@@ -59,13 +59,21 @@ std::vector<int> with_label(const Case& c, int label) {
   return out;
 }
 
-DeformationOptions options(bool detail) {
-  DeformationOptions o{DeformationEnergy::Bending};
+DeformationOptions options(bool detail, DeformationEnergy energy = DeformationEnergy::Bending,
+                           DeformationSolver solver = DeformationSolver::Direct) {
+  DeformationOptions o{energy};
   o.detail = detail;
   o.max_iterations = 10;
   o.tolerance = 0;  // exactly ten alternations, as CGAL's ten ARAP iterations
+  o.solver = solver;
   return o;
 }
+
+// The application's model (total energy, detail constraints), solved directly or by CG.
+DeformationOptions live_options(int solver) {
+  return options(true, DeformationEnergy::Total, solver ? DeformationSolver::ConjugateGradient : DeformationSolver::Direct);
+}
+const char* kSolverNames[] = {"direct", "cg"};
 
 void BM_AirclaySetup(benchmark::State& state) {
   const Case c = load(int(state.range(0)));
@@ -87,6 +95,27 @@ void BM_AirclayDetailUpdate10(benchmark::State& state) {  // one handle position
   const Deformer d(c.mesh, with_label(c, 0), with_label(c, 2), options(true));
   for (auto _ : state) benchmark::DoNotOptimize(d.deform(c.transform));
   state.SetLabel(kNames[state.range(0)]);
+}
+
+void BM_AirclayTotalSetup(benchmark::State& state) {  // the application's set-up, factorisation or CG's matrix
+  const Case c = load(int(state.range(0)));
+  const auto fixed = with_label(c, 0), handle = with_label(c, 2);
+  for (auto _ : state) benchmark::DoNotOptimize(Deformer(c.mesh, fixed, handle, live_options(int(state.range(1)))));
+  state.SetLabel(std::string(kNames[state.range(0)]) + " " + kSolverNames[state.range(1)]);
+}
+
+// One frame of a drag, as the deformation tool runs it: the handle a sixtieth further along its .def
+// motion (back to the start every second), then kLiveAlternations detail alternations from the last frame.
+void BM_AirclayLiveUpdate(benchmark::State& state) {
+  const Case c = load(int(state.range(0)));
+  const Deformer d(c.mesh, with_label(c, 0), with_label(c, 2), live_options(int(state.range(1))));
+  DeformationDrag drag;
+  int frame = 0;
+  for (auto _ : state) {
+    const double f = double(frame++ % 60 + 1) / 60;
+    benchmark::DoNotOptimize(d.update(partial_motion(c.transform, f), drag, kLiveAlternations));
+  }
+  state.SetLabel(std::string(kNames[state.range(0)]) + " " + kSolverNames[state.range(1)]);
 }
 
 using CgalMesh = peer::CgalMesh;
@@ -136,6 +165,8 @@ BENCHMARK(BM_CgalArapSetup)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AirclayLinearUpdate)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AirclayDetailUpdate10)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CgalArapDeform10)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AirclayTotalSetup)->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AirclayLiveUpdate)->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1}})->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace airclay

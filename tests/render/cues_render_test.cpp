@@ -2,6 +2,7 @@
 // the geometry says, in every orthographic pane.
 #include <gtest/gtest.h>
 
+#include "core/deformation_files.hpp"
 #include "core/mesh_io.hpp"
 #include "input/hand_recording.hpp"
 #include "input/working_volume.hpp"
@@ -277,6 +278,52 @@ TEST_F(CueLayout, ReplayedSphereSelectionShowsTheSelectedVertices) {
   const RgbaImage without = renderer_->render(scene, camera, RenderOptions{}, cue_layout(), last, {}, tools.shapes());
   const std::size_t a = yellow_pixels(with), b = yellow_pixels(without);
   EXPECT_GT(a, b + 100) << "with " << a << " yellow pixels, without " << b;
+}
+
+TEST_F(CueLayout, DeformationRegionsShowFixedRedAndHandleBlue) {
+  // The survey cylinder lying along x with its .sel regions, as the deformation tool (F10) leaves them.
+  Scene scene;
+  auto a = std::make_shared<MeshAsset>();
+  a->mesh = read_mesh(test::shared("deformation-survey/cylinder.off"));
+  Transform t;
+  t.scale = glm::dvec3(20.0);
+  t.rotation = glm::angleAxis(glm::radians(90.0), glm::dvec3(0, 1, 0));
+  t.translation = glm::dvec3(-120, 0, 0);
+  const Entity e = scene.registry.create();
+  assign_object(scene.registry, e, ObjectSpec{"cylinder", a, t, {0.8f, 0.8f, 0.8f}, false});
+  DeformationRegions r;
+  const std::vector<int> labels = read_vertex_labels(test::shared("deformation-survey/cylinder.sel"));
+  for (std::size_t v = 0; v < labels.size(); ++v)
+    if (labels[v] != 1) (labels[v] == 0 ? r.fixed : r.handle).push_back(int(v));
+  r.vertex_count = a->mesh.n_vertices();
+  update_bounds_system(scene, 0);
+  const CameraState camera = default_camera(scene, double(kWidth) / kHeight);
+  auto count = [&](const RgbaImage& img, bool red) {
+    std::size_t n = 0;
+    for (uint32_t y = 0; y < img.height; ++y)
+      for (uint32_t x = 0; x < img.width; ++x) {
+        const uint8_t* c = img.at(x, y);
+        n += red ? (c[0] > 200 && c[1] < 110 && c[2] < 110) : (c[2] > 200 && c[0] < 110 && c[1] < 170);
+      }
+    return n;
+  };
+  const RgbaImage without = renderer_->render(scene, camera, RenderOptions{}, ViewSettings{}, nullptr, {}, {});
+  CommandStack commands;
+  commands.execute(std::make_unique<SetDeformationRegionsCommand>(e, r), scene);
+  const RgbaImage with = renderer_->render(scene, camera, RenderOptions{}, ViewSettings{}, nullptr, {}, {});
+  write_png(with, test::output_dir("cue_deformation_regions") / "regions.png");
+  EXPECT_EQ(renderer_->context().validation_messages(), 0u);
+  EXPECT_GT(count(with, true), count(without, true) + 200) << "F in red";
+  EXPECT_GT(count(with, false), count(without, false) + 200) << "H in blue";
+  // F is the end at low z, which the turn puts at low x: the red is left of the blue on screen.
+  double red_x = 0, blue_x = 0, reds = 0, blues = 0;
+  for (uint32_t y = 0; y < with.height; ++y)
+    for (uint32_t x = 0; x < with.width; ++x) {
+      const uint8_t* c = with.at(x, y);
+      if (c[0] > 200 && c[1] < 110 && c[2] < 110) red_x += x, ++reds;
+      if (c[2] > 200 && c[0] < 110 && c[1] < 170) blue_x += x, ++blues;
+    }
+  EXPECT_LT(red_x / reds, blue_x / blues);
 }
 
 }  // namespace

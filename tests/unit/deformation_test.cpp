@@ -186,6 +186,80 @@ TEST(DeformationQuality, NothingForTheRestShapeOrARigidMotion) {
     EXPECT_LT(q.arap_energy, 1e-9);
     EXPECT_LT(q.max_strain, 1e-12);
     EXPECT_LT(q.mean_dihedral_change, 1e-6);
+    EXPECT_LT(q.detail_residual, 1e-9) << "a rigid motion turns the details, and only that";
+    EXPECT_NEAR(q.total_curvature, q.rest_total_curvature, 1e-9 * std::abs(q.rest_total_curvature));
+  }
+}
+
+TEST(DeformationQuality, TheTotalCurvatureOfASphereIsEightPi) {
+  // k1 = k2 = 1 / r everywhere: ∫ (k1² + k2²) dA = 2 / r² · 4 π r² = 8 π, whatever the radius.
+  Mesh sphere = read_mesh(test::cgal("sphere.off"));
+  std::vector<Vec3> bigger;
+  for (auto v : sphere.vertices()) bigger.push_back(sphere.point(v) * 3.0);
+  const DeformationQuality q = deformation_quality(sphere, bigger);
+  EXPECT_NEAR(q.rest_total_curvature, 8 * M_PI, 0.05 * 8 * M_PI);
+  EXPECT_NEAR(q.total_curvature, q.rest_total_curvature, 1e-9 * q.rest_total_curvature) << "scale-invariant";
+  EXPECT_LT(q.detail_residual, 1e-9) << "a uniform scale is a similarity: the details are kept";
+  EXPECT_NEAR(q.max_strain, 2.0, 1e-9);
+}
+
+TEST(DeformationQuality, ConstraintResidualsMeasureHowFarTheRegionsAreFromTheirTargets) {
+  const Survey s = survey("bar");
+  DeformationOptions o{DeformationEnergy::Bending};
+  const std::vector<Vec3> moved = Deformer(s.mesh, s.fixed, s.handle, o).deform(s.transform);
+  const DeformationTargets right{s.fixed, s.handle, glm::dmat4(1.0), s.transform};
+  const DeformationQuality q = deformation_quality(s.mesh, moved, &right);
+  EXPECT_EQ(q.fixed_residual, 0);
+  EXPECT_LT(q.handle_residual, 1e-9);
+  const DeformationTargets shifted{s.fixed, s.handle, glm::translate(glm::dmat4(1.0), glm::dvec3(0, 0, 0.25)), glm::dmat4(1.0)};
+  const DeformationQuality off = deformation_quality(s.mesh, moved, &shifted);
+  EXPECT_NEAR(off.fixed_residual, 0.25, 1e-12);
+  EXPECT_GT(off.handle_residual, 0.1) << "the handle is not at rest";
+}
+
+TEST(Deformation, LiveUpdatesConvergeToTheOneShotResult) {
+  // A drag: the handle moved to its target over 20 frames, two alternations a frame, then held there:
+  // the shape settles where deform() puts it in one go.
+  const Survey s = survey("cylinder");
+  DeformationOptions o{DeformationEnergy::Total};
+  o.detail = true;
+  o.tolerance = 1e-6;
+  o.max_iterations = 200;
+  const Deformer d(s.mesh, s.fixed, s.handle, o);
+  const std::vector<Vec3> once = d.deform(s.transform);
+  DeformationDrag drag;
+  std::vector<Vec3> live;
+  for (int frame = 1; frame <= 20; ++frame) live = d.update(partial_motion(s.transform, frame / 20.0), drag, kLiveAlternations);
+  DeformationReport r;
+  for (int frame = 0; frame < 100 && (frame == 0 || r.last_change > 1e-6); ++frame)
+    live = d.update(s.transform, drag, kLiveAlternations, &r);
+  const double size = glm::length(to_glm(mesh_bounds(s.mesh).size()));
+  double worst = 0;
+  for (std::size_t v = 0; v < once.size(); ++v) worst = std::max(worst, (live[v] - once[v]).norm());
+  EXPECT_LT(worst, 1e-2 * size);
+  for (int v : s.handle) {
+    const Vec3 p = s.mesh.point(Mesh::VertexHandle(v));
+    const glm::dvec3 q(s.transform * glm::dvec4(p[0], p[1], p[2], 1.0));
+    EXPECT_LT((live[v] - Vec3(q.x, q.y, q.z)).norm(), 1e-9) << "hard constraints hold at every frame";
+  }
+}
+
+TEST(Deformation, IterativeSolvesReachTheDirectSolutionToTheirResidual) {
+  const Survey s = survey("bar");
+  const double size = glm::length(to_glm(mesh_bounds(s.mesh).size()));
+  for (DeformationEnergy e : {DeformationEnergy::Membrane, DeformationEnergy::Bending, DeformationEnergy::Total}) {
+    DeformationOptions o{e};
+    const std::vector<Vec3> direct = Deformer(s.mesh, s.fixed, s.handle, o).deform(s.transform);
+    o.solver = DeformationSolver::ConjugateGradient;
+    DeformationReport r;
+    const std::vector<Vec3> cg = Deformer(s.mesh, s.fixed, s.handle, o).deform(s.transform, &r);
+    EXPECT_GT(r.cg_iterations, 0) << to_string(e);
+    EXPECT_LE(r.cg_residual, 1e-4) << to_string(e);
+    double worst = 0;
+    for (std::size_t v = 0; v < cg.size(); ++v) worst = std::max(worst, (cg[v] - direct[v]).norm());
+    // A fourth-order system's condition number turns a 1e-4 residual into an error of a few percent
+    // (measured: membrane 6e-5, bending 1.5e-2, total 6e-3 of the size).
+    EXPECT_LT(worst, (e == DeformationEnergy::Membrane ? 1e-3 : 3e-2) * size) << to_string(e) << ": CG stops at a relative residual of 1e-4, not at the solution";
   }
 }
 
@@ -208,6 +282,63 @@ TEST(Deformation, TheTotalCurvatureEnergyIsTheBendingOneWhereTheSurfaceIsFlat) {
   for (std::size_t k = 0; k < total.size(); ++k) worst = std::max(worst, (total[k] - bending[k]).norm()), lifted = std::max(lifted, total[k][2]);
   EXPECT_LT(worst, 1e-9);
   EXPECT_NEAR(lifted, 3.0, 1e-9);
+}
+
+// How evenly a bend of the survey cylinder (axis z, 0 to 12) is spread over its free region: the free
+// vertices in 16 slices by rest z, the deformed slices' centroids, the angles the polyline turns by at
+// each inner centroid; their mean (the bend) and coefficient of variation (0: a circular arc).
+struct Bend {
+  double mean_turn = 0, variation = 0;
+};
+Bend bend_of(const Survey& s, const std::vector<Vec3>& out) {
+  std::vector<bool> constrained(s.mesh.n_vertices(), false);
+  for (int v : s.fixed) constrained[std::size_t(v)] = true;
+  for (int v : s.handle) constrained[std::size_t(v)] = true;
+  double lo = 1e300, hi = -1e300;
+  for (auto v : s.mesh.vertices())
+    if (!constrained[std::size_t(v.idx())]) lo = std::min(lo, s.mesh.point(v)[2]), hi = std::max(hi, s.mesh.point(v)[2]);
+  constexpr int kSlices = 16;
+  std::vector<Vec3> sum(kSlices, Vec3(0, 0, 0));
+  std::vector<int> count(kSlices, 0);
+  for (auto v : s.mesh.vertices()) {
+    if (constrained[std::size_t(v.idx())]) continue;
+    const int k = std::min(kSlices - 1, int((s.mesh.point(v)[2] - lo) / (hi - lo) * kSlices));
+    sum[std::size_t(k)] += out[std::size_t(v.idx())];
+    ++count[std::size_t(k)];
+  }
+  std::vector<double> turns;
+  for (int k = 1; k + 1 < kSlices; ++k) {
+    const Vec3 a = sum[k - 1] / count[k - 1], b = sum[k] / count[k], c = sum[k + 1] / count[k + 1];
+    const Vec3 u = (b - a).normalized(), w = (c - b).normalized();
+    turns.push_back(std::acos(std::clamp(OpenMesh::dot(u, w), -1.0, 1.0)));
+  }
+  Bend b;
+  for (double t : turns) b.mean_turn += t / double(turns.size());
+  double var = 0;
+  for (double t : turns) var += (t - b.mean_turn) * (t - b.mean_turn) / double(turns.size());
+  b.variation = b.mean_turn > 0 ? std::sqrt(var) / b.mean_turn : 0;
+  return b;
+}
+
+TEST(Deformation, TheTotalCurvatureEnergyWithDetailsBendsTheCylinderEvenly) {
+  // The survey's 120-degree bend (figure 4.4): with the default model the free region becomes close to
+  // a circular arc; the linear membrane solution hardly bends it at all (it interpolates the positions
+  // and leaves the turn to the ends).
+  const Survey s = survey("cylinder");
+  auto run = [&](DeformationEnergy e, bool detail) {
+    DeformationOptions o{e};
+    o.detail = detail;
+    const Bend b = bend_of(s, Deformer(s.mesh, s.fixed, s.handle, o).deform(s.transform));
+    std::cout << to_string(e) << (detail ? " + detail" : " linear") << ": mean turn " << b.mean_turn << " rad, variation "
+              << b.variation << "\n";
+    return b;
+  };
+  const Bend total = run(DeformationEnergy::Total, true), membrane = run(DeformationEnergy::Membrane, false);
+  run(DeformationEnergy::Bending, true), run(DeformationEnergy::Bending, false), run(DeformationEnergy::Total, false);
+  run(DeformationEnergy::TotalThesis, true), run(DeformationEnergy::Membrane, true);
+  EXPECT_LT(total.variation, 0.3);
+  EXPECT_GT(total.mean_turn, 0.05) << "the bend goes through the free region";
+  EXPECT_LT(membrane.mean_turn, 0.2 * total.mean_turn) << "the membrane's free region stays nearly straight";
 }
 
 TEST(Deformation, TheTotalCurvatureEnergyWithDetailsBendsTheCylinder) {
@@ -236,10 +367,10 @@ TEST(Deformation, TheTotalCurvatureEnergyWithDetailsBendsTheCylinder) {
 
 TEST(Deformation, ARigidMotionOfBothRegionsMovesTheWholeMeshRigidlyWithDetailConstraints) {
   // Turned 40 degrees and shifted, F and H alike: the details turn with the surface, so with the
-  // bending energy the free region follows as a rigid body (the linear solution shears it). The
-  // total-curvature energy as table 4.1 linearises it is not invariant under rigid motions (its G term
-  // acts on the displacement itself): it stays 0.26 off rigid on this 12-long cylinder (written down in
-  // docs/architecture.md), still far closer than its linear solution.
+  // bending and the (symmetrised) total energy the free region follows as a rigid body (the linear
+  // solution shears it). The total-curvature energy as table 4.1 linearises it is not invariant under
+  // rigid motions (its G term acts on the displacement itself): it stays 0.26 off rigid on this
+  // 12-long cylinder, still far closer than its linear solution — why it is not the default.
   const Survey s = survey("cylinder");
   const glm::dmat4 motion = glm::translate(glm::dmat4(1.0), glm::dvec3(2, -1, 3)) *
                             glm::rotate(glm::dmat4(1.0), glm::radians(40.0), glm::normalize(glm::dvec3(1, 2, 0.5)));
@@ -252,7 +383,7 @@ TEST(Deformation, ARigidMotionOfBothRegionsMovesTheWholeMeshRigidlyWithDetailCon
     }
     return worst;
   };
-  for (DeformationEnergy e : {DeformationEnergy::Bending, DeformationEnergy::Total}) {
+  for (DeformationEnergy e : {DeformationEnergy::Bending, DeformationEnergy::Total, DeformationEnergy::TotalThesis}) {
     DeformationOptions o{e};
     const double linear = off_rigid(Deformer(s.mesh, s.fixed, s.handle, o).deform(motion, nullptr, motion));
     o.detail = true;
@@ -261,8 +392,12 @@ TEST(Deformation, ARigidMotionOfBothRegionsMovesTheWholeMeshRigidlyWithDetailCon
     DeformationReport report;
     const double detail = off_rigid(Deformer(s.mesh, s.fixed, s.handle, o).deform(motion, &report, motion));
     EXPECT_GT(linear, 0.05) << to_string(e) << ": the linear solution is not rigid";
-    if (e == DeformationEnergy::Bending) EXPECT_LT(detail, 1e-3) << "after " << report.iterations << " iterations";
-    else EXPECT_LT(detail, 0.5 * linear) << "total: " << detail << " vs linear " << linear;
+    if (e != DeformationEnergy::TotalThesis) {
+      EXPECT_LT(detail, 1e-3) << to_string(e) << " after " << report.iterations << " iterations";
+    } else {
+      EXPECT_LT(detail, 0.5 * linear) << "total-thesis: " << detail << " vs linear " << linear;
+      EXPECT_GT(detail, 0.05) << "the thesis's linearisation turned rigid-invariant: revisit docs/architecture.md";
+    }
   }
 }
 

@@ -1,0 +1,214 @@
+#include "interaction/deform_system.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+#include "interaction/hand_space.hpp"
+#include "interaction/tools.hpp"
+
+namespace airclay {
+namespace {
+
+glm::dmat4 model_matrix(const Scene& scene, Entity e) {
+  const auto* t = scene.registry.get<Transform>(e);
+  return t ? t->matrix() : glm::dmat4(1.0);
+}
+
+const MeshAssetPtr* asset_of(const Scene& scene, Entity e) {
+  const auto* m = scene.registry.get<MeshComponent>(e);
+  return m && m->asset ? &m->asset : nullptr;
+}
+
+std::string name_of(const Scene& scene, Entity e) {
+  const auto* n = scene.registry.get<Name>(e);
+  return n && !n->value.empty() ? n->value : "object " + std::to_string(e);
+}
+
+bool complete(const DeformationRegions* r) { return r && !r->fixed.empty() && !r->handle.empty(); }
+
+// An orthonormal frame of the palm in scene space (direction, normal, their cross product): its change
+// since the grip is how the hand turned.
+glm::dmat3 palm_frame(const Hand& hand, double yaw) {
+  glm::dvec3 d = device_direction_to_scene(hand.direction, yaw), n = device_direction_to_scene(hand.palm_normal, yaw);
+  d = glm::length(d) > 1e-12 ? glm::normalize(d) : glm::dvec3(0, 0, -1);
+  n -= glm::dot(n, d) * d;
+  n = glm::length(n) > 1e-12 ? glm::normalize(n) : glm::dvec3(0, -1, 0);
+  return glm::dmat3(d, n, glm::cross(d, n));
+}
+
+VertexSelection minus(const VertexSelection& a, const VertexSelection& b) {
+  VertexSelection out;
+  std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
+  return out;
+}
+
+void write_positions(Mesh& mesh, const std::vector<Vec3>& p) {
+  for (auto v : mesh.vertices()) mesh.set_point(v, p[std::size_t(v.idx())]);
+}
+
+DeformationEnergy next_energy(DeformationEnergy e) {
+  switch (e) {
+    case DeformationEnergy::Total: return DeformationEnergy::Membrane;
+    case DeformationEnergy::Membrane: return DeformationEnergy::Bending;
+    case DeformationEnergy::Bending: return DeformationEnergy::Combined;
+    case DeformationEnergy::Combined: return DeformationEnergy::Total;
+    case DeformationEnergy::TotalThesis: return DeformationEnergy::Total;
+  }
+  return DeformationEnergy::Total;
+}
+
+}  // namespace
+
+DeformSystem::DeformSystem() { options_.detail = true; }  // the defaults: total energy, detail
+DeformSystem::~DeformSystem() = default;
+
+DeformSystem::Session* DeformSystem::session_for(Entity e, Scene& scene) {
+  const DeformationRegions* regions = deformation_regions(scene.registry, e);
+  const MeshAssetPtr* asset = asset_of(scene, e);
+  if (!complete(regions) || !asset) return nullptr;
+  for (auto& s : sessions_)
+    if (s->entity == e && s->shown == *asset && s->regions == *regions && s->options.energy == options_.energy &&
+        s->options.detail == options_.detail)
+      return s.get();
+  // Something changed (regions, options, an undo, another tool's edit): start again from this mesh.
+  std::erase_if(sessions_, [&](const auto& s) { return s->entity == e && s.get() != dragging_; });
+  auto s = std::make_unique<Session>();
+  s->entity = e;
+  s->rest = s->shown = *asset;
+  s->regions = *regions;
+  s->options = options_;
+  s->job = std::async(std::launch::async,
+                      [rest = s->rest, fixed = regions->fixed, handle = regions->handle, o = options_] {
+                        return std::make_shared<const Deformer>(rest->mesh, fixed, handle, o);
+                      })
+               .share();
+  sessions_.push_back(std::move(s));
+  return sessions_.back().get();
+}
+
+bool DeformSystem::ready(Session& s) {
+  if (s.deformer) return true;
+  if (!s.job.valid() || s.job.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return false;
+  try {
+    s.deformer = s.job.get();
+  } catch (const DeformationError& e) {
+    notices_.push_back("deform: " + std::string(e.what()));
+    s.job = {};  // failed: says so once, tries again when the regions or options change
+  }
+  return s.deformer != nullptr;
+}
+
+void DeformSystem::set_region(bool fixed, Scene& scene, CommandStack& commands) {
+  auto group = std::make_unique<CommandGroup>(fixed ? "set fixed region" : "set handle region");
+  for (Entity e : scene.objects()) {
+    const VertexSelection* selection = selected_vertices(scene.registry, e);
+    if (!selection) continue;
+    const DeformationRegions* now = deformation_regions(scene.registry, e);
+    DeformationRegions r = now ? *now : DeformationRegions{};
+    r.vertex_count = (*asset_of(scene, e))->mesh.n_vertices();
+    if (fixed) {
+      r.fixed = *selection;
+      r.handle = minus(r.handle, *selection);
+    } else {
+      r.handle = *selection;
+      r.fixed = minus(r.fixed, *selection);
+    }
+    group->add(std::make_unique<SetDeformationRegionsCommand>(e, std::move(r)));
+    group->add(std::make_unique<SetVertexSelectionCommand>(e, VertexSelection{}));  // the next one starts empty
+    last_ = std::string(fixed ? "fixed" : "handle") + " region: " + std::to_string(selection->size()) + " vertices of " +
+            name_of(scene, e);
+  }
+  if (group->empty()) {
+    notices_.push_back("deform: select vertices first (F3 or F4), then R makes them the fixed region, Enter the handle");
+    return;
+  }
+  commands.execute(std::move(group), scene);
+}
+
+void DeformSystem::drag(const Hand& hand, double yaw, Scene& scene) {
+  Session& s = *dragging_;
+  const glm::dvec3 palm = device_to_scene(hand.palm_position, yaw);
+  const glm::dmat4 model = model_matrix(scene, s.entity);
+  if (!working_) {  // the system is ready: the drag starts here
+    grip_palm_ = palm;
+    grip_frame_ = palm_frame(hand, yaw);
+    grip_handle_ = s.handle;
+    working_ = editable_copy(*s.shown);
+    scene.registry.emplace(s.entity, MeshComponent{working_});
+    last_ = "dragging the handle of " + name_of(scene, s.entity);
+  }
+  // The palm's motion and turn since the grip, about H's barycentre where the grip found it (world).
+  const glm::dvec3 rest_centre = selection_barycentre(s.rest->mesh, s.regions.handle);
+  const glm::dvec3 centre(model * grip_handle_ * glm::dvec4(rest_centre, 1.0));
+  const glm::dmat3 turn = palm_frame(hand, yaw) * glm::transpose(grip_frame_);
+  const glm::dmat4 world = glm::translate(glm::dmat4(1.0), centre + (palm - grip_palm_)) * glm::dmat4(turn) *
+                           glm::translate(glm::dmat4(1.0), -centre);
+  s.handle = glm::inverse(model) * world * model * grip_handle_;
+  const auto t0 = std::chrono::steady_clock::now();
+  write_positions(working_->mesh, s.deformer->update(s.handle, s.drag, kLiveAlternations));
+  update_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  ++working_->revision;
+}
+
+void DeformSystem::finish(Scene& scene, CommandStack& commands) {
+  fist_ = false;
+  Session* s = std::exchange(dragging_, nullptr);
+  MeshAssetPtr working = std::exchange(working_, nullptr);
+  if (!s || !working || !scene.registry.alive(s->entity)) return;
+  // Converge where the hand let go, then one undoable step from the mesh the drag began on.
+  write_positions(working->mesh, s->deformer->update(s->handle, s->drag, kReleaseAlternations));
+  working->mesh.update_normals();
+  ++working->revision;
+  scene.registry.emplace(s->entity, MeshComponent{s->shown});  // the command applies the edit
+  commands.execute(std::make_unique<SetMeshCommand>(s->entity, s->shown, working, "deform"), scene);
+  s->shown = working;
+  char line[160];
+  std::snprintf(line, sizeof line, "deformed %s (%.1f ms a live update)", name_of(scene, s->entity).c_str(), update_ms_);
+  last_ = line;
+}
+
+void DeformSystem::update(const HandFrame& frame, const PoseTracker& poses, Scene& scene, CommandStack& commands) {
+  const bool energy = frame.pressed(kNextEnergyKey), detail = frame.pressed(kDetailKey);
+  const bool fixed = frame.pressed(kFixedRegionKey), handle = frame.pressed(kSelectKey);
+  if (energy || detail || fixed || handle) finish(scene, commands);
+  if (energy) options_.energy = next_energy(options_.energy);
+  if (detail) options_.detail = !options_.detail;
+  if (fixed) set_region(true, scene, commands);
+  if (handle) set_region(false, scene, commands);
+  // Factorise for every object with both regions now, so a fist finds the system ready.
+  for (Entity e : scene.objects())
+    if (!(dragging_ && dragging_->entity == e))  // a drag shows its working copy, not a committed mesh
+      if (Session* s = session_for(e, scene)) ready(*s);
+
+  const Hand* hand = frame.hands.empty() ? nullptr : &frame.hands.front();
+  const HandPose pose = hand ? poses.pose(hand->id) : HandPose::Unknown;
+  if (pose != HandPose::Fist) {
+    finish(scene, commands);
+    return;
+  }
+  const double yaw = scene_yaw(scene);
+  if (!fist_) {  // a new fist: the object with regions nearest the palm
+    fist_ = true;
+    const glm::dvec3 palm = device_to_scene(hand->palm_position, yaw);
+    double best = 1e300;
+    for (Entity e : scene.objects()) {
+      const double d = distance_to(world_bounds(scene.registry, e), palm);
+      if (d < best && complete(deformation_regions(scene.registry, e))) best = d, dragging_ = session_for(e, scene);
+    }
+    if (!dragging_)
+      notices_.push_back("deform: no object has both regions; select vertices, R makes them fixed, Enter the handle");
+  }
+  if (dragging_ && ready(*dragging_)) drag(*hand, yaw, scene);
+}
+
+std::string DeformSystem::status() const {
+  std::string s = std::string("energy ") + to_string(options_.energy) + ", " +
+                  (options_.detail ? "detail-preserving" : "linear") + " constraints (N, E)";
+  if (dragging_ && !working_) return s + "; preparing the system...";
+  if (!last_.empty()) s += "; " + last_;
+  return s;
+}
+
+}  // namespace airclay

@@ -1,0 +1,151 @@
+// The deformation tool (F10) through the simulated hand, as a user without a sensor drives it: the
+// survey cylinder's fixed and handle regions made from vertex selections (R, Enter), a fist drags the
+// handle, the mesh follows live, opening the hand commits one undoable step, a second drag goes on from
+// where the first left the handle.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+
+#include "core/deformation_files.hpp"
+#include "core/mesh_io.hpp"
+#include "input/simulated_hand.hpp"
+#include "interaction/hand_tools.hpp"
+#include "unit/test_paths.hpp"
+
+namespace airclay {
+namespace {
+
+constexpr double kScale = 30;  // the unit cylinder shown 30 times its size (mm)
+
+struct Session {
+  Scene scene;
+  CommandStack commands;
+  HandTools tools;
+  SimulatedHandState hand;
+  double t = 0;
+  Entity cylinder = kNoEntity;
+  std::vector<int> fixed, handle, free;  // the survey's labels 0, 2, 1
+
+  Session() {
+    auto asset = std::make_shared<MeshAsset>();
+    asset->mesh = read_mesh(test::shared("deformation-survey/cylinder.off"));
+    const std::vector<int> labels = read_vertex_labels(test::shared("deformation-survey/cylinder.sel"));
+    for (std::size_t v = 0; v < labels.size(); ++v) (labels[v] == 0 ? fixed : labels[v] == 2 ? handle : free).push_back(int(v));
+    ObjectSpec spec{"cylinder", asset, Transform{}, {0.8f, 0.8f, 0.8f}, false};
+    spec.transform.translation = glm::dvec3(0, 50, -40);
+    spec.transform.scale = glm::dvec3(kScale);
+    cylinder = scene.registry.create();
+    assign_object(scene.registry, cylinder, spec);
+  }
+
+  void play(double seconds) {
+    for (const double end = t + seconds; t < end; t += 1.0 / 60) {
+      tools.update(simulated_hand_frame(hand, t), scene, commands);
+      hand.keys.clear();
+    }
+  }
+  void press(const std::string& key) {
+    hand.keys = {key};
+    play(1.0 / 60);
+  }
+  void select(const std::vector<int>& vertices) {  // what F3 / F4 would leave
+    commands.execute(std::make_unique<SetVertexSelectionCommand>(cylinder, vertices), scene);
+  }
+  const Mesh& mesh() const { return scene.registry.get<MeshComponent>(cylinder)->asset->mesh; }
+  // A fist, held until the tool has set up the system and started the drag, then moved by `by` (mm,
+  // device = scene axes at the default yaw) in half a second, then opened.
+  void drag(const glm::dvec3& by) {
+    hand.pose = HandPose::Fist;
+    // The system is factorised on a thread while the hand waits (real time: the frames here are faster).
+    for (int i = 0; i < 1000 && tools.deform().status().find("dragging") == std::string::npos; ++i) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+      play(1.0 / 60);
+    }
+    play(0.2);
+    const glm::dvec3 from = hand.tip;
+    for (int i = 1; i <= 30; ++i) {
+      hand.tip = from + by * (i / 30.0);
+      play(1.0 / 60);
+    }
+    play(0.1);
+    hand.pose = HandPose::Pointing;
+    play(0.3);
+  }
+  Vec3 world_shift(int v, const Mesh& rest) const {
+    return (mesh().point(Mesh::VertexHandle(v)) - rest.point(Mesh::VertexHandle(v))) * kScale;
+  }
+};
+
+TEST(DeformHands, RegionsFromSelectionsFistDragsTheHandleUndoable) {
+  Session s;
+  const Mesh rest = s.mesh();
+  s.press("f10");
+  ASSERT_EQ(s.tools.tool(), Tool::Deform);
+  s.press("r");  // nothing selected yet: told, nothing set
+  EXPECT_FALSE(s.tools.take_notices().empty());
+  EXPECT_EQ(deformation_regions(s.scene.registry, s.cylinder), nullptr);
+
+  s.select(s.fixed);
+  s.press(kFixedRegionKey);
+  s.select(s.handle);
+  s.press(kSelectKey);
+  const DeformationRegions* regions = deformation_regions(s.scene.registry, s.cylinder);
+  ASSERT_NE(regions, nullptr);
+  EXPECT_EQ(regions->fixed, s.fixed);
+  EXPECT_EQ(regions->handle, s.handle);
+  EXPECT_EQ(selected_vertices(s.scene.registry, s.cylinder), nullptr) << "each region takes the selection";
+  const std::size_t before = s.commands.size();
+
+  s.drag({0, 40, 0});  // the handle 40 mm up
+  for (auto& n : s.tools.take_notices()) ADD_FAILURE() << n;
+  EXPECT_EQ(s.commands.size(), before + 1) << "one drag, one undo step";
+  EXPECT_EQ(s.commands.undo_name(), "deform");
+  double worst_fixed = 0, least_handle = 1e9, most_handle = 0, moved_free = 0;
+  for (int v : s.fixed) worst_fixed = std::max(worst_fixed, s.world_shift(v, rest).norm());
+  for (int v : s.handle) {
+    const double up = s.world_shift(v, rest)[1];
+    least_handle = std::min(least_handle, up), most_handle = std::max(most_handle, up);
+  }
+  for (int v : s.free) moved_free = std::max(moved_free, s.world_shift(v, rest).norm());
+  EXPECT_EQ(worst_fixed, 0) << "F stays exactly";
+  EXPECT_NEAR(least_handle, 40, 0.5) << "H moved with the palm";
+  EXPECT_NEAR(most_handle, 40, 0.5);
+  EXPECT_GT(moved_free, 5) << "the free region follows";
+  EXPECT_LT(moved_free, 41);
+
+  s.drag({0, 40, 0});  // goes on from where the first drag left H
+  for (int v : s.handle) EXPECT_NEAR(s.world_shift(v, rest)[1], 80, 1.0);
+  EXPECT_EQ(s.commands.size(), before + 2);
+
+  ASSERT_TRUE(s.commands.undo(s.scene));
+  ASSERT_TRUE(s.commands.undo(s.scene));
+  for (auto v : rest.vertices()) ASSERT_EQ(s.mesh().point(v), rest.point(v)) << "undo puts back the very mesh";
+  EXPECT_TRUE(s.tools.take_notices().empty());
+}
+
+TEST(DeformHands, FistWithoutRegionsSaysWhatToDo) {
+  Session s;
+  s.press("f10");
+  s.tools.take_notices();
+  s.hand.pose = HandPose::Fist;
+  s.play(0.5);
+  const auto notices = s.tools.take_notices();
+  ASSERT_EQ(notices.size(), 1u);
+  EXPECT_NE(notices[0].find("regions"), std::string::npos) << notices[0];
+  s.hand.pose = HandPose::Pointing;
+  s.play(0.3);
+  EXPECT_EQ(s.commands.size(), 0u);
+}
+
+TEST(DeformHands, EnergyAndConstraintKeysShowInTheStatus) {
+  Session s;
+  s.press("f10");
+  EXPECT_NE(s.tools.deform().status().find("energy total, detail-preserving"), std::string::npos);
+  s.press(kNextEnergyKey);
+  s.press(kDetailKey);
+  EXPECT_NE(s.tools.deform().status().find("energy membrane, linear"), std::string::npos) << s.tools.deform().status();
+}
+
+}  // namespace
+}  // namespace airclay
