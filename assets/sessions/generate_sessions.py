@@ -213,6 +213,26 @@ for name, duration, make in [("navigate_fly.jsonl", 1.9, navigate_fly), ("naviga
         for f in frames_for(duration, make):
             out.write(json.dumps(f) + "\n")
 
+# deform_ball.jsonl (against assets/local_scene.json): F3 with the palm down at y = 20, Enter (the
+# vertices below), F10, R (the fixed region); F3 with the palm up at y = 80, Enter (the top cap), F10,
+# Enter (the handle); a fist moves 40 mm right from 0.9 s to 1.9 s; the open hand at 2.1 s commits.
+def deform_ball(t):
+    keys = (["f3"] if at(t, 0) else ["enter"] if at(t, 0.2) else ["f10"] if at(t, 0.3) else ["r"] if at(t, 0.35)
+            else ["f3"] if at(t, 0.45) else ["enter"] if at(t, 0.6) else ["f10"] if at(t, 0.7)
+            else ["enter"] if at(t, 0.75) else [])
+    if t < 0.45:
+        palm = [0, 220, 0]
+        return [tool_hand([0, 220, -60], OPEN, normal=(0, -1, 0), palm=palm)], keys
+    if t < 0.85 or t >= 2.1:
+        palm = [40 if t >= 2.1 else 0, 280, 0]
+        return [tool_hand([palm[0], 280, -60], OPEN, normal=(0, 1, 0), palm=palm)], keys
+    palm = [40 * ramp(t, 0.9, 1.9), 280, 0]
+    return [tool_hand([palm[0], 280, -60], FIST, normal=(0, 1, 0), palm=palm)], keys
+
+with open("deform_ball.jsonl", "w") as out:
+    for f in frames_for(2.4, deform_ball):
+        out.write(json.dumps(f) + "\n")
+
 # align.jsonl (against assets/default_scene.json): point into the cube, space captures at 0.6 s, the
 # open hand tilted 20 degrees about z (rolled right) from 0.8 s, "a" aligns at 1.0 s, space releases
 # at 1.3 s: the cube turns so the hand's plane is its horizontal.

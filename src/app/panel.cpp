@@ -69,7 +69,11 @@ bool draw_view_panel(ViewSettings& view, const PanelContext& c) {
   }
   if (!c.tool.empty()) {
     ImGui::Text("hand tool: %s (F1-F10)", c.tool.c_str());
-    if (!c.tool_hint.empty()) ImGui::TextDisabled("%s", c.tool_hint.c_str());
+    if (!c.tool_hint.empty()) {  // wrapped: the deformation tool's state is longer than the panel is wide
+      ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyle().Colors[ImGuiCol_TextDisabled]);
+      ImGui::TextWrapped("%s", c.tool_hint.c_str());
+      ImGui::PopStyleColor();
+    }
   }
   if (ImGui::Button("save as my default")) save = true;
   if (!c.undo_name.empty()) {

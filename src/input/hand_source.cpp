@@ -17,6 +17,16 @@ std::optional<HandFrame> RecordingSource::poll(double now) {
   }
   HandFrame frame = *recording_.at(t);
   frame.t += loops * length;  // keep time increasing for the recognisers
+  frame.keys.clear();
+  for (;;) {  // the keys of every frame up to now, each once
+    const HandFrame& f = recording_.frames[next_];
+    if (f.t - start + lap_ * length > now) break;
+    frame.keys.insert(frame.keys.end(), f.keys.begin(), f.keys.end());
+    if (++next_ == recording_.frames.size()) {
+      next_ = 0;
+      lap_ += 1;
+    }
+  }
   return frame;
 }
 

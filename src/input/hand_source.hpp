@@ -19,7 +19,9 @@ class HandSource {
   virtual std::string name() const = 0;
 };
 
-// Plays a recording from its first frame; with loop, starts over at the end.
+// Plays a recording from its first frame; with loop, starts over at the end. A caller slower than the
+// recording (a window at 20 frames a second playing 60) gets the newest frame with the keys of every
+// frame it skipped, so no key press of the recording is lost.
 class RecordingSource : public HandSource {
  public:
   RecordingSource(HandRecording recording, bool loop) : recording_(std::move(recording)), loop_(loop) {}
@@ -29,7 +31,8 @@ class RecordingSource : public HandSource {
  private:
   HandRecording recording_;
   bool loop_;
-  double offset_ = 0;  // added to frame times after each loop, so time never goes backwards
+  std::size_t next_ = 0;  // the first frame whose keys have not been handed out
+  double lap_ = 0;        // loops played to reach next_
 };
 
 }  // namespace airclay

@@ -127,25 +127,26 @@ void DeformSystem::set_region(bool fixed, Scene& scene, CommandStack& commands) 
   commands.execute(std::move(group), scene);
 }
 
-void DeformSystem::drag(const Hand& hand, double yaw, Scene& scene) {
+void DeformSystem::follow(const Hand& hand, double yaw, const Scene& scene) {
   Session& s = *dragging_;
+  // The palm's motion and turn since the grip, about H's barycentre where the grip found it (world).
   const glm::dvec3 palm = device_to_scene(hand.palm_position, yaw);
   const glm::dmat4 model = model_matrix(scene, s.entity);
-  if (!working_) {  // the system is ready: the drag starts here
-    grip_palm_ = palm;
-    grip_frame_ = palm_frame(hand, yaw);
-    grip_handle_ = s.handle;
-    working_ = editable_copy(*s.shown);
-    scene.registry.emplace(s.entity, MeshComponent{working_});
-    last_ = "dragging the handle of " + name_of(scene, s.entity);
-  }
-  // The palm's motion and turn since the grip, about H's barycentre where the grip found it (world).
   const glm::dvec3 rest_centre = selection_barycentre(s.rest->mesh, s.regions.handle);
   const glm::dvec3 centre(model * grip_handle_ * glm::dvec4(rest_centre, 1.0));
   const glm::dmat3 turn = palm_frame(hand, yaw) * glm::transpose(grip_frame_);
   const glm::dmat4 world = glm::translate(glm::dmat4(1.0), centre + (palm - grip_palm_)) * glm::dmat4(turn) *
                            glm::translate(glm::dmat4(1.0), -centre);
   s.handle = glm::inverse(model) * world * model * grip_handle_;
+}
+
+void DeformSystem::show(Scene& scene) {
+  Session& s = *dragging_;
+  if (!working_) {  // the system is ready: H catches up with the hand's motion since the fist
+    working_ = editable_copy(*s.shown);
+    scene.registry.emplace(s.entity, MeshComponent{working_});
+    last_ = "dragging the handle of " + name_of(scene, s.entity);
+  }
   const auto t0 = std::chrono::steady_clock::now();
   write_positions(working_->mesh, s.deformer->update(s.handle, s.drag, kLiveAlternations));
   update_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
@@ -156,7 +157,13 @@ void DeformSystem::finish(Scene& scene, CommandStack& commands) {
   fist_ = false;
   Session* s = std::exchange(dragging_, nullptr);
   MeshAssetPtr working = std::exchange(working_, nullptr);
-  if (!s || !working || !scene.registry.alive(s->entity)) return;
+  if (!s || !scene.registry.alive(s->entity)) return;
+  if (!working) {  // let go before the system was ready: wait for it, so the drag is not lost
+    if (s->handle == grip_handle_ || !s->job.valid()) return;
+    s->job.wait();
+    if (!ready(*s)) return;
+    working = editable_copy(*s->shown);
+  }
   // Converge where the hand let go, then one undoable step from the mesh the drag began on.
   write_positions(working->mesh, s->deformer->update(s->handle, s->drag, kReleaseAlternations));
   working->mesh.update_normals();
@@ -197,10 +204,17 @@ void DeformSystem::update(const HandFrame& frame, const PoseTracker& poses, Scen
       const double d = distance_to(world_bounds(scene.registry, e), palm);
       if (d < best && complete(deformation_regions(scene.registry, e))) best = d, dragging_ = session_for(e, scene);
     }
+    // The grip is where the fist was made, even if the system is still being prepared: the motion
+    // made meanwhile is not lost (and a replayed session ends the same whatever the machine's speed).
+    grip_palm_ = palm;
+    grip_frame_ = palm_frame(*hand, yaw);
+    if (dragging_) grip_handle_ = dragging_->handle;
     if (!dragging_)
       notices_.push_back("deform: no object has both regions; select vertices, R makes them fixed, Enter the handle");
   }
-  if (dragging_ && ready(*dragging_)) drag(*hand, yaw, scene);
+  if (!dragging_) return;
+  follow(*hand, yaw, scene);
+  if (ready(*dragging_)) show(scene);
 }
 
 std::string DeformSystem::status() const {

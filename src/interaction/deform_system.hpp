@@ -4,7 +4,8 @@
 // energy and constraint type the panel shows (N: next energy, E: detail-preserving or linear).
 //
 // The system is factorised on a background thread as soon as both regions are set, so the window
-// never waits for it; a fist made before it is ready starts the drag when it is. Drags accumulate on
+// never waits for it; a fist made before it is ready starts the drag when it is, H catching up with the
+// hand's motion since the fist. Drags accumulate on
 // one rest shape (the mesh the regions were set on): the second drag goes on from where the first left
 // H, so repeated small drags give the same shape as one long one, not a pile-up of distortions. Each
 // frame of a drag runs a few warm-started detail alternations; when the fist opens the shape is
@@ -58,7 +59,8 @@ class DeformSystem {
   Session* session_for(Entity e, Scene& scene);
   bool ready(Session& s);
   void set_region(bool fixed, Scene& scene, CommandStack& commands);
-  void drag(const Hand& hand, double yaw, Scene& scene);
+  void follow(const Hand& hand, double yaw, const Scene& scene);  // H where the hand has taken it
+  void show(Scene& scene);                                         // the live shape for H there
 
   DeformationOptions options_;
   std::vector<std::unique_ptr<Session>> sessions_;

@@ -11,6 +11,7 @@
 #include "core/mesh_io.hpp"
 #include "input/simulated_hand.hpp"
 #include "interaction/hand_tools.hpp"
+#include "unit/replay_helpers.hpp"
 #include "unit/test_paths.hpp"
 
 namespace airclay {
@@ -122,6 +123,39 @@ TEST(DeformHands, RegionsFromSelectionsFistDragsTheHandleUndoable) {
   ASSERT_TRUE(s.commands.undo(s.scene));
   for (auto v : rest.vertices()) ASSERT_EQ(s.mesh().point(v), rest.point(v)) << "undo puts back the very mesh";
   EXPECT_TRUE(s.tools.take_notices().empty());
+}
+
+TEST(DeformHands, TheRecordedSessionBendsTheBallsTopSideways) {
+  // assets/sessions/deform_ball.jsonl: below y = 20 fixed, above y = 80 the handle, a fist 40 mm right.
+  // Replayed faster than real time, so the fist opens before the system is ready: the drag still
+  // lands (the tool waits for it when the hand lets go), and ends where the hand took H.
+  const Scene original = load_scene(test::asset("local_scene.json"));
+  test::Replayed r;
+  test::replay(r, "deform_ball.jsonl", "local_scene.json");
+  const Entity ball = test::named(r.scene, "ball");
+  const Mesh& before = original.registry.get<MeshComponent>(test::named(original, "ball"))->asset->mesh;
+  const Mesh& after = r.scene.registry.get<MeshComponent>(ball)->asset->mesh;
+  EXPECT_EQ(r.commands.undo_name(), "deform");
+  EXPECT_EQ(r.commands.size(), 5u) << "two selections, two regions, one deformation";
+  std::size_t fixed = 0, handle = 0, bent = 0;
+  for (auto v : before.vertices()) {
+    const Vec3 p = before.point(v), q = after.point(v);
+    if (p[1] <= 20) {
+      EXPECT_EQ(q, p);
+      ++fixed;
+    } else if (p[1] >= 80) {
+      EXPECT_NEAR((q - p - Vec3(40, 0, 0)).norm(), 0, 1e-6);
+      ++handle;
+    } else if ((q - p).norm() > 1) {
+      ++bent;
+    }
+  }
+  EXPECT_GT(fixed, 100u);
+  EXPECT_GT(handle, 100u);
+  EXPECT_GT(bent, 200u) << "the free band follows";
+  for (auto& n : r.tools.take_notices()) ADD_FAILURE() << n;
+  r.commands.undo(r.scene);
+  EXPECT_EQ(r.scene.registry.get<MeshComponent>(ball)->asset->mesh.point(Mesh::VertexHandle(0)), before.point(Mesh::VertexHandle(0)));
 }
 
 TEST(DeformHands, FistWithoutRegionsSaysWhatToDo) {

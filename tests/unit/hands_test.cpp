@@ -121,5 +121,23 @@ TEST(RecordingSource, PlaysInRealTimeStopsOrLoopsWithTimeGoingOn) {
   EXPECT_EQ(b->hands[0].finger(FingerType::Index)->tip, rec.at(0.2)->hands[0].finger(FingerType::Index)->tip);
 }
 
+TEST(RecordingSource, ASlowCallerGetsTheKeysOfTheFramesItSkipped) {
+  // The deformation session presses eight keys in its first 0.8 s; polled at 10 Hz, every one arrives,
+  // once, in order, and again on the next loop.
+  const HandRecording rec = read_hand_recording(test::asset("sessions/deform_ball.jsonl"));
+  std::vector<std::string> expected;
+  for (const HandFrame& f : rec.frames) expected.insert(expected.end(), f.keys.begin(), f.keys.end());
+  ASSERT_EQ(expected.size(), 8u);
+  RecordingSource looping(rec, true);
+  std::vector<std::string> got;
+  for (double now = 0; now <= 2 * rec.duration() + 1e-9; now += 0.1) {
+    const std::optional<HandFrame> f = looping.poll(now);
+    got.insert(got.end(), f->keys.begin(), f->keys.end());
+  }
+  std::vector<std::string> twice = expected;
+  twice.insert(twice.end(), expected.begin(), expected.end());
+  EXPECT_EQ(got, twice);
+}
+
 }  // namespace
 }  // namespace airclay
