@@ -65,22 +65,22 @@ std::vector<int> region(const std::string& option, const std::string& spec, cons
   throw UsageError(option + ": '" + spec + "' is not sphere:, plane:, indices: or sel:");
 }
 
-glm::dmat4 motion(const std::string& spec) {
+glm::dmat4 motion(const std::string& option, const std::string& spec) {
   const auto colon = spec.find(':');
   const std::string kind = spec.substr(0, colon), rest = colon == std::string::npos ? "" : spec.substr(colon + 1);
   if (kind == "translate") {
-    const auto x = numbers_of("--transform", rest, {3});
+    const auto x = numbers_of(option, rest, {3});
     return glm::translate(glm::dmat4(1.0), {x[0], x[1], x[2]});
   }
   if (kind == "rotate") {
-    const auto x = numbers_of("--transform", rest, {4, 7});
+    const auto x = numbers_of(option, rest, {4, 7});
     const glm::dvec3 axis(x[0], x[1], x[2]), centre = x.size() == 7 ? glm::dvec3(x[4], x[5], x[6]) : glm::dvec3(0.0);
-    if (glm::length(axis) == 0) throw UsageError("--transform: the rotation axis is zero");
+    if (glm::length(axis) == 0) throw UsageError(option + ": the rotation axis is zero");
     return glm::translate(glm::dmat4(1.0), centre) * glm::rotate(glm::dmat4(1.0), glm::radians(x[3]), glm::normalize(axis)) *
            glm::translate(glm::dmat4(1.0), -centre);
   }
   if (kind == "def") return read_handle_transform(rest);
-  throw UsageError("--transform: '" + spec + "' is not translate:, rotate: or def:");
+  throw UsageError(option + ": '" + spec + "' is not translate:, rotate: or def:");
 }
 
 DeformationEnergy energy_of(const std::string& name) {
@@ -111,7 +111,8 @@ int run_deform(const DeformCliOptions& options) {
   o.detail = options.constraints == "detail";
   o.steps = options.steps;
   o.solver = options.solver == "cg" ? DeformationSolver::ConjugateGradient : DeformationSolver::Direct;
-  const glm::dmat4 t = motion(options.transform);
+  const glm::dmat4 t = motion("--transform", options.transform);
+  const glm::dmat4 fixed_t = options.fixed_transform.empty() ? glm::dmat4(1.0) : motion("--fixed-transform", options.fixed_transform);
   Mesh mesh = read_mesh(options.mesh);
   const std::vector<int> fixed = region("--fixed", options.fixed, mesh), handle = region("--handle", options.handle, mesh);
   const auto t0 = std::chrono::steady_clock::now();
@@ -123,13 +124,13 @@ int run_deform(const DeformCliOptions& options) {
     const Deformer deformer(mesh, fixed, handle, o);
     setup_ms = ms_since(t0);
     free_count = deformer.free_count();
-    moved = deformer.deform(t, &report);
+    moved = deformer.deform(t, &report, fixed_t);
   } catch (const DeformationError& e) {
     throw InputError(options.mesh + ": " + e.what());
   }
   const double total_ms = ms_since(t0);
   const double volume_before = mesh_stats(mesh).volume;
-  const DeformationTargets targets{fixed, handle, glm::dmat4(1.0), t};
+  const DeformationTargets targets{fixed, handle, fixed_t, t};
   const DeformationQuality quality = deformation_quality(mesh, moved, &targets);
   for (auto v : mesh.vertices()) mesh.set_point(v, moved[v.idx()]);
   mesh.update_normals();

@@ -28,7 +28,8 @@ int run_boolean(const BooleanCliOptions& options);
 
 struct DeformCliOptions {
   std::string mesh, fixed, handle, transform, output;
-  std::string energy = "total";          // membrane | bending | combined | total
+  std::string fixed_transform;           // empty: F stays; else F moved too (same forms as transform)
+  std::string energy = "total";          // membrane | bending | combined | total | total-thesis
   std::string constraints = "detail";    // linear | detail
   double soft = 0;                       // > 0: soft positional constraints of this weight
   int steps = 1;                         // detail: the transform reached in this many steps

@@ -45,6 +45,7 @@ int dispatch(int argc, char** argv) {
   deform_cmd->add_option("--transform", deform.transform, "the handle's motion: translate:x,y,z | rotate:ax,ay,az,deg[,cx,cy,cz] | def:FILE")->required();
   deform_cmd->add_option("--energy", deform.energy, "membrane, bending, combined, total (default: total curvature, symmetrised) or total-thesis (the thesis's L² − 2LG)");
   deform_cmd->add_option("--constraints", deform.constraints, "detail (default: details keep their orientation) or linear");
+  deform_cmd->add_option("--fixed-transform", deform.fixed_transform, "move F too (same forms as --transform): e.g. a sheet bent at both sides");
   deform_cmd->add_option("--steps", deform.steps, "detail: reach the transform in this many steps (large twists and bends)");
   deform_cmd->add_option("--solver", deform.solver, "direct (prefactored, the default) or cg (conjugate gradients to a relative residual of 1e-4)");
   deform_cmd->add_option("--soft", deform.soft, "soft positional constraints of this weight instead of hard ones");

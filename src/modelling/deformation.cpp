@@ -20,10 +20,11 @@ const char* to_string(DeformationEnergy e) {
   return "?";
 }
 
-glm::dmat4 partial_motion(const glm::dmat4& transform, double f) {
+glm::dmat4 partial_motion(const glm::dmat4& transform, double f, const glm::dvec3& centre) {
   const glm::dquat full = glm::quat_cast(glm::dmat3(transform));
-  const glm::dvec3 shift(transform[3]);
-  return glm::translate(glm::dmat4(1.0), f * shift) * glm::dmat4(glm::mat3_cast(glm::slerp(glm::dquat(1, 0, 0, 0), full, f)));
+  const glm::dvec3 moved(transform * glm::dvec4(centre, 1.0));
+  return glm::translate(glm::dmat4(1.0), centre + f * (moved - centre)) *
+         glm::dmat4(glm::mat3_cast(glm::slerp(glm::dquat(1, 0, 0, 0), full, f))) * glm::translate(glm::dmat4(1.0), -centre);
 }
 
 const char* to_string(DeformationSolver s) {
@@ -308,6 +309,12 @@ double Deformer::alternate(const Eigen::MatrixXd& dc, Eigen::MatrixXd& d, int al
   return report.last_change;
 }
 
+glm::dvec3 Deformer::rest_barycentre(const std::vector<int>& region) const {
+  glm::dvec3 sum(0.0);
+  for (int v : region) sum += glm::dvec3(rest_[std::size_t(v)][0], rest_[std::size_t(v)][1], rest_[std::size_t(v)][2]);
+  return region.empty() ? sum : sum / double(region.size());
+}
+
 std::vector<Vec3> Deformer::positions(const Eigen::MatrixXd& d) const {
   std::vector<Vec3> out = rest_;
   for (Eigen::Index v = 0; v < d.rows(); ++v) out[std::size_t(v)] += Vec3(d(v, 0), d(v, 1), d(v, 2));
@@ -322,8 +329,11 @@ std::vector<Vec3> Deformer::deform(const glm::dmat4& transform, DeformationRepor
   Eigen::MatrixXd d;
   const int steps = options_.detail ? std::max(1, options_.steps) : 1;
   for (int step = 1; step <= steps; ++step) {  // a large motion in steps, each a fraction further
-    const glm::dmat4 partial = step == steps ? transform : partial_motion(transform, double(step) / steps);
-    const Eigen::MatrixXd dc = targets(partial, fixed_transform);
+    const double f = double(step) / steps;
+    const Eigen::MatrixXd dc =
+        step == steps ? targets(transform, fixed_transform)
+                      : targets(partial_motion(transform, f, rest_barycentre(handle_)),
+                                partial_motion(fixed_transform, f, rest_barycentre(fixed_)));
     if (step == 1) d = solve(dc, zero, Eigen::MatrixXd(), r), ++r.iterations;  // the linear solution starts the alternation
     if (!options_.detail) break;
     alternate(dc, d, options_.max_iterations, options_.tolerance, r);

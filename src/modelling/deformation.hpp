@@ -86,9 +86,11 @@ struct DeformationDrag {
   Eigen::MatrixXd displacement;
 };
 
-// The fraction f in [0, 1] of an affine motion (rotation by slerp, translation linearly; its rotation
-// part is taken as a rotation): how a large deformation is reached in steps, or a drag replayed.
-glm::dmat4 partial_motion(const glm::dmat4& transform, double f);
+// The fraction f in [0, 1] of a rigid motion, about `centre`: the rotation slerped about it, the
+// centre's own path a straight line. About the moved region's barycentre, a twist about the region's
+// axis stays a twist at every fraction (about the origin it would swing the region off the axis): how
+// a large deformation is reached in steps, or a drag replayed.
+glm::dmat4 partial_motion(const glm::dmat4& transform, double f, const glm::dvec3& centre = glm::dvec3(0.0));
 
 class DeformationError : public std::runtime_error {
  public:
@@ -103,7 +105,8 @@ class Deformer {
   Deformer(const Mesh& mesh, std::vector<int> fixed, std::vector<int> handle, const DeformationOptions& options);
 
   // The mesh's vertex positions with the handle moved by `transform` (a 4x4 affine matrix applied to
-  // the handle's rest positions); F stays at rest, or is moved by `fixed_transform` (all at once).
+  // the handle's rest positions); F stays at rest, or is moved by `fixed_transform`. In several steps
+  // (options.steps) both motions are taken in fractions about their region's barycentre.
   std::vector<Vec3> deform(const glm::dmat4& transform, DeformationReport* report = nullptr,
                            const glm::dmat4& fixed_transform = glm::dmat4(1.0)) const;
 
@@ -114,6 +117,7 @@ class Deformer {
                            DeformationReport* report = nullptr) const;
 
   std::size_t free_count() const { return free_.size(); }
+  glm::dvec3 rest_barycentre(const std::vector<int>& region) const;
   const std::vector<int>& fixed() const { return fixed_; }
   const std::vector<int>& handle() const { return handle_; }
   const DeformationOptions& options() const { return options_; }
