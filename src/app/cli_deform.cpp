@@ -65,22 +65,38 @@ std::vector<int> region(const std::string& option, const std::string& spec, cons
   throw UsageError(option + ": '" + spec + "' is not sphere:, plane:, indices: or sel:");
 }
 
-glm::dmat4 motion(const std::string& option, const std::string& spec) {
+// A motion of the command line: its matrix and, for rotate: and translate:, its path (so --steps takes
+// a 300° turn the long way, as asked; a def: matrix is taken in fractions about its region's centre).
+struct CliMotion {
+  glm::dmat4 matrix{1.0};
+  MotionPath path;  // empty: def:
+};
+
+CliMotion motion(const std::string& option, const std::string& spec) {
   const auto colon = spec.find(':');
   const std::string kind = spec.substr(0, colon), rest = colon == std::string::npos ? "" : spec.substr(colon + 1);
+  CliMotion m;
   if (kind == "translate") {
     const auto x = numbers_of(option, rest, {3});
-    return glm::translate(glm::dmat4(1.0), {x[0], x[1], x[2]});
-  }
-  if (kind == "rotate") {
+    const glm::dvec3 shift(x[0], x[1], x[2]);
+    m.path = [shift](double f) { return glm::translate(glm::dmat4(1.0), f * shift); };
+  } else if (kind == "rotate") {
     const auto x = numbers_of(option, rest, {4, 7});
     const glm::dvec3 axis(x[0], x[1], x[2]), centre = x.size() == 7 ? glm::dvec3(x[4], x[5], x[6]) : glm::dvec3(0.0);
     if (glm::length(axis) == 0) throw UsageError(option + ": the rotation axis is zero");
-    return glm::translate(glm::dmat4(1.0), centre) * glm::rotate(glm::dmat4(1.0), glm::radians(x[3]), glm::normalize(axis)) *
-           glm::translate(glm::dmat4(1.0), -centre);
+    const double degrees = x[3];
+    m.path = [=](double f) {
+      return glm::translate(glm::dmat4(1.0), centre) * glm::rotate(glm::dmat4(1.0), glm::radians(f * degrees), glm::normalize(axis)) *
+             glm::translate(glm::dmat4(1.0), -centre);
+    };
+  } else if (kind == "def") {
+    m.matrix = read_handle_transform(rest);
+    return m;
+  } else {
+    throw UsageError(option + ": '" + spec + "' is not translate:, rotate: or def:");
   }
-  if (kind == "def") return read_handle_transform(rest);
-  throw UsageError(option + ": '" + spec + "' is not translate:, rotate: or def:");
+  m.matrix = m.path(1.0);
+  return m;
 }
 
 DeformationEnergy energy_of(const std::string& name) {
@@ -111,8 +127,9 @@ int run_deform(const DeformCliOptions& options) {
   o.detail = options.constraints == "detail";
   o.steps = options.steps;
   o.solver = options.solver == "cg" ? DeformationSolver::ConjugateGradient : DeformationSolver::Direct;
-  const glm::dmat4 t = motion("--transform", options.transform);
-  const glm::dmat4 fixed_t = options.fixed_transform.empty() ? glm::dmat4(1.0) : motion("--fixed-transform", options.fixed_transform);
+  const CliMotion handle_motion = motion("--transform", options.transform);
+  const CliMotion fixed_motion = options.fixed_transform.empty() ? CliMotion{} : motion("--fixed-transform", options.fixed_transform);
+  const glm::dmat4 t = handle_motion.matrix, fixed_t = fixed_motion.matrix;
   Mesh mesh = read_mesh(options.mesh);
   const std::vector<int> fixed = region("--fixed", options.fixed, mesh), handle = region("--handle", options.handle, mesh);
   const auto t0 = std::chrono::steady_clock::now();
@@ -124,7 +141,12 @@ int run_deform(const DeformCliOptions& options) {
     const Deformer deformer(mesh, fixed, handle, o);
     setup_ms = ms_since(t0);
     free_count = deformer.free_count();
-    moved = deformer.deform(t, &report, fixed_t);
+    auto path = [&](const CliMotion& m, const std::vector<int>& region) -> MotionPath {
+      if (m.path) return m.path;
+      const glm::dvec3 centre = deformer.rest_barycentre(region);
+      return [&m, centre](double f) { return f >= 1 ? m.matrix : partial_motion(m.matrix, f, centre); };
+    };
+    moved = deformer.deform_along(path(handle_motion, handle), path(fixed_motion, fixed), &report);
   } catch (const DeformationError& e) {
     throw InputError(options.mesh + ": " + e.what());
   }

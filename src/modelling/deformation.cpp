@@ -323,17 +323,59 @@ std::vector<Vec3> Deformer::positions(const Eigen::MatrixXd& d) const {
 
 std::vector<Vec3> Deformer::deform(const glm::dmat4& transform, DeformationReport* report,
                                    const glm::dmat4& fixed_transform) const {
+  const glm::dvec3 handle_centre = rest_barycentre(handle_), fixed_centre = rest_barycentre(fixed_);
+  return deform_along([&](double f) { return f >= 1 ? transform : partial_motion(transform, f, handle_centre); },
+                      [&](double f) { return f >= 1 ? fixed_transform : partial_motion(fixed_transform, f, fixed_centre); },
+                      report);
+}
+
+Eigen::VectorXd Deformer::harmonic_weights() const {
+  // -C_ff w_f = C_fc w_c with w = 0 on F, 1 on H: the membrane's solution for a unit lift of H.
+  const Eigen::Index n = Eigen::Index(rest_.size());
+  Eigen::VectorXd w = Eigen::VectorXd::Zero(n);
+  for (int v : handle_) w[v] = 1;
+  if (free_.empty()) return w;
+  std::vector<Eigen::Triplet<double>> ff;
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(Eigen::Index(free_.size()));
+  for (int k = 0; k < laplacian_.stiffness.outerSize(); ++k)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(laplacian_.stiffness, k); it; ++it) {
+      const int r = slot_[std::size_t(it.row())], c = slot_[std::size_t(it.col())];
+      if (r < 0) continue;
+      if (c >= 0) ff.emplace_back(r, c, -it.value());
+      else rhs[r] += it.value() * w[it.col()];
+    }
+  Eigen::SparseMatrix<double> a(Eigen::Index(free_.size()), Eigen::Index(free_.size()));
+  a.setFromTriplets(ff.begin(), ff.end());
+  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(a);
+  const Eigen::VectorXd wf = ldlt.solve(rhs);
+  for (std::size_t k = 0; k < free_.size(); ++k) w[free_[k]] = std::clamp(wf[Eigen::Index(k)], 0.0, 1.0);
+  return w;
+}
+
+std::vector<Vec3> Deformer::deform_along(const MotionPath& handle, const MotionPath& fixed, DeformationReport* report) const {
   DeformationReport r;
   const Eigen::Index n = Eigen::Index(rest_.size());
   const Eigen::MatrixXd zero = Eigen::MatrixXd::Zero(n, 3);
   Eigen::MatrixXd d;
   const int steps = options_.detail ? std::max(1, options_.steps) : 1;
+  const Eigen::VectorXd weight = steps > 1 ? harmonic_weights() : Eigen::VectorXd();
+  const glm::dvec3 handle_centre = rest_barycentre(handle_), fixed_centre = rest_barycentre(fixed_);
   for (int step = 1; step <= steps; ++step) {  // a large motion in steps, each a fraction further
-    const double f = double(step) / steps;
-    const Eigen::MatrixXd dc =
-        step == steps ? targets(transform, fixed_transform)
-                      : targets(partial_motion(transform, f, rest_barycentre(handle_)),
-                                partial_motion(fixed_transform, f, rest_barycentre(fixed_)));
+    const double f = double(step) / steps, before = double(step - 1) / steps;
+    if (step > 1) {
+      // Start the step with the free region carried along by this step's motion of H (and of F) in
+      // the share its harmonic weight gives it. The alternation alone spreads a twist slowly, so it
+      // piles up next to H (measured on the survey bar, 180 degrees in 3 steps: the middle turned 35
+      // degrees instead of 90; with this start, 82).
+      const glm::dmat4 dh = handle(f) * glm::inverse(handle(before)), df = fixed(f) * glm::inverse(fixed(before));
+      const glm::dvec3 ch(handle(before) * glm::dvec4(handle_centre, 1.0)), cf(fixed(before) * glm::dvec4(fixed_centre, 1.0));
+      for (int v : free_) {
+        const glm::dvec4 p(rest_matrix_(v, 0) + d(v, 0), rest_matrix_(v, 1) + d(v, 1), rest_matrix_(v, 2) + d(v, 2), 1.0);
+        const glm::dvec3 q(partial_motion(df, 1 - weight[v], cf) * (partial_motion(dh, weight[v], ch) * p));
+        for (int c = 0; c < 3; ++c) d(v, c) = q[c] - rest_matrix_(v, c);
+      }
+    }
+    const Eigen::MatrixXd dc = targets(handle(f), fixed(f));
     if (step == 1) d = solve(dc, zero, Eigen::MatrixXd(), r), ++r.iterations;  // the linear solution starts the alternation
     if (!options_.detail) break;
     alternate(dc, d, options_.max_iterations, options_.tolerance, r);

@@ -43,6 +43,7 @@
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseCholesky>
 #include <Eigen/SparseLU>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -90,7 +91,12 @@ struct DeformationDrag {
 // centre's own path a straight line. About the moved region's barycentre, a twist about the region's
 // axis stays a twist at every fraction (about the origin it would swing the region off the axis): how
 // a large deformation is reached in steps, or a drag replayed.
+// (A matrix cannot tell a 300° turn from a −60° one: slerp takes the short way, so a matrix is taken
+// in steps only as far as turns up to 180°; a longer turn is given as a path.)
 glm::dmat4 partial_motion(const glm::dmat4& transform, double f, const glm::dvec3& centre = glm::dvec3(0.0));
+
+// A motion given along its way: f in [0, 1] to the motion that far, path(1) the whole of it.
+using MotionPath = std::function<glm::dmat4(double f)>;
 
 class DeformationError : public std::runtime_error {
  public:
@@ -109,6 +115,8 @@ class Deformer {
   // (options.steps) both motions are taken in fractions about their region's barycentre.
   std::vector<Vec3> deform(const glm::dmat4& transform, DeformationReport* report = nullptr,
                            const glm::dmat4& fixed_transform = glm::dmat4(1.0)) const;
+  // The same along paths: step k of options.steps puts H at handle(k / steps), F at fixed(k / steps).
+  std::vector<Vec3> deform_along(const MotionPath& handle, const MotionPath& fixed, DeformationReport* report = nullptr) const;
 
   // One live update of a drag: the handle at `transform`, then `alternations` detail alternations
   // starting from where the drag's last update left the surface (the linear solution at the first).
@@ -134,6 +142,7 @@ class Deformer {
   double alternate(const Eigen::MatrixXd& dc, Eigen::MatrixXd& d, int alternations, double tolerance,
                    DeformationReport& report) const;
   std::vector<Vec3> positions(const Eigen::MatrixXd& d) const;
+  Eigen::VectorXd harmonic_weights() const;  // per vertex: 0 on F, 1 on H, harmonic between
 
   std::vector<Vec3> rest_;
   Eigen::MatrixXd rest_matrix_;                 // n x 3
