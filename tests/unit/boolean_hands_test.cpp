@@ -11,25 +11,13 @@
 #include "input/simulated_hand.hpp"
 #include "interaction/hand_tools.hpp"
 #include "scene/scene_commands.hpp"
+#include "unit/replay_helpers.hpp"
 #include "unit/test_paths.hpp"
 
 namespace airclay {
 namespace {
 
-struct Session {
-  Scene scene;
-  CommandStack commands;
-  HandTools tools;
-  SimulatedHandState hand;
-  double t = 0;
-
-  // Plays the simulated hand at 60 Hz.
-  void play(double seconds) {
-    for (const double end = t + seconds; t < end; t += 1.0 / 60) {
-      tools.update(simulated_hand_frame(hand, t), scene, commands);
-      hand.keys.clear();
-    }
-  }
+struct Session : test::SimulatedSession {
   void aim_at_x(double x) {
     hand.tip = {x, 250, 0};  // scene (x, 50, 0), pointing along -z
     play(0.3);

@@ -19,12 +19,7 @@ namespace {
 
 constexpr double kScale = 30;  // the unit cylinder shown 30 times its size (mm)
 
-struct Session {
-  Scene scene;
-  CommandStack commands;
-  HandTools tools;
-  SimulatedHandState hand;
-  double t = 0;
+struct Session : test::SimulatedSession {
   Entity cylinder = kNoEntity;
   std::vector<int> fixed, handle, free;  // the survey's labels 0, 2, 1
 
@@ -40,12 +35,6 @@ struct Session {
     assign_object(scene.registry, cylinder, spec);
   }
 
-  void play(double seconds) {
-    for (const double end = t + seconds; t < end; t += 1.0 / 60) {
-      tools.update(simulated_hand_frame(hand, t), scene, commands);
-      hand.keys.clear();
-    }
-  }
   void press(const std::string& key) {
     hand.keys = {key};
     play(1.0 / 60);

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "input/hand_recording.hpp"
+#include "input/simulated_hand.hpp"
 #include "interaction/hand_tools.hpp"
 #include "scene/scene_file.hpp"
 #include "scene/systems.hpp"
@@ -52,5 +53,21 @@ inline void replay(Replayed& r, const std::string& session, const std::string& s
   }
   r.tools.release_all(r.scene, r.commands, rec.frames.back().t);
 }
+
+// The simulated hand played through HandTools at 60 Hz, as a user without a sensor drives the tools.
+struct SimulatedSession {
+  Scene scene;
+  CommandStack commands;
+  HandTools tools;
+  SimulatedHandState hand;
+  double t = 0;
+
+  void play(double seconds) {
+    for (const double end = t + seconds; t < end; t += 1.0 / 60) {
+      tools.update(simulated_hand_frame(hand, t), scene, commands);
+      hand.keys.clear();
+    }
+  }
+};
 
 }  // namespace airclay::test
