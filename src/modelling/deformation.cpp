@@ -111,7 +111,7 @@ void check_region(const Mesh& mesh, const std::vector<int>& r, const char* what)
 }  // namespace
 
 Deformer::Deformer(const Mesh& mesh, std::vector<int> fixed, std::vector<int> handle, const DeformationOptions& options)
-    : fixed_(std::move(fixed)), handle_(std::move(handle)), options_(options) {
+    : mesh_(mesh), fixed_(std::move(fixed)), handle_(std::move(handle)), options_(options) {
   std::sort(fixed_.begin(), fixed_.end());
   fixed_.erase(std::unique(fixed_.begin(), fixed_.end()), fixed_.end());
   std::sort(handle_.begin(), handle_.end());
@@ -354,40 +354,55 @@ Eigen::VectorXd Deformer::harmonic_weights() const {
 
 std::vector<Vec3> Deformer::deform_along(const MotionPath& handle, const MotionPath& fixed, DeformationReport* report) const {
   DeformationReport r;
-  const Eigen::Index n = Eigen::Index(rest_.size());
-  const Eigen::MatrixXd zero = Eigen::MatrixXd::Zero(n, 3);
-  Eigen::MatrixXd d;
   const int steps = options_.detail ? std::max(1, options_.steps) : 1;
-  const Eigen::VectorXd weight = steps > 1 ? harmonic_weights() : Eigen::VectorXd();
-  const glm::dvec3 handle_centre = rest_barycentre(handle_), fixed_centre = rest_barycentre(fixed_);
-  for (int step = 1; step <= steps; ++step) {  // a large motion in steps, each a fraction further
+  if (steps == 1) {
+    const Eigen::MatrixXd dc = targets(handle(1.0), fixed(1.0));
+    Eigen::MatrixXd d = solve(dc, Eigen::MatrixXd::Zero(Eigen::Index(rest_.size()), 3), Eigen::MatrixXd(), r);
+    ++r.iterations;  // the linear solution starts the alternation
+    if (options_.detail) alternate(dc, d, options_.max_iterations, options_.tolerance, r);
+    if (report) *report = r;
+    return positions(d);
+  }
+  // In steps: each a small motion of the last step's result, set up anew on it (so each step's
+  // rotations are small ones from its own rest; against the original rest shape the alternation lets
+  // a long twist pile up next to H and, past half a turn there, take the short way back: measured on
+  // the survey bar, 300 degrees in 5 steps unwound to -60). Each step starts from its free region
+  // carried along by the step's motion of H (and of F) in its harmonic share, and alternates from there.
+  DeformationOptions one = options_;
+  one.steps = 1;
+  Mesh current = mesh_;
+  std::vector<Vec3> out = rest_;
+  for (int step = 1; step <= steps; ++step) {
     const double f = double(step) / steps, before = double(step - 1) / steps;
-    if (step > 1) {
-      // Start the step with the free region carried along by this step's motion of H (and of F) in
-      // the share its harmonic weight gives it. The alternation alone spreads a twist slowly, so it
-      // piles up next to H (measured on the survey bar, 180 degrees in 3 steps: the middle turned 35
-      // degrees instead of 90; with this start, 82).
-      const glm::dmat4 dh = handle(f) * glm::inverse(handle(before)), df = fixed(f) * glm::inverse(fixed(before));
-      const glm::dvec3 ch(handle(before) * glm::dvec4(handle_centre, 1.0)), cf(fixed(before) * glm::dvec4(fixed_centre, 1.0));
-      for (int v : free_) {
-        const glm::dvec4 p(rest_matrix_(v, 0) + d(v, 0), rest_matrix_(v, 1) + d(v, 1), rest_matrix_(v, 2) + d(v, 2), 1.0);
-        const glm::dvec3 q(partial_motion(df, 1 - weight[v], cf) * (partial_motion(dh, weight[v], ch) * p));
-        for (int c = 0; c < 3; ++c) d(v, c) = q[c] - rest_matrix_(v, c);
-      }
+    const glm::dmat4 dh = handle(f) * glm::inverse(handle(before)), df = fixed(f) * glm::inverse(fixed(before));
+    std::unique_ptr<Deformer> moved;
+    if (step > 1) moved = std::make_unique<Deformer>(current, fixed_, handle_, one);
+    const Deformer& d = step == 1 ? *this : *moved;
+    const Eigen::VectorXd weight = d.harmonic_weights();
+    const glm::dvec3 ch = d.rest_barycentre(handle_), cf = d.rest_barycentre(fixed_);
+    DeformationDrag drag;
+    drag.displacement.resize(Eigen::Index(rest_.size()), 3);
+    for (int v = 0; v < int(rest_.size()); ++v) {  // weight 1 on H (its motion), 0 on F (F's)
+      const glm::dvec4 p(d.rest_matrix_(v, 0), d.rest_matrix_(v, 1), d.rest_matrix_(v, 2), 1.0);
+      const glm::dvec3 q(partial_motion(df, 1 - weight[v], cf) * (partial_motion(dh, weight[v], ch) * p));
+      for (int c = 0; c < 3; ++c) drag.displacement(v, c) = q[c] - p[c];
     }
-    const Eigen::MatrixXd dc = targets(handle(f), fixed(f));
-    if (step == 1) d = solve(dc, zero, Eigen::MatrixXd(), r), ++r.iterations;  // the linear solution starts the alternation
-    if (!options_.detail) break;
-    alternate(dc, d, options_.max_iterations, options_.tolerance, r);
+    DeformationReport step_report;
+    out = d.update(dh, drag, options_.max_iterations, &step_report, df);
+    r.iterations += step_report.iterations;
+    r.last_change = step_report.last_change;
+    r.cg_iterations += step_report.cg_iterations;
+    r.cg_residual = std::max(r.cg_residual, step_report.cg_residual);
+    for (auto v : current.vertices()) current.set_point(v, out[std::size_t(v.idx())]);
   }
   if (report) *report = r;
-  return positions(d);
+  return out;
 }
 
 std::vector<Vec3> Deformer::update(const glm::dmat4& transform, DeformationDrag& drag, int alternations,
-                                   DeformationReport* report) const {
+                                   DeformationReport* report, const glm::dmat4& fixed_transform) const {
   DeformationReport r;
-  const Eigen::MatrixXd dc = targets(transform, glm::dmat4(1.0));
+  const Eigen::MatrixXd dc = targets(transform, fixed_transform);
   if (drag.displacement.size() == 0 || !options_.detail) {
     drag.displacement = solve(dc, Eigen::MatrixXd::Zero(Eigen::Index(rest_.size()), 3), drag.displacement, r);
     ++r.iterations;

@@ -116,13 +116,15 @@ class Deformer {
   std::vector<Vec3> deform(const glm::dmat4& transform, DeformationReport* report = nullptr,
                            const glm::dmat4& fixed_transform = glm::dmat4(1.0)) const;
   // The same along paths: step k of options.steps puts H at handle(k / steps), F at fixed(k / steps).
+  // With detail constraints and more than one step, each step deforms the last step's result (the
+  // system set up anew on it, a small motion from it), as the thesis takes large deformations.
   std::vector<Vec3> deform_along(const MotionPath& handle, const MotionPath& fixed, DeformationReport* report = nullptr) const;
 
   // One live update of a drag: the handle at `transform`, then `alternations` detail alternations
   // starting from where the drag's last update left the surface (the linear solution at the first).
   // Without detail constraints it is the linear solve, whatever `alternations` says.
   std::vector<Vec3> update(const glm::dmat4& transform, DeformationDrag& drag, int alternations,
-                           DeformationReport* report = nullptr) const;
+                           DeformationReport* report = nullptr, const glm::dmat4& fixed_transform = glm::dmat4(1.0)) const;
 
   std::size_t free_count() const { return free_.size(); }
   glm::dvec3 rest_barycentre(const std::vector<int>& region) const;
@@ -144,6 +146,7 @@ class Deformer {
   std::vector<Vec3> positions(const Eigen::MatrixXd& d) const;
   Eigen::VectorXd harmonic_weights() const;  // per vertex: 0 on F, 1 on H, harmonic between
 
+  Mesh mesh_;                                   // the rest shape (steps set up anew on moved copies)
   std::vector<Vec3> rest_;
   Eigen::MatrixXd rest_matrix_;                 // n x 3
   Laplacian laplacian_;

@@ -1,6 +1,6 @@
 // The thesis's deformation experiments (section 4.3, figures 4.5-4.10) on real meshes, with the default
-// model (total-curvature energy, detail-preserving constraints, hard positional constraints): a 180°
-// bar twist in 3 steps and the 180° cylinder bend in 3, the survey's bumpy plane bent at both sides, a
+// model (total-curvature energy, detail-preserving constraints, hard positional constraints): the 300°
+// bar twist in 5 steps and the 180° cylinder bend in 3, the survey's bumpy plane bent at both sides, a
 // quad torus twisted, a flag waved, CGAL's hand and dino. Each checks what the figure shows: the
 // constraints hold, the surface does not pass through itself, details survive better than with linear
 // constraints. scripts/deformation-gallery renders the same runs for docs/deformation.md.
@@ -112,23 +112,23 @@ double twist_at(const Experiment& x, const std::vector<Vec3>& moved, double z) {
   return glm::degrees(sum / n);
 }
 
-TEST(DeformationExperiments, Figure4_5TheBarTwisted180DegreesInThreeSteps) {
-  // 180 degrees about the bar's axis (F at z 25-30, H at z 96-100) in three steps of 60, given as a path
-  // (as a matrix, 180 degrees has no direction): the twist winds through the free region, growing from
-  // F to H. The thesis's 300 degrees in 5 steps is not reproduced: past about 200 degrees the detail
-  // alternation lets the twist pile up next to H and take the short way back (docs/deformation.md).
-  const Experiment x = survey_turned("bar", 180);
-  const Outcome stepped = run(x, true, 3);
+TEST(DeformationExperiments, Figure4_5TheBarTwisted300DegreesInFiveSteps) {
+  // 300 degrees about the bar's axis (F at z 25-30, H at z 96-100) in five steps of 60, given as a path
+  // (a matrix would mean -60): the twist winds evenly through the free region, a quarter, half and three
+  // quarters up turned about 75, 150 and 225 degrees (read modulo 360). In one step it is the -60.
+  const Experiment x = survey_turned("bar", 300);
+  const Outcome stepped = run(x, true, 5), once = run(x, true, 1);
   expect_constraints_hold(x, stepped);
   EXPECT_FALSE(stepped.crosses_itself) << "the bar twists without passing through itself";
   const double quarter = twist_at(x, stepped.moved, 46), middle = twist_at(x, stepped.moved, 63),
-               three_quarters = twist_at(x, stepped.moved, 80);
-  std::cout << "bar 180°: turned " << quarter << "°, " << middle << "°, " << three_quarters << "° a quarter, half, three "
+               three_quarters = twist_at(x, stepped.moved, 80) + 360;
+  std::cout << "bar 300°: turned " << quarter << "°, " << middle << "°, " << three_quarters << "° a quarter, half, three "
             << "quarters up; max strain " << stepped.quality.max_strain << ", " << stepped.report.iterations << " solves\n";
-  EXPECT_NEAR(middle, 90, 20);
-  EXPECT_LT(quarter, middle);
-  EXPECT_LT(middle, three_quarters);
-  EXPECT_GT(three_quarters, 120);
+  EXPECT_NEAR(quarter, 75, 20);
+  EXPECT_NEAR(middle, 150, 20);
+  EXPECT_NEAR(three_quarters, 225, 20);
+  EXPECT_LT(stepped.quality.max_strain, 0.5);
+  EXPECT_LT(twist_at(x, once.moved, 63), 0) << "one step takes the short way round";
 }
 
 TEST(DeformationExperiments, Figure4_5TheCylinderBent180DegreesInThreeSteps) {
@@ -187,10 +187,11 @@ TEST(DeformationExperiments, Figure4_6TheBumpyPlaneBentAtBothSides) {
 }
 
 TEST(DeformationExperiments, AQuadTorusTwisted) {
-  // CGAL's 25-quad torus subdivided twice (400 quads): one sector fixed, the opposite one turned 60
-  // degrees about the ring's tangent there. Polygons through their virtual triangulation; faces kept.
-  // (Turned 90 degrees, this fat torus — tube radius 0.27 around a hole of 0.2 — folds the inside of
-  // its tube until two faces cross: measured, in any number of steps.)
+  // CGAL's 25-quad torus subdivided twice (400 quads): one sector fixed, the opposite one turned 90
+  // degrees about the ring's tangent there, in 3 steps. Polygons through their virtual triangulation;
+  // faces kept. (Against the rest shape in one go, this fat torus — tube radius 0.27 around a hole of
+  // 0.2 — folded the inside of its tube until two faces crossed; each step set up anew on the last
+  // result, it does not.)
   Mesh torus = subdivide_catmull_clark(read_mesh(test::cgal("torus_quad.off")), SubdivisionOptions{2});
   const Bounds b = mesh_bounds(torus);
   const glm::dvec3 centre = 0.5 * (to_glm(b.min) + to_glm(b.max));
@@ -204,7 +205,7 @@ TEST(DeformationExperiments, AQuadTorusTwisted) {
   glm::dvec3 handle_centre(0.0), tangent(0.0);
   for (int v : x.handle) handle_centre += to_glm(torus.point(Mesh::VertexHandle(v))) / double(x.handle.size());
   tangent[(up + 2) % 3] = 1;
-  x.handle_transform = glm::translate(glm::dmat4(1.0), handle_centre) * glm::rotate(glm::dmat4(1.0), glm::radians(60.0), tangent) *
+  x.handle_transform = glm::translate(glm::dmat4(1.0), handle_centre) * glm::rotate(glm::dmat4(1.0), glm::radians(90.0), tangent) *
                        glm::translate(glm::dmat4(1.0), -handle_centre);
   const Outcome detail = run(x, true, 3), linear = run(x, false);
   expect_constraints_hold(x, detail);
