@@ -182,7 +182,9 @@ TEST(DeformationExperiments, Figure4_6TheBumpyPlaneBentAtBothSides) {
     const Vec3 rise = bumpy.moved[std::size_t(top)] - base.moved[std::size_t(top)];
     std::cout << "plane " << (with_detail ? "detail" : "linear") << ": bump " << rise.norm() << " high (rest 10), detail residual "
               << bumpy.quality.detail_residual << "\n";
-    if (with_detail) EXPECT_NEAR(rise.norm(), 10.0, 1.5);
+    if (with_detail) {
+      EXPECT_NEAR(rise.norm(), 10.0, 1.5);
+    }
   }
 }
 

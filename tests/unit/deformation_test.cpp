@@ -66,7 +66,9 @@ TEST(Laplacian, LinearFunctionsAreHarmonicInsideAFlatMesh) {
     for (auto h : grid.vertices()) x[h.idx()] = grid.point(h)[axis];
     const Eigen::VectorXd cx = l.stiffness * x;
     for (auto h : grid.vertices())
-      if (!grid.is_boundary(h)) EXPECT_NEAR(cx[h.idx()], 0.0, 1e-12);
+      if (!grid.is_boundary(h)) {
+        EXPECT_NEAR(cx[h.idx()], 0.0, 1e-12);
+      }
   }
   EXPECT_NEAR(l.area.sum(), mesh_stats(grid).area, 1e-12 * mesh_stats(grid).area);
 }
