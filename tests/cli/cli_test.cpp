@@ -395,6 +395,43 @@ TEST(CliDeform, TheSurveysBarWithItsSelectionAndTransformFiles) {
   EXPECT_FALSE(std::filesystem::exists(dir / "x.off"));
 }
 
+TEST(CliDeform, SolverFixedTransformAndTurnsBeyondHalfATurn) {
+  const auto dir = test::output_dir("cli_deform_more");
+  const std::string survey = test::shared("deformation-survey").string();
+  const std::string bar = "deform " + survey + "/bar.off --fixed sel:" + survey + "/bar.sel:0 --handle sel:" + survey + "/bar.sel:2";
+  // Conjugate gradients to a relative residual of 1e-4, reported.
+  const Result cg = run(bar + " --transform def:" + survey + "/bar.def --energy bending --constraints linear --solver cg -o " +
+                        (dir / "cg.off").string() + " --json");
+  ASSERT_EQ(cg.status, 0) << cg.err;
+  const auto j = nlohmann::json::parse(cg.out);
+  EXPECT_EQ(j["solver"], "cg");
+  EXPECT_GT(j["cg_iterations"].get<int>(), 0);
+  EXPECT_LE(j["cg_residual"].get<double>(), 1e-4);
+  EXPECT_GT(j["detail_residual"].get<double>(), 0.0);
+  EXPECT_GT(j["rest_total_curvature"].get<double>(), 0.0);
+  // F moved too: both regions land on their targets.
+  const Result both = run(bar + " --transform translate:0,0,5 --fixed-transform translate:0,0,5 -o " + (dir / "both.off").string() +
+                          " --json");
+  ASSERT_EQ(both.status, 0) << both.err;
+  const auto k = nlohmann::json::parse(both.out);
+  EXPECT_LT(k["fixed_residual"].get<double>(), 1e-9);
+  EXPECT_LT(k["handle_residual"].get<double>(), 1e-9);
+  EXPECT_LT(k["max_strain"].get<double>(), 1e-3) << "a translation of both regions moves the bar rigidly";
+  // 300 degrees in 5 steps: the handle ends where the turn puts it, and the bar is not torn.
+  const Result twist = run(bar + " --transform rotate:0,0,1,300 --steps 5 -o " + (dir / "twist.off").string() + " --json");
+  ASSERT_EQ(twist.status, 0) << twist.err;
+  const auto t = nlohmann::json::parse(twist.out);
+  EXPECT_LT(t["handle_residual"].get<double>(), 1e-9);
+  EXPECT_LT(t["max_strain"].get<double>(), 0.5);
+  const Result solver = run(bar + " --transform translate:1,0,0 --solver lu -o " + (dir / "x.off").string());
+  EXPECT_EQ(solver.status, 2);
+  EXPECT_EQ(lines(solver.err), 1u) << solver.err;
+  const Result fixed = run(bar + " --transform translate:1,0,0 --fixed-transform rotate:0,0,0,10 -o " + (dir / "x.off").string());
+  EXPECT_EQ(fixed.status, 2);
+  EXPECT_NE(fixed.err.find("--fixed-transform"), std::string::npos) << fixed.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.off"));
+}
+
 TEST(CliSubdivide, WritesTheSubdividedMeshAndRefusesBadLevels) {
   const auto dir = test::output_dir("cli_subdivide");
   write_cube(dir / "a.off", 0, 0, 0);
