@@ -8,8 +8,14 @@ add_library(airclay_input STATIC
   leapc_source.cpp
   live_sources.cpp
   openxr_source.cpp
+  pen/led_blobs.cpp
+  pen/pen_tip.cpp
+  pen/pen_tracker.cpp
+  pen/stereo_cameras.cpp
+  pen/synthetic_rig.cpp
   simulated_hand.cpp
   hand_recording.cpp
   working_volume.cpp
   xr_hand_joints.cpp)
-target_link_libraries(airclay_input PUBLIC airclay_core PRIVATE nlohmann_json::nlohmann_json PkgConfig::OPENXR ${CMAKE_DL_LIBS})
+target_link_libraries(airclay_input PUBLIC airclay_core ${OpenCV_LIBS} PRIVATE nlohmann_json::nlohmann_json PkgConfig::OPENXR ${CMAKE_DL_LIBS})
+target_include_directories(airclay_input PUBLIC ${OpenCV_INCLUDE_DIRS})

@@ -20,6 +20,9 @@ target_link_libraries(bench_input PRIVATE airclay_interaction benchmark::benchma
 target_include_directories(bench_input PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(bench_input PRIVATE AIRCLAY_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets")
 
+add_executable(bench_pen bench_pen.cpp)
+target_link_libraries(bench_pen PRIVATE airclay_input benchmark::benchmark)
+
 # Booleans against CGAL's corefinement (the peer) in one binary.
 add_executable(bench_boolean bench_boolean.cpp heap_peak.cpp)
 target_link_libraries(bench_boolean PRIVATE airclay_modelling CGAL::CGAL benchmark::benchmark)
