@@ -9,6 +9,8 @@ add_library(airclay_input STATIC
   live_sources.cpp
   openxr_source.cpp
   pen/led_blobs.cpp
+  pen/orientation_filter.cpp
+  pen/pen_kalman.cpp
   pen/pen_tip.cpp
   pen/pen_tracker.cpp
   pen/stereo_cameras.cpp
@@ -17,5 +19,5 @@ add_library(airclay_input STATIC
   hand_recording.cpp
   working_volume.cpp
   xr_hand_joints.cpp)
-target_link_libraries(airclay_input PUBLIC airclay_core ${OpenCV_LIBS} PRIVATE nlohmann_json::nlohmann_json PkgConfig::OPENXR ${CMAKE_DL_LIBS})
+target_link_libraries(airclay_input PUBLIC airclay_core Eigen3::Eigen ${OpenCV_LIBS} PRIVATE nlohmann_json::nlohmann_json PkgConfig::OPENXR ${CMAKE_DL_LIBS})
 target_include_directories(airclay_input PUBLIC ${OpenCV_INCLUDE_DIRS})

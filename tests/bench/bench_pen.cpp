@@ -5,6 +5,8 @@
 
 #include <random>
 
+#include "input/pen/orientation_filter.hpp"
+#include "input/pen/pen_kalman.hpp"
 #include "input/pen/pen_tracker.hpp"
 
 namespace airclay {
@@ -30,9 +32,45 @@ void BM_PenBlobsOneFrame(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(find_led_blobs(f.left));
 }
 
+// One filter update each (the target: under 20 us): a camera position into the Kalman filter,
+// a sensor acceleration into it, an inertial sample into the complementary filter.
+void BM_PenKalmanPosition(benchmark::State& state) {
+  PenKalman k;
+  double t = 0;
+  for (auto _ : state) {
+    t += 1.0 / 30;
+    k.measure_position(t, glm::dvec3(std::sin(t), std::cos(t), 500));
+    benchmark::DoNotOptimize(k.position());
+  }
+}
+
+void BM_PenKalmanAcceleration(benchmark::State& state) {
+  PenKalman k;
+  k.measure_position(0, glm::dvec3(0, 0, 500));
+  double t = 0;
+  for (auto _ : state) {
+    t += 1.0 / 120;
+    k.measure_acceleration(t, glm::dvec3(std::sin(t), 0, 0));
+    benchmark::DoNotOptimize(k.position());
+  }
+}
+
+void BM_PenOrientation(benchmark::State& state) {
+  OrientationFilter f;
+  double t = 0;
+  for (auto _ : state) {
+    t += 0.01;
+    f.update({t, glm::dvec3(0.1, 0.2, 0.3), glm::dvec3(0.1, 0.2, 9.8), glm::dvec3(20, 0, -40)});
+    benchmark::DoNotOptimize(f.orientation());
+  }
+}
+
 }  // namespace
 }  // namespace airclay
 
+BENCHMARK(airclay::BM_PenKalmanPosition);
+BENCHMARK(airclay::BM_PenKalmanAcceleration);
+BENCHMARK(airclay::BM_PenOrientation);
 BENCHMARK(airclay::BM_PenFramePair)->Unit(benchmark::kMillisecond);
 BENCHMARK(airclay::BM_PenBlobsOneFrame)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -1,0 +1,63 @@
+#include "input/pen/pen_kalman.hpp"
+
+#include <cmath>
+
+namespace airclay {
+
+void PenKalman::predict(double t, const Eigen::Vector3d& a, bool with_acceleration) {
+  const double dt = t - t_;
+  if (dt <= 0) return;
+  t_ = t;
+  // x' = A x + B u: position += v dt + a dt^2 / 2, velocity += a dt.
+  for (int k = 0; k < 3; ++k) {
+    x_[k] += x_[k + 3] * dt + 0.5 * a[k] * dt * dt;
+    x_[k + 3] += a[k] * dt;
+  }
+  Eigen::Matrix<double, 6, 6> f = Eigen::Matrix<double, 6, 6>::Identity();
+  f.block<3, 3>(0, 3) = dt * Eigen::Matrix3d::Identity();
+  // Q of white-noise acceleration: sigma^2 [dt^3/3, dt^2/2; dt^2/2, dt] per axis.
+  const double s2 = std::pow(options_.acceleration_sigma * (with_acceleration ? options_.with_acceleration_scale : 1.0), 2);
+  Eigen::Matrix<double, 6, 6> q = Eigen::Matrix<double, 6, 6>::Zero();
+  q.block<3, 3>(0, 0) = s2 * dt * dt * dt / 3 * Eigen::Matrix3d::Identity();
+  q.block<3, 3>(0, 3) = q.block<3, 3>(3, 0) = s2 * dt * dt / 2 * Eigen::Matrix3d::Identity();
+  q.block<3, 3>(3, 3) = s2 * dt * Eigen::Matrix3d::Identity();
+  p_ = f * p_ * f.transpose() + q;
+}
+
+void PenKalman::measure_position(double t, const glm::dvec3& tip) {
+  const Eigen::Vector3d z(tip.x, tip.y, tip.z);
+  if (!started_) {
+    x_.setZero();
+    x_.head<3>() = z;
+    p_.setZero();
+    for (int k = 0; k < 3; ++k) p_(k, k) = std::pow(options_.measurement_sigma[k], 2), p_(k + 3, k + 3) = 1e6;
+    t_ = t;
+    started_ = true;
+    have_acceleration_ = false;
+    return;
+  }
+  predict(t, have_acceleration_ ? acceleration_ : Eigen::Vector3d::Zero(), have_acceleration_);
+  // K = P H^T (H P H^T + R)^-1 with H = [I 0].
+  Eigen::Matrix3d s = p_.block<3, 3>(0, 0);
+  for (int k = 0; k < 3; ++k) s(k, k) += std::pow(options_.measurement_sigma[k], 2);
+  const Eigen::Matrix<double, 6, 3> gain = p_.block<6, 3>(0, 0) * s.inverse();
+  x_ += gain * (z - x_.head<3>());
+  p_ -= gain * p_.block<3, 6>(0, 0);
+}
+
+void PenKalman::measure_acceleration(double t, const glm::dvec3& acceleration) {
+  if (!started_) return;
+  const Eigen::Vector3d a(acceleration.x, acceleration.y, acceleration.z);
+  predict(t, have_acceleration_ ? acceleration_ : a, true);  // the last acceleration held until now
+  acceleration_ = a;
+  have_acceleration_ = true;
+}
+
+glm::dvec3 PenKalman::position_at(double t) const {
+  const double dt = std::max(0.0, t - t_);
+  const Eigen::Vector3d a = have_acceleration_ ? acceleration_ : Eigen::Vector3d::Zero();
+  return {x_[0] + x_[3] * dt + 0.5 * a[0] * dt * dt, x_[1] + x_[4] * dt + 0.5 * a[1] * dt * dt,
+          x_[2] + x_[5] * dt + 0.5 * a[2] * dt * dt};
+}
+
+}  // namespace airclay
