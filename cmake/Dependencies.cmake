@@ -13,7 +13,7 @@ find_path(OSD_INCLUDE_DIR opensubdiv/far/topologyRefiner.h REQUIRED)
 add_library(OpenSubdiv::osdCPU UNKNOWN IMPORTED)
 set_target_properties(OpenSubdiv::osdCPU PROPERTIES IMPORTED_LOCATION ${OSD_CPU_LIBRARY}
                                                     INTERFACE_INCLUDE_DIRECTORIES ${OSD_INCLUDE_DIR})
-find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d videoio)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d videoio)
 find_package(nlohmann_json 3.10 REQUIRED)
 # CGAL 5.5 (header-only): exact geometric predicates for the Booleans (modelling/exact_predicates.cpp
 # only); its corefinement is the Boolean peer in tests and benchmarks.

@@ -6,6 +6,7 @@ add_library(airclay_app STATIC
   cli_run.cpp
   cli_deform.cpp
   cli_subdivide.cpp
+  cli_track.cpp
   common.cpp
   panel.cpp
   view_controls.cpp

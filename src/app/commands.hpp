@@ -38,6 +38,23 @@ struct DeformCliOptions {
 };
 int run_deform(const DeformCliOptions& options);
 
+struct TrackCliOptions {
+  std::string recording, output;
+  bool json = false;
+};
+int run_track(const TrackCliOptions& options);
+
+struct PenRigCliOptions {
+  std::string output;
+  std::string path = "static";  // static | square
+  double depth = 500;           // mm
+  double seconds = 2;
+  double tremor = 0;            // mm
+  std::string occlude;          // LED numbers, e.g. "1,3"
+  bool json = false;
+};
+int run_pen_rig(const PenRigCliOptions& options);
+
 struct SubdivideCliOptions {
   std::string mesh, output;
   int levels = 1;

@@ -52,6 +52,22 @@ int dispatch(int argc, char** argv) {
   deform_cmd->add_option("-o,--output", deform.output, "mesh file to write")->required();
   deform_cmd->add_flag("--json", deform.json, "one JSON object on stdout: times, constraint residuals, measures");
 
+  app::TrackCliOptions track;
+  auto* track_cmd = cli.add_subcommand("track", "the pen's samples (tip, orientation, quality) from a pen recording");
+  track_cmd->add_option("recording", track.recording, "recording folder (cameras.json, frames.jsonl, sensors.jsonl)")->required();
+  track_cmd->add_option("-o,--output", track.output, "JSON Lines file of PenSamples to write")->required();
+  track_cmd->add_flag("--json", track.json, "one JSON object on stdout: counts, and errors against truth.jsonl if present");
+
+  app::PenRigCliOptions rig;
+  auto* rig_cmd = cli.add_subcommand("pen-rig", "a synthetic pen recording with ground truth (the stereo rig's frames)");
+  rig_cmd->add_option("-o,--output", rig.output, "recording folder to write")->required();
+  rig_cmd->add_option("--path", rig.path, "static (held still) or square (a 60 mm square traced four times)");
+  rig_cmd->add_option("--depth", rig.depth, "distance from the cameras, mm (default 500)");
+  rig_cmd->add_option("--seconds", rig.seconds, "length (default 2; 30 frame pairs a second)");
+  rig_cmd->add_option("--tremor", rig.tremor, "hand tremor amplitude, mm (default 0)");
+  rig_cmd->add_option("--occlude", rig.occlude, "LEDs hidden, e.g. 1,3");
+  rig_cmd->add_flag("--json", rig.json, "one JSON object on stdout");
+
   app::SubdivideCliOptions subdivide;
   auto* subdivide_cmd = cli.add_subcommand("subdivide", "Catmull-Clark subdivision (OpenSubdiv), optional sharp creases");
   subdivide_cmd->add_option("mesh", subdivide.mesh, "mesh file")->required();
@@ -125,6 +141,8 @@ int dispatch(int argc, char** argv) {
   if (*boolean_cmd) return app::run_boolean(boolean);
   if (*deform_cmd) return app::run_deform(deform);
   if (*subdivide_cmd) return app::run_subdivide(subdivide);
+  if (*track_cmd) return app::run_track(track);
+  if (*rig_cmd) return app::run_pen_rig(rig);
   if (*render_cmd) return app::run_render(render);
   if (*replay_cmd) return app::run_replay(replay);
   if (*devices_cmd) {

@@ -11,6 +11,8 @@ add_library(airclay_input STATIC
   pen/led_blobs.cpp
   pen/orientation_filter.cpp
   pen/pen_kalman.cpp
+  pen/pen_recording.cpp
+  pen/pen_samples.cpp
   pen/pen_tip.cpp
   pen/pen_tracker.cpp
   pen/stereo_cameras.cpp

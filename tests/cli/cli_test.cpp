@@ -432,6 +432,53 @@ TEST(CliDeform, SolverFixedTransformAndTurnsBeyondHalfATurn) {
   EXPECT_FALSE(std::filesystem::exists(dir / "x.off"));
 }
 
+TEST(CliTrack, TheSyntheticRigsRecordingGivesThePensSamples) {
+  const auto dir = test::output_dir("cli_track");
+  const std::string square = (dir / "square").string();
+  const Result rig = run("pen-rig -o " + square + " --path square --depth 400 --seconds 2 --json");
+  ASSERT_EQ(rig.status, 0) << rig.err;
+  EXPECT_EQ(nlohmann::json::parse(rig.out)["frames"], 60);
+  EXPECT_TRUE(std::filesystem::exists(dir / "square" / "cameras.json"));
+  const Result track = run("track " + square + " -o " + (dir / "square.jsonl").string() + " --json");
+  ASSERT_EQ(track.status, 0) << track.err;
+  const auto j = nlohmann::json::parse(track.out);
+  EXPECT_EQ(j["tracked"], 60);
+  EXPECT_LT(j["rms_error_camera_mm"].get<double>(), 0.5) << "the cameras' tip against the rig's truth";
+  std::ifstream samples(dir / "square.jsonl");
+  std::string line;
+  std::size_t n = 0;
+  while (std::getline(samples, line)) {
+    const auto s = nlohmann::json::parse(line);
+    EXPECT_EQ(s["quality"], "tracked");
+    EXPECT_EQ(s["tip"].size(), 3u);
+    ++n;
+  }
+  EXPECT_EQ(n, 60u);
+
+  // A lost frame file: warned about once, its sample predicted from the filter; the rest tracked.
+  std::filesystem::remove(dir / "square" / "frames" / "000030_left.png");
+  const Result gap = run("track " + square + " -o " + (dir / "gap.jsonl").string() + " --json");
+  ASSERT_EQ(gap.status, 0) << gap.err;
+  EXPECT_EQ(nlohmann::json::parse(gap.out)["unreadable"], 1);
+  EXPECT_EQ(nlohmann::json::parse(gap.out)["predicted"], 1);
+  EXPECT_EQ(lines(gap.err), 1u) << gap.err;
+  // All LEDs hidden: nothing tracked, exit 1, the samples still written (all lost).
+  const Result hidden = run("pen-rig -o " + (dir / "hidden").string() + " --occlude 1,2,3,4 --seconds 0.2");
+  ASSERT_EQ(hidden.status, 0) << hidden.err;
+  EXPECT_EQ(run("track " + (dir / "hidden").string() + " -o " + (dir / "hidden.jsonl").string()).status, 1);
+
+  // Bad input: one line naming the file, no output.
+  std::ofstream(dir / "square" / "frames.jsonl", std::ios::app) << "{\"t\": 0.5, \"left\": \"a.png\"}\n";
+  const Result bad = run("track " + square + " -o " + (dir / "bad.jsonl").string());
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_EQ(lines(bad.err), 1u) << bad.err;
+  EXPECT_NE(bad.err.find("frames.jsonl:61"), std::string::npos) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "bad.jsonl"));
+  EXPECT_EQ(run("track " + (dir / "nowhere").string() + " -o " + (dir / "x.jsonl").string()).status, 1);
+  EXPECT_EQ(run("pen-rig -o " + (dir / "x").string() + " --occlude 5").status, 2);
+  EXPECT_EQ(run("pen-rig -o " + (dir / "x").string() + " --path circle").status, 2);
+}
+
 TEST(CliSubdivide, WritesTheSubdividedMeshAndRefusesBadLevels) {
   const auto dir = test::output_dir("cli_subdivide");
   write_cube(dir / "a.off", 0, 0, 0);

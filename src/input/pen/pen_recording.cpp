@@ -1,0 +1,181 @@
+#include "input/pen/pen_recording.hpp"
+
+#include <opencv2/imgcodecs.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <random>
+
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+
+namespace airclay {
+namespace {
+
+using nlohmann::json;
+
+// nlohmann's messages start "[json.exception.type.N] ": the rest is the reader's.
+std::string reason(const std::exception& e) {
+  const std::string what = e.what();
+  const auto end = what.find("] ");
+  return what.rfind("[json.", 0) == 0 && end != std::string::npos ? what.substr(end + 2) : what;
+}
+
+std::string where(const std::filesystem::path& file, std::size_t line) {
+  return file.string() + (line ? ":" + std::to_string(line) : "");
+}
+
+glm::dvec3 vec3(const json& j, const char* key) {
+  const json& v = j.at(key);
+  if (!v.is_array() || v.size() != 3) throw std::invalid_argument(std::string("'") + key + "' is not 3 numbers");
+  return {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()};
+}
+
+json to_json(const glm::dvec3& v) { return json::array({v.x, v.y, v.z}); }
+
+// Each non-empty line of a JSON Lines file, parsed, with its line number.
+template <typename Each>
+void for_each_line(const std::filesystem::path& file, bool required, Each&& each) {
+  std::ifstream in(file);
+  if (!in) {
+    if (required) throw InputError(file.string() + ": cannot be read");
+    return;
+  }
+  std::string text;
+  for (std::size_t n = 1; std::getline(in, text); ++n) {
+    if (text.find_first_not_of(" \t\r") == std::string::npos) continue;
+    try {
+      each(json::parse(text), n);
+    } catch (const InputError&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw InputError(where(file, n) + ": " + reason(e));
+    }
+  }
+}
+
+json cameras_json(const StereoCameras& c, const PenGeometry& pen) {
+  json j;
+  j["size"] = {c.size.width, c.size.height};
+  for (int k = 0; k < 2; ++k) {
+    json m = json::array(), d = json::array();
+    for (int r = 0; r < 3; ++r)
+      for (int col = 0; col < 3; ++col) m.push_back(c.camera_matrix[k](r, col));
+    for (int i = 0; i < c.distortion[k].cols; ++i) d.push_back(c.distortion[k].at<double>(0, i));
+    j["camera_matrix"].push_back(m);
+    j["distortion"].push_back(d);
+  }
+  for (int r = 0; r < 3; ++r)
+    for (int col = 0; col < 3; ++col) j["rotation"].push_back(c.rotation(r, col));
+  j["translation"] = {c.translation[0], c.translation[1], c.translation[2]};
+  j["pen"] = {{"spacing", pen.spacing}, {"tip_extension", pen.tip_extension}};
+  return j;
+}
+
+void read_cameras(const std::filesystem::path& file, PenRecording& r) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file.string() + ": cannot be read (a pen recording needs its cameras)");
+  try {
+    const json j = json::parse(in);
+    r.cameras.size = cv::Size(j.at("size").at(0).get<int>(), j.at("size").at(1).get<int>());
+    for (int k = 0; k < 2; ++k) {
+      const json& m = j.at("camera_matrix").at(std::size_t(k));
+      if (m.size() != 9) throw std::invalid_argument("a camera matrix is not 9 numbers");
+      for (int i = 0; i < 9; ++i) r.cameras.camera_matrix[k](i / 3, i % 3) = m.at(std::size_t(i)).get<double>();
+      const json& d = j.at("distortion").at(std::size_t(k));
+      r.cameras.distortion[k] = cv::Mat(1, int(d.size()), CV_64F);
+      for (std::size_t i = 0; i < d.size(); ++i) r.cameras.distortion[k].at<double>(0, int(i)) = d[i].get<double>();
+    }
+    const json& rot = j.at("rotation");
+    if (rot.size() != 9) throw std::invalid_argument("'rotation' is not 9 numbers");
+    for (int i = 0; i < 9; ++i) r.cameras.rotation(i / 3, i % 3) = rot.at(std::size_t(i)).get<double>();
+    for (int i = 0; i < 3; ++i) r.cameras.translation[i] = j.at("translation").at(std::size_t(i)).get<double>();
+    if (j.contains("pen")) {
+      r.pen.spacing = j["pen"].at("spacing").get<std::array<double, 4>>();
+      r.pen.tip_extension = j["pen"].value("tip_extension", 0.0);
+    }
+  } catch (const std::exception& e) {
+    throw InputError(file.string() + ": " + reason(e));
+  }
+  if (r.cameras.size.width <= 0 || r.cameras.size.height <= 0) throw InputError(file.string() + ": the image size is not positive");
+}
+
+}  // namespace
+
+PenRecording read_pen_recording(const std::filesystem::path& folder) {
+  if (!std::filesystem::is_directory(folder))
+    throw InputError(folder.string() + ": not a pen recording (a folder with cameras.json and frames.jsonl)");
+  PenRecording r;
+  r.folder = folder;
+  read_cameras(folder / "cameras.json", r);
+  double last = -1e300;
+  for_each_line(folder / "frames.jsonl", true, [&](const json& j, std::size_t n) {
+    PenRecording::Frames f{j.at("t").get<double>(), j.at("left").get<std::string>(), j.at("right").get<std::string>()};
+    if (!std::isfinite(f.t) || f.t < last)
+      throw InputError(where(folder / "frames.jsonl", n) + ": time " + std::to_string(f.t) + " is not after the last");
+    last = f.t;
+    r.frames.push_back(std::move(f));
+  });
+  last = -1e300;
+  for_each_line(folder / "sensors.jsonl", false, [&](const json& j, std::size_t n) {
+    InertialSample s{j.at("t").get<double>(), vec3(j, "gyro"), vec3(j, "accel"), vec3(j, "mag")};
+    if (!std::isfinite(s.t) || s.t < last)
+      throw InputError(where(folder / "sensors.jsonl", n) + ": time " + std::to_string(s.t) + " is not after the last");
+    last = s.t;
+    r.inertial.push_back(s);
+  });
+  for_each_line(folder / "truth.jsonl", false, [&](const json& j, std::size_t) {
+    r.truth.push_back({j.at("t").get<double>(), vec3(j, "tip")});
+  });
+  return r;
+}
+
+PenPose rig_pose(const RigPath& path, double t) {
+  PenPose pose;
+  pose.axis = glm::normalize(glm::dvec3(0.2, -1.0, 0.3));
+  pose.lit = path.lit;
+  pose.tip = glm::dvec3(-20, 40, path.depth);
+  if (path.kind == "square") {  // 60 mm sides, four times round in the recording's length
+    const double side = 60, s = std::fmod(4 * 4 * side * t / std::max(path.seconds, 1e-9), 4 * side);
+    const int edge = int(s / side);
+    const double u = s - edge * side;
+    const glm::dvec3 corner[4] = {{-30, -10, 0}, {30, -10, 0}, {30, 50, 0}, {-30, 50, 0}};
+    pose.tip = glm::dvec3(0, 0, path.depth) + corner[edge] + (corner[(edge + 1) % 4] - corner[edge]) * (u / side);
+  }
+  const double w = 2 * M_PI * 8;  // tremor: about 8 Hz, a little different on each axis
+  pose.tip += path.tremor_mm * glm::dvec3(std::sin(w * t), std::sin(1.3 * w * t + 1), std::sin(0.7 * w * t + 2));
+  return pose;
+}
+
+void write_synthetic_recording(const std::filesystem::path& folder, const RigPath& path, const StereoCameras& cameras,
+                               const PenGeometry& pen, const RigOptions& options) {
+  std::error_code error;
+  std::filesystem::create_directories(folder / "frames", error);
+  if (error) throw InputError(folder.string() + ": cannot be created (" + error.message() + ")");
+  std::mt19937 rng(path.seed);
+  std::string frames, truth;
+  const int count = std::max(1, int(std::lround(path.seconds * path.fps)));
+  for (int i = 0; i < count; ++i) {
+    const double t = i / path.fps;
+    const PenPose pose = rig_pose(path, t);
+    const FramePair pair = render_pen_frames(cameras, pen, pose, options, rng);
+    char name[64];
+    std::snprintf(name, sizeof name, "frames/%06d_", i);
+    const std::string left = std::string(name) + "left.png", right = std::string(name) + "right.png";
+    if (!cv::imwrite((folder / left).string(), pair.left) || !cv::imwrite((folder / right).string(), pair.right))
+      throw InputError((folder / left).string() + ": cannot be written");
+    frames += json{{"t", t}, {"left", left}, {"right", right}}.dump() + "\n";
+    truth += json{{"t", t}, {"tip", to_json(pose.tip)}}.dump() + "\n";
+  }
+  auto text = [](const std::string& content) {
+    return [content](const std::filesystem::path& tmp) { return bool(std::ofstream(tmp) << content); };
+  };
+  write_atomically(folder / "cameras.json", text(cameras_json(cameras, pen).dump(2) + "\n"));
+  write_atomically(folder / "frames.jsonl", text(frames));
+  write_atomically(folder / "truth.jsonl", text(truth));
+}
+
+}  // namespace airclay

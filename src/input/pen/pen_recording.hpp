@@ -1,0 +1,59 @@
+// Pen recordings (docs/pen-recording.md): a folder with the cameras' calibration and the pen's
+// geometry (`cameras.json`), the stereo frame pairs as grey PNGs listed with their times
+// (`frames.jsonl`), the sensor unit's samples (`sensors.jsonl`, optional) and, for synthetic
+// recordings, where the tip really was (`truth.jsonl`). `airclay track` reads them; `airclay pen-rig`
+// writes synthetic ones from the rig.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "input/pen/orientation_filter.hpp"
+#include "input/pen/pen_tip.hpp"
+#include "input/pen/stereo_cameras.hpp"
+#include "input/pen/synthetic_rig.hpp"
+
+namespace airclay {
+
+struct PenRecording {
+  std::filesystem::path folder;
+  StereoCameras cameras;
+  PenGeometry pen;
+  struct Frames {
+    double t = 0;
+    std::filesystem::path left, right;  // relative to the folder
+  };
+  std::vector<Frames> frames;            // in time order
+  std::vector<InertialSample> inertial;  // in time order
+  struct Truth {
+    double t = 0;
+    glm::dvec3 tip{0.0};
+  };
+  std::vector<Truth> truth;
+};
+
+// Reads a recording's lists (not the images). Throws InputError naming the file (and line) for a
+// missing folder or file, bad JSON, a missing field, times going backwards.
+PenRecording read_pen_recording(const std::filesystem::path& folder);
+
+// A path for the synthetic rig: "static" (held still), "square" (a 60 mm square traced four times,
+// as figures 2.8 and 2.12), at `depth` mm in front of the cameras.
+struct RigPath {
+  std::string kind = "static";
+  double depth = 500;
+  double seconds = 2;
+  double fps = 30;
+  double tremor_mm = 0;              // hand tremor: an 8 Hz wobble of this amplitude
+  std::array<bool, 4> lit{true, true, true, true};
+  unsigned seed = 1;
+};
+PenPose rig_pose(const RigPath& path, double t);
+
+// Writes a synthetic recording of `path` into `folder` (created; its files replaced). Throws InputError
+// when the folder cannot be written.
+void write_synthetic_recording(const std::filesystem::path& folder, const RigPath& path,
+                               const StereoCameras& cameras = StereoCameras::example(), const PenGeometry& pen = {},
+                               const RigOptions& options = {});
+
+}  // namespace airclay
