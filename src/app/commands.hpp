@@ -55,6 +55,12 @@ struct PenRigCliOptions {
 };
 int run_pen_rig(const PenRigCliOptions& options);
 
+struct PenAccuracyCliOptions {
+  std::string output;
+  bool print = false;
+};
+int run_pen_accuracy(const PenAccuracyCliOptions& options);
+
 struct SubdivideCliOptions {
   std::string mesh, output;
   int levels = 1;

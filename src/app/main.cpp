@@ -68,6 +68,11 @@ int dispatch(int argc, char** argv) {
   rig_cmd->add_option("--occlude", rig.occlude, "LEDs hidden, e.g. 1,3");
   rig_cmd->add_flag("--json", rig.json, "one JSON object on stdout");
 
+  app::PenAccuracyCliOptions accuracy;
+  auto* accuracy_cmd = cli.add_subcommand("pen-accuracy", "the pen chain's accuracy on the synthetic rig, as a Markdown report");
+  accuracy_cmd->add_option("-o,--output", accuracy.output, "Markdown file to write (docs/pen-accuracy.md)")->required();
+  accuracy_cmd->add_flag("--print", accuracy.print, "also print the report");
+
   app::SubdivideCliOptions subdivide;
   auto* subdivide_cmd = cli.add_subcommand("subdivide", "Catmull-Clark subdivision (OpenSubdiv), optional sharp creases");
   subdivide_cmd->add_option("mesh", subdivide.mesh, "mesh file")->required();
@@ -143,6 +148,7 @@ int dispatch(int argc, char** argv) {
   if (*subdivide_cmd) return app::run_subdivide(subdivide);
   if (*track_cmd) return app::run_track(track);
   if (*rig_cmd) return app::run_pen_rig(rig);
+  if (*accuracy_cmd) return app::run_pen_accuracy(accuracy);
   if (*render_cmd) return app::run_render(render);
   if (*replay_cmd) return app::run_replay(replay);
   if (*devices_cmd) {
