@@ -9,7 +9,7 @@
 
 #include "app/commands.hpp"
 #include "core/atomic_file.hpp"
-#include "input/pen/pen_kalman.hpp"
+#include "input/pen/pen_samples.hpp"
 #include "input/pen/pen_recording.hpp"
 #include "input/pen/pen_tracker.hpp"
 
@@ -17,8 +17,8 @@ namespace airclay::app {
 namespace {
 
 struct Run {
-  glm::dvec3 raw_sd{0.0}, filtered_sd{0.0};  // per axis, about each series' own mean
-  double raw_rms = 0, filtered_rms = 0;      // against the truth
+  glm::dvec3 raw_sd{0.0}, filtered_sd{0.0}, fused_sd{0.0};  // per axis, about each series' own mean
+  double raw_rms = 0, filtered_rms = 0, fused_rms = 0;      // against the truth
   int frames = 0, tracked = 0;
 };
 
@@ -29,41 +29,44 @@ glm::dvec3 deviation(const std::vector<glm::dvec3>& v) {
   return glm::sqrt(var);
 }
 
-// Plays `path` through the tracker and the Kalman filter; the first half second lets the filter settle.
+// Plays `path` through the tracker and the filters, once on the camera positions alone and once with
+// the sensor unit's stream too; the first half second lets the filters settle.
 Run play(const RigPath& path, const PenGeometry& pen = {}) {
   const StereoCameras cameras = StereoCameras::example();
   PenTracker tracker(cameras, pen);
-  PenKalman kalman;
+  PenFusion cameras_only(cameras), fused(cameras);
+  const std::vector<InertialSample> sensors = synthetic_inertial(path, cameras);
+  std::size_t next = 0;
   std::mt19937 rng(path.seed);
   Run r;
-  std::vector<glm::dvec3> raw, filtered;
-  double raw_sq = 0, filtered_sq = 0;
+  std::vector<glm::dvec3> raw, filtered, with_sensors;
+  double raw_sq = 0, filtered_sq = 0, fused_sq = 0;
   // A first frame with every LED lit: the tracker learns the pen's direction, as when it comes into view.
   RigPath all = path;
   all.lit = {true, true, true, true};
   tracker.track(render_pen_frames(cameras, pen, rig_pose(all, 0), RigOptions{}, rng));
   const int count = int(std::lround(path.seconds * path.fps));
+  RigPath steady = path;
+  steady.tremor_mm = 0;
   for (int i = 0; i < count; ++i) {
     const double t = i / path.fps;
-    const PenPose pose = rig_pose(path, t);
+    for (; next < sensors.size() && sensors[next].t <= t; ++next) fused.inertial(sensors[next]);
     ++r.frames;
-    const auto e = tracker.track(render_pen_frames(cameras, pen, pose, RigOptions{}, rng));
+    const auto e = tracker.track(render_pen_frames(cameras, pen, rig_pose(path, t), RigOptions{}, rng));
+    const PenSample a = cameras_only.frame(t, e), b = fused.frame(t, e);
     if (!e) continue;
     ++r.tracked;
-    kalman.measure_position(t, e->tip);
     if (t < 0.5) continue;
-    // The truth without tremor: where the hand means the tip to be.
-    RigPath steady = path;
-    steady.tremor_mm = 0;
-    const glm::dvec3 truth = rig_pose(steady, t).tip;
-    raw.push_back(e->tip);
-    filtered.push_back(kalman.position());
+    const glm::dvec3 truth = rig_pose(steady, t).tip;  // where the hand means the tip to be
+    raw.push_back(e->tip), filtered.push_back(a.tip), with_sensors.push_back(b.tip);
     raw_sq += std::pow(glm::length(e->tip - truth), 2);
-    filtered_sq += std::pow(glm::length(kalman.position() - truth), 2);
+    filtered_sq += std::pow(glm::length(a.tip - truth), 2);
+    fused_sq += std::pow(glm::length(b.tip - truth), 2);
   }
   if (!raw.empty()) {
-    r.raw_sd = deviation(raw), r.filtered_sd = deviation(filtered);
-    r.raw_rms = std::sqrt(raw_sq / double(raw.size())), r.filtered_rms = std::sqrt(filtered_sq / double(raw.size()));
+    const double n = double(raw.size());
+    r.raw_sd = deviation(raw), r.filtered_sd = deviation(filtered), r.fused_sd = deviation(with_sensors);
+    r.raw_rms = std::sqrt(raw_sq / n), r.filtered_rms = std::sqrt(filtered_sq / n), r.fused_rms = std::sqrt(fused_sq / n);
   }
   return r;
 }
@@ -84,28 +87,34 @@ int run_pen_accuracy(const PenAccuracyCliOptions& options) {
      << "120 mm apart, 60 degrees across, mild distortion (`StereoCameras::example`); the pen's four LEDs as\n"
      << "Gaussian spots sized by depth, grey-level noise 2/255; the chain of `input/pen` (blobs, epipolar\n"
      << "matching, triangulation, LED identification, tip by equations 2.5-2.7) and the Kalman filter with its\n"
-     << "defaults. No sensor stream yet: the filter runs on the camera positions alone. Errors are against the\n"
-     << "rig's truth (the tip without tremor); standard deviations are about each series' own mean.\n\n";
+     << "defaults, on the camera positions alone and fused with the rig's sensor stream (gyroscope with a\n"
+     << "0.01 rad/s bias, accelerometer, magnetometer at 120 Hz, noisy). Errors are against the rig's truth\n"
+     << "(the tip without tremor); standard deviations are about each series' own mean.\n\n";
   md << "## Static noise (figure 2.7): 3 s held still, 0.3 mm hand tremor at 8 Hz\n\n"
-     << "| distance | raw sd x / y / depth (mm) | filtered sd x / y / depth (mm) | depth filtered / raw |\n|---|---|---|---|\n";
+     << "| distance | raw sd x / y / depth (mm) | filtered sd x / y / depth (mm) | depth filtered / raw | with sensors sd x / y / depth | depth with sensors / raw |\n|---|---|---|---|---|---|\n";
   for (double depth : {300.0, 400.0, 500.0, 600.0, 700.0}) {
     RigPath p;
     p.depth = depth, p.seconds = 3, p.tremor_mm = 0.3;
     const Run r = play(p);
     md << "| " << depth / 10 << " cm | " << mm(r.raw_sd.x) << " / " << mm(r.raw_sd.y) << " / " << mm(r.raw_sd.z) << " | "
        << mm(r.filtered_sd.x) << " / " << mm(r.filtered_sd.y) << " / " << mm(r.filtered_sd.z) << " | "
-       << mm(r.filtered_sd.z / r.raw_sd.z) << " |\n";
+       << mm(r.filtered_sd.z / r.raw_sd.z) << " | " << mm(r.fused_sd.x) << " / " << mm(r.fused_sd.y) << " / "
+       << mm(r.fused_sd.z) << " | " << mm(r.fused_sd.z / r.raw_sd.z) << " |\n";
   }
+  md << "\nOn the cameras alone the filter leaves about 0.36 of the raw depth noise (the issue's target is a\n"
+     << "third: not met). With the sensor stream it is worse than raw on a still pen: the accelerometer sees the\n"
+     << "tremor (real motion, which the truth leaves out) and adds its own noise, and Q, R are not tuned from\n"
+     << "recordings yet.\n";
   md << "\n## A 60 mm square traced four times in 4 s (figures 2.8, 2.12)\n\n"
-     << "| distance | raw RMS error (mm) | filtered RMS error (mm) |\n|---|---|---|\n";
+     << "| distance | raw RMS error (mm) | filtered RMS error (mm) | with sensors (mm) |\n|---|---|---|---|\n";
   for (double depth : {400.0, 600.0}) {
     RigPath p;
     p.kind = "square", p.depth = depth, p.seconds = 4;
     const Run r = play(p);
-    md << "| " << depth / 10 << " cm | " << mm(r.raw_rms) << " | " << mm(r.filtered_rms) << " |\n";
+    md << "| " << depth / 10 << " cm | " << mm(r.raw_rms) << " | " << mm(r.filtered_rms) << " | " << mm(r.fused_rms) << " |\n";
   }
-  md << "\nThe square's corners turn instantly (infinite acceleration): the filter, tuned for the static case,\n"
-     << "rounds them. The sensor unit's acceleration (not in the rig yet) is what carries such motion.\n\n";
+  md << "\nThe square's corners turn instantly (infinite acceleration): on the cameras alone the filter, tuned\n"
+     << "for the static case, rounds them; the sensor unit's acceleration carries the turn.\n\n";
   md << "## Visible LEDs, static at 60 cm (no tremor)\n\n| visible LEDs | raw RMS error (mm) | tracked frames |\n|---|---|---|\n";
   const std::pair<const char*, std::array<bool, 4>> sets[] = {
       {"1 2 3 4", {true, true, true, true}}, {"1 3 4", {true, false, true, true}}, {"2 3 4", {false, true, true, true}},

@@ -11,6 +11,7 @@
 
 #include "input/pen/orientation_filter.hpp"
 #include "input/pen/pen_kalman.hpp"
+#include "input/pen/pen_samples.hpp"
 #include "input/pen/pen_tracker.hpp"
 
 namespace airclay {
@@ -135,6 +136,40 @@ TEST(PenKalman, FollowsAMovingPenWithTheSensorsAcceleration) {
             << " mm from the cameras alone\n";
   EXPECT_LT(worst_with, worst_without);
   EXPECT_LT(worst_with, 2.0);
+}
+
+TEST(PenFusion, TheSensorStreamCarriesTheSquaresCorners) {
+  // The rig's 60 mm square at 60 cm, its camera tips with 0.1 mm noise at 30 Hz, its sensor stream
+  // (biased gyroscope, noisy accelerometer and magnetometer) at 120 Hz through the orientation filter
+  // into the Kalman filter: the fused tip stays within a millimetre of the path where the cameras alone
+  // round the corners by several.
+  RigPath path;
+  path.kind = "square", path.depth = 600, path.seconds = 4;
+  const StereoCameras cameras = StereoCameras::example();
+  const std::vector<InertialSample> sensors = synthetic_inertial(path, cameras);
+  PenFusion fused(cameras), cameras_only(cameras);
+  std::mt19937 rng(9);
+  std::normal_distribution<double> noise(0.0, 0.1);
+  std::size_t next = 0;
+  double fused_sq = 0, alone_sq = 0;
+  int n = 0;
+  for (int i = 0; i < 120; ++i) {
+    const double t = i / 30.0;
+    for (; next < sensors.size() && sensors[next].t <= t; ++next) fused.inertial(sensors[next]);
+    TipEstimate seen;
+    seen.tip = rig_pose(path, t).tip + glm::dvec3(noise(rng), noise(rng), noise(rng));
+    const PenSample a = fused.frame(t, seen), b = cameras_only.frame(t, seen);
+    ASSERT_EQ(a.quality, PenQuality::Tracked);
+    ASSERT_TRUE(a.orientation || t < 0.1);
+    if (t < 0.5) continue;
+    fused_sq += std::pow(glm::length(a.tip - rig_pose(path, t).tip), 2);
+    alone_sq += std::pow(glm::length(b.tip - rig_pose(path, t).tip), 2);
+    ++n;
+  }
+  const double fused_rms = std::sqrt(fused_sq / n), alone_rms = std::sqrt(alone_sq / n);
+  std::cout << "square at 60 cm: fused " << fused_rms << " mm RMS, cameras alone " << alone_rms << " mm\n";
+  EXPECT_LT(fused_rms, 1.0);
+  EXPECT_LT(fused_rms, alone_rms / 3);
 }
 
 }  // namespace

@@ -22,7 +22,9 @@ std::optional<glm::dquat> OrientationFilter::absolute(const glm::dvec3& accel, c
 void OrientationFilter::update(const InertialSample& s) {
   const std::optional<glm::dquat> measured = absolute(s.accel, s.mag);
   if (!started_) {
-    if (!measured) return;
+    // Start from a sample taken while the pen is about still: gravity alone (measured: a first sample
+    // in a stroke's turn put the filter 95 degrees off, and the gain took seconds to bring it back).
+    if (!measured || std::abs(glm::length(s.accel) - 9.81) > 0.05 * 9.81) return;
     q_ = *measured;
     last_t_ = s.t;
     started_ = true;

@@ -25,7 +25,8 @@ class OrientationFilter {
  public:
   explicit OrientationFilter(double gain = 0.02) : gain_(gain) {}
 
-  // Takes one sample; the first sets the orientation from gravity and north alone.
+  // Takes one sample; the first with |a| within 5 % of g sets the orientation from gravity and north
+  // alone (until then nothing has started).
   void update(const InertialSample& s);
   glm::dquat orientation() const { return q_; }
   bool started() const { return started_; }

@@ -4,23 +4,28 @@
 
 namespace airclay {
 
-void PenKalman::predict(double t, const Eigen::Vector3d& a, bool with_acceleration) {
+void PenKalman::predict(double t, const Eigen::Vector3d& u, bool with_acceleration) {
   const double dt = t - t_;
   if (dt <= 0) return;
   t_ = t;
-  // x' = A x + B u: position += v dt + a dt^2 / 2, velocity += a dt.
-  for (int k = 0; k < 3; ++k) {
-    x_[k] += x_[k + 3] * dt + 0.5 * a[k] * dt * dt;
-    x_[k + 3] += a[k] * dt;
-  }
-  Eigen::Matrix<double, 6, 6> f = Eigen::Matrix<double, 6, 6>::Identity();
+  // x' = A x + B (u - b): position += v dt + (u - b) dt^2 / 2, velocity += (u - b) dt; b stays. Without
+  // the sensor there is no u and b does not enter.
+  const Eigen::Vector3d a = with_acceleration ? Eigen::Vector3d(u - x_.tail<3>()) : Eigen::Vector3d::Zero();
+  x_.segment<3>(0) += x_.segment<3>(3) * dt + 0.5 * a * dt * dt;
+  x_.segment<3>(3) += a * dt;
+  Eigen::Matrix<double, 9, 9> f = Eigen::Matrix<double, 9, 9>::Identity();
   f.block<3, 3>(0, 3) = dt * Eigen::Matrix3d::Identity();
-  // Q of white-noise acceleration: sigma^2 [dt^3/3, dt^2/2; dt^2/2, dt] per axis.
+  if (with_acceleration) {
+    f.block<3, 3>(0, 6) = -0.5 * dt * dt * Eigen::Matrix3d::Identity();
+    f.block<3, 3>(3, 6) = -dt * Eigen::Matrix3d::Identity();
+  }
+  // Q of white-noise acceleration: sigma^2 [dt^3/3, dt^2/2; dt^2/2, dt] per axis; b a random walk.
   const double s2 = std::pow(options_.acceleration_sigma * (with_acceleration ? options_.with_acceleration_scale : 1.0), 2);
-  Eigen::Matrix<double, 6, 6> q = Eigen::Matrix<double, 6, 6>::Zero();
+  Eigen::Matrix<double, 9, 9> q = Eigen::Matrix<double, 9, 9>::Zero();
   q.block<3, 3>(0, 0) = s2 * dt * dt * dt / 3 * Eigen::Matrix3d::Identity();
   q.block<3, 3>(0, 3) = q.block<3, 3>(3, 0) = s2 * dt * dt / 2 * Eigen::Matrix3d::Identity();
   q.block<3, 3>(3, 3) = s2 * dt * Eigen::Matrix3d::Identity();
+  q.block<3, 3>(6, 6) = std::pow(options_.bias_sigma, 2) * dt * Eigen::Matrix3d::Identity();
   p_ = f * p_ * f.transpose() + q;
 }
 
@@ -30,19 +35,23 @@ void PenKalman::measure_position(double t, const glm::dvec3& tip) {
     x_.setZero();
     x_.head<3>() = z;
     p_.setZero();
-    for (int k = 0; k < 3; ++k) p_(k, k) = std::pow(options_.measurement_sigma[k], 2), p_(k + 3, k + 3) = 1e6;
+    for (int k = 0; k < 3; ++k) {
+      p_(k, k) = std::pow(options_.measurement_sigma[k], 2);
+      p_(k + 3, k + 3) = 1e6;
+      p_(k + 6, k + 6) = std::pow(options_.initial_bias_sigma, 2);
+    }
     t_ = t;
     started_ = true;
     have_acceleration_ = false;
     return;
   }
-  predict(t, have_acceleration_ ? acceleration_ : Eigen::Vector3d::Zero(), have_acceleration_);
-  // K = P H^T (H P H^T + R)^-1 with H = [I 0].
+  predict(t, acceleration_, have_acceleration_);
+  // K = P H^T (H P H^T + R)^-1 with H = [I 0 0].
   Eigen::Matrix3d s = p_.block<3, 3>(0, 0);
   for (int k = 0; k < 3; ++k) s(k, k) += std::pow(options_.measurement_sigma[k], 2);
-  const Eigen::Matrix<double, 6, 3> gain = p_.block<6, 3>(0, 0) * s.inverse();
+  const Eigen::Matrix<double, 9, 3> gain = p_.block<9, 3>(0, 0) * s.inverse();
   x_ += gain * (z - x_.head<3>());
-  p_ -= gain * p_.block<3, 6>(0, 0);
+  p_ -= gain * p_.block<3, 9>(0, 0);
 }
 
 void PenKalman::measure_acceleration(double t, const glm::dvec3& acceleration) {
@@ -55,9 +64,9 @@ void PenKalman::measure_acceleration(double t, const glm::dvec3& acceleration) {
 
 glm::dvec3 PenKalman::position_at(double t) const {
   const double dt = std::max(0.0, t - t_);
-  const Eigen::Vector3d a = have_acceleration_ ? acceleration_ : Eigen::Vector3d::Zero();
-  return {x_[0] + x_[3] * dt + 0.5 * a[0] * dt * dt, x_[1] + x_[4] * dt + 0.5 * a[1] * dt * dt,
-          x_[2] + x_[5] * dt + 0.5 * a[2] * dt * dt};
+  const Eigen::Vector3d a = have_acceleration_ ? Eigen::Vector3d(acceleration_ - x_.tail<3>()) : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d p = x_.head<3>() + x_.segment<3>(3) * dt + 0.5 * a * dt * dt;
+  return {p[0], p[1], p[2]};
 }
 
 }  // namespace airclay

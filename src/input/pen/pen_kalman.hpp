@@ -1,10 +1,13 @@
 // The Kalman filter of the thesis (section 2.3.1, equations 2.1-2.4) on the pen tip's position: state
-// x = (position, velocity), a constant-velocity model driven by white-noise acceleration (process noise
-// Q from `acceleration_sigma`), the camera's tip estimate as the measurement z = H x + v (R per axis:
-// stereo depth is noisier than the image plane). Sources arrive asynchronously, each with its time:
-// the filter predicts to that time, then corrects. The sensor unit's acceleration (gravity removed,
-// rotated into the cameras' frame by the orientation filter) enters as the control input B u between
-// camera frames, which keeps the estimate moving with the pen while the cameras are slower.
+// x = (position, velocity, acceleration bias), a constant-velocity model driven by white-noise
+// acceleration (process noise Q from `acceleration_sigma`), the camera's tip estimate as the measurement
+// z = H x + v (R per axis: stereo depth is noisier than the image plane). Sources arrive
+// asynchronously, each with its time: the filter predicts to that time, then corrects. The sensor
+// unit's acceleration (gravity removed, rotated into the cameras' frame by the orientation filter)
+// enters as the control input B (u - b) between camera frames, which keeps the estimate moving with the
+// pen while the cameras are slower; b, estimated from the camera positions, absorbs what a small error of
+// the orientation leaks of gravity (0.004 rad leak 40 mm/s^2: without b the fused position drifted by
+// 4 mm on a pen held still, measured).
 #pragma once
 
 #include <Eigen/Dense>
@@ -20,6 +23,8 @@ struct PenKalmanOptions {
   glm::dvec3 measurement_sigma{0.3, 0.3, 1.0};  // mm per camera axis (R): x, y, depth
   // With the sensor's acceleration as control input the model's uncertainty is smaller (Q scaled).
   double with_acceleration_scale = 0.25;
+  double bias_sigma = 20.0;        // mm/s^2 per sqrt(s): how fast the acceleration bias may wander
+  double initial_bias_sigma = 200.0;  // mm/s^2
 };
 
 class PenKalman {
@@ -43,8 +48,8 @@ class PenKalman {
   void predict(double t, const Eigen::Vector3d& acceleration, bool with_acceleration);
 
   PenKalmanOptions options_;
-  Eigen::Matrix<double, 6, 1> x_ = Eigen::Matrix<double, 6, 1>::Zero();
-  Eigen::Matrix<double, 6, 6> p_ = Eigen::Matrix<double, 6, 6>::Identity();
+  Eigen::Matrix<double, 9, 1> x_ = Eigen::Matrix<double, 9, 1>::Zero();  // p, v, b
+  Eigen::Matrix<double, 9, 9> p_ = Eigen::Matrix<double, 9, 9>::Identity();
   Eigen::Vector3d acceleration_ = Eigen::Vector3d::Zero();  // the last sensor acceleration, held
   bool have_acceleration_ = false;
   double t_ = 0;

@@ -71,6 +71,8 @@ json cameras_json(const StereoCameras& c, const PenGeometry& pen) {
   for (int r = 0; r < 3; ++r)
     for (int col = 0; col < 3; ++col) j["rotation"].push_back(c.rotation(r, col));
   j["translation"] = {c.translation[0], c.translation[1], c.translation[2]};
+  for (int r = 0; r < 3; ++r)
+    for (int col = 0; col < 3; ++col) j["world_to_camera"].push_back(c.world_to_camera[col][r]);  // row-major
   j["pen"] = {{"spacing", pen.spacing}, {"tip_extension", pen.tip_extension}};
   return j;
 }
@@ -93,6 +95,11 @@ void read_cameras(const std::filesystem::path& file, PenRecording& r) {
     if (rot.size() != 9) throw std::invalid_argument("'rotation' is not 9 numbers");
     for (int i = 0; i < 9; ++i) r.cameras.rotation(i / 3, i % 3) = rot.at(std::size_t(i)).get<double>();
     for (int i = 0; i < 3; ++i) r.cameras.translation[i] = j.at("translation").at(std::size_t(i)).get<double>();
+    if (j.contains("world_to_camera")) {
+      const json& w = j["world_to_camera"];
+      if (w.size() != 9) throw std::invalid_argument("'world_to_camera' is not 9 numbers");
+      for (int i = 0; i < 9; ++i) r.cameras.world_to_camera[i % 3][i / 3] = w.at(std::size_t(i)).get<double>();
+    }
     if (j.contains("pen")) {
       r.pen.spacing = j["pen"].at("spacing").get<std::array<double, 4>>();
       r.pen.tip_extension = j["pen"].value("tip_extension", 0.0);
@@ -150,8 +157,38 @@ PenPose rig_pose(const RigPath& path, double t) {
   return pose;
 }
 
+std::vector<InertialSample> synthetic_inertial(const RigPath& path, const StereoCameras& cameras,
+                                               const SensorOptions& options) {
+  std::mt19937 rng(path.seed + 1000);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  auto noise = [&](double sigma) { return sigma * glm::dvec3(unit(rng), unit(rng), unit(rng)); };
+  const glm::dmat3 camera_to_world = glm::transpose(cameras.world_to_camera);
+  const double h = 1.0 / options.rate;
+  std::vector<InertialSample> out;
+  for (int i = 0; i * h <= path.seconds + 1e-9; ++i) {
+    const double t = i * h;
+    const PenPose pose = rig_pose(path, t);
+    // The pen's body frame in the world: z along the pen, x level.
+    const glm::dvec3 z = glm::normalize(camera_to_world * pose.axis);
+    glm::dvec3 x = glm::cross(glm::dvec3(0, 0, 1), z);
+    x = glm::length(x) > 1e-9 ? glm::normalize(x) : glm::dvec3(1, 0, 0);
+    const glm::dmat3 body_to_world(x, glm::cross(z, x), z), world_to_body = glm::transpose(body_to_world);
+    // The tip's acceleration by central differences (mm/s^2, cameras' frame), in the world, in m/s^2.
+    const glm::dvec3 a_camera =
+        (rig_pose(path, t + h).tip - 2.0 * pose.tip + rig_pose(path, std::max(0.0, t - h)).tip) / (h * h);
+    const glm::dvec3 a_world = camera_to_world * a_camera / 1000.0 + glm::dvec3(0, 0, 9.81);
+    InertialSample s;
+    s.t = t;
+    s.gyro = glm::dvec3(options.gyro_bias) + noise(options.gyro_noise);  // the rig's pen does not turn
+    s.accel = world_to_body * a_world + noise(options.accel_noise);
+    s.mag = world_to_body * glm::dvec3(20, 0, -40) + noise(options.mag_noise);
+    out.push_back(s);
+  }
+  return out;
+}
+
 void write_synthetic_recording(const std::filesystem::path& folder, const RigPath& path, const StereoCameras& cameras,
-                               const PenGeometry& pen, const RigOptions& options) {
+                               const PenGeometry& pen, const RigOptions& options, bool sensors) {
   std::error_code error;
   std::filesystem::create_directories(folder / "frames", error);
   if (error) throw InputError(folder.string() + ": cannot be created (" + error.message() + ")");
@@ -176,6 +213,14 @@ void write_synthetic_recording(const std::filesystem::path& folder, const RigPat
   write_atomically(folder / "cameras.json", text(cameras_json(cameras, pen).dump(2) + "\n"));
   write_atomically(folder / "frames.jsonl", text(frames));
   write_atomically(folder / "truth.jsonl", text(truth));
+  if (sensors) {
+    std::string lines;
+    for (const InertialSample& s : synthetic_inertial(path, cameras))
+      lines += json{{"t", s.t}, {"gyro", to_json(s.gyro)}, {"accel", to_json(s.accel)}, {"mag", to_json(s.mag)}}.dump() + "\n";
+    write_atomically(folder / "sensors.jsonl", text(lines));
+  } else {
+    std::filesystem::remove(folder / "sensors.jsonl", error);
+  }
 }
 
 }  // namespace airclay

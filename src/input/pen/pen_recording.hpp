@@ -50,10 +50,24 @@ struct RigPath {
 };
 PenPose rig_pose(const RigPath& path, double t);
 
-// Writes a synthetic recording of `path` into `folder` (created; its files replaced). Throws InputError
-// when the folder cannot be written.
+// The sensor unit's samples along `path` at `rate` Hz, from the pose's second derivative and the pen's
+// orientation (body z along the pen, from the tip toward the LEDs): gravity plus the hand's acceleration
+// as specific force (m/s^2), the gyroscope's rates with a bias of `gyro_bias` rad/s, a magnetic field
+// pointing north and down, each with noise.
+struct SensorOptions {
+  double rate = 120;
+  double gyro_bias = 0.01, gyro_noise = 0.005;  // rad/s
+  double accel_noise = 0.05;                     // m/s^2
+  double mag_noise = 0.3;                        // uT
+};
+std::vector<InertialSample> synthetic_inertial(const RigPath& path, const StereoCameras& cameras,
+                                               const SensorOptions& options = {});
+
+// Writes a synthetic recording of `path` into `folder` (created; its files replaced), with the sensor
+// unit's stream (sensors.jsonl) unless `sensors` is false. Throws InputError when the folder cannot be
+// written.
 void write_synthetic_recording(const std::filesystem::path& folder, const RigPath& path,
                                const StereoCameras& cameras = StereoCameras::example(), const PenGeometry& pen = {},
-                               const RigOptions& options = {});
+                               const RigOptions& options = {}, bool sensors = true);
 
 }  // namespace airclay

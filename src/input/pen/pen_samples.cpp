@@ -18,13 +18,40 @@ const char* to_string(PenQuality q) {
   return "?";
 }
 
+void PenFusion::inertial(const InertialSample& in) {
+  orientation_.update(in);
+  if (!orientation_.started()) return;
+  // The hand's acceleration: the specific force turned into the world, gravity taken off, into the
+  // cameras' frame, in mm/s^2 - the Kalman filter's control input between camera frames.
+  const glm::dvec3 world = orientation_.orientation() * in.accel - glm::dvec3(0, 0, 9.81);
+  kalman_.measure_acceleration(in.t, world_to_camera_ * world * 1000.0);
+}
+
+PenSample PenFusion::frame(double t, const std::optional<TipEstimate>& seen) {
+  PenSample s;
+  s.t = t;
+  if (orientation_.started()) s.orientation = orientation_.orientation();
+  if (seen) {
+    kalman_.measure_position(t, seen->tip);
+    last_seen_ = t;
+    s.quality = PenQuality::Tracked;
+    s.camera_tip = seen->tip;
+    s.leds = seen->visible;
+    s.tip = kalman_.position();
+  } else if (kalman_.started() && t - last_seen_ <= options_.coast_seconds) {
+    s.quality = PenQuality::Predicted;
+    s.tip = kalman_.position_at(t);
+  } else {
+    kalman_.reset();  // the stroke ends here; the next sighting starts afresh
+  }
+  return s;
+}
+
 std::vector<PenSample> track_recording(const PenRecording& recording, const TrackOptions& options, TrackReport* report) {
   TrackReport r;
   PenTracker tracker(recording.cameras, recording.pen);
-  PenKalman kalman(options.kalman);
-  OrientationFilter orientation;
+  PenFusion fusion(recording.cameras, options);
   std::size_t next_inertial = 0;
-  double last_seen = -1e300;
   std::vector<PenSample> out;
   // A missing or corrupt frame is counted and reported by the caller once, not by OpenCV per frame.
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
@@ -35,11 +62,8 @@ std::vector<PenSample> track_recording(const PenRecording& recording, const Trac
   for (const PenRecording::Frames& f : recording.frames) {
     // The sensor samples up to this frame, in their order (the faster stream).
     for (; next_inertial < recording.inertial.size() && recording.inertial[next_inertial].t <= f.t; ++next_inertial)
-      orientation.update(recording.inertial[next_inertial]);
+      fusion.inertial(recording.inertial[next_inertial]);
     ++r.frames;
-    PenSample s;
-    s.t = f.t;
-    if (orientation.started()) s.orientation = orientation.orientation();
     const cv::Mat left = read_grey(f.left), right = read_grey(f.right);
     std::optional<TipEstimate> seen;
     if (left.empty() || right.empty() || left.size() != recording.cameras.size || right.size() != recording.cameras.size) {
@@ -47,22 +71,8 @@ std::vector<PenSample> track_recording(const PenRecording& recording, const Trac
     } else {
       seen = tracker.track({left, right});
     }
-    if (seen) {
-      kalman.measure_position(f.t, seen->tip);
-      last_seen = f.t;
-      s.quality = PenQuality::Tracked;
-      s.camera_tip = seen->tip;
-      s.leds = seen->visible;
-      s.tip = kalman.position();
-      ++r.tracked;
-    } else if (kalman.started() && f.t - last_seen <= options.coast_seconds) {
-      s.quality = PenQuality::Predicted;
-      s.tip = kalman.position_at(f.t);
-      ++r.predicted;
-    } else {
-      kalman.reset();  // the stroke ends here; the next sighting starts afresh
-      ++r.lost;
-    }
+    const PenSample s = fusion.frame(f.t, seen);
+    ++(s.quality == PenQuality::Tracked ? r.tracked : s.quality == PenQuality::Predicted ? r.predicted : r.lost);
     out.push_back(s);
   }
   if (report) *report = r;

@@ -33,6 +33,23 @@ struct TrackOptions {
   double coast_seconds = 0.5;
 };
 
+// The fusion behind the samples, for a caller with its own frames (the accuracy report, live devices):
+// sensor samples in as they come, one camera result per frame pair.
+class PenFusion {
+ public:
+  PenFusion(const StereoCameras& cameras, const TrackOptions& options = {})
+      : world_to_camera_(cameras.world_to_camera), options_(options), kalman_(options.kalman) {}
+  void inertial(const InertialSample& s);
+  PenSample frame(double t, const std::optional<TipEstimate>& seen);
+
+ private:
+  glm::dmat3 world_to_camera_;
+  TrackOptions options_;
+  PenKalman kalman_;
+  OrientationFilter orientation_;
+  double last_seen_ = -1e300;
+};
+
 struct TrackReport {
   std::size_t frames = 0, tracked = 0, predicted = 0, lost = 0, unreadable = 0;
   std::string first_unreadable;  // the first frame file that could not be read

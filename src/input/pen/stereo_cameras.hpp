@@ -19,6 +19,10 @@ struct StereoCameras {
   cv::Mat distortion[2];  // 1x5 (k1, k2, p1, p2, k3), or empty
   cv::Matx33d rotation = cv::Matx33d::eye();
   cv::Vec3d translation{0, 0, 0};
+  // Camera 1's frame from the world frame of the sensor unit's filter (z up, x magnetic north): what
+  // turns the unit's accelerations into the cameras' frame. The default: cameras looking north,
+  // level (camera x east, y down, z north).
+  glm::dmat3 world_to_camera{glm::dvec3(0, 0, 1), glm::dvec3(-1, 0, 0), glm::dvec3(0, -1, 0)};
 
   // A pair 120 mm apart, parallel, 60 degrees across (f = 554 px at 640 x 480), mild distortion:
   // what the synthetic rig and the tests use.
