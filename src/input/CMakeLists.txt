@@ -8,6 +8,7 @@ add_library(airclay_input STATIC
   leapc_source.cpp
   live_sources.cpp
   openxr_source.cpp
+  pen/bent_tip.cpp
   pen/led_blobs.cpp
   pen/orientation_filter.cpp
   pen/pen_kalman.cpp

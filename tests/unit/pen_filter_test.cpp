@@ -9,6 +9,7 @@
 #include <iostream>
 #include <random>
 
+#include "input/pen/bent_tip.hpp"
 #include "input/pen/orientation_filter.hpp"
 #include "input/pen/pen_kalman.hpp"
 #include "input/pen/pen_samples.hpp"
@@ -170,6 +171,72 @@ TEST(PenFusion, TheSensorStreamCarriesTheSquaresCorners) {
   std::cout << "square at 60 cm: fused " << fused_rms << " mm RMS, cameras alone " << alone_rms << " mm\n";
   EXPECT_LT(fused_rms, 1.0);
   EXPECT_LT(fused_rms, alone_rms / 3);
+}
+
+TEST(BentTip, PivotCalibrationFindsTheOffsetWithinAMillimetre) {
+  // A bent tip 25 mm off the axis at 40 degrees, held on one point 55 cm away while the pen is turned
+  // about its axis and tilted: 24 poses through the whole video chain (rendered frames, blobs,
+  // triangulation, tip by 2.5-2.7) with the orientation known to 0.5 degrees. The calibration gives
+  // d_o and phi; the bent tip of new poses then lands within a millimetre of the point (the issue's
+  // target: the bent-tip offset within 1 mm of truth).
+  const StereoCameras cameras = StereoCameras::example();
+  const glm::dmat3 camera_to_world = glm::transpose(cameras.world_to_camera);
+  const BentTip truth{25.0, glm::radians(40.0)};
+  const glm::dvec3 pivot(10, 60, 550);
+  const glm::dvec3 up_the_pen = glm::normalize(camera_to_world * glm::dvec3(0.1, -1.0, 0.2));
+  std::mt19937 rng(12);
+  std::normal_distribution<double> wobble(0.0, glm::radians(0.5));
+  PenTracker tracker(cameras, PenGeometry{});
+  auto pose_at = [&](double roll, double tilt, double tilt_towards) {
+    // Body z along the pen, tilted from its base direction, rolled about itself.
+    const glm::dvec3 side = glm::normalize(glm::cross(up_the_pen, glm::dvec3(std::cos(tilt_towards), std::sin(tilt_towards), 0)));
+    const glm::dvec3 z = glm::angleAxis(tilt, side) * up_the_pen;
+    const glm::dvec3 x0 = glm::normalize(glm::cross(glm::dvec3(0, 0, 1), z));
+    const glm::dquat level = glm::quat_cast(glm::dmat3(x0, glm::cross(z, x0), z));
+    return glm::angleAxis(roll, z) * level;  // body to world
+  };
+  auto observe = [&](const glm::dquat& body_to_world) -> std::optional<PivotSample> {
+    PenPose pose;
+    pose.tip = pivot - cameras.world_to_camera * (body_to_world * glm::dvec3(truth.offset_mm * std::cos(truth.angle),
+                                                                            truth.offset_mm * std::sin(truth.angle), 0));
+    pose.axis = cameras.world_to_camera * (body_to_world * glm::dvec3(0, 0, 1));
+    const auto e = tracker.track(render_pen_frames(cameras, tracker.pen(), pose, RigOptions{}, rng));
+    if (!e) return std::nullopt;
+    const glm::dquat noisy = glm::angleAxis(wobble(rng), glm::dvec3(1, 0, 0)) * glm::angleAxis(wobble(rng), glm::dvec3(0, 1, 0)) *
+                             glm::angleAxis(wobble(rng), glm::dvec3(0, 0, 1)) * body_to_world;
+    return PivotSample{e->tip, noisy};
+  };
+  std::vector<PivotSample> samples;
+  for (int i = 0; i < 24; ++i)
+    if (auto s = observe(pose_at(i * glm::radians(15.0), glm::radians(10.0 + 15.0 * (i % 3)), i * 1.3))) samples.push_back(*s);
+  ASSERT_GE(samples.size(), 20u);
+  const auto c = calibrate_bent_tip(samples, cameras.world_to_camera);
+  ASSERT_TRUE(c);
+  std::cout << "bent tip: d_o " << c->tip.offset_mm << " mm (truth 25), phi " << glm::degrees(c->tip.angle)
+            << " degrees (truth 40), pivot " << glm::length(c->pivot - pivot) << " mm off, residual " << c->rms_residual << " mm\n";
+  EXPECT_NEAR(c->tip.offset_mm, truth.offset_mm, 1.0);
+  EXPECT_LT(glm::length(c->pivot - pivot), 1.0);
+  double worst = 0;
+  for (int i = 0; i < 8; ++i) {  // new poses: the calibrated bent tip against the point it touches
+    const auto s = observe(pose_at(0.4 + i * 0.7, glm::radians(20.0), 2.0 + i));
+    if (!s) continue;
+    worst = std::max(worst, glm::length(c->tip.apply(s->tip, s->body_to_world, cameras.world_to_camera) - pivot));
+  }
+  std::cout << "bent tip of new poses: at most " << worst << " mm from the point\n";
+  EXPECT_LT(worst, 1.0);
+  // The same through the fusion: the sensor unit's gravity and north give the orientation, the sample's
+  // tip is the bent one.
+  TrackOptions options;
+  options.bent_tip = c->tip;
+  PenFusion fusion(cameras, options);
+  const glm::dquat held = pose_at(1.0, glm::radians(15.0), 0.5);
+  fusion.inertial({0.0, glm::dvec3(0.0), glm::inverse(held) * glm::dvec3(0, 0, 9.81), glm::inverse(held) * glm::dvec3(20, 0, -40)});
+  const auto seen = observe(held);
+  ASSERT_TRUE(seen);
+  TipEstimate e;
+  e.tip = seen->tip;
+  EXPECT_LT(glm::length(fusion.frame(0.0, e).tip - pivot), 1.0);
+  EXPECT_FALSE(calibrate_bent_tip(std::vector<PivotSample>(6, samples[0]), cameras.world_to_camera)) << "not turned";
 }
 
 }  // namespace

@@ -100,6 +100,8 @@ void read_cameras(const std::filesystem::path& file, PenRecording& r) {
       if (w.size() != 9) throw std::invalid_argument("'world_to_camera' is not 9 numbers");
       for (int i = 0; i < 9; ++i) r.cameras.world_to_camera[i % 3][i / 3] = w.at(std::size_t(i)).get<double>();
     }
+    if (j.contains("bent_tip"))
+      r.bent_tip = BentTip{j["bent_tip"].at("offset_mm").get<double>(), j["bent_tip"].at("angle_deg").get<double>() * M_PI / 180};
     if (j.contains("pen")) {
       r.pen.spacing = j["pen"].at("spacing").get<std::array<double, 4>>();
       r.pen.tip_extension = j["pen"].value("tip_extension", 0.0);

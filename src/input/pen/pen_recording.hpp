@@ -6,9 +6,11 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "input/pen/bent_tip.hpp"
 #include "input/pen/orientation_filter.hpp"
 #include "input/pen/pen_tip.hpp"
 #include "input/pen/stereo_cameras.hpp"
@@ -20,6 +22,7 @@ struct PenRecording {
   std::filesystem::path folder;
   StereoCameras cameras;
   PenGeometry pen;
+  std::optional<BentTip> bent_tip;  // cameras.json "bent_tip": {"offset_mm", "angle_deg"}
   struct Frames {
     double t = 0;
     std::filesystem::path left, right;  // relative to the folder

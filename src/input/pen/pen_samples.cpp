@@ -32,10 +32,13 @@ PenSample PenFusion::frame(double t, const std::optional<TipEstimate>& seen) {
   s.t = t;
   if (orientation_.started()) s.orientation = orientation_.orientation();
   if (seen) {
-    kalman_.measure_position(t, seen->tip);
+    const glm::dvec3 tip = options_.bent_tip && orientation_.started()
+                               ? options_.bent_tip->apply(seen->tip, orientation_.orientation(), world_to_camera_)
+                               : seen->tip;
+    kalman_.measure_position(t, tip);
     last_seen_ = t;
     s.quality = PenQuality::Tracked;
-    s.camera_tip = seen->tip;
+    s.camera_tip = tip;
     s.leds = seen->visible;
     s.tip = kalman_.position();
   } else if (kalman_.started() && t - last_seen_ <= options_.coast_seconds) {
@@ -50,7 +53,9 @@ PenSample PenFusion::frame(double t, const std::optional<TipEstimate>& seen) {
 std::vector<PenSample> track_recording(const PenRecording& recording, const TrackOptions& options, TrackReport* report) {
   TrackReport r;
   PenTracker tracker(recording.cameras, recording.pen);
-  PenFusion fusion(recording.cameras, options);
+  TrackOptions with_tip = options;
+  if (recording.bent_tip && !with_tip.bent_tip) with_tip.bent_tip = recording.bent_tip;
+  PenFusion fusion(recording.cameras, with_tip);
   std::size_t next_inertial = 0;
   std::vector<PenSample> out;
   // A missing or corrupt frame is counted and reported by the caller once, not by OpenCV per frame.

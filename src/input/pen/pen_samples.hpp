@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "input/pen/bent_tip.hpp"
 #include "input/pen/pen_kalman.hpp"
 #include "input/pen/pen_recording.hpp"
 
@@ -31,6 +32,9 @@ struct PenSample {
 struct TrackOptions {
   PenKalmanOptions kalman;
   double coast_seconds = 0.5;
+  // A bent tip (calibrated by calibrate_bent_tip): applied to each camera tip once the orientation
+  // filter runs; frames before that are taken as the straight tip's.
+  std::optional<BentTip> bent_tip;
 };
 
 // The fusion behind the samples, for a caller with its own frames (the accuracy report, live devices):

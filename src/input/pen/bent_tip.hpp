@@ -1,0 +1,45 @@
+// The bendable tip (thesis section 2.3.2, figures 2.10b, 2.11): the tip sits d_o to the side of the
+// pen's axis, in a direction fixed to the pen's body, so the cameras alone cannot see where it is; the
+// sensor unit's orientation turns the offset into the cameras' frame. The offset is given in the body
+// frame of the orientation filter (body z along the pen) by its length and its angle phi about z from
+// body x.
+//
+// Calibration, our form of the thesis's step: the thesis has the user align the bent tip with a drawn
+// horizontal line to find phi against magnetic north; here the user holds the bent tip on one point and
+// turns and tilts the pen about it (a pivot calibration). The straight tip the LEDs give then moves on a
+// sphere around that point, and tip_i + R_i (a, b, 0) = pivot for every sample i is linear in
+// (pivot, a, b): least squares gives the pivot, d_o = |(a, b)| and phi = atan2(b, a) at once.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "core/math.hpp"
+
+namespace airclay {
+
+struct BentTip {
+  double offset_mm = 0;  // d_o
+  double angle = 0;      // phi, radians about body z from body x
+
+  // The bent tip from the straight tip (cameras' frame) and the pen's orientation (body to world),
+  // with the cameras' frame from the world frame.
+  glm::dvec3 apply(const glm::dvec3& tip, const glm::dquat& body_to_world, const glm::dmat3& world_to_camera) const;
+};
+
+struct PivotSample {
+  glm::dvec3 tip{0.0};              // the straight tip, cameras' frame (mm)
+  glm::dquat body_to_world{1, 0, 0, 0};
+};
+
+struct BentTipCalibration {
+  BentTip tip;
+  glm::dvec3 pivot{0.0};   // the point held, cameras' frame
+  double rms_residual = 0; // mm: how well one pivot explains the samples
+};
+
+// Nothing with fewer than 4 samples or when the pen was not turned enough to tell the offset apart.
+std::optional<BentTipCalibration> calibrate_bent_tip(const std::vector<PivotSample>& samples,
+                                                     const glm::dmat3& world_to_camera);
+
+}  // namespace airclay
