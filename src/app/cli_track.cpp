@@ -1,6 +1,9 @@
-// `airclay track RECORDING -o OUT.jsonl`: the pen's PenSample stream from a recording (docs/pen-recording.md),
-// and `airclay pen-rig -o FOLDER`: a synthetic recording with ground truth from the rig.
+// `airclay track RECORDING -o OUT.jsonl`: the pen's PenSample stream from a recording
+// (docs/file-formats.md); `airclay pen-rig -o FOLDER`: a synthetic recording with ground truth from the
+// rig (and chessboard pairs); `airclay calibrate FOLDER -o cameras.json`: the cameras from those pairs.
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -11,6 +14,9 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "input/pen/pen_samples.hpp"
+#include "input/pen/stereo_calibration.hpp"
+
+#include <opencv2/imgcodecs.hpp>
 
 namespace airclay::app {
 namespace {
@@ -82,9 +88,75 @@ int run_pen_rig(const PenRigCliOptions& options) {
     if (c < '1' || c > '4') throw UsageError("--occlude takes LED numbers 1 to 4, e.g. 1,3");
     path.lit[std::size_t(c - '1')] = false;
   }
+  if (options.chessboards < 0 || options.chessboards > 100) throw UsageError("--chessboards must be 0 to 100");
   write_synthetic_recording(options.output, path);
+  if (options.chessboards > 0) {
+    const std::filesystem::path folder = std::filesystem::path(options.output) / "calibration";
+    std::filesystem::create_directories(folder);
+    const std::vector<FramePair> views = chessboard_views(StereoCameras::example(), ChessboardSpec{}, options.chessboards);
+    for (std::size_t i = 0; i < views.size(); ++i) {
+      char name[32];
+      std::snprintf(name, sizeof name, "%03zu.png", i);
+      if (!cv::imwrite((folder / ("left_" + std::string(name))).string(), views[i].left) ||
+          !cv::imwrite((folder / ("right_" + std::string(name))).string(), views[i].right))
+        throw InputError(folder.string() + ": cannot be written");
+    }
+  }
   if (options.json)
     std::cout << nlohmann::json{{"output", options.output}, {"frames", int(std::lround(path.seconds * path.fps))}}.dump() << '\n';
+  return 0;
+}
+
+}  // namespace airclay::app
+
+namespace airclay::app {
+namespace {
+
+ChessboardSpec board_of(const std::string& board, double square) {
+  ChessboardSpec spec;
+  int w = 0, h = 0;
+  char x = 0;
+  std::istringstream in(board);
+  if (!(in >> w >> x >> h) || x != 'x' || w < 2 || h < 2 || w > 50 || h > 50)
+    throw UsageError("--board must be COLSxROWS of inner corners, e.g. 9x6, not '" + board + "'");
+  if (!(square > 0)) throw UsageError("--square must be positive (mm)");
+  spec.inner_corners = cv::Size(w, h);
+  spec.square_mm = square;
+  return spec;
+}
+
+}  // namespace
+
+int run_calibrate(const CalibrateCliOptions& options) {
+  const ChessboardSpec board = board_of(options.board, options.square);
+  if (!std::filesystem::is_directory(options.folder))
+    throw InputError(options.folder + ": not a folder of chessboard pairs (left_*.png and right_*.png)");
+  std::vector<std::filesystem::path> lefts;
+  for (const auto& entry : std::filesystem::directory_iterator(options.folder)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("left_", 0) == 0 && entry.path().extension() == ".png") lefts.push_back(entry.path());
+  }
+  std::sort(lefts.begin(), lefts.end());
+  std::vector<FramePair> pairs;
+  for (const auto& left : lefts) {
+    const auto right = left.parent_path() / ("right_" + left.filename().string().substr(5));
+    FramePair p{cv::imread(left.string(), cv::IMREAD_GRAYSCALE), cv::imread(right.string(), cv::IMREAD_GRAYSCALE)};
+    if (p.left.empty() || p.right.empty()) throw InputError((p.left.empty() ? left : right).string() + ": cannot be read");
+    pairs.push_back(std::move(p));
+  }
+  std::string why;
+  const auto c = calibrate_stereo(pairs, board, &why);
+  if (!c) throw InputError(options.folder + ": " + (pairs.empty() ? "no left_*.png / right_*.png pairs" : why));
+  write_camera_file(options.output, c->cameras);
+  if (options.json)
+    std::cout << nlohmann::json{{"output", options.output},       {"pairs", pairs.size()},  {"pairs_used", c->pairs_used},
+                                {"rms_left_px", c->rms_left},     {"rms_right_px", c->rms_right},
+                                {"rms_stereo_px", c->rms_stereo}, {"baseline_mm", cv::norm(c->cameras.translation)}}
+                     .dump()
+              << '\n';
+  else
+    std::cout << "calibrated from " << c->pairs_used << " of " << pairs.size() << " pairs, reprojection error "
+              << c->rms_stereo << " px\n";
   return 0;
 }
 

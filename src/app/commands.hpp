@@ -51,9 +51,18 @@ struct PenRigCliOptions {
   double seconds = 2;
   double tremor = 0;            // mm
   std::string occlude;          // LED numbers, e.g. "1,3"
+  int chessboards = 0;          // > 0: also this many chessboard pairs in OUTPUT/calibration
   bool json = false;
 };
 int run_pen_rig(const PenRigCliOptions& options);
+
+struct CalibrateCliOptions {
+  std::string folder, output;
+  std::string board = "9x6";  // inner corners
+  double square = 25;         // mm
+  bool json = false;
+};
+int run_calibrate(const CalibrateCliOptions& options);
 
 struct PenAccuracyCliOptions {
   std::string output;

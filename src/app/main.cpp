@@ -66,7 +66,16 @@ int dispatch(int argc, char** argv) {
   rig_cmd->add_option("--seconds", rig.seconds, "length (default 2; 30 frame pairs a second)");
   rig_cmd->add_option("--tremor", rig.tremor, "hand tremor amplitude, mm (default 0)");
   rig_cmd->add_option("--occlude", rig.occlude, "LEDs hidden, e.g. 1,3");
+  rig_cmd->add_option("--chessboards", rig.chessboards, "also write this many chessboard pairs (9x6, 25 mm) into OUTPUT/calibration");
   rig_cmd->add_flag("--json", rig.json, "one JSON object on stdout");
+
+  app::CalibrateCliOptions calibrate;
+  auto* calibrate_cmd = cli.add_subcommand("calibrate", "stereo calibration of the pen cameras from chessboard image pairs");
+  calibrate_cmd->add_option("folder", calibrate.folder, "folder of left_*.png / right_*.png pairs")->required();
+  calibrate_cmd->add_option("-o,--output", calibrate.output, "cameras.json to write")->required();
+  calibrate_cmd->add_option("--board", calibrate.board, "inner corners, COLSxROWS (default 9x6)");
+  calibrate_cmd->add_option("--square", calibrate.square, "square size, mm (default 25)");
+  calibrate_cmd->add_flag("--json", calibrate.json, "one JSON object on stdout: pairs used, reprojection errors");
 
   app::PenAccuracyCliOptions accuracy;
   auto* accuracy_cmd = cli.add_subcommand("pen-accuracy", "the pen chain's accuracy on the synthetic rig, as a Markdown report");
@@ -149,6 +158,7 @@ int dispatch(int argc, char** argv) {
   if (*track_cmd) return app::run_track(track);
   if (*rig_cmd) return app::run_pen_rig(rig);
   if (*accuracy_cmd) return app::run_pen_accuracy(accuracy);
+  if (*calibrate_cmd) return app::run_calibrate(calibrate);
   if (*render_cmd) return app::run_render(render);
   if (*replay_cmd) return app::run_replay(replay);
   if (*devices_cmd) {

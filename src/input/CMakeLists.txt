@@ -16,6 +16,7 @@ add_library(airclay_input STATIC
   pen/pen_samples.cpp
   pen/pen_tip.cpp
   pen/pen_tracker.cpp
+  pen/stereo_calibration.cpp
   pen/stereo_cameras.cpp
   pen/synthetic_rig.cpp
   simulated_hand.cpp

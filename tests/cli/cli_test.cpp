@@ -479,6 +479,28 @@ TEST(CliTrack, TheSyntheticRigsRecordingGivesThePensSamples) {
   EXPECT_EQ(run("pen-rig -o " + (dir / "x").string() + " --path circle").status, 2);
 }
 
+TEST(CliCalibrate, ChessboardPairsGiveTheCamerasARecordingThenTracksWith) {
+  const auto dir = test::output_dir("cli_calibrate");
+  const std::string rec = (dir / "rec").string();
+  ASSERT_EQ(run("pen-rig -o " + rec + " --seconds 0.5 --chessboards 20").status, 0);
+  const Result cal = run("calibrate " + rec + "/calibration -o " + rec + "/cameras.json --json");
+  ASSERT_EQ(cal.status, 0) << cal.err;
+  const auto j = nlohmann::json::parse(cal.out);
+  EXPECT_EQ(j["pairs_used"], 20);
+  EXPECT_LT(j["rms_stereo_px"].get<double>(), 0.5);
+  EXPECT_NEAR(j["baseline_mm"].get<double>(), 120.0, 1.0);
+  // The recording tracked with the calibrated cameras instead of the rig's own.
+  const Result track = run("track " + rec + " -o " + (dir / "s.jsonl").string() + " --json");
+  ASSERT_EQ(track.status, 0) << track.err;
+  EXPECT_EQ(nlohmann::json::parse(track.out)["tracked"], 15);
+  EXPECT_LT(nlohmann::json::parse(track.out)["rms_error_camera_mm"].get<double>(), 3.0);
+  const Result none = run("calibrate " + rec + " -o " + (dir / "x.json").string());
+  EXPECT_EQ(none.status, 1);
+  EXPECT_EQ(lines(none.err), 1u) << none.err;
+  EXPECT_EQ(run("calibrate " + rec + "/calibration -o " + (dir / "x.json").string() + " --board 9").status, 2);
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.json"));
+}
+
 TEST(CliSubdivide, WritesTheSubdividedMeshAndRefusesBadLevels) {
   const auto dir = test::output_dir("cli_subdivide");
   write_cube(dir / "a.off", 0, 0, 0);

@@ -156,3 +156,39 @@ TEST(PenTracker, NothingWhenTheLedsAreHidden) {
 
 }  // namespace
 }  // namespace airclay
+
+#include "input/pen/stereo_calibration.hpp"
+
+namespace airclay {
+namespace {
+
+TEST(StereoCalibration, RecoversTheRigsCamerasFromChessboardPairs) {
+  // Twenty views of a 9 x 6 board (25 mm squares) rendered through the example cameras: the
+  // calibration finds their focal lengths, centres and baseline, with a sub-pixel reprojection error.
+  const StereoCameras truth = StereoCameras::example();
+  const ChessboardSpec board;
+  std::string why;
+  const auto c = calibrate_stereo(chessboard_views(truth, board, 20), board, &why);
+  ASSERT_TRUE(c) << why;
+  std::cout << "calibration: " << c->pairs_used << " pairs, rms " << c->rms_left << " / " << c->rms_right << " / "
+            << c->rms_stereo << " px; f " << c->cameras.camera_matrix[0](0, 0) << " (truth " << truth.camera_matrix[0](0, 0)
+            << "), baseline " << c->cameras.translation[0] << " mm (truth " << truth.translation[0] << ")\n";
+  EXPECT_GE(c->pairs_used, 10);
+  EXPECT_LT(c->rms_stereo, 0.5);
+  EXPECT_NEAR(c->cameras.camera_matrix[0](0, 0), truth.camera_matrix[0](0, 0), 0.01 * truth.camera_matrix[0](0, 0));
+  EXPECT_NEAR(c->cameras.camera_matrix[1](1, 2), truth.camera_matrix[1](1, 2), 3.0);
+  EXPECT_NEAR(c->cameras.translation[0], truth.translation[0], 1.0);
+  EXPECT_LT(std::abs(c->cameras.translation[1]) + std::abs(c->cameras.translation[2]), 2.0);
+  // A point triangulated with the calibration lands near where the true cameras put it (measured 2.1 mm
+  // at 52 cm: the rendered board's corners are off by about 0.24 px, which the residual shows).
+  const glm::dvec3 p(15, -30, 520);
+  const glm::dvec3 q = c->cameras.triangulate(truth.project(0, p), truth.project(1, p));
+  EXPECT_LT(glm::length(q - p), 3.0);
+  // Blank frames: no board, a reason.
+  std::vector<FramePair> blank(4, FramePair{cv::Mat::zeros(480, 640, CV_8UC1), cv::Mat::zeros(480, 640, CV_8UC1)});
+  EXPECT_FALSE(calibrate_stereo(blank, board, &why));
+  EXPECT_NE(why.find("0 pairs"), std::string::npos) << why;
+}
+
+}  // namespace
+}  // namespace airclay

@@ -142,6 +142,11 @@ PenRecording read_pen_recording(const std::filesystem::path& folder) {
   return r;
 }
 
+void write_camera_file(const std::filesystem::path& file, const StereoCameras& cameras, const PenGeometry& pen) {
+  const std::string text = cameras_json(cameras, pen).dump(2) + "\n";
+  write_atomically(file, [&](const std::filesystem::path& tmp) { return bool(std::ofstream(tmp) << text); });
+}
+
 PenPose rig_pose(const RigPath& path, double t) {
   PenPose pose;
   pose.axis = glm::normalize(glm::dvec3(0.2, -1.0, 0.3));

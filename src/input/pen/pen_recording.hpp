@@ -40,6 +40,9 @@ struct PenRecording {
 // missing folder or file, bad JSON, a missing field, times going backwards.
 PenRecording read_pen_recording(const std::filesystem::path& folder);
 
+// Writes a recording's cameras.json (what `airclay calibrate` produces), atomically.
+void write_camera_file(const std::filesystem::path& file, const StereoCameras& cameras, const PenGeometry& pen = {});
+
 // A path for the synthetic rig: "static" (held still), "square" (a 60 mm square traced four times,
 // as figures 2.8 and 2.12), at `depth` mm in front of the cameras.
 struct RigPath {

@@ -1,0 +1,43 @@
+// Calibration of the two cameras from chessboard image pairs (`airclay calibrate`): the inner corners
+// found in each image (cv::findChessboardCorners, refined to sub-pixel), each camera's intrinsics and
+// distortion (cv::calibrateCamera), then the second camera's pose relative to the first
+// (cv::stereoCalibrate with the intrinsics fixed). The reprojection errors say how well it fits.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "input/pen/stereo_cameras.hpp"
+#include "input/pen/synthetic_rig.hpp"
+
+namespace airclay {
+
+struct ChessboardSpec {
+  cv::Size inner_corners{9, 6};
+  double square_mm = 25;
+};
+
+struct StereoCalibration {
+  StereoCameras cameras;
+  double rms_left = 0, rms_right = 0, rms_stereo = 0;  // px
+  int pairs_used = 0;                                   // pairs where both images showed the board
+};
+
+// Nothing (and `why` says why) when fewer than 3 pairs show the whole board in both images.
+std::optional<StereoCalibration> calibrate_stereo(const std::vector<FramePair>& pairs, const ChessboardSpec& board,
+                                                  std::string* why = nullptr);
+
+// A chessboard seen by the cameras (for tests and `airclay pen-rig --chessboards`): the board's corner
+// (0, 0) at `origin`, its rows along `rotation`'s x and columns along its y (mm, camera 1's frame),
+// white squares and a grey margin on a dark background, projected exactly with each camera's distortion.
+FramePair render_chessboard(const StereoCameras& cameras, const ChessboardSpec& board, const cv::Matx33d& rotation,
+                            const glm::dvec3& origin);
+
+// A varied set of board poses about `distance` mm in front of the cameras.
+std::vector<FramePair> chessboard_views(const StereoCameras& cameras, const ChessboardSpec& board, int count,
+                                        double distance = 600);
+
+}  // namespace airclay
