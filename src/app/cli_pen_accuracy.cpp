@@ -139,7 +139,7 @@ int run_pen_accuracy(const PenAccuracyCliOptions& options) {
   }
   md << "\nThe extension lengthens the lever from the LEDs to the tip, so the direction's error grows with it.\n"
      << "Not measured yet: the bent tip (needs the sensor unit's yaw and its calibration).\n";
-  write_atomically(options.output, [&](const std::filesystem::path& tmp) { return bool(std::ofstream(tmp) << md.str()); });
+  write_text_atomically(options.output, md.str());
   if (options.print) std::cout << md.str();
   return 0;
 }

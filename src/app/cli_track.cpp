@@ -33,9 +33,9 @@ nlohmann::json sample_json(const PenSample& s) {
 }
 
 // RMS distance to the truth at the same times, over the samples that have a position of that kind.
-double rms_error(const std::vector<PenSample>& samples, const PenRecording& r, bool filtered, std::size_t& n) {
+double rms_error(const std::vector<PenSample>& samples, const PenRecording& r, bool filtered) {
   double sum = 0;
-  n = 0;
+  std::size_t n = 0;
   std::size_t k = 0;
   for (const PenSample& s : samples) {
     while (k < r.truth.size() && r.truth[k].t < s.t - 1e-9) ++k;
@@ -56,7 +56,7 @@ int run_track(const TrackCliOptions& options) {
   const std::vector<PenSample> samples = track_recording(recording, {}, &report);
   std::ostringstream lines;
   for (const PenSample& s : samples) lines << sample_json(s).dump() << '\n';
-  write_atomically(options.output, [&](const std::filesystem::path& tmp) { return bool(std::ofstream(tmp) << lines.str()); });
+  write_text_atomically(options.output, lines.str());
   if (report.unreadable)
     std::cerr << "airclay: warning: " << report.unreadable << " frame pairs could not be read (first: " << report.first_unreadable
               << "); their samples are predicted or lost\n";
@@ -64,9 +64,8 @@ int run_track(const TrackCliOptions& options) {
     nlohmann::json j{{"output", options.output}, {"frames", report.frames}, {"tracked", report.tracked},
                      {"predicted", report.predicted}, {"lost", report.lost}, {"unreadable", report.unreadable}};
     if (!recording.truth.empty()) {
-      std::size_t raw_n = 0, filtered_n = 0;
-      j["rms_error_camera_mm"] = rms_error(samples, recording, false, raw_n);
-      j["rms_error_filtered_mm"] = rms_error(samples, recording, true, filtered_n);
+      j["rms_error_camera_mm"] = rms_error(samples, recording, false);
+      j["rms_error_filtered_mm"] = rms_error(samples, recording, true);
     }
     std::cout << j.dump() << '\n';
   }

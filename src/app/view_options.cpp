@@ -80,11 +80,7 @@ void save_user_view_settings(const ViewSettings& settings) {
     }
   }
   doc["view"] = to_json(settings);
-  write_atomically(path, [&](const fs::path& tmp) {
-    std::ofstream out(tmp);
-    out << doc.dump(2) << '\n';
-    return bool(out);
-  });
+  write_text_atomically(path, doc.dump(2) + "\n");
 }
 
 }  // namespace airclay::app

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <fstream>
 #include <system_error>
 
 #include "core/error.hpp"
@@ -35,6 +36,15 @@ void write_atomically(const std::filesystem::path& target,
     fs::remove(tmp, ec);
     throw InputError(target.string() + ": could not move the written file into place: " + ec.message());
   }
+}
+
+void write_text_atomically(const std::filesystem::path& target, const std::string& text) {
+  write_atomically(target, [&](const std::filesystem::path& tmp) {
+    std::ofstream out(tmp);
+    out << text;
+    out.close();
+    return !out.fail();
+  });
 }
 
 }  // namespace airclay

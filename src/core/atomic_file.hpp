@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <string>
 
 namespace airclay {
 
@@ -11,5 +12,8 @@ namespace airclay {
 // returns false the temporary is removed and the target is untouched. Throws InputError on failure.
 void write_atomically(const std::filesystem::path& target,
                       const std::function<bool(const std::filesystem::path& tmp)>& write);
+
+// The same for a text: written, flushed and closed before the rename, each step checked.
+void write_text_atomically(const std::filesystem::path& target, const std::string& text);
 
 }  // namespace airclay

@@ -144,11 +144,11 @@ Deformer::Deformer(const Mesh& mesh, std::vector<int> fixed, std::vector<int> ha
   }
   constrained_ = fixed_;
   constrained_.insert(constrained_.end(), handle_.begin(), handle_.end());
-  std::vector<int> constrained_slot(n, -1);
-  for (std::size_t k = 0; k < constrained_.size(); ++k) constrained_slot[constrained_[k]] = int(k);
+  constrained_slot_.assign(n, -1);
+  for (std::size_t k = 0; k < constrained_.size(); ++k) constrained_slot_[constrained_[k]] = int(k);
   slot_.assign(n, -1);
   for (int v = 0; v < n; ++v)
-    if (constrained_slot[v] < 0) slot_[v] = int(free_.size()), free_.push_back(v);
+    if (constrained_slot_[v] < 0) slot_[v] = int(free_.size()), free_.push_back(v);
   if (options_.energy == DeformationEnergy::Total || options_.energy == DeformationEnergy::TotalThesis)
     anisotropy_ = anisotropy(mesh, laplacian_);
   const Eigen::SparseMatrix<double> a = energy_matrix(laplacian_, anisotropy_, options_);
@@ -156,18 +156,7 @@ Deformer::Deformer(const Mesh& mesh, std::vector<int> fixed, std::vector<int> ha
     system_ = a;
     for (int v : constrained_) system_.coeffRef(v, v) += options_.soft_weight;
   } else {  // A_ff d_f = -A_fc d_c
-    std::vector<Eigen::Triplet<double>> ff, fc;
-    for (int k = 0; k < a.outerSize(); ++k)
-      for (Eigen::SparseMatrix<double>::InnerIterator it(a, k); it; ++it) {
-        const int r = int(it.row()), c = int(it.col());
-        if (slot_[r] < 0) continue;
-        if (slot_[c] >= 0) ff.emplace_back(slot_[r], slot_[c], it.value());
-        else fc.emplace_back(slot_[r], constrained_slot[c], it.value());
-      }
-    system_.resize(Eigen::Index(free_.size()), Eigen::Index(free_.size()));
-    system_.setFromTriplets(ff.begin(), ff.end());
-    coupling_.resize(Eigen::Index(free_.size()), Eigen::Index(constrained_.size()));
-    coupling_.setFromTriplets(fc.begin(), fc.end());
+    split_free(a, system_, coupling_);
   }
   if (system_.rows() > 0) {
     Eigen::ComputationInfo info;
@@ -193,6 +182,22 @@ Deformer::Deformer(const Mesh& mesh, std::vector<int> fixed, std::vector<int> ha
       throw DeformationError("the deformation system cannot be factorised: is every part of the mesh joined to a "
                              "fixed or handle vertex?");
   }
+}
+
+void Deformer::split_free(const Eigen::SparseMatrix<double>& a, Eigen::SparseMatrix<double>& ff_block,
+                          Eigen::SparseMatrix<double>& fc_block) const {
+  std::vector<Eigen::Triplet<double>> ff, fc;
+  for (int k = 0; k < a.outerSize(); ++k)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(a, k); it; ++it) {
+      const int r = int(it.row()), c = int(it.col());
+      if (slot_[r] < 0) continue;
+      if (slot_[c] >= 0) ff.emplace_back(slot_[r], slot_[c], it.value());
+      else fc.emplace_back(slot_[r], constrained_slot_[c], it.value());
+    }
+  ff_block.resize(Eigen::Index(free_.size()), Eigen::Index(free_.size()));
+  ff_block.setFromTriplets(ff.begin(), ff.end());
+  fc_block.resize(Eigen::Index(free_.size()), Eigen::Index(constrained_.size()));
+  fc_block.setFromTriplets(fc.begin(), fc.end());
 }
 
 Eigen::MatrixXd Deformer::targets(const glm::dmat4& transform, const glm::dmat4& fixed) const {
@@ -297,8 +302,8 @@ Eigen::MatrixXd Deformer::detail_rhs(const Eigen::MatrixXd& d) const {
   return b;
 }
 
-double Deformer::alternate(const Eigen::MatrixXd& dc, Eigen::MatrixXd& d, int alternations, double tolerance,
-                           DeformationReport& report) const {
+void Deformer::alternate(const Eigen::MatrixXd& dc, Eigen::MatrixXd& d, int alternations, double tolerance,
+                         DeformationReport& report) const {
   for (int it = 0; it < alternations; ++it) {
     Eigen::MatrixXd next = solve(dc, detail_rhs(d), d, report);
     ++report.iterations;
@@ -306,7 +311,6 @@ double Deformer::alternate(const Eigen::MatrixXd& dc, Eigen::MatrixXd& d, int al
     d = std::move(next);
     if (report.last_change < tolerance) break;
   }
-  return report.last_change;
 }
 
 glm::dvec3 Deformer::rest_barycentre(const std::vector<int>& region) const {
@@ -335,19 +339,12 @@ Eigen::VectorXd Deformer::harmonic_weights() const {
   Eigen::VectorXd w = Eigen::VectorXd::Zero(n);
   for (int v : handle_) w[v] = 1;
   if (free_.empty()) return w;
-  std::vector<Eigen::Triplet<double>> ff;
-  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(Eigen::Index(free_.size()));
-  for (int k = 0; k < laplacian_.stiffness.outerSize(); ++k)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(laplacian_.stiffness, k); it; ++it) {
-      const int r = slot_[std::size_t(it.row())], c = slot_[std::size_t(it.col())];
-      if (r < 0) continue;
-      if (c >= 0) ff.emplace_back(r, c, -it.value());
-      else rhs[r] += it.value() * w[it.col()];
-    }
-  Eigen::SparseMatrix<double> a(Eigen::Index(free_.size()), Eigen::Index(free_.size()));
-  a.setFromTriplets(ff.begin(), ff.end());
-  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(a);
-  const Eigen::VectorXd wf = ldlt.solve(rhs);
+  Eigen::SparseMatrix<double> ff, fc;
+  split_free(-laplacian_.stiffness, ff, fc);
+  Eigen::VectorXd constrained(Eigen::Index(constrained_.size()));
+  for (std::size_t k = 0; k < constrained_.size(); ++k) constrained[Eigen::Index(k)] = w[constrained_[k]];
+  const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(ff);
+  const Eigen::VectorXd wf = ldlt.solve(-(fc * constrained));
   for (std::size_t k = 0; k < free_.size(); ++k) w[free_[k]] = std::clamp(wf[Eigen::Index(k)], 0.0, 1.0);
   return w;
 }
@@ -355,13 +352,9 @@ Eigen::VectorXd Deformer::harmonic_weights() const {
 std::vector<Vec3> Deformer::deform_along(const MotionPath& handle, const MotionPath& fixed, DeformationReport* report) const {
   DeformationReport r;
   const int steps = options_.detail ? std::max(1, options_.steps) : 1;
-  if (steps == 1) {
-    const Eigen::MatrixXd dc = targets(handle(1.0), fixed(1.0));
-    Eigen::MatrixXd d = solve(dc, Eigen::MatrixXd::Zero(Eigen::Index(rest_.size()), 3), Eigen::MatrixXd(), r);
-    ++r.iterations;  // the linear solution starts the alternation
-    if (options_.detail) alternate(dc, d, options_.max_iterations, options_.tolerance, r);
-    if (report) *report = r;
-    return positions(d);
+  if (steps == 1) {  // a fresh drag's update: the linear solution, then the alternation to convergence
+    DeformationDrag drag;
+    return update(handle(1.0), drag, options_.max_iterations, report, fixed(1.0));
   }
   // In steps: each a small motion of the last step's result, set up anew on it (so each step's
   // rotations are small ones from its own rest; against the original rest shape the alternation lets

@@ -141,8 +141,11 @@ class Deformer {
   // The detail right-hand side for the current displacement: rotations and scales fitted per vertex.
   Eigen::MatrixXd detail_rhs(const Eigen::MatrixXd& d) const;
   // `alternations` detail alternations from d toward the constraints dc; returns the last change.
-  double alternate(const Eigen::MatrixXd& dc, Eigen::MatrixXd& d, int alternations, double tolerance,
-                   DeformationReport& report) const;
+  void alternate(const Eigen::MatrixXd& dc, Eigen::MatrixXd& d, int alternations, double tolerance,
+                 DeformationReport& report) const;
+  // The free rows of a vertex-by-vertex matrix: free x free and free x constrained (fixed_ then handle_).
+  void split_free(const Eigen::SparseMatrix<double>& a, Eigen::SparseMatrix<double>& ff,
+                  Eigen::SparseMatrix<double>& fc) const;
   std::vector<Vec3> positions(const Eigen::MatrixXd& d) const;
   Eigen::VectorXd harmonic_weights() const;  // per vertex: 0 on F, 1 on H, harmonic between
 
@@ -160,6 +163,7 @@ class Deformer {
   double size_ = 1;                             // bounding-box diagonal
   std::vector<int> fixed_, handle_, free_, constrained_;  // constrained_ = fixed_ then handle_
   std::vector<int> slot_;                                 // vertex -> index among free_ (or -1)
+  std::vector<int> constrained_slot_;                     // vertex -> index among constrained_ (or -1)
   DeformationOptions options_;
   Eigen::SparseMatrix<double> system_;    // energy's matrix: free x free (hard) or n x n (soft)
   Eigen::SparseMatrix<double> coupling_;  // free x constrained (hard)

@@ -142,11 +142,7 @@ void save_scene(const Scene& scene, const fs::path& path) {
                      {"fov", scene.camera->fov_deg}};
   }
   doc["settings"] = scene.settings;
-  write_atomically(path, [&](const fs::path& tmp) {
-    std::ofstream out(tmp);
-    out << doc.dump(2) << '\n';
-    return bool(out);
-  });
+  write_text_atomically(path, doc.dump(2) + "\n");
 }
 
 }  // namespace airclay

@@ -143,8 +143,7 @@ PenRecording read_pen_recording(const std::filesystem::path& folder) {
 }
 
 void write_camera_file(const std::filesystem::path& file, const StereoCameras& cameras, const PenGeometry& pen) {
-  const std::string text = cameras_json(cameras, pen).dump(2) + "\n";
-  write_atomically(file, [&](const std::filesystem::path& tmp) { return bool(std::ofstream(tmp) << text); });
+  write_text_atomically(file, cameras_json(cameras, pen).dump(2) + "\n");
 }
 
 PenPose rig_pose(const RigPath& path, double t) {
@@ -214,17 +213,14 @@ void write_synthetic_recording(const std::filesystem::path& folder, const RigPat
     frames += json{{"t", t}, {"left", left}, {"right", right}}.dump() + "\n";
     truth += json{{"t", t}, {"tip", to_json(pose.tip)}}.dump() + "\n";
   }
-  auto text = [](const std::string& content) {
-    return [content](const std::filesystem::path& tmp) { return bool(std::ofstream(tmp) << content); };
-  };
-  write_atomically(folder / "cameras.json", text(cameras_json(cameras, pen).dump(2) + "\n"));
-  write_atomically(folder / "frames.jsonl", text(frames));
-  write_atomically(folder / "truth.jsonl", text(truth));
+  write_camera_file(folder / "cameras.json", cameras, pen);
+  write_text_atomically(folder / "frames.jsonl", frames);
+  write_text_atomically(folder / "truth.jsonl", truth);
   if (sensors) {
     std::string lines;
     for (const InertialSample& s : synthetic_inertial(path, cameras))
       lines += json{{"t", s.t}, {"gyro", to_json(s.gyro)}, {"accel", to_json(s.accel)}, {"mag", to_json(s.mag)}}.dump() + "\n";
-    write_atomically(folder / "sensors.jsonl", text(lines));
+    write_text_atomically(folder / "sensors.jsonl", lines);
   } else {
     std::filesystem::remove(folder / "sensors.jsonl", error);
   }

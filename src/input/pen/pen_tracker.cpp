@@ -20,12 +20,11 @@ std::optional<TipEstimate> PenTracker::track(const FramePair& frames) {
   std::vector<glm::dvec3> points;
   for (std::size_t l = 0; l < left.size(); ++l) {
     std::size_t r = 0;
-    if (best_for(left[l], r) > options_.epipolar_tolerance_px) continue;
+    const double mine = best_for(left[l], r);
+    if (mine > options_.epipolar_tolerance_px) continue;
     bool mutual = true;
     for (std::size_t other = 0; other < left.size() && mutual; ++other)
-      if (other != l && cameras_.epipolar_distance(left[other].centre, right[r].centre) <
-                            cameras_.epipolar_distance(left[l].centre, right[r].centre))
-        mutual = false;
+      if (other != l && cameras_.epipolar_distance(left[other].centre, right[r].centre) < mine) mutual = false;
     if (!mutual) continue;
     const glm::dvec3 p = cameras_.triangulate(left[l].centre, right[r].centre);
     if (p.z > 0) points.push_back(p);
