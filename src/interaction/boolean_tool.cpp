@@ -9,15 +9,14 @@ namespace airclay {
 
 Mesh world_mesh(const Scene& scene, Entity e) {
   Mesh m = scene.registry.get<MeshComponent>(e)->asset->mesh;
-  const auto* t = scene.registry.get<Transform>(e);
-  const glm::dmat4 model = t ? t->matrix() : glm::dmat4(1.0);
+  const glm::dmat4 model = model_matrix(scene.registry, e);
   for (auto v : m.vertices()) {
     const auto& p = m.point(v);
     const glm::dvec4 q = model * glm::dvec4(p[0], p[1], p[2], 1.0);
     m.set_point(v, Vec3(q.x, q.y, q.z));
   }
   // A mirroring transform turns the faces inside out: turn them back so the mesh stays outward.
-  if (t && glm::determinant(glm::dmat3(model)) < 0) {
+  if (glm::determinant(glm::dmat3(model)) < 0) {  // a mirroring transform (the identity never is)
     Mesh flipped;
     for (auto v : m.vertices()) flipped.add_vertex(m.point(v));
     std::vector<Mesh::VertexHandle> c;

@@ -11,11 +11,6 @@
 namespace airclay {
 namespace {
 
-glm::dmat4 model_matrix(const Scene& scene, Entity e) {
-  const auto* t = scene.registry.get<Transform>(e);
-  return t ? t->matrix() : glm::dmat4(1.0);
-}
-
 const MeshAssetPtr* asset_of(const Scene& scene, Entity e) {
   const auto* m = scene.registry.get<MeshComponent>(e);
   return m && m->asset ? &m->asset : nullptr;
@@ -131,7 +126,7 @@ void DeformSystem::follow(const Hand& hand, double yaw, const Scene& scene) {
   Session& s = *dragging_;
   // The palm's motion and turn since the grip, about H's barycentre where the grip found it (world).
   const glm::dvec3 palm = device_to_scene(hand.palm_position, yaw);
-  const glm::dmat4 model = model_matrix(scene, s.entity);
+  const glm::dmat4 model = model_matrix(scene.registry, s.entity);
   const glm::dvec3 rest_centre = selection_barycentre(s.rest->mesh, s.regions.handle);
   const glm::dvec3 centre(model * grip_handle_ * glm::dvec4(rest_centre, 1.0));
   const glm::dmat3 turn = palm_frame(hand, yaw) * glm::transpose(grip_frame_);

@@ -20,11 +20,6 @@ std::string name_of(const Scene& scene, Entity e) {
   return n && !n->value.empty() ? n->value : "the object";
 }
 
-glm::dmat4 model_of(const Scene& scene, Entity e) {
-  const auto* t = scene.registry.get<Transform>(e);
-  return t ? t->matrix() : glm::dmat4(1.0);
-}
-
 const Mesh& mesh_of(const Scene& scene, Entity e) { return scene.registry.get<MeshComponent>(e)->asset->mesh; }
 
 std::vector<Entity> objects_with_selection(const Scene& scene) {
@@ -89,7 +84,7 @@ void LocalEditSystem::select_plane(const Hand& hand, double yaw, bool select, Sc
   if (!select) return;
   const Entity target = nearest_object(scene, palm);
   if (target == kNoEntity) return;
-  const VertexSelection s = select_vertices(mesh_of(scene, target), model_of(scene, target), PlaneRegion{n, glm::dot(n, palm)});
+  const VertexSelection s = select_vertices(mesh_of(scene, target), model_matrix(scene.registry, target), PlaneRegion{n, glm::dot(n, palm)});
   if (s.empty()) notices_.push_back("select by plane: no vertex of " + name_of(scene, target) + " is on the palm's side");
   const auto* now = scene.registry.get<SelectedVertices>(target);
   if (now ? now->vertices != s : !s.empty())
@@ -111,7 +106,7 @@ void LocalEditSystem::select_sphere(const glm::dvec3& tip, bool select, Scene& s
   // Painted live while Enter is held; one command for the whole stroke.
   const VertexSelection* now = selected_vertices(scene.registry, painting_);
   const VertexSelection inside =
-      select_vertices(mesh_of(scene, painting_), model_of(scene, painting_), SphereRegion{tip, radius_});
+      select_vertices(mesh_of(scene, painting_), model_matrix(scene.registry, painting_), SphereRegion{tip, radius_});
   VertexSelection merged = merge_selections(now ? *now : VertexSelection{}, inside);
   scene.registry.emplace(painting_, SelectedVertices{std::move(merged)});
 }
@@ -146,7 +141,7 @@ void LocalEditSystem::patch(const HandFrame& frame, const Hand& hand, HandPose p
     for (Entity e : targets) {
       LiveMesh& l = live(e, scene);
       const VertexSelection& s = *selected_vertices(scene.registry, e);
-      const glm::dmat4 model = model_of(scene, e);
+      const glm::dmat4 model = model_matrix(scene.registry, e);
       const glm::dvec3 centre = glm::dvec3(model * glm::dvec4(selection_barycentre(l.working->mesh, s), 1.0));
       transform_vertices(l.working->mesh, s, model, world_map(centre));
       ++l.working->revision;
@@ -180,7 +175,7 @@ void LocalEditSystem::magnet(const glm::dvec3& tip, MagnetMode mode, double t, S
   if (!live_.empty() && (target == kNoEntity || !live_.count(target)) && t - last_touch_ > kStrokePause)
     commit_meshes(scene, commands, live_name_);
   if (target != kNoEntity) {
-    const glm::dmat4 model = model_of(scene, target);
+    const glm::dmat4 model = model_matrix(scene.registry, target);
     // Copy the mesh only once the sphere really reaches a vertex.
     if (live_.count(target) || !select_vertices(mesh_of(scene, target), model, sphere).empty()) {
       if (!live_.empty() && !live_.count(target)) commit_meshes(scene, commands, live_name_);

@@ -94,8 +94,7 @@ void vertex_points(Cues& cues, const Scene& scene, Entity e, const VertexSelecti
   CueBatch points;
   points.kind = CueBatch::Kind::Points;
   points.color = color;
-  const auto* t = scene.registry.get<Transform>(e);
-  const glm::dmat4 model = t ? t->matrix() : glm::dmat4(1.0);
+  const glm::dmat4 model = model_matrix(scene.registry, e);
   const Mesh& mesh = scene.registry.get<MeshComponent>(e)->asset->mesh;
   for (int i : vertices) {
     const auto& p = mesh.point(Mesh::VertexHandle(i));

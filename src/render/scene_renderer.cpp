@@ -337,9 +337,8 @@ void SceneRenderer::draw(const FrameAttachments& frame, const ViewSet& views, Vk
     const auto* m = scene.registry.get<MeshComponent>(e);
     auto it = meshes_.find(m->asset.get());
     if (it == meshes_.end()) continue;  // prepare() was not called for this object yet
-    const auto* t = scene.registry.get<Transform>(e);
     const auto* c = scene.registry.get<Material>(e);
-    items.push_back({&it->second, t ? t->matrix() : glm::dmat4(1.0), c ? c->color : glm::vec3(0.8f),
+    items.push_back({&it->second, model_matrix(scene.registry, e), c ? c->color : glm::vec3(0.8f),
                      scene.registry.has<Selected>(e)});
   }
 

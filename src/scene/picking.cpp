@@ -17,8 +17,7 @@ std::optional<PickHit> Picker::pick(const Scene& scene, const glm::dvec3& origin
   const glm::dvec3 dir = glm::normalize(direction);
   for (Entity e : scene.objects()) {
     const auto* m = scene.registry.get<MeshComponent>(e);
-    const auto* t = scene.registry.get<Transform>(e);
-    const glm::dmat4 model = t ? t->matrix() : glm::dmat4(1.0);
+    const glm::dmat4 model = model_matrix(scene.registry, e);
     const glm::dmat4 inverse = glm::inverse(model);
     // In object space the direction is not unit length; t stays a world-space parameter.
     Ray ray;

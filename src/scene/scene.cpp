@@ -35,9 +35,8 @@ ObjectSpec snapshot_object(const Registry& registry, Entity e) {
 Bounds world_bounds(const Registry& registry, Entity e) {
   Bounds out;
   const auto* local = registry.get<LocalBounds>(e);
-  const auto* t = registry.get<Transform>(e);
   if (!local || local->box.empty) return out;
-  const glm::dmat4 m = t ? t->matrix() : glm::dmat4(1.0);
+  const glm::dmat4 m = model_matrix(registry, e);
   for (int corner = 0; corner < 8; ++corner) {
     const glm::dvec3 p{corner & 1 ? local->box.max[0] : local->box.min[0],
                        corner & 2 ? local->box.max[1] : local->box.min[1],
@@ -47,10 +46,14 @@ Bounds world_bounds(const Registry& registry, Entity e) {
   return out;
 }
 
+glm::dmat4 model_matrix(const Registry& registry, Entity e) {
+  const auto* t = registry.get<Transform>(e);
+  return t ? t->matrix() : glm::dmat4(1.0);
+}
+
 glm::dvec3 world_center(const Registry& registry, Entity e) {
   const auto* local = registry.get<LocalBounds>(e);
-  const auto* t = registry.get<Transform>(e);
-  const glm::dmat4 m = t ? t->matrix() : glm::dmat4(1.0);
+  const glm::dmat4 m = model_matrix(registry, e);
   if (!local || local->box.empty) return glm::dvec3(m[3]);
   return glm::dvec3(m * glm::dvec4(to_glm(local->box.center()), 1.0));
 }

@@ -46,6 +46,9 @@ struct Scene {
 void assign_object(Registry& registry, Entity e, const ObjectSpec& spec);
 ObjectSpec snapshot_object(const Registry& registry, Entity e);
 
+// An object's model matrix (the identity without a Transform).
+glm::dmat4 model_matrix(const Registry& registry, Entity e);
+
 // Bounds of every object's mesh in world space (its transformed local box corners).
 Bounds world_bounds(const Registry& registry, Entity e);
 // The centre of an object's local bounding box, in world space (its translation when it has no box).
