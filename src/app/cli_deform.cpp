@@ -141,10 +141,8 @@ int run_deform(const DeformCliOptions& options) {
     const Deformer deformer(mesh, fixed, handle, o);
     setup_ms = ms_since(t0);
     free_count = deformer.free_count();
-    auto path = [&](const CliMotion& m, const std::vector<int>& region) -> MotionPath {
-      if (m.path) return m.path;
-      const glm::dvec3 centre = deformer.rest_barycentre(region);
-      return [&m, centre](double f) { return f >= 1 ? m.matrix : partial_motion(m.matrix, f, centre); };
+    auto path = [&](const CliMotion& m, const std::vector<int>& region) {
+      return m.path ? m.path : deformer.matrix_path(m.matrix, region);
     };
     moved = deformer.deform_along(path(handle_motion, handle), path(fixed_motion, fixed), &report);
   } catch (const DeformationError& e) {

@@ -327,10 +327,12 @@ std::vector<Vec3> Deformer::positions(const Eigen::MatrixXd& d) const {
 
 std::vector<Vec3> Deformer::deform(const glm::dmat4& transform, DeformationReport* report,
                                    const glm::dmat4& fixed_transform) const {
-  const glm::dvec3 handle_centre = rest_barycentre(handle_), fixed_centre = rest_barycentre(fixed_);
-  return deform_along([&](double f) { return f >= 1 ? transform : partial_motion(transform, f, handle_centre); },
-                      [&](double f) { return f >= 1 ? fixed_transform : partial_motion(fixed_transform, f, fixed_centre); },
-                      report);
+  return deform_along(matrix_path(transform, handle_), matrix_path(fixed_transform, fixed_), report);
+}
+
+MotionPath Deformer::matrix_path(const glm::dmat4& transform, const std::vector<int>& region) const {
+  const glm::dvec3 centre = rest_barycentre(region);
+  return [transform, centre](double f) { return f >= 1 ? transform : partial_motion(transform, f, centre); };
 }
 
 Eigen::VectorXd Deformer::harmonic_weights() const {

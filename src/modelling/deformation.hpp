@@ -128,6 +128,9 @@ class Deformer {
 
   std::size_t free_count() const { return free_.size(); }
   glm::dvec3 rest_barycentre(const std::vector<int>& region) const;
+  // A matrix as a path: its fractions about the region's rest barycentre (partial_motion), the matrix
+  // itself at the end. What deform() takes its transforms as.
+  MotionPath matrix_path(const glm::dmat4& transform, const std::vector<int>& region) const;
   const std::vector<int>& fixed() const { return fixed_; }
   const std::vector<int>& handle() const { return handle_; }
   const DeformationOptions& options() const { return options_; }
