@@ -8,6 +8,8 @@ add_library(airclay_app STATIC
   cli_subdivide.cpp
   cli_pen_accuracy.cpp
   cli_track.cpp
+  cli_pen_tune.cpp
+  pen_config.cpp
   common.cpp
   panel.cpp
   view_controls.cpp

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
+#include "app/pen_config.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "input/pen/pen_samples.hpp"
@@ -53,7 +54,7 @@ double rms_error(const std::vector<PenSample>& samples, const PenRecording& r, b
 int run_track(const TrackCliOptions& options) {
   const PenRecording recording = read_pen_recording(options.recording);
   TrackReport report;
-  const std::vector<PenSample> samples = track_recording(recording, {}, &report);
+  const std::vector<PenSample> samples = track_recording(recording, load_config_pen_settings().track, &report);
   std::ostringstream lines;
   for (const PenSample& s : samples) lines << sample_json(s).dump() << '\n';
   write_text_atomically(options.output, lines.str());
@@ -82,6 +83,8 @@ int run_pen_rig(const PenRigCliOptions& options) {
   path.depth = options.depth;
   path.seconds = options.seconds;
   path.tremor_mm = options.tremor;
+  if (!(options.rest >= 0 && options.rest < options.seconds)) throw UsageError("--rest must be at least 0 and less than --seconds");
+  path.rest_seconds = options.rest;
   for (char c : options.occlude) {
     if (c == ',') continue;
     if (c < '1' || c > '4') throw UsageError("--occlude takes LED numbers 1 to 4, e.g. 1,3");

@@ -50,6 +50,7 @@ struct PenRigCliOptions {
   double depth = 500;           // mm
   double seconds = 2;
   double tremor = 0;            // mm
+  double rest = 0;              // s
   std::string occlude;          // LED numbers, e.g. "1,3"
   int chessboards = 0;          // > 0: also this many chessboard pairs in OUTPUT/calibration
   bool json = false;
@@ -63,6 +64,13 @@ struct CalibrateCliOptions {
   bool json = false;
 };
 int run_calibrate(const CalibrateCliOptions& options);
+
+struct PenTuneCliOptions {
+  std::vector<std::string> still, moving;  // recording folders
+  std::string output;                      // config file whose "pen" section is written
+  bool json = false;
+};
+int run_pen_tune(const PenTuneCliOptions& options);
 
 struct PenAccuracyCliOptions {
   std::string output;

@@ -65,6 +65,7 @@ int dispatch(int argc, char** argv) {
   rig_cmd->add_option("--depth", rig.depth, "distance from the cameras, mm (default 500)");
   rig_cmd->add_option("--seconds", rig.seconds, "length (default 2; 30 frame pairs a second)");
   rig_cmd->add_option("--tremor", rig.tremor, "hand tremor amplitude, mm (default 0)");
+  rig_cmd->add_option("--rest", rig.rest, "square: seconds held still at the first corner before it is traced (default 0)");
   rig_cmd->add_option("--occlude", rig.occlude, "LEDs hidden, e.g. 1,3");
   rig_cmd->add_option("--chessboards", rig.chessboards, "also write this many chessboard pairs (9x6, 25 mm) into OUTPUT/calibration");
   rig_cmd->add_flag("--json", rig.json, "one JSON object on stdout");
@@ -76,6 +77,15 @@ int dispatch(int argc, char** argv) {
   calibrate_cmd->add_option("--board", calibrate.board, "inner corners, COLSxROWS (default 9x6)");
   calibrate_cmd->add_option("--square", calibrate.square, "square size, mm (default 25)");
   calibrate_cmd->add_flag("--json", calibrate.json, "one JSON object on stdout: pairs used, reprojection errors");
+
+  app::PenTuneCliOptions tune;
+  auto* tune_cmd = cli.add_subcommand("pen-tune", "tune the pen's Kalman filter (Q, R) offline from recordings into a config file");
+  tune_cmd->add_option("--still", tune.still, "a recording of the pen standing still (repeatable; at least one)")
+      ->required()
+      ->allow_extra_args(false);  // one folder per --still: the moving recordings are positional
+  tune_cmd->add_option("moving", tune.moving, "recordings of strokes");
+  tune_cmd->add_option("-o,--output", tune.output, "config file to write the \"pen\" section into (e.g. config/airclay.json)")->required();
+  tune_cmd->add_flag("--json", tune.json, "one JSON object on stdout: the tuned values and the innovation costs");
 
   app::PenAccuracyCliOptions accuracy;
   auto* accuracy_cmd = cli.add_subcommand("pen-accuracy", "the pen chain's accuracy on the synthetic rig, as a Markdown report");
@@ -158,6 +168,7 @@ int dispatch(int argc, char** argv) {
   if (*track_cmd) return app::run_track(track);
   if (*rig_cmd) return app::run_pen_rig(rig);
   if (*accuracy_cmd) return app::run_pen_accuracy(accuracy);
+  if (*tune_cmd) return app::run_pen_tune(tune);
   if (*calibrate_cmd) return app::run_calibrate(calibrate);
   if (*render_cmd) return app::run_render(render);
   if (*replay_cmd) return app::run_replay(replay);

@@ -14,6 +14,9 @@ add_library(airclay_input STATIC
   pen/pen_kalman.cpp
   pen/pen_recording.cpp
   pen/pen_samples.cpp
+  pen/pen_tuning.cpp
+  pen/still_detector.cpp
+  pen/pen_settings.cpp
   pen/pen_tip.cpp
   pen/pen_tracker.cpp
   pen/stereo_calibration.cpp

@@ -501,6 +501,42 @@ TEST(CliCalibrate, ChessboardPairsGiveTheCamerasARecordingThenTracksWith) {
   EXPECT_FALSE(std::filesystem::exists(dir / "x.json"));
 }
 
+TEST(CliPenTune, RecordingsTuneTheFilterIntoTheConfigKeepingTheRest) {
+  const auto dir = test::output_dir("cli_pen_tune");
+  const std::string still = (dir / "still").string(), square = (dir / "square").string();
+  ASSERT_EQ(run("pen-rig -o " + still + " --depth 600 --seconds 2").status, 0);
+  ASSERT_EQ(run("pen-rig -o " + square + " --path square --depth 600 --seconds 2").status, 0);
+  const std::filesystem::path config = dir / "config.json";
+  std::ofstream(config) << R"({"view": {"layout": "ortho-cues"}})";
+  const Result tune = run("pen-tune --still " + still + " " + square + " -o " + config.string() + " --json");
+  ASSERT_EQ(tune.status, 0) << tune.err;
+  const auto j = nlohmann::json::parse(tune.out);
+  // The still and the square, and the square again blind 0.3 s in every second.
+  EXPECT_GT(j["camera_frames"].get<int>(), 2 * 60);
+  EXPECT_LT(j["camera_frames"].get<int>(), 3 * 60);
+  const auto r = j["kalman"]["measurement_sigma"];
+  EXPECT_GT(r[2].get<double>(), r[0].get<double>()) << "stereo depth is the noisiest axis";
+  EXPECT_LT(r[2].get<double>(), 0.2);
+  EXPECT_NEAR(j["still"]["accel_noise"].get<double>(), 0.05, 0.01) << "the rig's accelerometer noise";
+  EXPECT_LE(j["fused_cost"]["after"].get<double>(), j["fused_cost"]["before"].get<double>());
+  std::ifstream in(config);
+  const auto written = nlohmann::json::parse(in);
+  EXPECT_EQ(written["view"]["layout"], "ortho-cues") << "the config's other sections are kept";
+  EXPECT_EQ(written["pen"]["kalman"], j["kalman"]);
+  // Bad input: one line each, non-zero, the config untouched.
+  const Result no_still = run("pen-tune " + square + " -o " + config.string());
+  EXPECT_EQ(no_still.status, 2);
+  const Result dark_rig = run("pen-rig -o " + (dir / "dark").string() + " --occlude 1,2,3,4 --seconds 0.5");
+  ASSERT_EQ(dark_rig.status, 0);
+  const Result dark = run("pen-tune --still " + (dir / "dark").string() + " -o " + config.string());
+  EXPECT_EQ(dark.status, 1);
+  EXPECT_NE(dark.err.find("at least 10 tracked frames"), std::string::npos) << dark.err;
+  std::ofstream(dir / "list.json") << "[1, 2]";
+  EXPECT_EQ(run("pen-tune --still " + still + " -o " + (dir / "list.json").string()).status, 1);
+  std::ifstream again(config);
+  EXPECT_EQ(nlohmann::json::parse(again), written);
+}
+
 TEST(CliSubdivide, WritesTheSubdividedMeshAndRefusesBadLevels) {
   const auto dir = test::output_dir("cli_subdivide");
   write_cube(dir / "a.off", 0, 0, 0);

@@ -14,6 +14,7 @@
 #include "input/pen/pen_kalman.hpp"
 #include "input/pen/pen_samples.hpp"
 #include "input/pen/pen_tracker.hpp"
+#include "input/pen/pen_tuning.hpp"
 
 namespace airclay {
 namespace {
@@ -68,11 +69,12 @@ TEST(OrientationFilter, HoldsTheOrientationWhereTheGyroscopeAloneDrifts) {
   EXPECT_LT(worst_filtered, 3.0);
 }
 
-// The tip the cameras see for a pen held still at `depth`, 30 frames a second for 3 s, raw and filtered.
+// The tip the cameras see for a pen standing still at `depth`, 30 frames a second for 3 s, raw and
+// filtered, the sensor unit saying "still" at 120 Hz (zero-velocity updates) when `still_updates`.
 struct StaticNoise {
   glm::dvec3 raw{0.0}, filtered{0.0};  // standard deviation per axis (mm)
 };
-StaticNoise static_noise(double depth) {
+StaticNoise static_noise(double depth, bool still_updates) {
   const StereoCameras cameras = StereoCameras::example();
   PenTracker tracker(cameras, PenGeometry{});
   PenKalman kalman;
@@ -84,31 +86,29 @@ StaticNoise static_noise(double depth) {
   for (int i = 0; i < 90; ++i) {
     const auto e = tracker.track(render_pen_frames(cameras, tracker.pen(), pose, RigOptions{}, rng));
     if (!e) continue;
+    if (still_updates)
+      for (int k = 1; k <= 4 && i > 0; ++k) kalman.measure_still((i - 1) / 30.0 + k / 120.0);
     kalman.measure_position(i / 30.0, e->tip);
     if (i < 30) continue;  // the filter settles in the first second
     raw.push_back(e->tip);
     filtered.push_back(kalman.position());
   }
-  auto deviation = [](const std::vector<glm::dvec3>& v) {
-    glm::dvec3 mean(0.0), var(0.0);
-    for (const auto& p : v) mean += p / double(v.size());
-    for (const auto& p : v) var += (p - mean) * (p - mean) / double(v.size());
-    return glm::sqrt(var);
-  };
-  return {deviation(raw), deviation(filtered)};
+  return {per_axis_deviation(raw), per_axis_deviation(filtered)};
 }
 
-TEST(PenKalman, CutsTheStaticNoiseMostOnTheDepthAxis) {
-  // The target is filtered depth noise at 60 cm at most a third of the unfiltered; measured
-  // here 0.45 of it (0.031 against 0.069 mm) with the default tuning: not met yet (the rig's noise is
-  // grey-level noise only, no tremor; Q and R are not tuned from recordings). This asserts what holds.
+TEST(PenKalman, ZeroVelocityUpdatesCutTheStaticNoiseOfAStillPen) {
+  // The filter as tuned (defaults) on the cameras alone leaves a still pen's noise as it is (its Q must
+  // let a stroke's corners through); told by the sensors that the pen stands still it averages. The
+  // whole chain with the still detector and tuning is in pen_tuning_test.
   for (double depth : {400.0, 600.0}) {
-    const StaticNoise n = static_noise(depth);
-    std::cout << depth / 10 << " cm static noise (mm, x y depth): raw " << n.raw.x << " " << n.raw.y << " " << n.raw.z
-              << ", filtered " << n.filtered.x << " " << n.filtered.y << " " << n.filtered.z << "\n";
-    EXPECT_GT(n.raw.z, n.raw.x) << "stereo depth is the noisiest axis";
-    EXPECT_LT(n.filtered.z, 0.6 * n.raw.z) << depth;
-    EXPECT_LT(n.filtered.x, n.raw.x) << depth;
+    const StaticNoise alone = static_noise(depth, false), still = static_noise(depth, true);
+    std::cout << depth / 10 << " cm static noise (mm, x y depth): raw " << alone.raw.x << " " << alone.raw.y << " "
+              << alone.raw.z << ", cameras alone " << alone.filtered.z << ", with still updates " << still.filtered.x << " "
+              << still.filtered.y << " " << still.filtered.z << "\n";
+    EXPECT_GT(alone.raw.z, alone.raw.x) << "stereo depth is the noisiest axis";
+    EXPECT_LE(alone.filtered.z, alone.raw.z * 1.01) << depth;
+    EXPECT_LT(still.filtered.z, still.raw.z / 3) << depth;
+    EXPECT_LT(still.filtered.x, still.raw.x / 3) << depth;
   }
 }
 
@@ -119,7 +119,9 @@ TEST(PenKalman, FollowsAMovingPenWithTheSensorsAcceleration) {
   std::normal_distribution<double> noise(0.0, 0.5);
   auto at = [](double t) { return glm::dvec3(30 * std::cos(2 * M_PI * t), 30 * std::sin(2 * M_PI * t), 500); };
   auto accel = [&](double t) { return -std::pow(2 * M_PI, 2) * (at(t) - glm::dvec3(0, 0, 500)); };
-  PenKalman with, without;
+  PenKalmanOptions options;
+  options.measurement_sigma = glm::dvec3(0.5);
+  PenKalman with(options), without(options);
   double worst_with = 0, worst_without = 0;
   for (int i = 0; i < 480; ++i) {  // 4 s at 120 Hz
     const double t = i / 120.0;
@@ -139,38 +141,46 @@ TEST(PenKalman, FollowsAMovingPenWithTheSensorsAcceleration) {
   EXPECT_LT(worst_with, 2.0);
 }
 
-TEST(PenFusion, TheSensorStreamCarriesTheSquaresCorners) {
+TEST(PenFusion, TheSensorStreamCarriesTheStrokeThroughAnOcclusion) {
   // The rig's 60 mm square at 60 cm, its camera tips with 0.1 mm noise at 30 Hz, its sensor stream
   // (biased gyroscope, noisy accelerometer and magnetometer) at 120 Hz through the orientation filter
-  // into the Kalman filter: the fused tip stays within a millimetre of the path where the cameras alone
-  // round the corners by several.
+  // into the Kalman filter. The cameras lose the pen for 0.3 s mid-stroke: the fused prediction stays
+  // within a few millimetres of the path, where the cameras alone coast on at the last velocity.
   RigPath path;
   path.kind = "square", path.depth = 600, path.seconds = 4;
   const StereoCameras cameras = StereoCameras::example();
   const std::vector<InertialSample> sensors = synthetic_inertial(path, cameras);
-  PenFusion fused(cameras), cameras_only(cameras);
+  TrackOptions options;
+  options.kalman.measurement_sigma = glm::dvec3(0.1);
+  PenFusion fused(cameras, options), cameras_only(cameras, options);
   std::mt19937 rng(9);
   std::normal_distribution<double> noise(0.0, 0.1);
   std::size_t next = 0;
-  double fused_sq = 0, alone_sq = 0;
+  double fused_sq = 0, worst_fused_gap = 0, worst_alone_gap = 0;
   int n = 0;
   for (int i = 0; i < 120; ++i) {
     const double t = i / 30.0;
-    for (; next < sensors.size() && sensors[next].t <= t; ++next) fused.inertial(sensors[next]);
-    TipEstimate seen;
-    seen.tip = rig_pose(path, t).tip + glm::dvec3(noise(rng), noise(rng), noise(rng));
+    for (; next < sensors.size() && sensors[next].t <= t + 1e-6; ++next) fused.inertial(sensors[next]);
+    const glm::dvec3 truth = rig_pose(path, t).tip;
+    const bool occluded = t >= 2.1 && t < 2.4;  // mid-side, the pen at speed
+    std::optional<TipEstimate> seen;
+    if (!occluded) seen = TipEstimate{}, seen->tip = truth + glm::dvec3(noise(rng), noise(rng), noise(rng));
     const PenSample a = fused.frame(t, seen), b = cameras_only.frame(t, seen);
-    ASSERT_EQ(a.quality, PenQuality::Tracked);
+    ASSERT_EQ(a.quality, occluded ? PenQuality::Predicted : PenQuality::Tracked);
     ASSERT_TRUE(a.orientation || t < 0.1);
-    if (t < 0.5) continue;
-    fused_sq += std::pow(glm::length(a.tip - rig_pose(path, t).tip), 2);
-    alone_sq += std::pow(glm::length(b.tip - rig_pose(path, t).tip), 2);
-    ++n;
+    if (occluded) {
+      worst_fused_gap = std::max(worst_fused_gap, glm::length(a.tip - truth));
+      worst_alone_gap = std::max(worst_alone_gap, glm::length(b.tip - truth));
+    } else if (t >= 0.5) {
+      fused_sq += std::pow(glm::length(a.tip - truth), 2), ++n;
+    }
   }
-  const double fused_rms = std::sqrt(fused_sq / n), alone_rms = std::sqrt(alone_sq / n);
-  std::cout << "square at 60 cm: fused " << fused_rms << " mm RMS, cameras alone " << alone_rms << " mm\n";
-  EXPECT_LT(fused_rms, 1.0);
-  EXPECT_LT(fused_rms, alone_rms / 3);
+  const double fused_rms = std::sqrt(fused_sq / n);
+  std::cout << "square at 60 cm: fused " << fused_rms << " mm RMS; in the 0.3 s gap worst " << worst_fused_gap
+            << " mm fused, " << worst_alone_gap << " mm cameras alone\n";
+  EXPECT_LT(fused_rms, 0.2);
+  EXPECT_LT(worst_fused_gap, 4.0);
+  EXPECT_LT(worst_fused_gap, worst_alone_gap / 3);
 }
 
 TEST(BentTip, PivotCalibrationFindsTheOffsetWithinAMillimetre) {

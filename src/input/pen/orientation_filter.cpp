@@ -19,6 +19,18 @@ std::optional<glm::dquat> OrientationFilter::absolute(const glm::dvec3& accel, c
   return glm::normalize(glm::quat_cast(glm::transpose(world_to_body)));
 }
 
+bool OrientationFilter::quiet(const InertialSample& s) {
+  if (!recent_.empty() && s.t <= recent_.back().first) recent_.clear();
+  recent_.emplace_back(s.t, q_ * s.accel);  // in the world: a turning pen's gravity stays still there
+  while (recent_.size() > 1 && s.t - recent_.front().first > quiet_seconds) recent_.pop_front();
+  if (recent_.size() < 3) return true;  // too short a window to tell: the magnitude test still applies
+  glm::dvec3 mean(0.0), var(0.0);
+  for (const auto& [t, a] : recent_) mean += a / double(recent_.size());
+  for (const auto& [t, a] : recent_) var += (a - mean) * (a - mean) / double(recent_.size() - 1);
+  const double limit = quiet_accel * quiet_accel;
+  return var.x <= limit && var.y <= limit && var.z <= limit;
+}
+
 void OrientationFilter::update(const InertialSample& s) {
   const std::optional<glm::dquat> measured = absolute(s.accel, s.mag);
   if (!started_) {
@@ -33,13 +45,26 @@ void OrientationFilter::update(const InertialSample& s) {
   const double dt = s.t - last_t_;
   last_t_ = s.t;
   if (dt > 0 && dt < 1.0) {  // a gap of a second or more: the gyroscope's integral means nothing
-    const double rate = glm::length(s.gyro);
-    if (rate > 0) q_ = glm::normalize(q_ * glm::angleAxis(rate * dt, s.gyro / rate));  // body-frame rates
+    const glm::dvec3 w = s.gyro - bias_;
+    const double rate = glm::length(w);
+    if (rate > 0) q_ = glm::normalize(q_ * glm::angleAxis(rate * dt, w / rate));  // body-frame rates
   }
+  const bool is_quiet = quiet(s);
   if (!measured) return;
   // Trust gravity less while the pen accelerates: the gain fades as |a| leaves 9.81.
   const double off = std::abs(glm::length(s.accel) - 9.81) / 9.81;
-  const double gain = dt >= 1.0 ? 1.0 : gain_ * std::max(0.0, 1.0 - 5.0 * off);
+  const double weight = is_quiet ? std::max(0.0, 1.0 - 5.0 * off) : 0.0;
+  const double gain = dt >= 1.0 ? 1.0 : gain_ * weight;
+  // The bias: the rotation still needed to reach the absolute orientation (body frame) is what the
+  // gyroscope overshot; it settles at the bias over about bias_seconds (e ~ (b - b_hat) dt / gain).
+  if (dt > 0 && dt < 1.0 && weight > 0) {
+    const glm::dquat error = glm::inverse(q_) * *measured;
+    const double angle = glm::angle(error);
+    if (angle > 1e-12 && angle < 0.5) {
+      const glm::dvec3 e = glm::axis(error) * (angle > M_PI ? angle - 2 * M_PI : angle);
+      bias_ -= weight * e * (gain_ / dt) * (dt / bias_seconds_);
+    }
+  }
   q_ = glm::normalize(glm::slerp(q_, *measured, gain));
 }
 

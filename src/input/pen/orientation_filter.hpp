@@ -2,12 +2,16 @@
 // gyroscope's rates, integrated, follow quick turns but drift with its bias; the accelerometer (gravity,
 // when the pen is not accelerating much) and the magnetometer (north) give an absolute but noisy
 // orientation. Each update turns the integrated orientation a fraction `gain` of the way toward the
-// absolute one, so the drift is pulled back while the gyroscope keeps the short-term motion.
+// absolute one, so the drift is pulled back while the gyroscope keeps the short-term motion. The
+// turn it takes, integrated, estimates the gyroscope's bias too (the integral term of Mahony's
+// filter): without it the orientation sits bias x (1 / gain samples) off, and every milliradian of
+// tilt leaks 10 mm/s^2 of gravity into the hand's acceleration.
 //
 // Frames: the sensor's body frame (as the unit reports) and a world frame with z up, x toward magnetic
 // north (projected onto the horizontal), y west. The output maps body vectors to world vectors.
 #pragma once
 
+#include <deque>
 #include <optional>
 
 #include "core/math.hpp"
@@ -23,20 +27,33 @@ struct InertialSample {
 
 class OrientationFilter {
  public:
-  explicit OrientationFilter(double gain = 0.02) : gain_(gain) {}
+  // gain: the share of the way to the absolute orientation each sample; bias_seconds: about how long
+  // the bias estimate takes to settle.
+  explicit OrientationFilter(double gain = 0.02, double bias_seconds = 5.0) : gain_(gain), bias_seconds_(bias_seconds) {}
+
+  // Gravity is trusted only while the accelerometer is quiet: each world axis's spread over the last
+  // `quiet_seconds` under `quiet_accel` (m/s^2). The size of |a| alone does not see a sideways push: a
+  // brisk square's half a g sideways is |a| 12 % above g, and it tilted the estimate 3 degrees (500
+  // mm/s^2 of false acceleration in the position filter, measured). A hand's tremor (zero mean, 8 Hz)
+  // passes; a stroke does not, and the bias-corrected gyroscope carries the orientation through it.
+  double quiet_accel = 0.6, quiet_seconds = 0.25;
 
   // Takes one sample; the first with |a| within 5 % of g sets the orientation from gravity and north
   // alone (until then nothing has started).
   void update(const InertialSample& s);
   glm::dquat orientation() const { return q_; }
+  glm::dvec3 gyro_bias() const { return bias_; }  // rad/s, body frame
   bool started() const { return started_; }
 
   // The orientation gravity and north alone give (nothing when either is too small or they are parallel).
   static std::optional<glm::dquat> absolute(const glm::dvec3& accel, const glm::dvec3& mag);
 
  private:
-  double gain_;
+  double gain_, bias_seconds_;
   glm::dquat q_{1, 0, 0, 0};
+  glm::dvec3 bias_{0.0};
+  std::deque<std::pair<double, glm::dvec3>> recent_;  // (t, accel) over the last quiet_seconds
+  bool quiet(const InertialSample& s);
   double last_t_ = 0;
   bool started_ = false;
 };

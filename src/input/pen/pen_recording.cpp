@@ -152,9 +152,13 @@ PenPose rig_pose(const RigPath& path, double t) {
   pose.lit = path.lit;
   pose.tip = glm::dvec3(-20, 40, path.depth);
   if (path.kind == "square") {  // 60 mm sides, four times round in the recording's length
-    const double side = 60, s = std::fmod(4 * 4 * side * t / std::max(path.seconds, 1e-9), 4 * side);
-    const int edge = int(s / side);
-    const double u = s - edge * side;
+    // Each side a minimum-jerk stroke (10u^3 - 15u^4 + 6u^5, Flash and Hogan's model of a hand's point
+    // to point motion): the hand stops at the corners, as it does. A square at constant speed turns
+    // with an infinite acceleration no sensor samples.
+    const double moving = std::max(0.0, t - path.rest_seconds);
+    const double sides = std::min(16 * moving / std::max(path.seconds - path.rest_seconds, 1e-9), 16.0 - 1e-12);
+    const int edge = int(std::fmod(std::floor(sides), 4.0));
+    const double side = 60, f = sides - std::floor(sides), u = side * f * f * f * (10 - 15 * f + 6 * f * f);
     const glm::dvec3 corner[4] = {{-30, -10, 0}, {30, -10, 0}, {30, 50, 0}, {-30, 50, 0}};
     pose.tip = glm::dvec3(0, 0, path.depth) + corner[edge] + (corner[(edge + 1) % 4] - corner[edge]) * (u / side);
   }

@@ -44,13 +44,14 @@ PenRecording read_pen_recording(const std::filesystem::path& folder);
 void write_camera_file(const std::filesystem::path& file, const StereoCameras& cameras, const PenGeometry& pen = {});
 
 // A path for the synthetic rig: "static" (held still), "square" (a 60 mm square traced four times,
-// as figures 2.8 and 2.12), at `depth` mm in front of the cameras.
+// as figures 2.8 and 2.12, in what is left after `rest_seconds`), at `depth` mm in front of the cameras.
 struct RigPath {
   std::string kind = "static";
   double depth = 500;
   double seconds = 2;
   double fps = 30;
   double tremor_mm = 0;              // hand tremor: an 8 Hz wobble of this amplitude
+  double rest_seconds = 0;           // the square: held still at its first corner this long first
   std::array<bool, 4> lit{true, true, true, true};
   unsigned seed = 1;
 };

@@ -3,7 +3,9 @@
 #include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include <cmath>
 #include <filesystem>
+#include <random>
 
 #include "input/pen/pen_tracker.hpp"
 
@@ -20,6 +22,10 @@ const char* to_string(PenQuality q) {
 
 void PenFusion::inertial(const InertialSample& in) {
   orientation_.update(in);
+  if (still_.update(in)) {  // standing still: a zero-velocity update, no acceleration to integrate
+    kalman_.measure_still(in.t);
+    return;
+  }
   if (!orientation_.started()) return;
   // The hand's acceleration: the specific force turned into the world, gravity taken off, into the
   // cameras' frame, in mm/s^2 - the Kalman filter's control input between camera frames.
@@ -30,12 +36,13 @@ void PenFusion::inertial(const InertialSample& in) {
 PenSample PenFusion::frame(double t, const std::optional<TipEstimate>& seen) {
   PenSample s;
   s.t = t;
+  innovation_cost_ = 0;
   if (orientation_.started()) s.orientation = orientation_.orientation();
   if (seen) {
     const glm::dvec3 tip = options_.bent_tip && orientation_.started()
                                ? options_.bent_tip->apply(seen->tip, orientation_.orientation(), world_to_camera_)
                                : seen->tip;
-    kalman_.measure_position(t, tip);
+    innovation_cost_ = kalman_.measure_position(t, tip);
     last_seen_ = t;
     s.quality = PenQuality::Tracked;
     s.camera_tip = tip;
@@ -50,14 +57,9 @@ PenSample PenFusion::frame(double t, const std::optional<TipEstimate>& seen) {
   return s;
 }
 
-std::vector<PenSample> track_recording(const PenRecording& recording, const TrackOptions& options, TrackReport* report) {
-  TrackReport r;
+CameraSeries track_cameras(const PenRecording& recording) {
+  CameraSeries series{recording.cameras, recording.bent_tip, {}, {}, recording.inertial, 0, {}};
   PenTracker tracker(recording.cameras, recording.pen);
-  TrackOptions with_tip = options;
-  if (recording.bent_tip && !with_tip.bent_tip) with_tip.bent_tip = recording.bent_tip;
-  PenFusion fusion(recording.cameras, with_tip);
-  std::size_t next_inertial = 0;
-  std::vector<PenSample> out;
   // A missing or corrupt frame is counted and reported by the caller once, not by OpenCV per frame.
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
   auto read_grey = [&](const std::filesystem::path& file) {
@@ -65,23 +67,64 @@ std::vector<PenSample> track_recording(const PenRecording& recording, const Trac
     return std::filesystem::is_regular_file(path) ? cv::imread(path.string(), cv::IMREAD_GRAYSCALE) : cv::Mat();
   };
   for (const PenRecording::Frames& f : recording.frames) {
-    // The sensor samples up to this frame, in their order (the faster stream).
-    for (; next_inertial < recording.inertial.size() && recording.inertial[next_inertial].t <= f.t; ++next_inertial)
-      fusion.inertial(recording.inertial[next_inertial]);
-    ++r.frames;
     const cv::Mat left = read_grey(f.left), right = read_grey(f.right);
     std::optional<TipEstimate> seen;
     if (left.empty() || right.empty() || left.size() != recording.cameras.size || right.size() != recording.cameras.size) {
-      if (r.unreadable++ == 0) r.first_unreadable = (recording.folder / (left.empty() ? f.left : f.right)).string();
+      if (series.unreadable++ == 0) series.first_unreadable = (recording.folder / (left.empty() ? f.left : f.right)).string();
     } else {
       seen = tracker.track({left, right});
     }
-    const PenSample s = fusion.frame(f.t, seen);
+    series.t.push_back(f.t);
+    series.seen.push_back(seen);
+  }
+  return series;
+}
+
+CameraSeries track_rig(const RigPath& path, const StereoCameras& cameras, const PenGeometry& pen, bool sensors) {
+  CameraSeries series{cameras, std::nullopt, {}, {}, {}, 0, {}};
+  if (sensors) series.inertial = synthetic_inertial(path, cameras);
+  PenTracker tracker(cameras, pen);
+  std::mt19937 rng(path.seed);
+  RigPath all = path;
+  all.lit = {true, true, true, true};
+  tracker.track(render_pen_frames(cameras, pen, rig_pose(all, 0), RigOptions{}, rng));
+  const int count = int(std::lround(path.seconds * path.fps));
+  for (int i = 0; i < count; ++i) {
+    const double t = i / path.fps;
+    series.t.push_back(t);
+    series.seen.push_back(tracker.track(render_pen_frames(cameras, pen, rig_pose(path, t), RigOptions{}, rng)));
+  }
+  return series;
+}
+
+std::vector<PenSample> replay(const CameraSeries& series, const TrackOptions& options, TrackReport* report, double* cost) {
+  TrackReport r;
+  r.unreadable = series.unreadable, r.first_unreadable = series.first_unreadable;
+  TrackOptions with_tip = options;
+  if (series.bent_tip && !with_tip.bent_tip) with_tip.bent_tip = series.bent_tip;
+  PenFusion fusion(series.cameras, with_tip);
+  std::size_t next_inertial = 0;
+  std::vector<PenSample> out;
+  out.reserve(series.t.size());
+  double sum = 0;
+  for (std::size_t i = 0; i < series.t.size(); ++i) {
+    // The sensor samples up to this frame, in their order (the faster stream).
+    // (within a microsecond: streams clocked at 30 and 120 Hz meet at the same instants)
+    for (; next_inertial < series.inertial.size() && series.inertial[next_inertial].t <= series.t[i] + 1e-6; ++next_inertial)
+      fusion.inertial(series.inertial[next_inertial]);
+    ++r.frames;
+    const PenSample s = fusion.frame(series.t[i], series.seen[i]);
+    sum += fusion.innovation_cost();
     ++(s.quality == PenQuality::Tracked ? r.tracked : s.quality == PenQuality::Predicted ? r.predicted : r.lost);
     out.push_back(s);
   }
   if (report) *report = r;
+  if (cost) *cost = sum;
   return out;
+}
+
+std::vector<PenSample> track_recording(const PenRecording& recording, const TrackOptions& options, TrackReport* report) {
+  return replay(track_cameras(recording), options, report);
 }
 
 }  // namespace airclay

@@ -14,6 +14,7 @@
 #include "input/pen/bent_tip.hpp"
 #include "input/pen/pen_kalman.hpp"
 #include "input/pen/pen_recording.hpp"
+#include "input/pen/still_detector.hpp"
 
 namespace airclay {
 
@@ -31,6 +32,7 @@ struct PenSample {
 
 struct TrackOptions {
   PenKalmanOptions kalman;
+  StillOptions still;
   double coast_seconds = 0.5;
   // A bent tip (calibrated by calibrate_bent_tip): applied to each camera tip once the orientation
   // filter runs; frames before that are taken as the straight tip's.
@@ -42,22 +44,48 @@ struct TrackOptions {
 class PenFusion {
  public:
   PenFusion(const StereoCameras& cameras, const TrackOptions& options = {})
-      : world_to_camera_(cameras.world_to_camera), options_(options), kalman_(options.kalman) {}
+      : world_to_camera_(cameras.world_to_camera), options_(options), kalman_(options.kalman), still_(options.still) {}
   void inertial(const InertialSample& s);
   PenSample frame(double t, const std::optional<TipEstimate>& seen);
+  // The Kalman filter's innovation cost of the last frame's camera tip (0 when it had none).
+  double innovation_cost() const { return innovation_cost_; }
 
  private:
   glm::dmat3 world_to_camera_;
   TrackOptions options_;
   PenKalman kalman_;
   OrientationFilter orientation_;
+  StillDetector still_;
   double last_seen_ = -1e300;
+  double innovation_cost_ = 0;
 };
 
 struct TrackReport {
   std::size_t frames = 0, tracked = 0, predicted = 0, lost = 0, unreadable = 0;
   std::string first_unreadable;  // the first frame file that could not be read
 };
+
+// A recording's video chain run once: what the cameras saw at each frame time, and the sensor stream.
+// The filters are replayed over it as often as tuning needs (the frames are the expensive part).
+struct CameraSeries {
+  StereoCameras cameras;
+  std::optional<BentTip> bent_tip;
+  std::vector<double> t;
+  std::vector<std::optional<TipEstimate>> seen;  // one per frame pair, nothing when unreadable or unseen
+  std::vector<InertialSample> inertial;
+  std::size_t unreadable = 0;
+  std::string first_unreadable;
+};
+CameraSeries track_cameras(const PenRecording& recording);
+// The same for the synthetic rig's `path`, rendered in memory (no PNG round trip), with its sensor
+// stream unless `sensors` is false. One frame with every LED lit comes first and is not in the series:
+// the tracker learns the pen's direction, as when the pen comes into view, and pairs of LEDs can be told.
+CameraSeries track_rig(const RigPath& path, const StereoCameras& cameras = StereoCameras::example(),
+                       const PenGeometry& pen = {}, bool sensors = true);
+
+// The filters over a series: the samples, and the summed innovation cost when `cost` is given.
+std::vector<PenSample> replay(const CameraSeries& series, const TrackOptions& options = {}, TrackReport* report = nullptr,
+                              double* cost = nullptr);
 
 std::vector<PenSample> track_recording(const PenRecording& recording, const TrackOptions& options = {},
                                        TrackReport* report = nullptr);

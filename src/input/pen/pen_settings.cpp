@@ -1,0 +1,90 @@
+#include "input/pen/pen_settings.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include "core/error.hpp"
+
+namespace airclay {
+namespace {
+
+using nlohmann::json;
+
+void read_positive(const json& j, const char* key, double& value, const std::string& where) {
+  if (!j.contains(key)) return;
+  if (!j[key].is_number() || !(j[key].get<double>() > 0))
+    throw InputError(where + "." + key + ": must be a positive number");
+  value = j[key].get<double>();
+}
+
+void read_int(const json& j, const char* key, int& value, int low, int high, const std::string& where) {
+  if (!j.contains(key)) return;
+  if (!j[key].is_number_integer() || j[key].get<long long>() < low || j[key].get<long long>() > high)
+    throw InputError(where + "." + key + ": must be an integer from " + std::to_string(low) + " to " + std::to_string(high));
+  value = j[key].get<int>();
+}
+
+}  // namespace
+
+PenSettings pen_settings_from_json(const json& j, PenSettings s, const std::string& where) {
+  if (!j.is_object()) throw InputError(where + ": must be an object");
+  if (j.contains("kalman")) {
+    const json& k = j["kalman"];
+    const std::string at = where + ".kalman";
+    if (!k.is_object()) throw InputError(at + ": must be an object");
+    PenKalmanOptions& o = s.track.kalman;
+    read_positive(k, "acceleration_sigma", o.acceleration_sigma, at);
+    read_positive(k, "sensor_acceleration_sigma", o.sensor_acceleration_sigma, at);
+    read_positive(k, "bias_sigma", o.bias_sigma, at);
+    read_positive(k, "initial_bias_sigma", o.initial_bias_sigma, at);
+    read_positive(k, "still_acceleration_sigma", o.still_acceleration_sigma, at);
+    read_positive(k, "still_velocity_sigma", o.still_velocity_sigma, at);
+    if (k.contains("measurement_sigma")) {
+      const json& m = k["measurement_sigma"];
+      if (!m.is_array() || m.size() != 3 || !m[0].is_number() || !m[1].is_number() || !m[2].is_number() ||
+          !(m[0].get<double>() > 0 && m[1].get<double>() > 0 && m[2].get<double>() > 0))
+        throw InputError(at + ".measurement_sigma: must be 3 positive numbers (mm: x, y, depth)");
+      o.measurement_sigma = {m[0].get<double>(), m[1].get<double>(), m[2].get<double>()};
+    }
+  }
+  if (j.contains("still")) {
+    const json& k = j["still"];
+    const std::string at = where + ".still";
+    if (!k.is_object()) throw InputError(at + ": must be an object");
+    read_positive(k, "accel_noise", s.track.still.accel_noise, at);
+    read_positive(k, "k", s.track.still.k, at);
+    read_positive(k, "max_rate", s.track.still.max_rate, at);
+    read_positive(k, "window_seconds", s.track.still.window_seconds, at);
+  }
+  if (j.contains("coast_seconds")) read_positive(j, "coast_seconds", s.track.coast_seconds, where);
+  if (j.contains("sensor_unit")) {
+    const json& k = j["sensor_unit"];
+    const std::string at = where + ".sensor_unit";
+    if (!k.is_object()) throw InputError(at + ": must be an object");
+    read_int(k, "vendor_id", s.devices.vendor_id, 0, 0xFFFF, at);
+    read_int(k, "product_id", s.devices.product_id, 0, 0xFFFF, at);
+  }
+  if (j.contains("cameras")) {
+    const json& k = j["cameras"];
+    const std::string at = where + ".cameras";
+    if (!k.is_object()) throw InputError(at + ": must be an object");
+    read_int(k, "left", s.devices.left_camera, 0, 63, at);
+    read_int(k, "right", s.devices.right_camera, 0, 63, at);
+    read_int(k, "side_by_side", s.devices.side_by_side_camera, -1, 63, at);
+  }
+  return s;
+}
+
+json to_json(const PenKalmanOptions& k, const StillOptions& still) {
+  return {{"kalman",
+           {{"acceleration_sigma", k.acceleration_sigma},
+            {"sensor_acceleration_sigma", k.sensor_acceleration_sigma},
+            {"bias_sigma", k.bias_sigma},
+            {"initial_bias_sigma", k.initial_bias_sigma},
+            {"still_acceleration_sigma", k.still_acceleration_sigma},
+            {"still_velocity_sigma", k.still_velocity_sigma},
+            {"measurement_sigma", {k.measurement_sigma.x, k.measurement_sigma.y, k.measurement_sigma.z}}}},
+          {"still",
+           {{"accel_noise", still.accel_noise}, {"k", still.k}, {"max_rate", still.max_rate}, {"window_seconds", still.window_seconds}}}};
+}
+
+}  // namespace airclay
