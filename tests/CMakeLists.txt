@@ -82,7 +82,7 @@ airclay_test(unit_render
   SOURCES unit/camera_test.cpp unit/mesh_geometry_test.cpp unit/stereo_camera_test.cpp unit/hands_test.cpp
   LIBS airclay_render)
 airclay_test(unit_input
-  SOURCES unit/gestures_test.cpp unit/openxr_test.cpp unit/leapc_test.cpp unit/pen_test.cpp unit/pen_filter_test.cpp unit/pen_tuning_test.cpp
+  SOURCES unit/gestures_test.cpp unit/openxr_test.cpp unit/leapc_test.cpp unit/pen_test.cpp unit/pen_filter_test.cpp unit/pen_tuning_test.cpp unit/sensor_unit_test.cpp unit/stereo_capture_test.cpp
   LIBS airclay_input nlohmann_json::nlohmann_json)
 add_dependencies(unit_input airclay_fake_xr_runtime airclay_fake_leapc)
 airclay_test(unit_interaction
@@ -128,10 +128,16 @@ if(XVFB_RUN)
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${CMAKE_CURRENT_SOURCE_DIR}/window/boolean_test.sh
                    $<TARGET_FILE:airclay>)
   set_tests_properties(window.boolean_preview_and_apply PROPERTIES ENVIRONMENT "${AIRCLAY_TEST_ENV}" TIMEOUT 120)
+  # The pen in the window: a recording tracked and played, then live devices missing.
+  add_test(NAME window.pen_recording_and_missing_devices
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${CMAKE_CURRENT_SOURCE_DIR}/window/pen_test.sh
+                   $<TARGET_FILE:airclay>)
+  set_tests_properties(window.pen_recording_and_missing_devices PROPERTIES ENVIRONMENT "${AIRCLAY_TEST_ENV}" TIMEOUT 120)
   # xvfb-run -a picks a free display by looking, so two starting at once can pick the same one: the
   # window tests take turns.
   set_tests_properties(window.starts_draws_and_exits window.plays_recorded_hands window.survives_resizing
-                       window.sensor_fallback_and_recording window.boolean_preview_and_apply PROPERTIES RESOURCE_LOCK xvfb)
+                       window.sensor_fallback_and_recording window.boolean_preview_and_apply
+                       window.pen_recording_and_missing_devices PROPERTIES RESOURCE_LOCK xvfb)
 else()
   message(WARNING "xvfb-run not found: the window test is not registered (install xvfb)")
 endif()

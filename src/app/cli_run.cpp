@@ -76,6 +76,7 @@ int run_app(RunOptions options) {
     throw UsageError("--record records the window's hands; it does nothing with --headless");
   if (options.headless && !options.hands.empty())
     throw UsageError("--hands plays in the window; for a headless picture use airclay replay --snapshot");
+  if (options.headless && !options.pen.empty()) throw UsageError("--pen plays in the window; it does nothing with --headless");
   if (options.headless) return run_headless(scene, options, size);
   WindowOptions window;
   window.scene_path = is_scene_path(options.scene) ? options.scene : "airclay-scene.json";
@@ -88,6 +89,7 @@ int run_app(RunOptions options) {
   window.view = resolve_view_settings(scene, options.view);
   window.hands = options.hands;
   window.record = options.record;
+  window.pen = options.pen;
   return run_window(std::move(scene), window);
 }
 

@@ -25,7 +25,7 @@ namespace {
 nlohmann::json to_json(const glm::dvec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); }
 
 nlohmann::json sample_json(const PenSample& s) {
-  nlohmann::json j{{"t", s.t}, {"quality", to_string(s.quality)}, {"leds", s.leds}};
+  nlohmann::json j{{"t", s.t}, {"quality", to_string(s.quality)}, {"leds", s.leds}, {"buttons", s.buttons}};
   j["tip"] = s.quality == PenQuality::Lost ? nlohmann::json(nullptr) : to_json(s.tip);
   j["camera_tip"] = s.camera_tip ? to_json(*s.camera_tip) : nlohmann::json(nullptr);
   j["orientation"] = s.orientation ? nlohmann::json::array({s.orientation->w, s.orientation->x, s.orientation->y, s.orientation->z})

@@ -129,6 +129,7 @@ struct RunOptions {
   ViewCliOptions view;
   std::string hands;  // a hand recording to play in the window (looping): its hands grab and show cues
   std::string record;  // where to write the session's hand frames, empty: nowhere
+  std::string pen;     // "live": the pen's cameras and sensor unit; a pen recording folder; empty: none
 };
 int run_app(RunOptions options);
 

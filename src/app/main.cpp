@@ -137,6 +137,7 @@ int dispatch(int argc, char** argv) {
                       "play a hand recording (.jsonl) in the window, looping; 'sensor': a live hand sensor "
                       "(falls back to the simulated hand)");
   run_cmd->add_option("--record", run.record, "write the hand frames of the session to this recording (.jsonl)");
+  run_cmd->add_option("--pen", run.pen, "the pen: 'live' (its cameras and sensor unit, from the config) or a pen recording folder");
 
   app::ReplayOptions replay;
   auto* replay_cmd = cli.add_subcommand("replay", "replay a recorded hand session against a scene, write the result");

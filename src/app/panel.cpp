@@ -75,6 +75,7 @@ bool draw_view_panel(ViewSettings& view, const PanelContext& c) {
       ImGui::PopStyleColor();
     }
   }
+  if (!c.pen_status.empty()) ImGui::TextWrapped("pen: %s", c.pen_status.c_str());
   if (ImGui::Button("save as my default")) save = true;
   if (!c.undo_name.empty()) {
     ImGui::SameLine();

@@ -20,6 +20,7 @@ struct PanelContext {
   std::string tool;  // the hand tool, empty without a hand
   double sphere_radius = 0;
   std::string tool_hint;  // what the hand tool's gestures do, under its name
+  std::string pen_status;  // the pen's devices and tracking, empty without a pen
 };
 
 // Builds the panel for this frame (between ImGui::NewFrame and ImGui::Render), changing view in place.

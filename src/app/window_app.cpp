@@ -23,7 +23,10 @@
 #include "render/frame.hpp"
 #include "render/swapchain_target.hpp"
 #include "render/ui_overlay.hpp"
+#include "app/pen_config.hpp"
 #include "input/hand_source.hpp"
+#include "input/pen/pen_source.hpp"
+#include "input/working_volume.hpp"
 #include "input/live_sources.hpp"
 #include "input/leapc_source.hpp"
 #include "input/openxr_source.hpp"
@@ -317,6 +320,17 @@ int run_window(Scene scene, const WindowOptions& options) {
   } else if (!options.hands.empty()) {
     hands = std::make_unique<RecordingSource>(read_hand_recording(options.hands), true);
   }
+  // The pen: live devices or a recording (its video chain runs here, before the first frame).
+  std::unique_ptr<PenSource> pen;
+  if (options.pen == "live") {
+    pen = LivePenSource::open(load_config_pen_settings());
+    log::info("pen: live cameras and sensor unit (config/airclay.json \"pen\")");
+  } else if (!options.pen.empty()) {
+    log::info("pen: tracking the recording " + options.pen);
+    pen = std::make_unique<RecordedPenSource>(read_pen_recording(options.pen), load_config_pen_settings().track);
+  }
+  std::optional<PenSample> pen_sample;
+  std::string pen_status, pen_logged;
   HandRecording recorded;  // --record: every hand frame the tools saw
   s.recorded_hands = hands != nullptr;
   HandTools grabs;
@@ -420,6 +434,23 @@ int run_window(Scene scene, const WindowOptions& options) {
         hand_frame.reset();
       }
       for (const std::string& n : grabs.take_notices()) log::warn(n);
+      std::vector<ToolShape> shapes = hand_frame ? grabs.shapes() : std::vector<ToolShape>{};
+      if (pen) {
+        for (const PenSample& p : pen->poll(t_now)) pen_sample = p;
+        const PenStatus status = pen->status();
+        pen_status = status.text();
+        // Logged when a device or the tracking changes (not for every change of the visible LEDs).
+        PenStatus quiet = status;
+        quiet.leds = {};
+        if (const std::string line = quiet.text(); line != pen_logged) log::info("pen: " + pen_status), pen_logged = line;
+        if (pen_sample && pen_sample->quality != PenQuality::Lost) {
+          ToolShape tip;
+          tip.center = device_to_scene(pen_to_device(pen_sample->tip), camera_yaw(s.camera.state().eye, s.camera.state().target));
+          tip.active = (pen_sample->buttons & 1u) != 0;  // the tip switch: drawing
+          tip.radius = tip.active ? 12.0 : 8.0;
+          shapes.push_back(tip);
+        }
+      }
       const BooleanTool::State was = s.boolean.state();
       if (s.boolean.state() == BooleanTool::State::Idle) s.boolean_preview.reset();  // applied or cancelled by hand
       if (s.boolean.poll() == BooleanTool::State::Failed) {
@@ -450,7 +481,7 @@ int run_window(Scene scene, const WindowOptions& options) {
         const bool hand_on = s.simulated_hand || s.recorded_hands;
         const PanelContext pc{s.scene, s.camera.state(), s.last_frame, context.device_name(), frame_ms,
                               s.commands.undo_name(), hand_on ? to_string(grabs.tool()) : "",
-                              grabs.sphere_radius(), hand_on ? tool_hint(grabs) : ""};
+                              grabs.sphere_radius(), hand_on ? tool_hint(grabs) : "", pen_status};
         switch (draw_boolean_panel(s.boolean)) {
           case BooleanPanelAction::Apply:
             s.boolean.apply(s.scene, s.commands);
@@ -476,8 +507,7 @@ int run_window(Scene scene, const WindowOptions& options) {
       const auto frame_start = std::chrono::steady_clock::now();
       const Scene& shown_scene = s.boolean_preview ? *s.boolean_preview : s.scene;
       s.last_frame = viewer.render(target, shown_scene, s.camera.state(), s.view, s.render,
-                                   hand_frame ? &*hand_frame : nullptr, links,
-                                   hand_frame ? grabs.shapes() : std::vector<ToolShape>{});
+                                   hand_frame ? &*hand_frame : nullptr, links, shapes);
       frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start).count();
       if (s.last_frame.drawn) ++frames;
       if (const std::string t = title(s); t != shown_title) {

@@ -18,6 +18,7 @@ struct WindowOptions {
   ViewSettings view;
   std::string hands;  // hand recording to play, "sensor" for a live sensor, empty: none
   std::string record;  // write the hand frames of the session here, empty: do not record
+  std::string pen;     // "live", a pen recording folder, or empty: no pen
 };
 
 // Runs until the window closes (or frames are done). Returns the exit status.

@@ -17,6 +17,10 @@ add_library(airclay_input STATIC
   pen/pen_tuning.cpp
   pen/still_detector.cpp
   pen/pen_settings.cpp
+  pen/sensor_report.cpp
+  pen/sensor_unit.cpp
+  pen/stereo_capture.cpp
+  pen/pen_source.cpp
   pen/pen_tip.cpp
   pen/pen_tracker.cpp
   pen/stereo_calibration.cpp
@@ -26,5 +30,5 @@ add_library(airclay_input STATIC
   hand_recording.cpp
   working_volume.cpp
   xr_hand_joints.cpp)
-target_link_libraries(airclay_input PUBLIC airclay_core Eigen3::Eigen ${OpenCV_LIBS} PRIVATE nlohmann_json::nlohmann_json PkgConfig::OPENXR ${CMAKE_DL_LIBS})
+target_link_libraries(airclay_input PUBLIC airclay_core Eigen3::Eigen ${OpenCV_LIBS} PRIVATE nlohmann_json::nlohmann_json PkgConfig::OPENXR PkgConfig::HIDAPI ${CMAKE_DL_LIBS})
 target_include_directories(airclay_input PUBLIC ${OpenCV_INCLUDE_DIRS})

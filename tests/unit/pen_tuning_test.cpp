@@ -116,7 +116,10 @@ TEST(PenSettings, ReadBackWhatTheTuningWritesAndRefuseBadValues) {
   EXPECT_EQ(s.track.kalman.acceleration_sigma, 123);
   EXPECT_EQ(s.track.kalman.measurement_sigma, glm::dvec3(0.1, 0.2, 0.3));
   EXPECT_EQ(s.track.still.accel_noise, 0.07);
-  EXPECT_EQ(s.devices.left_camera, 0) << "missing keys keep their defaults";
+  EXPECT_EQ(s.devices.left_camera, "0") << "missing keys keep their defaults";
+  EXPECT_EQ(pen_settings_from_json(nlohmann::json::parse(R"({"cameras": {"left": 2, "right": "/dev/video4"}})"), {}, "pen")
+                .devices.right_camera,
+            "/dev/video4");
   const auto message = [](const char* text) {
     try {
       pen_settings_from_json(nlohmann::json::parse(text), {}, "pen");

@@ -23,6 +23,7 @@ struct InertialSample {
   glm::dvec3 gyro{0.0};               // rad/s, body frame
   glm::dvec3 accel{0.0};              // m/s^2, body frame (specific force: +9.81 up when still)
   glm::dvec3 mag{0.0};                // any unit, body frame
+  unsigned buttons = 0;               // the pen's buttons (bit 0 the tip switch, bit 1 the side button)
 };
 
 class OrientationFilter {

@@ -114,6 +114,12 @@ void read_cameras(const std::filesystem::path& file, PenRecording& r) {
 
 }  // namespace
 
+PenRecording read_pen_camera_file(const std::filesystem::path& file) {
+  PenRecording r;
+  read_cameras(file, r);
+  return r;
+}
+
 PenRecording read_pen_recording(const std::filesystem::path& folder) {
   if (!std::filesystem::is_directory(folder))
     throw InputError(folder.string() + ": not a pen recording (a folder with cameras.json and frames.jsonl)");
@@ -130,7 +136,7 @@ PenRecording read_pen_recording(const std::filesystem::path& folder) {
   });
   last = -1e300;
   for_each_line(folder / "sensors.jsonl", false, [&](const json& j, std::size_t n) {
-    InertialSample s{j.at("t").get<double>(), vec3(j, "gyro"), vec3(j, "accel"), vec3(j, "mag")};
+    InertialSample s{j.at("t").get<double>(), vec3(j, "gyro"), vec3(j, "accel"), vec3(j, "mag"), j.value("buttons", 0u)};
     if (!std::isfinite(s.t) || s.t < last)
       throw InputError(where(folder / "sensors.jsonl", n) + ": time " + std::to_string(s.t) + " is not after the last");
     last = s.t;

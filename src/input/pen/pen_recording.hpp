@@ -40,6 +40,9 @@ struct PenRecording {
 // missing folder or file, bad JSON, a missing field, times going backwards.
 PenRecording read_pen_recording(const std::filesystem::path& folder);
 
+// Reads a cameras.json alone (the live cameras' calibration): cameras, pen and bent tip filled in.
+PenRecording read_pen_camera_file(const std::filesystem::path& file);
+
 // Writes a recording's cameras.json (what `airclay calibrate` produces), atomically.
 void write_camera_file(const std::filesystem::path& file, const StereoCameras& cameras, const PenGeometry& pen = {});
 

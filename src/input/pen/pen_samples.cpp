@@ -21,6 +21,7 @@ const char* to_string(PenQuality q) {
 }
 
 void PenFusion::inertial(const InertialSample& in) {
+  buttons_ = in.buttons;
   orientation_.update(in);
   if (still_.update(in)) {  // standing still: a zero-velocity update, no acceleration to integrate
     kalman_.measure_still(in.t);
@@ -36,6 +37,7 @@ void PenFusion::inertial(const InertialSample& in) {
 PenSample PenFusion::frame(double t, const std::optional<TipEstimate>& seen) {
   PenSample s;
   s.t = t;
+  s.buttons = buttons_;
   innovation_cost_ = 0;
   if (orientation_.started()) s.orientation = orientation_.orientation();
   if (seen) {

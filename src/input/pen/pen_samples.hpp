@@ -28,6 +28,7 @@ struct PenSample {
   std::optional<glm::dvec3> camera_tip;    // this frame's tip before the filter, when the LEDs gave one
   std::optional<glm::dquat> orientation;   // from the sensor unit, when it reported
   std::array<bool, 4> leds{};              // which LEDs this frame identified
+  unsigned buttons = 0;                    // the sensor unit's last report (bit 0 tip switch, bit 1 side)
 };
 
 struct TrackOptions {
@@ -58,6 +59,7 @@ class PenFusion {
   StillDetector still_;
   double last_seen_ = -1e300;
   double innovation_cost_ = 0;
+  unsigned buttons_ = 0;
 };
 
 struct TrackReport {

@@ -23,6 +23,14 @@ void read_int(const json& j, const char* key, int& value, int low, int high, con
   value = j[key].get<int>();
 }
 
+// A camera: a device index (a number) or a name OpenCV opens (a string).
+void read_camera(const json& j, const char* key, std::string& value, const std::string& where) {
+  if (!j.contains(key)) return;
+  if (j[key].is_number_integer() && j[key].get<long long>() >= 0) value = std::to_string(j[key].get<long long>());
+  else if (j[key].is_string()) value = j[key].get<std::string>();
+  else throw InputError(where + "." + key + ": must be a device index or a device name");
+}
+
 }  // namespace
 
 PenSettings pen_settings_from_json(const json& j, PenSettings s, const std::string& where) {
@@ -67,9 +75,13 @@ PenSettings pen_settings_from_json(const json& j, PenSettings s, const std::stri
     const json& k = j["cameras"];
     const std::string at = where + ".cameras";
     if (!k.is_object()) throw InputError(at + ": must be an object");
-    read_int(k, "left", s.devices.left_camera, 0, 63, at);
-    read_int(k, "right", s.devices.right_camera, 0, 63, at);
-    read_int(k, "side_by_side", s.devices.side_by_side_camera, -1, 63, at);
+    read_camera(k, "left", s.devices.left_camera, at);
+    read_camera(k, "right", s.devices.right_camera, at);
+    read_camera(k, "side_by_side", s.devices.side_by_side_camera, at);
+    if (k.contains("calibration")) {
+      if (!k["calibration"].is_string()) throw InputError(at + ".calibration: must be a file name");
+      s.devices.calibration = k["calibration"].get<std::string>();
+    }
   }
   return s;
 }

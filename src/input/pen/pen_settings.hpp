@@ -5,7 +5,7 @@
 //                      "measurement_sigma": [0.011, 0.014, 0.051], ...},
 //           "still": {"accel_noise": 0.05, ...},
 //           "sensor_unit": {"vendor_id": 4660, "product_id": 22136},
-//           "cameras": {"left": 0, "right": 1}}           (or {"side_by_side": 0})
+//           "cameras": {"left": 0, "right": 1, "calibration": "cameras.json"}}   (or "side_by_side": 0)
 // Every key is optional; what is missing keeps its default.
 #pragma once
 
@@ -19,8 +19,10 @@ namespace airclay {
 
 struct PenDeviceSettings {
   int vendor_id = 0x1209, product_id = 0xA1C1;  // the sensor unit (docs/pen-device.md)
-  int left_camera = 0, right_camera = 1;        // cv::VideoCapture indices
-  int side_by_side_camera = -1;                 // >= 0: one stream with both views side by side
+  // The cameras as StereoCaptureOptions names them: a device index, a path or URL, an image pattern.
+  std::string left_camera = "0", right_camera = "1";
+  std::string side_by_side_camera;  // not empty: one stream with both views side by side
+  std::string calibration;          // cameras.json of `airclay calibrate`; empty: the rig's example cameras
 };
 
 struct PenSettings {

@@ -1,0 +1,125 @@
+#include "input/pen/stereo_capture.hpp"
+#include "input/pen/steady_clock.hpp"
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
+
+#include <chrono>
+#include <cmath>
+
+namespace airclay {
+namespace {
+
+bool open_camera(cv::VideoCapture& capture, const std::string& name) {
+  if (!name.empty() && name.find_first_not_of("0123456789") == std::string::npos)
+    return capture.open(std::stoi(name), cv::CAP_ANY);
+  if (name.find('%') != std::string::npos) return capture.open(name, cv::CAP_IMAGES);
+  return capture.open(name, cv::CAP_ANY);
+}
+
+}  // namespace
+
+const char* to_string(CameraStatus s) {
+  switch (s) {
+    case CameraStatus::Missing: return "missing";
+    case CameraStatus::Running: return "running";
+    case CameraStatus::Stopped: return "stopped";
+  }
+  return "?";
+}
+
+StereoCapture::StereoCapture(StereoCaptureOptions options, std::function<double()> clock)
+    : options_(std::move(options)), clock_(clock ? std::move(clock) : steady_seconds) {
+  if (!options_.side_by_side.empty()) {
+    threads_.emplace_back([this] { run(2); });
+  } else {
+    threads_.emplace_back([this] { run(0); });
+    threads_.emplace_back([this] { run(1); });
+  }
+}
+
+StereoCapture::~StereoCapture() {
+  stop_ = true;
+  for (std::thread& t : threads_) t.join();
+}
+
+void StereoCapture::store(int camera, const cv::Mat& grey, double t) {
+  std::lock_guard lock(mutex_);
+  Latest& l = latest_[std::size_t(camera)];
+  if (l.serial > taken_[std::size_t(camera)]) ++unpaired_;  // overwritten before it found its partner
+  grey.copyTo(l.frame);
+  l.t = t;
+  ++l.serial;
+}
+
+void StereoCapture::run(int stream) {
+  const std::string name = stream == 2 ? options_.side_by_side : stream == 0 ? options_.left : options_.right;
+  const std::vector<int> cameras = stream == 2 ? std::vector<int>{0, 1} : std::vector<int>{stream};
+  auto set_status = [&](CameraStatus s) {
+    for (int c : cameras) status_[std::size_t(c)] = s;
+  };
+  auto wait = [&](double seconds) {
+    const double until = clock_() + seconds;
+    while (!stop_ && clock_() < until) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  };
+  const cv::Size expected = stream == 2 ? cv::Size(2 * options_.size.width, options_.size.height) : options_.size;
+  cv::VideoCapture capture;
+  cv::Mat frame, grey;
+  double last_frame = 0, last_read = 0;
+  while (!stop_) {
+    if (!capture.isOpened()) {
+      if (!open_camera(capture, name)) {
+        set_status(CameraStatus::Missing);
+        wait(options_.reopen_seconds);
+        continue;
+      }
+      set_status(CameraStatus::Running);
+      last_frame = clock_();
+    }
+    if (options_.pace_fps > 0) wait(last_read + 1.0 / options_.pace_fps - clock_());
+    last_read = clock_();
+    if (!capture.read(frame) || frame.empty()) {
+      // A device that stopped, or a sequence at its end: stalled after stall_seconds, then reopened.
+      if (clock_() - last_frame > options_.stall_seconds) {
+        set_status(CameraStatus::Stopped);
+        capture.release();
+        wait(options_.reopen_seconds);
+      } else {
+        wait(0.005);
+      }
+      continue;
+    }
+    const double t = clock_();
+    last_frame = t;
+    set_status(CameraStatus::Running);
+    if (frame.size() != expected) {
+      ++corrupt_;
+      continue;
+    }
+    if (frame.channels() == 3) cv::cvtColor(frame, grey, cv::COLOR_BGR2GRAY);
+    else if (frame.channels() == 4) cv::cvtColor(frame, grey, cv::COLOR_BGRA2GRAY);
+    else grey = frame;
+    if (stream == 2) {
+      store(0, grey(cv::Rect(0, 0, options_.size.width, options_.size.height)), t);
+      store(1, grey(cv::Rect(options_.size.width, 0, options_.size.width, options_.size.height)), t);
+    } else {
+      store(stream, grey, t);
+    }
+  }
+}
+
+std::optional<TimedPair> StereoCapture::take_pair() {
+  std::lock_guard lock(mutex_);
+  const Latest &l = latest_[0], &r = latest_[1];
+  if (l.serial == taken_[0] || r.serial == taken_[1] || l.frame.empty() || r.frame.empty()) return std::nullopt;
+  if (std::abs(l.t - r.t) > options_.pair_tolerance) {
+    // Too far apart: the older one will not find its partner; wait for a newer one.
+    ++unpaired_;
+    taken_[l.t < r.t ? 0 : 1] = (l.t < r.t ? l : r).serial;
+    return std::nullopt;
+  }
+  taken_ = {l.serial, r.serial};
+  return TimedPair{std::max(l.t, r.t), FramePair{l.frame.clone(), r.frame.clone()}};
+}
+
+}  // namespace airclay
