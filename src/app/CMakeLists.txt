@@ -9,6 +9,7 @@ add_library(airclay_app STATIC
   cli_pen_accuracy.cpp
   cli_track.cpp
   cli_pen_tune.cpp
+  cli_pen_setup.cpp
   pen_config.cpp
   common.cpp
   panel.cpp

@@ -72,6 +72,14 @@ struct PenTuneCliOptions {
 };
 int run_pen_tune(const PenTuneCliOptions& options);
 
+// `airclay pen-align REC -o cameras.json` and `airclay pen-tip REC -o cameras.json`: the setup steps.
+struct PenSetupCliOptions {
+  std::string recording, output;
+  bool json = false;
+};
+int run_pen_align(const PenSetupCliOptions& options);
+int run_pen_tip(const PenSetupCliOptions& options);
+
 struct PenAccuracyCliOptions {
   std::string output;
   bool print = false;

@@ -61,7 +61,9 @@ int dispatch(int argc, char** argv) {
   app::PenRigCliOptions rig;
   auto* rig_cmd = cli.add_subcommand("pen-rig", "a synthetic pen recording with ground truth (the stereo rig's frames)");
   rig_cmd->add_option("-o,--output", rig.output, "recording folder to write")->required();
-  rig_cmd->add_option("--path", rig.path, "static (held still) or square (a 60 mm square traced four times)");
+  rig_cmd->add_option("--path", rig.path,
+                      "static (held still), square (a 60 mm square traced four times), poses (still in five "
+                      "directions, for pen-align) or pivot (pivoting on a 25 mm bent tip, for pen-tip)");
   rig_cmd->add_option("--depth", rig.depth, "distance from the cameras, mm (default 500)");
   rig_cmd->add_option("--seconds", rig.seconds, "length (default 2; 30 frame pairs a second)");
   rig_cmd->add_option("--tremor", rig.tremor, "hand tremor amplitude, mm (default 0)");
@@ -86,6 +88,15 @@ int dispatch(int argc, char** argv) {
   tune_cmd->add_option("moving", tune.moving, "recordings of strokes");
   tune_cmd->add_option("-o,--output", tune.output, "config file to write the \"pen\" section into (e.g. config/airclay.json)")->required();
   tune_cmd->add_flag("--json", tune.json, "one JSON object on stdout: the tuned values and the innovation costs");
+
+  app::PenSetupCliOptions align, tip;
+  auto* align_cmd = cli.add_subcommand("pen-align", "align the pen cameras to the world from a recording of the pen held still in a few directions");
+  auto* tip_cmd = cli.add_subcommand("pen-tip", "calibrate the bent tip from a recording of the pen pivoting on it");
+  for (auto [cmd, o] : {std::pair{align_cmd, &align}, std::pair{tip_cmd, &tip}}) {
+    cmd->add_option("recording", o->recording, "pen recording folder (with the sensor unit's stream)")->required();
+    cmd->add_option("-o,--output", o->output, "cameras.json to write (the recording's, with the result in it)")->required();
+    cmd->add_flag("--json", o->json, "one JSON object on stdout");
+  }
 
   app::PenAccuracyCliOptions accuracy;
   auto* accuracy_cmd = cli.add_subcommand("pen-accuracy", "the pen chain's accuracy on the synthetic rig, as a Markdown report");
@@ -170,6 +181,8 @@ int dispatch(int argc, char** argv) {
   if (*rig_cmd) return app::run_pen_rig(rig);
   if (*accuracy_cmd) return app::run_pen_accuracy(accuracy);
   if (*tune_cmd) return app::run_pen_tune(tune);
+  if (*align_cmd) return app::run_pen_align(align);
+  if (*tip_cmd) return app::run_pen_tip(tip);
   if (*calibrate_cmd) return app::run_calibrate(calibrate);
   if (*render_cmd) return app::run_render(render);
   if (*replay_cmd) return app::run_replay(replay);

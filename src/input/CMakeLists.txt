@@ -21,6 +21,7 @@ add_library(airclay_input STATIC
   pen/sensor_unit.cpp
   pen/stereo_capture.cpp
   pen/pen_source.cpp
+  pen/pen_setup.cpp
   pen/pen_tip.cpp
   pen/pen_tracker.cpp
   pen/stereo_calibration.cpp

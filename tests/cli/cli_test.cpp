@@ -501,6 +501,54 @@ TEST(CliCalibrate, ChessboardPairsGiveTheCamerasARecordingThenTracksWith) {
   EXPECT_FALSE(std::filesystem::exists(dir / "x.json"));
 }
 
+TEST(CliPenSetup, AlignTheCamerasAndCalibrateTheBentTipFromRecordings) {
+  const auto dir = test::output_dir("cli_pen_setup");
+  const std::string poses = (dir / "poses").string(), pivot = (dir / "pivot").string();
+  ASSERT_EQ(run("pen-rig -o " + poses + " --path poses --depth 600 --seconds 6").status, 0);
+  // The recording's cameras as if never aligned: world_to_camera the identity.
+  nlohmann::json cameras;
+  std::ifstream(dir / "poses" / "cameras.json") >> cameras;
+  const auto truth = cameras["world_to_camera"];
+  cameras["world_to_camera"] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  std::ofstream(dir / "poses" / "cameras.json") << cameras.dump();
+  const Result align = run("pen-align " + poses + " -o " + (dir / "aligned.json").string() + " --json");
+  ASSERT_EQ(align.status, 0) << align.err;
+  EXPECT_LT(nlohmann::json::parse(align.out)["rms_deg"].get<double>(), 0.5);
+  nlohmann::json aligned;
+  std::ifstream(dir / "aligned.json") >> aligned;
+  double dot = 0;  // the rotations' agreement: trace(A^T B) = 1 + 2 cos(angle)
+  for (std::size_t i = 0; i < 9; ++i) dot += aligned["world_to_camera"][i].get<double>() * truth[i].get<double>();
+  EXPECT_GT(dot, 1 + 2 * std::cos(0.5 * M_PI / 180)) << "within half a degree of the rig's";
+
+  ASSERT_EQ(run("pen-rig -o " + pivot + " --path pivot --depth 550 --seconds 8").status, 0);
+  const Result tip = run("pen-tip " + pivot + " -o " + (dir / "tip.json").string() + " --json");
+  ASSERT_EQ(tip.status, 0) << tip.err;
+  EXPECT_NEAR(nlohmann::json::parse(tip.out)["offset_mm"].get<double>(), 25.0, 1.0);
+  // The calibrated cameras.json in place: airclay track now gives the bent tip, on the pivot point.
+  std::filesystem::copy_file(dir / "tip.json", dir / "pivot" / "cameras.json", std::filesystem::copy_options::overwrite_existing);
+  ASSERT_EQ(run("track " + pivot + " -o " + (dir / "pivot.jsonl").string()).status, 0);
+  std::ifstream samples(dir / "pivot.jsonl");
+  std::string line;
+  double worst = 0;
+  for (int n = 0; std::getline(samples, line); ++n) {
+    const auto s = nlohmann::json::parse(line);
+    if (n < 30 || s["quality"] != "tracked") continue;  // the first second: the filters settle
+    worst = std::max(worst, std::hypot(s["tip"][0].get<double>() - 10, s["tip"][1].get<double>() - 60,
+                                       s["tip"][2].get<double>() - 550));
+  }
+  EXPECT_LT(worst, 5.0) << "the bent tip stays on the point the pen pivots on";
+
+  // Without directions or without the sensor stream: one line, non-zero.
+  const Result still = run("pen-rig -o " + (dir / "still").string() + " --seconds 1");
+  ASSERT_EQ(still.status, 0);
+  const Result one_direction = run("pen-align " + (dir / "still").string() + " -o " + (dir / "x.json").string());
+  EXPECT_EQ(one_direction.status, 1);
+  EXPECT_EQ(lines(one_direction.err), 1u) << one_direction.err;
+  std::filesystem::remove(dir / "still" / "sensors.jsonl");
+  EXPECT_EQ(run("pen-tip " + (dir / "still").string() + " -o " + (dir / "x.json").string()).status, 1);
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.json"));
+}
+
 TEST(CliPenTune, RecordingsTuneTheFilterIntoTheConfigKeepingTheRest) {
   const auto dir = test::output_dir("cli_pen_tune");
   const std::string still = (dir / "still").string(), square = (dir / "square").string();

@@ -148,11 +148,36 @@ PenRecording read_pen_recording(const std::filesystem::path& folder) {
   return r;
 }
 
-void write_camera_file(const std::filesystem::path& file, const StereoCameras& cameras, const PenGeometry& pen) {
-  write_text_atomically(file, cameras_json(cameras, pen).dump(2) + "\n");
+void write_camera_file(const std::filesystem::path& file, const StereoCameras& cameras, const PenGeometry& pen,
+                       const std::optional<BentTip>& bent_tip) {
+  json j = cameras_json(cameras, pen);
+  if (bent_tip) j["bent_tip"] = {{"offset_mm", bent_tip->offset_mm}, {"angle_deg", bent_tip->angle * 180 / M_PI}};
+  write_text_atomically(file, j.dump(2) + "\n");
 }
 
+namespace {
+
+double minimum_jerk(double f) {
+  f = std::clamp(f, 0.0, 1.0);
+  return f * f * f * (10 - 15 * f + 6 * f * f);
+}
+
+// Body z along `axis_world`, body x level, then rolled by `roll` about body z.
+glm::dquat level_body(const glm::dvec3& axis_world, double roll) {
+  const glm::dvec3 z = glm::normalize(axis_world);
+  glm::dvec3 x = glm::cross(glm::dvec3(0, 0, 1), z);
+  x = glm::length(x) > 1e-9 ? glm::normalize(x) : glm::dvec3(1, 0, 0);
+  return glm::angleAxis(roll, z) * glm::quat_cast(glm::dmat3(x, glm::cross(z, x), z));
+}
+
+}  // namespace
+
 PenPose rig_pose(const RigPath& path, double t) {
+  static const glm::dmat3 rig_world_to_camera = StereoCameras::example().world_to_camera;
+  return rig_pose(path, t, rig_world_to_camera);
+}
+
+PenPose rig_pose(const RigPath& path, double t, const glm::dmat3& world_to_camera) {
   PenPose pose;
   pose.axis = glm::normalize(glm::dvec3(0.2, -1.0, 0.3));
   pose.lit = path.lit;
@@ -168,6 +193,29 @@ PenPose rig_pose(const RigPath& path, double t) {
     const glm::dvec3 corner[4] = {{-30, -10, 0}, {30, -10, 0}, {30, 50, 0}, {-30, 50, 0}};
     pose.tip = glm::dvec3(0, 0, path.depth) + corner[edge] + (corner[(edge + 1) % 4] - corner[edge]) * (u / side);
   }
+  const glm::dmat3 camera_to_world = glm::transpose(world_to_camera);
+  const glm::dvec3 base = glm::normalize(camera_to_world * pose.axis);  // the default direction, world
+  // A direction 25 degrees off the base, toward azimuth k (of five) about it.
+  auto tilted = [&](double tilt, double towards) {
+    const glm::dvec3 side = glm::normalize(glm::cross(base, glm::dvec3(std::cos(towards), std::sin(towards), 0)));
+    return glm::angleAxis(tilt, side) * base;
+  };
+  if (path.kind == "poses") {
+    const double hold = path.seconds / 5, turn = std::min(0.4, 0.5 * hold);
+    const int k = std::min(4, int(t / hold));
+    const glm::dquat from = level_body(k == 0 ? base : tilted(glm::radians(25.0), 2 * M_PI * k / 5), 0.3 * k);
+    const glm::dquat to = level_body(tilted(glm::radians(25.0), 2 * M_PI * (k + 1) / 5), 0.3 * (k + 1));
+    const double into = t - k * hold - (hold - turn);  // the last `turn` seconds of each hold turn to the next
+    pose.body_to_world = k < 4 && into > 0 ? glm::slerp(from, to, minimum_jerk(into / turn)) : from;
+  } else if (path.kind == "pivot") {
+    // Rolled a quarter turn a second, tilted 10-30 degrees toward a slowly turning azimuth.
+    pose.body_to_world = level_body(tilted(glm::radians(20.0 + 10.0 * std::sin(0.9 * t)), 1.3 * t), 0.5 * M_PI * t);
+    const glm::dvec3 pivot(10, 60, path.depth);
+    const BentTip& b = path.bent_tip;
+    pose.tip = pivot - world_to_camera * (*pose.body_to_world *
+                                          glm::dvec3(b.offset_mm * std::cos(b.angle), b.offset_mm * std::sin(b.angle), 0));
+  }
+  if (pose.body_to_world) pose.axis = glm::normalize(world_to_camera * (*pose.body_to_world * glm::dvec3(0, 0, 1)));
   const double w = 2 * M_PI * 8;  // tremor: about 8 Hz, a little different on each axis
   pose.tip += path.tremor_mm * glm::dvec3(std::sin(w * t), std::sin(1.3 * w * t + 1), std::sin(0.7 * w * t + 2));
   return pose;
@@ -183,19 +231,23 @@ std::vector<InertialSample> synthetic_inertial(const RigPath& path, const Stereo
   std::vector<InertialSample> out;
   for (int i = 0; i * h <= path.seconds + 1e-9; ++i) {
     const double t = i * h;
-    const PenPose pose = rig_pose(path, t);
-    // The pen's body frame in the world: z along the pen, x level.
-    const glm::dvec3 z = glm::normalize(camera_to_world * pose.axis);
-    glm::dvec3 x = glm::cross(glm::dvec3(0, 0, 1), z);
-    x = glm::length(x) > 1e-9 ? glm::normalize(x) : glm::dvec3(1, 0, 0);
-    const glm::dmat3 body_to_world(x, glm::cross(z, x), z), world_to_body = glm::transpose(body_to_world);
+    const PenPose pose = rig_pose(path, t, cameras.world_to_camera);
+    // The pen's body frame in the world (z along the pen; x level unless the path turns it), and its
+    // body-frame rates over the turn since the last sample (what the orientation filter integrates).
+    auto body = [&](const PenPose& p) { return p.body_to_world ? *p.body_to_world : level_body(camera_to_world * p.axis, 0); };
+    const glm::dquat q = body(pose);
+    const glm::dquat step = i == 0 ? glm::dquat(1, 0, 0, 0) : glm::inverse(body(rig_pose(path, t - h, cameras.world_to_camera))) * q;
+    const double turned = glm::angle(step);
+    const glm::dvec3 rates = turned > 1e-12 ? glm::axis(step) * (turned > M_PI ? turned - 2 * M_PI : turned) / h : glm::dvec3(0.0);
+    const glm::dmat3 world_to_body = glm::transpose(glm::mat3_cast(q));
     // The tip's acceleration by central differences (mm/s^2, cameras' frame), in the world, in m/s^2.
-    const glm::dvec3 a_camera =
-        (rig_pose(path, t + h).tip - 2.0 * pose.tip + rig_pose(path, std::max(0.0, t - h)).tip) / (h * h);
+    const glm::dvec3 a_camera = (rig_pose(path, t + h, cameras.world_to_camera).tip - 2.0 * pose.tip +
+                                 rig_pose(path, std::max(0.0, t - h), cameras.world_to_camera).tip) /
+                                (h * h);
     const glm::dvec3 a_world = camera_to_world * a_camera / 1000.0 + glm::dvec3(0, 0, 9.81);
     InertialSample s;
     s.t = t;
-    s.gyro = glm::dvec3(options.gyro_bias) + noise(options.gyro_noise);  // the rig's pen does not turn
+    s.gyro = rates + glm::dvec3(options.gyro_bias) + noise(options.gyro_noise);
     s.accel = world_to_body * a_world + noise(options.accel_noise);
     s.mag = world_to_body * glm::dvec3(20, 0, -40) + noise(options.mag_noise);
     out.push_back(s);
@@ -213,7 +265,7 @@ void write_synthetic_recording(const std::filesystem::path& folder, const RigPat
   const int count = std::max(1, int(std::lround(path.seconds * path.fps)));
   for (int i = 0; i < count; ++i) {
     const double t = i / path.fps;
-    const PenPose pose = rig_pose(path, t);
+    const PenPose pose = rig_pose(path, t, cameras.world_to_camera);
     const FramePair pair = render_pen_frames(cameras, pen, pose, options, rng);
     char name[64];
     std::snprintf(name, sizeof name, "frames/%06d_", i);

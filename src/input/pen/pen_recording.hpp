@@ -44,10 +44,15 @@ PenRecording read_pen_recording(const std::filesystem::path& folder);
 PenRecording read_pen_camera_file(const std::filesystem::path& file);
 
 // Writes a recording's cameras.json (what `airclay calibrate` produces), atomically.
-void write_camera_file(const std::filesystem::path& file, const StereoCameras& cameras, const PenGeometry& pen = {});
+void write_camera_file(const std::filesystem::path& file, const StereoCameras& cameras, const PenGeometry& pen = {},
+                       const std::optional<BentTip>& bent_tip = std::nullopt);
 
 // A path for the synthetic rig: "static" (held still), "square" (a 60 mm square traced four times,
-// as figures 2.8 and 2.12, in what is left after `rest_seconds`), at `depth` mm in front of the cameras.
+// as figures 2.8 and 2.12, in what is left after `rest_seconds`), "poses" (the tip on one point, the
+// pen held still in five directions 25 degrees apart for a fifth of the time each, turning between
+// them: what `airclay pen-align` needs), "pivot" (the bent tip `bent_tip` held on one point while the
+// pen is rolled about itself and tilted: what `airclay pen-tip` needs), at `depth` mm in front of the
+// cameras.
 struct RigPath {
   std::string kind = "static";
   double depth = 500;
@@ -57,8 +62,11 @@ struct RigPath {
   double rest_seconds = 0;           // the square: held still at its first corner this long first
   std::array<bool, 4> lit{true, true, true, true};
   unsigned seed = 1;
+  BentTip bent_tip{25.0, 0.6981317007977318};  // "pivot": 25 mm at 40 degrees
 };
+// The pose at time t; the turning paths need the cameras' world_to_camera (the rig's by default).
 PenPose rig_pose(const RigPath& path, double t);
+PenPose rig_pose(const RigPath& path, double t, const glm::dmat3& world_to_camera);
 
 // The sensor unit's samples along `path` at `rate` Hz, from the pose's second derivative and the pen's
 // orientation (body z along the pen, from the tip toward the LEDs): gravity plus the hand's acceleration

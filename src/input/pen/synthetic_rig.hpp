@@ -7,6 +7,7 @@
 #include <opencv2/core.hpp>
 
 #include <array>
+#include <optional>
 #include <random>
 
 #include "input/pen/pen_tip.hpp"
@@ -19,6 +20,9 @@ struct PenPose {
   glm::dvec3 axis{0, -1, 0};     // unit, from the tip toward the LEDs (a pen held upright: LEDs above,
                                  // and the camera's y axis points down)
   std::array<bool, 4> lit{true, true, true, true};  // false: that LED is occluded
+  // The pen's body frame (z along the pen, as the sensor unit's) in the world, when the path turns the
+  // pen; otherwise body x is level (what synthetic_inertial takes for a pen that does not turn).
+  std::optional<glm::dquat> body_to_world;
 };
 
 struct RigOptions {

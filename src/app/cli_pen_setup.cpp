@@ -1,0 +1,60 @@
+// `airclay pen-align REC -o cameras.json`: the cameras' world_to_camera from the pen held still in a
+// few directions; `airclay pen-tip REC -o cameras.json`: the bent tip from the pen pivoting on it
+// (input/pen/pen_setup). Both write the recording's cameras.json with the result in it.
+#include <iostream>
+
+#include <nlohmann/json.hpp>
+
+#include "app/commands.hpp"
+#include "core/error.hpp"
+#include "input/pen/pen_setup.hpp"
+
+namespace airclay::app {
+namespace {
+
+// The recording and its camera series; a recording without a sensor stream cannot do either step.
+std::pair<PenRecording, CameraSeries> open_recording(const std::string& folder, const char* step) {
+  PenRecording r = read_pen_recording(folder);
+  if (r.inertial.empty()) throw InputError(folder + ": has no sensors.jsonl (the " + std::string(step) + " needs the sensor unit)");
+  CameraSeries s = track_cameras(r);
+  if (s.unreadable) std::cerr << "airclay: warning: " << s.unreadable << " frame pairs could not be read\n";
+  return {std::move(r), std::move(s)};
+}
+
+}  // namespace
+
+int run_pen_align(const PenSetupCliOptions& options) {
+  auto [recording, series] = open_recording(options.recording, "alignment");
+  const std::vector<AxisPair> pairs = still_axis_pairs(series);
+  const auto a = align_cameras_to_world(pairs);
+  if (!a)
+    throw InputError(options.recording + ": " + std::to_string(pairs.size()) +
+                     " still frames, not in directions 10 degrees apart: hold the pen still in three or more directions");
+  StereoCameras cameras = recording.cameras;
+  cameras.world_to_camera = a->world_to_camera;
+  write_camera_file(options.output, cameras, recording.pen, recording.bent_tip);
+  if (options.json)
+    std::cout << nlohmann::json{{"output", options.output}, {"still_frames", a->pairs}, {"spread_deg", a->spread_degrees},
+                                {"rms_deg", a->rms_degrees}}
+                     .dump()
+              << '\n';
+  return 0;
+}
+
+int run_pen_tip(const PenSetupCliOptions& options) {
+  auto [recording, series] = open_recording(options.recording, "bent-tip calibration");
+  const std::vector<PivotSample> samples = pivot_samples(series);
+  const auto c = calibrate_bent_tip(samples, recording.cameras.world_to_camera);
+  if (!c)
+    throw InputError(options.recording + ": " + std::to_string(samples.size()) +
+                     " frames do not fix the bent tip: hold it on one point and roll and tilt the pen about it");
+  write_camera_file(options.output, recording.cameras, recording.pen, c->tip);
+  if (options.json)
+    std::cout << nlohmann::json{{"output", options.output}, {"frames", samples.size()}, {"offset_mm", c->tip.offset_mm},
+                                {"angle_deg", glm::degrees(c->tip.angle)}, {"rms_residual_mm", c->rms_residual}}
+                     .dump()
+              << '\n';
+  return 0;
+}
+
+}  // namespace airclay::app
