@@ -52,11 +52,11 @@ Run play(const RigPath& path, const TrackOptions& options, const PenGeometry& pe
       r.gap_cameras = std::max(r.gap_cameras, glm::length(alone[i].tip - truth));
       continue;
     }
-    if (!fused[i].camera_tip) continue;
+    if (!alone[i].camera_tip || !fused[i].camera_tip) continue;
     ++r.tracked;
     if (t < 0.5) continue;
-    raw.push_back(*fused[i].camera_tip), filtered.push_back(alone[i].tip), with_sensors.push_back(fused[i].tip);
-    raw_sq += std::pow(glm::length(*fused[i].camera_tip - truth), 2);
+    raw.push_back(*alone[i].camera_tip), filtered.push_back(alone[i].tip), with_sensors.push_back(fused[i].tip);
+    raw_sq += std::pow(glm::length(*alone[i].camera_tip - truth), 2);
     filtered_sq += std::pow(glm::length(alone[i].tip - truth), 2);
     fused_sq += std::pow(glm::length(fused[i].tip - truth), 2);
   }
@@ -139,19 +139,24 @@ int run_pen_accuracy(const PenAccuracyCliOptions& options) {
   }
   md << "\nWhat is left while blind is the orientation's error: gravity leaks into the acceleration (1 mrad, 10\n"
      << "mm/s^2), and a stroke gives the orientation filter no quiet moment to correct its tilt.\n\n";
-  md << "## Visible LEDs, static at 60 cm (no tremor)\n\n| visible LEDs | raw RMS error (mm) | tracked frames |\n|---|---|---|\n";
+  md << "## Visible LEDs, static at 60 cm (no tremor)\n\n| visible LEDs | raw RMS error (mm) | filtered with sensors (mm) | tracked frames |\n|---|---|---|---|\n";
   const std::pair<const char*, std::array<bool, 4>> sets[] = {
       {"1 2 3 4", {true, true, true, true}}, {"1 3 4", {true, false, true, true}}, {"2 3 4", {false, true, true, true}},
       {"1 4", {true, false, false, true}},   {"1 3", {true, false, true, false}}, {"2 4", {false, true, false, true}},
       {"2 3", {false, true, true, false}},   {"1 2", {true, true, false, false}}};
   for (const auto& [name, lit] : sets) {
     RigPath p;
-    p.depth = 600, p.seconds = 2, p.lit = lit;
+    p.depth = 600, p.seconds = 2, p.lit = lit, p.hide_after = 0.3;
     const Run r = play(p, track);
-    md << "| " << name << " | " << mm(r.raw_rms) << " | " << r.tracked << " / " << r.frames << " |\n";
+    md << "| " << name << " | " << mm(r.raw_rms) << " | " << mm(r.fused_rms) << " | " << r.tracked << " / " << r.frames << " |\n";
   }
-  md << "\nA pair of LEDs is identified only with the pen's last known direction (the runs start with one frame\n"
-     << "of all four); LEDs 3-4 (62.5 mm apart) and 1-3 (65 mm) are told apart by a 1 mm margin.\n\n";
+  md << "\nThe LEDs are hidden from 0.3 s on (the pen comes into view whole). A pair of LEDs is identified only\n"
+     << "with the pen's last known direction; LEDs 3-4 (62.5 mm apart) and 1-3 (65 mm) are told apart by a 1 mm\n"
+     << "margin. The issue's target, two LEDs within twice the error of four, holds for the far pairs (1-4, 1-3,\n"
+     << "2-4) and not for the near ones (2-3, 1-2: about 3x): their axis is short. Tried and dropped: blending\n"
+     << "in the last axis seen with more LEDs, turned by the orientation filter since. The filter's\n"
+     << "orientation wanders by about 4 mrad on a still pen in its first seconds (the gyroscope bias times the\n"
+     << "filter's time constant, before the bias estimate settles), more than a near pair's own 1 mrad: no better.\n\n";
   md << "## Extended tip (figure 2.10a), static at 60 cm\n\n| tip extension | raw RMS error (mm) |\n|---|---|\n";
   for (double extension : {0.0, 40.0, 80.0}) {
     PenGeometry pen;

@@ -150,10 +150,15 @@ int run_calibrate(const CalibrateCliOptions& options) {
   const auto c = calibrate_stereo(pairs, board, &why);
   if (!c) throw InputError(options.folder + ": " + (pairs.empty() ? "no left_*.png / right_*.png pairs" : why));
   write_camera_file(options.output, c->cameras);
+  if (!options.config.empty()) {
+    save_pen_calibration(options.config, std::filesystem::absolute(options.output));
+    std::cerr << "airclay: " << options.config << ": the live cameras now use " << options.output << "\n";
+  }
   if (options.json)
     std::cout << nlohmann::json{{"output", options.output},       {"pairs", pairs.size()},  {"pairs_used", c->pairs_used},
                                 {"rms_left_px", c->rms_left},     {"rms_right_px", c->rms_right},
-                                {"rms_stereo_px", c->rms_stereo}, {"baseline_mm", cv::norm(c->cameras.translation)}}
+                                {"rms_stereo_px", c->rms_stereo}, {"baseline_mm", cv::norm(c->cameras.translation)},
+                                {"rectified_row_rms_px", c->rectified_row_rms}}
                      .dump()
               << '\n';
   else

@@ -61,6 +61,7 @@ struct CalibrateCliOptions {
   std::string folder, output;
   std::string board = "9x6";  // inner corners
   double square = 25;         // mm
+  std::string config;         // not empty: record the calibration in this config file's "pen" section
   bool json = false;
 };
 int run_calibrate(const CalibrateCliOptions& options);

@@ -78,6 +78,7 @@ int dispatch(int argc, char** argv) {
   calibrate_cmd->add_option("-o,--output", calibrate.output, "cameras.json to write")->required();
   calibrate_cmd->add_option("--board", calibrate.board, "inner corners, COLSxROWS (default 9x6)");
   calibrate_cmd->add_option("--square", calibrate.square, "square size, mm (default 25)");
+  calibrate_cmd->add_option("--config", calibrate.config, "also make the live cameras use it: the config file to record it in (e.g. config/airclay.json)");
   calibrate_cmd->add_flag("--json", calibrate.json, "one JSON object on stdout: pairs used, reprojection errors");
 
   app::PenTuneCliOptions tune;

@@ -38,9 +38,24 @@ PenSettings load_config_pen_settings() {
   return s;
 }
 
-void save_pen_filter(const fs::path& file, const PenKalmanOptions& kalman, const StillOptions& still) {
+namespace {
+// The file's JSON with a "pen" object in it (made when missing).
+nlohmann::json with_pen_section(const fs::path& file) {
   nlohmann::json doc = read_object(file);
   if (!doc.contains("pen") || !doc["pen"].is_object()) doc["pen"] = nlohmann::json::object();
+  return doc;
+}
+}  // namespace
+
+void save_pen_calibration(const fs::path& file, const fs::path& cameras_json) {
+  nlohmann::json doc = with_pen_section(file);
+  if (!doc["pen"].contains("cameras") || !doc["pen"]["cameras"].is_object()) doc["pen"]["cameras"] = nlohmann::json::object();
+  doc["pen"]["cameras"]["calibration"] = cameras_json.string();
+  write_text_atomically(file, doc.dump(2) + "\n");
+}
+
+void save_pen_filter(const fs::path& file, const PenKalmanOptions& kalman, const StillOptions& still) {
+  nlohmann::json doc = with_pen_section(file);
   const nlohmann::json tuned = to_json(kalman, still);
   for (const auto& [key, value] : tuned.items()) doc["pen"][key] = value;
   write_text_atomically(file, doc.dump(2) + "\n");

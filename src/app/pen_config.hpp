@@ -13,5 +13,7 @@ PenSettings load_config_pen_settings();
 // Merges the tuned filter into `file`'s "pen" section (created when missing, other keys kept),
 // atomically. Throws InputError when the file exists but is not a JSON object.
 void save_pen_filter(const std::filesystem::path& file, const PenKalmanOptions& kalman, const StillOptions& still);
+// Records `cameras_json` as the live cameras' calibration ("pen": "cameras": "calibration"), the same way.
+void save_pen_calibration(const std::filesystem::path& file, const std::filesystem::path& cameras_json);
 
 }  // namespace airclay::app

@@ -489,6 +489,14 @@ TEST(CliCalibrate, ChessboardPairsGiveTheCamerasARecordingThenTracksWith) {
   EXPECT_EQ(j["pairs_used"], 20);
   EXPECT_LT(j["rms_stereo_px"].get<double>(), 0.5);
   EXPECT_NEAR(j["baseline_mm"].get<double>(), 120.0, 1.0);
+  EXPECT_LT(j["rectified_row_rms_px"].get<double>(), 0.5) << "rectified, each corner on the same row in both views";
+  // --config records it for the live cameras, keeping the rest of the config.
+  std::ofstream(dir / "config.json") << R"({"pen": {"kalman": {"bias_sigma": 50}}})";
+  ASSERT_EQ(run("calibrate " + rec + "/calibration -o " + (dir / "cams.json").string() + " --config " + (dir / "config.json").string()).status, 0);
+  nlohmann::json config;
+  std::ifstream(dir / "config.json") >> config;
+  EXPECT_EQ(config["pen"]["cameras"]["calibration"], std::filesystem::absolute(dir / "cams.json").string());
+  EXPECT_EQ(config["pen"]["kalman"]["bias_sigma"], 50);
   // The recording tracked with the calibrated cameras instead of the rig's own.
   const Result track = run("track " + rec + " -o " + (dir / "s.jsonl").string() + " --json");
   ASSERT_EQ(track.status, 0) << track.err;

@@ -61,6 +61,7 @@ struct RigPath {
   double tremor_mm = 0;              // hand tremor: an 8 Hz wobble of this amplitude
   double rest_seconds = 0;           // the square: held still at its first corner this long first
   std::array<bool, 4> lit{true, true, true, true};
+  double hide_after = 0;  // s: the LEDs that `lit` hides are all lit before this (the pen came into view)
   unsigned seed = 1;
   BentTip bent_tip{25.0, 0.6981317007977318};  // "pivot": 25 mm at 40 degrees
 };

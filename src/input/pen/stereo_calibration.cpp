@@ -65,6 +65,17 @@ std::optional<StereoCalibration> calibrate_stereo(const std::vector<FramePair>& 
   }
   c.cameras.rotation = cv::Matx33d(r);
   c.cameras.translation = cv::Vec3d(t);
+  cv::Mat r1, r2, p1, p2, q;
+  cv::stereoRectify(k[0], d[0], k[1], d[1], size, r, t, r1, r2, p1, p2, q);
+  double sum = 0;
+  std::size_t n = 0;
+  for (std::size_t v = 0; v < left.size(); ++v) {
+    std::vector<cv::Point2f> a, b;
+    cv::undistortPoints(left[v], a, k[0], d[0], r1, p1);
+    cv::undistortPoints(right[v], b, k[1], d[1], r2, p2);
+    for (std::size_t i = 0; i < a.size(); ++i) sum += std::pow(double(a[i].y - b[i].y), 2), ++n;
+  }
+  c.rectified_row_rms = n ? std::sqrt(sum / double(n)) : 0.0;
   return c;
 }
 

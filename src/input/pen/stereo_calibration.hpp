@@ -23,6 +23,9 @@ struct ChessboardSpec {
 struct StereoCalibration {
   StereoCameras cameras;
   double rms_left = 0, rms_right = 0, rms_stereo = 0;  // px
+  // After cv::stereoRectify, how far each corner's row in the left view is from its row in the right
+  // (RMS, px): what rectified matching would rely on, a check of the whole calibration.
+  double rectified_row_rms = 0;
   int pairs_used = 0;                                   // pairs where both images showed the board
 };
 
