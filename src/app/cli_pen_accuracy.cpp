@@ -23,6 +23,7 @@ namespace {
 struct Run {
   glm::dvec3 raw_sd{0.0}, filtered_sd{0.0}, fused_sd{0.0};  // per axis, about each series' own mean
   double raw_rms = 0, filtered_rms = 0, fused_rms = 0;      // against the truth
+  double aided_rms = 0;  // the camera tip with the sensor-aided axis (two LEDs), before the Kalman filter
   int frames = 0, tracked = 0;
   double gap_fused = 0, gap_cameras = 0;  // worst error while the cameras are blind
 };
@@ -42,7 +43,7 @@ Run play(const RigPath& path, const TrackOptions& options, const PenGeometry& pe
   steady.tremor_mm = 0;
   Run r;
   std::vector<glm::dvec3> raw, filtered, with_sensors;
-  double raw_sq = 0, filtered_sq = 0, fused_sq = 0;
+  double raw_sq = 0, filtered_sq = 0, fused_sq = 0, aided_sq = 0;
   for (std::size_t i = 0; i < fused.size(); ++i) {
     ++r.frames;
     const double t = fused[i].t;
@@ -57,12 +58,14 @@ Run play(const RigPath& path, const TrackOptions& options, const PenGeometry& pe
     if (t < 0.5) continue;
     raw.push_back(*alone[i].camera_tip), filtered.push_back(alone[i].tip), with_sensors.push_back(fused[i].tip);
     raw_sq += std::pow(glm::length(*alone[i].camera_tip - truth), 2);
+    aided_sq += std::pow(glm::length(*fused[i].camera_tip - truth), 2);
     filtered_sq += std::pow(glm::length(alone[i].tip - truth), 2);
     fused_sq += std::pow(glm::length(fused[i].tip - truth), 2);
   }
   if (!raw.empty()) {
     const double n = double(raw.size());
     r.raw_sd = per_axis_deviation(raw), r.filtered_sd = per_axis_deviation(filtered), r.fused_sd = per_axis_deviation(with_sensors);
+    r.aided_rms = std::sqrt(aided_sq / n);
     r.raw_rms = std::sqrt(raw_sq / n), r.filtered_rms = std::sqrt(filtered_sq / n), r.fused_rms = std::sqrt(fused_sq / n);
   }
   return r;
@@ -139,24 +142,27 @@ int run_pen_accuracy(const PenAccuracyCliOptions& options) {
   }
   md << "\nWhat is left while blind is the orientation's error: gravity leaks into the acceleration (1 mrad, 10\n"
      << "mm/s^2), and a stroke gives the orientation filter no quiet moment to correct its tilt.\n\n";
-  md << "## Visible LEDs, static at 60 cm (no tremor)\n\n| visible LEDs | raw RMS error (mm) | filtered with sensors (mm) | tracked frames |\n|---|---|---|---|\n";
+  md << "## Visible LEDs, static at 60 cm (no tremor)\n\n| visible LEDs | raw RMS error (mm) | axis aided by the sensors (mm) | filtered with sensors (mm) | tracked frames |\n|---|---|---|---|---|\n";
   const std::pair<const char*, std::array<bool, 4>> sets[] = {
       {"1 2 3 4", {true, true, true, true}}, {"1 3 4", {true, false, true, true}}, {"2 3 4", {false, true, true, true}},
       {"1 4", {true, false, false, true}},   {"1 3", {true, false, true, false}}, {"2 4", {false, true, false, true}},
-      {"2 3", {false, true, true, false}},   {"1 2", {true, true, false, false}}};
+      {"2 3", {false, true, true, false}},   {"1 2", {true, true, false, false}}, {"3 4", {false, false, true, true}}};
   for (const auto& [name, lit] : sets) {
     RigPath p;
     p.depth = 600, p.seconds = 2, p.lit = lit, p.hide_after = 0.3;
     const Run r = play(p, track);
-    md << "| " << name << " | " << mm(r.raw_rms) << " | " << mm(r.fused_rms) << " | " << r.tracked << " / " << r.frames << " |\n";
+    md << "| " << name << " | " << mm(r.raw_rms) << " | " << mm(r.aided_rms) << " | " << mm(r.fused_rms) << " | " << r.tracked
+       << " / " << r.frames << " |\n";
   }
   md << "\nThe LEDs are hidden from 0.3 s on (the pen comes into view whole). A pair of LEDs is identified only\n"
      << "with the pen's last known direction; LEDs 3-4 (62.5 mm apart) and 1-3 (65 mm) are told apart by a 1 mm\n"
-     << "margin. The issue's target, two LEDs within twice the error of four, holds for the far pairs (1-4, 1-3,\n"
-     << "2-4) and not for the near ones (2-3, 1-2: about 3x): their axis is short. Tried and dropped: blending\n"
-     << "in the last axis seen with more LEDs, turned by the orientation filter since. The filter's\n"
-     << "orientation wanders by about 4 mrad on a still pen in its first seconds (the gyroscope bias times the\n"
-     << "filter's time constant, before the bias estimate settles), more than a near pair's own 1 mrad: no better.\n\n";
+     << "margin. On the cameras alone a near pair's axis is short and its tip about 3x off (2-3, 1-2, 3-4). With\n"
+     << "the sensor unit the axis last seen with three or more LEDs, turned by the gyroscope since (its bias\n"
+     << "measured while the pen stands still), is blended with the pair's own by inverse variances (`axis aided`):\n"
+     << "the issue's target, two LEDs within twice four, then holds for every pair here; LEDs 3-4, the\n"
+     << "farthest from the tip (a 128 mm lever), are at 1.8x here and 2.1x over 3 s in the tests (the carried\n"
+     << "axis ages): not met for them. A pen that never stood still has no measured bias and keeps the pair's\n"
+     << "own axis.\n\n";
   md << "## Extended tip (figure 2.10a), static at 60 cm\n\n| tip extension | raw RMS error (mm) |\n|---|---|\n";
   for (double extension : {0.0, 40.0, 80.0}) {
     PenGeometry pen;

@@ -2,6 +2,7 @@
 
 #include <glm/gtc/quaternion.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace airclay {
@@ -31,7 +32,28 @@ bool OrientationFilter::quiet(const InertialSample& s) {
   return var.x <= limit && var.y <= limit && var.z <= limit;
 }
 
-void OrientationFilter::update(const InertialSample& s) {
+double OrientationFilter::gyro_bias_sigma(double t) const {
+  return spell_sigma_ < 0 ? 0.02 : spell_sigma_ + 1e-4 * std::max(0.0, t - spell_end_);
+}
+
+void OrientationFilter::update(const InertialSample& s, bool still) {
+  // At rest the gyroscope reads its bias: a running mean over the spell (capped, so it keeps following
+  // a bias that wanders with temperature).
+  if (still) {
+    if (still_samples_ == 0) still_m2_ = glm::dvec3(0.0);
+    still_samples_ = std::min<std::size_t>(still_samples_ + 1, 500);
+    const glm::dvec3 before = bias_;
+    bias_ += (s.gyro - bias_) / double(still_samples_);
+    still_m2_ += (s.gyro - before) * (s.gyro - bias_);
+    if (still_samples_ >= 10) {
+      const glm::dvec3 var = still_m2_ / double(still_samples_ - 1);
+      gyro_noise_ = std::sqrt((var.x + var.y + var.z) / 3);
+      spell_sigma_ = gyro_noise_ / std::sqrt(double(still_samples_));
+      spell_end_ = s.t;
+    }
+  } else {
+    still_samples_ = 0;
+  }
   const std::optional<glm::dquat> measured = absolute(s.accel, s.mag);
   if (!started_) {
     // Start from a sample taken while the pen is about still: gravity alone (measured: a first sample

@@ -40,10 +40,18 @@ class OrientationFilter {
   double quiet_accel = 0.6, quiet_seconds = 0.25;
 
   // Takes one sample; the first with |a| within 5 % of g sets the orientation from gravity and north
-  // alone (until then nothing has started).
-  void update(const InertialSample& s);
+  // alone (until then nothing has started). `still`: the still detector says the pen stands still, so
+  // the gyroscope reads its bias alone: the bias is then their running mean (settled in a second,
+  // where the integral term takes bias_seconds).
+  void update(const InertialSample& s, bool still = false);
   glm::dquat orientation() const { return q_; }
   glm::dvec3 gyro_bias() const { return bias_; }  // rad/s, body frame
+  // How well the bias is known at time t (rad/s per axis): from the last still spell, the spread of
+  // the gyroscope's readings over the root of their number, plus 0.1 mrad/s for each second since (it
+  // wanders with temperature); 0.02 rad/s (a MEMS gyroscope's turn-on bias) before any still spell.
+  double gyro_bias_sigma(double t) const;
+  // The gyroscope's noise (rad/s per sample) as the last still spell measured it, 0.005 before one.
+  double gyro_noise() const { return gyro_noise_; }
   bool started() const { return started_; }
 
   // The orientation gravity and north alone give (nothing when either is too small or they are parallel).
@@ -53,6 +61,9 @@ class OrientationFilter {
   double gain_, bias_seconds_;
   glm::dquat q_{1, 0, 0, 0};
   glm::dvec3 bias_{0.0};
+  std::size_t still_samples_ = 0;  // in the current still spell
+  glm::dvec3 still_m2_{0.0};       // its sum of squared deviations (Welford)
+  double spell_sigma_ = -1, spell_end_ = 0, gyro_noise_ = 0.005;
   std::deque<std::pair<double, glm::dvec3>> recent_;  // (t, accel) over the last quiet_seconds
   bool quiet(const InertialSample& s);
   double last_t_ = 0;

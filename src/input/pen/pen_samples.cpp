@@ -3,6 +3,7 @@
 #include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <random>
@@ -22,8 +23,13 @@ const char* to_string(PenQuality q) {
 
 void PenFusion::inertial(const InertialSample& in) {
   buttons_ = in.buttons;
-  orientation_.update(in);
-  if (still_.update(in)) {  // standing still: a zero-velocity update, no acceleration to integrate
+  const bool still = still_.update(in);
+  orientation_.update(in, still);
+  const double dt = in.t - gyro_t_;
+  gyro_t_ = in.t;
+  const glm::dvec3 w = in.gyro - orientation_.gyro_bias();
+  if (dt > 0 && dt < 1.0 && glm::length(w) > 0) gyro_ = glm::normalize(gyro_ * glm::angleAxis(glm::length(w) * dt, w / glm::length(w)));
+  if (still) {  // standing still: a zero-velocity update, no acceleration to integrate
     kalman_.measure_still(in.t);
     return;
   }
@@ -34,7 +40,35 @@ void PenFusion::inertial(const InertialSample& in) {
   kalman_.measure_acceleration(in.t, world_to_camera_ * world * 1000.0);
 }
 
-PenSample PenFusion::frame(double t, const std::optional<TipEstimate>& seen) {
+TipEstimate PenFusion::aided(double t, const TipEstimate& seen) {
+  if (!orientation_.started()) return seen;
+  const int leds = int(std::count(seen.visible.begin(), seen.visible.end(), true));
+  if (leds >= 3) {
+    reference_ = Reference{seen.axis, orientation_.orientation(), gyro_, t};
+    return seen;
+  }
+  if (!reference_ || t - reference_->t > 5.0 || seen.spread_mm2 <= 0) return seen;
+  // The reference axis turned as the gyroscope says the pen turned since (a body-frame turn, put in the
+  // world by the orientation then), back in the cameras' frame.
+  const glm::dquat turn = reference_->orientation * (glm::inverse(reference_->gyro) * gyro_) * glm::inverse(reference_->orientation);
+  const glm::dvec3 carried = glm::normalize(world_to_camera_ * (turn * (glm::transpose(world_to_camera_) * reference_->axis)));
+  // Inverse-variance weights: the pair's axis from its LEDs' noise over their spread; the carried one
+  // from 0.4 mrad at the start (an axis from three or four LEDs), growing with what is not known of the
+  // gyroscope's bias and with its noise's random walk (samples about 10 ms apart), and with the turn
+  // itself: it is put in the world by the orientation then, itself uncertain (~10 mrad in motion).
+  const glm::dvec3& r = options_.kalman.measurement_sigma;
+  const double led_var = (r.x * r.x + r.y * r.y + r.z * r.z) / 3;
+  const double pair_var = led_var / seen.spread_mm2, dt = t - reference_->t;
+  const double carried_var = std::pow(0.4e-3, 2) + std::pow(orientation_.gyro_bias_sigma(t) * dt, 2) +
+                             std::pow(orientation_.gyro_noise(), 2) * dt * 0.01 + std::pow(0.01 * glm::angle(turn), 2);
+  TipEstimate e = seen;
+  e.axis = glm::normalize(seen.axis / pair_var + carried / carried_var);
+  e.tip = seen.centroid - e.axis * seen.lever_mm;
+  return e;
+}
+
+PenSample PenFusion::frame(double t, const std::optional<TipEstimate>& seen_raw) {
+  const std::optional<TipEstimate> seen = seen_raw ? std::optional(aided(t, *seen_raw)) : std::nullopt;
   PenSample s;
   s.t = t;
   s.buttons = buttons_;

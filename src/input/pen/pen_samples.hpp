@@ -60,6 +60,22 @@ class PenFusion {
   double last_seen_ = -1e300;
   double innovation_cost_ = 0;
   unsigned buttons_ = 0;
+  // The last direction seen with three or more LEDs, and the orientation then: with only two LEDs the
+  // axis is the noisy part of the tip, and this, turned by what the orientation filter saw since, is
+  // blended in by inverse variances.
+  struct Reference {
+    glm::dvec3 axis{0.0};
+    glm::dquat orientation{1, 0, 0, 0};
+    glm::dquat gyro{1, 0, 0, 0};  // gyro_ then
+    double t = 0;
+  };
+  // The gyroscope alone, bias-corrected, integrated: its turn over a second or two is good to a
+  // fraction of a milliradian, where the orientation filter's absolute estimate wanders 1-2 mrad with
+  // the magnetometer's noise.
+  glm::dquat gyro_{1, 0, 0, 0};
+  double gyro_t_ = 0;
+  std::optional<Reference> reference_;
+  TipEstimate aided(double t, const TipEstimate& seen);
 };
 
 struct TrackReport {

@@ -17,8 +17,7 @@ void walk(const CameraSeries& series, const StillOptions& still_options,
   std::size_t next = 0;
   for (std::size_t i = 0; i < series.t.size(); ++i) {
     for (; next < series.inertial.size() && series.inertial[next].t <= series.t[i] + 1e-6; ++next) {
-      orientation.update(series.inertial[next]);
-      still.update(series.inertial[next]);
+      orientation.update(series.inertial[next], still.update(series.inertial[next]));
     }
     if (series.seen[i] && orientation.started()) each(i, orientation, still.still());
   }

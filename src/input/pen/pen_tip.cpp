@@ -39,6 +39,7 @@ std::optional<TipEstimate> estimate_tip(const std::vector<VisibleLed>& leds, con
   e.axis = glm::normalize(v);
   // (2.7): from the centroid back along the axis by C plus the tip's distance before LED 1.
   e.tip = centroid - e.axis * (c + pen.spacing[0] + pen.tip_extension);
+  e.centroid = centroid, e.lever_mm = c + pen.spacing[0] + pen.tip_extension, e.spread_mm2 = s;
   double sq = 0;
   for (const VisibleLed& l : leds) sq += std::pow(glm::length(glm::cross(l.position - centroid, e.axis)), 2);
   e.rms_line_distance = std::sqrt(sq / double(leds.size()));

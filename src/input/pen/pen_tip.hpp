@@ -37,6 +37,10 @@ struct TipEstimate {
   glm::dvec3 axis{0.0};      // unit, from the tip toward LED 4
   std::array<bool, 4> visible{};  // the occlusion quadruplet (delta_1 ... delta_4)
   double rms_line_distance = 0;   // how far the LEDs lie from the fitted axis (mm): a quality cue
+  // What the tip was made of (2.7: tip = centroid - axis * lever): a better axis gives a better tip.
+  glm::dvec3 centroid{0.0};  // C', the visible LEDs' mean position
+  double lever_mm = 0;       // C + d1 + extension
+  double spread_mm2 = 0;     // sum (l_i - C)^2: the axis's variance is the LEDs' over this
 };
 
 // The tip from two or more identified LEDs (2.5-2.7); nothing with fewer than two.
