@@ -16,5 +16,6 @@ add_library(airclay_modelling STATIC
   pinched_vertices.cpp
   self_intersection.cpp
   subdivision.cpp
-  vertex_selection.cpp)
+  vertex_selection.cpp
+  sketch/stroke_fit.cpp)
 target_link_libraries(airclay_modelling PUBLIC airclay_core Eigen3::Eigen PRIVATE CGAL::CGAL OpenSubdiv::osdCPU)
