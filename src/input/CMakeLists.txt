@@ -16,6 +16,7 @@ add_library(airclay_input STATIC
   pen/pen_samples.cpp
   pen/pen_tuning.cpp
   pen/still_detector.cpp
+  pen/windowed_spread.cpp
   pen/pen_settings.cpp
   pen/sensor_report.cpp
   pen/sensor_unit.cpp

@@ -20,18 +20,6 @@ std::optional<glm::dquat> OrientationFilter::absolute(const glm::dvec3& accel, c
   return glm::normalize(glm::quat_cast(glm::transpose(world_to_body)));
 }
 
-bool OrientationFilter::quiet(const InertialSample& s) {
-  if (!recent_.empty() && s.t <= recent_.back().first) recent_.clear();
-  recent_.emplace_back(s.t, q_ * s.accel);  // in the world: a turning pen's gravity stays still there
-  while (recent_.size() > 1 && s.t - recent_.front().first > quiet_seconds) recent_.pop_front();
-  if (recent_.size() < 3) return true;  // too short a window to tell: the magnitude test still applies
-  glm::dvec3 mean(0.0), var(0.0);
-  for (const auto& [t, a] : recent_) mean += a / double(recent_.size());
-  for (const auto& [t, a] : recent_) var += (a - mean) * (a - mean) / double(recent_.size() - 1);
-  const double limit = quiet_accel * quiet_accel;
-  return var.x <= limit && var.y <= limit && var.z <= limit;
-}
-
 double OrientationFilter::gyro_bias_sigma(double t) const {
   return spell_sigma_ < 0 ? 0.02 : spell_sigma_ + 1e-4 * std::max(0.0, t - spell_end_);
 }
@@ -69,9 +57,15 @@ void OrientationFilter::update(const InertialSample& s, bool still) {
   if (dt > 0 && dt < 1.0) {  // a gap of a second or more: the gyroscope's integral means nothing
     const glm::dvec3 w = s.gyro - bias_;
     const double rate = glm::length(w);
-    if (rate > 0) q_ = glm::normalize(q_ * glm::angleAxis(rate * dt, w / rate));  // body-frame rates
+    if (rate > 0) {
+      const glm::dquat turn = glm::angleAxis(rate * dt, w / rate);  // body-frame rates
+      q_ = glm::normalize(q_ * turn);
+      gyro_integral_ = glm::normalize(gyro_integral_ * turn);
+    }
   }
-  const bool is_quiet = quiet(s);
+  recent_.add(s.t, q_ * s.accel, quiet_seconds);  // in the world: a turning pen's gravity stays still there
+  // Too short a window to tell: the magnitude test below still applies.
+  const bool is_quiet = recent_.size() < 3 || recent_.within(quiet_accel);
   if (!measured) return;
   // Trust gravity less while the pen accelerates: the gain fades as |a| leaves 9.81.
   const double off = std::abs(glm::length(s.accel) - 9.81) / 9.81;

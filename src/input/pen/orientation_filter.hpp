@@ -11,10 +11,10 @@
 // north (projected onto the horizontal), y west. The output maps body vectors to world vectors.
 #pragma once
 
-#include <deque>
 #include <optional>
 
 #include "core/math.hpp"
+#include "input/pen/windowed_spread.hpp"
 
 namespace airclay {
 
@@ -46,6 +46,10 @@ class OrientationFilter {
   void update(const InertialSample& s, bool still = false);
   glm::dquat orientation() const { return q_; }
   glm::dvec3 gyro_bias() const { return bias_; }  // rad/s, body frame
+  // The bias-corrected gyroscope alone, integrated since the start (body frame, no correction toward
+  // gravity and north): its turn between two times is good to a fraction of a milliradian over a
+  // second or two, where orientation() wanders 1-2 mrad with the magnetometer's noise.
+  glm::dquat gyro_integral() const { return gyro_integral_; }
   // How well the bias is known at time t (rad/s per axis): from the last still spell, the spread of
   // the gyroscope's readings over the root of their number, plus 0.1 mrad/s for each second since (it
   // wanders with temperature); 0.02 rad/s (a MEMS gyroscope's turn-on bias) before any still spell.
@@ -61,11 +65,11 @@ class OrientationFilter {
   double gain_, bias_seconds_;
   glm::dquat q_{1, 0, 0, 0};
   glm::dvec3 bias_{0.0};
+  glm::dquat gyro_integral_{1, 0, 0, 0};
   std::size_t still_samples_ = 0;  // in the current still spell
   glm::dvec3 still_m2_{0.0};       // its sum of squared deviations (Welford)
   double spell_sigma_ = -1, spell_end_ = 0, gyro_noise_ = 0.005;
-  std::deque<std::pair<double, glm::dvec3>> recent_;  // (t, accel) over the last quiet_seconds
-  bool quiet(const InertialSample& s);
+  WindowedSpread recent_;  // the world-frame accelerometer over the last quiet_seconds
   double last_t_ = 0;
   bool started_ = false;
 };

@@ -25,10 +25,6 @@ void PenFusion::inertial(const InertialSample& in) {
   buttons_ = in.buttons;
   const bool still = still_.update(in);
   orientation_.update(in, still);
-  const double dt = in.t - gyro_t_;
-  gyro_t_ = in.t;
-  const glm::dvec3 w = in.gyro - orientation_.gyro_bias();
-  if (dt > 0 && dt < 1.0 && glm::length(w) > 0) gyro_ = glm::normalize(gyro_ * glm::angleAxis(glm::length(w) * dt, w / glm::length(w)));
   if (still) {  // standing still: a zero-velocity update, no acceleration to integrate
     kalman_.measure_still(in.t);
     return;
@@ -44,13 +40,13 @@ TipEstimate PenFusion::aided(double t, const TipEstimate& seen) {
   if (!orientation_.started()) return seen;
   const int leds = int(std::count(seen.visible.begin(), seen.visible.end(), true));
   if (leds >= 3) {
-    reference_ = Reference{seen.axis, orientation_.orientation(), gyro_, t};
+    reference_ = Reference{seen.axis, orientation_.orientation(), orientation_.gyro_integral(), t};
     return seen;
   }
   if (!reference_ || t - reference_->t > 5.0 || seen.spread_mm2 <= 0) return seen;
   // The reference axis turned as the gyroscope says the pen turned since (a body-frame turn, put in the
   // world by the orientation then), back in the cameras' frame.
-  const glm::dquat turn = reference_->orientation * (glm::inverse(reference_->gyro) * gyro_) * glm::inverse(reference_->orientation);
+  const glm::dquat turn = reference_->orientation * (glm::inverse(reference_->gyro) * orientation_.gyro_integral()) * glm::inverse(reference_->orientation);
   const glm::dvec3 carried = glm::normalize(world_to_camera_ * (turn * (glm::transpose(world_to_camera_) * reference_->axis)));
   // Inverse-variance weights: the pair's axis from its LEDs' noise over their spread; the carried one
   // from 0.4 mrad at the start (an axis from three or four LEDs), growing with what is not known of the

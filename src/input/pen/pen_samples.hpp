@@ -66,14 +66,9 @@ class PenFusion {
   struct Reference {
     glm::dvec3 axis{0.0};
     glm::dquat orientation{1, 0, 0, 0};
-    glm::dquat gyro{1, 0, 0, 0};  // gyro_ then
+    glm::dquat gyro{1, 0, 0, 0};  // the orientation filter's gyro_integral() then
     double t = 0;
   };
-  // The gyroscope alone, bias-corrected, integrated: its turn over a second or two is good to a
-  // fraction of a milliradian, where the orientation filter's absolute estimate wanders 1-2 mrad with
-  // the magnetometer's noise.
-  glm::dquat gyro_{1, 0, 0, 0};
-  double gyro_t_ = 0;
   std::optional<Reference> reference_;
   TipEstimate aided(double t, const TipEstimate& seen);
 };

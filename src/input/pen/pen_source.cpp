@@ -65,8 +65,6 @@ std::unique_ptr<LivePenSource> LivePenSource::open(const PenSettings& settings) 
   return std::make_unique<LivePenSource>(cameras, pen, settings.track, capture, make_hidapi_transport(), unit);
 }
 
-double LivePenSource::now() const { return steady_seconds(); }
-
 std::vector<PenSample> LivePenSource::poll(double) {
   std::vector<PenSample> out;
   for (InertialSample& s : sensor_.take()) inertial_.push_back(s);
@@ -78,7 +76,7 @@ std::vector<PenSample> LivePenSource::poll(double) {
     out.push_back(fusion_.frame(pair->t, seen));
     last_pair_ = pair->t;
   }
-  const double t = now();
+  const double t = steady_seconds();
   // No pair for a while (a camera stopped or is missing): the stroke ends once the filter has coasted.
   if (out.empty() && quality_ != PenQuality::Lost && t - last_pair_ > coast_seconds_) out.push_back(fusion_.frame(t, std::nullopt));
   if (out.empty() && t - last_pair_ > 0.1) {

@@ -73,7 +73,6 @@ class LivePenSource final : public PenSource {
   std::string name() const override { return "pen"; }
 
  private:
-  double now() const;
   PenTracker tracker_;
   PenFusion fusion_;
   double coast_seconds_;

@@ -81,9 +81,7 @@ void SensorUnit::run() {
       open = transport_->open(options_.vendor_id, options_.product_id);
       if (!open) {
         status_ = SensorStatus::Missing;
-        // Wait for the next try in short steps, so stopping is prompt.
-        const double until = clock_() + options_.reconnect_seconds;
-        while (!stop_ && clock_() < until) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        wait_unless_stopped(stop_, clock_, options_.reconnect_seconds);
         continue;
       }
       ++connections_;

@@ -58,10 +58,7 @@ void StereoCapture::run(int stream) {
   auto set_status = [&](CameraStatus s) {
     for (int c : cameras) status_[std::size_t(c)] = s;
   };
-  auto wait = [&](double seconds) {
-    const double until = clock_() + seconds;
-    while (!stop_ && clock_() < until) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  };
+  auto wait = [&](double seconds) { wait_unless_stopped(stop_, clock_, seconds); };
   const cv::Size expected = stream == 2 ? cv::Size(2 * options_.size.width, options_.size.height) : options_.size;
   cv::VideoCapture capture;
   cv::Mat frame, grey;

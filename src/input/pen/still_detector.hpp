@@ -7,9 +7,8 @@
 // it is not still.
 #pragma once
 
-#include <deque>
-
 #include "input/pen/orientation_filter.hpp"
+#include "input/pen/windowed_spread.hpp"
 
 namespace airclay {
 
@@ -29,7 +28,8 @@ class StillDetector {
 
  private:
   StillOptions options_;
-  std::deque<InertialSample> window_;
+  WindowedSpread accel_;
+  double last_turning_ = -1e300;  // the last sample whose gyroscope rate was above max_rate
   bool still_ = false;
 };
 
