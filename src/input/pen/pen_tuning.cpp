@@ -8,25 +8,18 @@
 namespace airclay {
 namespace {
 
-// Mean innovation cost per tracked frame of `options` over the series (with or without their sensors).
+// Mean innovation cost per tracked frame of `options` over the series.
 double mean_cost(const std::vector<const CameraSeries*>& series, const PenKalmanOptions& options, const StillOptions& still,
-                 bool sensors, std::size_t* frames = nullptr) {
+                 std::size_t* frames = nullptr) {
   double sum = 0;
   std::size_t n = 0;
   TrackOptions track;
   track.kalman = options;
   track.still = still;
   for (const CameraSeries* s : series) {
-    CameraSeries copy;
-    const CameraSeries* use = s;
-    if (!sensors && !s->inertial.empty()) {
-      copy = *s;
-      copy.inertial.clear();
-      use = &copy;
-    }
     double cost = 0;
     TrackReport report;
-    replay(*use, track, &report, &cost);
+    replay(*s, track, &report, &cost);
     sum += cost;
     n += report.tracked;
   }
@@ -92,12 +85,17 @@ PenTuning tune_pen_filter(const std::vector<CameraSeries>& still, const std::vec
       if (std::fmod(g.t[i], 1.0) >= 0.6 && std::fmod(g.t[i], 1.0) < 0.9) g.seen[i].reset();
     gapped.push_back(std::move(g));
   }
-  std::vector<const CameraSeries*> all, with_sensors;
+  // Every recording on the cameras alone (its sensor stream left out, once), and those with sensors.
+  std::vector<CameraSeries> blind;
+  std::vector<const CameraSeries*> with_sensors;
   for (const auto* group : {&still, &moving, static_cast<const std::vector<CameraSeries>*>(&gapped)})
     for (const CameraSeries& s : *group) {
-      all.push_back(&s);
+      blind.push_back(s);
+      blind.back().inertial.clear();
       if (!s.inertial.empty()) with_sensors.push_back(&s);
     }
+  std::vector<const CameraSeries*> all;
+  for (const CameraSeries& s : blind) all.push_back(&s);
   PenTuning out;
   out.kalman = start;
   out.still = still_start;
@@ -113,15 +111,15 @@ PenTuning tune_pen_filter(const std::vector<CameraSeries>& still, const std::vec
     accel_variance += var.x + var.y + var.z, accel_axes += 3;
   }
   if (accel_axes) out.still.accel_noise = std::sqrt(accel_variance / double(accel_axes));
-  out.cameras_cost_before = mean_cost(all, start, still_start, false);
-  if (!with_sensors.empty()) out.fused_cost_before = mean_cost(with_sensors, start, still_start, true);
+  out.cameras_cost_before = mean_cost(all, start, still_start);
+  if (!with_sensors.empty()) out.fused_cost_before = mean_cost(with_sensors, start, still_start);
   out.kalman.measurement_sigma = glm::max(glm::sqrt(variance), glm::dvec3(1e-3));  // a floor: never a zero R
   PenKalmanOptions& k = out.kalman;
-  descend({&k.acceleration_sigma}, [&] { return mean_cost(all, k, out.still, false); });
-  out.cameras_cost_after = mean_cost(all, k, out.still, false, &out.camera_frames);
+  descend({&k.acceleration_sigma}, [&] { return mean_cost(all, k, out.still); });
+  out.cameras_cost_after = mean_cost(all, k, out.still, &out.camera_frames);
   if (!with_sensors.empty()) {
-    descend({&k.sensor_acceleration_sigma, &k.bias_sigma}, [&] { return mean_cost(with_sensors, k, out.still, true); });
-    out.fused_cost_after = mean_cost(with_sensors, k, out.still, true, &out.fused_frames);
+    descend({&k.sensor_acceleration_sigma, &k.bias_sigma}, [&] { return mean_cost(with_sensors, k, out.still); });
+    out.fused_cost_after = mean_cost(with_sensors, k, out.still, &out.fused_frames);
   }
   return out;
 }
