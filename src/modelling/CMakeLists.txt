@@ -12,10 +12,18 @@ add_library(airclay_modelling STATIC
   mesh_intersection.cpp
   local_normals.cpp
   magnet.cpp
+  opensubdiv_refiner.cpp
   patch_transform.cpp
   pinched_vertices.cpp
   self_intersection.cpp
   subdivision.cpp
   vertex_selection.cpp
+  sketch/base_mesh.cpp
+  sketch/curve_network.cpp
+  sketch/network_editing.cpp
+  sketch/network_faces.cpp
+  sketch/network_file.cpp
+  sketch/network_surface.cpp
+  sketch/polyline.cpp
   sketch/stroke_fit.cpp)
-target_link_libraries(airclay_modelling PUBLIC airclay_core Eigen3::Eigen PRIVATE CGAL::CGAL OpenSubdiv::osdCPU)
+target_link_libraries(airclay_modelling PUBLIC airclay_core Eigen3::Eigen PRIVATE CGAL::CGAL OpenSubdiv::osdCPU nlohmann_json::nlohmann_json)

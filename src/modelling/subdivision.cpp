@@ -1,8 +1,6 @@
 #include "modelling/subdivision.hpp"
 
 #include <opensubdiv/far/primvarRefiner.h>
-#include <opensubdiv/far/topologyDescriptor.h>
-#include <opensubdiv/far/topologyRefinerFactory.h>
 
 #include <cmath>
 #include <memory>
@@ -10,33 +8,26 @@
 #include <string>
 #include <vector>
 
+#include "modelling/opensubdiv_refiner.hpp"
+
 namespace airclay {
 namespace {
 
 namespace Far = OpenSubdiv::Far;
-namespace Sdc = OpenSubdiv::Sdc;
 
-// A vertex as OpenSubdiv's primvar refiner wants it, in double precision.
-struct Point {
-  double p[3];
-  void Clear() { p[0] = p[1] = p[2] = 0; }
-  void AddWithWeight(const Point& other, double w) {
-    for (int k = 0; k < 3; ++k) p[k] += w * other.p[k];
-  }
-};
+using Point = OsdPoint;
 
 }  // namespace
 
 Mesh subdivide_catmull_clark(const Mesh& mesh, const SubdivisionOptions& options) {
   if (options.levels < 1 || options.levels > kMaxSubdivisionLevels)
     throw std::invalid_argument("subdivision levels must be 1 to " + std::to_string(kMaxSubdivisionLevels));
-  std::vector<int> per_face, indices;
+  CatmarkTopology topology;
+  topology.vertices = int(mesh.n_vertices());
   for (auto f : mesh.faces()) {
-    per_face.push_back(int(mesh.valence(f)));
-    for (auto v : mesh.fv_range(f)) indices.push_back(v.idx());
+    topology.per_face.push_back(int(mesh.valence(f)));
+    for (auto v : mesh.fv_range(f)) topology.indices.push_back(v.idx());
   }
-  std::vector<int> crease_pairs;
-  std::vector<float> crease_weights;
   if (options.crease_angle_deg >= 0) {
     const double limit = options.crease_angle_deg * M_PI / 180.0;
     for (auto e : mesh.edges()) {
@@ -45,25 +36,12 @@ Mesh subdivide_catmull_clark(const Mesh& mesh, const SubdivisionOptions& options
       const Vec3 n0 = mesh.calc_face_normal(mesh.face_handle(h)), n1 = mesh.calc_face_normal(mesh.opposite_face_handle(h));
       const double c = std::max(-1.0, std::min(1.0, OpenMesh::dot(n0, n1) / std::max(n0.norm() * n1.norm(), 1e-300)));
       if (std::acos(c) > limit) {
-        crease_pairs.push_back(mesh.from_vertex_handle(h).idx());
-        crease_pairs.push_back(mesh.to_vertex_handle(h).idx());
-        crease_weights.push_back(Sdc::Crease::SHARPNESS_INFINITE);
+        topology.crease_pairs.push_back(mesh.from_vertex_handle(h).idx());
+        topology.crease_pairs.push_back(mesh.to_vertex_handle(h).idx());
       }
     }
   }
-  Far::TopologyDescriptor desc;
-  desc.numVertices = int(mesh.n_vertices());
-  desc.numFaces = int(per_face.size());
-  desc.numVertsPerFace = per_face.data();
-  desc.vertIndicesPerFace = indices.data();
-  desc.numCreases = int(crease_weights.size());
-  desc.creaseVertexIndexPairs = crease_pairs.data();
-  desc.creaseWeights = crease_weights.data();
-  Sdc::Options sdc;
-  sdc.SetVtxBoundaryInterpolation(Sdc::Options::VTX_BOUNDARY_EDGE_ONLY);
-  using Factory = Far::TopologyRefinerFactory<Far::TopologyDescriptor>;
-  std::unique_ptr<Far::TopologyRefiner> refiner(
-      Factory::Create(desc, Factory::Options(Sdc::SCHEME_CATMARK, sdc)));
+  const std::unique_ptr<Far::TopologyRefiner> refiner = catmark_refiner(topology);
   if (!refiner) throw std::invalid_argument("OpenSubdiv refused the mesh's topology (non-manifold?)");
   refiner->RefineUniform(Far::TopologyRefiner::UniformOptions(options.levels));
 

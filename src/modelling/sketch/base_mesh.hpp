@@ -1,0 +1,35 @@
+// The base mesh of a network's surface: quads over the polyline mesh's faces, sharing the vertices
+// sampled along every curve (so neighbouring patches have no cracks), filled by discrete Coons
+// patches and optionally relaxed by surface diffusion (see network_surface.hpp).
+#pragma once
+
+#include <vector>
+
+#include "modelling/sketch/curve_network.hpp"
+#include "modelling/sketch/network_faces.hpp"
+
+namespace airclay {
+
+struct CurveSamples {
+  std::vector<int> vertices;  // segments + 1, from the curve's `from` node to its `to` node
+  std::vector<double> along;  // mm along the curve
+};
+
+struct BaseMesh {
+  std::vector<glm::dvec3> positions;
+  std::vector<std::vector<int>> faces;  // quads, counter-clockwise seen from outside
+  std::vector<char> on_curve;           // the vertex lies on a curve (fixed)
+  std::vector<CurveSamples> curves;     // per network curve (empty where no face uses it)
+  std::vector<int> face_of_quad;        // the network face each quad fills
+};
+
+// Throws InputError when a face has fewer than two sides or `segments` is not even and >= 2.
+BaseMesh build_base_mesh(const CurveNetwork& network, const std::vector<NetworkFace>& faces, int segments);
+
+// Moves the free vertices to the minimum of the summed squared umbrella Laplacians (surface
+// diffusion's steady state). Curve vertices stay; their Laplacians count too except on sharp curves
+// and on the border, so smooth curves are crossed smoothly. Only the vertices with `movable` set
+// move (all free ones when it is empty).
+void relax_base_mesh(BaseMesh& mesh, const CurveNetwork& network, const std::vector<char>& movable = {});
+
+}  // namespace airclay

@@ -1,0 +1,249 @@
+#include "modelling/sketch/network_editing.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/error.hpp"
+#include "modelling/sketch/polyline.hpp"
+
+namespace airclay {
+namespace {
+
+// Moves the polyline's ends onto `start` and `end`, the change fading out smoothly (zero slope at
+// both ends of the fade, so the curve's direction at a node is its own) over up to `reach` mm.
+std::vector<glm::dvec3> bend_ends(std::vector<glm::dvec3> points, const glm::dvec3& start, const glm::dvec3& end, double reach) {
+  const double length = polyline_length(points);
+  const double r = std::max(1e-9, std::min(reach, length / 2));
+  const glm::dvec3 d0 = start - points.front(), d1 = end - points.back();
+  auto fade = [r](double s) {
+    const double x = std::clamp(s / r, 0.0, 1.0);
+    return 1 - x * x * (3 - 2 * x);
+  };
+  double along = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    if (i > 0) along += glm::length(points[i] - points[i - 1]);
+    points[i] += fade(along) * d0 + fade(length - along) * d1;
+  }
+  points.front() = start;
+  points.back() = end;
+  return points;
+}
+
+// Where a stroke meets the network: a node, a point on a curve, or nothing (a new node).
+struct Attachment {
+  double along = 0;  // on the stroke
+  int node = -1;
+  int curve = -1;
+  double curve_along = 0;
+};
+
+int nearest_node(const CurveNetwork& network, const glm::dvec3& p, double within) {
+  int best = -1;
+  double best_distance = within;
+  for (std::size_t n = 0; n < network.nodes().size(); ++n) {
+    const double d = glm::length(network.nodes()[n] - p);
+    if (d < best_distance) best_distance = d, best = int(n);
+  }
+  return best;
+}
+
+// The stroke's end at `p`: a node within snap, else a curve within snap, else free.
+Attachment attach_end(const CurveNetwork& network, const glm::dvec3& p, double along, double snap) {
+  Attachment a{along};
+  if ((a.node = nearest_node(network, p, snap)) >= 0) return a;
+  double best = snap;
+  for (std::size_t c = 0; c < network.curves().size(); ++c) {
+    const PolylineProjection q = project_to_polyline(network.curves()[c].points, p);
+    if (q.distance < best) best = q.distance, a.curve = int(c), a.curve_along = q.along;
+  }
+  return a;
+}
+
+// A point on curve c becomes a node there, or the end node when that is within snap.
+Attachment on_curve(const CurveNetwork& network, int c, double curve_along, double stroke_along, double snap) {
+  const NetworkCurve& curve = network.curve(c);
+  const double length = polyline_length(curve.points);
+  if (curve_along < snap) return {stroke_along, curve.from};
+  if (curve_along > length - snap) return {stroke_along, curve.to};
+  return {stroke_along, -1, c, curve_along};
+}
+
+// The stroke's crossings with the curves: the closest point of each run of stroke points nearer
+// than snap to a curve, away from the stroke's ends (those snap on their own).
+std::vector<Attachment> crossings(const CurveNetwork& network, const std::vector<glm::dvec3>& stroke, double snap, bool closed) {
+  std::vector<double> along(stroke.size(), 0.0);
+  for (std::size_t i = 1; i < stroke.size(); ++i) along[i] = along[i - 1] + glm::length(stroke[i] - stroke[i - 1]);
+  const double length = along.back();
+  std::vector<Attachment> out;
+  for (std::size_t c = 0; c < network.curves().size(); ++c) {
+    const auto& points = network.curves()[c].points;
+    double best = std::numeric_limits<double>::infinity();
+    PolylineProjection best_q;
+    double best_along = 0;
+    auto close_run = [&] {
+      if (std::isfinite(best)) out.push_back(on_curve(network, int(c), best_q.along, best_along, snap));
+      best = std::numeric_limits<double>::infinity();
+    };
+    for (std::size_t i = 0; i < stroke.size(); ++i) {
+      const bool near_end = !closed && (along[i] < snap || along[i] > length - snap);
+      const PolylineProjection q = near_end ? PolylineProjection{0, snap, {}} : project_to_polyline(points, stroke[i]);
+      if (q.distance < snap) {
+        if (q.distance < best) best = q.distance, best_q = q, best_along = along[i];
+      } else {
+        close_run();
+      }
+    }
+    close_run();
+  }
+  return out;
+}
+
+// Splits the curves the attachments lie on (each curve from its far end back, so the earlier
+// alongs stay valid) and gives every attachment a node.
+void resolve(CurveNetwork& network, std::vector<Attachment>& attachments, const std::vector<glm::dvec3>& stroke) {
+  std::vector<Attachment*> on_curves;
+  for (Attachment& a : attachments)
+    if (a.node < 0 && a.curve >= 0) on_curves.push_back(&a);
+  std::sort(on_curves.begin(), on_curves.end(), [](const Attachment* a, const Attachment* b) {
+    return a->curve != b->curve ? a->curve < b->curve : a->curve_along > b->curve_along;
+  });
+  for (Attachment* a : on_curves) a->node = network.split_curve(a->curve, a->curve_along);
+  for (Attachment& a : attachments)
+    if (a.node < 0) a.node = network.add_node(polyline_point(stroke, a.along));
+}
+
+bool lies_on_plane(const std::vector<glm::dvec3>& points, const SymmetryPlane& plane, double within) {
+  for (const glm::dvec3& p : points)
+    if (std::abs(glm::dot(p - plane.point, plane.normal)) > within) return false;
+  return true;
+}
+
+bool mirrors_itself(const std::vector<glm::dvec3>& points, const SymmetryPlane& plane, double within) {
+  for (const glm::dvec3& p : points)
+    if (project_to_polyline(points, plane.mirror(p)).distance > within) return false;
+  return true;
+}
+
+// Redraws part of a curve when the stroke runs along it from one of its points to another.
+int try_oversketch(CurveNetwork& network, const std::vector<glm::dvec3>& stroke, double snap) {
+  const double stroke_length = polyline_length(stroke);
+  for (std::size_t c = 0; c < network.curves().size(); ++c) {
+    const auto& points = network.curves()[c].points;
+    const PolylineProjection a = project_to_polyline(points, stroke.front()), b = project_to_polyline(points, stroke.back());
+    if (a.distance > snap || b.distance > snap || std::abs(a.along - b.along) < 2 * snap) continue;
+    const double along_limit = std::max(3 * snap, 0.2 * stroke_length);
+    bool alongside = true;
+    for (const glm::dvec3& p : stroke) alongside = alongside && project_to_polyline(points, p).distance < along_limit;
+    if (!alongside) continue;
+    std::vector<glm::dvec3> middle = stroke;
+    double from = a.along, to = b.along;
+    if (from > to) std::swap(from, to), std::reverse(middle.begin(), middle.end());
+    const double length = polyline_length(points);
+    middle = bend_ends(middle, polyline_point(points, from), polyline_point(points, to), 4 * snap);
+    std::vector<glm::dvec3> redrawn = from > 1e-9 ? polyline_part(points, 0, from) : std::vector<glm::dvec3>{};
+    if (!redrawn.empty()) redrawn.pop_back();
+    redrawn.insert(redrawn.end(), middle.begin(), middle.end());
+    if (to < length - 1e-9) {
+      const std::vector<glm::dvec3> rest = polyline_part(points, to, length);
+      redrawn.insert(redrawn.end(), rest.begin() + 1, rest.end());
+    }
+    network.set_points(int(c), std::move(redrawn));
+    return int(c);
+  }
+  return -1;
+}
+
+StrokeEdit add_fitted(CurveNetwork& network, const std::vector<glm::dvec3>& stroke, bool sharp, const SketchOptions& options) {
+  const double snap = options.snap_mm;
+  const double length = polyline_length(stroke);
+  const bool closed = glm::length(stroke.front() - stroke.back()) < snap && length > 4 * snap;
+  StrokeEdit edit;
+  if (!closed && (edit.redrawn = try_oversketch(network, stroke, snap)) >= 0) return edit;
+
+  std::vector<Attachment> attachments = crossings(network, stroke, snap, closed);
+  if (closed)  // a crossing just before the loop's end is at its start
+    std::erase_if(attachments, [&](const Attachment& a) { return a.along > length - snap / 2; });
+  Attachment start = attach_end(network, stroke.front(), 0, snap);
+  if (start.node < 0 && start.curve >= 0) start = on_curve(network, start.curve, start.curve_along, 0, snap);
+  attachments.push_back(start);
+  if (!closed) {
+    Attachment end = attach_end(network, stroke.back(), length, snap);
+    if (end.node < 0 && end.curve >= 0) end = on_curve(network, end.curve, end.curve_along, length, snap);
+    attachments.push_back(end);
+  }
+  std::sort(attachments.begin(), attachments.end(), [](const Attachment& a, const Attachment& b) { return a.along < b.along; });
+  // Attachments closer along the stroke than half the snap distance are one (a node wins).
+  std::vector<Attachment> merged;
+  for (const Attachment& a : attachments) {
+    if (!merged.empty() && a.along - merged.back().along < snap / 2) {
+      if (merged.back().node < 0 && a.node >= 0) merged.back().node = a.node, merged.back().curve = -1;
+      continue;
+    }
+    merged.push_back(a);
+  }
+  if (closed) {
+    // A loop gets at least four nodes (its cap is then a four-sided face): free ones in the longest gaps.
+    while (merged.size() < 4) {
+      std::size_t widest = 0;
+      double gap = -1;
+      for (std::size_t k = 0; k < merged.size(); ++k) {
+        const double next = k + 1 < merged.size() ? merged[k + 1].along : merged[0].along + length;
+        if (next - merged[k].along > gap) gap = next - merged[k].along, widest = k;
+      }
+      merged.insert(merged.begin() + long(widest) + 1, Attachment{std::fmod(merged[widest].along + gap / 2, length)});
+      std::sort(merged.begin(), merged.end(), [](const Attachment& a, const Attachment& b) { return a.along < b.along; });
+    }
+  }
+  resolve(network, merged, stroke);
+  if (closed) merged.push_back({length, merged.front().node});
+  for (std::size_t k = 0; k + 1 < merged.size(); ++k) {
+    const Attachment &a = merged[k], &b = merged[k + 1];
+    if (a.node == b.node || b.along - a.along < 1e-9) continue;
+    std::vector<glm::dvec3> piece = polyline_part(stroke, a.along, b.along);
+    piece = bend_ends(std::move(piece), network.nodes()[std::size_t(a.node)], network.nodes()[std::size_t(b.node)], 4 * snap);
+    edit.added.push_back(network.add_curve(a.node, b.node, std::move(piece), sharp));
+  }
+  return edit;
+}
+
+std::vector<glm::dvec3> fitted_polyline(const std::vector<glm::dvec3>& stroke, const SketchOptions& options) {
+  const StrokeFit fit = fit_stroke(stroke, options.fit);
+  const int count = std::max(2, int(std::ceil(fit.length_mm / options.curve_spacing_mm)) + 1);
+  return fit.curve.sample(count);
+}
+
+}  // namespace
+
+StrokeEdit add_stroke(CurveNetwork& network, const std::vector<glm::dvec3>& stroke, bool sharp, const SketchOptions& options) {
+  const std::vector<glm::dvec3> polyline = fitted_polyline(stroke, options);
+  StrokeEdit edit = add_fitted(network, polyline, sharp, options);
+  const auto& plane = network.symmetry();
+  if (!plane || lies_on_plane(polyline, *plane, options.snap_mm) || mirrors_itself(polyline, *plane, options.snap_mm)) return edit;
+  std::vector<glm::dvec3> mirrored;
+  for (const glm::dvec3& p : polyline) mirrored.push_back(plane->mirror(p));
+  const StrokeEdit mirror = add_fitted(network, mirrored, sharp, options);
+  edit.added.insert(edit.added.end(), mirror.added.begin(), mirror.added.end());
+  return edit;
+}
+
+int add_exact_curve(CurveNetwork& network, std::vector<glm::dvec3> points, bool sharp, double snap_mm) {
+  if (points.size() < 2) throw InputError("a curve needs at least two points");
+  int from = nearest_node(network, points.front(), snap_mm);
+  if (from < 0) from = network.add_node(points.front());
+  int to = nearest_node(network, points.back(), snap_mm);
+  if (to < 0) to = network.add_node(points.back());
+  return network.add_curve(from, to, std::move(points), sharp);
+}
+
+void delete_curve(CurveNetwork& network, int curve) {
+  const NetworkCurve removed = network.curve(curve);
+  const glm::dvec3 ends[2] = {network.nodes()[std::size_t(removed.from)], network.nodes()[std::size_t(removed.to)]};
+  network.remove_curve(curve);
+  for (const glm::dvec3& p : ends) {
+    const auto it = std::find(network.nodes().begin(), network.nodes().end(), p);
+    if (it != network.nodes().end()) network.dissolve_node(int(it - network.nodes().begin()));
+  }
+}
+
+}  // namespace airclay

@@ -1,0 +1,37 @@
+// Strokes into the curve network (thesis section 2.3, Interactive Surface Sketching): a stroke is
+// fitted by a smoothing spline, its ends snap to nearby nodes or curves, its crossings with curves
+// become nodes, and a stroke drawn along a curve from one point of it to another redraws that part
+// (oversketching). With a symmetry plane set, each stroke is added mirrored too.
+#pragma once
+
+#include <vector>
+
+#include "modelling/sketch/curve_network.hpp"
+#include "modelling/sketch/stroke_fit.hpp"
+
+namespace airclay {
+
+struct SketchOptions {
+  double snap_mm = 8;             // ends and crossings closer than this join
+  double curve_spacing_mm = 2;    // the stored polylines' point spacing
+  StrokeFitOptions fit;
+};
+
+struct StrokeEdit {
+  std::vector<int> added;   // curves made from the stroke (and its mirror)
+  int redrawn = -1;         // the curve an oversketch changed, or -1
+};
+
+// Throws InputError for a stroke with fewer than two distinct points or non-finite ones.
+StrokeEdit add_stroke(CurveNetwork& network, const std::vector<glm::dvec3>& stroke, bool sharp,
+                      const SketchOptions& options = {});
+
+// Adds a curve given exactly (a saved network's): its ends join nodes within `snap_mm`, nothing
+// else is changed. Returns the curve.
+int add_exact_curve(CurveNetwork& network, std::vector<glm::dvec3> points, bool sharp, double snap_mm);
+
+// Deletes the curve; a node left between just two curves is dissolved, joining them (the curve
+// crossing there is gone).
+void delete_curve(CurveNetwork& network, int curve);
+
+}  // namespace airclay

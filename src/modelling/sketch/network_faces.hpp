@@ -1,0 +1,35 @@
+// The faces of the polyline mesh (thesis section 2.3): the cycles of the curve network, found from a
+// rotation system. At each node the curves leaving it are ordered around an estimated surface normal
+// (the normal of the plane through their directions; where they spread in all three dimensions, as
+// at a box's corner, the opposite of their mean direction), the normals are made consistent across
+// the network and point outwards, and each face is traced by turning, at every node, to the next
+// curve clockwise. Faces are n-sided, non-planar and non-convex as drawn; faces the network's holes
+// name are left out, and a face traced twice (both sides of an open patch) is kept once.
+#pragma once
+
+#include <vector>
+
+#include "modelling/sketch/curve_network.hpp"
+
+namespace airclay {
+
+struct FaceSide {
+  int curve = -1;
+  bool reversed = false;  // walked from the curve's `to` node to its `from`
+};
+
+struct NetworkFace {
+  std::vector<FaceSide> sides;  // counter-clockwise seen from outside
+  std::vector<int> corners;     // the node each side starts at
+  std::vector<int> curve_set() const;  // sorted curve indices
+};
+
+struct NetworkFaces {
+  std::vector<NetworkFace> faces;
+  std::vector<int> dangling;    // curves left out: an end without a continuation
+  std::vector<glm::dvec3> node_normals;
+};
+
+NetworkFaces find_faces(const CurveNetwork& network);
+
+}  // namespace airclay

@@ -1,0 +1,163 @@
+#include "modelling/sketch/network_file.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "core/atomic_file.hpp"
+#include "core/error.hpp"
+#include "modelling/sketch/network_faces.hpp"
+
+namespace airclay {
+namespace {
+
+using nlohmann::json;
+
+glm::dvec3 read_point(const json& j, const std::string& where) {
+  if (!j.is_array() || j.size() != 3) throw InputError(where + ": a point must be [x, y, z]");
+  glm::dvec3 p;
+  for (int k = 0; k < 3; ++k) {
+    if (!j[std::size_t(k)].is_number()) throw InputError(where + ": a coordinate is not a number");
+    p[k] = j[std::size_t(k)].get<double>();
+    if (!std::isfinite(p[k])) throw InputError(where + ": a coordinate is not finite");
+  }
+  return p;
+}
+
+std::vector<glm::dvec3> read_points(const json& j, const std::string& where) {
+  if (!j.is_array() || j.size() < 2) throw InputError(where + ": \"points\" must list at least two points");
+  std::vector<glm::dvec3> out;
+  for (std::size_t i = 0; i < j.size(); ++i) out.push_back(read_point(j[i], where + ".points[" + std::to_string(i) + "]"));
+  return out;
+}
+
+json point_json(const glm::dvec3& p) { return json::array({p.x, p.y, p.z}); }
+
+bool read_sharp(const json& j, const std::string& where) {
+  if (!j.contains("sharp")) return false;
+  if (!j["sharp"].is_boolean()) throw InputError(where + ": \"sharp\" must be true or false");
+  return j["sharp"].get<bool>();
+}
+
+// The face whose corners' centroid is nearest p.
+std::vector<int> face_near(const CurveNetwork& network, const glm::dvec3& p, const std::string& where) {
+  const NetworkFaces faces = find_faces(network);
+  double best = std::numeric_limits<double>::infinity();
+  std::vector<int> out;
+  for (const NetworkFace& f : faces.faces) {
+    glm::dvec3 centroid(0.0);
+    for (int n : f.corners) centroid += network.nodes()[std::size_t(n)];
+    centroid /= double(f.corners.size());
+    if (glm::length(centroid - p) < best) best = glm::length(centroid - p), out = f.curve_set();
+  }
+  if (out.empty()) throw InputError(where + ": there is no face to open");
+  return out;
+}
+
+}  // namespace
+
+CurveNetwork parse_curve_network(const std::string& text, const std::string& where, SketchOptions options) {
+  json doc;
+  try {
+    doc = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw InputError(where + ": not JSON (" + std::string(e.what()) + ")");
+  }
+  if (!doc.is_object()) throw InputError(where + ": a curve network must be a JSON object");
+  if (doc.contains("version") && doc["version"] != 1) throw InputError(where + ": unsupported curve network version " + doc["version"].dump());
+  if (doc.contains("snap_mm")) {
+    if (!doc["snap_mm"].is_number() || !(doc["snap_mm"].get<double>() > 0)) throw InputError(where + ": \"snap_mm\" must be a positive number");
+    options.snap_mm = doc["snap_mm"].get<double>();
+  }
+  CurveNetwork network;
+  if (doc.contains("symmetry")) {
+    const json& s = doc["symmetry"];
+    SymmetryPlane plane;
+    plane.point = read_point(s.value("point", json()), where + ": symmetry.point");
+    plane.normal = read_point(s.value("normal", json()), where + ": symmetry.normal");
+    if (glm::length(plane.normal) < 1e-12) throw InputError(where + ": the symmetry normal is zero");
+    plane.normal = glm::normalize(plane.normal);
+    network.set_symmetry(plane);
+  }
+  const bool has_nodes = doc.contains("nodes");
+  if (has_nodes) {
+    if (!doc["nodes"].is_array()) throw InputError(where + ": \"nodes\" must be a list of points");
+    for (std::size_t n = 0; n < doc["nodes"].size(); ++n) network.add_node(read_point(doc["nodes"][n], where + ": nodes[" + std::to_string(n) + "]"));
+  }
+  const json curves = doc.value("curves", json::array());
+  if (!curves.is_array()) throw InputError(where + ": \"curves\" must be a list");
+  for (std::size_t c = 0; c < curves.size(); ++c) {
+    const std::string at = where + ": curves[" + std::to_string(c) + "]";
+    if (!curves[c].is_object()) throw InputError(at + " must be an object");
+    std::vector<glm::dvec3> points = read_points(curves[c].value("points", json()), at);
+    const bool sharp = read_sharp(curves[c], at);
+    if (has_nodes && curves[c].contains("nodes")) {
+      const json& ends = curves[c]["nodes"];
+      if (!ends.is_array() || ends.size() != 2 || !ends[0].is_number_integer() || !ends[1].is_number_integer())
+        throw InputError(at + ": \"nodes\" must be two node indices");
+      network.add_curve(ends[0].get<int>(), ends[1].get<int>(), std::move(points), sharp);
+    } else {
+      add_exact_curve(network, std::move(points), sharp, options.snap_mm);
+    }
+  }
+  const json strokes = doc.value("strokes", json::array());
+  if (!strokes.is_array()) throw InputError(where + ": \"strokes\" must be a list");
+  for (std::size_t s = 0; s < strokes.size(); ++s) {
+    const std::string at = where + ": strokes[" + std::to_string(s) + "]";
+    if (!strokes[s].is_object()) throw InputError(at + " must be an object");
+    add_stroke(network, read_points(strokes[s].value("points", json()), at), read_sharp(strokes[s], at), options);
+  }
+  const json holes = doc.value("holes", json::array());
+  if (!holes.is_array()) throw InputError(where + ": \"holes\" must be a list");
+  for (std::size_t h = 0; h < holes.size(); ++h) {
+    const std::string at = where + ": holes[" + std::to_string(h) + "]";
+    if (holes[h].is_object()) {
+      network.add_hole(face_near(network, read_point(holes[h].value("near", json()), at + ".near"), at));
+    } else if (holes[h].is_array()) {
+      std::vector<int> set;
+      for (const json& c : holes[h]) {
+        if (!c.is_number_integer()) throw InputError(at + ": a hole lists curve indices");
+        set.push_back(c.get<int>());
+      }
+      network.add_hole(std::move(set));
+    } else {
+      throw InputError(at + ": a hole is a list of curves or {\"near\": [x, y, z]}");
+    }
+  }
+  return network;
+}
+
+CurveNetwork read_curve_network(const std::filesystem::path& path, SketchOptions options) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path.string() + ": cannot open the curve network");
+  std::stringstream text;
+  text << in.rdbuf();
+  return parse_curve_network(text.str(), path.string(), options);
+}
+
+std::string curve_network_json(const CurveNetwork& network) {
+  json doc;
+  doc["format"] = "airclay-curves";
+  doc["version"] = 1;
+  doc["nodes"] = json::array();
+  for (const glm::dvec3& p : network.nodes()) doc["nodes"].push_back(point_json(p));
+  doc["curves"] = json::array();
+  for (const NetworkCurve& c : network.curves()) {
+    json points = json::array();
+    for (const glm::dvec3& p : c.points) points.push_back(point_json(p));
+    doc["curves"].push_back({{"nodes", {c.from, c.to}}, {"sharp", c.sharp}, {"points", points}});
+  }
+  if (!network.holes().empty()) doc["holes"] = network.holes();
+  if (network.symmetry())
+    doc["symmetry"] = {{"point", point_json(network.symmetry()->point)}, {"normal", point_json(network.symmetry()->normal)}};
+  return doc.dump(1) + "\n";
+}
+
+void write_curve_network(const CurveNetwork& network, const std::filesystem::path& path) {
+  write_text_atomically(path, curve_network_json(network));
+}
+
+}  // namespace airclay

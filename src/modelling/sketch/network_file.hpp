@@ -1,0 +1,30 @@
+// The curve network file (design.md's `CURVES`, JSON, millimetres):
+//   {"format": "airclay-curves", "version": 1,
+//    "nodes": [[x,y,z], ...],                                    (optional)
+//    "curves": [{"points": [[x,y,z], ...], "sharp": bool, "nodes": [a, b]}],
+//    "strokes": [{"points": [[x,y,z], ...], "sharp": bool}],     (optional, drawn strokes)
+//    "symmetry": {"point": [x,y,z], "normal": [x,y,z]},          (optional)
+//    "holes": [[curve, ...] | {"near": [x,y,z]}],                 (optional)
+//    "snap_mm": 8}                                               (optional)
+// "curves" are taken as they are: with "nodes" they end at those nodes, without, their ends join
+// nodes within snap_mm. "strokes" are then drawn in order through the sketching tool (fitted,
+// snapped, crossings joined, mirrored by the symmetry plane). A hole is the set of curves around the
+// face left open, or the face whose corners' centroid is nearest a point. Writing gives nodes, curves
+// with their nodes, holes as curve sets and the symmetry: read back, the same network.
+#pragma once
+
+#include <filesystem>
+
+#include "modelling/sketch/curve_network.hpp"
+#include "modelling/sketch/network_editing.hpp"
+
+namespace airclay {
+
+// Throws InputError with the file and the place for anything malformed.
+CurveNetwork read_curve_network(const std::filesystem::path& path, SketchOptions options = {});
+CurveNetwork parse_curve_network(const std::string& text, const std::string& where, SketchOptions options = {});
+
+std::string curve_network_json(const CurveNetwork& network);
+void write_curve_network(const CurveNetwork& network, const std::filesystem::path& path);  // atomically
+
+}  // namespace airclay

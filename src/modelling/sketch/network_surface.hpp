@@ -1,0 +1,43 @@
+// The smooth surface of a curve network (thesis section 2.3): each face of the polyline mesh is cut
+// into quads (four-sided faces into a grid, the others into one quad per side around a centre
+// point: a quadrification where the thesis triquadrifies), the base mesh interpolating the curves is
+// filled by discrete bilinearly blended Coons patches and, by default, relaxed by the steady state
+// of surface diffusion flow (the bi-Laplacian of the free vertices minimised with the curve vertices
+// fixed; across a smooth curve the energy couples both sides, a sharp curve or a border cuts it).
+// OpenSubdiv's Catmull-Clark then refines it with the sharp curves as infinitely sharp creases, and
+// after every level the vertices on curves are put back onto them, so the surface interpolates the
+// curves at every level.
+#pragma once
+
+#include <map>
+#include <vector>
+
+#include "core/mesh.hpp"
+#include "modelling/sketch/curve_network.hpp"
+#include "modelling/sketch/network_faces.hpp"
+
+namespace airclay {
+
+enum class SurfaceSmoother { Coons, Diffusion };
+
+struct SurfaceOptions {
+  int levels = 3;        // Catmull-Clark steps, 0 ... 6
+  int segments = 4;      // base-mesh edges along every curve (even, >= 2)
+  SurfaceSmoother smoother = SurfaceSmoother::Diffusion;
+};
+inline constexpr int kMaxSurfaceLevels = 6;
+
+struct SketchSurface {
+  NetworkFaces faces;
+  Mesh base;
+  Mesh surface;
+  std::size_t crease_edges = 0;            // surface edges on sharp curves
+  double max_interpolation_error_mm = 0;   // of the curves' points from the surface's curve edges
+  double rms_interpolation_error_mm = 0;
+};
+
+// Throws InputError for bad options, a network without faces, or faces that do not make a manifold
+// (a curve bordering three faces, or walked twice in one direction).
+SketchSurface surface_network(const CurveNetwork& network, const SurfaceOptions& options = {});
+
+}  // namespace airclay

@@ -1,0 +1,60 @@
+#include "modelling/sketch/polyline.hpp"
+
+#include <algorithm>
+#include <limits>
+
+namespace airclay {
+
+double polyline_length(const std::vector<glm::dvec3>& points) {
+  double length = 0;
+  for (std::size_t i = 1; i < points.size(); ++i) length += glm::length(points[i] - points[i - 1]);
+  return length;
+}
+
+glm::dvec3 polyline_point(const std::vector<glm::dvec3>& points, double along) {
+  if (points.empty()) return glm::dvec3(0.0);
+  if (along <= 0) return points.front();
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    const double piece = glm::length(points[i] - points[i - 1]);
+    if (along <= piece) return piece > 0 ? points[i - 1] + (points[i] - points[i - 1]) * (along / piece) : points[i];
+    along -= piece;
+  }
+  return points.back();
+}
+
+PolylineProjection project_to_polyline(const std::vector<glm::dvec3>& points, const glm::dvec3& query) {
+  PolylineProjection best;
+  best.distance = std::numeric_limits<double>::infinity();
+  if (points.size() == 1) return {0, glm::length(query - points[0]), points[0]};
+  double along = 0;
+  for (std::size_t i = 1; i < points.size(); ++i) {
+    const glm::dvec3 d = points[i] - points[i - 1];
+    const double piece2 = glm::dot(d, d), piece = std::sqrt(piece2);
+    const double t = piece2 > 0 ? std::clamp(glm::dot(query - points[i - 1], d) / piece2, 0.0, 1.0) : 0.0;
+    const glm::dvec3 p = points[i - 1] + d * t;
+    const double distance = glm::length(query - p);
+    if (distance < best.distance) best = {along + t * piece, distance, p};
+    along += piece;
+  }
+  return best;
+}
+
+std::vector<glm::dvec3> polyline_part(const std::vector<glm::dvec3>& points, double from, double to) {
+  std::vector<glm::dvec3> out{polyline_point(points, from)};
+  double along = 0;
+  for (std::size_t i = 1; i + 1 < points.size(); ++i) {
+    along += glm::length(points[i] - points[i - 1]);
+    if (along > from + 1e-9 && along < to - 1e-9) out.push_back(points[i]);
+  }
+  out.push_back(polyline_point(points, to));
+  return out;
+}
+
+std::vector<glm::dvec3> polyline_even(const std::vector<glm::dvec3>& points, int count) {
+  const double length = polyline_length(points);
+  std::vector<glm::dvec3> out;
+  for (int i = 0; i <= count; ++i) out.push_back(i == count ? points.back() : polyline_point(points, length * i / count));
+  return out;
+}
+
+}  // namespace airclay

@@ -1,0 +1,30 @@
+// Polylines measured by arc length: the network's curves are dense polylines sampled from the fitted
+// splines, and every tool (snapping, splitting, the surface's curve vertices) addresses a point on
+// one by the distance along it from its first point.
+#pragma once
+
+#include <vector>
+
+#include "core/math.hpp"
+
+namespace airclay {
+
+double polyline_length(const std::vector<glm::dvec3>& points);
+
+// The point at `along` mm from the first point (clamped to the ends).
+glm::dvec3 polyline_point(const std::vector<glm::dvec3>& points, double along);
+
+struct PolylineProjection {
+  double along = 0;     // of the closest point
+  double distance = 0;  // from the query
+  glm::dvec3 point{0.0};
+};
+PolylineProjection project_to_polyline(const std::vector<glm::dvec3>& points, const glm::dvec3& query);
+
+// The part between `from` and `to` mm along (from < to), ends interpolated.
+std::vector<glm::dvec3> polyline_part(const std::vector<glm::dvec3>& points, double from, double to);
+
+// `count` + 1 points evenly spaced by arc length, the ends included.
+std::vector<glm::dvec3> polyline_even(const std::vector<glm::dvec3>& points, int count);
+
+}  // namespace airclay

@@ -1,0 +1,157 @@
+// The curve network (modelling/sketch): strokes snapped and joined at crossings, oversketching,
+// deletion, the faces found from the rotation system, the file read back identically.
+#include <gtest/gtest.h>
+
+#include <map>
+
+#include "core/error.hpp"
+#include "modelling/sketch/network_editing.hpp"
+#include "modelling/sketch/network_faces.hpp"
+#include "modelling/sketch/network_file.hpp"
+#include "modelling/sketch/polyline.hpp"
+#include "sketch_strokes.hpp"
+
+namespace airclay {
+namespace {
+
+using test::box_edges;
+using test::line_stroke;
+
+CurveNetwork box_network(bool sharp, const test::Tremor& tremor = {}) {
+  CurveNetwork network;
+  for (const auto& stroke : box_edges({0, 0, 0}, {100, 80, 60}, tremor)) add_stroke(network, stroke, sharp);
+  return network;
+}
+
+std::map<std::size_t, int> side_counts(const NetworkFaces& faces) {
+  std::map<std::size_t, int> out;
+  for (const NetworkFace& f : faces.faces) ++out[f.sides.size()];
+  return out;
+}
+
+TEST(CurveNetwork, TwelveBoxEdgesDrawnPastTheirCornersSnapIntoEightNodesAndSixQuadFaces) {
+  const CurveNetwork network = box_network(true);
+  EXPECT_EQ(network.nodes().size(), 8u);
+  EXPECT_EQ(network.curves().size(), 12u);
+  for (const glm::dvec3& n : network.nodes())
+    for (int k = 0; k < 3; ++k) {
+      const double lo = 0, hi = k == 0 ? 100 : k == 1 ? 80 : 60;
+      EXPECT_LT(std::min(std::abs(n[k] - lo), std::abs(n[k] - hi)), 3.01) << "a node strays from its corner";
+    }
+  const NetworkFaces faces = find_faces(network);
+  EXPECT_EQ(faces.faces.size(), 6u);
+  EXPECT_EQ(side_counts(faces), (std::map<std::size_t, int>{{4, 6}}));
+  EXPECT_TRUE(faces.dangling.empty());
+  // Outward normals at the corners.
+  for (std::size_t n = 0; n < network.nodes().size(); ++n)
+    EXPECT_GT(glm::dot(faces.node_normals[n], network.nodes()[n] - glm::dvec3(50, 40, 30)), 0) << n;
+}
+
+TEST(CurveNetwork, CrossingStrokesMeetAtANodeAndAnEndSnapsOntoACurve) {
+  CurveNetwork network;
+  add_stroke(network, line_stroke({0, 0, 0}, {100, 0, 0}), false);
+  add_stroke(network, line_stroke({50, -50, 3}, {50, 50, 3}), false);  // passes 3 mm above
+  EXPECT_EQ(network.nodes().size(), 5u);
+  EXPECT_EQ(network.curves().size(), 4u);
+  // The existing curve keeps its shape; the crossing node is on it.
+  bool found = false;
+  for (const glm::dvec3& n : network.nodes()) found = found || glm::length(n - glm::dvec3(50, 0, 0)) < 0.5;
+  EXPECT_TRUE(found);
+  // A T: a stroke ending 5 mm short of the first curve at x = 20.
+  add_stroke(network, line_stroke({20, 60, 0}, {20, 5, 0}), false);
+  EXPECT_EQ(network.nodes().size(), 7u);
+  EXPECT_EQ(network.curves().size(), 6u);
+}
+
+TEST(CurveNetwork, OversketchingRedrawsThePartOfACurveBetweenTheStrokesEnds) {
+  CurveNetwork network;
+  add_stroke(network, line_stroke({0, 0, 0}, {200, 0, 0}), false);
+  // Redraw the middle with a 10 mm bump.
+  std::vector<glm::dvec3> bump;
+  for (int i = 0; i <= 100; ++i) bump.push_back({50 + i, 10 * std::sin(M_PI * i / 100.0), 0});
+  const StrokeEdit edit = add_stroke(network, bump, false);
+  EXPECT_EQ(edit.redrawn, 0);
+  EXPECT_TRUE(edit.added.empty());
+  ASSERT_EQ(network.curves().size(), 1u);
+  const auto& points = network.curve(0).points;
+  EXPECT_LT(project_to_polyline(points, {100, 10, 0}).distance, 0.5);
+  EXPECT_LT(project_to_polyline(points, {20, 0, 0}).distance, 1e-9);
+  EXPECT_EQ(points.front(), glm::dvec3(0, 0, 0));
+}
+
+TEST(CurveNetwork, DeletingACurveDissolvesTheNodesItLeavesBetweenTwoCurves) {
+  CurveNetwork network;
+  add_stroke(network, line_stroke({0, 0, 0}, {100, 0, 0}), true);
+  add_stroke(network, line_stroke({50, -50, 0}, {50, 50, 0}), false);
+  ASSERT_EQ(network.curves().size(), 4u);
+  // Delete one half of the second stroke: the crossing becomes a T, nothing dissolves.
+  int vertical = -1;
+  for (std::size_t c = 0; c < network.curves().size(); ++c)
+    if (network.curve(int(c)).points.back().y > 40) vertical = int(c);
+  ASSERT_GE(vertical, 0);
+  delete_curve(network, vertical);
+  EXPECT_EQ(network.curves().size(), 3u);
+  // Delete the other half: the first stroke is one sharp curve again.
+  vertical = -1;
+  for (std::size_t c = 0; c < network.curves().size(); ++c)
+    if (std::abs(network.curve(int(c)).points.front().x - 50) < 1 && std::abs(network.curve(int(c)).points.back().x - 50) < 1) vertical = int(c);
+  ASSERT_GE(vertical, 0);
+  delete_curve(network, vertical);
+  ASSERT_EQ(network.curves().size(), 1u);
+  EXPECT_EQ(network.nodes().size(), 2u);
+  EXPECT_TRUE(network.curve(0).sharp);
+  EXPECT_NEAR(network.length(0), 100, 0.1);
+}
+
+TEST(CurveNetwork, MirroredHalfRingsCloseIntoRingsAndCurvesOnThePlaneAreNotDoubled) {
+  CurveNetwork network;
+  network.set_symmetry(SymmetryPlane{{0, 0, 0}, {1, 0, 0}});
+  // Half a ring on x >= 0, and a line in the plane x = 0.
+  add_stroke(network, test::arc_stroke({0, 0, 0}, {0, 0, 1}, {1, 0, 0}, 50, 0, M_PI), false);
+  EXPECT_EQ(network.curves().size(), 2u);  // the half and its mirror, joined at both ends
+  EXPECT_EQ(network.nodes().size(), 2u);
+  add_stroke(network, line_stroke({0, -50, 50}, {0, 50, 50}), false);
+  EXPECT_EQ(network.nodes().size(), 4u);
+}
+
+TEST(CurveNetwork, AClosedStrokeBecomesALoopOfFourCurves) {
+  CurveNetwork network;
+  add_stroke(network, test::arc_stroke({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, 40, 0, 2 * M_PI), false);
+  EXPECT_EQ(network.curves().size(), 4u);
+  const NetworkFaces faces = find_faces(network);
+  ASSERT_EQ(faces.faces.size(), 1u);  // both sides of an open patch are one face
+  EXPECT_EQ(faces.faces[0].sides.size(), 4u);
+}
+
+TEST(CurveNetwork, TheFileIsReadBackIdentically) {
+  CurveNetwork network = box_network(false, {0.5, 0.1, 4});
+  network.set_sharp(3, true);
+  network.set_symmetry(SymmetryPlane{{50, 0, 0}, {1, 0, 0}});
+  network.add_hole(find_faces(network).faces[2].curve_set());
+  const std::string text = curve_network_json(network);
+  const CurveNetwork back = parse_curve_network(text, "test");
+  EXPECT_TRUE(back == network);
+  EXPECT_EQ(curve_network_json(back), text);
+  EXPECT_EQ(find_faces(back).faces.size(), 5u);
+}
+
+TEST(CurveNetwork, MalformedFilesAreRefusedWithTheirPlace) {
+  auto message = [](const std::string& text) {
+    try {
+      parse_curve_network(text, "f.json");
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_EQ(message("{").rfind("f.json: ", 0), 0u);
+  EXPECT_NE(message(R"({"curves": [{"points": [[0,0,0]]}]})").find("curves[0]"), std::string::npos);
+  EXPECT_NE(message(R"({"curves": [{"points": [[0,0,0],[1,"a",0]]}]})").find("not a number"), std::string::npos);
+  EXPECT_NE(message(R"({"strokes": [{"points": [[0,0,0],[0,0,0]]}]})"), "accepted");  // one distinct point
+  EXPECT_NE(message(R"({"version": 2})").find("version"), std::string::npos);
+  EXPECT_NE(message(R"({"holes": [[5]]})").find("hole"), std::string::npos);
+  EXPECT_NE(message(R"({"nodes": [[0,0,0]], "curves": [{"nodes": [0, 3], "points": [[0,0,0],[1,0,0]]}]})").find("node"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace airclay

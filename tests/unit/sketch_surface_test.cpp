@@ -1,0 +1,71 @@
+// Curve networks to surfaces (modelling/sketch/network_surface): a box's edges with and without
+// sharp marks, faces of five and six sides, an open patch; closed and manifold where the network
+// is, the curves interpolated, creases on sharp curves only.
+#include <gtest/gtest.h>
+
+#include "core/error.hpp"
+#include "core/mesh_checks.hpp"
+#include "core/mesh_io.hpp"
+#include "modelling/self_intersection.hpp"
+#include "modelling/sketch/network_editing.hpp"
+#include "modelling/sketch/network_surface.hpp"
+#include "sketch_strokes.hpp"
+#include "test_paths.hpp"
+
+namespace airclay {
+namespace {
+
+CurveNetwork box_network(bool sharp) {
+  CurveNetwork network;
+  for (const auto& stroke : test::box_edges({0, 0, 0}, {100, 80, 60})) add_stroke(network, stroke, sharp);
+  return network;
+}
+
+TEST(SketchSurface, ASharpBoxKeepsItsCreasesAndFlatFaces) {
+  const SketchSurface s = surface_network(box_network(true), {3, 4});
+  write_mesh(s.surface, test::output_dir("box") / "sharp.obj");
+  const MeshStats stats = mesh_stats(s.surface);
+  EXPECT_TRUE(stats.closed);
+  EXPECT_TRUE(stats.manifold);
+  EXPECT_EQ(stats.faces, 6u * 16 * 64);
+  EXPECT_EQ(s.crease_edges, 12u * 4 * 8);
+  EXPECT_LT(s.max_interpolation_error_mm, 0.1);
+  // Flat faces: the volume is the box's (the nodes stray up to 3 mm).
+  EXPECT_NEAR(stats.volume, 100.0 * 80 * 60, 0.08 * 100 * 80 * 60);
+  EXPECT_FALSE(find_self_intersection(s.surface));
+}
+
+TEST(SketchSurface, ABoxWithoutSharpMarksIsRoundedButStillThroughItsEdges) {
+  const SketchSurface sharp = surface_network(box_network(true), {3, 4});
+  const SketchSurface round = surface_network(box_network(false), {3, 4});
+  write_mesh(round.surface, test::output_dir("box") / "round.obj");
+  const MeshStats stats = mesh_stats(round.surface);
+  EXPECT_TRUE(stats.closed);
+  EXPECT_EQ(round.crease_edges, 0u);
+  EXPECT_LT(round.max_interpolation_error_mm, 0.1);
+  // The faces bulge out to meet smoothly over the edges: more volume than the flat box.
+  EXPECT_GT(stats.volume, 1.05 * mesh_stats(sharp.surface).volume);
+  EXPECT_FALSE(find_self_intersection(round.surface));
+}
+
+TEST(SketchSurface, AnOpenPatchHasABorderOnItsCurves) {
+  CurveNetwork network;
+  add_stroke(network, test::arc_stroke({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, 40, 0, 2 * M_PI), false);
+  const SketchSurface s = surface_network(network, {2, 4});
+  const MeshStats stats = mesh_stats(s.surface);
+  EXPECT_TRUE(stats.manifold);
+  EXPECT_FALSE(stats.closed);
+  EXPECT_EQ(stats.boundary_loops, 1u);
+  EXPECT_LT(s.max_interpolation_error_mm, 0.1);
+}
+
+TEST(SketchSurface, BadOptionsAndFacelessNetworksAreRefused) {
+  CurveNetwork network;
+  add_stroke(network, test::line_stroke({0, 0, 0}, {100, 0, 0}), false);
+  EXPECT_THROW(surface_network(network), InputError);  // no faces
+  EXPECT_THROW(surface_network(box_network(false), {7, 4}), InputError);
+  EXPECT_THROW(surface_network(box_network(false), {2, 3}), InputError);
+}
+
+}  // namespace
+}  // namespace airclay
