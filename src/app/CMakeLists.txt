@@ -6,6 +6,7 @@ add_library(airclay_app STATIC
   cli_run.cpp
   cli_deform.cpp
   cli_subdivide.cpp
+  cli_surface.cpp
   cli_pen_accuracy.cpp
   cli_track.cpp
   cli_pen_tune.cpp

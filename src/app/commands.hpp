@@ -95,6 +95,18 @@ struct SubdivideCliOptions {
 };
 int run_subdivide(const SubdivideCliOptions& options);
 
+struct SurfaceCliOptions {
+  std::string curves, output;
+  int levels = 3;
+  int segments = 4;
+  std::string smoother = "diffusion";  // diffusion | coons
+  std::string polyline_mesh;           // also write the polyline mesh (the network's faces) here
+  std::string base_mesh;               // also write the base mesh here
+  std::string network_output;          // also write the network as built (strokes fitted) here
+  bool json = false;
+};
+int run_surface(const SurfaceCliOptions& options);
+
 struct RenderCliOptions {
   std::string input;
   std::string output;

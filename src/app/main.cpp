@@ -113,6 +113,18 @@ int dispatch(int argc, char** argv) {
   subdivide_cmd->add_option("-o,--output", subdivide.output, "mesh file to write")->required();
   subdivide_cmd->add_flag("--json", subdivide.json, "one JSON object on stdout");
 
+  app::SurfaceCliOptions surface;
+  auto* surface_cmd = cli.add_subcommand("surface", "sketch surfacing: a curve network to a smooth surface");
+  surface_cmd->add_option("curves", surface.curves, "curve network .json (curves, strokes, symmetry, holes)")->required();
+  surface_cmd->add_option("-o,--output", surface.output, "mesh file to write")->required();
+  surface_cmd->add_option("--levels", surface.levels, "Catmull-Clark steps, 0 to 6 (default 3)");
+  surface_cmd->add_option("--segments", surface.segments, "base-mesh edges along each curve, even (default 4)");
+  surface_cmd->add_option("--smoother", surface.smoother, "diffusion (default) or coons")->check(CLI::IsMember({"diffusion", "coons"}));
+  surface_cmd->add_option("--polyline-mesh", surface.polyline_mesh, "also write the polyline mesh (one polygon a network face)");
+  surface_cmd->add_option("--base-mesh", surface.base_mesh, "also write the base mesh before subdivision");
+  surface_cmd->add_option("--save-network", surface.network_output, "also write the network as built (strokes fitted and joined)");
+  surface_cmd->add_flag("--json", surface.json, "one JSON object on stdout");
+
   app::InfoOptions info;
   auto* info_cmd = cli.add_subcommand("info", "mesh measures: counts, face degrees, boundary, manifold, volume, genus");
   info_cmd->add_option("mesh", info.mesh, "mesh file (.off .obj .ply .stl)")->required();
@@ -178,6 +190,7 @@ int dispatch(int argc, char** argv) {
   if (*boolean_cmd) return app::run_boolean(boolean);
   if (*deform_cmd) return app::run_deform(deform);
   if (*subdivide_cmd) return app::run_subdivide(subdivide);
+  if (*surface_cmd) return app::run_surface(surface);
   if (*track_cmd) return app::run_track(track);
   if (*rig_cmd) return app::run_pen_rig(rig);
   if (*accuracy_cmd) return app::run_pen_accuracy(accuracy);

@@ -608,5 +608,55 @@ TEST(CliSubdivide, WritesTheSubdividedMeshAndRefusesBadLevels) {
   EXPECT_FALSE(std::filesystem::exists(dir / "t.obj"));
 }
 
+TEST(CliSurface, SurfacesANetworkWritesItsMeshesAndReportsTheMeasures) {
+  const auto dir = test::output_dir("cli_surface");
+  const std::string net = test::asset("sketch/truncated-cube.json").string();
+  const Result r = run("surface " + net + " -o " + (dir / "s.obj").string() + " --levels 2 --polyline-mesh " +
+                       (dir / "p.obj").string() + " --base-mesh " + (dir / "b.obj").string() + " --save-network " +
+                       (dir / "n.json").string() + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["closed"].get<bool>());
+  EXPECT_TRUE(j["manifold"].get<bool>());
+  EXPECT_FALSE(j["self_intersecting"].get<bool>());
+  EXPECT_EQ(j["network"]["faces"], 8);
+  EXPECT_EQ(j["network"]["face_sides"], nlohmann::json::parse(R"({"3": 2, "4": 2, "5": 2, "6": 2})"));
+  EXPECT_EQ(j["network"]["sharp_curves"], 18);
+  EXPECT_LT(j["interpolation_error_mm"]["max"].get<double>(), 1e-6);
+  EXPECT_NEAR(j["volume"].get<double>(), 991000, 1e-3);
+  // The polyline mesh: one polygon a network face.
+  const Result p = run("info " + (dir / "p.obj").string() + " --json");
+  ASSERT_EQ(p.status, 0) << p.err;
+  EXPECT_EQ(nlohmann::json::parse(p.out)["faces"], 8);
+  EXPECT_TRUE(nlohmann::json::parse(p.out)["closed"].get<bool>());
+  // The saved network surfaces the same.
+  const Result again = run("surface " + (dir / "n.json").string() + " -o " + (dir / "t.obj").string() + " --levels 2 --json");
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(nlohmann::json::parse(again.out)["vertices"], j["vertices"]);
+  EXPECT_EQ(nlohmann::json::parse(again.out)["volume"], j["volume"]);
+}
+
+TEST(CliSurface, BadNetworksAndOptionsAreOneLineErrorsAndWriteNothing) {
+  const auto dir = test::output_dir("cli_surface_bad");
+  auto write = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir / name) << text;
+    return (dir / name).string();
+  };
+  const std::string open_line = write("line.json", R"({"curves": [{"points": [[0,0,0],[100,0,0]]}]})");
+  const std::string broken = write("broken.json", R"({"curves": [{"points": [[0,0,0],[1,0)");
+  const std::string nan = write("nan.json", R"({"strokes": [{"points": [[0,0,0],[1,0,0],[0,0,"x"]]}]})");
+  for (const std::string& f : {open_line, broken, nan, (dir / "missing.json").string()}) {
+    const Result r = run("surface " + f + " -o " + (dir / "out.obj").string());
+    EXPECT_EQ(r.status, 1) << f;
+    EXPECT_EQ(lines(r.err), 1u) << r.err;
+    EXPECT_NE(r.err.find(f), std::string::npos) << r.err;
+  }
+  const std::string net = test::asset("sketch/box-sharp.json").string();
+  EXPECT_EQ(run("surface " + net + " -o " + (dir / "out.obj").string() + " --levels 9").status, 2);
+  EXPECT_EQ(run("surface " + net + " -o " + (dir / "out.obj").string() + " --segments 3").status, 2);
+  EXPECT_EQ(run("surface " + net + " -o " + (dir / "out.obj").string() + " --smoother magic").status, 2);
+  EXPECT_FALSE(std::filesystem::exists(dir / "out.obj"));
+}
+
 }  // namespace
 }  // namespace airclay

@@ -4,8 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <map>
+#include <queue>
 
 #include "modelling/sketch/polyline.hpp"
 
@@ -48,9 +48,11 @@ glm::dvec3 transport(const std::vector<glm::dvec3>& points, glm::dvec3 v, bool f
 }
 
 struct NodeNormal {
-  glm::dvec3 normal{0.0};
-  bool sign_known = false;  // the ends spread in three dimensions: the normal opposes their mean
-  bool defined = false;     // false where the ends are collinear
+  glm::dvec3 normal{0.0};  // an axis until its sign is settled
+  bool defined = false;    // false where the ends are collinear
+  // Ends spread in three dimensions: their mean points inwards at a convex corner (a box's),
+  // outwards at a concave one; how strongly they spread.
+  double hint = 0;
 };
 
 NodeNormal estimate_normal(const std::vector<End>& ends) {
@@ -71,7 +73,7 @@ NodeNormal estimate_normal(const std::vector<End>& ends) {
     out.normal = {e0(0), e0(1), e0(2)};
   } else {
     out.normal = -glm::normalize(sum);
-    out.sign_known = true;
+    out.hint = glm::length(sum) / double(ends.size());
   }
   return out;
 }
@@ -113,46 +115,71 @@ NetworkFaces find_faces(const CurveNetwork& network) {
     ends[std::size_t(curve.to)].push_back({int(c), false, leaving_direction(curve, false)});
   }
 
-  // Normals: estimated per node, signs spread along the curves from the nodes whose sign is known
-  // (or from the first node), then, with no known sign anywhere, turned outwards from the centroid.
+  // Normals: an axis per node. Corners spread like a box's (a strong hint) keep the sign their ends'
+  // mean gives; the other signs are passed along the curves (turned with them), the most certain
+  // passes first (where the carried normal and the node's axis are most nearly parallel). A part
+  // without such corners is turned outwards by a vote: how far its normals point away from its
+  // centroid. (A concave corner's hint is wrong; weaker than a box corner's, it is not trusted.)
+  constexpr double kCertainHint = 0.45;    // a box corner's is 1/sqrt(3)
+  constexpr double kUncertainPass = 0.3;   // |cos| of the angle between the carried normal and the axis
   std::vector<NodeNormal> normals(node_count);
   for (std::size_t n = 0; n < node_count; ++n) normals[n] = estimate_normal(ends[n]);
   std::vector<char> placed(node_count, 0);
-  std::deque<int> queue;
-  bool any_known = false;
-  for (std::size_t n = 0; n < node_count; ++n)
-    if (normals[n].sign_known) placed[n] = 1, queue.push_back(int(n)), any_known = true;
-  auto spread = [&] {
-    while (!queue.empty()) {
-      const int n = queue.front();
-      queue.pop_front();
+  struct Pass {
+    double certainty;
+    int to;
+    glm::dvec3 carried;
+    bool operator<(const Pass& o) const { return certainty < o.certainty; }
+  };
+  auto spread = [&](std::vector<int> seeds) {
+    std::priority_queue<Pass> passes;
+    auto offer = [&](int n) {
       for (const End& e : ends[std::size_t(n)]) {
         const NetworkCurve& curve = network.curve(e.curve);
         const int other = e.at_start ? curve.to : curve.from;
         if (placed[std::size_t(other)]) continue;
-        NodeNormal& o = normals[std::size_t(other)];
         const glm::dvec3 carried = transport(curve.points, normals[std::size_t(n)].normal, e.at_start);
-        if (!o.defined) o.normal = carried, o.defined = true;
-        else if (glm::dot(o.normal, carried) < 0) o.normal = -o.normal;
-        placed[std::size_t(other)] = 1;
-        queue.push_back(other);
+        const NodeNormal& o = normals[std::size_t(other)];
+        passes.push({o.defined ? std::abs(glm::dot(o.normal, carried)) : 0.0, other, carried});
       }
+    };
+    std::vector<int> part;
+    for (int s : seeds) placed[std::size_t(s)] = 1, part.push_back(s);
+    for (int s : seeds) offer(s);
+    while (!passes.empty()) {
+      const Pass pass = passes.top();
+      passes.pop();
+      if (placed[std::size_t(pass.to)]) continue;
+      NodeNormal& o = normals[std::size_t(pass.to)];
+      // A pass across nearly a right angle says little: a corner keeps its hint's sign then.
+      if (!o.defined) o.normal = pass.carried, o.defined = true;
+      else if (glm::dot(o.normal, pass.carried) < 0 && (o.hint == 0 || pass.certainty > kUncertainPass)) o.normal = -o.normal;
+      placed[std::size_t(pass.to)] = 1;
+      part.push_back(pass.to);
+      offer(pass.to);
     }
+    return part;
   };
-  spread();
+  std::vector<int> certain;
   for (std::size_t n = 0; n < node_count; ++n)
-    if (!placed[n] && !ends[n].empty() && normals[n].defined) placed[n] = 1, queue.push_back(int(n)), spread();
-  if (!any_known) {
+    if (normals[n].hint >= kCertainHint) certain.push_back(int(n));
+  if (!certain.empty()) spread(certain);
+  for (;;) {
+    int seed = -1;
+    for (std::size_t n = 0; n < node_count && seed < 0; ++n)
+      if (!placed[n] && !ends[n].empty() && normals[n].defined) seed = int(n);
+    if (seed < 0) break;
+    const std::vector<int> part = spread({seed});
     glm::dvec3 centroid(0.0);
-    int used = 0;
-    for (std::size_t n = 0; n < node_count; ++n)
-      if (!ends[n].empty()) centroid += network.nodes()[n], ++used;
-    centroid /= std::max(1, used);
-    double outward = 0;
-    for (std::size_t n = 0; n < node_count; ++n)
-      if (!ends[n].empty()) outward += glm::dot(normals[n].normal, network.nodes()[n] - centroid);
-    if (outward < 0)
-      for (NodeNormal& n : normals) n.normal = -n.normal;
+    for (int n : part) centroid += network.nodes()[std::size_t(n)];
+    centroid /= double(part.size());
+    double vote = 0;
+    for (int n : part) {
+      const glm::dvec3 away = network.nodes()[std::size_t(n)] - centroid;
+      if (glm::length(away) > 1e-9) vote += glm::dot(normals[std::size_t(n)].normal, away) / glm::length(away);
+    }
+    if (vote < 0)
+      for (int n : part) normals[std::size_t(n)].normal = -normals[std::size_t(n)].normal;
   }
   for (const NodeNormal& n : normals) result.node_normals.push_back(n.normal);
 
@@ -178,26 +205,50 @@ NetworkFaces find_faces(const CurveNetwork& network) {
       if (at[k].curve == curve && at[k].at_start == at_start) return int(k);
     return -1;
   };
-  std::vector<char> used(2 * curve_count, 0);
-  std::vector<NetworkFace> traced;
-  for (std::size_t start = 0; start < 2 * curve_count; ++start) {
-    if (!active[start / 2] || used[start]) continue;
-    NetworkFace face;
-    for (std::size_t h = start; !used[h];) {
-      used[h] = 1;
-      const int c = int(h / 2);
-      const bool reversed = h % 2 == 1;
-      const NetworkCurve& curve = network.curve(c);
-      face.sides.push_back({c, reversed});
-      face.corners.push_back(reversed ? curve.to : curve.from);
-      const int node = reversed ? curve.from : curve.to;
-      const auto& at = ends[std::size_t(node)];
-      const int k = end_index(node, c, reversed);  // arriving backwards means at the curve's start
-      const End& next = at[std::size_t((k - 1 + int(at.size())) % int(at.size()))];
-      h = 2 * std::size_t(next.curve) + (next.at_start ? 0 : 1);
+  auto trace = [&] {
+    std::vector<char> used(2 * curve_count, 0);
+    std::vector<NetworkFace> traced;
+    for (std::size_t start = 0; start < 2 * curve_count; ++start) {
+      if (!active[start / 2] || used[start]) continue;
+      NetworkFace face;
+      for (std::size_t h = start; !used[h];) {
+        used[h] = 1;
+        const int c = int(h / 2);
+        const bool reversed = h % 2 == 1;
+        const NetworkCurve& curve = network.curve(c);
+        face.sides.push_back({c, reversed});
+        face.corners.push_back(reversed ? curve.to : curve.from);
+        const int node = reversed ? curve.from : curve.to;
+        const auto& at = ends[std::size_t(node)];
+        const int k = end_index(node, c, reversed);  // arriving backwards means at the curve's start
+        const End& next = at[std::size_t((k - 1 + int(at.size())) % int(at.size()))];
+        h = 2 * std::size_t(next.curve) + (next.at_start ? 0 : 1);
+      }
+      traced.push_back(std::move(face));
     }
-    traced.push_back(std::move(face));
+    return traced;
+  };
+  // A sign passed between corners whose normals differ by nearly a right angle (a truncated box's)
+  // can come out wrong; a wrong node merges the faces around it. The drawing is taken to be the
+  // embedding with the most faces (genus 0 where closed): nodes are turned over while that adds faces.
+  std::vector<NetworkFace> traced = trace();
+  for (bool better = true; better;) {
+    better = false;
+    for (std::size_t n = 0; n < node_count; ++n) {
+      if (ends[n].size() < 3) continue;
+      std::reverse(ends[n].begin(), ends[n].end());
+      std::vector<NetworkFace> flipped = trace();
+      if (flipped.size() > traced.size()) {
+        traced = std::move(flipped);
+        normals[n].normal = -normals[n].normal;
+        better = true;
+      } else {
+        std::reverse(ends[n].begin(), ends[n].end());
+      }
+    }
   }
+  result.node_normals.clear();
+  for (const NodeNormal& n : normals) result.node_normals.push_back(n.normal);
 
   // Leave out holes; of two faces on the same curves keep the one turning around the normals.
   auto turning = [&](const NetworkFace& f) {

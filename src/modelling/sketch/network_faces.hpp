@@ -1,9 +1,10 @@
 // The faces of the polyline mesh (thesis section 2.3): the cycles of the curve network, found from a
 // rotation system. At each node the curves leaving it are ordered around an estimated surface normal
 // (the normal of the plane through their directions; where they spread in all three dimensions, as
-// at a box's corner, the opposite of their mean direction), the normals are made consistent across
-// the network and point outwards, and each face is traced by turning, at every node, to the next
-// curve clockwise. Faces are n-sided, non-planar and non-convex as drawn; faces the network's holes
+// at a box's corner, along their mean direction), the normals' signs are made consistent along the
+// curves and then turned outwards by a vote (away from the centroid; against the ends' mean at
+// spread corners, which holds at convex ones), and each face is traced by turning, at every node,
+// to the next curve clockwise. Faces are n-sided, non-planar and non-convex as drawn; faces the network's holes
 // name are left out, and a face traced twice (both sides of an open patch) is kept once.
 #pragma once
 

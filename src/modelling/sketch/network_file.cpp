@@ -72,6 +72,11 @@ CurveNetwork parse_curve_network(const std::string& text, const std::string& whe
     if (!doc["snap_mm"].is_number() || !(doc["snap_mm"].get<double>() > 0)) throw InputError(where + ": \"snap_mm\" must be a positive number");
     options.snap_mm = doc["snap_mm"].get<double>();
   }
+  if (doc.contains("fit_tolerance_mm")) {
+    if (!doc["fit_tolerance_mm"].is_number() || !(doc["fit_tolerance_mm"].get<double>() > 0))
+      throw InputError(where + ": \"fit_tolerance_mm\" must be a positive number");
+    options.fit.tolerance_mm = doc["fit_tolerance_mm"].get<double>();
+  }
   CurveNetwork network;
   if (doc.contains("symmetry")) {
     const json& s = doc["symmetry"];

@@ -5,7 +5,7 @@
 //    "strokes": [{"points": [[x,y,z], ...], "sharp": bool}],     (optional, drawn strokes)
 //    "symmetry": {"point": [x,y,z], "normal": [x,y,z]},          (optional)
 //    "holes": [[curve, ...] | {"near": [x,y,z]}],                 (optional)
-//    "snap_mm": 8}                                               (optional)
+//    "snap_mm": 8, "fit_tolerance_mm": 1}                        (optional, the strokes' snapping and fit)
 // "curves" are taken as they are: with "nodes" they end at those nodes, without, their ends join
 // nodes within snap_mm. "strokes" are then drawn in order through the sketching tool (fitted,
 // snapped, crossings joined, mirrored by the symmetry plane). A hole is the set of curves around the

@@ -2,6 +2,7 @@
 
 #include <opensubdiv/far/primvarRefiner.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -17,13 +18,19 @@ namespace {
 
 namespace Far = OpenSubdiv::Far;
 
-using Point = OsdPoint;
-
-// A refined edge lying on a network curve, between two distances along it.
+// An edge lying on a network curve: its vertices (a at `from`) and the stretch of curve it spans.
 struct CurveEdge {
+  int a, b;
   int curve;
   double from, to;
-  int from_vertex;  // the edge's vertex at `from`
+};
+
+// A quad mesh whose vertices on curves know their places on them.
+struct TaggedMesh {
+  std::vector<glm::dvec3> positions;
+  std::vector<std::vector<int>> faces;
+  std::vector<std::optional<glm::dvec3>> on_curve;  // the vertex's place on its curve
+  std::vector<CurveEdge> curve_edges;
 };
 
 // Checks that the faces make a manifold: each curve walked at most once each way.
@@ -34,6 +41,116 @@ void check_manifold(const std::vector<NetworkFace>& faces) {
       if (++walked[{s.curve, s.reversed}] > 1)
         throw InputError("the network's faces do not make a manifold surface: curve " + std::to_string(s.curve) +
                          " borders more than two faces");
+}
+
+CatmarkTopology topology_of(const TaggedMesh& mesh, const CurveNetwork& network) {
+  CatmarkTopology t;
+  t.vertices = int(mesh.positions.size());
+  t.corners_sharp = true;
+  for (const auto& f : mesh.faces) {
+    t.per_face.push_back(int(f.size()));
+    t.indices.insert(t.indices.end(), f.begin(), f.end());
+  }
+  for (const CurveEdge& e : mesh.curve_edges)
+    if (network.curve(e.curve).sharp) t.crease_pairs.push_back(e.a), t.crease_pairs.push_back(e.b);
+  return t;
+}
+
+std::unique_ptr<Far::TopologyRefiner> refiner_of(const TaggedMesh& mesh, const CurveNetwork& network) {
+  std::unique_ptr<Far::TopologyRefiner> refiner = catmark_refiner(topology_of(mesh, network));
+  if (!refiner) throw InputError("OpenSubdiv refused the network's base mesh (non-manifold faces?)");
+  return refiner;
+}
+
+std::vector<OsdPoint> osd_points(const std::vector<glm::dvec3>& positions, std::size_t size) {
+  std::vector<OsdPoint> out(size);
+  for (std::size_t v = 0; v < positions.size(); ++v) out[v] = {{positions[v].x, positions[v].y, positions[v].z}};
+  return out;
+}
+
+// Catmull-Clark, `levels` steps. A curve vertex's child keeps its place; a curve edge's child
+// vertex takes the middle of the edge's stretch of curve.
+TaggedMesh refine(const TaggedMesh& mesh, const CurveNetwork& network, int levels) {
+  if (levels == 0) return mesh;
+  const std::unique_ptr<Far::TopologyRefiner> refiner = refiner_of(mesh, network);
+  Far::TopologyRefiner::UniformOptions uniform(levels);
+  uniform.fullTopologyInLastLevel = true;
+  refiner->RefineUniform(uniform);
+  std::vector<OsdPoint> points = osd_points(mesh.positions, std::size_t(refiner->GetNumVerticesTotal()));
+  const Far::PrimvarRefinerReal<double> primvar(*refiner);
+  OsdPoint* src = points.data();
+  std::vector<std::optional<glm::dvec3>> on_curve = mesh.on_curve;
+  std::vector<CurveEdge> edges = mesh.curve_edges;
+  for (int level = 1; level <= levels; ++level) {
+    const Far::TopologyLevel& parent = refiner->GetLevel(level - 1);
+    OsdPoint* dst = src + parent.GetNumVertices();
+    primvar.Interpolate(level, src, dst);
+    std::vector<std::optional<glm::dvec3>> child_on_curve(std::size_t(refiner->GetLevel(level).GetNumVertices()));
+    for (std::size_t v = 0; v < on_curve.size(); ++v)
+      if (on_curve[v]) child_on_curve[std::size_t(parent.GetVertexChildVertex(int(v)))] = on_curve[v];
+    std::vector<CurveEdge> child_edges;
+    for (const CurveEdge& e : edges) {
+      const double middle = 0.5 * (e.from + e.to);
+      const int mid = parent.GetEdgeChildVertex(parent.FindEdge(e.a, e.b));
+      child_on_curve[std::size_t(mid)] = polyline_point(network.curve(e.curve).points, middle);
+      child_edges.push_back({parent.GetVertexChildVertex(e.a), mid, e.curve, e.from, middle});
+      child_edges.push_back({mid, parent.GetVertexChildVertex(e.b), e.curve, middle, e.to});
+    }
+    on_curve = std::move(child_on_curve);
+    edges = std::move(child_edges);
+    src = dst;
+  }
+  const Far::TopologyLevel& last = refiner->GetLevel(levels);
+  TaggedMesh out;
+  for (int v = 0; v < last.GetNumVertices(); ++v) out.positions.push_back({src[v].p[0], src[v].p[1], src[v].p[2]});
+  for (int f = 0; f < last.GetNumFaces(); ++f) {
+    const Far::ConstIndexArray fv = last.GetFaceVertices(f);
+    out.faces.emplace_back(fv.begin(), fv.end());
+  }
+  out.on_curve = std::move(on_curve);
+  out.curve_edges = std::move(edges);
+  return out;
+}
+
+// The control points of the vertices on curves moved until the limit surface passes through their
+// places (progressive iterative approximation: each step adds the residual; it converges because a
+// limit point weighs its own control point most). Returns the limit positions.
+std::vector<glm::dvec3> fit_limit(TaggedMesh& mesh, const CurveNetwork& network, bool all_vertices) {
+  const std::unique_ptr<Far::TopologyRefiner> refiner = refiner_of(mesh, network);
+  const Far::PrimvarRefinerReal<double> primvar(*refiner);
+  std::vector<OsdPoint> control = osd_points(mesh.positions, mesh.positions.size()), limit(mesh.positions.size());
+  const std::vector<glm::dvec3> target = mesh.positions;
+  for (int iteration = 0; iteration < 50; ++iteration) {
+    primvar.Limit(control, limit);
+    double worst = 0;
+    for (std::size_t v = 0; v < control.size(); ++v) {
+      if (!mesh.on_curve[v] && !all_vertices) continue;
+      const glm::dvec3 goal = mesh.on_curve[v] ? *mesh.on_curve[v] : target[v];
+      for (int k = 0; k < 3; ++k) {
+        const double r = goal[k] - limit[v].p[k];
+        control[v].p[k] += r;
+        worst = std::max(worst, std::abs(r));
+      }
+    }
+    if (worst < 1e-4) break;
+  }
+  primvar.Limit(control, limit);
+  std::vector<glm::dvec3> out;
+  for (std::size_t v = 0; v < control.size(); ++v) {
+    mesh.positions[v] = {control[v].p[0], control[v].p[1], control[v].p[2]};
+    out.push_back({limit[v].p[0], limit[v].p[1], limit[v].p[2]});
+  }
+  return out;
+}
+
+std::vector<glm::dvec3> limit_of(const TaggedMesh& mesh, const CurveNetwork& network) {
+  const std::unique_ptr<Far::TopologyRefiner> refiner = refiner_of(mesh, network);
+  const Far::PrimvarRefinerReal<double> primvar(*refiner);
+  std::vector<OsdPoint> control = osd_points(mesh.positions, mesh.positions.size()), limit(mesh.positions.size());
+  primvar.Limit(control, limit);
+  std::vector<glm::dvec3> out;
+  for (const OsdPoint& p : limit) out.push_back({p.p[0], p.p[1], p.p[2]});
+  return out;
 }
 
 Mesh to_mesh(const std::vector<glm::dvec3>& positions, const std::vector<std::vector<int>>& faces) {
@@ -50,6 +167,16 @@ Mesh to_mesh(const std::vector<glm::dvec3>& positions, const std::vector<std::ve
   return mesh;
 }
 
+TaggedMesh tagged_base(const BaseMesh& base) {
+  TaggedMesh mesh{base.positions, base.faces, std::vector<std::optional<glm::dvec3>>(base.positions.size()), {}};
+  for (std::size_t c = 0; c < base.curves.size(); ++c) {
+    const CurveSamples& s = base.curves[c];
+    for (int v : s.vertices) mesh.on_curve[std::size_t(v)] = base.positions[std::size_t(v)];
+    for (std::size_t k = 0; k + 1 < s.vertices.size(); ++k) mesh.curve_edges.push_back({s.vertices[k], s.vertices[k + 1], int(c), s.along[k], s.along[k + 1]});
+  }
+  return mesh;
+}
+
 }  // namespace
 
 SketchSurface surface_network(const CurveNetwork& network, const SurfaceOptions& options) {
@@ -63,91 +190,33 @@ SketchSurface surface_network(const CurveNetwork& network, const SurfaceOptions&
   if (options.smoother == SurfaceSmoother::Diffusion) relax_base_mesh(base, network);
   out.base = to_mesh(base.positions, base.faces);
 
-  // OpenSubdiv's topology, with the sharp curves' edges as creases.
-  CatmarkTopology topology;
-  topology.vertices = int(base.positions.size());
-  topology.corners_sharp = true;
-  for (const auto& f : base.faces) {
-    topology.per_face.push_back(int(f.size()));
-    topology.indices.insert(topology.indices.end(), f.begin(), f.end());
+  // The whole base mesh fitted so the limit surface passes through it (its curve vertices on the
+  // curves, the rest on the diffused surface), refined to one level short of the last, its curve
+  // vertices fitted again so the limit passes through those too, refined once more and put on the
+  // limit surface. Fitting every vertex of the last level instead would interpolate the curves
+  // more closely but leaves a ripple beside each curve (the neighbours do not follow).
+  TaggedMesh mesh = tagged_base(base);
+  std::vector<glm::dvec3> positions = fit_limit(mesh, network, true);
+  if (options.levels > 0) {
+    mesh = refine(mesh, network, options.levels - 1);
+    fit_limit(mesh, network, false);
+    mesh = refine(mesh, network, 1);
+    positions = limit_of(mesh, network);
   }
-  for (std::size_t c = 0; c < base.curves.size(); ++c) {
-    const CurveSamples& s = base.curves[c];
-    if (s.vertices.empty() || !network.curve(int(c)).sharp) continue;
-    for (std::size_t k = 0; k + 1 < s.vertices.size(); ++k)
-      topology.crease_pairs.push_back(s.vertices[k]), topology.crease_pairs.push_back(s.vertices[k + 1]);
-  }
-  const std::unique_ptr<Far::TopologyRefiner> refiner = catmark_refiner(topology);
-  if (!refiner) throw InputError("OpenSubdiv refused the network's base mesh (non-manifold faces?)");
-  Far::TopologyRefiner::UniformOptions uniform(options.levels);
-  uniform.fullTopologyInLastLevel = true;  // the last level's edges are read back
-  refiner->RefineUniform(uniform);
-
-  // Where the vertices on curves belong, level by level: a curve vertex's child stays, a curve
-  // edge's child goes to the middle of the edge's stretch of curve.
-  const Far::TopologyLevel& level0 = refiner->GetLevel(0);
-  std::vector<std::optional<glm::dvec3>> target(base.positions.size());
-  std::map<int, CurveEdge> edges;
-  for (std::size_t c = 0; c < base.curves.size(); ++c) {
-    const CurveSamples& s = base.curves[c];
-    for (std::size_t k = 0; k < s.vertices.size(); ++k) target[std::size_t(s.vertices[k])] = base.positions[std::size_t(s.vertices[k])];
-    for (std::size_t k = 0; k + 1 < s.vertices.size(); ++k)
-      edges[level0.FindEdge(s.vertices[k], s.vertices[k + 1])] = {int(c), s.along[k], s.along[k + 1], s.vertices[k]};
-  }
-  std::vector<Point> points(std::size_t(refiner->GetNumVerticesTotal()));
-  for (std::size_t v = 0; v < base.positions.size(); ++v)
-    points[v] = {{base.positions[v].x, base.positions[v].y, base.positions[v].z}};
-  Far::PrimvarRefinerReal<double> primvar(*refiner);
-  Point* src = points.data();
-  for (int level = 1; level <= options.levels; ++level) {
-    const Far::TopologyLevel& parent = refiner->GetLevel(level - 1);
-    const Far::TopologyLevel& child = refiner->GetLevel(level);
-    Point* dst = src + parent.GetNumVertices();
-    primvar.Interpolate(level, src, dst);
-    std::vector<std::optional<glm::dvec3>> child_target(std::size_t(child.GetNumVertices()));
-    for (std::size_t v = 0; v < target.size(); ++v)
-      if (target[v]) child_target[std::size_t(parent.GetVertexChildVertex(int(v)))] = target[v];
-    std::map<int, CurveEdge> child_edges;
-    for (const auto& [e, ce] : edges) {
-      const double middle = 0.5 * (ce.from + ce.to);
-      const int mid_vertex = parent.GetEdgeChildVertex(e);
-      child_target[std::size_t(mid_vertex)] = polyline_point(network.curve(ce.curve).points, middle);
-      const int first_child = parent.GetVertexChildVertex(ce.from_vertex);
-      for (int ch : parent.GetEdgeChildEdges(e)) {
-        const Far::ConstIndexArray ev = child.GetEdgeVertices(ch);
-        const bool first = ev[0] == first_child || ev[1] == first_child;
-        child_edges[ch] = first ? CurveEdge{ce.curve, ce.from, middle, first_child} : CurveEdge{ce.curve, middle, ce.to, mid_vertex};
-      }
-    }
-    for (std::size_t v = 0; v < child_target.size(); ++v)
-      if (child_target[v]) dst[v] = {{child_target[v]->x, child_target[v]->y, child_target[v]->z}};
-    target = std::move(child_target);
-    edges = std::move(child_edges);
-    src = dst;
-  }
-  const Far::TopologyLevel& last = refiner->GetLevel(options.levels);
-  std::vector<glm::dvec3> positions;
-  for (int v = 0; v < last.GetNumVertices(); ++v) positions.push_back({src[v].p[0], src[v].p[1], src[v].p[2]});
-  std::vector<std::vector<int>> faces;
-  for (int f = 0; f < last.GetNumFaces(); ++f) {
-    const Far::ConstIndexArray fv = last.GetFaceVertices(f);
-    faces.emplace_back(fv.begin(), fv.end());
-  }
-  out.surface = to_mesh(positions, faces);
+  out.surface = to_mesh(positions, mesh.faces);
 
   // Interpolation error: each curve point against the surface edge over its stretch of curve.
   double sum2 = 0;
   std::size_t count = 0;
-  for (const auto& [e, ce] : edges) {
-    const NetworkCurve& curve = network.curve(ce.curve);
+  for (const CurveEdge& e : mesh.curve_edges) {
+    const NetworkCurve& curve = network.curve(e.curve);
     if (curve.sharp) ++out.crease_edges;
-    const Far::ConstIndexArray ev = last.GetEdgeVertices(e);
-    const glm::dvec3 a = positions[std::size_t(ev[0])], b = positions[std::size_t(ev[1])];
+    out.curve_edges.push_back({e.a, e.b, e.curve});
+    const glm::dvec3 a = positions[std::size_t(e.a)], d = positions[std::size_t(e.b)] - a;
     double along = 0;
     for (std::size_t i = 0; i < curve.points.size(); ++i) {
       if (i > 0) along += glm::length(curve.points[i] - curve.points[i - 1]);
-      if (along < ce.from || along > ce.to) continue;
-      const glm::dvec3 d = b - a;
+      if (along < e.from || along > e.to) continue;
       const double t = glm::dot(d, d) > 0 ? std::clamp(glm::dot(curve.points[i] - a, d) / glm::dot(d, d), 0.0, 1.0) : 0.0;
       const double error = glm::length(curve.points[i] - (a + d * t));
       out.max_interpolation_error_mm = std::max(out.max_interpolation_error_mm, error);

@@ -4,9 +4,11 @@
 // filled by discrete bilinearly blended Coons patches and, by default, relaxed by the steady state
 // of surface diffusion flow (the bi-Laplacian of the free vertices minimised with the curve vertices
 // fixed; across a smooth curve the energy couples both sides, a sharp curve or a border cuts it).
-// OpenSubdiv's Catmull-Clark then refines it with the sharp curves as infinitely sharp creases, and
-// after every level the vertices on curves are put back onto them, so the surface interpolates the
-// curves at every level.
+// OpenSubdiv's Catmull-Clark then refines it with the sharp curves as infinitely sharp creases. To
+// interpolate the curves, not just approximate them, the control points are fitted by progressive
+// iterative approximation so that the limit surface passes through the base mesh, and again through
+// the curve vertices one level before the last; the output lies on the limit surface. The curves
+// are then met within a measured error (a few tenths of a millimetre on the assets at level 3).
 #pragma once
 
 #include <map>
@@ -32,6 +34,10 @@ struct SketchSurface {
   Mesh base;
   Mesh surface;
   std::size_t crease_edges = 0;            // surface edges on sharp curves
+  struct CurveEdge {
+    int a, b, curve;                       // surface vertices, network curve
+  };
+  std::vector<CurveEdge> curve_edges;      // the surface's edges along the curves
   double max_interpolation_error_mm = 0;   // of the curves' points from the surface's curve edges
   double rms_interpolation_error_mm = 0;
 };
