@@ -118,6 +118,49 @@ def vase(wobble=0.0, noise=0.0):
     return {"symmetry": {"point": [0, 0, 0], "normal": [1, 0, 0]}, "strokes": strokes, "holes": [{"near": [0, 120, 0]}]}
 
 
+def loop_on(centre, across, up, radius):
+    """A closed stroke: a circle about centre in the plane of the unit vectors across and up."""
+    n = max(16, int(2 * math.pi * radius))
+    return [[round(centre[k] + radius * (math.cos(2 * math.pi * i / n) * across[k] + math.sin(2 * math.pi * i / n) * up[k]), 3)
+             for k in range(3)] for i in range(n + 1)]
+
+
+def vase_radius(h):
+    pts = profile(0.0, [(0.0, 30.0), (40.0, 45.0), (90.0, 25.0), (120.0, 35.0)])
+    return min(pts, key=lambda p: abs(p[1] - h))[0]
+
+
+def vase_with_handle():
+    """The vase, two holes cut on its side at 45 degrees (one in the lower band, one in the middle
+    one) and a handle skinned between them along a drawn guide."""
+    doc = vase()
+    theta = math.pi / 4
+    radial, across = (math.cos(theta), 0.0, -math.sin(theta)), (-math.sin(theta), 0.0, -math.cos(theta))
+    ends = []
+    for h in (25.0, 70.0):
+        r = vase_radius(h)
+        centre = [r * radial[0], h, r * radial[2]]
+        ends.append(centre)
+        doc.setdefault("hole_loops", []).append({"points": loop_on(centre, across, (0, 1, 0), 7.0)})
+    guide = []
+    for i in range(41):
+        t = i / 40
+        s = (1 - math.cos(math.pi * t)) / 2  # leaves and meets the vase along its normal
+        guide.append([round((1 - s) * ends[0][k] + s * ends[1][k] + math.sin(math.pi * t) * 35.0 * radial[k], 3) for k in range(3)])
+    doc["skins"] = [{"from": ends[0], "to": ends[1], "guide": guide}]
+    return doc
+
+
+def submarine():
+    """Figure 2.20's submarine from a box and a cylinder: a rounded box for the hull, a hole cut in
+    its top and a tower skinned from it up to a drawn ring that keeps its cap."""
+    strokes = strokes_of(box_edges((-100, 0, -30), (100, 50, 30)), False, 0.2, 0.05, 2.0, 3)
+    ring = loop_on((20.0, 85.0, 0.0), (1, 0, 0), (0, 0, 1), 12.0)
+    strokes.append({"points": ring})
+    return {"strokes": strokes, "hole_loops": [{"points": loop_on((20.0, 58.0, 0.0), (1, 0, 0), (0, 0, 1), 12.0)}],
+            "skins": [{"from": [20, 58, 0], "to": [20, 85, 0]}]}
+
+
 def main():
     write("box-sharp.json", {"strokes": strokes_of(box_edges((0, 0, 0), (100, 80, 60)), True, 0.2, 0.05, 3.0, 1)})
     write("box-round.json", {"strokes": strokes_of(box_edges((0, 0, 0), (100, 80, 60)), False, 0.2, 0.05, 3.0, 1)})
@@ -126,6 +169,8 @@ def main():
                               "strokes": strokes_of(box_edges((0, 0, 0), (100, 80, 60)), True, 1.0, 0.3, 5.0, 5)})
     write("truncated-cube.json", {"strokes": strokes_of(truncated_cube(), True)})
     write("vase-symmetry.json", vase())
+    write("vase-handle.json", vase_with_handle())
+    write("submarine.json", submarine())
 
 
 if __name__ == "__main__":

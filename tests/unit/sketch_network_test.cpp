@@ -8,6 +8,7 @@
 #include "modelling/sketch/network_editing.hpp"
 #include "modelling/sketch/network_faces.hpp"
 #include "modelling/sketch/network_file.hpp"
+#include "modelling/sketch/network_tools.hpp"
 #include "modelling/sketch/polyline.hpp"
 #include "sketch_strokes.hpp"
 
@@ -151,6 +152,44 @@ TEST(CurveNetwork, MalformedFilesAreRefusedWithTheirPlace) {
   EXPECT_NE(message(R"({"version": 2})").find("version"), std::string::npos);
   EXPECT_NE(message(R"({"holes": [[5]]})").find("hole"), std::string::npos);
   EXPECT_NE(message(R"({"nodes": [[0,0,0]], "curves": [{"nodes": [0, 3], "points": [[0,0,0],[1,0,0]]}]})").find("node"), std::string::npos);
+}
+
+TEST(SketchTools, AHoleDrawnOnABoxFaceBecomesALoopOfFourWithFourQuadsAroundIt) {
+  CurveNetwork network = box_network(true);
+  const std::size_t curves = network.curves().size();
+  const std::vector<int> loop = cut_hole(network, test::arc_stroke({50, 80, 30}, {1, 0, 0}, {0, 0, 1}, 15, 0, 2 * M_PI));
+  EXPECT_EQ(loop.size(), 4u);
+  EXPECT_EQ(network.curves().size(), curves + 8);  // the loop's arcs and the bridges to the corners
+  ASSERT_EQ(network.holes().size(), 1u);
+  const NetworkFaces faces = find_faces(network);
+  EXPECT_EQ(faces.faces.size(), 5u + 4);
+  EXPECT_EQ(faces.holes.size(), 1u);
+  // The loop lies on the top face.
+  for (int c : loop)
+    for (const glm::dvec3& p : network.curve(c).points) EXPECT_NEAR(p.y, 80, 3.5);
+}
+
+TEST(SketchTools, SkinningAHoleToADrawnRingMakesATowerWithACap) {
+  CurveNetwork network = box_network(false);
+  cut_hole(network, test::arc_stroke({50, 80, 30}, {1, 0, 0}, {0, 0, 1}, 15, 0, 2 * M_PI));
+  add_stroke(network, test::arc_stroke({50, 130, 30}, {1, 0, 0}, {0, 0, 1}, 15, 0, 2 * M_PI), false);
+  const std::vector<int> tube = skin_loops(network, cycle_near(network, {50, 82, 30}), cycle_near(network, {50, 130, 30}));
+  EXPECT_EQ(tube.size(), 4u);
+  const NetworkFaces faces = find_faces(network);
+  EXPECT_EQ(faces.faces.size(), 5u + 4 + 4 + 1);
+  for (int c : tube) EXPECT_GT(network.length(c), 35.0);  // from the bulging top up to the ring
+}
+
+TEST(SketchTools, BadHolesAndSkinsAreRefused) {
+  CurveNetwork network = box_network(true);
+  EXPECT_THROW(cut_hole(network, test::line_stroke({20, 80, 20}, {80, 80, 20})), InputError);  // not closed
+  EXPECT_THROW(cut_hole(network, test::arc_stroke({50, 200, 30}, {1, 0, 0}, {0, 0, 1}, 15, 0, 2 * M_PI)), InputError);  // off
+  // Across the top face's border.
+  EXPECT_THROW(cut_hole(network, test::arc_stroke({0, 80, 30}, {1, 0, 0}, {0, 0, 1}, 15, 0, 2 * M_PI)), InputError);
+  const NetworkFace top = cycle_near(network, {50, 80, 30});
+  EXPECT_THROW(skin_loops(network, top, top), InputError);
+  const std::string before = curve_network_json(network);
+  EXPECT_EQ(curve_network_json(network), before);
 }
 
 }  // namespace

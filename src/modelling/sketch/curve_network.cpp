@@ -15,6 +15,7 @@ bool operator==(const NetworkCurve& a, const NetworkCurve& b) {
 int CurveNetwork::add_node(const glm::dvec3& p) {
   if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) throw InputError("a curve network node is not a finite point");
   nodes_.push_back(p);
+  node_axes_.push_back(glm::dvec3(0.0));
   return int(nodes_.size()) - 1;
 }
 
@@ -57,10 +58,11 @@ void CurveNetwork::remove_curve(int c) {
   std::vector<int> used(nodes_.size(), 0);
   for (const NetworkCurve& curve : curves_) used[std::size_t(curve.from)] = used[std::size_t(curve.to)] = 1;
   std::vector<int> renumber(nodes_.size(), -1);
-  std::vector<glm::dvec3> nodes;
+  std::vector<glm::dvec3> nodes, axes;
   for (std::size_t n = 0; n < nodes_.size(); ++n)
-    if (used[n]) renumber[n] = int(nodes.size()), nodes.push_back(nodes_[n]);
+    if (used[n]) renumber[n] = int(nodes.size()), nodes.push_back(nodes_[n]), axes.push_back(node_axes_[n]);
   nodes_ = std::move(nodes);
+  node_axes_ = std::move(axes);
   for (NetworkCurve& curve : curves_) curve.from = renumber[std::size_t(curve.from)], curve.to = renumber[std::size_t(curve.to)];
 }
 

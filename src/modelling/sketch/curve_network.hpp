@@ -46,6 +46,11 @@ class CurveNetwork {
   void set_points(int c, std::vector<glm::dvec3> points);
   void move_node(int n, const glm::dvec3& p);  // the curves' ends follow
 
+  // The axis to order a node's curves around where a tool knows it better than their directions
+  // tell (a tube rising from a hole); zero where none is set.
+  const glm::dvec3& node_axis(int n) const { return node_axes_.at(std::size_t(n)); }
+  void set_node_axis(int n, const glm::dvec3& axis) { node_axes_.at(std::size_t(n)) = axis; }
+
   std::vector<int> curves_at(int node) const;
   double length(int c) const;
 
@@ -61,6 +66,7 @@ class CurveNetwork {
 
  private:
   std::vector<glm::dvec3> nodes_;
+  std::vector<glm::dvec3> node_axes_;
   std::vector<NetworkCurve> curves_;
   std::vector<std::vector<int>> holes_;
   std::optional<SymmetryPlane> symmetry_;

@@ -55,6 +55,26 @@ struct NodeNormal {
   double hint = 0;
 };
 
+// The smallest angle between neighbouring ends seen along an axis (how well it orders them); zero
+// when an end points nearly along it.
+double smallest_gap(const std::vector<End>& ends, const glm::dvec3& axis) {
+  const glm::dvec3 u = glm::normalize(std::abs(axis.x) < 0.9 ? glm::cross(axis, glm::dvec3(1, 0, 0)) : glm::cross(axis, glm::dvec3(0, 1, 0)));
+  const glm::dvec3 v = glm::cross(axis, u);
+  std::vector<double> angles;
+  for (const End& e : ends) {
+    const glm::dvec3 flat = e.tangent - axis * glm::dot(axis, e.tangent);
+    if (glm::length(flat) < 0.5) return 0;  // within 30 degrees of the axis: its place is a guess
+    angles.push_back(std::atan2(glm::dot(flat, v), glm::dot(flat, u)));
+  }
+  std::sort(angles.begin(), angles.end());
+  double gap = angles.front() + 2 * M_PI - angles.back();
+  for (std::size_t k = 1; k < angles.size(); ++k) gap = std::min(gap, angles[k] - angles[k - 1]);
+  return gap;
+}
+
+// The axis to order the ends around: the normal of the plane they lie nearest (a crossing, a T),
+// or their mean direction (a box's corner, a tube rising from a hole), whichever sees them best
+// spread.
 NodeNormal estimate_normal(const std::vector<End>& ends) {
   Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
   glm::dvec3 sum(0.0);
@@ -68,12 +88,15 @@ NodeNormal estimate_normal(const std::vector<End>& ends) {
   NodeNormal out;
   if (l(1) < 1e-6 * std::max(1.0, l(2))) return out;  // collinear: no plane
   out.defined = true;
-  if (l(0) < 0.25 * l(1) || glm::length(sum) < 1e-6) {
-    const Eigen::Vector3d e0 = eigen.eigenvectors().col(0);
-    out.normal = {e0(0), e0(1), e0(2)};
-  } else {
-    out.normal = -glm::normalize(sum);
-    out.hint = glm::length(sum) / double(ends.size());
+  const Eigen::Vector3d e0 = eigen.eigenvectors().col(0);
+  out.normal = {e0(0), e0(1), e0(2)};
+  if (glm::length(sum) > 1e-6 && ends.size() >= 3) {
+    const glm::dvec3 mean = -glm::normalize(sum);
+    // Ties go to the mean: at a box's corner the plane's normal is any direction at all.
+    if (smallest_gap(ends, mean) >= smallest_gap(ends, out.normal) - 1e-3) {
+      out.normal = mean;
+      out.hint = glm::length(sum) / double(ends.size());
+    }
   }
   return out;
 }
@@ -123,7 +146,10 @@ NetworkFaces find_faces(const CurveNetwork& network) {
   constexpr double kCertainHint = 0.45;    // a box corner's is 1/sqrt(3)
   constexpr double kUncertainPass = 0.3;   // |cos| of the angle between the carried normal and the axis
   std::vector<NodeNormal> normals(node_count);
-  for (std::size_t n = 0; n < node_count; ++n) normals[n] = estimate_normal(ends[n]);
+  for (std::size_t n = 0; n < node_count; ++n) {
+    const glm::dvec3 axis = network.node_axis(int(n));
+    normals[n] = glm::length(axis) > 0 ? NodeNormal{glm::normalize(axis), true, 0} : estimate_normal(ends[n]);
+  }
   std::vector<char> placed(node_count, 0);
   struct Pass {
     double certainty;
@@ -138,7 +164,15 @@ NetworkFaces find_faces(const CurveNetwork& network) {
         const NetworkCurve& curve = network.curve(e.curve);
         const int other = e.at_start ? curve.to : curve.from;
         if (placed[std::size_t(other)]) continue;
-        const glm::dvec3 carried = transport(curve.points, normals[std::size_t(n)].normal, e.at_start);
+        // Turned along the curve, the normal keeps its angle to the way forward; the node at the far
+        // end leans on the curve as this one does, so its lean is mirrored there.
+        glm::dvec3 t_far(0.0);
+        for (const End& f : ends[std::size_t(other)])
+          if (f.curve == e.curve && f.at_start != e.at_start) t_far = f.tangent;
+        const glm::dvec3 normal = normals[std::size_t(n)].normal;
+        glm::dvec3 carried = transport(curve.points, normal, e.at_start);
+        carried += t_far * (glm::dot(e.tangent, normal) - glm::dot(t_far, carried));
+        if (glm::length(carried) > 1e-12) carried = glm::normalize(carried);
         const NodeNormal& o = normals[std::size_t(other)];
         passes.push({o.defined ? std::abs(glm::dot(o.normal, carried)) : 0.0, other, carried});
       }
@@ -228,24 +262,88 @@ NetworkFaces find_faces(const CurveNetwork& network) {
     }
     return traced;
   };
-  // A sign passed between corners whose normals differ by nearly a right angle (a truncated box's)
-  // can come out wrong; a wrong node merges the faces around it. The drawing is taken to be the
-  // embedding with the most faces (genus 0 where closed): nodes are turned over while that adds faces.
-  std::vector<NetworkFace> traced = trace();
-  for (bool better = true; better;) {
-    better = false;
-    for (std::size_t n = 0; n < node_count; ++n) {
-      if (ends[n].size() < 3) continue;
-      std::reverse(ends[n].begin(), ends[n].end());
-      std::vector<NetworkFace> flipped = trace();
-      if (flipped.size() > traced.size()) {
-        traced = std::move(flipped);
-        normals[n].normal = -normals[n].normal;
-        better = true;
-      } else {
-        std::reverse(ends[n].begin(), ends[n].end());
-      }
+  // The geometric order can be wrong where the surface folds sharply at a node (a tube rising from
+  // a hole), and a sign passed between corners whose normals differ by nearly a right angle (a
+  // truncated box's) can come out wrong; a wrong node merges the faces around it. The drawing is
+  // taken to be the embedding with the most faces (the least genus): each node's other cyclic
+  // orders (up to six ends) are tried in turn and kept while they add faces.
+  // Better: fewer faces through a node twice (not simple polygons), then more faces.
+  auto score = [](const std::vector<NetworkFace>& faces) {
+    long twice = 0;
+    for (const NetworkFace& f : faces) {
+      std::vector<int> corners = f.corners;
+      std::sort(corners.begin(), corners.end());
+      twice += std::adjacent_find(corners.begin(), corners.end()) != corners.end();
     }
+    return long(faces.size()) - 1000 * twice;
+  };
+  std::vector<NetworkFace> traced = trace();
+  for (int pass = 0; pass < 8; ++pass) {
+    bool better = false;
+    for (std::size_t n = 0; n < node_count; ++n) {
+      std::vector<End>& at = ends[n];
+      if (at.size() < 3 || at.size() > 6) continue;
+      const std::vector<End> kept = at;
+      std::vector<std::size_t> order(at.size());
+      for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+      std::vector<End> best = kept;
+      while (std::next_permutation(order.begin() + 1, order.end())) {
+        for (std::size_t k = 0; k < order.size(); ++k) at[k] = kept[order[k]];
+        std::vector<NetworkFace> tried = trace();
+        if (score(tried) > score(traced)) {
+          traced = std::move(tried), best = at, better = true;
+        }
+      }
+      at = best;
+    }
+    if (better) continue;
+    // A loop's nodes wrong together (a tube's end, signed by passes from far away) come right
+    // together: each traced face's corners are turned over at once.
+    for (const NetworkFace& f : std::vector<NetworkFace>(traced)) {
+      std::vector<int> corners = f.corners;
+      std::sort(corners.begin(), corners.end());
+      corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+      for (int n : corners) std::reverse(ends[std::size_t(n)].begin(), ends[std::size_t(n)].end());
+      std::vector<NetworkFace> tried = trace();
+      if (score(tried) > score(traced)) {
+        traced = std::move(tried), better = true;
+        break;
+      }
+      for (int n : corners) std::reverse(ends[std::size_t(n)].begin(), ends[std::size_t(n)].end());
+    }
+    if (better) continue;
+    // Two neighbouring nodes wrong together (a tube's curve between two folds) only come right
+    // together: their orders are tried in pairs while a face still runs through a node twice.
+    if (score(traced) == long(traced.size())) break;
+    for (std::size_t c = 0; c < curve_count && !better; ++c) {
+      if (!active[c]) continue;
+      const std::size_t n0 = std::size_t(network.curve(int(c)).from), n1 = std::size_t(network.curve(int(c)).to);
+      if (n0 == n1 || ends[n0].size() < 3 || ends[n1].size() < 3 || ends[n0].size() > 5 || ends[n1].size() > 5) continue;
+      const std::vector<End> kept0 = ends[n0], kept1 = ends[n1];
+      std::vector<std::size_t> o0(kept0.size());
+      for (std::size_t k = 0; k < o0.size(); ++k) o0[k] = k;
+      do {
+        for (std::size_t k = 0; k < o0.size(); ++k) ends[n0][k] = kept0[o0[k]];
+        std::vector<std::size_t> o1(kept1.size());
+        for (std::size_t k = 0; k < o1.size(); ++k) o1[k] = k;
+        do {
+          for (std::size_t k = 0; k < o1.size(); ++k) ends[n1][k] = kept1[o1[k]];
+          std::vector<NetworkFace> tried = trace();
+          if (score(tried) > score(traced)) traced = std::move(tried), better = true;
+        } while (!better && std::next_permutation(o1.begin() + 1, o1.end()));
+      } while (!better && std::next_permutation(o0.begin() + 1, o0.end()));
+      if (!better) ends[n0] = kept0, ends[n1] = kept1;
+    }
+    if (!better) break;
+  }
+  traced = trace();
+  // A node's normal turns the way its order goes round.
+  for (std::size_t n = 0; n < node_count; ++n) {
+    const std::vector<End>& at = ends[n];
+    if (at.size() < 3) continue;
+    double turning = 0;
+    for (std::size_t k = 0; k < at.size(); ++k) turning += glm::dot(glm::cross(at[k].tangent, at[(k + 1) % at.size()].tangent), normals[n].normal);
+    if (turning < 0) normals[n].normal = -normals[n].normal;
   }
   result.node_normals.clear();
   for (const NodeNormal& n : normals) result.node_normals.push_back(n.normal);
@@ -266,7 +364,11 @@ NetworkFaces find_faces(const CurveNetwork& network) {
   std::map<std::vector<int>, std::size_t> by_curves;
   for (NetworkFace& f : traced) {
     const std::vector<int> key = f.curve_set();
-    if (std::find(network.holes().begin(), network.holes().end(), key) != network.holes().end()) continue;
+    if (std::find(network.holes().begin(), network.holes().end(), key) != network.holes().end()) {
+      if (std::none_of(result.holes.begin(), result.holes.end(), [&](const NetworkFace& h) { return h.curve_set() == key; }))
+        result.holes.push_back(f);
+      continue;
+    }
     const auto it = by_curves.find(key);
     if (it == by_curves.end()) {
       by_curves[key] = result.faces.size();

@@ -27,6 +27,7 @@ struct NetworkFace {
 
 struct NetworkFaces {
   std::vector<NetworkFace> faces;
+  std::vector<NetworkFace> holes;  // the cycles the network's holes left out
   std::vector<int> dangling;    // curves left out: an end without a continuation
   std::vector<glm::dvec3> node_normals;
 };

@@ -10,6 +10,7 @@
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
 #include "modelling/sketch/network_faces.hpp"
+#include "modelling/sketch/network_tools.hpp"
 
 namespace airclay {
 namespace {
@@ -92,6 +93,13 @@ CurveNetwork parse_curve_network(const std::string& text, const std::string& whe
     if (!doc["nodes"].is_array()) throw InputError(where + ": \"nodes\" must be a list of points");
     for (std::size_t n = 0; n < doc["nodes"].size(); ++n) network.add_node(read_point(doc["nodes"][n], where + ": nodes[" + std::to_string(n) + "]"));
   }
+  if (doc.contains("node_axes")) {
+    const json& axes = doc["node_axes"];
+    if (!has_nodes || !axes.is_array() || axes.size() != network.nodes().size())
+      throw InputError(where + ": \"node_axes\" must list an axis (or null) for each of \"nodes\"");
+    for (std::size_t n = 0; n < axes.size(); ++n)
+      if (!axes[n].is_null()) network.set_node_axis(int(n), read_point(axes[n], where + ": node_axes[" + std::to_string(n) + "]"));
+  }
   const json curves = doc.value("curves", json::array());
   if (!curves.is_array()) throw InputError(where + ": \"curves\" must be a list");
   for (std::size_t c = 0; c < curves.size(); ++c) {
@@ -132,6 +140,36 @@ CurveNetwork parse_curve_network(const std::string& text, const std::string& whe
       throw InputError(at + ": a hole is a list of curves or {\"near\": [x, y, z]}");
     }
   }
+  const json loops = doc.value("hole_loops", json::array());
+  if (!loops.is_array()) throw InputError(where + ": \"hole_loops\" must be a list");
+  for (std::size_t h = 0; h < loops.size(); ++h) {
+    const std::string at = where + ": hole_loops[" + std::to_string(h) + "]";
+    if (!loops[h].is_object()) throw InputError(at + " must be an object");
+    try {
+      cut_hole(network, read_points(loops[h].value("points", json()), at), options);
+    } catch (const InputError& e) {
+      throw InputError(at + ": " + e.what());
+    }
+  }
+  const json skins = doc.value("skins", json::array());
+  if (!skins.is_array()) throw InputError(where + ": \"skins\" must be a list");
+  for (std::size_t s = 0; s < skins.size(); ++s) {
+    const std::string at = where + ": skins[" + std::to_string(s) + "]";
+    if (!skins[s].is_object()) throw InputError(at + " must be an object");
+    SkinOptions skin;
+    if (skins[s].contains("guide")) skin.guide = read_points(skins[s]["guide"], at + ".guide");
+    if (skins[s].contains("bulge")) {
+      if (!skins[s]["bulge"].is_number()) throw InputError(at + ": \"bulge\" must be a number");
+      skin.bulge = skins[s]["bulge"].get<double>();
+    }
+    try {
+      const NetworkFace a = cycle_near(network, read_point(skins[s].value("from", json()), at + ".from"));
+      const NetworkFace b = cycle_near(network, read_point(skins[s].value("to", json()), at + ".to"));
+      skin_loops(network, a, b, skin);
+    } catch (const InputError& e) {
+      throw InputError(at + ": " + e.what());
+    }
+  }
   return network;
 }
 
@@ -149,6 +187,14 @@ std::string curve_network_json(const CurveNetwork& network) {
   doc["version"] = 1;
   doc["nodes"] = json::array();
   for (const glm::dvec3& p : network.nodes()) doc["nodes"].push_back(point_json(p));
+  bool any_axis = false;
+  json axes = json::array();
+  for (std::size_t n = 0; n < network.nodes().size(); ++n) {
+    const glm::dvec3& a = network.node_axis(int(n));
+    any_axis = any_axis || glm::length(a) > 0;
+    axes.push_back(glm::length(a) > 0 ? point_json(a) : json());
+  }
+  if (any_axis) doc["node_axes"] = axes;
   doc["curves"] = json::array();
   for (const NetworkCurve& c : network.curves()) {
     json points = json::array();

@@ -31,6 +31,7 @@ struct TaggedMesh {
   std::vector<std::vector<int>> faces;
   std::vector<std::optional<glm::dvec3>> on_curve;  // the vertex's place on its curve
   std::vector<CurveEdge> curve_edges;
+  std::vector<int> face_of;  // the network face each quad fills
 };
 
 // Checks that the faces make a manifold: each curve walked at most once each way.
@@ -107,6 +108,11 @@ TaggedMesh refine(const TaggedMesh& mesh, const CurveNetwork& network, int level
     const Far::ConstIndexArray fv = last.GetFaceVertices(f);
     out.faces.emplace_back(fv.begin(), fv.end());
   }
+  for (int f = 0; f < last.GetNumFaces(); ++f) {
+    int parent = f;
+    for (int level = levels; level > 0; --level) parent = refiner->GetLevel(level).GetFaceParentFace(parent);
+    out.face_of.push_back(mesh.face_of[std::size_t(parent)]);
+  }
   out.on_curve = std::move(on_curve);
   out.curve_edges = std::move(edges);
   return out;
@@ -168,7 +174,7 @@ Mesh to_mesh(const std::vector<glm::dvec3>& positions, const std::vector<std::ve
 }
 
 TaggedMesh tagged_base(const BaseMesh& base) {
-  TaggedMesh mesh{base.positions, base.faces, std::vector<std::optional<glm::dvec3>>(base.positions.size()), {}};
+  TaggedMesh mesh{base.positions, base.faces, std::vector<std::optional<glm::dvec3>>(base.positions.size()), {}, base.face_of_quad};
   for (std::size_t c = 0; c < base.curves.size(); ++c) {
     const CurveSamples& s = base.curves[c];
     for (int v : s.vertices) mesh.on_curve[std::size_t(v)] = base.positions[std::size_t(v)];
@@ -204,6 +210,7 @@ SketchSurface surface_network(const CurveNetwork& network, const SurfaceOptions&
     positions = limit_of(mesh, network);
   }
   out.surface = to_mesh(positions, mesh.faces);
+  out.face_of = mesh.face_of;
 
   // Interpolation error: each curve point against the surface edge over its stretch of curve.
   double sum2 = 0;

@@ -38,6 +38,7 @@ struct SketchSurface {
     int a, b, curve;                       // surface vertices, network curve
   };
   std::vector<CurveEdge> curve_edges;      // the surface's edges along the curves
+  std::vector<int> face_of;                // per surface face: the network face it lies in
   double max_interpolation_error_mm = 0;   // of the curves' points from the surface's curve edges
   double rms_interpolation_error_mm = 0;
 };

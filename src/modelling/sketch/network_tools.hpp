@@ -1,0 +1,36 @@
+// The modelling tools on a curve network (thesis section 2.3, figure 2.19): hole creation (a loop
+// drawn on the surface opens a hole in the face under it) and skinning (a tube between two loops,
+// such as a vase's handle between two holes or a tower rising from a hole to a drawn ring).
+#pragma once
+
+#include <vector>
+
+#include "modelling/sketch/curve_network.hpp"
+#include "modelling/sketch/network_editing.hpp"
+#include "modelling/sketch/network_faces.hpp"
+
+namespace airclay {
+
+// The face or hole whose corners' centroid is nearest p. Throws InputError for a network without.
+NetworkFace cycle_near(const CurveNetwork& network, const glm::dvec3& p);
+
+// The stroke (closed) is fitted and laid onto the surface; it must lie inside one face. It is cut
+// into as many arcs as the face has corners, each node joined to its corner by a bridge curve on
+// the surface (the ring between loop and border becomes quads), and the loop's inside becomes a
+// hole. Returns the loop's curves. Throws InputError for an open stroke, a stroke off the
+// surface or across a face's border.
+std::vector<int> cut_hole(CurveNetwork& network, const std::vector<glm::dvec3>& stroke, const SketchOptions& options = {});
+
+struct SkinOptions {
+  double bulge = 1.0;              // how far the tube leaves each loop along its normal, per loop distance
+  std::vector<glm::dvec3> guide;   // optional: a drawn path from near the first loop to near the second
+  double spacing_mm = 2.0;
+};
+
+// Curves from every node of loop a to a node of loop b (both must have as many), matched so the
+// tube does not twist; each leaves a loop along the loop's normal (the side its face looked out of)
+// and, with a guide, follows it. Returns the new curves. Throws InputError for loops with different
+// numbers of nodes, or a loop given twice.
+std::vector<int> skin_loops(CurveNetwork& network, const NetworkFace& a, const NetworkFace& b, const SkinOptions& options = {});
+
+}  // namespace airclay
