@@ -33,3 +33,7 @@ add_executable(bench_deform bench_deform.cpp)
 target_link_libraries(bench_deform PRIVATE airclay_modelling CGAL::CGAL benchmark::benchmark)
 target_include_directories(bench_deform PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(bench_deform PRIVATE AIRCLAY_CGAL_DATA="${CGAL_DATA_DIR}" AIRCLAY_SHARED_DATA="${SHARED_DATA_DIR}")
+
+add_executable(bench_sketch bench_sketch.cpp)
+target_link_libraries(bench_sketch PRIVATE airclay_modelling benchmark::benchmark)
+target_include_directories(bench_sketch PRIVATE ${PROJECT_SOURCE_DIR}/tests)

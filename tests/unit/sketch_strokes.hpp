@@ -69,4 +69,19 @@ inline std::vector<std::vector<glm::dvec3>> box_edges(const glm::dvec3& lo, cons
   return out;
 }
 
+// A globe: `meridians` half circles from the south pole to the north (y up) and `rings` circles of
+// latitude between, radius r about the origin. 6 and 4 give 54 curves and 30 faces.
+inline std::vector<std::vector<glm::dvec3>> globe_strokes(double r, int meridians, int rings) {
+  std::vector<std::vector<glm::dvec3>> out;
+  for (int m = 0; m < meridians; ++m) {
+    const double a = 2 * M_PI * m / meridians;
+    out.push_back(arc_stroke({0, 0, 0}, {0, -1, 0}, {std::cos(a), 0, std::sin(a)}, r, 0, M_PI));
+  }
+  for (int k = 1; k <= rings; ++k) {
+    const double lat = -M_PI / 2 + M_PI * k / (rings + 1);
+    out.push_back(arc_stroke({0, r * std::sin(lat), 0}, {1, 0, 0}, {0, 0, 1}, r * std::cos(lat), 0.1, 0.1 + 2 * M_PI));
+  }
+  return out;
+}
+
 }  // namespace airclay::test

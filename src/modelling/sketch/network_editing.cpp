@@ -154,20 +154,40 @@ int try_oversketch(CurveNetwork& network, const std::vector<glm::dvec3>& stroke,
   return -1;
 }
 
-StrokeEdit add_fitted(CurveNetwork& network, const std::vector<glm::dvec3>& stroke, bool sharp, const SketchOptions& options) {
+bool same_place(const Attachment& a, const Attachment& b, double snap) {
+  if (a.node >= 0 || b.node >= 0) return a.node == b.node;
+  return a.curve >= 0 && a.curve == b.curve && std::abs(a.curve_along - b.curve_along) < snap;
+}
+
+StrokeEdit add_fitted(CurveNetwork& network, std::vector<glm::dvec3> stroke, bool sharp, const SketchOptions& options) {
   const double snap = options.snap_mm;
-  const double length = polyline_length(stroke);
+  double length = polyline_length(stroke);
   const bool closed = glm::length(stroke.front() - stroke.back()) < snap && length > 4 * snap;
   StrokeEdit edit;
   if (!closed && (edit.redrawn = try_oversketch(network, stroke, snap)) >= 0) return edit;
 
   std::vector<Attachment> attachments = crossings(network, stroke, snap, closed);
-  if (closed)  // a crossing just before the loop's end is at its start
-    std::erase_if(attachments, [&](const Attachment& a) { return a.along > length - snap / 2; });
-  Attachment start = attach_end(network, stroke.front(), 0, snap);
-  if (start.node < 0 && start.curve >= 0) start = on_curve(network, start.curve, start.curve_along, 0, snap);
-  attachments.push_back(start);
-  if (!closed) {
+  std::sort(attachments.begin(), attachments.end(), [](const Attachment& a, const Attachment& b) { return a.along < b.along; });
+  if (closed) {
+    // A loop may start anywhere: it is turned to start at its first crossing, and a crossing that
+    // its start and end split in two is one.
+    if (attachments.size() >= 2 && attachments.front().along + length - attachments.back().along < 2 * snap &&
+        same_place(attachments.front(), attachments.back(), snap))
+      attachments.pop_back();
+    if (!attachments.empty() && attachments.front().along > 0) {
+      const double a0 = attachments.front().along;
+      std::vector<glm::dvec3> turned = polyline_part(stroke, a0, length);
+      const std::vector<glm::dvec3> rest = polyline_part(stroke, 0, a0);
+      turned.insert(turned.end(), rest.begin() + 1, rest.end());
+      stroke = std::move(turned);
+      length = polyline_length(stroke);
+      for (Attachment& a : attachments) a.along -= a0;
+    }
+    if (attachments.empty()) attachments.push_back({0.0});
+  } else {
+    Attachment start = attach_end(network, stroke.front(), 0, snap);
+    if (start.node < 0 && start.curve >= 0) start = on_curve(network, start.curve, start.curve_along, 0, snap);
+    attachments.push_back(start);
     Attachment end = attach_end(network, stroke.back(), length, snap);
     if (end.node < 0 && end.curve >= 0) end = on_curve(network, end.curve, end.curve_along, length, snap);
     attachments.push_back(end);

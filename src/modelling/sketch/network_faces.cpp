@@ -278,7 +278,30 @@ NetworkFaces find_faces(const CurveNetwork& network) {
     return long(faces.size()) - 1000 * twice;
   };
   std::vector<NetworkFace> traced = trace();
-  for (int pass = 0; pass < 8; ++pass) {
+  // Nothing to search for when every face is simple and each connected part is a sphere (V - E + F
+  // = 2; an open patch's border counts as a face here).
+  std::vector<int> part(node_count, -1);
+  int parts = 0;
+  std::size_t used_nodes = 0, used_curves = 0;
+  for (std::size_t n = 0; n < node_count; ++n) {
+    if (ends[n].empty() || part[n] >= 0) continue;
+    std::vector<std::size_t> stack{n};
+    part[n] = parts;
+    while (!stack.empty()) {
+      const std::size_t m = stack.back();
+      stack.pop_back();
+      ++used_nodes;
+      for (const End& e : ends[m]) {
+        const NetworkCurve& curve = network.curve(e.curve);
+        const std::size_t other = std::size_t(e.at_start ? curve.to : curve.from);
+        if (part[other] < 0) part[other] = parts, stack.push_back(other);
+      }
+    }
+    ++parts;
+  }
+  for (std::size_t c = 0; c < curve_count; ++c) used_curves += active[c];
+  const bool spheres = long(used_nodes) - long(used_curves) + long(traced.size()) == 2L * parts;
+  for (int pass = 0; pass < (spheres && score(traced) == long(traced.size()) ? 0 : 8); ++pass) {
     bool better = false;
     for (std::size_t n = 0; n < node_count; ++n) {
       std::vector<End>& at = ends[n];

@@ -32,6 +32,8 @@ struct TaggedMesh {
   std::vector<std::optional<glm::dvec3>> on_curve;  // the vertex's place on its curve
   std::vector<CurveEdge> curve_edges;
   std::vector<int> face_of;  // the network face each quad fills
+  // The refiner whose last level this mesh is, when it came from one (its limit masks are ready).
+  std::shared_ptr<const Far::TopologyRefiner> refiner;
 };
 
 // Checks that the faces make a manifold: each curve walked at most once each way.
@@ -57,7 +59,7 @@ CatmarkTopology topology_of(const TaggedMesh& mesh, const CurveNetwork& network)
   return t;
 }
 
-std::unique_ptr<Far::TopologyRefiner> refiner_of(const TaggedMesh& mesh, const CurveNetwork& network) {
+std::unique_ptr<Far::TopologyRefiner> new_refiner(const TaggedMesh& mesh, const CurveNetwork& network) {
   std::unique_ptr<Far::TopologyRefiner> refiner = catmark_refiner(topology_of(mesh, network));
   if (!refiner) throw InputError("OpenSubdiv refused the network's base mesh (non-manifold faces?)");
   return refiner;
@@ -73,7 +75,7 @@ std::vector<OsdPoint> osd_points(const std::vector<glm::dvec3>& positions, std::
 // vertex takes the middle of the edge's stretch of curve.
 TaggedMesh refine(const TaggedMesh& mesh, const CurveNetwork& network, int levels) {
   if (levels == 0) return mesh;
-  const std::unique_ptr<Far::TopologyRefiner> refiner = refiner_of(mesh, network);
+  std::shared_ptr<Far::TopologyRefiner> refiner = new_refiner(mesh, network);
   Far::TopologyRefiner::UniformOptions uniform(levels);
   uniform.fullTopologyInLastLevel = true;
   refiner->RefineUniform(uniform);
@@ -115,14 +117,20 @@ TaggedMesh refine(const TaggedMesh& mesh, const CurveNetwork& network, int level
   }
   out.on_curve = std::move(on_curve);
   out.curve_edges = std::move(edges);
+  out.refiner = std::move(refiner);
   return out;
 }
 
 // The control points of the vertices on curves moved until the limit surface passes through their
 // places (progressive iterative approximation: each step adds the residual; it converges because a
 // limit point weighs its own control point most). Returns the limit positions.
+std::shared_ptr<const Far::TopologyRefiner> refiner_of(TaggedMesh& mesh, const CurveNetwork& network) {
+  if (!mesh.refiner) mesh.refiner = new_refiner(mesh, network);
+  return mesh.refiner;
+}
+
 std::vector<glm::dvec3> fit_limit(TaggedMesh& mesh, const CurveNetwork& network, bool all_vertices) {
-  const std::unique_ptr<Far::TopologyRefiner> refiner = refiner_of(mesh, network);
+  const std::shared_ptr<const Far::TopologyRefiner> refiner = refiner_of(mesh, network);
   const Far::PrimvarRefinerReal<double> primvar(*refiner);
   std::vector<OsdPoint> control = osd_points(mesh.positions, mesh.positions.size()), limit(mesh.positions.size());
   const std::vector<glm::dvec3> target = mesh.positions;
@@ -138,7 +146,7 @@ std::vector<glm::dvec3> fit_limit(TaggedMesh& mesh, const CurveNetwork& network,
         worst = std::max(worst, std::abs(r));
       }
     }
-    if (worst < 1e-4) break;
+    if (worst < 1e-3) break;  // a micrometre
   }
   primvar.Limit(control, limit);
   std::vector<glm::dvec3> out;
@@ -149,8 +157,8 @@ std::vector<glm::dvec3> fit_limit(TaggedMesh& mesh, const CurveNetwork& network,
   return out;
 }
 
-std::vector<glm::dvec3> limit_of(const TaggedMesh& mesh, const CurveNetwork& network) {
-  const std::unique_ptr<Far::TopologyRefiner> refiner = refiner_of(mesh, network);
+std::vector<glm::dvec3> limit_of(TaggedMesh& mesh, const CurveNetwork& network) {
+  const std::shared_ptr<const Far::TopologyRefiner> refiner = refiner_of(mesh, network);
   const Far::PrimvarRefinerReal<double> primvar(*refiner);
   std::vector<OsdPoint> control = osd_points(mesh.positions, mesh.positions.size()), limit(mesh.positions.size());
   primvar.Limit(control, limit);
@@ -159,8 +167,8 @@ std::vector<glm::dvec3> limit_of(const TaggedMesh& mesh, const CurveNetwork& net
   return out;
 }
 
-Mesh to_mesh(const std::vector<glm::dvec3>& positions, const std::vector<std::vector<int>>& faces) {
-  Mesh mesh;
+// Into `mesh` (empty): OpenMesh's meshes copy when assigned.
+void to_mesh(const std::vector<glm::dvec3>& positions, const std::vector<std::vector<int>>& faces, Mesh& mesh) {
   std::vector<Mesh::VertexHandle> v;
   for (const glm::dvec3& p : positions) v.push_back(mesh.add_vertex(Vec3(p.x, p.y, p.z)));
   std::vector<Mesh::VertexHandle> corners;
@@ -170,7 +178,6 @@ Mesh to_mesh(const std::vector<glm::dvec3>& positions, const std::vector<std::ve
     mesh.add_face(corners);
   }
   mesh.update_normals();
-  return mesh;
 }
 
 TaggedMesh tagged_base(const BaseMesh& base) {
@@ -194,7 +201,7 @@ SketchSurface surface_network(const CurveNetwork& network, const SurfaceOptions&
   check_manifold(out.faces.faces);
   BaseMesh base = build_base_mesh(network, out.faces.faces, options.segments);
   if (options.smoother == SurfaceSmoother::Diffusion) relax_base_mesh(base, network);
-  out.base = to_mesh(base.positions, base.faces);
+  to_mesh(base.positions, base.faces, out.base);
 
   // The whole base mesh fitted so the limit surface passes through it (its curve vertices on the
   // curves, the rest on the diffused surface), refined to one level short of the last, its curve
@@ -209,7 +216,7 @@ SketchSurface surface_network(const CurveNetwork& network, const SurfaceOptions&
     mesh = refine(mesh, network, 1);
     positions = limit_of(mesh, network);
   }
-  out.surface = to_mesh(positions, mesh.faces);
+  to_mesh(positions, mesh.faces, out.surface);
   out.face_of = mesh.face_of;
 
   // Interpolation error: each curve point against the surface edge over its stretch of curve.

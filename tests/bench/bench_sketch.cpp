@@ -1,0 +1,66 @@
+// Sketching (issue 8's target: the surface updated after adding one curve to a 50-curve network,
+// subdivision level 3, under 50 ms): a globe of 54 curves (6 meridians, 4 rings: 30 faces), one
+// stroke added across a face, the surface brought up to date. The network's parts timed apart.
+#include <benchmark/benchmark.h>
+
+#include "modelling/sketch/network_editing.hpp"
+#include "modelling/sketch/network_faces.hpp"
+#include "modelling/sketch/network_surface.hpp"
+#include "unit/sketch_strokes.hpp"
+
+namespace airclay {
+namespace {
+
+CurveNetwork globe() {
+  CurveNetwork network;
+  for (const auto& stroke : test::globe_strokes(80, 6, 4)) add_stroke(network, stroke, false);
+  return network;
+}
+
+// From a node on the equator-side ring across a face to the next meridian's node a ring up.
+std::vector<glm::dvec3> diagonal() {
+  const double r = 80, lat0 = -M_PI / 2 + M_PI * 2 / 5, lat1 = -M_PI / 2 + M_PI * 3 / 5;
+  const glm::dvec3 a(r * std::cos(lat0), r * std::sin(lat0), 0);
+  const glm::dvec3 b(r * std::cos(lat1) * std::cos(M_PI / 3), r * std::sin(lat1), r * std::cos(lat1) * std::sin(M_PI / 3));
+  std::vector<glm::dvec3> stroke;
+  for (int i = 0; i <= 60; ++i) stroke.push_back(glm::normalize(a + (b - a) * (i / 60.0)) * r);  // along the sphere
+  return stroke;
+}
+
+void BM_SketchAddCurveAndSurface(benchmark::State& state) {
+  const CurveNetwork start = globe();
+  const std::vector<glm::dvec3> stroke = diagonal();
+  const SurfaceOptions options{int(state.range(0)), 4};
+  std::size_t faces = 0;
+  for (auto _ : state) {
+    CurveNetwork network = start;
+    add_stroke(network, stroke, false);
+    const SketchSurface s = surface_network(network, options);
+    faces = s.surface.n_faces();
+  }
+  state.counters["curves"] = double(start.curves().size());
+  state.counters["faces"] = double(faces);
+}
+BENCHMARK(BM_SketchAddCurveAndSurface)->Arg(3)->Unit(benchmark::kMillisecond);
+
+void BM_SketchAddStroke(benchmark::State& state) {
+  const CurveNetwork start = globe();
+  const std::vector<glm::dvec3> stroke = diagonal();
+  for (auto _ : state) {
+    CurveNetwork network = start;
+    benchmark::DoNotOptimize(add_stroke(network, stroke, false));
+  }
+}
+BENCHMARK(BM_SketchAddStroke)->Unit(benchmark::kMillisecond);
+
+void BM_SketchFindFaces(benchmark::State& state) {
+  CurveNetwork network = globe();
+  add_stroke(network, diagonal(), false);
+  for (auto _ : state) benchmark::DoNotOptimize(find_faces(network));
+}
+BENCHMARK(BM_SketchFindFaces)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace airclay
+
+BENCHMARK_MAIN();
