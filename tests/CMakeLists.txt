@@ -87,13 +87,14 @@ airclay_test(unit_input
 add_dependencies(unit_input airclay_fake_xr_runtime airclay_fake_leapc)
 airclay_test(unit_interaction
   SOURCES unit/grab_test.cpp unit/local_tools_test.cpp unit/boolean_tool_test.cpp unit/boolean_hands_test.cpp
-          unit/deform_hands_test.cpp
+          unit/deform_hands_test.cpp unit/sketch_tool_test.cpp
   LIBS airclay_interaction)
 airclay_test(unit_app
   SOURCES unit/view_controls_test.cpp
   LIBS airclay_app)
 airclay_test(render_tests
   SOURCES render/render_test.cpp render/stereo_render_test.cpp render/cues_render_test.cpp render/image_compare.cpp
+          render/sketch_gallery_test.cpp
   LIBS airclay_render airclay_interaction)
 add_dependencies(render_tests airclay)
 airclay_test(cli_tests
@@ -133,11 +134,17 @@ if(XVFB_RUN)
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${CMAKE_CURRENT_SOURCE_DIR}/window/pen_test.sh
                    $<TARGET_FILE:airclay>)
   set_tests_properties(window.pen_recording_and_missing_devices PROPERTIES ENVIRONMENT "${AIRCLAY_TEST_ENV}" TIMEOUT 120)
+  # Sketching in the window: a file's strokes drawn, then a loop drawn with the mouse and undone.
+  add_test(NAME window.sketch_strokes_mouse_and_undo
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${CMAKE_CURRENT_SOURCE_DIR}/window/sketch_test.sh
+                   $<TARGET_FILE:airclay>)
+  set_tests_properties(window.sketch_strokes_mouse_and_undo PROPERTIES ENVIRONMENT "${AIRCLAY_TEST_ENV}" TIMEOUT 120)
   # xvfb-run -a picks a free display by looking, so two starting at once can pick the same one: the
   # window tests take turns.
   set_tests_properties(window.starts_draws_and_exits window.plays_recorded_hands window.survives_resizing
                        window.sensor_fallback_and_recording window.boolean_preview_and_apply
-                       window.pen_recording_and_missing_devices PROPERTIES RESOURCE_LOCK xvfb)
+                       window.pen_recording_and_missing_devices window.sketch_strokes_mouse_and_undo
+                       PROPERTIES RESOURCE_LOCK xvfb)
 else()
   message(WARNING "xvfb-run not found: the window test is not registered (install xvfb)")
 endif()

@@ -77,6 +77,7 @@ int run_app(RunOptions options) {
   if (options.headless && !options.hands.empty())
     throw UsageError("--hands plays in the window; for a headless picture use airclay replay --snapshot");
   if (options.headless && !options.pen.empty()) throw UsageError("--pen plays in the window; it does nothing with --headless");
+  if (options.headless && !options.sketch.empty()) throw UsageError("--sketch draws in the window; it does nothing with --headless");
   if (options.headless) return run_headless(scene, options, size);
   WindowOptions window;
   window.scene_path = is_scene_path(options.scene) ? options.scene : "airclay-scene.json";
@@ -90,6 +91,7 @@ int run_app(RunOptions options) {
   window.hands = options.hands;
   window.record = options.record;
   window.pen = options.pen;
+  window.sketch = options.sketch;
   return run_window(std::move(scene), window);
 }
 

@@ -151,6 +151,7 @@ struct RunOptions {
   std::string hands;  // a hand recording to play in the window (looping): its hands grab and show cues
   std::string record;  // where to write the session's hand frames, empty: nowhere
   std::string pen;     // "live": the pen's cameras and sensor unit; a pen recording folder; empty: none
+  std::string sketch;  // a curve network file whose strokes are drawn in the sketch tool, one every 10 frames
 };
 int run_app(RunOptions options);
 

@@ -161,6 +161,7 @@ int dispatch(int argc, char** argv) {
                       "play a hand recording (.jsonl) in the window, looping; 'sensor': a live hand sensor "
                       "(falls back to the simulated hand)");
   run_cmd->add_option("--record", run.record, "write the hand frames of the session to this recording (.jsonl)");
+  run_cmd->add_option("--sketch", run.sketch, "sketch: draw this curve network file's strokes (and curves) in the sketch tool, one every 10 frames");
   run_cmd->add_option("--pen", run.pen, "the pen: 'live' (its cameras and sensor unit, from the config) or a pen recording folder");
 
   app::ReplayOptions replay;

@@ -115,3 +115,26 @@ BooleanPanelAction draw_boolean_panel(BooleanTool& tool) {
 }
 
 }  // namespace airclay::app
+
+namespace airclay::app {
+
+SketchPanelAction draw_sketch_panel(SketchTool& tool) {
+  SketchPanelAction action = SketchPanelAction::None;
+  ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - 370, 10), ImGuiCond_FirstUseEver);
+  ImGui::Begin("Sketch", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+  ImGui::TextWrapped("%s", tool.status().c_str());
+  ImGui::Checkbox("sharp curves", &tool.modes.sharp);
+  ImGui::Checkbox("symmetry (x = 0)", &tool.modes.symmetry);
+  ImGui::Checkbox("hole: the next loop opens one", &tool.modes.hole);
+  ImGui::SliderInt("levels", &tool.modes.levels, 0, 4);
+  if (ImGui::Button("skin the last two loops")) action = SketchPanelAction::Skin;
+  ImGui::SameLine();
+  if (ImGui::Button("clear")) action = SketchPanelAction::Clear;
+  ImGui::SameLine();
+  if (ImGui::Button("save curves")) action = SketchPanelAction::Save;
+  ImGui::TextDisabled("left drag draws, right orbits, middle pans; Ctrl+Z undoes; I leaves");
+  ImGui::End();
+  return action;
+}
+
+}  // namespace airclay::app

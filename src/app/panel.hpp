@@ -4,6 +4,7 @@
 #include <string>
 
 #include "interaction/boolean_tool.hpp"
+#include "interaction/sketch_tool.hpp"
 #include "render/frame.hpp"
 #include "render/view_settings.hpp"
 #include "scene/scene.hpp"
@@ -30,5 +31,13 @@ bool draw_view_panel(ViewSettings& view, const PanelContext& context);
 // The Boolean window while one is under way: progress, the four results to choose from, apply/cancel.
 enum class BooleanPanelAction { None, Apply, Cancel };
 BooleanPanelAction draw_boolean_panel(BooleanTool& tool);
+
+}  // namespace airclay::app
+
+namespace airclay::app {
+
+// The sketch window while sketching: the network and surface, the modes, the tools.
+enum class SketchPanelAction { None, Skin, Clear, Save };
+SketchPanelAction draw_sketch_panel(SketchTool& tool);
 
 }  // namespace airclay::app

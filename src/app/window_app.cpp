@@ -32,6 +32,8 @@
 #include "input/openxr_source.hpp"
 #include "input/simulated_hand.hpp"
 #include "interaction/hand_tools.hpp"
+#include "interaction/sketch_tool.hpp"
+#include "modelling/sketch/network_file.hpp"
 #include "render/vk/check.hpp"
 #include "scene/picking.hpp"
 #include "scene/scene_commands.hpp"
@@ -61,7 +63,10 @@ const char* window_bindings_help() {
          "       J shows the next, Enter applies the one shown (undoable), Esc cancels. With a hand, F9: point\n"
          "       at an object and tap to select it, a circle computes (then shows the next), a tap applies, a swipe cancels.\n"
          "Deform (F10, with a hand): select vertices (F3, F4), then R makes them the fixed region (red), Enter the\n"
-         "       handle (blue); a fist drags and turns the handle, the mesh follows (undoable); N next energy, E detail / linear.";
+         "       handle (blue); a fist drags and turns the handle, the mesh follows (undoable); N next energy, E detail / linear.\n"
+         "Sketch: I on/off. Left drag draws a curve on the plane facing you through the view's centre (orbit:\n"
+         "       right drag; pan, which moves the plane: middle drag), or draw with the pen's tip switch down.\n"
+         "       The surface follows each curve; Ctrl+Z undoes a curve. The panel: sharp, hole, symmetry, skin, clear, save.";
 }
 
 namespace {
@@ -92,6 +97,9 @@ struct WindowState {
   BooleanTool boolean;                 // J: a Boolean of the two selected objects, previewed
   std::optional<Scene> boolean_preview;
   BooleanOp previewed = BooleanOp::Union;
+  SketchTool sketch;                   // I: strokes to a curve network and its surface
+  bool sketching = false;
+  bool mouse_drawing = false;
   double clock_start = 0;              // glfwGetTime() when the frame clock (hand frames' t) was 0
   SwapchainTarget* target = nullptr;
   std::string scene_path;
@@ -106,14 +114,18 @@ void frame_all(WindowState& s) {
   s.camera.set_state(frame_bounds(scene_bounds(s.scene), s.camera.state().fov_deg, double(s.width) / s.height));
 }
 
-void select_at(WindowState& s, double x, double y, bool add) {
-  const CameraView view =
-      make_camera_view(s.camera.state(), double(s.width) / s.height, scene_bounds(s.scene));
+// The ray under the cursor: from the near plane to the far one.
+std::pair<glm::dvec3, glm::dvec3> cursor_ray(const WindowState& s, double x, double y) {
+  const CameraView view = make_camera_view(s.camera.state(), double(s.width) / s.height, scene_bounds(s.scene));
   const glm::dmat4 inverse = glm::inverse(view.view_projection());
   const double ndc_x = 2.0 * x / s.width - 1.0, ndc_y = 2.0 * y / s.height - 1.0;
   const glm::dvec4 near_point = inverse * glm::dvec4(ndc_x, ndc_y, 0.0, 1.0);
   const glm::dvec4 far_point = inverse * glm::dvec4(ndc_x, ndc_y, 1.0, 1.0);
-  const glm::dvec3 a = glm::dvec3(near_point) / near_point.w, b = glm::dvec3(far_point) / far_point.w;
+  return {glm::dvec3(near_point) / near_point.w, glm::dvec3(far_point) / far_point.w};
+}
+
+void select_at(WindowState& s, double x, double y, bool add) {
+  const auto [a, b] = cursor_ray(s, x, y);
   std::set<Entity> selection = add ? selected_entities(s.scene) : std::set<Entity>{};
   if (auto hit = s.picker.pick(s.scene, a, b - a)) {
     if (add && selection.count(hit->entity)) selection.erase(hit->entity);
@@ -121,6 +133,14 @@ void select_at(WindowState& s, double x, double y, bool add) {
   }
   if (selection != selected_entities(s.scene))
     s.commands.execute(std::make_unique<SelectCommand>(selection), s.scene);
+}
+
+// The point under the cursor on the drawing plane: through the view's centre, facing the camera.
+glm::dvec3 on_drawing_plane(const WindowState& s, double x, double y) {
+  const auto [a, b] = cursor_ray(s, x, y);
+  const glm::dvec3 target = s.camera.state().target, normal = glm::normalize(s.camera.state().eye - target);
+  const double along = glm::dot(b - a, normal);
+  return std::abs(along) < 1e-12 ? target : a + (b - a) * (glm::dot(target - a, normal) / along);
 }
 
 bool ui_wants_mouse() { return ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse; }
@@ -163,6 +183,16 @@ void on_key(GLFWwindow* w, int key, int, int action, int mods) {
     }
     s.boolean.start(s.scene, *picked.begin(), *picked.rbegin());
     log::info("Boolean: computing...");
+    return;
+  }
+  if (key == GLFW_KEY_I && !ctrl) {
+    s.sketching = !s.sketching;
+    s.sketch.cancel_stroke();
+    log::info(s.sketching ? "sketch: on (left drag draws; I leaves)" : "sketch: off");
+    return;
+  }
+  if (key == GLFW_KEY_ESCAPE && s.sketching && s.sketch.drawing()) {
+    s.sketch.cancel_stroke();
     return;
   }
   if (key == GLFW_KEY_ESCAPE || (key == GLFW_KEY_Q && !ctrl)) glfwSetWindowShouldClose(w, GLFW_TRUE);
@@ -239,10 +269,27 @@ void on_mouse_button(GLFWwindow* w, int button, int action, int mods) {
     s.last_y = s.press_y = y;
     s.moved = false;
     if (s.simulated_hand) return;  // the mouse moves the hand, not the camera
+    if (s.sketching) {  // left draws, right orbits, middle pans
+      if (button == GLFW_MOUSE_BUTTON_LEFT) {
+        s.mouse_drawing = true;
+        s.sketch.begin_stroke();
+        s.sketch.add_point(on_drawing_plane(s, x, y));
+      } else if (button == GLFW_MOUSE_BUTTON_RIGHT) {
+        s.orbiting = true;
+      } else {
+        s.panning = true;
+      }
+      return;
+    }
     if (button == GLFW_MOUSE_BUTTON_LEFT && !(mods & GLFW_MOD_SHIFT)) s.orbiting = true;
     else s.panning = true;
   } else if (action == GLFW_RELEASE) {
-    if (button == GLFW_MOUSE_BUTTON_LEFT && !s.moved) select_at(s, x, y, mods & GLFW_MOD_SHIFT);
+    if (s.mouse_drawing && button == GLFW_MOUSE_BUTTON_LEFT) {
+      s.mouse_drawing = false;
+      s.sketch.end_stroke(s.scene, s.commands);
+    } else if (button == GLFW_MOUSE_BUTTON_LEFT && !s.moved && !s.sketching) {
+      select_at(s, x, y, mods & GLFW_MOD_SHIFT);
+    }
     s.orbiting = s.panning = false;
   }
 }
@@ -258,6 +305,7 @@ void on_cursor(GLFWwindow* w, double x, double y) {
     s.hand.tip.x = (x / std::max(1u, s.width) - 0.5) * 400.0;
     s.hand.tip.y = (1.0 - y / std::max(1u, s.height)) * 450.0;
   }
+  if (s.mouse_drawing) s.sketch.add_point(on_drawing_plane(s, x, y));
   if (s.orbiting) s.camera.orbit(dx * 0.008, dy * 0.008);
   if (s.panning) s.camera.pan(2.0 * dx / s.height, 2.0 * dy / s.height);
 }
@@ -331,6 +379,16 @@ int run_window(Scene scene, const WindowOptions& options) {
   }
   std::optional<PenSample> pen_sample;
   std::string pen_status, pen_logged;
+  bool pen_drawing = false;
+  // --sketch: a network file's strokes drawn one every 10 frames, as the mouse would.
+  std::vector<DrawnStroke> sketch_replay;
+  if (!options.sketch.empty()) {
+    sketch_replay = read_drawn_strokes(options.sketch);
+    s.sketching = true;
+    log::info("sketch: drawing the " + std::to_string(sketch_replay.size()) + " strokes of " + options.sketch);
+  }
+  std::size_t sketch_replayed = 0;
+  int sketch_frames = 0;
   HandRecording recorded;  // --record: every hand frame the tools saw
   s.recorded_hands = hands != nullptr;
   HandTools grabs;
@@ -436,7 +494,15 @@ int run_window(Scene scene, const WindowOptions& options) {
       for (const std::string& n : grabs.take_notices()) log::warn(n);
       std::vector<ToolShape> shapes = hand_frame ? grabs.shapes() : std::vector<ToolShape>{};
       if (pen) {
-        for (const PenSample& p : pen->poll(t_now)) pen_sample = p;
+        for (const PenSample& p : pen->poll(t_now)) {
+          pen_sample = p;
+          // The tip switch down draws in the sketch tool; up, or the pen lost, ends the stroke.
+          const bool down = s.sketching && (p.buttons & 1u) && p.quality != PenQuality::Lost;
+          if (down && !pen_drawing) s.sketch.begin_stroke();
+          if (down) s.sketch.add_point(device_to_scene(pen_to_device(p.tip), camera_yaw(s.camera.state().eye, s.camera.state().target)));
+          if (!down && pen_drawing) s.sketch.end_stroke(s.scene, s.commands);
+          pen_drawing = down;
+        }
         const PenStatus status = pen->status();
         pen_status = status.text();
         // Logged when a device or the tracking changes (not for every change of the visible LEDs).
@@ -451,6 +517,17 @@ int run_window(Scene scene, const WindowOptions& options) {
           shapes.push_back(tip);
         }
       }
+      if (s.sketching && sketch_replayed < sketch_replay.size() && ++sketch_frames % 10 == 0) {
+        const DrawnStroke& stroke = sketch_replay[sketch_replayed++];
+        const bool sharp = s.sketch.modes.sharp;
+        s.sketch.modes.sharp = stroke.sharp;
+        s.sketch.begin_stroke();
+        for (const glm::dvec3& p : stroke.points) s.sketch.add_point(p);
+        s.sketch.end_stroke(s.scene, s.commands);
+        s.sketch.modes.sharp = sharp;
+      }
+      s.sketch.poll(s.scene);
+      for (const std::string& n : s.sketch.take_notices()) log::info("sketch: " + n);
       const BooleanTool::State was = s.boolean.state();
       if (s.boolean.state() == BooleanTool::State::Idle) s.boolean_preview.reset();  // applied or cancelled by hand
       if (s.boolean.poll() == BooleanTool::State::Failed) {
@@ -482,6 +559,23 @@ int run_window(Scene scene, const WindowOptions& options) {
         const PanelContext pc{s.scene, s.camera.state(), s.last_frame, context.device_name(), frame_ms,
                               s.commands.undo_name(), hand_on ? to_string(grabs.tool()) : "",
                               grabs.sphere_radius(), hand_on ? tool_hint(grabs) : "", pen_status};
+        if (s.sketching) {
+          switch (draw_sketch_panel(s.sketch)) {
+            case SketchPanelAction::Skin: s.sketch.skin_last_loops(s.scene, s.commands); break;
+            case SketchPanelAction::Clear: s.sketch.clear(s.scene, s.commands); break;
+            case SketchPanelAction::Save: {
+              const std::string path = std::filesystem::path(s.scene_path).replace_extension(".curves.json").string();
+              try {
+                write_curve_network(s.sketch.network(), path);
+                log::info("sketch: saved the curve network to " + path);
+              } catch (const std::exception& e) {
+                log::warn(std::string("sketch: could not save: ") + e.what());
+              }
+              break;
+            }
+            default: break;
+          }
+        }
         switch (draw_boolean_panel(s.boolean)) {
           case BooleanPanelAction::Apply:
             s.boolean.apply(s.scene, s.commands);
@@ -505,7 +599,9 @@ int run_window(Scene scene, const WindowOptions& options) {
       ImGui::Render();
       draw_data = ImGui::GetDrawData();
       const auto frame_start = std::chrono::steady_clock::now();
-      const Scene& shown_scene = s.boolean_preview ? *s.boolean_preview : s.scene;
+      std::optional<Scene> sketch_preview;
+      if (s.sketching && !s.boolean_preview) sketch_preview = s.sketch.preview(s.scene);
+      const Scene& shown_scene = s.boolean_preview ? *s.boolean_preview : sketch_preview ? *sketch_preview : s.scene;
       s.last_frame = viewer.render(target, shown_scene, s.camera.state(), s.view, s.render,
                                    hand_frame ? &*hand_frame : nullptr, links, shapes);
       frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start).count();

@@ -19,6 +19,7 @@ struct WindowOptions {
   std::string hands;  // hand recording to play, "sensor" for a live sensor, empty: none
   std::string record;  // write the hand frames of the session here, empty: do not record
   std::string pen;     // "live", a pen recording folder, or empty: no pen
+  std::string sketch;  // a curve network file to draw stroke by stroke in the sketch tool
 };
 
 // Runs until the window closes (or frames are done). Returns the exit status.

@@ -7,5 +7,6 @@ add_library(airclay_interaction STATIC
   hand_tools.cpp
   local_edit_system.cpp
   navigation_system.cpp
+  sketch_tool.cpp
   tools.cpp)
 target_link_libraries(airclay_interaction PUBLIC airclay_scene airclay_input airclay_modelling Threads::Threads)

@@ -181,6 +181,29 @@ CurveNetwork read_curve_network(const std::filesystem::path& path, SketchOptions
   return parse_curve_network(text.str(), path.string(), options);
 }
 
+std::vector<DrawnStroke> read_drawn_strokes(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path.string() + ": cannot open the curve network");
+  json doc;
+  try {
+    doc = json::parse(in);
+  } catch (const json::parse_error& e) {
+    throw InputError(path.string() + ": not JSON (" + std::string(e.what()) + ")");
+  }
+  if (!doc.is_object()) throw InputError(path.string() + ": a curve network must be a JSON object");
+  std::vector<DrawnStroke> out;
+  for (const char* key : {"curves", "strokes"}) {
+    const json list = doc.value(key, json::array());
+    if (!list.is_array()) throw InputError(path.string() + ": \"" + key + "\" must be a list");
+    for (std::size_t i = 0; i < list.size(); ++i) {
+      const std::string at = path.string() + ": " + key + "[" + std::to_string(i) + "]";
+      if (!list[i].is_object()) throw InputError(at + " must be an object");
+      out.push_back({read_points(list[i].value("points", json()), at), read_sharp(list[i], at)});
+    }
+  }
+  return out;
+}
+
 std::string curve_network_json(const CurveNetwork& network) {
   json doc;
   doc["format"] = "airclay-curves";

@@ -29,6 +29,13 @@ namespace airclay {
 CurveNetwork read_curve_network(const std::filesystem::path& path, SketchOptions options = {});
 CurveNetwork parse_curve_network(const std::string& text, const std::string& where, SketchOptions options = {});
 
+// The file's curves and strokes as drawn strokes, in order (for drawing a file in the application).
+struct DrawnStroke {
+  std::vector<glm::dvec3> points;
+  bool sharp = false;
+};
+std::vector<DrawnStroke> read_drawn_strokes(const std::filesystem::path& path);
+
 std::string curve_network_json(const CurveNetwork& network);
 void write_curve_network(const CurveNetwork& network, const std::filesystem::path& path);  // atomically
 

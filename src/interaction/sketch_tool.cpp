@@ -1,0 +1,198 @@
+#include "interaction/sketch_tool.hpp"
+
+#include <chrono>
+
+#include "core/error.hpp"
+#include "modelling/sketch/network_tools.hpp"
+#include "modelling/sketch/polyline.hpp"
+#include "modelling/sketch/polyline_mesh.hpp"
+#include "scene/components.hpp"
+
+namespace airclay {
+namespace {
+
+constexpr double kTubeMm = 1.2;
+
+// One sketch step: the network before and after.
+class NetworkCommand : public Command {
+ public:
+  NetworkCommand(SketchTool& tool, CurveNetwork before, CurveNetwork after, std::string name)
+      : tool_(tool), before_(std::move(before)), after_(std::move(after)), name_(std::move(name)) {}
+  void apply(Scene&) override { tool_.set_network(after_); }
+  void undo(Scene&) override { tool_.set_network(before_); }
+  std::string name() const override { return name_; }
+
+ private:
+  SketchTool& tool_;
+  CurveNetwork before_, after_;
+  std::string name_;
+};
+
+void add_display_object(Scene& scene, const std::string& name, const std::shared_ptr<MeshAsset>& asset, glm::vec3 color) {
+  if (!asset || asset->mesh.n_faces() == 0) return;
+  ObjectSpec spec;
+  spec.name = name;
+  spec.mesh = asset;
+  spec.color = color;
+  assign_object(scene.registry, scene.registry.create(), spec);
+}
+
+}  // namespace
+
+SketchTool::SketchTool() = default;
+SketchTool::~SketchTool() {
+  if (job_.valid()) job_.wait();
+}
+
+void SketchTool::begin_stroke() { stroke_.clear(); }
+
+void SketchTool::add_point(const glm::dvec3& p) {
+  if (stroke_.empty() || glm::length(p - stroke_.back()) > 0.5) stroke_.push_back(p);
+}
+
+void SketchTool::set_network(const CurveNetwork& network) {
+  network_ = network;
+  ++revision_;
+}
+
+void SketchTool::change(Scene& scene, CommandStack& commands, CurveNetwork after, const std::string& name) {
+  commands.execute(std::make_unique<NetworkCommand>(*this, network_, std::move(after), name), scene);
+  error_.clear();
+}
+
+void SketchTool::end_stroke(Scene& scene, CommandStack& commands) {
+  std::vector<glm::dvec3> points = std::move(stroke_);
+  stroke_.clear();
+  if (points.size() < 2 || polyline_length(points) < 5) return;  // a click, not a stroke
+  CurveNetwork after = network_;
+  after.set_symmetry(modes.symmetry ? std::optional<SymmetryPlane>(SymmetryPlane{}) : std::nullopt);
+  const bool closed = glm::length(points.front() - points.back()) < SketchOptions{}.snap_mm;
+  try {
+    if (modes.hole && closed) {
+      cut_hole(after, points);
+      modes.hole = false;
+      change(scene, commands, std::move(after), "sketch: hole");
+    } else {
+      add_stroke(after, points, modes.sharp);
+      change(scene, commands, std::move(after), modes.sharp ? "sketch: sharp curve" : "sketch: curve");
+    }
+    if (closed) {
+      glm::dvec3 centre(0.0);
+      for (const glm::dvec3& p : points) centre += p;
+      recent_loops_.push_back(centre / double(points.size()));
+      if (recent_loops_.size() > 2) recent_loops_.erase(recent_loops_.begin());
+    }
+  } catch (const InputError& e) {
+    error_ = e.what();
+    notices_.push_back("stroke not added: " + error_);
+  }
+}
+
+void SketchTool::skin_last_loops(Scene& scene, CommandStack& commands) {
+  if (recent_loops_.size() < 2) {
+    error_ = "skinning needs two closed strokes (loops or holes) first";
+    return;
+  }
+  CurveNetwork after = network_;
+  try {
+    skin_loops(after, cycle_near(after, recent_loops_[0]), cycle_near(after, recent_loops_[1]));
+    change(scene, commands, std::move(after), "sketch: skin");
+    recent_loops_.clear();
+  } catch (const InputError& e) {
+    error_ = e.what();
+  }
+}
+
+void SketchTool::clear(Scene& scene, CommandStack& commands) {
+  if (network_.curves().empty()) return;
+  change(scene, commands, CurveNetwork{}, "sketch: clear");
+}
+
+void SketchTool::poll(Scene& scene) {
+  if (job_.valid() && job_.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+    try {
+      surface_ = job_.get();
+      error_.clear();
+      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - job_started_).count();
+      notices_.push_back("surface updated: " + status() + " in " + std::to_string(int(ms)) + " ms");
+    } catch (const InputError& e) {
+      surface_.reset();
+      error_ = e.what();
+      notices_.push_back("no surface: " + error_);
+    }
+    show_ = true;
+  }
+  if (!job_.valid() && (built_revision_ != revision_ || built_levels_ != modes.levels)) {
+    built_revision_ = revision_;
+    built_levels_ = modes.levels;
+    if (network_.curves().empty()) {
+      if (surface_ || entity_ != kNoEntity) notices_.push_back("no curves");
+      surface_.reset();
+      show_ = true;
+    } else {
+      job_started_ = std::chrono::steady_clock::now();
+      job_ = std::async(std::launch::async, [network = network_, levels = modes.levels] {
+        return surface_network(network, {levels, 4});
+      });
+    }
+  }
+  if (!show_) return;
+  show_ = false;
+  // The surface into the scene's "sketch" object (made again if the user removed it).
+  const bool alive = entity_ != kNoEntity && scene.registry.alive(entity_);
+  if (!surface_) {
+    if (alive) scene.registry.destroy(entity_);
+    entity_ = kNoEntity;
+    return;
+  }
+  auto asset = std::make_shared<MeshAsset>();
+  asset->mesh = surface_->surface;
+  if (MeshComponent* mesh = alive ? scene.registry.get<MeshComponent>(entity_) : nullptr) {
+    mesh->asset = asset;
+    return;
+  }
+  ObjectSpec spec;
+  spec.name = "sketch";
+  spec.mesh = asset;
+  spec.color = {0.85f, 0.8f, 0.7f};
+  entity_ = scene.registry.create();
+  assign_object(scene.registry, entity_, spec);
+}
+
+Scene SketchTool::preview(const Scene& scene) const {
+  Scene out = scene;
+  if (tubes_revision_ != revision_) {
+    auto* self = const_cast<SketchTool*>(this);  // the tubes are a cache of the network
+    self->curves_asset_ = std::make_shared<MeshAsset>();
+    self->curves_asset_->mesh = curve_tubes(network_, kTubeMm, false);
+    self->sharp_asset_ = std::make_shared<MeshAsset>();
+    self->sharp_asset_->mesh = curve_tubes(network_, kTubeMm, true);
+    self->tubes_revision_ = revision_;
+  }
+  add_display_object(out, "sketch curves", curves_asset_, {0.2f, 0.45f, 0.95f});
+  add_display_object(out, "sketch sharp curves", sharp_asset_, {0.9f, 0.2f, 0.15f});
+  if (stroke_.size() >= 2) {
+    CurveNetwork live;
+    live.add_curve(live.add_node(stroke_.front()), live.add_node(stroke_.back()), stroke_);
+    auto asset = std::make_shared<MeshAsset>();
+    asset->mesh = curve_tubes(live, kTubeMm, false);
+    add_display_object(out, "stroke", asset, {0.95f, 0.85f, 0.2f});
+  }
+  return out;
+}
+
+std::vector<std::string> SketchTool::take_notices() {
+  std::vector<std::string> out = std::move(notices_);
+  notices_.clear();
+  return out;
+}
+
+std::string SketchTool::status() const {
+  std::string s = std::to_string(network_.curves().size()) + " curves";
+  if (surface_) s += ", " + std::to_string(surface_->faces.faces.size()) + " faces, surface " + std::to_string(surface_->surface.n_faces()) + " quads";
+  if (computing()) s += " (updating...)";
+  if (!error_.empty()) s += "; " + error_;
+  return s;
+}
+
+}  // namespace airclay

@@ -1,0 +1,78 @@
+// Sketching in the application (issue 8): strokes from the mouse (on a drawing plane that faces the
+// camera through its target) or the pen (tip switch down) go into the curve network as they end;
+// each stroke is one undoable step; the surface is rebuilt in the background after every change (the
+// window keeps drawing) and shown as the scene object "sketch". The network and the stroke under
+// way are drawn as tubes (smooth curves blue, sharp red) in a preview of the scene.
+#pragma once
+
+#include <chrono>
+#include <future>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "modelling/sketch/curve_network.hpp"
+#include "modelling/sketch/network_editing.hpp"
+#include "modelling/sketch/network_surface.hpp"
+#include "scene/command.hpp"
+
+namespace airclay {
+
+class SketchTool {
+ public:
+  struct Modes {
+    bool sharp = false;     // new curves are creases
+    bool hole = false;      // the next closed stroke opens a hole in the face under it
+    bool symmetry = false;  // strokes are mirrored about the plane x = 0
+    int levels = 3;         // the surface's subdivision
+  };
+
+  SketchTool();
+  ~SketchTool();
+
+  bool drawing() const { return !stroke_.empty(); }
+  void begin_stroke();
+  void add_point(const glm::dvec3& p);  // scene millimetres
+  // The stroke goes into the network as one command (an error is kept for status() and the network
+  // stays as it was).
+  void end_stroke(Scene& scene, CommandStack& commands);
+  void cancel_stroke() { stroke_.clear(); }
+  // A tube between the last two closed strokes' loops (faces or holes), one command.
+  void skin_last_loops(Scene& scene, CommandStack& commands);
+  void clear(Scene& scene, CommandStack& commands);
+
+  // Call once a frame: starts a rebuild when the network changed and picks up a finished one,
+  // putting the surface into the scene's "sketch" object (made when first needed).
+  void poll(Scene& scene);
+  // The scene with the network and the stroke under way drawn in.
+  Scene preview(const Scene& scene) const;
+
+  Modes modes;
+  const CurveNetwork& network() const { return network_; }
+  void set_network(const CurveNetwork& network);  // for the commands' undo and redo
+  std::string status() const;                     // one line for the panel
+  std::vector<std::string> take_notices();        // rebuilds finished and errors since the last call
+  bool computing() const { return job_.valid(); }
+  const std::optional<SketchSurface>& surface() const { return surface_; }
+
+ private:
+  void change(Scene& scene, CommandStack& commands, CurveNetwork after, const std::string& name);
+
+  CurveNetwork network_;
+  std::uint64_t revision_ = 0, built_revision_ = ~0ull;
+  int built_levels_ = -1;
+  bool show_ = false;  // a finished rebuild waits to go into the scene
+  std::vector<glm::dvec3> stroke_;
+  std::vector<glm::dvec3> recent_loops_;  // centres of the last closed strokes
+  std::future<SketchSurface> job_;
+  std::optional<SketchSurface> surface_;
+  std::string error_;
+  std::vector<std::string> notices_;
+  std::chrono::steady_clock::time_point job_started_;
+  Entity entity_ = kNoEntity;
+  std::shared_ptr<MeshAsset> curves_asset_, sharp_asset_;
+  std::uint64_t tubes_revision_ = ~0ull;
+};
+
+}  // namespace airclay

@@ -1,0 +1,96 @@
+// The sketch tool of the application (interaction/sketch_tool): strokes become undoable steps, the
+// surface is rebuilt in the background into the scene's "sketch" object, the preview draws the
+// curves, a hole and a failed stroke.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <thread>
+
+#include "interaction/sketch_tool.hpp"
+#include "scene/components.hpp"
+#include "unit/sketch_strokes.hpp"
+
+namespace airclay {
+namespace {
+
+void draw(SketchTool& tool, Scene& scene, CommandStack& commands, const std::vector<glm::dvec3>& stroke) {
+  tool.begin_stroke();
+  for (const glm::dvec3& p : stroke) tool.add_point(p);
+  tool.end_stroke(scene, commands);
+}
+
+// Polls until the background rebuild is done and shown.
+void settle(SketchTool& tool, Scene& scene) {
+  for (int i = 0; i < 400; ++i) {
+    tool.poll(scene);
+    if (!tool.computing()) {
+      tool.poll(scene);
+      if (!tool.computing()) return;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  FAIL() << "the surface was not rebuilt";
+}
+
+Entity sketch_object(const Scene& scene) {
+  for (Entity e : scene.objects())
+    if (const auto* name = scene.registry.get<Name>(e); name && name->value == "sketch") return e;
+  return kNoEntity;
+}
+
+TEST(SketchTool, StrokesAreUndoableStepsAndTheSurfaceFollowsInTheScene) {
+  Scene scene;
+  CommandStack commands;
+  SketchTool tool;
+  tool.modes.sharp = true;
+  for (const auto& stroke : test::box_edges({0, 0, 0}, {100, 80, 60})) draw(tool, scene, commands, stroke);
+  EXPECT_EQ(commands.size(), 12u);
+  EXPECT_EQ(commands.undo_name(), "sketch: sharp curve");
+  settle(tool, scene);
+  ASSERT_TRUE(tool.surface());
+  EXPECT_EQ(tool.surface()->faces.faces.size(), 6u);
+  const Entity e = sketch_object(scene);
+  ASSERT_NE(e, kNoEntity);
+  EXPECT_EQ(scene.registry.get<MeshComponent>(e)->asset->mesh.n_faces(), 6u * 16 * 64);
+  // The preview draws the curves (sharp ones apart) and the scene itself is left alone.
+  const Scene preview = tool.preview(scene);
+  EXPECT_EQ(preview.objects().size(), scene.objects().size() + 1);
+  // Undo a curve: the two faces beside it become one (six-sided).
+  commands.undo(scene);
+  EXPECT_EQ(tool.network().curves().size(), 11u);
+  settle(tool, scene);
+  EXPECT_EQ(tool.surface()->faces.faces.size(), 5u);
+  commands.redo(scene);
+  settle(tool, scene);
+  EXPECT_EQ(tool.surface()->faces.faces.size(), 6u);
+  // Clear, then undo the clear.
+  tool.clear(scene, commands);
+  settle(tool, scene);
+  EXPECT_EQ(sketch_object(scene), kNoEntity);
+  commands.undo(scene);
+  settle(tool, scene);
+  EXPECT_NE(sketch_object(scene), kNoEntity);
+}
+
+TEST(SketchTool, HoleModeCutsTheNextLoopAndABadStrokeIsReported) {
+  Scene scene;
+  CommandStack commands;
+  SketchTool tool;
+  for (const auto& stroke : test::box_edges({0, 0, 0}, {100, 80, 60})) draw(tool, scene, commands, stroke);
+  tool.modes.hole = true;
+  draw(tool, scene, commands, test::arc_stroke({50, 80, 30}, {1, 0, 0}, {0, 0, 1}, 15, 0, 2 * M_PI));
+  EXPECT_FALSE(tool.modes.hole);  // one hole per press
+  EXPECT_EQ(tool.network().holes().size(), 1u);
+  EXPECT_EQ(commands.undo_name(), "sketch: hole");
+  settle(tool, scene);
+  EXPECT_EQ(tool.surface()->faces.faces.size(), 5u + 4);
+  // A hole drawn off the surface: nothing changes, the status says why.
+  tool.modes.hole = true;
+  const std::size_t steps = commands.size();
+  draw(tool, scene, commands, test::arc_stroke({50, 300, 30}, {1, 0, 0}, {0, 0, 1}, 15, 0, 2 * M_PI));
+  EXPECT_EQ(commands.size(), steps);
+  EXPECT_NE(tool.status().find("not on the surface"), std::string::npos) << tool.status();
+}
+
+}  // namespace
+}  // namespace airclay
