@@ -39,7 +39,7 @@ void add_display_object(Scene& scene, const std::string& name, const std::shared
 
 }  // namespace
 
-SketchTool::SketchTool() = default;
+SketchTool::SketchTool() : builder_(std::make_unique<SurfaceBuilder>()) {}
 SketchTool::~SketchTool() {
   if (job_.valid()) job_.wait();
 }
@@ -114,7 +114,8 @@ void SketchTool::poll(Scene& scene) {
       surface_ = job_.get();
       error_.clear();
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - job_started_).count();
-      notices_.push_back("surface updated: " + status() + " in " + std::to_string(int(ms)) + " ms");
+      notices_.push_back("surface updated: " + status() + " in " + std::to_string(int(ms)) + " ms (" +
+                         std::to_string(builder_->faces_rebuilt()) + " faces rebuilt)");
     } catch (const InputError& e) {
       surface_.reset();
       error_ = e.what();
@@ -131,8 +132,9 @@ void SketchTool::poll(Scene& scene) {
       show_ = true;
     } else {
       job_started_ = std::chrono::steady_clock::now();
-      job_ = std::async(std::launch::async, [network = network_, levels = modes.levels] {
-        return surface_network(network, {levels, 4});
+      // One job at a time uses the builder: it keeps the faces the change did not reach.
+      job_ = std::async(std::launch::async, [network = network_, levels = modes.levels, builder = builder_.get()] {
+        return builder->update(network, {levels, 4});
       });
     }
   }

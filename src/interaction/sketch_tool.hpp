@@ -65,6 +65,7 @@ class SketchTool {
   bool show_ = false;  // a finished rebuild waits to go into the scene
   std::vector<glm::dvec3> stroke_;
   std::vector<glm::dvec3> recent_loops_;  // centres of the last closed strokes
+  std::unique_ptr<SurfaceBuilder> builder_;
   std::future<SketchSurface> job_;
   std::optional<SketchSurface> surface_;
   std::string error_;

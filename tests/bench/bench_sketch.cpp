@@ -43,6 +43,28 @@ void BM_SketchAddCurveAndSurface(benchmark::State& state) {
 }
 BENCHMARK(BM_SketchAddCurveAndSurface)->Arg(3)->Unit(benchmark::kMillisecond);
 
+// The same through a SurfaceBuilder that surfaced the network before the stroke: only the faces
+// around the new curve get a new base.
+void BM_SketchAddCurveIncremental(benchmark::State& state) {
+  const CurveNetwork start = globe();
+  const std::vector<glm::dvec3> stroke = diagonal();
+  const SurfaceOptions options{int(state.range(0)), 4};
+  SurfaceBuilder warm;
+  warm.update(start, options);
+  std::size_t rebuilt = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    SurfaceBuilder builder = warm;
+    CurveNetwork network = start;
+    state.ResumeTiming();
+    add_stroke(network, stroke, false);
+    benchmark::DoNotOptimize(builder.update(network, options));
+    rebuilt = builder.faces_rebuilt();
+  }
+  state.counters["faces_rebuilt"] = double(rebuilt);
+}
+BENCHMARK(BM_SketchAddCurveIncremental)->Arg(3)->Unit(benchmark::kMillisecond);
+
 void BM_SketchAddStroke(benchmark::State& state) {
   const CurveNetwork start = globe();
   const std::vector<glm::dvec3> stroke = diagonal();

@@ -8,6 +8,7 @@
 #include "core/mesh_io.hpp"
 #include "modelling/self_intersection.hpp"
 #include "modelling/sketch/network_editing.hpp"
+#include "modelling/sketch/network_faces.hpp"
 #include "modelling/sketch/network_surface.hpp"
 #include "sketch_strokes.hpp"
 #include "test_paths.hpp"
@@ -65,6 +66,34 @@ TEST(SketchSurface, BadOptionsAndFacelessNetworksAreRefused) {
   EXPECT_THROW(surface_network(network), InputError);  // no faces
   EXPECT_THROW(surface_network(box_network(false), {7, 4}), InputError);
   EXPECT_THROW(surface_network(box_network(false), {2, 3}), InputError);
+}
+
+TEST(SketchSurface, AddingACurveRebuildsOnlyTheFacesAroundIt) {
+  CurveNetwork network;
+  for (const auto& stroke : test::globe_strokes(80, 6, 4)) add_stroke(network, stroke, false);
+  SurfaceBuilder builder;
+  const SketchSurface before = builder.update(network, {2, 4});
+  EXPECT_EQ(builder.faces_rebuilt(), 30u);
+  EXPECT_TRUE(mesh_stats(before.surface).closed);
+  // The same network again: nothing to rebuild.
+  builder.update(network, {2, 4});
+  EXPECT_EQ(builder.faces_rebuilt(), 0u);
+  // A curve across one face (between two of its corners): its two halves and their neighbours.
+  const NetworkFace face = find_faces(network).faces[10];
+  ASSERT_EQ(face.corners.size(), 4u);
+  const glm::dvec3 a = network.nodes()[std::size_t(face.corners[0])], b = network.nodes()[std::size_t(face.corners[2])];
+  std::vector<glm::dvec3> across;
+  for (int i = 0; i <= 60; ++i) across.push_back(glm::normalize(a + (b - a) * (i / 60.0)) * 80.0);
+  add_stroke(network, across, false);
+  const SketchSurface after = builder.update(network, {2, 4});
+  EXPECT_EQ(after.faces.faces.size(), 31u);
+  EXPECT_GE(builder.faces_rebuilt(), 2u);
+  EXPECT_LE(builder.faces_rebuilt(), 8u);  // the two halves and the faces beside them
+  const MeshStats stats = mesh_stats(after.surface);
+  EXPECT_TRUE(stats.closed);
+  EXPECT_LT(after.max_interpolation_error_mm, 1.5);
+  // Near what a rebuild from nothing gives (the far faces did not relax again).
+  EXPECT_NEAR(stats.volume, mesh_stats(surface_network(network, {2, 4}).surface).volume, 0.005 * stats.volume);
 }
 
 }  // namespace

@@ -101,14 +101,19 @@ BaseMesh build_base_mesh(const CurveNetwork& network, const std::vector<NetworkF
     }
     return s.vertices;
   };
+  // The curves' samples first, so each face's own vertices come in one run.
+  for (const NetworkFace& face : faces)
+    for (const FaceSide& s : face.sides) samples(s.curve);
   for (std::size_t f = 0; f < faces.size(); ++f) {
     const NetworkFace& face = faces[f];
     const std::size_t k = face.sides.size();
     if (k < 2) throw InputError("a network face has only one side (a curve closing on itself)");
+    mesh.face_vertices.push_back({int(mesh.positions.size()), 0});
     std::vector<std::vector<int>> sides;
     for (const FaceSide& s : face.sides) sides.push_back(s.reversed ? reversed(samples(s.curve)) : samples(s.curve));
     if (k == 4) {
       builder.grid(sides[0], sides[1], reversed(sides[2]), reversed(sides[3]), int(f));
+      mesh.face_vertices.back().second = int(mesh.positions.size());
       continue;
     }
     // One quad per side around a centre: corner, the side's midpoint, the centre, the previous
@@ -123,6 +128,7 @@ BaseMesh build_base_mesh(const CurveNetwork& network, const std::vector<NetworkF
       const std::size_t prev = (s + k - 1) % k;
       builder.grid(slice(sides[s], 0, half), spokes[s], spokes[prev], reversed(slice(sides[prev], half, std::size_t(segments))), int(f));
     }
+    mesh.face_vertices.back().second = int(mesh.positions.size());
   }
   return mesh;
 }

@@ -21,6 +21,7 @@ struct BaseMesh {
   std::vector<char> on_curve;           // the vertex lies on a curve (fixed)
   std::vector<CurveSamples> curves;     // per network curve (empty where no face uses it)
   std::vector<int> face_of_quad;        // the network face each quad fills
+  std::vector<std::pair<int, int>> face_vertices;  // per network face: its own vertices, [first, end)
 };
 
 // Throws InputError when a face has fewer than two sides or `segments` is not even and >= 2.

@@ -190,17 +190,85 @@ TaggedMesh tagged_base(const BaseMesh& base) {
   return mesh;
 }
 
+// A curve's content: its points and sharp mark.
+std::uint64_t curve_hash(const NetworkCurve& curve) {
+  std::uint64_t h = curve.sharp ? 0x9e3779b97f4a7c15ull : 0x2545f4914f6cdd1dull;
+  for (const glm::dvec3& p : curve.points)
+    for (int k = 0; k < 3; ++k) h = (h ^ std::hash<double>{}(p[k])) * 0x100000001b3ull;
+  return h;
+}
+
+// A face starts at its side whose curve hashes least, so the same face is built in the same order
+// whatever the curves' indices.
+std::uint64_t canonical_face(NetworkFace& face, const std::vector<std::uint64_t>& hashes) {
+  std::size_t first = 0;
+  for (std::size_t s = 1; s < face.sides.size(); ++s)
+    if (hashes[std::size_t(face.sides[s].curve)] < hashes[std::size_t(face.sides[first].curve)]) first = s;
+  std::rotate(face.sides.begin(), face.sides.begin() + long(first), face.sides.end());
+  std::rotate(face.corners.begin(), face.corners.begin() + long(first), face.corners.end());
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (const FaceSide& s : face.sides) h = (h ^ hashes[std::size_t(s.curve)] ^ (s.reversed ? 0x5bd1e995ull : 0)) * 0x100000001b3ull;
+  return h;
+}
+
 }  // namespace
 
 SketchSurface surface_network(const CurveNetwork& network, const SurfaceOptions& options) {
+  SurfaceBuilder builder;
+  return builder.update(network, options);
+}
+
+SketchSurface SurfaceBuilder::update(const CurveNetwork& network, const SurfaceOptions& options) {
   if (options.levels < 0 || options.levels > kMaxSurfaceLevels)
     throw InputError("surface levels must be 0 to " + std::to_string(kMaxSurfaceLevels) + ", not " + std::to_string(options.levels));
   SketchSurface out;
   out.faces = find_faces(network);
   if (out.faces.faces.empty()) throw InputError("the curve network has no faces (no closed cycle of curves)");
   check_manifold(out.faces.faces);
+  std::vector<std::uint64_t> hashes;
+  for (const NetworkCurve& curve : network.curves()) hashes.push_back(curve_hash(curve));
+  std::vector<std::uint64_t> signature;
+  for (NetworkFace& f : out.faces.faces) signature.push_back(canonical_face(f, hashes));
   BaseMesh base = build_base_mesh(network, out.faces.faces, options.segments);
-  if (options.smoother == SurfaceSmoother::Diffusion) relax_base_mesh(base, network);
+
+  // Faces whose curves are new, and their neighbours, are rebuilt; the others keep their points.
+  const bool same_options = options.segments == segments_ && options.smoother == smoother_;
+  const std::size_t face_count = out.faces.faces.size();
+  std::vector<char> rebuild(face_count, 0);
+  for (std::size_t f = 0; f < face_count; ++f) {
+    const auto it = interiors_.find(signature[f]);
+    const auto [first, end] = base.face_vertices[f];
+    rebuild[f] = !same_options || it == interiors_.end() || it->second.size() != std::size_t(end - first);
+  }
+  std::vector<char> region = rebuild;
+  for (std::size_t f = 0; f < face_count; ++f) {
+    if (!rebuild[f]) continue;
+    for (std::size_t g = 0; g < face_count; ++g)
+      if (!region[g])
+        for (const FaceSide& a : out.faces.faces[f].sides)
+          for (const FaceSide& b : out.faces.faces[g].sides) region[g] = region[g] || a.curve == b.curve;
+  }
+  std::vector<char> movable(base.positions.size(), 0);
+  faces_rebuilt_ = 0;
+  for (std::size_t f = 0; f < face_count; ++f) {
+    const auto [first, end] = base.face_vertices[f];
+    if (region[f]) {
+      ++faces_rebuilt_;
+      for (int v = first; v < end; ++v) movable[std::size_t(v)] = 1;
+    } else {
+      const std::vector<glm::dvec3>& kept = interiors_.at(signature[f]);
+      for (int v = first; v < end; ++v) base.positions[std::size_t(v)] = kept[std::size_t(v - first)];
+    }
+  }
+  if (options.smoother == SurfaceSmoother::Diffusion)
+    relax_base_mesh(base, network, faces_rebuilt_ == face_count ? std::vector<char>{} : movable);
+  interiors_.clear();
+  for (std::size_t f = 0; f < face_count; ++f) {
+    const auto [first, end] = base.face_vertices[f];
+    interiors_[signature[f]] = std::vector<glm::dvec3>(base.positions.begin() + first, base.positions.begin() + end);
+  }
+  segments_ = options.segments;
+  smoother_ = options.smoother;
   to_mesh(base.positions, base.faces, out.base);
 
   // The whole base mesh fitted so the limit surface passes through it (its curve vertices on the

@@ -47,4 +47,20 @@ struct SketchSurface {
 // (a curve bordering three faces, or walked twice in one direction).
 SketchSurface surface_network(const CurveNetwork& network, const SurfaceOptions& options = {});
 
+// The surface kept up to date through a network's changes: the base mesh of a face is rebuilt only
+// when its curves (points, direction, sharp marks) are new or a neighbour's are; the other faces keep
+// their relaxed points and hold still while the rebuilt ones relax. The subdivision and its limit fit
+// are redone whole (they are most of the time: docs/sketching.md).
+class SurfaceBuilder {
+ public:
+  SketchSurface update(const CurveNetwork& network, const SurfaceOptions& options = {});
+  std::size_t faces_rebuilt() const { return faces_rebuilt_; }  // by the last update
+
+ private:
+  std::map<std::uint64_t, std::vector<glm::dvec3>> interiors_;  // a face's signature: its own points
+  int segments_ = -1;
+  SurfaceSmoother smoother_ = SurfaceSmoother::Diffusion;
+  std::size_t faces_rebuilt_ = 0;
+};
+
 }  // namespace airclay
