@@ -132,7 +132,13 @@ SketchPanelAction draw_sketch_panel(SketchTool& tool) {
   if (ImGui::Button("clear")) action = SketchPanelAction::Clear;
   ImGui::SameLine();
   if (ImGui::Button("save curves")) action = SketchPanelAction::Save;
-  ImGui::TextDisabled("left drag draws, right orbits, middle pans; Ctrl+Z undoes; I leaves");
+  if (tool.selected() >= 0) {
+    if (ImGui::Button(tool.network().curve(tool.selected()).sharp ? "make the curve smooth" : "make the curve sharp"))
+      action = SketchPanelAction::ToggleSharp;
+    ImGui::SameLine();
+    if (ImGui::Button("delete the curve (Delete)")) action = SketchPanelAction::Delete;
+  }
+  ImGui::TextDisabled("left drag draws, shift + click picks a curve, right orbits, middle pans; Ctrl+Z undoes; I leaves");
   ImGui::End();
   return action;
 }

@@ -65,7 +65,9 @@ const char* window_bindings_help() {
          "Deform (F10, with a hand): select vertices (F3, F4), then R makes them the fixed region (red), Enter the\n"
          "       handle (blue); a fist drags and turns the handle, the mesh follows (undoable); N next energy, E detail / linear.\n"
          "Sketch: I on/off. Left drag draws a curve on the plane facing you through the view's centre (orbit:\n"
-         "       right drag; pan, which moves the plane: middle drag), or draw with the pen's tip switch down.\n"
+         "       right drag; pan, which moves the plane: middle drag), or draw with the pen's tip switch down;\n"
+         "       shift + click picks a curve (the panel makes it sharp or smooth, Delete removes it); a stroke\n"
+         "       drawn along a curve from one of its points to another redraws that part.\n"
          "       The surface follows each curve; Ctrl+Z undoes a curve. The panel: sharp, hole, symmetry, skin, clear, save.";
 }
 
@@ -191,6 +193,10 @@ void on_key(GLFWwindow* w, int key, int, int action, int mods) {
     log::info(s.sketching ? "sketch: on (left drag draws; I leaves)" : "sketch: off");
     return;
   }
+  if (s.sketching && s.sketch.selected() >= 0 && (key == GLFW_KEY_DELETE || key == GLFW_KEY_BACKSPACE)) {
+    s.sketch.delete_selected(s.scene, s.commands);
+    return;
+  }
   if (key == GLFW_KEY_ESCAPE && s.sketching && s.sketch.drawing()) {
     s.sketch.cancel_stroke();
     return;
@@ -269,8 +275,11 @@ void on_mouse_button(GLFWwindow* w, int button, int action, int mods) {
     s.last_y = s.press_y = y;
     s.moved = false;
     if (s.simulated_hand) return;  // the mouse moves the hand, not the camera
-    if (s.sketching) {  // left draws, right orbits, middle pans
-      if (button == GLFW_MOUSE_BUTTON_LEFT) {
+    if (s.sketching) {  // left draws (shift: picks a curve), right orbits, middle pans
+      if (button == GLFW_MOUSE_BUTTON_LEFT && (mods & GLFW_MOD_SHIFT)) {
+        const auto [a, b] = cursor_ray(s, x, y);
+        s.sketch.select_near(a, b - a, 0.02 * glm::length(s.camera.state().eye - s.camera.state().target));
+      } else if (button == GLFW_MOUSE_BUTTON_LEFT) {
         s.mouse_drawing = true;
         s.sketch.begin_stroke();
         s.sketch.add_point(on_drawing_plane(s, x, y));
@@ -563,6 +572,8 @@ int run_window(Scene scene, const WindowOptions& options) {
           switch (draw_sketch_panel(s.sketch)) {
             case SketchPanelAction::Skin: s.sketch.skin_last_loops(s.scene, s.commands); break;
             case SketchPanelAction::Clear: s.sketch.clear(s.scene, s.commands); break;
+            case SketchPanelAction::ToggleSharp: s.sketch.toggle_sharp_selected(s.scene, s.commands); break;
+            case SketchPanelAction::Delete: s.sketch.delete_selected(s.scene, s.commands); break;
             case SketchPanelAction::Save: {
               const std::string path = std::filesystem::path(s.scene_path).replace_extension(".curves.json").string();
               try {

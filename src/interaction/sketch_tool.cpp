@@ -53,6 +53,37 @@ void SketchTool::add_point(const glm::dvec3& p) {
 void SketchTool::set_network(const CurveNetwork& network) {
   network_ = network;
   ++revision_;
+  selected_ = -1;  // indices may have moved
+}
+
+void SketchTool::select_near(const glm::dvec3& origin, const glm::dvec3& direction, double within_mm) {
+  const glm::dvec3 d = glm::normalize(direction);
+  selected_ = -1;
+  double best = within_mm;
+  for (std::size_t c = 0; c < network_.curves().size(); ++c)
+    for (const glm::dvec3& p : network_.curves()[c].points) {
+      const glm::dvec3 off = p - origin;
+      const double distance = glm::length(off - d * glm::dot(off, d));
+      if (glm::dot(off, d) > 0 && distance < best) best = distance, selected_ = int(c);
+    }
+  ++tubes_revision_;  // redraw the highlight
+}
+
+void SketchTool::toggle_sharp_selected(Scene& scene, CommandStack& commands) {
+  if (selected_ < 0) return;
+  const int c = selected_;
+  CurveNetwork after = network_;
+  after.set_sharp(c, !after.curve(c).sharp);
+  const std::string name = after.curve(c).sharp ? "sketch: curve sharp" : "sketch: curve smooth";
+  change(scene, commands, std::move(after), name);
+  selected_ = c;
+}
+
+void SketchTool::delete_selected(Scene& scene, CommandStack& commands) {
+  if (selected_ < 0) return;
+  CurveNetwork after = network_;
+  delete_curve(after, selected_);
+  change(scene, commands, std::move(after), "sketch: delete curve");
 }
 
 void SketchTool::change(Scene& scene, CommandStack& commands, CurveNetwork after, const std::string& name) {
@@ -173,6 +204,14 @@ Scene SketchTool::preview(const Scene& scene) const {
   }
   add_display_object(out, "sketch curves", curves_asset_, {0.2f, 0.45f, 0.95f});
   add_display_object(out, "sketch sharp curves", sharp_asset_, {0.9f, 0.2f, 0.15f});
+  if (selected_ >= 0 && selected_ < int(network_.curves().size())) {
+    CurveNetwork one;
+    const NetworkCurve& curve = network_.curve(selected_);
+    one.add_curve(one.add_node(curve.points.front()), one.add_node(curve.points.back()), curve.points);
+    auto asset = std::make_shared<MeshAsset>();
+    asset->mesh = curve_tubes(one, 2 * kTubeMm, false);
+    add_display_object(out, "selected curve", asset, {0.3f, 0.95f, 0.4f});
+  }
   if (stroke_.size() >= 2) {
     CurveNetwork live;
     live.add_curve(live.add_node(stroke_.front()), live.add_node(stroke_.back()), stroke_);
@@ -193,6 +232,7 @@ std::string SketchTool::status() const {
   std::string s = std::to_string(network_.curves().size()) + " curves";
   if (surface_) s += ", " + std::to_string(surface_->faces.faces.size()) + " faces, surface " + std::to_string(surface_->surface.n_faces()) + " quads";
   if (computing()) s += " (updating...)";
+  if (selected_ >= 0) s += "; curve " + std::to_string(selected_) + (network_.curve(selected_).sharp ? " (sharp)" : "") + " selected";
   if (!error_.empty()) s += "; " + error_;
   return s;
 }

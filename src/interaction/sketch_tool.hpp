@@ -42,6 +42,13 @@ class SketchTool {
   void skin_last_loops(Scene& scene, CommandStack& commands);
   void clear(Scene& scene, CommandStack& commands);
 
+  // Picking a curve: the one nearest the ray (origin, direction) within `within_mm` of it, or none.
+  // Its sharp mark can then be toggled, or it deleted, each one command.
+  void select_near(const glm::dvec3& origin, const glm::dvec3& direction, double within_mm);
+  int selected() const { return selected_; }
+  void toggle_sharp_selected(Scene& scene, CommandStack& commands);
+  void delete_selected(Scene& scene, CommandStack& commands);
+
   // Call once a frame: starts a rebuild when the network changed and picks up a finished one,
   // putting the surface into the scene's "sketch" object (made when first needed).
   void poll(Scene& scene);
@@ -64,6 +71,7 @@ class SketchTool {
   int built_levels_ = -1;
   bool show_ = false;  // a finished rebuild waits to go into the scene
   std::vector<glm::dvec3> stroke_;
+  int selected_ = -1;
   std::vector<glm::dvec3> recent_loops_;  // centres of the last closed strokes
   std::unique_ptr<SurfaceBuilder> builder_;
   std::future<SketchSurface> job_;

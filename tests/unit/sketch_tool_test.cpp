@@ -92,5 +92,33 @@ TEST(SketchTool, HoleModeCutsTheNextLoopAndABadStrokeIsReported) {
   EXPECT_NE(tool.status().find("not on the surface"), std::string::npos) << tool.status();
 }
 
+TEST(SketchTool, APickedCurveIsMadeSharpOrDeletedAsOneStepEach) {
+  Scene scene;
+  CommandStack commands;
+  SketchTool tool;
+  for (const auto& stroke : test::box_edges({0, 0, 0}, {100, 80, 60})) draw(tool, scene, commands, stroke);
+  // A ray down onto the top front edge (y = 80, z = 60) at x = 50.
+  tool.select_near({50, 200, 60}, {0, -1, 0}, 5);
+  ASSERT_GE(tool.selected(), 0);
+  const NetworkCurve& picked = tool.network().curve(tool.selected());
+  EXPECT_NEAR(picked.points[picked.points.size() / 2].y, 80, 4);
+  EXPECT_NEAR(picked.points[picked.points.size() / 2].z, 60, 4);
+  tool.toggle_sharp_selected(scene, commands);
+  EXPECT_EQ(commands.undo_name(), "sketch: curve sharp");
+  EXPECT_TRUE(tool.network().curve(tool.selected()).sharp);
+  settle(tool, scene);
+  EXPECT_EQ(tool.surface()->crease_edges, 4u * 8);  // one curve of 4 base segments, at level 3
+  tool.delete_selected(scene, commands);
+  EXPECT_EQ(tool.network().curves().size(), 11u);
+  EXPECT_EQ(tool.selected(), -1);
+  commands.undo(scene);
+  commands.undo(scene);
+  EXPECT_EQ(tool.network().curves().size(), 12u);
+  for (const NetworkCurve& c : tool.network().curves()) EXPECT_FALSE(c.sharp);
+  // Nothing near: nothing picked.
+  tool.select_near({500, 500, 500}, {1, 0, 0}, 5);
+  EXPECT_EQ(tool.selected(), -1);
+}
+
 }  // namespace
 }  // namespace airclay

@@ -72,6 +72,13 @@ bool CurveNetwork::dissolve_node(int n) {
   const NetworkCurve a = curves_[std::size_t(at[0])], b = curves_[std::size_t(at[1])];
   if (a.from == a.to || b.from == b.to) return false;
   if ((a.from == n ? a.to : a.from) == (b.from == n ? b.to : b.from)) return false;  // would close a loop
+  // Only where one runs on into the other (a crossing taken away), not at a corner.
+  auto leaving = [&](const NetworkCurve& curve) {
+    const double length = polyline_length(curve.points), probe = std::min(0.3 * length, 15.0);
+    const glm::dvec3 p = polyline_point(curve.points, curve.from == n ? probe : length - probe);
+    return glm::normalize(p - nodes_[std::size_t(n)]);
+  };
+  if (glm::dot(leaving(a), leaving(b)) > -0.85) return false;  // bent by more than about 30 degrees
   // a runs into n, b out of it.
   std::vector<glm::dvec3> first = a.points, second = b.points;
   int start = a.from, end = b.to;

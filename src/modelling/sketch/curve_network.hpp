@@ -38,8 +38,9 @@ class CurveNetwork {
   // Removes the curve; nodes left without curves go too (indices of later nodes and curves shift)
   // and so do holes that used it.
   void remove_curve(int c);
-  // A node between exactly two curves (not a loop) is dissolved: the curves become one (sharp if
-  // both were), holes follow. Returns false, changing nothing, for any other node.
+  // A node between exactly two curves that run on into each other (within about 30 degrees; not a
+  // corner, not closing a loop) is dissolved: the curves become one (sharp if both were), holes
+  // follow. Returns false, changing nothing, for any other node.
   bool dissolve_node(int n);
   void set_sharp(int c, bool sharp) { curves_.at(std::size_t(c)).sharp = sharp; }
   // Replaces the curve's points (its ends stay on its nodes).

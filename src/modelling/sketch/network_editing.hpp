@@ -30,8 +30,8 @@ StrokeEdit add_stroke(CurveNetwork& network, const std::vector<glm::dvec3>& stro
 // else is changed. Returns the curve.
 int add_exact_curve(CurveNetwork& network, std::vector<glm::dvec3> points, bool sharp, double snap_mm);
 
-// Deletes the curve; a node left between just two curves is dissolved, joining them (the curve
-// crossing there is gone).
+// Deletes the curve; a node left between just two curves that run on into each other is dissolved,
+// joining them (the curve crossing there is gone); corners stay.
 void delete_curve(CurveNetwork& network, int curve);
 
 }  // namespace airclay
