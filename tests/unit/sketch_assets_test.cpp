@@ -1,7 +1,7 @@
 // The gallery's curve networks (assets/sketch/, written by scripts/make_sketch_assets.py) surfaced
 // at level 3 and checked: closed and manifold where the network is closed, the curves met within
 // the stated tolerance (1.5 mm at worst, where a tube meets its hole or a rounded box its corners;
-// 0.15 mm RMS), creases on sharp curves only, no self-intersections (one known fold: the handle).
+// 0.15 mm RMS), creases on sharp curves only, no self-intersections.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -140,16 +140,26 @@ TEST(SketchAssets, VaseMadeWithTheSymmetryToolIsOpenAtTheTopAndSymmetric) {
 
 TEST(SketchAssets, VaseWithAHandleMadeByHoleCreationAndSkinning) {
   const Surfaced s = surfaced("vase-handle");
-  EXPECT_TRUE(s.stats.manifold);
-  EXPECT_FALSE(s.stats.closed);
+  expect_valid(s, false);
   EXPECT_EQ(s.stats.boundary_loops, 1u);  // the top: the handle's holes are joined by the tube
   // The vase's 13 faces, 3 more for each hole (its face becomes four around the loop), the tube's 4.
   EXPECT_EQ(s.surface.faces.faces.size(), 13u + 3 + 3 + 4);
   EXPECT_EQ(s.stats.genus, 1);  // the handle
-  EXPECT_LT(s.surface.max_interpolation_error_mm, kToleranceMm);
-  EXPECT_LT(s.surface.rms_interpolation_error_mm, kRmsToleranceMm);
-  // KNOWN GAP (issue 8's note): where the tube leaves the lower hole the surface folds over itself
-  // over a few faces; find_self_intersection reports it, so it is not asserted here.
+  // The handle is round: at its apex (the guide's, 35 mm out at 45 degrees, halfway up) its section
+  // is about as wide out from the vase as across.
+  const glm::dvec3 radial(M_SQRT1_2, 0, -M_SQRT1_2), across(-M_SQRT1_2, 0, -M_SQRT1_2);
+  const glm::dvec3 apex = glm::dvec3(26.6, 47.5, -26.6) + 35.0 * radial;
+  double lo_r = 1e9, hi_r = -1e9, lo_a = 1e9, hi_a = -1e9;
+  for (auto v : s.surface.surface.vertices()) {
+    const glm::dvec3 p = to_glm(s.surface.surface.point(v));
+    if (std::abs(p.y - apex.y) > 1.5 || glm::length(glm::dvec3(p.x - apex.x, 0, p.z - apex.z)) > 20) continue;
+    lo_r = std::min(lo_r, glm::dot(p - apex, radial)), hi_r = std::max(hi_r, glm::dot(p - apex, radial));
+    lo_a = std::min(lo_a, glm::dot(p - apex, across)), hi_a = std::max(hi_a, glm::dot(p - apex, across));
+  }
+  std::cout << "  handle section " << hi_r - lo_r << " x " << hi_a - lo_a << " mm\n";
+  EXPECT_GT(hi_r - lo_r, 6);
+  EXPECT_GT(hi_a - lo_a, 6);
+  EXPECT_GT(std::min(hi_r - lo_r, hi_a - lo_a) / std::max(hi_r - lo_r, hi_a - lo_a), 0.6);
 }
 
 TEST(SketchAssets, SubmarineFromABoxAndACylinder) {

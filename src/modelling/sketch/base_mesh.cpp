@@ -151,6 +151,7 @@ void relax_base_mesh(BaseMesh& mesh, const CurveNetwork& network, const std::vec
   for (const auto& [edge, count] : edge_faces)
     if (count < 2) cut[std::size_t(edge.first)] = cut[std::size_t(edge.second)] = 1;
 
+  const std::vector<glm::dvec3> initial = mesh.positions;
   std::vector<int> unknown(n, -1);
   int unknowns = 0;
   for (std::size_t v = 0; v < n; ++v)
@@ -165,14 +166,19 @@ void relax_base_mesh(BaseMesh& mesh, const CurveNetwork& network, const std::vec
     bool involves = unknown[v] >= 0;
     for (int w : neighbours[v]) involves = involves || unknown[std::size_t(w)] >= 0;
     if (!involves) continue;
-    const double weight = 1.0 / double(neighbours[v].size());
+    // Scale-dependent umbrella (weights 1 / edge length on the Coons points, normalised): the base's
+    // quads are long and thin where a face is (a handle's), and the uniform umbrella would pull such
+    // a face in across its short side.
+    double total = 0;
+    for (int w : neighbours[v]) total += 1.0 / std::max(1e-9, glm::length(initial[std::size_t(w)] - initial[v]));
     Eigen::Vector3d known = Eigen::Vector3d::Zero();
     auto term = [&](std::size_t i, double w) {
       if (unknown[i] >= 0) entries.emplace_back(rows, unknown[i], w);
       else known -= w * Eigen::Vector3d(mesh.positions[i].x, mesh.positions[i].y, mesh.positions[i].z);
     };
     term(v, -1.0);
-    for (int w : neighbours[v]) term(std::size_t(w), weight);
+    for (int w : neighbours[v])
+      term(std::size_t(w), 1.0 / std::max(1e-9, glm::length(initial[std::size_t(w)] - initial[v])) / total);
     rhs.push_back(known);
     ++rows;
   }

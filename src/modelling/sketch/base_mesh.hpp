@@ -28,7 +28,7 @@ struct BaseMesh {
 BaseMesh build_base_mesh(const CurveNetwork& network, const std::vector<NetworkFace>& faces, int segments);
 
 // Moves the free vertices to the minimum of the summed squared umbrella Laplacians (surface
-// diffusion's steady state). Curve vertices stay; their Laplacians count too except on sharp curves
+// diffusion's steady state; scale-dependent weights, 1 / edge length on the points as they were). Curve vertices stay; their Laplacians count too except on sharp curves
 // and on the border, so smooth curves are crossed smoothly. Only the vertices with `movable` set
 // move (all free ones when it is empty).
 void relax_base_mesh(BaseMesh& mesh, const CurveNetwork& network, const std::vector<char>& movable = {});
