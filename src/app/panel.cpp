@@ -138,7 +138,15 @@ SketchPanelAction draw_sketch_panel(SketchTool& tool) {
     ImGui::SameLine();
     if (ImGui::Button("delete the curve (Delete)")) action = SketchPanelAction::Delete;
   }
-  ImGui::TextDisabled("left drag draws, shift + click picks a curve, right orbits, middle pans; Ctrl+Z undoes; I leaves");
+  if (!tool.network().holes().empty()) {
+    char label[48];
+    std::snprintf(label, sizeof label, "close the holes (%zu)", tool.network().holes().size());
+    if (ImGui::Button(label)) action = SketchPanelAction::CloseHoles;
+    ImGui::SameLine();
+  }
+  if (ImGui::Button("flip the surface")) action = SketchPanelAction::Flip;
+  ImGui::TextDisabled("left drag draws, shift + click picks a curve, ctrl + click opens a face;\n"
+                      "right orbits, middle pans; Ctrl+Z undoes; I leaves");
   ImGui::End();
   return action;
 }

@@ -37,7 +37,7 @@ BooleanPanelAction draw_boolean_panel(BooleanTool& tool);
 namespace airclay::app {
 
 // The sketch window while sketching: the network and surface, the modes, the tools.
-enum class SketchPanelAction { None, Skin, Clear, Save, ToggleSharp, Delete };
+enum class SketchPanelAction { None, Skin, Clear, Save, ToggleSharp, Delete, CloseHoles, Flip };
 SketchPanelAction draw_sketch_panel(SketchTool& tool);
 
 }  // namespace airclay::app

@@ -66,7 +66,8 @@ const char* window_bindings_help() {
          "       handle (blue); a fist drags and turns the handle, the mesh follows (undoable); N next energy, E detail / linear.\n"
          "Sketch: I on/off. Left drag draws a curve on the plane facing you through the view's centre (orbit:\n"
          "       right drag; pan, which moves the plane: middle drag), or draw with the pen's tip switch down;\n"
-         "       shift + click picks a curve (the panel makes it sharp or smooth, Delete removes it); a stroke\n"
+         "       shift + click picks a curve (the panel makes it sharp or smooth, Delete removes it), ctrl + click\n"
+         "       opens the face under the cursor (a face guessed wrong; the panel closes holes, flips sides); a stroke\n"
          "       drawn along a curve from one of its points to another redraws that part.\n"
          "       The surface follows each curve; Ctrl+Z undoes a curve. The panel: sharp, hole, symmetry, skin, clear, save.";
 }
@@ -279,6 +280,9 @@ void on_mouse_button(GLFWwindow* w, int button, int action, int mods) {
       if (button == GLFW_MOUSE_BUTTON_LEFT && (mods & GLFW_MOD_SHIFT)) {
         const auto [a, b] = cursor_ray(s, x, y);
         s.sketch.select_near(a, b - a, 0.02 * glm::length(s.camera.state().eye - s.camera.state().target));
+      } else if (button == GLFW_MOUSE_BUTTON_LEFT && (mods & GLFW_MOD_CONTROL)) {
+        const auto [a, b] = cursor_ray(s, x, y);
+        s.sketch.open_face_at(s.scene, s.commands, a, b - a);
       } else if (button == GLFW_MOUSE_BUTTON_LEFT) {
         s.mouse_drawing = true;
         s.sketch.begin_stroke();
@@ -574,6 +578,8 @@ int run_window(Scene scene, const WindowOptions& options) {
             case SketchPanelAction::Clear: s.sketch.clear(s.scene, s.commands); break;
             case SketchPanelAction::ToggleSharp: s.sketch.toggle_sharp_selected(s.scene, s.commands); break;
             case SketchPanelAction::Delete: s.sketch.delete_selected(s.scene, s.commands); break;
+            case SketchPanelAction::CloseHoles: s.sketch.close_holes(s.scene, s.commands); break;
+            case SketchPanelAction::Flip: s.sketch.flip(s.scene, s.commands); break;
             case SketchPanelAction::Save: {
               const std::string path = std::filesystem::path(s.scene_path).replace_extension(".curves.json").string();
               try {

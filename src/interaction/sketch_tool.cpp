@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "core/bvh.hpp"
 #include "core/error.hpp"
 #include "modelling/sketch/network_tools.hpp"
 #include "modelling/sketch/polyline.hpp"
@@ -77,6 +78,38 @@ void SketchTool::toggle_sharp_selected(Scene& scene, CommandStack& commands) {
   const std::string name = after.curve(c).sharp ? "sketch: curve sharp" : "sketch: curve smooth";
   change(scene, commands, std::move(after), name);
   selected_ = c;
+}
+
+void SketchTool::open_face_at(Scene& scene, CommandStack& commands, const glm::dvec3& origin, const glm::dvec3& direction) {
+  if (!surface_ || computing()) {
+    error_ = "no surface to open a face in (yet)";
+    return;
+  }
+  const FaceBvh bvh(surface_->surface);
+  Ray ray;
+  ray.origin = to_vec3(origin);
+  ray.direction = to_vec3(glm::normalize(direction));
+  const std::optional<RayHit> hit = bvh.ray_cast(ray);
+  if (!hit) {
+    error_ = "no face under the cursor";
+    return;
+  }
+  CurveNetwork after = network_;
+  after.add_hole(surface_->faces.faces.at(std::size_t(surface_->face_of.at(std::size_t(hit->face.idx())))).curve_set());
+  change(scene, commands, std::move(after), "sketch: open a face");
+}
+
+void SketchTool::close_holes(Scene& scene, CommandStack& commands) {
+  if (network_.holes().empty()) return;
+  CurveNetwork after = network_;
+  while (!after.holes().empty()) after.remove_hole(0);
+  change(scene, commands, std::move(after), "sketch: close the holes");
+}
+
+void SketchTool::flip(Scene& scene, CommandStack& commands) {
+  CurveNetwork after = network_;
+  after.set_flipped(!after.flipped());
+  change(scene, commands, std::move(after), "sketch: flip the surface");
 }
 
 void SketchTool::delete_selected(Scene& scene, CommandStack& commands) {

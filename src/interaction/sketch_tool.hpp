@@ -47,6 +47,11 @@ class SketchTool {
   void select_near(const glm::dvec3& origin, const glm::dvec3& direction, double within_mm);
   int selected() const { return selected_; }
   void toggle_sharp_selected(Scene& scene, CommandStack& commands);
+  // Fixing a face guessed wrong: the face of the surface the ray hits is left open (a hole), the
+  // holes closed again, the surface's sides swapped. One command each.
+  void open_face_at(Scene& scene, CommandStack& commands, const glm::dvec3& origin, const glm::dvec3& direction);
+  void close_holes(Scene& scene, CommandStack& commands);
+  void flip(Scene& scene, CommandStack& commands);
   void delete_selected(Scene& scene, CommandStack& commands);
 
   // Call once a frame: starts a rebuild when the network changed and picks up a finished one,

@@ -128,6 +128,7 @@ TEST(CurveNetwork, TheFileIsReadBackIdentically) {
   CurveNetwork network = box_network(false, {0.5, 0.1, 4});
   network.set_sharp(3, true);
   network.set_symmetry(SymmetryPlane{{50, 0, 0}, {1, 0, 0}});
+  network.set_flipped(true);
   network.add_hole(find_faces(network).faces[2].curve_set());
   const std::string text = curve_network_json(network);
   const CurveNetwork back = parse_curve_network(text, "test");

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <thread>
 
+#include "core/mesh_checks.hpp"
 #include "interaction/sketch_tool.hpp"
 #include "scene/components.hpp"
 #include "unit/sketch_strokes.hpp"
@@ -118,6 +119,33 @@ TEST(SketchTool, APickedCurveIsMadeSharpOrDeletedAsOneStepEach) {
   // Nothing near: nothing picked.
   tool.select_near({500, 500, 500}, {1, 0, 0}, 5);
   EXPECT_EQ(tool.selected(), -1);
+}
+
+TEST(SketchTool, AFaceGuessedWrongIsOpenedTheHolesClosedTheSidesFlipped) {
+  Scene scene;
+  CommandStack commands;
+  SketchTool tool;
+  for (const auto& stroke : test::box_edges({0, 0, 0}, {100, 80, 60})) draw(tool, scene, commands, stroke);
+  settle(tool, scene);
+  const double volume = mesh_stats(tool.surface()->surface).volume;
+  ASSERT_GT(volume, 0);
+  // Looking down at the top face.
+  tool.open_face_at(scene, commands, {50, 300, 30}, {0, -1, 0});
+  EXPECT_EQ(commands.undo_name(), "sketch: open a face");
+  settle(tool, scene);
+  EXPECT_EQ(tool.surface()->faces.faces.size(), 5u);
+  EXPECT_EQ(mesh_stats(tool.surface()->surface).boundary_loops, 1u);
+  tool.close_holes(scene, commands);
+  settle(tool, scene);
+  EXPECT_EQ(tool.surface()->faces.faces.size(), 6u);
+  tool.flip(scene, commands);
+  settle(tool, scene);
+  EXPECT_NEAR(mesh_stats(tool.surface()->surface).volume, -volume, 1e-4 * volume);  // inside out (the fits converge to 1 um)
+  // Nothing under the cursor: said, nothing done.
+  const std::size_t steps = commands.size();
+  tool.open_face_at(scene, commands, {500, 500, 500}, {1, 0, 0});
+  EXPECT_EQ(commands.size(), steps);
+  EXPECT_NE(tool.status().find("no face under the cursor"), std::string::npos);
 }
 
 }  // namespace

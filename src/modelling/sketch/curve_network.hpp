@@ -60,6 +60,10 @@ class CurveNetwork {
   void add_hole(std::vector<int> curves);
   void remove_hole(std::size_t index) { holes_.erase(holes_.begin() + long(index)); }
 
+  // The surface's sides swapped (an open patch guessed facing the wrong way).
+  bool flipped() const { return flipped_; }
+  void set_flipped(bool flipped) { flipped_ = flipped; }
+
   const std::optional<SymmetryPlane>& symmetry() const { return symmetry_; }
   void set_symmetry(std::optional<SymmetryPlane> plane) { symmetry_ = plane; }
 
@@ -71,6 +75,7 @@ class CurveNetwork {
   std::vector<NetworkCurve> curves_;
   std::vector<std::vector<int>> holes_;
   std::optional<SymmetryPlane> symmetry_;
+  bool flipped_ = false;
 };
 
 bool operator==(const NetworkCurve& a, const NetworkCurve& b);

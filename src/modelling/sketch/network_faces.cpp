@@ -400,6 +400,15 @@ NetworkFaces find_faces(const CurveNetwork& network) {
       result.faces[it->second] = std::move(f);
     }
   }
+  if (network.flipped())
+    for (NetworkFace& f : result.faces) {
+      std::reverse(f.sides.begin(), f.sides.end());
+      for (std::size_t s = 0; s < f.sides.size(); ++s) {
+        f.sides[s].reversed = !f.sides[s].reversed;
+        const NetworkCurve& curve = network.curve(f.sides[s].curve);
+        f.corners[s] = f.sides[s].reversed ? curve.to : curve.from;
+      }
+    }
   return result;
 }
 

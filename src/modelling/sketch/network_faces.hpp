@@ -5,7 +5,8 @@
 // curves and then turned outwards by a vote (away from the centroid; against the ends' mean at
 // spread corners, which holds at convex ones), and each face is traced by turning, at every node,
 // to the next curve clockwise. Faces are n-sided, non-planar and non-convex as drawn; faces the network's holes
-// name are left out, and a face traced twice (both sides of an open patch) is kept once.
+// name are left out, and a face traced twice (both sides of an open patch) is kept once. A flipped
+// network has every face turned the other way.
 #pragma once
 
 #include <vector>

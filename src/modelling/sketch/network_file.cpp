@@ -88,6 +88,10 @@ CurveNetwork parse_curve_network(const std::string& text, const std::string& whe
     plane.normal = glm::normalize(plane.normal);
     network.set_symmetry(plane);
   }
+  if (doc.contains("flipped")) {
+    if (!doc["flipped"].is_boolean()) throw InputError(where + ": \"flipped\" must be true or false");
+    network.set_flipped(doc["flipped"].get<bool>());
+  }
   const bool has_nodes = doc.contains("nodes");
   if (has_nodes) {
     if (!doc["nodes"].is_array()) throw InputError(where + ": \"nodes\" must be a list of points");
@@ -225,6 +229,7 @@ std::string curve_network_json(const CurveNetwork& network) {
     doc["curves"].push_back({{"nodes", {c.from, c.to}}, {"sharp", c.sharp}, {"points", points}});
   }
   if (!network.holes().empty()) doc["holes"] = network.holes();
+  if (network.flipped()) doc["flipped"] = true;
   if (network.symmetry())
     doc["symmetry"] = {{"point", point_json(network.symmetry()->point)}, {"normal", point_json(network.symmetry()->normal)}};
   return doc.dump(1) + "\n";

@@ -8,6 +8,7 @@
 //    "holes": [[curve, ...] | {"near": [x,y,z]}],                 (optional)
 //    "hole_loops": [{"points": [[x,y,z], ...]}],                  (optional, the hole tool)
 //    "skins": [{"from": [x,y,z], "to": [x,y,z], "guide": [[x,y,z], ...], "bulge": 1}],  (optional)
+//    "flipped": false,                                           (optional, the surface's sides swapped)
 //    "snap_mm": 8, "fit_tolerance_mm": 1}                        (optional, the strokes' snapping and fit)
 // "curves" are taken as they are: with "nodes" they end at those nodes, without, their ends join
 // nodes within snap_mm. "strokes" are then drawn in order through the sketching tool (fitted,
