@@ -65,6 +65,19 @@ TEST(SketchSurface, BadOptionsAndFacelessNetworksAreRefused) {
   add_stroke(network, test::line_stroke({0, 0, 0}, {100, 0, 0}), false);
   EXPECT_THROW(surface_network(network), InputError);  // no faces
   EXPECT_THROW(surface_network(box_network(false), {7, 4}), InputError);
+  // Two squares touching at a corner: some face must run through that node twice.
+  CurveNetwork bow;
+  for (const auto& [a, b] : std::vector<std::pair<glm::dvec3, glm::dvec3>>{
+           {{0, 0, 0}, {50, 0, 0}}, {{50, 0, 0}, {50, 50, 0}}, {{50, 50, 0}, {0, 50, 0}}, {{0, 50, 0}, {0, 0, 0}},
+           {{50, 50, 0}, {100, 50, 0}}, {{100, 50, 0}, {100, 100, 0}}, {{100, 100, 0}, {50, 100, 0}}, {{50, 100, 0}, {50, 50, 0}}})
+    add_stroke(bow, test::line_stroke(a, b), false);
+  ASSERT_EQ(bow.nodes().size(), 7u);
+  try {
+    surface_network(bow);
+    ADD_FAILURE() << "a bow tie surfaced";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("twice"), std::string::npos) << e.what();
+  }
   EXPECT_THROW(surface_network(box_network(false), {2, 3}), InputError);
 }
 

@@ -44,6 +44,15 @@ void check_manifold(const std::vector<NetworkFace>& faces) {
       if (++walked[{s.curve, s.reversed}] > 1)
         throw InputError("the network's faces do not make a manifold surface: curve " + std::to_string(s.curve) +
                          " borders more than two faces");
+  // A face through a node twice is no polygon (the face search could not untangle the network there).
+  for (const NetworkFace& f : faces) {
+    std::vector<int> corners = f.corners;
+    std::sort(corners.begin(), corners.end());
+    const auto twice = std::adjacent_find(corners.begin(), corners.end());
+    if (twice != corners.end())
+      throw InputError("a face of the network runs through node " + std::to_string(*twice) +
+                       " twice; draw a curve across it or open it");
+  }
 }
 
 CatmarkTopology topology_of(const TaggedMesh& mesh, const CurveNetwork& network) {

@@ -44,7 +44,7 @@ struct SketchSurface {
 };
 
 // Throws InputError for bad options, a network without faces, or faces that do not make a manifold
-// (a curve bordering three faces, or walked twice in one direction).
+// (a curve bordering three faces, or walked twice in one direction, or a face through a node twice).
 SketchSurface surface_network(const CurveNetwork& network, const SurfaceOptions& options = {});
 
 // The surface kept up to date through a network's changes: the base mesh of a face is rebuilt only
