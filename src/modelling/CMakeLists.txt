@@ -27,5 +27,6 @@ add_library(airclay_modelling STATIC
   sketch/network_tools.cpp
   sketch/polyline.cpp
   sketch/polyline_mesh.cpp
+  sketch/rotation_system.cpp
   sketch/stroke_fit.cpp)
 target_link_libraries(airclay_modelling PUBLIC airclay_core Eigen3::Eigen PRIVATE CGAL::CGAL OpenSubdiv::osdCPU nlohmann_json::nlohmann_json)

@@ -8,24 +8,10 @@
 #include <queue>
 
 #include "modelling/sketch/polyline.hpp"
+#include "modelling/sketch/rotation_system.hpp"
 
 namespace airclay {
 namespace {
-
-struct End {
-  int curve = -1;
-  bool at_start = true;
-  glm::dvec3 tangent{0.0};  // unit, leaving the node
-};
-
-glm::dvec3 leaving_direction(const NetworkCurve& curve, bool at_start) {
-  const double length = polyline_length(curve.points);
-  const double probe = std::min(0.3 * length, 15.0);
-  const glm::dvec3 node = at_start ? curve.points.front() : curve.points.back();
-  const glm::dvec3 p = polyline_point(curve.points, at_start ? probe : length - probe);
-  const glm::dvec3 d = p - node;
-  return glm::length(d) > 1e-12 ? glm::normalize(d) : glm::dvec3(0.0);
-}
 
 // Turns v as the curve's direction turns along it, segment by segment (minimal rotations), from
 // its start to its end or back.
@@ -57,11 +43,11 @@ struct NodeNormal {
 
 // The smallest angle between neighbouring ends seen along an axis (how well it orders them); zero
 // when an end points nearly along it.
-double smallest_gap(const std::vector<End>& ends, const glm::dvec3& axis) {
+double smallest_gap(const std::vector<NodeEnd>& ends, const glm::dvec3& axis) {
   const glm::dvec3 u = glm::normalize(std::abs(axis.x) < 0.9 ? glm::cross(axis, glm::dvec3(1, 0, 0)) : glm::cross(axis, glm::dvec3(0, 1, 0)));
   const glm::dvec3 v = glm::cross(axis, u);
   std::vector<double> angles;
-  for (const End& e : ends) {
+  for (const NodeEnd& e : ends) {
     const glm::dvec3 flat = e.tangent - axis * glm::dot(axis, e.tangent);
     if (glm::length(flat) < 0.5) return 0;  // within 30 degrees of the axis: its place is a guess
     angles.push_back(std::atan2(glm::dot(flat, v), glm::dot(flat, u)));
@@ -75,10 +61,10 @@ double smallest_gap(const std::vector<End>& ends, const glm::dvec3& axis) {
 // The axis to order the ends around: the normal of the plane they lie nearest (a crossing, a T),
 // or their mean direction (a box's corner, a tube rising from a hole), whichever sees them best
 // spread.
-NodeNormal estimate_normal(const std::vector<End>& ends) {
+NodeNormal estimate_normal(const std::vector<NodeEnd>& ends) {
   Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
   glm::dvec3 sum(0.0);
-  for (const End& e : ends) {
+  for (const NodeEnd& e : ends) {
     const Eigen::Vector3d t(e.tangent.x, e.tangent.y, e.tangent.z);
     m += t * t.transpose();
     sum += e.tangent;
@@ -130,13 +116,8 @@ NetworkFaces find_faces(const CurveNetwork& network) {
   }
   std::sort(result.dangling.begin(), result.dangling.end());
 
-  std::vector<std::vector<End>> ends(node_count);
-  for (std::size_t c = 0; c < curve_count; ++c) {
-    if (!active[c]) continue;
-    const NetworkCurve& curve = network.curves()[c];
-    ends[std::size_t(curve.from)].push_back({int(c), true, leaving_direction(curve, true)});
-    ends[std::size_t(curve.to)].push_back({int(c), false, leaving_direction(curve, false)});
-  }
+  RotationSystem rotation(network, active);
+  std::vector<std::vector<NodeEnd>>& ends = rotation.ends();
 
   // Normals: an axis per node. Corners spread like a box's (a strong hint) keep the sign their ends'
   // mean gives; the other signs are passed along the curves (turned with them), the most certain
@@ -160,14 +141,14 @@ NetworkFaces find_faces(const CurveNetwork& network) {
   auto spread = [&](std::vector<int> seeds) {
     std::priority_queue<Pass> passes;
     auto offer = [&](int n) {
-      for (const End& e : ends[std::size_t(n)]) {
+      for (const NodeEnd& e : ends[std::size_t(n)]) {
         const NetworkCurve& curve = network.curve(e.curve);
         const int other = e.at_start ? curve.to : curve.from;
         if (placed[std::size_t(other)]) continue;
         // Turned along the curve, the normal keeps its angle to the way forward; the node at the far
         // end leans on the curve as this one does, so its lean is mirrored there.
         glm::dvec3 t_far(0.0);
-        for (const End& f : ends[std::size_t(other)])
+        for (const NodeEnd& f : ends[std::size_t(other)])
           if (f.curve == e.curve && f.at_start != e.at_start) t_far = f.tangent;
         const glm::dvec3 normal = normals[std::size_t(n)].normal;
         glm::dvec3 carried = transport(curve.points, normal, e.at_start);
@@ -219,150 +200,22 @@ NetworkFaces find_faces(const CurveNetwork& network) {
 
   // Counter-clockwise order of the ends around each normal.
   for (std::size_t n = 0; n < node_count; ++n) {
-    std::vector<End>& at = ends[n];
+    std::vector<NodeEnd>& at = ends[n];
     if (at.size() < 2) continue;
     const glm::dvec3 normal = normals[n].normal;
     auto flat = [&](const glm::dvec3& t) { return t - normal * glm::dot(normal, t); };
     const glm::dvec3 reference = flat(at[0].tangent);
-    auto angle = [&](const End& e) {
+    auto angle = [&](const NodeEnd& e) {
       const glm::dvec3 t = flat(e.tangent);
       return std::atan2(glm::dot(normal, glm::cross(reference, t)), glm::dot(reference, t));
     };
-    std::stable_sort(at.begin(), at.end(), [&](const End& a, const End& b) { return angle(a) < angle(b); });
+    std::stable_sort(at.begin(), at.end(), [&](const NodeEnd& a, const NodeEnd& b) { return angle(a) < angle(b); });
   }
 
-  // Half-edge 2c walks curve c forwards, 2c + 1 backwards. Arriving at a node, a face turns to the
-  // end just clockwise of the one it came in by.
-  auto end_index = [&](int node, int curve, bool at_start) {
-    const auto& at = ends[std::size_t(node)];
-    for (std::size_t k = 0; k < at.size(); ++k)
-      if (at[k].curve == curve && at[k].at_start == at_start) return int(k);
-    return -1;
-  };
-  auto trace = [&] {
-    std::vector<char> used(2 * curve_count, 0);
-    std::vector<NetworkFace> traced;
-    for (std::size_t start = 0; start < 2 * curve_count; ++start) {
-      if (!active[start / 2] || used[start]) continue;
-      NetworkFace face;
-      for (std::size_t h = start; !used[h];) {
-        used[h] = 1;
-        const int c = int(h / 2);
-        const bool reversed = h % 2 == 1;
-        const NetworkCurve& curve = network.curve(c);
-        face.sides.push_back({c, reversed});
-        face.corners.push_back(reversed ? curve.to : curve.from);
-        const int node = reversed ? curve.from : curve.to;
-        const auto& at = ends[std::size_t(node)];
-        const int k = end_index(node, c, reversed);  // arriving backwards means at the curve's start
-        const End& next = at[std::size_t((k - 1 + int(at.size())) % int(at.size()))];
-        h = 2 * std::size_t(next.curve) + (next.at_start ? 0 : 1);
-      }
-      traced.push_back(std::move(face));
-    }
-    return traced;
-  };
-  // The geometric order can be wrong where the surface folds sharply at a node (a tube rising from
-  // a hole), and a sign passed between corners whose normals differ by nearly a right angle (a
-  // truncated box's) can come out wrong; a wrong node merges the faces around it. The drawing is
-  // taken to be the embedding with the most faces (the least genus): each node's other cyclic
-  // orders (up to six ends) are tried in turn and kept while they add faces.
-  // Better: fewer faces through a node twice (not simple polygons), then more faces.
-  auto score = [](const std::vector<NetworkFace>& faces) {
-    long twice = 0;
-    for (const NetworkFace& f : faces) {
-      std::vector<int> corners = f.corners;
-      std::sort(corners.begin(), corners.end());
-      twice += std::adjacent_find(corners.begin(), corners.end()) != corners.end();
-    }
-    return long(faces.size()) - 1000 * twice;
-  };
-  std::vector<NetworkFace> traced = trace();
-  // Nothing to search for when every face is simple and each connected part is a sphere (V - E + F
-  // = 2; an open patch's border counts as a face here).
-  std::vector<int> part(node_count, -1);
-  int parts = 0;
-  std::size_t used_nodes = 0, used_curves = 0;
-  for (std::size_t n = 0; n < node_count; ++n) {
-    if (ends[n].empty() || part[n] >= 0) continue;
-    std::vector<std::size_t> stack{n};
-    part[n] = parts;
-    while (!stack.empty()) {
-      const std::size_t m = stack.back();
-      stack.pop_back();
-      ++used_nodes;
-      for (const End& e : ends[m]) {
-        const NetworkCurve& curve = network.curve(e.curve);
-        const std::size_t other = std::size_t(e.at_start ? curve.to : curve.from);
-        if (part[other] < 0) part[other] = parts, stack.push_back(other);
-      }
-    }
-    ++parts;
-  }
-  for (std::size_t c = 0; c < curve_count; ++c) used_curves += active[c];
-  const bool spheres = long(used_nodes) - long(used_curves) + long(traced.size()) == 2L * parts;
-  for (int pass = 0; pass < (spheres && score(traced) == long(traced.size()) ? 0 : 8); ++pass) {
-    bool better = false;
-    for (std::size_t n = 0; n < node_count; ++n) {
-      std::vector<End>& at = ends[n];
-      if (at.size() < 3 || at.size() > 6) continue;
-      const std::vector<End> kept = at;
-      std::vector<std::size_t> order(at.size());
-      for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
-      std::vector<End> best = kept;
-      while (std::next_permutation(order.begin() + 1, order.end())) {
-        for (std::size_t k = 0; k < order.size(); ++k) at[k] = kept[order[k]];
-        std::vector<NetworkFace> tried = trace();
-        if (score(tried) > score(traced)) {
-          traced = std::move(tried), best = at, better = true;
-        }
-      }
-      at = best;
-    }
-    if (better) continue;
-    // A loop's nodes wrong together (a tube's end, signed by passes from far away) come right
-    // together: each traced face's corners are turned over at once.
-    for (const NetworkFace& f : std::vector<NetworkFace>(traced)) {
-      std::vector<int> corners = f.corners;
-      std::sort(corners.begin(), corners.end());
-      corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
-      for (int n : corners) std::reverse(ends[std::size_t(n)].begin(), ends[std::size_t(n)].end());
-      std::vector<NetworkFace> tried = trace();
-      if (score(tried) > score(traced)) {
-        traced = std::move(tried), better = true;
-        break;
-      }
-      for (int n : corners) std::reverse(ends[std::size_t(n)].begin(), ends[std::size_t(n)].end());
-    }
-    if (better) continue;
-    // Two neighbouring nodes wrong together (a tube's curve between two folds) only come right
-    // together: their orders are tried in pairs while a face still runs through a node twice.
-    if (score(traced) == long(traced.size())) break;
-    for (std::size_t c = 0; c < curve_count && !better; ++c) {
-      if (!active[c]) continue;
-      const std::size_t n0 = std::size_t(network.curve(int(c)).from), n1 = std::size_t(network.curve(int(c)).to);
-      if (n0 == n1 || ends[n0].size() < 3 || ends[n1].size() < 3 || ends[n0].size() > 5 || ends[n1].size() > 5) continue;
-      const std::vector<End> kept0 = ends[n0], kept1 = ends[n1];
-      std::vector<std::size_t> o0(kept0.size());
-      for (std::size_t k = 0; k < o0.size(); ++k) o0[k] = k;
-      do {
-        for (std::size_t k = 0; k < o0.size(); ++k) ends[n0][k] = kept0[o0[k]];
-        std::vector<std::size_t> o1(kept1.size());
-        for (std::size_t k = 0; k < o1.size(); ++k) o1[k] = k;
-        do {
-          for (std::size_t k = 0; k < o1.size(); ++k) ends[n1][k] = kept1[o1[k]];
-          std::vector<NetworkFace> tried = trace();
-          if (score(tried) > score(traced)) traced = std::move(tried), better = true;
-        } while (!better && std::next_permutation(o1.begin() + 1, o1.end()));
-      } while (!better && std::next_permutation(o0.begin() + 1, o0.end()));
-      if (!better) ends[n0] = kept0, ends[n1] = kept1;
-    }
-    if (!better) break;
-  }
-  traced = trace();
+  const std::vector<NetworkFace> traced = search_embedding(rotation);
   // A node's normal turns the way its order goes round.
   for (std::size_t n = 0; n < node_count; ++n) {
-    const std::vector<End>& at = ends[n];
+    const std::vector<NodeEnd>& at = ends[n];
     if (at.size() < 3) continue;
     double turning = 0;
     for (std::size_t k = 0; k < at.size(); ++k) turning += glm::dot(glm::cross(at[k].tangent, at[(k + 1) % at.size()].tangent), normals[n].normal);
@@ -385,7 +238,7 @@ NetworkFaces find_faces(const CurveNetwork& network) {
     return glm::dot(area, normal);
   };
   std::map<std::vector<int>, std::size_t> by_curves;
-  for (NetworkFace& f : traced) {
+  for (NetworkFace f : traced) {
     const std::vector<int> key = f.curve_set();
     if (std::find(network.holes().begin(), network.holes().end(), key) != network.holes().end()) {
       if (std::none_of(result.holes.begin(), result.holes.end(), [&](const NetworkFace& h) { return h.curve_set() == key; }))

@@ -1,0 +1,179 @@
+#include "modelling/sketch/rotation_system.hpp"
+
+#include <algorithm>
+
+#include "modelling/sketch/polyline.hpp"
+
+namespace airclay {
+namespace {
+
+glm::dvec3 leaving_direction(const NetworkCurve& curve, bool at_start) {
+  const double length = polyline_length(curve.points);
+  const double probe = std::min(0.3 * length, 15.0);
+  const glm::dvec3 node = at_start ? curve.points.front() : curve.points.back();
+  const glm::dvec3 p = polyline_point(curve.points, at_start ? probe : length - probe);
+  const glm::dvec3 d = p - node;
+  return glm::length(d) > 1e-12 ? glm::normalize(d) : glm::dvec3(0.0);
+}
+
+// Tries each other cyclic order of one node's ends (the first kept in place); keeps the best.
+bool improve_node(RotationSystem& rotation, std::size_t n, std::vector<NetworkFace>& traced) {
+  std::vector<NodeEnd>& at = rotation.ends()[n];
+  if (at.size() < 3 || at.size() > 6) return false;
+  const std::vector<NodeEnd> kept = at;
+  std::vector<std::size_t> order(at.size());
+  for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::vector<NodeEnd> best = kept;
+  bool better = false;
+  while (std::next_permutation(order.begin() + 1, order.end())) {
+    for (std::size_t k = 0; k < order.size(); ++k) at[k] = kept[order[k]];
+    std::vector<NetworkFace> tried = rotation.trace();
+    if (embedding_score(tried) > embedding_score(traced)) traced = std::move(tried), best = at, better = true;
+  }
+  at = best;
+  return better;
+}
+
+// A loop's nodes wrong together (a tube's end, signed from far away) come right together: each
+// face's nodes turned over at once.
+bool improve_face(RotationSystem& rotation, std::vector<NetworkFace>& traced) {
+  for (const NetworkFace& f : std::vector<NetworkFace>(traced)) {
+    std::vector<int> corners = f.corners;
+    std::sort(corners.begin(), corners.end());
+    corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
+    auto turn_over = [&] {
+      for (int n : corners) std::reverse(rotation.ends()[std::size_t(n)].begin(), rotation.ends()[std::size_t(n)].end());
+    };
+    turn_over();
+    std::vector<NetworkFace> tried = rotation.trace();
+    if (embedding_score(tried) > embedding_score(traced)) {
+      traced = std::move(tried);
+      return true;
+    }
+    turn_over();
+  }
+  return false;
+}
+
+// Two neighbouring nodes wrong together (a tube's curve between two folds): their orders in pairs.
+bool improve_pair(RotationSystem& rotation, const CurveNetwork& network, const std::vector<char>& active,
+                  std::vector<NetworkFace>& traced) {
+  auto& ends = rotation.ends();
+  for (std::size_t c = 0; c < network.curves().size(); ++c) {
+    if (!active[c]) continue;
+    const std::size_t n0 = std::size_t(network.curve(int(c)).from), n1 = std::size_t(network.curve(int(c)).to);
+    if (n0 == n1 || ends[n0].size() < 3 || ends[n1].size() < 3 || ends[n0].size() > 5 || ends[n1].size() > 5) continue;
+    const std::vector<NodeEnd> kept0 = ends[n0], kept1 = ends[n1];
+    std::vector<std::size_t> o0(kept0.size());
+    for (std::size_t k = 0; k < o0.size(); ++k) o0[k] = k;
+    do {
+      for (std::size_t k = 0; k < o0.size(); ++k) ends[n0][k] = kept0[o0[k]];
+      std::vector<std::size_t> o1(kept1.size());
+      for (std::size_t k = 0; k < o1.size(); ++k) o1[k] = k;
+      do {
+        for (std::size_t k = 0; k < o1.size(); ++k) ends[n1][k] = kept1[o1[k]];
+        std::vector<NetworkFace> tried = rotation.trace();
+        if (embedding_score(tried) > embedding_score(traced)) {
+          traced = std::move(tried);
+          return true;
+        }
+      } while (std::next_permutation(o1.begin() + 1, o1.end()));
+    } while (std::next_permutation(o0.begin() + 1, o0.end()));
+    ends[n0] = kept0, ends[n1] = kept1;
+  }
+  return false;
+}
+
+}  // namespace
+
+RotationSystem::RotationSystem(const CurveNetwork& network, const std::vector<char>& active)
+    : network_(network), active_(active), ends_(network.nodes().size()) {
+  for (std::size_t c = 0; c < network.curves().size(); ++c) {
+    if (!active_[c]) continue;
+    const NetworkCurve& curve = network.curves()[c];
+    ends_[std::size_t(curve.from)].push_back({int(c), true, leaving_direction(curve, true)});
+    ends_[std::size_t(curve.to)].push_back({int(c), false, leaving_direction(curve, false)});
+  }
+}
+
+// Half-edge 2c walks curve c forwards, 2c + 1 backwards.
+std::vector<NetworkFace> RotationSystem::trace() const {
+  const std::size_t curve_count = network_.curves().size();
+  auto end_index = [&](int node, int curve, bool at_start) {
+    const auto& at = ends_[std::size_t(node)];
+    for (std::size_t k = 0; k < at.size(); ++k)
+      if (at[k].curve == curve && at[k].at_start == at_start) return int(k);
+    return -1;
+  };
+  std::vector<char> used(2 * curve_count, 0);
+  std::vector<NetworkFace> traced;
+  for (std::size_t start = 0; start < 2 * curve_count; ++start) {
+    if (!active_[start / 2] || used[start]) continue;
+    NetworkFace face;
+    for (std::size_t h = start; !used[h];) {
+      used[h] = 1;
+      const int c = int(h / 2);
+      const bool reversed = h % 2 == 1;
+      const NetworkCurve& curve = network_.curve(c);
+      face.sides.push_back({c, reversed});
+      face.corners.push_back(reversed ? curve.to : curve.from);
+      const int node = reversed ? curve.from : curve.to;
+      const auto& at = ends_[std::size_t(node)];
+      const int k = end_index(node, c, reversed);  // arriving backwards means at the curve's start
+      const NodeEnd& next = at[std::size_t((k - 1 + int(at.size())) % int(at.size()))];
+      h = 2 * std::size_t(next.curve) + (next.at_start ? 0 : 1);
+    }
+    traced.push_back(std::move(face));
+  }
+  return traced;
+}
+
+bool RotationSystem::spheres(const std::vector<NetworkFace>& faces) const {
+  const std::size_t node_count = ends_.size();
+  std::vector<int> part(node_count, -1);
+  long parts = 0, nodes = 0, curves = 0;
+  for (std::size_t n = 0; n < node_count; ++n) {
+    if (ends_[n].empty() || part[n] >= 0) continue;
+    std::vector<std::size_t> stack{n};
+    part[n] = int(parts);
+    while (!stack.empty()) {
+      const std::size_t m = stack.back();
+      stack.pop_back();
+      ++nodes;
+      for (const NodeEnd& e : ends_[m]) {
+        const NetworkCurve& curve = network_.curve(e.curve);
+        const std::size_t other = std::size_t(e.at_start ? curve.to : curve.from);
+        if (part[other] < 0) part[other] = int(parts), stack.push_back(other);
+      }
+    }
+    ++parts;
+  }
+  for (char a : active_) curves += a;
+  return nodes - curves + long(faces.size()) == 2 * parts;
+}
+
+long embedding_score(const std::vector<NetworkFace>& faces) {
+  long twice = 0;
+  for (const NetworkFace& f : faces) {
+    std::vector<int> corners = f.corners;
+    std::sort(corners.begin(), corners.end());
+    twice += std::adjacent_find(corners.begin(), corners.end()) != corners.end();
+  }
+  return long(faces.size()) - 1000 * twice;
+}
+
+std::vector<NetworkFace> search_embedding(RotationSystem& rotation) {
+  std::vector<NetworkFace> traced = rotation.trace();
+  if (rotation.spheres(traced) && embedding_score(traced) == long(traced.size())) return traced;
+  for (int pass = 0; pass < 8; ++pass) {
+    bool better = false;
+    for (std::size_t n = 0; n < rotation.ends().size(); ++n) better = improve_node(rotation, n, traced) || better;
+    if (better) continue;
+    if (improve_face(rotation, traced)) continue;
+    if (embedding_score(traced) == long(traced.size())) break;  // pairs only while a face is not simple
+    if (!improve_pair(rotation, rotation.network(), rotation.active(), traced)) break;
+  }
+  return rotation.trace();
+}
+
+}  // namespace airclay
