@@ -6,7 +6,9 @@
 #include "core/error.hpp"
 #include "core/mesh_checks.hpp"
 #include "core/mesh_io.hpp"
+#include "core/bvh.hpp"
 #include "modelling/self_intersection.hpp"
+#include "modelling/sketch/polyline.hpp"
 #include "modelling/sketch/network_editing.hpp"
 #include "modelling/sketch/network_faces.hpp"
 #include "modelling/sketch/network_surface.hpp"
@@ -107,6 +109,19 @@ TEST(SketchSurface, AddingACurveRebuildsOnlyTheFacesAroundIt) {
   EXPECT_LT(after.max_interpolation_error_mm, 1.5);
   // Near what a rebuild from nothing gives (the far faces did not relax again).
   EXPECT_NEAR(stats.volume, mesh_stats(surface_network(network, {2, 4}).surface).volume, 0.005 * stats.volume);
+  // Beyond the faces the change reached and their neighbours (faces here are some 60 mm across) the
+  // surface is exactly as it was: every point of the old one more than 120 mm from the new curve
+  // lies on the new one. (Fitting afresh everywhere would move them by a few tenths of a micrometre.)
+  const FaceBvh new_surface(after.surface);
+  double far_moved = 0, near_moved = 0;
+  for (auto v : before.surface.vertices()) {
+    const glm::dvec3 p = to_glm(before.surface.point(v));
+    const double moved = new_surface.closest_point(to_vec3(p))->distance;
+    double& m = project_to_polyline(across, p).distance > 120 ? far_moved : near_moved;
+    m = std::max(m, moved);
+  }
+  EXPECT_LT(far_moved, 1e-9);
+  EXPECT_GT(near_moved, 0.5);  // and near it, it did change
 }
 
 }  // namespace

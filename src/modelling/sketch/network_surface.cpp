@@ -32,6 +32,7 @@ struct TaggedMesh {
   std::vector<std::optional<glm::dvec3>> on_curve;  // the vertex's place on its curve
   std::vector<CurveEdge> curve_edges;
   std::vector<int> face_of;  // the network face each quad fills
+  std::vector<std::pair<int, double>> curve_at;  // a curve vertex's curve (a node's: the least hash) and mm along it
   // The refiner whose last level this mesh is, when it came from one (its limit masks are ready).
   std::shared_ptr<const Far::TopologyRefiner> refiner;
 };
@@ -92,23 +93,30 @@ TaggedMesh refine(const TaggedMesh& mesh, const CurveNetwork& network, int level
   const Far::PrimvarRefinerReal<double> primvar(*refiner);
   OsdPoint* src = points.data();
   std::vector<std::optional<glm::dvec3>> on_curve = mesh.on_curve;
+  std::vector<std::pair<int, double>> curve_at = mesh.curve_at;
   std::vector<CurveEdge> edges = mesh.curve_edges;
   for (int level = 1; level <= levels; ++level) {
     const Far::TopologyLevel& parent = refiner->GetLevel(level - 1);
     OsdPoint* dst = src + parent.GetNumVertices();
     primvar.Interpolate(level, src, dst);
     std::vector<std::optional<glm::dvec3>> child_on_curve(std::size_t(refiner->GetLevel(level).GetNumVertices()));
+    std::vector<std::pair<int, double>> child_curve_at(child_on_curve.size(), {-1, 0.0});
     for (std::size_t v = 0; v < on_curve.size(); ++v)
-      if (on_curve[v]) child_on_curve[std::size_t(parent.GetVertexChildVertex(int(v)))] = on_curve[v];
+      if (on_curve[v]) {
+        child_on_curve[std::size_t(parent.GetVertexChildVertex(int(v)))] = on_curve[v];
+        child_curve_at[std::size_t(parent.GetVertexChildVertex(int(v)))] = curve_at[v];
+      }
     std::vector<CurveEdge> child_edges;
     for (const CurveEdge& e : edges) {
       const double middle = 0.5 * (e.from + e.to);
       const int mid = parent.GetEdgeChildVertex(parent.FindEdge(e.a, e.b));
       child_on_curve[std::size_t(mid)] = polyline_point(network.curve(e.curve).points, middle);
+      child_curve_at[std::size_t(mid)] = {e.curve, middle};
       child_edges.push_back({parent.GetVertexChildVertex(e.a), mid, e.curve, e.from, middle});
       child_edges.push_back({mid, parent.GetVertexChildVertex(e.b), e.curve, middle, e.to});
     }
     on_curve = std::move(child_on_curve);
+    curve_at = std::move(child_curve_at);
     edges = std::move(child_edges);
     src = dst;
   }
@@ -125,6 +133,7 @@ TaggedMesh refine(const TaggedMesh& mesh, const CurveNetwork& network, int level
     out.face_of.push_back(mesh.face_of[std::size_t(parent)]);
   }
   out.on_curve = std::move(on_curve);
+  out.curve_at = std::move(curve_at);
   out.curve_edges = std::move(edges);
   out.refiner = std::move(refiner);
   return out;
@@ -138,16 +147,20 @@ std::shared_ptr<const Far::TopologyRefiner> refiner_of(TaggedMesh& mesh, const C
   return mesh.refiner;
 }
 
-std::vector<glm::dvec3> fit_limit(TaggedMesh& mesh, const CurveNetwork& network, bool all_vertices) {
+// Control points given in `frozen` stay as given (an unchanged part's, from the last update).
+std::vector<glm::dvec3> fit_limit(TaggedMesh& mesh, const CurveNetwork& network, bool all_vertices,
+                                  const std::vector<std::optional<glm::dvec3>>& frozen = {}) {
   const std::shared_ptr<const Far::TopologyRefiner> refiner = refiner_of(mesh, network);
   const Far::PrimvarRefinerReal<double> primvar(*refiner);
   std::vector<OsdPoint> control = osd_points(mesh.positions, mesh.positions.size()), limit(mesh.positions.size());
   const std::vector<glm::dvec3> target = mesh.positions;
+  for (std::size_t v = 0; v < frozen.size(); ++v)
+    if (frozen[v]) control[v] = {{frozen[v]->x, frozen[v]->y, frozen[v]->z}};
   for (int iteration = 0; iteration < 50; ++iteration) {
     primvar.Limit(control, limit);
     double worst = 0;
     for (std::size_t v = 0; v < control.size(); ++v) {
-      if (!mesh.on_curve[v] && !all_vertices) continue;
+      if ((!mesh.on_curve[v] && !all_vertices) || (v < frozen.size() && frozen[v])) continue;
       const glm::dvec3 goal = mesh.on_curve[v] ? *mesh.on_curve[v] : target[v];
       for (int k = 0; k < 3; ++k) {
         const double r = goal[k] - limit[v].p[k];
@@ -189,10 +202,15 @@ void to_mesh(const std::vector<glm::dvec3>& positions, const std::vector<std::ve
   mesh.update_normals();
 }
 
-TaggedMesh tagged_base(const BaseMesh& base) {
-  TaggedMesh mesh{base.positions, base.faces, std::vector<std::optional<glm::dvec3>>(base.positions.size()), {}, base.face_of_quad};
+TaggedMesh tagged_base(const BaseMesh& base, const std::vector<std::uint64_t>& hashes) {
+  TaggedMesh mesh{base.positions, base.faces, std::vector<std::optional<glm::dvec3>>(base.positions.size()), {}, base.face_of_quad,
+                  std::vector<std::pair<int, double>>(base.positions.size(), {-1, 0.0}), nullptr};
   for (std::size_t c = 0; c < base.curves.size(); ++c) {
     const CurveSamples& s = base.curves[c];
+    for (std::size_t k = 0; k < s.vertices.size(); ++k) {
+      auto& at = mesh.curve_at[std::size_t(s.vertices[k])];
+      if (at.first < 0 || hashes[c] < hashes[std::size_t(at.first)]) at = {int(c), s.along[k]};
+    }
     for (int v : s.vertices) mesh.on_curve[std::size_t(v)] = base.positions[std::size_t(v)];
     for (std::size_t k = 0; k + 1 < s.vertices.size(); ++k) mesh.curve_edges.push_back({s.vertices[k], s.vertices[k + 1], int(c), s.along[k], s.along[k + 1]});
   }
@@ -285,14 +303,65 @@ SketchSurface SurfaceBuilder::update(const CurveNetwork& network, const SurfaceO
   // vertices fitted again so the limit passes through those too, refined once more and put on the
   // limit surface. Fitting every vertex of the last level instead would interpolate the curves
   // more closely but leaves a ripple beside each curve (the neighbours do not follow).
-  TaggedMesh mesh = tagged_base(base);
-  std::vector<glm::dvec3> positions = fit_limit(mesh, network, true);
+  // Outside the faces a change reached, the control points are the last update's (so the surface
+  // there stays exactly as it was): the base's, and the curve vertices' one level before the last.
+  const bool same_levels = same_options && options.levels == levels_;
+  std::vector<char> region_curve(network.curves().size(), 0), region_vertex(base.positions.size(), 0);
+  for (std::size_t f = 0; f < face_count; ++f) {
+    if (!region[f]) continue;
+    for (const FaceSide& s : out.faces.faces[f].sides) {
+      region_curve[std::size_t(s.curve)] = 1;
+      for (int v : base.curves[std::size_t(s.curve)].vertices) region_vertex[std::size_t(v)] = 1;
+    }
+    for (int v = base.face_vertices[f].first; v < base.face_vertices[f].second; ++v) region_vertex[std::size_t(v)] = 1;
+  }
+  std::vector<char> region_node(network.nodes().size(), 0);
+  for (std::size_t c = 0; c < network.curves().size(); ++c)
+    if (region_curve[c]) region_node[std::size_t(network.curve(int(c)).from)] = region_node[std::size_t(network.curve(int(c)).to)] = 1;
+  TaggedMesh mesh = tagged_base(base, hashes);
+  auto key = [&](const std::pair<int, double>& at) { return std::make_pair(hashes[std::size_t(at.first)], at.second); };
+  std::vector<std::optional<glm::dvec3>> frozen(base.positions.size());
+  if (same_levels)
+    for (std::size_t f = 0; f < face_count; ++f) {
+      if (region[f]) continue;
+      const auto [first, end] = base.face_vertices[f];
+      const auto it = base_control_.find(signature[f]);
+      if (it != base_control_.end() && it->second.size() == std::size_t(end - first))
+        for (int v = first; v < end; ++v) frozen[std::size_t(v)] = it->second[std::size_t(v - first)];
+      for (const FaceSide& s : out.faces.faces[f].sides)
+        for (int v : base.curves[std::size_t(s.curve)].vertices)
+          if (!region_vertex[std::size_t(v)])
+            if (const auto c = curve_control_.find(key(mesh.curve_at[std::size_t(v)])); c != curve_control_.end()) frozen[std::size_t(v)] = c->second;
+    }
+  std::vector<glm::dvec3> positions = fit_limit(mesh, network, true, frozen);
+  base_control_.clear();
+  curve_control_.clear();
+  for (std::size_t f = 0; f < face_count; ++f) {
+    const auto [first, end] = base.face_vertices[f];
+    base_control_[signature[f]] = std::vector<glm::dvec3>(mesh.positions.begin() + first, mesh.positions.begin() + end);
+  }
+  for (std::size_t v = 0; v < mesh.positions.size(); ++v)
+    if (mesh.curve_at[v].first >= 0) curve_control_[key(mesh.curve_at[v])] = mesh.positions[v];
+  if (!same_levels) level_control_.clear();
   if (options.levels > 0) {
     mesh = refine(mesh, network, options.levels - 1);
-    fit_limit(mesh, network, false);
+    std::vector<std::optional<glm::dvec3>> level_frozen(mesh.positions.size());
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v) {
+      const auto [c, along] = mesh.curve_at[v];
+      if (c < 0 || region_curve[std::size_t(c)]) continue;
+      const NetworkCurve& curve = network.curve(c);
+      const bool at_node = along < 1e-9 || along > polyline_length(curve.points) - 1e-9;
+      if (at_node && region_node[std::size_t(along < 1e-9 ? curve.from : curve.to)]) continue;
+      if (const auto it = level_control_.find(key(mesh.curve_at[v])); it != level_control_.end()) level_frozen[v] = it->second;
+    }
+    fit_limit(mesh, network, false, level_frozen);
+    level_control_.clear();
+    for (std::size_t v = 0; v < mesh.positions.size(); ++v)
+      if (mesh.curve_at[v].first >= 0) level_control_[key(mesh.curve_at[v])] = mesh.positions[v];
     mesh = refine(mesh, network, 1);
     positions = limit_of(mesh, network);
   }
+  levels_ = options.levels;
   to_mesh(positions, mesh.faces, out.surface);
   out.face_of = mesh.face_of;
 

@@ -49,8 +49,9 @@ SketchSurface surface_network(const CurveNetwork& network, const SurfaceOptions&
 
 // The surface kept up to date through a network's changes: the base mesh of a face is rebuilt only
 // when its curves (points, direction, sharp marks) are new or a neighbour's are; the other faces keep
-// their relaxed points and hold still while the rebuilt ones relax. The subdivision and its limit fit
-// are redone whole (they are most of the time: docs/sketching.md).
+// their relaxed points and their fitted control points (at the base and one level before the last)
+// and hold still while the rebuilt ones relax and fit, so away from a change the surface stays as it
+// was. The refinement itself runs over the whole mesh (cheap next to the fits: docs/sketching.md).
 class SurfaceBuilder {
  public:
   SketchSurface update(const CurveNetwork& network, const SurfaceOptions& options = {});
@@ -58,7 +59,11 @@ class SurfaceBuilder {
 
  private:
   std::map<std::uint64_t, std::vector<glm::dvec3>> interiors_;  // a face's signature: its own points
-  int segments_ = -1;
+  // The fitted control points: a face's own, a curve vertex's (curve hash, mm along) at the base and
+  // one level before the last.
+  std::map<std::uint64_t, std::vector<glm::dvec3>> base_control_;
+  std::map<std::pair<std::uint64_t, double>, glm::dvec3> curve_control_, level_control_;
+  int segments_ = -1, levels_ = -1;
   SurfaceSmoother smoother_ = SurfaceSmoother::Diffusion;
   std::size_t faces_rebuilt_ = 0;
 };
