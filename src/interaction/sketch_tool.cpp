@@ -146,7 +146,7 @@ void SketchTool::end_stroke(Scene& scene, CommandStack& commands) {
       recent_loops_.push_back(centre / double(points.size()));
       if (recent_loops_.size() > 2) recent_loops_.erase(recent_loops_.begin());
     }
-  } catch (const InputError& e) {
+  } catch (const std::exception& e) {  // bad input, and anything else: the window goes on
     error_ = e.what();
     notices_.push_back("stroke not added: " + error_);
   }
@@ -162,7 +162,7 @@ void SketchTool::skin_last_loops(Scene& scene, CommandStack& commands) {
     skin_loops(after, cycle_near(after, recent_loops_[0]), cycle_near(after, recent_loops_[1]));
     change(scene, commands, std::move(after), "sketch: skin");
     recent_loops_.clear();
-  } catch (const InputError& e) {
+  } catch (const std::exception& e) {  // bad input, and anything else: the window goes on
     error_ = e.what();
   }
 }
@@ -180,7 +180,7 @@ void SketchTool::poll(Scene& scene) {
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - job_started_).count();
       notices_.push_back("surface updated: " + status() + " in " + std::to_string(int(ms)) + " ms (" +
                          std::to_string(builder_->faces_rebuilt()) + " faces rebuilt)");
-    } catch (const InputError& e) {
+    } catch (const std::exception& e) {  // bad input, and anything else: the window goes on
       surface_.reset();
       error_ = e.what();
       notices_.push_back("no surface: " + error_);

@@ -197,7 +197,7 @@ void to_mesh(const std::vector<glm::dvec3>& positions, const std::vector<std::ve
   for (const auto& f : faces) {
     corners.clear();
     for (int i : f) corners.push_back(v[std::size_t(i)]);
-    mesh.add_face(corners);
+    if (!mesh.add_face(corners).is_valid()) throw InputError("the surface could not be built: a face would not join its neighbours");
   }
   mesh.update_normals();
 }
