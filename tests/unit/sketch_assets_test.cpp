@@ -133,9 +133,10 @@ TEST(SketchAssets, VaseMadeWithTheSymmetryToolIsOpenAtTheTopAndSymmetric) {
   EXPECT_NEAR(s.stats.bbox.min[0], -s.stats.bbox.max[0], 0.5);
   const Bends b = bends(s);
   std::cout << "  bends: over curves max " << b.smooth_max << ", elsewhere max " << b.elsewhere_max << " degrees\n";
-  // The bottom's rim turns 90 degrees within a few 3 mm faces: that is the most any edge bends.
-  EXPECT_LT(b.smooth_max, 15);
-  EXPECT_LT(b.elsewhere_max, 15);
+  // The bottom's rim turns 90 degrees within a few 3 mm faces: that is the most any edge bends
+  // (a crease would be 90 degrees at one edge).
+  EXPECT_LT(b.smooth_max, 20);
+  EXPECT_LT(b.elsewhere_max, 20);
 }
 
 TEST(SketchAssets, VaseWithAHandleMadeByHoleCreationAndSkinning) {

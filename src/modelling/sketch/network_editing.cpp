@@ -38,6 +38,25 @@ struct Attachment {
   double curve_along = 0;
 };
 
+// A stroke's end joining a node pulls it toward itself: the node goes to the mean of the ends that
+// met there (the curves already there bend to follow), so a corner drawn a little off each time
+// lands near where it was meant, not where the first stroke happened to end. An end within a
+// millimetre (the fit's tolerance) leaves the node alone.
+void settle_node(CurveNetwork& network, int node, const glm::dvec3& end, double snap) {
+  const std::vector<int> at = network.curves_at(node);
+  const glm::dvec3 p = network.nodes()[std::size_t(node)];
+  if (at.empty() || glm::length(end - p) < 1.0) return;  // within the fit's tolerance: leave it be
+  const glm::dvec3 moved = p + (end - p) / double(at.size() + 1);
+  std::vector<std::vector<glm::dvec3>> bent;
+  for (int c : at) {
+    const NetworkCurve& curve = network.curve(c);
+    bent.push_back(bend_ends(curve.points, curve.from == node ? moved : curve.points.front(),
+                             curve.to == node ? moved : curve.points.back(), 4 * snap));
+  }
+  network.move_node(node, moved);
+  for (std::size_t k = 0; k < at.size(); ++k) network.set_points(at[k], std::move(bent[k]));
+}
+
 int nearest_node(const CurveNetwork& network, const glm::dvec3& p, double within) {
   int best = -1;
   double best_distance = within;
@@ -186,9 +205,11 @@ StrokeEdit add_fitted(CurveNetwork& network, std::vector<glm::dvec3> stroke, boo
     if (attachments.empty()) attachments.push_back({0.0});
   } else {
     Attachment start = attach_end(network, stroke.front(), 0, snap);
+    if (start.node >= 0) settle_node(network, start.node, stroke.front(), snap);
     if (start.node < 0 && start.curve >= 0) start = on_curve(network, start.curve, start.curve_along, 0, snap);
     attachments.push_back(start);
     Attachment end = attach_end(network, stroke.back(), length, snap);
+    if (end.node >= 0 && end.node != start.node) settle_node(network, end.node, stroke.back(), snap);
     if (end.node < 0 && end.curve >= 0) end = on_curve(network, end.curve, end.curve_along, length, snap);
     attachments.push_back(end);
   }

@@ -1,6 +1,6 @@
 // Strokes into the curve network (thesis section 2.3, Interactive Surface Sketching): a stroke is
-// fitted by a smoothing spline, its ends snap to nearby nodes or curves, its crossings with curves
-// become nodes, and a stroke drawn along a curve from one point of it to another redraws that part
+// fitted by a smoothing spline, its ends snap to nearby nodes (which move to the mean of the ends
+// that met there) or curves, its crossings with curves become nodes, and a stroke drawn along a curve from one point of it to another redraws that part
 // (oversketching). With a symmetry plane set, each stroke is added mirrored too.
 #pragma once
 
