@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/error.hpp"
+#include "modelling/self_intersection.hpp"
 #include "scene/edit_commands.hpp"
 #include "scene/scene_commands.hpp"
 
@@ -40,8 +42,23 @@ void BooleanTool::start(const Scene& scene, Entity a, Entity b) {
   b_ = b;
   started_ = std::chrono::steady_clock::now();
   progress_ = std::make_shared<BooleanProgress>();
-  job_ = std::async(std::launch::async, [ma = world_mesh(scene, a), mb = world_mesh(scene, b), progress = progress_] {
-    return boolean_all(ma, mb, progress.get());
+  const auto* name_a = scene.registry.get<Name>(a);
+  const auto* name_b = scene.registry.get<Name>(b);
+  job_ = std::async(std::launch::async, [ma = world_mesh(scene, a), mb = world_mesh(scene, b), progress = progress_,
+                                         na = name_a ? name_a->value : std::string("the first object"),
+                                         nb = name_b ? name_b->value : std::string("the second object")] {
+    // As the CLI does: an object crossing itself would carry the crossing into every result. Checked
+    // on a thread of its own beside the Boolean, so the preview waits for the longer of the two.
+    auto crossing = std::async(std::launch::async, [&]() -> std::string {
+      for (const auto& [mesh, name] : {std::pair{&ma, &na}, std::pair{&mb, &nb}})
+        if (const auto faces = find_self_intersection(*mesh))
+          return *name + " crosses itself (faces " + std::to_string(faces->first) + " and " + std::to_string(faces->second) +
+                 "): a Boolean of it would carry the crossing along";
+      return "";
+    });
+    BooleanResults results = boolean_all(ma, mb, progress.get());
+    if (const std::string why = crossing.get(); !why.empty()) throw InputError(why);
+    return results;
   });
   state_ = State::Computing;
 }

@@ -129,5 +129,27 @@ TEST(BooleanTool, WorldMeshesCarryTheTransform) {
   EXPECT_NEAR(mesh_stats(m).volume, 216000.0, 1e-6);
 }
 
+TEST(BooleanTool, AnObjectThatCrossesItselfIsRefusedWithItsName) {
+  Scene scene = two_cubes({30, 30, 30});
+  const auto objects = scene.objects();
+  // The right object becomes two overlapping cubes in one mesh: it crosses itself.
+  Mesh doubled = read_mesh(test::asset("cube.obj"));
+  const Mesh second = read_mesh(test::asset("cube.obj"));
+  std::vector<Mesh::VertexHandle> added;
+  for (auto v : second.vertices()) added.push_back(doubled.add_vertex(second.point(v) + Vec3(20, 20, 20)));
+  for (auto f : second.faces()) {
+    std::vector<Mesh::VertexHandle> corners;
+    for (auto v : second.fv_range(f)) corners.push_back(added[std::size_t(v.idx())]);
+    doubled.add_face(corners);
+  }
+  auto asset = std::make_shared<MeshAsset>();
+  asset->mesh = doubled;
+  scene.registry.get<MeshComponent>(objects[1])->asset = asset;
+  BooleanTool tool;
+  tool.start(scene, objects[0], objects[1]);
+  ASSERT_EQ(wait(tool), BooleanTool::State::Failed);
+  EXPECT_NE(tool.error().find("right crosses itself"), std::string::npos) << tool.error();
+}
+
 }  // namespace
 }  // namespace airclay
