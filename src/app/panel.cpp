@@ -126,6 +126,7 @@ SketchPanelAction draw_sketch_panel(SketchTool& tool) {
   ImGui::Checkbox("sharp curves", &tool.modes.sharp);
   ImGui::Checkbox("symmetry (x = 0)", &tool.modes.symmetry);
   ImGui::Checkbox("hole: the next loop opens one", &tool.modes.hole);
+  ImGui::Checkbox("guide: the next stroke skins the last two loops along it", &tool.modes.guide);
   ImGui::SliderInt("levels", &tool.modes.levels, 0, 4);
   if (ImGui::Button("skin the last two loops")) action = SketchPanelAction::Skin;
   ImGui::SameLine();

@@ -131,6 +131,11 @@ void SketchTool::end_stroke(Scene& scene, CommandStack& commands) {
   CurveNetwork after = network_;
   after.set_symmetry(modes.symmetry ? std::optional<SymmetryPlane>(SymmetryPlane{}) : std::nullopt);
   const bool closed = glm::length(points.front() - points.back()) < SketchOptions{}.snap_mm;
+  if (modes.guide && !closed) {
+    modes.guide = false;
+    skin_last_loops(scene, commands, points);
+    return;
+  }
   try {
     if (modes.hole && closed) {
       cut_hole(after, points);
@@ -152,14 +157,16 @@ void SketchTool::end_stroke(Scene& scene, CommandStack& commands) {
   }
 }
 
-void SketchTool::skin_last_loops(Scene& scene, CommandStack& commands) {
+void SketchTool::skin_last_loops(Scene& scene, CommandStack& commands, const std::vector<glm::dvec3>& guide) {
   if (recent_loops_.size() < 2) {
     error_ = "skinning needs two closed strokes (loops or holes) first";
     return;
   }
   CurveNetwork after = network_;
   try {
-    skin_loops(after, cycle_near(after, recent_loops_[0]), cycle_near(after, recent_loops_[1]));
+    SkinOptions skin;
+    skin.guide = guide;
+    skin_loops(after, cycle_near(after, recent_loops_[0]), cycle_near(after, recent_loops_[1]), skin);
     change(scene, commands, std::move(after), "sketch: skin");
     recent_loops_.clear();
   } catch (const std::exception& e) {  // bad input, and anything else: the window goes on

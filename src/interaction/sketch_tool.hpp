@@ -24,6 +24,7 @@ class SketchTool {
   struct Modes {
     bool sharp = false;     // new curves are creases
     bool hole = false;      // the next closed stroke opens a hole in the face under it
+    bool guide = false;     // the next open stroke guides a tube between the last two loops
     bool symmetry = false;  // strokes are mirrored about the plane x = 0
     int levels = 3;         // the surface's subdivision
   };
@@ -38,8 +39,9 @@ class SketchTool {
   // stays as it was).
   void end_stroke(Scene& scene, CommandStack& commands);
   void cancel_stroke() { stroke_.clear(); }
-  // A tube between the last two closed strokes' loops (faces or holes), one command.
-  void skin_last_loops(Scene& scene, CommandStack& commands);
+  // A tube between the last two closed strokes' loops (faces or holes), along a guide stroke if
+  // given, one command.
+  void skin_last_loops(Scene& scene, CommandStack& commands, const std::vector<glm::dvec3>& guide = {});
   void clear(Scene& scene, CommandStack& commands);
 
   // Picking a curve: the one nearest the ray (origin, direction) within `within_mm` of it, or none.

@@ -8,6 +8,7 @@
 
 #include "core/mesh_checks.hpp"
 #include "interaction/sketch_tool.hpp"
+#include "modelling/self_intersection.hpp"
 #include "scene/components.hpp"
 #include "unit/sketch_strokes.hpp"
 
@@ -146,6 +147,33 @@ TEST(SketchTool, AFaceGuessedWrongIsOpenedTheHolesClosedTheSidesFlipped) {
   tool.open_face_at(scene, commands, {500, 500, 500}, {1, 0, 0});
   EXPECT_EQ(commands.size(), steps);
   EXPECT_NE(tool.status().find("no face under the cursor"), std::string::npos);
+}
+
+TEST(SketchTool, AGuideStrokeSkinsATubeBetweenTheLastTwoLoopsAlongIt) {
+  Scene scene;
+  CommandStack commands;
+  SketchTool tool;
+  for (const auto& stroke : test::box_edges({0, 0, 0}, {100, 80, 60})) draw(tool, scene, commands, stroke);
+  // Two holes in the top, then a guide arching 60 mm above from one to the other.
+  for (double x : {25.0, 75.0}) {
+    tool.modes.hole = true;
+    draw(tool, scene, commands, test::arc_stroke({x, 80, 30}, {1, 0, 0}, {0, 0, 1}, 10, 0, 2 * M_PI));
+  }
+  ASSERT_EQ(tool.network().holes().size(), 2u);
+  tool.modes.guide = true;
+  draw(tool, scene, commands, test::arc_stroke({50, 80, 30}, {-1, 0, 0}, {0, 1, 0}, 25, 0, M_PI));
+  EXPECT_FALSE(tool.modes.guide);
+  EXPECT_EQ(commands.undo_name(), "sketch: skin") << tool.status();
+  double highest = 0;
+  for (const NetworkCurve& c : tool.network().curves())
+    for (const glm::dvec3& p : c.points) highest = std::max(highest, p.y);
+  EXPECT_GT(highest, 100);  // the tube follows the guide's arch
+  settle(tool, scene);
+  ASSERT_TRUE(tool.surface()) << tool.status();
+  const MeshStats stats = mesh_stats(tool.surface()->surface);
+  EXPECT_TRUE(stats.closed);
+  EXPECT_EQ(stats.genus, 1);  // a handle on the box
+  EXPECT_FALSE(find_self_intersection(tool.surface()->surface));
 }
 
 }  // namespace
