@@ -118,11 +118,12 @@ BooleanPanelAction draw_boolean_panel(BooleanTool& tool) {
 
 namespace airclay::app {
 
-SketchPanelAction draw_sketch_panel(SketchTool& tool) {
+SketchPanelAction draw_sketch_panel(SketchTool& tool, double plane_depth) {
   SketchPanelAction action = SketchPanelAction::None;
-  ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - 370, 10), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - 10, 10), ImGuiCond_FirstUseEver, ImVec2(1, 0));
   ImGui::Begin("Sketch", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
   ImGui::TextWrapped("%s", tool.status().c_str());
+  ImGui::Text("drawing plane: %+.0f mm from the view's centre (shift + wheel)", plane_depth);
   ImGui::Checkbox("sharp curves", &tool.modes.sharp);
   ImGui::Checkbox("symmetry (x = 0)", &tool.modes.symmetry);
   ImGui::Checkbox("hole: the next loop opens one", &tool.modes.hole);

@@ -38,6 +38,7 @@ namespace airclay::app {
 
 // The sketch window while sketching: the network and surface, the modes, the tools.
 enum class SketchPanelAction { None, Skin, Clear, Save, ToggleSharp, Delete, CloseHoles, Flip };
-SketchPanelAction draw_sketch_panel(SketchTool& tool);
+// `plane_depth`: how far beyond the view's centre the mouse's drawing plane lies (mm).
+SketchPanelAction draw_sketch_panel(SketchTool& tool, double plane_depth);
 
 }  // namespace airclay::app

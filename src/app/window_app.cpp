@@ -65,7 +65,8 @@ const char* window_bindings_help() {
          "Deform (F10, with a hand): select vertices (F3, F4), then R makes them the fixed region (red), Enter the\n"
          "       handle (blue); a fist drags and turns the handle, the mesh follows (undoable); N next energy, E detail / linear.\n"
          "Sketch: I on/off. Left drag draws a curve on the plane facing you through the view's centre (orbit:\n"
-         "       right drag; pan, which moves the plane: middle drag), or draw with the pen's tip switch down;\n"
+         "       right drag; pan, which moves the plane: middle drag; shift + wheel moves it nearer or farther;\n"
+         "       a small marker shows it at the cursor), or draw with the pen's tip switch down;\n"
          "       shift + click picks a curve (the panel makes it sharp or smooth, Delete removes it), ctrl + click\n"
          "       opens the face under the cursor (a face guessed wrong; the panel closes holes, flips sides); a stroke\n"
          "       drawn along a curve from one of its points to another redraws that part.\n"
@@ -103,6 +104,7 @@ struct WindowState {
   SketchTool sketch;                   // I: strokes to a curve network and its surface
   bool sketching = false;
   bool mouse_drawing = false;
+  double plane_depth = 0;              // mm beyond the view's centre the drawing plane lies (shift + wheel)
   double clock_start = 0;              // glfwGetTime() when the frame clock (hand frames' t) was 0
   SwapchainTarget* target = nullptr;
   std::string scene_path;
@@ -141,9 +143,10 @@ void select_at(WindowState& s, double x, double y, bool add) {
 // The point under the cursor on the drawing plane: through the view's centre, facing the camera.
 glm::dvec3 on_drawing_plane(const WindowState& s, double x, double y) {
   const auto [a, b] = cursor_ray(s, x, y);
-  const glm::dvec3 target = s.camera.state().target, normal = glm::normalize(s.camera.state().eye - target);
+  const glm::dvec3 normal = glm::normalize(s.camera.state().eye - s.camera.state().target);
+  const glm::dvec3 centre = s.camera.state().target - normal * s.plane_depth;
   const double along = glm::dot(b - a, normal);
-  return std::abs(along) < 1e-12 ? target : a + (b - a) * (glm::dot(target - a, normal) / along);
+  return std::abs(along) < 1e-12 ? centre : a + (b - a) * (glm::dot(centre - a, normal) / along);
 }
 
 bool ui_wants_mouse() { return ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse; }
@@ -326,7 +329,9 @@ void on_cursor(GLFWwindow* w, double x, double y) {
 void on_scroll(GLFWwindow* w, double, double dy) {
   if (ui_wants_mouse()) return;
   WindowState& s = state_of(w);
+  const bool shift = glfwGetKey(w, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS || glfwGetKey(w, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
   if (s.simulated_hand) s.hand.tip.z = std::clamp(s.hand.tip.z - 10.0 * dy, -200.0, 200.0);
+  else if (s.sketching && shift) s.plane_depth -= 5.0 * dy;  // the drawing plane nearer or farther
   else s.camera.zoom(std::pow(0.88, dy));
 }
 
@@ -506,6 +511,12 @@ int run_window(Scene scene, const WindowOptions& options) {
       }
       for (const std::string& n : grabs.take_notices()) log::warn(n);
       std::vector<ToolShape> shapes = hand_frame ? grabs.shapes() : std::vector<ToolShape>{};
+      std::optional<glm::dvec3> drawing_point;  // where the mouse draws, marked in the sketch's preview
+      if (s.sketching && !s.simulated_hand) {
+        double x = 0, y = 0;
+        glfwGetCursorPos(window, &x, &y);
+        drawing_point = on_drawing_plane(s, x, y);
+      }
       if (pen) {
         for (const PenSample& p : pen->poll(t_now)) {
           pen_sample = p;
@@ -573,7 +584,7 @@ int run_window(Scene scene, const WindowOptions& options) {
                               s.commands.undo_name(), hand_on ? to_string(grabs.tool()) : "",
                               grabs.sphere_radius(), hand_on ? tool_hint(grabs) : "", pen_status};
         if (s.sketching) {
-          switch (draw_sketch_panel(s.sketch)) {
+          switch (draw_sketch_panel(s.sketch, s.plane_depth)) {
             case SketchPanelAction::Skin: s.sketch.skin_last_loops(s.scene, s.commands); break;
             case SketchPanelAction::Clear: s.sketch.clear(s.scene, s.commands); break;
             case SketchPanelAction::ToggleSharp: s.sketch.toggle_sharp_selected(s.scene, s.commands); break;
@@ -617,7 +628,7 @@ int run_window(Scene scene, const WindowOptions& options) {
       draw_data = ImGui::GetDrawData();
       const auto frame_start = std::chrono::steady_clock::now();
       std::optional<Scene> sketch_preview;
-      if (s.sketching && !s.boolean_preview) sketch_preview = s.sketch.preview(s.scene);
+      if (s.sketching && !s.boolean_preview) sketch_preview = s.sketch.preview(s.scene, drawing_point);
       const Scene& shown_scene = s.boolean_preview ? *s.boolean_preview : sketch_preview ? *sketch_preview : s.scene;
       s.last_frame = viewer.render(target, shown_scene, s.camera.state(), s.view, s.render,
                                    hand_frame ? &*hand_frame : nullptr, links, shapes);

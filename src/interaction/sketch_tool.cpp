@@ -1,5 +1,6 @@
 #include "interaction/sketch_tool.hpp"
 
+#include <array>
 #include <chrono>
 
 #include "core/bvh.hpp"
@@ -232,8 +233,19 @@ void SketchTool::poll(Scene& scene) {
   assign_object(scene.registry, entity_, spec);
 }
 
-Scene SketchTool::preview(const Scene& scene) const {
+Scene SketchTool::preview(const Scene& scene, const std::optional<glm::dvec3>& drawing_point) const {
   Scene out = scene;
+  if (drawing_point) {  // an octahedron, 3 mm
+    auto marker = std::make_shared<MeshAsset>();
+    std::vector<Mesh::VertexHandle> v;
+    for (const glm::dvec3& d : {glm::dvec3(1, 0, 0), glm::dvec3(-1, 0, 0), glm::dvec3(0, 1, 0), glm::dvec3(0, -1, 0),
+                                glm::dvec3(0, 0, 1), glm::dvec3(0, 0, -1)})
+      v.push_back(marker->mesh.add_vertex(to_vec3(*drawing_point + 3.0 * d)));
+    for (const auto& [a, b, c] : {std::array{0, 2, 4}, std::array{2, 1, 4}, std::array{1, 3, 4}, std::array{3, 0, 4},
+                                  std::array{2, 0, 5}, std::array{1, 2, 5}, std::array{3, 1, 5}, std::array{0, 3, 5}})
+      marker->mesh.add_face(v[std::size_t(a)], v[std::size_t(b)], v[std::size_t(c)]);
+    add_display_object(out, "drawing point", marker, {0.95f, 0.85f, 0.2f});
+  }
   if (tubes_revision_ != revision_) {
     auto* self = const_cast<SketchTool*>(this);  // the tubes are a cache of the network
     self->curves_asset_ = std::make_shared<MeshAsset>();

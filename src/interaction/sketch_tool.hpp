@@ -59,8 +59,9 @@ class SketchTool {
   // Call once a frame: starts a rebuild when the network changed and picks up a finished one,
   // putting the surface into the scene's "sketch" object (made when first needed).
   void poll(Scene& scene);
-  // The scene with the network and the stroke under way drawn in.
-  Scene preview(const Scene& scene) const;
+  // The scene with the network and the stroke under way drawn in, and a small marker where the
+  // mouse would draw (if given).
+  Scene preview(const Scene& scene, const std::optional<glm::dvec3>& drawing_point = std::nullopt) const;
 
   Modes modes;
   const CurveNetwork& network() const { return network_; }
