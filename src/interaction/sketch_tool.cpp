@@ -68,7 +68,6 @@ void SketchTool::select_near(const glm::dvec3& origin, const glm::dvec3& directi
       const double distance = glm::length(off - d * glm::dot(off, d));
       if (glm::dot(off, d) > 0 && distance < best) best = distance, selected_ = int(c);
     }
-  ++tubes_revision_;  // redraw the highlight
 }
 
 void SketchTool::toggle_sharp_selected(Scene& scene, CommandStack& commands) {
@@ -246,29 +245,25 @@ Scene SketchTool::preview(const Scene& scene, const std::optional<glm::dvec3>& d
       marker->mesh.add_face(v[std::size_t(a)], v[std::size_t(b)], v[std::size_t(c)]);
     add_display_object(out, "drawing point", marker, {0.95f, 0.85f, 0.2f});
   }
-  if (tubes_revision_ != revision_) {
-    auto* self = const_cast<SketchTool*>(this);  // the tubes are a cache of the network
-    self->curves_asset_ = std::make_shared<MeshAsset>();
-    self->curves_asset_->mesh = curve_tubes(network_, kTubeMm, false);
-    self->sharp_asset_ = std::make_shared<MeshAsset>();
-    self->sharp_asset_->mesh = curve_tubes(network_, kTubeMm, true);
-    self->tubes_revision_ = revision_;
+  // The tubes are made again only when the network or the pick changed (a new mesh is a new upload).
+  if (tubes_.revision != revision_ || tubes_.selected != selected_) {
+    auto tube_asset = [](Mesh mesh) {
+      auto asset = std::make_shared<MeshAsset>();
+      asset->mesh = std::move(mesh);
+      return asset;
+    };
+    tubes_.curves = tube_asset(curve_tubes(network_, kTubeMm, false));
+    tubes_.sharp = tube_asset(curve_tubes(network_, kTubeMm, true));
+    tubes_.picked = selected_ >= 0 ? tube_asset(polyline_tube(network_.curve(selected_).points, 2 * kTubeMm)) : nullptr;
+    tubes_.revision = revision_;
+    tubes_.selected = selected_;
   }
-  add_display_object(out, "sketch curves", curves_asset_, {0.2f, 0.45f, 0.95f});
-  add_display_object(out, "sketch sharp curves", sharp_asset_, {0.9f, 0.2f, 0.15f});
-  if (selected_ >= 0 && selected_ < int(network_.curves().size())) {
-    CurveNetwork one;
-    const NetworkCurve& curve = network_.curve(selected_);
-    one.add_curve(one.add_node(curve.points.front()), one.add_node(curve.points.back()), curve.points);
-    auto asset = std::make_shared<MeshAsset>();
-    asset->mesh = curve_tubes(one, 2 * kTubeMm, false);
-    add_display_object(out, "selected curve", asset, {0.3f, 0.95f, 0.4f});
-  }
+  add_display_object(out, "sketch curves", tubes_.curves, {0.2f, 0.45f, 0.95f});
+  add_display_object(out, "sketch sharp curves", tubes_.sharp, {0.9f, 0.2f, 0.15f});
+  add_display_object(out, "selected curve", tubes_.picked, {0.3f, 0.95f, 0.4f});
   if (stroke_.size() >= 2) {
-    CurveNetwork live;
-    live.add_curve(live.add_node(stroke_.front()), live.add_node(stroke_.back()), stroke_);
     auto asset = std::make_shared<MeshAsset>();
-    asset->mesh = curve_tubes(live, kTubeMm, false);
+    asset->mesh = polyline_tube(stroke_, kTubeMm);
     add_display_object(out, "stroke", asset, {0.95f, 0.85f, 0.2f});
   }
   return out;

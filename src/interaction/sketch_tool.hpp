@@ -88,8 +88,13 @@ class SketchTool {
   std::vector<std::string> notices_;
   std::chrono::steady_clock::time_point job_started_;
   Entity entity_ = kNoEntity;
-  std::shared_ptr<MeshAsset> curves_asset_, sharp_asset_;
-  std::uint64_t tubes_revision_ = ~0ull;
+  // The preview's tubes, a cache of the network and the pick (filled by the const preview()).
+  struct Tubes {
+    std::uint64_t revision = ~0ull;
+    int selected = -2;
+    std::shared_ptr<MeshAsset> curves, sharp, picked;
+  };
+  mutable Tubes tubes_;
 };
 
 }  // namespace airclay

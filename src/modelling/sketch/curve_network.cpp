@@ -8,6 +8,14 @@
 
 namespace airclay {
 
+glm::dvec3 leaving_direction(const NetworkCurve& curve, bool at_start) {
+  const double length = polyline_length(curve.points);
+  const double probe = std::min(0.3 * length, 15.0);
+  const glm::dvec3 node = at_start ? curve.points.front() : curve.points.back();
+  const glm::dvec3 d = polyline_point(curve.points, at_start ? probe : length - probe) - node;
+  return glm::length(d) > 1e-12 ? glm::normalize(d) : glm::dvec3(0.0);
+}
+
 bool operator==(const NetworkCurve& a, const NetworkCurve& b) {
   return a.from == b.from && a.to == b.to && a.points == b.points && a.sharp == b.sharp;
 }
@@ -73,12 +81,8 @@ bool CurveNetwork::dissolve_node(int n) {
   if (a.from == a.to || b.from == b.to) return false;
   if ((a.from == n ? a.to : a.from) == (b.from == n ? b.to : b.from)) return false;  // would close a loop
   // Only where one runs on into the other (a crossing taken away), not at a corner.
-  auto leaving = [&](const NetworkCurve& curve) {
-    const double length = polyline_length(curve.points), probe = std::min(0.3 * length, 15.0);
-    const glm::dvec3 p = polyline_point(curve.points, curve.from == n ? probe : length - probe);
-    return glm::normalize(p - nodes_[std::size_t(n)]);
-  };
-  if (glm::dot(leaving(a), leaving(b)) > -0.85) return false;  // bent by more than about 30 degrees
+  if (glm::dot(leaving_direction(a, a.from == n), leaving_direction(b, b.from == n)) > -0.85)
+    return false;  // bent by more than about 30 degrees
   // a runs into n, b out of it.
   std::vector<glm::dvec3> first = a.points, second = b.points;
   int start = a.from, end = b.to;
@@ -128,7 +132,11 @@ void CurveNetwork::add_hole(std::vector<int> curves) {
     if (c < 0 || c >= int(curves_.size())) throw InputError("a hole names a curve the network does not have");
   std::sort(curves.begin(), curves.end());
   curves.erase(std::unique(curves.begin(), curves.end()), curves.end());
-  if (std::find(holes_.begin(), holes_.end(), curves) == holes_.end()) holes_.push_back(std::move(curves));
+  if (!has_hole(curves)) holes_.push_back(std::move(curves));
+}
+
+bool CurveNetwork::has_hole(const std::vector<int>& curves) const {
+  return std::find(holes_.begin(), holes_.end(), curves) != holes_.end();
 }
 
 }  // namespace airclay

@@ -16,6 +16,10 @@ struct NetworkCurve {
   bool sharp = false;              // a crease in the surface
 };
 
+// The way a curve leaves its start (or end) node: towards its point 30 % along it, 15 mm at most
+// (unit; zero for a curve of no length).
+glm::dvec3 leaving_direction(const NetworkCurve& curve, bool at_start);
+
 struct SymmetryPlane {
   glm::dvec3 point{0.0};
   glm::dvec3 normal{1, 0, 0};  // unit
@@ -57,6 +61,7 @@ class CurveNetwork {
 
   // A hole is the set of curves around a face left open (sorted curve indices).
   const std::vector<std::vector<int>>& holes() const { return holes_; }
+  bool has_hole(const std::vector<int>& curves) const;  // sorted curve indices
   void add_hole(std::vector<int> curves);
   void remove_hole(std::size_t index) { holes_.erase(holes_.begin() + long(index)); }
 

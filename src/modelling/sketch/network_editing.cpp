@@ -181,12 +181,13 @@ bool same_place(const Attachment& a, const Attachment& b, double snap) {
 StrokeEdit add_fitted(CurveNetwork& network, std::vector<glm::dvec3> stroke, bool sharp, const SketchOptions& options) {
   const double snap = options.snap_mm;
   double length = polyline_length(stroke);
-  const bool closed = glm::length(stroke.front() - stroke.back()) < snap && length > 4 * snap;
+  const bool closed = is_closed_stroke(stroke, snap);
   StrokeEdit edit;
   if (!closed && (edit.redrawn = try_oversketch(network, stroke, snap)) >= 0) return edit;
 
+  auto by_along = [](const Attachment& a, const Attachment& b) { return a.along < b.along; };
   std::vector<Attachment> attachments = crossings(network, stroke, snap, closed);
-  std::sort(attachments.begin(), attachments.end(), [](const Attachment& a, const Attachment& b) { return a.along < b.along; });
+  std::sort(attachments.begin(), attachments.end(), by_along);
   if (closed) {
     // A loop may start anywhere: it is turned to start at its first crossing, and a crossing that
     // its start and end split in two is one.
@@ -213,7 +214,7 @@ StrokeEdit add_fitted(CurveNetwork& network, std::vector<glm::dvec3> stroke, boo
     if (end.node < 0 && end.curve >= 0) end = on_curve(network, end.curve, end.curve_along, length, snap);
     attachments.push_back(end);
   }
-  std::sort(attachments.begin(), attachments.end(), [](const Attachment& a, const Attachment& b) { return a.along < b.along; });
+  std::sort(attachments.begin(), attachments.end(), by_along);
   // Attachments closer along the stroke than half the snap distance are one (a node wins).
   std::vector<Attachment> merged;
   for (const Attachment& a : attachments) {
@@ -232,8 +233,8 @@ StrokeEdit add_fitted(CurveNetwork& network, std::vector<glm::dvec3> stroke, boo
         const double next = k + 1 < merged.size() ? merged[k + 1].along : merged[0].along + length;
         if (next - merged[k].along > gap) gap = next - merged[k].along, widest = k;
       }
-      merged.insert(merged.begin() + long(widest) + 1, Attachment{std::fmod(merged[widest].along + gap / 2, length)});
-      std::sort(merged.begin(), merged.end(), [](const Attachment& a, const Attachment& b) { return a.along < b.along; });
+      merged.push_back(Attachment{std::fmod(merged[widest].along + gap / 2, length)});
+      std::sort(merged.begin(), merged.end(), by_along);
     }
   }
   resolve(network, merged, stroke);
@@ -255,6 +256,10 @@ std::vector<glm::dvec3> fitted_polyline(const std::vector<glm::dvec3>& stroke, c
 }
 
 }  // namespace
+
+bool is_closed_stroke(const std::vector<glm::dvec3>& points, double snap_mm) {
+  return glm::length(points.front() - points.back()) < snap_mm && polyline_length(points) > 4 * snap_mm;
+}
 
 StrokeEdit add_stroke(CurveNetwork& network, const std::vector<glm::dvec3>& stroke, bool sharp, const SketchOptions& options) {
   const std::vector<glm::dvec3> polyline = fitted_polyline(stroke, options);

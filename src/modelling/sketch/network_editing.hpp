@@ -22,6 +22,9 @@ struct StrokeEdit {
   int redrawn = -1;         // the curve an oversketch changed, or -1
 };
 
+// A stroke that closes on itself: its ends within `snap_mm`, and at least four times that long.
+bool is_closed_stroke(const std::vector<glm::dvec3>& points, double snap_mm);
+
 // Throws InputError for a stroke with fewer than two distinct points or non-finite ones.
 StrokeEdit add_stroke(CurveNetwork& network, const std::vector<glm::dvec3>& stroke, bool sharp,
                       const SketchOptions& options = {});

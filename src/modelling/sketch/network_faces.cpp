@@ -7,30 +7,17 @@
 #include <map>
 #include <queue>
 
+#include "core/polygon.hpp"
 #include "modelling/sketch/polyline.hpp"
 #include "modelling/sketch/rotation_system.hpp"
 
 namespace airclay {
 namespace {
 
-// Turns v as the curve's direction turns along it, segment by segment (minimal rotations), from
-// its start to its end or back.
-glm::dvec3 transport(const std::vector<glm::dvec3>& points, glm::dvec3 v, bool forward) {
-  std::vector<glm::dvec3> directions;
-  for (std::size_t i = 1; i < points.size(); ++i) {
-    const glm::dvec3 d = points[i] - points[i - 1];
-    if (glm::length(d) > 1e-12) directions.push_back(glm::normalize(d));
-  }
-  if (!forward) std::reverse(directions.begin(), directions.end());
-  for (std::size_t i = 1; i < directions.size(); ++i) {
-    const glm::dvec3 a = directions[i - 1], b = directions[i];
-    const glm::dvec3 axis = glm::cross(a, b);
-    const double s = glm::length(axis), c = glm::dot(a, b);
-    if (s < 1e-12) continue;
-    const glm::dvec3 k = axis / s;
-    v = v * c + glm::cross(k, v) * s + k * glm::dot(k, v) * (1 - c);  // Rodrigues
-  }
-  return v;
+// Turns v as the curve's direction turns along it, from its start to its end or back.
+glm::dvec3 transport(std::vector<glm::dvec3> points, const glm::dvec3& v, bool forward) {
+  if (!forward) std::reverse(points.begin(), points.end());
+  return polyline_turn(points) * v;
 }
 
 struct NodeNormal {
@@ -88,6 +75,29 @@ NodeNormal estimate_normal(const std::vector<NodeEnd>& ends) {
 }
 
 }  // namespace
+
+std::vector<glm::dvec3> face_loop(const CurveNetwork& network, const NetworkFace& face) {
+  std::vector<glm::dvec3> out;
+  for (const FaceSide& s : face.sides) {
+    std::vector<glm::dvec3> p = network.curve(s.curve).points;
+    if (s.reversed) std::reverse(p.begin(), p.end());
+    out.insert(out.end(), p.begin(), p.end() - 1);
+  }
+  return out;
+}
+
+glm::dvec3 loop_area(const std::vector<glm::dvec3>& loop) {
+  std::vector<Vec3> corners;
+  for (const glm::dvec3& p : loop) corners.push_back(to_vec3(p));
+  return to_glm(newell_normal(corners));
+}
+
+int NetworkFace::repeated_corner() const {
+  std::vector<int> sorted = corners;
+  std::sort(sorted.begin(), sorted.end());
+  const auto twice = std::adjacent_find(sorted.begin(), sorted.end());
+  return twice == sorted.end() ? -1 : *twice;
+}
 
 std::vector<int> NetworkFace::curve_set() const {
   std::vector<int> out;
@@ -226,21 +236,14 @@ NetworkFaces find_faces(const CurveNetwork& network) {
 
   // Leave out holes; of two faces on the same curves keep the one turning around the normals.
   auto turning = [&](const NetworkFace& f) {
-    glm::dvec3 area(0.0), normal(0.0);
-    std::vector<glm::dvec3> loop;
-    for (const FaceSide& s : f.sides) {
-      std::vector<glm::dvec3> points = network.curve(s.curve).points;
-      if (s.reversed) std::reverse(points.begin(), points.end());
-      loop.insert(loop.end(), points.begin(), points.end() - 1);
-    }
-    for (std::size_t i = 0; i < loop.size(); ++i) area += glm::cross(loop[i], loop[(i + 1) % loop.size()]);
+    glm::dvec3 normal(0.0);
     for (int n : f.corners) normal += normals[std::size_t(n)].normal;
-    return glm::dot(area, normal);
+    return glm::dot(loop_area(face_loop(network, f)), normal);
   };
   std::map<std::vector<int>, std::size_t> by_curves;
   for (NetworkFace f : traced) {
     const std::vector<int> key = f.curve_set();
-    if (std::find(network.holes().begin(), network.holes().end(), key) != network.holes().end()) {
+    if (network.has_hole(key)) {
       if (std::none_of(result.holes.begin(), result.holes.end(), [&](const NetworkFace& h) { return h.curve_set() == key; }))
         result.holes.push_back(f);
       continue;

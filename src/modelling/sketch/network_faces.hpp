@@ -24,6 +24,7 @@ struct NetworkFace {
   std::vector<FaceSide> sides;  // counter-clockwise seen from outside
   std::vector<int> corners;     // the node each side starts at
   std::vector<int> curve_set() const;  // sorted curve indices
+  int repeated_corner() const;         // a node the face runs through twice, or -1 (a simple face)
 };
 
 struct NetworkFaces {
@@ -34,5 +35,11 @@ struct NetworkFaces {
 };
 
 NetworkFaces find_faces(const CurveNetwork& network);
+
+// The face's boundary in order, the points of its curves (each side's last left out).
+std::vector<glm::dvec3> face_loop(const CurveNetwork& network, const NetworkFace& face);
+// A closed loop's area vector (core/polygon's Newell normal): the way a counter-clockwise loop
+// looks out of, as long as twice its area.
+glm::dvec3 loop_area(const std::vector<glm::dvec3>& loop);
 
 }  // namespace airclay

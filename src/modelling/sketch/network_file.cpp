@@ -4,12 +4,10 @@
 
 #include <cmath>
 #include <fstream>
-#include <limits>
 #include <sstream>
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
-#include "modelling/sketch/network_faces.hpp"
 #include "modelling/sketch/network_tools.hpp"
 
 namespace airclay {
@@ -43,24 +41,7 @@ bool read_sharp(const json& j, const std::string& where) {
   return j["sharp"].get<bool>();
 }
 
-// The face whose corners' centroid is nearest p.
-std::vector<int> face_near(const CurveNetwork& network, const glm::dvec3& p, const std::string& where) {
-  const NetworkFaces faces = find_faces(network);
-  double best = std::numeric_limits<double>::infinity();
-  std::vector<int> out;
-  for (const NetworkFace& f : faces.faces) {
-    glm::dvec3 centroid(0.0);
-    for (int n : f.corners) centroid += network.nodes()[std::size_t(n)];
-    centroid /= double(f.corners.size());
-    if (glm::length(centroid - p) < best) best = glm::length(centroid - p), out = f.curve_set();
-  }
-  if (out.empty()) throw InputError(where + ": there is no face to open");
-  return out;
-}
-
-}  // namespace
-
-CurveNetwork parse_curve_network(const std::string& text, const std::string& where, SketchOptions options) {
+json parse_document(const std::string& text, const std::string& where) {
   json doc;
   try {
     doc = json::parse(text);
@@ -68,6 +49,21 @@ CurveNetwork parse_curve_network(const std::string& text, const std::string& whe
     throw InputError(where + ": not JSON (" + std::string(e.what()) + ")");
   }
   if (!doc.is_object()) throw InputError(where + ": a curve network must be a JSON object");
+  return doc;
+}
+
+std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path.string() + ": cannot open the curve network");
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+}  // namespace
+
+CurveNetwork parse_curve_network(const std::string& text, const std::string& where, SketchOptions options) {
+  const json doc = parse_document(text, where);
   if (doc.contains("version") && doc["version"] != 1) throw InputError(where + ": unsupported curve network version " + doc["version"].dump());
   if (doc.contains("snap_mm")) {
     if (!doc["snap_mm"].is_number() || !(doc["snap_mm"].get<double>() > 0)) throw InputError(where + ": \"snap_mm\" must be a positive number");
@@ -132,7 +128,12 @@ CurveNetwork parse_curve_network(const std::string& text, const std::string& whe
   for (std::size_t h = 0; h < holes.size(); ++h) {
     const std::string at = where + ": holes[" + std::to_string(h) + "]";
     if (holes[h].is_object()) {
-      network.add_hole(face_near(network, read_point(holes[h].value("near", json()), at + ".near"), at));
+      const glm::dvec3 near = read_point(holes[h].value("near", json()), at + ".near");
+      try {
+        network.add_hole(cycle_near(network, near, false).curve_set());
+      } catch (const InputError& e) {
+        throw InputError(at + ": " + e.what());
+      }
     } else if (holes[h].is_array()) {
       std::vector<int> set;
       for (const json& c : holes[h]) {
@@ -178,23 +179,11 @@ CurveNetwork parse_curve_network(const std::string& text, const std::string& whe
 }
 
 CurveNetwork read_curve_network(const std::filesystem::path& path, SketchOptions options) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path.string() + ": cannot open the curve network");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parse_curve_network(text.str(), path.string(), options);
+  return parse_curve_network(read_text(path), path.string(), options);
 }
 
 std::vector<DrawnStroke> read_drawn_strokes(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path.string() + ": cannot open the curve network");
-  json doc;
-  try {
-    doc = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw InputError(path.string() + ": not JSON (" + std::string(e.what()) + ")");
-  }
-  if (!doc.is_object()) throw InputError(path.string() + ": a curve network must be a JSON object");
+  const json doc = parse_document(read_text(path), path.string());
   std::vector<DrawnStroke> out;
   for (const char* key : {"curves", "strokes"}) {
     const json list = doc.value(key, json::array());

@@ -46,14 +46,10 @@ void check_manifold(const std::vector<NetworkFace>& faces) {
         throw InputError("the network's faces do not make a manifold surface: curve " + std::to_string(s.curve) +
                          " borders more than two faces");
   // A face through a node twice is no polygon (the face search could not untangle the network there).
-  for (const NetworkFace& f : faces) {
-    std::vector<int> corners = f.corners;
-    std::sort(corners.begin(), corners.end());
-    const auto twice = std::adjacent_find(corners.begin(), corners.end());
-    if (twice != corners.end())
-      throw InputError("a face of the network runs through node " + std::to_string(*twice) +
+  for (const NetworkFace& f : faces)
+    if (const int twice = f.repeated_corner(); twice >= 0)
+      throw InputError("a face of the network runs through node " + std::to_string(twice) +
                        " twice; draw a curve across it or open it");
-  }
 }
 
 CatmarkTopology topology_of(const TaggedMesh& mesh, const CurveNetwork& network) {
@@ -263,9 +259,9 @@ SketchSurface SurfaceBuilder::update(const CurveNetwork& network, const SurfaceO
   const std::size_t face_count = out.faces.faces.size();
   std::vector<char> rebuild(face_count, 0);
   for (std::size_t f = 0; f < face_count; ++f) {
-    const auto it = interiors_.find(signature[f]);
+    const auto it = faces_.find(signature[f]);
     const auto [first, end] = base.face_vertices[f];
-    rebuild[f] = !same_options || it == interiors_.end() || it->second.size() != std::size_t(end - first);
+    rebuild[f] = !same_options || it == faces_.end() || it->second.relaxed.size() != std::size_t(end - first);
   }
   std::vector<char> region = rebuild;
   for (std::size_t f = 0; f < face_count; ++f) {
@@ -283,16 +279,16 @@ SketchSurface SurfaceBuilder::update(const CurveNetwork& network, const SurfaceO
       ++faces_rebuilt_;
       for (int v = first; v < end; ++v) movable[std::size_t(v)] = 1;
     } else {
-      const std::vector<glm::dvec3>& kept = interiors_.at(signature[f]);
+      const std::vector<glm::dvec3>& kept = faces_.at(signature[f]).relaxed;
       for (int v = first; v < end; ++v) base.positions[std::size_t(v)] = kept[std::size_t(v - first)];
     }
   }
   if (options.smoother == SurfaceSmoother::Diffusion)
     relax_base_mesh(base, network, faces_rebuilt_ == face_count ? std::vector<char>{} : movable);
-  interiors_.clear();
+  std::map<std::uint64_t, FaceCache> faces;
   for (std::size_t f = 0; f < face_count; ++f) {
     const auto [first, end] = base.face_vertices[f];
-    interiors_[signature[f]] = std::vector<glm::dvec3>(base.positions.begin() + first, base.positions.begin() + end);
+    faces[signature[f]].relaxed.assign(base.positions.begin() + first, base.positions.begin() + end);
   }
   segments_ = options.segments;
   smoother_ = options.smoother;
@@ -325,21 +321,21 @@ SketchSurface SurfaceBuilder::update(const CurveNetwork& network, const SurfaceO
     for (std::size_t f = 0; f < face_count; ++f) {
       if (region[f]) continue;
       const auto [first, end] = base.face_vertices[f];
-      const auto it = base_control_.find(signature[f]);
-      if (it != base_control_.end() && it->second.size() == std::size_t(end - first))
-        for (int v = first; v < end; ++v) frozen[std::size_t(v)] = it->second[std::size_t(v - first)];
+      const auto it = faces_.find(signature[f]);
+      if (it != faces_.end() && it->second.control.size() == std::size_t(end - first))
+        for (int v = first; v < end; ++v) frozen[std::size_t(v)] = it->second.control[std::size_t(v - first)];
       for (const FaceSide& s : out.faces.faces[f].sides)
         for (int v : base.curves[std::size_t(s.curve)].vertices)
           if (!region_vertex[std::size_t(v)])
             if (const auto c = curve_control_.find(key(mesh.curve_at[std::size_t(v)])); c != curve_control_.end()) frozen[std::size_t(v)] = c->second;
     }
   std::vector<glm::dvec3> positions = fit_limit(mesh, network, true, frozen);
-  base_control_.clear();
   curve_control_.clear();
   for (std::size_t f = 0; f < face_count; ++f) {
     const auto [first, end] = base.face_vertices[f];
-    base_control_[signature[f]] = std::vector<glm::dvec3>(mesh.positions.begin() + first, mesh.positions.begin() + end);
+    faces[signature[f]].control.assign(mesh.positions.begin() + first, mesh.positions.begin() + end);
   }
+  faces_ = std::move(faces);
   for (std::size_t v = 0; v < mesh.positions.size(); ++v)
     if (mesh.curve_at[v].first >= 0) curve_control_[key(mesh.curve_at[v])] = mesh.positions[v];
   if (!same_levels) level_control_.clear();
@@ -350,8 +346,8 @@ SketchSurface SurfaceBuilder::update(const CurveNetwork& network, const SurfaceO
       const auto [c, along] = mesh.curve_at[v];
       if (c < 0 || region_curve[std::size_t(c)]) continue;
       const NetworkCurve& curve = network.curve(c);
-      const bool at_node = along < 1e-9 || along > polyline_length(curve.points) - 1e-9;
-      if (at_node && region_node[std::size_t(along < 1e-9 ? curve.from : curve.to)]) continue;
+      const bool at_from = along == 0, at_to = along == base.curves[std::size_t(c)].along.back();  // as sampled
+      if ((at_from && region_node[std::size_t(curve.from)]) || (at_to && region_node[std::size_t(curve.to)])) continue;
       if (const auto it = level_control_.find(key(mesh.curve_at[v])); it != level_control_.end()) level_frozen[v] = it->second;
     }
     fit_limit(mesh, network, false, level_frozen);
@@ -365,18 +361,22 @@ SketchSurface SurfaceBuilder::update(const CurveNetwork& network, const SurfaceO
   to_mesh(positions, mesh.faces, out.surface);
   out.face_of = mesh.face_of;
 
-  // Interpolation error: each curve point against the surface edge over its stretch of curve.
+  // Interpolation error: each curve point against the surface edge over its stretch of curve (the
+  // points' distances along their curve summed once a curve).
+  std::vector<std::vector<double>> along(network.curves().size());
   double sum2 = 0;
   std::size_t count = 0;
   for (const CurveEdge& e : mesh.curve_edges) {
     const NetworkCurve& curve = network.curve(e.curve);
     if (curve.sharp) ++out.crease_edges;
     out.curve_edges.push_back({e.a, e.b, e.curve});
+    std::vector<double>& s = along[std::size_t(e.curve)];
+    if (s.empty()) {
+      s.push_back(0);
+      for (std::size_t i = 1; i < curve.points.size(); ++i) s.push_back(s.back() + glm::length(curve.points[i] - curve.points[i - 1]));
+    }
     const glm::dvec3 a = positions[std::size_t(e.a)], d = positions[std::size_t(e.b)] - a;
-    double along = 0;
-    for (std::size_t i = 0; i < curve.points.size(); ++i) {
-      if (i > 0) along += glm::length(curve.points[i] - curve.points[i - 1]);
-      if (along < e.from || along > e.to) continue;
+    for (auto i = std::size_t(std::lower_bound(s.begin(), s.end(), e.from) - s.begin()); i < s.size() && s[i] <= e.to; ++i) {
       const double t = glm::dot(d, d) > 0 ? std::clamp(glm::dot(curve.points[i] - a, d) / glm::dot(d, d), 0.0, 1.0) : 0.0;
       const double error = glm::length(curve.points[i] - (a + d * t));
       out.max_interpolation_error_mm = std::max(out.max_interpolation_error_mm, error);

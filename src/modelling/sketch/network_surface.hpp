@@ -58,10 +58,13 @@ class SurfaceBuilder {
   std::size_t faces_rebuilt() const { return faces_rebuilt_; }  // by the last update
 
  private:
-  std::map<std::uint64_t, std::vector<glm::dvec3>> interiors_;  // a face's signature: its own points
-  // The fitted control points: a face's own, a curve vertex's (curve hash, mm along) at the base and
-  // one level before the last.
-  std::map<std::uint64_t, std::vector<glm::dvec3>> base_control_;
+  // By a face's signature: its own base points as relaxed, and as fitted control points.
+  struct FaceCache {
+    std::vector<glm::dvec3> relaxed, control;
+  };
+  std::map<std::uint64_t, FaceCache> faces_;
+  // A curve vertex's (curve hash, mm along) fitted control point at the base and one level before
+  // the last.
   std::map<std::pair<std::uint64_t, double>, glm::dvec3> curve_control_, level_control_;
   int segments_ = -1, levels_ = -1;
   SurfaceSmoother smoother_ = SurfaceSmoother::Diffusion;

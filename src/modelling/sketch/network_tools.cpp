@@ -19,47 +19,14 @@ glm::dvec3 centroid_of(const CurveNetwork& network, const NetworkFace& f) {
   return c / double(std::max<std::size_t>(1, f.corners.size()));
 }
 
-// The cycle's points in order, each curve's last left out.
-std::vector<glm::dvec3> cycle_points(const CurveNetwork& network, const NetworkFace& f) {
-  std::vector<glm::dvec3> out;
-  for (const FaceSide& s : f.sides) {
-    std::vector<glm::dvec3> p = network.curve(s.curve).points;
-    if (s.reversed) std::reverse(p.begin(), p.end());
-    out.insert(out.end(), p.begin(), p.end() - 1);
-  }
-  return out;
-}
-
-// The direction a counter-clockwise cycle looks out of (its area vector).
-glm::dvec3 cycle_normal(const std::vector<glm::dvec3>& loop) {
-  glm::dvec3 area(0.0);
-  for (std::size_t i = 0; i < loop.size(); ++i) area += glm::cross(loop[i], loop[(i + 1) % loop.size()]);
+// The direction a counter-clockwise loop looks out of.
+glm::dvec3 loop_normal(const std::vector<glm::dvec3>& loop) {
+  const glm::dvec3 area = loop_area(loop);
   return glm::length(area) > 0 ? glm::normalize(area) : glm::dvec3(0, 1, 0);
 }
 
 std::vector<glm::dvec3> sample(const std::vector<glm::dvec3>& points, double spacing) {
   return polyline_even(points, std::max(2, int(std::ceil(polyline_length(points) / spacing))));
-}
-
-// Rotations carrying vectors along the polyline, one per point (each segment's minimal rotation
-// onto the next, accumulated; the first is the identity).
-std::vector<glm::dmat3> transport_frames(const std::vector<glm::dvec3>& p) {
-  std::vector<glm::dmat3> out{glm::dmat3(1.0)};
-  for (std::size_t i = 1; i < p.size(); ++i) {
-    glm::dmat3 step(1.0);
-    if (i + 1 < p.size()) {
-      const glm::dvec3 a = glm::normalize(p[i] - p[i - 1]), b = glm::normalize(p[i + 1] - p[i]);
-      const glm::dvec3 axis = glm::cross(a, b);
-      const double s = glm::length(axis), c = glm::dot(a, b);
-      if (s > 1e-12) {
-        const glm::dvec3 k = axis / s;
-        const glm::dmat3 cross(0, k.z, -k.y, -k.z, 0, k.x, k.y, -k.x, 0);  // column-major [k]x
-        step = glm::dmat3(1.0) * c + cross * s + glm::outerProduct(k, k) * (1 - c);
-      }
-    }
-    out.push_back(i + 1 < p.size() ? step * out.back() : out.back());
-  }
-  return out;
 }
 
 glm::dvec3 hermite(const glm::dvec3& a, const glm::dvec3& ta, const glm::dvec3& b, const glm::dvec3& tb, double t) {
@@ -69,21 +36,24 @@ glm::dvec3 hermite(const glm::dvec3& a, const glm::dvec3& ta, const glm::dvec3& 
 
 }  // namespace
 
-NetworkFace cycle_near(const CurveNetwork& network, const glm::dvec3& p) {
+NetworkFace cycle_near(const CurveNetwork& network, const glm::dvec3& p, bool holes_too) {
   const NetworkFaces faces = find_faces(network);
   double best = std::numeric_limits<double>::infinity();
   const NetworkFace* out = nullptr;
-  for (const auto* list : {&faces.faces, &faces.holes})
-    for (const NetworkFace& f : *list)
-      if (glm::length(centroid_of(network, f) - p) < best) best = glm::length(centroid_of(network, f) - p), out = &f;
-  if (!out) throw InputError("the curve network has no face or hole there");
+  auto consider = [&](const std::vector<NetworkFace>& list) {
+    for (const NetworkFace& f : list)
+      if (const double d = glm::length(centroid_of(network, f) - p); d < best) best = d, out = &f;
+  };
+  consider(faces.faces);
+  if (holes_too) consider(faces.holes);
+  if (!out) throw InputError(holes_too ? "the curve network has no face or hole there" : "there is no face to open");
   return *out;
 }
 
 std::vector<int> cut_hole(CurveNetwork& network, const std::vector<glm::dvec3>& stroke, const SketchOptions& options) {
   const StrokeFit fit = fit_stroke(stroke, options.fit);
   std::vector<glm::dvec3> loop = fit.curve.sample(std::max(16, int(fit.length_mm / options.curve_spacing_mm)));
-  if (glm::length(loop.front() - loop.back()) > options.snap_mm || fit.length_mm < 4 * options.snap_mm)
+  if (!is_closed_stroke(loop, options.snap_mm))
     throw InputError("a hole needs a closed loop (its ends within " + std::to_string(int(options.snap_mm)) + " mm)");
   loop.pop_back();  // closed: the last point is the first
 
@@ -102,7 +72,7 @@ std::vector<int> cut_hole(CurveNetwork& network, const std::vector<glm::dvec3>& 
   if (votes.size() != 1) throw InputError("the hole's loop crosses the border of a face; draw it inside one");
   const NetworkFace face = surface.faces.faces.at(std::size_t(votes.begin()->first));
   normal = glm::normalize(normal);
-  if (glm::dot(cycle_normal(loop), normal) < 0) std::reverse(loop.begin(), loop.end());
+  if (glm::dot(loop_normal(loop), normal) < 0) std::reverse(loop.begin(), loop.end());
 
   // A node on the loop for each of the face's corners, in the same turning order, evenly spaced
   // (a tube skinned from the hole keeps its round section), turned to face the corners best.
@@ -156,12 +126,9 @@ std::vector<int> skin_loops(CurveNetwork& network, const NetworkFace& a, const N
   const glm::dvec3 ca = centroid_of(network, a), cb = centroid_of(network, b);
   // A tube leaves a hole outwards and arrives at one inwards; a loop that keeps its face (a cap)
   // is met from the face's far side, along the way from one loop to the other.
-  auto is_hole = [&](const NetworkFace& f) {
-    return std::find(network.holes().begin(), network.holes().end(), f.curve_set()) != network.holes().end();
-  };
-  glm::dvec3 na = cycle_normal(cycle_points(network, a)), nb = cycle_normal(cycle_points(network, b));
-  if (!is_hole(a) && glm::dot(na, cb - ca) < 0) na = -na;
-  if (!is_hole(b) && glm::dot(nb, ca - cb) < 0) nb = -nb;
+  glm::dvec3 na = loop_normal(face_loop(network, a)), nb = loop_normal(face_loop(network, b));
+  if (!network.has_hole(a.curve_set()) && glm::dot(na, cb - ca) < 0) na = -na;
+  if (!network.has_hole(b.curve_set()) && glm::dot(nb, ca - cb) < 0) nb = -nb;
   const double reach = options.bulge * glm::length(cb - ca);
   std::vector<glm::dvec3> guide;
   std::vector<glm::dmat3> turn;  // carrying the loops' offsets along the guide
@@ -172,7 +139,7 @@ std::vector<int> skin_loops(CurveNetwork& network, const NetworkFace& a, const N
       const double t = double(s) / double(guide.size() - 1);
       guide[s] += (1 - t) * (ca - start) + t * (cb - end);  // from centre to centre
     }
-    turn = transport_frames(guide);
+    turn = polyline_transport(guide);
   }
   auto node = [&](int n) { return network.nodes()[std::size_t(n)]; };
   auto path = [&](int from, int to, int count) {
@@ -197,15 +164,15 @@ std::vector<int> skin_loops(CurveNetwork& network, const NetworkFace& a, const N
   // shifts, see below.
   const glm::dvec3 leave_a = guide.empty() ? na : guide[1] - guide[0];
   const glm::dvec3 leave_b = guide.empty() ? nb : guide[guide.size() - 2] - guide.back();
-  const double sa = glm::dot(cycle_normal(cycle_points(network, a)), leave_a) >= 0 ? 1 : -1;
-  const double sb = glm::dot(cycle_normal(cycle_points(network, b)), leave_b) >= 0 ? 1 : -1;
+  const double sa = glm::dot(loop_normal(face_loop(network, a)), leave_a) >= 0 ? 1 : -1;
+  const double sb = glm::dot(loop_normal(face_loop(network, b)), leave_b) >= 0 ? 1 : -1;
   const bool best_reversed = sa * sb > 0;
   // Of the shifts, the one whose offsets from the first loop's centre, carried along the way to the
   // second, land nearest the second's (a twisted or flattened tube lands far off).
   std::vector<glm::dvec3> centre_path = guide;
   if (centre_path.empty())
     for (int s = 0; s <= 64; ++s) centre_path.push_back(hermite(ca, na * reach, cb, -nb * reach, s / 64.0));
-  const glm::dmat3 carried = transport_frames(centre_path).back();
+  const glm::dmat3 carried = polyline_turn(centre_path);
   double best = std::numeric_limits<double>::infinity();
   int best_shift = 0;
   for (std::size_t shift = 0; shift < k; ++shift) {
@@ -227,8 +194,8 @@ std::vector<int> skin_loops(CurveNetwork& network, const NetworkFace& a, const N
       if (glm::length(r) > 1e-9) network.set_node_axis(n, glm::normalize(r) + (hole ? leave : -leave));
     }
   };
-  set_axes(a, ca, leave_a, is_hole(a));
-  set_axes(b, cb, leave_b, is_hole(b));
+  set_axes(a, ca, leave_a, network.has_hole(a.curve_set()));
+  set_axes(b, cb, leave_b, network.has_hole(b.curve_set()));
   std::vector<int> added;
   for (std::size_t i = 0; i < k; ++i) {
     const std::size_t j = best_reversed ? (std::size_t(best_shift) + k - i) % k : (std::size_t(best_shift) + i) % k;

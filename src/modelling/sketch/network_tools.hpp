@@ -11,8 +11,9 @@
 
 namespace airclay {
 
-// The face or hole whose corners' centroid is nearest p. Throws InputError for a network without.
-NetworkFace cycle_near(const CurveNetwork& network, const glm::dvec3& p);
+// The face (or hole, with `holes_too`) whose corners' centroid is nearest p. Throws InputError for a
+// network without.
+NetworkFace cycle_near(const CurveNetwork& network, const glm::dvec3& p, bool holes_too = true);
 
 // The stroke (closed) is fitted and laid onto the surface; it must lie inside one face. It is cut
 // into as many arcs as the face has corners, each node joined to its corner by a bridge curve on

@@ -57,4 +57,36 @@ std::vector<glm::dvec3> polyline_even(const std::vector<glm::dvec3>& points, int
   return out;
 }
 
+namespace {
+
+// The minimal rotation at point i (0 < i < last) of the direction arriving there onto the one
+// leaving; `arriving` keeps the last direction of a segment with length.
+glm::dmat3 turn_at(const std::vector<glm::dvec3>& points, std::size_t i, glm::dvec3& arriving) {
+  if (glm::length(points[i] - points[i - 1]) > 1e-12) arriving = glm::normalize(points[i] - points[i - 1]);
+  if (i + 1 >= points.size() || glm::length(arriving) == 0 || glm::length(points[i + 1] - points[i]) <= 1e-12) return glm::dmat3(1.0);
+  const glm::dvec3 leaving = glm::normalize(points[i + 1] - points[i]);
+  const glm::dvec3 axis = glm::cross(arriving, leaving);
+  const double s = glm::length(axis), c = glm::dot(arriving, leaving);
+  if (s <= 1e-12) return glm::dmat3(1.0);
+  const glm::dvec3 k = axis / s;
+  const glm::dmat3 cross(0, k.z, -k.y, -k.z, 0, k.x, k.y, -k.x, 0);  // column-major [k]x
+  return glm::dmat3(1.0) * c + cross * s + glm::outerProduct(k, k) * (1 - c);  // Rodrigues
+}
+
+}  // namespace
+
+std::vector<glm::dmat3> polyline_transport(const std::vector<glm::dvec3>& points) {
+  std::vector<glm::dmat3> out{glm::dmat3(1.0)};
+  glm::dvec3 arriving(0.0);
+  for (std::size_t i = 1; i < points.size(); ++i) out.push_back(turn_at(points, i, arriving) * out.back());
+  return out;
+}
+
+glm::dmat3 polyline_turn(const std::vector<glm::dvec3>& points) {
+  glm::dmat3 total(1.0);
+  glm::dvec3 arriving(0.0);
+  for (std::size_t i = 1; i < points.size(); ++i) total = turn_at(points, i, arriving) * total;
+  return total;
+}
+
 }  // namespace airclay

@@ -27,4 +27,10 @@ std::vector<glm::dvec3> polyline_part(const std::vector<glm::dvec3>& points, dou
 // `count` + 1 points evenly spaced by arc length, the ends included.
 std::vector<glm::dvec3> polyline_even(const std::vector<glm::dvec3>& points, int count);
 
+// Rotations carrying vectors along the polyline, one per point: at each point the minimal rotation
+// of the direction arriving there onto the one leaving, accumulated (the first is the identity;
+// segments of no length are passed over). The last turns a vector the way the whole curve turns.
+std::vector<glm::dmat3> polyline_transport(const std::vector<glm::dvec3>& points);
+glm::dmat3 polyline_turn(const std::vector<glm::dvec3>& points);  // the last of them
+
 }  // namespace airclay

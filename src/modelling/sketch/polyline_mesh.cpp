@@ -35,33 +35,46 @@ Mesh polyline_mesh(const CurveNetwork& network, const std::vector<NetworkFace>& 
   return mesh;
 }
 
-Mesh curve_tubes(const CurveNetwork& network, double radius, bool sharp) {
+namespace {
+
+// An open tube of the given radius around the polyline (8 sides, a ring at every point).
+void add_tube(Mesh& mesh, const std::vector<glm::dvec3>& p, double radius) {
   constexpr int kSides = 8;
-  Mesh mesh;
-  for (const NetworkCurve& curve : network.curves()) {
-    if (curve.sharp != sharp) continue;
-    const auto& p = curve.points;
-    glm::dvec3 side(0.0);
-    std::vector<std::vector<Mesh::VertexHandle>> rings;
-    for (std::size_t i = 0; i < p.size(); ++i) {
-      const glm::dvec3 t = glm::normalize(p[std::min(i + 1, p.size() - 1)] - p[i > 0 ? i - 1 : 0] + glm::dvec3(1e-12, 0, 0));
-      // A frame carried along: the previous side made perpendicular to the new tangent.
-      if (i == 0) side = std::abs(t.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
-      side = glm::normalize(side - t * glm::dot(side, t));
-      const glm::dvec3 up = glm::cross(t, side);
-      std::vector<Mesh::VertexHandle> ring;
-      for (int k = 0; k < kSides; ++k) {
-        const double a = 2 * M_PI * k / kSides;
-        ring.push_back(mesh.add_vertex(to_vec3(p[i] + radius * (std::cos(a) * side + std::sin(a) * up))));
-      }
-      rings.push_back(std::move(ring));
+  glm::dvec3 side(0.0);
+  std::vector<std::vector<Mesh::VertexHandle>> rings;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const glm::dvec3 t = glm::normalize(p[std::min(i + 1, p.size() - 1)] - p[i > 0 ? i - 1 : 0] + glm::dvec3(1e-12, 0, 0));
+    // A frame carried along: the previous side made perpendicular to the new tangent.
+    if (i == 0) side = std::abs(t.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+    side = glm::normalize(side - t * glm::dot(side, t));
+    const glm::dvec3 up = glm::cross(t, side);
+    std::vector<Mesh::VertexHandle> ring;
+    for (int k = 0; k < kSides; ++k) {
+      const double a = 2 * M_PI * k / kSides;
+      ring.push_back(mesh.add_vertex(to_vec3(p[i] + radius * (std::cos(a) * side + std::sin(a) * up))));
     }
-    for (std::size_t i = 0; i + 1 < rings.size(); ++i)
-      for (int k = 0; k < kSides; ++k) {
-        const int l = (k + 1) % kSides;
-        mesh.add_face({rings[i][std::size_t(k)], rings[i][std::size_t(l)], rings[i + 1][std::size_t(l)], rings[i + 1][std::size_t(k)]});
-      }
+    rings.push_back(std::move(ring));
   }
+  for (std::size_t i = 0; i + 1 < rings.size(); ++i)
+    for (int k = 0; k < kSides; ++k) {
+      const int l = (k + 1) % kSides;
+      mesh.add_face({rings[i][std::size_t(k)], rings[i][std::size_t(l)], rings[i + 1][std::size_t(l)], rings[i + 1][std::size_t(k)]});
+    }
+}
+
+}  // namespace
+
+Mesh curve_tubes(const CurveNetwork& network, double radius, bool sharp) {
+  Mesh mesh;
+  for (const NetworkCurve& curve : network.curves())
+    if (curve.sharp == sharp) add_tube(mesh, curve.points, radius);
+  mesh.update_normals();
+  return mesh;
+}
+
+Mesh polyline_tube(const std::vector<glm::dvec3>& points, double radius) {
+  Mesh mesh;
+  add_tube(mesh, points, radius);
   mesh.update_normals();
   return mesh;
 }

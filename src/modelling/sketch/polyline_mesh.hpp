@@ -15,5 +15,7 @@ Mesh polyline_mesh(const CurveNetwork& network, const std::vector<NetworkFace>& 
 // The curves whose sharp mark is `sharp` as open tubes of the given radius (8 sides, a ring at every
 // curve point), to draw the network.
 Mesh curve_tubes(const CurveNetwork& network, double radius_mm, bool sharp);
+// One such tube around a polyline (a stroke under way, a picked curve).
+Mesh polyline_tube(const std::vector<glm::dvec3>& points, double radius_mm);
 
 }  // namespace airclay

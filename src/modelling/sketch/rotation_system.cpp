@@ -2,19 +2,9 @@
 
 #include <algorithm>
 
-#include "modelling/sketch/polyline.hpp"
 
 namespace airclay {
 namespace {
-
-glm::dvec3 leaving_direction(const NetworkCurve& curve, bool at_start) {
-  const double length = polyline_length(curve.points);
-  const double probe = std::min(0.3 * length, 15.0);
-  const glm::dvec3 node = at_start ? curve.points.front() : curve.points.back();
-  const glm::dvec3 p = polyline_point(curve.points, at_start ? probe : length - probe);
-  const glm::dvec3 d = p - node;
-  return glm::length(d) > 1e-12 ? glm::normalize(d) : glm::dvec3(0.0);
-}
 
 // Tries each other cyclic order of one node's ends (the first kept in place); keeps the best.
 bool improve_node(RotationSystem& rotation, std::size_t n, std::vector<NetworkFace>& traced) {
@@ -154,11 +144,7 @@ bool RotationSystem::spheres(const std::vector<NetworkFace>& faces) const {
 
 long embedding_score(const std::vector<NetworkFace>& faces) {
   long twice = 0;
-  for (const NetworkFace& f : faces) {
-    std::vector<int> corners = f.corners;
-    std::sort(corners.begin(), corners.end());
-    twice += std::adjacent_find(corners.begin(), corners.end()) != corners.end();
-  }
+  for (const NetworkFace& f : faces) twice += f.repeated_corner() >= 0;
   return long(faces.size()) - 1000 * twice;
 }
 
