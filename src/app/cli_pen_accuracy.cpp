@@ -29,10 +29,17 @@ struct Run {
 };
 
 // Plays `path` through the tracker once, then the filters (as configured) over what the cameras saw:
-// on the camera positions alone and with the sensor unit's stream too. The first half second lets the
-// filters settle. Frames in [gap_from, gap_to) are hidden from the filters (an occlusion).
-Run play(const RigPath& path, const TrackOptions& options, const PenGeometry& pen = {}, double gap_from = -1,
-         double gap_to = -1) {
+// on the camera positions alone and with the sensor unit's stream too. Errors count from `from` seconds
+// (the first half second lets the filters settle). Frames in [gap_from, gap_to) are hidden from the
+// filters (an occlusion). The truth is the tip without tremor (where the hand means it to be) unless
+// `truth_trembles` (where the pen is: the tracking's own error).
+struct PlayOptions {
+  double gap_from = -1, gap_to = -1;
+  double from = 0.5;
+  bool truth_trembles = false;
+};
+Run play(const RigPath& path, const TrackOptions& options, const PenGeometry& pen = {}, const PlayOptions& how = {}) {
+  const double gap_from = how.gap_from, gap_to = how.gap_to;
   CameraSeries fused_series = track_rig(path, StereoCameras::example(), pen);
   for (std::size_t i = 0; i < fused_series.t.size(); ++i)
     if (fused_series.t[i] >= gap_from && fused_series.t[i] < gap_to) fused_series.seen[i].reset();
@@ -40,7 +47,7 @@ Run play(const RigPath& path, const TrackOptions& options, const PenGeometry& pe
   cameras_series.inertial.clear();
   const std::vector<PenSample> alone = replay(cameras_series, options), fused = replay(fused_series, options);
   RigPath steady = path;
-  steady.tremor_mm = 0;
+  if (!how.truth_trembles) steady.tremor_mm = 0;
   Run r;
   std::vector<glm::dvec3> raw, filtered, with_sensors;
   double raw_sq = 0, filtered_sq = 0, fused_sq = 0, aided_sq = 0;
@@ -55,7 +62,7 @@ Run play(const RigPath& path, const TrackOptions& options, const PenGeometry& pe
     }
     if (!alone[i].camera_tip || !fused[i].camera_tip) continue;
     ++r.tracked;
-    if (t < 0.5) continue;
+    if (t < how.from) continue;
     raw.push_back(*alone[i].camera_tip), filtered.push_back(alone[i].tip), with_sensors.push_back(fused[i].tip);
     raw_sq += std::pow(glm::length(*alone[i].camera_tip - truth), 2);
     aided_sq += std::pow(glm::length(*fused[i].camera_tip - truth), 2);
@@ -136,33 +143,55 @@ int run_pen_accuracy(const PenAccuracyCliOptions& options) {
   {
     RigPath p;
     p.kind = "square", p.depth = 600, p.seconds = 4;
-    const Run r = play(p, track, {}, 2.1, 2.4);
+    const Run r = play(p, track, {}, {2.1, 2.4});
     md << "| cameras alone (coasting on the last velocity) | " << mm(r.gap_cameras) << " |\n"
        << "| with the sensor unit's acceleration | " << mm(r.gap_fused) << " |\n";
   }
   md << "\nWhat is left while blind is the orientation's error: gravity leaks into the acceleration (1 mrad, 10\n"
      << "mm/s^2), and a stroke gives the orientation filter no quiet moment to correct its tilt.\n\n";
-  md << "## Visible LEDs, static at 60 cm (no tremor)\n\n| visible LEDs | raw RMS error (mm) | axis aided by the sensors (mm) | filtered with sensors (mm) | tracked frames |\n|---|---|---|---|---|\n";
+  md << "## Visible LEDs, static at 60 cm for 3 s (no tremor)\n\n| visible LEDs | raw RMS error (mm) | axis aided by the sensors (mm) | filtered with sensors (mm) | tracked frames |\n|---|---|---|---|---|\n";
   const std::pair<const char*, std::array<bool, 4>> sets[] = {
       {"1 2 3 4", {true, true, true, true}}, {"1 3 4", {true, false, true, true}}, {"2 3 4", {false, true, true, true}},
       {"1 4", {true, false, false, true}},   {"1 3", {true, false, true, false}}, {"2 4", {false, true, false, true}},
       {"2 3", {false, true, true, false}},   {"1 2", {true, true, false, false}}, {"3 4", {false, false, true, true}}};
   for (const auto& [name, lit] : sets) {
     RigPath p;
-    p.depth = 600, p.seconds = 2, p.lit = lit, p.hide_after = 0.3;
+    p.depth = 600, p.seconds = 3, p.lit = lit, p.hide_after = 0.5;
     const Run r = play(p, track);
     md << "| " << name << " | " << mm(r.raw_rms) << " | " << mm(r.aided_rms) << " | " << mm(r.fused_rms) << " | " << r.tracked
        << " / " << r.frames << " |\n";
   }
-  md << "\nThe LEDs are hidden from 0.3 s on (the pen comes into view whole). A pair of LEDs is identified only\n"
+  md << "\nThe LEDs are hidden from 0.5 s on (the pen comes into view whole). A pair of LEDs is identified only\n"
      << "with the pen's last known direction; LEDs 3-4 (62.5 mm apart) and 1-3 (65 mm) are told apart by a 1 mm\n"
-     << "margin. On the cameras alone a near pair's axis is short and its tip about 3x off (2-3, 1-2, 3-4). With\n"
-     << "the sensor unit the axis last seen with three or more LEDs, turned by the gyroscope since (its bias\n"
-     << "measured while the pen stands still), is blended with the pair's own by inverse variances (`axis aided`):\n"
-     << "the issue's target, two LEDs within twice four, then holds for every pair here; LEDs 3-4, the\n"
-     << "farthest from the tip (a 128 mm lever), are at 1.8x here and 2.1x over 3 s in the tests (the carried\n"
-     << "axis ages): not met for them. A pen that never stood still has no measured bias and keeps the pair's\n"
-     << "own axis.\n\n";
+     << "margin. On the cameras alone a near pair's axis is short and its tip about 3x off (2-3, 1-2, 3-4).\n\n";
+  md << "## Visible LEDs, in a trembling hand tracing the square at 60 cm\n\n"
+     << "0.5 mm of tremor at 8 Hz, so the pen never stands still and the still detector never measures the\n"
+     << "gyroscope's bias; held at the first corner for 1 s, seen whole until then, the square traced in the\n"
+     << "next 4 s. Errors from 1.2 s on, against where the pen is (the tremor is its real motion).\n\n"
+     << "| visible LEDs | raw RMS error (mm) | axis aided by the sensors (mm) | filtered with sensors (mm) | tracked frames |\n|---|---|---|---|---|\n";
+  for (const auto& [name, lit] : sets) {
+    RigPath p;
+    p.kind = "square", p.depth = 600, p.seconds = 5, p.rest_seconds = 1, p.tremor_mm = 0.5, p.lit = lit, p.hide_after = 1.0;
+    PlayOptions how;
+    how.from = 1.2, how.truth_trembles = true;
+    const Run r = play(p, track, {}, how);
+    md << "| " << name << " | " << mm(r.raw_rms) << " | " << mm(r.aided_rms) << " | " << mm(r.fused_rms) << " | " << r.tracked
+       << " / " << r.frames << " |\n";
+  }
+  md << "\nWith the sensor unit (`axis aided`, `input/pen/axis_carry`): the axes of the last 1.5 s, each turned\n"
+     << "by the gyroscope to the latest frame, spread apart by the bias the gyroscope has left (body frame, put\n"
+     << "in the world by the orientation along the way); a weighted least-squares fit, with the orientation\n"
+     << "filter's bias uncertainty as its prior, gives the axis at the latest frame (averaged over the window)\n"
+     << "and that bias. The carried axis (turned on by the gyroscope less the bias) is blended with the pair's\n"
+     << "own by inverse variances (the LEDs' noise measured from how far three or four lie off their line), and\n"
+     << "the pair's axes join the window. The issue's target, two LEDs within twice four, holds for every pair\n"
+     << "in both tables (`PenFusion.WithTwoLedsTheTipIsWithinTwiceTheErrorOfFour`). Where the orientation\n"
+     << "filter is far off (the cameras compare its pen axis with theirs: 0.1-0.3 rad on a pen rolling and\n"
+     << "pivoting all the time, which leaves it no quiet moment) every turn's axis is misplaced, the carried\n"
+     << "axis gets a wide variance and the pair's own axis stays (no better than the cameras alone there).\n"
+     << "On the still pen the Kalman filter's zero-velocity updates average the camera tips: four LEDs come\n"
+     << "out far below their raw error, pairs less so (the carried axis's error changes slowly and does not\n"
+     << "average away: LEDs 3-4 filtered about 4x four there, 1.2x on the trembling square).\n\n";
   md << "## Extended tip (figure 2.10a), static at 60 cm\n\n| tip extension | raw RMS error (mm) |\n|---|---|\n";
   for (double extension : {0.0, 40.0, 80.0}) {
     PenGeometry pen;

@@ -13,6 +13,7 @@ add_library(airclay_input STATIC
   pen/orientation_filter.cpp
   pen/pen_kalman.cpp
   pen/pen_recording.cpp
+  pen/axis_carry.cpp
   pen/pen_samples.cpp
   pen/pen_tuning.cpp
   pen/still_detector.cpp

@@ -5,6 +5,7 @@
 
 #include <random>
 
+#include "input/pen/axis_carry.hpp"
 #include "input/pen/orientation_filter.hpp"
 #include "input/pen/pen_kalman.hpp"
 #include "input/pen/pen_tracker.hpp"
@@ -65,9 +66,25 @@ void BM_PenOrientation(benchmark::State& state) {
   }
 }
 
+// The axis carried for a pair of LEDs with a full window: 5 s of frames with four LEDs (150) and
+// 1.5 s of pairs (45), fitted twice (the pairs' scatter, then with it).
+void BM_PenAxisCarry(benchmark::State& state) {
+  AxisCarry carry;
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, 1e-3);
+  double t = 0;
+  for (int i = 0; i < 195; ++i, t += 1.0 / 30) {
+    const glm::dquat q = glm::angleAxis(0.1 * t, glm::dvec3(0, 1, 0));
+    carry.seen({t, glm::normalize(q * glm::dvec3(0, 0, 1) + glm::dvec3(noise(rng), noise(rng), 0)), 1e-6, q, q, i < 150 ? 4 : 2});
+  }
+  const glm::dquat q = glm::angleAxis(0.1 * t, glm::dvec3(0, 1, 0));
+  for (auto _ : state) benchmark::DoNotOptimize(carry.carried(t, q, q, 0.02, 0.005, 0.01));
+}
+
 }  // namespace
 }  // namespace airclay
 
+BENCHMARK(airclay::BM_PenAxisCarry);
 BENCHMARK(airclay::BM_PenKalmanPosition);
 BENCHMARK(airclay::BM_PenKalmanAcceleration);
 BENCHMARK(airclay::BM_PenOrientation);

@@ -9,6 +9,7 @@
 #include <iostream>
 #include <random>
 
+#include "input/pen/axis_carry.hpp"
 #include "input/pen/bent_tip.hpp"
 #include "input/pen/orientation_filter.hpp"
 #include "input/pen/pen_kalman.hpp"
@@ -181,6 +182,60 @@ TEST(PenFusion, TheSensorStreamCarriesTheStrokeThroughAnOcclusion) {
   EXPECT_LT(fused_rms, 0.2);
   EXPECT_LT(worst_fused_gap, 4.0);
   EXPECT_LT(worst_fused_gap, worst_alone_gap / 3);
+}
+
+// A pen tilting at 0.2 rad/s about a level axis, its gyroscope reading 17 mrad/s too much in the body
+// frame (no still spell: the orientation filter has not measured it); the cameras see the axis with 0.5
+// mrad of noise for 1.5 s, then 3 s of nothing.
+struct TiltingPen {
+  glm::dvec3 bias{0.01, -0.01, 0.01};  // rad/s, body frame
+  glm::dquat start = glm::angleAxis(0.4, glm::normalize(glm::dvec3(1.0, 0.3, 0.0)));
+  glm::dquat orientation(double t) const { return glm::angleAxis(0.2 * t, glm::dvec3(0, 1, 0)) * start; }
+  glm::dquat gyro(double t) const {  // the body-frame rates with the bias, integrated at 1 kHz
+    glm::dquat g(1, 0, 0, 0);
+    const int steps = int(std::lround(t * 1000));
+    for (int k = 0; k < steps; ++k) {
+      const glm::dvec3 w = glm::inverse(orientation((k + 0.5) / 1000.0)) * glm::dvec3(0, 0.2, 0) + bias;
+      g = glm::normalize(g * glm::angleAxis(glm::length(w) / 1000.0, glm::normalize(w)));
+    }
+    return g;
+  }
+  glm::dvec3 axis(double t) const { return orientation(t) * glm::dvec3(0, 0, 1); }
+};
+
+TEST(AxisCarry, TheCamerasMeasureTheBiasAcrossThePenAndTheCarryTakesItOff) {
+  const TiltingPen pen;
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 0.5e-3);
+  AxisCarry carry;
+  for (int i = 0; i <= 45; ++i) {
+    const double t = i / 30.0;
+    const glm::dvec3 seen = glm::normalize(pen.axis(t) + glm::dvec3(noise(rng), noise(rng), noise(rng)));
+    carry.seen({t, seen, 0.5e-3 * 0.5e-3, pen.orientation(t), pen.gyro(t)});
+  }
+  const double t = 1.5 + 3.0;
+  const auto c = carry.carried(t, pen.orientation(t), pen.gyro(t), 0.02, 0.005, 0.003);
+  ASSERT_TRUE(c);
+  const double error = std::acos(std::min(1.0, glm::dot(c->axis, pen.axis(t))));
+  // The gyroscope alone: the turn with the bias in it.
+  const glm::dvec3 raw = pen.orientation(1.5) * (glm::inverse(pen.gyro(1.5)) * pen.gyro(t)) * glm::inverse(pen.orientation(1.5)) * pen.axis(1.5);
+  const double raw_error = std::acos(std::min(1.0, glm::dot(glm::normalize(raw), pen.axis(t))));
+  std::cout << "carried 3 s: " << error * 1e3 << " mrad off (sd " << std::sqrt(c->variance) * 1e3 << "), the gyroscope alone "
+            << raw_error * 1e3 << " mrad; bias found " << glm::length(c->bias) * 1e3 << " mrad/s\n";
+  EXPECT_GT(raw_error, 0.03);
+  EXPECT_LT(error, 3e-3);
+  EXPECT_LT(error, 3 * std::sqrt(c->variance)) << "its variance says as much";
+  EXPECT_GT(std::sqrt(c->variance), 0.2e-3);
+}
+
+TEST(AxisCarry, NothingToCarryWithoutAFrameOrLongAfterTheLast) {
+  AxisCarry carry;
+  EXPECT_FALSE(carry.carried(1.0, {1, 0, 0, 0}, {1, 0, 0, 0}, 0.02, 0.005, 0.01));
+  carry.seen({0.0, {0, 0, 1}, 1e-6, {1, 0, 0, 0}, {1, 0, 0, 0}});
+  const auto soon = carry.carried(0.1, {1, 0, 0, 0}, {1, 0, 0, 0}, 0.02, 0.005, 0.01);
+  ASSERT_TRUE(soon);
+  EXPECT_NEAR(soon->axis.z, 1.0, 1e-9);
+  EXPECT_FALSE(carry.carried(0.0 + carry.max_age + 0.1, {1, 0, 0, 0}, {1, 0, 0, 0}, 0.02, 0.005, 0.01));
 }
 
 TEST(BentTip, PivotCalibrationFindsTheOffsetWithinAMillimetre) {

@@ -62,48 +62,64 @@ TEST(PenSetup, PivotingOnTheBentTipCalibratesItWithinAMillimetre) {
 namespace airclay {
 namespace {
 
-// RMS distance of the camera tips (before the Kalman filter) to the truth after the first second.
-double camera_tip_rms(const RigPath& path, bool sensors) {
-  const std::vector<PenSample> samples = replay(track_rig(path, StereoCameras::example(), {}, sensors));
-  double sum = 0;
-  int n = 0;
-  for (const PenSample& s : samples)
-    if (s.t >= 1.0 && s.camera_tip) sum += std::pow(glm::length(*s.camera_tip - rig_pose(path, s.t).tip), 2), ++n;
-  return n ? std::sqrt(sum / n) : 1e9;
+// RMS distances of the camera tips (before the Kalman filter) to the truth (the tremor included: it is
+// the pen's real motion) from `from` seconds on, with the sensor unit and without (the frames
+// rendered and tracked once).
+struct TipErrors {
+  double aided = 0, alone = 0;
+};
+TipErrors camera_tip_rms(const RigPath& path, double from) {
+  const CameraSeries series = track_rig(path);
+  CameraSeries cameras_only = series;
+  cameras_only.inertial.clear();
+  auto rms = [&](const std::vector<PenSample>& samples) {
+    double sum = 0;
+    int n = 0;
+    for (const PenSample& s : samples)
+      if (s.t >= from && s.camera_tip) sum += std::pow(glm::length(*s.camera_tip - rig_pose(path, s.t).tip), 2), ++n;
+    return n ? std::sqrt(sum / n) : 1e9;
+  };
+  return {rms(replay(series)), rms(replay(cameras_only))};
 }
 
-TEST(PenFusion, WithTwoLedsTheTipIsWithinTwiceTheErrorOfFourOnAStillPen) {
-  // The target. The pen comes into view whole, then only a pair stays lit. A near pair's own
-  // axis is short (LEDs 1-2 are 22.5 mm apart): on the cameras alone its tip is about 3x off; the axis
-  // last seen with more LEDs, carried by the gyroscope (its bias measured while the pen stands still),
-  // is blended in by inverse variances and brings 1-2, 2-3 and 1-4 within 2x. LEDs 3-4, the farthest
-  // from the tip (a 128 mm lever), stay at 2.1x (measured): NOT MET, the bound below is what holds.
-  RigPath four;
-  four.depth = 600, four.seconds = 3, four.seed = 5, four.hide_after = 0.5;
-  const double reference = camera_tip_rms(four, true);
+TEST(PenFusion, WithTwoLedsTheTipIsWithinTwiceTheErrorOfFour) {
+  // The target, on a still pen and on a trembling hand tracing the square (never still, so the
+  // still detector never measures the gyroscope's bias). The pen comes into view whole, then only a
+  // pair stays lit. A near pair's own axis is short (LEDs 1-2 are 22.5 mm apart): on the cameras alone
+  // its tip is about 3x off; the axes seen before, carried by the gyroscope less the bias the cameras
+  // measured, are blended in by inverse variances.
+  RigPath still;
+  still.depth = 600, still.seconds = 3, still.seed = 5, still.hide_after = 0.5;
+  RigPath hand = still;
+  hand.kind = "square", hand.seconds = 5, hand.rest_seconds = 1, hand.tremor_mm = 0.5, hand.hide_after = 1.0;
   const std::pair<const char*, std::array<bool, 4>> pairs[] = {{"1-2", {true, true, false, false}},
                                                                {"2-3", {false, true, true, false}},
                                                                {"3-4", {false, false, true, true}},
                                                                {"1-4", {true, false, false, true}}};
-  for (const auto& [name, lit] : pairs) {
-    RigPath two = four;
-    two.lit = lit;
-    const double aided = camera_tip_rms(two, true), alone = camera_tip_rms(two, false);
-    std::cout << "LEDs " << name << ": " << aided << " mm with the sensors, " << alone << " on the cameras alone; four LEDs "
-              << reference << " mm\n";
-    EXPECT_LE(aided, (std::string(name) == "3-4" ? 2.3 : 2.0) * reference) << name;
-    EXPECT_LE(aided, alone * 1.02) << name << ": the blend never makes it worse";
+  for (const auto& [path_name, four] : {std::pair{"still", still}, std::pair{"trembling square", hand}}) {
+    const double from = four.hide_after + 0.2, reference = camera_tip_rms(four, from).aided;
+    for (const auto& [name, lit] : pairs) {
+      RigPath two = four;
+      two.lit = lit;
+      const auto [aided, alone] = camera_tip_rms(two, from);
+      std::cout << path_name << ", LEDs " << name << ": " << aided << " mm with the sensors, " << alone
+                << " on the cameras alone; four LEDs " << reference << " mm\n";
+      EXPECT_LE(aided, 2.0 * reference) << path_name << " " << name;
+      EXPECT_LE(aided, alone * 1.02) << path_name << " " << name << ": the blend never makes it worse";
+    }
   }
 }
 
-TEST(PenFusion, WithoutAStillSpellTheCarriedAxisIsNotTrusted) {
-  // A pen that never stood still: the gyroscope's bias is not known, the carried axis drifts 10 mrad
-  // a second, and the blend leaves the pair's own axis as it is (it made the pivoting pen's tip 6 mm
-  // off when it trusted it).
+TEST(PenFusion, AnOrientationFarOffLeavesThePairsOwnAxis) {
+  // The rolling, pivoting pen never gives the orientation filter a quiet moment: it is 0.1-0.3 rad off,
+  // which misplaces every turn the gyroscope measures. The cameras see how far off (the sensor unit's
+  // pen axis against theirs), and the carried axis is then not trusted: the pair's own axis stays.
   RigPath p;
   p.kind = "pivot", p.depth = 600, p.seconds = 3, p.lit = {true, true, false, false}, p.hide_after = 0.5;
-  EXPECT_LT(camera_tip_rms(p, true), 1.1 * camera_tip_rms(p, false));
+  const TipErrors e = camera_tip_rms(p, 0.7);
+  EXPECT_LT(e.aided, 1.02 * e.alone);
 }
 
 }  // namespace
 }  // namespace airclay
+

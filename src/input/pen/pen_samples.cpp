@@ -37,28 +37,39 @@ void PenFusion::inertial(const InertialSample& in) {
 }
 
 TipEstimate PenFusion::aided(double t, const TipEstimate& seen) {
-  if (!orientation_.started()) return seen;
+  if (!orientation_.started() || seen.spread_mm2 <= 0) return seen;
   const int leds = int(std::count(seen.visible.begin(), seen.visible.end(), true));
+  // Measured on frames with three or four LEDs, as running means: the LEDs' noise, from how far they
+  // lie off their line (n rms^2 = (2n - 4) sigma^2 across it; the tip's measurement sigma until
+  // then), and the orientation's error, from the sensor unit's pen axis (body z) against the cameras'
+  // (a pen moving all the time leaves the orientation filter no quiet moment: 0.1-0.3 rad off was
+  // measured on the rolling, pivoting pen; a camera alignment that is off shows here too).
   if (leds >= 3) {
-    reference_ = Reference{seen.axis, orientation_.orientation(), orientation_.gyro_integral(), t};
+    const double sigma2 = leds * seen.rms_line_distance * seen.rms_line_distance / (2.0 * leds - 4.0);
+    led_var_ = led_var_ < 0 ? sigma2 : 0.95 * led_var_ + 0.05 * sigma2;
+    const glm::dvec3 body_axis = world_to_camera_ * (orientation_.orientation() * glm::dvec3(0, 0, 1));
+    const double off = std::acos(std::clamp(glm::dot(body_axis, seen.axis), -1.0, 1.0));
+    orientation_var_ = 0.95 * orientation_var_ + 0.05 * off * off;
+  }
+  const glm::dvec3& r = options_.kalman.measurement_sigma;
+  const double led_var = led_var_ > 0 ? led_var_ : (r.x * r.x + r.y * r.y + r.z * r.z) / 3;
+  // An axis's variance across itself: its LEDs' noise over their spread along it.
+  const double seen_var = led_var / seen.spread_mm2;
+  const glm::dmat3 camera_to_world = glm::transpose(world_to_camera_);
+  const glm::dquat orientation = orientation_.orientation();
+  const AxisCarry::Seen as_seen{t, camera_to_world * seen.axis, seen_var, orientation, orientation_.gyro_integral(), leds};
+  if (leds >= 3) {
+    axis_carry_.seen(as_seen);
     return seen;
   }
-  if (!reference_ || t - reference_->t > 5.0 || seen.spread_mm2 <= 0) return seen;
-  // The reference axis turned as the gyroscope says the pen turned since (a body-frame turn, put in the
-  // world by the orientation then), back in the cameras' frame.
-  const glm::dquat turn = reference_->orientation * (glm::inverse(reference_->gyro) * orientation_.gyro_integral()) * glm::inverse(reference_->orientation);
-  const glm::dvec3 carried = glm::normalize(world_to_camera_ * (turn * (glm::transpose(world_to_camera_) * reference_->axis)));
-  // Inverse-variance weights: the pair's axis from its LEDs' noise over their spread; the carried one
-  // from 0.4 mrad at the start (an axis from three or four LEDs), growing with what is not known of the
-  // gyroscope's bias and with its noise's random walk (samples about 10 ms apart), and with the turn
-  // itself: it is put in the world by the orientation then, itself uncertain (~10 mrad in motion).
-  const glm::dvec3& r = options_.kalman.measurement_sigma;
-  const double led_var = (r.x * r.x + r.y * r.y + r.z * r.z) / 3;
-  const double pair_var = led_var / seen.spread_mm2, dt = t - reference_->t;
-  const double carried_var = std::pow(0.4e-3, 2) + std::pow(orientation_.gyro_bias_sigma(t) * dt, 2) +
-                             std::pow(orientation_.gyro_noise(), 2) * dt * 0.01 + std::pow(0.01 * glm::angle(turn), 2);
+  const auto carried = axis_carry_.carried(t, orientation, orientation_.gyro_integral(),
+                                           orientation_.gyro_bias_sigma(t), orientation_.gyro_noise(),
+                                           std::max(0.003, std::sqrt(orientation_var_)));
+  axis_carry_.seen(as_seen);  // after use: the carried axis is the past's alone
+  if (!carried) return seen;
   TipEstimate e = seen;
-  e.axis = glm::normalize(seen.axis / pair_var + carried / carried_var);
+  // Inverse-variance weights: the pair's own axis and the carried one.
+  e.axis = glm::normalize(seen.axis / (seen_var * carried->noise_scale) + world_to_camera_ * carried->axis / carried->variance);
   e.tip = seen.centroid - e.axis * seen.lever_mm;
   return e;
 }

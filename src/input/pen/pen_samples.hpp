@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "input/pen/axis_carry.hpp"
 #include "input/pen/bent_tip.hpp"
 #include "input/pen/pen_kalman.hpp"
 #include "input/pen/pen_recording.hpp"
@@ -60,16 +61,11 @@ class PenFusion {
   double last_seen_ = -1e300;
   double innovation_cost_ = 0;
   unsigned buttons_ = 0;
-  // The last direction seen with three or more LEDs, and the orientation then: with only two LEDs the
-  // axis is the noisy part of the tip, and this, turned by what the orientation filter saw since, is
-  // blended in by inverse variances.
-  struct Reference {
-    glm::dvec3 axis{0.0};
-    glm::dquat orientation{1, 0, 0, 0};
-    glm::dquat gyro{1, 0, 0, 0};  // the orientation filter's gyro_integral() then
-    double t = 0;
-  };
-  std::optional<Reference> reference_;
+  // The axes seen with three or more LEDs: with only two LEDs the axis is the noisy part of the tip,
+  // and the one carried by the gyroscope from them is blended in by inverse variances.
+  AxisCarry axis_carry_;
+  double led_var_ = -1;  // mm^2: the LEDs' noise, measured (below 0 until a frame with three)
+  double orientation_var_ = 0.01 * 0.01;  // rad^2: the orientation's error, measured
   TipEstimate aided(double t, const TipEstimate& seen);
 };
 
