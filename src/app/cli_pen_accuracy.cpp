@@ -186,9 +186,10 @@ int run_pen_accuracy(const PenAccuracyCliOptions& options) {
      << "own by inverse variances (the LEDs' noise measured from how far three or four lie off their line), and\n"
      << "the pair's axes join the window. The issue's target, two LEDs within twice four, holds for every pair\n"
      << "in both tables (`PenFusion.WithTwoLedsTheTipIsWithinTwiceTheErrorOfFour`). Where the orientation\n"
-     << "filter is far off (the cameras compare its pen axis with theirs: 0.1-0.3 rad on a pen rolling and\n"
-     << "pivoting all the time, which leaves it no quiet moment) every turn's axis is misplaced, the carried\n"
-     << "axis gets a wide variance and the pair's own axis stays (no better than the cameras alone there).\n"
+     << "filter is off (the cameras compare its pen axis with theirs: 10-50 mrad on a pen rolling a quarter\n"
+     << "turn a second and pivoting, which leaves it no quiet moment) every turn's axis is misplaced and the\n"
+     << "carried axis gets less weight: pairs there are 1.4-2.9x four (better than the cameras alone, not\n"
+     << "within the target).\n"
      << "On the still pen the Kalman filter's zero-velocity updates average the camera tips: four LEDs come\n"
      << "out far below their raw error, pairs less so (the carried axis's error changes slowly and does not\n"
      << "average away: LEDs 3-4 filtered about 4x four there, 1.2x on the trembling square).\n\n";
@@ -203,28 +204,43 @@ int run_pen_accuracy(const PenAccuracyCliOptions& options) {
   }
   md << "\nThe extension lengthens the lever from the LEDs to the tip, so the direction's error grows with it.\n\n";
   {
-    // The bent tip (figure 2.10b): calibrated by `airclay pen-tip` on a pivot recording, then tracked.
-    RigPath p;
-    p.kind = "pivot", p.depth = 550, p.seconds = 8;
-    const CameraSeries series = track_rig(p);
-    const auto c = calibrate_bent_tip(pivot_samples(series), series.cameras.world_to_camera);
-    md << "## Bent tip (figure 2.10b), 25 mm off the axis at 40 degrees, pivoting at 55 cm\n\n";
-    if (c) {
+    // The bent tip (figure 2.10b): calibrated by `airclay pen-tip` on a pivot recording or by the
+    // thesis's step (`--line`) on a drawn line, then tracked on both recordings.
+    RigPath pivot;
+    pivot.kind = "pivot", pivot.depth = 550, pivot.seconds = 8;
+    RigPath line;
+    line.kind = "line", line.depth = 550, line.seconds = 4, line.rest_seconds = 1;
+    const CameraSeries pivot_series = track_rig(pivot), line_series = track_rig(line);
+    const glm::dmat3& world_to_camera = pivot_series.cameras.world_to_camera;
+    // RMS and worst error of the bent tip from 1 s on, against the point (pivot) or the drawn line.
+    auto tracked = [&](const CameraSeries& series, const RigPath& path, const BentTip& tip) {
       TrackOptions bent = track;
-      bent.bent_tip = c->tip;
+      bent.bent_tip = tip;
       double sum = 0, worst = 0;
       int n = 0;
       for (const PenSample& s : replay(series, bent)) {
         if (s.t < 1.0 || s.quality != PenQuality::Tracked) continue;
-        const double e = glm::length(s.tip - glm::dvec3(10, 60, 550));
+        const PenPose truth = rig_pose(path, s.t, world_to_camera);
+        const double e = glm::length(s.tip - path.bent_tip.apply(truth.tip, *truth.body_to_world, world_to_camera));
         sum += e * e, worst = std::max(worst, e), ++n;
       }
-      md << "| calibrated offset | calibrated angle | bent tip RMS error, tracked (mm) | worst (mm) |\n|---|---|---|---|\n| "
-         << mm(c->tip.offset_mm) << " mm | " << mm(glm::degrees(c->tip.angle)) << " degrees | " << mm(std::sqrt(sum / std::max(n, 1)))
-         << " | " << mm(worst) << " |\n\n"
-         << "The pen is rolled a quarter turn a second and tilted 10-30 degrees about the point; the bent tip's\n"
-         << "error is the orientation filter's (a degree is 0.4 mm at 25 mm) plus the straight tip's.\n\n";
-    }
+      return mm(std::sqrt(sum / std::max(n, 1))) + " / " + mm(worst);
+    };
+    md << "## Bent tip (figure 2.10b), 25 mm off the axis at 40 degrees, at 55 cm\n\n"
+       << "| calibration | offset | angle | tracked pivoting: RMS / worst (mm) | tracked drawing the line: RMS / worst (mm) |\n|---|---|---|---|---|\n";
+    if (const auto c = calibrate_bent_tip(pivot_samples(pivot_series), world_to_camera))
+      md << "| pivot (`pen-tip`) | " << mm(c->tip.offset_mm) << " mm | " << mm(glm::degrees(c->tip.angle)) << " degrees | "
+         << tracked(pivot_series, pivot, c->tip) << " | " << tracked(line_series, line, c->tip) << " |\n";
+    if (const auto c = calibrate_bent_tip_along_line(pivot_samples(line_series), world_to_camera, 25.0))
+      md << "| level line (`pen-tip --line --offset 25`) | " << mm(c->tip.offset_mm) << " mm (given) | "
+         << mm(glm::degrees(c->tip.angle)) << " degrees | " << tracked(pivot_series, pivot, c->tip) << " | "
+         << tracked(line_series, line, c->tip) << " |\n";
+    md << "\nPivoting: the pen rolled a quarter turn a second and tilted 10-30 degrees about the point, never\n"
+       << "still, so the orientation filter is 10-50 mrad off (it has no quiet moment to correct itself) and\n"
+       << "the bent tip's error is the orientation's times 25 mm plus the straight tip's. Drawing the line: 80 mm along a\n"
+       << "level line in 3 s, the tip pointing along it within the hand's 2 degrees of roll; the line's\n"
+       << "step is the thesis's (the user aligns the tip with a horizontal line; the angle is read against the\n"
+       << "sensor unit's frame).\n\n";
   }
   {
     // The cameras' alignment to the world by `airclay pen-align`, from five still directions.

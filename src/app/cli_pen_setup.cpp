@@ -1,6 +1,6 @@
 // `airclay pen-align REC -o cameras.json`: the cameras' world_to_camera from the pen held still in a
-// few directions; `airclay pen-tip REC -o cameras.json`: the bent tip from the pen pivoting on it
-// (input/pen/pen_setup). Both write the recording's cameras.json with the result in it.
+// few directions; `airclay pen-tip REC -o cameras.json [--line --offset MM]`: the bent tip from the pen
+// pivoting on it, or from a level line drawn with it (input/pen/pen_setup, bent_tip). Both write the recording's cameras.json with the result in it.
 #include <iostream>
 
 #include <nlohmann/json.hpp>
@@ -42,18 +42,34 @@ int run_pen_align(const PenSetupCliOptions& options) {
 }
 
 int run_pen_tip(const PenSetupCliOptions& options) {
+  if (options.line && !(options.offset_mm > 0 && options.offset_mm < 200))
+    throw UsageError("--line needs --offset: the bent tip's distance from the pen's axis in mm (above 0, under 200)");
+  if (!options.line && options.offset_mm != 0) throw UsageError("--offset goes with --line (the pivot finds the offset itself)");
   auto [recording, series] = open_recording(options.recording, "bent-tip calibration");
   const std::vector<PivotSample> samples = pivot_samples(series);
-  const auto c = calibrate_bent_tip(samples, recording.cameras.world_to_camera);
-  if (!c)
-    throw InputError(options.recording + ": " + std::to_string(samples.size()) +
-                     " frames do not fix the bent tip: hold it on one point and roll and tilt the pen about it");
-  write_camera_file(options.output, recording.cameras, recording.pen, c->tip);
-  if (options.json)
-    std::cout << nlohmann::json{{"output", options.output}, {"frames", samples.size()}, {"offset_mm", c->tip.offset_mm},
-                                {"angle_deg", glm::degrees(c->tip.angle)}, {"rms_residual_mm", c->rms_residual}}
-                     .dump()
-              << '\n';
+  nlohmann::json report{{"output", options.output}, {"frames", samples.size()}};
+  BentTip tip;
+  if (options.line) {
+    const auto c = calibrate_bent_tip_along_line(samples, recording.cameras.world_to_camera, options.offset_mm);
+    if (!c)
+      throw InputError(options.recording + ": " + std::to_string(samples.size()) +
+                       " frames show no line: draw at least 30 mm along a level line, the bent tip pointing along it");
+    if (std::abs(c->tilt_degrees) > 10)
+      throw InputError(options.recording + ": the line slopes " + std::to_string(int(std::lround(c->tilt_degrees))) +
+                       " degrees: draw it level (the calibration takes the tip's direction as horizontal)");
+    tip = c->tip;
+    report.update({{"method", "line"}, {"line_mm", c->line_mm}, {"tilt_deg", c->tilt_degrees}, {"spread_deg", c->spread_degrees}});
+  } else {
+    const auto c = calibrate_bent_tip(samples, recording.cameras.world_to_camera);
+    if (!c)
+      throw InputError(options.recording + ": " + std::to_string(samples.size()) +
+                       " frames do not fix the bent tip: hold it on one point and roll and tilt the pen about it");
+    tip = c->tip;
+    report.update({{"method", "pivot"}, {"rms_residual_mm", c->rms_residual}});
+  }
+  write_camera_file(options.output, recording.cameras, recording.pen, tip);
+  report.update({{"offset_mm", tip.offset_mm}, {"angle_deg", glm::degrees(tip.angle)}});
+  if (options.json) std::cout << report.dump() << '\n';
   return 0;
 }
 

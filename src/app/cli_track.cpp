@@ -74,8 +74,8 @@ int run_track(const TrackCliOptions& options) {
 }
 
 int run_pen_rig(const PenRigCliOptions& options) {
-  if (options.path != "static" && options.path != "square" && options.path != "poses" && options.path != "pivot")
-    throw UsageError("--path must be static, square, poses or pivot, not '" + options.path + "'");
+  if (options.path != "static" && options.path != "square" && options.path != "poses" && options.path != "pivot" && options.path != "line")
+    throw UsageError("--path must be static, square, poses, pivot or line, not '" + options.path + "'");
   if (!(options.depth >= 100 && options.depth <= 2000)) throw UsageError("--depth must be 100 to 2000 mm");
   if (!(options.seconds > 0 && options.seconds <= 60)) throw UsageError("--seconds must be above 0 and at most 60");
   RigPath path;

@@ -77,6 +77,10 @@ int run_pen_tune(const PenTuneCliOptions& options);
 struct PenSetupCliOptions {
   std::string recording, output;
   bool json = false;
+  // pen-tip: the thesis's step (a level line drawn with the bent tip pointing along it) instead of
+  // the pivot; the bent tip's offset d_o in mm (the line does not show it).
+  bool line = false;
+  double offset_mm = 0;
 };
 int run_pen_align(const PenSetupCliOptions& options);
 int run_pen_tip(const PenSetupCliOptions& options);

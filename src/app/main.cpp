@@ -63,7 +63,8 @@ int dispatch(int argc, char** argv) {
   rig_cmd->add_option("-o,--output", rig.output, "recording folder to write")->required();
   rig_cmd->add_option("--path", rig.path,
                       "static (held still), square (a 60 mm square traced four times), poses (still in five "
-                      "directions, for pen-align) or pivot (pivoting on a 25 mm bent tip, for pen-tip)");
+                      "directions, for pen-align), pivot (pivoting on a 25 mm bent tip, for pen-tip) or line (a level line "
+                      "drawn with that tip pointing along it, for pen-tip --line)");
   rig_cmd->add_option("--depth", rig.depth, "distance from the cameras, mm (default 500)");
   rig_cmd->add_option("--seconds", rig.seconds, "length (default 2; 30 frame pairs a second)");
   rig_cmd->add_option("--tremor", rig.tremor, "hand tremor amplitude, mm (default 0)");
@@ -92,12 +93,14 @@ int dispatch(int argc, char** argv) {
 
   app::PenSetupCliOptions align, tip;
   auto* align_cmd = cli.add_subcommand("pen-align", "align the pen cameras to the world from a recording of the pen held still in a few directions");
-  auto* tip_cmd = cli.add_subcommand("pen-tip", "calibrate the bent tip from a recording of the pen pivoting on it");
+  auto* tip_cmd = cli.add_subcommand("pen-tip", "calibrate the bent tip from a recording of the pen pivoting on it, or (--line) of a level line drawn with it");
   for (auto [cmd, o] : {std::pair{align_cmd, &align}, std::pair{tip_cmd, &tip}}) {
     cmd->add_option("recording", o->recording, "pen recording folder (with the sensor unit's stream)")->required();
     cmd->add_option("-o,--output", o->output, "cameras.json to write (the recording's, with the result in it)")->required();
     cmd->add_flag("--json", o->json, "one JSON object on stdout");
   }
+  tip_cmd->add_flag("--line", tip.line, "the recording is a level line drawn with the bent tip pointing along it (the thesis's step); needs --offset");
+  tip_cmd->add_option("--offset", tip.offset_mm, "with --line: the bent tip's distance from the pen's axis, mm");
 
   app::PenAccuracyCliOptions accuracy;
   auto* accuracy_cmd = cli.add_subcommand("pen-accuracy", "the pen chain's accuracy on the synthetic rig, as a Markdown report");

@@ -546,6 +546,22 @@ TEST(CliPenSetup, AlignTheCamerasAndCalibrateTheBentTipFromRecordings) {
   }
   EXPECT_LT(worst, 5.0) << "the bent tip stays on the point the pen pivots on";
 
+  // The thesis's step: a level line drawn with the bent tip pointing along it, d_o given.
+  const std::string drawn = (dir / "line").string();
+  ASSERT_EQ(run("pen-rig -o " + drawn + " --path line --depth 550 --seconds 4 --rest 1").status, 0);
+  const Result by_line = run("pen-tip " + drawn + " --line --offset 25 -o " + (dir / "line-tip.json").string() + " --json");
+  ASSERT_EQ(by_line.status, 0) << by_line.err;
+  const auto line_report = nlohmann::json::parse(by_line.out);
+  EXPECT_EQ(line_report["method"], "line");
+  EXPECT_NEAR(line_report["angle_deg"].get<double>(), 40.0, 2.0);
+  EXPECT_NEAR(line_report["line_mm"].get<double>(), 80.0, 3.0);
+  const Result no_offset = run("pen-tip " + drawn + " --line -o " + (dir / "x.json").string());
+  EXPECT_EQ(no_offset.status, 2);
+  EXPECT_EQ(lines(no_offset.err), 1u) << no_offset.err;
+  const Result no_line = run("pen-tip " + poses + " --line --offset 25 -o " + (dir / "x.json").string());
+  EXPECT_EQ(no_line.status, 1) << "the pen held still in five directions draws no line";
+  EXPECT_EQ(lines(no_line.err), 1u) << no_line.err;
+
   // Without directions or without the sensor stream: one line, non-zero.
   const Result still = run("pen-rig -o " + (dir / "still").string() + " --seconds 1");
   ASSERT_EQ(still.status, 0);

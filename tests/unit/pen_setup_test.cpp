@@ -56,6 +56,48 @@ TEST(PenSetup, PivotingOnTheBentTipCalibratesItWithinAMillimetre) {
   EXPECT_LT(glm::length(c->pivot - glm::dvec3(10, 60, 550)), 1.0);
 }
 
+TEST(PenSetup, DrawingALevelLineWithTheBentTipCalibratesItsAngle) {
+  // The thesis's step: the bent tip drawn along a horizontal line, pointing along it (the hand's roll
+  // wobbling 2 degrees); d_o is the pen's.
+  RigPath path;
+  path.kind = "line", path.depth = 550, path.seconds = 4, path.rest_seconds = 1;
+  const StereoCameras cameras = StereoCameras::example();
+  const CameraSeries series = track_rig(path, cameras);
+  const auto c = calibrate_bent_tip_along_line(pivot_samples(series), cameras.world_to_camera, 25.0);
+  ASSERT_TRUE(c);
+  const BentTip& truth = path.bent_tip;
+  const double off = glm::length(glm::dvec2(std::cos(c->tip.angle), std::sin(c->tip.angle)) * c->tip.offset_mm -
+                                 glm::dvec2(std::cos(truth.angle), std::sin(truth.angle)) * truth.offset_mm);
+  std::cout << "bent tip from a drawn line: phi " << glm::degrees(c->tip.angle) << " degrees (truth 40), offset " << off
+            << " mm from the truth; line " << c->line_mm << " mm, tilt " << c->tilt_degrees << " degrees, spread "
+            << c->spread_degrees << " degrees\n";
+  EXPECT_LT(off, 1.0) << "the issue's target";
+  EXPECT_NEAR(c->line_mm, 80.0, 3.0);
+  EXPECT_LT(std::abs(c->tilt_degrees), 2.0);
+  // Tracked with it: the bent tip follows the line. (The line is slow and smooth, 0.05 m/s^2 at most,
+  // the accelerometer's noise: the still detector alone took it for still and the filter's
+  // zero-velocity updates held it 27 mm RMS back, until the cameras' motion overruled them.)
+  TrackOptions bent;
+  bent.bent_tip = c->tip;
+  double sum = 0;
+  int n = 0;
+  for (const PenSample& s : replay(series, bent)) {
+    if (s.t < 0.5 || s.quality != PenQuality::Tracked) continue;
+    const PenPose p = rig_pose(path, s.t);
+    sum += std::pow(glm::length(s.tip - truth.apply(p.tip, *p.body_to_world, cameras.world_to_camera)), 2), ++n;
+  }
+  ASSERT_GT(n, 60);
+  std::cout << "the bent tip tracked along the line: " << std::sqrt(sum / n) << " mm RMS\n";
+  EXPECT_LT(std::sqrt(sum / n), 1.0);
+}
+
+TEST(PenSetup, AShortOrMissingLineDoesNotCalibrate) {
+  RigPath still;  // held still: no line
+  still.depth = 550, still.seconds = 1;
+  EXPECT_FALSE(calibrate_bent_tip_along_line(pivot_samples(track_rig(still)), StereoCameras::example().world_to_camera, 25.0));
+  EXPECT_FALSE(calibrate_bent_tip_along_line({}, glm::dmat3(1.0), 25.0));
+}
+
 }  // namespace
 }  // namespace airclay
 
@@ -110,10 +152,11 @@ TEST(PenFusion, WithTwoLedsTheTipIsWithinTwiceTheErrorOfFour) {
   }
 }
 
-TEST(PenFusion, AnOrientationFarOffLeavesThePairsOwnAxis) {
-  // The rolling, pivoting pen never gives the orientation filter a quiet moment: it is 0.1-0.3 rad off,
-  // which misplaces every turn the gyroscope measures. The cameras see how far off (the sensor unit's
-  // pen axis against theirs), and the carried axis is then not trusted: the pair's own axis stays.
+TEST(PenFusion, OnAPenRollingAllTheTimeTheBlendIsNoWorseThanThePair) {
+  // The pivoting pen rolls a quarter turn a second and never rests: the orientation filter is 10-50
+  // mrad off, which misplaces every turn the gyroscope measures (the cameras see how far: the sensor
+  // unit's pen axis against theirs) and the carried axis gets that much less weight. Measured: pairs
+  // 0.13-0.27 mm with the sensors, 0.13-0.31 without, four LEDs 0.09 - not within 2x there.
   RigPath p;
   p.kind = "pivot", p.depth = 600, p.seconds = 3, p.lit = {true, true, false, false}, p.hide_after = 0.5;
   const TipErrors e = camera_tip_rms(p, 0.7);

@@ -42,4 +42,44 @@ std::optional<BentTipCalibration> calibrate_bent_tip(const std::vector<PivotSamp
   return c;
 }
 
+std::optional<LineCalibration> calibrate_bent_tip_along_line(const std::vector<PivotSample>& samples,
+                                                             const glm::dmat3& world_to_camera, double offset_mm) {
+  if (samples.size() < 10) return std::nullopt;
+  // The line: the straight tips' principal direction (the bent tip's path, shifted), in the world.
+  const glm::dmat3 camera_to_world = glm::transpose(world_to_camera);
+  glm::dvec3 mean(0.0);
+  for (const PivotSample& s : samples) mean += camera_to_world * s.tip;
+  mean /= double(samples.size());
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const PivotSample& s : samples) {
+    const glm::dvec3 d = camera_to_world * s.tip - mean;
+    const Eigen::Vector3d v(d.x, d.y, d.z);
+    scatter += v * v.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(scatter);
+  const Eigen::Vector3d principal = eigen.eigenvectors().col(2);
+  glm::dvec3 along(principal.x(), principal.y(), principal.z());
+  const glm::dvec3 went = camera_to_world * (samples.back().tip - samples.front().tip);
+  if (glm::dot(along, went) < 0) along = -along;
+  LineCalibration c;
+  c.line_mm = glm::dot(along, went);
+  if (c.line_mm < 30) return std::nullopt;
+  c.tilt_degrees = glm::degrees(std::asin(std::clamp(along.z, -1.0, 1.0)));
+  const glm::dvec3 level = glm::normalize(glm::dvec3(along.x, along.y, 0.0));  // the thesis: a horizontal line
+  // Its direction in the body frame at each frame, across the pen: a circular mean of the angles.
+  double sx = 0, sy = 0;
+  std::size_t used = 0;
+  for (const PivotSample& s : samples) {
+    const glm::dvec3 body = glm::inverse(s.body_to_world) * level;
+    const double across = std::hypot(body.x, body.y);
+    if (across < 0.3) continue;  // the pen lies almost along the line here
+    sx += body.x / across, sy += body.y / across, ++used;
+  }
+  if (used < 10) return std::nullopt;
+  const double r = std::hypot(sx, sy) / double(used);
+  c.tip = {offset_mm, std::atan2(sy, sx)};
+  c.spread_degrees = glm::degrees(std::sqrt(std::max(0.0, -2.0 * std::log(std::max(r, 1e-12)))));
+  return c;
+}
+
 }  // namespace airclay

@@ -214,6 +214,21 @@ PenPose rig_pose(const RigPath& path, double t, const glm::dmat3& world_to_camer
     const BentTip& b = path.bent_tip;
     pose.tip = pivot - world_to_camera * (*pose.body_to_world *
                                           glm::dvec3(b.offset_mm * std::cos(b.angle), b.offset_mm * std::sin(b.angle), 0));
+  } else if (path.kind == "line") {
+    // The thesis's bent-tip step: the bent tip drawn along a horizontal line, pointing along it (the
+    // hand holds the roll within a couple of degrees), after `rest_seconds` held at its start.
+    const glm::dvec3 along = glm::normalize(glm::dvec3(1.0, 0.3, 0.0));  // world, level
+    const BentTip& b = path.bent_tip;
+    const glm::dvec3 side = glm::normalize(along - glm::dot(along, base) * base);  // the tip's way, across the pen
+    const double phi = b.angle + glm::radians(2.0) * std::sin(2.3 * t);
+    // Body z along the pen, the body direction (cos phi, sin phi, 0) along `side`.
+    const glm::dvec3 x = std::cos(phi) * side - std::sin(phi) * glm::cross(base, side);
+    pose.body_to_world = glm::quat_cast(glm::dmat3(x, glm::cross(base, x), base));
+    const double moving = std::max(0.0, t - path.rest_seconds);
+    const double u = minimum_jerk(moving / std::max(path.seconds - path.rest_seconds, 1e-9));
+    const glm::dvec3 start(-40, 30, path.depth);
+    const glm::dvec3 bent = start + world_to_camera * (along * (80.0 * u));
+    pose.tip = bent - world_to_camera * (*pose.body_to_world * glm::dvec3(b.offset_mm * std::cos(b.angle), b.offset_mm * std::sin(b.angle), 0));
   }
   if (pose.body_to_world) pose.axis = glm::normalize(world_to_camera * (*pose.body_to_world * glm::dvec3(0, 0, 1)));
   const double w = 2 * M_PI * 8;  // tremor: about 8 Hz, a little different on each axis
@@ -241,8 +256,11 @@ std::vector<InertialSample> synthetic_inertial(const RigPath& path, const Stereo
     const glm::dvec3 rates = turned > 1e-12 ? glm::axis(step) * (turned > M_PI ? turned - 2 * M_PI : turned) / h : glm::dvec3(0.0);
     const glm::dmat3 world_to_body = glm::transpose(glm::mat3_cast(q));
     // The tip's acceleration by central differences (mm/s^2, cameras' frame), in the world, in m/s^2.
+    // The paths are defined before 0 too (held, or moving on as they do): a one-sided difference at
+    // the first sample read a moving pen's velocity / h as acceleration (4.7 m/s^2 on the pivot) and
+    // started the orientation filter 0.7 rad off.
     const glm::dvec3 a_camera = (rig_pose(path, t + h, cameras.world_to_camera).tip - 2.0 * pose.tip +
-                                 rig_pose(path, std::max(0.0, t - h), cameras.world_to_camera).tip) /
+                                 rig_pose(path, t - h, cameras.world_to_camera).tip) /
                                 (h * h);
     const glm::dvec3 a_world = camera_to_world * a_camera / 1000.0 + glm::dvec3(0, 0, 9.81);
     InertialSample s;

@@ -51,8 +51,9 @@ void write_camera_file(const std::filesystem::path& file, const StereoCameras& c
 // as figures 2.8 and 2.12, in what is left after `rest_seconds`), "poses" (the tip on one point, the
 // pen held still in five directions 25 degrees apart for a fifth of the time each, turning between
 // them: what `airclay pen-align` needs), "pivot" (the bent tip `bent_tip` held on one point while the
-// pen is rolled about itself and tilted: what `airclay pen-tip` needs), at `depth` mm in front of the
-// cameras.
+// pen is rolled about itself and tilted: what `airclay pen-tip` needs), "line" (the bent tip drawn
+// 80 mm along a horizontal line, pointing along it, after `rest_seconds` at its start: what
+// `airclay pen-tip --line` needs), at `depth` mm in front of the cameras.
 struct RigPath {
   std::string kind = "static";
   double depth = 500;

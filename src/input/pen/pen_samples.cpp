@@ -23,7 +23,10 @@ const char* to_string(PenQuality q) {
 
 void PenFusion::inertial(const InertialSample& in) {
   buttons_ = in.buttons;
-  const bool still = still_.update(in);
+  // Still by the sensor unit and not moving by the cameras: a slow, smooth stroke (80 mm in 3 s
+  // accelerates 0.05 m/s^2, the accelerometer's noise) looks still to the sensors alone, and the
+  // zero-velocity updates held it 40 mm back (measured on the rig's drawn line).
+  const bool still = still_.update(in) && !cameras_see_motion(in.t);
   orientation_.update(in, still);
   if (still) {  // standing still: a zero-velocity update, no acceleration to integrate
     kalman_.measure_still(in.t);
@@ -74,6 +77,13 @@ TipEstimate PenFusion::aided(double t, const TipEstimate& seen) {
   return e;
 }
 
+bool PenFusion::cameras_see_motion(double t) const {
+  // The last camera tip against the first of the window, if the window is recent (frames stopped:
+  // nothing to tell by).
+  if (recent_tips_.size() < 2 || t - recent_tips_.back().first > kMotionWindowSeconds) return false;
+  return glm::length(recent_tips_.back().second - recent_tips_.front().second) > kMotionMm;
+}
+
 PenSample PenFusion::frame(double t, const std::optional<TipEstimate>& seen_raw) {
   const std::optional<TipEstimate> seen = seen_raw ? std::optional(aided(t, *seen_raw)) : std::nullopt;
   PenSample s;
@@ -87,6 +97,8 @@ PenSample PenFusion::frame(double t, const std::optional<TipEstimate>& seen_raw)
                                : seen->tip;
     innovation_cost_ = kalman_.measure_position(t, tip);
     last_seen_ = t;
+    recent_tips_.emplace_back(t, tip);
+    while (recent_tips_.front().first < t - kMotionWindowSeconds) recent_tips_.pop_front();
     s.quality = PenQuality::Tracked;
     s.camera_tip = tip;
     s.leds = seen->visible;
@@ -96,6 +108,7 @@ PenSample PenFusion::frame(double t, const std::optional<TipEstimate>& seen_raw)
     s.tip = kalman_.position_at(t);
   } else {
     kalman_.reset();  // the stroke ends here; the next sighting starts afresh
+    recent_tips_.clear();
   }
   return s;
 }

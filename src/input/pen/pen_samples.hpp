@@ -7,6 +7,7 @@
 #pragma once
 
 #include <array>
+#include <deque>
 #include <optional>
 #include <string>
 #include <vector>
@@ -64,6 +65,11 @@ class PenFusion {
   // The axes seen with three or more LEDs: with only two LEDs the axis is the noisy part of the tip,
   // and the one carried by the gyroscope from them is blended in by inverse variances.
   AxisCarry axis_carry_;
+  // The camera tips of the last 0.3 s: moving more than 1.5 mm (5 mm/s; a still pen's tips scatter
+  // 0.1-0.3 mm at 60 cm) over it is motion, whatever the sensor unit's still detector says.
+  static constexpr double kMotionWindowSeconds = 0.3, kMotionMm = 1.5;
+  std::deque<std::pair<double, glm::dvec3>> recent_tips_;
+  bool cameras_see_motion(double t) const;
   double led_var_ = -1;  // mm^2: the LEDs' noise, measured (below 0 until a frame with three)
   double orientation_var_ = 0.01 * 0.01;  // rad^2: the orientation's error, measured
   TipEstimate aided(double t, const TipEstimate& seen);
