@@ -187,7 +187,12 @@ std::vector<glm::dvec3> limit_of(TaggedMesh& mesh, const CurveNetwork& network) 
 
 // Into `mesh` (empty): OpenMesh's meshes copy when assigned.
 void to_mesh(const std::vector<glm::dvec3>& positions, const std::vector<std::vector<int>>& faces, Mesh& mesh) {
+  // Reserved: growing OpenMesh's arrays face by face was a third of a level-3 update (page faults).
+  std::size_t corners_total = 0;
+  for (const auto& f : faces) corners_total += f.size();
+  mesh.reserve(positions.size(), corners_total / 2 + positions.size() / 8 + 8, faces.size());
   std::vector<Mesh::VertexHandle> v;
+  v.reserve(positions.size());
   for (const glm::dvec3& p : positions) v.push_back(mesh.add_vertex(Vec3(p.x, p.y, p.z)));
   std::vector<Mesh::VertexHandle> corners;
   for (const auto& f : faces) {
