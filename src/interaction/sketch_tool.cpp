@@ -130,7 +130,15 @@ void SketchTool::end_stroke(Scene& scene, CommandStack& commands) {
   if (points.size() < 2 || polyline_length(points) < 5) return;  // a click, not a stroke
   CurveNetwork after = network_;
   after.set_symmetry(modes.symmetry ? std::optional<SymmetryPlane>(SymmetryPlane{}) : std::nullopt);
-  const bool closed = glm::length(points.front() - points.back()) < SketchOptions{}.snap_mm;
+  // Closed as the network takes it (ends within the snap distance, four snaps long at least), so a
+  // loop the tool remembers for skinning is one the network made a loop of.
+  const double snap = SketchOptions{}.snap_mm;
+  const bool closed = is_closed_stroke(points, snap);
+  if (modes.hole && !closed && glm::length(points.front() - points.back()) < snap) {
+    error_ = "a hole's loop must be at least " + std::to_string(int(4 * snap)) + " mm round";
+    notices_.push_back("hole not cut: " + error_);
+    return;
+  }
   if (modes.guide && !closed) {
     modes.guide = false;
     skin_last_loops(scene, commands, points);

@@ -92,6 +92,12 @@ TEST(SketchTool, HoleModeCutsTheNextLoopAndABadStrokeIsReported) {
   draw(tool, scene, commands, test::arc_stroke({50, 300, 30}, {1, 0, 0}, {0, 0, 1}, 15, 0, 2 * M_PI));
   EXPECT_EQ(commands.size(), steps);
   EXPECT_NE(tool.status().find("not on the surface"), std::string::npos) << tool.status();
+  // A loop too small to be one (4 mm across: ends met, 12 mm round): refused with the size it needs,
+  // the hole mode kept for the next try.
+  draw(tool, scene, commands, test::arc_stroke({50, 80, 30}, {1, 0, 0}, {0, 0, 1}, 2, 0, 2 * M_PI));
+  EXPECT_EQ(commands.size(), steps);
+  EXPECT_TRUE(tool.modes.hole);
+  EXPECT_NE(tool.status().find("at least 32 mm round"), std::string::npos) << tool.status();
 }
 
 TEST(SketchTool, APickedCurveIsMadeSharpOrDeletedAsOneStepEach) {
