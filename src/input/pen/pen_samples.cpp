@@ -45,7 +45,7 @@ TipEstimate PenFusion::aided(double t, const TipEstimate& seen) {
   // Measured on frames with three or four LEDs, as running means: the LEDs' noise, from how far they
   // lie off their line (n rms^2 = (2n - 4) sigma^2 across it; the tip's measurement sigma until
   // then), and the orientation's error, from the sensor unit's pen axis (body z) against the cameras'
-  // (a pen moving all the time leaves the orientation filter no quiet moment: 0.1-0.3 rad off was
+  // (a pen moving all the time leaves the orientation filter no quiet moment: 10-50 mrad off was
   // measured on the rolling, pivoting pen; a camera alignment that is off shows here too).
   if (leds >= 3) {
     const double sigma2 = leds * seen.rms_line_distance * seen.rms_line_distance / (2.0 * leds - 4.0);
