@@ -146,7 +146,9 @@ void SketchTool::end_stroke(Scene& scene, CommandStack& commands) {
   }
   try {
     if (modes.hole && closed) {
-      cut_hole(after, points);
+      // The surface in hand, when it is this network's (no rebuild under way): no second one.
+      const bool current = surface_ && !computing() && built_revision_ == revision_;
+      cut_hole(after, points, {}, current ? &*surface_ : nullptr);
       modes.hole = false;
       change(scene, commands, std::move(after), "sketch: hole");
     } else {

@@ -168,6 +168,12 @@ TEST(SketchTools, AHoleDrawnOnABoxFaceBecomesALoopOfFourWithFourQuadsAroundIt) {
   // The loop lies on the top face.
   for (int c : loop)
     for (const glm::dvec3& p : network.curve(c).points) EXPECT_NEAR(p.y, 80, 3.5);
+  // Laid on a surface the caller holds (level 3, as the window's tool has it): the same hole.
+  CurveNetwork again = box_network(true);
+  const SketchSurface held = surface_network(again, {3, 4});
+  cut_hole(again, test::arc_stroke({50, 80, 30}, {1, 0, 0}, {0, 0, 1}, 15, 0, 2 * M_PI), {}, &held);
+  EXPECT_EQ(again.curves().size(), network.curves().size());
+  EXPECT_EQ(find_faces(again).faces.size(), 5u + 4);
 }
 
 TEST(SketchTools, SkinningAHoleToADrawnRingMakesATowerWithACap) {

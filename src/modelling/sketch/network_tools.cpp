@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 
 #include "core/bvh.hpp"
 #include "core/error.hpp"
@@ -50,7 +51,8 @@ NetworkFace cycle_near(const CurveNetwork& network, const glm::dvec3& p, bool ho
   return *out;
 }
 
-std::vector<int> cut_hole(CurveNetwork& network, const std::vector<glm::dvec3>& stroke, const SketchOptions& options) {
+std::vector<int> cut_hole(CurveNetwork& network, const std::vector<glm::dvec3>& stroke, const SketchOptions& options,
+                          const SketchSurface* given) {
   const StrokeFit fit = fit_stroke(stroke, options.fit);
   std::vector<glm::dvec3> loop = fit.curve.sample(std::max(16, int(fit.length_mm / options.curve_spacing_mm)));
   if (!is_closed_stroke(loop, options.snap_mm))
@@ -58,7 +60,9 @@ std::vector<int> cut_hole(CurveNetwork& network, const std::vector<glm::dvec3>& 
   loop.pop_back();  // closed: the last point is the first
 
   // Lay the loop on the surface and find the face under it.
-  const SketchSurface surface = surface_network(network, {2, 4});
+  std::optional<SketchSurface> made;
+  if (!given) made = surface_network(network, {2, 4});
+  const SketchSurface& surface = given ? *given : *made;
   const FaceBvh bvh(surface.surface);
   std::map<int, int> votes;
   glm::dvec3 normal(0.0);

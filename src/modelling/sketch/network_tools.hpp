@@ -7,6 +7,7 @@
 
 #include "modelling/sketch/curve_network.hpp"
 #include "modelling/sketch/network_editing.hpp"
+#include "modelling/sketch/network_surface.hpp"
 #include "modelling/sketch/network_faces.hpp"
 
 namespace airclay {
@@ -19,8 +20,10 @@ NetworkFace cycle_near(const CurveNetwork& network, const glm::dvec3& p, bool ho
 // into as many arcs as the face has corners, each node joined to its corner by a bridge curve on
 // the surface (the ring between loop and border becomes quads), and the loop's inside becomes a
 // hole. Returns the loop's curves. Throws InputError for an open stroke, a stroke off the
-// surface or across a face's border.
-std::vector<int> cut_hole(CurveNetwork& network, const std::vector<glm::dvec3>& stroke, const SketchOptions& options = {});
+// surface or across a face's border. `surface`: the network's surface when the caller holds one (the
+// window's tool), else one is made at level 2 to lay the loop on.
+std::vector<int> cut_hole(CurveNetwork& network, const std::vector<glm::dvec3>& stroke, const SketchOptions& options = {},
+                          const SketchSurface* surface = nullptr);
 
 struct SkinOptions {
   double bulge = 1.0;              // how far the tube leaves each loop along its normal, per loop distance
