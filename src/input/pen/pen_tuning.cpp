@@ -105,10 +105,11 @@ PenTuning tune_pen_filter(const std::vector<CameraSeries>& still, const std::vec
   std::size_t accel_axes = 0;
   for (const CameraSeries& s : still) {
     if (s.inertial.size() < 10) continue;
-    glm::dvec3 mean(0.0), var(0.0);
-    for (const InertialSample& i : s.inertial) mean += i.accel / double(s.inertial.size());
-    for (const InertialSample& i : s.inertial) var += (i.accel - mean) * (i.accel - mean) / double(s.inertial.size() - 1);
-    accel_variance += var.x + var.y + var.z, accel_axes += 3;
+    // The same spread as R's (per_axis_deviation), of the accelerometer's readings.
+    std::vector<glm::dvec3> readings;
+    for (const InertialSample& i : s.inertial) readings.push_back(i.accel);
+    const glm::dvec3 sigma = per_axis_deviation(readings);
+    accel_variance += glm::dot(sigma, sigma), accel_axes += 3;
   }
   if (accel_axes) out.still.accel_noise = std::sqrt(accel_variance / double(accel_axes));
   out.cameras_cost_before = mean_cost(all, start, still_start);
