@@ -178,8 +178,9 @@ int run_pen_accuracy(const PenAccuracyCliOptions& options) {
     md << "| " << name << " | " << mm(r.raw_rms) << " | " << mm(r.aided_rms) << " | " << mm(r.fused_rms) << " | " << r.tracked
        << " / " << r.frames << " |\n";
   }
-  md << "\nWith the sensor unit (`axis aided`, `input/pen/axis_carry`): the axes of the last 1.5 s, each turned\n"
-     << "by the gyroscope to the latest frame, spread apart by the bias the gyroscope has left (body frame, put\n"
+  md << "\nWith the sensor unit (`axis aided`, `input/pen/axis_carry`): the axes of the last 5 s of frames with\n"
+     << "three or more LEDs and of the last 1.5 s of pairs, each turned by the gyroscope to the latest frame,\n"
+     << "spread apart by the bias the gyroscope has left (body frame, put\n"
      << "in the world by the orientation along the way); a weighted least-squares fit, with the orientation\n"
      << "filter's bias uncertainty as its prior, gives the axis at the latest frame (averaged over the window)\n"
      << "and that bias. The carried axis (turned on by the gyroscope less the bias) is blended with the pair's\n"
@@ -192,7 +193,7 @@ int run_pen_accuracy(const PenAccuracyCliOptions& options) {
      << "within the target).\n"
      << "On the still pen the Kalman filter's zero-velocity updates average the camera tips: four LEDs come\n"
      << "out far below their raw error, pairs less so (the carried axis's error changes slowly and does not\n"
-     << "average away: LEDs 3-4 filtered about 4x four there, 1.2x on the trembling square).\n\n";
+     << "average away: LEDs 3-4 filtered about 4x four there, about 1x on the trembling square).\n\n";
   md << "## Extended tip (figure 2.10a), static at 60 cm\n\n| tip extension | raw RMS error (mm) |\n|---|---|\n";
   for (double extension : {0.0, 40.0, 80.0}) {
     PenGeometry pen;
