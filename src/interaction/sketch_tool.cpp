@@ -80,12 +80,18 @@ void SketchTool::toggle_sharp_selected(Scene& scene, CommandStack& commands) {
   selected_ = c;
 }
 
+const SketchSurface* SketchTool::current_surface() const {
+  // Built from the network as it is: no rebuild under way and none due.
+  return surface_ && !computing() && built_revision_ == revision_ ? &*surface_ : nullptr;
+}
+
 void SketchTool::open_face_at(Scene& scene, CommandStack& commands, const glm::dvec3& origin, const glm::dvec3& direction) {
-  if (!surface_ || computing()) {
+  const SketchSurface* surface = current_surface();
+  if (!surface) {
     error_ = "no surface to open a face in (yet)";
     return;
   }
-  const FaceBvh bvh(surface_->surface);
+  const FaceBvh bvh(surface->surface);
   Ray ray;
   ray.origin = to_vec3(origin);
   ray.direction = to_vec3(glm::normalize(direction));
@@ -95,7 +101,7 @@ void SketchTool::open_face_at(Scene& scene, CommandStack& commands, const glm::d
     return;
   }
   CurveNetwork after = network_;
-  after.add_hole(surface_->faces.faces.at(std::size_t(surface_->face_of.at(std::size_t(hit->face.idx())))).curve_set());
+  after.add_hole(surface->faces.faces.at(std::size_t(surface->face_of.at(std::size_t(hit->face.idx())))).curve_set());
   change(scene, commands, std::move(after), "sketch: open a face");
 }
 
@@ -146,9 +152,7 @@ void SketchTool::end_stroke(Scene& scene, CommandStack& commands) {
   }
   try {
     if (modes.hole && closed) {
-      // The surface in hand, when it is this network's (no rebuild under way): no second one.
-      const bool current = surface_ && !computing() && built_revision_ == revision_;
-      cut_hole(after, points, {}, current ? &*surface_ : nullptr);
+      cut_hole(after, points, {}, current_surface());  // the surface in hand, when it is this network's
       modes.hole = false;
       change(scene, commands, std::move(after), "sketch: hole");
     } else {

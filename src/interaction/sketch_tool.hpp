@@ -84,6 +84,8 @@ class SketchTool {
   std::unique_ptr<SurfaceBuilder> builder_;
   std::future<SketchSurface> job_;
   std::optional<SketchSurface> surface_;
+  // surface_ when it is the network's as it is now (the face indices of a stale one would be wrong).
+  const SketchSurface* current_surface() const;
   std::string error_;
   std::vector<std::string> notices_;
   std::chrono::steady_clock::time_point job_started_;

@@ -262,8 +262,7 @@ TEST(BentTip, PivotCalibrationFindsTheOffsetWithinAMillimetre) {
   };
   auto observe = [&](const glm::dquat& body_to_world) -> std::optional<PivotSample> {
     PenPose pose;
-    pose.tip = pivot - cameras.world_to_camera * (body_to_world * glm::dvec3(truth.offset_mm * std::cos(truth.angle),
-                                                                            truth.offset_mm * std::sin(truth.angle), 0));
+    pose.tip = pivot - cameras.world_to_camera * (body_to_world * truth.in_body());
     pose.axis = cameras.world_to_camera * (body_to_world * glm::dvec3(0, 0, 1));
     const auto e = tracker.track(render_pen_frames(cameras, tracker.pen(), pose, RigOptions{}, rng));
     if (!e) return std::nullopt;

@@ -73,11 +73,9 @@ std::optional<AxisCarry::Carried> AxisCarry::carried(double t, const glm::dquat&
   plane << e1.x, e1.y, e1.z, e2.x, e2.y, e2.z;
   // The spurious world rotation of carrying axis i to the last frame, per unit of bias: the
   // orientations along the way (trapezoids between frames) times the time.
-  std::vector<Eigen::Matrix3d> J(n, Eigen::Matrix3d::Zero());
-  for (std::size_t i = n - 1; i-- > 0;) {
-    const glm::dmat3 a = glm::mat3_cast(window_[i].orientation), b = glm::mat3_cast(window_[i + 1].orientation);
-    J[i] = J[i + 1] + eigen((a + b) * 0.5) * (window_[i + 1].t - window_[i].t);
-  }
+  std::vector<Eigen::Matrix3d> R(n), J(n, Eigen::Matrix3d::Zero());
+  for (std::size_t i = 0; i < n; ++i) R[i] = eigen(glm::mat3_cast(window_[i].orientation));
+  for (std::size_t i = n - 1; i-- > 0;) J[i] = J[i + 1] + (R[i] + R[i + 1]) * (0.5 * (window_[i + 1].t - window_[i].t));
   // x_i = p + B_i b: unknowns p (the axis at the last frame, in the plane) and b, with the prior
   // b ~ N(0, bias_sigma^2). The pairs' variances widened by `pair_scale`.
   std::vector<Matrix25> rows(n);
@@ -125,7 +123,7 @@ std::optional<AxisCarry::Carried> AxisCarry::carried(double t, const glm::dquat&
   // On from the last frame: the gyroscope's turn, less the spurious rotation of the bias over it.
   const double tau = t - last.t;
   const Eigen::Vector3d bias = fit.tail<3>();
-  const Eigen::Matrix3d forward = eigen((glm::mat3_cast(last.orientation) + glm::mat3_cast(orientation)) * 0.5) * tau;
+  const Eigen::Matrix3d forward = (R.back() + eigen(glm::mat3_cast(orientation))) * (0.5 * tau);
   const Eigen::Vector3d spurious = forward * bias;
   const glm::dquat turn = world_turn(last.orientation, last.gyro, gyro);
   const glm::dvec3 at_last = glm::normalize(a0 + fit(0) * e1 + fit(1) * e2);

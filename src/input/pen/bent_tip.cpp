@@ -8,9 +8,10 @@
 
 namespace airclay {
 
+glm::dvec3 BentTip::in_body() const { return {offset_mm * std::cos(angle), offset_mm * std::sin(angle), 0.0}; }
+
 glm::dvec3 BentTip::apply(const glm::dvec3& tip, const glm::dquat& body_to_world, const glm::dmat3& world_to_camera) const {
-  const glm::dvec3 body(offset_mm * std::cos(angle), offset_mm * std::sin(angle), 0.0);
-  return tip + world_to_camera * (body_to_world * body);
+  return tip + world_to_camera * (body_to_world * in_body());
 }
 
 std::optional<BentTipCalibration> calibrate_bent_tip(const std::vector<PivotSample>& samples,

@@ -27,6 +27,9 @@ struct BentTip {
   double offset_mm = 0;  // d_o
   double angle = 0;      // phi, radians about body z from body x
 
+  // The offset in the body frame: d_o (cos phi, sin phi, 0).
+  glm::dvec3 in_body() const;
+
   // The bent tip from the straight tip (cameras' frame) and the pen's orientation (body to world),
   // with the cameras' frame from the world frame.
   glm::dvec3 apply(const glm::dvec3& tip, const glm::dquat& body_to_world, const glm::dmat3& world_to_camera) const;

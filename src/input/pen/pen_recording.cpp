@@ -212,8 +212,7 @@ PenPose rig_pose(const RigPath& path, double t, const glm::dmat3& world_to_camer
     pose.body_to_world = level_body(tilted(glm::radians(20.0 + 10.0 * std::sin(0.9 * t)), 1.3 * t), 0.5 * M_PI * t);
     const glm::dvec3 pivot(10, 60, path.depth);
     const BentTip& b = path.bent_tip;
-    pose.tip = pivot - world_to_camera * (*pose.body_to_world *
-                                          glm::dvec3(b.offset_mm * std::cos(b.angle), b.offset_mm * std::sin(b.angle), 0));
+    pose.tip = pivot - world_to_camera * (*pose.body_to_world * b.in_body());
   } else if (path.kind == "line") {
     // The thesis's bent-tip step: the bent tip drawn along a horizontal line, pointing along it (the
     // hand holds the roll within a couple of degrees), after `rest_seconds` held at its start.
@@ -228,7 +227,7 @@ PenPose rig_pose(const RigPath& path, double t, const glm::dmat3& world_to_camer
     const double u = minimum_jerk(moving / std::max(path.seconds - path.rest_seconds, 1e-9));
     const glm::dvec3 start(-40, 30, path.depth);
     const glm::dvec3 bent = start + world_to_camera * (along * (80.0 * u));
-    pose.tip = bent - world_to_camera * (*pose.body_to_world * glm::dvec3(b.offset_mm * std::cos(b.angle), b.offset_mm * std::sin(b.angle), 0));
+    pose.tip = bent - world_to_camera * (*pose.body_to_world * b.in_body());
   }
   if (pose.body_to_world) pose.axis = glm::normalize(world_to_camera * (*pose.body_to_world * glm::dvec3(0, 0, 1)));
   const double w = 2 * M_PI * 8;  // tremor: about 8 Hz, a little different on each axis

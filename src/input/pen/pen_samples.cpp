@@ -42,6 +42,7 @@ void PenFusion::inertial(const InertialSample& in) {
 TipEstimate PenFusion::aided(double t, const TipEstimate& seen) {
   if (!orientation_.started() || seen.spread_mm2 <= 0) return seen;
   const int leds = int(std::count(seen.visible.begin(), seen.visible.end(), true));
+  const glm::dquat orientation = orientation_.orientation();
   // Measured on frames with three or four LEDs, as running means: the LEDs' noise, from how far they
   // lie off their line (n rms^2 = (2n - 4) sigma^2 across it; the tip's measurement sigma until
   // then), and the orientation's error, from the sensor unit's pen axis (body z) against the cameras'
@@ -50,7 +51,7 @@ TipEstimate PenFusion::aided(double t, const TipEstimate& seen) {
   if (leds >= 3) {
     const double sigma2 = leds * seen.rms_line_distance * seen.rms_line_distance / (2.0 * leds - 4.0);
     led_var_ = led_var_ < 0 ? sigma2 : 0.95 * led_var_ + 0.05 * sigma2;
-    const glm::dvec3 body_axis = world_to_camera_ * (orientation_.orientation() * glm::dvec3(0, 0, 1));
+    const glm::dvec3 body_axis = world_to_camera_ * (orientation * glm::dvec3(0, 0, 1));
     const double off = std::acos(std::clamp(glm::dot(body_axis, seen.axis), -1.0, 1.0));
     orientation_var_ = 0.95 * orientation_var_ + 0.05 * off * off;
   }
@@ -59,7 +60,6 @@ TipEstimate PenFusion::aided(double t, const TipEstimate& seen) {
   // An axis's variance across itself: its LEDs' noise over their spread along it.
   const double seen_var = led_var / seen.spread_mm2;
   const glm::dmat3 camera_to_world = glm::transpose(world_to_camera_);
-  const glm::dquat orientation = orientation_.orientation();
   const AxisCarry::Seen as_seen{t, camera_to_world * seen.axis, seen_var, orientation, orientation_.gyro_integral(), leds};
   if (leds >= 3) {
     axis_carry_.seen(as_seen);

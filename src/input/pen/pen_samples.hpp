@@ -62,8 +62,8 @@ class PenFusion {
   double last_seen_ = -1e300;
   double innovation_cost_ = 0;
   unsigned buttons_ = 0;
-  // The axes seen with three or more LEDs: with only two LEDs the axis is the noisy part of the tip,
-  // and the one carried by the gyroscope from them is blended in by inverse variances.
+  // The axes seen lately (three or more LEDs, and pairs): with only two LEDs the axis is the noisy part
+  // of the tip, and the one the gyroscope carries from them is blended in by inverse variances.
   AxisCarry axis_carry_;
   // The camera tips of the last 0.3 s: moving more than 1.5 mm (5 mm/s; a still pen's tips scatter
   // 0.1-0.3 mm at 60 cm) over it is motion, whatever the sensor unit's still detector says.
