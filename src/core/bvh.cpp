@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
+
+#include "core/parallel.hpp"
 
 namespace airclay {
 namespace {
@@ -112,8 +115,6 @@ void FaceBvh::build() {
     const Vec3 c = (points_[t.a] + points_[t.b] + points_[t.c]) / 3.0;
     items[i] = {{float(c[0]), float(c[1]), float(c[2])}, std::uint32_t(i)};
   }
-  nodes_.clear();
-  nodes_.reserve(n);
 
   // Each task carries the bounds of its centroids, computed by its parent's partition pass, so every
   // level of the build reads the items once.
@@ -129,27 +130,23 @@ void FaceBvh::build() {
         t.hi[k] = std::max(t.hi[k], items[i].c[k]);
       }
   };
-  std::vector<Task> stack;
-  nodes_.push_back({});
-  Task root{0, 0, std::uint32_t(n), {}, {}};
-  centroid_bounds(root);
-  stack.push_back(root);
-  while (!stack.empty()) {
-    const Task task = stack.back();
-    stack.pop_back();
+  // Makes task's node a leaf (false) or gives it two children in `nodes`, side by side (right is
+  // left + 1), and the tasks that fill them.
+  auto split = [&](const Task& task, Array<Node>& nodes, Task& left, Task& right) {
     const std::uint32_t count = task.end - task.begin;
     const float ex = task.hi[0] - task.lo[0], ey = task.hi[1] - task.lo[1], ez = task.hi[2] - task.lo[2];
     const int axis = ex > ey ? (ex > ez ? 0 : 2) : (ey > ez ? 1 : 2);
     if (count <= kLeafSize || !(task.hi[axis] > task.lo[axis])) {
-      nodes_[task.node].first = task.begin;
-      nodes_[task.node].count = count;
-      continue;
+      nodes[task.node].first = task.begin;
+      nodes[task.node].count = count;
+      return false;
     }
     // Spatial median of the centroids (two-pointer partition that also gathers both sides' bounds);
     // an object median where that leaves one side nearly empty.
     const float middle = 0.5f * (task.lo[axis] + task.hi[axis]);
-    const std::uint32_t left_node = std::uint32_t(nodes_.size());
-    Task left{left_node, task.begin, 0, {}, {}}, right{left_node + 1, 0, task.end, {}, {}};
+    const std::uint32_t left_node = std::uint32_t(nodes.size());
+    left = {left_node, task.begin, 0, {}, {}};
+    right = {left_node + 1, 0, task.end, {}, {}};
     for (int k = 0; k < 3; ++k) {
       left.lo[k] = right.lo[k] = std::numeric_limits<float>::max();
       left.hi[k] = right.hi[k] = std::numeric_limits<float>::lowest();
@@ -183,12 +180,67 @@ void FaceBvh::build() {
       centroid_bounds(right);
     }
     left.end = right.begin = mid;
-    nodes_.push_back({});
-    nodes_.push_back({});
-    nodes_[task.node].first = left_node;  // children are allocated side by side: right == left + 1
-    nodes_[task.node].count = 0;
-    stack.push_back(right);
-    stack.push_back(left);
+    nodes.push_back({});
+    nodes.push_back({});
+    nodes[task.node].first = left_node;
+    nodes[task.node].count = 0;
+    return true;
+  };
+  auto build_subtree = [&](const Task& root, Array<Node>& nodes) {
+    std::vector<Task> stack{root};
+    Task left, right;
+    while (!stack.empty()) {
+      const Task task = stack.back();
+      stack.pop_back();
+      if (!split(task, nodes, left, right)) continue;
+      stack.push_back(right);
+      stack.push_back(left);
+    }
+  };
+
+  nodes_.clear();
+  nodes_.reserve(n);
+  nodes_.push_back({});
+  Task root{0, 0, std::uint32_t(n), {}, {}};
+  centroid_bounds(root);
+  // The top levels here, breadth first, until there are subtrees enough to share among the cores; each
+  // subtree is built into nodes of its own, then appended (its nodes renumbered).
+  constexpr std::uint32_t kSharedFrom = 1u << 16;
+  const std::size_t wanted = n >= 2 * kSharedFrom ? 4 * std::max(1u, std::thread::hardware_concurrency()) : 1;
+  std::vector<Task> subtrees{root};
+  for (std::size_t next = 0; next < subtrees.size() && subtrees.size() < wanted;) {
+    Task left, right;
+    if (subtrees[next].end - subtrees[next].begin < kSharedFrom || !split(subtrees[next], nodes_, left, right)) {
+      ++next;
+      continue;
+    }
+    subtrees.erase(subtrees.begin() + std::ptrdiff_t(next));
+    subtrees.push_back(left);
+    subtrees.push_back(right);
+  }
+  if (subtrees.size() == 1) {
+    build_subtree(root, nodes_);
+  } else {
+    std::vector<Array<Node>> built(subtrees.size());
+    parallel_ranges(subtrees.size(), [&](std::size_t begin, std::size_t end) {
+      for (std::size_t s = begin; s < end; ++s) {
+        Task local = subtrees[s];
+        local.node = 0;
+        built[s].reserve(local.end - local.begin);  // as nodes_ is: growing it costs more than the split
+        built[s].push_back({});
+        build_subtree(local, built[s]);
+      }
+    }, 1);
+    for (std::size_t s = 0; s < subtrees.size(); ++s) {
+      // Local node 0 is the subtree's root, already in nodes_; local node i > 0 goes to base + i - 1.
+      const std::uint32_t base = std::uint32_t(nodes_.size());
+      auto renumbered = [&](Node node) {
+        if (node.count == 0) node.first = base + node.first - 1;
+        return node;
+      };
+      nodes_[subtrees[s].node] = renumbered(built[s][0]);
+      for (std::size_t i = 1; i < built[s].size(); ++i) nodes_.push_back(renumbered(built[s][i]));
+    }
   }
   Array<Triangle> sorted(n);
   for (std::size_t i = 0; i < n; ++i) sorted[i] = triangles_[items[i].triangle];

@@ -6,8 +6,8 @@
 #include <sys/mman.h>
 
 #include <cstddef>
-#include <cstdlib>
 #include <new>
+#include <vector>
 
 namespace airclay {
 
@@ -18,21 +18,26 @@ struct HugePageAllocator {
   template <class U>
   HugePageAllocator(const HugePageAllocator<U>&) {}
 
+  static constexpr std::size_t kHuge = std::size_t(2) << 20;
+
+  // Through the aligned operator new, so heap accounting (the benchmarks' peak heap) sees it.
   T* allocate(std::size_t n) {
     const std::size_t bytes = n * sizeof(T);
-    constexpr std::size_t kHuge = std::size_t(2) << 20;
-    if (bytes < kHuge) {
-      if (auto* p = static_cast<T*>(std::malloc(bytes ? bytes : 1))) return p;
-      throw std::bad_alloc();
-    }
-    void* p = nullptr;
-    if (posix_memalign(&p, kHuge, bytes) != 0) throw std::bad_alloc();
+    if (bytes < kHuge) return static_cast<T*>(::operator new(bytes));
+    void* p = ::operator new(bytes, std::align_val_t(kHuge));
     madvise(p, bytes, MADV_HUGEPAGE);  // a hint: without THP the memory is still valid
     return static_cast<T*>(p);
   }
-  void deallocate(T* p, std::size_t) { std::free(p); }
+  void deallocate(T* p, std::size_t n) {
+    if (n * sizeof(T) < kHuge) ::operator delete(p);
+    else ::operator delete(p, std::align_val_t(kHuge));
+  }
   template <class U>
   bool operator==(const HugePageAllocator<U>&) const { return true; }
 };
+
+// A vector for arrays of a mesh's size (a million elements) filled once and dropped.
+template <class T>
+using HugeVector = std::vector<T, HugePageAllocator<T>>;
 
 }  // namespace airclay

@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 #include <future>
+
+
 #include <map>
 #include <optional>
 #include <set>
@@ -13,6 +15,7 @@
 
 #include <OpenMesh/Core/System/omstream.hh>
 
+#include "core/mesh_build.hpp"
 #include "core/polygon.hpp"
 #include "modelling/coplanar_contact.hpp"
 #include "modelling/pinched_vertices.hpp"
@@ -53,9 +56,9 @@ class PolygonList {
   }
 
  private:
-  std::vector<Node> nodes_;
-  std::vector<std::uint32_t> start_{0};
-  std::vector<int> face_;
+  HugeVector<Node> nodes_;
+  HugeVector<std::uint32_t> start_{0};
+  HugeVector<int> face_;
 };
 
 // Where a polygon of one mesh is with respect to the other mesh.
@@ -69,9 +72,9 @@ enum Place : char {
 // One mesh's faces, cut along the curve: the polygons and, for the classification, their patches.
 struct SplitMesh {
   PolygonList polygons;
-  std::vector<int> whole;    // per input face: its polygon where it came through unchanged, else -1
-  std::vector<int> patch;    // per polygon
-  std::vector<Place> place;  // per polygon
+  HugeVector<int> whole;    // per input face: its polygon where it came through unchanged, else -1
+  HugeVector<int> patch;    // per polygon
+  HugeVector<Place> place;  // per polygon
 };
 
 // The node a curve point is in one mesh's polygons: that mesh's vertex where it is one (coplanar
@@ -97,7 +100,7 @@ class Splitter {
     }
   }
 
-  PolygonList split(std::vector<int>& whole) {
+  PolygonList split(HugeVector<int>& whole) {
     PolygonList out;
     whole.assign(mesh_.n_faces(), -1);
     std::vector<Node> boundary;
@@ -419,10 +422,10 @@ struct NodeIds {
 // Patches: polygons joined by an edge that is not part of the curve. Contact polygons join none.
 // Faces that came through whole are joined through the mesh's own edges; only the polygons of cut
 // faces, and the sides of whole faces next to them, are matched by their corners.
-std::vector<int> patches(const Mesh& mesh, int side, const SplitMesh& m,
+HugeVector<int> patches(const Mesh& mesh, int side, const SplitMesh& m,
                          const std::unordered_map<std::uint64_t, int>& curve, const NodeIds& ids) {
   const PolygonList& polygons = m.polygons;
-  std::vector<int> parent(polygons.size());
+  HugeVector<int> parent(polygons.size());
   for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = int(i);
   auto find = [&](int i) {
     while (parent[i] != i) i = parent[i] = parent[parent[i]];
@@ -454,7 +457,7 @@ std::vector<int> patches(const Mesh& mesh, int side, const SplitMesh& m,
     const auto c = polygons[p].nodes;
     for (std::size_t k = 0; k < c.size(); ++k) meet(ids.edge(c[k], c[(k + 1) % c.size()]), int(p));
   }
-  std::vector<int> out(polygons.size());
+  HugeVector<int> out(polygons.size());
   for (std::size_t p = 0; p < polygons.size(); ++p) out[p] = find(int(p));
   return out;
 }
@@ -485,12 +488,25 @@ struct Part {
 
 void assemble(Mesh& out, const std::vector<Part>& parts, const Mesh* mesh[2], const MeshIntersection& x,
               const NodeIds& ids, bool merge_by_position) {
-  std::size_t faces = 0, corners_total = 0;
+  // Sized exactly: the vertices the polygons use (the edges and faces are made in one go). A node's
+  // result vertex, until it is made: -1 unused, -2 used, -3 used by a cut face (only there can an
+  // input vertex be where a crossing point is: that point is on one of its edges or faces).
+  constexpr int kUnused = -1, kUsed = -2, kAtCutFace = -3;
+  std::size_t faces = 0, corners_total = 0, nodes_used = 0;
+  HugeVector<int> vertex(ids.a + ids.b + x.points.size(), kUnused);
   for (const Part& part : parts)
     for (std::size_t p = 0; p < part.split->polygons.size(); ++p)
-      if (part.takes(p)) ++faces, corners_total += part.split->polygons[p].nodes.size();
-  out.reserve(corners_total / 2 + 8, corners_total / 2 + faces + 8, faces);
-  std::vector<int> vertex(ids.a + ids.b + x.points.size(), -1);
+      if (part.takes(p)) {
+        const Polygon polygon = part.split->polygons[p];
+        const bool cut = part.split->whole[polygon.face] != int(p);
+        ++faces, corners_total += polygon.nodes.size();
+        for (const Node& n : polygon.nodes) {
+          int& v = vertex[ids(n)];
+          nodes_used += v == kUnused;
+          v = cut ? kAtCutFace : std::min(v, kUsed);
+        }
+      }
+  reserve_on_huge_pages(out, nodes_used, corners_total / 2, faces);  // edges: exact where closed
   // At a touching contact crossing points land exactly on each other or on an input vertex: they are
   // one vertex of the result (their zero-length edges disappear, and so do faces left with < 3 corners).
   // At a coplanar contact the two meshes' vertices meet too: then every vertex is merged by position.
@@ -512,7 +528,9 @@ void assemble(Mesh& out, const std::vector<Part>& parts, const Mesh* mesh[2], co
       if (part.takes(p))
         for (const Node& n : part.split->polygons[p].nodes)
           if (n.side == 2 && vertex[ids(n)] < 0) vertex[ids(n)] = shared_vertex(x.points[n.index].position);
-  std::vector<Mesh::VertexHandle> corners;
+  std::vector<int> corners;
+  PolygonFaces faces_out;
+  faces_out.reserve(faces, corners_total);
   std::vector<std::vector<int>> held;  // merging by position: faces wait for pinched vertices to split
   for (const Part& part : parts) {
     for (std::size_t p = 0; p < part.split->polygons.size(); ++p) {
@@ -524,33 +542,28 @@ void assemble(Mesh& out, const std::vector<Part>& parts, const Mesh* mesh[2], co
           const Vec3 at = position(n, mesh, x);
           if (merge_by_position) {
             v = shared_vertex(at);
-          } else {
+          } else if (v == kAtCutFace) {
             auto it = crossing_at.find(at);
             v = it != crossing_at.end() ? it->second : out.add_vertex(at).idx();
+          } else {
+            v = out.add_vertex(at).idx();
           }
         }
-        if (corners.empty() || corners.back().idx() != v) corners.push_back(Mesh::VertexHandle(v));
+        if (corners.empty() || corners.back() != v) corners.push_back(v);
       }
       while (corners.size() > 1 && corners.front() == corners.back()) corners.pop_back();
       if (corners.size() < 3) continue;  // collapsed onto a contact point or edge
       if (part.reverse) std::reverse(corners.begin(), corners.end());
-      if (merge_by_position) {
-        held.emplace_back();
-        for (auto v : corners) held.back().push_back(v.idx());
-      } else if (!out.add_face(corners).is_valid()) {
-        throw DegenerateContact("a result would not be a manifold (faces meet at a touching contact)");
-      }
+      if (merge_by_position) held.push_back(corners);
+      else faces_out.add(corners);
     }
   }
   if (merge_by_position) {  // solids touching at a point keep one vertex each there
     for (int v : split_pinched_vertices(held, int(out.n_vertices()))) out.add_vertex(out.point(Mesh::VertexHandle(v)));
-    for (const auto& face : held) {
-      corners.clear();
-      for (int v : face) corners.push_back(Mesh::VertexHandle(v));
-      if (!out.add_face(corners).is_valid())
-        throw DegenerateContact("a result would not be a manifold (faces meet at a touching contact)");
-    }
+    for (const auto& face : held) faces_out.add(face);
   }
+  if (add_polygon_faces(out, faces_out) == FacesAdded::SomeRefused)
+    throw DegenerateContact("a result would not be a manifold (faces meet at a touching contact)");
   // Vertices only collapsed faces used are left over: drop them (rare: only then is the mesh compacted).
   bool isolated = false;
   for (auto v : out.vertices()) isolated = isolated || out.is_isolated(v);
@@ -561,7 +574,6 @@ void assemble(Mesh& out, const std::vector<Part>& parts, const Mesh* mesh[2], co
     out.garbage_collection();
     out.release_vertex_status();
   }
-  out.update_normals();
 }
 
 // A face OpenMesh refuses is reported in one line (DegenerateContact); its own message would be a
@@ -711,41 +723,48 @@ struct Reporter {
   }
 };
 
+// Splits one mesh along the curve and decides where each of its patches is. Reads c.x and writes
+// only c.split[side]: the two sides run side by side.
+void classify_side(Classified& c, int side, const Mesh* mesh[2], const Reporter& report) {
+  std::unordered_map<std::uint64_t, int> curve;  // curve edge -> its segment
+  for (std::size_t s = 0; s < c.x.segments.size(); ++s)
+    curve.emplace(c.ids.edge(node_of(c.x, c.x.segments[s].from, side), node_of(c.x, c.x.segments[s].to, side)), int(s));
+  SplitMesh& m = c.split[side];
+  m.polygons = Splitter(*mesh[side], side, c.x, c.merge_by_position).split(m.whole);
+  m.place.assign(m.polygons.size(), Outside);
+  mark_contacts(m, side, mesh, c.x);
+  m.patch = patches(*mesh[side], side, m, curve, c.ids);
+  // One decision per patch: every polygon of a patch is on the same side.
+  std::map<int, double> patch_winding;  // 0 or 1 where decided at the curve (open meshes)
+  const bool other_closed = is_closed(*mesh[1 - side]);
+  if (!other_closed)
+    for (std::size_t p = 0; p < m.polygons.size(); ++p)
+      if (m.place[p] == Outside && !patch_winding.count(m.patch[p]))
+        if (const auto behind = behind_face_at_curve(m.polygons[p], side, mesh, c.x, curve, c.ids))
+          patch_winding[m.patch[p]] = *behind ? 1.0 : 0.0;
+  for (std::size_t p = 0; p < m.polygons.size(); ++p) {
+    if (m.place[p] != Outside) continue;  // a contact polygon
+    auto it = patch_winding.find(m.patch[p]);
+    if (it == patch_winding.end()) {
+      report.at(0.6 + 0.2 * double(p) / double(m.polygons.size()));
+      it = patch_winding.emplace(m.patch[p], winding_number(*mesh[1 - side], sample_point(m.polygons[p], mesh, c.x))).first;
+    }
+    m.place[p] = it->second > 0.5 ? Inside : Outside;
+  }
+  if (c.merge_by_position && other_closed) check_contact_patches(m, side, mesh, c.x, patch_winding);
+}
+
 Classified classify(const Mesh& a, const Mesh& b, IntersectionMode mode, const Reporter& report) {
   Classified c;
   c.x = intersect_meshes(a, b, mode, report.step(0.0, 0.5));
   c.merge_by_position = mode == IntersectionMode::Contacts;
   const Mesh* mesh[2] = {&a, &b};
   c.ids = NodeIds{a.n_vertices(), b.n_vertices()};
-  for (int side = 0; side < 2; ++side) {
-    std::unordered_map<std::uint64_t, int> curve;  // curve edge -> its segment
-    for (std::size_t s = 0; s < c.x.segments.size(); ++s)
-      curve.emplace(c.ids.edge(node_of(c.x, c.x.segments[s].from, side), node_of(c.x, c.x.segments[s].to, side)), int(s));
-    SplitMesh& m = c.split[side];
-    report.at(0.5 + 0.15 * side);
-    m.polygons = Splitter(*mesh[side], side, c.x, c.merge_by_position).split(m.whole);
-    m.place.assign(m.polygons.size(), Outside);
-    mark_contacts(m, side, mesh, c.x);
-    m.patch = patches(*mesh[side], side, m, curve, c.ids);
-    // One decision per patch: every polygon of a patch is on the same side.
-    std::map<int, double> patch_winding;  // 0 or 1 where decided at the curve (open meshes)
-    const bool other_closed = is_closed(*mesh[1 - side]);
-    if (!other_closed)
-      for (std::size_t p = 0; p < m.polygons.size(); ++p)
-        if (m.place[p] == Outside && !patch_winding.count(m.patch[p]))
-          if (const auto behind = behind_face_at_curve(m.polygons[p], side, mesh, c.x, curve, c.ids))
-            patch_winding[m.patch[p]] = *behind ? 1.0 : 0.0;
-    for (std::size_t p = 0; p < m.polygons.size(); ++p) {
-      if (m.place[p] != Outside) continue;  // a contact polygon
-      auto it = patch_winding.find(m.patch[p]);
-      if (it == patch_winding.end()) {
-        report.at(0.55 + 0.15 * side + 0.1 * double(p) / double(m.polygons.size()));
-        it = patch_winding.emplace(m.patch[p], winding_number(*mesh[1 - side], sample_point(m.polygons[p], mesh, c.x))).first;
-      }
-      m.place[p] = it->second > 0.5 ? Inside : Outside;
-    }
-    if (c.merge_by_position && other_closed) check_contact_patches(m, side, mesh, c.x, patch_winding);
-  }
+  report.at(0.5);
+  // B on a second core; only A's side reports progress (one fraction, rising), B's side is as long.
+  auto side_b = std::async(std::launch::async, [&c, &mesh] { classify_side(c, 1, mesh, Reporter{}); });
+  classify_side(c, 0, mesh, report);
+  side_b.get();
   return c;
 }
 

@@ -23,14 +23,14 @@ int orient2d(const Vec3& a, const Vec3& b, const Vec3& c, int i, int j) {
 
 bool collinear(const Vec3& a, const Vec3& b, const Vec3& c) { return CGAL::collinear(p3(a), p3(b), p3(c)); }
 
-std::optional<std::array<int, 3>> spanning_corners(const std::vector<Vec3>& p, const std::vector<int>& c) {
+std::optional<std::array<int, 3>> spanning_corners(std::span<const Vec3> p, const std::vector<int>& c) {
   for (std::size_t i = 1; i < c.size(); ++i)
     for (std::size_t j = i + 1; j < c.size(); ++j)
       if (!collinear(p[c[0]], p[c[i]], p[c[j]])) return std::array<int, 3>{0, int(i), int(j)};
   return std::nullopt;
 }
 
-bool is_planar(const std::vector<Vec3>& p, const std::vector<int>& c, const std::array<int, 3>& base) {
+bool is_planar(std::span<const Vec3> p, const std::vector<int>& c, const std::array<int, 3>& base) {
   for (std::size_t k = 1; k < c.size(); ++k)
     if (int(k) != base[1] && int(k) != base[2] && orient3d(p[c[base[0]]], p[c[base[1]]], p[c[base[2]]], p[c[k]]) != 0)
       return false;

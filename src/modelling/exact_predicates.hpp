@@ -5,6 +5,7 @@
 
 #include <array>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "core/mesh.hpp"
@@ -22,10 +23,10 @@ bool collinear(const Vec3& a, const Vec3& b, const Vec3& c);
 
 // Three corners of a polygon (indices into `corners`, the first being 0) that are not collinear, so
 // they span its plane; none for a polygon of no area.
-std::optional<std::array<int, 3>> spanning_corners(const std::vector<Vec3>& points, const std::vector<int>& corners);
+std::optional<std::array<int, 3>> spanning_corners(std::span<const Vec3> points, const std::vector<int>& corners);
 
 // Whether every corner lies exactly in the plane of the spanning ones.
-bool is_planar(const std::vector<Vec3>& points, const std::vector<int>& corners, const std::array<int, 3>& base);
+bool is_planar(std::span<const Vec3> points, const std::vector<int>& corners, const std::array<int, 3>& base);
 
 // orient3d with mesh B translated by an infinitesimal, generic vector (a symbolic perturbation): the
 // points flagged `moved` belong to B. Where the exact orientation is zero — a vertex on a face, two

@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/huge_page_allocator.hpp"
 #include "core/mesh.hpp"
 #include "core/mesh_checks.hpp"
 
@@ -32,11 +33,11 @@ struct Piece {
 // A mesh as the intersection sees it. Faces are cut into pieces only when a face of the other mesh
 // comes near them: most of a large mesh is never looked at.
 struct Prepared {
-  std::vector<Vec3> points;
+  HugeVector<Vec3> points;
   std::vector<Piece> pieces;
-  std::vector<std::vector<int>> face_pieces;
-  std::vector<char> face_ready;
-  std::vector<std::array<int, 2>> edges;  // every edge id's two vertices (real, then virtual)
+  HugeVector<std::vector<int>> face_pieces;
+  HugeVector<char> face_ready;
+  HugeVector<std::array<int, 2>> edges;  // every edge id's two vertices (real, then virtual)
   std::map<std::pair<int, int>, int> virtual_edges;
 };
 

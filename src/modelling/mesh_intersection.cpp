@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <future>
 #include <map>
 #include <tuple>
 
@@ -48,8 +49,10 @@ bool segments_touch_2d(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& 
 
 class Intersector {
  public:
+  // B's hierarchy is built on a second core while both meshes' tables are made on this one.
   Intersector(const Mesh& a, const Mesh& b, const ProgressTick& tick)
-      : input_{&a, &b}, mesh_{prepare(a), prepare(b)}, bvh_b_(b), tick_(tick) {}
+      : input_{&a, &b}, building_bvh_b_(std::async(std::launch::async, [&b] { return FaceBvh(b); })),
+        mesh_{prepare(a), prepare(b)}, bvh_b_(building_bvh_b_.get()), tick_(tick) {}
 
   MeshIntersection run() {
     const Mesh& a = *input_[0];
@@ -206,6 +209,7 @@ class Intersector {
   }
 
   const Mesh* input_[2];
+  std::future<FaceBvh> building_bvh_b_;  // declared before mesh_ and bvh_b_: started first
   Prepared mesh_[2];
   FaceBvh bvh_b_;
   const ProgressTick& tick_;

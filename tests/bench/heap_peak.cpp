@@ -2,6 +2,7 @@
 
 #include <malloc.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -11,8 +12,10 @@ namespace {
 std::atomic<bool> counting{false};
 std::atomic<long long> live{0}, peak{0};
 
-void* allocate(std::size_t n) {
-  void* p = std::malloc(n ? n : 1);
+void* allocate(std::size_t n, std::size_t alignment = 0) {
+  void* p = nullptr;
+  if (alignment == 0) p = std::malloc(n ? n : 1);
+  else if (posix_memalign(&p, std::max(alignment, sizeof(void*)), n ? n : 1) != 0) p = nullptr;
   if (!p) throw std::bad_alloc();
   if (counting.load(std::memory_order_relaxed)) {
     const auto size = static_cast<long long>(malloc_usable_size(p));
@@ -38,6 +41,13 @@ void operator delete(void* p) noexcept { release(p); }
 void operator delete[](void* p) noexcept { release(p); }
 void operator delete(void* p, std::size_t) noexcept { release(p); }
 void operator delete[](void* p, std::size_t) noexcept { release(p); }
+// The aligned forms too: large arrays asking for huge pages (core/huge_page_allocator.hpp) use them.
+void* operator new(std::size_t n, std::align_val_t a) { return allocate(n, std::size_t(a)); }
+void* operator new[](std::size_t n, std::align_val_t a) { return allocate(n, std::size_t(a)); }
+void operator delete(void* p, std::align_val_t) noexcept { release(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { release(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { release(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { release(p); }
 
 namespace airclay::bench {
 

@@ -20,6 +20,23 @@ void for_each_triangle(const Mesh& mesh, Fn&& fn) {
   }
 }
 
+// Brute force: the nearest fan triangle along the ray (infinite where none is hit).
+double nearest_hit(const Mesh& mesh, const Ray& ray) {
+  double best = std::numeric_limits<double>::infinity();
+  for_each_triangle(mesh, [&](Mesh::FaceHandle, const Vec3& a, const Vec3& b, const Vec3& c) {
+    const Vec3 e1 = b - a, e2 = c - a, p = OpenMesh::cross(ray.direction, e2);
+    const double det = OpenMesh::dot(e1, p);
+    if (std::abs(det) < 1e-300) return;
+    const Vec3 s = ray.origin - a;
+    const double uu = OpenMesh::dot(s, p) / det;
+    const Vec3 q = OpenMesh::cross(s, e1);
+    const double vv = OpenMesh::dot(ray.direction, q) / det;
+    const double t = OpenMesh::dot(e2, q) / det;
+    if (uu >= 0 && vv >= 0 && uu + vv <= 1 && t >= 0) best = std::min(best, t);
+  });
+  return best;
+}
+
 class BvhOnBunny : public ::testing::Test {
  protected:
   static void SetUpTestSuite() { mesh_ = new Mesh(read_mesh(test::cgal("bunny00.off"))); }
@@ -40,18 +57,7 @@ TEST_F(BvhOnBunny, RayCastMatchesBruteForce) {
                       box.min[2] + u(rng) * box.size()[2]);
     ray.origin = box.center() + Vec3(u(rng) - 0.5, u(rng) - 0.5, 1.0) * box.size().norm() * 2;
     ray.direction = target - ray.origin;
-    double best = std::numeric_limits<double>::infinity();
-    for_each_triangle(*mesh_, [&](Mesh::FaceHandle, const Vec3& a, const Vec3& b, const Vec3& c) {
-      const Vec3 e1 = b - a, e2 = c - a, p = OpenMesh::cross(ray.direction, e2);
-      const double det = OpenMesh::dot(e1, p);
-      if (std::abs(det) < 1e-300) return;
-      const Vec3 s = ray.origin - a;
-      const double uu = OpenMesh::dot(s, p) / det;
-      const Vec3 q = OpenMesh::cross(s, e1);
-      const double vv = OpenMesh::dot(ray.direction, q) / det;
-      const double t = OpenMesh::dot(e2, q) / det;
-      if (uu >= 0 && vv >= 0 && uu + vv <= 1 && t >= 0) best = std::min(best, t);
-    });
+    const double best = nearest_hit(*mesh_, ray);
     const auto hit = bvh.ray_cast(ray);
     ASSERT_EQ(hit.has_value(), std::isfinite(best)) << "ray " << i;
     if (hit) {
@@ -144,6 +150,62 @@ TEST(FaceBvh, BuildsForMeshesFarFromTheOrigin) {
   Bounds all;
   for (auto u : m.vertices()) all.extend(m.point(u));
   EXPECT_EQ(bvh.faces_in_box(all).size(), m.n_faces());
+}
+
+}  // namespace
+}  // namespace airclay
+
+namespace airclay {
+namespace {
+
+// Over 2^17 triangles the top of the tree is split here and its subtrees built on all cores, then
+// renumbered into one array: the queries must still answer what a search over every face answers.
+TEST(FaceBvh, ALargeMeshBuiltOnAllCoresAnswersAsBruteForce) {
+  Mesh m;
+  const int rows = 240, cols = 300;  // a bumpy torus of quads: 144 000 triangles
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> jitter(-0.002, 0.002);
+  std::vector<Mesh::VertexHandle> v;
+  for (int i = 0; i < rows; ++i)
+    for (int j = 0; j < cols; ++j) {
+      const double a = 2 * M_PI * i / rows, b = 2 * M_PI * j / cols, r = 0.3 + 0.02 * std::sin(7 * a) + jitter(rng);
+      v.push_back(m.add_vertex(Vec3((1 + r * std::cos(b)) * std::cos(a), (1 + r * std::cos(b)) * std::sin(a), r * std::sin(b))));
+    }
+  auto at = [&](int i, int j) { return v[std::size_t((i % rows) * cols + j % cols)]; };
+  for (int i = 0; i < rows; ++i)
+    for (int j = 0; j < cols; ++j) m.add_face({at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)});
+  const FaceBvh bvh(m);
+  ASSERT_GT(bvh.triangle_count(), std::size_t(1) << 17);
+
+  std::uniform_real_distribution<double> u(-1.4, 1.4);
+  for (int q = 0; q < 6; ++q) {
+    Bounds query;
+    query.extend(Vec3(u(rng), u(rng), u(rng) * 0.2));
+    query.extend(query.min + Vec3(0.3, 0.3, 0.3));
+    std::vector<Mesh::FaceHandle> expected;
+    for (auto f : m.faces()) {
+      Bounds fb;
+      for (auto w : m.fv_range(f)) fb.extend(m.point(w));
+      bool overlap = true;
+      for (int k = 0; k < 3; ++k) overlap &= fb.min[k] <= query.max[k] && fb.max[k] >= query.min[k];
+      if (overlap) expected.push_back(f);
+    }
+    EXPECT_EQ(bvh.faces_in_box(query), expected) << "box " << q;
+  }
+  int hits = 0;
+  for (int i = 0; i < 40; ++i) {
+    Ray ray;
+    ray.origin = Vec3(u(rng), u(rng), 3.0);
+    ray.direction = Vec3(u(rng), u(rng), -1.5) * 0.5 + Vec3(0, 0, -1) - Vec3(ray.origin[0], ray.origin[1], 0) * 0.3;
+    const double best = nearest_hit(m, ray);
+    const auto hit = bvh.ray_cast(ray);
+    ASSERT_EQ(hit.has_value(), std::isfinite(best)) << "ray " << i;
+    if (hit) {
+      ++hits;
+      EXPECT_NEAR(hit->t, best, 1e-12) << "ray " << i;
+    }
+  }
+  EXPECT_GT(hits, 10);
 }
 
 }  // namespace

@@ -1,0 +1,221 @@
+#include "core/mesh_build.hpp"
+
+#include <sys/mman.h>
+
+#include <cstdint>
+
+#include "core/parallel.hpp"
+
+namespace airclay {
+namespace {
+
+// The polygons' corners paired into edges before any goes into the mesh. Corner k is the halfedge
+// from its vertex (faces.corners()[k]) to the next corner's (to[k]).
+struct Pairing {
+  HugeVector<int> to;
+  HugeVector<int> out_start, out_corners;  // per vertex: its outgoing corners (a table, not a search)
+  HugeVector<int> twin;                     // per corner: its twin corner, or -1 on the boundary
+  std::size_t edges = 0;
+};
+
+// False where the polygons are not well formed (too few corners, a corner twice in one face, a vertex
+// out of range) or an edge is used twice the same way.
+bool pair_corners(const PolygonFaces& faces, int vertices, Pairing& p) {
+  const HugeVector<int>& from = faces.corners();
+  const int corners = int(from.size());
+  p.to.resize(corners);
+  HugeVector<int> last_face(vertices, -1);
+  for (std::size_t f = 0, k = 0; f < faces.size(); ++f) {
+    const auto c = faces[f];
+    if (c.size() < 3) return false;
+    for (std::size_t i = 0; i < c.size(); ++i, ++k) {
+      const int u = c[i];
+      if (u < 0 || u >= vertices || last_face[u] == int(f)) return false;
+      last_face[u] = int(f);
+      p.to[k] = c[(i + 1) % c.size()];
+    }
+  }
+  p.out_start.assign(vertices + 1, 0);
+  for (int u : from) ++p.out_start[u + 1];
+  for (int v = 0; v < vertices; ++v) p.out_start[v + 1] += p.out_start[v];
+  p.out_corners.resize(corners);
+  HugeVector<int>& fill = last_face;  // reused: where each vertex's next outgoing corner goes
+  fill.assign(p.out_start.begin(), p.out_start.end() - 1);
+  for (int k = 0; k < corners; ++k) p.out_corners[fill[from[k]]++] = k;
+  p.twin.assign(corners, -1);
+  for (int k = 0; k < corners; ++k) {
+    const int u = from[k], v = p.to[k];
+    for (int i = p.out_start[u]; i < p.out_start[u + 1]; ++i)
+      if (p.out_corners[i] != k && p.to[p.out_corners[i]] == v) return false;  // an edge used twice alike
+    if (p.twin[k] >= 0) continue;
+    ++p.edges;
+    for (int i = p.out_start[v]; i < p.out_start[v + 1]; ++i)
+      if (p.to[p.out_corners[i]] == u) {
+        p.twin[k] = p.out_corners[i];
+        p.twin[p.out_corners[i]] = k;
+        break;
+      }
+  }
+  return true;
+}
+
+// Writes the faces, edges and boundary loops; false where a vertex's faces do not make one fan (two
+// boundary gaps at it, or fans that only share it), which add_face would have to decide.
+bool write_connectivity(Mesh& out, const PolygonFaces& faces, const Pairing& p) {
+  const HugeVector<int>& from = faces.corners();
+  const int corners = int(from.size());
+  out.resize(out.n_vertices(), p.edges, faces.size());
+  // An edge per corner without an earlier twin, in corner order: the corner is its halfedge 0.
+  HugeVector<int> halfedge(corners);
+  int edge = 0;
+  for (int k = 0; k < corners; ++k) {
+    if (p.twin[k] >= 0 && p.twin[k] < k) continue;
+    halfedge[k] = 2 * edge;
+    if (p.twin[k] >= 0) halfedge[p.twin[k]] = 2 * edge + 1;
+    ++edge;
+  }
+  auto handle = [](int h) { return Mesh::HalfedgeHandle(h); };
+  HugeVector<int> boundary_out(out.n_vertices(), -1);  // per vertex: its outgoing boundary halfedge
+  for (std::size_t f = 0, k = 0; f < faces.size(); ++f) {
+    const std::size_t first = k, n = faces[f].size();
+    for (; k < first + n; ++k) {
+      const auto h = handle(halfedge[k]);
+      out.set_vertex_handle(h, Mesh::VertexHandle(p.to[k]));
+      out.set_face_handle(h, Mesh::FaceHandle(int(f)));
+      out.set_next_halfedge_handle(h, handle(halfedge[k + 1 < first + n ? k + 1 : first]));
+      if (p.twin[k] < 0) {  // its twin, halfedge 1 of its edge, is on the boundary, from to[k] back
+        const auto b = out.opposite_halfedge_handle(h);
+        out.set_vertex_handle(b, Mesh::VertexHandle(from[k]));
+        int& at = boundary_out[p.to[k]];
+        if (at >= 0) return false;
+        at = b.idx();
+      }
+    }
+    // A face starts where add_face starts it: its halfedge runs from its last corner to its first.
+    out.set_halfedge_handle(Mesh::FaceHandle(int(f)), handle(halfedge[k - 1]));
+  }
+  for (int k = 0; k < corners; ++k)
+    if (p.twin[k] < 0) {
+      const auto b = out.opposite_halfedge_handle(handle(halfedge[k]));
+      const int next = boundary_out[from[k]];
+      if (next < 0) return false;
+      out.set_next_halfedge_handle(b, handle(next));
+    }
+  // A boundary vertex's halfedge is its boundary one (OpenMesh's is_boundary(vertex) reads it).
+  for (int u = 0; u < int(out.n_vertices()); ++u) {
+    const int degree = p.out_start[u + 1] - p.out_start[u];
+    if (degree == 0) continue;
+    const auto first = handle(boundary_out[u] >= 0 ? boundary_out[u] : halfedge[p.out_corners[p.out_start[u]]]);
+    out.set_halfedge_handle(Mesh::VertexHandle(u), first);
+    // One fan: turning round u from its first halfedge meets all the others.
+    int seen = 0;
+    auto at = first;
+    do {
+      ++seen;
+      at = out.next_halfedge_handle(out.opposite_halfedge_handle(at));
+    } while (at != first && seen <= degree + 1);
+    if (seen != degree + (boundary_out[u] >= 0)) return false;
+  }
+  return true;
+}
+
+// Newell's normal, summed from the face's first corner as OpenMesh's calc_face_normal does.
+Vec3 face_normal(const Mesh& out, std::span<const int> c) {
+  Vec3 n(0, 0, 0);
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    const Vec3& p = out.point(Mesh::VertexHandle(c[i]));
+    const Vec3& q = out.point(Mesh::VertexHandle(c[(i + 1) % c.size()]));
+    const Vec3 a = p - q, b = p + q;
+    n += Vec3(a[1] * b[2], a[2] * b[0], a[0] * b[1]);
+  }
+  const double length = n.norm();
+  return length != 0 ? n * (1.0 / length) : Vec3(0, 0, 0);
+}
+
+void write_normals(Mesh& out, const PolygonFaces& faces) {
+  parallel_ranges(faces.size(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t f = begin; f < end; ++f) out.set_normal(Mesh::FaceHandle(int(f)), face_normal(out, faces[f]));
+  });
+  // A vertex's normal: the sum of its faces' normals, normalised (OpenMesh's calc_vertex_normal).
+  parallel_ranges(out.n_vertices(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t u = begin; u < end; ++u) {
+      const auto v = Mesh::VertexHandle(int(u));
+      Vec3 n(0, 0, 0);
+      for (auto f : out.vf_range(v)) n += out.normal(f);
+      const double length = n.norm();
+      out.set_normal(v, length != 0 ? n * (1.0 / length) : n);
+    }
+  });
+}
+
+// A polygon add_face can be given: three or more corners, each a vertex, none twice (Debian builds
+// OpenMesh with assertions, and add_face asserts on the others).
+bool well_formed(const Mesh& out, std::span<const int> c) {
+  if (c.size() < 3) return false;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    if (c[i] < 0 || c[i] >= int(out.n_vertices())) return false;
+    for (std::size_t j = 0; j < i; ++j)
+      if (c[i] == c[j]) return false;
+  }
+  return true;
+}
+
+FacesAdded add_one_by_one(Mesh& out, const PolygonFaces& faces) {
+  bool all = true;
+  std::vector<Mesh::VertexHandle> corners;
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    if (!well_formed(out, faces[f])) {
+      all = false;
+      continue;
+    }
+    corners.clear();
+    for (int v : faces[f]) corners.push_back(Mesh::VertexHandle(v));
+    all = out.add_face(corners).is_valid() && all;
+  }
+  out.update_normals();
+  return all ? FacesAdded::OneByOne : FacesAdded::SomeRefused;
+}
+
+// The whole 2 MiB pages inside a vector's reserved storage (not yet touched: reserve only allocates).
+template <class T, class A>
+void advise_huge_pages(const std::vector<T, A>& v) {
+  constexpr std::uintptr_t kHuge = std::uintptr_t(2) << 20;
+  const auto begin = reinterpret_cast<std::uintptr_t>(v.data());
+  const std::uintptr_t end = begin + v.capacity() * sizeof(T);
+  const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1), last = end & ~(kHuge - 1);
+  if (last > first) madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+}
+
+}  // namespace
+
+void reserve_on_huge_pages(Mesh& mesh, std::size_t vertices, std::size_t edges, std::size_t faces) {
+  mesh.reserve(vertices, edges, faces);
+  advise_huge_pages(mesh.property(mesh.points_pph()).data_vector());
+  advise_huge_pages(mesh.property(mesh.vertex_normals_pph()).data_vector());
+  advise_huge_pages(mesh.property(mesh.face_normals_pph()).data_vector());
+  advise_huge_pages(mesh.property(mesh.vertex_status_pph()).data_vector());
+  advise_huge_pages(mesh.property(mesh.halfedge_status_pph()).data_vector());
+  advise_huge_pages(mesh.property(mesh.edge_status_pph()).data_vector());
+  advise_huge_pages(mesh.property(mesh.face_status_pph()).data_vector());
+}
+
+FacesAdded add_polygon_faces(Mesh& out, const PolygonFaces& faces) {
+  if (out.n_faces() > 0 || out.n_edges() > 0) return add_one_by_one(out, faces);
+  {
+    Pairing p;
+    if (pair_corners(faces, int(out.n_vertices()), p)) {
+      if (write_connectivity(out, faces, p)) {
+        write_normals(out, faces);
+        return FacesAdded::InOnePass;
+      }
+      // Undo the edges and faces written (rare: a vertex where fans meet); the vertices stay.
+      std::vector<Vec3> points;
+      for (auto v : out.vertices()) points.push_back(out.point(v));
+      out.clean();
+      for (const Vec3& q : points) out.add_vertex(q);
+    }
+  }
+  return add_one_by_one(out, faces);
+}
+
+}  // namespace airclay
