@@ -8,6 +8,7 @@
 #include "app/commands.hpp"
 #include "app/window_app.hpp"
 #include "core/error.hpp"
+#include "core/memory_policy.hpp"
 #include "render/vk/check.hpp"
 #include "render/vk/context.hpp"
 
@@ -216,6 +217,7 @@ int dispatch(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  airclay::keep_freed_memory_for_reuse();
   try {
     return dispatch(argc, argv);
   } catch (const airclay::UsageError& e) {

@@ -188,6 +188,18 @@ void advise_huge_pages(const std::vector<T, A>& v) {
 
 }  // namespace
 
+PolygonFaces polygon_faces_of(const Mesh& mesh) {
+  PolygonFaces faces;
+  faces.reserve(mesh.n_faces(), 2 * mesh.n_edges());
+  std::vector<int> corners;
+  for (auto f : mesh.faces()) {
+    corners.clear();
+    for (auto v : mesh.fv_range(f)) corners.push_back(v.idx());
+    faces.add(corners);
+  }
+  return faces;
+}
+
 void reserve_on_huge_pages(Mesh& mesh, std::size_t vertices, std::size_t edges, std::size_t faces) {
   mesh.reserve(vertices, edges, faces);
   advise_huge_pages(mesh.property(mesh.points_pph()).data_vector());

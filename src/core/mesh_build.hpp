@@ -37,6 +37,9 @@ class PolygonFaces {
   HugeVector<std::uint32_t> start_{0};
 };
 
+// A mesh's faces as polygons (its vertex indices, in each face's order).
+PolygonFaces polygon_faces_of(const Mesh& mesh);
+
 // Reserves room for a mesh of this size and asks the kernel to back its large property arrays
 // (points, normals, status flags: most of a mesh's memory) with huge pages, so that filling them
 // faults once per 2 MiB, not once per 4 KiB (on a virtual machine a fault costs microseconds).

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "core/error.hpp"
+#include "core/mesh_build.hpp"
 #include "modelling/self_intersection.hpp"
 #include "scene/edit_commands.hpp"
 #include "scene/scene_commands.hpp"
@@ -21,14 +22,16 @@ Mesh world_mesh(const Scene& scene, Entity e) {
   if (glm::determinant(glm::dmat3(model)) < 0) {  // a mirroring transform (the identity never is)
     Mesh flipped;
     for (auto v : m.vertices()) flipped.add_vertex(m.point(v));
-    std::vector<Mesh::VertexHandle> c;
+    PolygonFaces faces;
+    std::vector<int> c;
     for (auto f : m.faces()) {
       c.clear();
-      for (auto v : m.fv_range(f)) c.push_back(Mesh::VertexHandle(v.idx()));
+      for (auto v : m.fv_range(f)) c.push_back(v.idx());
       std::reverse(c.begin(), c.end());
-      flipped.add_face(c);
+      faces.add(c);
     }
-    m = std::move(flipped);
+    add_polygon_faces(flipped, faces);  // the same faces turned round: a manifold as m was
+    return flipped;
   }
   m.update_normals();
   return m;

@@ -2,6 +2,8 @@
 
 #include <unordered_map>
 
+#include "core/mesh_build.hpp"
+
 namespace airclay {
 namespace {
 
@@ -62,14 +64,16 @@ class FanVertices {
 Mesh extract_faces(const Mesh& mesh, const std::vector<char>& keep) {
   Mesh out;
   FanVertices fans(mesh, keep, out);
-  std::vector<Mesh::VertexHandle> corners;
+  PolygonFaces faces;
+  std::vector<int> corners;
   for (auto f : mesh.faces()) {
     if (!keep[f.idx()]) continue;
     corners.clear();
-    for (auto v : mesh.fv_range(f)) corners.push_back(fans.vertex(v, f));
-    out.add_face(corners);
+    for (auto v : mesh.fv_range(f)) corners.push_back(fans.vertex(v, f).idx());
+    faces.add(corners);
   }
-  out.update_normals();
+  // The kept faces are a manifold: the fans' vertices are split where a cut leaves fans meeting.
+  add_polygon_faces(out, faces);
   return out;
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/mesh_build.hpp"
 #include "modelling/opensubdiv_refiner.hpp"
 
 namespace airclay {
@@ -56,17 +57,18 @@ Mesh subdivide_catmull_clark(const Mesh& mesh, const SubdivisionOptions& options
     src = dst;
   }
   const Far::TopologyLevel& last = refiner->GetLevel(options.levels);
+  // The refined faces in one pass (core/mesh_build): five levels of a small mesh are a million quads.
   Mesh out;
-  std::vector<Mesh::VertexHandle> vertex;
-  for (int i = 0; i < last.GetNumVertices(); ++i) vertex.push_back(out.add_vertex(Vec3(src[i].p[0], src[i].p[1], src[i].p[2])));
-  std::vector<Mesh::VertexHandle> corners;
+  PolygonFaces faces;
+  faces.reserve(std::size_t(last.GetNumFaces()), std::size_t(last.GetNumFaceVertices()));
   for (int f = 0; f < last.GetNumFaces(); ++f) {
     const Far::ConstIndexArray fv = last.GetFaceVertices(f);
-    corners.clear();
-    for (int k = 0; k < fv.size(); ++k) corners.push_back(vertex[fv[k]]);
-    out.add_face(corners);
+    faces.add(std::span<const int>(&fv[0], std::size_t(fv.size())));
   }
-  out.update_normals();
+  reserve_on_huge_pages(out, std::size_t(last.GetNumVertices()), std::size_t(last.GetNumEdges()), faces.size());
+  for (int i = 0; i < last.GetNumVertices(); ++i) out.add_vertex(Vec3(src[i].p[0], src[i].p[1], src[i].p[2]));
+  if (add_polygon_faces(out, faces) == FacesAdded::SomeRefused)
+    throw std::invalid_argument("the subdivided faces do not join into a mesh (non-manifold input?)");
   return out;
 }
 

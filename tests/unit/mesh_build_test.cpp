@@ -10,17 +10,6 @@
 namespace airclay {
 namespace {
 
-PolygonFaces faces_of(const Mesh& m) {
-  PolygonFaces faces;
-  std::vector<int> c;
-  for (auto f : m.faces()) {
-    c.clear();
-    for (auto v : m.fv_range(f)) c.push_back(v.idx());
-    faces.add(c);
-  }
-  return faces;
-}
-
 Mesh with_points_of(const Mesh& m) {
   Mesh out;
   for (auto v : m.vertices()) out.add_vertex(m.point(v));
@@ -77,7 +66,7 @@ class MeshBuildOnCgalData : public ::testing::TestWithParam<const char*> {};
 TEST_P(MeshBuildOnCgalData, OnePassBuildsWhatAddFaceBuilds) {
   Mesh reference = read_mesh(test::cgal(GetParam()));
   reference.update_normals();
-  const PolygonFaces faces = faces_of(reference);
+  const PolygonFaces faces = polygon_faces_of(reference);
   Mesh built = with_points_of(reference);
   ASSERT_EQ(add_polygon_faces(built, faces), FacesAdded::InOnePass);
   expect_consistent(built, faces);

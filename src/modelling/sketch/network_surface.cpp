@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "core/error.hpp"
+#include "core/mesh_build.hpp"
 #include "modelling/opensubdiv_refiner.hpp"
 #include "modelling/sketch/base_mesh.hpp"
 #include "modelling/sketch/polyline.hpp"
@@ -185,22 +186,18 @@ std::vector<glm::dvec3> limit_of(TaggedMesh& mesh, const CurveNetwork& network) 
   return out;
 }
 
-// Into `mesh` (empty): OpenMesh's meshes copy when assigned.
+// Into `mesh` (empty): OpenMesh's meshes copy when assigned. The faces in one pass (core/mesh_build):
+// add_face one by one, even reserved, was half of a level-3 update.
 void to_mesh(const std::vector<glm::dvec3>& positions, const std::vector<std::vector<int>>& faces, Mesh& mesh) {
-  // Reserved: growing OpenMesh's arrays face by face was a third of a level-3 update (page faults).
+  PolygonFaces polygons;
   std::size_t corners_total = 0;
   for (const auto& f : faces) corners_total += f.size();
+  polygons.reserve(faces.size(), corners_total);
+  for (const auto& f : faces) polygons.add(f);
   mesh.reserve(positions.size(), corners_total / 2 + positions.size() / 8 + 8, faces.size());
-  std::vector<Mesh::VertexHandle> v;
-  v.reserve(positions.size());
-  for (const glm::dvec3& p : positions) v.push_back(mesh.add_vertex(Vec3(p.x, p.y, p.z)));
-  std::vector<Mesh::VertexHandle> corners;
-  for (const auto& f : faces) {
-    corners.clear();
-    for (int i : f) corners.push_back(v[std::size_t(i)]);
-    if (!mesh.add_face(corners).is_valid()) throw InputError("the surface could not be built: a face would not join its neighbours");
-  }
-  mesh.update_normals();
+  for (const glm::dvec3& p : positions) mesh.add_vertex(Vec3(p.x, p.y, p.z));
+  if (add_polygon_faces(mesh, polygons) == FacesAdded::SomeRefused)
+    throw InputError("the surface could not be built: a face would not join its neighbours");
 }
 
 TaggedMesh tagged_base(const BaseMesh& base, const std::vector<std::uint64_t>& hashes) {

@@ -1,0 +1,13 @@
+// How the application keeps freed memory. An edit rebuilds meshes of the same size again and again
+// (a sketch surface after every curve, a Boolean preview after every move); by default glibc gives
+// large blocks back to the kernel when they are freed, and the next rebuild faults every page in
+// again: on a virtual machine that was half of a sketch surface update (31 -> 15-19 ms).
+#pragma once
+
+namespace airclay {
+
+// Keeps freed blocks up to 32 MiB in the process (heap, not mmap) and trims the heap only above 512 MiB
+// free. The application calls it first thing; the benchmarks too, so they measure what it runs.
+void keep_freed_memory_for_reuse();
+
+}  // namespace airclay
