@@ -1,3 +1,5 @@
+#include <exception>
+#include <future>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
@@ -42,19 +44,32 @@ int run_boolean(const BooleanCliOptions& options) {
   if (ops.empty())
     throw UsageError("--op must be union, intersection, a-minus-b, b-minus-a or all, not '" + options.op + "'");
   const Mesh a = read_mesh(options.a), b = read_mesh(options.b);
-  if (!options.allow_self_intersections)
-    for (const auto& [mesh, name] : {std::pair{&a, &options.a}, std::pair{&b, &options.b}})
-      if (const auto crossing = find_self_intersection(*mesh))
-        throw InputError(*name + ": crosses itself (faces " + std::to_string(crossing->first) + " and " +
-                         std::to_string(crossing->second) + "); a Boolean of it would carry the crossing along "
-                         "(--allow-self-intersections to go on anyway)");
+  // Both inputs are checked for crossings beside the Boolean, each on a thread of its own (on two cores
+  // the wait is about half their sum); a crossing found is reported before anything the Boolean threw,
+  // since it explains that better, and its results are dropped.
+  using Crossing = std::optional<std::pair<int, int>>;
+  std::future<Crossing> crossing_a, crossing_b;
+  if (!options.allow_self_intersections) {
+    crossing_a = std::async(std::launch::async, [&a] { return find_self_intersection(a); });
+    crossing_b = std::async(std::launch::async, [&b] { return find_self_intersection(b); });
+  }
   BooleanResults results;
+  std::exception_ptr failed;
   try {
     if (all) results = boolean_all(a, b);
     else results.get(ops[0]) = boolean(a, b, ops[0]);  // one result: one assembly
   } catch (const DegenerateContact& e) {
-    throw InputError(options.a + " and " + options.b + ": " + e.what());
+    failed = std::make_exception_ptr(InputError(options.a + " and " + options.b + ": " + e.what()));
+  } catch (...) {
+    failed = std::current_exception();
   }
+  if (!options.allow_self_intersections)
+    for (auto& [check, name] : {std::pair{&crossing_a, &options.a}, std::pair{&crossing_b, &options.b}})
+      if (const Crossing crossing = check->get())
+        throw InputError(*name + ": crosses itself (faces " + std::to_string(crossing->first) + " and " +
+                         std::to_string(crossing->second) + "); a Boolean of it would carry the crossing along "
+                         "(--allow-self-intersections to go on anyway)");
+  if (failed) std::rethrow_exception(failed);
   namespace fs = std::filesystem;
   const std::string ext = output_extension(options.a);
   if (all) fs::create_directories(options.output);

@@ -7,7 +7,6 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
-#include <sstream>
 #include <string_view>
 #include <vector>
 
@@ -132,18 +131,18 @@ DeclaredContent scan_off(const fs::path& path, const std::string& text) {
   if (nv == 0) fail(path, "file declares no vertices");
   std::vector<std::array<double, 3>> points;
   points.reserve(std::size_t(nv));
-  std::ostringstream normal;
-  normal << magic << "\n" << nv << " " << nf << " 0\n";
   std::size_t vertices_seen = 0;
   std::size_t at = next;
   for (; at < lines.size() && vertices_seen < std::size_t(nv); ++at, ++vertices_seen) {
     auto tok = tokens(lines[at].text);
     points.push_back(check_coordinates(path, lines[at], tok, 0, vertices_seen));
-    normal << lines[at].text << "\n";
   }
   if (vertices_seen < std::size_t(nv))
     fail(path, "truncated: declares " + std::to_string(nv) + " vertices but holds " +
                    std::to_string(vertices_seen));
+  PolygonFaces polygons;
+  polygons.reserve(std::size_t(nf), 4 * std::size_t(nf));
+  std::vector<int> corners;
   std::size_t faces_seen = 0;
   const bool ends_mid_line = !text.empty() && text.back() != '\n';
   for (; at < lines.size() && faces_seen < std::size_t(nf); ++at, ++faces_seen) {
@@ -155,6 +154,7 @@ DeclaredContent scan_off(const fs::path& path, const std::string& text) {
                      std::to_string(faces_seen));
     if (malformed)
       fail_at(path, lines[at].number, "face " + std::to_string(faces_seen) + " is malformed (expected: n i1 ... in, n >= 3)");
+    corners.clear();
     for (long long k = 1; k <= degree; ++k) {
       long long index = -1;
       if (!parse_long(tok[k], index))
@@ -164,12 +164,13 @@ DeclaredContent scan_off(const fs::path& path, const std::string& text) {
         fail_at(path, lines[at].number, "face " + std::to_string(faces_seen) + " uses vertex index " +
                                             std::to_string(index) + ", past the " + std::to_string(nv) +
                                             " vertices");
+      corners.push_back(int(index));
     }
-    normal << lines[at].text << "\n";
+    polygons.add(corners);
   }
   if (faces_seen < std::size_t(nf))
     fail(path, "truncated: declares " + std::to_string(nf) + " faces but holds " + std::to_string(faces_seen));
-  return {MeshFormat::Off, std::size_t(nv), std::size_t(nf), normal.str(), std::move(points)};
+  return {MeshFormat::Off, std::size_t(nv), std::size_t(nf), std::nullopt, std::move(points), std::move(polygons)};
 }
 
 // ---- OBJ ------------------------------------------------------------------------------------------

@@ -8,6 +8,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/mesh_build.hpp"
 #include "core/mesh_file_scan.hpp"
 
 namespace airclay {
@@ -70,10 +71,25 @@ Mesh read_mesh(const std::filesystem::path& path) {
   return mesh;
 }
 
+// An OFF file as the scan parsed it: its points in full precision, its faces in one pass.
+void build_scanned(const std::filesystem::path& path, const DeclaredContent& declared, Mesh& mesh) {
+  reserve_on_huge_pages(mesh, declared.points.size(), declared.polygons.corner_count() / 2 + 8, declared.faces);
+  for (const auto& q : declared.points) mesh.add_vertex(Vec3(q[0], q[1], q[2]));
+  if (add_polygon_faces(mesh, declared.polygons) == FacesAdded::SomeRefused) {
+    const std::size_t dropped = declared.faces - std::min(declared.faces, mesh.n_faces());
+    throw InputError(path.string() + ": " + std::to_string(dropped) + " of " + std::to_string(declared.faces) +
+                     " faces dropped: non-manifold (complex) edges, repeated or degenerate vertices");
+  }
+}
+
 void read_mesh(const std::filesystem::path& path, Mesh& mesh) {
   silence_openmesh();
   const DeclaredContent declared = scan_mesh_file(path);
   mesh.clear();
+  if (declared.format == MeshFormat::Off) {
+    build_scanned(path, declared, mesh);
+    return;
+  }
   OpenMesh::IO::Options options;
   bool ok = false;
   if (declared.normalised_text) {
