@@ -90,7 +90,7 @@ airclay_test(unit_interaction
           unit/deform_hands_test.cpp unit/sketch_tool_test.cpp
   LIBS airclay_interaction)
 airclay_test(unit_app
-  SOURCES unit/view_controls_test.cpp
+  SOURCES unit/view_controls_test.cpp unit/config_file_test.cpp
   LIBS airclay_app)
 airclay_test(render_tests
   SOURCES render/render_test.cpp render/stereo_render_test.cpp render/cues_render_test.cpp render/image_compare.cpp

@@ -13,6 +13,7 @@ add_library(airclay_app STATIC
   cli_pen_setup.cpp
   pen_config.cpp
   common.cpp
+  config_file.cpp
   panel.cpp
   view_controls.cpp
   view_options.cpp

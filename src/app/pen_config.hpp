@@ -1,5 +1,5 @@
 // The pen's settings in force: config/airclay.json's "pen", then the user's config's (the same files
-// and order as the view settings, app/view_options.hpp). `airclay pen-tune` writes that section.
+// and order as the view settings, app/config_file.hpp). `airclay pen-tune` writes that section.
 #pragma once
 
 #include <filesystem>

@@ -1,10 +1,8 @@
 #include "app/view_options.hpp"
 
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
 
-#include "core/atomic_file.hpp"
+#include "app/config_file.hpp"
 #include "core/error.hpp"
 
 namespace airclay::app {
@@ -25,31 +23,12 @@ void add_view_options(CLI::App& cmd, ViewCliOptions& o) {
       ->check(CLI::PositiveNumber);
 }
 
-std::string user_config_path() {
-  if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg) return (fs::path(xdg) / "airclay" / "config.json").string();
-  if (const char* home = std::getenv("HOME"); home && *home) return (fs::path(home) / ".config" / "airclay" / "config.json").string();
-  return "";
-}
-
-namespace {
-ViewSettings read_view_file(const fs::path& path, ViewSettings base) {
-  std::ifstream in(path);
-  if (!in) return base;
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(path.string() + ": not valid JSON (byte " + std::to_string(e.byte) + ")");
-  }
-  if (j.contains("view")) base = view_settings_from_json(j["view"], base, path.string() + ": view");
-  return base;
-}
-}  // namespace
-
 ViewSettings load_config_view_settings() {
-  ViewSettings s = read_view_file(fs::path(AIRCLAY_CONFIG_DIR) / "airclay.json", ViewSettings{});
-  const std::string user = user_config_path();
-  if (!user.empty() && fs::exists(user)) s = read_view_file(user, s);
+  ViewSettings s;
+  for (const fs::path& file : config_files()) {
+    const nlohmann::json j = read_config_object(file);
+    if (j.contains("view")) s = view_settings_from_json(j["view"], s, file.string() + ": view");
+  }
   return s;
 }
 
@@ -70,17 +49,7 @@ ViewSettings resolve_view_settings(const Scene& scene, const ViewCliOptions& cli
 void save_user_view_settings(const ViewSettings& settings) {
   const std::string path = user_config_path();
   if (path.empty()) throw InputError("cannot save the config: neither XDG_CONFIG_HOME nor HOME is set");
-  fs::create_directories(fs::path(path).parent_path());
-  nlohmann::json doc = nlohmann::json::object();
-  if (std::ifstream in(path); in) {
-    try {
-      doc = nlohmann::json::parse(in);
-    } catch (const nlohmann::json::parse_error&) {
-      doc = nlohmann::json::object();  // an unreadable config is replaced rather than kept half-merged
-    }
-  }
-  doc["view"] = to_json(settings);
-  write_text_atomically(path, doc.dump(2) + "\n");
+  edit_config_section(path, "view", [&](nlohmann::json& view) { view = to_json(settings); });
 }
 
 }  // namespace airclay::app

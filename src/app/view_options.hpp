@@ -8,6 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "app/config_file.hpp"
 #include "render/view_settings.hpp"
 #include "scene/scene.hpp"
 
@@ -26,10 +27,10 @@ struct ViewCliOptions {
 
 void add_view_options(CLI::App& cmd, ViewCliOptions& options);
 
-std::string user_config_path();
 ViewSettings load_config_view_settings();  // defaults plus the user's config
 ViewSettings resolve_view_settings(const Scene& scene, const ViewCliOptions& cli);
-// Writes the settings into the user's config file (creating its folder), through a temporary.
+// Writes the settings into the user's config file's "view" (creating its folder), through a temporary;
+// refuses (InputError) a config file that exists but is not a JSON object.
 void save_user_view_settings(const ViewSettings& settings);
 
 }  // namespace airclay::app
