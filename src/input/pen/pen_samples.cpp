@@ -27,6 +27,7 @@ void PenFusion::inertial(const InertialSample& in) {
   // accelerates 0.05 m/s^2, the accelerometer's noise) looks still to the sensors alone, and the
   // zero-velocity updates held it 40 mm back (measured on the rig's drawn line).
   const bool still = still_.update(in) && !cameras_see_motion(in.t);
+  still_now_ = still;
   orientation_.update(in, still);
   if (still) {  // standing still: a zero-velocity update, no acceleration to integrate
     kalman_.measure_still(in.t);
@@ -89,6 +90,7 @@ PenSample PenFusion::frame(double t, const std::optional<TipEstimate>& seen_raw)
   PenSample s;
   s.t = t;
   s.buttons = buttons_;
+  s.still = still_now_;
   innovation_cost_ = 0;
   if (orientation_.started()) s.orientation = orientation_.orientation();
   if (seen) {

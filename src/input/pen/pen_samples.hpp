@@ -31,6 +31,7 @@ struct PenSample {
   std::optional<glm::dquat> orientation;   // from the sensor unit, when it reported
   std::array<bool, 4> leds{};              // which LEDs this frame identified
   unsigned buttons = 0;                    // the sensor unit's last report (bit 0 tip switch, bit 1 side)
+  bool still = false;                      // at rest, by the sensor unit and the cameras (its last sample)
 };
 
 struct TrackOptions {
@@ -59,6 +60,7 @@ class PenFusion {
   PenKalman kalman_;
   OrientationFilter orientation_;
   StillDetector still_;
+  bool still_now_ = false;
   double last_seen_ = -1e300;
   double innovation_cost_ = 0;
   unsigned buttons_ = 0;

@@ -8,27 +8,25 @@
 namespace airclay {
 namespace {
 
-// The series' frames in time order with the orientation filter (and the still detector) fed the sensor
-// samples up to each: each(frame index, orientation filter, still).
+// The series' frames the cameras saw, once the orientation filter runs, with its orientation and the
+// still decision there: the same fusion as the pen's samples (replay), so a setup recording is read
+// as tracking reads it (a slow stroke is not "still" because the sensor unit alone feels none).
+// The straight tip (series.seen) is what the calibrations fit; the bent tip is what they find.
 void walk(const CameraSeries& series, const StillOptions& still_options,
-          const std::function<void(std::size_t, const OrientationFilter&, bool)>& each) {
-  OrientationFilter orientation;
-  StillDetector still(still_options);
-  std::size_t next = 0;
-  for (std::size_t i = 0; i < series.t.size(); ++i) {
-    for (; next < series.inertial.size() && series.inertial[next].t <= series.t[i] + 1e-6; ++next) {
-      orientation.update(series.inertial[next], still.update(series.inertial[next]));
-    }
-    if (series.seen[i] && orientation.started()) each(i, orientation, still.still());
-  }
+          const std::function<void(std::size_t, const glm::dquat&, bool)>& each) {
+  TrackOptions options;
+  options.still = still_options;
+  const std::vector<PenSample> samples = replay(series, options);
+  for (std::size_t i = 0; i < series.t.size(); ++i)
+    if (series.seen[i] && samples[i].orientation) each(i, *samples[i].orientation, samples[i].still);
 }
 
 }  // namespace
 
 std::vector<AxisPair> still_axis_pairs(const CameraSeries& series, const StillOptions& still) {
   std::vector<AxisPair> out;
-  walk(series, still, [&](std::size_t i, const OrientationFilter& o, bool is_still) {
-    if (is_still) out.push_back({glm::normalize(series.seen[i]->axis), glm::normalize(o.orientation() * glm::dvec3(0, 0, 1))});
+  walk(series, still, [&](std::size_t i, const glm::dquat& orientation, bool is_still) {
+    if (is_still) out.push_back({glm::normalize(series.seen[i]->axis), glm::normalize(orientation * glm::dvec3(0, 0, 1))});
   });
   return out;
 }
@@ -62,7 +60,7 @@ std::optional<CameraAlignment> align_cameras_to_world(const std::vector<AxisPair
 
 std::vector<PivotSample> pivot_samples(const CameraSeries& series) {
   std::vector<PivotSample> out;
-  walk(series, {}, [&](std::size_t i, const OrientationFilter& o, bool) { out.push_back({series.seen[i]->tip, o.orientation()}); });
+  walk(series, {}, [&](std::size_t i, const glm::dquat& orientation, bool) { out.push_back({series.seen[i]->tip, orientation}); });
   return out;
 }
 
