@@ -14,6 +14,7 @@ add_library(airclay_app STATIC
   pen_config.cpp
   common.cpp
   config_file.cpp
+  cli_progress.cpp
   panel.cpp
   view_controls.cpp
   view_options.cpp

@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "app/cli_progress.hpp"
 #include "app/commands.hpp"
 #include "core/error.hpp"
 #include "core/mesh_checks.hpp"
@@ -56,8 +57,10 @@ int run_boolean(const BooleanCliOptions& options) {
   BooleanResults results;
   std::exception_ptr failed;
   try {
-    if (all) results = boolean_all(a, b);
-    else results.get(ops[0]) = boolean(a, b, ops[0]);  // one result: one assembly
+    BooleanProgress progress;
+    const CliProgress shown("boolean", progress.fraction);
+    if (all) results = boolean_all(a, b, &progress);
+    else results.get(ops[0]) = boolean(a, b, ops[0], &progress);  // one result: one assembly
   } catch (const DegenerateContact& e) {
     failed = std::make_exception_ptr(InputError(options.a + " and " + options.b + ": " + e.what()));
   } catch (...) {

@@ -827,11 +827,14 @@ BooleanResults boolean_all(const Mesh& a, const Mesh& b, BooleanProgress* progre
   return r;
 }
 
-Mesh boolean(const Mesh& a, const Mesh& b, BooleanOp op) {
-  const Classified c = classify(a, b);
+Mesh boolean(const Mesh& a, const Mesh& b, BooleanOp op, BooleanProgress* progress) {
+  const Reporter report{progress};
+  const Classified c = classify(a, b, report);
+  report.at(0.8);
   const QuietOpenMesh quiet;
   Mesh out;
   assemble_op(out, op, c, a, b);
+  if (progress) progress->fraction = 1.0;
   return out;
 }
 

@@ -49,7 +49,7 @@ class BooleanCancelled : public std::runtime_error {
 // Throws DegenerateContact where no result can be made (the meshes' contact is not handled).
 BooleanResults boolean_all(const Mesh& a, const Mesh& b, BooleanProgress* progress = nullptr);
 // One result: the same curve, splitting and classification, one assembly.
-Mesh boolean(const Mesh& a, const Mesh& b, BooleanOp op);
+Mesh boolean(const Mesh& a, const Mesh& b, BooleanOp op, BooleanProgress* progress = nullptr);
 
 // The generalised winding number of the mesh's surface around p (1 inside a closed, outward mesh).
 double winding_number(const Mesh& mesh, const Vec3& p);

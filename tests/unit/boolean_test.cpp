@@ -259,3 +259,23 @@ TEST(Boolean, McutBenchmarkPairsGiveResultsOrAClearRefusal) {
 
 }  // namespace
 }  // namespace airclay
+
+namespace airclay {
+namespace {
+
+// One result reports its progress as the four do (the CLI shows it) and stops when asked.
+TEST(Boolean, OneResultReportsProgressAndStopsWhenAsked) {
+  const Mesh a = read_mesh(test::cgal("cow.off"));
+  const Mesh b = transformed(a, glm::translate(glm::dmat4(1.0), glm::dvec3(0.05, 0.031, 0.017)) *
+                                   glm::rotate(glm::dmat4(1.0), 0.3, glm::dvec3(0.2, 1, 0.1)));
+  BooleanProgress progress;
+  const Mesh u = boolean(a, b, BooleanOp::Union, &progress);
+  EXPECT_EQ(progress.fraction.load(), 1.0);
+  EXPECT_GT(u.n_faces(), a.n_faces());
+  BooleanProgress stop;
+  stop.cancel = true;
+  EXPECT_THROW(boolean(a, b, BooleanOp::Union, &stop), BooleanCancelled);
+}
+
+}  // namespace
+}  // namespace airclay
