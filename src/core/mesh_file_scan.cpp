@@ -182,6 +182,8 @@ DeclaredContent scan_obj(const fs::path& path, const std::string& text) {
   const auto lines = content_lines(text, true);
   std::size_t nv = 0, nf = 0;
   std::vector<std::array<double, 3>> points;
+  PolygonFaces polygons;
+  std::vector<int> corners;
   for (const Line& line : lines) {
     auto tok = tokens(line.text);
     const std::string_view key = tok[0];
@@ -192,6 +194,7 @@ DeclaredContent scan_obj(const fs::path& path, const std::string& text) {
       ++nv;
     } else if (key == "f") {
       if (tok.size() < 4) fail_at(path, line.number, "face " + std::to_string(nf) + " has fewer than 3 vertices");
+      corners.clear();
       for (std::size_t k = 1; k < tok.size(); ++k) {
         std::string_view ref = tok[k].substr(0, tok[k].find('/'));
         long long index = 0;
@@ -202,12 +205,14 @@ DeclaredContent scan_obj(const fs::path& path, const std::string& text) {
         if (absolute < 0 || absolute >= static_cast<long long>(nv))
           fail_at(path, line.number, "face " + std::to_string(nf) + " uses vertex " + std::to_string(index) +
                                          ", past the " + std::to_string(nv) + " vertices defined before it");
+        corners.push_back(int(absolute));
       }
+      polygons.add(corners);
       ++nf;
     }
   }
   if (nv == 0) fail(path, "file has no vertices ('v' lines)");
-  return {MeshFormat::Obj, nv, nf, std::nullopt, std::move(points)};
+  return {MeshFormat::Obj, nv, nf, std::nullopt, std::move(points), std::move(polygons)};
 }
 
 // ---- PLY ------------------------------------------------------------------------------------------

@@ -1,7 +1,7 @@
 // A strict first reading of a mesh file, before OpenMesh's lax readers see it (see
 // ../shared/environment.md: they report success on garbage, truncated files and unexpected headers).
-// The scan states what the file declares and rejects what is malformed with the file and line. An OFF
-// file it parses whole (points and faces), so OpenMesh's reader never sees it.
+// The scan states what the file declares and rejects what is malformed with the file and line. OFF and
+// OBJ files it parses whole (points and faces), so OpenMesh's readers never see them.
 #pragma once
 
 #include <cstddef>
@@ -25,7 +25,7 @@ struct DeclaredContent {
   // The vertex coordinates in full double precision, in file order, where the scan parsed them
   // (OFF, OBJ). OpenMesh's text readers parse single-precision floats; these restore the digits.
   std::vector<std::array<double, 3>> points;
-  PolygonFaces polygons;  // the faces, where the scan parsed them (OFF)
+  PolygonFaces polygons;  // the faces, where the scan parsed them (OFF, OBJ)
 };
 
 // The format named by the path's extension (case-insensitive); throws InputError if it is none we read.

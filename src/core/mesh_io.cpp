@@ -71,7 +71,7 @@ Mesh read_mesh(const std::filesystem::path& path) {
   return mesh;
 }
 
-// An OFF file as the scan parsed it: its points in full precision, its faces in one pass.
+// An OFF or OBJ file as the scan parsed it: its points in full precision, its faces in one pass.
 void build_scanned(const std::filesystem::path& path, const DeclaredContent& declared, Mesh& mesh) {
   reserve_on_huge_pages(mesh, declared.points.size(), declared.polygons.corner_count() / 2 + 8, declared.faces);
   for (const auto& q : declared.points) mesh.add_vertex(Vec3(q[0], q[1], q[2]));
@@ -86,7 +86,7 @@ void read_mesh(const std::filesystem::path& path, Mesh& mesh) {
   silence_openmesh();
   const DeclaredContent declared = scan_mesh_file(path);
   mesh.clear();
-  if (declared.format == MeshFormat::Off) {
+  if (declared.format == MeshFormat::Off || declared.format == MeshFormat::Obj) {
     build_scanned(path, declared, mesh);
     return;
   }

@@ -6,15 +6,31 @@
 
 #include <chrono>
 #include <cmath>
+#include <mutex>
 
 namespace airclay {
 namespace {
 
+// OpenCV's capture backends (GStreamer, V4L2, FFmpeg) are not safe to open or close from two threads
+// at once: `airclay run --pen live` with both cameras missing, the two threads probing at the same
+// moment, crashed once in CI (OpenCV issue 7275 and others report the same). Opening and closing
+// take turns; reading stays parallel.
+std::mutex& backend_mutex() {
+  static std::mutex m;
+  return m;
+}
+
 bool open_camera(cv::VideoCapture& capture, const std::string& name) {
+  const std::lock_guard lock(backend_mutex());
   if (!name.empty() && name.find_first_not_of("0123456789") == std::string::npos)
     return capture.open(std::stoi(name), cv::CAP_ANY);
   if (name.find('%') != std::string::npos) return capture.open(name, cv::CAP_IMAGES);
   return capture.open(name, cv::CAP_ANY);
+}
+
+void close_camera(cv::VideoCapture& capture) {
+  const std::lock_guard lock(backend_mutex());
+  capture.release();
 }
 
 }  // namespace
@@ -79,7 +95,7 @@ void StereoCapture::run(int stream) {
       // A device that stopped, or a sequence at its end: stalled after stall_seconds, then reopened.
       if (clock_() - last_frame > options_.stall_seconds) {
         set_status(CameraStatus::Stopped);
-        capture.release();
+        close_camera(capture);
         wait(options_.reopen_seconds);
       } else {
         wait(0.005);
@@ -103,6 +119,7 @@ void StereoCapture::run(int stream) {
       store(stream, grey, t);
     }
   }
+  close_camera(capture);
 }
 
 std::optional<TimedPair> StereoCapture::take_pair() {
