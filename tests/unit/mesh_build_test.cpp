@@ -115,6 +115,25 @@ TEST(MeshBuild, TwoFansMeetingAtAVertexGoThroughAddFace) {
   expect_same_as_add_face(built, reference);
 }
 
+TEST(MeshBuild, TwoClosedFansSharingAVertexAreLeftToAddFace) {
+  // Two tetrahedra sharing vertex 0 only: no boundary anywhere, but vertex 0's faces are two fans. The
+  // one pass finds it after writing, undoes that and hands over to add_face, which decides as alone.
+  const std::vector<std::vector<int>> tets = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3},
+                                              {0, 5, 4}, {0, 4, 6}, {0, 6, 5}, {4, 5, 6}};
+  PolygonFaces faces;
+  for (const auto& t : tets) faces.add(t);
+  Mesh built = points(7);
+  const FacesAdded how = add_polygon_faces(built, faces);
+  EXPECT_NE(how, FacesAdded::InOnePass);
+  Mesh reference = points(7);
+  std::size_t taken = 0;
+  for (const auto& t : tets)
+    taken += reference.add_face({Mesh::VertexHandle(t[0]), Mesh::VertexHandle(t[1]), Mesh::VertexHandle(t[2])}).is_valid();
+  EXPECT_EQ(built.n_faces(), taken);
+  EXPECT_EQ(built.n_vertices(), 7u);  // the undo kept the vertices, once each
+  EXPECT_EQ(how == FacesAdded::OneByOne, taken == tets.size());
+}
+
 TEST(MeshBuild, AnEdgeUsedTwiceTheSameWayIsRefused) {
   PolygonFaces faces;
   faces.add(std::vector<int>{0, 1, 2});
