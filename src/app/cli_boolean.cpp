@@ -1,5 +1,4 @@
 #include <exception>
-#include <future>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
@@ -48,12 +47,8 @@ int run_boolean(const BooleanCliOptions& options) {
   // Both inputs are checked for crossings beside the Boolean, each on a thread of its own (on two cores
   // the wait is about half their sum); a crossing found is reported before anything the Boolean threw,
   // since it explains that better, and its results are dropped.
-  using Crossing = std::optional<std::pair<int, int>>;
-  std::future<Crossing> crossing_a, crossing_b;
-  if (!options.allow_self_intersections) {
-    crossing_a = std::async(std::launch::async, [&a] { return find_self_intersection(a); });
-    crossing_b = std::async(std::launch::async, [&b] { return find_self_intersection(b); });
-  }
+  std::optional<SelfCrossingCheck> crossings;
+  if (!options.allow_self_intersections) crossings.emplace(a, b);
   BooleanResults results;
   std::exception_ptr failed;
   try {
@@ -66,12 +61,11 @@ int run_boolean(const BooleanCliOptions& options) {
   } catch (...) {
     failed = std::current_exception();
   }
-  if (!options.allow_self_intersections)
-    for (auto& [check, name] : {std::pair{&crossing_a, &options.a}, std::pair{&crossing_b, &options.b}})
-      if (const Crossing crossing = check->get())
-        throw InputError(*name + ": crosses itself (faces " + std::to_string(crossing->first) + " and " +
-                         std::to_string(crossing->second) + "); a Boolean of it would carry the crossing along "
-                         "(--allow-self-intersections to go on anyway)");
+  if (crossings)
+    if (const auto crossing = crossings->get())
+      throw InputError((crossing->mesh == 0 ? options.a : options.b) + ": crosses itself (faces " +
+                       std::to_string(crossing->faces.first) + " and " + std::to_string(crossing->faces.second) +
+                       "); a Boolean of it would carry the crossing along (--allow-self-intersections to go on anyway)");
   if (failed) std::rethrow_exception(failed);
   namespace fs = std::filesystem;
   const std::string ext = output_extension(options.a);

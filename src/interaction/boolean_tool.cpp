@@ -51,16 +51,12 @@ void BooleanTool::start(const Scene& scene, Entity a, Entity b) {
                                          na = name_a ? name_a->value : std::string("the first object"),
                                          nb = name_b ? name_b->value : std::string("the second object")] {
     // As the CLI does: an object crossing itself would carry the crossing into every result. Checked
-    // on a thread of its own beside the Boolean, so the preview waits for the longer of the two.
-    auto crossing = std::async(std::launch::async, [&]() -> std::string {
-      for (const auto& [mesh, name] : {std::pair{&ma, &na}, std::pair{&mb, &nb}})
-        if (const auto faces = find_self_intersection(*mesh))
-          return *name + " crosses itself (faces " + std::to_string(faces->first) + " and " + std::to_string(faces->second) +
-                 "): a Boolean of it would carry the crossing along";
-      return "";
-    });
+    // beside the Boolean, so the preview waits for the longest of the three, not their sum.
+    SelfCrossingCheck crossings(ma, mb);
     BooleanResults results = boolean_all(ma, mb, progress.get());
-    if (const std::string why = crossing.get(); !why.empty()) throw InputError(why);
+    if (const auto crossing = crossings.get())
+      throw InputError((crossing->mesh == 0 ? na : nb) + " crosses itself (faces " + std::to_string(crossing->faces.first) +
+                       " and " + std::to_string(crossing->faces.second) + "): a Boolean of it would carry the crossing along");
     return results;
   });
   state_ = State::Computing;

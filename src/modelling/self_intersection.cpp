@@ -33,4 +33,15 @@ std::optional<std::pair<int, int>> find_self_intersection(const Mesh& mesh) {
   return std::nullopt;
 }
 
+SelfCrossingCheck::SelfCrossingCheck(const Mesh& a, const Mesh& b)
+    : checks_{std::async(std::launch::async, [&a] { return find_self_intersection(a); }),
+              std::async(std::launch::async, [&b] { return find_self_intersection(b); })} {}
+
+std::optional<SelfCrossingCheck::Crossing> SelfCrossingCheck::get() {
+  std::optional<Crossing> found;
+  for (int m = 0; m < 2; ++m)
+    if (const auto faces = checks_[m].get(); faces && !found) found = Crossing{m, *faces};
+  return found;
+}
+
 }  // namespace airclay
