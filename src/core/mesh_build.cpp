@@ -119,7 +119,10 @@ bool write_connectivity(Mesh& out, const PolygonFaces& faces, const Pairing& p) 
   return true;
 }
 
-// Newell's normal, summed from the face's first corner as OpenMesh's calc_face_normal does.
+// Newell's normal, summed from the face's first corner as OpenMesh's calc_face_normal does (so the
+// normals are update_normals' to the bit; tested). Not calc_face_normal itself: with its virtual call
+// and circulators the whole build was 10-50 % slower at 28k faces and 5-30 % at 1M (BM_FacesInOnePass,
+// the fastest of 3, the two binaries alternating three times).
 Vec3 face_normal(const Mesh& out, std::span<const int> c) {
   Vec3 n(0, 0, 0);
   for (std::size_t i = 0; i < c.size(); ++i) {
@@ -132,18 +135,15 @@ Vec3 face_normal(const Mesh& out, std::span<const int> c) {
   return length != 0 ? n * (1.0 / length) : Vec3(0, 0, 0);
 }
 
+// The normals on all cores: each range writes only its own faces' or vertices'.
 void write_normals(Mesh& out, const PolygonFaces& faces) {
   parallel_ranges(faces.size(), [&](std::size_t begin, std::size_t end) {
     for (std::size_t f = begin; f < end; ++f) out.set_normal(Mesh::FaceHandle(int(f)), face_normal(out, faces[f]));
   });
-  // A vertex's normal: the sum of its faces' normals, normalised (OpenMesh's calc_vertex_normal).
   parallel_ranges(out.n_vertices(), [&](std::size_t begin, std::size_t end) {
-    for (std::size_t u = begin; u < end; ++u) {
-      const auto v = Mesh::VertexHandle(int(u));
-      Vec3 n(0, 0, 0);
-      for (auto f : out.vf_range(v)) n += out.normal(f);
-      const double length = n.norm();
-      out.set_normal(v, length != 0 ? n * (1.0 / length) : n);
+    for (std::size_t v = begin; v < end; ++v) {
+      const auto vertex = Mesh::VertexHandle(int(v));
+      out.set_normal(vertex, out.calc_vertex_normal(vertex));  // its faces' normals summed, normalised
     }
   });
 }
@@ -179,7 +179,7 @@ FacesAdded add_one_by_one(Mesh& out, const PolygonFaces& faces) {
 // The whole 2 MiB pages inside a vector's reserved storage (not yet touched: reserve only allocates).
 template <class T, class A>
 void advise_huge_pages(const std::vector<T, A>& v) {
-  constexpr std::uintptr_t kHuge = std::uintptr_t(2) << 20;
+  constexpr std::uintptr_t kHuge = HugePageAllocator<char>::kHuge;
   const auto begin = reinterpret_cast<std::uintptr_t>(v.data());
   const std::uintptr_t end = begin + v.capacity() * sizeof(T);
   const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1), last = end & ~(kHuge - 1);

@@ -170,7 +170,7 @@ DeclaredContent scan_off(const fs::path& path, const std::string& text) {
   }
   if (faces_seen < std::size_t(nf))
     fail(path, "truncated: declares " + std::to_string(nf) + " faces but holds " + std::to_string(faces_seen));
-  return {MeshFormat::Off, std::size_t(nv), std::size_t(nf), std::nullopt, std::move(points), std::move(polygons)};
+  return {MeshFormat::Off, std::size_t(nv), std::size_t(nf), std::move(points), std::move(polygons)};
 }
 
 // ---- OBJ ------------------------------------------------------------------------------------------
@@ -212,7 +212,7 @@ DeclaredContent scan_obj(const fs::path& path, const std::string& text) {
     }
   }
   if (nv == 0) fail(path, "file has no vertices ('v' lines)");
-  return {MeshFormat::Obj, nv, nf, std::nullopt, std::move(points), std::move(polygons)};
+  return {MeshFormat::Obj, nv, nf, std::move(points), std::move(polygons)};
 }
 
 // ---- PLY ------------------------------------------------------------------------------------------
@@ -320,7 +320,7 @@ DeclaredContent scan_ply(const fs::path& path, const std::string& text) {
       fail(path, "truncated: binary PLY body holds " + std::to_string(text.size() - body) + " bytes, the vertices need " +
                      std::to_string(needed));
   }
-  return {MeshFormat::Ply, nv, nf, std::nullopt, {}};
+  return {MeshFormat::Ply, nv, nf, {}, {}};
 }
 
 // ---- STL ------------------------------------------------------------------------------------------
@@ -342,7 +342,7 @@ DeclaredContent scan_stl(const fs::path& path, const std::string& text) {
         if (!std::isfinite(v)) fail(path, "triangle " + std::to_string(t) + " has a non-finite coordinate");
     }
     if (count == 0) fail(path, "STL file holds no triangles");
-    return {MeshFormat::Stl, std::nullopt, count, std::nullopt, {}};
+    return {MeshFormat::Stl, std::nullopt, count, {}, {}};
   }
   const auto lines = content_lines(text, false);
   std::size_t facets = 0, vertices = 0;
@@ -354,7 +354,7 @@ DeclaredContent scan_stl(const fs::path& path, const std::string& text) {
   if (facets == 0) fail(path, "STL file holds no triangles");
   if (vertices != 3 * facets)
     fail(path, "truncated or malformed: " + std::to_string(facets) + " facets but " + std::to_string(vertices) + " vertices");
-  return {MeshFormat::Stl, std::nullopt, facets, std::nullopt, {}};
+  return {MeshFormat::Stl, std::nullopt, facets, {}, {}};
 }
 
 }  // namespace

@@ -7,7 +7,6 @@
 #include <cstddef>
 #include <filesystem>
 #include <optional>
-#include <string>
 #include <array>
 #include <vector>
 
@@ -21,9 +20,8 @@ struct DeclaredContent {
   MeshFormat format = MeshFormat::Off;
   std::optional<std::size_t> vertices;  // unknown for STL (its vertices are merged on reading)
   std::size_t faces = 0;
-  std::optional<std::string> normalised_text;  // set where OpenMesh must read this text, not the file
   // The vertex coordinates in full double precision, in file order, where the scan parsed them
-  // (OFF, OBJ). OpenMesh's text readers parse single-precision floats; these restore the digits.
+  // (OFF, OBJ; OpenMesh's text readers would parse single-precision floats).
   std::vector<std::array<double, 3>> points;
   PolygonFaces polygons;  // the faces, where the scan parsed them (OFF, OBJ)
 };

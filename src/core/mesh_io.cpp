@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <sstream>
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
@@ -22,22 +21,6 @@ void silence_openmesh() {
     return true;
   }();
   (void)done;
-}
-
-// Puts back the double-precision coordinates the scan parsed, if OpenMesh kept the file's vertex order
-// (checked point by point against its single-precision reading).
-void restore_precision(Mesh& mesh, const std::vector<std::array<double, 3>>& points) {
-  if (points.size() != mesh.n_vertices()) return;
-  for (auto v : mesh.vertices()) {
-    const auto& p = mesh.point(v);
-    const auto& q = points[std::size_t(v.idx())];
-    for (int k = 0; k < 3; ++k)
-      if (std::abs(p[k] - q[k]) > 1e-5 * (1.0 + std::abs(q[k]))) return;
-  }
-  for (auto v : mesh.vertices()) {
-    const auto& q = points[std::size_t(v.idx())];
-    mesh.set_point(v, Vec3(q[0], q[1], q[2]));
-  }
 }
 
 // OpenMesh 9's ASCII OFF and OBJ writers convert points to single precision; these keep all 17
@@ -71,15 +54,17 @@ Mesh read_mesh(const std::filesystem::path& path) {
   return mesh;
 }
 
+[[noreturn]] void throw_faces_dropped(const std::filesystem::path& path, const DeclaredContent& declared, const Mesh& mesh) {
+  const std::size_t dropped = declared.faces - std::min(declared.faces, mesh.n_faces());
+  throw InputError(path.string() + ": " + std::to_string(dropped) + " of " + std::to_string(declared.faces) +
+                   " faces dropped: non-manifold (complex) edges, repeated or degenerate vertices");
+}
+
 // An OFF or OBJ file as the scan parsed it: its points in full precision, its faces in one pass.
 void build_scanned(const std::filesystem::path& path, const DeclaredContent& declared, Mesh& mesh) {
   reserve_on_huge_pages(mesh, declared.points.size(), declared.polygons.corner_count() / 2 + 8, declared.faces);
   for (const auto& q : declared.points) mesh.add_vertex(Vec3(q[0], q[1], q[2]));
-  if (add_polygon_faces(mesh, declared.polygons) == FacesAdded::SomeRefused) {
-    const std::size_t dropped = declared.faces - std::min(declared.faces, mesh.n_faces());
-    throw InputError(path.string() + ": " + std::to_string(dropped) + " of " + std::to_string(declared.faces) +
-                     " faces dropped: non-manifold (complex) edges, repeated or degenerate vertices");
-  }
+  if (add_polygon_faces(mesh, declared.polygons) == FacesAdded::SomeRefused) throw_faces_dropped(path, declared, mesh);
 }
 
 void read_mesh(const std::filesystem::path& path, Mesh& mesh) {
@@ -90,15 +75,10 @@ void read_mesh(const std::filesystem::path& path, Mesh& mesh) {
     build_scanned(path, declared, mesh);
     return;
   }
+  // PLY and STL: OpenMesh reads them, and what it read is checked against what the scan found.
   OpenMesh::IO::Options options;
-  bool ok = false;
-  if (declared.normalised_text) {
-    std::istringstream in(*declared.normalised_text);
-    ok = OpenMesh::IO::read_mesh(mesh, in, ".off", options);
-  } else {
-    ok = OpenMesh::IO::read_mesh(mesh, path.string(), options);
-  }
-  if (!ok) throw InputError(path.string() + ": OpenMesh could not read the file");
+  if (!OpenMesh::IO::read_mesh(mesh, path.string(), options))
+    throw InputError(path.string() + ": OpenMesh could not read the file");
 
   if (declared.vertices && mesh.n_vertices() > *declared.vertices) {
     // OpenMesh keeps a face it cannot attach (complex edge or vertex) by giving it copies of its
@@ -117,12 +97,7 @@ void read_mesh(const std::filesystem::path& path, Mesh& mesh) {
   if (declared.vertices && mesh.n_vertices() != *declared.vertices)
     throw InputError(path.string() + ": read " + std::to_string(mesh.n_vertices()) + " of the " +
                      std::to_string(*declared.vertices) + " vertices the file declares");
-  if (mesh.n_faces() != declared.faces) {
-    const std::size_t dropped = declared.faces - std::min(declared.faces, mesh.n_faces());
-    throw InputError(path.string() + ": " + std::to_string(dropped) + " of " + std::to_string(declared.faces) +
-                     " faces dropped: non-manifold (complex) edges, repeated or degenerate vertices");
-  }
-  restore_precision(mesh, declared.points);
+  if (mesh.n_faces() != declared.faces) throw_faces_dropped(path, declared, mesh);
   for (auto v : mesh.vertices()) {
     const auto& p = mesh.point(v);
     if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))

@@ -4,8 +4,6 @@
 #include <array>
 #include <cmath>
 #include <future>
-
-
 #include <map>
 #include <optional>
 #include <set>
@@ -423,7 +421,7 @@ struct NodeIds {
 // Faces that came through whole are joined through the mesh's own edges; only the polygons of cut
 // faces, and the sides of whole faces next to them, are matched by their corners.
 HugeVector<int> patches(const Mesh& mesh, int side, const SplitMesh& m,
-                         const std::unordered_map<std::uint64_t, int>& curve, const NodeIds& ids) {
+                        const std::unordered_map<std::uint64_t, int>& curve, const NodeIds& ids) {
   const PolygonList& polygons = m.polygons;
   HugeVector<int> parent(polygons.size());
   for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = int(i);
