@@ -106,6 +106,17 @@ def truncated_cube():
     return edges
 
 
+def l_block():
+    """An L-shaped block 30 mm high: its top and bottom are hexagons with a reflex corner, the
+    inner vertical edge is concave."""
+    outline = [(0.0, 0.0), (80.0, 0.0), (80.0, 20.0), (20.0, 20.0), (20.0, 80.0), (0.0, 80.0)]
+    edges = []
+    for i, (x, z) in enumerate(outline):
+        nx, nz = outline[(i + 1) % len(outline)]
+        edges += [((x, 0.0, z), (nx, 0.0, nz)), ((x, 30.0, z), (nx, 30.0, nz)), ((x, 0.0, z), (x, 30.0, z))]
+    return edges
+
+
 def vase(wobble=0.0, noise=0.0):
     """Half of a vase on x >= 0 (y up), mirrored by the symmetry plane x = 0: four half rings, the
     profile at +x and the two in the plane. Open at the top."""
@@ -168,6 +179,7 @@ def main():
     write("box-tremor.json", {"fit_tolerance_mm": 1.5,
                               "strokes": strokes_of(box_edges((0, 0, 0), (100, 80, 60)), True, 1.0, 0.3, 5.0, 5)})
     write("truncated-cube.json", {"strokes": strokes_of(truncated_cube(), True)})
+    write("l-block.json", {"strokes": strokes_of(l_block(), True, 0.2, 0.05, 2.0, 7)})
     write("vase-symmetry.json", vase())
     write("vase-handle.json", vase_with_handle())
     write("submarine.json", submarine())

@@ -28,5 +28,6 @@ add_library(airclay_modelling STATIC
   sketch/polyline.cpp
   sketch/polyline_mesh.cpp
   sketch/rotation_system.cpp
-  sketch/stroke_fit.cpp)
+  sketch/stroke_fit.cpp
+  sketch/triquadrify.cpp)
 target_link_libraries(airclay_modelling PUBLIC airclay_core Eigen3::Eigen PRIVATE CGAL::CGAL OpenSubdiv::osdCPU nlohmann_json::nlohmann_json)

@@ -63,7 +63,7 @@ TEST_P(SketchGallery, NetworkPolylineMeshAndSurface) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Assets, SketchGallery,
-                         ::testing::Values("box-sharp", "box-round", "box-tremor", "truncated-cube", "vase-symmetry",
+                         ::testing::Values("box-sharp", "box-round", "box-tremor", "truncated-cube", "l-block", "vase-symmetry",
                                            "vase-handle", "submarine"),
                          [](const auto& info) {
                            std::string n = info.param;

@@ -124,6 +124,18 @@ TEST(SketchAssets, TruncatedCubeHasFacesOfThreeToSixSides) {
   EXPECT_LT(bends(s).elsewhere_max, 1e-4);
 }
 
+TEST(SketchAssets, LShapedBlockKeepsItsReflexCornerFlat) {
+  const Surfaced s = surfaced("l-block");
+  expect_valid(s, true);
+  std::map<std::size_t, int> sides;
+  for (const NetworkFace& f : s.surface.faces.faces) ++sides[f.sides.size()];
+  EXPECT_EQ(sides, (std::map<std::size_t, int>{{4, 6}, {6, 2}}));  // six walls, the L top and bottom
+  EXPECT_NEAR(s.stats.volume, (80.0 * 20 + 20.0 * 60) * 30, 0.03 * 84000);  // drawn with 2 mm misses
+  const Bends b = bends(s);
+  EXPECT_GT(b.sharp_mean, 70);
+  EXPECT_LT(b.elsewhere_max, 10);  // flat faces, beside the reflex corner too
+}
+
 TEST(SketchAssets, VaseMadeWithTheSymmetryToolIsOpenAtTheTopAndSymmetric) {
   const Surfaced s = surfaced("vase-symmetry");
   expect_valid(s, false);

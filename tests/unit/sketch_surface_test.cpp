@@ -124,5 +124,45 @@ TEST(SketchSurface, AddingACurveRebuildsOnlyTheFacesAroundIt) {
   EXPECT_GT(near_moved, 0.5);  // and near it, it did change
 }
 
+// An L-shaped block: its top and bottom are hexagons with a reflex corner, and the mean of their
+// sides' midpoints lies outside them, so one quad per side around a centre would fold over.
+// Triquadrified (two quads each, cut from the reflex corner) the faces stay flat and the block
+// keeps its drawn volume.
+TEST(SketchSurface, NonConvexFacesAreTriquadrifiedWithoutFolding) {
+  CurveNetwork network;
+  const std::vector<glm::dvec2> outline{{0, 0}, {80, 0}, {80, 20}, {20, 20}, {20, 80}, {0, 80}};
+  const double height = 30;
+  for (std::size_t i = 0; i < outline.size(); ++i) {
+    const glm::dvec2 a = outline[i], b = outline[(i + 1) % outline.size()];
+    for (double y : {0.0, height}) add_stroke(network, test::line_stroke({a.x, y, a.y}, {b.x, y, b.y}), true);
+    add_stroke(network, test::line_stroke({a.x, 0, a.y}, {a.x, height, a.y}), true);
+  }
+  const SketchSurface s = surface_network(network, {3, 4});
+  write_mesh(s.surface, test::output_dir("l_block") / "surface.obj");
+  write_mesh(s.base, test::output_dir("l_block") / "base.obj");
+  ASSERT_EQ(s.faces.faces.size(), 8u);
+  const MeshStats stats = mesh_stats(s.surface);
+  EXPECT_TRUE(stats.closed);
+  EXPECT_TRUE(stats.manifold);
+  EXPECT_NEAR(stats.volume, (80.0 * 20 + 20.0 * 60) * height, 1e-6 * 80 * 80 * height);
+  if (const auto crossing = find_self_intersection(s.surface)) {
+    const auto centre = [&](int f) { return s.surface.calc_face_centroid(Mesh::FaceHandle(f)); };
+    ADD_FAILURE() << "the surface crosses itself at " << centre(crossing->first) << " and " << centre(crossing->second);
+  }
+  // Every base face of the top and bottom faces the way its hexagon does.
+  Mesh base = s.base;
+  base.request_face_normals();
+  base.update_face_normals();
+  for (auto f : base.faces()) {
+    Vec3 centre(0, 0, 0);
+    int corners = 0;
+    for (auto v : base.fv_range(f)) centre += base.point(v), ++corners;
+    centre /= double(corners);
+    const bool top = centre[1] > height - 1e-6, bottom = centre[1] < 1e-6;
+    if (!top && !bottom) continue;
+    EXPECT_GT(base.normal(f)[1] * (top ? 1 : -1), 0.99) << "a folded quad at " << centre;
+  }
+}
+
 }  // namespace
 }  // namespace airclay

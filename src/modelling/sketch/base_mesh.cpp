@@ -4,14 +4,26 @@
 #include <Eigen/SparseCholesky>
 
 #include <algorithm>
+#include <array>
 #include <map>
+#include <optional>
 #include <set>
 
 #include "core/error.hpp"
 #include "modelling/sketch/polyline.hpp"
+#include "modelling/sketch/triquadrify.hpp"
 
 namespace airclay {
 namespace {
+
+std::vector<int> reversed(std::vector<int> v) {
+  std::reverse(v.begin(), v.end());
+  return v;
+}
+
+std::vector<int> slice(const std::vector<int>& v, std::size_t from, std::size_t to) {
+  return std::vector<int>(v.begin() + long(from), v.begin() + long(to) + 1);
+}
 
 class Builder {
  public:
@@ -26,8 +38,11 @@ class Builder {
   // A grid of quads inside four boundaries of n + 1 vertices each: bottom from corner 00 to 10,
   // right from 10 to 11, top from 01 to 11, left from 00 to 01. Interior points by the discrete
   // bilinearly blended Coons patch.
+  // A corner marked `split` (00, 10, 11, 01) has its quad cut into two triangles from it: a reflex
+  // corner of the face then has twice the faces, and Catmull-Clark's limit beside it, which
+  // folded over with one quad per piece there, stays one sheet.
   void grid(const std::vector<int>& bottom, const std::vector<int>& right, const std::vector<int>& top,
-            const std::vector<int>& left, int face) {
+            const std::vector<int>& left, int face, std::array<bool, 4> split = {}) {
     const int n = int(bottom.size()) - 1;
     auto p = [&](int i) { return mesh_.positions[std::size_t(i)]; };
     const glm::dvec3 c00 = p(bottom[0]), c10 = p(bottom[std::size_t(n)]), c01 = p(top[0]), c11 = p(top[std::size_t(n)]);
@@ -48,10 +63,41 @@ class Builder {
       }
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j) {
-        mesh_.faces.push_back({index[std::size_t(i)][std::size_t(j)], index[std::size_t(i + 1)][std::size_t(j)],
-                               index[std::size_t(i + 1)][std::size_t(j + 1)], index[std::size_t(i)][std::size_t(j + 1)]});
+        const std::array<int, 4> quad{index[std::size_t(i)][std::size_t(j)], index[std::size_t(i + 1)][std::size_t(j)],
+                                      index[std::size_t(i + 1)][std::size_t(j + 1)], index[std::size_t(i)][std::size_t(j + 1)]};
+        // Which of the quad's corners is a split corner of the grid, if any.
+        int at = -1;
+        if (i == 0 && j == 0 && split[0]) at = 0;
+        if (i == n - 1 && j == 0 && split[1]) at = 1;
+        if (i == n - 1 && j == n - 1 && split[2]) at = 2;
+        if (i == 0 && j == n - 1 && split[3]) at = 3;
+        if (at < 0) {
+          mesh_.faces.push_back({quad[0], quad[1], quad[2], quad[3]});
+          mesh_.face_of_quad.push_back(face);
+          continue;
+        }
+        const auto corner = [&](int k) { return quad[std::size_t((at + k) % 4)]; };
+        mesh_.faces.push_back({corner(0), corner(1), corner(2)});
+        mesh_.faces.push_back({corner(0), corner(2), corner(3)});
+        mesh_.face_of_quad.push_back(face);
         mesh_.face_of_quad.push_back(face);
       }
+  }
+
+  // One quad per side around a centre: corner, the side's midpoint, the centre, the previous side's
+  // midpoint (the sides of an even number of segments each, alike).
+  void around_centre(const std::vector<std::vector<int>>& sides, int face, std::array<bool, 4> split = {}) {
+    const std::size_t k = sides.size(), segments = sides[0].size() - 1, half = segments / 2;
+    glm::dvec3 centre(0.0);
+    for (const auto& side : sides) centre += mesh_.positions[std::size_t(side[half])];
+    const int c = vertex(centre / double(k), false);
+    std::vector<std::vector<int>> spokes;
+    for (const auto& side : sides) spokes.push_back(line(side[half], c, int(half)));
+    for (std::size_t s = 0; s < k; ++s) {
+      const std::size_t prev = (s + k - 1) % k;
+      grid(slice(sides[s], 0, half), spokes[s], spokes[prev], reversed(slice(sides[prev], half, segments)), face,
+           {s < split.size() && split[s], false, false, false});
+    }
   }
 
   // n + 1 vertices on the straight line from vertex a to vertex b, the ends being a and b.
@@ -66,15 +112,6 @@ class Builder {
  private:
   BaseMesh& mesh_;
 };
-
-std::vector<int> reversed(std::vector<int> v) {
-  std::reverse(v.begin(), v.end());
-  return v;
-}
-
-std::vector<int> slice(const std::vector<int>& v, std::size_t from, std::size_t to) {
-  return std::vector<int>(v.begin() + long(from), v.begin() + long(to) + 1);
-}
 
 }  // namespace
 
@@ -111,25 +148,54 @@ BaseMesh build_base_mesh(const CurveNetwork& network, const std::vector<NetworkF
     mesh.face_vertices.push_back({int(mesh.positions.size()), 0});
     std::vector<std::vector<int>> sides;
     for (const FaceSide& s : face.sides) sides.push_back(s.reversed ? reversed(samples(s.curve)) : samples(s.curve));
-    if (k == 4) {
-      builder.grid(sides[0], sides[1], reversed(sides[2]), reversed(sides[3]), int(f));
-      mesh.face_vertices.back().second = int(mesh.positions.size());
-      continue;
+    // Triquadrified (a simple face of three or more sides); a face that cannot be, or runs
+    // through a node twice, is one grid if it has four sides, else one quad per side around a centre.
+    std::optional<Triquadrified> pieces;
+    if (k >= 3 && face.repeated_corner() < 0) {
+      std::vector<std::vector<glm::dvec3>> outline;
+      for (const FaceSide& s : face.sides) {
+        outline.push_back(network.curve(s.curve).points);
+        if (s.reversed) std::reverse(outline.back().begin(), outline.back().end());
+      }
+      std::vector<glm::dvec3> others;
+      for (std::size_t n = 0; n < network.nodes().size(); ++n)
+        if (std::find(face.corners.begin(), face.corners.end(), int(n)) == face.corners.end()) others.push_back(network.nodes()[n]);
+      pieces = triquadrify(outline, others);
     }
-    // One quad per side around a centre: corner, the side's midpoint, the centre, the previous
-    // side's midpoint.
-    const std::size_t half = std::size_t(segments / 2);
-    glm::dvec3 centre(0.0);
-    for (const auto& side : sides) centre += mesh.positions[std::size_t(side[half])];
-    const int c = builder.vertex(centre / double(k), false);
-    std::vector<std::vector<int>> spokes;
-    for (const auto& side : sides) spokes.push_back(builder.line(side[half], c, int(half)));
-    for (std::size_t s = 0; s < k; ++s) {
-      const std::size_t prev = (s + k - 1) % k;
-      builder.grid(slice(sides[s], 0, half), spokes[s], spokes[prev], reversed(slice(sides[prev], half, std::size_t(segments))), int(f));
+    if (!pieces && k == 4) {
+      builder.grid(sides[0], sides[1], reversed(sides[2]), reversed(sides[3]), int(f));
+    } else if (!pieces) {
+      builder.around_centre(sides, int(f));
+    } else {
+      // Consecutive corners of a piece: a side of the face, or a chord (straight; the smoother
+      // bends it with the face) shared by the two pieces beside it.
+      std::map<std::pair<int, int>, std::vector<int>> chords;
+      auto between = [&](int a, int b) {
+        if ((a + 1) % int(k) == b) return sides[std::size_t(a)];
+        if ((b + 1) % int(k) == a) return reversed(sides[std::size_t(b)]);
+        auto [it, added] = chords.try_emplace({std::min(a, b), std::max(a, b)});
+        if (added) it->second = builder.line(sides[std::size_t(std::min(a, b))][0], sides[std::size_t(std::max(a, b))][0], segments);
+        return a < b ? it->second : reversed(it->second);
+      };
+      const int first_own = mesh.face_vertices.back().first;
+      for (const std::vector<int>& piece : pieces->pieces) {
+        std::vector<std::vector<int>> around;
+        std::array<bool, 4> split{};
+        for (std::size_t c = 0; c < piece.size(); ++c) {
+          around.push_back(between(piece[c], piece[(c + 1) % piece.size()]));
+          split[c] = pieces->reflex[std::size_t(piece[c])];
+        }
+        if (around.size() == 4) builder.grid(around[0], around[1], reversed(around[2]), reversed(around[3]), int(f), split);
+        else builder.around_centre(around, int(f), split);
+      }
+      if (pieces->pieces.size() > 1) {
+        mesh.keep_spacing.resize(mesh.positions.size(), 0);
+        std::fill(mesh.keep_spacing.begin() + first_own, mesh.keep_spacing.end(), 1);
+      }
     }
     mesh.face_vertices.back().second = int(mesh.positions.size());
   }
+  mesh.keep_spacing.resize(mesh.positions.size(), 0);
   return mesh;
 }
 
@@ -152,6 +218,14 @@ void relax_base_mesh(BaseMesh& mesh, const CurveNetwork& network, const std::vec
     if (count < 2) cut[std::size_t(edge.first)] = cut[std::size_t(edge.second)] = 1;
 
   const std::vector<glm::dvec3> initial = mesh.positions;
+  // Each vertex's normal on the points as they were (the faces' area vectors summed).
+  std::vector<glm::dvec3> vertex_normal(n, glm::dvec3(0.0));
+  for (const auto& f : mesh.faces) {
+    glm::dvec3 area(0.0);
+    for (std::size_t k = 0; k < f.size(); ++k) area += glm::cross(initial[std::size_t(f[k])], initial[std::size_t(f[(k + 1) % f.size()])]);
+    for (int v : f) vertex_normal[std::size_t(v)] += area;
+  }
+  for (glm::dvec3& m : vertex_normal) m = glm::length(m) > 0 ? glm::normalize(m) : m;
   std::vector<int> unknown(n, -1);
   int unknowns = 0;
   for (std::size_t v = 0; v < n; ++v)
@@ -177,8 +251,20 @@ void relax_base_mesh(BaseMesh& mesh, const CurveNetwork& network, const std::vec
       else known -= w * Eigen::Vector3d(mesh.positions[i].x, mesh.positions[i].y, mesh.positions[i].z);
     };
     term(v, -1.0);
-    for (int w : neighbours[v])
-      term(std::size_t(w), 1.0 / std::max(1e-9, glm::length(initial[std::size_t(w)] - initial[v])) / total);
+    glm::dvec3 umbrella = -initial[v];
+    for (int w : neighbours[v]) {
+      const double weight = 1.0 / std::max(1e-9, glm::length(initial[std::size_t(w)] - initial[v])) / total;
+      term(std::size_t(w), weight);
+      umbrella += weight * initial[std::size_t(w)];
+    }
+    // In a face cut by chords the flow moves the points along the normal only: the umbrella's part
+    // in the tangent plane (how the points are spaced) is kept, so a flat face stays as it was.
+    // Zeroing the whole umbrella there respaced the points and, beside a reflex corner, pulled the
+    // chord's first point out past it (the face folded). Elsewhere the whole umbrella is zeroed as
+    // before: keeping the spacing everywhere moved the surface enough for a hole laid on it to come
+    // out differently, and the face search then found a worse embedding (docs/sketching.md).
+    const glm::dvec3 along = umbrella - vertex_normal[v] * glm::dot(vertex_normal[v], umbrella);
+    if (v < mesh.keep_spacing.size() && mesh.keep_spacing[v]) known += Eigen::Vector3d(along.x, along.y, along.z);
     rhs.push_back(known);
     ++rows;
   }

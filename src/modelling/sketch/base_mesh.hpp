@@ -1,4 +1,5 @@
-// The base mesh of a network's surface: quads over the polyline mesh's faces, sharing the vertices
+// The base mesh of a network's surface: quads (and, at a face's reflex corners, triangles) over the
+// polyline mesh's faces, triquadrified (triquadrify.hpp), sharing the vertices
 // sampled along every curve (so neighbouring patches have no cracks), filled by discrete Coons
 // patches and optionally relaxed by surface diffusion (see network_surface.hpp).
 #pragma once
@@ -22,6 +23,7 @@ struct BaseMesh {
   std::vector<CurveSamples> curves;     // per network curve (empty where no face uses it)
   std::vector<int> face_of_quad;        // the network face each quad fills
   std::vector<std::pair<int, int>> face_vertices;  // per network face: its own vertices, [first, end)
+  std::vector<char> keep_spacing;       // the vertex is in a face cut by chords: relaxed along the normal only
 };
 
 // Throws InputError when a face has fewer than two sides or `segments` is not even and >= 2.

@@ -7,6 +7,7 @@
 #include <map>
 #include <queue>
 
+#include "core/mesh_checks.hpp"
 #include "core/polygon.hpp"
 #include "modelling/sketch/polyline.hpp"
 #include "modelling/sketch/rotation_system.hpp"
@@ -74,6 +75,60 @@ NodeNormal estimate_normal(const std::vector<NodeEnd>& ends) {
   return out;
 }
 
+
+// The volume a closed part of the traced faces encloses, signed: positive when they look
+// outwards. Each face's loop fanned from its centroid.
+double enclosed_volume(const CurveNetwork& network, const std::vector<const NetworkFace*>& faces) {
+  double six = 0;
+  for (const NetworkFace* f : faces) {
+    const std::vector<glm::dvec3> loop = face_loop(network, *f);
+    glm::dvec3 c(0.0);
+    for (const glm::dvec3& p : loop) c += p;
+    c /= double(loop.size());
+    for (std::size_t i = 0; i < loop.size(); ++i) six += glm::dot(c, glm::cross(loop[i], loop[(i + 1) % loop.size()]));
+  }
+  return six / 6;
+}
+
+// The search may leave a part mirrored (every order reversed: the same faces looking inwards); such
+// a part is turned back, so its faces look outwards. Parts enclosing no volume (an open patch's two
+// sides) keep their orders.
+std::vector<NetworkFace> enclosing_outwards(RotationSystem& rotation, std::vector<NetworkFace> traced) {
+  const CurveNetwork& network = rotation.network();
+  std::vector<std::vector<NodeEnd>>& ends = rotation.ends();
+  std::vector<int> part(ends.size(), -1);
+  int parts = 0;
+  for (std::size_t n = 0; n < ends.size(); ++n) {
+    if (ends[n].empty() || part[n] >= 0) continue;
+    std::vector<std::size_t> stack{n};
+    part[n] = parts;
+    while (!stack.empty()) {
+      const std::size_t m = stack.back();
+      stack.pop_back();
+      for (const NodeEnd& e : ends[m]) {
+        const NetworkCurve& curve = network.curve(e.curve);
+        const std::size_t other = std::size_t(e.at_start ? curve.to : curve.from);
+        if (part[other] < 0) part[other] = parts, stack.push_back(other);
+      }
+    }
+    ++parts;
+  }
+  bool turned = false;
+  for (int p = 0; p < parts; ++p) {
+    std::vector<const NetworkFace*> faces;
+    Bounds box;
+    for (const NetworkFace& f : traced)
+      if (part[std::size_t(f.corners[0])] == p) faces.push_back(&f);
+    for (std::size_t n = 0; n < ends.size(); ++n)
+      if (part[n] == p) box.extend(to_vec3(network.nodes()[n]));
+    const double size = box.size().max();
+    if (enclosed_volume(network, faces) >= -1e-6 * size * size * size) continue;
+    for (std::size_t n = 0; n < ends.size(); ++n)
+      if (part[n] == p) std::reverse(ends[n].begin(), ends[n].end());
+    turned = true;
+  }
+  return turned ? rotation.trace() : traced;
+}
 }  // namespace
 
 std::vector<glm::dvec3> face_loop(const CurveNetwork& network, const NetworkFace& face) {
@@ -222,7 +277,7 @@ NetworkFaces find_faces(const CurveNetwork& network) {
     std::stable_sort(at.begin(), at.end(), [&](const NodeEnd& a, const NodeEnd& b) { return angle(a) < angle(b); });
   }
 
-  const std::vector<NetworkFace> traced = search_embedding(rotation);
+  const std::vector<NetworkFace> traced = enclosing_outwards(rotation, search_embedding(rotation));
   // A node's normal turns the way its order goes round.
   for (std::size_t n = 0; n < node_count; ++n) {
     const std::vector<NodeEnd>& at = ends[n];

@@ -1,6 +1,6 @@
-// The smooth surface of a curve network (thesis section 2.3): each face of the polyline mesh is cut
-// into quads (four-sided faces into a grid, the others into one quad per side around a centre
-// point: a quadrification where the thesis triquadrifies), the base mesh interpolating the curves is
+// The smooth surface of a curve network (thesis section 2.3): each face of the polyline mesh is
+// triquadrified (cut by chords into quads and at most one triangle, triquadrify.hpp; each quad a
+// grid, each triangle three quads around a centre), the base mesh interpolating the curves is
 // filled by discrete bilinearly blended Coons patches and, by default, relaxed by the steady state
 // of surface diffusion flow (the bi-Laplacian of the free vertices minimised with the curve vertices
 // fixed; across a smooth curve the energy couples both sides, a sharp curve or a border cuts it).

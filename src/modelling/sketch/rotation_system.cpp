@@ -1,10 +1,39 @@
 #include "modelling/sketch/rotation_system.hpp"
 
 #include <algorithm>
-
+#include <set>
 
 namespace airclay {
 namespace {
+
+// Which tried orders a search takes: strictly better ones, or on a plateau also equal ones it has
+// not been through before (two concave corners of an L-shaped block come right only by a move that
+// gains nothing followed by one that does).
+class Acceptance {
+ public:
+  explicit Acceptance(bool plateau) : plateau_(plateau) {}
+  bool takes(const RotationSystem& rotation, long tried, long current) {
+    if (tried > current) return true;
+    return plateau_ && tried == current && visited_.insert(state(rotation)).second;
+  }
+  void visit(const RotationSystem& rotation) { visited_.insert(state(rotation)); }
+
+ private:
+  // Each node's cyclic order, started at its least end.
+  static std::vector<int> state(const RotationSystem& rotation) {
+    std::vector<int> out;
+    for (const std::vector<NodeEnd>& at : rotation.ends()) {
+      std::vector<int> order;
+      for (const NodeEnd& e : at) order.push_back(2 * e.curve + (e.at_start ? 0 : 1));
+      std::rotate(order.begin(), std::min_element(order.begin(), order.end()), order.end());
+      out.insert(out.end(), order.begin(), order.end());
+      out.push_back(-1);
+    }
+    return out;
+  }
+  bool plateau_;
+  std::set<std::vector<int>> visited_;
+};
 
 // Tries each other cyclic order of one node's ends (the first kept in place); keeps the best.
 bool improve_node(RotationSystem& rotation, std::size_t n, std::vector<NetworkFace>& traced) {
@@ -26,7 +55,7 @@ bool improve_node(RotationSystem& rotation, std::size_t n, std::vector<NetworkFa
 
 // A loop's nodes wrong together (a tube's end, signed from far away) come right together: each
 // face's nodes turned over at once.
-bool improve_face(RotationSystem& rotation, std::vector<NetworkFace>& traced) {
+bool improve_face(RotationSystem& rotation, std::vector<NetworkFace>& traced, Acceptance& acceptance) {
   for (const NetworkFace& f : std::vector<NetworkFace>(traced)) {
     std::vector<int> corners = f.corners;
     std::sort(corners.begin(), corners.end());
@@ -36,7 +65,7 @@ bool improve_face(RotationSystem& rotation, std::vector<NetworkFace>& traced) {
     };
     turn_over();
     std::vector<NetworkFace> tried = rotation.trace();
-    if (embedding_score(tried) > embedding_score(traced)) {
+    if (acceptance.takes(rotation, embedding_score(tried), embedding_score(traced))) {
       traced = std::move(tried);
       return true;
     }
@@ -47,7 +76,7 @@ bool improve_face(RotationSystem& rotation, std::vector<NetworkFace>& traced) {
 
 // Two neighbouring nodes wrong together (a tube's curve between two folds): their orders in pairs.
 bool improve_pair(RotationSystem& rotation, const CurveNetwork& network, const std::vector<char>& active,
-                  std::vector<NetworkFace>& traced) {
+                  std::vector<NetworkFace>& traced, Acceptance& acceptance) {
   auto& ends = rotation.ends();
   for (std::size_t c = 0; c < network.curves().size(); ++c) {
     if (!active[c]) continue;
@@ -63,7 +92,7 @@ bool improve_pair(RotationSystem& rotation, const CurveNetwork& network, const s
       do {
         for (std::size_t k = 0; k < o1.size(); ++k) ends[n1][k] = kept1[o1[k]];
         std::vector<NetworkFace> tried = rotation.trace();
-        if (embedding_score(tried) > embedding_score(traced)) {
+        if (acceptance.takes(rotation, embedding_score(tried), embedding_score(traced))) {
           traced = std::move(tried);
           return true;
         }
@@ -151,14 +180,34 @@ long embedding_score(const std::vector<NetworkFace>& faces) {
 std::vector<NetworkFace> search_embedding(RotationSystem& rotation) {
   std::vector<NetworkFace> traced = rotation.trace();
   if (rotation.spheres(traced) && embedding_score(traced) == long(traced.size())) return traced;
+  Acceptance strict(false);
   for (int pass = 0; pass < 8; ++pass) {
     bool better = false;
     for (std::size_t n = 0; n < rotation.ends().size(); ++n) better = improve_node(rotation, n, traced) || better;
     if (better) continue;
-    if (improve_face(rotation, traced)) continue;
-    if (embedding_score(traced) == long(traced.size())) break;  // pairs only while a face is not simple
-    if (!improve_pair(rotation, rotation.network(), rotation.active(), traced)) break;
+    if (improve_face(rotation, traced, strict)) continue;
+    if (embedding_score(traced) == long(traced.size()) && rotation.spheres(traced)) break;
+    if (!improve_pair(rotation, rotation.network(), rotation.active(), traced, strict)) break;
   }
+  if (rotation.spheres(traced)) return rotation.trace();
+  // Not a sphere: the drawing may have a handle, or two corners are wrong together. Moves that
+  // gain nothing are taken for a while (each state once); the search keeps what it had unless one
+  // of them leads higher.
+  const std::vector<std::vector<NodeEnd>> best = rotation.ends();
+  const long best_score = embedding_score(traced);
+  Acceptance plateau(true);
+  plateau.visit(rotation);
+  const int budget = std::min(64, 2 * int(rotation.ends().size()));
+  for (int step = 0; step < budget; ++step) {
+    bool better = false;
+    for (std::size_t n = 0; n < rotation.ends().size(); ++n) better = improve_node(rotation, n, traced) || better;
+    if (better || improve_face(rotation, traced, strict) || improve_pair(rotation, rotation.network(), rotation.active(), traced, strict)) {
+      if (rotation.spheres(traced) && embedding_score(traced) == long(traced.size())) break;
+      continue;
+    }
+    if (!improve_pair(rotation, rotation.network(), rotation.active(), traced, plateau) && !improve_face(rotation, traced, plateau)) break;
+  }
+  if (embedding_score(traced) <= best_score) rotation.ends() = best;
   return rotation.trace();
 }
 
