@@ -75,7 +75,6 @@ NodeNormal estimate_normal(const std::vector<NodeEnd>& ends) {
   return out;
 }
 
-
 // The volume a closed part of the traced faces encloses, signed: positive when they look
 // outwards. Each face's loop fanned from its centroid.
 double enclosed_volume(const CurveNetwork& network, const std::vector<const NetworkFace*>& faces) {
@@ -129,6 +128,7 @@ std::vector<NetworkFace> enclosing_outwards(RotationSystem& rotation, std::vecto
   }
   return turned ? rotation.trace() : traced;
 }
+
 }  // namespace
 
 std::vector<glm::dvec3> face_loop(const CurveNetwork& network, const NetworkFace& face) {

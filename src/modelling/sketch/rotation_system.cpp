@@ -193,8 +193,8 @@ std::vector<NetworkFace> search_embedding(RotationSystem& rotation) {
   // Not a sphere: the drawing may have a handle, or two corners are wrong together. Moves that
   // gain nothing are taken for a while (each state once); the search keeps what it had unless one
   // of them leads higher.
-  const std::vector<std::vector<NodeEnd>> best = rotation.ends();
-  const long best_score = embedding_score(traced);
+  std::vector<std::vector<NodeEnd>> best = rotation.ends();
+  long best_score = embedding_score(traced);
   Acceptance plateau(true);
   plateau.visit(rotation);
   const int budget = std::min(64, 2 * int(rotation.ends().size()));
@@ -202,12 +202,14 @@ std::vector<NetworkFace> search_embedding(RotationSystem& rotation) {
     bool better = false;
     for (std::size_t n = 0; n < rotation.ends().size(); ++n) better = improve_node(rotation, n, traced) || better;
     if (better || improve_face(rotation, traced, strict) || improve_pair(rotation, rotation.network(), rotation.active(), traced, strict)) {
+      // The first orders to reach a new height are kept: level moves after them could wander.
+      if (embedding_score(traced) > best_score) best = rotation.ends(), best_score = embedding_score(traced);
       if (rotation.spheres(traced) && embedding_score(traced) == long(traced.size())) break;
       continue;
     }
     if (!improve_pair(rotation, rotation.network(), rotation.active(), traced, plateau) && !improve_face(rotation, traced, plateau)) break;
   }
-  if (embedding_score(traced) <= best_score) rotation.ends() = best;
+  rotation.ends() = best;
   return rotation.trace();
 }
 
