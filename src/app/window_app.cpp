@@ -69,7 +69,8 @@ const char* window_bindings_help() {
          "       a small marker shows it at the cursor), or draw with the pen's tip switch down;\n"
          "       shift + click picks a curve (the panel makes it sharp or smooth, Delete removes it), ctrl + click\n"
          "       opens the face under the cursor (a face guessed wrong; the panel closes holes, flips sides); a stroke\n"
-         "       drawn along a curve from one of its points to another redraws that part.\n"
+         "       drawn along a curve from one of its points to another redraws that part; alt + click into a hole\n"
+         "       or near a face's middle picks it as a loop to skin (the last two loops, drawn or picked, are orange).\n"
          "       The surface follows each curve; Ctrl+Z undoes a curve. The panel: sharp, hole, symmetry, skin, clear, save.";
 }
 
@@ -279,13 +280,16 @@ void on_mouse_button(GLFWwindow* w, int button, int action, int mods) {
     s.last_y = s.press_y = y;
     s.moved = false;
     if (s.simulated_hand) return;  // the mouse moves the hand, not the camera
-    if (s.sketching) {  // left draws (shift: picks a curve), right orbits, middle pans
+    if (s.sketching) {  // left draws (shift: picks a curve; ctrl: opens a face; alt: picks a loop), right orbits, middle pans
       if (button == GLFW_MOUSE_BUTTON_LEFT && (mods & GLFW_MOD_SHIFT)) {
         const auto [a, b] = cursor_ray(s, x, y);
         s.sketch.select_near(a, b - a, 0.02 * glm::length(s.camera.state().eye - s.camera.state().target));
       } else if (button == GLFW_MOUSE_BUTTON_LEFT && (mods & GLFW_MOD_CONTROL)) {
         const auto [a, b] = cursor_ray(s, x, y);
         s.sketch.open_face_at(s.scene, s.commands, a, b - a);
+      } else if (button == GLFW_MOUSE_BUTTON_LEFT && (mods & GLFW_MOD_ALT)) {
+        const auto [a, b] = cursor_ray(s, x, y);
+        s.sketch.pick_loop(a, b - a);
       } else if (button == GLFW_MOUSE_BUTTON_LEFT) {
         s.mouse_drawing = true;
         s.sketch.begin_stroke();

@@ -162,8 +162,7 @@ void SketchTool::end_stroke(Scene& scene, CommandStack& commands) {
     if (closed) {
       glm::dvec3 centre(0.0);
       for (const glm::dvec3& p : points) centre += p;
-      recent_loops_.push_back(centre / double(points.size()));
-      if (recent_loops_.size() > 2) recent_loops_.erase(recent_loops_.begin());
+      remember_loop({centre / double(points.size()), points});
     }
   } catch (const std::exception& e) {  // bad input, and anything else: the window goes on
     error_ = e.what();
@@ -180,11 +179,38 @@ void SketchTool::skin_last_loops(Scene& scene, CommandStack& commands, const std
   try {
     SkinOptions skin;
     skin.guide = guide;
-    skin_loops(after, cycle_near(after, recent_loops_[0]), cycle_near(after, recent_loops_[1]), skin);
+    skin_loops(after, cycle_near(after, recent_loops_[0].centre), cycle_near(after, recent_loops_[1].centre), skin);
     change(scene, commands, std::move(after), "sketch: skin");
     recent_loops_.clear();
+    ++loops_revision_;
   } catch (const std::exception& e) {  // bad input, and anything else: the window goes on
     error_ = e.what();
+  }
+}
+
+void SketchTool::remember_loop(RecentLoop loop) {
+  recent_loops_.push_back(std::move(loop));
+  if (recent_loops_.size() > 2) recent_loops_.erase(recent_loops_.begin());
+  ++loops_revision_;
+}
+
+bool SketchTool::pick_loop(const glm::dvec3& origin, const glm::dvec3& direction) {
+  try {
+    const std::optional<NetworkFace> cycle = cycle_along_ray(network_, origin, direction);
+    if (!cycle) {
+      error_ = "no face or hole there to skin from (click into a hole or near a face's middle)";
+      return false;
+    }
+    std::vector<glm::dvec3> outline = face_loop(network_, *cycle);
+    outline.push_back(outline.front());
+    remember_loop({cycle_centre(network_, *cycle), std::move(outline)});
+    error_.clear();
+    notices_.push_back("loop of " + std::to_string(cycle->sides.size()) + " sides picked for skinning (" +
+                       std::to_string(recent_loops_.size()) + " of 2)");
+    return true;
+  } catch (const std::exception& e) {  // a network without faces: the window goes on
+    error_ = e.what();
+    return false;
   }
 }
 
@@ -275,6 +301,15 @@ Scene SketchTool::preview(const Scene& scene, const std::optional<glm::dvec3>& d
   add_display_object(out, "sketch curves", tubes_.curves, {0.2f, 0.45f, 0.95f});
   add_display_object(out, "sketch sharp curves", tubes_.sharp, {0.9f, 0.2f, 0.15f});
   add_display_object(out, "selected curve", tubes_.picked, {0.3f, 0.95f, 0.4f});
+  // The loops a skin would join, drawn a little thicker than the curves.
+  if (tubes_.loops_revision != loops_revision_) {
+    std::vector<std::vector<glm::dvec3>> outlines;
+    for (const RecentLoop& loop : recent_loops_) outlines.push_back(loop.outline);
+    tubes_.loops = std::make_shared<MeshAsset>();
+    tubes_.loops->mesh = polyline_tubes(outlines, 1.6 * kTubeMm);
+    tubes_.loops_revision = loops_revision_;
+  }
+  add_display_object(out, "loops to skin", tubes_.loops, {0.95f, 0.6f, 0.15f});
   if (stroke_.size() >= 2) {
     auto asset = std::make_shared<MeshAsset>();
     asset->mesh = polyline_tube(stroke_, kTubeMm);

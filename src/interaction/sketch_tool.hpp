@@ -39,9 +39,13 @@ class SketchTool {
   // stays as it was).
   void end_stroke(Scene& scene, CommandStack& commands);
   void cancel_stroke() { stroke_.clear(); }
-  // A tube between the last two closed strokes' loops (faces or holes), along a guide stroke if
-  // given, one command.
+  // A tube between the last two loops (faces or holes) drawn as closed strokes or picked, along a
+  // guide stroke if given, one command.
   void skin_last_loops(Scene& scene, CommandStack& commands, const std::vector<glm::dvec3>& guide = {});
+  // Picks the face or hole the ray points at (alt + click) as one of the two loops to skin; the two
+  // remembered are drawn highlighted. False (and a status) when the ray passes no loop's middle.
+  bool pick_loop(const glm::dvec3& origin, const glm::dvec3& direction);
+  std::size_t loops_for_skinning() const { return recent_loops_.size(); }
   void clear(Scene& scene, CommandStack& commands);
 
   // Picking a curve: the one nearest the ray (origin, direction) within `within_mm` of it, or none.
@@ -80,7 +84,14 @@ class SketchTool {
   bool show_ = false;  // a finished rebuild waits to go into the scene
   std::vector<glm::dvec3> stroke_;
   int selected_ = -1;
-  std::vector<glm::dvec3> recent_loops_;  // centres of the last closed strokes
+  // The last two closed strokes or picked loops: where cycle_near finds each, and its outline.
+  struct RecentLoop {
+    glm::dvec3 centre;
+    std::vector<glm::dvec3> outline;
+  };
+  void remember_loop(RecentLoop loop);
+  std::vector<RecentLoop> recent_loops_;
+  std::uint64_t loops_revision_ = 0;
   std::unique_ptr<SurfaceBuilder> builder_;
   std::future<SketchSurface> job_;
   std::optional<SketchSurface> surface_;
@@ -92,9 +103,9 @@ class SketchTool {
   Entity entity_ = kNoEntity;
   // The preview's tubes, a cache of the network and the pick (filled by the const preview()).
   struct Tubes {
-    std::uint64_t revision = ~0ull;
+    std::uint64_t revision = ~0ull, loops_revision = ~0ull;
     int selected = -2;
-    std::shared_ptr<MeshAsset> curves, sharp, picked;
+    std::shared_ptr<MeshAsset> curves, sharp, picked, loops;
   };
   mutable Tubes tubes_;
 };

@@ -182,5 +182,47 @@ TEST(SketchTool, AGuideStrokeSkinsATubeBetweenTheLastTwoLoopsAlongIt) {
   EXPECT_FALSE(find_self_intersection(tool.surface()->surface));
 }
 
+// Three holes in the box's top: the last two drawn would be the middle and the right one; picking
+// the left and the right (alt + click into them) skins those two instead, and the two loops a skin
+// would join are drawn. A click at nothing picks nothing and keeps the loops picked.
+TEST(SketchTool, PickedLoopsAreTheOnesSkinned) {
+  Scene scene;
+  CommandStack commands;
+  SketchTool tool;
+  for (const auto& stroke : test::box_edges({0, 0, 0}, {100, 80, 60})) draw(tool, scene, commands, stroke);
+  for (double x : {20.0, 50.0, 80.0}) {
+    tool.modes.hole = true;
+    draw(tool, scene, commands, test::arc_stroke({x, 80, 30}, {1, 0, 0}, {0, 0, 1}, 7, 0, 2 * M_PI));
+  }
+  ASSERT_EQ(tool.network().holes().size(), 3u) << tool.status();
+  EXPECT_EQ(tool.loops_for_skinning(), 2u);
+  const std::size_t objects = tool.preview(scene).objects().size();
+  EXPECT_FALSE(tool.pick_loop({500, 300, 500}, {1, 0, 0}));  // into empty space
+  EXPECT_EQ(tool.loops_for_skinning(), 2u);
+  for (double x : {20.0, 80.0}) EXPECT_TRUE(tool.pick_loop({x, 300, 30}, {0, -1, 0})) << x;
+  EXPECT_EQ(tool.preview(scene).objects().size(), objects);  // the loops to skin: one object, redrawn
+  tool.skin_last_loops(scene, commands);
+  ASSERT_EQ(commands.undo_name(), "sketch: skin") << tool.status();
+  EXPECT_EQ(tool.loops_for_skinning(), 0u);
+  // The tube's curves arch from the left hole to the right one; none ends at the middle hole.
+  int arches = 0;
+  for (const NetworkCurve& c : tool.network().curves()) {
+    double highest = 0;
+    for (const glm::dvec3& p : c.points) highest = std::max(highest, p.y);
+    if (highest < 95) continue;
+    ++arches;
+    const double a = std::min(c.points.front().x, c.points.back().x), b = std::max(c.points.front().x, c.points.back().x);
+    EXPECT_NEAR(a, 20, 9);
+    EXPECT_NEAR(b, 80, 9);
+  }
+  EXPECT_EQ(arches, 4);  // one a node of each four-node loop
+  settle(tool, scene);
+  ASSERT_TRUE(tool.surface()) << tool.status();
+  const MeshStats stats = mesh_stats(tool.surface()->surface);
+  EXPECT_EQ(stats.boundary_loops, 1u);  // the middle hole, not skinned, stays open
+  EXPECT_EQ(stats.genus, 1);            // the handle
+  EXPECT_TRUE(stats.manifold);
+}
+
 }  // namespace
 }  // namespace airclay

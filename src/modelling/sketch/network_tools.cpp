@@ -37,6 +37,27 @@ glm::dvec3 hermite(const glm::dvec3& a, const glm::dvec3& ta, const glm::dvec3& 
 
 }  // namespace
 
+glm::dvec3 cycle_centre(const CurveNetwork& network, const NetworkFace& cycle) { return centroid_of(network, cycle); }
+
+std::optional<NetworkFace> cycle_along_ray(const CurveNetwork& network, const glm::dvec3& origin, const glm::dvec3& direction) {
+  if (glm::length(direction) == 0) return std::nullopt;
+  const glm::dvec3 d = glm::normalize(direction);
+  const NetworkFaces faces = find_faces(network);
+  double best = 1.0;
+  std::optional<NetworkFace> out;
+  for (const auto* list : {&faces.faces, &faces.holes})
+    for (const NetworkFace& f : *list) {
+      const glm::dvec3 c = centroid_of(network, f), off = c - origin;
+      if (glm::dot(off, d) <= 0 || f.corners.empty()) continue;
+      double radius = 0;
+      for (int n : f.corners) radius += glm::length(network.nodes()[std::size_t(n)] - c);
+      radius /= double(f.corners.size());
+      const double ratio = glm::length(off - d * glm::dot(off, d)) / std::max(radius, 1e-9);
+      if (ratio < best) best = ratio, out = f;
+    }
+  return out;
+}
+
 NetworkFace cycle_near(const CurveNetwork& network, const glm::dvec3& p, bool holes_too) {
   const NetworkFaces faces = find_faces(network);
   double best = std::numeric_limits<double>::infinity();

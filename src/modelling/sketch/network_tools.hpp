@@ -3,6 +3,7 @@
 // such as a vase's handle between two holes or a tower rising from a hole to a drawn ring).
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "modelling/sketch/curve_network.hpp"
@@ -15,6 +16,15 @@ namespace airclay {
 // The face (or hole, with `holes_too`) whose corners' centroid is nearest p. Throws InputError for a
 // network without.
 NetworkFace cycle_near(const CurveNetwork& network, const glm::dvec3& p, bool holes_too = true);
+
+// The centroid of a face's (or hole's) corners: where cycle_near finds it again.
+glm::dvec3 cycle_centre(const CurveNetwork& network, const NetworkFace& cycle);
+
+// The face or hole a ray points at (a click for skinning): of the loops whose corners' centroid lies
+// in front of the origin, the one the ray passes nearest for its size (the distance over the
+// corners' mean distance from their centroid), if under 1. A hole is found by clicking into it, a
+// face by clicking near its middle. None when the ray passes no loop's middle.
+std::optional<NetworkFace> cycle_along_ray(const CurveNetwork& network, const glm::dvec3& origin, const glm::dvec3& direction);
 
 // The stroke (closed) is fitted and laid onto the surface; it must lie inside one face. It is cut
 // into as many arcs as the face has corners, each node joined to its corner by a bridge curve on

@@ -72,6 +72,14 @@ Mesh curve_tubes(const CurveNetwork& network, double radius, bool sharp) {
   return mesh;
 }
 
+Mesh polyline_tubes(const std::vector<std::vector<glm::dvec3>>& lines, double radius) {
+  Mesh mesh;
+  for (const auto& points : lines)
+    if (points.size() >= 2) add_tube(mesh, points, radius);
+  mesh.update_normals();
+  return mesh;
+}
+
 Mesh polyline_tube(const std::vector<glm::dvec3>& points, double radius) {
   Mesh mesh;
   add_tube(mesh, points, radius);

@@ -17,5 +17,7 @@ Mesh polyline_mesh(const CurveNetwork& network, const std::vector<NetworkFace>& 
 Mesh curve_tubes(const CurveNetwork& network, double radius_mm, bool sharp);
 // One such tube around a polyline (a stroke under way, a picked curve).
 Mesh polyline_tube(const std::vector<glm::dvec3>& points, double radius_mm);
+// Tubes around several polylines in one mesh (the loops a skin would join).
+Mesh polyline_tubes(const std::vector<std::vector<glm::dvec3>>& lines, double radius_mm);
 
 }  // namespace airclay
