@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Runs inside xvfb-run: the sketch tool. A network file's strokes drawn in the window (--sketch) close
 # into the box's six faces; then, with the mouse, I turns sketching on, a loop drawn with the left
-# button becomes a curve network of four curves and one face and its surface, Ctrl+Z takes it back,
-# and the window goes on drawing.
+# button becomes a curve network of four curves and one face and its surface, alt + click in its
+# middle picks that face as a loop to skin, Ctrl+Z takes the loop back, and the window goes on drawing.
 set -euo pipefail
 airclay="$1"
 assets="$(cd "$(dirname "$0")/../../assets" && pwd)"
@@ -32,6 +32,10 @@ for a in $(seq 0 5 360); do
 done
 xdotool mouseup 1
 for _ in $(seq 100); do grep -q "surface updated" "$log" && break; sleep 0.1; done
+# Alt + click in the loop's middle picks its face as a loop to skin.
+xdotool mousemove $cx $cy
+xdotool keydown alt click 1 keyup alt
+for _ in $(seq 50); do grep -q "picked for skinning" "$log" && break; sleep 0.1; done
 xdotool key --window "$wid" ctrl+z
 for _ in $(seq 50); do grep -q "sketch: no curves" "$log" && break; sleep 0.1; done
 xdotool key --window "$wid" Escape
@@ -40,5 +44,6 @@ cat "$log"
 grep -q "sketch: on" "$log" || { echo "I did not turn sketching on"; exit 1; }
 grep -q "sketch: surface updated: 4 curves, 1 faces" "$log" || { echo "the drawn loop made no surface"; exit 1; }
 grep -q "sketch: no curves" "$log" || { echo "Ctrl+Z did not take the loop back"; exit 1; }
+grep -q "loop of 4 sides picked for skinning (2 of 2)" "$log" || { echo "alt + click picked no loop"; exit 1; }
 if grep -q -i "validation" "$log"; then echo "validation messages"; exit 1; fi
 echo "sketching in the window ok"
