@@ -129,7 +129,7 @@ SketchPanelAction draw_sketch_panel(SketchTool& tool, double plane_depth) {
   ImGui::Checkbox("hole: the next loop opens one", &tool.modes.hole);
   ImGui::Checkbox("guide: the next stroke skins the last two loops along it", &tool.modes.guide);
   ImGui::SliderInt("levels", &tool.modes.levels, 0, 4);
-  ImGui::Text("loops to skin: %zu of 2 (closed strokes, or alt + click into a hole or a face)", tool.loops_for_skinning());
+  ImGui::Text("loops to skin: %zu of 2 (loops drawn; alt + click picks one)", tool.loops_for_skinning());
   if (ImGui::Button("skin the last two loops")) action = SketchPanelAction::Skin;
   ImGui::SameLine();
   if (ImGui::Button("clear")) action = SketchPanelAction::Clear;

@@ -5,12 +5,14 @@
 #include <map>
 
 #include "core/error.hpp"
+#include "core/mesh_checks.hpp"
 #include "modelling/sketch/network_editing.hpp"
 #include "modelling/sketch/network_faces.hpp"
 #include "modelling/sketch/network_file.hpp"
 #include "modelling/sketch/network_tools.hpp"
 #include "modelling/sketch/polyline.hpp"
 #include "sketch_strokes.hpp"
+#include "test_paths.hpp"
 
 namespace airclay {
 namespace {
@@ -197,6 +199,21 @@ TEST(SketchTools, BadHolesAndSkinsAreRefused) {
   EXPECT_THROW(skin_loops(network, top, top), InputError);
   const std::string before = curve_network_json(network);
   EXPECT_EQ(curve_network_json(network), before);
+}
+
+// A box with two holes in its top and a tube between them, as the sketch tool made it once (the
+// surface it laid the second hole on a little different from the usual): the tube's nodes were
+// ordered wrong together and the search stopped at 14 faces, two of them eight-sided (genus 2).
+// Skinning's axes at the loops' nodes look outwards and are now trusted with their sign.
+TEST(SketchTools, SkinnedLoopsKeepTheirOrderWhateverTheSurfaceTheHolesWereLaidOn) {
+  const CurveNetwork network = read_curve_network(test::test_data("sketch_two_holes_skinned.json"));
+  ASSERT_EQ(network.holes().size(), 2u);
+  const NetworkFaces faces = find_faces(network);
+  EXPECT_EQ(faces.faces.size(), 16u);
+  for (const NetworkFace& f : faces.faces) EXPECT_EQ(f.sides.size(), 4u);
+  const MeshStats stats = mesh_stats(surface_network(network, {2, 4}).surface);
+  EXPECT_TRUE(stats.closed);
+  EXPECT_EQ(stats.genus, 1);
 }
 
 }  // namespace

@@ -32,9 +32,14 @@ for a in $(seq 0 5 360); do
 done
 xdotool mouseup 1
 for _ in $(seq 100); do grep -q "surface updated" "$log" && break; sleep 0.1; done
-# Alt + click in the loop's middle picks its face as a loop to skin.
-xdotool mousemove $cx $cy
-xdotool keydown alt click 1 keyup alt
+# Alt + click in the loop's middle picks its face as a loop to skin (a little right of the centre: the
+# view panel's edge, and ImGui's grab margin round it, reach the centre).
+xdotool mousemove $((cx + 40)) $((cy + 20))
+xdotool keydown alt
+sleep 0.2
+xdotool click 1
+sleep 0.2
+xdotool keyup alt
 for _ in $(seq 50); do grep -q "picked for skinning" "$log" && break; sleep 0.1; done
 xdotool key --window "$wid" ctrl+z
 for _ in $(seq 50); do grep -q "sketch: no curves" "$log" && break; sleep 0.1; done

@@ -194,7 +194,8 @@ NetworkFaces find_faces(const CurveNetwork& network) {
   std::vector<NodeNormal> normals(node_count);
   for (std::size_t n = 0; n < node_count; ++n) {
     const glm::dvec3 axis = network.node_axis(int(n));
-    normals[n] = glm::length(axis) > 0 ? NodeNormal{glm::normalize(axis), true, 0} : estimate_normal(ends[n]);
+    // A tool's axis (skinning's, at a loop's nodes) looks outwards: its sign is as certain as its direction.
+    normals[n] = glm::length(axis) > 0 ? NodeNormal{glm::normalize(axis), true, 1.0} : estimate_normal(ends[n]);
   }
   std::vector<char> placed(node_count, 0);
   struct Pass {
