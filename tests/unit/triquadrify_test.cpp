@@ -107,5 +107,32 @@ TEST(Triquadrify, AFaceOverAnotherNodeOrCrossingItselfIsLeftWhole) {
   EXPECT_FALSE(triquadrify(sides_of({{0, 0}, {40, 0}})));  // two sides: nothing to cut
 }
 
+TEST(Triquadrify, AFoldedFaceIsLeftWholeACurvedOneIsCut) {
+  // Two 60 mm squares at right angles along a missing curve (a box short of one edge): a chord
+  // across would run through the box.
+  const std::vector<glm::dvec3> corners{{0, 0, 60}, {60, 0, 60}, {60, 0, 0}, {60, 60, 0}, {0, 60, 0}, {0, 0, 0}};
+  std::vector<std::vector<glm::dvec3>> folded;
+  for (std::size_t i = 0; i < corners.size(); ++i) {
+    std::vector<glm::dvec3> side;
+    for (int k = 0; k <= 60; ++k) side.push_back(corners[i] + (corners[(i + 1) % corners.size()] - corners[i]) * (k / 60.0));
+    folded.push_back(side);
+  }
+  EXPECT_FALSE(triquadrify(folded));
+  // A pentagon on a sphere of radius 80 mm, 35 degrees from its pole: curved, but cut.
+  std::vector<std::vector<glm::dvec3>> cap;
+  auto on_sphere = [](double polar, double azimuth) {
+    return 80.0 * glm::dvec3(std::sin(polar) * std::cos(azimuth), std::sin(polar) * std::sin(azimuth), std::cos(polar));
+  };
+  for (int i = 0; i < 5; ++i) {
+    std::vector<glm::dvec3> side;
+    for (int k = 0; k <= 40; ++k) side.push_back(on_sphere(35 * M_PI / 180, 2 * M_PI * (i + k / 40.0) / 5));
+    cap.push_back(side);
+  }
+  const auto t = triquadrify(cap);
+  ASSERT_TRUE(t);
+  EXPECT_EQ(count(*t).quads, 1);
+  EXPECT_EQ(count(*t).triangles, 1);
+}
+
 }  // namespace
 }  // namespace airclay

@@ -15,6 +15,9 @@ constexpr double kTriangleCost = 10;
 // A straight corner (a T where a curve ends on another) fills well; a reflex one folds the patch.
 constexpr double kMinAngle = 5 * M_PI / 180, kMaxAngle = 190 * M_PI / 180;
 constexpr double kReflex = 200 * M_PI / 180;
+// A face folded more than this is not cut: a straight chord would run off it, through the shape
+// (a box missing an edge has two faces bent at right angles).
+constexpr double kMostFold = 0.15;
 constexpr int kMostSides = 24;  // beyond, the caller's fallback (a centre) serves
 
 double cross(const glm::dvec2& a, const glm::dvec2& b) { return a.x * b.y - a.y * b.x; }
@@ -39,6 +42,17 @@ bool simple(const std::vector<std::vector<glm::dvec2>>& sides) {
       if (cross_properly(loop[a], loop[(a + 1) % n], loop[b], loop[(b + 1) % n])) return false;
     }
   return true;
+}
+
+// How far the face's outline strays from its plane (through its centroid, across its area vector),
+// over the square root of its area: 0 when planar, about 0.3 for two squares folded at right angles
+// along a missing curve. A face's bulge inside its outline (a cap on a sphere) does not count.
+double fold(const std::vector<std::vector<glm::dvec3>>& sides, const glm::dvec3& centroid, const glm::dvec3& area) {
+  const glm::dvec3 normal = glm::normalize(area);
+  double most = 0;
+  for (const auto& side : sides)
+    for (const glm::dvec3& p : side) most = std::max(most, std::abs(glm::dot(p - centroid, normal)));
+  return most / std::sqrt(0.5 * glm::length(area));
 }
 
 // Does the face, seen along its normal, lie over a point of the network (off its outline, nearer
@@ -193,7 +207,8 @@ std::optional<Triquadrified> triquadrify(const std::vector<std::vector<glm::dvec
   cutter.collect(0, k - 1, out.pieces);
   // Cut only a face that is a simple polygon as seen: one that wraps round (a band between two
   // holes on a handle's foot) overlaps itself there, and its chords would cross the surface.
-  if (out.pieces.size() > 1 && (!simple(flat) || covers(flat, others, origin, normal, u, v))) return std::nullopt;
+  if (out.pieces.size() > 1 && (fold(sides, origin, area) > kMostFold || !simple(flat) || covers(flat, others, origin, normal, u, v)))
+    return std::nullopt;
   for (int c = 0; c < k; ++c) out.reflex.push_back(cutter.angle(c, (c + 1) % k, (c + k - 1) % k) > kReflex);
   return out;
 }

@@ -22,8 +22,10 @@ struct Triquadrified {
 // `sides[i]` runs from corner i to corner i + 1 (both included), counter-clockwise seen from
 // outside. Consecutive corners of a piece that are not neighbours in the face are joined by a
 // chord. Nothing when the face has fewer than three sides, no area to be seen along, or no cut
-// whose pieces are all convex; and nothing to cut (more than one piece) when the face as seen
-// crosses itself or lies over one of `others` (the network's other nodes): it wraps round a hole.
+// whose pieces are all convex; and nothing to cut (more than one piece) when the face is folded
+// (its outline strays from its plane by over 0.15 of the square root of its area), or as seen
+// crosses itself or lies over one of
+// `others` (the network's other nodes): it wraps round a hole.
 std::optional<Triquadrified> triquadrify(const std::vector<std::vector<glm::dvec3>>& sides,
                                          const std::vector<glm::dvec3>& others = {});
 
