@@ -56,6 +56,8 @@ int run_boolean(const BooleanCliOptions& options) {
     const CliProgress shown("boolean", progress.fraction);
     if (all) results = boolean_all(a, b, &progress);
     else results.get(ops[0]) = boolean(a, b, ops[0], &progress);  // one result: one assembly
+  } catch (const InsideOutInput& e) {
+    failed = std::make_exception_ptr(InputError((e.mesh == 0 ? options.a : options.b) + " is " + e.detail));
   } catch (const DegenerateContact& e) {
     failed = std::make_exception_ptr(InputError(options.a + " and " + options.b + ": " + e.what()));
   } catch (...) {

@@ -75,15 +75,31 @@ std::size_t count_face_components(const Mesh& mesh) {
 
 }  // namespace
 
+double signed_volume(const Mesh& mesh) {
+  // About the box's centre, not the origin: the same for closed meshes, and no cancellation for
+  // models far from the origin (survey coordinates). Each face fanned from its first vertex.
+  const Bounds box = mesh_bounds(mesh);
+  const Vec3 centre = box.empty ? Vec3(0, 0, 0) : box.center();
+  double volume = 0;
+  for (auto f : mesh.faces()) {
+    auto fv = mesh.cfv_iter(f);
+    const Vec3 p0 = mesh.point(*fv) - centre;
+    ++fv;
+    Vec3 prev = mesh.point(*fv) - centre;
+    for (++fv; fv.is_valid(); ++fv) {
+      const Vec3 cur = mesh.point(*fv) - centre;
+      volume += OpenMesh::dot(p0, OpenMesh::cross(prev, cur)) / 6.0;
+      prev = cur;
+    }
+  }
+  return volume;
+}
+
 MeshStats mesh_stats(const Mesh& mesh) {
   MeshStats s;
   s.vertices = mesh.n_vertices();
   s.edges = mesh.n_edges();
   s.faces = mesh.n_faces();
-  // Volume about the box's centre, not the origin: the same for closed meshes, and no cancellation
-  // for models far from the origin (survey coordinates).
-  const Bounds box = mesh_bounds(mesh);
-  const Vec3 centre = box.empty ? Vec3(0, 0, 0) : box.center();
   for (auto f : mesh.faces()) {
     std::size_t degree = mesh.valence(f);
     ++s.face_degrees[degree];
@@ -95,10 +111,10 @@ MeshStats mesh_stats(const Mesh& mesh) {
     for (++fv; fv.is_valid(); ++fv) {
       const Vec3 cur = mesh.point(*fv);
       s.area += 0.5 * OpenMesh::cross(prev - p0, cur - p0).norm();
-      s.volume += OpenMesh::dot(p0 - centre, OpenMesh::cross(prev - centre, cur - centre)) / 6.0;
       prev = cur;
     }
   }
+  s.volume = signed_volume(mesh);
   for (auto v : mesh.vertices())
     if (mesh.is_isolated(v)) ++s.isolated_vertices;
   s.boundary_loops = count_boundary_loops(mesh);

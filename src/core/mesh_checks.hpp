@@ -38,6 +38,8 @@ struct MeshStats {
 // Computes all measures; polygons are measured through a fan of triangles from their first vertex.
 MeshStats mesh_stats(const Mesh& mesh);
 
+// The volume the faces enclose, signed: positive for a closed mesh whose faces look outwards.
+double signed_volume(const Mesh& mesh);
 Bounds mesh_bounds(const Mesh& mesh);
 
 }  // namespace airclay

@@ -53,7 +53,12 @@ void BooleanTool::start(const Scene& scene, Entity a, Entity b) {
     // As the CLI does: an object crossing itself would carry the crossing into every result. Checked
     // beside the Boolean, so the preview waits for the longest of the three, not their sum.
     SelfCrossingCheck crossings(ma, mb);
-    BooleanResults results = boolean_all(ma, mb, progress.get());
+    BooleanResults results;
+    try {
+      results = boolean_all(ma, mb, progress.get());
+    } catch (const InsideOutInput& e) {
+      throw InputError((e.mesh == 0 ? na : nb) + " is " + e.detail);
+    }
     if (const auto crossing = crossings.get())
       throw InputError((crossing->mesh == 0 ? na : nb) + " crosses itself (faces " + std::to_string(crossing->faces.first) +
                        " and " + std::to_string(crossing->faces.second) + "): a Boolean of it would carry the crossing along");

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <future>
 #include <map>
 #include <optional>
@@ -14,6 +15,7 @@
 #include <OpenMesh/Core/System/omstream.hh>
 
 #include "core/mesh_build.hpp"
+#include "core/mesh_checks.hpp"
 #include "core/polygon.hpp"
 #include "modelling/coplanar_contact.hpp"
 #include "modelling/pinched_vertices.hpp"
@@ -798,7 +800,34 @@ void assemble_op(Mesh& out, BooleanOp op, const Classified& c, const Mesh& a, co
 
 }  // namespace
 
+namespace {
+
+std::string inside_out_detail(double volume) {
+  char v[32];
+  std::snprintf(v, sizeof v, "%.6g", volume);
+  return std::string("closed but turned inside out (volume ") + v +
+         ": its faces look inwards); a Boolean needs a solid whose faces look out: reverse its faces first";
+}
+
+void check_not_inside_out(const Mesh& m, int side) {
+  if (m.n_faces() == 0 || !is_closed(m)) return;
+  const double volume = signed_volume(m);
+  Bounds box;
+  for (auto v : m.vertices()) box.extend(m.point(v));
+  const double size = box.size().max();
+  if (volume < -1e-9 * size * size * size) throw InsideOutInput(side, volume);
+}
+
+}  // namespace
+
+InsideOutInput::InsideOutInput(int which, double volume)
+    : InputError(std::string(which == 0 ? "A" : "B") + " is " + inside_out_detail(volume)),
+      detail(inside_out_detail(volume)),
+      mesh(which) {}
+
 BooleanResults boolean_all(const Mesh& a, const Mesh& b, BooleanProgress* progress) {
+  check_not_inside_out(a, 0);
+  check_not_inside_out(b, 1);
   const Reporter report{progress};
   const Classified c = classify(a, b, report);
   report.at(0.8);
@@ -826,6 +855,8 @@ BooleanResults boolean_all(const Mesh& a, const Mesh& b, BooleanProgress* progre
 }
 
 Mesh boolean(const Mesh& a, const Mesh& b, BooleanOp op, BooleanProgress* progress) {
+  check_not_inside_out(a, 0);
+  check_not_inside_out(b, 1);
   const Reporter report{progress};
   const Classified c = classify(a, b, report);
   report.at(0.8);

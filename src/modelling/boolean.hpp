@@ -17,6 +17,7 @@
 #include <string>
 #include <utility>
 
+#include "core/error.hpp"
 #include "modelling/mesh_intersection.hpp"
 
 namespace airclay {
@@ -46,7 +47,19 @@ class BooleanCancelled : public std::runtime_error {
   BooleanCancelled() : std::runtime_error("the Boolean was cancelled") {}
 };
 
-// Throws DegenerateContact where no result can be made (the meshes' contact is not handled).
+// An input that is closed but turned inside out (its faces look inwards: its volume is negative)
+// bounds no solid: inside it the winding number is -1, and every result would be wrong or refused as
+// not a manifold. Refused before any work; `mesh` is 0 for A, 1 for B.
+class InsideOutInput : public InputError {
+ public:
+  InsideOutInput(int mesh, double volume);
+  // "closed but turned inside out (...)": after a name ("A is ...", "cube.off is ...").
+  std::string detail;
+  int mesh;
+};
+
+// Throws DegenerateContact where no result can be made (the meshes' contact is not handled), and
+// InsideOutInput before anything for an input turned inside out.
 BooleanResults boolean_all(const Mesh& a, const Mesh& b, BooleanProgress* progress = nullptr);
 // One result: the same curve, splitting and classification, one assembly.
 Mesh boolean(const Mesh& a, const Mesh& b, BooleanOp op, BooleanProgress* progress = nullptr);

@@ -356,6 +356,21 @@ TEST(CliBoolean, AnInputThatCrossesItselfIsRefusedUnlessAllowed) {
   EXPECT_TRUE(std::filesystem::exists(dir / "u.off")) << "B lies apart: the union is both, crossing carried along";
 }
 
+// CGAL's tetrahedron.off is closed but its faces look inwards (volume -1/6): refused by name, as A or
+// as B, with nothing written.
+TEST(CliBoolean, AnInputTurnedInsideOutIsRefusedByName) {
+  const auto dir = test::output_dir("cli_boolean_inside_out");
+  write_cube(dir / "cube.off", 0.2, 0.2, 0.2);
+  const std::string tetrahedron = test::cgal("tetrahedron.off").string(), cube = (dir / "cube.off").string();
+  for (const std::string& args : {tetrahedron + " " + cube, cube + " " + tetrahedron}) {
+    const Result refused = run("boolean " + args + " --op all -o " + (dir / "out").string());
+    EXPECT_EQ(refused.status, 1);
+    EXPECT_EQ(lines(refused.err), 1u) << refused.err;
+    EXPECT_NE(refused.err.find("tetrahedron.off is closed but turned inside out"), std::string::npos) << refused.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "out"));
+  }
+}
+
 // The deform verb on the survey's twisted bar, in its own file forms, and its refusals.
 TEST(CliDeform, TheSurveysBarWithItsSelectionAndTransformFiles) {
   const auto dir = test::output_dir("cli_deform");

@@ -81,6 +81,34 @@ void expect_volume_identities(const Mesh& a, const Mesh& b) {
   for (const Mesh* m : {&r.union_of, &r.intersection, &r.a_minus_b, &r.b_minus_a}) expect_closed_manifold(*m, "result");
 }
 
+// A closed mesh turned inside out bounds no solid: refused before any work, naming which input; the
+// same tetrahedron with its faces reversed gives its four results.
+TEST(Boolean, AnInputTurnedInsideOutIsRefused) {
+  const Mesh inverted = read_mesh(test::cgal("tetrahedron.off"));
+  ASSERT_LT(mesh_stats(inverted).volume, 0);
+  const Mesh cube = test::unit_cube({0.2, 0.2, 0.2});
+  for (int side = 0; side < 2; ++side) {
+    try {
+      side == 0 ? boolean_all(inverted, cube) : boolean_all(cube, inverted);
+      ADD_FAILURE() << "an inside-out input was taken";
+    } catch (const InsideOutInput& e) {
+      EXPECT_EQ(e.mesh, side);
+      EXPECT_NE(std::string(e.what()).find("inside out"), std::string::npos);
+    }
+    EXPECT_THROW(boolean(side == 0 ? inverted : cube, side == 0 ? cube : inverted, BooleanOp::Union), InsideOutInput);
+  }
+  Mesh outward;
+  for (auto v : inverted.vertices()) outward.add_vertex(inverted.point(v));
+  for (auto f : inverted.faces()) {
+    std::vector<Mesh::VertexHandle> corners(inverted.cfv_begin(f), inverted.cfv_end(f));
+    std::reverse(corners.begin(), corners.end());
+    outward.add_face(corners);
+  }
+  const BooleanResults r = boolean_all(outward, cube);
+  for (BooleanOp op : kBooleanOps) EXPECT_TRUE(r.made(op)) << to_string(op) << ": " << r.errors[int(op)];
+  EXPECT_NEAR(mesh_stats(r.union_of).volume + mesh_stats(r.intersection).volume, 1.0 / 6 + 1.0, 1e-9);
+}
+
 TEST(Boolean, TwoCowsKeepTheVolumeIdentities) {
   const Mesh cow = read_mesh(test::cgal("cow.off"));
   expect_volume_identities(cow, transformed(cow, glm::translate(glm::dmat4(1.0), glm::dvec3(0.05, 0.031, 0.017)) *
