@@ -810,12 +810,31 @@ std::string inside_out_detail(double volume) {
 }
 
 void check_not_inside_out(const Mesh& m, int side) {
-  if (m.n_faces() == 0 || !is_closed(m)) return;
+  if (m.n_faces() == 0) return;
   const double volume = signed_volume(m);
-  Bounds box;
-  for (auto v : m.vertices()) box.extend(m.point(v));
+  if (volume >= 0 || !is_closed(m)) return;  // closedness only asked of the rare negative one
+  const Bounds box = mesh_bounds(m);
   const double size = box.size().max();
   if (volume < -1e-9 * size * size * size) throw InsideOutInput(side, volume);
+}
+
+// The classification with both inputs checked beside it (on two cores the check is mostly hidden);
+// an input turned inside out is reported before whatever the Boolean made of it.
+Classified checked_classify(const Mesh& a, const Mesh& b, const Reporter& report) {
+  auto check = std::async(std::launch::async, [&a, &b] {
+    check_not_inside_out(a, 0);
+    check_not_inside_out(b, 1);
+  });
+  std::optional<Classified> c;
+  std::exception_ptr failed;
+  try {
+    c = classify(a, b, report);
+  } catch (...) {
+    failed = std::current_exception();
+  }
+  check.get();  // throws InsideOutInput first, if that is what went wrong
+  if (failed) std::rethrow_exception(failed);
+  return std::move(*c);
 }
 
 }  // namespace
@@ -826,10 +845,8 @@ InsideOutInput::InsideOutInput(int which, double volume)
       mesh(which) {}
 
 BooleanResults boolean_all(const Mesh& a, const Mesh& b, BooleanProgress* progress) {
-  check_not_inside_out(a, 0);
-  check_not_inside_out(b, 1);
   const Reporter report{progress};
-  const Classified c = classify(a, b, report);
+  const Classified c = checked_classify(a, b, report);
   report.at(0.8);
   const QuietOpenMesh quiet;
   BooleanResults r;
@@ -855,10 +872,8 @@ BooleanResults boolean_all(const Mesh& a, const Mesh& b, BooleanProgress* progre
 }
 
 Mesh boolean(const Mesh& a, const Mesh& b, BooleanOp op, BooleanProgress* progress) {
-  check_not_inside_out(a, 0);
-  check_not_inside_out(b, 1);
   const Reporter report{progress};
-  const Classified c = classify(a, b, report);
+  const Classified c = checked_classify(a, b, report);
   report.at(0.8);
   const QuietOpenMesh quiet;
   Mesh out;
