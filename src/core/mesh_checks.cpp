@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <vector>
 
+#include "core/polygon.hpp"
+
 namespace airclay {
 
 void Bounds::extend(const Vec3& p) {
@@ -75,24 +77,25 @@ std::size_t count_face_components(const Mesh& mesh) {
 
 }  // namespace
 
+namespace {
+
+// Six times the signed volume of the tetrahedron from `apex` to triangle a b c.
+double six_volume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& apex) {
+  return OpenMesh::dot(a - apex, OpenMesh::cross(b - apex, c - apex));
+}
+
+// About the box's centre, not the origin: the same for closed meshes, and no cancellation for
+// models far from the origin (survey coordinates).
+Vec3 volume_centre(const Bounds& box) { return box.empty ? Vec3(0, 0, 0) : box.center(); }
+
+}  // namespace
+
 double signed_volume(const Mesh& mesh) {
-  // About the box's centre, not the origin: the same for closed meshes, and no cancellation for
-  // models far from the origin (survey coordinates). Each face fanned from its first vertex.
-  const Bounds box = mesh_bounds(mesh);
-  const Vec3 centre = box.empty ? Vec3(0, 0, 0) : box.center();
-  double volume = 0;
-  for (auto f : mesh.faces()) {
-    auto fv = mesh.cfv_iter(f);
-    const Vec3 p0 = mesh.point(*fv) - centre;
-    ++fv;
-    Vec3 prev = mesh.point(*fv) - centre;
-    for (++fv; fv.is_valid(); ++fv) {
-      const Vec3 cur = mesh.point(*fv) - centre;
-      volume += OpenMesh::dot(p0, OpenMesh::cross(prev, cur)) / 6.0;
-      prev = cur;
-    }
-  }
-  return volume;
+  const Vec3 centre = volume_centre(mesh_bounds(mesh));
+  double six = 0;
+  for (auto f : mesh.faces())
+    for_each_fan_triangle(mesh, f, [&](const Vec3& a, const Vec3& b, const Vec3& c) { six += six_volume(a, b, c, centre); });
+  return six / 6.0;
 }
 
 MeshStats mesh_stats(const Mesh& mesh) {
@@ -100,21 +103,17 @@ MeshStats mesh_stats(const Mesh& mesh) {
   s.vertices = mesh.n_vertices();
   s.edges = mesh.n_edges();
   s.faces = mesh.n_faces();
+  s.bbox = mesh_bounds(mesh);
+  const Vec3 centre = volume_centre(s.bbox);
+  double six = 0;
   for (auto f : mesh.faces()) {
-    std::size_t degree = mesh.valence(f);
-    ++s.face_degrees[degree];
-    // Fan from the first vertex: exact for planar convex polygons, a consistent measure otherwise.
-    auto fv = mesh.cfv_iter(f);
-    const Vec3 p0 = mesh.point(*fv);
-    ++fv;
-    Vec3 prev = mesh.point(*fv);
-    for (++fv; fv.is_valid(); ++fv) {
-      const Vec3 cur = mesh.point(*fv);
-      s.area += 0.5 * OpenMesh::cross(prev - p0, cur - p0).norm();
-      prev = cur;
-    }
+    ++s.face_degrees[mesh.valence(f)];
+    for_each_fan_triangle(mesh, f, [&](const Vec3& a, const Vec3& b, const Vec3& c) {
+      s.area += 0.5 * OpenMesh::cross(b - a, c - a).norm();
+      six += six_volume(a, b, c, centre);
+    });
   }
-  s.volume = signed_volume(mesh);
+  s.volume = six / 6.0;
   for (auto v : mesh.vertices())
     if (mesh.is_isolated(v)) ++s.isolated_vertices;
   s.boundary_loops = count_boundary_loops(mesh);
@@ -124,7 +123,6 @@ MeshStats mesh_stats(const Mesh& mesh) {
   const long used_vertices = long(s.vertices - s.isolated_vertices);
   s.euler_characteristic = used_vertices - long(s.edges) + long(s.faces);
   s.genus = (2 * long(s.components) - s.euler_characteristic - long(s.boundary_loops)) / 2;
-  s.bbox = mesh_bounds(mesh);
   return s;
 }
 

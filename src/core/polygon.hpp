@@ -24,4 +24,19 @@ bool is_convex(const std::vector<Vec3>& corners, const Vec3& normal);
 // cannot be clipped (self-intersecting) falls back to a fan.
 std::vector<uint32_t> triangulate_polygon(const std::vector<Vec3>& corners);
 
+// Calls fn(a, b, c) with the points of each triangle of the face's fan from its first corner (a
+// measure that any triangulation of a planar face agrees with).
+template <class Fn>
+void for_each_fan_triangle(const Mesh& mesh, Mesh::FaceHandle f, Fn&& fn) {
+  auto it = mesh.cfv_iter(f);
+  const Vec3 a = mesh.point(*it);
+  ++it;
+  Vec3 b = mesh.point(*it);
+  for (++it; it.is_valid(); ++it) {
+    const Vec3 c = mesh.point(*it);
+    fn(a, b, c);
+    b = c;
+  }
+}
+
 }  // namespace airclay

@@ -607,20 +607,14 @@ const Mesh& BooleanResults::get(BooleanOp op) const {
 
 double winding_number(const Mesh& mesh, const Vec3& p) {
   double total = 0;
-  for (auto f : mesh.faces()) {
-    auto it = mesh.cfv_begin(f);
-    const Vec3 a = mesh.point(*it) - p;
-    ++it;
-    Vec3 b = mesh.point(*it) - p;
-    for (++it; it.is_valid(); ++it) {  // a fan: any triangulation gives the same solid angle sum
-      const Vec3 c = mesh.point(*it) - p;
+  for (auto f : mesh.faces())  // a fan: any triangulation gives the same solid angle sum
+    for_each_fan_triangle(mesh, f, [&](const Vec3& pa, const Vec3& pb, const Vec3& pc) {
+      const Vec3 a = pa - p, b = pb - p, c = pc - p;
       const double la = a.norm(), lb = b.norm(), lc = c.norm();
       const double det = OpenMesh::dot(a, OpenMesh::cross(b, c));
       const double den = la * lb * lc + OpenMesh::dot(a, b) * lc + OpenMesh::dot(a, c) * lb + OpenMesh::dot(b, c) * la;
       total += 2.0 * std::atan2(det, den);
-      b = c;
-    }
-  }
+    });
   return total / (4.0 * M_PI);
 }
 
@@ -839,10 +833,10 @@ Classified checked_classify(const Mesh& a, const Mesh& b, const Reporter& report
 
 }  // namespace
 
-InsideOutInput::InsideOutInput(int which, double volume)
-    : InputError(std::string(which == 0 ? "A" : "B") + " is " + inside_out_detail(volume)),
-      detail(inside_out_detail(volume)),
-      mesh(which) {}
+InsideOutInput::InsideOutInput(int which, double volume) : InsideOutInput(which, inside_out_detail(volume)) {}
+
+InsideOutInput::InsideOutInput(int which, std::string described)
+    : InputError(std::string(which == 0 ? "A" : "B") + " is " + described), detail(std::move(described)), mesh(which) {}
 
 BooleanResults boolean_all(const Mesh& a, const Mesh& b, BooleanProgress* progress) {
   const Reporter report{progress};

@@ -56,6 +56,9 @@ class InsideOutInput : public InputError {
   // "closed but turned inside out (...)": after a name ("A is ...", "cube.off is ...").
   std::string detail;
   int mesh;
+
+ private:
+  InsideOutInput(int mesh, std::string detail);
 };
 
 // Throws DegenerateContact where no result can be made (the meshes' contact is not handled), and

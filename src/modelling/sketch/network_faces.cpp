@@ -95,23 +95,8 @@ double enclosed_volume(const CurveNetwork& network, const std::vector<const Netw
 std::vector<NetworkFace> enclosing_outwards(RotationSystem& rotation, std::vector<NetworkFace> traced) {
   const CurveNetwork& network = rotation.network();
   std::vector<std::vector<NodeEnd>>& ends = rotation.ends();
-  std::vector<int> part(ends.size(), -1);
   int parts = 0;
-  for (std::size_t n = 0; n < ends.size(); ++n) {
-    if (ends[n].empty() || part[n] >= 0) continue;
-    std::vector<std::size_t> stack{n};
-    part[n] = parts;
-    while (!stack.empty()) {
-      const std::size_t m = stack.back();
-      stack.pop_back();
-      for (const NodeEnd& e : ends[m]) {
-        const NetworkCurve& curve = network.curve(e.curve);
-        const std::size_t other = std::size_t(e.at_start ? curve.to : curve.from);
-        if (part[other] < 0) part[other] = parts, stack.push_back(other);
-      }
-    }
-    ++parts;
-  }
+  const std::vector<int> part = rotation.parts(&parts);
   bool turned = false;
   for (int p = 0; p < parts; ++p) {
     std::vector<const NetworkFace*> faces;

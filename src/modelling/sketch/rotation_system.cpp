@@ -147,28 +147,36 @@ std::vector<NetworkFace> RotationSystem::trace() const {
   return traced;
 }
 
-bool RotationSystem::spheres(const std::vector<NetworkFace>& faces) const {
+std::vector<int> RotationSystem::parts(int* count) const {
   const std::size_t node_count = ends_.size();
   std::vector<int> part(node_count, -1);
-  long parts = 0, nodes = 0, curves = 0;
+  int parts = 0;
   for (std::size_t n = 0; n < node_count; ++n) {
     if (ends_[n].empty() || part[n] >= 0) continue;
     std::vector<std::size_t> stack{n};
-    part[n] = int(parts);
+    part[n] = parts;
     while (!stack.empty()) {
       const std::size_t m = stack.back();
       stack.pop_back();
-      ++nodes;
       for (const NodeEnd& e : ends_[m]) {
         const NetworkCurve& curve = network_.curve(e.curve);
         const std::size_t other = std::size_t(e.at_start ? curve.to : curve.from);
-        if (part[other] < 0) part[other] = int(parts), stack.push_back(other);
+        if (part[other] < 0) part[other] = parts, stack.push_back(other);
       }
     }
     ++parts;
   }
+  if (count) *count = parts;
+  return part;
+}
+
+bool RotationSystem::spheres(const std::vector<NetworkFace>& faces) const {
+  int parts = 0;
+  const std::vector<int> part = this->parts(&parts);
+  long nodes = 0, curves = 0;
+  for (int p : part) nodes += p >= 0;
   for (char a : active_) curves += a;
-  return nodes - curves + long(faces.size()) == 2 * parts;
+  return nodes - curves + long(faces.size()) == 2L * parts;
 }
 
 long embedding_score(const std::vector<NetworkFace>& faces) {

@@ -25,6 +25,8 @@ class RotationSystem {
   std::vector<std::vector<NodeEnd>>& ends() { return ends_; }
   const std::vector<std::vector<NodeEnd>>& ends() const { return ends_; }
   std::vector<NetworkFace> trace() const;
+  // Each node's connected part (-1 for a node without active curves), and how many there are.
+  std::vector<int> parts(int* count = nullptr) const;
   // Every connected part a sphere (V - E + F = 2; an open patch's border is one of its faces).
   bool spheres(const std::vector<NetworkFace>& faces) const;
   const CurveNetwork& network() const { return network_; }
