@@ -4,6 +4,7 @@
 // 2 visible LEDs, and the extended tip. Frames are rendered in memory (no PNG round trip).
 #include <glm/gtc/quaternion.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iostream>
@@ -19,6 +20,24 @@
 
 namespace airclay::app {
 namespace {
+
+// RMS orientation errors against the truth (mrad): the pen's axis, the tilt, the roll about the pen.
+struct OrientationErrors {
+  double axis_sq = 0, tilt_sq = 0, roll_sq = 0;
+  int n = 0;
+  void add(const glm::dquat& q, const glm::dquat& truth) {
+    auto angle = [](const glm::dvec3& a, const glm::dvec3& b) { return std::acos(std::clamp(glm::dot(a, b), -1.0, 1.0)); };
+    const glm::dvec3 up(0, 0, 1), z(0, 0, 1);
+    axis_sq += std::pow(angle(q * z, truth * z), 2);
+    tilt_sq += std::pow(angle(glm::inverse(q) * up, glm::inverse(truth) * up), 2);
+    // The error rotation's part about the pen's axis.
+    roll_sq += std::pow(glm::dot(rotation_vector(q * glm::inverse(truth)), truth * z), 2);
+    ++n;
+  }
+  double axis() const { return 1000 * std::sqrt(axis_sq / std::max(n, 1)); }
+  double tilt() const { return 1000 * std::sqrt(tilt_sq / std::max(n, 1)); }
+  double roll() const { return 1000 * std::sqrt(roll_sq / std::max(n, 1)); }
+};
 
 struct Run {
   glm::dvec3 raw_sd{0.0}, filtered_sd{0.0}, fused_sd{0.0};  // per axis, about each series' own mean
@@ -99,13 +118,15 @@ int run_pen_accuracy(const PenAccuracyCliOptions& options) {
      << "configured (config/airclay.json \"pen\", tuned offline by `airclay pen-tune`: R = " << mm(k.measurement_sigma.x)
      << " / " << mm(k.measurement_sigma.y) << " / " << mm(k.measurement_sigma.z) << " mm, Q " << mm(k.acceleration_sigma)
      << " mm/s^2 on the cameras alone, " << mm(k.sensor_acceleration_sigma) << " mm/s^2 with the sensor's acceleration,\n"
-     << "bias " << mm(k.bias_sigma) << " mm/s^2/sqrt(s)), on the camera positions alone and fused with the rig's sensor\n"
+     << "bias " << mm(k.bias_sigma) << " mm/s^2/sqrt(s), the orientation's error " << mm(1000 * k.orientation_sigma)
+     << " mrad/sqrt(s)), on the camera positions alone and fused with the rig's sensor\n"
      << "stream (gyroscope with a 0.01 rad/s bias, accelerometer 0.05 m/s^2 noise, magnetometer, 120 Hz) through\n"
      << "the orientation filter and the still detector. Errors are against the rig's truth (the tip without\n"
      << "tremor); standard deviations are about each series' own mean. The tuning recordings:\n\n"
      << "    airclay pen-rig -o still40 --depth 400 --seconds 3      # and still60 at 600\n"
      << "    airclay pen-rig -o square40 --path square --depth 400 --seconds 4   # and square60\n"
-     << "    airclay pen-tune --still still40 --still still60 square40 square60 -o config/airclay.json\n\n";
+     << "    airclay pen-rig -o pivot55 --path pivot --depth 550 --seconds 4\n"
+     << "    airclay pen-tune --still still40 --still still60 square40 square60 pivot55 -o config/airclay.json\n\n";
   auto noise_table = [&](double tremor) {
     md << "| distance | raw sd x / y / depth (mm) | cameras-only filter sd x / y / depth | with sensors sd x / y / depth | depth with sensors / raw |\n|---|---|---|---|---|\n";
     for (double depth : {300.0, 400.0, 500.0, 600.0, 700.0}) {
@@ -148,7 +169,38 @@ int run_pen_accuracy(const PenAccuracyCliOptions& options) {
        << "| with the sensor unit's acceleration | " << mm(r.gap_fused) << " |\n";
   }
   md << "\nWhat is left while blind is the orientation's error: gravity leaks into the acceleration (1 mrad, 10\n"
-     << "mm/s^2), and a stroke gives the orientation filter no quiet moment to correct its tilt.\n\n";
+     << "mm/s^2). The sensor unit alone cannot correct its tilt during a stroke (no quiet moment); the Kalman\n"
+     << "filter, which carries the orientation's error in its state, corrects it from the cameras' axis and\n"
+     << "positions up to the moment they go blind (next table).\n\n";
+  md << "## The orientation: the sensor unit alone and in the Kalman filter\n\n"
+     << "RMS from 0.5 s on, against the rig's truth (mrad): the pen's axis (body z), the tilt (gravity's\n"
+     << "direction seen in the body frame: what leaks gravity into the acceleration) and the roll about the\n"
+     << "pen (which the cameras' axis does not show).\n\n"
+     << "| path | axis: sensor unit / fused | tilt: sensor unit / fused | roll: sensor unit / fused |\n|---|---|---|---|\n";
+  {
+    RigPath square, trembling, pivot;
+    square.kind = "square", square.depth = 600, square.seconds = 4;
+    trembling = square, trembling.tremor_mm = 0.5, trembling.rest_seconds = 1, trembling.seconds = 5;
+    pivot.kind = "pivot", pivot.depth = 550, pivot.seconds = 8;
+    for (const auto& [name, path] : {std::pair{"square at 60 cm", square}, std::pair{"square in a trembling hand", trembling},
+                                     std::pair{"pivoting and rolling at 55 cm", pivot}}) {
+      const CameraSeries series = track_rig(path);
+      const glm::dmat3& world_to_camera = series.cameras.world_to_camera;
+      OrientationErrors alone, fused;
+      for (const PenSample& s : replay(series, track)) {
+        if (s.t < 0.5 || !s.orientation) continue;
+        const glm::dquat truth = rig_body_to_world(rig_pose(path, s.t, world_to_camera), world_to_camera);
+        alone.add(*s.sensor_orientation, truth), fused.add(*s.orientation, truth);
+      }
+      md << "| " << name << " | " << mm(alone.axis()) << " / " << mm(fused.axis()) << " | " << mm(alone.tilt()) << " / "
+         << mm(fused.tilt()) << " | " << mm(alone.roll()) << " / " << mm(fused.roll()) << " |\n";
+    }
+  }
+  md << "\nThe cameras' axis (three or more LEDs, about a milliradian a frame) fixes the two directions across\n"
+     << "the pen; the roll about it is seen only through the positions (its gravity leak during strokes) and\n"
+     << "gravity and north when the pen is quiet. The axis carry for two LEDs (below) keeps the sensor unit's\n"
+     << "own orientation: it turns axes by the gyroscope's integral, which the fused orientation's steps\n"
+     << "would misplace.\n\n";
   md << "## Visible LEDs, static at 60 cm for 3 s (no tremor)\n\n| visible LEDs | raw RMS error (mm) | axis aided by the sensors (mm) | filtered with sensors (mm) | tracked frames |\n|---|---|---|---|---|\n";
   const std::pair<const char*, std::array<bool, 4>> sets[] = {
       {"1 2 3 4", {true, true, true, true}}, {"1 3 4", {true, false, true, true}}, {"2 3 4", {false, true, true, true}},

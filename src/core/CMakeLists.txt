@@ -3,6 +3,7 @@ add_library(airclay_core STATIC
   bvh.cpp
   deformation_files.cpp
   log.cpp
+  math.cpp
   memory_policy.cpp
   mesh_build.cpp
   mesh_checks.cpp

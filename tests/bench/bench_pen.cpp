@@ -33,27 +33,40 @@ void BM_PenBlobsOneFrame(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(find_led_blobs(f.left));
 }
 
-// One filter update each (the target: under 20 us): a camera position into the Kalman filter,
-// a sensor acceleration into it, an inertial sample into the complementary filter.
-void BM_PenKalmanPosition(benchmark::State& state) {
-  PenKalman k;
-  double t = 0;
-  for (auto _ : state) {
-    t += 1.0 / 30;
-    k.measure_position(t, glm::dvec3(std::sin(t), std::cos(t), 500));
-    benchmark::DoNotOptimize(k.position());
-  }
-}
-
-void BM_PenKalmanAcceleration(benchmark::State& state) {
+// One filter update each (the target: under 20 us): a camera position, a sensor acceleration,
+// the cameras' axis and gravity and north into the Kalman filter, an inertial sample into the
+// complementary filter.
+// One kind of measurement into a started filter at `rate` Hz, each with its time.
+template <typename Measure>
+void kalman_updates(benchmark::State& state, double rate, Measure measure) {
   PenKalman k;
   k.measure_position(0, glm::dvec3(0, 0, 500));
   double t = 0;
   for (auto _ : state) {
-    t += 1.0 / 120;
-    k.measure_acceleration(t, glm::dvec3(std::sin(t), 0, 0));
+    t += 1.0 / rate;
+    measure(k, t);
     benchmark::DoNotOptimize(k.position());
   }
+}
+
+void BM_PenKalmanPosition(benchmark::State& state) {
+  kalman_updates(state, 30, [](PenKalman& k, double t) { k.measure_position(t, glm::dvec3(std::sin(t), std::cos(t), 500)); });
+}
+
+void BM_PenKalmanAcceleration(benchmark::State& state) {
+  kalman_updates(state, 120, [](PenKalman& k, double t) {
+    k.measure_acceleration(t, glm::dvec3(std::sin(t), 0, 0), glm::dvec3(std::sin(t), 9810, 0));
+  });
+}
+
+void BM_PenKalmanAxis(benchmark::State& state) {
+  kalman_updates(state, 30, [](PenKalman& k, double t) {
+    k.measure_axis(t, glm::dvec3(0.001 * std::sin(t), 0, 1), glm::dvec3(0, 0, 1), 1e-6);
+  });
+}
+
+void BM_PenKalmanGravityNorth(benchmark::State& state) {
+  kalman_updates(state, 120, [](PenKalman& k, double t) { k.measure_orientation(t, glm::dvec3(0.001 * std::sin(t), 0, 0), 25e-6); });
 }
 
 void BM_PenOrientation(benchmark::State& state) {
@@ -87,6 +100,8 @@ void BM_PenAxisCarry(benchmark::State& state) {
 BENCHMARK(airclay::BM_PenAxisCarry);
 BENCHMARK(airclay::BM_PenKalmanPosition);
 BENCHMARK(airclay::BM_PenKalmanAcceleration);
+BENCHMARK(airclay::BM_PenKalmanAxis);
+BENCHMARK(airclay::BM_PenKalmanGravityNorth);
 BENCHMARK(airclay::BM_PenOrientation);
 BENCHMARK(airclay::BM_PenFramePair)->Unit(benchmark::kMillisecond);
 BENCHMARK(airclay::BM_PenBlobsOneFrame)->Unit(benchmark::kMillisecond);

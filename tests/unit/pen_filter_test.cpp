@@ -126,7 +126,7 @@ TEST(PenKalman, FollowsAMovingPenWithTheSensorsAcceleration) {
   double worst_with = 0, worst_without = 0;
   for (int i = 0; i < 480; ++i) {  // 4 s at 120 Hz
     const double t = i / 120.0;
-    with.measure_acceleration(t, accel(t));
+    with.measure_acceleration(t, accel(t), accel(t) + glm::dvec3(0, 9810, 0));  // gravity along y
     if (i % 4 == 0) {
       const glm::dvec3 seen = at(t) + glm::dvec3(noise(rng), noise(rng), noise(rng));
       with.measure_position(t, seen);
@@ -301,6 +301,75 @@ TEST(BentTip, PivotCalibrationFindsTheOffsetWithinAMillimetre) {
   e.tip = seen->tip;
   EXPECT_LT(glm::length(fusion.frame(0.0, e).tip - pivot), 1.0);
   EXPECT_FALSE(calibrate_bent_tip(std::vector<PivotSample>(6, samples[0]), cameras.world_to_camera)) << "not turned";
+}
+TEST(PenFusion, TheCamerasAxisCorrectsTheOrientationInTheKalmanState) {
+  // The rig's square at 60 cm with its sensor stream (gyroscope biased 0.01 rad/s): the pen is never
+  // quiet long enough for gravity to correct the orientation filter, which drifts tens of mrad. The
+  // cameras see the tip (0.1 mm noise) and the axis of four LEDs (1 mrad): the Kalman filter's
+  // orientation error state takes the axis as a measurement, and its tilt through the positions.
+  RigPath path;
+  path.kind = "square", path.depth = 600, path.seconds = 4;
+  const StereoCameras cameras = StereoCameras::example();
+  const std::vector<InertialSample> sensors = synthetic_inertial(path, cameras);
+  PenFusion fusion(cameras);
+  std::mt19937 rng(11);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  const PenGeometry pen;
+  std::size_t next = 0;
+  double axis_alone = 0, axis_fused = 0, tilt_alone = 0, tilt_fused = 0;
+  int n = 0;
+  auto angle = [](const glm::dvec3& a, const glm::dvec3& b) { return std::acos(std::clamp(glm::dot(a, b), -1.0, 1.0)); };
+  for (int i = 0; i < 120; ++i) {
+    const double t = i / 30.0;
+    for (; next < sensors.size() && sensors[next].t <= t + 1e-6; ++next) fusion.inertial(sensors[next]);
+    const PenPose pose = rig_pose(path, t, cameras.world_to_camera);
+    TipEstimate seen;
+    seen.tip = pose.tip + 0.1 * glm::dvec3(noise(rng), noise(rng), noise(rng));
+    seen.axis = glm::normalize(pose.axis + 1e-3 * glm::dvec3(noise(rng), noise(rng), noise(rng)));
+    seen.visible = {true, true, true, true};
+    seen.rms_line_distance = 0.05;
+    double mean = 0, spread = 0;
+    for (int k = 0; k < 4; ++k) mean += pen.cumulative(k) / 4;
+    for (int k = 0; k < 4; ++k) spread += std::pow(pen.cumulative(k) - mean, 2);
+    seen.spread_mm2 = spread, seen.centroid = seen.tip + seen.axis * (pen.spacing[0] + mean), seen.lever_mm = pen.spacing[0] + mean;
+    const PenSample s = fusion.frame(t, seen);
+    if (t < 0.5 || !s.orientation) continue;
+    const glm::dquat truth = rig_body_to_world(pose, cameras.world_to_camera);
+    const glm::dvec3 z(0, 0, 1);
+    axis_alone += std::pow(angle(*s.sensor_orientation * z, truth * z), 2);
+    axis_fused += std::pow(angle(*s.orientation * z, truth * z), 2);
+    tilt_alone += std::pow(angle(glm::inverse(*s.sensor_orientation) * z, glm::inverse(truth) * z), 2);
+    tilt_fused += std::pow(angle(glm::inverse(*s.orientation) * z, glm::inverse(truth) * z), 2);
+    ++n;
+  }
+  axis_alone = 1000 * std::sqrt(axis_alone / n), axis_fused = 1000 * std::sqrt(axis_fused / n);
+  tilt_alone = 1000 * std::sqrt(tilt_alone / n), tilt_fused = 1000 * std::sqrt(tilt_fused / n);
+  std::cout << "square at 60 cm, RMS mrad: axis " << axis_alone << " sensor unit alone, " << axis_fused << " fused; tilt "
+            << tilt_alone << " alone, " << tilt_fused << " fused\n";
+  EXPECT_GT(axis_alone, 20) << "the orientation filter drifts through the strokes";
+  EXPECT_LT(axis_fused, 2.0);
+  EXPECT_LT(tilt_fused, tilt_alone / 5);
+}
+
+TEST(PenKalman, GravityAndTheAxisMeasureTheOrientationError) {
+  // A filter whose nominal orientation is 20 mrad off about x (cameras' frame): the cameras' axis
+  // along z shows the x and y parts of it and not the roll about z; gravity and north show all three.
+  PenKalmanOptions options;
+  PenKalman k(options);
+  k.measure_position(0, glm::dvec3(0, 0, 500));
+  const glm::dvec3 truth(0.02, 0.0, 0.01);  // the rotation from the nominal to the truth
+  const glm::dvec3 nominal_axis(0, 0, 1);
+  const glm::dvec3 seen = rotation_from_vector(truth) * nominal_axis;
+  for (int i = 1; i <= 30; ++i) k.measure_axis(i / 30.0, seen, nominal_axis, 1e-6);
+  EXPECT_NEAR(k.orientation_error().x, truth.x, 1e-3);
+  EXPECT_NEAR(k.orientation_error().y, truth.y, 1e-3);
+  EXPECT_NEAR(k.orientation_error().z, 0.0, 1e-3) << "the roll about the axis is not seen";
+  EXPECT_FALSE(k.measure_axis(1.1, glm::dvec3(0, 1, 0), nominal_axis, 1e-6)) << "90 degrees off: not taken";
+  for (int i = 1; i <= 240; ++i) k.measure_orientation(1.0 + i / 120.0, truth, 25e-6);
+  EXPECT_NEAR(k.orientation_error().z, truth.z, 1e-3);
+  // The nominal turned by the whole error: nothing is left of it.
+  k.turn_nominal(truth);
+  EXPECT_LT(glm::length(k.orientation_error()), 1e-3);
 }
 
 }  // namespace

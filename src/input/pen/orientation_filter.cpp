@@ -25,6 +25,7 @@ double OrientationFilter::gyro_bias_sigma(double t) const {
 }
 
 void OrientationFilter::update(const InertialSample& s, bool still) {
+  correction_ = {};
   // At rest the gyroscope reads its bias: a running mean over the spell (capped, so it keeps following
   // a bias that wanders with temperature).
   if (still) {
@@ -74,14 +75,17 @@ void OrientationFilter::update(const InertialSample& s, bool still) {
   // The bias: the rotation still needed to reach the absolute orientation (body frame) is what the
   // gyroscope overshot; it settles at the bias over about bias_seconds (e ~ (b - b_hat) dt / gain).
   if (dt > 0 && dt < 1.0 && weight > 0) {
-    const glm::dquat error = glm::inverse(q_) * *measured;
-    const double angle = glm::angle(error);
-    if (angle > 1e-12 && angle < 0.5) {
-      const glm::dvec3 e = glm::axis(error) * (angle > M_PI ? angle - 2 * M_PI : angle);
-      bias_ -= weight * e * (gain_ / dt) * (dt / bias_seconds_);
-    }
+    const glm::dvec3 e = rotation_vector(glm::inverse(q_) * *measured);
+    const double angle = glm::length(e);
+    if (angle > 1e-12 && angle < 0.5) bias_ -= weight * e * (gain_ / dt) * (dt / bias_seconds_);
   }
+  const glm::dquat before = q_;
   q_ = glm::normalize(glm::slerp(q_, *measured, gain));
+  // The Kalman filter trusts gravity only once a whole window has been quiet: a first sample's
+  // sideways push is not seen by a window of one (the rig's square started 0.3-0.8 rad off that way).
+  const bool window_known = recent_.span() >= 0.9 * quiet_seconds;
+  correction_ = {rotation_vector(*measured * glm::inverse(before)), gain >= 1.0 ? 1.0 : window_known ? weight : 0.0,
+                 rotation_vector(q_ * glm::inverse(before))};
 }
 
 }  // namespace airclay

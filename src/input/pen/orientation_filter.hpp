@@ -57,6 +57,17 @@ class OrientationFilter {
   // The gyroscope's noise (rad/s per sample) as the last still spell measured it, 0.005 before one.
   double gyro_noise() const { return gyro_noise_; }
   bool started() const { return started_; }
+  // What the last update made of gravity and north: the rotation (world frame, rotation vector, rad)
+  // from the gyroscope's orientation to their absolute one, the trust it gave them (0 while the pen
+  // accelerates or no absolute orientation could be made, to 1) and the turn it took toward them
+  // (the part of its change that is not the gyroscope's). The Kalman filter, which carries this
+  // filter's error in its state, takes the first as a measurement of that error and the turn off it.
+  struct Correction {
+    glm::dvec3 difference{0.0};
+    double weight = 0;
+    glm::dvec3 turn{0.0};
+  };
+  const Correction& last_correction() const { return correction_; }
 
   // The orientation gravity and north alone give (nothing when either is too small or they are parallel).
   static std::optional<glm::dquat> absolute(const glm::dvec3& accel, const glm::dvec3& mag);
@@ -66,6 +77,7 @@ class OrientationFilter {
   glm::dquat q_{1, 0, 0, 0};
   glm::dvec3 bias_{0.0};
   glm::dquat gyro_integral_{1, 0, 0, 0};
+  Correction correction_;
   std::size_t still_samples_ = 0;  // in the current still spell
   glm::dvec3 still_m2_{0.0};       // its sum of squared deviations (Welford)
   double spell_sigma_ = -1, spell_end_ = 0, gyro_noise_ = 0.005;

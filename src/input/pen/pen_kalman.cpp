@@ -1,40 +1,74 @@
 #include "input/pen/pen_kalman.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace airclay {
+namespace {
 
-void PenKalman::predict(double t, const Eigen::Vector3d& u, Motion motion) {
+Eigen::Matrix3d cross_matrix(const Eigen::Vector3d& v) {
+  Eigen::Matrix3d m;
+  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
+  return m;
+}
+
+Eigen::Vector3d to_eigen(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
+
+// exp([theta]x): the rotation whose rotation vector is theta.
+Eigen::Matrix3d rotation(const Eigen::Vector3d& theta) {
+  const double angle = theta.norm();
+  return angle < 1e-300 ? Eigen::Matrix3d::Identity() : Eigen::AngleAxisd(angle, theta / angle).toRotationMatrix();
+}
+
+// The rotation vector of a rotation matrix (angle in [0, pi]).
+Eigen::Vector3d rotation_vector(const Eigen::Matrix3d& r) {
+  const Eigen::AngleAxisd a(r);
+  return a.angle() * a.axis();
+}
+
+}  // namespace
+
+Eigen::Vector3d PenKalman::sensed_acceleration(const Eigen::Vector3d& u, const Eigen::Vector3d& s) const {
+  // The true specific force is exp(theta) s: the acceleration u made from s gains exp(theta) s - s.
+  return u - x_.segment<3>(6) + rotation(x_.segment<3>(9)) * s - s;
+}
+
+void PenKalman::predict(double t, const Eigen::Vector3d& u, const Eigen::Vector3d& s, Motion motion) {
   const double dt = t - t_;
   if (dt <= 0) return;
   t_ = t;
-  // x' = A x + B (u - b): position += v dt + (u - b) dt^2 / 2, velocity += (u - b) dt; b stays. Without
-  // the sensor (or standing still) there is no u and b does not enter.
+  // x' = A x + B (u - b + theta x s): position += v dt + a dt^2 / 2, velocity += a dt; b and theta
+  // stay. Without the sensor (or standing still) there is no u, and b and theta do not enter.
   const bool sensed = motion == Motion::Sensed;
-  const Eigen::Vector3d a = sensed ? Eigen::Vector3d(u - x_.tail<3>()) : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d a = sensed ? sensed_acceleration(u, s) : Eigen::Vector3d::Zero();
   x_.segment<3>(0) += x_.segment<3>(3) * dt + 0.5 * a * dt * dt;
   x_.segment<3>(3) += a * dt;
-  Eigen::Matrix<double, 9, 9> f = Eigen::Matrix<double, 9, 9>::Identity();
+  Covariance f = Covariance::Identity();
   f.block<3, 3>(0, 3) = dt * Eigen::Matrix3d::Identity();
   if (sensed) {
+    // d a / d b = -I, d a / d theta = -[exp(theta) s]x (to first order in the step).
+    const Eigen::Matrix3d da_dtheta = -cross_matrix(rotation(x_.segment<3>(9)) * s);
     f.block<3, 3>(0, 6) = -0.5 * dt * dt * Eigen::Matrix3d::Identity();
     f.block<3, 3>(3, 6) = -dt * Eigen::Matrix3d::Identity();
+    f.block<3, 3>(0, 9) = 0.5 * dt * dt * da_dtheta;
+    f.block<3, 3>(3, 9) = dt * da_dtheta;
   }
-  // Q of white-noise acceleration: sigma^2 [dt^3/3, dt^2/2; dt^2/2, dt] per axis; b a random walk.
+  // Q of white-noise acceleration: sigma^2 [dt^3/3, dt^2/2; dt^2/2, dt] per axis; b and theta random walks.
   const double sigma = motion == Motion::Sensed  ? options_.sensor_acceleration_sigma
                        : motion == Motion::Still ? options_.still_acceleration_sigma
                                                  : options_.acceleration_sigma;
   const double s2 = sigma * sigma;
-  Eigen::Matrix<double, 9, 9> q = Eigen::Matrix<double, 9, 9>::Zero();
+  Covariance q = Covariance::Zero();
   q.block<3, 3>(0, 0) = s2 * dt * dt * dt / 3 * Eigen::Matrix3d::Identity();
   q.block<3, 3>(0, 3) = q.block<3, 3>(3, 0) = s2 * dt * dt / 2 * Eigen::Matrix3d::Identity();
   q.block<3, 3>(3, 3) = s2 * dt * Eigen::Matrix3d::Identity();
   q.block<3, 3>(6, 6) = std::pow(options_.bias_sigma, 2) * dt * Eigen::Matrix3d::Identity();
+  q.block<3, 3>(9, 9) = std::pow(options_.orientation_sigma, 2) * dt * Eigen::Matrix3d::Identity();
   p_ = f * p_ * f.transpose() + q;
 }
 
 double PenKalman::measure_position(double t, const glm::dvec3& tip) {
-  const Eigen::Vector3d z(tip.x, tip.y, tip.z);
+  const Eigen::Vector3d z = to_eigen(tip);
   if (!started_) {
     x_.setZero();
     x_.head<3>() = z;
@@ -43,51 +77,97 @@ double PenKalman::measure_position(double t, const glm::dvec3& tip) {
       p_(k, k) = std::pow(options_.measurement_sigma[k], 2);
       p_(k + 3, k + 3) = 1e6;
       p_(k + 6, k + 6) = std::pow(options_.initial_bias_sigma, 2);
+      p_(k + 9, k + 9) = std::pow(options_.initial_orientation_sigma, 2);
     }
     t_ = t;
     started_ = true;
     motion_ = Motion::Unsensed;
     return 0;
   }
-  predict(t, acceleration_, motion_);
-  // K = P H^T (H P H^T + R)^-1 with H = [I 0 0].
+  predict(t, acceleration_, specific_force_, motion_);
+  // K = P H^T (H P H^T + R)^-1 with H = [I 0 0 0].
   Eigen::Matrix3d s = p_.block<3, 3>(0, 0);
   for (int k = 0; k < 3; ++k) s(k, k) += std::pow(options_.measurement_sigma[k], 2);
   const Eigen::Matrix3d s_inverse = s.inverse();
   const Eigen::Vector3d innovation = z - x_.head<3>();
-  const Eigen::Matrix<double, 9, 3> gain = p_.block<9, 3>(0, 0) * s_inverse;
+  const Eigen::Matrix<double, kStates, 3> gain = p_.block<kStates, 3>(0, 0) * s_inverse;
   x_ += gain * innovation;
-  p_ -= gain * p_.block<3, 9>(0, 0);
+  p_ -= gain * p_.block<3, kStates>(0, 0);
   return innovation.dot(s_inverse * innovation) + std::log(s.determinant());
 }
 
-void PenKalman::measure_acceleration(double t, const glm::dvec3& acceleration) {
+bool PenKalman::measure_axis(double t, const glm::dvec3& seen, const glm::dvec3& nominal, double variance) {
+  if (!started_) return false;
+  const Eigen::Vector3d z = to_eigen(glm::normalize(seen)), n = to_eigen(glm::normalize(nominal));
+  predict(t, acceleration_, specific_force_, motion_);
+  // The axis the state predicts: exp(theta) n; a small turn d of it, exp(d) exp(theta) n, moves it by
+  // d x predicted. Measured in the plane across it (two unit vectors e1, e2 there): h = -E [p]x d.
+  const Eigen::Vector3d predicted = rotation(x_.segment<3>(9)) * n;
+  if (std::acos(std::clamp(z.dot(predicted), -1.0, 1.0)) > kMaxAxisOff) return false;
+  const Eigen::Vector3d e1 = predicted.unitOrthogonal(), e2 = predicted.cross(e1);
+  Eigen::Matrix<double, 2, 3> e;
+  e.row(0) = e1.transpose(), e.row(1) = e2.transpose();
+  const Eigen::Vector2d innovation = e * z;  // E predicted = 0
+  Eigen::Matrix<double, 2, kStates> h = Eigen::Matrix<double, 2, kStates>::Zero();
+  h.block<2, 3>(0, 9) = -e * cross_matrix(predicted);
+  const double r = std::max(variance, options_.axis_floor_sigma * options_.axis_floor_sigma);
+  const Eigen::Matrix2d s = h * p_ * h.transpose() + r * Eigen::Matrix2d::Identity();
+  const Eigen::Matrix<double, kStates, 2> gain = p_ * h.transpose() * s.inverse();
+  x_ += gain * innovation;
+  p_ -= gain * h * p_;
+  return true;
+}
+
+void PenKalman::measure_orientation(double t, const glm::dvec3& difference, double variance) {
   if (!started_) return;
-  const Eigen::Vector3d a(acceleration.x, acceleration.y, acceleration.z);
+  predict(t, acceleration_, specific_force_, motion_);
+  // z = theta + v: H = [0 0 0 I]. An innovation far outside S (a push the quiet test missed) counts
+  // for less: R grows with it beyond kOrientationGate (Huber's weight), never shut out altogether.
+  const Eigen::Vector3d innovation = to_eigen(difference) - x_.segment<3>(9);
+  Eigen::Matrix3d s = p_.block<3, 3>(9, 9) + variance * Eigen::Matrix3d::Identity();
+  const double distance = std::sqrt(innovation.dot(s.inverse() * innovation));
+  if (distance > kOrientationGate) s = p_.block<3, 3>(9, 9) + variance * (distance / kOrientationGate) * Eigen::Matrix3d::Identity();
+  const Eigen::Matrix<double, kStates, 3> gain = p_.block<kStates, 3>(0, 9) * s.inverse();
+  x_ += gain * innovation;
+  p_ -= gain * p_.block<3, kStates>(9, 0);
+}
+
+void PenKalman::turn_nominal(const glm::dvec3& turn) {
+  // truth = exp(theta) nominal = exp(theta) exp(-r) (exp(r) nominal).
+  if (started_) x_.segment<3>(9) = rotation_vector(Eigen::Matrix3d(rotation(x_.segment<3>(9)) * rotation(-to_eigen(turn))));
+}
+
+void PenKalman::measure_acceleration(double t, const glm::dvec3& acceleration, const glm::dvec3& specific_force) {
+  if (!started_) return;
+  const Eigen::Vector3d a = to_eigen(acceleration), s = to_eigen(specific_force);
   // Samples of a continuous acceleration: over the interval since the last one, their mean (a held
   // sample put a square's corner, an impulse, half a sample late: a millimetre at 240 mm/s, measured).
-  predict(t, motion_ == Motion::Sensed ? Eigen::Vector3d(0.5 * (acceleration_ + a)) : a,
+  const bool averaged = motion_ == Motion::Sensed;
+  predict(t, averaged ? Eigen::Vector3d(0.5 * (acceleration_ + a)) : a,
+          averaged ? Eigen::Vector3d(0.5 * (specific_force_ + s)) : s,
           motion_ == Motion::Unsensed ? Motion::Sensed : motion_);
   acceleration_ = a;
+  specific_force_ = s;
   motion_ = Motion::Sensed;
 }
 
 void PenKalman::measure_still(double t) {
   if (!started_) return;
-  predict(t, Eigen::Vector3d::Zero(), Motion::Still);
+  predict(t, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(), Motion::Still);
   motion_ = Motion::Still;
   acceleration_.setZero();
-  // z = v = 0 with R = still_velocity_sigma^2: H = [0 I 0].
+  specific_force_.setZero();
+  // z = v = 0 with R = still_velocity_sigma^2: H = [0 I 0 0].
   Eigen::Matrix3d s = p_.block<3, 3>(3, 3);
   for (int k = 0; k < 3; ++k) s(k, k) += std::pow(options_.still_velocity_sigma, 2);
-  const Eigen::Matrix<double, 9, 3> gain = p_.block<9, 3>(0, 3) * s.inverse();
+  const Eigen::Matrix<double, kStates, 3> gain = p_.block<kStates, 3>(0, 3) * s.inverse();
   x_ -= gain * x_.segment<3>(3);
-  p_ -= gain * p_.block<3, 9>(3, 0);
+  p_ -= gain * p_.block<3, kStates>(3, 0);
 }
 
 glm::dvec3 PenKalman::position_at(double t) const {
   const double dt = std::max(0.0, t - t_);
-  const Eigen::Vector3d a = motion_ == Motion::Sensed ? Eigen::Vector3d(acceleration_ - x_.tail<3>()) : Eigen::Vector3d::Zero();
+  const Eigen::Vector3d a = motion_ == Motion::Sensed ? sensed_acceleration(acceleration_, specific_force_) : Eigen::Vector3d::Zero();
   const Eigen::Vector3d p = x_.head<3>() + x_.segment<3>(3) * dt + 0.5 * a * dt * dt;
   return {p[0], p[1], p[2]};
 }

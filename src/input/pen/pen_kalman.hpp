@@ -1,13 +1,20 @@
-// The Kalman filter of the thesis (section 2.3.1, equations 2.1-2.4) on the pen tip's position: state
-// x = (position, velocity, acceleration bias), a constant-velocity model driven by white-noise
-// acceleration (process noise Q from `acceleration_sigma`), the camera's tip estimate as the measurement
-// z = H x + v (R per axis: stereo depth is noisier than the image plane). Sources arrive
+// The Kalman filter of the thesis (section 2.3.1, equations 2.1-2.4) on the pen: state
+// x = (position, velocity, acceleration bias, orientation error), a constant-velocity model driven by
+// white-noise acceleration (process noise Q from `acceleration_sigma`), the camera's tip estimate as
+// the measurement z = H x + v (R per axis: stereo depth is noisier than the image plane). Sources arrive
 // asynchronously, each with its time: the filter predicts to that time, then corrects. The sensor
 // unit's acceleration (gravity removed, rotated into the cameras' frame by the orientation filter)
 // enters as the control input B (u - b) between camera frames, which keeps the estimate moving with the
-// pen while the cameras are slower; b, estimated from the camera positions, absorbs what a small error of
-// the orientation leaks of gravity (0.004 rad leak 40 mm/s^2: without b the fused position drifted by
-// 4 mm on a pen held still, measured).
+// pen while the cameras are slower; b, estimated from the camera positions, absorbs an accelerometer's
+// bias and what is left of the orientation's gravity leak (0.004 rad leak 40 mm/s^2: without b the fused
+// position drifted by 4 mm on a pen held still, measured).
+//
+// The orientation is in the state as an error (an indirect, feed-forward Kalman filter: the
+// complementary orientation filter is the nominal, the state holds the small rotation theta, cameras'
+// frame, that takes it to the truth). theta turns the specific force the acceleration was made from
+// (a = u - b + theta x s), so the camera positions see it during a stroke, where the accelerometer's
+// gravity is no use; and the cameras' pen axis (three or more LEDs) measures it directly, across the
+// pen. What the orientation filter turns itself by (toward gravity and north) is taken off theta.
 #pragma once
 
 #include <Eigen/Dense>
@@ -20,13 +27,23 @@ namespace airclay {
 // "pen": "kalman" holds the tuned values the application and `airclay track` use).
 struct PenKalmanOptions {
   // mm/s^2 (Q): how fast the hand may change its velocity unseen - on the cameras alone.
-  double acceleration_sigma = 340.0;
+  double acceleration_sigma = 286.0;
   // mm/s^2 (Q) with the sensor unit's acceleration as control input: its noise and what an orientation
   // error leaks of gravity; much smaller than the hand's own, which is the point of the fusion.
-  double sensor_acceleration_sigma = 42.0;
-  glm::dvec3 measurement_sigma{0.011, 0.014, 0.051};  // mm per camera axis (R): x, y, depth
-  double bias_sigma = 80.0;        // mm/s^2 per sqrt(s): how fast the acceleration bias may wander
+  double sensor_acceleration_sigma = 8.8;
+  glm::dvec3 measurement_sigma{0.011, 0.015, 0.049};  // mm per camera axis (R): x, y, depth
+  double bias_sigma = 28.0;        // mm/s^2 per sqrt(s): how fast the acceleration bias may wander
   double initial_bias_sigma = 200.0;  // mm/s^2
+  // rad per sqrt(s): how fast the orientation filter's error wanders (its gyroscope's noise and the
+  // bias it has not found), and how far off it may be when the filter starts (rad).
+  double orientation_sigma = 2.4e-3;
+  double initial_orientation_sigma = 0.02;
+  // rad per sample: how far gravity and north's orientation (accelerometer and magnetometer, one
+  // sensor sample) is from the truth while the pen is quiet; divided by the orientation filter's trust.
+  double gravity_north_sigma = 5e-3;
+  // rad: the cameras' axis is trusted no better than this (its LEDs' noise over their spread says less;
+  // blob shapes and the sensor's mounting on the pen add what it does not see).
+  double axis_floor_sigma = 0.5e-3;
   // While the sensor unit says the pen stands still (StillDetector): the acceleration's Q, and the
   // zero-velocity update's sigma.
   double still_acceleration_sigma = 0.05;  // mm/s^2
@@ -41,8 +58,23 @@ class PenKalman {
   // innovation's negative log-likelihood, nu^T S^-1 nu + log det S (0 for the first, which starts the
   // filter): summed over a recording, what offline tuning of Q and R minimises.
   double measure_position(double t, const glm::dvec3& tip);
-  // The pen's acceleration (mm/s^2, cameras' frame, gravity removed) at time t: predict to t with it.
-  void measure_acceleration(double t, const glm::dvec3& acceleration);
+  // The pen's acceleration (mm/s^2, cameras' frame, gravity removed) at time t, and the specific force
+  // it was made from (the same frame and unit, gravity in): predict to t with it.
+  void measure_acceleration(double t, const glm::dvec3& acceleration, const glm::dvec3& specific_force);
+  // The cameras' pen axis at time t (unit, cameras' frame) against the orientation filter's (its body z
+  // in the cameras' frame), `variance` rad^2 per direction across the axis: predict to t, correct theta
+  // (two of its three components: the roll about the axis is not seen). An axis more than
+  // `kMaxAxisOff` from the filter's is not taken (the linearised model would not hold; LEDs told
+  // wrongly). Returns whether it was taken.
+  bool measure_axis(double t, const glm::dvec3& seen, const glm::dvec3& nominal, double variance);
+  // Gravity and north's absolute orientation at time t, as the rotation from the orientation filter's
+  // (rotation vector, cameras' frame), `variance` rad^2 per axis: predict to t, correct theta.
+  void measure_orientation(double t, const glm::dvec3& difference, double variance);
+  // The orientation filter turned itself by `rotation` (rotation vector, cameras' frame): its error
+  // changes by as much.
+  void turn_nominal(const glm::dvec3& turn);
+  static constexpr double kMaxAxisOff = 0.1;  // rad
+  static constexpr double kOrientationGate = 3.0;  // innovation sigmas
   // The sensor unit says the pen stands still at time t: predict to t, then a zero-velocity update.
   // Until the next acceleration the model is the still one (Q from still_acceleration_sigma).
   void measure_still(double t);
@@ -50,6 +82,9 @@ class PenKalman {
   bool started() const { return started_; }
   glm::dvec3 position() const { return {x_[0], x_[1], x_[2]}; }
   glm::dvec3 velocity() const { return {x_[3], x_[4], x_[5]}; }
+  glm::dvec3 acceleration_bias() const { return {x_[6], x_[7], x_[8]}; }
+  // theta: the rotation (cameras' frame) from the orientation filter's orientation to the filter's.
+  glm::dvec3 orientation_error() const { return {x_[9], x_[10], x_[11]}; }
   // The position predicted for time t (no update): what a renderer between samples shows.
   glm::dvec3 position_at(double t) const;
   // Forget everything (the pen left the view): the next position starts the filter again.
@@ -59,12 +94,18 @@ class PenKalman {
   // What drives the model between measurements: nothing known (the cameras alone), the sensor's
   // acceleration as control input, or a pen standing still.
   enum class Motion { Unsensed, Sensed, Still };
-  void predict(double t, const Eigen::Vector3d& acceleration, Motion motion);
+  static constexpr int kStates = 12;
+  using State = Eigen::Matrix<double, kStates, 1>;
+  using Covariance = Eigen::Matrix<double, kStates, kStates>;
+  void predict(double t, const Eigen::Vector3d& acceleration, const Eigen::Vector3d& specific_force, Motion motion);
+  // The hand's acceleration the model takes from a sensor acceleration u and its specific force s.
+  Eigen::Vector3d sensed_acceleration(const Eigen::Vector3d& u, const Eigen::Vector3d& s) const;
 
   PenKalmanOptions options_;
-  Eigen::Matrix<double, 9, 1> x_ = Eigen::Matrix<double, 9, 1>::Zero();  // p, v, b
-  Eigen::Matrix<double, 9, 9> p_ = Eigen::Matrix<double, 9, 9>::Identity();
-  Eigen::Vector3d acceleration_ = Eigen::Vector3d::Zero();  // the last sensor acceleration, held
+  State x_ = State::Zero();  // p, v, b, theta
+  Covariance p_ = Covariance::Identity();
+  // The last sensor acceleration and its specific force, held.
+  Eigen::Vector3d acceleration_ = Eigen::Vector3d::Zero(), specific_force_ = Eigen::Vector3d::Zero();
   Motion motion_ = Motion::Unsensed;
   double t_ = 0;
   bool started_ = false;

@@ -172,6 +172,10 @@ glm::dquat level_body(const glm::dvec3& axis_world, double roll) {
 
 }  // namespace
 
+glm::dquat rig_body_to_world(const PenPose& pose, const glm::dmat3& world_to_camera) {
+  return pose.body_to_world ? *pose.body_to_world : level_body(glm::transpose(world_to_camera) * pose.axis, 0);
+}
+
 PenPose rig_pose(const RigPath& path, double t) {
   static const glm::dmat3 rig_world_to_camera = StereoCameras::example().world_to_camera;
   return rig_pose(path, t, rig_world_to_camera);
@@ -248,11 +252,10 @@ std::vector<InertialSample> synthetic_inertial(const RigPath& path, const Stereo
     const PenPose pose = rig_pose(path, t, cameras.world_to_camera);
     // The pen's body frame in the world (z along the pen; x level unless the path turns it), and its
     // body-frame rates over the turn since the last sample (what the orientation filter integrates).
-    auto body = [&](const PenPose& p) { return p.body_to_world ? *p.body_to_world : level_body(camera_to_world * p.axis, 0); };
+    auto body = [&](const PenPose& p) { return rig_body_to_world(p, cameras.world_to_camera); };
     const glm::dquat q = body(pose);
     const glm::dquat step = i == 0 ? glm::dquat(1, 0, 0, 0) : glm::inverse(body(rig_pose(path, t - h, cameras.world_to_camera))) * q;
-    const double turned = glm::angle(step);
-    const glm::dvec3 rates = turned > 1e-12 ? glm::axis(step) * (turned > M_PI ? turned - 2 * M_PI : turned) / h : glm::dvec3(0.0);
+    const glm::dvec3 rates = rotation_vector(step) / h;
     const glm::dmat3 world_to_body = glm::transpose(glm::mat3_cast(q));
     // The tip's acceleration by central differences (mm/s^2, cameras' frame), in the world, in m/s^2.
     // The paths are defined before 0 too (held, or moving on as they do): a one-sided difference at

@@ -69,6 +69,9 @@ struct RigPath {
 // The pose at time t; the turning paths need the cameras' world_to_camera (the rig's by default).
 PenPose rig_pose(const RigPath& path, double t);
 PenPose rig_pose(const RigPath& path, double t, const glm::dmat3& world_to_camera);
+// The pen's body frame in the world at a pose (its body_to_world, or body z along the pen with body x
+// level): the orientation the rig's sensor unit turns with, the truth its filters are measured against.
+glm::dquat rig_body_to_world(const PenPose& pose, const glm::dmat3& world_to_camera);
 
 // The sensor unit's samples along `path` at `rate` Hz, from the pose's second derivative and the pen's
 // orientation (body z along the pen, from the tip toward the LEDs): gravity plus the hand's acceleration

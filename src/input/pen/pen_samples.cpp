@@ -29,6 +29,13 @@ void PenFusion::inertial(const InertialSample& in) {
   const bool still = still_.update(in) && !cameras_see_motion(in.t);
   still_now_ = still;
   orientation_.update(in, still);
+  // Gravity and north as the orientation filter saw them measure its error; then its turn toward
+  // them is its own (the Kalman filter's orientation does not move with it).
+  const OrientationFilter::Correction& c = orientation_.last_correction();
+  if (c.weight > 0)
+    kalman_.measure_orientation(in.t, world_to_camera_ * c.difference,
+                                std::pow(options_.kalman.gravity_north_sigma, 2) / c.weight);
+  kalman_.turn_nominal(world_to_camera_ * c.turn);
   if (still) {  // standing still: a zero-velocity update, no acceleration to integrate
     kalman_.measure_still(in.t);
     return;
@@ -36,13 +43,31 @@ void PenFusion::inertial(const InertialSample& in) {
   if (!orientation_.started()) return;
   // The hand's acceleration: the specific force turned into the world, gravity taken off, into the
   // cameras' frame, in mm/s^2 - the Kalman filter's control input between camera frames.
-  const glm::dvec3 world = orientation_.orientation() * in.accel - glm::dvec3(0, 0, 9.81);
-  kalman_.measure_acceleration(in.t, world_to_camera_ * world * 1000.0);
+  const glm::dvec3 force = orientation_.orientation() * in.accel;
+  kalman_.measure_acceleration(in.t, world_to_camera_ * (force - glm::dvec3(0, 0, 9.81)) * 1000.0,
+                               world_to_camera_ * force * 1000.0);
+}
+
+glm::dquat PenFusion::orientation() const {
+  // The orientation filter's, turned by the Kalman filter's estimate of its error (cameras' frame).
+  const glm::dquat nominal = orientation_.orientation();
+  if (!kalman_.started()) return nominal;
+  return glm::normalize(rotation_from_vector(glm::transpose(world_to_camera_) * kalman_.orientation_error()) * nominal);
+}
+
+double PenFusion::axis_variance(const TipEstimate& seen) const {
+  // Across the axis: its LEDs' noise over their spread along it.
+  const glm::dvec3& r = options_.kalman.measurement_sigma;
+  const double led_var = led_var_ > 0 ? led_var_ : (r.x * r.x + r.y * r.y + r.z * r.z) / 3;
+  return led_var / seen.spread_mm2;
 }
 
 TipEstimate PenFusion::aided(double t, const TipEstimate& seen) {
   if (!orientation_.started() || seen.spread_mm2 <= 0) return seen;
   const int leds = int(std::count(seen.visible.begin(), seen.visible.end(), true));
+  // The orientation filter's, not the fused one: the carry turns axes by the gyroscope's integral, and
+  // the fused orientation's steps with each camera axis misplaced those turns (pairs on the trembling
+  // square 1.0-1.3x four with the filter's, up to 1.5x with the fused, measured).
   const glm::dquat orientation = orientation_.orientation();
   // Measured on frames with three or four LEDs, as running means: the LEDs' noise, from how far they
   // lie off their line (n rms^2 = (2n - 4) sigma^2 across it; the tip's measurement sigma until
@@ -56,10 +81,7 @@ TipEstimate PenFusion::aided(double t, const TipEstimate& seen) {
     const double off = std::acos(std::clamp(glm::dot(body_axis, seen.axis), -1.0, 1.0));
     orientation_var_ = 0.95 * orientation_var_ + 0.05 * off * off;
   }
-  const glm::dvec3& r = options_.kalman.measurement_sigma;
-  const double led_var = led_var_ > 0 ? led_var_ : (r.x * r.x + r.y * r.y + r.z * r.z) / 3;
-  // An axis's variance across itself: its LEDs' noise over their spread along it.
-  const double seen_var = led_var / seen.spread_mm2;
+  const double seen_var = axis_variance(seen);
   const glm::dmat3 camera_to_world = glm::transpose(world_to_camera_);
   const AxisCarry::Seen as_seen{t, camera_to_world * seen.axis, seen_var, orientation, orientation_.gyro_integral(), leds};
   if (leds >= 3) {
@@ -92,12 +114,17 @@ PenSample PenFusion::frame(double t, const std::optional<TipEstimate>& seen_raw)
   s.buttons = buttons_;
   s.still = still_now_;
   innovation_cost_ = 0;
-  if (orientation_.started()) s.orientation = orientation_.orientation();
   if (seen) {
     const glm::dvec3 tip = options_.bent_tip && orientation_.started()
-                               ? options_.bent_tip->apply(seen->tip, orientation_.orientation(), world_to_camera_)
+                               ? options_.bent_tip->apply(seen->tip, orientation(), world_to_camera_)
                                : seen->tip;
     innovation_cost_ = kalman_.measure_position(t, tip);
+    // Three or more LEDs: their axis measures the orientation across the pen (pairs' axes are partly
+    // the carried one, made from the orientation).
+    const int leds = int(std::count(seen->visible.begin(), seen->visible.end(), true));
+    if (leds >= 3 && orientation_.started() && seen->spread_mm2 > 0)
+      kalman_.measure_axis(t, seen->axis, world_to_camera_ * (orientation_.orientation() * glm::dvec3(0, 0, 1)),
+                           axis_variance(*seen));
     last_seen_ = t;
     recent_tips_.emplace_back(t, tip);
     while (recent_tips_.front().first < t - kMotionWindowSeconds) recent_tips_.pop_front();
@@ -112,6 +139,7 @@ PenSample PenFusion::frame(double t, const std::optional<TipEstimate>& seen_raw)
     kalman_.reset();  // the stroke ends here; the next sighting starts afresh
     recent_tips_.clear();
   }
+  if (orientation_.started()) s.orientation = orientation(), s.sensor_orientation = orientation_.orientation();
   return s;
 }
 

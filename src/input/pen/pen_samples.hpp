@@ -28,7 +28,11 @@ struct PenSample {
   PenQuality quality = PenQuality::Lost;
   glm::dvec3 tip{0.0};                     // mm, the cameras' frame, filtered (not meaningful when lost)
   std::optional<glm::dvec3> camera_tip;    // this frame's tip before the filter, when the LEDs gave one
-  std::optional<glm::dquat> orientation;   // from the sensor unit, when it reported
+  // The pen's body-to-world orientation, when the sensor unit has reported: fused (the orientation
+  // filter corrected by the Kalman filter's estimate of its error, which the cameras' axis measures),
+  // and the sensor unit's alone (what calibrations of the cameras against the sensor unit need: the
+  // fused one has been pulled toward the cameras' present alignment).
+  std::optional<glm::dquat> orientation, sensor_orientation;
   std::array<bool, 4> leds{};              // which LEDs this frame identified
   unsigned buttons = 0;                    // the sensor unit's last report (bit 0 tip switch, bit 1 side)
   bool still = false;                      // at rest, by the sensor unit and the cameras (its last sample)
@@ -53,6 +57,9 @@ class PenFusion {
   PenSample frame(double t, const std::optional<TipEstimate>& seen);
   // The Kalman filter's innovation cost of the last frame's camera tip (0 when it had none).
   double innovation_cost() const { return innovation_cost_; }
+  // The pen's orientation (body to world): the orientation filter's, corrected by the Kalman filter's
+  // estimate of its error while that runs. Meaningful once the sensor unit has reported.
+  glm::dquat orientation() const;
 
  private:
   glm::dmat3 world_to_camera_;
@@ -75,6 +82,7 @@ class PenFusion {
   double led_var_ = -1;  // mm^2: the LEDs' noise, measured (below 0 until a frame with three)
   double orientation_var_ = 0.01 * 0.01;  // rad^2: the orientation's error, measured
   TipEstimate aided(double t, const TipEstimate& seen);
+  double axis_variance(const TipEstimate& seen) const;  // rad^2 across the cameras' axis
 };
 
 struct TrackReport {

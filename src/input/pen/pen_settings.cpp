@@ -46,6 +46,10 @@ PenSettings pen_settings_from_json(const json& j, PenSettings s, const std::stri
     read_positive(k, "initial_bias_sigma", o.initial_bias_sigma, at);
     read_positive(k, "still_acceleration_sigma", o.still_acceleration_sigma, at);
     read_positive(k, "still_velocity_sigma", o.still_velocity_sigma, at);
+    read_positive(k, "orientation_sigma", o.orientation_sigma, at);
+    read_positive(k, "initial_orientation_sigma", o.initial_orientation_sigma, at);
+    read_positive(k, "axis_floor_sigma", o.axis_floor_sigma, at);
+    read_positive(k, "gravity_north_sigma", o.gravity_north_sigma, at);
     if (k.contains("measurement_sigma")) {
       const json& m = k["measurement_sigma"];
       if (!m.is_array() || m.size() != 3 || !m[0].is_number() || !m[1].is_number() || !m[2].is_number() ||
@@ -94,6 +98,10 @@ json to_json(const PenKalmanOptions& k, const StillOptions& still) {
             {"initial_bias_sigma", k.initial_bias_sigma},
             {"still_acceleration_sigma", k.still_acceleration_sigma},
             {"still_velocity_sigma", k.still_velocity_sigma},
+            {"orientation_sigma", k.orientation_sigma},
+            {"initial_orientation_sigma", k.initial_orientation_sigma},
+            {"axis_floor_sigma", k.axis_floor_sigma},
+            {"gravity_north_sigma", k.gravity_north_sigma},
             {"measurement_sigma", {k.measurement_sigma.x, k.measurement_sigma.y, k.measurement_sigma.z}}}},
           {"still",
            {{"accel_noise", still.accel_noise}, {"k", still.k}, {"max_rate", still.max_rate}, {"window_seconds", still.window_seconds}}}};

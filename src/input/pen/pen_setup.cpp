@@ -10,7 +10,9 @@ namespace {
 
 // The series' frames the cameras saw, once the orientation filter runs, with its orientation and the
 // still decision there: the same fusion as the pen's samples (replay), so a setup recording is read
-// as tracking reads it (a slow stroke is not "still" because the sensor unit alone feels none).
+// as tracking reads it (a slow stroke is not "still" because the sensor unit alone feels none). The
+// orientation is the sensor unit's alone: the fused one is corrected by the cameras' axis through the
+// alignment in use, and an alignment fitted to it would find that alignment again.
 // The straight tip (series.seen) is what the calibrations fit; the bent tip is what they find.
 void walk(const CameraSeries& series, const StillOptions& still_options,
           const std::function<void(std::size_t, const glm::dquat&, bool)>& each) {
@@ -18,7 +20,7 @@ void walk(const CameraSeries& series, const StillOptions& still_options,
   options.still = still_options;
   const std::vector<PenSample> samples = replay(series, options);
   for (std::size_t i = 0; i < series.t.size(); ++i)
-    if (series.seen[i] && samples[i].orientation) each(i, *samples[i].orientation, samples[i].still);
+    if (series.seen[i] && samples[i].sensor_orientation) each(i, *samples[i].sensor_orientation, samples[i].still);
 }
 
 }  // namespace

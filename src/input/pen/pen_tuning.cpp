@@ -119,7 +119,7 @@ PenTuning tune_pen_filter(const std::vector<CameraSeries>& still, const std::vec
   descend({&k.acceleration_sigma}, [&] { return mean_cost(all, k, out.still); });
   out.cameras_cost_after = mean_cost(all, k, out.still, &out.camera_frames);
   if (!with_sensors.empty()) {
-    descend({&k.sensor_acceleration_sigma, &k.bias_sigma}, [&] { return mean_cost(with_sensors, k, out.still); });
+    descend({&k.sensor_acceleration_sigma, &k.bias_sigma, &k.orientation_sigma}, [&] { return mean_cost(with_sensors, k, out.still); });
     out.fused_cost_after = mean_cost(with_sensors, k, out.still, &out.fused_frames);
   }
   return out;
