@@ -241,11 +241,32 @@ int run_pen_accuracy(const PenAccuracyCliOptions& options) {
      << "in both tables (`PenFusion.WithTwoLedsTheTipIsWithinTwiceTheErrorOfFour`). Where the orientation\n"
      << "filter is off (the cameras compare its pen axis with theirs: 10-50 mrad on a pen rolling a quarter\n"
      << "turn a second and pivoting, which leaves it no quiet moment) every turn's axis is misplaced and the\n"
-     << "carried axis gets less weight: pairs there are 1.4-2.9x four (better than the cameras alone, not\n"
-     << "within the target).\n"
+     << "carried axis gets less weight (the next table).\n"
      << "On the still pen the Kalman filter's zero-velocity updates average the camera tips: four LEDs come\n"
      << "out far below their raw error, pairs less so (the carried axis's error changes slowly and does not\n"
      << "average away: LEDs 3-4 filtered about 4x four there, about 1x on the trembling square).\n\n";
+  md << "## Visible LEDs, pivoting and rolling at 55 cm\n\n"
+     << "The bent-tip calibration's motion (below): the pen rolls a quarter turn a second and tilts 10-30\n"
+     << "degrees about a point, never still; seen whole for 1 s, errors of the straight tip from 1.2 s on.\n\n"
+     << "| visible LEDs | raw RMS error (mm) | axis aided by the sensors (mm) | filtered with sensors (mm) | tracked frames |\n|---|---|---|---|---|\n";
+  double four_aided = 1, pair_low = 1e300, pair_high = 0;
+  for (const auto& [name, lit] : sets) {
+    RigPath p;
+    p.kind = "pivot", p.depth = 550, p.seconds = 5, p.lit = lit, p.hide_after = 1.0;
+    PlayOptions how;
+    how.from = 1.2;
+    const Run r = play(p, track, {}, how);
+    md << "| " << name << " | " << mm(r.raw_rms) << " | " << mm(r.aided_rms) << " | " << mm(r.fused_rms) << " | " << r.tracked
+       << " / " << r.frames << " |\n";
+    if (std::count(lit.begin(), lit.end(), true) == 4) four_aided = r.aided_rms;
+    if (std::count(lit.begin(), lit.end(), true) == 2)
+      pair_low = std::min(pair_low, r.aided_rms / four_aided), pair_high = std::max(pair_high, r.aided_rms / four_aided);
+  }
+  md << "\nThe pairs' aided tips are " << mm(pair_low) << "-" << mm(pair_high) << "x four's here: the issue's target (twice)\n"
+     << "is " << (pair_high <= 2 ? "met" : "not met for every pair") << " on this motion. The carry places the gyroscope's turns in\n"
+     << "the world by the orientation filter, 20 mrad off here; the fused orientation (1 mrad on the axis) was\n"
+     << "tried in its place (session 7) and did no better: LEDs 3-4 0.16 mm with it only placing the turns,\n"
+     << "0.26 mm with it also setting the carry's trust.\n\n";
   md << "## Extended tip (figure 2.10a), static at 60 cm\n\n| tip extension | raw RMS error (mm) |\n|---|---|\n";
   for (double extension : {0.0, 40.0, 80.0}) {
     PenGeometry pen;
