@@ -28,8 +28,11 @@ nlohmann::json sample_json(const PenSample& s) {
   nlohmann::json j{{"t", s.t}, {"quality", to_string(s.quality)}, {"leds", s.leds}, {"buttons", s.buttons}};
   j["tip"] = s.quality == PenQuality::Lost ? nlohmann::json(nullptr) : to_json(s.tip);
   j["camera_tip"] = s.camera_tip ? to_json(*s.camera_tip) : nlohmann::json(nullptr);
-  j["orientation"] = s.orientation ? nlohmann::json::array({s.orientation->w, s.orientation->x, s.orientation->y, s.orientation->z})
-                                   : nlohmann::json(nullptr);
+  auto quaternion = [](const std::optional<glm::dquat>& q) {
+    return q ? nlohmann::json::array({q->w, q->x, q->y, q->z}) : nlohmann::json(nullptr);
+  };
+  j["orientation"] = quaternion(s.orientation);
+  j["sensor_orientation"] = quaternion(s.sensor_orientation);
   return j;
 }
 

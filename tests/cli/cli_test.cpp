@@ -461,14 +461,19 @@ TEST(CliTrack, TheSyntheticRigsRecordingGivesThePensSamples) {
   EXPECT_LT(j["rms_error_camera_mm"].get<double>(), 0.5) << "the cameras' tip against the rig's truth";
   std::ifstream samples(dir / "square.jsonl");
   std::string line;
-  std::size_t n = 0;
+  std::size_t n = 0, oriented = 0;
   while (std::getline(samples, line)) {
     const auto s = nlohmann::json::parse(line);
     EXPECT_EQ(s["quality"], "tracked");
     EXPECT_EQ(s["tip"].size(), 3u);
+    // The fused orientation and the sensor unit's, once the orientation filter has started.
+    if (s["orientation"].is_array() && s["orientation"].size() == 4 && s["sensor_orientation"].is_array() &&
+        s["sensor_orientation"].size() == 4)
+      ++oriented;
     ++n;
   }
   EXPECT_EQ(n, 60u);
+  EXPECT_GT(oriented, 50u);
 
   // A lost frame file: warned about once, its sample predicted from the filter; the rest tracked.
   std::filesystem::remove(dir / "square" / "frames" / "000030_left.png");
