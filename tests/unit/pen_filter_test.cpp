@@ -307,6 +307,9 @@ TEST(PenFusion, TheCamerasAxisCorrectsTheOrientationInTheKalmanState) {
   // quiet long enough for gravity to correct the orientation filter, which drifts tens of mrad. The
   // cameras see the tip (0.1 mm noise) and the axis of four LEDs (1 mrad): the Kalman filter's
   // orientation error state takes the axis as a measurement, and its tilt through the positions.
+  // From 2 to 3 s the pen is out of view (lost after 0.5 s, the position filter restarts): the
+  // orientation's error is kept, so the fused tilt is right on the first frames back (the axis
+  // measures only two of its three directions: started afresh, the roll would be the sensor unit's).
   RigPath path;
   path.kind = "square", path.depth = 600, path.seconds = 4;
   const StereoCameras cameras = StereoCameras::example();
@@ -316,8 +319,9 @@ TEST(PenFusion, TheCamerasAxisCorrectsTheOrientationInTheKalmanState) {
   std::normal_distribution<double> noise(0.0, 1.0);
   const PenGeometry pen;
   std::size_t next = 0;
-  double axis_alone = 0, axis_fused = 0, tilt_alone = 0, tilt_fused = 0;
+  double axis_alone = 0, axis_fused = 0, tilt_alone = 0, tilt_fused = 0, worst_back_fused = 0, worst_back_alone = 0;
   int n = 0;
+  bool lost = false;
   auto angle = [](const glm::dvec3& a, const glm::dvec3& b) { return std::acos(std::clamp(glm::dot(a, b), -1.0, 1.0)); };
   for (int i = 0; i < 120; ++i) {
     const double t = i / 30.0;
@@ -332,10 +336,16 @@ TEST(PenFusion, TheCamerasAxisCorrectsTheOrientationInTheKalmanState) {
     for (int k = 0; k < 4; ++k) mean += pen.cumulative(k) / 4;
     for (int k = 0; k < 4; ++k) spread += std::pow(pen.cumulative(k) - mean, 2);
     seen.spread_mm2 = spread, seen.centroid = seen.tip + seen.axis * (pen.spacing[0] + mean), seen.lever_mm = pen.spacing[0] + mean;
-    const PenSample s = fusion.frame(t, seen);
-    if (t < 0.5 || !s.orientation) continue;
+    const bool away = t >= 2.0 && t < 3.0;
+    const PenSample s = fusion.frame(t, away ? std::nullopt : std::optional(seen));
+    lost = lost || s.quality == PenQuality::Lost;
+    if (t < 0.5 || !s.orientation || away) continue;
     const glm::dquat truth = rig_body_to_world(pose, cameras.world_to_camera);
     const glm::dvec3 z(0, 0, 1);
+    if (t < 3.2) {  // the first frames back
+      worst_back_fused = std::max(worst_back_fused, 1000 * angle(glm::inverse(*s.orientation) * z, glm::inverse(truth) * z));
+      worst_back_alone = std::max(worst_back_alone, 1000 * angle(glm::inverse(*s.sensor_orientation) * z, glm::inverse(truth) * z));
+    }
     axis_alone += std::pow(angle(*s.sensor_orientation * z, truth * z), 2);
     axis_fused += std::pow(angle(*s.orientation * z, truth * z), 2);
     tilt_alone += std::pow(angle(glm::inverse(*s.sensor_orientation) * z, glm::inverse(truth) * z), 2);
@@ -345,7 +355,11 @@ TEST(PenFusion, TheCamerasAxisCorrectsTheOrientationInTheKalmanState) {
   axis_alone = 1000 * std::sqrt(axis_alone / n), axis_fused = 1000 * std::sqrt(axis_fused / n);
   tilt_alone = 1000 * std::sqrt(tilt_alone / n), tilt_fused = 1000 * std::sqrt(tilt_fused / n);
   std::cout << "square at 60 cm, RMS mrad: axis " << axis_alone << " sensor unit alone, " << axis_fused << " fused; tilt "
-            << tilt_alone << " alone, " << tilt_fused << " fused\n";
+            << tilt_alone << " alone, " << tilt_fused << " fused; back after 1 s away: worst tilt " << worst_back_fused
+            << " fused, " << worst_back_alone << " alone\n";
+  ASSERT_TRUE(lost);
+  EXPECT_LT(worst_back_fused, worst_back_alone / 4) << "kept while the pen was away";
+  EXPECT_GT(worst_back_alone, 20.0);
   EXPECT_GT(axis_alone, 20) << "the orientation filter drifts through the strokes";
   EXPECT_LT(axis_fused, 2.0);
   EXPECT_LT(tilt_fused, tilt_alone / 5);

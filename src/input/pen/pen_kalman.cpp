@@ -70,17 +70,23 @@ void PenKalman::predict(double t, const Eigen::Vector3d& u, const Eigen::Vector3
 double PenKalman::measure_position(double t, const glm::dvec3& tip) {
   const Eigen::Vector3d z = to_eigen(tip);
   if (!started_) {
+    // theta as it was kept, or unknown the first time.
+    coast_orientation(t);
+    const Eigen::Vector3d theta = orientation_started_ ? Eigen::Vector3d(x_.segment<3>(9)) : Eigen::Vector3d::Zero();
+    const Eigen::Matrix3d p_theta = orientation_started_ ? Eigen::Matrix3d(p_.block<3, 3>(9, 9))
+                                                         : std::pow(options_.initial_orientation_sigma, 2) * Eigen::Matrix3d::Identity();
     x_.setZero();
     x_.head<3>() = z;
+    x_.segment<3>(9) = theta;
     p_.setZero();
     for (int k = 0; k < 3; ++k) {
       p_(k, k) = std::pow(options_.measurement_sigma[k], 2);
       p_(k + 3, k + 3) = 1e6;
       p_(k + 6, k + 6) = std::pow(options_.initial_bias_sigma, 2);
-      p_(k + 9, k + 9) = std::pow(options_.initial_orientation_sigma, 2);
     }
+    p_.block<3, 3>(9, 9) = p_theta;
     t_ = t;
-    started_ = true;
+    started_ = orientation_started_ = true;
     motion_ = Motion::Unsensed;
     return 0;
   }
@@ -118,9 +124,17 @@ bool PenKalman::measure_axis(double t, const glm::dvec3& seen, const glm::dvec3&
   return true;
 }
 
+void PenKalman::coast_orientation(double t) {
+  if (started_ || !orientation_started_ || t <= t_) return;
+  p_.block<3, 3>(9, 9) += std::pow(options_.orientation_sigma, 2) * (t - t_) * Eigen::Matrix3d::Identity();
+  t_ = t;
+}
+
 void PenKalman::measure_orientation(double t, const glm::dvec3& difference, double variance) {
-  if (!started_) return;
-  predict(t, acceleration_, specific_force_, motion_);
+  if (!orientation_started_) return;
+  // Without positions only theta's block means anything; the rest starts afresh with them.
+  if (started_) predict(t, acceleration_, specific_force_, motion_);
+  else coast_orientation(t);
   // z = theta + v: H = [0 0 0 I]. An innovation far outside S (a push the quiet test missed) counts
   // for less: R grows with it beyond kOrientationGate (Huber's weight), never shut out altogether.
   const Eigen::Vector3d innovation = to_eigen(difference) - x_.segment<3>(9);
@@ -134,7 +148,7 @@ void PenKalman::measure_orientation(double t, const glm::dvec3& difference, doub
 
 void PenKalman::turn_nominal(const glm::dvec3& turn) {
   // truth = exp(theta) nominal = exp(theta) exp(-r) (exp(r) nominal).
-  if (started_) x_.segment<3>(9) = rotation_vector(Eigen::Matrix3d(rotation(x_.segment<3>(9)) * rotation(-to_eigen(turn))));
+  if (orientation_started_) x_.segment<3>(9) = rotation_vector(Eigen::Matrix3d(rotation(x_.segment<3>(9)) * rotation(-to_eigen(turn))));
 }
 
 void PenKalman::measure_acceleration(double t, const glm::dvec3& acceleration, const glm::dvec3& specific_force) {

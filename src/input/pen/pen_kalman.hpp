@@ -87,8 +87,13 @@ class PenKalman {
   glm::dvec3 orientation_error() const { return {x_[9], x_[10], x_[11]}; }
   // The position predicted for time t (no update): what a renderer between samples shows.
   glm::dvec3 position_at(double t) const;
-  // Forget everything (the pen left the view): the next position starts the filter again.
+  // Forget the pen's motion (it left the view): the next position starts the filter again. The
+  // orientation's error is the orientation filter's, not the cameras': it is kept, its uncertainty
+  // growing, and gravity and north go on measuring it (a pen lost while the orientation filter was
+  // 0.2 rad off came back with the fused orientation as far off, and the cameras' axis refused).
   void reset() { started_ = false; }
+  // Whether theta is estimated (since the first camera position).
+  bool orientation_started() const { return orientation_started_; }
 
  private:
   // What drives the model between measurements: nothing known (the cameras alone), the sensor's
@@ -108,7 +113,9 @@ class PenKalman {
   Eigen::Vector3d acceleration_ = Eigen::Vector3d::Zero(), specific_force_ = Eigen::Vector3d::Zero();
   Motion motion_ = Motion::Unsensed;
   double t_ = 0;
-  bool started_ = false;
+  bool started_ = false, orientation_started_ = false;
+  // While the positions are not started: theta's uncertainty grows to time t.
+  void coast_orientation(double t);
 };
 
 }  // namespace airclay

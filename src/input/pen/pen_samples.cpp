@@ -51,7 +51,7 @@ void PenFusion::inertial(const InertialSample& in) {
 glm::dquat PenFusion::orientation() const {
   // The orientation filter's, turned by the Kalman filter's estimate of its error (cameras' frame).
   const glm::dquat nominal = orientation_.orientation();
-  if (!kalman_.started()) return nominal;
+  if (!kalman_.orientation_started()) return nominal;
   return glm::normalize(rotation_from_vector(glm::transpose(world_to_camera_) * kalman_.orientation_error()) * nominal);
 }
 
