@@ -384,6 +384,15 @@ TEST(PenKalman, GravityAndTheAxisMeasureTheOrientationError) {
   // The nominal turned by the whole error: nothing is left of it.
   k.turn_nominal(truth);
   EXPECT_LT(glm::length(k.orientation_error()), 1e-3);
+  // Lost pen: the error is kept, and gravity goes on measuring it; a restarted orientation filter: gone.
+  k.measure_orientation(3.1, truth, 25e-6);
+  k.reset();
+  for (int i = 1; i <= 240; ++i) k.measure_orientation(3.1 + i / 120.0, truth, 25e-6);
+  EXPECT_NEAR(k.orientation_error().z, truth.z, 2e-3) << "measured while the pen is away";
+  k.measure_position(6.0, glm::dvec3(0, 0, 500));
+  EXPECT_NEAR(k.orientation_error().z, truth.z, 2e-3) << "kept when it is back";
+  k.forget_orientation();
+  EXPECT_EQ(glm::length(k.orientation_error()), 0.0);
 }
 
 }  // namespace

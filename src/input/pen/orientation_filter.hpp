@@ -66,6 +66,7 @@ class OrientationFilter {
     glm::dvec3 difference{0.0};
     double weight = 0;
     glm::dvec3 turn{0.0};
+    bool restarted = false;  // a gap of a second or more: the orientation was set from them afresh
   };
   const Correction& last_correction() const { return correction_; }
 

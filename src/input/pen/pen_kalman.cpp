@@ -124,6 +124,13 @@ bool PenKalman::measure_axis(double t, const glm::dvec3& seen, const glm::dvec3&
   return true;
 }
 
+void PenKalman::forget_orientation() {
+  x_.segment<3>(9).setZero();
+  p_.block<3, kStates>(9, 0).setZero();
+  p_.block<kStates, 3>(0, 9).setZero();
+  p_.block<3, 3>(9, 9) = std::pow(options_.initial_orientation_sigma, 2) * Eigen::Matrix3d::Identity();
+}
+
 void PenKalman::coast_orientation(double t) {
   if (started_ || !orientation_started_ || t <= t_) return;
   p_.block<3, 3>(9, 9) += std::pow(options_.orientation_sigma, 2) * (t - t_) * Eigen::Matrix3d::Identity();

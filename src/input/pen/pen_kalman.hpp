@@ -92,6 +92,8 @@ class PenKalman {
   // growing, and gravity and north go on measuring it (a pen lost while the orientation filter was
   // 0.2 rad off came back with the fused orientation as far off, and the cameras' axis refused).
   void reset() { started_ = false; }
+  // The orientation filter started afresh (a gap in the sensor stream): theta is unknown again.
+  void forget_orientation();
   // Whether theta is estimated (since the first camera position).
   bool orientation_started() const { return orientation_started_; }
 

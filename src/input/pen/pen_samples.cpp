@@ -31,11 +31,17 @@ void PenFusion::inertial(const InertialSample& in) {
   orientation_.update(in, still);
   // Gravity and north as the orientation filter saw them measure its error; then its turn toward
   // them is its own (the Kalman filter's orientation does not move with it).
+  // After a gap in the sensor stream the orientation filter starts from them afresh, and what the
+  // Kalman filter knew of its error is gone.
   const OrientationFilter::Correction& c = orientation_.last_correction();
-  if (c.weight > 0)
-    kalman_.measure_orientation(in.t, world_to_camera_ * c.difference,
-                                std::pow(options_.kalman.gravity_north_sigma, 2) / c.weight);
-  kalman_.turn_nominal(world_to_camera_ * c.turn);
+  if (c.restarted) {
+    kalman_.forget_orientation();
+  } else {
+    if (c.weight > 0)
+      kalman_.measure_orientation(in.t, world_to_camera_ * c.difference,
+                                  std::pow(options_.kalman.gravity_north_sigma, 2) / c.weight);
+    kalman_.turn_nominal(world_to_camera_ * c.turn);
+  }
   if (still) {  // standing still: a zero-velocity update, no acceleration to integrate
     kalman_.measure_still(in.t);
     return;
