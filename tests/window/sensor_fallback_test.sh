@@ -9,7 +9,13 @@ dir="$(mktemp -d)"
 pid=$!
 log="$dir/log"
 source "$(dirname "$0")/wait_for_window.sh"
-sleep 1
+# The tool keys reach the hand only once the fallback has turned it on: wait for that, not a fixed
+# time (under load the sensor probes took longer than the 1 s this waited, and F4 was dropped).
+for _ in $(seq 200); do
+  grep -q "simulated hand is on" "$log" && break
+  sleep 0.1
+done
+sleep 0.5
 for key in F4 Return F6 F1; do
   xdotool key --window "$wid" "$key"
   sleep 0.4
