@@ -7,6 +7,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/mesh_checks.hpp"
+#include "core/polygon.hpp"
 #include "core/mesh_io.hpp"
 #include "modelling/boolean.hpp"
 #include "unit/test_meshes.hpp"
@@ -172,6 +173,72 @@ TEST(CoplanarBoolean, CubesSharingOnlyAnEdgeAreReportedAsNoManifold) {
   }
   expect_empty(boolean(a, b, BooleanOp::Intersection), "intersection");
   expect_solid(boolean(a, b, BooleanOp::AMinusB), 1.0, "A \\ B");
+}
+
+// An L-shaped prism: the footprint (0,0) (2,0) (2,1) (1,1) (1,2) (0,2) scaled by `size`, from z0 to
+// z0 + height; two concave hexagons and six quads, outward.
+Mesh l_block(double size, double z0, double height, glm::dvec2 offset = glm::dvec2(0.0)) {
+  const glm::dvec2 foot[6] = {{0, 0}, {2, 0}, {2, 1}, {1, 1}, {1, 2}, {0, 2}};
+  Mesh m;
+  std::vector<Mesh::VertexHandle> bottom, top;
+  for (const glm::dvec2& f : foot) bottom.push_back(m.add_vertex(Vec3(offset.x + size * f.x, offset.y + size * f.y, z0)));
+  for (const glm::dvec2& f : foot) top.push_back(m.add_vertex(Vec3(offset.x + size * f.x, offset.y + size * f.y, z0 + height)));
+  m.add_face(std::vector<Mesh::VertexHandle>(bottom.rbegin(), bottom.rend()));
+  m.add_face(top);
+  for (int k = 0; k < 6; ++k) m.add_face({bottom[k], bottom[(k + 1) % 6], top[(k + 1) % 6], top[k]});
+  m.update_normals();
+  return m;
+}
+
+TEST(CoplanarBoolean, LBlocksStackedFlushGiveThePureUnion) {
+  // Both contact faces concave (L-shaped hexagons): the imprint cuts them into convex pieces for the
+  // overlap only; the pieces' shared diagonals are inside the contact and never become curve.
+  const Mesh a = l_block(1.0, 0.0, 1.0), b = l_block(1.0, 1.0, 0.5);
+  const BooleanResults r = boolean_all(a, b);
+  expect_solid(r.union_of, 4.5, "union");
+  EXPECT_EQ(faces_in_plane(r.union_of, 2, 1.0), 0u) << "no face in the shared plane";
+  EXPECT_EQ(r.union_of.n_faces(), 14u) << "the six sides of each and the two far L faces, none added";
+  expect_empty(r.intersection, "intersection");
+  expect_solid(r.a_minus_b, 3.0, "A \\ B");
+  expect_solid(r.b_minus_a, 1.5, "B \\ A");
+}
+
+// The area of m's faces lying wholly in the plane z = value.
+double area_in_plane_z(const Mesh& m, double value) {
+  double area = 0;
+  for (auto f : m.faces()) {
+    std::vector<Vec3> corners;
+    bool in_plane = true;
+    for (auto v : m.fv_range(f)) in_plane = in_plane && m.point(v)[2] == value, corners.push_back(m.point(v));
+    if (in_plane) area += OpenMesh::norm(newell_normal(corners)) / 2;
+  }
+  return area;
+}
+
+TEST(CoplanarBoolean, LBlocksOverlappingOffsetInAPlane) {
+  // Two concave faces overlapping in three rectangles (1.25 of their 3 each): their convex pieces'
+  // diagonals cross each other inside the contact and are never curve.
+  const Mesh a = l_block(1.0, 0.0, 1.0), b = l_block(1.0, 1.0, 0.5, {0.5, 0.5});
+  const BooleanResults r = boolean_all(a, b);
+  expect_solid(r.union_of, 4.5, "union");
+  EXPECT_NEAR(area_in_plane_z(r.union_of, 1.0), 2 * (3.0 - 1.25), 1e-12) << "what of each face the other does not cover";
+  expect_empty(r.intersection, "intersection");
+  expect_solid(r.a_minus_b, 3.0, "A \\ B");
+  expect_solid(r.b_minus_a, 1.5, "B \\ A");
+}
+
+TEST(CoplanarBoolean, ConcaveAndConvexFacesOverlappingInAPlane) {
+  // A unit cube standing on an L-block's top, across the inner corner, half on it and half over
+  // the notch: the cube's bottom square is cut by the L's outline, the L's top by the square.
+  const Mesh l = l_block(1.0, 0.0, 1.0), c = unit_cube({0.5, 0.5, 1.0});
+  const BooleanResults r = boolean_all(l, c);
+  expect_solid(r.union_of, 4.0, "union");
+  expect_empty(r.intersection, "intersection");
+  expect_solid(r.a_minus_b, 3.0, "L \\ cube");
+  expect_solid(r.b_minus_a, 1.0, "cube \\ L");
+  // The L's top and the square overlap in three quarters of the square: in the union's plane z = 1
+  // what is left is the L's top outside the square and the square's quarter over the notch.
+  EXPECT_NEAR(area_in_plane_z(r.union_of, 1.0), 3.0 - 0.75 + 0.25, 1e-12);
 }
 
 }  // namespace
