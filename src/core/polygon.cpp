@@ -1,6 +1,5 @@
 #include "core/polygon.hpp"
 
-#include <algorithm>
 #include <cmath>
 
 namespace airclay {
@@ -88,21 +87,6 @@ std::vector<uint32_t> triangulate_polygon(const std::vector<Vec3>& corners) {
   }
   if (ring.size() == 3) out.insert(out.end(), {ring[0], ring[1], ring[2]});
   return out;
-}
-
-bool inside_or_on(const std::vector<Vec3>& corners, const Vec3& p, int i, int j, double tolerance) {
-  const std::size_t n = corners.size();
-  bool in = false;
-  for (std::size_t k = 0; k < n; ++k) {
-    const Vec3& a = corners[k];
-    const Vec3& b = corners[(k + 1) % n];
-    const double dx = b[i] - a[i], dy = b[j] - a[j];
-    const double length2 = dx * dx + dy * dy;
-    const double t = length2 > 0 ? std::clamp(((p[i] - a[i]) * dx + (p[j] - a[j]) * dy) / length2, 0.0, 1.0) : 0.0;
-    if (std::hypot(p[i] - a[i] - t * dx, p[j] - a[j] - t * dy) <= tolerance) return true;  // on this side
-    if ((a[j] > p[j]) != (b[j] > p[j]) && p[i] < a[i] + (p[j] - a[j]) * dx / dy) in = !in;
-  }
-  return in;
 }
 
 }  // namespace airclay

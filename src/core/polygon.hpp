@@ -24,10 +24,6 @@ bool is_convex(const std::vector<Vec3>& corners, const Vec3& normal);
 // cannot be clipped (self-intersecting) falls back to a fan.
 std::vector<uint32_t> triangulate_polygon(const std::vector<Vec3>& corners);
 
-// Whether p lies inside the polygon (any shape, even-odd) seen in coordinates i, j, or within
-// `tolerance` of its outline (floating point: for computed points, which lie on outlines only nearly).
-bool inside_or_on(const std::vector<Vec3>& corners, const Vec3& p, int i, int j, double tolerance);
-
 // Calls fn(a, b, c) with the points of each triangle of the face's fan from its first corner (a
 // measure that any triangulation of a planar face agrees with).
 template <class Fn>

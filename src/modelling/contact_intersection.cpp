@@ -2,15 +2,14 @@
 // where the two surfaces meet is named by the input elements it is — an input vertex (of A, B or
 // both), an edge of A meeting an edge of B, an edge crossing a face's inside — and each is made once,
 // whichever pair of faces finds it first. Each pair of faces near each other then meets in the
-// segment between the points of theirs that lie in both, split at every point on it (convex faces);
-// concave ones in the pieces of that line whose middles lie in both.
+// segment between the points of theirs that lie in both (the faces are convex: a concave one only
+// where every point is a plain crossing), split at every point on it.
 #include <algorithm>
 #include <map>
 #include <set>
 #include <tuple>
 
 #include "core/bvh.hpp"
-#include "core/polygon.hpp"
 #include "modelling/coplanar_contact.hpp"
 #include "modelling/exact_predicates.hpp"
 #include "modelling/intersection_pieces.hpp"
@@ -252,29 +251,20 @@ class ContactIntersector {
     std::sort(order.begin(), order.end(), [&](int x, int y) {
       return OpenMesh::dot(out_.points[x].position, d) < OpenMesh::dot(out_.points[y].position, d);
     });
-    // Convex pieces meet in one segment, through every point found. Concave ones meet in several:
-    // every point where the planes' line enters or leaves either piece inside the other is found, so
-    // between two points in a row the line is inside both or outside one all along; its middle tells.
+    // Convex pieces meet in one segment, through every point found; concave ones in several, told
+    // apart only when every point is a plain crossing.
     const bool convex = A.convex && B.convex;
-    for (std::size_t k = 0; k + 1 < order.size(); ++k) {
-      if (!convex) {
-        const Vec3 middle = (out_.points[order[k]].position + out_.points[order[k + 1]].position) * 0.5;
-        if (!inside_or_on(0, A, middle) || !inside_or_on(1, B, middle)) continue;
-      }
+    if (!convex && std::any_of(order.begin(), order.end(), [&](int p) { return !found[p].crossing; }))
+      throw DegenerateContact("a concave face (A face " + std::to_string(A.face) + " or B face " + std::to_string(B.face) +
+                              ") meets the other mesh at a contact point: not handled yet");
+    if (!convex && order.size() % 2 == 1)
+      throw DegenerateContact("an odd number of crossings between A face " + std::to_string(A.face) + " and B face " +
+                              std::to_string(B.face));
+    for (std::size_t k = 0; k + 1 < order.size(); k += convex ? 1 : 2) {
       const Found& u = found[order[k]];
       const Found& w = found[order[k + 1]];
       add_segment(order[k], order[k + 1], on_one_real_side(u, w, 0) ? -1 : A.face, on_one_real_side(u, w, 1) ? -1 : B.face);
     }
-  }
-
-  // Whether a point of a piece's plane (a computed one: floating point) is inside it or on its
-  // outline, within a relative 1e-9 of its size.
-  bool inside_or_on(int side, const Piece& x, const Vec3& w) const {
-    const auto [i, j] = projection_axes(mesh_[side], x);
-    std::vector<Vec3> corners;
-    for (int k = 0; k < n_corners(x); ++k) corners.push_back(corner(side, x, k));
-    const double size = std::max(x.box.max[i] - x.box.min[i], x.box.max[j] - x.box.min[j]);
-    return airclay::inside_or_on(corners, w, i, j, 1e-9 * size);
   }
 
   const Mesh* input_[2];

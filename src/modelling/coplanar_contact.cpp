@@ -60,16 +60,6 @@ Polygon2 polygon2(const std::vector<Vec3>& corners, int i, int j) {
   return p;
 }
 
-// A convex piece of a planar face: the whole face when it is convex, else one triangle of it (a
-// concave face is cut for the overlap only). Its corners are the face's corners local[k]; side k
-// (local[k] -> local[k + 1]) is the face's edge side[k] (a face-local index) or, below 0, a virtual
-// diagonal -1 - id, inside the face: overlaps on both sides of it meet there, and their outline
-// pieces along it are counted twice and dropped (the contact runs on across it).
-struct Piece2 {
-  Polygon2 poly;
-  std::vector<int> local, side;
-};
-
 // Where w is with respect to a convex polygon: outside, inside, on edge k's inside, or on corner k.
 struct Place {
   enum Kind { Outside, Inside, OnEdge, OnCorner } kind = Outside;
@@ -116,7 +106,6 @@ struct OverlapCorner {
   int point = -1;
   Vec3 position;
   std::vector<int> edges_a, edges_b;
-  bool crossing = false;  // where two sides cross properly (not an input vertex)
 };
 
 bool share(const std::vector<int>& x, const std::vector<int>& y) {
@@ -150,42 +139,11 @@ class ContactFinder {
         const auto [side, face, p, q] = key;
         out_.segments.push_back({side == 0 ? face : -1, side == 1 ? face : -1, p, q});
       }
-    drop_unused_diagonal_points();
     return std::move(out_);
   }
 
  private:
   const Vec3& at(int side, int vertex) const { return points_[side][vertex]; }
-
-  // A crossing on a diagonal that no curve segment uses lies inside the contact: not a point of the
-  // intersection (two diagonals' crossing always is one).
-  // A crossing of an edge with the other face's diagonal has the curve along that edge on both sides:
-  // the two pieces are one (the rest of the intersection, which sees whole faces, makes them one).
-  void drop_unused_diagonal_points() {
-    for (bool merged = true; merged;) {
-      merged = false;
-      std::vector<std::vector<std::size_t>> at(out_.points.size());
-      for (std::size_t g = 0; g < out_.segments.size(); ++g)
-        at[out_.segments[g].from].push_back(g), at[out_.segments[g].to].push_back(g);
-      for (std::size_t k = 0; k < out_.points.size() && !merged; ++k) {
-        if (!on_diagonal_[k] || at[k].size() != 2) continue;
-        IntersectionSegment& u = out_.segments[at[k][0]];
-        const IntersectionSegment w = out_.segments[at[k][1]];
-        if (u.face_a != w.face_a || u.face_b != w.face_b) continue;
-        u = {u.face_a, u.face_b, u.from == int(k) ? u.to : u.from, w.from == int(k) ? w.to : w.from};
-        out_.segments.erase(out_.segments.begin() + std::ptrdiff_t(at[k][1]));
-        merged = true;
-      }
-    }
-    std::vector<char> used(out_.points.size(), 0);
-    for (const IntersectionSegment& g : out_.segments) used[g.from] = used[g.to] = 1;
-    std::vector<int> index(out_.points.size(), -1);
-    std::vector<IntersectionPoint> kept;
-    for (std::size_t k = 0; k < out_.points.size(); ++k)
-      if (used[k] || !on_diagonal_[k]) index[k] = int(kept.size()), kept.push_back(out_.points[k]);
-    out_.points = std::move(kept);
-    for (IntersectionSegment& g : out_.segments) g.from = index[g.from], g.to = index[g.to];
-  }
 
   std::vector<Vec3> corners(int side, const FaceInfo& f) const {
     std::vector<Vec3> c;
@@ -209,51 +167,14 @@ class ContactFinder {
     const bool same = OpenMesh::dot(normal_a, newell_normal(cb)) > 0;
     const int k = dominant_axis(normal_a);
     const Polygon2 pa = polygon2(ca, (k + 1) % 3, (k + 2) % 3), pb = polygon2(cb, (k + 1) % 3, (k + 2) % 3);
-    if (!ia.planar || !ib.planar) {
+    if (!ia.planar || !ib.planar || pa.turn == 0 || pb.turn == 0) {
       if (touches(pa, pb))
         throw DegenerateContact("A face " + std::to_string(fa) + " and B face " + std::to_string(fb) +
-                                " lie in one plane and touch, and one is not planar: this coplanar contact is not "
-                                "handled yet");
+                                " lie in one plane and touch, and one is not a planar convex polygon: this coplanar "
+                                "contact is not handled yet");
       return;
     }
-    for (const Piece2& qa : pieces(0, fa, pa))
-      for (const Piece2& qb : pieces(1, fb, pb)) overlap_pieces(fa, ia, qa, fb, ib, qb, same);
-  }
-
-  // The convex pieces of a planar face (seen as `whole`, in its projection plane).
-  std::vector<Piece2> pieces(int side, int face, const Polygon2& whole) {
-    const int n = int(whole.corners.size());
-    if (whole.turn != 0) {  // convex: itself, every side an edge
-      Piece2 p{whole, {}, {}};
-      for (int k = 0; k < n; ++k) p.local.push_back(k), p.side.push_back(k);
-      return {p};
-    }
-    std::vector<Piece2> out;
-    const std::vector<uint32_t> tri = triangulate_polygon(whole.corners);
-    for (std::size_t t = 0; t + 2 < tri.size(); t += 3) {
-      Piece2 p;
-      for (int k = 0; k < 3; ++k) p.local.push_back(int(tri[t + k]));
-      std::vector<Vec3> corners;
-      for (int k = 0; k < 3; ++k) {
-        const int u = p.local[k], v = p.local[(k + 1) % 3];
-        corners.push_back(whole.corners[u]);
-        if ((u + 1) % n == v) p.side.push_back(u);
-        else if ((v + 1) % n == u) p.side.push_back(v);
-        else {
-          const auto key = std::make_tuple(side, face, std::min(u, v), std::max(u, v));
-          auto it = diagonal_id_.emplace(key, int(diagonal_id_.size())).first;
-          p.side.push_back(-1 - it->second);
-        }
-      }
-      p.poly = polygon2(corners, whole.i, whole.j);
-      if (p.poly.turn != 0) out.push_back(std::move(p));  // a sliver of collinear corners covers nothing
-    }
-    return out;
-  }
-
-  void overlap_pieces(int fa, const FaceInfo& ia, const Piece2& qa, int fb, const FaceInfo& ib, const Piece2& qb, bool same) {
-    std::vector<OverlapCorner> o = overlap_corners(fa, ia, qa, fb, ib, qb);
-    const Polygon2& pa = qa.poly;
+    std::vector<OverlapCorner> o = overlap_corners(ia, pa, ib, pb);
     if (!positive_area(o, pa.i, pa.j)) return;  // touching along an edge or at a point only
     order_around_centre(o, pa.i, pa.j, pa.turn);
     CoplanarOverlap overlap{fa, fb, same, {}};
@@ -293,82 +214,56 @@ class ContactFinder {
     return false;  // no boundaries meet: disjoint, or one inside the other (ignored: both concave is rare)
   }
 
-  // The corners of two convex pieces' overlap: each piece's corners inside or on the other, and
-  // their sides' crossings. Edge lists hold the faces' real edges only (face-local indices), so a
-  // side along a diagonal is counted as a chord.
-  std::vector<OverlapCorner> overlap_corners(int fa, const FaceInfo& ia, const Piece2& qa, int fb, const FaceInfo& ib,
-                                             const Piece2& qb) {
-    const Polygon2 &pa = qa.poly, &pb = qb.poly;
+  std::vector<OverlapCorner> overlap_corners(const FaceInfo& ia, const Polygon2& pa, const FaceInfo& ib,
+                                             const Polygon2& pb) {
     std::vector<OverlapCorner> o;
     const int na = int(ia.vertices.size()), nb = int(ib.vertices.size());
-    const int ka = int(qa.local.size()), kb = int(qb.local.size());
-    std::vector<char> b_taken(kb, 0);
-    for (int c = 0; c < ka; ++c) {  // A's corners inside or on B's piece
+    std::vector<char> b_taken(nb, 0);
+    for (int c = 0; c < na; ++c) {  // A's corners inside or on B's face
       const Place where = place(pb, pa.corners[c]);
       if (where.kind == Place::Outside) continue;
-      const int ca = qa.local[c];
-      OverlapCorner corner{-1, pa.corners[c], {(ca + na - 1) % na, ca}, {}};
+      OverlapCorner corner{-1, pa.corners[c], {(c + na - 1) % na, c}, {}};
       IntersectionPoint p;
       p.position = pa.corners[c];
-      p.vertex[0] = ia.vertices[ca];
+      p.vertex[0] = ia.vertices[c];
       if (where.kind == Place::OnCorner) {
-        const int cb = qb.local[where.index];
-        p.vertex[1] = ib.vertices[cb];
+        p.vertex[1] = ib.vertices[where.index];
         b_taken[where.index] = 1;
-        corner.edges_b = {(cb + nb - 1) % nb, cb};
-      } else if (where.kind == Place::OnEdge && qb.side[where.index] >= 0) {
+        corner.edges_b = {(where.index + nb - 1) % nb, where.index};
+      } else if (where.kind == Place::OnEdge) {
         p.edge_mesh = 1;
-        p.edge = ib.edges[qb.side[where.index]];
-        corner.edges_b = {qb.side[where.index]};
+        p.edge = ib.edges[where.index];
+        corner.edges_b = {where.index};
       }
       corner.point = add_point(p);
       o.push_back(std::move(corner));
     }
-    for (int d = 0; d < kb; ++d) {  // B's corners inside or on A's piece
+    for (int d = 0; d < nb; ++d) {  // B's corners inside or on A's face
       if (b_taken[d]) continue;
       const Place where = place(pa, pb.corners[d]);
       if (where.kind == Place::Outside) continue;
-      const int cb = qb.local[d];
-      OverlapCorner corner{-1, pb.corners[d], {}, {(cb + nb - 1) % nb, cb}};
+      OverlapCorner corner{-1, pb.corners[d], {}, {(d + nb - 1) % nb, d}};
       IntersectionPoint p;
       p.position = pb.corners[d];
-      p.vertex[1] = ib.vertices[cb];
-      if (where.kind == Place::OnCorner) {  // an A corner the A loop did not take (cannot happen: it takes all)
-        p.vertex[0] = ia.vertices[qa.local[where.index]];
-        const int ca = qa.local[where.index];
-        corner.edges_a = {(ca + na - 1) % na, ca};
-      } else if (where.kind == Place::OnEdge && qa.side[where.index] >= 0) {
+      p.vertex[1] = ib.vertices[d];
+      if (where.kind == Place::OnEdge) {
         p.edge_mesh = 0;
-        p.edge = ia.edges[qa.side[where.index]];
-        corner.edges_a = {qa.side[where.index]};
+        p.edge = ia.edges[where.index];
+        corner.edges_a = {where.index};
       }
       corner.point = add_point(p);
       o.push_back(std::move(corner));
     }
-    for (int x = 0; x < ka; ++x)  // sides crossing in the plane
-      for (int y = 0; y < kb; ++y) {
-        const Vec3 &p = pa.corners[x], &q = pa.corners[(x + 1) % ka], &r = pb.corners[y], &s = pb.corners[(y + 1) % kb];
+    for (int x = 0; x < na; ++x)  // edges crossing in the plane
+      for (int y = 0; y < nb; ++y) {
+        const Vec3 &p = pa.corners[x], &q = pa.corners[(x + 1) % na], &r = pb.corners[y], &s = pb.corners[(y + 1) % nb];
         if (!proper_crossing(p, q, r, s, pa.i, pa.j)) continue;
-        const int ea = qa.side[x], eb = qb.side[y];  // face-local edges, or diagonals below 0
         IntersectionPoint ip;
         ip.position = crossing_point(p, q, r, s, pa.i, pa.j);
-        std::tuple<int, int, int> key;
-        if (ea >= 0 && eb >= 0) {
-          ip.edge_mesh = 0, ip.edge = ia.edges[ea], ip.other_edge = ib.edges[eb];
-          key = {2, ip.edge, ip.other_edge};
-        } else if (ea >= 0) {  // A's edge across B's diagonal: inside B's face
-          ip.edge_mesh = 0, ip.edge = ia.edges[ea], ip.face = fb;
-          key = {3, ip.edge, -1 - eb};
-        } else if (eb >= 0) {  // B's edge across A's diagonal: inside A's face
-          ip.edge_mesh = 1, ip.edge = ib.edges[eb], ip.face = fa;
-          key = {4, -1 - ea, ip.edge};
-        } else {  // two diagonals: inside both faces, inside the contact (no curve through it)
-          key = {5, -1 - ea, -1 - eb};
-        }
-        std::vector<int> on_a, on_b;
-        if (ea >= 0) on_a.push_back(ea);
-        if (eb >= 0) on_b.push_back(eb);
-        o.push_back({add_point(ip, key), ip.position, on_a, on_b, true});
+        ip.edge_mesh = 0;
+        ip.edge = ia.edges[x];
+        ip.other_edge = ib.edges[y];
+        o.push_back({add_point(ip), ip.position, {x}, {y}});
       }
     return o;
   }
@@ -378,7 +273,7 @@ class ContactFinder {
   static bool positive_area(const std::vector<OverlapCorner>& o, int i, int j) {
     if (o.size() < 3) return false;
     for (const OverlapCorner& c : o)
-      if (c.edges_a.size() <= 1 && c.edges_b.size() <= 1 && c.crossing) return true;  // a crossing point
+      if (c.edges_a.size() == 1 && c.edges_b.size() == 1) return true;  // a crossing point
     for (std::size_t k = 2; k < o.size(); ++k)
       if (orient2d(o[0].position, o[1].position, o[k].position, i, j) != 0) return true;
     return false;
@@ -397,12 +292,10 @@ class ContactFinder {
     });
   }
 
-  // One point per input vertex or crossing, whichever overlap finds it first (a crossing's key
-  // names its two sides, edges or diagonals).
-  int add_point(const IntersectionPoint& p, std::optional<std::tuple<int, int, int>> crossing = std::nullopt) {
+  // One point per input vertex or crossing, whichever overlap finds it first.
+  int add_point(const IntersectionPoint& p) {
     std::tuple<int, int, int> key;
-    if (crossing) key = *crossing;
-    else if (p.vertex[0] >= 0) key = {0, p.vertex[0], 0};
+    if (p.vertex[0] >= 0) key = {0, p.vertex[0], 0};
     else if (p.vertex[1] >= 0) key = {1, p.vertex[1], 0};
     else key = {2, p.edge, p.other_edge};
     if (p.vertex[1] >= 0 && p.vertex[0] < 0) {
@@ -411,7 +304,6 @@ class ContactFinder {
     auto [it, fresh] = point_index_.emplace(key, int(out_.points.size()));
     if (fresh) {
       out_.points.push_back(p);
-      on_diagonal_.push_back(std::get<0>(key) >= 3);
     } else {  // the same point seen from another face pair may know more about it
       IntersectionPoint& known = out_.points[it->second];
       if (known.vertex[1] < 0) known.vertex[1] = p.vertex[1];
@@ -426,8 +318,6 @@ class ContactFinder {
   std::map<std::tuple<int, int, int>, int> point_index_;
   std::map<int, int> b_vertex_point_;
   std::map<std::tuple<int, int, int, int>, int> chord_count_;  // (side, face, point, point) -> overlaps
-  std::map<std::tuple<int, int, int, int>, int> diagonal_id_;  // (side, face, corner, corner) -> id
-  std::vector<char> on_diagonal_;  // per point: a crossing with a diagonal (dropped when no curve uses it)
   MeshIntersection out_;
 };
 
@@ -436,14 +326,21 @@ class ContactFinder {
 MeshIntersection find_coplanar_contacts(const Mesh& a, const Mesh& b) { return ContactFinder(a, b).run(); }
 
 bool inside_outline(const CoplanarOverlap& overlap, const Vec3& p) {
-  // Any shape (an identical pair's outline is the faces', concave or not); a point on a side counts:
-  // only sides inside the contact pass through a polygon's inside.
-  const int k = dominant_axis(newell_normal(overlap.outline));
+  const Vec3 n = newell_normal(overlap.outline);
+  const int k = dominant_axis(n);
   const int i = (k + 1) % 3, j = (k + 2) % 3;
-  double size = 0;
-  for (const Vec3& c : overlap.outline)
-    size = std::max({size, std::abs(c[i] - overlap.outline[0][i]), std::abs(c[j] - overlap.outline[0][j])});
-  return inside_or_on(overlap.outline, p, i, j, 1e-12 * size);
+  const std::size_t m = overlap.outline.size();
+  int sign = 0;
+  for (std::size_t e = 0; e < m; ++e) {
+    const Vec3& a = overlap.outline[e];
+    const Vec3& b = overlap.outline[(e + 1) % m];
+    const double c = (b[i] - a[i]) * (p[j] - a[j]) - (b[j] - a[j]) * (p[i] - a[i]);
+    const int s = c > 0 ? 1 : c < 0 ? -1 : 0;
+    if (s == 0) continue;  // on a side: only sides inside the contact can pass through a polygon's inside
+    if (sign == 0) sign = s;
+    if (s != sign) return false;
+  }
+  return true;
 }
 
 }  // namespace airclay

@@ -6,11 +6,9 @@
 //
 // Decisions are exact orientation signs on input points (modelling/exact_predicates.hpp); only the
 // points where an edge of A crosses an edge of B in the plane are computed, for the output. Handled:
-// planar faces overlapping in any way (identical, one inside the other, partly) and identical faces
-// of any shape. A concave face is cut into triangles for the overlap only: overlaps on both sides of
-// a diagonal meet there, their outline pieces along it are counted twice and dropped, a crossing of
-// an edge with a diagonal is merged away, and one of two diagonals is not a point at all. A coplanar
-// overlap of a non-planar face that is not identical to the other throws DegenerateContact.
+// planar convex faces overlapping in any way (identical, one inside the other, partly), and identical
+// faces of any shape. A coplanar overlap of a concave or non-planar face that is not identical to the
+// other throws DegenerateContact.
 #pragma once
 
 #include <vector>
