@@ -563,6 +563,9 @@ int run_window(Scene scene, const WindowOptions& options) {
         s.boolean.cancel();
       } else if (s.boolean.state() == BooleanTool::State::Ready &&
                  (was != BooleanTool::State::Ready || !s.boolean_preview || s.previewed != s.boolean.shown())) {
+        if (was != BooleanTool::State::Ready)
+          log::info(std::string("Boolean: results ready, showing the ") + to_string(s.boolean.shown()) +
+                    "; J shows the next, Enter applies it, Escape cancels");
         s.boolean_preview = s.boolean.preview(s.scene);  // rebuilt only when the result shown changes
         s.previewed = s.boolean.shown();
       }

@@ -20,8 +20,10 @@ sleep 1
 xdotool key --window "$wid" ctrl+a
 sleep 0.5
 xdotool key --window "$wid" j
-for _ in $(seq 100); do grep -q "computing" "$log" && break; sleep 0.1; done
-sleep 3  # the two meshes are small: the job is long done, the preview shown
+# Until the background job is done (a fixed 3 s was not always enough under load: the second J then
+# came while it was computing and was ignored).
+for _ in $(seq 300); do grep -q "results ready" "$log" && break; sleep 0.1; done
+sleep 0.5
 xdotool key --window "$wid" j
 sleep 0.5
 xdotool key --window "$wid" Return
