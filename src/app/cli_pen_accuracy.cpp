@@ -201,17 +201,33 @@ int run_pen_accuracy(const PenAccuracyCliOptions& options) {
      << "gravity and north when the pen is quiet. The axis carry for two LEDs (below) keeps the sensor unit's\n"
      << "own orientation: it turns axes by the gyroscope's integral, which the fused orientation's steps\n"
      << "would misplace.\n\n";
-  md << "## Visible LEDs, static at 60 cm for 3 s (no tremor)\n\n| visible LEDs | raw RMS error (mm) | axis aided by the sensors (mm) | filtered with sensors (mm) | tracked frames |\n|---|---|---|---|---|\n";
+  // One row per subset of visible LEDs on `base` (its LEDs hidden from `hide_after` on); the pairs'
+  // aided tips as multiples of four LEDs', lowest and highest.
   const std::pair<const char*, std::array<bool, 4>> sets[] = {
       {"1 2 3 4", {true, true, true, true}}, {"1 3 4", {true, false, true, true}}, {"2 3 4", {false, true, true, true}},
       {"1 4", {true, false, false, true}},   {"1 3", {true, false, true, false}}, {"2 4", {false, true, false, true}},
       {"2 3", {false, true, true, false}},   {"1 2", {true, true, false, false}}, {"3 4", {false, false, true, true}}};
-  for (const auto& [name, lit] : sets) {
+  auto led_table = [&](RigPath base, double hide_after, const PlayOptions& how) {
+    md << "| visible LEDs | raw RMS error (mm) | axis aided by the sensors (mm) | filtered with sensors (mm) | tracked frames |\n"
+       << "|---|---|---|---|---|\n";
+    double four_aided = 1, pair_low = 1e300, pair_high = 0;
+    for (const auto& [name, lit] : sets) {
+      RigPath p = base;
+      p.lit = lit, p.hide_after = hide_after;
+      const Run r = play(p, track, {}, how);
+      md << "| " << name << " | " << mm(r.raw_rms) << " | " << mm(r.aided_rms) << " | " << mm(r.fused_rms) << " | " << r.tracked
+         << " / " << r.frames << " |\n";
+      const auto visible = std::count(lit.begin(), lit.end(), true);
+      if (visible == 4) four_aided = r.aided_rms;
+      if (visible == 2) pair_low = std::min(pair_low, r.aided_rms / four_aided), pair_high = std::max(pair_high, r.aided_rms / four_aided);
+    }
+    return std::pair{pair_low, pair_high};
+  };
+  md << "## Visible LEDs, static at 60 cm for 3 s (no tremor)\n\n";
+  {
     RigPath p;
-    p.depth = 600, p.seconds = 3, p.lit = lit, p.hide_after = 0.5;
-    const Run r = play(p, track);
-    md << "| " << name << " | " << mm(r.raw_rms) << " | " << mm(r.aided_rms) << " | " << mm(r.fused_rms) << " | " << r.tracked
-       << " / " << r.frames << " |\n";
+    p.depth = 600, p.seconds = 3;
+    led_table(p, 0.5, {});
   }
   md << "\nThe LEDs are hidden from 0.5 s on (the pen comes into view whole). A pair of LEDs is identified only\n"
      << "with the pen's last known direction; LEDs 3-4 (62.5 mm apart) and 1-3 (65 mm) are told apart by a 1 mm\n"
@@ -219,16 +235,13 @@ int run_pen_accuracy(const PenAccuracyCliOptions& options) {
   md << "## Visible LEDs, in a trembling hand tracing the square at 60 cm\n\n"
      << "0.5 mm of tremor at 8 Hz, so the pen never stands still and the still detector never measures the\n"
      << "gyroscope's bias; held at the first corner for 1 s, seen whole until then, the square traced in the\n"
-     << "next 4 s. Errors from 1.2 s on, against where the pen is (the tremor is its real motion).\n\n"
-     << "| visible LEDs | raw RMS error (mm) | axis aided by the sensors (mm) | filtered with sensors (mm) | tracked frames |\n|---|---|---|---|---|\n";
-  for (const auto& [name, lit] : sets) {
+     << "next 4 s. Errors from 1.2 s on, against where the pen is (the tremor is its real motion).\n\n";
+  {
     RigPath p;
-    p.kind = "square", p.depth = 600, p.seconds = 5, p.rest_seconds = 1, p.tremor_mm = 0.5, p.lit = lit, p.hide_after = 1.0;
+    p.kind = "square", p.depth = 600, p.seconds = 5, p.rest_seconds = 1, p.tremor_mm = 0.5;
     PlayOptions how;
     how.from = 1.2, how.truth_trembles = true;
-    const Run r = play(p, track, {}, how);
-    md << "| " << name << " | " << mm(r.raw_rms) << " | " << mm(r.aided_rms) << " | " << mm(r.fused_rms) << " | " << r.tracked
-       << " / " << r.frames << " |\n";
+    led_table(p, 1.0, how);
   }
   md << "\nWith the sensor unit (`axis aided`, `input/pen/axis_carry`): the axes of the last 5 s of frames with\n"
      << "three or more LEDs and of the last 1.5 s of pairs, each turned by the gyroscope to the latest frame,\n"
@@ -247,21 +260,12 @@ int run_pen_accuracy(const PenAccuracyCliOptions& options) {
      << "average away: LEDs 3-4 filtered about 4x four there, about 1x on the trembling square).\n\n";
   md << "## Visible LEDs, pivoting and rolling at 55 cm\n\n"
      << "The bent-tip calibration's motion (below): the pen rolls a quarter turn a second and tilts 10-30\n"
-     << "degrees about a point, never still; seen whole for 1 s, errors of the straight tip from 1.2 s on.\n\n"
-     << "| visible LEDs | raw RMS error (mm) | axis aided by the sensors (mm) | filtered with sensors (mm) | tracked frames |\n|---|---|---|---|---|\n";
-  double four_aided = 1, pair_low = 1e300, pair_high = 0;
-  for (const auto& [name, lit] : sets) {
-    RigPath p;
-    p.kind = "pivot", p.depth = 550, p.seconds = 5, p.lit = lit, p.hide_after = 1.0;
-    PlayOptions how;
-    how.from = 1.2;
-    const Run r = play(p, track, {}, how);
-    md << "| " << name << " | " << mm(r.raw_rms) << " | " << mm(r.aided_rms) << " | " << mm(r.fused_rms) << " | " << r.tracked
-       << " / " << r.frames << " |\n";
-    if (std::count(lit.begin(), lit.end(), true) == 4) four_aided = r.aided_rms;
-    if (std::count(lit.begin(), lit.end(), true) == 2)
-      pair_low = std::min(pair_low, r.aided_rms / four_aided), pair_high = std::max(pair_high, r.aided_rms / four_aided);
-  }
+     << "degrees about a point, never still; seen whole for 1 s, errors of the straight tip from 1.2 s on.\n\n";
+  RigPath pivoting;
+  pivoting.kind = "pivot", pivoting.depth = 550, pivoting.seconds = 5;
+  PlayOptions after_view;
+  after_view.from = 1.2;
+  const auto [pair_low, pair_high] = led_table(pivoting, 1.0, after_view);
   md << "\nThe pairs' aided tips are " << mm(pair_low) << "-" << mm(pair_high) << "x four's here: the issue's target (twice)\n"
      << "is " << (pair_high <= 2 ? "met" : "not met for every pair") << " on this motion. The carry places the gyroscope's turns in\n"
      << "the world by the orientation filter, 20 mrad off here; the fused orientation (1 mrad on the axis) was\n"

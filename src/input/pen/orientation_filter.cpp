@@ -84,7 +84,7 @@ void OrientationFilter::update(const InertialSample& s, bool still) {
   // The Kalman filter trusts gravity only once a whole window has been quiet: a first sample's
   // sideways push is not seen by a window of one (the rig's square started 0.3-0.8 rad off that way).
   const bool window_known = recent_.span() >= 0.9 * quiet_seconds;
-  correction_ = {rotation_vector(*measured * glm::inverse(before)), gain >= 1.0 ? 1.0 : window_known ? weight : 0.0,
+  correction_ = {rotation_vector(*measured * glm::inverse(before)), window_known ? weight : 0.0,
                  rotation_vector(q_ * glm::inverse(before)), gain >= 1.0};
 }
 

@@ -20,12 +20,6 @@ Eigen::Matrix3d rotation(const Eigen::Vector3d& theta) {
   return angle < 1e-300 ? Eigen::Matrix3d::Identity() : Eigen::AngleAxisd(angle, theta / angle).toRotationMatrix();
 }
 
-// The rotation vector of a rotation matrix (angle in [0, pi]).
-Eigen::Vector3d rotation_vector(const Eigen::Matrix3d& r) {
-  const Eigen::AngleAxisd a(r);
-  return a.angle() * a.axis();
-}
-
 }  // namespace
 
 Eigen::Vector3d PenKalman::sensed_acceleration(const Eigen::Vector3d& u, const Eigen::Vector3d& s) const {
@@ -91,15 +85,20 @@ double PenKalman::measure_position(double t, const glm::dvec3& tip) {
     return 0;
   }
   predict(t, acceleration_, specific_force_, motion_);
-  // K = P H^T (H P H^T + R)^-1 with H = [I 0 0 0].
+  // H = [I 0 0 0].
   Eigen::Matrix3d s = p_.block<3, 3>(0, 0);
   for (int k = 0; k < 3; ++k) s(k, k) += std::pow(options_.measurement_sigma[k], 2);
   const Eigen::Matrix3d s_inverse = s.inverse();
   const Eigen::Vector3d innovation = z - x_.head<3>();
-  const Eigen::Matrix<double, kStates, 3> gain = p_.block<kStates, 3>(0, 0) * s_inverse;
-  x_ += gain * innovation;
-  p_ -= gain * p_.block<3, kStates>(0, 0);
+  correct_block(0, innovation, s_inverse);
   return innovation.dot(s_inverse * innovation) + std::log(s.determinant());
+}
+
+void PenKalman::correct_block(int first, const Eigen::Vector3d& innovation, const Eigen::Matrix3d& s_inverse) {
+  // K = P H^T S^-1 with H picking states first..first+2: P's columns there.
+  const Eigen::Matrix<double, kStates, 3> gain = p_.block<kStates, 3>(0, first) * s_inverse;
+  x_ += gain * innovation;
+  p_ -= gain * p_.block<3, kStates>(first, 0);
 }
 
 bool PenKalman::measure_axis(double t, const glm::dvec3& seen, const glm::dvec3& nominal, double variance) {
@@ -148,14 +147,13 @@ void PenKalman::measure_orientation(double t, const glm::dvec3& difference, doub
   Eigen::Matrix3d s = p_.block<3, 3>(9, 9) + variance * Eigen::Matrix3d::Identity();
   const double distance = std::sqrt(innovation.dot(s.inverse() * innovation));
   if (distance > kOrientationGate) s = p_.block<3, 3>(9, 9) + variance * (distance / kOrientationGate) * Eigen::Matrix3d::Identity();
-  const Eigen::Matrix<double, kStates, 3> gain = p_.block<kStates, 3>(0, 9) * s.inverse();
-  x_ += gain * innovation;
-  p_ -= gain * p_.block<3, kStates>(9, 0);
+  correct_block(9, innovation, s.inverse());
 }
 
 void PenKalman::turn_nominal(const glm::dvec3& turn) {
   // truth = exp(theta) nominal = exp(theta) exp(-r) (exp(r) nominal).
-  if (orientation_started_) x_.segment<3>(9) = rotation_vector(Eigen::Matrix3d(rotation(x_.segment<3>(9)) * rotation(-to_eigen(turn))));
+  if (!orientation_started_) return;
+  x_.segment<3>(9) = to_eigen(rotation_vector(rotation_from_vector(orientation_error()) * rotation_from_vector(-turn)));
 }
 
 void PenKalman::measure_acceleration(double t, const glm::dvec3& acceleration, const glm::dvec3& specific_force) {
@@ -181,9 +179,7 @@ void PenKalman::measure_still(double t) {
   // z = v = 0 with R = still_velocity_sigma^2: H = [0 I 0 0].
   Eigen::Matrix3d s = p_.block<3, 3>(3, 3);
   for (int k = 0; k < 3; ++k) s(k, k) += std::pow(options_.still_velocity_sigma, 2);
-  const Eigen::Matrix<double, kStates, 3> gain = p_.block<kStates, 3>(0, 3) * s.inverse();
-  x_ -= gain * x_.segment<3>(3);
-  p_ -= gain * p_.block<3, kStates>(3, 0);
+  correct_block(3, -x_.segment<3>(3), s.inverse());
 }
 
 glm::dvec3 PenKalman::position_at(double t) const {

@@ -82,7 +82,6 @@ class PenKalman {
   bool started() const { return started_; }
   glm::dvec3 position() const { return {x_[0], x_[1], x_[2]}; }
   glm::dvec3 velocity() const { return {x_[3], x_[4], x_[5]}; }
-  glm::dvec3 acceleration_bias() const { return {x_[6], x_[7], x_[8]}; }
   // theta: the rotation (cameras' frame) from the orientation filter's orientation to the filter's.
   glm::dvec3 orientation_error() const { return {x_[9], x_[10], x_[11]}; }
   // The position predicted for time t (no update): what a renderer between samples shows.
@@ -105,6 +104,8 @@ class PenKalman {
   using State = Eigen::Matrix<double, kStates, 1>;
   using Covariance = Eigen::Matrix<double, kStates, kStates>;
   void predict(double t, const Eigen::Vector3d& acceleration, const Eigen::Vector3d& specific_force, Motion motion);
+  // A measurement of three consecutive states (from `first`): the Kalman gain and the update.
+  void correct_block(int first, const Eigen::Vector3d& innovation, const Eigen::Matrix3d& s_inverse);
   // The hand's acceleration the model takes from a sensor acceleration u and its specific force s.
   Eigen::Vector3d sensed_acceleration(const Eigen::Vector3d& u, const Eigen::Vector3d& s) const;
 

@@ -30,9 +30,9 @@ void PenFusion::inertial(const InertialSample& in) {
   still_now_ = still;
   orientation_.update(in, still);
   // Gravity and north as the orientation filter saw them measure its error; then its turn toward
-  // them is its own (the Kalman filter's orientation does not move with it).
-  // After a gap in the sensor stream the orientation filter starts from them afresh, and what the
-  // Kalman filter knew of its error is gone.
+  // them is its own (the Kalman filter's orientation does not move with it). After a gap in the
+  // sensor stream the orientation filter starts from them afresh: what the Kalman filter knew of its
+  // error is gone.
   const OrientationFilter::Correction& c = orientation_.last_correction();
   if (c.restarted) {
     kalman_.forget_orientation();
@@ -61,6 +61,8 @@ glm::dquat PenFusion::orientation() const {
   return glm::normalize(rotation_from_vector(glm::transpose(world_to_camera_) * kalman_.orientation_error()) * nominal);
 }
 
+glm::dvec3 PenFusion::sensor_axis() const { return world_to_camera_ * (orientation_.orientation() * glm::dvec3(0, 0, 1)); }
+
 double PenFusion::axis_variance(const TipEstimate& seen) const {
   // Across the axis: its LEDs' noise over their spread along it.
   const glm::dvec3& r = options_.kalman.measurement_sigma;
@@ -83,7 +85,7 @@ TipEstimate PenFusion::aided(double t, const TipEstimate& seen) {
   if (leds >= 3) {
     const double sigma2 = leds * seen.rms_line_distance * seen.rms_line_distance / (2.0 * leds - 4.0);
     led_var_ = led_var_ < 0 ? sigma2 : 0.95 * led_var_ + 0.05 * sigma2;
-    const glm::dvec3 body_axis = world_to_camera_ * (orientation * glm::dvec3(0, 0, 1));
+    const glm::dvec3 body_axis = sensor_axis();
     const double off = std::acos(std::clamp(glm::dot(body_axis, seen.axis), -1.0, 1.0));
     orientation_var_ = 0.95 * orientation_var_ + 0.05 * off * off;
   }
@@ -129,8 +131,7 @@ PenSample PenFusion::frame(double t, const std::optional<TipEstimate>& seen_raw)
     // the carried one, made from the orientation).
     const int leds = int(std::count(seen->visible.begin(), seen->visible.end(), true));
     if (leds >= 3 && orientation_.started() && seen->spread_mm2 > 0)
-      kalman_.measure_axis(t, seen->axis, world_to_camera_ * (orientation_.orientation() * glm::dvec3(0, 0, 1)),
-                           axis_variance(*seen));
+      kalman_.measure_axis(t, seen->axis, sensor_axis(), axis_variance(*seen));
     last_seen_ = t;
     recent_tips_.emplace_back(t, tip);
     while (recent_tips_.front().first < t - kMotionWindowSeconds) recent_tips_.pop_front();
