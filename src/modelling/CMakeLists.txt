@@ -1,6 +1,7 @@
 add_library(airclay_modelling STATIC
   boolean.cpp
   contact_intersection.cpp
+  contact_triangulation.cpp
   coplanar_contact.cpp
   curvature.cpp
   cut_out.cpp

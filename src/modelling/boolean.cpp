@@ -17,72 +17,15 @@
 #include "core/mesh_build.hpp"
 #include "core/mesh_checks.hpp"
 #include "core/polygon.hpp"
+#include "modelling/contact_triangulation.hpp"
 #include "modelling/coplanar_contact.hpp"
 #include "modelling/pinched_vertices.hpp"
+#include "modelling/split_mesh.hpp"
 
 namespace airclay {
 namespace {
 
-// A vertex of the results: an input vertex of A (side 0) or B (side 1), or a crossing point (side 2).
-struct Node {
-  int side, index;
-  bool operator<(const Node& o) const { return side != o.side ? side < o.side : index < o.index; }
-  bool operator==(const Node& o) const = default;
-};
-
-// A polygon of the split meshes: its corners (in the input face's orientation) and that face.
-struct Polygon {
-  std::span<const Node> nodes;
-  int face = -1;
-};
-
-// Polygons stored flat: one allocation for all their corners, not one per polygon (a large mesh has a
-// million faces, each a polygon here).
-class PolygonList {
- public:
-  void add(const std::vector<Node>& nodes, int face) {
-    nodes_.insert(nodes_.end(), nodes.begin(), nodes.end());
-    start_.push_back(std::uint32_t(nodes_.size()));
-    face_.push_back(face);
-  }
-  void reserve(std::size_t polygons, std::size_t corners) {
-    nodes_.reserve(corners);
-    start_.reserve(polygons + 1);
-    face_.reserve(polygons);
-  }
-  std::size_t size() const { return face_.size(); }
-  Polygon operator[](std::size_t p) const {
-    return {std::span<const Node>(nodes_.data() + start_[p], start_[p + 1] - start_[p]), face_[p]};
-  }
-
- private:
-  HugeVector<Node> nodes_;
-  HugeVector<std::uint32_t> start_{0};
-  HugeVector<int> face_;
-};
-
-// Where a polygon of one mesh is with respect to the other mesh.
-enum Place : char {
-  Outside,
-  Inside,
-  ContactSame,      // in a coplanar contact whose faces point the same way
-  ContactOpposite,  // in a coplanar contact whose faces point opposite ways
-};
-
-// One mesh's faces, cut along the curve: the polygons and, for the classification, their patches.
-struct SplitMesh {
-  PolygonList polygons;
-  HugeVector<int> whole;    // per input face: its polygon where it came through unchanged, else -1
-  HugeVector<int> patch;    // per polygon
-  HugeVector<Place> place;  // per polygon
-};
-
-// The node a curve point is in one mesh's polygons: that mesh's vertex where it is one (coplanar
-// contacts), else the point itself.
-Node node_of(const MeshIntersection& x, int point, int side) {
-  const int v = x.points[point].vertex[side];
-  return v >= 0 ? Node{side, v} : Node{2, point};
-}
+using namespace split;
 
 class Splitter {
  public:
@@ -407,18 +350,6 @@ Vec3 position(const Node& n, const Mesh* mesh[2], const MeshIntersection& x) {
   return n.side == 2 ? x.points[n.index].position : mesh[n.side]->point(Mesh::VertexHandle(n.index));
 }
 
-// Nodes numbered densely (A's vertices, B's vertices, the crossing points), so an edge is one 64-bit key.
-struct NodeIds {
-  std::size_t a = 0, b = 0;
-  std::uint64_t operator()(const Node& n) const {
-    return n.side == 0 ? std::uint64_t(n.index) : n.side == 1 ? a + std::uint64_t(n.index) : a + b + std::uint64_t(n.index);
-  }
-  std::uint64_t edge(const Node& u, const Node& v) const {
-    const std::uint64_t p = (*this)(u), q = (*this)(v);
-    return p < q ? p << 32 | q : q << 32 | p;
-  }
-};
-
 // Patches: polygons joined by an edge that is not part of the curve. Contact polygons join none.
 // Faces that came through whole are joined through the mesh's own edges; only the polygons of cut
 // faces, and the sides of whole faces next to them, are matched by their corners.
@@ -486,8 +417,10 @@ struct Part {
   bool takes(std::size_t polygon) const { return take[split->place[polygon]]; }
 };
 
+// `on_diagonal` (contact mode, concave faces cut for it): per curve point, whether it is there only
+// because a diagonal was crossed; a result vertex made of such points alone goes where it is not needed.
 void assemble(Mesh& out, const std::vector<Part>& parts, const Mesh* mesh[2], const MeshIntersection& x,
-              const NodeIds& ids, bool merge_by_position) {
+              const NodeIds& ids, bool merge_by_position, const std::vector<char>& on_diagonal) {
   // Sized exactly: the vertices the polygons use (the edges and faces are made in one go). A node's
   // result vertex, until it is made: -1 unused, -2 used, -3 used by a cut face (only there can an
   // input vertex be where a crossing point is: that point is on one of its edges or faces).
@@ -558,6 +491,17 @@ void assemble(Mesh& out, const std::vector<Part>& parts, const Mesh* mesh[2], co
       else faces_out.add(corners);
     }
   }
+  if (merge_by_position && !on_diagonal.empty()) {
+    std::vector<char> removable(out.n_vertices(), 0), needed(out.n_vertices(), 0);
+    for (std::size_t id = 0; id < vertex.size(); ++id) {
+      const int v = vertex[id];
+      if (v < 0) continue;
+      const bool point = id >= ids.a + ids.b;
+      (point && on_diagonal[id - ids.a - ids.b] ? removable : needed)[v] = 1;
+    }
+    for (std::size_t v = 0; v < removable.size(); ++v) removable[v] = removable[v] && !needed[v];
+    remove_straight_vertices(held, removable, out);
+  }
   if (merge_by_position) {  // solids touching at a point keep one vertex each there
     for (int v : split_pinched_vertices(held, int(out.n_vertices()))) out.add_vertex(out.point(Mesh::VertexHandle(v)));
     for (const auto& face : held) faces_out.add(face);
@@ -626,6 +570,7 @@ struct Classified {
   NodeIds ids;
   SplitMesh split[2];
   bool merge_by_position = false;  // coplanar contacts: the meshes' vertices meet
+  std::vector<char> on_diagonal;   // per curve point: made by a diagonal of a cut concave face
 };
 
 // Contact polygons: those of a face in a coplanar overlap that lie inside the overlap.
@@ -762,6 +707,20 @@ Classified classify(const Mesh& a, const Mesh& b, IntersectionMode mode, const R
   return c;
 }
 
+// Contact mode decides convex faces: concave planar faces near the other mesh are cut into
+// triangles for it (modelling/contact_triangulation.hpp), and their pieces joined back after the
+// classification, so every result sees the input's faces again.
+Classified classify_with_contacts(const Mesh& a, const Mesh& b, const Reporter& report) {
+  const TriangulatedCopy cut[2] = {triangulate_concave_faces(a, mesh_bounds(b)), triangulate_concave_faces(b, mesh_bounds(a))};
+  if (cut[0].cut_faces == 0 && cut[1].cut_faces == 0) return classify(a, b, IntersectionMode::Contacts, report);
+  const TriangulatedCopy* copies[2] = {cut[0].cut_faces ? &cut[0] : nullptr, cut[1].cut_faces ? &cut[1] : nullptr};
+  Classified c = classify(copies[0] ? copies[0]->mesh : a, copies[1] ? copies[1]->mesh : b, IntersectionMode::Contacts, report);
+  for (int side = 0; side < 2; ++side)
+    if (copies[side]) join_diagonal_pieces(c.split[side], side, *copies[side], c.x);
+  c.on_diagonal = points_on_diagonals(c.x, copies);
+  return c;
+}
+
 // The perturbed intersection first (the fast path, and every contact it can decide); where it
 // cannot — coplanar faces, or contacts the perturbation moves apart so that the curve would end
 // inside a face or meet itself (tangent surfaces, open meshes ending on the other's edges) — contact
@@ -770,7 +729,7 @@ Classified classify(const Mesh& a, const Mesh& b, const Reporter& report = {}) {
   try {
     return classify(a, b, IntersectionMode::Perturbed, report);
   } catch (const DegenerateContact&) {
-    return classify(a, b, IntersectionMode::Contacts, report);
+    return classify_with_contacts(a, b, report);
   }
 }
 
@@ -789,7 +748,7 @@ void assemble_op(Mesh& out, BooleanOp op, const Classified& c, const Mesh& a, co
     case BooleanOp::AMinusB: parts = {{&s[0], {true, false, false, true}}, {&s[1], inside, true}}; break;
     case BooleanOp::BMinusA: parts = {{&s[1], {true, false, false, true}}, {&s[0], inside, true}}; break;
   }
-  assemble(out, parts, mesh, c.x, c.ids, c.merge_by_position);
+  assemble(out, parts, mesh, c.x, c.ids, c.merge_by_position, c.on_diagonal);
 }
 
 }  // namespace

@@ -8,7 +8,8 @@
 // points where an edge of A crosses an edge of B in the plane are computed, for the output. Handled:
 // planar convex faces overlapping in any way (identical, one inside the other, partly), and identical
 // faces of any shape. A coplanar overlap of a concave or non-planar face that is not identical to the
-// other throws DegenerateContact.
+// other throws DegenerateContact (the Booleans cut concave planar faces into triangles before contact
+// mode: modelling/contact_triangulation.hpp).
 #pragma once
 
 #include <vector>

@@ -7,6 +7,8 @@
 #include <iterator>
 #include <vector>
 
+#include "core/polygon.hpp"
+
 namespace airclay {
 
 std::optional<std::pair<int, int>> find_self_intersection(const Mesh& mesh) {
@@ -18,9 +20,21 @@ std::optional<std::pair<int, int>> find_self_intersection(const Mesh& mesh) {
   for (auto h : mesh.vertices()) v.push_back(t.add_vertex({mesh.point(h)[0], mesh.point(h)[1], mesh.point(h)[2]}));
   std::vector<int> face_of;  // triangle -> the mesh's face
   std::vector<Triangles::Vertex_index> c;
+  std::vector<Vec3> at;
   for (auto f : mesh.faces()) {
     c.clear();
-    for (auto h : mesh.fv_range(f)) c.push_back(v[h.idx()]);
+    at.clear();
+    for (auto h : mesh.fv_range(f)) {
+      c.push_back(v[h.idx()]);
+      at.push_back(mesh.point(h));
+    }
+    // A concave face's fan leaves the face (and would cross its neighbours): ear clipping instead.
+    if (c.size() > 3 && !is_convex(at, newell_normal(at))) {
+      const std::vector<uint32_t> tri = triangulate_polygon(at);
+      for (std::size_t k = 0; k + 2 < tri.size(); k += 3)
+        if (t.add_face(c[tri[k]], c[tri[k + 1]], c[tri[k + 2]]) != Triangles::null_face()) face_of.push_back(f.idx());
+      continue;
+    }
     for (std::size_t k = 1; k + 1 < c.size(); ++k)
       if (t.add_face(c[0], c[k], c[k + 1]) != Triangles::null_face()) face_of.push_back(f.idx());
   }

@@ -328,6 +328,38 @@ TEST(CliBoolean, AllWritesWhatCanBeMadeAndNamesWhatCannot) {
     EXPECT_TRUE(std::filesystem::exists(dir / "out" / (std::string(name) + ".off"))) << name;
 }
 
+TEST(CliBoolean, ConcaveFacesInACoplanarContact) {
+  // CGAL's corner_poly.off (an L-prism, z from -1 to 1) and a copy standing on it, moved half a unit
+  // across: the two L faces in the plane z = 1 overlap. The inputs' concave faces are not read as
+  // crossing themselves (a fan of an L face leaves it), and all four results are made.
+  const auto dir = test::output_dir("cli_boolean_concave");
+  const std::string a = test::cgal("corner_poly.off").string();
+  {
+    std::ifstream in(a);
+    std::ofstream out(dir / "moved.off");
+    std::string header;
+    int vertices = 0, faces = 0, edges = 0;
+    in >> header >> vertices >> faces >> edges;
+    out << "OFF\n" << vertices << ' ' << faces << " 0\n";
+    for (int v = 0; v < vertices; ++v) {
+      double x, y, z;
+      in >> x >> y >> z;
+      out << x + 0.5 << ' ' << y + 0.5 << ' ' << z + 2 << '\n';
+    }
+    for (std::string line; std::getline(in, line);) out << line << '\n';
+  }
+  const Result r = run("boolean " + a + " " + (dir / "moved.off").string() + " --op all -o " + (dir / "out").string() +
+                       " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["results"]["union"]["volume"].get<double>(), 12.0, 1e-12);
+  EXPECT_NEAR(j["results"]["intersection"]["volume"].get<double>(), 0.0, 1e-12);
+  for (const char* name : {"union", "a-minus-b", "b-minus-a"}) {
+    EXPECT_TRUE(j["results"][name]["closed"].get<bool>()) << name;
+    EXPECT_EQ(j["results"][name]["face_degrees"].count("3"), 0u) << name << ": no triangle left of the cut";
+  }
+}
+
 TEST(CliBoolean, AnInputThatCrossesItselfIsRefusedUnlessAllowed) {
   const auto dir = test::output_dir("cli_boolean_self");
   {  // two overlapping cubes in one file

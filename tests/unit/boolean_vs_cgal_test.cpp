@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "core/mesh_checks.hpp"
+#include "core/mesh_io.hpp"
 #include "modelling/boolean.hpp"
 #include "peer/cgal_mesh.hpp"
 #include "unit/test_meshes.hpp"
@@ -107,6 +108,29 @@ TEST(BooleanVsCgal, CubesOnOneFloorOverlappingInACorner) {
   expect_volumes_match_cgal(test::unit_cube(), test::unit_cube({0.5, 0.5, 0.0}));
 }
 
+// Results compared with CGAL's one by one, over a sweep of placements.
+struct SweepTally {
+  int matched = 0, both_refused = 0, overlapping = 0;
+};
+
+// One result against CGAL's: both refuse it (it could not be a manifold), or ours is a closed manifold
+// (or empty) with CGAL's volume.
+void expect_result_matches_cgal(const Mesh& a, const Mesh& b, const CgalOp& op, double scale, SweepTally& tally) {
+  const std::optional<double> theirs = cgal_volume(a, b, op);
+  std::string refusal;
+  const std::optional<Mesh> ours = boolean_or_refusal(a, b, op.op, refusal);
+  ASSERT_EQ(bool(ours), bool(theirs)) << (ours ? "CGAL refused, we did not" : "we refused: " + refusal);
+  if (!ours) {
+    ++tally.both_refused;
+    return;
+  }
+  const MeshStats st = mesh_stats(*ours);
+  EXPECT_NEAR(st.volume / scale, *theirs / scale, 1e-9);
+  EXPECT_TRUE(ours->n_faces() == 0 || (st.closed && st.manifold && st.isolated_vertices == 0));
+  tally.overlapping += op.op == BooleanOp::Intersection && st.volume > 0;
+  ++tally.matched;
+}
+
 // Boxes on a half-unit grid, quads against CGAL's triangulated cube: coplanar overlaps, edges on
 // edges and vertices on vertices everywhere. Each result either matches CGAL's volume and is a closed
 // manifold, or both refuse it (it could not be a manifold: boxes sharing only an edge).
@@ -121,32 +145,49 @@ TEST(BooleanVsCgal, BoxesOnAHalfUnitGrid) {
     for (int k = 0; k < 3; ++k) size[k] = 0.5 * double(1 + next() % 4), at[k] = 0.5 * double(next() % spread);
     return test::transformed(unit, glm::translate(glm::dmat4(1.0), at) * glm::scale(glm::dmat4(1.0), size));
   };
-  int matched = 0, both_refused = 0, overlapping = 0;
+  SweepTally tally;
   for (int pair = 0; pair < 200; ++pair) {
     const unsigned spread = pair < 100 ? 4 : 5;  // the first half overlap, the second also touch
     const Mesh a = box(quad, spread), b = box(pair % 2 ? tri : quad, spread);
     const double scale = std::max(mesh_stats(a).volume, mesh_stats(b).volume);
     for (const CgalOp& op : kOps) {
       SCOPED_TRACE("pair " + std::to_string(pair) + " " + to_string(op.op));
-      const std::optional<double> theirs = cgal_volume(a, b, op);
-      std::string refusal;
-      const std::optional<Mesh> ours = boolean_or_refusal(a, b, op.op, refusal);
-      ASSERT_EQ(bool(ours), bool(theirs)) << (ours ? "CGAL refused, we did not" : "we refused: " + refusal);
-      if (!ours) {
-        ++both_refused;
-        continue;
-      }
-      const MeshStats st = mesh_stats(*ours);
-      EXPECT_NEAR(st.volume / scale, *theirs / scale, 1e-6);
-      EXPECT_TRUE(ours->n_faces() == 0 || (st.closed && st.manifold && st.isolated_vertices == 0));
-      overlapping += op.op == BooleanOp::Intersection && st.volume > 0;
-      ++matched;
+      expect_result_matches_cgal(a, b, op, scale, tally);
     }
   }
-  std::cout << matched << " box results matched CGAL (" << overlapping << " pairs overlapping), " << both_refused
-            << " refused by both as not manifold\n";
-  EXPECT_GE(overlapping, 100);
-  EXPECT_GE(both_refused, 1);
+  std::cout << tally.matched << " box results matched CGAL (" << tally.overlapping << " pairs overlapping), "
+            << tally.both_refused << " refused by both as not manifold\n";
+  EXPECT_GE(tally.overlapping, 100);
+  EXPECT_GE(tally.both_refused, 1);
+}
+
+// CGAL's corner_poly.off (an L-shaped prism: two concave hexagons, six quads) against itself turned
+// by quarter turns and moved by half units, level, half up and stacked: coplanar contacts of concave
+// faces (contact mode cuts them into triangles and joins the pieces back), against CGAL, which
+// triangulates. Each result matches CGAL's volume as a closed manifold, or both refuse it.
+TEST(BooleanVsCgal, CornerPolyAgainstItselfOnAHalfUnitGrid) {
+  const Mesh a = read_mesh(test::cgal("corner_poly.off"));
+  SweepTally tally;
+  for (int quarter = 0; quarter < 4; ++quarter)
+    for (double dx : {0.0, 0.5, 1.0})
+      for (double dy : {0.0, 0.5, 1.0})
+        for (double dz : {0.0, 1.0, 2.0}) {
+          Mesh b = a;
+          for (auto v : b.vertices()) {  // turned about (1, 1) exactly
+            Vec3 p = b.point(v);
+            for (int k = 0; k < quarter; ++k) p = Vec3(2.0 - p[1], p[0], p[2]);
+            b.set_point(v, p + Vec3(dx, dy, dz));
+          }
+          for (const CgalOp& op : kOps) {
+            SCOPED_TRACE("quarter " + std::to_string(quarter) + " offset " + std::to_string(dx) + " " + std::to_string(dy) +
+                         " " + std::to_string(dz) + " " + to_string(op.op));
+            expect_result_matches_cgal(a, b, op, 6.0, tally);
+          }
+        }
+  std::cout << tally.matched << " corner_poly results matched CGAL (" << tally.overlapping << " placements overlapping), "
+            << tally.both_refused << " refused by both as not manifold\n";
+  EXPECT_GE(tally.overlapping, 60);
+  EXPECT_GE(tally.both_refused, 1);
 }
 
 // CGAL's own corefinement suite (shared/data/boolean/cgal-coref/pairs.txt) with CGAL's expected

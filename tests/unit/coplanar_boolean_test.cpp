@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <iostream>
+#include <set>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -201,25 +202,41 @@ bool in_l_footprint(double x, double y, int quarter, glm::dvec2 offset) {
   return (p.x > 0 && p.x < 2 && p.y > 0 && p.y < 1) || (p.x > 0 && p.x < 1 && p.y > 0 && p.y < 2);
 }
 
-TEST(CoplanarBoolean, LBlocksInEveryPlacementOnAHalfUnitGridAreRightOrRefused) {
+// No trace of the triangles contact mode cut concave faces into: the L-blocks' results are
+// rectilinear (every face has four corners or more), and a vertex with only two neighbours is one of
+// the inputs' (an L's inner corner where the other block fills the notch flush), never a new one.
+void expect_no_diagonal_left(const Mesh& m, const Mesh& a, const Mesh& b, const std::string& what) {
+  for (auto f : m.faces()) EXPECT_GE(m.valence(f), 4u) << what << ": face " << f.idx();
+  std::set<std::array<double, 3>> input;
+  for (const Mesh* in : {&a, &b})
+    for (auto v : in->vertices()) input.insert({in->point(v)[0], in->point(v)[1], in->point(v)[2]});
+  for (auto v : m.vertices())
+    if (m.valence(v) < 3)
+      EXPECT_TRUE(input.count({m.point(v)[0], m.point(v)[1], m.point(v)[2]})) << what << ": a new vertex at " << m.point(v)
+                                                                              << " with two neighbours";
+}
+
+TEST(CoplanarBoolean, LBlocksInEveryPlacementOnAHalfUnitGrid) {
   // A second L-block turned by quarter turns, moved by half units, standing on the first, level with
-  // it or half up: contacts coplanar somewhere (tops, bottoms, sides), concave faces on both. Each
-  // result made is a closed manifold whose volume is the footprints' overlap (counted on a quarter-
-  // unit grid) times the heights' overlap; one that would not be a manifold is named; a Boolean
-  // whose contact is not handled (a concave face in a coplanar contact) is refused in one line.
-  // Never a wrong result (imprinting concave faces was tried in session 7 and taken back: this
-  // placement sweep found results with wrong volumes that its three hand-made cases had passed).
-  int made = 0, refused = 0, not_manifold = 0;
+  // it or half up: contacts coplanar somewhere (tops, bottoms, sides), concave faces on both (contact
+  // mode cuts them into triangles and joins the pieces back). Each result is a closed manifold whose
+  // volume is the footprints' overlap (counted on a quarter-unit grid) times the heights' overlap,
+  // with the inputs' kind of faces; one that would not be a manifold (blocks touching along an edge)
+  // is named, as CGAL does. Session 7's imprint of concave faces passed three hand-made cases and gave
+  // wrong volumes here, and was taken back.
+  int made = 0, not_manifold = 0;
   for (int quarter = 0; quarter < 4; ++quarter)
     for (double dx : {0.0, 0.5, 1.0})
       for (double dy : {0.0, 0.5, 1.0})
         for (double z0 : {0.0, 0.5, 1.0}) {
           const glm::dvec2 offset(dx, dy);
           const Mesh a = l_block(1.0, 0.0, 1.0);
-          const Mesh b = transformed(l_block(1.0, z0, 1.0),
-                                     glm::translate(glm::dmat4(1.0), glm::dvec3(offset + glm::dvec2(1.0), 0.0)) *
-                                         glm::rotate(glm::dmat4(1.0), quarter * M_PI / 2, glm::dvec3(0, 0, 1)) *
-                                         glm::translate(glm::dmat4(1.0), glm::dvec3(-1, -1, 0)));
+          Mesh b = l_block(1.0, z0, 1.0);
+          for (auto v : b.vertices()) {  // turned about (1, 1) exactly (a rotation matrix leaves 1e-16s)
+            Vec3 p = b.point(v);
+            for (int k = 0; k < quarter; ++k) p = Vec3(2.0 - p[1], p[0], p[2]);
+            b.set_point(v, p + Vec3(offset.x, offset.y, 0.0));
+          }
           double area = 0;
           for (double x = -2.25; x < 4; x += 0.5)
             for (double y = -2.25; y < 4; y += 0.5)
@@ -227,34 +244,84 @@ TEST(CoplanarBoolean, LBlocksInEveryPlacementOnAHalfUnitGridAreRightOrRefused) {
           const double shared = area * std::max(0.0, 1.0 - z0);
           const std::string what = "quarter " + std::to_string(quarter) + " offset " + std::to_string(dx) + " " +
                                    std::to_string(dy) + " z " + std::to_string(z0);
-          try {
-            const BooleanResults r = boolean_all(a, b);
-            ++made;
-            const std::pair<BooleanOp, double> expected[] = {{BooleanOp::Union, 6.0 - shared},
-                                                             {BooleanOp::Intersection, shared},
-                                                             {BooleanOp::AMinusB, 3.0 - shared},
-                                                             {BooleanOp::BMinusA, 3.0 - shared}};
-            for (const auto& [op, volume] : expected) {
-              const std::string which = what + " op " + std::to_string(int(op));
-              const std::string& error = r.errors[int(op)];
-              if (!error.empty()) {  // named, not made: only a result that cannot be a manifold
-                ++not_manifold;
-                EXPECT_NE(error.find("manifold"), std::string::npos) << which << ": " << error;
-              } else if (volume > 0) {
-                expect_solid(r.get(op), volume, which.c_str());
-              } else {
-                expect_empty(r.get(op), which.c_str());
-              }
+          const BooleanResults r = boolean_all(a, b);
+          ++made;
+          const std::pair<BooleanOp, double> expected[] = {{BooleanOp::Union, 6.0 - shared},
+                                                           {BooleanOp::Intersection, shared},
+                                                           {BooleanOp::AMinusB, 3.0 - shared},
+                                                           {BooleanOp::BMinusA, 3.0 - shared}};
+          for (const auto& [op, volume] : expected) {
+            const std::string which = what + " " + to_string(op);
+            const std::string& error = r.errors[int(op)];
+            if (!error.empty()) {  // named, not made: only a result that cannot be a manifold
+              ++not_manifold;
+              EXPECT_NE(error.find("manifold"), std::string::npos) << which << ": " << error;
+            } else if (volume > 0) {
+              expect_solid(r.get(op), volume, which.c_str());
+              expect_no_diagonal_left(r.get(op), a, b, which);
+            } else {
+              expect_empty(r.get(op), which.c_str());
             }
-          } catch (const DegenerateContact& e) {  // the whole Boolean refused, in one line
-            ++refused;
-            EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << what;
           }
         }
-  std::cout << made << " placements with results (" << not_manifold << " results named as not manifolds), " << refused
-            << " refused\n";
-  EXPECT_GT(made, 0);
-  EXPECT_EQ(made + refused, 108);
+  std::cout << made << " placements, " << not_manifold << " results named as not manifolds\n";
+  EXPECT_EQ(made, 108);
+}
+
+TEST(CoplanarBoolean, LBlocksStackedFlushGiveThePureUnion) {
+  // Both contact faces concave (L-shaped hexagons), identical and facing each other.
+  const Mesh a = l_block(1.0, 0.0, 1.0), b = l_block(1.0, 1.0, 0.5);
+  const BooleanResults r = boolean_all(a, b);
+  expect_solid(r.union_of, 4.5, "union");
+  EXPECT_EQ(faces_in_plane(r.union_of, 2, 1.0), 0u) << "no face in the shared plane";
+  EXPECT_EQ(r.union_of.n_faces(), 14u) << "the six sides of each and the two far L faces, none added";
+  EXPECT_EQ(r.union_of.n_vertices(), 18u);
+  expect_empty(r.intersection, "intersection");
+  expect_solid(r.a_minus_b, 3.0, "A \\ B");
+  expect_solid(r.b_minus_a, 1.5, "B \\ A");
+  // B \ A is B itself: its faces come out as they went in, the L face with its own corners in order.
+  EXPECT_EQ(r.b_minus_a.n_faces(), 8u);
+  EXPECT_EQ(mesh_stats(r.b_minus_a).face_degrees, mesh_stats(b).face_degrees);
+}
+
+// The area of m's faces lying wholly in the plane z = value.
+double area_in_plane_z(const Mesh& m, double value) {
+  double area = 0;
+  for (auto f : m.faces()) {
+    std::vector<Vec3> corners;
+    bool in_plane = true;
+    for (auto v : m.fv_range(f)) in_plane = in_plane && m.point(v)[2] == value, corners.push_back(m.point(v));
+    if (in_plane) area += OpenMesh::norm(newell_normal(corners)) / 2;
+  }
+  return area;
+}
+
+TEST(CoplanarBoolean, LBlocksOverlappingOffsetInAPlane) {
+  // Two concave faces overlapping in three rectangles (1.25 of their 3 each): their
+  // triangles' diagonals cross each other inside the contact and leave nothing behind.
+  const Mesh a = l_block(1.0, 0.0, 1.0), b = l_block(1.0, 1.0, 0.5, {0.5, 0.5});
+  const BooleanResults r = boolean_all(a, b);
+  expect_solid(r.union_of, 4.5, "union");
+  EXPECT_NEAR(area_in_plane_z(r.union_of, 1.0), 2 * (3.0 - 1.25), 1e-12) << "what of each face the other does not cover";
+  expect_no_diagonal_left(r.union_of, a, b, "union");
+  expect_empty(r.intersection, "intersection");
+  expect_solid(r.a_minus_b, 3.0, "A \\ B");
+  expect_solid(r.b_minus_a, 1.5, "B \\ A");
+}
+
+TEST(CoplanarBoolean, ConcaveAndConvexFacesOverlappingInAPlane) {
+  // A unit cube standing on an L-block's top, across the inner corner, half on it and half over
+  // the notch: the cube's bottom square is cut by the L's outline, the L's top by the square.
+  const Mesh l = l_block(1.0, 0.0, 1.0), c = unit_cube({0.5, 0.5, 1.0});
+  const BooleanResults r = boolean_all(l, c);
+  expect_solid(r.union_of, 4.0, "union");
+  expect_no_diagonal_left(r.union_of, l, c, "union");
+  expect_empty(r.intersection, "intersection");
+  expect_solid(r.a_minus_b, 3.0, "L \\ cube");
+  expect_solid(r.b_minus_a, 1.0, "cube \\ L");
+  // The L's top and the square overlap in three quarters of the square: in the union's plane z = 1
+  // what is left is the L's top outside the square and the square's quarter over the notch.
+  EXPECT_NEAR(area_in_plane_z(r.union_of, 1.0), 3.0 - 0.75 + 0.25, 1e-12);
 }
 
 }  // namespace
