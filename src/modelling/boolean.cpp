@@ -19,6 +19,7 @@
 #include "core/polygon.hpp"
 #include "modelling/contact_triangulation.hpp"
 #include "modelling/coplanar_contact.hpp"
+#include "modelling/exact_predicates.hpp"
 #include "modelling/pinched_vertices.hpp"
 #include "modelling/split_mesh.hpp"
 
@@ -61,10 +62,7 @@ class Splitter {
         if (it == on_edge_.end()) continue;
         touched = true;
         std::vector<int> pts = it->second;
-        const Vec3 a = mesh_.point(from), d = mesh_.point(to) - a;
-        std::sort(pts.begin(), pts.end(), [&](int p, int q) {
-          return OpenMesh::dot(x_.points[p].position - a, d) < OpenMesh::dot(x_.points[q].position - a, d);
-        });
+        sort_along_edge(pts, mesh_.point(from), mesh_.point(to), f.idx());
         for (int p : pts) boundary.push_back({2, p});
       }
       auto seg = in_face_.find(f.idx());
@@ -97,6 +95,34 @@ class Splitter {
   }
 
  private:
+  // Orders the curve points inside an edge from `from` to `to`. Contact mode: by the coordinate the
+  // edge runs most along, compared as computed (no difference is rounded, and the edge's two faces
+  // get exactly opposite orders), then by the projection on the edge; two points a rounding apart
+  // (faces nearly coplanar) can tie, and since no position merges them there, such a tie is refused
+  // rather than guessed (a wrong guess left results open). The perturbed path keeps the projection
+  // alone: the tangent contacts it meets land on each other and are merged by position, and the
+  // coordinate order turned the union of figure 4.14's cylinders into "not a manifold".
+  void sort_along_edge(std::vector<int>& pts, const Vec3& from, const Vec3& to, int face) const {
+    const Vec3 d = to - from;
+    int k = 0;
+    for (int c = 1; c < 3; ++c)
+      if (std::abs(d[c]) > std::abs(d[k])) k = c;
+    const double sign = d[k] < 0 ? -1.0 : 1.0;
+    auto along = [&](int p) { return OpenMesh::dot(x_.points[p].position - from, d); };
+    if (!contacts_) {  // the perturbed path: its tangent contacts are merged by position (see cut())
+      std::sort(pts.begin(), pts.end(), [&](int p, int q) { return along(p) < along(q); });
+      return;
+    }
+    std::sort(pts.begin(), pts.end(), [&](int p, int q) {
+      const double cp = sign * x_.points[p].position[k], cq = sign * x_.points[q].position[k];
+      return cp != cq ? cp < cq : along(p) < along(q);
+    });
+    for (std::size_t i = 1; i < pts.size(); ++i)
+      if (x_.points[pts[i - 1]].position[k] == x_.points[pts[i]].position[k] && along(pts[i - 1]) == along(pts[i]))
+        throw DegenerateContact("two crossing points on one edge of face " + std::to_string(face) + " of " +
+                                (side_ == 0 ? "A" : "B") + " are a rounding apart (faces nearly coplanar): not handled yet");
+  }
+
   // The face's curve pieces, each from one boundary point to another.
   std::vector<std::vector<Node>> chords(int face, const std::vector<int>& segments, const std::vector<Node>& boundary,
                                         std::vector<std::vector<Node>>& loops) {
@@ -420,7 +446,26 @@ struct Part {
 // `on_diagonal` (contact mode, concave faces cut for it): per curve point, whether it is there only
 // because a diagonal was crossed; a result vertex made of such points alone goes where it is not needed.
 void assemble(Mesh& out, const std::vector<Part>& parts, const Mesh* mesh[2], const MeshIntersection& x,
-              const NodeIds& ids, bool merge_by_position, const std::vector<char>& on_diagonal) {
+              const NodeIds& ids, bool contact_mode, const std::vector<char>& on_diagonal) {
+  // Contact mode names every point by the input elements it is, so one place is one node — except
+  // that a point which is an input vertex is that vertex, and a vertex of A and one of B may be one
+  // point: such nodes share the first of them (A's vertex, else B's, else the point). No position is
+  // compared: two points a rounding apart (nearly coplanar faces) stay two vertices.
+  std::unordered_map<std::uint64_t, std::uint64_t> alias;
+  if (contact_mode)
+    for (std::size_t i = 0; i < x.points.size(); ++i) {
+      const auto [v0, v1] = x.points[i].vertex;
+      if (v0 < 0 && v1 < 0) continue;
+      const std::uint64_t first = v0 >= 0 ? ids(Node{0, v0}) : ids(Node{1, v1});
+      alias[ids(Node{2, int(i)})] = first;
+      if (v0 >= 0 && v1 >= 0) alias[ids(Node{1, v1})] = first;
+    }
+  auto slot_of = [&](const Node& n) {
+    const std::uint64_t id = ids(n);
+    if (alias.empty()) return id;
+    auto it = alias.find(id);
+    return it == alias.end() ? id : it->second;
+  };
   // Sized exactly: the vertices the polygons use (the edges and faces are made in one go). A node's
   // result vertex, until it is made: -1 unused, -2 used, -3 used by a cut face (only there can an
   // input vertex be where a crossing point is: that point is on one of its edges or faces).
@@ -434,15 +479,15 @@ void assemble(Mesh& out, const std::vector<Part>& parts, const Mesh* mesh[2], co
         const bool cut = part.split->whole[polygon.face] != int(p);
         ++faces, corners_total += polygon.nodes.size();
         for (const Node& n : polygon.nodes) {
-          int& v = vertex[ids(n)];
+          int& v = vertex[slot_of(n)];
           nodes_used += v == kUnused;
           v = cut ? kAtCutFace : std::min(v, kUsed);
         }
       }
   reserve_on_huge_pages(out, nodes_used, corners_total / 2, faces);  // edges: exact where closed
-  // At a touching contact crossing points land exactly on each other or on an input vertex: they are
-  // one vertex of the result (their zero-length edges disappear, and so do faces left with < 3 corners).
-  // At a coplanar contact the two meshes' vertices meet too: then every vertex is merged by position.
+  // Perturbed mode: at a touching contact crossing points land exactly on each other or on an input
+  // vertex: they are one vertex of the result (their zero-length edges disappear, and so do faces left
+  // with < 3 corners).
   struct PositionHash {
     std::size_t operator()(const Vec3& p) const {
       std::size_t h = 0;
@@ -456,25 +501,26 @@ void assemble(Mesh& out, const std::vector<Part>& parts, const Mesh* mesh[2], co
     if (fresh) it->second = out.add_vertex(at).idx();
     return it->second;
   };
-  for (const Part& part : parts)
-    for (std::size_t p = 0; p < part.split->polygons.size(); ++p)
-      if (part.takes(p))
-        for (const Node& n : part.split->polygons[p].nodes)
-          if (n.side == 2 && vertex[ids(n)] < 0) vertex[ids(n)] = shared_vertex(x.points[n.index].position);
+  if (!contact_mode)
+    for (const Part& part : parts)
+      for (std::size_t p = 0; p < part.split->polygons.size(); ++p)
+        if (part.takes(p))
+          for (const Node& n : part.split->polygons[p].nodes)
+            if (n.side == 2 && vertex[ids(n)] < 0) vertex[ids(n)] = shared_vertex(x.points[n.index].position);
   std::vector<int> corners;
   PolygonFaces faces_out;
   faces_out.reserve(faces, corners_total);
-  std::vector<std::vector<int>> held;  // merging by position: faces wait for pinched vertices to split
+  std::vector<std::vector<int>> held;  // contact mode: faces wait for pinched vertices to split
   for (const Part& part : parts) {
     for (std::size_t p = 0; p < part.split->polygons.size(); ++p) {
       if (!part.takes(p)) continue;
       corners.clear();
       for (const Node& n : part.split->polygons[p].nodes) {
-        int& v = vertex[ids(n)];
+        int& v = vertex[slot_of(n)];
         if (v < 0) {
           const Vec3 at = position(n, mesh, x);
-          if (merge_by_position) {
-            v = shared_vertex(at);
+          if (contact_mode) {
+            v = out.add_vertex(at).idx();
           } else if (v == kAtCutFace) {
             auto it = crossing_at.find(at);
             v = it != crossing_at.end() ? it->second : out.add_vertex(at).idx();
@@ -487,11 +533,11 @@ void assemble(Mesh& out, const std::vector<Part>& parts, const Mesh* mesh[2], co
       while (corners.size() > 1 && corners.front() == corners.back()) corners.pop_back();
       if (corners.size() < 3) continue;  // collapsed onto a contact point or edge
       if (part.reverse) std::reverse(corners.begin(), corners.end());
-      if (merge_by_position) held.push_back(corners);
+      if (contact_mode) held.push_back(corners);
       else faces_out.add(corners);
     }
   }
-  if (merge_by_position && !on_diagonal.empty()) {
+  if (contact_mode && !on_diagonal.empty()) {
     std::vector<char> removable(out.n_vertices(), 0), needed(out.n_vertices(), 0);
     for (std::size_t id = 0; id < vertex.size(); ++id) {
       const int v = vertex[id];
@@ -502,8 +548,11 @@ void assemble(Mesh& out, const std::vector<Part>& parts, const Mesh* mesh[2], co
     for (std::size_t v = 0; v < removable.size(); ++v) removable[v] = removable[v] && !needed[v];
     remove_straight_vertices(held, removable, out);
   }
-  if (merge_by_position) {  // solids touching at a point keep one vertex each there
-    for (int v : split_pinched_vertices(held, int(out.n_vertices()))) out.add_vertex(out.point(Mesh::VertexHandle(v)));
+  if (contact_mode) {  // solids touching at a point keep one vertex each there
+    for (int v : split_pinched_vertices(held, int(out.n_vertices()))) {
+      const Vec3 at = out.point(Mesh::VertexHandle(v));  // a copy: adding a vertex may move the points
+      out.add_vertex(at);
+    }
     for (const auto& face : held) faces_out.add(face);
   }
   if (add_polygon_faces(out, faces_out) == FacesAdded::SomeRefused)
@@ -569,24 +618,84 @@ struct Classified {
   MeshIntersection x;
   NodeIds ids;
   SplitMesh split[2];
-  bool merge_by_position = false;  // coplanar contacts: the meshes' vertices meet
+  bool contact_mode = false;  // coplanar contacts: the meshes' vertices meet, named by the points
   std::vector<char> on_diagonal;   // per curve point: made by a diagonal of a cut concave face
+  bool inputs_closed = false;      // then every result must be closed
 };
 
-// Contact polygons: those of a face in a coplanar overlap that lie inside the overlap.
+// The other mesh's face of an overlap seen in its plane, for exact tests of input points against it.
+struct ConvexFace2 {
+  std::vector<Vec3> corners;
+  int i = 0, j = 1, turn = 0;  // turn 0: not convex (identical faces of any shape overlap too)
+  // +1 strictly inside, -1 strictly outside, 0 on the outline (or not convex: unknown).
+  int where(const Vec3& w) const {
+    if (turn == 0) return 0;
+    bool on = false;
+    for (std::size_t k = 0; k < corners.size(); ++k) {
+      const int o = turn * orient2d(corners[k], corners[(k + 1) % corners.size()], w, i, j);
+      if (o < 0) return -1;
+      on = on || o == 0;
+    }
+    return on ? 0 : 1;
+  }
+};
+
+ConvexFace2 convex_face2(const Mesh& mesh, int face) {
+  ConvexFace2 f;
+  for (auto v : mesh.fv_range(Mesh::FaceHandle(face))) f.corners.push_back(mesh.point(v));
+  const Vec3 n = newell_normal(f.corners);
+  const int k = dominant_axis(n);
+  f.i = (k + 1) % 3, f.j = (k + 2) % 3;
+  const int turn = n[k] > 0 ? 1 : -1;
+  for (std::size_t c = 0; c < f.corners.size(); ++c)
+    if (turn * orient2d(f.corners[c], f.corners[(c + 1) % f.corners.size()], f.corners[(c + 2) % f.corners.size()], f.i,
+                        f.j) < 0)
+      return f;
+  f.turn = turn;
+  return f;
+}
+
+// Contact polygons: those of a face in a coplanar overlap that lie inside the overlap (the overlaps
+// of one face together: a side two of them share is no curve). A polygon with an input point strictly
+// inside one of the other faces is in it, one with an input point strictly outside all of them is
+// not (exact tests: a sliver a rounding wide, left between nearly coplanar faces, has no reliable
+// inside point); only a polygon whose input points all lie on outlines is told by its inside point.
 void mark_contacts(SplitMesh& m, int side, const Mesh* mesh[2], const MeshIntersection& x) {
-  std::multimap<int, const CoplanarOverlap*> by_face;
-  for (const CoplanarOverlap& o : x.overlaps) by_face.emplace(side == 0 ? o.face_a : o.face_b, &o);
+  std::multimap<int, std::pair<const CoplanarOverlap*, ConvexFace2>> by_face;
+  for (const CoplanarOverlap& o : x.overlaps)
+    by_face.emplace(side == 0 ? o.face_a : o.face_b, std::make_pair(&o, convex_face2(*mesh[1 - side], side == 0 ? o.face_b : o.face_a)));
   if (by_face.empty()) return;
+  auto input_point = [&](const Node& n) -> std::optional<Vec3> {
+    if (n.side == side) return mesh[side]->point(Mesh::VertexHandle(n.index));
+    if (n.side == 2 && x.points[n.index].vertex[1 - side] >= 0)
+      return mesh[1 - side]->point(Mesh::VertexHandle(x.points[n.index].vertex[1 - side]));
+    return std::nullopt;
+  };
   for (std::size_t p = 0; p < m.polygons.size(); ++p) {
     const auto [first, last] = by_face.equal_range(m.polygons[p].face);
     if (first == last) continue;
-    const Vec3 at = sample_point(m.polygons[p], mesh, x);
-    for (auto it = first; it != last; ++it)
-      if (inside_outline(*it->second, at)) {
-        m.place[p] = it->second->same_orientation ? ContactSame : ContactOpposite;
+    const CoplanarOverlap* in = nullptr;
+    bool decided = false;
+    for (const Node& n : m.polygons[p].nodes) {
+      const std::optional<Vec3> q = input_point(n);
+      if (!q) continue;
+      bool outside_all = true;
+      for (auto it = first; it != last && !in; ++it) {
+        const int w = it->second.second.where(*q);
+        if (w > 0) in = it->second.first;
+        outside_all = outside_all && w < 0;
+      }
+      if (in || outside_all) {
+        decided = true;
         break;
       }
+    }
+    if (!decided) {
+      const Vec3 at = sample_point(m.polygons[p], mesh, x);
+      for (auto it = first; it != last && !in; ++it)
+        if (inside_outline(*it->second.first, at)) in = it->second.first;
+    }
+    if (in) m.place[p] = in->same_orientation ? ContactSame : ContactOpposite;
   }
 }
 
@@ -669,7 +778,7 @@ void classify_side(Classified& c, int side, const Mesh* mesh[2], const Reporter&
   for (std::size_t s = 0; s < c.x.segments.size(); ++s)
     curve.emplace(c.ids.edge(node_of(c.x, c.x.segments[s].from, side), node_of(c.x, c.x.segments[s].to, side)), int(s));
   SplitMesh& m = c.split[side];
-  m.polygons = Splitter(*mesh[side], side, c.x, c.merge_by_position).split(m.whole);
+  m.polygons = Splitter(*mesh[side], side, c.x, c.contact_mode).split(m.whole);
   m.place.assign(m.polygons.size(), Outside);
   mark_contacts(m, side, mesh, c.x);
   m.patch = patches(*mesh[side], side, m, curve, c.ids);
@@ -681,22 +790,39 @@ void classify_side(Classified& c, int side, const Mesh* mesh[2], const Reporter&
       if (m.place[p] == Outside && !patch_winding.count(m.patch[p]))
         if (const auto behind = behind_face_at_curve(m.polygons[p], side, mesh, c.x, curve, c.ids))
           patch_winding[m.patch[p]] = *behind ? 1.0 : 0.0;
+  // Contact mode: each patch is sampled in its largest polygon, not its first, which may be a sliver
+  // a rounding wide whose inside point lies on the other surface (nearly coplanar faces).
+  std::unordered_map<int, int> sampled;  // patch -> its polygon to sample
+  if (c.contact_mode) {
+    std::unordered_map<int, double> largest;
+    for (std::size_t p = 0; p < m.polygons.size(); ++p) {
+      if (m.place[p] != Outside || patch_winding.count(m.patch[p])) continue;
+      std::vector<Vec3> corners;
+      for (const Node& n : m.polygons[p].nodes) corners.push_back(position(n, mesh, c.x));
+      const double area = newell_normal(corners).norm();
+      auto [it, fresh] = largest.emplace(m.patch[p], area);
+      if (fresh || area > it->second) it->second = area, sampled[m.patch[p]] = int(p);
+    }
+  }
   for (std::size_t p = 0; p < m.polygons.size(); ++p) {
     if (m.place[p] != Outside) continue;  // a contact polygon
     auto it = patch_winding.find(m.patch[p]);
     if (it == patch_winding.end()) {
       report.at(0.6 + 0.2 * double(p) / double(m.polygons.size()));
-      it = patch_winding.emplace(m.patch[p], winding_number(*mesh[1 - side], sample_point(m.polygons[p], mesh, c.x))).first;
+      auto chosen = sampled.find(m.patch[p]);
+      const Polygon sample = m.polygons[chosen == sampled.end() ? p : std::size_t(chosen->second)];
+      it = patch_winding.emplace(m.patch[p], winding_number(*mesh[1 - side], sample_point(sample, mesh, c.x))).first;
     }
     m.place[p] = it->second > 0.5 ? Inside : Outside;
   }
-  if (c.merge_by_position && other_closed) check_contact_patches(m, side, mesh, c.x, patch_winding);
+  if (c.contact_mode && other_closed) check_contact_patches(m, side, mesh, c.x, patch_winding);
 }
 
 Classified classify(const Mesh& a, const Mesh& b, IntersectionMode mode, const Reporter& report) {
   Classified c;
   c.x = intersect_meshes(a, b, mode, report.step(0.0, 0.5));
-  c.merge_by_position = mode == IntersectionMode::Contacts;
+  c.contact_mode = mode == IntersectionMode::Contacts;
+  c.inputs_closed = is_closed(a) && is_closed(b);
   const Mesh* mesh[2] = {&a, &b};
   c.ids = NodeIds{a.n_vertices(), b.n_vertices()};
   report.at(0.5);
@@ -748,7 +874,14 @@ void assemble_op(Mesh& out, BooleanOp op, const Classified& c, const Mesh& a, co
     case BooleanOp::AMinusB: parts = {{&s[0], {true, false, false, true}}, {&s[1], inside, true}}; break;
     case BooleanOp::BMinusA: parts = {{&s[1], {true, false, false, true}}, {&s[0], inside, true}}; break;
   }
-  assemble(out, parts, mesh, c.x, c.ids, c.merge_by_position, c.on_diagonal);
+  assemble(out, parts, mesh, c.x, c.ids, c.contact_mode, c.on_diagonal);
+  // A guard, not a repair: from two closed inputs an open result is wrong. Where points a rounding
+  // apart (faces nearly coplanar or nearly touching) were placed inconsistently, the result is named
+  // as not made rather than handed out.
+  if (c.inputs_closed && out.n_faces() > 0 && !is_closed(out))
+    throw DegenerateContact(std::string("the ") + to_string(op) +
+                            " came out open (faces nearly coplanar: points a rounding apart could not be placed "
+                            "consistently); not made");
 }
 
 }  // namespace

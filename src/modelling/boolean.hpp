@@ -8,7 +8,8 @@
 // Coplanar contacts are imprinted (modelling/coplanar_contact.hpp) and their polygons kept or dropped
 // by orientation: the pure union of the thesis (figure 4.12). A result that cannot be a manifold (two
 // boxes sharing only an edge) is refused, as CGAL does: boolean() throws DegenerateContact,
-// boolean_all() names it in `errors` and makes the others.
+// boolean_all() names it in `errors` and makes the others. So is a result of two closed inputs that
+// came out open (nearly coplanar faces whose points a rounding apart could not be placed): a guard.
 #pragma once
 
 #include <array>

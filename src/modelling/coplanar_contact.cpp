@@ -155,7 +155,8 @@ class ContactFinder {
     if (!ib.base) return;
     const std::vector<Vec3> ca = corners(0, ia), cb = corners(1, ib);
     if (const std::optional<bool> same = identical(ca, cb)) {  // any shape, planar or not
-      out_.overlaps.push_back({fa, fb, *same, ca});
+      const int k = dominant_axis(newell_normal(ca));
+      out_.overlaps.push_back({fa, fb, *same, ca, (k + 1) % 3, (k + 2) % 3});
       return;
     }
     const Vec3& b0 = at(0, ia.vertices[(*ia.base)[0]]);
@@ -177,7 +178,7 @@ class ContactFinder {
     std::vector<OverlapCorner> o = overlap_corners(ia, pa, ib, pb);
     if (!positive_area(o, pa.i, pa.j)) return;  // touching along an edge or at a point only
     order_around_centre(o, pa.i, pa.j, pa.turn);
-    CoplanarOverlap overlap{fa, fb, same, {}};
+    CoplanarOverlap overlap{fa, fb, same, {}, pa.i, pa.j};
     for (const OverlapCorner& c : o) overlap.outline.push_back(c.position);
     out_.overlaps.push_back(std::move(overlap));
     for (std::size_t n = 0; n < o.size(); ++n) {  // the outline's sides that are not edges already
@@ -326,9 +327,7 @@ class ContactFinder {
 MeshIntersection find_coplanar_contacts(const Mesh& a, const Mesh& b) { return ContactFinder(a, b).run(); }
 
 bool inside_outline(const CoplanarOverlap& overlap, const Vec3& p) {
-  const Vec3 n = newell_normal(overlap.outline);
-  const int k = dominant_axis(n);
-  const int i = (k + 1) % 3, j = (k + 2) % 3;
+  const int i = overlap.axis_i, j = overlap.axis_j;
   const std::size_t m = overlap.outline.size();
   int sign = 0;
   for (std::size_t e = 0; e < m; ++e) {

@@ -44,6 +44,8 @@ struct CoplanarOverlap {
   int face_a = -1, face_b = -1;
   bool same_orientation = false;  // the faces' normals agree (both solids on one side of the plane)
   std::vector<Vec3> outline;      // the overlap, a convex polygon in the plane
+  int axis_i = 0, axis_j = 1;     // the faces' plane seen along its dominant axis (not the outline's:
+                                  // a sliver's own normal is rounding noise)
 };
 
 struct MeshIntersection {

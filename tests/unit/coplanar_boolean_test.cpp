@@ -4,6 +4,7 @@
 // the contact.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <iostream>
 #include <set>
 
@@ -202,6 +203,29 @@ bool in_l_footprint(double x, double y, int quarter, glm::dvec2 offset) {
   return (p.x > 0 && p.x < 2 && p.y > 0 && p.y < 1) || (p.x > 0 && p.x < 1 && p.y > 0 && p.y < 2);
 }
 
+// The area the footprints of l_block(1, ...) and of its copy turned and moved overlap in, counted on
+// a quarter-unit grid (the footprints' corners lie on a half-unit grid).
+double l_overlap_area(int quarter, glm::dvec2 offset) {
+  double area = 0;
+  for (double x = -2.25; x < 4; x += 0.5)
+    for (double y = -2.25; y < 4; y += 0.5)
+      if (in_l_footprint(x, y, 0, {}) && in_l_footprint(x, y, quarter, offset)) area += 0.25;
+  return area;
+}
+
+std::string l_placement(int quarter, glm::dvec2 offset, double z0) {
+  return "quarter " + std::to_string(quarter) + " offset " + std::to_string(offset.x) + " " + std::to_string(offset.y) +
+         " z " + std::to_string(z0);
+}
+
+// The four results' volumes for two unit-high L-blocks (volume 3 each) sharing `shared`.
+std::array<std::pair<BooleanOp, double>, 4> l_volumes(double shared) {
+  return {{{BooleanOp::Union, 6.0 - shared},
+           {BooleanOp::Intersection, shared},
+           {BooleanOp::AMinusB, 3.0 - shared},
+           {BooleanOp::BMinusA, 3.0 - shared}}};
+}
+
 // No trace of the triangles contact mode cut concave faces into: the L-blocks' results are
 // rectilinear (every face has four corners or more), and a vertex with only two neighbours is one of
 // the inputs' (an L's inner corner where the other block fills the notch flush), never a new one.
@@ -237,20 +261,11 @@ TEST(CoplanarBoolean, LBlocksInEveryPlacementOnAHalfUnitGrid) {
             for (int k = 0; k < quarter; ++k) p = Vec3(2.0 - p[1], p[0], p[2]);
             b.set_point(v, p + Vec3(offset.x, offset.y, 0.0));
           }
-          double area = 0;
-          for (double x = -2.25; x < 4; x += 0.5)
-            for (double y = -2.25; y < 4; y += 0.5)
-              if (in_l_footprint(x, y, 0, {}) && in_l_footprint(x, y, quarter, offset)) area += 0.25;
-          const double shared = area * std::max(0.0, 1.0 - z0);
-          const std::string what = "quarter " + std::to_string(quarter) + " offset " + std::to_string(dx) + " " +
-                                   std::to_string(dy) + " z " + std::to_string(z0);
+          const double shared = l_overlap_area(quarter, offset) * std::max(0.0, 1.0 - z0);
+          const std::string what = l_placement(quarter, offset, z0);
           const BooleanResults r = boolean_all(a, b);
           ++made;
-          const std::pair<BooleanOp, double> expected[] = {{BooleanOp::Union, 6.0 - shared},
-                                                           {BooleanOp::Intersection, shared},
-                                                           {BooleanOp::AMinusB, 3.0 - shared},
-                                                           {BooleanOp::BMinusA, 3.0 - shared}};
-          for (const auto& [op, volume] : expected) {
+          for (const auto& [op, volume] : l_volumes(shared)) {
             const std::string which = what + " " + to_string(op);
             const std::string& error = r.errors[int(op)];
             if (!error.empty()) {  // named, not made: only a result that cannot be a manifold
@@ -266,6 +281,50 @@ TEST(CoplanarBoolean, LBlocksInEveryPlacementOnAHalfUnitGrid) {
         }
   std::cout << made << " placements, " << not_manifold << " results named as not manifolds\n";
   EXPECT_EQ(made, 108);
+}
+
+TEST(CoplanarBoolean, LBlocksTurnedByARotationMatrixAreRightOrRefused) {
+  // The same sweep with the quarter turns made by a rotation matrix, as an application would: cos(pi/2)
+  // is 6e-17, not 0, so the "coplanar" faces are a rounding off coplanar and the contacts meet a
+  // rounding apart. Exact predicates decide every sign, but the points between them are rounded, and
+  // where two are a rounding apart their order can be lost: such a Boolean is refused, or a result
+  // that would come out open is named, in one line; every result made is a closed manifold with the
+  // volume (to 1e-9). Before session 8 some came out open or with wrong volumes and no error.
+  int made = 0, results = 0, refused = 0;
+  for (int quarter = 1; quarter < 4; ++quarter)
+    for (double dx : {0.0, 0.5, 1.0})
+      for (double dy : {0.0, 0.5, 1.0})
+        for (double z0 : {0.0, 0.5, 1.0}) {
+          const glm::dvec2 offset(dx, dy);
+          const Mesh a = l_block(1.0, 0.0, 1.0);
+          const Mesh b = transformed(l_block(1.0, z0, 1.0),
+                                     glm::translate(glm::dmat4(1.0), glm::dvec3(offset + glm::dvec2(1.0), 0.0)) *
+                                         glm::rotate(glm::dmat4(1.0), quarter * M_PI / 2, glm::dvec3(0, 0, 1)) *
+                                         glm::translate(glm::dmat4(1.0), glm::dvec3(-1, -1, 0)));
+          const double shared = l_overlap_area(quarter, offset) * std::max(0.0, 1.0 - z0);
+          const std::string what = l_placement(quarter, offset, z0);
+          try {
+            const BooleanResults r = boolean_all(a, b);
+            ++made;
+            for (const auto& [op, volume] : l_volumes(shared)) {
+              const std::string which = what + " " + to_string(op);
+              if (!r.made(op)) {
+                EXPECT_EQ(r.errors[int(op)].find('\n'), std::string::npos) << which;
+                continue;
+              }
+              ++results;
+              const MeshStats s = mesh_stats(r.get(op));
+              EXPECT_NEAR(s.volume, volume, 1e-9) << which;
+              if (r.get(op).n_faces() > 0) EXPECT_TRUE(s.closed && s.manifold) << which;
+            }
+          } catch (const DegenerateContact& e) {
+            ++refused;
+            EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << what;
+          }
+        }
+  std::cout << made << " placements with results (" << results << " results made), " << refused << " refused\n";
+  EXPECT_EQ(made + refused, 81);
+  EXPECT_GT(results, 100);
 }
 
 TEST(CoplanarBoolean, LBlocksStackedFlushGiveThePureUnion) {
