@@ -5,6 +5,7 @@
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -188,6 +189,56 @@ TEST(BooleanVsCgal, CornerPolyAgainstItselfOnAHalfUnitGrid) {
             << tally.both_refused << " refused by both as not manifold\n";
   EXPECT_GE(tally.overlapping, 60);
   EXPECT_GE(tally.both_refused, 1);
+}
+
+// Nearly coplanar: the same kind of placements with B turned by a rotation matrix (quarter turns
+// about z leave 1e-16 residues), against CGAL, whose exact predicates see general position there.
+// Each of our results is refused or named in one line, or matches CGAL's volume as a closed manifold.
+TEST(BooleanVsCgal, NearlyCoplanarPlacementsAreRightOrRefused) {
+  const Mesh quad = test::unit_cube();
+  const Mesh l = read_mesh(test::cgal("corner_poly.off"));
+  std::uint32_t seed = 777;
+  auto next = [&] { return seed = seed * 1664525u + 1013904223u; };
+  int matched = 0, refused = 0, cgal_refused = 0;
+  for (int pair = 0; pair < 160; ++pair) {
+    const bool boxes = pair < 80;
+    glm::dvec3 size(1.0), at, at_b;
+    for (int k = 0; k < 3; ++k) {
+      if (boxes) size[k] = 0.5 * double(1 + next() % 4);
+      at[k] = 0.5 * double(next() % 3);
+      at_b[k] = 0.5 * double(next() % 3);
+    }
+    const Mesh& unit = boxes ? quad : l;
+    const Mesh a = test::transformed(unit, glm::scale(glm::dmat4(1.0), size));
+    const int quarter = 1 + int(next() % 3);
+    const Mesh b = test::transformed(unit, glm::translate(glm::dmat4(1.0), at_b) *
+                                               glm::rotate(glm::dmat4(1.0), quarter * M_PI / 2, glm::dvec3(0, 0, 1)) *
+                                               glm::translate(glm::dmat4(1.0), -at) * glm::scale(glm::dmat4(1.0), size));
+    const double scale = std::max(mesh_stats(a).volume, mesh_stats(b).volume);
+    for (const CgalOp& op : kOps) {
+      SCOPED_TRACE("pair " + std::to_string(pair) + " " + to_string(op.op));
+      std::string refusal;
+      const std::optional<Mesh> ours = boolean_or_refusal(a, b, op.op, refusal);
+      if (!ours) {
+        ++refused;
+        EXPECT_EQ(refusal.find('\n'), std::string::npos);
+        if (std::getenv("AIRCLAY_VERBOSE")) std::cout << refusal << "\n";
+        continue;
+      }
+      const std::optional<double> theirs = cgal_volume(a, b, op);
+      const MeshStats st = mesh_stats(*ours);
+      EXPECT_TRUE(ours->n_faces() == 0 || (st.closed && st.manifold && st.isolated_vertices == 0));
+      if (!theirs) {
+        ++cgal_refused;
+        continue;
+      }
+      EXPECT_NEAR(st.volume / scale, *theirs / scale, 1e-9);
+      ++matched;
+    }
+  }
+  std::cout << matched << " nearly coplanar results matched CGAL, " << refused << " refused by us, " << cgal_refused
+            << " made by us where CGAL refused\n";
+  EXPECT_GE(matched, 450) << "fewer than session 8 made (517 of 640)";
 }
 
 // CGAL's own corefinement suite (shared/data/boolean/cgal-coref/pairs.txt) with CGAL's expected
