@@ -42,6 +42,13 @@ class Splitter {
       const int face = side == 0 ? x.segments[s].face_a : x.segments[s].face_b;
       if (face >= 0) in_face_[face].push_back(int(s));
     }
+    const int real = int(mesh.n_edges());
+    for (std::size_t k = 0; k < x.virtual_edges[side].size(); ++k) diagonals_[x.virtual_edges[side][k].face].push_back(real + int(k));
+    for (std::size_t i = 0; i < x.points.size(); ++i) {
+      const IntersectionPoint& p = x.points[i];
+      const int edge = p.edge_mesh == side ? p.edge : p.other_edge;
+      if (edge >= real) on_edge_[edge].push_back(int(i));
+    }
   }
 
   PolygonList split(HugeVector<int>& whole) {
@@ -51,10 +58,17 @@ class Splitter {
     // Every face's corners (twice the edges of a closed mesh) and, at most, each curve point in the
     // two regions on either side of it in each of the two faces at its edge.
     out.reserve(mesh_.n_faces() + x_.segments.size(), 2 * mesh_.n_edges() + 4 * x_.points.size());
+    std::vector<Mesh::HalfedgeHandle> sides;
     for (auto f : mesh_.faces()) {
       boundary.clear();
       bool touched = false;
-      for (auto h : mesh_.fh_range(f)) {
+      // From the face's first vertex (OpenMesh's face halfedge runs from the last corner to it), so a
+      // polygon that comes through starts where the input face does: a non-planar face keeps the fan
+      // its volume is counted by.
+      sides.clear();
+      for (auto h : mesh_.fh_range(f)) sides.push_back(h);
+      std::rotate(sides.begin(), sides.begin() + 1, sides.end());
+      for (auto h : sides) {
         const auto from = mesh_.from_vertex_handle(h), to = mesh_.to_vertex_handle(h);
         boundary.push_back({side_, from.idx()});
         // The crossing points on this side, in order from `from` to `to`.
@@ -84,6 +98,8 @@ class Splitter {
         }
         for (const std::vector<Node>& loop : loops) bridge(f, regions, loop);
       }
+      if (auto d = diagonals_.find(f.idx()); d != diagonals_.end() && visibly_non_planar(f))
+        for (int edge : d->second) cut_along_diagonal(f, regions, edge);
       for (auto& r : regions) {
         if (r.size() < 3)
           throw DegenerateContact("cutting face " + std::to_string(f.idx()) + " of " + (side_ == 0 ? "A" : "B") +
@@ -207,6 +223,54 @@ class Splitter {
       loops.push_back(std::move(loop));
     }
     return out;
+  }
+
+  // Whether a face's corners leave its plane by more than 1e-10 of its size. A planar face turned in
+  // doubles is non-planar by a rounding (its virtual triangles are needed for the exact tests), but
+  // its pieces need no diagonal: their volume is off by no more than that.
+  bool visibly_non_planar(Mesh::FaceHandle f) const {
+    std::vector<Vec3> corners;
+    for (auto v : mesh_.fv_range(f)) corners.push_back(mesh_.point(v));
+    const Vec3 n = newell_normal(corners);
+    const double area2 = n.norm();
+    if (area2 == 0) return false;
+    Vec3 centre(0, 0, 0);
+    for (const Vec3& c : corners) centre += c;
+    centre /= double(corners.size());
+    double size = 0, off = 0;
+    for (const Vec3& c : corners) {
+      size = std::max(size, (c - centre).norm());
+      off = std::max(off, std::abs(OpenMesh::dot(n, c - centre)) / area2);
+    }
+    return off > 1e-10 * size;
+  }
+
+  // A non-planar face that the curve cuts is also cut along its virtual triangles' diagonals, so that
+  // every piece is planar, in one of them: the pieces then add up to the face's volume exactly (its fan
+  // from the first corner, which mesh volumes count and the virtual triangles follow where they can).
+  // A diagonal runs corner to corner through the curve points on it; each stretch between two of them
+  // splits the region it lies in.
+  void cut_along_diagonal(Mesh::FaceHandle f, std::vector<std::vector<Node>>& regions, int edge) {
+    const VirtualEdge& e = x_.virtual_edges[side_][std::size_t(edge - int(mesh_.n_edges()))];
+    std::vector<int> pts;
+    if (auto it = on_edge_.find(edge); it != on_edge_.end()) pts = it->second;
+    const Vec3 a = mesh_.point(Mesh::VertexHandle(e.from)), d = mesh_.point(Mesh::VertexHandle(e.to)) - a;
+    std::sort(pts.begin(), pts.end(), [&](int p, int q) {
+      return OpenMesh::dot(x_.points[p].position - a, d) < OpenMesh::dot(x_.points[q].position - a, d);
+    });
+    std::vector<Node> stops{{side_, e.from}};
+    for (int p : pts) stops.push_back(node_of(x_, p, side_));
+    stops.push_back({side_, e.to});
+    for (std::size_t k = 0; k + 1 < stops.size(); ++k) {
+      const Node& u = stops[k];
+      const Node& w = stops[k + 1];
+      const bool side_already = std::any_of(regions.begin(), regions.end(), [&](const std::vector<Node>& r) {
+        for (std::size_t i = 0; i < r.size(); ++i)
+          if ((r[i] == u && r[(i + 1) % r.size()] == w) || (r[i] == w && r[(i + 1) % r.size()] == u)) return true;
+        return false;
+      });
+      if (!side_already) cut(f, regions, {u, w});
+    }
   }
 
   // Splits the region holding both ends of the chord into two, keeping the orientation.
@@ -367,8 +431,9 @@ class Splitter {
   int side_;
   const MeshIntersection& x_;
   bool contacts_;
-  std::map<int, std::vector<int>> on_edge_;  // mesh edge -> crossing points on it
+  std::map<int, std::vector<int>> on_edge_;  // mesh edge (real or virtual) -> crossing points on it
   std::map<int, std::vector<int>> in_face_;  // face -> segments in it
+  std::map<int, std::vector<int>> diagonals_;  // non-planar face -> its virtual edges' ids
   std::map<int, int> point_at_vertex_;       // this mesh's vertex -> the curve point it is
 };
 
@@ -532,7 +597,8 @@ void assemble(Mesh& out, const std::vector<Part>& parts, const Mesh* mesh[2], co
       }
       while (corners.size() > 1 && corners.front() == corners.back()) corners.pop_back();
       if (corners.size() < 3) continue;  // collapsed onto a contact point or edge
-      if (part.reverse) std::reverse(corners.begin(), corners.end());
+      // Turned round about its first corner, which stays first: the same fan, facing the other way.
+      if (part.reverse) std::reverse(corners.begin() + 1, corners.end());
       if (contact_mode) held.push_back(corners);
       else faces_out.add(corners);
     }

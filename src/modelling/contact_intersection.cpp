@@ -57,6 +57,7 @@ class ContactIntersector {
       }
     }
     for (const auto& [ends, faces] : segments_) out_.segments.push_back({faces[0], faces[1], ends.first, ends.second});
+    for (int side = 0; side < 2; ++side) out_.virtual_edges[side] = virtual_edges_of(mesh_[side], real_edges_[side]);
     return std::move(out_);
   }
 

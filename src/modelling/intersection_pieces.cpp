@@ -1,9 +1,27 @@
 #include "modelling/intersection_pieces.hpp"
 
+#include <algorithm>
+
 #include "core/polygon.hpp"
 #include "modelling/exact_predicates.hpp"
 
 namespace airclay::intersection {
+
+std::vector<uint32_t> virtual_triangles(const std::vector<Vec3>& at) {
+  // The fan a mesh's volume counts the face by (core/polygon for_each_fan_triangle: from its first
+  // vertex in OpenMesh's order, the corner after the first halfedge's start, here corner 1), so that
+  // the pieces a Boolean cuts from the face, split along these diagonals, add up to its volume
+  // exactly; ear clipping where that fan folds (a triangle turned against the face's normal).
+  const Vec3 normal = newell_normal(at);
+  const uint32_t n = uint32_t(at.size());
+  std::vector<uint32_t> fan;
+  for (uint32_t k = 2; k < n; ++k) {
+    const uint32_t b = k, c = (k + 1) % n;
+    if (OpenMesh::dot(OpenMesh::cross(at[b] - at[1], at[c] - at[1]), normal) <= 0) return triangulate_polygon(at);
+    fan.insert(fan.end(), {1, b, c});
+  }
+  return fan;
+}
 
 Prepared prepare(const Mesh& mesh) {
   Prepared m;
@@ -48,7 +66,7 @@ void prepare_face(Prepared& m, const Mesh& mesh, int face) {
   }
   std::vector<Vec3> at;
   for (int c : corners) at.push_back(m.points[c]);
-  const std::vector<uint32_t> tri = triangulate_polygon(at);
+  const std::vector<uint32_t> tri = planar ? triangulate_polygon(at) : virtual_triangles(at);
   if (planar) {
     Piece p;
     p.face = face;
@@ -83,6 +101,7 @@ void prepare_face(Prepared& m, const Mesh& mesh, int face) {
         if (it == m.virtual_edges.end()) {
           it = m.virtual_edges.emplace(key, int(m.edges.size())).first;
           m.edges.push_back({corners[u], corners[v]});
+          m.virtual_faces.push_back(face);
         }
         p.side_edges.push_back(it->second);
       }
@@ -91,6 +110,13 @@ void prepare_face(Prepared& m, const Mesh& mesh, int face) {
     if (collinear(m.points[p.corners[0]], m.points[p.corners[1]], m.points[p.corners[2]])) continue;
     add(std::move(p));
   }
+}
+
+std::vector<VirtualEdge> virtual_edges_of(const Prepared& m, int real_edges) {
+  std::vector<VirtualEdge> out;
+  for (std::size_t k = std::size_t(real_edges); k < m.edges.size(); ++k)
+    out.push_back({m.virtual_faces[k - std::size_t(real_edges)], m.edges[k][0], m.edges[k][1]});
+  return out;
 }
 
 Vec3 piece_normal(const Prepared& m, const Piece& p) {
@@ -118,7 +144,9 @@ Vec3 plane_crossing(const Vec3& b0, const Vec3& b1, const Vec3& b2, const Vec3& 
     dq += n[k] * (L(q[k]) - L(b0[k]));
   }
   if (dp == dq) return p;
-  const L t = dp / (dp - dq);
+  // The exact signs said the line crosses between p and q; rounding (a grazing crossing) must not
+  // put the point outside the segment.
+  const L t = std::clamp(dp / (dp - dq), L(0), L(1));
   Vec3 x;
   for (int k = 0; k < 3; ++k) x[k] = double(L(p[k]) + t * (L(q[k]) - L(p[k])));
   return x;

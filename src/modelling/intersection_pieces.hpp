@@ -11,6 +11,7 @@
 #include "core/huge_page_allocator.hpp"
 #include "core/mesh.hpp"
 #include "core/mesh_checks.hpp"
+#include "modelling/mesh_intersection.hpp"
 
 namespace airclay::intersection {
 
@@ -39,7 +40,15 @@ struct Prepared {
   HugeVector<char> face_ready;
   HugeVector<std::array<int, 2>> edges;  // every edge id's two vertices (real, then virtual)
   std::map<std::pair<int, int>, int> virtual_edges;
+  std::vector<int> virtual_faces;  // per virtual edge, in id order: the face it is a diagonal of
 };
+
+// A non-planar face's virtual triangles (index triples into its corners, which start at its first
+// halfedge's start): the fan mesh volumes count it by where that does not fold, else ear clipping.
+std::vector<uint32_t> virtual_triangles(const std::vector<Vec3>& corners);
+
+// The virtual edges, for the intersection's output (MeshIntersection::virtual_edges).
+std::vector<VirtualEdge> virtual_edges_of(const Prepared& m, int real_edges);
 
 Prepared prepare(const Mesh& mesh);
 // Cuts face f into its pieces (once).

@@ -70,6 +70,7 @@ class Intersector {
       }
     }
     chain();
+    for (int side = 0; side < 2; ++side) out_.virtual_edges[side] = virtual_edges_of(mesh_[side], int(input_[side]->n_edges()));
     return std::move(out_);
   }
 

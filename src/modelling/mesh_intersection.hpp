@@ -48,6 +48,11 @@ struct CoplanarOverlap {
                                   // a sliver's own normal is rounding noise)
 };
 
+// A diagonal of a non-planar face's virtual triangles: edge id n_edges + k of its mesh is the k-th.
+struct VirtualEdge {
+  int face = -1, from = -1, to = -1;
+};
+
 struct MeshIntersection {
   std::vector<IntersectionPoint> points;
   std::vector<IntersectionSegment> segments;
@@ -55,6 +60,7 @@ struct MeshIntersection {
   std::vector<std::vector<int>> loops;   // closed chains of point indices (first not repeated)
   std::vector<std::vector<int>> chains;  // open chains: they end where a boundary edge crosses
   std::vector<CoplanarOverlap> overlaps;  // contact mode only
+  std::array<std::vector<VirtualEdge>, 2> virtual_edges;  // per mesh: the diagonals points may lie on
 };
 
 class DegenerateContact : public std::runtime_error {

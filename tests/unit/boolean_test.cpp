@@ -116,8 +116,28 @@ TEST(Boolean, TwoCowsKeepTheVolumeIdentities) {
 }
 
 TEST(Boolean, NonPlanarQuadsKeepTheVolumeIdentities) {
-  expect_volume_identities(transformed(unit_cube(), glm::rotate(glm::dmat4(1.0), 0.4, glm::dvec3(1, 2, 3))),
-                           unit_cube({0.45, 0.37, 0.29}));
+  const Mesh turned = transformed(unit_cube(), glm::rotate(glm::dmat4(1.0), 0.4, glm::dvec3(1, 2, 3)));
+  expect_volume_identities(turned, unit_cube({0.45, 0.37, 0.29}));
+  // Its quads are planar but for a rounding: the faces the curve cuts are not split at a diagonal
+  // (only visibly non-planar ones are). No edge of the union runs inside a diagonal of a turned quad.
+  const Mesh u = boolean(turned, unit_cube({0.45, 0.37, 0.29}), BooleanOp::Union);
+  auto inside_segment = [](const Vec3& p, const Vec3& a, const Vec3& b) {
+    const Vec3 d = b - a;
+    const double t = OpenMesh::dot(p - a, d) / OpenMesh::dot(d, d);
+    return t > 1e-9 && t < 1 - 1e-9 && (a + d * t - p).norm() < 1e-9;
+  };
+  for (auto f : turned.faces()) {
+    std::vector<Vec3> c;
+    for (auto v : turned.fv_range(f)) c.push_back(turned.point(v));
+    for (int k = 0; k < 2; ++k)
+      for (auto e : u.edges()) {
+        const auto h = u.halfedge_handle(e, 0);
+        const Vec3 p = u.point(u.from_vertex_handle(h)), q = u.point(u.to_vertex_handle(h));
+        const bool along = (inside_segment(p, c[k], c[k + 2]) || (p - c[k]).norm() < 1e-12) &&
+                           (inside_segment(q, c[k], c[k + 2]) || (q - c[k + 2]).norm() < 1e-12);
+        EXPECT_FALSE(along) << "an edge along face " << f.idx() << "'s diagonal";
+      }
+  }
 }
 
 // Touching contacts the symbolic perturbation resolves (vertices on faces, edges through edges), on
@@ -154,10 +174,11 @@ TEST(SelfIntersection, TwoCubesInOneMeshCrossEachOtherCleanMeshesDoNot) {
   EXPECT_NE(crossing->first < 6, crossing->second < 6) << "one face of each cube";
 }
 
-// libigl's quad horse against itself turned and moved. Its quads are far from planar, and a
-// non-planar polygon's volume depends on how it is triangulated: the pieces of a cut quad span another
-// surface than the quad did, so the identities hold only to 0.3 % on the quads, and to 1e-9 on the
-// same horse triangulated (measured: 2.3e-3 and 1.5e-15). The results are closed manifolds either way.
+// libigl's quad horse against itself turned and moved. Its quads are far from planar; a non-planar
+// face counts by the fan from its first vertex, and the Boolean cuts such a face along that fan's
+// diagonals where the curve crosses it, so the identities hold to rounding on the quads as on the
+// same horse triangulated (before session 8 the cut pieces spanned another surface: 2.3e-3 off).
+// The results are closed manifolds and still mostly quads.
 TEST(Boolean, TheQuadHorseAgainstItselfMovedGivesClosedResults) {
   const Mesh quads = read_mesh(test::shared("boolean/libigl/horse_quad.obj"));  // about 0.18 long
   Mesh triangles;
@@ -178,11 +199,15 @@ TEST(Boolean, TheQuadHorseAgainstItselfMovedGivesClosedResults) {
     const double va = mesh_stats(*horse).volume, vb = mesh_stats(moved).volume;
     const double vu = mesh_stats(r.union_of).volume, vi = mesh_stats(r.intersection).volume;
     EXPECT_GT(vi, 0.2 * va);
-    const double tolerance = planar ? 1e-9 : 3e-3;
+    const double tolerance = 1e-12;
     EXPECT_NEAR((vu + vi) / va, (va + vb) / va, tolerance);
     EXPECT_NEAR(mesh_stats(r.a_minus_b).volume / va, (va - vi) / va, tolerance);
     for (const Mesh* m : {&r.union_of, &r.intersection, &r.a_minus_b, &r.b_minus_a}) expect_closed_manifold(*m, "result");
     if (!planar) EXPECT_GT(mesh_stats(r.union_of).face_degrees.at(4), mesh_stats(r.union_of).faces / 2) << "mostly quads still";
+    std::cout << (planar ? "triangles" : "quads") << ": union identity off by " << std::abs((vu + vi) - (va + vb)) / va
+              << " relative; union faces by degree";
+    for (const auto& [degree, count] : mesh_stats(r.union_of).face_degrees) std::cout << " " << degree << ":" << count;
+    std::cout << "\n";
   }
 }
 
