@@ -30,8 +30,8 @@ using namespace split;
 
 class Splitter {
  public:
-  Splitter(const Mesh& mesh, int side, const MeshIntersection& x, bool contacts)
-      : mesh_(mesh), side_(side), x_(x), contacts_(contacts) {
+  Splitter(const Mesh& mesh, const Mesh& other, int side, const MeshIntersection& x, bool contacts)
+      : mesh_(mesh), other_(other), side_(side), x_(x), contacts_(contacts) {
     for (std::size_t i = 0; i < x.points.size(); ++i) {
       const IntersectionPoint& p = x.points[i];
       const int edge = p.edge_mesh == side ? p.edge : p.other_edge;  // inside one of this mesh's real edges
@@ -76,7 +76,7 @@ class Splitter {
         if (it == on_edge_.end()) continue;
         touched = true;
         std::vector<int> pts = it->second;
-        sort_along_edge(pts, mesh_.point(from), mesh_.point(to), f.idx());
+        sort_along_edge(pts, mesh_.edge_handle(h).idx(), mesh_.point(from), mesh_.point(to), f.idx());
         for (int p : pts) boundary.push_back({2, p});
       }
       auto seg = in_face_.find(f.idx());
@@ -111,24 +111,49 @@ class Splitter {
   }
 
  private:
-  // Orders the curve points inside an edge from `from` to `to`. Contact mode: by the coordinate the
-  // edge runs most along, compared as computed (no difference is rounded, and the edge's two faces
-  // get exactly opposite orders), then by the projection on the edge; two points a rounding apart
-  // (faces nearly coplanar) can tie, and since no position merges them there, such a tie is refused
-  // rather than guessed (a wrong guess left results open). The perturbed path keeps the projection
-  // alone: the tangent contacts it meets land on each other and are merged by position, and the
-  // coordinate order turned the union of figure 4.14's cylinders into "not a manifold".
-  void sort_along_edge(std::vector<int>& pts, const Vec3& from, const Vec3& to, int face) const {
+  // Orders the curve points inside edge `edge`, from `from` to `to`. Contact mode: points closer than
+  // a millionth of the edge exactly, by what each is (modelling/exact_predicates compare_along), where
+  // that is known for all of them;
+  // else by the coordinate the edge runs most along, compared as computed (the edge's two faces get
+  // exactly opposite orders), then by the projection, and a tie there is refused rather than
+  // guessed (a wrong guess left results open). The perturbed path orders by the projection: the
+  // tangent contacts it meets land on each other and are merged by position, and the coordinate order
+  // turned the union of figure 4.14's cylinders into "not a manifold".
+  void sort_along_edge(std::vector<int>& pts, int edge, const Vec3& from, const Vec3& to, int face) const {
     const Vec3 d = to - from;
+    auto along = [&](int p) { return OpenMesh::dot(x_.points[p].position - from, d); };
+    if (!contacts_ || pts.size() < 2) {
+      std::sort(pts.begin(), pts.end(), [&](int p, int q) { return along(p) < along(q); });
+      return;
+    }
+    std::vector<OnSegment> what;
+    for (int p : pts)
+      if (std::optional<OnSegment> w = definition(p, edge)) what.push_back(*w);
+    auto refuse = [&] {
+      throw DegenerateContact("two crossing points on one edge of face " + std::to_string(face) + " of " +
+                              (side_ == 0 ? "A" : "B") + " are at one place under two names: not handled yet");
+    };
+    if (what.size() == pts.size()) {
+      // Points well apart (a millionth of the edge) are ordered as computed; closer ones exactly.
+      const double near = 1e-6 * OpenMesh::dot(d, d);
+      auto compare = [&](std::size_t i, std::size_t j) {
+        const double gap = along(pts[j]) - along(pts[i]);
+        return std::abs(gap) > near ? (gap > 0 ? -1 : 1) : compare_along(from, to, what[i], what[j]);
+      };
+      std::vector<std::size_t> order(pts.size());
+      for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
+      std::sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) { return compare(i, j) < 0; });
+      for (std::size_t k = 1; k < order.size(); ++k)
+        if (compare(order[k - 1], order[k]) == 0) refuse();
+      std::vector<int> sorted;
+      for (std::size_t k : order) sorted.push_back(pts[k]);
+      pts = std::move(sorted);
+      return;
+    }
     int k = 0;
     for (int c = 1; c < 3; ++c)
       if (std::abs(d[c]) > std::abs(d[k])) k = c;
     const double sign = d[k] < 0 ? -1.0 : 1.0;
-    auto along = [&](int p) { return OpenMesh::dot(x_.points[p].position - from, d); };
-    if (!contacts_) {  // the perturbed path: its tangent contacts are merged by position (see cut())
-      std::sort(pts.begin(), pts.end(), [&](int p, int q) { return along(p) < along(q); });
-      return;
-    }
     std::sort(pts.begin(), pts.end(), [&](int p, int q) {
       const double cp = sign * x_.points[p].position[k], cq = sign * x_.points[q].position[k];
       return cp != cq ? cp < cq : along(p) < along(q);
@@ -137,6 +162,39 @@ class Splitter {
       if (x_.points[pts[i - 1]].position[k] == x_.points[pts[i]].position[k] && along(pts[i - 1]) == along(pts[i]))
         throw DegenerateContact("two crossing points on one edge of face " + std::to_string(face) + " of " +
                                 (side_ == 0 ? "A" : "B") + " are a rounding apart (faces nearly coplanar): not handled yet");
+  }
+
+  // What curve point p is on this mesh's edge `edge`, for ordering exactly: a vertex of the other
+  // mesh on it, its crossing with an edge of the other mesh (real or virtual), or with a planar face
+  // of it. None for a crossing with a non-planar face (which of its virtual triangles is not kept).
+  std::optional<OnSegment> definition(int point, int edge) const {
+    const IntersectionPoint& p = x_.points[point];
+    const int other_side = 1 - side_;
+    if (p.vertex[other_side] >= 0) return OnSegment{OnSegment::Point, other_.point(Mesh::VertexHandle(p.vertex[other_side]))};
+    if (p.vertex[side_] >= 0) return std::nullopt;
+    int other_edge = -1;
+    if (p.edge_mesh == side_ && p.edge == edge) other_edge = p.other_edge;
+    else if (p.edge_mesh != side_ && p.other_edge == edge) other_edge = p.edge;
+    else return std::nullopt;
+    if (other_edge >= 0) {
+      int u = -1, v = -1;
+      if (other_edge < int(other_.n_edges())) {
+        const auto h = other_.halfedge_handle(Mesh::EdgeHandle(other_edge), 0);
+        u = other_.from_vertex_handle(h).idx(), v = other_.to_vertex_handle(h).idx();
+      } else {
+        const VirtualEdge& e = x_.virtual_edges[other_side][std::size_t(other_edge - int(other_.n_edges()))];
+        u = e.from, v = e.to;
+      }
+      return OnSegment{OnSegment::Line, other_.point(Mesh::VertexHandle(u)), other_.point(Mesh::VertexHandle(v))};
+    }
+    if (p.face < 0) return std::nullopt;
+    std::vector<Vec3> corners;
+    for (auto w : other_.fv_range(Mesh::FaceHandle(p.face))) corners.push_back(other_.point(w));
+    std::vector<int> index(corners.size());
+    for (std::size_t k = 0; k < index.size(); ++k) index[k] = int(k);
+    const auto base = spanning_corners(corners, index);
+    if (!base || !is_planar(corners, index, *base)) return std::nullopt;
+    return OnSegment{OnSegment::Plane, corners[(*base)[0]], corners[(*base)[1]], corners[(*base)[2]]};
   }
 
   // The face's curve pieces, each from one boundary point to another.
@@ -428,6 +486,7 @@ class Splitter {
   }
 
   const Mesh& mesh_;
+  const Mesh& other_;
   int side_;
   const MeshIntersection& x_;
   bool contacts_;
@@ -844,7 +903,7 @@ void classify_side(Classified& c, int side, const Mesh* mesh[2], const Reporter&
   for (std::size_t s = 0; s < c.x.segments.size(); ++s)
     curve.emplace(c.ids.edge(node_of(c.x, c.x.segments[s].from, side), node_of(c.x, c.x.segments[s].to, side)), int(s));
   SplitMesh& m = c.split[side];
-  m.polygons = Splitter(*mesh[side], side, c.x, c.contact_mode).split(m.whole);
+  m.polygons = Splitter(*mesh[side], *mesh[1 - side], side, c.x, c.contact_mode).split(m.whole);
   m.place.assign(m.polygons.size(), Outside);
   mark_contacts(m, side, mesh, c.x);
   m.patch = patches(*mesh[side], side, m, curve, c.ids);

@@ -3,6 +3,8 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Exact_rational.h>
 
+#include <array>
+
 namespace airclay {
 namespace {
 
@@ -69,6 +71,39 @@ int orient3d_perturbed(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& 
     if (l < 0) return -1;
   }
   return 0;
+}
+
+
+namespace {
+
+Exact dot(const ExactVec& x, const ExactVec& y) { return x[0] * y[0] + x[1] * y[1] + x[2] * y[2]; }
+ExactVec cross(const ExactVec& x, const ExactVec& y) {
+  return {x[1] * y[2] - x[2] * y[1], x[2] * y[0] - x[0] * y[2], x[0] * y[1] - x[1] * y[0]};
+}
+
+// The point's parameter along p + t d (0 at p, 1 at the segment's end).
+Exact parameter(const ExactVec& p, const ExactVec& d, const OnSegment& x) {
+  const ExactVec a = exact(x.a);
+  switch (x.kind) {
+    case OnSegment::Plane: {
+      const ExactVec n = cross(minus(exact(x.b), a), minus(exact(x.c), a));
+      return dot(n, minus(a, p)) / dot(n, d);
+    }
+    case OnSegment::Line: {
+      const ExactVec e = minus(exact(x.b), a), de = cross(d, e);
+      return dot(cross(minus(a, p), e), de) / dot(de, de);
+    }
+    case OnSegment::Point: break;
+  }
+  return dot(minus(a, p), d) / dot(d, d);
+}
+
+}  // namespace
+
+int compare_along(const Vec3& p, const Vec3& q, const OnSegment& x, const OnSegment& y) {
+  const ExactVec ep = exact(p), d = minus(exact(q), ep);
+  const Exact tx = parameter(ep, d, x), ty = parameter(ep, d, y);
+  return tx < ty ? -1 : ty < tx ? 1 : 0;
 }
 
 }  // namespace airclay

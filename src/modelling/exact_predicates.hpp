@@ -28,6 +28,18 @@ std::optional<std::array<int, 3>> spanning_corners(std::span<const Vec3> points,
 // Whether every corner lies exactly in the plane of the spanning ones.
 bool is_planar(std::span<const Vec3> points, const std::vector<int>& corners, const std::array<int, 3>& base);
 
+// What a point on the segment p -> q is, for ordering points along it exactly: the segment's crossing
+// with the plane through a, b, c (Plane), with the line through a and b (Line, coplanar with the
+// segment), or the input point a lying on it (Point).
+struct OnSegment {
+  enum Kind { Plane, Line, Point } kind = Point;
+  Vec3 a{0, 0, 0}, b{0, 0, 0}, c{0, 0, 0};
+};
+
+// -1 where x comes before y going from p to q, +1 after, 0 at the same place (exact rationals: two
+// points a rounding apart are told apart by what they are, not by their rounded positions).
+int compare_along(const Vec3& p, const Vec3& q, const OnSegment& x, const OnSegment& y);
+
 // orient3d with mesh B translated by an infinitesimal, generic vector (a symbolic perturbation): the
 // points flagged `moved` belong to B. Where the exact orientation is zero — a vertex on a face, two
 // edges meeting — the sign the translation gives decides, the same way for every test, so touching

@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <cmath>
 #include <thread>
+
+#include <glm/gtc/quaternion.hpp>
 
 #include "core/mesh_checks.hpp"
 #include "core/mesh_io.hpp"
@@ -60,6 +63,29 @@ TEST(BooleanTool, PreviewsInPlaceAndAppliesAsOneUndoableStep) {
 
 TEST(BooleanTool, ObjectsSideBySideGiveThePureUnion) {
   Scene scene = two_cubes({60, 0, 0});  // sharing a face
+  BooleanTool tool;
+  tool.start(scene, scene.objects()[0], scene.objects()[1]);
+  ASSERT_EQ(wait(tool), BooleanTool::State::Ready) << tool.error();
+  tool.show(BooleanOp::Union);
+  const Scene preview = tool.preview(scene);
+  ASSERT_EQ(preview.objects().size(), 1u);
+  const MeshStats u = mesh_stats(preview.registry.get<MeshComponent>(preview.objects()[0])->asset->mesh);
+  EXPECT_TRUE(u.closed && u.manifold);
+  EXPECT_EQ(u.faces, 10u) << "the shared faces are gone";
+  EXPECT_NEAR(u.volume, 2 * 216000.0, 1e-6);
+}
+
+TEST(BooleanTool, AQuarterTurnedObjectSideBySideGivesThePureUnion) {
+  // A quarter turn made by a quaternion has entries a rounding off 0 and 1 (cos pi/4 squared is not
+  // 1/2 in doubles): unsnapped, the shared face is a rounding off coplanar and the union keeps slivers
+  // or is refused. The transform snaps such entries, so the turned cube shares the face exactly.
+  Scene scene = two_cubes({60, 0, 0});
+  Transform& turned = *scene.registry.get<Transform>(scene.objects()[1]);
+  turned.rotation = glm::angleAxis(M_PI / 2, glm::dvec3(0, 1, 0));
+  turned.translation = {60, 0, 0};  // the cube's centre is on its y axis: turned in place
+  const glm::dmat4 m = turned.matrix();
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) EXPECT_TRUE(m[c][r] == 0 || std::abs(m[c][r]) == 1) << c << r << ": " << m[c][r];
   BooleanTool tool;
   tool.start(scene, scene.objects()[0], scene.objects()[1]);
   ASSERT_EQ(wait(tool), BooleanTool::State::Ready) << tool.error();
