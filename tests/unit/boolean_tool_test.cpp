@@ -61,8 +61,8 @@ TEST(BooleanTool, PreviewsInPlaceAndAppliesAsOneUndoableStep) {
   EXPECT_EQ(scene.registry.get<Transform>(scene.objects()[1])->translation, glm::dvec3(30, 30, 30));
 }
 
-TEST(BooleanTool, ObjectsSideBySideGiveThePureUnion) {
-  Scene scene = two_cubes({60, 0, 0});  // sharing a face
+// Two 60 mm cubes sharing a face: the union previewed has the ten other faces, closed.
+void expect_pure_union_of_two_cubes(const Scene& scene) {
   BooleanTool tool;
   tool.start(scene, scene.objects()[0], scene.objects()[1]);
   ASSERT_EQ(wait(tool), BooleanTool::State::Ready) << tool.error();
@@ -73,6 +73,11 @@ TEST(BooleanTool, ObjectsSideBySideGiveThePureUnion) {
   EXPECT_TRUE(u.closed && u.manifold);
   EXPECT_EQ(u.faces, 10u) << "the shared faces are gone";
   EXPECT_NEAR(u.volume, 2 * 216000.0, 1e-6);
+}
+
+TEST(BooleanTool, ObjectsSideBySideGiveThePureUnion) {
+  Scene scene = two_cubes({60, 0, 0});  // sharing a face
+  expect_pure_union_of_two_cubes(scene);
 }
 
 TEST(BooleanTool, AQuarterTurnedObjectSideBySideGivesThePureUnion) {
@@ -86,16 +91,7 @@ TEST(BooleanTool, AQuarterTurnedObjectSideBySideGivesThePureUnion) {
   const glm::dmat4 m = turned.matrix();
   for (int c = 0; c < 3; ++c)
     for (int r = 0; r < 3; ++r) EXPECT_TRUE(m[c][r] == 0 || std::abs(m[c][r]) == 1) << c << r << ": " << m[c][r];
-  BooleanTool tool;
-  tool.start(scene, scene.objects()[0], scene.objects()[1]);
-  ASSERT_EQ(wait(tool), BooleanTool::State::Ready) << tool.error();
-  tool.show(BooleanOp::Union);
-  const Scene preview = tool.preview(scene);
-  ASSERT_EQ(preview.objects().size(), 1u);
-  const MeshStats u = mesh_stats(preview.registry.get<MeshComponent>(preview.objects()[0])->asset->mesh);
-  EXPECT_TRUE(u.closed && u.manifold);
-  EXPECT_EQ(u.faces, 10u) << "the shared faces are gone";
-  EXPECT_NEAR(u.volume, 2 * 216000.0, 1e-6);
+  expect_pure_union_of_two_cubes(scene);
 }
 
 TEST(BooleanTool, AResultThatCannotBeAManifoldIsNamedAndTheOthersShown) {
