@@ -51,6 +51,9 @@ class Splitter {
     }
   }
 
+  // Curve left out of faces by split(): (segment, face).
+  std::vector<std::pair<int, int>> take_dropped() { return std::move(dropped_); }
+
   PolygonList split(HugeVector<int>& whole) {
     PolygonList out;
     whole.assign(mesh_.n_faces(), -1);
@@ -228,6 +231,7 @@ class Splitter {
       for (int t : at[point])
         if (!used.count(t)) {
           used.insert(t);
+          dropped_.push_back({t, face});
           const int other = x_.segments[t].from == point ? x_.segments[t].to : x_.segments[t].from;
           if (!on_boundary.count(other) && live_degree(other) == 1) dead_ends.push_back(other);
         }
@@ -494,6 +498,7 @@ class Splitter {
   std::map<int, std::vector<int>> in_face_;  // face -> segments in it
   std::map<int, std::vector<int>> diagonals_;  // non-planar face -> its virtual edges' ids
   std::map<int, int> point_at_vertex_;       // this mesh's vertex -> the curve point it is
+  std::vector<std::pair<int, int>> dropped_;  // curve left out of faces: (segment, face)
 };
 
 Vec3 position(const Node& n, const Mesh* mesh[2], const MeshIntersection& x) {
@@ -746,7 +751,61 @@ struct Classified {
   bool contact_mode = false;  // coplanar contacts: the meshes' vertices meet, named by the points
   std::vector<char> on_diagonal;   // per curve point: made by a diagonal of a cut concave face
   bool inputs_closed = false;      // then every result must be closed
+  // Where the surfaces touch along a line without crossing (contact mode): per side, the polygons
+  // that meet the line. A result that takes polygons of both sides there touches itself.
+  std::vector<std::array<std::vector<int>, 2>> touching;
 };
+
+// Whether p lies inside the polygon, seen along the dominant axis of its face's normal (floating
+// point: the line it is used for lies well inside one polygon of the face).
+bool polygon_contains(const Polygon& polygon, const Mesh* mesh[2], const MeshIntersection& x, const Vec3& p) {
+  std::vector<Vec3> c;
+  for (const Node& n : polygon.nodes) c.push_back(position(n, mesh, x));
+  const int k = dominant_axis(newell_normal(c)), i = (k + 1) % 3, j = (k + 2) % 3;
+  bool in = false;
+  for (std::size_t a = 0, b = c.size() - 1; a < c.size(); b = a++)
+    if ((c[a][j] > p[j]) != (c[b][j] > p[j]) &&
+        p[i] < (c[b][i] - c[a][i]) * (p[j] - c[a][j]) / (c[b][j] - c[a][j]) + c[a][i])
+      in = !in;
+  return in;
+}
+
+// The lines where the surfaces touch without crossing: curve a face left out (it separated nothing
+// there), with the polygons of both sides at it — on the side that left it out, the polygon it lies
+// in; on the other, the polygons it is an edge of (or the one it lies in, where it was left out
+// there too).
+std::vector<std::array<std::vector<int>, 2>> touching_lines(const Classified& c, const Mesh* mesh[2]) {
+  std::map<int, std::array<std::vector<int>, 2>> at;  // segment -> polygons per side
+  std::map<int, std::array<bool, 2>> dropped_in;
+  for (int side = 0; side < 2; ++side)
+    for (const auto& [segment, face] : c.split[side].dropped) {
+      dropped_in[segment][side] = true;
+      const IntersectionSegment& sg = c.x.segments[segment];
+      const Vec3 mid = (c.x.points[sg.from].position + c.x.points[sg.to].position) / 2.0;
+      const SplitMesh& m = c.split[side];
+      for (std::size_t p = 0; p < m.polygons.size(); ++p)
+        if (m.polygons[p].face == face && polygon_contains(m.polygons[p], mesh, c.x, mid)) at[segment][side].push_back(int(p));
+    }
+  if (at.empty()) return {};
+  for (int side = 0; side < 2; ++side) {
+    std::unordered_map<std::uint64_t, int> wanted;  // edge -> segment, for lines left out by the other side only
+    for (const auto& [segment, sides] : dropped_in)
+      if (!sides[side])
+        wanted[c.ids.edge(node_of(c.x, c.x.segments[segment].from, side), node_of(c.x, c.x.segments[segment].to, side))] = segment;
+    if (wanted.empty()) continue;
+    const SplitMesh& m = c.split[side];
+    for (std::size_t p = 0; p < m.polygons.size(); ++p) {
+      const auto nodes = m.polygons[p].nodes;
+      for (std::size_t k = 0; k < nodes.size(); ++k)
+        if (auto it = wanted.find(c.ids.edge(nodes[k], nodes[(k + 1) % nodes.size()])); it != wanted.end())
+          at[it->second][side].push_back(int(p));
+    }
+  }
+  std::vector<std::array<std::vector<int>, 2>> out;
+  for (auto& [segment, polygons] : at)
+    if (!polygons[0].empty() && !polygons[1].empty()) out.push_back(std::move(polygons));
+  return out;
+}
 
 // The other mesh's face of an overlap seen in its plane, for exact tests of input points against it.
 struct ConvexFace2 {
@@ -903,7 +962,9 @@ void classify_side(Classified& c, int side, const Mesh* mesh[2], const Reporter&
   for (std::size_t s = 0; s < c.x.segments.size(); ++s)
     curve.emplace(c.ids.edge(node_of(c.x, c.x.segments[s].from, side), node_of(c.x, c.x.segments[s].to, side)), int(s));
   SplitMesh& m = c.split[side];
-  m.polygons = Splitter(*mesh[side], *mesh[1 - side], side, c.x, c.contact_mode).split(m.whole);
+  Splitter splitter(*mesh[side], *mesh[1 - side], side, c.x, c.contact_mode);
+  m.polygons = splitter.split(m.whole);
+  m.dropped = splitter.take_dropped();
   m.place.assign(m.polygons.size(), Outside);
   mark_contacts(m, side, mesh, c.x);
   m.patch = patches(*mesh[side], side, m, curve, c.ids);
@@ -980,7 +1041,10 @@ Classified classify(const Mesh& a, const Mesh& b, const Reporter& report = {}) {
   try {
     return classify(a, b, IntersectionMode::Perturbed, report);
   } catch (const DegenerateContact&) {
-    return classify_with_contacts(a, b, report);
+    Classified c = classify_with_contacts(a, b, report);
+    const Mesh* mesh[2] = {&a, &b};
+    if (c.inputs_closed) c.touching = touching_lines(c, mesh);  // an open mesh may end on a face
+    return c;
   }
 }
 
@@ -998,6 +1062,15 @@ void assemble_op(Mesh& out, BooleanOp op, const Classified& c, const Mesh& a, co
     case BooleanOp::Intersection: parts = {{&s[0], {false, true, true, false}}, {&s[1], inside}}; break;
     case BooleanOp::AMinusB: parts = {{&s[0], {true, false, false, true}}, {&s[1], inside, true}}; break;
     case BooleanOp::BMinusA: parts = {{&s[1], {true, false, false, true}}, {&s[0], inside, true}}; break;
+  }
+  for (const auto& line : c.touching) {
+    bool takes[2] = {false, false};
+    for (const Part& part : parts) {
+      const int side = part.split == &s[0] ? 0 : 1;
+      for (int p : line[side]) takes[side] = takes[side] || part.takes(std::size_t(p));
+    }
+    if (takes[0] && takes[1])  // as CGAL refuses it: the result would touch itself along that line
+      throw DegenerateContact("a result would not be a manifold (it would touch itself along a line where the surfaces touch)");
   }
   assemble(out, parts, mesh, c.x, c.ids, c.contact_mode, c.on_diagonal);
   // A guard, not a repair: from two closed inputs an open result is wrong. Where points a rounding

@@ -249,6 +249,8 @@ void join_diagonal_pieces(split::SplitMesh& m, int side, const TriangulatedCopy&
     joined.patch.push_back(m.patch[p]);
     joined.place.push_back(m.place[p]);
   }
+  joined.dropped = std::move(m.dropped);
+  for (auto& [segment, face] : joined.dropped) face = copy.origin[face];
   m = std::move(joined);
 }
 

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "core/huge_page_allocator.hpp"
@@ -64,6 +65,9 @@ struct SplitMesh {
   HugeVector<int> whole;    // per input face: its polygon where it came through unchanged, else -1
   HugeVector<int> patch;    // per polygon
   HugeVector<Place> place;  // per polygon
+  // Contact mode: curve inside a face that separates nothing (the other surface touches the face
+  // along it without crossing): (segment, face).
+  std::vector<std::pair<int, int>> dropped;
 };
 
 // The node a curve point is in one mesh's polygons: that mesh's vertex where it is one (coplanar

@@ -239,14 +239,16 @@ TEST(BooleanVsCgal, NearlyCoplanarPlacementsAreRightOrRefused) {
   std::cout << matched << " nearly coplanar results matched CGAL, " << refused << " refused by us, " << cgal_refused
             << " made by us where CGAL refused\n";
   EXPECT_GE(matched, 450) << "fewer than session 8 made (520 of 640)";
+  EXPECT_EQ(cgal_refused, 0) << "results that would touch themselves along a line are refused, as CGAL does";
 }
 
 // CGAL's own corefinement suite (shared/data/boolean/cgal-coref/pairs.txt) with CGAL's expected
 // success flags: where CGAL succeeds we do, with CGAL's volume for closed inputs and a closed manifold;
-// where CGAL reports that a result cannot be a manifold we refuse it too. One known difference, kept
-// visible: edge_tangent_to_cube's B touches A's top from inside along an edge, and our A \\ B is a
-// mesh that touches itself there (combinatorially manifold: the touching line is not an edge of A's
-// face), where CGAL refuses.
+// where CGAL reports that a result cannot be a manifold we refuse it too: all 56. (Until session 8,
+// edge_tangent_to_cube's A \\ B was the one difference: B touches A's top from inside along an edge,
+// and we made a mesh that touches itself there, combinatorially manifold since the touching line is
+// no edge of A's face; now a result that would touch itself along such a line is refused, as CGAL
+// refuses it.)
 TEST(BooleanVsCgal, CgalCorefinementSuiteWithItsExpectedFlags) {
   const auto folder = test::shared("boolean/cgal-coref");
   std::ifstream list(folder / "pairs.txt");
@@ -268,11 +270,6 @@ TEST(BooleanVsCgal, CgalCorefinementSuiteWithItsExpectedFlags) {
       SCOPED_TRACE(a_name + " " + b_name + " " + to_string(op.op));
       std::string refusal;
       const std::optional<Mesh> ours = boolean_or_refusal(a, b, op.op, refusal);
-      const bool known_difference = b_name == "edge_tangent_to_cube.off" && op.op == BooleanOp::AMinusB;
-      if (known_difference) {
-        EXPECT_TRUE(ours && flags[k] == 0) << "the known difference changed: update the comment and the docs";
-        continue;
-      }
       ASSERT_EQ(bool(ours), flags[k] == 1) << (ours ? "CGAL expects a refusal" : "we refused: " + refusal);
       ++agreed;
       if (!ours || !closed) continue;
@@ -284,7 +281,8 @@ TEST(BooleanVsCgal, CgalCorefinementSuiteWithItsExpectedFlags) {
     }
   }
   EXPECT_EQ(pairs, 14);
-  std::cout << agreed << " of " << 4 * pairs << " results agree with CGAL's expected flags (1 known difference)\n";
+  EXPECT_EQ(agreed, 56);
+  std::cout << agreed << " of " << 4 * pairs << " results agree with CGAL's expected flags\n";
 }
 
 }  // namespace
