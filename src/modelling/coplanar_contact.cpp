@@ -106,6 +106,7 @@ struct OverlapCorner {
   int point = -1;
   Vec3 position;
   std::vector<int> edges_a, edges_b;
+  PlanePoint what;  // exactly: the input point, or the two edges crossing
 };
 
 bool share(const std::vector<int>& x, const std::vector<int>& y) {
@@ -223,7 +224,7 @@ class ContactFinder {
     for (int c = 0; c < na; ++c) {  // A's corners inside or on B's face
       const Place where = place(pb, pa.corners[c]);
       if (where.kind == Place::Outside) continue;
-      OverlapCorner corner{-1, pa.corners[c], {(c + na - 1) % na, c}, {}};
+      OverlapCorner corner{-1, pa.corners[c], {(c + na - 1) % na, c}, {}, {false, pa.corners[c]}};
       IntersectionPoint p;
       p.position = pa.corners[c];
       p.vertex[0] = ia.vertices[c];
@@ -243,7 +244,7 @@ class ContactFinder {
       if (b_taken[d]) continue;
       const Place where = place(pa, pb.corners[d]);
       if (where.kind == Place::Outside) continue;
-      OverlapCorner corner{-1, pb.corners[d], {}, {(d + nb - 1) % nb, d}};
+      OverlapCorner corner{-1, pb.corners[d], {}, {(d + nb - 1) % nb, d}, {false, pb.corners[d]}};
       IntersectionPoint p;
       p.position = pb.corners[d];
       p.vertex[1] = ib.vertices[d];
@@ -264,7 +265,7 @@ class ContactFinder {
         ip.edge_mesh = 0;
         ip.edge = ia.edges[x];
         ip.other_edge = ib.edges[y];
-        o.push_back({add_point(ip), ip.position, {x}, {y}});
+        o.push_back({add_point(ip), ip.position, {x}, {y}, {true, p, q, r, s}});
       }
     return o;
   }
@@ -280,17 +281,14 @@ class ContactFinder {
     return false;
   }
 
-  // The overlap is convex: its corners in order of angle about their centre, turning like A's face.
+  // The overlap is convex: its corners in order round it, turning like A's face (exactly: sorted by
+  // angle in floating point, a sliver's corners came out crossed and the outline's sides with them).
   static void order_around_centre(std::vector<OverlapCorner>& o, int i, int j, int turn) {
-    double cx = 0, cy = 0;
-    for (const OverlapCorner& c : o) cx += c.position[i], cy += c.position[j];
-    cx /= double(o.size());
-    cy /= double(o.size());
-    std::sort(o.begin(), o.end(), [&](const OverlapCorner& u, const OverlapCorner& w) {
-      const double au = std::atan2(u.position[j] - cy, u.position[i] - cx);
-      const double aw = std::atan2(w.position[j] - cy, w.position[i] - cx);
-      return turn > 0 ? au < aw : au > aw;
-    });
+    std::vector<PlanePoint> what;
+    for (const OverlapCorner& c : o) what.push_back(c.what);
+    std::vector<OverlapCorner> ordered;
+    for (int k : convex_order(what, i, j, turn)) ordered.push_back(std::move(o[std::size_t(k)]));
+    o = std::move(ordered);
   }
 
   // One point per input vertex or crossing, whichever overlap finds it first.

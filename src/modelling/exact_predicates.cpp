@@ -3,6 +3,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Exact_rational.h>
 
+#include <algorithm>
 #include <array>
 
 namespace airclay {
@@ -99,6 +100,56 @@ Exact parameter(const ExactVec& p, const ExactVec& d, const OnSegment& x) {
 }
 
 }  // namespace
+
+std::vector<int> convex_order(const std::vector<PlanePoint>& corners, int i, int j, int turn) {
+  std::vector<std::array<Exact, 2>> at;
+  for (const PlanePoint& c : corners) {
+    const Exact ax = c.a[i], ay = c.a[j];
+    if (!c.crossing) {
+      at.push_back({ax, ay});
+      continue;
+    }
+    const Exact ux = Exact(c.b[i]) - ax, uy = Exact(c.b[j]) - ay;
+    const Exact vx = Exact(c.d[i]) - Exact(c.c[i]), vy = Exact(c.d[j]) - Exact(c.c[j]);
+    const Exact wx = Exact(c.c[i]) - ax, wy = Exact(c.c[j]) - ay;
+    const Exact t = (wx * vy - wy * vx) / (ux * vy - uy * vx);
+    at.push_back({ax + t * ux, ay + t * uy});
+  }
+  const std::size_t n = at.size();
+  std::size_t low = 0;
+  for (std::size_t k = 1; k < n; ++k)
+    if (at[k][1] < at[low][1] || (at[k][1] == at[low][1] && at[k][0] < at[low][0])) low = k;
+  // Explicit return types: the rational type may build expression templates over the lambda's locals.
+  auto cross = [&](std::size_t u, std::size_t w) -> Exact {
+    return (at[u][0] - at[low][0]) * (at[w][1] - at[low][1]) - (at[u][1] - at[low][1]) * (at[w][0] - at[low][0]);
+  };
+  auto distance2 = [&](std::size_t u) -> Exact {
+    const Exact dx = at[u][0] - at[low][0], dy = at[u][1] - at[low][1];
+    return dx * dx + dy * dy;
+  };
+  std::vector<std::size_t> rest;
+  for (std::size_t k = 0; k < n; ++k)
+    if (k != low) rest.push_back(k);
+  // Counter-clockwise from the lowest corner: every other corner lies in the half-plane above it, so
+  // the angle order is a cross-product order. Corners in line with the lowest one lie on its two sides:
+  // on the first side nearer first, on the last side farther first.
+  std::sort(rest.begin(), rest.end(), [&](std::size_t u, std::size_t w) {
+    const Exact du = distance2(u), dw = distance2(w);
+    if (du == 0 || dw == 0) return du < dw;  // a corner at the lowest one's place: first
+    const Exact c = cross(u, w);
+    if (c != 0) return c > 0;
+    return du < dw;
+  });
+  if (!rest.empty()) {
+    std::size_t first_of_last = rest.size() - 1;
+    while (first_of_last > 0 && cross(rest[first_of_last - 1], rest.back()) == 0) --first_of_last;
+    if (first_of_last > 0) std::reverse(rest.begin() + std::ptrdiff_t(first_of_last), rest.end());
+  }
+  std::vector<int> out{int(low)};
+  for (std::size_t k : rest) out.push_back(int(k));
+  if (turn < 0) std::reverse(out.begin() + 1, out.end());
+  return out;
+}
 
 int compare_along(const Vec3& p, const Vec3& q, const OnSegment& x, const OnSegment& y) {
   const ExactVec ep = exact(p), d = minus(exact(q), ep);

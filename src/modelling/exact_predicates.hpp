@@ -40,6 +40,17 @@ struct OnSegment {
 // points a rounding apart are told apart by what they are, not by their rounded positions).
 int compare_along(const Vec3& p, const Vec3& q, const OnSegment& x, const OnSegment& y);
 
+// A point of a coordinate plane (axes i, j): an input point (a), or where the lines a b and c d cross.
+struct PlanePoint {
+  bool crossing = false;
+  Vec3 a{0, 0, 0}, b{0, 0, 0}, c{0, 0, 0}, d{0, 0, 0};
+};
+
+// The corners of a convex polygon in order round it, counter-clockwise in (i, j) for turn > 0 and
+// clockwise for turn < 0, decided on the points' exact coordinates (a sliver's rounded corners
+// sorted by angle can come out crossed): indices into corners, from the lowest corner.
+std::vector<int> convex_order(const std::vector<PlanePoint>& corners, int i, int j, int turn);
+
 // orient3d with mesh B translated by an infinitesimal, generic vector (a symbolic perturbation): the
 // points flagged `moved` belong to B. Where the exact orientation is zero — a vertex on a face, two
 // edges meeting — the sign the translation gives decides, the same way for every test, so touching

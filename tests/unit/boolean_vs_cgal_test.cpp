@@ -238,7 +238,7 @@ TEST(BooleanVsCgal, NearlyCoplanarPlacementsAreRightOrRefused) {
   }
   std::cout << matched << " nearly coplanar results matched CGAL, " << refused << " refused by us, " << cgal_refused
             << " made by us where CGAL refused\n";
-  EXPECT_GE(matched, 450) << "fewer than session 8 made (520 of 640)";
+  EXPECT_GE(matched, 520) << "fewer than session 8 made (542 of 640)";
   EXPECT_EQ(cgal_refused, 0) << "results that would touch themselves along a line are refused, as CGAL does";
 }
 

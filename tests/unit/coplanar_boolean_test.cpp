@@ -324,7 +324,7 @@ TEST(CoplanarBoolean, LBlocksTurnedByARotationMatrixAreRightOrRefused) {
         }
   std::cout << made << " placements with results (" << results << " results made), " << refused << " refused\n";
   EXPECT_EQ(made + refused, 81);
-  EXPECT_GT(results, 100);
+  EXPECT_GE(results, 200) << "fewer than session 8 made (225)";
 }
 
 TEST(CoplanarBoolean, LBlocksStackedFlushGiveThePureUnion) {
