@@ -777,15 +777,21 @@ bool polygon_contains(const Polygon& polygon, const Mesh* mesh[2], const MeshInt
 std::vector<std::array<std::vector<int>, 2>> touching_lines(const Classified& c, const Mesh* mesh[2]) {
   std::map<int, std::array<std::vector<int>, 2>> at;  // segment -> polygons per side
   std::map<int, std::array<bool, 2>> dropped_in;
-  for (int side = 0; side < 2; ++side)
-    for (const auto& [segment, face] : c.split[side].dropped) {
+  for (int side = 0; side < 2; ++side) {
+    const SplitMesh& m = c.split[side];
+    if (m.dropped.empty()) continue;
+    std::unordered_map<int, std::vector<int>> of_face;  // the faces with curve left out -> their polygons
+    for (const auto& [segment, face] : m.dropped) of_face[face];
+    for (std::size_t p = 0; p < m.polygons.size(); ++p)
+      if (auto it = of_face.find(m.polygons[p].face); it != of_face.end()) it->second.push_back(int(p));
+    for (const auto& [segment, face] : m.dropped) {
       dropped_in[segment][side] = true;
       const IntersectionSegment& sg = c.x.segments[segment];
       const Vec3 mid = (c.x.points[sg.from].position + c.x.points[sg.to].position) / 2.0;
-      const SplitMesh& m = c.split[side];
-      for (std::size_t p = 0; p < m.polygons.size(); ++p)
-        if (m.polygons[p].face == face && polygon_contains(m.polygons[p], mesh, c.x, mid)) at[segment][side].push_back(int(p));
+      for (int p : of_face[face])
+        if (polygon_contains(m.polygons[std::size_t(p)], mesh, c.x, mid)) at[segment][side].push_back(p);
     }
+  }
   if (at.empty()) return {};
   for (int side = 0; side < 2; ++side) {
     std::unordered_map<std::uint64_t, int> wanted;  // edge -> segment, for lines left out by the other side only
