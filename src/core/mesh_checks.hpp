@@ -16,6 +16,13 @@ struct Bounds {
   void extend(const Vec3& p);
   Vec3 center() const { return (min + max) * 0.5; }
   Vec3 size() const { return max - min; }
+  // Whether the two boxes share a point (touching counts); an empty box meets nothing.
+  bool meets(const Bounds& o) const {
+    if (empty || o.empty) return false;
+    for (int k = 0; k < 3; ++k)
+      if (max[k] < o.min[k] || o.max[k] < min[k]) return false;
+    return true;
+  }
 };
 
 struct MeshStats {

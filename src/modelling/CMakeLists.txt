@@ -16,6 +16,7 @@ add_library(airclay_modelling STATIC
   opensubdiv_refiner.cpp
   patch_transform.cpp
   pinched_vertices.cpp
+  plane_polygon.cpp
   self_intersection.cpp
   subdivision.cpp
   vertex_selection.cpp

@@ -21,6 +21,7 @@
 #include "modelling/coplanar_contact.hpp"
 #include "modelling/exact_predicates.hpp"
 #include "modelling/pinched_vertices.hpp"
+#include "modelling/plane_polygon.hpp"
 #include "modelling/split_mesh.hpp"
 
 namespace airclay {
@@ -28,14 +29,27 @@ namespace {
 
 using namespace split;
 
+// Whether w lies inside the polygon of these 2D corners (even-odd crossings of a ray; floating
+// point: it shapes polygons and finds a polygon around a point well inside it, it decides nothing
+// about inside and outside of the other mesh).
+bool inside_even_odd(const std::vector<std::array<double, 2>>& c, std::array<double, 2> w) {
+  bool in = false;
+  for (std::size_t i = 0, j = c.size() - 1; i < c.size(); j = i++) {
+    const auto& a = c[i];
+    const auto& b = c[j];
+    if ((a[1] > w[1]) != (b[1] > w[1]) && w[0] < (b[0] - a[0]) * (w[1] - a[1]) / (b[1] - a[1]) + a[0]) in = !in;
+  }
+  return in;
+}
+
 class Splitter {
  public:
   Splitter(const Mesh& mesh, const Mesh& other, int side, const MeshIntersection& x, bool contacts)
       : mesh_(mesh), other_(other), side_(side), x_(x), contacts_(contacts) {
     for (std::size_t i = 0; i < x.points.size(); ++i) {
       const IntersectionPoint& p = x.points[i];
-      const int edge = p.edge_mesh == side ? p.edge : p.other_edge;  // inside one of this mesh's real edges
-      if (edge >= 0 && edge < int(mesh.n_edges())) on_edge_[edge].push_back(int(i));
+      // Inside one of this mesh's edges: a real one, or (id n_edges + k) a non-planar face's diagonal.
+      if (const int edge = p.edge_of(side); edge >= 0) on_edge_[edge].push_back(int(i));
       if (p.vertex[side] >= 0) point_at_vertex_[p.vertex[side]] = int(i);
     }
     for (std::size_t s = 0; s < x.segments.size(); ++s) {
@@ -44,11 +58,6 @@ class Splitter {
     }
     const int real = int(mesh.n_edges());
     for (std::size_t k = 0; k < x.virtual_edges[side].size(); ++k) diagonals_[x.virtual_edges[side][k].face].push_back(real + int(k));
-    for (std::size_t i = 0; i < x.points.size(); ++i) {
-      const IntersectionPoint& p = x.points[i];
-      const int edge = p.edge_mesh == side ? p.edge : p.other_edge;
-      if (edge >= real) on_edge_[edge].push_back(int(i));
-    }
   }
 
   // Curve left out of faces by split(): (segment, face).
@@ -126,7 +135,7 @@ class Splitter {
     const Vec3 d = to - from;
     auto along = [&](int p) { return OpenMesh::dot(x_.points[p].position - from, d); };
     if (!contacts_ || pts.size() < 2) {
-      std::sort(pts.begin(), pts.end(), [&](int p, int q) { return along(p) < along(q); });
+      sort_by_projection(pts, from, to);
       return;
     }
     std::vector<OnSegment> what;
@@ -167,6 +176,13 @@ class Splitter {
                                 (side_ == 0 ? "A" : "B") + " are a rounding apart (faces nearly coplanar): not handled yet");
   }
 
+  // Orders curve points on the segment from -> to by their computed positions' projection on it.
+  void sort_by_projection(std::vector<int>& pts, const Vec3& from, const Vec3& to) const {
+    const Vec3 d = to - from;
+    auto along = [&](int p) { return OpenMesh::dot(x_.points[p].position - from, d); };
+    std::sort(pts.begin(), pts.end(), [&](int p, int q) { return along(p) < along(q); });
+  }
+
   // What curve point p is on this mesh's edge `edge`, for ordering exactly: a vertex of the other
   // mesh on it, its crossing with an edge of the other mesh (real or virtual), or with a planar face
   // of it. None for a crossing with a non-planar face (which of its virtual triangles is not kept).
@@ -175,10 +191,8 @@ class Splitter {
     const int other_side = 1 - side_;
     if (p.vertex[other_side] >= 0) return OnSegment{OnSegment::Point, other_.point(Mesh::VertexHandle(p.vertex[other_side]))};
     if (p.vertex[side_] >= 0) return std::nullopt;
-    int other_edge = -1;
-    if (p.edge_mesh == side_ && p.edge == edge) other_edge = p.other_edge;
-    else if (p.edge_mesh != side_ && p.other_edge == edge) other_edge = p.edge;
-    else return std::nullopt;
+    if (p.edge_of(side_) != edge) return std::nullopt;
+    const int other_edge = p.edge_of(other_side);
     if (other_edge >= 0) {
       int u = -1, v = -1;
       if (other_edge < int(other_.n_edges())) {
@@ -316,10 +330,7 @@ class Splitter {
     const VirtualEdge& e = x_.virtual_edges[side_][std::size_t(edge - int(mesh_.n_edges()))];
     std::vector<int> pts;
     if (auto it = on_edge_.find(edge); it != on_edge_.end()) pts = it->second;
-    const Vec3 a = mesh_.point(Mesh::VertexHandle(e.from)), d = mesh_.point(Mesh::VertexHandle(e.to)) - a;
-    std::sort(pts.begin(), pts.end(), [&](int p, int q) {
-      return OpenMesh::dot(x_.points[p].position - a, d) < OpenMesh::dot(x_.points[q].position - a, d);
-    });
+    sort_by_projection(pts, mesh_.point(Mesh::VertexHandle(e.from)), mesh_.point(Mesh::VertexHandle(e.to)));
     std::vector<Node> stops{{side_, e.from}};
     for (int p : pts) stops.push_back(node_of(x_, p, side_));
     stops.push_back({side_, e.to});
@@ -395,12 +406,9 @@ class Splitter {
   }
 
   bool inside(const FacePlane& plane, const std::vector<Node>& c, std::array<double, 2> w) const {
-    bool in = false;
-    for (std::size_t i = 0, j = c.size() - 1; i < c.size(); j = i++) {
-      const auto a = plane.p2(at(c[i])), b = plane.p2(at(c[j]));
-      if ((a[1] > w[1]) != (b[1] > w[1]) && w[0] < (b[0] - a[0]) * (w[1] - a[1]) / (b[1] - a[1]) + a[0]) in = !in;
-    }
-    return in;
+    std::vector<std::array<double, 2>> corners;
+    for (const Node& n : c) corners.push_back(plane.p2(at(n)));
+    return inside_even_odd(corners, w);
   }
 
   // A loop wholly inside a face: the region holding it becomes the loop's polygon and, instead of a
@@ -762,12 +770,9 @@ bool polygon_contains(const Polygon& polygon, const Mesh* mesh[2], const MeshInt
   std::vector<Vec3> c;
   for (const Node& n : polygon.nodes) c.push_back(position(n, mesh, x));
   const int k = dominant_axis(newell_normal(c)), i = (k + 1) % 3, j = (k + 2) % 3;
-  bool in = false;
-  for (std::size_t a = 0, b = c.size() - 1; a < c.size(); b = a++)
-    if ((c[a][j] > p[j]) != (c[b][j] > p[j]) &&
-        p[i] < (c[b][i] - c[a][i]) * (p[j] - c[a][j]) / (c[b][j] - c[a][j]) + c[a][i])
-      in = !in;
-  return in;
+  std::vector<std::array<double, 2>> corners;
+  for (const Vec3& q : c) corners.push_back({q[i], q[j]});
+  return inside_even_odd(corners, {p[i], p[j]});
 }
 
 // The lines where the surfaces touch without crossing: curve a face left out (it separated nothing
@@ -814,35 +819,18 @@ std::vector<std::array<std::vector<int>, 2>> touching_lines(const Classified& c,
 }
 
 // The other mesh's face of an overlap seen in its plane, for exact tests of input points against it.
-struct ConvexFace2 {
+Polygon2 face_polygon2(const Mesh& mesh, int face) {
   std::vector<Vec3> corners;
-  int i = 0, j = 1, turn = 0;  // turn 0: not convex (identical faces of any shape overlap too)
-  // +1 strictly inside, -1 strictly outside, 0 on the outline (or not convex: unknown).
-  int where(const Vec3& w) const {
-    if (turn == 0) return 0;
-    bool on = false;
-    for (std::size_t k = 0; k < corners.size(); ++k) {
-      const int o = turn * orient2d(corners[k], corners[(k + 1) % corners.size()], w, i, j);
-      if (o < 0) return -1;
-      on = on || o == 0;
-    }
-    return on ? 0 : 1;
-  }
-};
+  for (auto v : mesh.fv_range(Mesh::FaceHandle(face))) corners.push_back(mesh.point(v));
+  return polygon2(corners);
+}
 
-ConvexFace2 convex_face2(const Mesh& mesh, int face) {
-  ConvexFace2 f;
-  for (auto v : mesh.fv_range(Mesh::FaceHandle(face))) f.corners.push_back(mesh.point(v));
-  const Vec3 n = newell_normal(f.corners);
-  const int k = dominant_axis(n);
-  f.i = (k + 1) % 3, f.j = (k + 2) % 3;
-  const int turn = n[k] > 0 ? 1 : -1;
-  for (std::size_t c = 0; c < f.corners.size(); ++c)
-    if (turn * orient2d(f.corners[c], f.corners[(c + 1) % f.corners.size()], f.corners[(c + 2) % f.corners.size()], f.i,
-                        f.j) < 0)
-      return f;
-  f.turn = turn;
-  return f;
+// +1 strictly inside the face, -1 strictly outside, 0 on its outline (or unknown: not convex; identical
+// faces of any shape overlap too).
+int where(const Polygon2& face, const Vec3& w) {
+  if (face.turn == 0) return 0;
+  const PointPlace at = place(face, w);
+  return at.kind == PointPlace::Outside ? -1 : at.kind == PointPlace::Inside ? 1 : 0;
 }
 
 // Contact polygons: those of a face in a coplanar overlap that lie inside the overlap (the overlaps
@@ -851,9 +839,9 @@ ConvexFace2 convex_face2(const Mesh& mesh, int face) {
 // not (exact tests: a sliver a rounding wide, left between nearly coplanar faces, has no reliable
 // inside point); only a polygon whose input points all lie on outlines is told by its inside point.
 void mark_contacts(SplitMesh& m, int side, const Mesh* mesh[2], const MeshIntersection& x) {
-  std::multimap<int, std::pair<const CoplanarOverlap*, ConvexFace2>> by_face;
+  std::multimap<int, std::pair<const CoplanarOverlap*, Polygon2>> by_face;
   for (const CoplanarOverlap& o : x.overlaps)
-    by_face.emplace(side == 0 ? o.face_a : o.face_b, std::make_pair(&o, convex_face2(*mesh[1 - side], side == 0 ? o.face_b : o.face_a)));
+    by_face.emplace(side == 0 ? o.face_a : o.face_b, std::make_pair(&o, face_polygon2(*mesh[1 - side], side == 0 ? o.face_b : o.face_a)));
   if (by_face.empty()) return;
   auto input_point = [&](const Node& n) -> std::optional<Vec3> {
     if (n.side == side) return mesh[side]->point(Mesh::VertexHandle(n.index));
@@ -871,7 +859,7 @@ void mark_contacts(SplitMesh& m, int side, const Mesh* mesh[2], const MeshInters
       if (!q) continue;
       bool outside_all = true;
       for (auto it = first; it != last && !in; ++it) {
-        const int w = it->second.second.where(*q);
+        const int w = where(it->second.second, *q);
         if (w > 0) in = it->second.first;
         outside_all = outside_all && w < 0;
       }

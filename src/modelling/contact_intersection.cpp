@@ -213,9 +213,7 @@ class ContactIntersector {
   void cross(int pa, int pb) {
     const Piece& A = piece(0, pa);
     const Piece& B = piece(1, pb);
-    if (A.box.empty || B.box.empty) return;
-    for (int k = 0; k < 3; ++k)
-      if (A.box.max[k] < B.box.min[k] || B.box.max[k] < A.box.min[k]) return;
+    if (!A.box.meets(B.box)) return;
     const Vec3 *plane[2][3] = {{&corner(0, A, A.base[0]), &corner(0, A, A.base[1]), &corner(0, A, A.base[2])},
                                {&corner(1, B, B.base[0]), &corner(1, B, B.base[1]), &corner(1, B, B.base[2])}};
     const Piece* pieces[2] = {&A, &B};

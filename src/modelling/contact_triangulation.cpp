@@ -10,6 +10,7 @@
 #include "core/mesh_build.hpp"
 #include "core/polygon.hpp"
 #include "modelling/exact_predicates.hpp"
+#include "modelling/plane_polygon.hpp"
 
 namespace airclay {
 namespace {
@@ -54,18 +55,8 @@ std::optional<std::vector<std::array<int, 3>>> concave_triangles(const std::vect
   for (int c : corners) at.push_back(points[c]);
   const Vec3 normal = newell_normal(at);
   const int k = dominant_axis(normal), i = (k + 1) % 3, j = (k + 2) % 3;
-  const int turn = normal[k] > 0 ? 1 : -1;
-  bool convex = true;  // every turn the same way (straight corners allowed), as the imprint asks
-  for (std::size_t c = 0; c < at.size() && convex; ++c)
-    convex = orient2d(at[c], at[(c + 1) % at.size()], at[(c + 2) % at.size()], i, j) * turn >= 0;
-  if (convex) return std::nullopt;
-  return ear_clip(at, i, j, turn);
-}
-
-bool boxes_meet(const Bounds& a, const Bounds& b) {
-  for (int k = 0; k < 3; ++k)
-    if (a.max[k] < b.min[k] || b.max[k] < a.min[k]) return false;
-  return !a.empty && !b.empty;
+  if (polygon2(at, i, j).turn != 0) return std::nullopt;  // convex, as the imprint asks
+  return ear_clip(at, i, j, normal[k] > 0 ? 1 : -1);
 }
 
 std::uint64_t key(const Node& n) { return std::uint64_t(n.side) << 32 | std::uint32_t(n.index); }
@@ -111,8 +102,7 @@ std::optional<std::vector<Node>> join(const std::vector<Node>& p, const std::vec
 
 // The copy's edge a curve point lies inside on this side, or -1.
 int point_edge(const MeshIntersection& x, int point, int side, const Mesh& mesh) {
-  const IntersectionPoint& p = x.points[point];
-  const int e = p.edge_mesh == side ? p.edge : p.other_edge;
+  const int e = x.points[point].edge_of(side);
   return e >= 0 && e < int(mesh.n_edges()) ? e : -1;
 }
 
@@ -135,7 +125,7 @@ TriangulatedCopy triangulate_concave_faces(const Mesh& mesh, const Bounds& near)
       box.extend(points[v.idx()]);
     }
     std::optional<std::vector<std::array<int, 3>>> triangles;
-    if (corners.size() > 3 && boxes_meet(box, near)) triangles = concave_triangles(points, corners);
+    if (corners.size() > 3 && box.meets(near)) triangles = concave_triangles(points, corners);
     if (!triangles) {
       faces.add(corners);
       continue;

@@ -8,6 +8,7 @@
 #include "core/bvh.hpp"
 #include "core/polygon.hpp"
 #include "modelling/exact_predicates.hpp"
+#include "modelling/plane_polygon.hpp"
 
 namespace airclay {
 namespace {
@@ -35,54 +36,6 @@ std::vector<Vec3> points_of(const Mesh& mesh) {
   p.reserve(mesh.n_vertices());
   for (auto v : mesh.vertices()) p.push_back(mesh.point(v));
   return p;
-}
-
-// A planar face seen in the coordinate plane its normal is most along.
-struct Polygon2 {
-  std::vector<Vec3> corners;
-  int i = 0, j = 1;
-  int turn = 0;  // the sign of its orientation in that plane; 0: not strictly convex there
-
-  int side(std::size_t k, const Vec3& w) const {  // > 0 inside edge k's half-plane
-    return turn * orient2d(corners[k], corners[(k + 1) % corners.size()], w, i, j);
-  }
-};
-
-Polygon2 polygon2(const std::vector<Vec3>& corners, int i, int j) {
-  Polygon2 p{corners, i, j, 0};
-  const std::size_t n = corners.size();
-  for (std::size_t k = 0; k < n; ++k) {  // convex: every turn the same way (straight corners allowed)
-    const int o = orient2d(corners[k], corners[(k + 1) % n], corners[(k + 2) % n], i, j);
-    if (o == 0) continue;
-    if (p.turn != 0 && o != p.turn) return Polygon2{corners, i, j, 0};
-    p.turn = o;
-  }
-  return p;
-}
-
-// Where w is with respect to a convex polygon: outside, inside, on edge k's inside, or on corner k.
-struct Place {
-  enum Kind { Outside, Inside, OnEdge, OnCorner } kind = Outside;
-  int index = -1;
-};
-
-Place place(const Polygon2& poly, const Vec3& w) {
-  const std::size_t n = poly.corners.size();
-  for (std::size_t k = 0; k < n; ++k)
-    if (poly.corners[k] == w) return {Place::OnCorner, int(k)};
-  int on = -1;
-  for (std::size_t k = 0; k < n; ++k) {
-    const int s = poly.side(k, w);
-    if (s < 0) return {};
-    if (s == 0) {  // on edge k's line; with straight corners, on the segment that holds it
-      const Vec3& a = poly.corners[k];
-      const Vec3& b = poly.corners[(k + 1) % n];
-      const bool between = std::min(a[poly.i], b[poly.i]) <= w[poly.i] && w[poly.i] <= std::max(a[poly.i], b[poly.i]) &&
-                           std::min(a[poly.j], b[poly.j]) <= w[poly.j] && w[poly.j] <= std::max(a[poly.j], b[poly.j]);
-      if (between) on = int(k);
-    }
-  }
-  return on >= 0 ? Place{Place::OnEdge, on} : Place{Place::Inside, -1};
 }
 
 bool proper_crossing(const Vec3& p, const Vec3& q, const Vec3& r, const Vec3& s, int i, int j) {
@@ -222,17 +175,17 @@ class ContactFinder {
     const int na = int(ia.vertices.size()), nb = int(ib.vertices.size());
     std::vector<char> b_taken(nb, 0);
     for (int c = 0; c < na; ++c) {  // A's corners inside or on B's face
-      const Place where = place(pb, pa.corners[c]);
-      if (where.kind == Place::Outside) continue;
+      const PointPlace where = place(pb, pa.corners[c]);
+      if (where.kind == PointPlace::Outside) continue;
       OverlapCorner corner{-1, pa.corners[c], {(c + na - 1) % na, c}, {}, {false, pa.corners[c]}};
       IntersectionPoint p;
       p.position = pa.corners[c];
       p.vertex[0] = ia.vertices[c];
-      if (where.kind == Place::OnCorner) {
+      if (where.kind == PointPlace::OnCorner) {
         p.vertex[1] = ib.vertices[where.index];
         b_taken[where.index] = 1;
         corner.edges_b = {(where.index + nb - 1) % nb, where.index};
-      } else if (where.kind == Place::OnEdge) {
+      } else if (where.kind == PointPlace::OnEdge) {
         p.edge_mesh = 1;
         p.edge = ib.edges[where.index];
         corner.edges_b = {where.index};
@@ -242,13 +195,13 @@ class ContactFinder {
     }
     for (int d = 0; d < nb; ++d) {  // B's corners inside or on A's face
       if (b_taken[d]) continue;
-      const Place where = place(pa, pb.corners[d]);
-      if (where.kind == Place::Outside) continue;
+      const PointPlace where = place(pa, pb.corners[d]);
+      if (where.kind == PointPlace::Outside) continue;
       OverlapCorner corner{-1, pb.corners[d], {}, {(d + nb - 1) % nb, d}, {false, pb.corners[d]}};
       IntersectionPoint p;
       p.position = pb.corners[d];
       p.vertex[1] = ib.vertices[d];
-      if (where.kind == Place::OnEdge) {
+      if (where.kind == PointPlace::OnEdge) {
         p.edge_mesh = 0;
         p.edge = ia.edges[where.index];
         corner.edges_a = {where.index};

@@ -150,9 +150,7 @@ class Intersector {
   void cross_pieces(int pa, int pb) {
     const Piece& A = mesh_[0].pieces[pa];
     const Piece& B = mesh_[1].pieces[pb];
-    if (A.box.empty || B.box.empty) return;
-    for (int k = 0; k < 3; ++k)
-      if (A.box.max[k] < B.box.min[k] || B.box.max[k] < A.box.min[k]) return;
+    if (!A.box.meets(B.box)) return;
     std::vector<int> found;
     for (int e : A.side_edges)
       if (auto i = pierce(0, e, pb)) found.push_back(*i);

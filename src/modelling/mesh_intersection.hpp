@@ -32,6 +32,8 @@ struct IntersectionPoint {
   // and the input vertices of A and B the point is.
   int other_edge = -1;
   std::array<int, 2> vertex{-1, -1};
+  // The edge of mesh `side` (0: A, 1: B) the point lies inside, or -1.
+  int edge_of(int side) const { return edge_mesh == side ? edge : other_edge; }
 };
 
 struct IntersectionSegment {
