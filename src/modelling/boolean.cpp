@@ -758,7 +758,8 @@ struct Classified {
   SplitMesh split[2];
   bool contact_mode = false;  // coplanar contacts: the meshes' vertices meet, named by the points
   std::vector<char> on_diagonal;   // per curve point: made by a diagonal of a cut concave face
-  bool inputs_closed = false;      // then every result must be closed
+  std::array<bool, 2> closed{false, false};  // per input; both closed: every result must be closed
+  bool inputs_closed() const { return closed[0] && closed[1]; }
   // Where the surfaces touch along a line without crossing (contact mode): per side, the polygons
   // that meet the line. A result that takes polygons of both sides there touches itself.
   std::vector<std::array<std::vector<int>, 2>> touching;
@@ -964,7 +965,7 @@ void classify_side(Classified& c, int side, const Mesh* mesh[2], const Reporter&
   m.patch = patches(*mesh[side], side, m, curve, c.ids);
   // One decision per patch: every polygon of a patch is on the same side.
   std::map<int, double> patch_winding;  // 0 or 1 where decided at the curve (open meshes)
-  const bool other_closed = is_closed(*mesh[1 - side]);
+  const bool other_closed = c.closed[1 - side];
   if (!other_closed)
     for (std::size_t p = 0; p < m.polygons.size(); ++p)
       if (m.place[p] == Outside && !patch_winding.count(m.patch[p]))
@@ -1002,7 +1003,7 @@ Classified classify(const Mesh& a, const Mesh& b, IntersectionMode mode, const R
   Classified c;
   c.x = intersect_meshes(a, b, mode, report.step(0.0, 0.5));
   c.contact_mode = mode == IntersectionMode::Contacts;
-  c.inputs_closed = is_closed(a) && is_closed(b);
+  c.closed = {is_closed(a), is_closed(b)};
   const Mesh* mesh[2] = {&a, &b};
   c.ids = NodeIds{a.n_vertices(), b.n_vertices()};
   report.at(0.5);
@@ -1037,7 +1038,7 @@ Classified classify(const Mesh& a, const Mesh& b, const Reporter& report = {}) {
   } catch (const DegenerateContact&) {
     Classified c = classify_with_contacts(a, b, report);
     const Mesh* mesh[2] = {&a, &b};
-    if (c.inputs_closed) c.touching = touching_lines(c, mesh);  // an open mesh may end on a face
+    if (c.inputs_closed()) c.touching = touching_lines(c, mesh);  // an open mesh may end on a face
     return c;
   }
 }
@@ -1070,7 +1071,7 @@ void assemble_op(Mesh& out, BooleanOp op, const Classified& c, const Mesh& a, co
   // A guard, not a repair: from two closed inputs an open result is wrong. Where points a rounding
   // apart (faces nearly coplanar or nearly touching) were placed inconsistently, the result is named
   // as not made rather than handed out.
-  if (c.inputs_closed && out.n_faces() > 0 && !is_closed(out))
+  if (c.inputs_closed() && out.n_faces() > 0 && !is_closed(out))
     throw DegenerateContact(std::string("the ") + to_string(op) +
                             " came out open (faces nearly coplanar: points a rounding apart could not be placed "
                             "consistently); not made");
