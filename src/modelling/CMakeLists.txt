@@ -17,6 +17,7 @@ add_library(airclay_modelling STATIC
   patch_transform.cpp
   pinched_vertices.cpp
   plane_polygon.cpp
+  rounding_snap.cpp
   self_intersection.cpp
   subdivision.cpp
   vertex_selection.cpp

@@ -22,6 +22,7 @@
 #include "modelling/exact_predicates.hpp"
 #include "modelling/pinched_vertices.hpp"
 #include "modelling/plane_polygon.hpp"
+#include "modelling/rounding_snap.hpp"
 #include "modelling/split_mesh.hpp"
 
 namespace airclay {
@@ -763,6 +764,9 @@ struct Classified {
   // Where the surfaces touch along a line without crossing (contact mode): per side, the polygons
   // that meet the line. A result that takes polygons of both sides there touches itself.
   std::vector<std::array<std::vector<int>, 2>> touching;
+  // Contact mode: two curve points at distinct places lie a rounding apart (faces a rounding off
+  // coplanar): the results are worth trying again with such coordinates made one.
+  bool rounding_apart = false;
 };
 
 // Whether p lies inside the polygon, seen along the dominant axis of its face's normal (floating
@@ -878,6 +882,16 @@ void mark_contacts(SplitMesh& m, int side, const Mesh* mesh[2], const MeshInters
   }
 }
 
+// A polygon a rounding wide (left between nearly coplanar faces): no point inside it is reliably off
+// the other surface, so its own winding number says nothing.
+bool is_sliver(const Polygon& polygon, const Mesh* mesh[2], const MeshIntersection& x) {
+  std::vector<Vec3> corners;
+  for (const Node& n : polygon.nodes) corners.push_back(position(n, mesh, x));
+  double perimeter = 0;
+  for (std::size_t k = 0; k < corners.size(); ++k) perimeter += (corners[(k + 1) % corners.size()] - corners[k]).norm();
+  return newell_normal(corners).norm() <= 1e-12 * perimeter * perimeter;
+}
+
 // With coplanar contacts only the crossings through faces' insides are curve; a crossing through a
 // contact point would leave a patch that is partly inside and partly outside. Polygons at the contact
 // are checked against their patch's side, and every winding number must be clearly in or out.
@@ -897,6 +911,7 @@ void check_contact_patches(const SplitMesh& m, int side, const Mesh* mesh[2], co
     if (m.place[p] != Inside && m.place[p] != Outside) continue;
     const auto nodes = m.polygons[p].nodes;
     if (std::none_of(nodes.begin(), nodes.end(), [&](const Node& n) { return contact_nodes.count(n) > 0; })) continue;
+    if (is_sliver(m.polygons[p], mesh, x)) continue;  // its inside point lies on the other surface
     ++checked;
     const double w = winding_number(*mesh[1 - side], sample_point(m.polygons[p], mesh, x));
     if ((w > 0.5) != (m.place[p] == Inside) || std::abs(w - 0.5) < 0.25)
@@ -1039,6 +1054,10 @@ Classified classify(const Mesh& a, const Mesh& b, const Reporter& report = {}) {
     Classified c = classify_with_contacts(a, b, report);
     const Mesh* mesh[2] = {&a, &b};
     if (c.inputs_closed()) c.touching = touching_lines(c, mesh);  // an open mesh may end on a face
+    std::vector<Vec3> at;
+    at.reserve(c.x.points.size());
+    for (const IntersectionPoint& p : c.x.points) at.push_back(p.position);
+    c.rounding_apart = points_a_rounding_apart(std::move(at), rounding_tolerance(a, b));
     return c;
   }
 }
@@ -1123,14 +1142,24 @@ InsideOutInput::InsideOutInput(int which, double volume) : InsideOutInput(which,
 InsideOutInput::InsideOutInput(int which, std::string described)
     : InputError(std::string(which == 0 ? "A" : "B") + " is " + described), detail(std::move(described)), mesh(which) {}
 
-BooleanResults boolean_all(const Mesh& a, const Mesh& b, BooleanProgress* progress) {
+namespace {
+
+struct Attempt {
+  BooleanResults results;  // the asked ones; the others empty
+  bool rounding_apart = false;
+};
+
+// The asked results from the inputs as given.
+Attempt attempt(const Mesh& a, const Mesh& b, std::span<const BooleanOp> ops, BooleanProgress* progress) {
   const Reporter report{progress};
   const Classified c = checked_classify(a, b, report);
   report.at(0.8);
   const QuietOpenMesh quiet;
-  BooleanResults r;
-  // The four assemblies only read what classify() made: build them side by side (most of the cost
-  // of four results is making four meshes). One that cannot be a manifold is named, not made.
+  Attempt out;
+  out.rounding_apart = c.rounding_apart;
+  BooleanResults& r = out.results;
+  // The assemblies only read what classify() made: build them side by side (most of the cost of
+  // four results is making four meshes). One that cannot be a manifold is named, not made.
   auto make = [&r, &c, &a, &b](BooleanOp op) {
     try {
       assemble_op(r.get(op), op, c, a, b);
@@ -1139,26 +1168,58 @@ BooleanResults boolean_all(const Mesh& a, const Mesh& b, BooleanProgress* progre
       r.errors[int(op)] = e.what();
     }
   };
-  auto intersection = std::async(std::launch::async, make, BooleanOp::Intersection);
-  auto a_minus_b = std::async(std::launch::async, make, BooleanOp::AMinusB);
-  auto b_minus_a = std::async(std::launch::async, make, BooleanOp::BMinusA);
-  make(BooleanOp::Union);
-  intersection.get();
-  a_minus_b.get();
-  b_minus_a.get();
+  std::vector<std::future<void>> others;
+  for (std::size_t k = 1; k < ops.size(); ++k) others.push_back(std::async(std::launch::async, make, ops[k]));
+  make(ops[0]);
+  for (auto& f : others) f.get();
   if (progress) progress->fraction = 1.0;
-  return r;
+  return out;
+}
+
+// Where the inputs as given leave a result undecided, or their classification found curve points a
+// rounding apart (faces a rounding off coplanar), the Boolean is tried once more with coordinates a
+// rounding apart made one (modelling/rounding_snap.hpp): only then, so a Boolean that succeeds
+// cleanly never pays for it. The retry's results are taken wherever it made them, the first's
+// elsewhere; where nothing can be made, the first refusal is the one reported.
+BooleanResults with_retry(const Mesh& a, const Mesh& b, std::span<const BooleanOp> ops, BooleanProgress* progress) {
+  Attempt first;
+  std::exception_ptr failed;
+  try {
+    first = attempt(a, b, ops, progress);
+    const bool all_made = std::all_of(ops.begin(), ops.end(), [&first](BooleanOp op) { return first.results.made(op); });
+    if (all_made && !first.rounding_apart) return std::move(first.results);
+  } catch (const DegenerateContact&) {
+    failed = std::current_exception();
+  }
+  const std::optional<RoundingSnap> snap = snap_rounding_apart(a, b);
+  Attempt again;
+  try {
+    if (!snap) throw DegenerateContact("nothing a rounding apart");
+    again = attempt(snap->a, snap->b, ops, progress);
+  } catch (const DegenerateContact&) {
+    if (failed) std::rethrow_exception(failed);
+    return std::move(first.results);
+  }
+  if (failed) return std::move(again.results);
+  for (BooleanOp op : ops)
+    if (again.results.made(op)) {
+      first.results.get(op) = std::move(again.results.get(op));
+      first.results.errors[int(op)].clear();
+    }
+  return std::move(first.results);
+}
+
+}  // namespace
+
+BooleanResults boolean_all(const Mesh& a, const Mesh& b, BooleanProgress* progress) {
+  return with_retry(a, b, kBooleanOps, progress);
 }
 
 Mesh boolean(const Mesh& a, const Mesh& b, BooleanOp op, BooleanProgress* progress) {
-  const Reporter report{progress};
-  const Classified c = checked_classify(a, b, report);
-  report.at(0.8);
-  const QuietOpenMesh quiet;
-  Mesh out;
-  assemble_op(out, op, c, a, b);
-  if (progress) progress->fraction = 1.0;
-  return out;
+  const BooleanOp ops[] = {op};
+  BooleanResults r = with_retry(a, b, ops, progress);
+  if (!r.made(op)) throw DegenerateContact(r.errors[int(op)]);
+  return std::move(r.get(op));
 }
 
 }  // namespace airclay

@@ -12,6 +12,7 @@
 
 #include "heap_peak.hpp"
 #include "modelling/boolean.hpp"
+#include "modelling/rounding_snap.hpp"
 #include "modelling/self_intersection.hpp"
 #include "peer/cgal_mesh.hpp"
 
@@ -140,6 +141,16 @@ void BM_CgalTriangulateAndCorefineUnion_Quads(benchmark::State& state) {
     benchmark::DoNotOptimize(PMP::corefine_and_compute_union(a2, b2, out));
   });
 }
+
+// What a Boolean the inputs leave undecided pays before it is tried again: coordinates a rounding
+// apart made one (modelling/rounding_snap.hpp). Here nothing moves: every coordinate is looked at.
+void BM_RoundingSnap_Quads(benchmark::State& state) {
+  const int n = int(std::lround(std::sqrt(double(state.range(0)) / 6.0)));
+  const Mesh a = cube_sphere(n, Vec3(0, 0, 0), false), b = cube_sphere(n, Vec3(0.5, 0.3, 0.2), false);
+  for (auto _ : state) benchmark::DoNotOptimize(snap_rounding_apart(a, b));
+  label(state, a);
+}
+BENCHMARK(BM_RoundingSnap_Quads)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 
 // What `airclay boolean` adds before the Boolean: checking that the inputs do not cross themselves.
 void BM_SelfIntersectionCheck_Triangles(benchmark::State& state) {

@@ -360,6 +360,33 @@ TEST(CliBoolean, ConcaveFacesInACoplanarContact) {
   }
 }
 
+TEST(CliBoolean, ModelsTurnedByARotationMatrixMeetAsBuilt) {
+  // CGAL's corner_poly.off against a copy turned a quarter turn by a rotation matrix and moved, as
+  // another tool writes it: -0.99999999999999989 where it meant -1, 1.5000000000000002 for 1.5. Their
+  // side faces meet a rounding off coplanar. Until session 9 the union and B \ A were refused ("crosses
+  // the other mesh where the two touch in a plane"); now the Boolean is tried again with coordinates a
+  // rounding apart made one, and all four are made with the volumes of the blocks as built.
+  const auto dir = test::output_dir("cli_boolean_turned");
+  {
+    std::ofstream(dir / "turned.off") << "OFF\n12 8 0\n"
+                                         "-0.5 -0.99999999999999989 1\n-0.49999999999999978 1 1\n1.5000000000000002 1 1\n"
+                                         "-0.5 -0.99999999999999989 -1\n-0.49999999999999978 1 -1\n1.5000000000000002 1 -1\n"
+                                         "0.50000000000000011 0 1\n0.50000000000000011 0 -1\n0.5 -0.99999999999999989 1\n"
+                                         "0.5 -0.99999999999999989 -1\n1.5 0 1\n1.5 0 -1\n"
+                                         "4 3 0 1 4\n6 8 6 10 2 1 0\n4 9 8 0 3\n6 9 3 4 5 11 7\n4 5 4 1 2\n4 9 7 6 8\n"
+                                         "4 11 5 2 10\n4 11 10 6 7\n";
+  }
+  const Result r = run("boolean " + test::cgal("corner_poly.off").string() + " " + (dir / "turned.off").string() +
+                       " --op all -o " + (dir / "out").string() + " --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  const std::pair<const char*, double> volumes[] = {{"union", 11.0}, {"intersection", 1.0}, {"a-minus-b", 5.0}, {"b-minus-a", 5.0}};
+  for (const auto& [name, volume] : volumes) {
+    EXPECT_NEAR(j["results"][name]["volume"].get<double>(), volume, 1e-12) << name;
+    EXPECT_TRUE(j["results"][name]["closed"].get<bool>()) << name;
+  }
+}
+
 TEST(CliBoolean, AnInputThatCrossesItselfIsRefusedUnlessAllowed) {
   const auto dir = test::output_dir("cli_boolean_self");
   {  // two overlapping cubes in one file

@@ -14,6 +14,7 @@
 #include "core/mesh_checks.hpp"
 #include "core/mesh_io.hpp"
 #include "modelling/boolean.hpp"
+#include "modelling/rounding_snap.hpp"
 #include "peer/cgal_mesh.hpp"
 #include "unit/test_meshes.hpp"
 
@@ -199,7 +200,7 @@ TEST(BooleanVsCgal, NearlyCoplanarPlacementsAreRightOrRefused) {
   const Mesh l = read_mesh(test::cgal("corner_poly.off"));
   std::uint32_t seed = 777;
   auto next = [&] { return seed = seed * 1664525u + 1013904223u; };
-  int matched = 0, refused = 0, cgal_refused = 0;
+  int matched = 0, refused = 0, both_refused = 0, cgal_refused = 0, made_from_snapped = 0;
   for (int pair = 0; pair < 160; ++pair) {
     const bool boxes = pair < 80;
     glm::dvec3 size(1.0), at, at_b;
@@ -215,28 +216,48 @@ TEST(BooleanVsCgal, NearlyCoplanarPlacementsAreRightOrRefused) {
                                                glm::rotate(glm::dmat4(1.0), quarter * M_PI / 2, glm::dvec3(0, 0, 1)) *
                                                glm::translate(glm::dmat4(1.0), -at) * glm::scale(glm::dmat4(1.0), size));
     const double scale = std::max(mesh_stats(a).volume, mesh_stats(b).volume);
+    if (std::getenv("DUMP_PAIR") && std::atoi(std::getenv("DUMP_PAIR")) == pair) {
+      write_mesh(a, "/tmp/pair_a.off"); write_mesh(b, "/tmp/pair_b.off");
+      if (auto sn = snap_rounding_apart(a, b)) { write_mesh(sn->a, "/tmp/pair_sa.off"); write_mesh(sn->b, "/tmp/pair_sb.off"); }
+    }
     for (const CgalOp& op : kOps) {
       SCOPED_TRACE("pair " + std::to_string(pair) + " " + to_string(op.op));
       std::string refusal;
       const std::optional<Mesh> ours = boolean_or_refusal(a, b, op.op, refusal);
+      const std::optional<double> theirs = cgal_volume(a, b, op);
       if (!ours) {
         ++refused;
+        // Refused where CGAL makes it: CGAL may still refuse the inputs snapped (their rounding off
+        // moves a contact that cannot be a manifold a rounding apart, and CGAL makes a sliver).
+        const std::optional<RoundingSnap> snap = snap_rounding_apart(a, b);
+        const bool cgal_refuses = !theirs || (snap && !cgal_volume(snap->a, snap->b, op));
+        both_refused += cgal_refuses;
         EXPECT_EQ(refusal.find('\n'), std::string::npos);
-        if (std::getenv("AIRCLAY_VERBOSE")) std::cout << refusal << "\n";
+        if (std::getenv("AIRCLAY_VERBOSE"))
+          std::cout << "pair " << pair << " " << to_string(op.op) << ": " << (!theirs ? "(CGAL too) " : cgal_refuses ? "(CGAL too, snapped) " : "") << refusal << "\n";
         continue;
       }
-      const std::optional<double> theirs = cgal_volume(a, b, op);
       const MeshStats st = mesh_stats(*ours);
       EXPECT_TRUE(ours->n_faces() == 0 || (st.closed && st.manifold && st.isolated_vertices == 0));
+      std::optional<double> expected = theirs;
       if (!theirs) {
-        ++cgal_refused;
-        continue;
+        // Made where CGAL refuses the inputs as given: only from the inputs snapped (the retry of a
+        // refused result), and then CGAL must make it from those too, with our volume.
+        const std::optional<RoundingSnap> snap = snap_rounding_apart(a, b);
+        if (snap) expected = cgal_volume(snap->a, snap->b, op);
+        if (!expected) {
+          ++cgal_refused;
+          continue;
+        }
+        ++made_from_snapped;
       }
-      EXPECT_NEAR(st.volume / scale, *theirs / scale, 1e-9);
+      EXPECT_NEAR(st.volume / scale, *expected / scale, 1e-9);
       ++matched;
     }
   }
-  std::cout << matched << " nearly coplanar results matched CGAL, " << refused << " refused by us, " << cgal_refused
+  std::cout << matched << " nearly coplanar results matched CGAL (" << made_from_snapped
+            << " on the inputs snapped, which CGAL refuses as given), " << refused << " refused by us (" << both_refused
+            << " by CGAL too), " << cgal_refused
             << " made by us where CGAL refused\n";
   EXPECT_GE(matched, 520) << "fewer than session 8 made (542 of 640)";
   EXPECT_EQ(cgal_refused, 0) << "results that would touch themselves along a line are refused, as CGAL does";

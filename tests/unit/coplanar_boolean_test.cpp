@@ -229,15 +229,28 @@ std::array<std::pair<BooleanOp, double>, 4> l_volumes(double shared) {
 // No trace of the triangles contact mode cut concave faces into: the L-blocks' results are
 // rectilinear (every face has four corners or more), and a vertex with only two neighbours is one of
 // the inputs' (an L's inner corner where the other block fills the notch flush), never a new one.
-void expect_no_diagonal_left(const Mesh& m, const Mesh& a, const Mesh& b, const std::string& what) {
+void expect_no_diagonal_left(const Mesh& m, std::initializer_list<const Mesh*> inputs, const std::string& what) {
   for (auto f : m.faces()) EXPECT_GE(m.valence(f), 4u) << what << ": face " << f.idx();
   std::set<std::array<double, 3>> input;
-  for (const Mesh* in : {&a, &b})
+  for (const Mesh* in : inputs)
     for (auto v : in->vertices()) input.insert({in->point(v)[0], in->point(v)[1], in->point(v)[2]});
   for (auto v : m.vertices())
-    if (m.valence(v) < 3)
+    if (m.valence(v) < 3) {
       EXPECT_TRUE(input.count({m.point(v)[0], m.point(v)[1], m.point(v)[2]})) << what << ": a new vertex at " << m.point(v)
                                                                               << " with two neighbours";
+    }
+}
+
+// The second L-block of the sweeps, turned about (1, 1) by quarter turns exactly (a rotation matrix
+// leaves 1e-16s), moved by the offset and raised by z0.
+Mesh l_block_turned_exactly(int quarter, glm::dvec2 offset, double z0) {
+  Mesh b = l_block(1.0, z0, 1.0);
+  for (auto v : b.vertices()) {
+    Vec3 p = b.point(v);
+    for (int k = 0; k < quarter; ++k) p = Vec3(2.0 - p[1], p[0], p[2]);
+    b.set_point(v, p + Vec3(offset.x, offset.y, 0.0));
+  }
+  return b;
 }
 
 TEST(CoplanarBoolean, LBlocksInEveryPlacementOnAHalfUnitGrid) {
@@ -255,12 +268,7 @@ TEST(CoplanarBoolean, LBlocksInEveryPlacementOnAHalfUnitGrid) {
         for (double z0 : {0.0, 0.5, 1.0}) {
           const glm::dvec2 offset(dx, dy);
           const Mesh a = l_block(1.0, 0.0, 1.0);
-          Mesh b = l_block(1.0, z0, 1.0);
-          for (auto v : b.vertices()) {  // turned about (1, 1) exactly (a rotation matrix leaves 1e-16s)
-            Vec3 p = b.point(v);
-            for (int k = 0; k < quarter; ++k) p = Vec3(2.0 - p[1], p[0], p[2]);
-            b.set_point(v, p + Vec3(offset.x, offset.y, 0.0));
-          }
+          const Mesh b = l_block_turned_exactly(quarter, offset, z0);
           const double shared = l_overlap_area(quarter, offset) * std::max(0.0, 1.0 - z0);
           const std::string what = l_placement(quarter, offset, z0);
           const BooleanResults r = boolean_all(a, b);
@@ -273,7 +281,7 @@ TEST(CoplanarBoolean, LBlocksInEveryPlacementOnAHalfUnitGrid) {
               EXPECT_NE(error.find("manifold"), std::string::npos) << which << ": " << error;
             } else if (volume > 0) {
               expect_solid(r.get(op), volume, which.c_str());
-              expect_no_diagonal_left(r.get(op), a, b, which);
+              expect_no_diagonal_left(r.get(op), {&a, &b}, which);
             } else {
               expect_empty(r.get(op), which.c_str());
             }
@@ -283,48 +291,51 @@ TEST(CoplanarBoolean, LBlocksInEveryPlacementOnAHalfUnitGrid) {
   EXPECT_EQ(made, 108);
 }
 
-TEST(CoplanarBoolean, LBlocksTurnedByARotationMatrixAreRightOrRefused) {
+TEST(CoplanarBoolean, LBlocksTurnedByARotationMatrixAreAsTurnedExactly) {
   // The same sweep with the quarter turns made by a rotation matrix, as an application would: cos(pi/2)
   // is 6e-17, not 0, so the "coplanar" faces are a rounding off coplanar and the contacts meet a
-  // rounding apart. Exact predicates decide every sign, but the points between them are rounded, and
-  // where two are a rounding apart their order can be lost: such a Boolean is refused, or a result
-  // that would come out open is named, in one line; every result made is a closed manifold with the
-  // volume (to 1e-9). Before session 8 some came out open or with wrong volumes and no error.
-  int made = 0, results = 0, refused = 0;
+  // rounding apart. Every result its twin turned exactly has is made too, a closed manifold with the
+  // volume (to 1e-9) and no trace of the triangles concave faces are cut into; where the twin cannot
+  // be a manifold (blocks touching along an edge), the turned blocks' edges miss by a rounding and a
+  // result may be made: it is checked the same way. Before session 8 some came out open or with wrong
+  // volumes and no error; in session 8, 15 of the 81 placements were refused and 225 results made;
+  // since session 9 a Boolean the inputs as given leave undecided, or whose curve has points a
+  // rounding apart, is tried again with coordinates a rounding apart made one
+  // (modelling/rounding_snap.hpp).
+  int results = 0, beyond_twin = 0;
   for (int quarter = 1; quarter < 4; ++quarter)
     for (double dx : {0.0, 0.5, 1.0})
       for (double dy : {0.0, 0.5, 1.0})
         for (double z0 : {0.0, 0.5, 1.0}) {
           const glm::dvec2 offset(dx, dy);
-          const Mesh a = l_block(1.0, 0.0, 1.0);
+          const Mesh a = l_block(1.0, 0.0, 1.0), exact_b = l_block_turned_exactly(quarter, offset, z0);
           const Mesh b = transformed(l_block(1.0, z0, 1.0),
                                      glm::translate(glm::dmat4(1.0), glm::dvec3(offset + glm::dvec2(1.0), 0.0)) *
                                          glm::rotate(glm::dmat4(1.0), quarter * M_PI / 2, glm::dvec3(0, 0, 1)) *
                                          glm::translate(glm::dmat4(1.0), glm::dvec3(-1, -1, 0)));
           const double shared = l_overlap_area(quarter, offset) * std::max(0.0, 1.0 - z0);
           const std::string what = l_placement(quarter, offset, z0);
-          try {
-            const BooleanResults r = boolean_all(a, b);
-            ++made;
-            for (const auto& [op, volume] : l_volumes(shared)) {
-              const std::string which = what + " " + to_string(op);
-              if (!r.made(op)) {
-                EXPECT_EQ(r.errors[int(op)].find('\n'), std::string::npos) << which;
-                continue;
-              }
-              ++results;
-              const MeshStats s = mesh_stats(r.get(op));
-              EXPECT_NEAR(s.volume, volume, 1e-9) << which;
-              if (r.get(op).n_faces() > 0) EXPECT_TRUE(s.closed && s.manifold) << which;
+          const BooleanResults r = boolean_all(a, b), twin = boolean_all(a, exact_b);
+          for (const auto& [op, volume] : l_volumes(shared)) {
+            const std::string which = what + " " + to_string(op);
+            if (twin.made(op)) {
+              EXPECT_TRUE(r.made(op)) << which << ": " << r.errors[int(op)];
             }
-          } catch (const DegenerateContact& e) {
-            ++refused;
-            EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << what;
+            if (!r.made(op)) {
+              EXPECT_EQ(r.errors[int(op)].find('\n'), std::string::npos) << which;
+              continue;
+            }
+            ++results;
+            beyond_twin += !twin.made(op);
+            if (volume > 0) {
+              expect_solid(r.get(op), volume, which.c_str());
+              if (twin.made(op)) expect_no_diagonal_left(r.get(op), {&a, &b, &exact_b}, which);  // made as given or snapped
+            } else {
+              expect_empty(r.get(op), which.c_str());
+            }
           }
         }
-  std::cout << made << " placements with results (" << results << " results made), " << refused << " refused\n";
-  EXPECT_EQ(made + refused, 81);
-  EXPECT_GE(results, 200) << "fewer than session 8 made (225)";
+  std::cout << results << " results made of 324 (" << beyond_twin << " where the twin turned exactly cannot be a manifold)\n";
 }
 
 TEST(CoplanarBoolean, LBlocksStackedFlushGiveThePureUnion) {
@@ -362,7 +373,7 @@ TEST(CoplanarBoolean, LBlocksOverlappingOffsetInAPlane) {
   const BooleanResults r = boolean_all(a, b);
   expect_solid(r.union_of, 4.5, "union");
   EXPECT_NEAR(area_in_plane_z(r.union_of, 1.0), 2 * (3.0 - 1.25), 1e-12) << "what of each face the other does not cover";
-  expect_no_diagonal_left(r.union_of, a, b, "union");
+  expect_no_diagonal_left(r.union_of, {&a, &b}, "union");
   expect_empty(r.intersection, "intersection");
   expect_solid(r.a_minus_b, 3.0, "A \\ B");
   expect_solid(r.b_minus_a, 1.5, "B \\ A");
@@ -374,7 +385,7 @@ TEST(CoplanarBoolean, ConcaveAndConvexFacesOverlappingInAPlane) {
   const Mesh l = l_block(1.0, 0.0, 1.0), c = unit_cube({0.5, 0.5, 1.0});
   const BooleanResults r = boolean_all(l, c);
   expect_solid(r.union_of, 4.0, "union");
-  expect_no_diagonal_left(r.union_of, l, c, "union");
+  expect_no_diagonal_left(r.union_of, {&l, &c}, "union");
   expect_empty(r.intersection, "intersection");
   expect_solid(r.a_minus_b, 3.0, "L \\ cube");
   expect_solid(r.b_minus_a, 1.0, "cube \\ L");
