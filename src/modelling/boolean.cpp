@@ -1144,28 +1144,27 @@ InsideOutInput::InsideOutInput(int which, std::string described)
 
 namespace {
 
-struct Attempt {
-  BooleanResults results;  // the asked ones; the others empty
-  bool rounding_apart = false;
-};
+// Where each asked result goes (by BooleanOp; null: not asked) and why one could not be made. OpenMesh's
+// meshes have no move: results are built where they end up, never returned through a copy.
+using Targets = std::array<Mesh*, 4>;
+using Errors = std::array<std::string, 4>;
 
-// The asked results from the inputs as given.
-Attempt attempt(const Mesh& a, const Mesh& b, std::span<const BooleanOp> ops, BooleanProgress* progress) {
+// The asked results from the inputs as given; true where the classification found curve points a
+// rounding apart.
+bool attempt(const Mesh& a, const Mesh& b, std::span<const BooleanOp> ops, BooleanProgress* progress, const Targets& out,
+             Errors& errors) {
   const Reporter report{progress};
   const Classified c = checked_classify(a, b, report);
   report.at(0.8);
   const QuietOpenMesh quiet;
-  Attempt out;
-  out.rounding_apart = c.rounding_apart;
-  BooleanResults& r = out.results;
   // The assemblies only read what classify() made: build them side by side (most of the cost of
   // four results is making four meshes). One that cannot be a manifold is named, not made.
-  auto make = [&r, &c, &a, &b](BooleanOp op) {
+  auto make = [&](BooleanOp op) {
     try {
-      assemble_op(r.get(op), op, c, a, b);
+      assemble_op(*out[int(op)], op, c, a, b);
     } catch (const DegenerateContact& e) {
-      r.get(op) = Mesh();
-      r.errors[int(op)] = e.what();
+      *out[int(op)] = Mesh();
+      errors[int(op)] = e.what();
     }
   };
   std::vector<std::future<void>> others;
@@ -1173,7 +1172,7 @@ Attempt attempt(const Mesh& a, const Mesh& b, std::span<const BooleanOp> ops, Bo
   make(ops[0]);
   for (auto& f : others) f.get();
   if (progress) progress->fraction = 1.0;
-  return out;
+  return c.rounding_apart;
 }
 
 // Where the inputs as given leave a result undecided, or their classification found curve points a
@@ -1181,45 +1180,60 @@ Attempt attempt(const Mesh& a, const Mesh& b, std::span<const BooleanOp> ops, Bo
 // rounding apart made one (modelling/rounding_snap.hpp): only then, so a Boolean that succeeds
 // cleanly never pays for it. The retry's results are taken wherever it made them, the first's
 // elsewhere; where nothing can be made, the first refusal is the one reported.
-BooleanResults with_retry(const Mesh& a, const Mesh& b, std::span<const BooleanOp> ops, BooleanProgress* progress) {
-  Attempt first;
+void with_retry(const Mesh& a, const Mesh& b, std::span<const BooleanOp> ops, BooleanProgress* progress, const Targets& out,
+                Errors& errors) {
   std::exception_ptr failed;
   try {
-    first = attempt(a, b, ops, progress);
-    const bool all_made = std::all_of(ops.begin(), ops.end(), [&first](BooleanOp op) { return first.results.made(op); });
-    if (all_made && !first.rounding_apart) return std::move(first.results);
+    const bool apart = attempt(a, b, ops, progress, out, errors);
+    if (!apart && std::all_of(ops.begin(), ops.end(), [&](BooleanOp op) { return errors[int(op)].empty(); })) return;
   } catch (const DegenerateContact&) {
     failed = std::current_exception();
   }
   const std::optional<RoundingSnap> snap = snap_rounding_apart(a, b);
-  Attempt again;
+  if (!snap) {
+    if (failed) std::rethrow_exception(failed);
+    return;
+  }
+  // A result not made goes straight to its place; one made (its curve had points a rounding apart)
+  // is built beside it and copied over only if the retry makes it.
+  std::array<Mesh, 4> beside;
+  Targets to{};
+  for (BooleanOp op : ops) to[int(op)] = failed || !errors[int(op)].empty() ? out[int(op)] : &beside[int(op)];
+  Errors again;
   try {
-    if (!snap) throw DegenerateContact("nothing a rounding apart");
-    again = attempt(snap->a, snap->b, ops, progress);
+    attempt(snap->a, snap->b, ops, progress, to, again);
   } catch (const DegenerateContact&) {
     if (failed) std::rethrow_exception(failed);
-    return std::move(first.results);
+    return;  // nothing was assembled: the first's results stand
   }
-  if (failed) return std::move(again.results);
-  for (BooleanOp op : ops)
-    if (again.results.made(op)) {
-      first.results.get(op) = std::move(again.results.get(op));
-      first.results.errors[int(op)].clear();
+  for (BooleanOp op : ops) {
+    const int k = int(op);
+    if (to[k] == out[k]) {
+      if (again[k].empty()) errors[k].clear();
+      else if (failed) errors[k] = again[k];
+    } else if (again[k].empty()) {
+      *out[k] = *to[k];
     }
-  return std::move(first.results);
+  }
 }
 
 }  // namespace
 
 BooleanResults boolean_all(const Mesh& a, const Mesh& b, BooleanProgress* progress) {
-  return with_retry(a, b, kBooleanOps, progress);
+  BooleanResults r;
+  with_retry(a, b, kBooleanOps, progress, {&r.union_of, &r.intersection, &r.a_minus_b, &r.b_minus_a}, r.errors);
+  return r;
 }
 
 Mesh boolean(const Mesh& a, const Mesh& b, BooleanOp op, BooleanProgress* progress) {
   const BooleanOp ops[] = {op};
-  BooleanResults r = with_retry(a, b, ops, progress);
-  if (!r.made(op)) throw DegenerateContact(r.errors[int(op)]);
-  return std::move(r.get(op));
+  Mesh out;
+  Targets to{};
+  to[int(op)] = &out;
+  Errors errors;
+  with_retry(a, b, ops, progress, to, errors);
+  if (!errors[int(op)].empty()) throw DegenerateContact(errors[int(op)]);
+  return out;
 }
 
 }  // namespace airclay
