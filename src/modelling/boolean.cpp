@@ -1057,7 +1057,7 @@ Classified classify(const Mesh& a, const Mesh& b, const Reporter& report = {}) {
     std::vector<Vec3> at;
     at.reserve(c.x.points.size());
     for (const IntersectionPoint& p : c.x.points) at.push_back(p.position);
-    c.rounding_apart = points_a_rounding_apart(std::move(at), rounding_tolerance(a, b));
+    c.rounding_apart = points_a_rounding_apart(at, rounding_tolerance(a, b));
     return c;
   }
 }

@@ -34,7 +34,7 @@ double rounding_tolerance(const Mesh& a, const Mesh& b);
 
 // Whether two of the points, at distinct places by name, lie within the tolerance of each other in
 // every coordinate: the trace of faces a rounding off coplanar (a crossing point 1e-16 from a vertex).
-bool points_a_rounding_apart(std::vector<Vec3> points, double tolerance);
+bool points_a_rounding_apart(const std::vector<Vec3>& points, double tolerance);
 
 // nullopt where no coordinate moves (or every one that would belongs to a mesh whose edge would
 // collapse: then nothing is gained).

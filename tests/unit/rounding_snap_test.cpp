@@ -85,6 +85,14 @@ TEST(RoundingSnap, PointsARoundingApartAreFound) {
   EXPECT_TRUE(points_a_rounding_apart({Vec3(0, 0, 0), Vec3(1, 1, 1), Vec3(1.2e-16, 1.2e-16, 0)}, tolerance));
   EXPECT_FALSE(points_a_rounding_apart({Vec3(0, 0, 0), Vec3(1, 1, 1), Vec3(1e-16, 0.5, 0)}, tolerance));
   EXPECT_FALSE(points_a_rounding_apart({}, tolerance));
+  // A coplanar contact's points all share one coordinate (x = 0 here): found by cells, not by a scan
+  // along x (which would compare every pair: 5e9 comparisons for these).
+  std::vector<Vec3> plane;
+  for (int i = 0; i < 300; ++i)
+    for (int j = 0; j < 300; ++j) plane.emplace_back(0.0, i * 0.01, j * 0.01);
+  EXPECT_FALSE(points_a_rounding_apart(plane, tolerance));
+  plane.emplace_back(0.0, 1.0 + 4e-16, 1.0);
+  EXPECT_TRUE(points_a_rounding_apart(plane, tolerance));
 }
 
 }  // namespace
