@@ -302,24 +302,10 @@ class Splitter {
     return out;
   }
 
-  // Whether a face's corners leave its plane by more than 1e-10 of its size. A planar face turned in
-  // doubles is non-planar by a rounding (its virtual triangles are needed for the exact tests), but
-  // its pieces need no diagonal: their volume is off by no more than that.
   bool visibly_non_planar(Mesh::FaceHandle f) const {
     std::vector<Vec3> corners;
     for (auto v : mesh_.fv_range(f)) corners.push_back(mesh_.point(v));
-    const Vec3 n = newell_normal(corners);
-    const double area2 = n.norm();
-    if (area2 == 0) return false;
-    Vec3 centre(0, 0, 0);
-    for (const Vec3& c : corners) centre += c;
-    centre /= double(corners.size());
-    double size = 0, off = 0;
-    for (const Vec3& c : corners) {
-      size = std::max(size, (c - centre).norm());
-      off = std::max(off, std::abs(OpenMesh::dot(n, c - centre)) / area2);
-    }
-    return off > 1e-10 * size;
+    return airclay::visibly_non_planar(corners);
   }
 
   // A non-planar face that the curve cuts is also cut along its virtual triangles' diagonals, so that
@@ -1033,7 +1019,7 @@ Classified classify(const Mesh& a, const Mesh& b, IntersectionMode mode, const R
 // triangles for it (modelling/contact_triangulation.hpp), and their pieces joined back after the
 // classification, so every result sees the input's faces again.
 Classified classify_with_contacts(const Mesh& a, const Mesh& b, const Reporter& report) {
-  const TriangulatedCopy cut[2] = {triangulate_concave_faces(a, mesh_bounds(b)), triangulate_concave_faces(b, mesh_bounds(a))};
+  const TriangulatedCopy cut[2] = {triangulate_for_contact_mode(a, mesh_bounds(b)), triangulate_for_contact_mode(b, mesh_bounds(a))};
   if (cut[0].cut_faces == 0 && cut[1].cut_faces == 0) return classify(a, b, IntersectionMode::Contacts, report);
   const TriangulatedCopy* copies[2] = {cut[0].cut_faces ? &cut[0] : nullptr, cut[1].cut_faces ? &cut[1] : nullptr};
   Classified c = classify(copies[0] ? copies[0]->mesh : a, copies[1] ? copies[1]->mesh : b, IntersectionMode::Contacts, report);

@@ -11,6 +11,7 @@
 #include "core/polygon.hpp"
 #include "modelling/exact_predicates.hpp"
 #include "modelling/plane_polygon.hpp"
+#include "modelling/plane_polygon.hpp"
 
 namespace airclay {
 namespace {
@@ -57,6 +58,21 @@ std::optional<std::vector<std::array<int, 3>>> concave_triangles(const std::vect
   const int k = dominant_axis(normal), i = (k + 1) % 3, j = (k + 2) % 3;
   if (polygon2(at, i, j).turn != 0) return std::nullopt;  // convex, as the imprint asks
   return ear_clip(at, i, j, normal[k] > 0 ? 1 : -1);
+}
+
+// The fan from the first corner of a visibly non-planar face (its virtual triangles, as mesh volumes
+// count it), or nothing: planar, or the fan folds (a triangle turned against the face's normal).
+std::optional<std::vector<std::array<int, 3>>> non_planar_fan(const std::vector<Vec3>& points, const std::vector<int>& corners) {
+  std::vector<Vec3> at;
+  for (int c : corners) at.push_back(points[c]);
+  if (!visibly_non_planar(at)) return std::nullopt;
+  const Vec3 normal = newell_normal(at);
+  std::vector<std::array<int, 3>> fan;
+  for (int k = 1; k + 1 < int(at.size()); ++k) {
+    if (OpenMesh::dot(OpenMesh::cross(at[k] - at[0], at[k + 1] - at[0]), normal) <= 0) return std::nullopt;
+    fan.push_back({0, k, k + 1});
+  }
+  return fan;
 }
 
 std::uint64_t key(const Node& n) { return std::uint64_t(n.side) << 32 | std::uint32_t(n.index); }
@@ -108,7 +124,7 @@ int point_edge(const MeshIntersection& x, int point, int side, const Mesh& mesh)
 
 }  // namespace
 
-TriangulatedCopy triangulate_concave_faces(const Mesh& mesh, const Bounds& near) {
+TriangulatedCopy triangulate_for_contact_mode(const Mesh& mesh, const Bounds& near) {
   TriangulatedCopy out;
   std::vector<Vec3> points;
   points.reserve(mesh.n_vertices());
@@ -125,13 +141,19 @@ TriangulatedCopy triangulate_concave_faces(const Mesh& mesh, const Bounds& near)
       box.extend(points[v.idx()]);
     }
     std::optional<std::vector<std::array<int, 3>>> triangles;
-    if (corners.size() > 3 && box.meets(near)) triangles = concave_triangles(points, corners);
+    bool non_planar = false;
+    if (corners.size() > 3 && box.meets(near)) {
+      triangles = concave_triangles(points, corners);
+      if (!triangles) triangles = non_planar_fan(points, corners), non_planar = bool(triangles);
+    }
     if (!triangles) {
       faces.add(corners);
       continue;
     }
     cut[f.idx()] = 1;
     ++out.cut_faces;
+    out.triangles[f.idx()] = int(triangles->size());
+    if (non_planar) out.non_planar.insert(f.idx());
     for (std::size_t t = 0; t < triangles->size(); ++t) {
       const std::array<int, 3> tri{corners[(*triangles)[t][0]], corners[(*triangles)[t][1]], corners[(*triangles)[t][2]]};
       (t == 0 ? faces : extra).add(tri);
@@ -190,6 +212,10 @@ void join_diagonal_pieces(split::SplitMesh& m, int side, const TriangulatedCopy&
   std::vector<char> gone(m.polygons.size(), 0);
   for (auto& [origin, list] : pieces) {
     for (int p : list) cycle[p].assign(m.polygons[p].nodes.begin(), m.polygons[p].nodes.end());
+    if (copy.non_planar.count(origin)) {  // whole again only where no triangle of it was cut
+      const bool one_place = std::all_of(list.begin(), list.end(), [&](int p) { return m.place[p] == m.place[list[0]]; });
+      if (!one_place || int(list.size()) != copy.triangles.at(origin)) continue;
+    }
     // Each directed diagonal side -> its polygon; a join hands the other polygon's sides over.
     std::map<DirectedEdge, int> owner;
     for (int p : list)

@@ -1,6 +1,7 @@
 #include "modelling/plane_polygon.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/polygon.hpp"
 #include "modelling/exact_predicates.hpp"
@@ -45,6 +46,21 @@ PointPlace place(const Polygon2& poly, const Vec3& w) {
     }
   }
   return on >= 0 ? PointPlace{PointPlace::OnEdge, on} : PointPlace{PointPlace::Inside, -1};
+}
+
+bool visibly_non_planar(const std::vector<Vec3>& corners) {
+  const Vec3 n = newell_normal(corners);
+  const double area2 = n.norm();
+  if (area2 == 0) return false;
+  Vec3 centre(0, 0, 0);
+  for (const Vec3& c : corners) centre += c;
+  centre /= double(corners.size());
+  double size = 0, off = 0;
+  for (const Vec3& c : corners) {
+    size = std::max(size, (c - centre).norm());
+    off = std::max(off, std::abs(OpenMesh::dot(n, c - centre)) / area2);
+  }
+  return off > 1e-10 * size;
 }
 
 }  // namespace airclay

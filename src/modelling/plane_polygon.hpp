@@ -31,4 +31,9 @@ struct PointPlace {
 
 PointPlace place(const Polygon2& poly, const Vec3& w);
 
+// Whether a face's corners leave its plane by more than 1e-10 of its size. A planar face turned in
+// doubles is non-planar by a rounding (its virtual triangles are needed for the exact tests), but its
+// pieces need no diagonal: their volume is off by no more than that.
+bool visibly_non_planar(const std::vector<Vec3>& corners);
+
 }  // namespace airclay
