@@ -6,6 +6,7 @@
 #include <CGAL/Polygon_mesh_processing/measure.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -304,6 +305,52 @@ TEST(BooleanVsCgal, CgalCorefinementSuiteWithItsExpectedFlags) {
   EXPECT_EQ(pairs, 14);
   EXPECT_EQ(agreed, 56);
   std::cout << agreed << " of " << 4 * pairs << " results agree with CGAL's expected flags\n";
+}
+
+
+// mcut's 64 benchmark pairs (many touching, coplanar, open or crossing themselves) against CGAL: every
+// result we refuse, CGAL refuses too (as not a manifold, or its inputs cross themselves: CGAL's
+// corefinement then returns false or throws), and where both make one of two closed inputs the
+// volumes agree. (Measured 2026-12-17: 23 results refused by us, all 23 by CGAL.)
+TEST(BooleanVsCgal, McutPairsWeRefuseCgalRefusesToo) {
+  int ours_refused = 0, compared = 0;
+  for (int i = 0; i < 64; ++i) {
+    char name[64];
+    std::snprintf(name, sizeof name, "boolean/mcut-benchmarks/src-mesh%03d.off", i);
+    const auto a_path = test::shared(name);
+    std::snprintf(name, sizeof name, "boolean/mcut-benchmarks/cut-mesh%03d.off", i);
+    const auto b_path = test::shared(name);
+    if (!std::filesystem::exists(a_path) || !std::filesystem::exists(b_path)) continue;
+    const Mesh a = read_mesh(a_path), b = read_mesh(b_path);
+    const MeshStats sa = mesh_stats(a), sb = mesh_stats(b);
+    BooleanResults r;
+    std::string thrown;
+    try {
+      r = boolean_all(a, b);
+    } catch (const DegenerateContact& e) {
+      thrown = e.what();
+    }
+    for (const CgalOp& op : kOps) {
+      SCOPED_TRACE("mcut pair " + std::to_string(i) + " " + to_string(op.op));
+      std::optional<double> theirs;
+      try {
+        theirs = cgal_volume(a, b, op);
+      } catch (const std::exception&) {  // CGAL's preconditions (inputs that cross themselves)
+      }
+      const std::string error = thrown.empty() ? r.errors[int(op.op)] : thrown;
+      if (!error.empty()) {
+        ++ours_refused;
+        EXPECT_FALSE(theirs) << "we refused what CGAL makes: " << error;
+        continue;
+      }
+      if (!theirs || !sa.closed || !sb.closed) continue;
+      const double scale = std::max(std::abs(sa.volume), std::abs(sb.volume));
+      EXPECT_NEAR(mesh_stats(r.get(op.op)).volume / scale, *theirs / scale, 1e-6);
+      ++compared;
+    }
+  }
+  std::cout << ours_refused << " mcut results refused by us (and by CGAL), " << compared << " closed results compared with CGAL\n";
+  EXPECT_GE(compared, 40);
 }
 
 }  // namespace
