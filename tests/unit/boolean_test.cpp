@@ -203,7 +203,9 @@ TEST(Boolean, TheQuadHorseAgainstItselfMovedGivesClosedResults) {
     EXPECT_NEAR((vu + vi) / va, (va + vb) / va, tolerance);
     EXPECT_NEAR(mesh_stats(r.a_minus_b).volume / va, (va - vi) / va, tolerance);
     for (const Mesh* m : {&r.union_of, &r.intersection, &r.a_minus_b, &r.b_minus_a}) expect_closed_manifold(*m, "result");
-    if (!planar) EXPECT_GT(mesh_stats(r.union_of).face_degrees.at(4), mesh_stats(r.union_of).faces / 2) << "mostly quads still";
+    if (!planar) {
+      EXPECT_GT(mesh_stats(r.union_of).face_degrees.at(4), mesh_stats(r.union_of).faces / 2) << "mostly quads still";
+    }
     std::cout << (planar ? "triangles" : "quads") << ": union identity off by " << std::abs((vu + vi) - (va + vb)) / va
               << " relative; union faces by degree";
     for (const auto& [degree, count] : mesh_stats(r.union_of).face_degrees) std::cout << " " << degree << ":" << count;
@@ -275,13 +277,9 @@ TEST(Boolean, AnOpenPlaneCutsTheElephantIntoTwoClosedParts) {
 TEST(Boolean, McutBenchmarkPairsGiveResultsOrAClearRefusal) {
   int results = 0, refused = 0, identities_checked = 0;
   for (int i = 0; i < 64; ++i) {
-    char name[64];
-    std::snprintf(name, sizeof name, "boolean/mcut-benchmarks/src-mesh%03d.off", i);
-    const auto a_path = test::shared(name);
-    std::snprintf(name, sizeof name, "boolean/mcut-benchmarks/cut-mesh%03d.off", i);
-    const auto b_path = test::shared(name);
-    if (!std::filesystem::exists(a_path) || !std::filesystem::exists(b_path)) continue;
-    const Mesh a = read_mesh(a_path), b = read_mesh(b_path);
+    const auto paths = test::mcut_pair(i);
+    if (!paths) continue;
+    const Mesh a = read_mesh((*paths)[0]), b = read_mesh((*paths)[1]);
     try {
       const BooleanResults r = boolean_all(a, b);
       if (!r.made(BooleanOp::Union) || !r.made(BooleanOp::Intersection) || !r.made(BooleanOp::AMinusB) ||

@@ -315,13 +315,9 @@ TEST(BooleanVsCgal, CgalCorefinementSuiteWithItsExpectedFlags) {
 TEST(BooleanVsCgal, McutPairsWeRefuseCgalRefusesToo) {
   int ours_refused = 0, compared = 0;
   for (int i = 0; i < 64; ++i) {
-    char name[64];
-    std::snprintf(name, sizeof name, "boolean/mcut-benchmarks/src-mesh%03d.off", i);
-    const auto a_path = test::shared(name);
-    std::snprintf(name, sizeof name, "boolean/mcut-benchmarks/cut-mesh%03d.off", i);
-    const auto b_path = test::shared(name);
-    if (!std::filesystem::exists(a_path) || !std::filesystem::exists(b_path)) continue;
-    const Mesh a = read_mesh(a_path), b = read_mesh(b_path);
+    const auto paths = test::mcut_pair(i);
+    if (!paths) continue;
+    const Mesh a = read_mesh((*paths)[0]), b = read_mesh((*paths)[1]);
     const MeshStats sa = mesh_stats(a), sb = mesh_stats(b);
     BooleanResults r;
     std::string thrown;

@@ -3,6 +3,11 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <optional>
+
 #include "core/mesh_io.hpp"
 #include "unit/test_paths.hpp"
 
@@ -22,6 +27,16 @@ inline Mesh transformed(Mesh m, const glm::dmat4& t) {
 inline Mesh unit_cube(glm::dvec3 offset = glm::dvec3(0.0)) {
   return transformed(read_mesh(cgal("cube_quad.off")),
                      glm::translate(glm::dmat4(1.0), offset + glm::dvec3(0.5)) * glm::scale(glm::dmat4(1.0), glm::dvec3(0.5)));
+}
+
+// The paths of mcut's benchmark pair i (src-mesh i, cut-mesh i), or nothing where the data lacks it.
+inline std::optional<std::array<std::filesystem::path, 2>> mcut_pair(int i) {
+  char a[64], b[64];
+  std::snprintf(a, sizeof a, "boolean/mcut-benchmarks/src-mesh%03d.off", i);
+  std::snprintf(b, sizeof b, "boolean/mcut-benchmarks/cut-mesh%03d.off", i);
+  std::array<std::filesystem::path, 2> paths{shared(a), shared(b)};
+  if (!std::filesystem::exists(paths[0]) || !std::filesystem::exists(paths[1])) return std::nullopt;
+  return paths;
 }
 
 }  // namespace airclay::test
