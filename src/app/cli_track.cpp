@@ -14,10 +14,11 @@
 #include "app/pen_config.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "input/pen/opencv_io.hpp"
 #include "input/pen/pen_samples.hpp"
 #include "input/pen/stereo_calibration.hpp"
 
-#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgcodecs.hpp>  // its flags only: the functions are opencv_io's
 
 namespace airclay::app {
 namespace {
@@ -102,8 +103,8 @@ int run_pen_rig(const PenRigCliOptions& options) {
     for (std::size_t i = 0; i < views.size(); ++i) {
       char name[32];
       std::snprintf(name, sizeof name, "%03zu.png", i);
-      if (!cv::imwrite((folder / ("left_" + std::string(name))).string(), views[i].left) ||
-          !cv::imwrite((folder / ("right_" + std::string(name))).string(), views[i].right))
+      if (!opencv_io::write_image(folder / ("left_" + std::string(name)), views[i].left) ||
+          !opencv_io::write_image(folder / ("right_" + std::string(name)), views[i].right))
         throw InputError(folder.string() + ": cannot be written");
     }
   }
@@ -145,7 +146,7 @@ int run_calibrate(const CalibrateCliOptions& options) {
   std::vector<FramePair> pairs;
   for (const auto& left : lefts) {
     const auto right = left.parent_path() / ("right_" + left.filename().string().substr(5));
-    FramePair p{cv::imread(left.string(), cv::IMREAD_GRAYSCALE), cv::imread(right.string(), cv::IMREAD_GRAYSCALE)};
+    FramePair p{opencv_io::read_image(left, cv::IMREAD_GRAYSCALE), opencv_io::read_image(right, cv::IMREAD_GRAYSCALE)};
     if (p.left.empty() || p.right.empty()) throw InputError((p.left.empty() ? left : right).string() + ": cannot be read");
     pairs.push_back(std::move(p));
   }

@@ -12,6 +12,7 @@ add_library(airclay_input STATIC
   pen/led_blobs.cpp
   pen/orientation_filter.cpp
   pen/pen_kalman.cpp
+  pen/opencv_io.cpp
   pen/pen_recording.cpp
   pen/axis_carry.cpp
   pen/pen_samples.cpp
@@ -33,5 +34,13 @@ add_library(airclay_input STATIC
   hand_recording.cpp
   working_volume.cpp
   xr_hand_joints.cpp)
-target_link_libraries(airclay_input PUBLIC airclay_core Eigen3::Eigen ${OpenCV_LIBS} PRIVATE nlohmann_json::nlohmann_json PkgConfig::OPENXR PkgConfig::HIDAPI ${CMAKE_DL_LIBS})
+target_link_libraries(airclay_input PUBLIC airclay_core Eigen3::Eigen opencv_core opencv_imgproc opencv_calib3d PRIVATE nlohmann_json::nlohmann_json PkgConfig::OPENXR PkgConfig::HIDAPI ${CMAKE_DL_LIBS})
 target_include_directories(airclay_input PUBLIC ${OpenCV_INCLUDE_DIRS})
+# OpenCV's image files and cameras in a module loaded on first use (input/pen/opencv_io.hpp): their
+# libraries are not loaded at every start. It goes beside the airclay binary.
+add_library(airclay_opencv_io MODULE pen/opencv_io_module.cpp)
+target_link_libraries(airclay_opencv_io PRIVATE opencv_core opencv_imgcodecs opencv_videoio)
+target_include_directories(airclay_opencv_io PRIVATE ${PROJECT_SOURCE_DIR}/src ${OpenCV_INCLUDE_DIRS})
+set_target_properties(airclay_opencv_io PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin PREFIX "lib")
+target_compile_definitions(airclay_input PRIVATE AIRCLAY_MODULE_DIR="${PROJECT_BINARY_DIR}/bin")
+add_dependencies(airclay_input airclay_opencv_io)

@@ -1,7 +1,5 @@
 #include "input/pen/pen_recording.hpp"
 
-#include <opencv2/imgcodecs.hpp>
-
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -11,6 +9,7 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "input/pen/opencv_io.hpp"
 
 namespace airclay {
 namespace {
@@ -290,7 +289,7 @@ void write_synthetic_recording(const std::filesystem::path& folder, const RigPat
     char name[64];
     std::snprintf(name, sizeof name, "frames/%06d_", i);
     const std::string left = std::string(name) + "left.png", right = std::string(name) + "right.png";
-    if (!cv::imwrite((folder / left).string(), pair.left) || !cv::imwrite((folder / right).string(), pair.right))
+    if (!opencv_io::write_image(folder / left, pair.left) || !opencv_io::write_image(folder / right, pair.right))
       throw InputError((folder / left).string() + ": cannot be written");
     frames += json{{"t", t}, {"left", left}, {"right", right}}.dump() + "\n";
     truth += json{{"t", t}, {"tip", to_json(pose.tip)}}.dump() + "\n";

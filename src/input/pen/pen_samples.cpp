@@ -1,13 +1,14 @@
 #include "input/pen/pen_samples.hpp"
 
 #include <opencv2/core/utils/logger.hpp>
-#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgcodecs.hpp>  // its flags only: the functions are opencv_io's
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <random>
 
+#include "input/pen/opencv_io.hpp"
 #include "input/pen/pen_tracker.hpp"
 
 namespace airclay {
@@ -157,7 +158,7 @@ CameraSeries track_cameras(const PenRecording& recording) {
   cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
   auto read_grey = [&](const std::filesystem::path& file) {
     const std::filesystem::path path = recording.folder / file;
-    return std::filesystem::is_regular_file(path) ? cv::imread(path.string(), cv::IMREAD_GRAYSCALE) : cv::Mat();
+    return std::filesystem::is_regular_file(path) ? opencv_io::read_image(path, cv::IMREAD_GRAYSCALE) : cv::Mat();
   };
   for (const PenRecording::Frames& f : recording.frames) {
     const cv::Mat left = read_grey(f.left), right = read_grey(f.right);

@@ -1,8 +1,8 @@
 #include "input/pen/stereo_capture.hpp"
+#include "input/pen/opencv_io.hpp"
 #include "input/pen/steady_clock.hpp"
 
 #include <opencv2/imgproc.hpp>
-#include <opencv2/videoio.hpp>
 
 #include <chrono>
 #include <cmath>
@@ -20,17 +20,14 @@ std::mutex& backend_mutex() {
   return m;
 }
 
-bool open_camera(cv::VideoCapture& capture, const std::string& name) {
+std::unique_ptr<opencv_io::Camera> open_camera(const std::string& name) {
   const std::lock_guard lock(backend_mutex());
-  if (!name.empty() && name.find_first_not_of("0123456789") == std::string::npos)
-    return capture.open(std::stoi(name), cv::CAP_ANY);
-  if (name.find('%') != std::string::npos) return capture.open(name, cv::CAP_IMAGES);
-  return capture.open(name, cv::CAP_ANY);
+  return opencv_io::open_camera(name);
 }
 
-void close_camera(cv::VideoCapture& capture) {
+void close_camera(std::unique_ptr<opencv_io::Camera>& capture) {
   const std::lock_guard lock(backend_mutex());
-  capture.release();
+  capture.reset();
 }
 
 }  // namespace
@@ -76,12 +73,12 @@ void StereoCapture::run(int stream) {
   };
   auto wait = [&](double seconds) { wait_unless_stopped(stop_, clock_, seconds); };
   const cv::Size expected = stream == 2 ? cv::Size(2 * options_.size.width, options_.size.height) : options_.size;
-  cv::VideoCapture capture;
+  std::unique_ptr<opencv_io::Camera> capture;
   cv::Mat frame, grey;
   double last_frame = 0, last_read = 0;
   while (!stop_) {
-    if (!capture.isOpened()) {
-      if (!open_camera(capture, name)) {
+    if (!capture) {
+      if (!(capture = open_camera(name))) {
         set_status(CameraStatus::Missing);
         wait(options_.reopen_seconds);
         continue;
@@ -91,7 +88,7 @@ void StereoCapture::run(int stream) {
     }
     if (options_.pace_fps > 0) wait(last_read + 1.0 / options_.pace_fps - clock_());
     last_read = clock_();
-    if (!capture.read(frame) || frame.empty()) {
+    if (!capture->read(frame) || frame.empty()) {
       // A device that stopped, or a sequence at its end: stalled after stall_seconds, then reopened.
       if (clock_() - last_frame > options_.stall_seconds) {
         set_status(CameraStatus::Stopped);
