@@ -49,20 +49,28 @@ int run_boolean(const BooleanCliOptions& options) {
   // since it explains that better, and its results are dropped.
   std::optional<SelfCrossingCheck> crossings;
   if (!options.allow_self_intersections) crossings.emplace(a, b);
-  BooleanResults results;
   std::exception_ptr failed;
-  try {
-    BooleanProgress progress;
-    const CliProgress shown("boolean", progress.fraction);
-    if (all) results = boolean_all(a, b, &progress);
-    else results.get(ops[0]) = boolean(a, b, ops[0], &progress);  // one result: one assembly
-  } catch (const InsideOutInput& e) {
-    failed = std::make_exception_ptr(InputError((e.mesh == 0 ? options.a : options.b) + " is " + e.detail));
-  } catch (const DegenerateContact& e) {
-    failed = std::make_exception_ptr(InputError(options.a + " and " + options.b + ": " + e.what()));
-  } catch (...) {
-    failed = std::current_exception();
-  }
+  // Runs the kernel, keeping what it threw for after the crossing check. The results are initialised
+  // straight from the kernel's return (OpenMesh's meshes have no move: an assignment copies them).
+  auto guarded = [&](auto compute) -> decltype(compute(nullptr)) {
+    try {
+      BooleanProgress progress;
+      const CliProgress shown("boolean", progress.fraction);
+      return compute(&progress);
+    } catch (const InsideOutInput& e) {
+      failed = std::make_exception_ptr(InputError((e.mesh == 0 ? options.a : options.b) + " is " + e.detail));
+    } catch (const DegenerateContact& e) {
+      failed = std::make_exception_ptr(InputError(options.a + " and " + options.b + ": " + e.what()));
+    } catch (...) {
+      failed = std::current_exception();
+    }
+    return {};
+  };
+  const BooleanResults results =
+      all ? guarded([&](BooleanProgress* p) { return boolean_all(a, b, p); }) : BooleanResults();
+  const Mesh single = all ? Mesh() : guarded([&](BooleanProgress* p) { return boolean(a, b, ops[0], p); });  // one assembly
+  auto result = [&](BooleanOp op) -> const Mesh& { return all ? results.get(op) : single; };
+  auto made = [&](BooleanOp op) { return !all || results.made(op); };
   if (crossings)
     if (const auto crossing = crossings->get())
       throw InputError((crossing->mesh == 0 ? options.a : options.b) + ": crosses itself (faces " +
@@ -75,7 +83,7 @@ int run_boolean(const BooleanCliOptions& options) {
   nlohmann::json j{{"a", options.a}, {"b", options.b}, {"results", nlohmann::json::object()}};
   int not_made = 0;
   for (BooleanOp op : ops) {
-    if (!results.made(op)) {  // cannot be a manifold (as CGAL reports it): the others are still written
+    if (!made(op)) {  // cannot be a manifold (as CGAL reports it): the others are still written
       std::cerr << "airclay: " << to_string(op) << " of " << options.a << " and " << options.b << ": "
                 << results.errors[int(op)] << '\n';
       j["results"][to_string(op)] = {{"error", results.errors[int(op)]}};
@@ -83,8 +91,8 @@ int run_boolean(const BooleanCliOptions& options) {
       continue;
     }
     const fs::path file = all ? fs::path(options.output) / (std::string(to_string(op)) + ext) : fs::path(options.output);
-    write_mesh(results.get(op), file);
-    j["results"][to_string(op)] = describe(results.get(op), file.string());
+    write_mesh(result(op), file);
+    j["results"][to_string(op)] = describe(result(op), file.string());
   }
   if (options.json) std::cout << j.dump() << '\n';
   return not_made == 0 ? 0 : 1;

@@ -53,9 +53,9 @@ void BooleanTool::start(const Scene& scene, Entity a, Entity b) {
     // As the CLI does: an object crossing itself would carry the crossing into every result. Checked
     // beside the Boolean, so the preview waits for the longest of the three, not their sum.
     SelfCrossingCheck crossings(ma, mb);
-    BooleanResults results;
+    std::shared_ptr<const BooleanResults> results;
     try {
-      results = boolean_all(ma, mb, progress.get());
+      results.reset(new BooleanResults(boolean_all(ma, mb, progress.get())));  // built in place, not copied
     } catch (const InsideOutInput& e) {
       throw InputError((e.mesh == 0 ? na : nb) + " is " + e.detail);
     }

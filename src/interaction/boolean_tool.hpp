@@ -51,9 +51,10 @@ class BooleanTool {
 
   State state_ = State::Idle;
   Entity a_ = kNoEntity, b_ = kNoEntity;
-  std::future<BooleanResults> job_;
+  // Held by pointer: OpenMesh's meshes have no move, so a result passed by value is copied.
+  std::future<std::shared_ptr<const BooleanResults>> job_;
   std::shared_ptr<BooleanProgress> progress_;
-  std::optional<BooleanResults> results_;
+  std::shared_ptr<const BooleanResults> results_;
   BooleanOp shown_ = BooleanOp::Union;
   std::string error_;
   std::chrono::steady_clock::time_point started_;
