@@ -146,13 +146,12 @@ bool points_a_rounding_apart(const std::vector<Vec3>& points, double tolerance) 
 std::optional<RoundingSnap> snap_rounding_apart(const Mesh& a, const Mesh& b) {
   const Mesh* mesh[2] = {&a, &b};
   const Bounds box[2] = {mesh_bounds(a), mesh_bounds(b)};
-  RoundingSnap snap;
-  snap.tolerance = rounding_tolerance(box);
-  if (snap.tolerance == 0 || a.n_vertices() >= (1u << 31) || b.n_vertices() >= (1u << 31)) return std::nullopt;
+  const double tolerance = rounding_tolerance(box);
+  if (tolerance == 0 || a.n_vertices() >= (1u << 31) || b.n_vertices() >= (1u << 31)) return std::nullopt;
   Bounds around[2];  // each mesh's box, grown by the tolerance
   for (int s = 0; s < 2; ++s)
     for (const Vec3& corner : {box[s].min, box[s].max})
-      for (double d : {-snap.tolerance, snap.tolerance}) around[s].extend(corner + Vec3(d, d, d));
+      for (double d : {-tolerance, tolerance}) around[s].extend(corner + Vec3(d, d, d));
   std::vector<Vec3> points[2];
   std::vector<Coordinate> coordinates[3];
   for (int s = 0; s < 2; ++s) {
@@ -166,20 +165,24 @@ std::optional<RoundingSnap> snap_rounding_apart(const Mesh& a, const Mesh& b) {
     }
   }
   std::size_t changed = 0;
-  for (int k = 0; k < 3; ++k) changed += snap_axis(coordinates[k], k, snap.tolerance, points);
+  for (int k = 0; k < 3; ++k) changed += snap_axis(coordinates[k], k, tolerance, points);
   if (changed == 0) return std::nullopt;
+  // Built in place: OpenMesh's meshes have no move, so returning a RoundingSnap would copy both.
+  std::optional<RoundingSnap> out(std::in_place);
+  RoundingSnap& snap = *out;
+  snap.tolerance = tolerance;
   for (int s = 0; s < 2; ++s) {
-    Mesh& out = s == 0 ? snap.a : snap.b;
-    out = *mesh[s];
+    Mesh& m = s == 0 ? snap.a : snap.b;
+    m = *mesh[s];
     std::size_t moved = 0;
-    for (auto v : out.vertices())
-      for (int k = 0; k < 3; ++k) moved += points[s][v.idx()][k] != out.point(v)[k];
+    for (auto v : m.vertices())
+      for (int k = 0; k < 3; ++k) moved += points[s][v.idx()][k] != m.point(v)[k];
     if (moved == 0 || collapses_an_edge(*mesh[s], points[s])) continue;  // left as given
-    for (auto v : out.vertices()) out.set_point(v, points[s][v.idx()]);
+    for (auto v : m.vertices()) m.set_point(v, points[s][v.idx()]);
     snap.moved += moved;
   }
   if (snap.moved == 0) return std::nullopt;
-  return snap;
+  return out;
 }
 
 }  // namespace airclay
