@@ -938,12 +938,14 @@ std::optional<bool> behind_face_at_curve(const Polygon& polygon, int side, const
 }
 
 // Reports the fraction of the whole done, from the fraction of one step, and stops when asked.
+// A retry reports into what is left of the bar: fractions map to [from, to].
 struct Reporter {
   BooleanProgress* progress = nullptr;
+  double from = 0, to = 1;
   void at(double fraction) const {
     if (!progress) return;
     if (progress->cancel) throw BooleanCancelled();
-    progress->fraction = fraction;
+    progress->fraction = from + (to - from) * fraction;
   }
   ProgressTick step(double from, double to) const {
     if (!progress) return {};
@@ -1137,9 +1139,8 @@ using Errors = std::array<std::string, 4>;
 
 // The asked results from the inputs as given; true where the classification found curve points a
 // rounding apart.
-bool attempt(const Mesh& a, const Mesh& b, std::span<const BooleanOp> ops, BooleanProgress* progress, const Targets& out,
+bool attempt(const Mesh& a, const Mesh& b, std::span<const BooleanOp> ops, const Reporter& report, const Targets& out,
              Errors& errors) {
-  const Reporter report{progress};
   const Classified c = checked_classify(a, b, report);
   report.at(0.8);
   const QuietOpenMesh quiet;
@@ -1157,7 +1158,6 @@ bool attempt(const Mesh& a, const Mesh& b, std::span<const BooleanOp> ops, Boole
   for (std::size_t k = 1; k < ops.size(); ++k) others.push_back(std::async(std::launch::async, make, ops[k]));
   make(ops[0]);
   for (auto& f : others) f.get();
-  if (progress) progress->fraction = 1.0;
   return c.rounding_apart;
 }
 
@@ -1169,16 +1169,19 @@ bool attempt(const Mesh& a, const Mesh& b, std::span<const BooleanOp> ops, Boole
 void with_retry(const Mesh& a, const Mesh& b, std::span<const BooleanOp> ops, BooleanProgress* progress, const Targets& out,
                 Errors& errors) {
   std::exception_ptr failed;
+  auto done = [progress] {
+    if (progress) progress->fraction = 1.0;
+  };
   try {
-    const bool apart = attempt(a, b, ops, progress, out, errors);
-    if (!apart && std::all_of(ops.begin(), ops.end(), [&](BooleanOp op) { return errors[int(op)].empty(); })) return;
+    const bool apart = attempt(a, b, ops, Reporter{progress}, out, errors);
+    if (!apart && std::all_of(ops.begin(), ops.end(), [&](BooleanOp op) { return errors[int(op)].empty(); })) return done();
   } catch (const DegenerateContact&) {
     failed = std::current_exception();
   }
   const std::optional<RoundingSnap> snap = snap_rounding_apart(a, b);
   if (!snap) {
     if (failed) std::rethrow_exception(failed);
-    return;
+    return done();
   }
   // A result not made goes straight to its place; one made (its curve had points a rounding apart)
   // is built beside it and copied over only if the retry makes it.
@@ -1187,11 +1190,13 @@ void with_retry(const Mesh& a, const Mesh& b, std::span<const BooleanOp> ops, Bo
   for (BooleanOp op : ops) to[int(op)] = failed || !errors[int(op)].empty() ? out[int(op)] : &beside[int(op)];
   Errors again;
   try {
-    attempt(snap->a, snap->b, ops, progress, to, again);
+    // On from where the first stopped: the bar does not run back.
+    attempt(snap->a, snap->b, ops, Reporter{progress, progress ? progress->fraction.load() : 0.0, 1.0}, to, again);
   } catch (const DegenerateContact&) {
     if (failed) std::rethrow_exception(failed);
-    return;  // nothing was assembled: the first's results stand
+    return done();  // nothing was assembled: the first's results stand
   }
+  done();
   for (BooleanOp op : ops) {
     const int k = int(op);
     if (to[k] == out[k]) {

@@ -3,6 +3,9 @@
 // differently meshed copy of itself, on CGAL's sample cubes; and the refusal where a crossing meets
 // the contact.
 #include <gtest/gtest.h>
+#include "modelling/rounding_snap.hpp"
+#include <thread>
+#include <atomic>
 
 #include <array>
 #include <iostream>
@@ -447,6 +450,36 @@ TEST(CoplanarBoolean, ABoxCrossingANonPlanarFaceWhereItIsFlat) {
   expect_solid(r.union_of, va + 1.0 - shared, "union");
   expect_solid(r.a_minus_b, va - shared, "A \\ B");
   expect_solid(r.b_minus_a, 1.0 - shared, "B \\ A");
+}
+
+TEST(CoplanarBoolean, ARetryCarriesTheProgressOnAndCanBeCancelled) {
+  // L-blocks turned by a matrix, a quarter turn in place: the first try's curve has points a rounding
+  // apart, so the Boolean is tried again on snapped inputs. Watched from another thread the fraction
+  // never runs back, and it ends at 1; a cancel stops the retry too.
+  const Mesh a = l_block(1.0, 0.0, 1.0);
+  const Mesh b = transformed(l_block(1.0, 0.0, 1.0), glm::translate(glm::dmat4(1.0), glm::dvec3(1.0, 1.0, 0.0)) *
+                                                           glm::rotate(glm::dmat4(1.0), M_PI / 2, glm::dvec3(0, 0, 1)) *
+                                                           glm::translate(glm::dmat4(1.0), glm::dvec3(-1, -1, 0)));
+  ASSERT_TRUE(snap_rounding_apart(a, b)) << "the matrix is expected to leave residues to snap";
+  BooleanProgress progress;
+  std::atomic<bool> finished{false}, ran_back{false};
+  std::thread watch([&] {
+    double last = 0;
+    while (!finished) {
+      const double now = progress.fraction.load();
+      if (now < last) ran_back = true;
+      last = now;
+    }
+  });
+  const BooleanResults r = boolean_all(a, b, &progress);
+  finished = true;
+  watch.join();
+  EXPECT_FALSE(ran_back);
+  EXPECT_EQ(progress.fraction.load(), 1.0);
+  EXPECT_TRUE(r.made(BooleanOp::Union));
+  BooleanProgress stop;
+  stop.cancel = true;
+  EXPECT_THROW(boolean_all(a, b, &stop), BooleanCancelled);
 }
 
 }  // namespace
