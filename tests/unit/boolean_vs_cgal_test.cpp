@@ -349,5 +349,47 @@ TEST(BooleanVsCgal, McutPairsWeRefuseCgalRefusesToo) {
   EXPECT_GE(compared, 40);
 }
 
+// Two unit boxes side by side (a face against a face, half-unit offsets) turned together by a general
+// rotation: no face is axis-aligned, so the contact is a rounding off coplanar everywhere and the
+// coordinates lie on no grid the snap could restore. Every result made is closed with CGAL's volume;
+// the others are refused in one line. (Measured 2026-12-17: 189 of 240 right, 35 refused where CGAL
+// makes them with slivers, 16 refused by CGAL, 2 of those made by us from the snapped inputs.)
+TEST(BooleanVsCgal, BoxesSideBySideTurnedTogetherAreRightOrRefused) {
+  int right = 0, refused = 0, cgal_refused = 0;
+  std::uint32_t seed = 99;
+  auto next = [&] { return seed = seed * 1664525u + 1013904223u; };
+  for (int pair = 0; pair < 60; ++pair) {
+    glm::dvec3 offset;
+    for (int k = 0; k < 3; ++k) offset[k] = 0.5 * double(next() % 3);
+    offset[next() % 3] = 1.0;  // face to face along one axis
+    const double angle = 0.1 + 0.05 * double(next() % 20);
+    const glm::dvec3 axis = glm::normalize(glm::dvec3(double(next() % 5) - 2, double(next() % 5) - 2, 1.0));
+    const glm::dmat4 turn = glm::rotate(glm::dmat4(1.0), angle, axis);
+    const Mesh a = test::transformed(test::unit_cube(), turn), b = test::transformed(test::unit_cube(offset), turn);
+    for (const CgalOp& op : kOps) {
+      SCOPED_TRACE("pair " + std::to_string(pair) + " " + to_string(op.op));
+      std::string refusal;
+      const std::optional<Mesh> ours = boolean_or_refusal(a, b, op.op, refusal);
+      const std::optional<double> theirs = cgal_volume(a, b, op);
+      if (!theirs) {
+        ++cgal_refused;
+        continue;
+      }
+      if (!ours) {
+        ++refused;
+        EXPECT_EQ(refusal.find('\n'), std::string::npos);
+        continue;
+      }
+      const MeshStats st = mesh_stats(*ours);
+      EXPECT_TRUE(ours->n_faces() == 0 || (st.closed && st.manifold && st.isolated_vertices == 0));
+      EXPECT_NEAR(st.volume, *theirs, 1e-9);
+      ++right;
+    }
+  }
+  std::cout << right << " turned side-by-side results match CGAL, " << refused << " refused by us, " << cgal_refused
+            << " refused by CGAL\n";
+  EXPECT_GE(right, 180);
+}
+
 }  // namespace
 }  // namespace airclay
