@@ -941,11 +941,11 @@ std::optional<bool> behind_face_at_curve(const Polygon& polygon, int side, const
 // A retry reports into what is left of the bar: fractions map to [from, to].
 struct Reporter {
   BooleanProgress* progress = nullptr;
-  double from = 0, to = 1;
+  double bar_from = 0, bar_to = 1;
   void at(double fraction) const {
     if (!progress) return;
     if (progress->cancel) throw BooleanCancelled();
-    progress->fraction = from + (to - from) * fraction;
+    progress->fraction = bar_from + (bar_to - bar_from) * fraction;
   }
   ProgressTick step(double from, double to) const {
     if (!progress) return {};

@@ -11,7 +11,6 @@
 #include "core/polygon.hpp"
 #include "modelling/exact_predicates.hpp"
 #include "modelling/plane_polygon.hpp"
-#include "modelling/plane_polygon.hpp"
 
 namespace airclay {
 namespace {
@@ -152,7 +151,6 @@ TriangulatedCopy triangulate_for_contact_mode(const Mesh& mesh, const Bounds& ne
     }
     cut[f.idx()] = 1;
     ++out.cut_faces;
-    out.triangles[f.idx()] = int(triangles->size());
     if (non_planar) out.non_planar.insert(f.idx());
     for (std::size_t t = 0; t < triangles->size(); ++t) {
       const std::array<int, 3> tri{corners[(*triangles)[t][0]], corners[(*triangles)[t][1]], corners[(*triangles)[t][2]]};
@@ -210,11 +208,14 @@ void join_diagonal_pieces(split::SplitMesh& m, int side, const TriangulatedCopy&
   if (pieces.empty()) return;
   std::vector<std::vector<Node>> cycle(m.polygons.size());
   std::vector<char> gone(m.polygons.size(), 0);
+  std::map<int, int> triangles;  // per non-planar cut face: its triangles in the copy
+  for (int origin : copy.origin)
+    if (copy.non_planar.count(origin)) ++triangles[origin];
   for (auto& [origin, list] : pieces) {
     for (int p : list) cycle[p].assign(m.polygons[p].nodes.begin(), m.polygons[p].nodes.end());
     if (copy.non_planar.count(origin)) {  // whole again only where no triangle of it was cut
       const bool one_place = std::all_of(list.begin(), list.end(), [&](int p) { return m.place[p] == m.place[list[0]]; });
-      if (!one_place || int(list.size()) != copy.triangles.at(origin)) continue;
+      if (!one_place || int(list.size()) != triangles.at(origin)) continue;
     }
     // Each directed diagonal side -> its polygon; a join hands the other polygon's sides over.
     std::map<DirectedEdge, int> owner;

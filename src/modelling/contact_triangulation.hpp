@@ -18,14 +18,13 @@
 
 namespace airclay {
 
-// A mesh with some concave faces cut into triangles: the same vertices, in the same order; face f of
+// A mesh with some concave or non-planar faces cut into triangles: the same vertices, in the same order; face f of
 // the input is face f here (its first triangle, where it was cut), the other triangles come after.
 struct TriangulatedCopy {
   Mesh mesh;
   std::vector<int> origin;         // per face of `mesh`: the input face it is (part of)
   std::vector<char> diagonal;      // per edge of `mesh`: lies inside one input face
   std::map<int, int> first_corner;  // per input face that was cut: its first corner
-  std::map<int, int> triangles;     // per input face that was cut: into how many
   std::set<int> non_planar;         // the cut input faces that are visibly non-planar
   int cut_faces = 0;               // how many input faces were cut
 };
