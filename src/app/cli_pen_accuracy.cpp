@@ -248,8 +248,9 @@ int run_pen_accuracy(const PenAccuracyCliOptions& options) {
      << "spread apart by the bias the gyroscope has left (body frame, put\n"
      << "in the world by the orientation along the way); a weighted least-squares fit, with the orientation\n"
      << "filter's bias uncertainty as its prior, gives the axis at the latest frame (averaged over the window)\n"
-     << "and that bias. The carried axis (turned on by the gyroscope less the bias) is blended with the pair's\n"
-     << "own by inverse variances (the LEDs' noise measured from how far three or four lie off their line), and\n"
+     << "and that bias. The carried axis (turned on by the gyroscope less the bias) is fused with the pair's\n"
+     << "own by their information across the axis: the pair's is good across the view and poor in depth (the\n"
+     << "LEDs' noise measured from how far three or four lie off their line, shaped as the tip's R), and\n"
      << "the pair's axes join the window. The issue's target, two LEDs within twice four, holds for every pair\n"
      << "in both tables (`PenFusion.WithTwoLedsTheTipIsWithinTwiceTheErrorOfFour`). Where the orientation\n"
      << "filter is off (the cameras compare its pen axis with theirs: 10-50 mrad on a pen rolling a quarter\n"
@@ -268,9 +269,15 @@ int run_pen_accuracy(const PenAccuracyCliOptions& options) {
   const auto [pair_low, pair_high] = led_table(pivoting, 1.0, after_view);
   md << "\nThe pairs' aided tips are " << mm(pair_low) << "-" << mm(pair_high) << "x four's here: the issue's target (twice)\n"
      << "is " << (pair_high <= 2 ? "met" : "not met for every pair") << " on this motion. The carry places the gyroscope's turns in\n"
-     << "the world by the orientation filter, 20 mrad off here; the fused orientation (1 mrad on the axis) was\n"
-     << "tried in its place (session 7) and did no better: LEDs 3-4 0.16 mm with it only placing the turns,\n"
-     << "0.26 mm with it also setting the carry's trust.\n\n";
+     << "the world by the orientation filter, turned onto each frame's seen axis (so only its roll, 20-30 mrad\n"
+     << "off here, misplaces them), and integrates the gyroscope less the bias measured at rest (the filter's\n"
+     << "running estimate goes to -0.025 rad/s for the rig's +0.01 on this motion). Measured over seeds 1-4\n"
+     << "at 45-65 cm (`PenFusion.OnAPenRollingAndPivotingTheNearPairIsWithinTwiceFour` checks two of them),\n"
+     << "LEDs 1-2 come to 1.1-1.8x four (1.6-2.4x before) and\n"
+     << "LEDs 3-4, whose tip is 128 mm from their centre, to 1.5-2.7x: the far pair is the known gap. What\n"
+     << "limits it is the roll: the orientation filter's gravity is moved by the pivot's own accelerations (its\n"
+     << "absolute orientation 49 mrad off with noise-free sensors); with the rig's true orientation in its place\n"
+     << "(an experiment) LEDs 3-4 came to 0.11 mm here.\n\n";
   md << "## Extended tip (figure 2.10a), static at 60 cm\n\n| tip extension | raw RMS error (mm) |\n|---|---|\n";
   for (double extension : {0.0, 40.0, 80.0}) {
     PenGeometry pen;

@@ -155,12 +155,32 @@ TEST(PenFusion, WithTwoLedsTheTipIsWithinTwiceTheErrorOfFour) {
 TEST(PenFusion, OnAPenRollingAllTheTimeTheBlendIsNoWorseThanThePair) {
   // The pivoting pen rolls a quarter turn a second and never rests: the orientation filter is 10-50
   // mrad off, which misplaces every turn the gyroscope measures (the cameras see how far: the sensor
-  // unit's pen axis against theirs) and the carried axis gets that much less weight. Measured: pairs
-  // 0.13-0.27 mm with the sensors, 0.13-0.31 without, four LEDs 0.09 - not within 2x there.
+  // unit's pen axis against theirs) and the carried axis gets that much less weight.
   RigPath p;
   p.kind = "pivot", p.depth = 600, p.seconds = 3, p.lit = {true, true, false, false}, p.hide_after = 0.5;
   const TipErrors e = camera_tip_rms(p, 0.7);
   EXPECT_LT(e.aided, 1.02 * e.alone);
+}
+
+TEST(PenFusion, OnAPenRollingAndPivotingTheNearPairIsWithinTwiceFour) {
+  // The same motion, seen whole for 1 s, then only a pair. Each frame's orientation is turned onto the
+  // axis the cameras saw as it joins the carry (only its roll is the orientation filter's), the
+  // gyroscope is integrated less the bias measured at rest (the filter's own estimate, pulled off by a
+  // pen that never rests, moved the carried turns), and the pair's own axis - good across the view,
+  // poor in depth - is fused with the carried one by their information each way. Measured (aided tip
+  // over four LEDs', seeds 1-4, 45-65 cm): LEDs 1-2 1.13-1.81x (1.58-2.36x before), LEDs 3-4 1.5-2.7x
+  // (1.7-2.6x before): the far pair, whose tip is 128 mm away, is not within twice on this motion.
+  for (const auto& [depth, seed] : {std::pair{550.0, 1u}, std::pair{450.0, 2u}}) {
+    RigPath four;
+    four.kind = "pivot", four.depth = depth, four.seconds = 5, four.seed = seed, four.hide_after = 1.0;
+    const double reference = camera_tip_rms(four, 1.2).aided;
+    RigPath near = four, far = four;
+    near.lit = {true, true, false, false}, far.lit = {false, false, true, true};
+    const double near_aided = camera_tip_rms(near, 1.2).aided, far_aided = camera_tip_rms(far, 1.2).aided;
+    std::cout << depth / 10 << " cm: LEDs 1-2 " << near_aided << " mm, 3-4 " << far_aided << ", four " << reference << "\n";
+    EXPECT_LE(near_aided, 2.0 * reference) << depth;
+    EXPECT_LE(far_aided, 3.0 * reference) << depth << ": the far pair's known gap";
+  }
 }
 
 }  // namespace

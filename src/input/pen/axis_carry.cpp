@@ -48,6 +48,13 @@ Matrix23 bias_effect(const Matrix23& plane, const glm::dvec3& a0, const Eigen::M
 void AxisCarry::seen(const Seen& s) {
   if (!window_.empty() && s.t <= window_.back().t) window_.clear();  // time ran back: a new recording
   window_.push_back(s);
+  // Its orientation turned the least way that puts its pen axis (body z) on the axis seen: a turn the
+  // gyroscope measured is then misplaced only by the roll's error, and only as far as the pen swings.
+  Seen& added = window_.back();
+  const glm::dvec3 body_axis = added.orientation * glm::dvec3(0, 0, 1), across = glm::cross(body_axis, added.axis);
+  if (const double sine = glm::length(across); sine > 1e-12)
+    added.orientation = glm::normalize(glm::angleAxis(std::atan2(sine, glm::dot(body_axis, added.axis)), across / sine) *
+                                       added.orientation);
   std::erase_if(window_, [&](const Seen& w) { return w.t < s.t - (w.leds >= 3 ? anchor_seconds : window_seconds); });
 }
 
@@ -135,8 +142,15 @@ std::optional<AxisCarry::Carried> AxisCarry::carried(double t, const glm::dquat&
   // Its variance: the fit's at the end of the carry, the gyroscope's random walk, and the turn's.
   Matrix25 G;
   G << Eigen::Matrix2d::Identity(), -bias_effect(plane, a0, forward);
-  out.variance = 0.5 * (G * covariance * G.transpose()).trace() + gyro_noise * gyro_noise * tau * sample_seconds +
-                 std::pow(orientation_sigma * glm::angle(turn), 2);
+  const Eigen::Matrix2d in_plane = G * covariance * G.transpose() +
+                                   (gyro_noise * gyro_noise * tau * sample_seconds + std::pow(orientation_sigma * glm::angle(turn), 2)) *
+                                       Eigen::Matrix2d::Identity();
+  out.variance = 0.5 * in_plane.trace();
+  // In the world, turned on with the axis (the plane is across a0 at the last frame).
+  const Eigen::Matrix<double, 3, 2> across = eigen(glm::mat3_cast(turn)) * plane.transpose();
+  const Eigen::Matrix3d world = across * in_plane * across.transpose();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) out.covariance[c][r] = world(r, c);
   return out;
 }
 

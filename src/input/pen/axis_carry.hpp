@@ -21,7 +21,8 @@ namespace airclay {
 class AxisCarry {
  public:
   // A frame's axis (world frame, unit), its variance per direction across it (rad^2), and the
-  // orientation filter's orientation() and gyro_integral() at its time.
+  // orientation filter's orientation() and gyro_integral() at its time (the orientation is turned onto
+  // the axis seen as it joins the window: only its roll about the pen is taken from it).
   struct Seen {
     double t = 0;
     glm::dvec3 axis{0.0};
@@ -37,7 +38,8 @@ class AxisCarry {
 
   struct Carried {
     glm::dvec3 axis{0.0};  // world frame
-    double variance = 0;   // rad^2 per direction across the axis
+    double variance = 0;   // rad^2 per direction across the axis (the mean of the two)
+    glm::dmat3 covariance{0.0};  // rad^2, world frame, across the axis (each way)
     glm::dvec3 bias{0.0};  // rad/s, body frame: the gyroscope's leftover bias the fit found
     // How much noisier the pairs' axes in the window were than their variances said (their scatter
     // about the fit: chi-square per degree of freedom, at least 1; 1 with fewer than six): the

@@ -33,6 +33,7 @@ void OrientationFilter::update(const InertialSample& s, bool still) {
     still_samples_ = std::min<std::size_t>(still_samples_ + 1, 500);
     const glm::dvec3 before = bias_;
     bias_ += (s.gyro - bias_) / double(still_samples_);
+    still_bias_ += (s.gyro - still_bias_) / double(still_samples_);
     still_m2_ += (s.gyro - before) * (s.gyro - bias_);
     if (still_samples_ >= 10) {
       const glm::dvec3 var = still_m2_ / double(still_samples_ - 1);
@@ -61,8 +62,10 @@ void OrientationFilter::update(const InertialSample& s, bool still) {
     if (rate > 0) {
       const glm::dquat turn = glm::angleAxis(rate * dt, w / rate);  // body-frame rates
       q_ = glm::normalize(q_ * turn);
-      gyro_integral_ = glm::normalize(gyro_integral_ * turn);
     }
+    const glm::dvec3 w_rest = s.gyro - still_bias_;
+    if (const double rate_rest = glm::length(w_rest); rate_rest > 0)
+      gyro_integral_ = glm::normalize(gyro_integral_ * glm::angleAxis(rate_rest * dt, w_rest / rate_rest));
   }
   recent_.add(s.t, q_ * s.accel, quiet_seconds);  // in the world: a turning pen's gravity stays still there
   // Too short a window to tell: the magnitude test below still applies.

@@ -46,9 +46,11 @@ class OrientationFilter {
   void update(const InertialSample& s, bool still = false);
   glm::dquat orientation() const { return q_; }
   glm::dvec3 gyro_bias() const { return bias_; }  // rad/s, body frame
-  // The bias-corrected gyroscope alone, integrated since the start (body frame, no correction toward
-  // gravity and north): its turn between two times is good to a fraction of a milliradian over a
-  // second or two, where orientation() wanders 1-2 mrad with the magnetometer's noise.
+  // The gyroscope alone, integrated since the start (body frame, no correction toward gravity and
+  // north) less the bias measured at rest only (gyro_bias_sigma says how well that is known): its
+  // leftover bias is then one constant between still spells, which the cameras' axis carry fits. Not
+  // less gyro_bias(), whose integral term a pen turning all the time pulls off (-0.025 rad/s per axis
+  // for a +0.01 bias on the rig's rolling, pivoting pen, measured) and changes as it goes.
   glm::dquat gyro_integral() const { return gyro_integral_; }
   // How well the bias is known at time t (rad/s per axis): from the last still spell, the spread of
   // the gyroscope's readings over the root of their number, plus 0.1 mrad/s for each second since (it
@@ -77,6 +79,7 @@ class OrientationFilter {
   double gain_, bias_seconds_;
   glm::dquat q_{1, 0, 0, 0};
   glm::dvec3 bias_{0.0};
+  glm::dvec3 still_bias_{0.0};  // the running mean of the still spells alone
   glm::dquat gyro_integral_{1, 0, 0, 0};
   Correction correction_;
   std::size_t still_samples_ = 0;  // in the current still spell

@@ -71,6 +71,39 @@ double PenFusion::axis_variance(const TipEstimate& seen) const {
   return led_var / seen.spread_mm2;
 }
 
+glm::dmat3 PenFusion::axis_covariance(const TipEstimate& seen) const {
+  // Each LED's noise per camera axis as the tip's measurement sigma has it (stereo depth 3-4x the
+  // image plane), scaled to the LEDs' noise measured; across the axis, over their spread along it.
+  const glm::dvec3& r = options_.kalman.measurement_sigma;
+  const double mean = (r.x * r.x + r.y * r.y + r.z * r.z) / 3;
+  const double scale = (led_var_ > 0 ? led_var_ : mean) / mean / seen.spread_mm2;
+  const glm::dmat3 led(glm::dvec3(r.x * r.x, 0, 0), glm::dvec3(0, r.y * r.y, 0), glm::dvec3(0, 0, r.z * r.z));
+  const glm::dmat3 across = glm::dmat3(1.0) - glm::outerProduct(seen.axis, seen.axis);
+  return across * led * across * scale;
+}
+
+namespace {
+
+// Two estimates of one axis fused by their information across it (each its own covariance there):
+// `own` and `other` (unit, cameras' frame), covariances in the same frame.
+glm::dvec3 fuse_axes(const glm::dvec3& own, const glm::dmat3& own_covariance, const glm::dvec3& other,
+                     const glm::dmat3& other_covariance) {
+  const glm::dvec3 e1 = glm::normalize(glm::cross(own, std::abs(own.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0)));
+  const glm::dvec3 e2 = glm::cross(own, e1);
+  auto in_plane = [&](const glm::dmat3& c) {
+    const double floor = 1e-14;  // rad^2: never singular
+    return Eigen::Matrix2d{{glm::dot(e1, c * e1) + floor, glm::dot(e1, c * e2)},
+                           {glm::dot(e2, c * e1), glm::dot(e2, c * e2) + floor}};
+  };
+  const Eigen::Matrix2d own_information = in_plane(own_covariance).inverse();
+  const Eigen::Matrix2d other_information = in_plane(other_covariance).inverse();
+  const Eigen::Vector2d x(glm::dot(e1, other), glm::dot(e2, other));
+  const Eigen::Vector2d f = (own_information + other_information).ldlt().solve(other_information * x);
+  return glm::normalize(own + f.x() * e1 + f.y() * e2);
+}
+
+}  // namespace
+
 TipEstimate PenFusion::aided(double t, const TipEstimate& seen) {
   if (!orientation_.started() || seen.spread_mm2 <= 0) return seen;
   const int leds = int(std::count(seen.visible.begin(), seen.visible.end(), true));
@@ -103,8 +136,11 @@ TipEstimate PenFusion::aided(double t, const TipEstimate& seen) {
   axis_carry_.seen(as_seen);  // after use: the carried axis is the past's alone
   if (!carried) return seen;
   TipEstimate e = seen;
-  // Inverse-variance weights: the pair's own axis and the carried one.
-  e.axis = glm::normalize(seen.axis / (seen_var * carried->noise_scale) + world_to_camera_ * carried->axis / carried->variance);
+  // The pair's own axis and the carried one, each weighed by its information across the axis: the
+  // pair's is good across the view and poor in depth (LEDs 3-4 on the rig's pivoting pen: 0.19 and
+  // 1.47 mrad), the carried one about alike both ways (1.39 and 1.56).
+  e.axis = fuse_axes(seen.axis, axis_covariance(seen) * carried->noise_scale, world_to_camera_ * carried->axis,
+                     world_to_camera_ * carried->covariance * camera_to_world);
   e.tip = seen.centroid - e.axis * seen.lever_mm;
   return e;
 }

@@ -83,6 +83,7 @@ class PenFusion {
   double orientation_var_ = 0.01 * 0.01;  // rad^2: the orientation's error, measured
   TipEstimate aided(double t, const TipEstimate& seen);
   double axis_variance(const TipEstimate& seen) const;  // rad^2 across the cameras' axis
+  glm::dmat3 axis_covariance(const TipEstimate& seen) const;  // rad^2, cameras' frame, across it
   glm::dvec3 sensor_axis() const;  // the orientation filter's pen axis (body z), cameras' frame
 };
 
