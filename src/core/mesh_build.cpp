@@ -59,11 +59,40 @@ bool pair_corners(const PolygonFaces& faces, int vertices, Pairing& p) {
   return true;
 }
 
+// The whole 2 MiB pages inside [at, at + bytes), storage allocated and not yet touched.
+void advise_huge_pages(const void* at, std::size_t bytes) {
+  constexpr std::uintptr_t kHuge = HugePageAllocator<char>::kHuge;
+  const auto begin = reinterpret_cast<std::uintptr_t>(at);
+  const std::uintptr_t end = begin + bytes;
+  const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1), last = end & ~(kHuge - 1);
+  if (last > first) madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+}
+
+// A vector's reserved storage (reserve only allocates).
+template <class T, class A>
+void advise_huge_pages(const std::vector<T, A>& v) {
+  advise_huge_pages(v.data(), v.capacity() * sizeof(T));
+}
+
+// OpenMesh's own edge array (two halfedges of 16 bytes per edge: a million-face mesh's largest, 64
+// MiB) is private, but its storage is reachable through its first element once it has one: reserved,
+// grown to one edge, advised, before the rest is written. Likewise its faces.
+void reserve_kernel_on_huge_pages(Mesh& out, std::size_t edges, std::size_t faces) {
+  if (edges == 0 || faces == 0) return;
+  out.reserve(out.n_vertices(), edges, faces);
+  out.resize(out.n_vertices(), 1, 1);
+  const auto& first_edge = out.edge(Mesh::EdgeHandle(0));
+  const auto& first_face = out.face(Mesh::FaceHandle(0));
+  advise_huge_pages(&first_edge, edges * sizeof first_edge);
+  advise_huge_pages(&first_face, faces * sizeof first_face);
+}
+
 // Writes the faces, edges and boundary loops; false where a vertex's faces do not make one fan (two
 // boundary gaps at it, or fans that only share it), which add_face would have to decide.
 bool write_connectivity(Mesh& out, const PolygonFaces& faces, const Pairing& p) {
   const HugeVector<int>& from = faces.corners();
   const int corners = int(from.size());
+  reserve_kernel_on_huge_pages(out, p.edges, faces.size());
   out.resize(out.n_vertices(), p.edges, faces.size());
   // An edge per corner without an earlier twin, in corner order: the corner is its halfedge 0.
   HugeVector<int> halfedge(corners);
@@ -174,16 +203,6 @@ FacesAdded add_one_by_one(Mesh& out, const PolygonFaces& faces) {
   }
   out.update_normals();
   return all ? FacesAdded::OneByOne : FacesAdded::SomeRefused;
-}
-
-// The whole 2 MiB pages inside a vector's reserved storage (not yet touched: reserve only allocates).
-template <class T, class A>
-void advise_huge_pages(const std::vector<T, A>& v) {
-  constexpr std::uintptr_t kHuge = HugePageAllocator<char>::kHuge;
-  const auto begin = reinterpret_cast<std::uintptr_t>(v.data());
-  const std::uintptr_t end = begin + v.capacity() * sizeof(T);
-  const std::uintptr_t first = (begin + kHuge - 1) & ~(kHuge - 1), last = end & ~(kHuge - 1);
-  if (last > first) madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
 }
 
 }  // namespace
