@@ -243,7 +243,7 @@ int run_pen_accuracy(const PenAccuracyCliOptions& options) {
     how.from = 1.2, how.truth_trembles = true;
     led_table(p, 1.0, how);
   }
-  md << "\nWith the sensor unit (`axis aided`, `input/pen/axis_carry`): the axes of the last 5 s of frames with\n"
+  md << "\nWith the sensor unit (`axis aided`, `input/pen/axis_carry`): the axes of the last 3 s of frames with\n"
      << "three or more LEDs and of the last 1.5 s of pairs, each turned by the gyroscope to the latest frame,\n"
      << "spread apart by the bias the gyroscope has left (body frame, put\n"
      << "in the world by the orientation along the way); a weighted least-squares fit, with the orientation\n"
@@ -273,8 +273,9 @@ int run_pen_accuracy(const PenAccuracyCliOptions& options) {
      << "off here, misplaces them), and integrates the gyroscope less the bias measured at rest (the filter's\n"
      << "running estimate goes to -0.025 rad/s for the rig's +0.01 on this motion). Measured over seeds 1-4\n"
      << "at 45-65 cm (`PenFusion.OnAPenRollingAndPivotingTheNearPairIsWithinTwiceFour` checks two of them),\n"
-     << "LEDs 1-2 come to 1.1-1.8x four (1.6-2.4x before) and\n"
-     << "LEDs 3-4, whose tip is 128 mm from their centre, to 1.5-2.7x: the far pair is the known gap. What\n"
+     << "with anchors kept 3 s (5 s before: the carry's bias model is first order, and an old anchor's turn on\n"
+     << "this pen is radians), LEDs 1-2 come to 1.0-1.7x four (1.6-2.4x before) and LEDs 3-4, whose tip is\n"
+     << "128 mm from their centre, to 1.3-2.3x (1.7-2.6x before): the far pair is the known gap. What\n"
      << "limits it is the roll: the orientation filter's gravity is moved by the pivot's own accelerations (its\n"
      << "absolute orientation 49 mrad off with noise-free sensors); with the rig's true orientation in its place\n"
      << "(an experiment) LEDs 3-4 came to 0.11 mm here.\n\n";

@@ -167,9 +167,10 @@ TEST(PenFusion, OnAPenRollingAndPivotingTheNearPairIsWithinTwiceFour) {
   // axis the cameras saw as it joins the carry (only its roll is the orientation filter's), the
   // gyroscope is integrated less the bias measured at rest (the filter's own estimate, pulled off by a
   // pen that never rests, moved the carried turns), and the pair's own axis - good across the view,
-  // poor in depth - is fused with the carried one by their information each way. Measured (aided tip
-  // over four LEDs', seeds 1-4, 45-65 cm): LEDs 1-2 1.13-1.81x (1.58-2.36x before), LEDs 3-4 1.5-2.7x
-  // (1.7-2.6x before): the far pair, whose tip is 128 mm away, is not within twice on this motion.
+  // poor in depth - is fused with the carried one by their information each way; anchors stay 3 s.
+  // Measured (aided tip over four LEDs', seeds 1-4, 45-65 cm): LEDs 1-2 0.98-1.68x (1.58-2.36x
+  // before), LEDs 3-4 1.3-2.3x (1.7-2.6x before): the far pair, whose tip is 128 mm away, is not
+  // within twice on this motion.
   for (const auto& [depth, seed] : {std::pair{550.0, 1u}, std::pair{450.0, 2u}}) {
     RigPath four;
     four.kind = "pivot", four.depth = depth, four.seconds = 5, four.seed = seed, four.hide_after = 1.0;
@@ -179,7 +180,7 @@ TEST(PenFusion, OnAPenRollingAndPivotingTheNearPairIsWithinTwiceFour) {
     const double near_aided = camera_tip_rms(near, 1.2).aided, far_aided = camera_tip_rms(far, 1.2).aided;
     std::cout << depth / 10 << " cm: LEDs 1-2 " << near_aided << " mm, 3-4 " << far_aided << ", four " << reference << "\n";
     EXPECT_LE(near_aided, 2.0 * reference) << depth;
-    EXPECT_LE(far_aided, 3.0 * reference) << depth << ": the far pair's known gap";
+    EXPECT_LE(far_aided, 2.5 * reference) << depth << ": the far pair's known gap";
   }
 }
 

@@ -32,7 +32,9 @@ class AxisCarry {
   };
   // Frames with three or more LEDs stay `anchor_seconds`, pairs `window_seconds`: a pair's axis may
   // be off by more than its noise (its two blobs' shapes), and a long spell of pairs must not drift
-  // away from the axes seen before.
+  // away from the axes seen before. Not longer: the fit's bias model is first order, and on a pen that
+  // rolls all the time an anchor's carry turns through radians (LEDs 3-4 on the rig's pivot at 45 cm:
+  // 2.4-2.7x four with 5 s, 2.1-2.3x with 3 s; 1.5 s lets a long spell of pairs drift, session 4).
   void seen(const Seen& s);
   void clear() { window_.clear(); }
 
@@ -54,7 +56,7 @@ class AxisCarry {
   std::optional<Carried> carried(double t, const glm::dquat& orientation, const glm::dquat& gyro, double bias_sigma,
                                  double gyro_noise, double orientation_sigma, double sample_seconds = 0.01) const;
 
-  double window_seconds = 1.5, anchor_seconds = 5.0, max_age = 5.0;
+  double window_seconds = 1.5, anchor_seconds = 3.0, max_age = 5.0;
 
  private:
   std::deque<Seen> window_;

@@ -3,6 +3,8 @@
 #include <opencv2/core/utils/logger.hpp>
 #include <opencv2/imgcodecs.hpp>  // its flags only: the functions are opencv_io's
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -88,8 +90,8 @@ namespace {
 // `own` and `other` (unit, cameras' frame), covariances in the same frame.
 glm::dvec3 fuse_axes(const glm::dvec3& own, const glm::dmat3& own_covariance, const glm::dvec3& other,
                      const glm::dmat3& other_covariance) {
-  const glm::dvec3 e1 = glm::normalize(glm::cross(own, std::abs(own.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0)));
-  const glm::dvec3 e2 = glm::cross(own, e1);
+  const Eigen::Vector3d across = Eigen::Vector3d(own.x, own.y, own.z).unitOrthogonal();
+  const glm::dvec3 e1(across.x(), across.y(), across.z()), e2 = glm::cross(own, e1);
   auto in_plane = [&](const glm::dmat3& c) {
     const double floor = 1e-14;  // rad^2: never singular
     return Eigen::Matrix2d{{glm::dot(e1, c * e1) + floor, glm::dot(e1, c * e2)},
