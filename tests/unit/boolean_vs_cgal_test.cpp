@@ -6,7 +6,6 @@
 #include <CGAL/Polygon_mesh_processing/measure.h>
 
 #include <cstdlib>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -217,10 +216,6 @@ TEST(BooleanVsCgal, NearlyCoplanarPlacementsAreRightOrRefused) {
                                                glm::rotate(glm::dmat4(1.0), quarter * M_PI / 2, glm::dvec3(0, 0, 1)) *
                                                glm::translate(glm::dmat4(1.0), -at) * glm::scale(glm::dmat4(1.0), size));
     const double scale = std::max(mesh_stats(a).volume, mesh_stats(b).volume);
-    if (std::getenv("DUMP_PAIR") && std::atoi(std::getenv("DUMP_PAIR")) == pair) {
-      write_mesh(a, "/tmp/pair_a.off"); write_mesh(b, "/tmp/pair_b.off");
-      if (auto sn = snap_rounding_apart(a, b)) { write_mesh(sn->a, "/tmp/pair_sa.off"); write_mesh(sn->b, "/tmp/pair_sb.off"); }
-    }
     for (const CgalOp& op : kOps) {
       SCOPED_TRACE("pair " + std::to_string(pair) + " " + to_string(op.op));
       std::string refusal;
