@@ -269,16 +269,18 @@ int run_pen_accuracy(const PenAccuracyCliOptions& options) {
   const auto [pair_low, pair_high] = led_table(pivoting, 1.0, after_view);
   md << "\nThe pairs' aided tips are " << mm(pair_low) << "-" << mm(pair_high) << "x four's here: the issue's target (twice)\n"
      << "is " << (pair_high <= 2 ? "met" : "not met for every pair") << " on this motion. The carry places the gyroscope's turns in\n"
-     << "the world by the orientation filter, turned onto each frame's seen axis (so only its roll, 20-30 mrad\n"
-     << "off here, misplaces them), and integrates the gyroscope less the bias measured at rest (the filter's\n"
-     << "running estimate goes to -0.025 rad/s for the rig's +0.01 on this motion). Measured over seeds 1-4\n"
-     << "at 45-65 cm (`PenFusion.OnAPenRollingAndPivotingTheNearPairIsWithinTwiceFour` checks two of them),\n"
-     << "with anchors kept 3 s (5 s before: the carry's bias model is first order, and an old anchor's turn on\n"
-     << "this pen is radians), LEDs 1-2 come to 1.0-1.7x four (1.6-2.4x before) and LEDs 3-4, whose tip is\n"
-     << "128 mm from their centre, to 1.3-2.3x (1.7-2.6x before): the far pair is the known gap. What\n"
-     << "limits it is the roll: the orientation filter's gravity is moved by the pivot's own accelerations (its\n"
-     << "absolute orientation 49 mrad off with noise-free sensors); with the rig's true orientation in its place\n"
-     << "(an experiment) LEDs 3-4 came to 0.11 mm here.\n\n";
+     << "the world by the orientation filter, turned onto each frame's seen axis (so only its roll misplaces\n"
+     << "them), and integrates the gyroscope less the bias measured at rest (the filter's running estimate\n"
+     << "goes to -0.025 rad/s for the rig's +0.01 on this motion). The straight tip, where the rig's sensor unit\n"
+     << "is, swings round the bent tip at 0.28 m/s^2 RMS: the filter takes the acceleration the cameras see\n"
+     << "(a cubic over their last 0.2 s) off the accelerometer before using it as gravity, which halved its\n"
+     << "error here (the table above: roll 22.6 -> 14.6 mrad, axis 21.8 -> 10.2). Over seeds 1-4 at 45-65 cm\n"
+     << "(12 runs; `PenFusion.OnAPenRollingAndPivotingTheNearPairIsWithinTwiceFour` checks two of them)\n"
+     << "LEDs 1-2 come to 0.85-1.85x four (mean 1.26; 0.98-1.99, mean 1.42, without the acceleration taken\n"
+     << "off) and LEDs 3-4, whose tip is 128 mm from their centre, to 1.16-2.37x (mean 1.75; 1.32-2.51, mean\n"
+     << "1.91, without): the far pair is the known gap. With the rig's true acceleration taken off instead\n"
+     << "(an experiment) the far pair's worst was 2.04x: the fit's lag is a part of what is left, the filter's\n"
+     << "roll (its gain and bias integral remember a start tilted by the swing) the rest.\n\n";
   md << "## Extended tip (figure 2.10a), static at 60 cm\n\n| tip extension | raw RMS error (mm) |\n|---|---|\n";
   for (double extension : {0.0, 40.0, 80.0}) {
     PenGeometry pen;

@@ -15,6 +15,7 @@ add_library(airclay_input STATIC
   pen/opencv_io.cpp
   pen/pen_recording.cpp
   pen/axis_carry.cpp
+  pen/camera_acceleration.cpp
   pen/pen_samples.cpp
   pen/pen_tuning.cpp
   pen/still_detector.cpp

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "input/pen/axis_carry.hpp"
+#include "input/pen/camera_acceleration.hpp"
 #include "input/pen/orientation_filter.hpp"
 #include "input/pen/pen_kalman.hpp"
 #include "input/pen/pen_tracker.hpp"
@@ -79,6 +80,14 @@ void BM_PenOrientation(benchmark::State& state) {
   }
 }
 
+// The hand's acceleration from the cameras, asked at every sensor sample (120 Hz): a cubic over a
+// full 0.2 s window of 30 Hz tips.
+void BM_PenCameraAcceleration(benchmark::State& state) {
+  CameraAcceleration fit;
+  for (int i = 0; i < 7; ++i) fit.add(i / 30.0, glm::dvec3(30 * std::cos(0.1 * i), 30 * std::sin(0.1 * i), 500));
+  for (auto _ : state) benchmark::DoNotOptimize(fit.at(0.21));
+}
+
 // The axis carried for a pair of LEDs with a full window: 5 s of frames with four LEDs (150) and
 // 1.5 s of pairs (45), fitted twice (the pairs' scatter, then with it).
 void BM_PenAxisCarry(benchmark::State& state) {
@@ -98,6 +107,7 @@ void BM_PenAxisCarry(benchmark::State& state) {
 }  // namespace airclay
 
 BENCHMARK(airclay::BM_PenAxisCarry);
+BENCHMARK(airclay::BM_PenCameraAcceleration);
 BENCHMARK(airclay::BM_PenKalmanPosition);
 BENCHMARK(airclay::BM_PenKalmanAcceleration);
 BENCHMARK(airclay::BM_PenKalmanAxis);

@@ -11,6 +11,7 @@
 
 #include "input/pen/axis_carry.hpp"
 #include "input/pen/bent_tip.hpp"
+#include "input/pen/camera_acceleration.hpp"
 #include "input/pen/orientation_filter.hpp"
 #include "input/pen/pen_kalman.hpp"
 #include "input/pen/pen_samples.hpp"
@@ -68,6 +69,71 @@ TEST(OrientationFilter, HoldsTheOrientationWhereTheGyroscopeAloneDrifts) {
             << worst_filtered << "° off\n";
   EXPECT_GT(final_integrated, 10) << "the bias integrates";
   EXPECT_LT(worst_filtered, 3.0);
+}
+
+TEST(OrientationFilter, TheHandsAccelerationTakenOffLeavesGravity) {
+  // A pen held level in orientation, pushed sideways at 0.3 m/s^2 all the time (as a pen turning about
+  // its bent tip swings its sensor unit): the accelerometer's gravity leans 30 mrad; told the push (as
+  // the cameras see it), the filter keeps the tilt.
+  const glm::dquat truth = glm::angleAxis(0.4, glm::normalize(glm::dvec3(0.2, 1.0, 0.1)));
+  const glm::dvec3 push(0.3, -0.1, 0.0), up(0, 0, 9.81), field(20, 0, -40);
+  OrientationFilter told, untold;
+  for (int i = 0; i <= 1200; ++i) {
+    const InertialSample s{i / 120.0, glm::dvec3(0.0), glm::inverse(truth) * (up + push), glm::inverse(truth) * field};
+    told.update(s, false, push);
+    untold.update(s);
+  }
+  const double told_mrad = glm::radians(angle_between(told.orientation(), truth)) * 1000;
+  const double untold_mrad = glm::radians(angle_between(untold.orientation(), truth)) * 1000;
+  std::cout << "pushed at 0.32 m/s^2: " << told_mrad << " mrad off told the push, " << untold_mrad << " not told\n";
+  EXPECT_GT(untold_mrad, 25);
+  EXPECT_LT(told_mrad, 1);
+}
+
+TEST(CameraAcceleration, TheCubicFollowsATurningTipAndKnowsWhenItCannot) {
+  // A tip swung round a 30 mm circle at 2 rad/s (120 mm/s^2 toward the centre), seen at 30 Hz, its
+  // acceleration asked at sensor samples between frames. Without noise the cubic follows the turn; with
+  // 0.05 mm of noise one fit is about as noisy as the acceleration is large, and what counts is that
+  // noise averaged over the 0.4 s the orientation filter's gain takes.
+  auto tip = [](double t) { return glm::dvec3(30 * std::cos(2 * t), 30 * std::sin(2 * t), 500); };
+  auto truth = [](double t) { return -4.0 * glm::dvec3(30 * std::cos(2 * t), 30 * std::sin(2 * t), 0); };
+  for (const double sigma : {0.0, 0.05}) {
+    std::mt19937 rng(3);
+    std::normal_distribution<double> noise(0.0, sigma > 0 ? sigma : 1.0);
+    CameraAcceleration fit;
+    EXPECT_FALSE(fit.at(0.0)) << "nothing seen yet";
+    std::vector<glm::dvec3> errors;
+    for (int i = 0; i < 150; ++i) {
+      const double t = i / 30.0;
+      fit.add(t, tip(t) + (sigma > 0 ? glm::dvec3(noise(rng), noise(rng), noise(rng)) : glm::dvec3(0.0)));
+      if (i < 5) {
+        EXPECT_FALSE(fit.at(t)) << "a window too short to fit: " << i;
+        continue;
+      }
+      for (double after : {0.0, 0.01, 0.02, 0.03}) {
+        const auto a = fit.at(t + after);
+        ASSERT_TRUE(a) << t;
+        errors.push_back(*a - truth(t + after));
+      }
+    }
+    double one = 0, averaged = 0;
+    const std::size_t span = 48;  // 0.4 s of samples
+    for (std::size_t k = 0; k < errors.size(); ++k) {
+      one += glm::dot(errors[k], errors[k]);
+      if (k + span > errors.size()) continue;
+      glm::dvec3 mean(0.0);
+      for (std::size_t m = k; m < k + span; ++m) mean += errors[m] / double(span);
+      averaged += glm::dot(mean, mean);
+    }
+    one = std::sqrt(one / double(errors.size())), averaged = std::sqrt(averaged / double(errors.size() - span + 1));
+    std::cout << "turning tip, " << sigma << " mm of noise: acceleration " << one << " mm/s^2 RMS off (of 120), "
+              << averaged << " over 0.4 s\n";
+    if (sigma == 0) EXPECT_LT(one, 12) << "the cubic follows the turn";
+    EXPECT_LT(averaged, 20) << sigma;
+    EXPECT_FALSE(fit.at(5.0 + 0.2)) << "the cameras stopped";
+    fit.add(1.0, tip(1.0));  // time went back: a fresh window
+    EXPECT_FALSE(fit.at(1.0));
+  }
 }
 
 // The tip the cameras see for a pen standing still at `depth`, 30 frames a second for 3 s, raw and

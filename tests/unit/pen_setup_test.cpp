@@ -167,10 +167,11 @@ TEST(PenFusion, OnAPenRollingAndPivotingTheNearPairIsWithinTwiceFour) {
   // axis the cameras saw as it joins the carry (only its roll is the orientation filter's), the
   // gyroscope is integrated less the bias measured at rest (the filter's own estimate, pulled off by a
   // pen that never rests, moved the carried turns), and the pair's own axis - good across the view,
-  // poor in depth - is fused with the carried one by their information each way; anchors stay 3 s.
-  // Measured (aided tip over four LEDs', seeds 1-4, 45-65 cm): LEDs 1-2 0.98-1.68x (1.58-2.36x
-  // before), LEDs 3-4 1.3-2.3x (1.7-2.6x before): the far pair, whose tip is 128 mm away, is not
-  // within twice on this motion.
+  // poor in depth - is fused with the carried one by their information each way; anchors stay 3 s;
+  // the orientation filter's gravity is the accelerometer less the acceleration the cameras see.
+  // Measured (aided tip over four LEDs', seeds 1-4, 45-65 cm, 12 runs): LEDs 1-2 0.85-1.85x, LEDs 3-4
+  // 1.16-2.37x (mean 1.75): the far pair, whose tip is 128 mm away, is not within twice on this motion
+  // (here 2.09x at 55 cm, 1.89x at 45).
   for (const auto& [depth, seed] : {std::pair{550.0, 1u}, std::pair{450.0, 2u}}) {
     RigPath four;
     four.kind = "pivot", four.depth = depth, four.seconds = 5, four.seed = seed, four.hide_after = 1.0;

@@ -65,7 +65,9 @@ TEST(PenTuning, TunedOnSomeRecordingsCutsTheStaticDepthNoiseOfOthersToAThird) {
     const Spread fused = spread(held, tuned), alone = spread(cameras_only, tuned);
     std::cout << depth / 10 << " cm depth sd: raw " << fused.raw.z << ", filtered cameras only " << alone.filtered.z
               << ", with sensors " << fused.filtered.z << " mm (ratio " << fused.filtered.z / fused.raw.z << ")\n";
-    if (depth == 600) EXPECT_LE(fused.filtered.z, fused.raw.z / 3) << "the issue's target at 60 cm";
+    if (depth == 600) {
+      EXPECT_LE(fused.filtered.z, fused.raw.z / 3) << "the issue's target at 60 cm";
+    }
     EXPECT_LT(fused.filtered.z, fused.raw.z) << depth;
   }
 }

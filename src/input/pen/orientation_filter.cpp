@@ -24,7 +24,7 @@ double OrientationFilter::gyro_bias_sigma(double t) const {
   return spell_sigma_ < 0 ? 0.02 : spell_sigma_ + 1e-4 * std::max(0.0, t - spell_end_);
 }
 
-void OrientationFilter::update(const InertialSample& s, bool still) {
+void OrientationFilter::update(const InertialSample& s, bool still, const glm::dvec3& hand_acceleration) {
   correction_ = {};
   // At rest the gyroscope reads its bias: a running mean over the spell (capped, so it keeps following
   // a bias that wanders with temperature).
@@ -44,11 +44,15 @@ void OrientationFilter::update(const InertialSample& s, bool still) {
   } else {
     still_samples_ = 0;
   }
-  const std::optional<glm::dquat> measured = absolute(s.accel, s.mag);
   if (!started_) {
+    std::optional<glm::dquat> measured = absolute(s.accel, s.mag);
     // Start from a sample taken while the pen is about still: gravity alone (measured: a first sample
     // in a stroke's turn put the filter 95 degrees off, and the gain took seconds to bring it back).
     if (!measured || std::abs(glm::length(s.accel) - 9.81) > 0.05 * 9.81) return;
+    // The hand's acceleration off, turned into the body by the orientation gravity gave: it is then
+    // gravity to within that turn's error times the acceleration's share of g.
+    if (glm::length(hand_acceleration) > 0)
+      if (const auto better = absolute(s.accel - glm::inverse(*measured) * hand_acceleration, s.mag)) measured = better;
     q_ = *measured;
     last_t_ = s.t;
     started_ = true;
@@ -67,12 +71,16 @@ void OrientationFilter::update(const InertialSample& s, bool still) {
     if (const double rate_rest = glm::length(w_rest); rate_rest > 0)
       gyro_integral_ = glm::normalize(gyro_integral_ * glm::angleAxis(rate_rest * dt, w_rest / rate_rest));
   }
-  recent_.add(s.t, q_ * s.accel, quiet_seconds);  // in the world: a turning pen's gravity stays still there
+  // Gravity is what the accelerometer reads less the hand's acceleration (turned into the body by the
+  // orientation as the gyroscope has it now; after a gap that orientation is stale).
+  const glm::dvec3 accel = dt < 1.0 ? s.accel - glm::inverse(q_) * hand_acceleration : s.accel;
+  const std::optional<glm::dquat> measured = absolute(accel, s.mag);
+  recent_.add(s.t, q_ * accel, quiet_seconds);  // in the world: a turning pen's gravity stays still there
   // Too short a window to tell: the magnitude test below still applies.
   const bool is_quiet = recent_.size() < 3 || recent_.within(quiet_accel);
   if (!measured) return;
   // Trust gravity less while the pen accelerates: the gain fades as |a| leaves 9.81.
-  const double off = std::abs(glm::length(s.accel) - 9.81) / 9.81;
+  const double off = std::abs(glm::length(accel) - 9.81) / 9.81;
   const double weight = is_quiet ? std::max(0.0, 1.0 - 5.0 * off) : 0.0;
   const double gain = dt >= 1.0 ? 1.0 : gain_ * weight;
   // The bias: the rotation still needed to reach the absolute orientation (body frame) is what the

@@ -42,8 +42,10 @@ class OrientationFilter {
   // Takes one sample; the first with |a| within 5 % of g sets the orientation from gravity and north
   // alone (until then nothing has started). `still`: the still detector says the pen stands still, so
   // the gyroscope reads its bias alone: the bias is then their running mean (settled in a second,
-  // where the integral term takes bias_seconds).
-  void update(const InertialSample& s, bool still = false);
+  // where the integral term takes bias_seconds). `hand_acceleration` (world frame, m/s^2): the sensor
+  // unit's acceleration where another source knows it (the cameras), taken off the accelerometer before
+  // it is used as gravity.
+  void update(const InertialSample& s, bool still = false, const glm::dvec3& hand_acceleration = glm::dvec3(0.0));
   glm::dquat orientation() const { return q_; }
   glm::dvec3 gyro_bias() const { return bias_; }  // rad/s, body frame
   // The gyroscope alone, integrated since the start (body frame, no correction toward gravity and

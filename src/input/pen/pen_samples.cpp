@@ -31,7 +31,10 @@ void PenFusion::inertial(const InertialSample& in) {
   // zero-velocity updates held it 40 mm back (measured on the rig's drawn line).
   const bool still = still_.update(in) && !cameras_see_motion(in.t);
   still_now_ = still;
-  orientation_.update(in, still);
+  // The hand's acceleration as the cameras see it (none while still: the zero-velocity updates hold).
+  const std::optional<glm::dvec3> seen_acceleration = still ? std::nullopt : camera_acceleration_.at(in.t);
+  const glm::dvec3 hand = seen_acceleration ? glm::transpose(world_to_camera_) * *seen_acceleration / 1000.0 : glm::dvec3(0.0);
+  orientation_.update(in, still, hand);
   // Gravity and north as the orientation filter saw them measure its error; then its turn toward
   // them is its own (the Kalman filter's orientation does not move with it). After a gap in the
   // sensor stream the orientation filter starts from them afresh: what the Kalman filter knew of its
@@ -172,6 +175,7 @@ PenSample PenFusion::frame(double t, const std::optional<TipEstimate>& seen_raw)
     if (leds >= 3 && orientation_.started() && seen->spread_mm2 > 0)
       kalman_.measure_axis(t, seen->axis, sensor_axis(), axis_variance(*seen));
     last_seen_ = t;
+    camera_acceleration_.add(t, seen->tip);  // the straight tip: where the rig's sensor unit is
     recent_tips_.emplace_back(t, tip);
     while (recent_tips_.front().first < t - kMotionWindowSeconds) recent_tips_.pop_front();
     s.quality = PenQuality::Tracked;
@@ -184,6 +188,7 @@ PenSample PenFusion::frame(double t, const std::optional<TipEstimate>& seen_raw)
   } else {
     kalman_.reset();  // the stroke ends here; the next sighting starts afresh
     recent_tips_.clear();
+    camera_acceleration_.clear();
   }
   if (orientation_.started()) s.orientation = orientation(), s.sensor_orientation = orientation_.orientation();
   return s;

@@ -14,6 +14,7 @@
 
 #include "input/pen/axis_carry.hpp"
 #include "input/pen/bent_tip.hpp"
+#include "input/pen/camera_acceleration.hpp"
 #include "input/pen/pen_kalman.hpp"
 #include "input/pen/pen_recording.hpp"
 #include "input/pen/still_detector.hpp"
@@ -78,6 +79,7 @@ class PenFusion {
   // 0.1-0.3 mm at 60 cm) over it is motion, whatever the sensor unit's still detector says.
   static constexpr double kMotionWindowSeconds = 0.3, kMotionMm = 1.5;
   std::deque<std::pair<double, glm::dvec3>> recent_tips_;
+  CameraAcceleration camera_acceleration_;  // the hand's, for the orientation filter's gravity
   bool cameras_see_motion(double t) const;
   double led_var_ = -1;  // mm^2: the LEDs' noise, measured (below 0 until a frame with three)
   double orientation_var_ = 0.01 * 0.01;  // rad^2: the orientation's error, measured
