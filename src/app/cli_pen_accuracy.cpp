@@ -270,17 +270,16 @@ int run_pen_accuracy(const PenAccuracyCliOptions& options) {
   md << "\nThe pairs' aided tips are " << mm(pair_low) << "-" << mm(pair_high) << "x four's here: the issue's target (twice)\n"
      << "is " << (pair_high <= 2 ? "met" : "not met for every pair") << " on this motion. The carry places the gyroscope's turns in\n"
      << "the world by the orientation filter, turned onto each frame's seen axis (so only its roll misplaces\n"
-     << "them), and integrates the gyroscope less the bias measured at rest (the filter's running estimate\n"
-     << "goes to -0.025 rad/s for the rig's +0.01 on this motion). The straight tip, where the rig's sensor unit\n"
-     << "is, swings round the bent tip at 0.28 m/s^2 RMS: the filter takes the acceleration the cameras see\n"
-     << "(a cubic over their last 0.2 s) off the accelerometer before using it as gravity, which halved its\n"
-     << "error here (the table above: roll 22.6 -> 14.6 mrad, axis 21.8 -> 10.2). Over seeds 1-4 at 45-65 cm\n"
-     << "(12 runs; `PenFusion.OnAPenRollingAndPivotingTheNearPairIsWithinTwiceFour` checks two of them)\n"
-     << "LEDs 1-2 come to 0.85-1.85x four (mean 1.26; 0.98-1.99, mean 1.42, without the acceleration taken\n"
-     << "off) and LEDs 3-4, whose tip is 128 mm from their centre, to 1.16-2.37x (mean 1.75; 1.32-2.51, mean\n"
-     << "1.91, without): the far pair is the known gap. With the rig's true acceleration taken off instead\n"
-     << "(an experiment) the far pair's worst was 2.04x: the fit's lag is a part of what is left, the filter's\n"
-     << "roll (its gain and bias integral remember a start tilted by the swing) the rest.\n\n";
+     << "them, and only by how far a turn swings the pen), and integrates the gyroscope less the bias measured\n"
+     << "at rest (the filter's running estimate goes to -0.025 rad/s for the rig's +0.01 on this motion). The\n"
+     << "straight tip, where the rig's sensor unit is, swings round the bent tip at 0.28 m/s^2 RMS: the filter\n"
+     << "takes gravity from the sample 0.1 s back, less the acceleration the cameras saw then (a cubic over\n"
+     << "their last 0.25 s, best in its middle), which cut its error here to a third (the table above: roll\n"
+     << "22.6 -> 4.7 mrad, axis 21.8 -> 6.1). Over 12 runs at 45-65 cm\n"
+     << "(`PenFusion.OnAPenRollingAndPivotingBothPairsAreWithinTwiceFour` checks two of them), seeds 1-4:\n"
+     << "LEDs 1-2 0.90-1.66x four (mean 1.26), LEDs 3-4, whose tip is 128 mm from their centre, 1.07-1.97x\n"
+     << "(mean 1.58); seeds 5-8, not tuned on: 1.01-1.42x and 1.19-1.88x. Session 10's carry reached\n"
+     << "1.99x and 2.51x on seeds 1-4.\n\n";
   md << "## Extended tip (figure 2.10a), static at 60 cm\n\n| tip extension | raw RMS error (mm) |\n|---|---|\n";
   for (double extension : {0.0, 40.0, 80.0}) {
     PenGeometry pen;

@@ -75,7 +75,9 @@ void BM_PenOrientation(benchmark::State& state) {
   double t = 0;
   for (auto _ : state) {
     t += 0.01;
-    f.update({t, glm::dvec3(0.1, 0.2, 0.3), glm::dvec3(0.1, 0.2, 9.8), glm::dvec3(20, 0, -40)});
+    // with the hand's acceleration from the cameras, 0.1 s back (a search of the kept samples)
+    f.update({t, glm::dvec3(0.1, 0.2, 0.3), glm::dvec3(0.1, 0.2, 9.8), glm::dvec3(20, 0, -40)}, false,
+             OrientationFilter::HandAcceleration{t - 0.1, glm::dvec3(0.1, 0.0, 0.0)});
     benchmark::DoNotOptimize(f.orientation());
   }
 }

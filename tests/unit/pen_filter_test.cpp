@@ -80,7 +80,7 @@ TEST(OrientationFilter, TheHandsAccelerationTakenOffLeavesGravity) {
   OrientationFilter told, untold;
   for (int i = 0; i <= 1200; ++i) {
     const InertialSample s{i / 120.0, glm::dvec3(0.0), glm::inverse(truth) * (up + push), glm::inverse(truth) * field};
-    told.update(s, false, push);
+    told.update(s, false, OrientationFilter::HandAcceleration{s.t, push});
     untold.update(s);
   }
   const double told_mrad = glm::radians(angle_between(told.orientation(), truth)) * 1000;
@@ -88,6 +88,32 @@ TEST(OrientationFilter, TheHandsAccelerationTakenOffLeavesGravity) {
   std::cout << "pushed at 0.32 m/s^2: " << told_mrad << " mrad off told the push, " << untold_mrad << " not told\n";
   EXPECT_GT(untold_mrad, 25);
   EXPECT_LT(told_mrad, 1);
+}
+
+TEST(OrientationFilter, AnAccelerationKnownLateIsTakenOffTheSampleItBelongsTo) {
+  // The push turning at 2 rad/s (a pen swung round its bent tip), known only 0.1 s late (the cameras'
+  // fit is best in its middle): taken off the sample of its own time, gravity comes out right; taken
+  // off the newest sample, it is a tenth of a second stale and leans gravity.
+  const glm::dquat truth = glm::angleAxis(0.4, glm::normalize(glm::dvec3(0.2, 1.0, 0.1)));
+  const glm::dvec3 up(0, 0, 9.81), field(20, 0, -40);
+  auto push = [](double t) { return 0.3 * glm::dvec3(std::cos(2 * t), std::sin(2 * t), 0.0); };
+  OrientationFilter matched, stale;
+  double matched_sum = 0, stale_sum = 0;
+  int n = 0;
+  for (int i = 0; i <= 1200; ++i) {
+    const double t = i / 120.0;
+    const InertialSample s{t, glm::dvec3(0.0), glm::inverse(truth) * (up + push(t)), glm::inverse(truth) * field};
+    matched.update(s, false, OrientationFilter::HandAcceleration{t - 0.1, push(t - 0.1)});
+    stale.update(s, false, OrientationFilter::HandAcceleration{t, push(t - 0.1)});
+    if (t < 5) continue;
+    matched_sum += std::pow(glm::radians(angle_between(matched.orientation(), truth)) * 1000, 2);
+    stale_sum += std::pow(glm::radians(angle_between(stale.orientation(), truth)) * 1000, 2), ++n;
+  }
+  const double matched_mrad = std::sqrt(matched_sum / n), stale_mrad = std::sqrt(stale_sum / n);
+  std::cout << "a turning push known 0.1 s late: " << matched_mrad << " mrad RMS off taken off its own sample, "
+            << stale_mrad << " off the newest\n";
+  EXPECT_LT(matched_mrad, 1.0);
+  EXPECT_GT(stale_mrad, 2.0);
 }
 
 TEST(CameraAcceleration, TheCubicFollowsATurningTipAndKnowsWhenItCannot) {

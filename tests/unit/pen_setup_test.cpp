@@ -162,16 +162,17 @@ TEST(PenFusion, OnAPenRollingAllTheTimeTheBlendIsNoWorseThanThePair) {
   EXPECT_LT(e.aided, 1.02 * e.alone);
 }
 
-TEST(PenFusion, OnAPenRollingAndPivotingTheNearPairIsWithinTwiceFour) {
+TEST(PenFusion, OnAPenRollingAndPivotingBothPairsAreWithinTwiceFour) {
   // The same motion, seen whole for 1 s, then only a pair. Each frame's orientation is turned onto the
   // axis the cameras saw as it joins the carry (only its roll is the orientation filter's), the
   // gyroscope is integrated less the bias measured at rest (the filter's own estimate, pulled off by a
   // pen that never rests, moved the carried turns), and the pair's own axis - good across the view,
-  // poor in depth - is fused with the carried one by their information each way; anchors stay 3 s;
-  // the orientation filter's gravity is the accelerometer less the acceleration the cameras see.
-  // Measured (aided tip over four LEDs', seeds 1-4, 45-65 cm, 12 runs): LEDs 1-2 0.85-1.85x, LEDs 3-4
-  // 1.16-2.37x (mean 1.75): the far pair, whose tip is 128 mm away, is not within twice on this motion
-  // (here 2.09x at 55 cm, 1.89x at 45).
+  // poor in depth - is fused with the carried one by their information each way; anchors stay 3 s.
+  // The orientation filter takes its gravity 0.1 s back, less the acceleration the cameras saw then
+  // (the straight tip swings round the bent one), and a turn's share of the orientation's error is by
+  // how far it swings the pen. Measured (aided tip over four LEDs', 45-65 cm, 12 runs each): seeds 1-4
+  // LEDs 1-2 mean 1.26x, worst 1.66x, LEDs 3-4 1.58x / 1.97x; seeds 5-8 (not tuned on) 1.22x / 1.42x and
+  // 1.53x / 1.88x. Before those two (session 10) the far pair reached 2.4-2.5x.
   for (const auto& [depth, seed] : {std::pair{550.0, 1u}, std::pair{450.0, 2u}}) {
     RigPath four;
     four.kind = "pivot", four.depth = depth, four.seconds = 5, four.seed = seed, four.hide_after = 1.0;
@@ -181,7 +182,7 @@ TEST(PenFusion, OnAPenRollingAndPivotingTheNearPairIsWithinTwiceFour) {
     const double near_aided = camera_tip_rms(near, 1.2).aided, far_aided = camera_tip_rms(far, 1.2).aided;
     std::cout << depth / 10 << " cm: LEDs 1-2 " << near_aided << " mm, 3-4 " << far_aided << ", four " << reference << "\n";
     EXPECT_LE(near_aided, 2.0 * reference) << depth;
-    EXPECT_LE(far_aided, 2.5 * reference) << depth << ": the far pair's known gap";
+    EXPECT_LE(far_aided, 2.0 * reference) << depth << ": the far pair, its tip 128 mm from their centre";
   }
 }
 

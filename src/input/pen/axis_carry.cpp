@@ -21,6 +21,20 @@ glm::dquat world_turn(const glm::dquat& from_orientation, const glm::dquat& from
   return from_orientation * (glm::inverse(from_gyro) * to_gyro) * glm::inverse(from_orientation);
 }
 
+// The angle by which an orientation error misplaces a turn that carried axis `from` to `to`. Each
+// frame's orientation is turned onto its seen axis, so what is left of its error is mostly its roll
+// about the pen, and a roll error moves a carried axis only by the part of the turn that swings the
+// pen (a turn about the pen itself moves none); the rest of the error (the seen axis's own, a pair's
+// in depth) misplaces the whole turn, by a smaller share. On the rig's rolling, pivoting pen (12 runs,
+// seeds 1-4 at 45-65 cm): the whole turn's angle gave LEDs 3-4 1.74x four on average, worst 2.38x;
+// the swing alone 1.66x / 2.00x but LEDs 1-2 1.27x -> 1.37x; the swing and 0.3 of the whole 1.58x /
+// 1.97x with LEDs 1-2 1.26x (0.15: 1.61x / 1.97x, 0.5: 1.61x / 2.02x). On seeds 5-8, not tuned on:
+// LEDs 3-4 1.79x / 2.37x -> 1.53x / 1.88x, LEDs 1-2 1.30x / 1.62x -> 1.22x / 1.42x.
+double misplacing_turn(const glm::dvec3& from, const glm::dvec3& to, const glm::dquat& turn) {
+  constexpr double kWholeTurnShare = 0.3;
+  return std::hypot(std::acos(std::clamp(glm::dot(from, to), -1.0, 1.0)), kWholeTurnShare * glm::angle(turn));
+}
+
 Eigen::Matrix3d eigen(const glm::dmat3& m) {
   Eigen::Matrix3d out;
   for (int r = 0; r < 3; ++r)
@@ -72,7 +86,7 @@ std::optional<AxisCarry::Carried> AxisCarry::carried(double t, const glm::dquat&
   for (std::size_t i = 0; i < n; ++i) {
     const glm::dquat turn = world_turn(window_[i].orientation, window_[i].gyro, last.gyro);
     carried[i] = glm::normalize(turn * window_[i].axis);
-    variance[i] = window_[i].variance + std::pow(orientation_sigma * glm::angle(turn), 2);
+    variance[i] = window_[i].variance + std::pow(orientation_sigma * misplacing_turn(window_[i].axis, carried[i], turn), 2);
     mean += carried[i] / variance[i];
   }
   const glm::dvec3 a0 = glm::normalize(mean), e1 = any_perpendicular(a0), e2 = glm::cross(a0, e1);
@@ -135,6 +149,7 @@ std::optional<AxisCarry::Carried> AxisCarry::carried(double t, const glm::dquat&
   const glm::dquat turn = world_turn(last.orientation, last.gyro, gyro);
   const glm::dvec3 at_last = glm::normalize(a0 + fit(0) * e1 + fit(1) * e2);
   glm::dvec3 axis = turn * at_last;
+  const double swing_on = misplacing_turn(at_last, axis, turn);
   if (const double angle = spurious.norm(); angle > 0)
     axis = glm::angleAxis(-angle, glm::dvec3(spurious.x(), spurious.y(), spurious.z()) / angle) * axis;
   out.axis = glm::normalize(axis);
@@ -143,7 +158,7 @@ std::optional<AxisCarry::Carried> AxisCarry::carried(double t, const glm::dquat&
   Matrix25 G;
   G << Eigen::Matrix2d::Identity(), -bias_effect(plane, a0, forward);
   const Eigen::Matrix2d in_plane = G * covariance * G.transpose() +
-                                   (gyro_noise * gyro_noise * tau * sample_seconds + std::pow(orientation_sigma * glm::angle(turn), 2)) *
+                                   (gyro_noise * gyro_noise * tau * sample_seconds + std::pow(orientation_sigma * swing_on, 2)) *
                                        Eigen::Matrix2d::Identity();
   out.variance = 0.5 * in_plane.trace();
   // In the world, turned on with the axis (the plane is across a0 at the last frame).

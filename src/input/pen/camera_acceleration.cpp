@@ -13,7 +13,7 @@ void CameraAcceleration::add(double t, const glm::dvec3& tip) {
 std::optional<glm::dvec3> CameraAcceleration::at(double t) const {
   if (tips_.size() < std::max<std::size_t>(min_frames, 5) || t - tips_.back().first > max_age) return std::nullopt;
   const double t0 = tips_.front().first, span = tips_.back().first - t0;
-  if (span < 0.5 * window_seconds) return std::nullopt;
+  if (span < 0.5 * window_seconds || t < t0) return std::nullopt;
   // p(s) = c0 + c1 s + c2 s^2 + c3 s^3 with s = (time - t0) / span (well conditioned over [0, 1]);
   // the acceleration is p''(s) / span^2 = (2 c2 + 6 c3 s) / span^2.
   const Eigen::Index n = Eigen::Index(tips_.size());

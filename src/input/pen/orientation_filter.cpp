@@ -24,7 +24,7 @@ double OrientationFilter::gyro_bias_sigma(double t) const {
   return spell_sigma_ < 0 ? 0.02 : spell_sigma_ + 1e-4 * std::max(0.0, t - spell_end_);
 }
 
-void OrientationFilter::update(const InertialSample& s, bool still, const glm::dvec3& hand_acceleration) {
+void OrientationFilter::update(const InertialSample& s, bool still, const std::optional<HandAcceleration>& hand) {
   correction_ = {};
   // At rest the gyroscope reads its bias: a running mean over the spell (capped, so it keeps following
   // a bias that wanders with temperature).
@@ -49,13 +49,15 @@ void OrientationFilter::update(const InertialSample& s, bool still, const glm::d
     // Start from a sample taken while the pen is about still: gravity alone (measured: a first sample
     // in a stroke's turn put the filter 95 degrees off, and the gain took seconds to bring it back).
     if (!measured || std::abs(glm::length(s.accel) - 9.81) > 0.05 * 9.81) return;
-    // The hand's acceleration off, turned into the body by the orientation gravity gave: it is then
+    // The hand's acceleration off (its latest, turned into the body by the orientation gravity gave):
     // gravity to within that turn's error times the acceleration's share of g.
-    if (glm::length(hand_acceleration) > 0)
-      if (const auto better = absolute(s.accel - glm::inverse(*measured) * hand_acceleration, s.mag)) measured = better;
+    if (hand)
+      if (const auto better = absolute(s.accel - glm::inverse(*measured) * hand->world, s.mag)) measured = better;
     q_ = *measured;
     last_t_ = s.t;
     started_ = true;
+    past_.clear();
+    past_.push_back({s.t, q_, s.accel, s.mag});
     return;
   }
   const double dt = s.t - last_t_;
@@ -71,11 +73,26 @@ void OrientationFilter::update(const InertialSample& s, bool still, const glm::d
     if (const double rate_rest = glm::length(w_rest); rate_rest > 0)
       gyro_integral_ = glm::normalize(gyro_integral_ * glm::angleAxis(rate_rest * dt, w_rest / rate_rest));
   }
-  // Gravity is what the accelerometer reads less the hand's acceleration (turned into the body by the
-  // orientation as the gyroscope has it now; after a gap that orientation is stale).
-  const glm::dvec3 accel = dt < 1.0 ? s.accel - glm::inverse(q_) * hand_acceleration : s.accel;
-  const std::optional<glm::dquat> measured = absolute(accel, s.mag);
-  recent_.add(s.t, q_ * accel, quiet_seconds);  // in the world: a turning pen's gravity stays still there
+  if (!past_.empty() && s.t <= past_.back().t) past_.clear();  // time went back
+  past_.push_back({s.t, q_, s.accel, s.mag});
+  while (past_.front().t < s.t - history_seconds) past_.pop_front();
+  // The sample gravity is taken from: this one, or where the hand's acceleration is known for an
+  // earlier one (the cameras' fit is best in the middle of its window), that one less it - its
+  // orientation is the estimate of then, kept up with every correction since. Not after a gap: the
+  // orientation is set afresh from this sample.
+  const Past* from = &past_.back();
+  glm::dvec3 accel = s.accel;
+  if (hand && dt < 1.0) {
+    const double tolerance = 0.6 * std::max(dt, 1e-3);
+    const auto nearest = std::min_element(past_.begin(), past_.end(), [&](const Past& a, const Past& b) {
+      return std::abs(a.t - hand->t) < std::abs(b.t - hand->t);
+    });
+    if (std::abs(nearest->t - hand->t) <= tolerance) from = &*nearest, accel = from->accel - glm::inverse(from->q) * hand->world;
+  }
+  const std::optional<glm::dquat> measured = absolute(accel, from->mag);
+  // The quiet test on this sample, less the hand's acceleration as last known (the window is in time
+  // order; a tenth of a second's lag is small beside quiet_accel).
+  recent_.add(s.t, q_ * s.accel - (hand ? hand->world : glm::dvec3(0.0)), quiet_seconds);
   // Too short a window to tell: the magnitude test below still applies.
   const bool is_quiet = recent_.size() < 3 || recent_.within(quiet_accel);
   if (!measured) return;
@@ -86,17 +103,21 @@ void OrientationFilter::update(const InertialSample& s, bool still, const glm::d
   // The bias: the rotation still needed to reach the absolute orientation (body frame) is what the
   // gyroscope overshot; it settles at the bias over about bias_seconds (e ~ (b - b_hat) dt / gain).
   if (dt > 0 && dt < 1.0 && weight > 0) {
-    const glm::dvec3 e = rotation_vector(glm::inverse(q_) * *measured);
+    const glm::dvec3 e = rotation_vector(glm::inverse(from->q) * *measured);
     const double angle = glm::length(e);
     if (angle > 1e-12 && angle < 0.5) bias_ -= weight * e * (gain_ / dt) * (dt / bias_seconds_);
   }
+  // The error in the world (from the sample's orientation to gravity and north's), taken off now: a
+  // share `gain` of the way, and the same turn given to the kept orientations.
+  const glm::dquat error = *measured * glm::inverse(from->q);
   const glm::dquat before = q_;
-  q_ = glm::normalize(glm::slerp(q_, *measured, gain));
+  q_ = glm::normalize(glm::slerp(q_, glm::normalize(error * q_), gain));
+  const glm::dquat applied = q_ * glm::inverse(before);
+  for (Past& p : past_) p.q = glm::normalize(applied * p.q);
   // The Kalman filter trusts gravity only once a whole window has been quiet: a first sample's
   // sideways push is not seen by a window of one (the rig's square started 0.3-0.8 rad off that way).
   const bool window_known = recent_.span() >= 0.9 * quiet_seconds;
-  correction_ = {rotation_vector(*measured * glm::inverse(before)), window_known ? weight : 0.0,
-                 rotation_vector(q_ * glm::inverse(before)), gain >= 1.0};
+  correction_ = {rotation_vector(error), window_known ? weight : 0.0, rotation_vector(applied), gain >= 1.0};
 }
 
 }  // namespace airclay

@@ -11,6 +11,7 @@
 // north (projected onto the horizontal), y west. The output maps body vectors to world vectors.
 #pragma once
 
+#include <deque>
 #include <optional>
 
 #include "core/math.hpp"
@@ -42,10 +43,15 @@ class OrientationFilter {
   // Takes one sample; the first with |a| within 5 % of g sets the orientation from gravity and north
   // alone (until then nothing has started). `still`: the still detector says the pen stands still, so
   // the gyroscope reads its bias alone: the bias is then their running mean (settled in a second,
-  // where the integral term takes bias_seconds). `hand_acceleration` (world frame, m/s^2): the sensor
-  // unit's acceleration where another source knows it (the cameras), taken off the accelerometer before
-  // it is used as gravity.
-  void update(const InertialSample& s, bool still = false, const glm::dvec3& hand_acceleration = glm::dvec3(0.0));
+  // where the integral term takes bias_seconds). `hand`: the sensor unit's acceleration where another
+  // source knows it (the cameras), for a time up to history_seconds back: gravity is then taken from the
+  // sample of that time, less it (see camera_acceleration.hpp).
+  struct HandAcceleration {
+    double t = 0;
+    glm::dvec3 world{0.0};  // m/s^2, world frame
+  };
+  void update(const InertialSample& s, bool still = false, const std::optional<HandAcceleration>& hand = std::nullopt);
+  double history_seconds = 0.3;
   glm::dquat orientation() const { return q_; }
   glm::dvec3 gyro_bias() const { return bias_; }  // rad/s, body frame
   // The gyroscope alone, integrated since the start (body frame, no correction toward gravity and
@@ -87,6 +93,14 @@ class OrientationFilter {
   std::size_t still_samples_ = 0;  // in the current still spell
   glm::dvec3 still_m2_{0.0};       // its sum of squared deviations (Welford)
   double spell_sigma_ = -1, spell_end_ = 0, gyro_noise_ = 0.005;
+  // The recent samples, their orientation as now estimated (each correction turns them too), for
+  // gravity taken from a past sample.
+  struct Past {
+    double t;
+    glm::dquat q;
+    glm::dvec3 accel, mag;
+  };
+  std::deque<Past> past_;
   WindowedSpread recent_;  // the world-frame accelerometer over the last quiet_seconds
   double last_t_ = 0;
   bool started_ = false;

@@ -31,9 +31,12 @@ void PenFusion::inertial(const InertialSample& in) {
   // zero-velocity updates held it 40 mm back (measured on the rig's drawn line).
   const bool still = still_.update(in) && !cameras_see_motion(in.t);
   still_now_ = still;
-  // The hand's acceleration as the cameras see it (none while still: the zero-velocity updates hold).
-  const std::optional<glm::dvec3> seen_acceleration = still ? std::nullopt : camera_acceleration_.at(in.t);
-  const glm::dvec3 hand = seen_acceleration ? glm::transpose(world_to_camera_) * *seen_acceleration / 1000.0 : glm::dvec3(0.0);
+  // The hand's acceleration as the cameras see it, kGravityDelaySeconds back, where their fit is best
+  // (none while still, or when the cameras stopped).
+  std::optional<OrientationFilter::HandAcceleration> hand;
+  if (!still && in.t - last_seen_ <= kGravityDelaySeconds)
+    if (const auto a = camera_acceleration_.at(in.t - kGravityDelaySeconds))
+      hand = OrientationFilter::HandAcceleration{in.t - kGravityDelaySeconds, glm::transpose(world_to_camera_) * *a / 1000.0};
   orientation_.update(in, still, hand);
   // Gravity and north as the orientation filter saw them measure its error; then its turn toward
   // them is its own (the Kalman filter's orientation does not move with it). After a gap in the

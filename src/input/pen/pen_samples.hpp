@@ -80,6 +80,7 @@ class PenFusion {
   static constexpr double kMotionWindowSeconds = 0.3, kMotionMm = 1.5;
   std::deque<std::pair<double, glm::dvec3>> recent_tips_;
   CameraAcceleration camera_acceleration_;  // the hand's, for the orientation filter's gravity
+  static constexpr double kGravityDelaySeconds = 0.1;
   bool cameras_see_motion(double t) const;
   double led_var_ = -1;  // mm^2: the LEDs' noise, measured (below 0 until a frame with three)
   double orientation_var_ = 0.01 * 0.01;  // rad^2: the orientation's error, measured
