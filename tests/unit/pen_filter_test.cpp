@@ -154,7 +154,9 @@ TEST(CameraAcceleration, TheCubicFollowsATurningTipAndKnowsWhenItCannot) {
     one = std::sqrt(one / double(errors.size())), averaged = std::sqrt(averaged / double(errors.size() - span + 1));
     std::cout << "turning tip, " << sigma << " mm of noise: acceleration " << one << " mm/s^2 RMS off (of 120), "
               << averaged << " over 0.4 s\n";
-    if (sigma == 0) EXPECT_LT(one, 12) << "the cubic follows the turn";
+    if (sigma == 0) {
+      EXPECT_LT(one, 12) << "the cubic follows the turn";
+    }
     EXPECT_LT(averaged, 20) << sigma;
     EXPECT_FALSE(fit.at(5.0 + 0.2)) << "the cameras stopped";
     fit.add(1.0, tip(1.0));  // time went back: a fresh window
