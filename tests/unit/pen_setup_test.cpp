@@ -162,6 +162,36 @@ TEST(PenFusion, OnAPenRollingAllTheTimeTheBlendIsNoWorseThanThePair) {
   EXPECT_LT(e.aided, 1.02 * e.alone);
 }
 
+TEST(PenFusion, TheCamerasAccelerationIsTakenWhereTheSensorUnitSits) {
+  // A sensor unit 80 mm up the pivoting pen: its accelerometer feels the swing there, not at the tip.
+  // Told where it sits, the orientation filter takes off the acceleration of that point; told it is
+  // at the tip, it takes off the wrong one and its gravity leans.
+  RigPath p;
+  p.kind = "pivot", p.depth = 550, p.seconds = 5;
+  const StereoCameras cameras = StereoCameras::example();
+  CameraSeries series = track_rig(p, cameras, {}, false);
+  SensorOptions unit;
+  unit.offset_mm = 80;
+  series.inertial = synthetic_inertial(p, cameras, unit);
+  auto orientation_mrad = [&](double offset) {
+    TrackOptions o;
+    o.sensor_offset_mm = offset;
+    double sum = 0;
+    int n = 0;
+    for (const PenSample& s : replay(series, o))
+      if (s.t >= 1.0 && s.sensor_orientation) {
+        const glm::dquat truth = rig_body_to_world(rig_pose(p, s.t), cameras.world_to_camera);
+        sum += std::pow(glm::angle(glm::inverse(truth) * *s.sensor_orientation), 2), ++n;
+      }
+    return 1000 * std::sqrt(sum / n);
+  };
+  const double told = orientation_mrad(80), at_tip = orientation_mrad(0);
+  std::cout << "sensor unit 80 mm up the pen: orientation " << told << " mrad RMS off told so, " << at_tip
+            << " taken at the tip\n";
+  EXPECT_LT(told, 0.7 * at_tip);
+  EXPECT_LT(told, 10.0);
+}
+
 TEST(PenFusion, OnAPenRollingAndPivotingBothPairsAreWithinTwiceFour) {
   // The same motion, seen whole for 1 s, then only a pair. Each frame's orientation is turned onto the
   // axis the cameras saw as it joins the carry (only its roll is the orientation filter's), the

@@ -135,6 +135,8 @@ TEST(PenSettings, ReadBackWhatTheTuningWritesAndRefuseBadValues) {
             "pen.kalman.measurement_sigma: must be 3 positive numbers (mm: x, y, depth)");
   EXPECT_EQ(message(R"({"sensor_unit": {"vendor_id": 70000}})"), "pen.sensor_unit.vendor_id: must be an integer from 0 to 65535");
   EXPECT_EQ(message(R"({"cameras": 3})"), "pen.cameras: must be an object");
+  EXPECT_EQ(pen_settings_from_json(nlohmann::json::parse(R"({"sensor_unit": {"offset_mm": 80}})"), {}, "pen").track.sensor_offset_mm, 80);
+  EXPECT_EQ(message(R"({"sensor_unit": {"offset_mm": 500}})"), "pen.sensor_unit.offset_mm: must be a number from -100 to 300");
 }
 
 }  // namespace

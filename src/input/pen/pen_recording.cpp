@@ -24,7 +24,10 @@ std::string reason(const std::exception& e) {
 }
 
 std::string where(const std::filesystem::path& file, std::size_t line) {
-  return file.string() + (line ? ":" + std::to_string(line) : "");
+  // Appended, not `":" + to_string(line)`: GCC 12 warns falsely (-Wrestrict) on that operator+.
+  std::string out = file.string();
+  if (line) out.append(":").append(std::to_string(line));
+  return out;
 }
 
 glm::dvec3 vec3(const json& j, const char* key) {
@@ -256,13 +259,15 @@ std::vector<InertialSample> synthetic_inertial(const RigPath& path, const Stereo
     const glm::dquat step = i == 0 ? glm::dquat(1, 0, 0, 0) : glm::inverse(body(rig_pose(path, t - h, cameras.world_to_camera))) * q;
     const glm::dvec3 rates = rotation_vector(step) / h;
     const glm::dmat3 world_to_body = glm::transpose(glm::mat3_cast(q));
-    // The tip's acceleration by central differences (mm/s^2, cameras' frame), in the world, in m/s^2.
+    // The unit's acceleration by central differences (mm/s^2, cameras' frame), in the world, in m/s^2.
     // The paths are defined before 0 too (held, or moving on as they do): a one-sided difference at
     // the first sample read a moving pen's velocity / h as acceleration (4.7 m/s^2 on the pivot) and
     // started the orientation filter 0.7 rad off.
-    const glm::dvec3 a_camera = (rig_pose(path, t + h, cameras.world_to_camera).tip - 2.0 * pose.tip +
-                                 rig_pose(path, t - h, cameras.world_to_camera).tip) /
-                                (h * h);
+    auto unit_at = [&](double time) {
+      const PenPose p = rig_pose(path, time, cameras.world_to_camera);
+      return p.tip + p.axis * options.offset_mm;
+    };
+    const glm::dvec3 a_camera = (unit_at(t + h) - 2.0 * unit_at(t) + unit_at(t - h)) / (h * h);
     const glm::dvec3 a_world = camera_to_world * a_camera / 1000.0 + glm::dvec3(0, 0, 9.81);
     InertialSample s;
     s.t = t;

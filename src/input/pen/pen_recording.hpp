@@ -82,6 +82,7 @@ struct SensorOptions {
   double gyro_bias = 0.01, gyro_noise = 0.005;  // rad/s
   double accel_noise = 0.05;                     // m/s^2
   double mag_noise = 0.3;                        // uT
+  double offset_mm = 0;  // the unit's place: mm from the straight tip along the pen toward the LEDs
 };
 std::vector<InertialSample> synthetic_inertial(const RigPath& path, const StereoCameras& cameras,
                                                const SensorOptions& options = {});

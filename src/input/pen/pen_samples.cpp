@@ -178,7 +178,7 @@ PenSample PenFusion::frame(double t, const std::optional<TipEstimate>& seen_raw)
     if (leds >= 3 && orientation_.started() && seen->spread_mm2 > 0)
       kalman_.measure_axis(t, seen->axis, sensor_axis(), axis_variance(*seen));
     last_seen_ = t;
-    camera_acceleration_.add(t, seen->tip);  // the straight tip: where the rig's sensor unit is
+    camera_acceleration_.add(t, seen->tip + seen->axis * options_.sensor_offset_mm);  // the sensor unit
     recent_tips_.emplace_back(t, tip);
     while (recent_tips_.front().first < t - kMotionWindowSeconds) recent_tips_.pop_front();
     s.quality = PenQuality::Tracked;

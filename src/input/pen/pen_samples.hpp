@@ -46,6 +46,10 @@ struct TrackOptions {
   // A bent tip (calibrated by calibrate_bent_tip): applied to each camera tip once the orientation
   // filter runs; frames before that are taken as the straight tip's.
   std::optional<BentTip> bent_tip;
+  // Where the sensor unit sits: mm from the straight tip along the pen toward the LEDs (config
+  // pen.sensor_unit.offset_mm). The cameras' acceleration taken off its accelerometer is of that point:
+  // a pen turning at 2 rad/s accelerates a point 80 mm up it 0.3 m/s^2 more than its tip.
+  double sensor_offset_mm = 0;
 };
 
 // The fusion behind the samples, for a caller with its own frames (the accuracy report, live devices):

@@ -23,6 +23,13 @@ void read_int(const json& j, const char* key, int& value, int low, int high, con
   value = j[key].get<int>();
 }
 
+void read_number(const json& j, const char* key, double& value, double low, double high, const std::string& where) {
+  if (!j.contains(key)) return;
+  if (!j[key].is_number() || !(j[key].get<double>() >= low && j[key].get<double>() <= high))
+    throw InputError(where + "." + key + ": must be a number from " + std::to_string(int(low)) + " to " + std::to_string(int(high)));
+  value = j[key].get<double>();
+}
+
 // A camera: a device index (a number) or a name OpenCV opens (a string).
 void read_camera(const json& j, const char* key, std::string& value, const std::string& where) {
   if (!j.contains(key)) return;
@@ -74,6 +81,7 @@ PenSettings pen_settings_from_json(const json& j, PenSettings s, const std::stri
     if (!k.is_object()) throw InputError(at + ": must be an object");
     read_int(k, "vendor_id", s.devices.vendor_id, 0, 0xFFFF, at);
     read_int(k, "product_id", s.devices.product_id, 0, 0xFFFF, at);
+    read_number(k, "offset_mm", s.track.sensor_offset_mm, -100, 300, at);
   }
   if (j.contains("cameras")) {
     const json& k = j["cameras"];
