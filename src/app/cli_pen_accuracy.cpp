@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <future>
 #include <iostream>
 #include <sstream>
 
@@ -275,11 +276,49 @@ int run_pen_accuracy(const PenAccuracyCliOptions& options) {
      << "straight tip, where the rig's sensor unit is, swings round the bent tip at 0.28 m/s^2 RMS: the filter\n"
      << "takes gravity from the sample 0.1 s back, less the acceleration the cameras saw then (a cubic over\n"
      << "their last 0.25 s, best in its middle), which cut its error here to a third (the table above: roll\n"
-     << "22.6 -> 4.7 mrad, axis 21.8 -> 6.1). Over 12 runs at 45-65 cm\n"
-     << "(`PenFusion.OnAPenRollingAndPivotingBothPairsAreWithinTwiceFour` checks two of them), seeds 1-4:\n"
-     << "LEDs 1-2 0.90-1.66x four (mean 1.26), LEDs 3-4, whose tip is 128 mm from their centre, 1.07-1.97x\n"
-     << "(mean 1.58); seeds 5-8, not tuned on: 1.01-1.42x and 1.19-1.88x. Session 10's carry reached\n"
-     << "1.99x and 2.51x on seeds 1-4.\n\n";
+     << "22.6 -> 4.7 mrad, axis 21.8 -> 6.1).\n\n";
+  {
+    // The same motion over seeds (each its own noise) and depths: the pairs' aided tips over four
+    // LEDs', run side by side (each run renders its own frames).
+    md << "### Pairs on the pivot over seeds 1-8 at 45, 55 and 65 cm\n\n"
+       << "Each run renders the motion three times (four LEDs, LEDs 1-2, LEDs 3-4), aided tips from 1.2 s on, as\n"
+       << "multiples of four LEDs' in the same run. Seeds 1-4 are the ones the carry's weighting was chosen on\n"
+       << "(docs/architecture.md, session 11); 5-8 were not looked at then.\n\n"
+       << "| depth | seeds | four LEDs (mm, mean) | LEDs 1-2 / four: mean, worst | LEDs 3-4 / four: mean, worst |\n"
+       << "|---|---|---|---|---|\n";
+    struct Ratios {
+      double four = 0, near = 0, far = 0;
+    };
+    auto run = [&](double depth, unsigned seed) {
+      RigPath four;
+      four.kind = "pivot", four.depth = depth, four.seconds = 5, four.seed = seed, four.hide_after = 1.0;
+      RigPath near = four, far = four;
+      near.lit = {true, true, false, false}, far.lit = {false, false, true, true};
+      const double reference = play(four, track, {}, after_view).aided_rms;
+      return Ratios{reference, play(near, track, {}, after_view).aided_rms / reference,
+                    play(far, track, {}, after_view).aided_rms / reference};
+    };
+    double worst_near = 0, worst_far = 0;
+    for (const auto& [first, last] : {std::pair{1u, 4u}, std::pair{5u, 8u}})
+      for (double depth : {450.0, 550.0, 650.0}) {
+        std::vector<std::future<Ratios>> runs;
+        for (unsigned seed = first; seed <= last; ++seed) runs.push_back(std::async(std::launch::async, run, depth, seed));
+        double four = 0, near = 0, far = 0, near_max = 0, far_max = 0;
+        for (auto& f : runs) {
+          const Ratios r = f.get();
+          four += r.four / double(runs.size()), near += r.near / double(runs.size()), far += r.far / double(runs.size());
+          near_max = std::max(near_max, r.near), far_max = std::max(far_max, r.far);
+        }
+        worst_near = std::max(worst_near, near_max), worst_far = std::max(worst_far, far_max);
+        md << "| " << depth / 10 << " cm | " << first << "-" << last << " | " << mm(four) << " | " << mm(near) << ", "
+           << mm(near_max) << " | " << mm(far) << ", " << mm(far_max) << " |\n";
+      }
+    md << "\nWorst over the 24 runs: LEDs 1-2 " << mm(worst_near) << "x four, LEDs 3-4 (their tip 128 mm from their\n"
+       << "centre) " << mm(worst_far) << "x: the issue's target (twice) is "
+       << (std::max(worst_near, worst_far) <= 2 ? "met" : "not met") << " on every run of this motion. Session 10's\n"
+       << "carry (the whole turn charged the orientation's error, gravity not corrected) reached 1.99x and 2.51x\n"
+       << "on seeds 1-4. `PenFusion.OnAPenRollingAndPivotingBothPairsAreWithinTwiceFour` checks two runs.\n\n";
+  }
   md << "## Extended tip (figure 2.10a), static at 60 cm\n\n| tip extension | raw RMS error (mm) |\n|---|---|\n";
   for (double extension : {0.0, 40.0, 80.0}) {
     PenGeometry pen;
