@@ -82,12 +82,24 @@ void BM_PenOrientation(benchmark::State& state) {
   }
 }
 
-// The hand's acceleration from the cameras, asked at every sensor sample (120 Hz): a cubic over a
-// full 0.2 s window of 30 Hz tips.
+// The hand's acceleration from the cameras: a frame added to a full 0.25 s window of 30 Hz tips (the
+// cubic is fitted there, 30 Hz) and asked for at a sensor sample (120 Hz).
 void BM_PenCameraAcceleration(benchmark::State& state) {
   CameraAcceleration fit;
-  for (int i = 0; i < 7; ++i) fit.add(i / 30.0, glm::dvec3(30 * std::cos(0.1 * i), 30 * std::sin(0.1 * i), 500));
-  for (auto _ : state) benchmark::DoNotOptimize(fit.at(0.21));
+  auto tip = [](int i) { return glm::dvec3(30 * std::cos(0.1 * i), 30 * std::sin(0.1 * i), 500); };
+  int i = 0;
+  for (; i < 8; ++i) fit.add(i / 30.0, tip(i));
+  for (auto _ : state) {
+    fit.add(i / 30.0, tip(i));
+    benchmark::DoNotOptimize(fit.at(i / 30.0 - 0.1));
+    ++i;
+  }
+}
+
+void BM_PenCameraAccelerationAsked(benchmark::State& state) {
+  CameraAcceleration fit;
+  for (int i = 0; i < 8; ++i) fit.add(i / 30.0, glm::dvec3(30 * std::cos(0.1 * i), 30 * std::sin(0.1 * i), 500));
+  for (auto _ : state) benchmark::DoNotOptimize(fit.at(7 / 30.0 - 0.1));
 }
 
 // The axis carried for a pair of LEDs with a full window: 5 s of frames with four LEDs (150) and
@@ -110,6 +122,7 @@ void BM_PenAxisCarry(benchmark::State& state) {
 
 BENCHMARK(airclay::BM_PenAxisCarry);
 BENCHMARK(airclay::BM_PenCameraAcceleration);
+BENCHMARK(airclay::BM_PenCameraAccelerationAsked);
 BENCHMARK(airclay::BM_PenKalmanPosition);
 BENCHMARK(airclay::BM_PenKalmanAcceleration);
 BENCHMARK(airclay::BM_PenKalmanAxis);

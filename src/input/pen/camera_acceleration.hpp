@@ -23,10 +23,11 @@ class CameraAcceleration {
   // A frame's tip (mm, cameras' frame) at time t; frames older than `window_seconds` before it drop out
   // (time going back starts afresh).
   void add(double t, const glm::dvec3& tip);
-  void clear() { tips_.clear(); }
+  void clear() { tips_.clear(), fitted_ = false; }
   // The acceleration (mm/s^2, cameras' frame) at time t: nothing with fewer than `min_frames` in the
   // window, the window spanning less than half its length, t before the window, or its last frame more
-  // than `max_age` seconds before t (the cameras stopped: the hand may be doing anything).
+  // than `max_age` seconds before t (the cameras stopped: the hand may be doing anything). The cubic is
+  // fitted once per frame, in add(): the sensor unit asks four times as often as the cameras add.
   std::optional<glm::dvec3> at(double t) const;
 
   double window_seconds = 0.25, max_age = 0.1;
@@ -34,6 +35,11 @@ class CameraAcceleration {
 
  private:
   std::deque<std::pair<double, glm::dvec3>> tips_;
+  // The fit over tips_: its time origin and span, and the cubic's s^2 and s^3 coefficients (mm).
+  void fit();
+  bool fitted_ = false;
+  double t0_ = 0, span_ = 0;
+  glm::dvec3 c2_{0.0}, c3_{0.0};
 };
 
 }  // namespace airclay

@@ -267,7 +267,7 @@ std::vector<InertialSample> synthetic_inertial(const RigPath& path, const Stereo
       const PenPose p = rig_pose(path, time, cameras.world_to_camera);
       return p.tip + p.axis * options.offset_mm;
     };
-    const glm::dvec3 a_camera = (unit_at(t + h) - 2.0 * unit_at(t) + unit_at(t - h)) / (h * h);
+    const glm::dvec3 a_camera = (unit_at(t + h) - 2.0 * (pose.tip + pose.axis * options.offset_mm) + unit_at(t - h)) / (h * h);
     const glm::dvec3 a_world = camera_to_world * a_camera / 1000.0 + glm::dvec3(0, 0, 9.81);
     InertialSample s;
     s.t = t;
