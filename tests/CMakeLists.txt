@@ -103,41 +103,43 @@ airclay_test(cli_tests
   LIBS airclay_scene)
 add_dependencies(cli_tests airclay)
 
-# The window: the application starts under a virtual X server, draws frames, exits 0.
+# The window: the application starts under a virtual X server, draws frames, exits 0. The server is
+# told not to reset when its last client goes (-noreset): a test that starts a second airclay after
+# the first exited could meet the server mid-reset ("GLFW could not initialise", session 12).
 find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)
   add_test(NAME window.starts_draws_and_exits
-           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" $<TARGET_FILE:airclay> run --frames 30 --size 800x600)
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24 -noreset" $<TARGET_FILE:airclay> run --frames 30 --size 800x600)
   set_tests_properties(window.starts_draws_and_exits PROPERTIES ENVIRONMENT "${AIRCLAY_TEST_ENV}" TIMEOUT 120)
   # A recorded session played in the window: the grab moves the cube live, cues and link are drawn.
   add_test(NAME window.plays_recorded_hands
-           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" $<TARGET_FILE:airclay> run --frames 40 --size 640x480
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24 -noreset" $<TARGET_FILE:airclay> run --frames 40 --size 640x480
                    --layout ortho-cues --hands ${PROJECT_SOURCE_DIR}/assets/sessions/grab_move_release.jsonl)
   set_tests_properties(window.plays_recorded_hands PROPERTIES ENVIRONMENT "${AIRCLAY_TEST_ENV}" TIMEOUT 120)
   # Swapchain recreation: the window is resized (and nearly closed to a point) while it draws.
   add_test(NAME window.survives_resizing
-           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" ${CMAKE_CURRENT_SOURCE_DIR}/window/resize_test.sh
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24 -noreset" ${CMAKE_CURRENT_SOURCE_DIR}/window/resize_test.sh
                    $<TARGET_FILE:airclay>)
   set_tests_properties(window.survives_resizing PROPERTIES ENVIRONMENT "${AIRCLAY_TEST_ENV}" TIMEOUT 180)
   # No hand sensor here: --hands sensor says so once per sensor and falls back to the simulated hand;
   # with the scripted OpenXR runtime it takes OpenXR's hands until the runtime ends the session.
   add_test(NAME window.sensor_fallback_and_recording
-           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${CMAKE_CURRENT_SOURCE_DIR}/window/sensor_fallback_test.sh
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24 -noreset" ${CMAKE_CURRENT_SOURCE_DIR}/window/sensor_fallback_test.sh
                    $<TARGET_FILE:airclay> ${CMAKE_BINARY_DIR}/fake_xr_runtime.json $<TARGET_FILE:airclay_fake_leapc>)
   set_tests_properties(window.sensor_fallback_and_recording PROPERTIES ENVIRONMENT "${AIRCLAY_TEST_ENV}" TIMEOUT 120)
   # A Boolean in the window: select two, compute in the background, preview, apply, save.
   add_test(NAME window.boolean_preview_and_apply
-           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${CMAKE_CURRENT_SOURCE_DIR}/window/boolean_test.sh
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24 -noreset" ${CMAKE_CURRENT_SOURCE_DIR}/window/boolean_test.sh
                    $<TARGET_FILE:airclay>)
   set_tests_properties(window.boolean_preview_and_apply PROPERTIES ENVIRONMENT "${AIRCLAY_TEST_ENV}" TIMEOUT 120)
   # The pen in the window: a recording tracked and played, then live devices missing.
   add_test(NAME window.pen_recording_and_missing_devices
-           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${CMAKE_CURRENT_SOURCE_DIR}/window/pen_test.sh
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24 -noreset" ${CMAKE_CURRENT_SOURCE_DIR}/window/pen_test.sh
                    $<TARGET_FILE:airclay>)
   set_tests_properties(window.pen_recording_and_missing_devices PROPERTIES ENVIRONMENT "${AIRCLAY_TEST_ENV}" TIMEOUT 120)
   # Sketching in the window: a file's strokes drawn, then a loop drawn with the mouse and undone.
   add_test(NAME window.sketch_strokes_mouse_and_undo
-           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24" ${CMAKE_CURRENT_SOURCE_DIR}/window/sketch_test.sh
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24 -noreset" ${CMAKE_CURRENT_SOURCE_DIR}/window/sketch_test.sh
                    $<TARGET_FILE:airclay>)
   set_tests_properties(window.sketch_strokes_mouse_and_undo PROPERTIES ENVIRONMENT "${AIRCLAY_TEST_ENV}" TIMEOUT 120)
   # xvfb-run -a picks a free display by looking, so two starting at once can pick the same one: the

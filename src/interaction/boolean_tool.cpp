@@ -1,6 +1,7 @@
 #include "interaction/boolean_tool.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/error.hpp"
 #include "core/mesh_build.hpp"
@@ -10,16 +11,18 @@
 
 namespace airclay {
 
-Mesh world_mesh(const Scene& scene, Entity e) {
-  Mesh m = scene.registry.get<MeshComponent>(e)->asset->mesh;
-  const glm::dmat4 model = model_matrix(scene.registry, e);
+namespace {
+
+// The mesh with an affine map applied; a mirroring map turns the faces inside out, so they are turned
+// back and the mesh stays outward.
+Mesh transformed_mesh(const Mesh& local, const glm::dmat4& to) {
+  Mesh m = local;
   for (auto v : m.vertices()) {
     const auto& p = m.point(v);
-    const glm::dvec4 q = model * glm::dvec4(p[0], p[1], p[2], 1.0);
+    const glm::dvec4 q = to * glm::dvec4(p[0], p[1], p[2], 1.0);
     m.set_point(v, Vec3(q.x, q.y, q.z));
   }
-  // A mirroring transform turns the faces inside out: turn them back so the mesh stays outward.
-  if (glm::determinant(glm::dmat3(model)) < 0) {  // a mirroring transform (the identity never is)
+  if (glm::determinant(glm::dmat3(to)) < 0) {  // a mirroring transform (the identity never is)
     Mesh flipped;
     for (auto v : m.vertices()) flipped.add_vertex(m.point(v));
     PolygonFaces faces;
@@ -37,6 +40,41 @@ Mesh world_mesh(const Scene& scene, Entity e) {
   return m;
 }
 
+// A translation a rounding off a multiple of 2^-20 mm (under a micrometre) is put on it.
+double snapped_to_grid(double t) {
+  constexpr double kGrid = 1.0 / (1 << 20);
+  const double on_grid = std::round(t / kGrid) * kGrid;
+  return std::abs(t - on_grid) <= 1e-9 * std::max(1.0, std::abs(t)) ? on_grid : t;
+}
+
+}  // namespace
+
+Mesh world_mesh(const Scene& scene, Entity e) {
+  return transformed_mesh(scene.registry.get<MeshComponent>(e)->asset->mesh, model_matrix(scene.registry, e));
+}
+
+glm::dmat4 relative_transform(const Transform& frame, const Transform& object) {
+  // From the parts, not by inverting one product and multiplying by another: objects turned together
+  // have one rotation, and conj(q) q is exactly the identity, so nothing but the translation carries
+  // a rounding; that goes on a grid too fine to see.
+  Transform turn;
+  turn.rotation = glm::conjugate(frame.rotation) * object.rotation;
+  const glm::dmat4 frame_turn = Transform{glm::dvec3(0.0), frame.rotation, glm::dvec3(1.0)}.matrix();
+  glm::dvec3 shift = glm::transpose(glm::dmat3(frame_turn)) * (object.translation - frame.translation) / frame.scale;
+  for (int k = 0; k < 3; ++k) shift[k] = snapped_to_grid(shift[k]);
+  glm::dmat4 m = glm::scale(glm::dmat4(1.0), 1.0 / frame.scale) * turn.matrix() * glm::scale(glm::dmat4(1.0), object.scale);
+  m[3] = glm::dvec4(shift, 1.0);
+  return m;
+}
+
+Mesh mesh_in_frame_of(const Scene& scene, Entity e, Entity frame) {
+  const Transform none{};
+  const auto* t_frame = scene.registry.get<Transform>(frame);
+  const auto* t_object = scene.registry.get<Transform>(e);
+  return transformed_mesh(scene.registry.get<MeshComponent>(e)->asset->mesh,
+                          relative_transform(t_frame ? *t_frame : none, t_object ? *t_object : none));
+}
+
 BooleanTool::~BooleanTool() { cancel(); }
 
 void BooleanTool::start(const Scene& scene, Entity a, Entity b) {
@@ -47,7 +85,11 @@ void BooleanTool::start(const Scene& scene, Entity a, Entity b) {
   progress_ = std::make_shared<BooleanProgress>();
   const auto* name_a = scene.registry.get<Name>(a);
   const auto* name_b = scene.registry.get<Name>(b);
-  job_ = std::async(std::launch::async, [ma = world_mesh(scene, a), mb = world_mesh(scene, b), progress = progress_,
+  // In A's own coordinates, B carried into them: objects placed flush and turned together meet there
+  // as exactly as they were built (in world coordinates a general turn leaves their shared faces a
+  // rounding off coplanar). The result keeps A's transform.
+  job_ = std::async(std::launch::async, [ma = mesh_in_frame_of(scene, a, a), mb = mesh_in_frame_of(scene, b, a),
+                                         progress = progress_,
                                          na = name_a ? name_a->value : std::string("the first object"),
                                          nb = name_b ? name_b->value : std::string("the second object")] {
     // As the CLI does: an object crossing itself would carry the crossing into every result. Checked
@@ -109,7 +151,7 @@ ObjectSpec BooleanTool::result_spec(const Scene& scene) const {
                                            : spec.name + sign + (nb ? nb->value : "b");
   spec.mesh = std::make_shared<MeshAsset>();
   spec.mesh->mesh = results_->get(shown_);
-  spec.transform = Transform{};  // the result is in world space
+  // spec.transform is A's: the result is in A's coordinates.
   spec.selected = true;
   return spec;
 }

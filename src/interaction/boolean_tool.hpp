@@ -19,7 +19,8 @@ class BooleanTool {
   enum class State { Idle, Computing, Ready, Failed };
 
   ~BooleanTool();
-  // Starts on two objects of the scene (their world-space meshes are copied: the scene may change).
+  // Starts on two objects of the scene (their meshes are copied, B's carried into A's coordinates: the
+  // scene may change). The results are in A's coordinates and take A's transform.
   void start(const Scene& scene, Entity a, Entity b);
   // Call once a frame: picks up a finished job.
   State poll();
@@ -60,7 +61,13 @@ class BooleanTool {
   std::chrono::steady_clock::time_point started_;
 };
 
-// An object's mesh with its transform applied (what Booleans between placed objects work on).
+// An object's mesh with its transform applied.
 Mesh world_mesh(const Scene& scene, Entity e);
+// The transform from an object's coordinates into those of `frame` (another object's): inverse(frame)
+// times object, with a turn that is the identity or a quarter turn exact and the translation put on a
+// 2^-20 mm grid where it is a rounding off it.
+glm::dmat4 relative_transform(const Transform& frame, const Transform& object);
+// An object's mesh in the coordinates of `frame` (what a Boolean between placed objects works on).
+Mesh mesh_in_frame_of(const Scene& scene, Entity e, Entity frame);
 
 }  // namespace airclay

@@ -2,7 +2,10 @@
 // applied as one undoable step.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <chrono>
+#include <cstdio>
+#include <optional>
 #include <cmath>
 #include <thread>
 
@@ -12,6 +15,7 @@
 #include "core/mesh_io.hpp"
 #include "interaction/boolean_tool.hpp"
 #include "scene/scene_commands.hpp"
+#include "unit/test_meshes.hpp"
 #include "unit/test_paths.hpp"
 
 namespace airclay {
@@ -149,6 +153,68 @@ TEST(BooleanTool, WorldMeshesCarryTheTransform) {
   const Mesh m = world_mesh(scene, scene.objects()[1]);
   EXPECT_NEAR(mesh_bounds(m).min[0], 10.0 - 30.0, 1e-12);
   EXPECT_NEAR(mesh_stats(m).volume, 216000.0, 1e-6);
+}
+
+// The four results of a scene, each its volume or nothing where it was not made.
+std::array<std::optional<double>, 4> results_of(const Scene& scene) {
+  BooleanTool tool;
+  tool.start(scene, scene.objects()[0], scene.objects()[1]);
+  std::array<std::optional<double>, 4> out;
+  EXPECT_EQ(wait(tool), BooleanTool::State::Ready) << tool.error();
+  if (tool.state() != BooleanTool::State::Ready) return out;
+  for (BooleanOp op : kBooleanOps) {
+    if (!tool.made(op)) continue;
+    const MeshStats st = mesh_stats(tool.result(op));
+    EXPECT_TRUE(tool.result(op).n_faces() == 0 || (st.closed && st.manifold)) << to_string(op);
+    out[int(op)] = st.volume;
+  }
+  return out;
+}
+
+TEST(BooleanTool, ObjectsFlushAndTurnedTogetherGiveWhatTheyGiveUnturned) {
+  // The placements of BooleanVsCgal.BoxesSideBySideTurnedTogetherAreRightOrRefused, in the scene: in
+  // world coordinates the kernel refuses 35 of those 224 results (the shared faces a rounding off
+  // coplanar); in A's coordinates the turn is gone and every result is what the unturned pair gives.
+  const auto placements = test::flush_turned_placements(60, 60.0);
+  int compared = 0, made = 0;
+  for (int pair = 0; pair < 60; ++pair) {
+    const auto& [offset, angle, axis] = placements[std::size_t(pair)];
+    Scene flat = two_cubes(offset), turned = two_cubes(offset);
+    const glm::dquat turn = glm::angleAxis(angle, axis);
+    for (Entity e : turned.objects()) {  // both turned about the origin, as a group is
+      Transform& t = *turned.registry.get<Transform>(e);
+      t.rotation = turn * t.rotation;
+      t.translation = turn * t.translation;
+    }
+    const auto expected = results_of(flat), got = results_of(turned);
+    for (BooleanOp op : kBooleanOps) {
+      SCOPED_TRACE("pair " + std::to_string(pair) + " " + to_string(op));
+      const auto& e = expected[int(op)];
+      const auto& g = got[int(op)];
+      ASSERT_EQ(e.has_value(), g.has_value());
+      ++compared;
+      if (!e) continue;
+      ++made;
+      EXPECT_NEAR(*g, *e, 1e-9 * 216000.0);
+    }
+  }
+  std::printf("%d results compared, %d made (the others cannot be manifolds, turned or not)\n", compared, made);
+  EXPECT_EQ(compared, 240);
+}
+
+TEST(BooleanTool, TheRelativeTransformOfObjectsTurnedTogetherIsTheirOffset) {
+  Transform a, b;
+  a.rotation = b.rotation = glm::angleAxis(0.7, glm::normalize(glm::dvec3(1, -2, 1)));
+  a.translation = a.rotation * glm::dvec3(0, 0, 0) + glm::dvec3(5, 7, 9);
+  b.translation = a.rotation * glm::dvec3(60, 30, 0) + glm::dvec3(5, 7, 9);
+  const glm::dmat4 m = relative_transform(a, b);
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) EXPECT_EQ(m[c][r], c == r ? 1.0 : 0.0) << c << r;
+  EXPECT_EQ(glm::dvec3(m[3]), glm::dvec3(60, 30, 0)) << "exactly: a rounding off the grid is put on it";
+  b.translation = a.translation + glm::dvec3(0.1234567, 0, 0);  // not near the grid: left as it is
+  EXPECT_NEAR(relative_transform(a, b)[3][0], (glm::transpose(glm::dmat3(a.matrix())) * glm::dvec3(0.1234567, 0, 0)).x, 1e-15);
+  b.scale = glm::dvec3(2.0);  // A's frame: B's scale stays B's
+  EXPECT_NEAR(glm::determinant(glm::dmat3(relative_transform(a, b))), 8.0, 1e-12);
 }
 
 TEST(BooleanTool, AnObjectThatCrossesItselfIsRefusedWithItsName) {

@@ -351,14 +351,9 @@ TEST(BooleanVsCgal, McutPairsWeRefuseCgalRefusesToo) {
 // makes them with slivers, 16 refused by CGAL, 2 of those made by us from the snapped inputs.)
 TEST(BooleanVsCgal, BoxesSideBySideTurnedTogetherAreRightOrRefused) {
   int right = 0, refused = 0, cgal_refused = 0;
-  std::uint32_t seed = 99;
-  auto next = [&] { return seed = seed * 1664525u + 1013904223u; };
+  const auto placements = test::flush_turned_placements(60, 1.0);
   for (int pair = 0; pair < 60; ++pair) {
-    glm::dvec3 offset;
-    for (int k = 0; k < 3; ++k) offset[k] = 0.5 * double(next() % 3);
-    offset[next() % 3] = 1.0;  // face to face along one axis
-    const double angle = 0.1 + 0.05 * double(next() % 20);
-    const glm::dvec3 axis = glm::normalize(glm::dvec3(double(next() % 5) - 2, double(next() % 5) - 2, 1.0));
+    const auto& [offset, angle, axis] = placements[std::size_t(pair)];
     const glm::dmat4 turn = glm::rotate(glm::dmat4(1.0), angle, axis);
     const Mesh a = test::transformed(test::unit_cube(), turn), b = test::transformed(test::unit_cube(offset), turn);
     for (const CgalOp& op : kOps) {

@@ -211,7 +211,9 @@ TEST(Grab, TwoHandsHoldAndMoveTwoObjectsAtOnce) {
     f.hands = {test::pointing_hand(1, in_cube + u * left_move, fist), test::pointing_hand(2, in_prism + u * right_move, fist)};
     if (i == 5 || i == 55) f.keys = {"space"};  // both capture, both release
     tools.update(f, scene, commands);
-    if (i == 30) EXPECT_EQ(tools.held().size(), 2u);
+    if (i == 30) {
+      EXPECT_EQ(tools.held().size(), 2u);
+    }
   }
   const Scene original = load_scene(test::asset("default_scene.json"));
   auto moved = [&](const char* name) {

@@ -4,9 +4,11 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <array>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
+#include <vector>
 
 #include "core/mesh_io.hpp"
 #include "unit/test_paths.hpp"
@@ -27,6 +29,26 @@ inline Mesh transformed(Mesh m, const glm::dmat4& t) {
 inline Mesh unit_cube(glm::dvec3 offset = glm::dvec3(0.0)) {
   return transformed(read_mesh(cgal("cube_quad.off")),
                      glm::translate(glm::dmat4(1.0), offset + glm::dvec3(0.5)) * glm::scale(glm::dmat4(1.0), glm::dvec3(0.5)));
+}
+
+// Two cubes of side `size` placed face to face and turned together by a general rotation: the
+// placements the turned side-by-side tests share (a fixed sequence, so both see the same ones).
+struct FlushTurnedPlacement {
+  glm::dvec3 offset;  // of the second cube: components 0, size/2 or size, one of them size
+  double angle;
+  glm::dvec3 axis;
+};
+inline std::vector<FlushTurnedPlacement> flush_turned_placements(int count, double size) {
+  std::uint32_t seed = 99;
+  auto next = [&] { return seed = seed * 1664525u + 1013904223u; };
+  std::vector<FlushTurnedPlacement> out(static_cast<std::size_t>(count));
+  for (auto& p : out) {
+    for (int k = 0; k < 3; ++k) p.offset[k] = 0.5 * size * double(next() % 3);
+    p.offset[next() % 3] = size;  // face to face along one axis
+    p.angle = 0.1 + 0.05 * double(next() % 20);
+    p.axis = glm::normalize(glm::dvec3(double(next() % 5) - 2, double(next() % 5) - 2, 1.0));
+  }
+  return out;
 }
 
 // The paths of mcut's benchmark pair i (src-mesh i, cut-mesh i), or nothing where the data lacks it.

@@ -1,6 +1,7 @@
 # Sourced by the window tests: waits up to 30 s for the airclay window of process $pid and sets $wid;
 # prints $log and fails if none appears (saying whether the virtual X server still answers: once a
-# second airclay of one test could not open the display at all, "GLFW could not initialise").
+# second airclay of one test could not open the display at all, "GLFW could not initialise": the
+# server reset as the first one left; the tests now start it with -noreset).
 for _ in $(seq 300); do
   wid="$(xdotool search --name '^airclay' 2>/dev/null | head -1 || true)"
   [ -n "$wid" ] && break
