@@ -202,6 +202,50 @@ TEST(BooleanTool, ObjectsFlushAndTurnedTogetherGiveWhatTheyGiveUnturned) {
   EXPECT_EQ(compared, 240);
 }
 
+TEST(BooleanTool, AnObjectTwistedOnAnotherAndBothTurnedMeetsItFlush) {
+  // A cube stood on another and twisted about the vertical, then the pair turned in the air: in A's
+  // coordinates B's bottom is exactly in A's top plane (a turn about y leaves y as it was), so the
+  // contact is a coplanar one and the union is the pure union: of the shared plane it keeps only what
+  // lies under one of the two squares (A's top's corners, B's bottom's), none of where they meet.
+  for (double twist : {0.3, 0.5236, 1.1}) {
+    SCOPED_TRACE("twist " + std::to_string(twist));
+    Scene scene = two_cubes({0, 60, 0});  // 60 mm cubes centred on the y axis: B on A's top
+    Transform& b = *scene.registry.get<Transform>(scene.objects()[1]);
+    b.rotation = glm::angleAxis(twist, glm::dvec3(0, 1, 0));
+    const glm::dquat turn = glm::angleAxis(0.83, glm::normalize(glm::dvec3(1, 2, -1)));
+    for (Entity e : scene.objects()) {
+      Transform& t = *scene.registry.get<Transform>(e);
+      t.rotation = turn * t.rotation;
+      t.translation = turn * t.translation + glm::dvec3(11, -7, 5);
+    }
+    const auto volumes = results_of(scene);
+    for (BooleanOp op : {BooleanOp::Union, BooleanOp::AMinusB, BooleanOp::BMinusA}) {
+      ASSERT_TRUE(volumes[int(op)]) << to_string(op);
+      EXPECT_NEAR(*volumes[int(op)], op == BooleanOp::Union ? 2 * 216000.0 : 216000.0, 1e-9 * 216000.0) << to_string(op);
+    }
+    BooleanTool tool;
+    tool.start(scene, scene.objects()[0], scene.objects()[1]);
+    ASSERT_EQ(wait(tool), BooleanTool::State::Ready);
+    const Mesh& u = tool.result(BooleanOp::Union);
+    auto under_a = [](double x, double z) { return std::abs(x) < 30 && std::abs(z) < 30; };
+    auto under_b = [&](double x, double z) {  // B's square: A's turned by the twist about y
+      return under_a(x * std::cos(twist) - z * std::sin(twist), x * std::sin(twist) + z * std::cos(twist));
+    };
+    int in_plane = 0;
+    for (auto f : u.faces()) {
+      Vec3 c(0, 0, 0);
+      bool flat = true;
+      int n = 0;
+      for (auto v : u.fv_range(f)) flat = flat && u.point(v)[1] == 60.0, c += u.point(v), ++n;
+      if (!flat) continue;
+      ++in_plane;
+      c /= n;
+      EXPECT_FALSE(under_a(c[0], c[2]) && under_b(c[0], c[2])) << "face " << f.idx() << " is where the two meet";
+    }
+    EXPECT_GE(in_plane, 8) << "four corners of A's top and four of B's bottom";
+  }
+}
+
 TEST(BooleanTool, TheRelativeTransformOfObjectsTurnedTogetherIsTheirOffset) {
   Transform a, b;
   a.rotation = b.rotation = glm::angleAxis(0.7, glm::normalize(glm::dvec3(1, -2, 1)));
