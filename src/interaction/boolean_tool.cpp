@@ -44,7 +44,7 @@ Mesh transformed_mesh(const Mesh& local, const glm::dmat4& to) {
 double snapped_to_grid(double t) {
   constexpr double kGrid = 1.0 / (1 << 20);
   const double on_grid = std::round(t / kGrid) * kGrid;
-  return std::abs(t - on_grid) <= 1e-9 * std::max(1.0, std::abs(t)) ? on_grid : t;
+  return std::abs(t - on_grid) <= 1e-12 * std::max(1.0, std::abs(t)) ? on_grid : t;  // a thousand roundings
 }
 
 }  // namespace
@@ -62,12 +62,21 @@ glm::dmat4 relative_transform(const Transform& frame, const Transform& object) {
   const glm::dmat4 frame_turn = Transform{glm::dvec3(0.0), frame.rotation, glm::dvec3(1.0)}.matrix();
   glm::dvec3 shift = glm::transpose(glm::dmat3(frame_turn)) * (object.translation - frame.translation) / frame.scale;
   for (int k = 0; k < 3; ++k) shift[k] = snapped_to_grid(shift[k]);
-  glm::dmat4 m = glm::scale(glm::dmat4(1.0), 1.0 / frame.scale) * turn.matrix() * glm::scale(glm::dmat4(1.0), object.scale);
+  // inverse(S_frame) R S_object entry by entry, one division each: equal scales give exactly R.
+  const glm::dmat4 r = turn.matrix();
+  glm::dmat4 m(1.0);
+  for (int c = 0; c < 3; ++c)
+    for (int k = 0; k < 3; ++k) m[c][k] = r[c][k] * object.scale[c] / frame.scale[k];
   m[3] = glm::dvec4(shift, 1.0);
   return m;
 }
 
 Mesh mesh_in_frame_of(const Scene& scene, Entity e, Entity frame) {
+  if (e == frame) {  // as stored, to the bit
+    Mesh m = scene.registry.get<MeshComponent>(e)->asset->mesh;
+    m.update_normals();
+    return m;
+  }
   const Transform none{};
   const auto* t_frame = scene.registry.get<Transform>(frame);
   const auto* t_object = scene.registry.get<Transform>(e);

@@ -259,6 +259,13 @@ TEST(BooleanTool, TheRelativeTransformOfObjectsTurnedTogetherIsTheirOffset) {
   EXPECT_NEAR(relative_transform(a, b)[3][0], (glm::transpose(glm::dmat3(a.matrix())) * glm::dvec3(0.1234567, 0, 0)).x, 1e-15);
   b.scale = glm::dvec3(2.0);  // A's frame: B's scale stays B's
   EXPECT_NEAR(glm::determinant(glm::dmat3(relative_transform(a, b))), 8.0, 1e-12);
+  a.scale = b.scale = glm::dvec3(49.0);  // 1/49 * 49 is not 1 in doubles; 49 / 49 is
+  EXPECT_EQ(glm::dmat3(relative_transform(a, b)), glm::dmat3(1.0));
+  a.scale = glm::dvec3(1.0, 2.0, 4.0);
+  b.scale = glm::dvec3(1.0);
+  b.rotation = a.rotation;
+  const glm::dmat4 m2 = relative_transform(a, b);  // into A's stretched coordinates: each axis shrunk by A's scale
+  EXPECT_EQ(glm::dvec3(m2 * glm::dvec4(1, 1, 1, 0)), glm::dvec3(1.0, 0.5, 0.25));
 }
 
 TEST(BooleanTool, AnObjectThatCrossesItselfIsRefusedWithItsName) {
