@@ -8,6 +8,7 @@ add_library(airclay_modelling STATIC
   deformation.cpp
   deformation_quality.cpp
   exact_predicates.cpp
+  face_frame.cpp
   intersection_pieces.cpp
   laplacian.cpp
   mesh_intersection.cpp

@@ -20,6 +20,7 @@
 #include "modelling/contact_triangulation.hpp"
 #include "modelling/coplanar_contact.hpp"
 #include "modelling/exact_predicates.hpp"
+#include "modelling/face_frame.hpp"
 #include "modelling/pinched_vertices.hpp"
 #include "modelling/plane_polygon.hpp"
 #include "modelling/rounding_snap.hpp"
@@ -1166,8 +1167,8 @@ bool attempt(const Mesh& a, const Mesh& b, std::span<const BooleanOp> ops, const
 // rounding apart made one (modelling/rounding_snap.hpp): only then, so a Boolean that succeeds
 // cleanly never pays for it. The retry's results are taken wherever it made them, the first's
 // elsewhere; where nothing can be made, the first refusal is the one reported.
-void with_retry(const Mesh& a, const Mesh& b, std::span<const BooleanOp> ops, BooleanProgress* progress, const Targets& out,
-                Errors& errors) {
+void with_snap_retry(const Mesh& a, const Mesh& b, std::span<const BooleanOp> ops, BooleanProgress* progress,
+                     const Targets& out, Errors& errors) {
   std::exception_ptr failed;
   auto done = [progress] {
     if (progress) progress->fraction = 1.0;
@@ -1204,6 +1205,51 @@ void with_retry(const Mesh& a, const Mesh& b, std::span<const BooleanOp> ops, Bo
       else if (failed) errors[k] = again[k];
     } else if (again[k].empty()) {
       *out[k] = *to[k];
+    }
+  }
+}
+
+// What the inputs as given (and snapped) leave unmade is tried once more in A's face frame
+// (modelling/face_frame.hpp): faces flush under a general rotation are axis planes there. The results
+// made there are carried back to the inputs' coordinates; where nothing is made there either, the first
+// refusal is the one reported.
+void with_retry(const Mesh& a, const Mesh& b, std::span<const BooleanOp> ops, BooleanProgress* progress, const Targets& out,
+                Errors& errors) {
+  std::exception_ptr failed;
+  try {
+    with_snap_retry(a, b, ops, progress, out, errors);
+  } catch (const DegenerateContact&) {
+    failed = std::current_exception();
+  }
+  std::vector<BooleanOp> unmade;
+  for (BooleanOp op : ops)
+    if (failed || !errors[int(op)].empty()) unmade.push_back(op);
+  if (unmade.empty()) return;
+  const std::optional<FaceFrame> frame = largest_faces_frame(a);
+  if (!frame) {
+    if (failed) std::rethrow_exception(failed);
+    return;
+  }
+  const Mesh fa = into_frame(a, *frame), fb = into_frame(b, *frame);
+  std::array<Mesh, 4> beside;
+  Targets to{};
+  for (BooleanOp op : unmade) to[int(op)] = &beside[int(op)];
+  Errors again;
+  try {
+    with_snap_retry(fa, fb, unmade, progress, to, again);
+  } catch (const DegenerateContact&) {
+    if (failed) std::rethrow_exception(failed);
+    return;  // the first's results and reasons stand
+  }
+  const double tolerance = rounding_tolerance(fa, fb);
+  for (BooleanOp op : unmade) {
+    const int k = int(op);
+    if (again[k].empty()) {
+      out_of_frame(beside[k], *frame, a, b, tolerance);
+      *out[k] = beside[k];
+      errors[k].clear();
+    } else if (failed) {
+      errors[k] = again[k];
     }
   }
 }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/mesh_checks.hpp"
+#include "modelling/tolerance_grid.hpp"
 
 namespace airclay {
 namespace {
@@ -115,29 +116,19 @@ double rounding_tolerance(const Mesh& a, const Mesh& b) {
 
 bool points_a_rounding_apart(const std::vector<Vec3>& points, double tolerance) {
   if (tolerance <= 0) return false;
-  // Cells as wide as the tolerance: two points within it lie in neighbouring cells. (Sorting along one
-  // axis would be quadratic for a contact in a plane x = const, all of whose points share x.)
-  auto cell_of = [tolerance](const Vec3& p) {
-    return std::array<std::int64_t, 3>{std::int64_t(std::floor(p[0] / tolerance)), std::int64_t(std::floor(p[1] / tolerance)),
-                                       std::int64_t(std::floor(p[2] / tolerance))};
-  };
-  struct CellHash {
-    std::size_t operator()(const std::array<std::int64_t, 3>& c) const {
-      return std::size_t(c[0] * 73856093) ^ std::size_t(c[1] * 19349663) ^ std::size_t(c[2] * 83492791);
-    }
-  };
-  std::unordered_map<std::array<std::int64_t, 3>, std::vector<std::size_t>, CellHash> cells;
+  // Cells as wide as the tolerance (sorting along one axis would be quadratic for a contact in a
+  // plane x = const, all of whose points share x).
+  std::unordered_map<GridCell, std::vector<std::size_t>, GridCellHash> cells;
   cells.reserve(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
-    const auto c = cell_of(points[i]);
-    for (std::int64_t dx = -1; dx <= 1; ++dx)
-      for (std::int64_t dy = -1; dy <= 1; ++dy)
-        for (std::int64_t dz = -1; dz <= 1; ++dz) {
-          auto it = cells.find({c[0] + dx, c[1] + dy, c[2] + dz});
-          if (it == cells.end()) continue;
-          for (std::size_t j : it->second)
-            if ((points[j] - points[i]).max_abs() <= tolerance) return true;
-        }
+    const GridCell c = grid_cell(points[i], tolerance);
+    bool near = false;
+    for_each_neighbour_cell(c, [&](const GridCell& n) {
+      auto it = cells.find(n);
+      if (it == cells.end()) return;
+      for (std::size_t j : it->second) near = near || (points[j] - points[i]).max_abs() <= tolerance;
+    });
+    if (near) return true;
     cells[c].push_back(i);
   }
   return false;

@@ -1,0 +1,86 @@
+// A mesh's frame from its flat faces (modelling/face_frame.hpp), and Booleans decided in it.
+#include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <set>
+
+#include "core/mesh_checks.hpp"
+#include "modelling/boolean.hpp"
+#include "modelling/face_frame.hpp"
+#include "modelling/rounding_snap.hpp"
+#include "unit/test_meshes.hpp"
+
+namespace airclay {
+namespace {
+
+const glm::dmat4 kTurn = glm::rotate(glm::dmat4(1.0), 0.7, glm::normalize(glm::dvec3(1, -2, 1)));
+
+TEST(FaceFrame, ATurnedCubesFrameIsItsOwnAxes) {
+  const Mesh cube = test::transformed(test::unit_cube(), kTurn);
+  const std::optional<FaceFrame> frame = largest_faces_frame(cube);
+  ASSERT_TRUE(frame);
+  for (const Vec3& axis : frame->axis) {  // each a turned coordinate axis, up to sign
+    double best = 0;
+    for (int k = 0; k < 3; ++k) {
+      glm::dvec3 e(0.0);
+      e[k] = 1;
+      const glm::dvec3 t = glm::dmat3(kTurn) * e;
+      best = std::max(best, std::abs(OpenMesh::dot(axis, Vec3(t.x, t.y, t.z))));
+    }
+    EXPECT_NEAR(best, 1.0, 1e-14);
+  }
+  EXPECT_NEAR(OpenMesh::dot(OpenMesh::cross(frame->axis[0], frame->axis[1]), frame->axis[2]), 1.0, 1e-14) << "right-handed";
+  EXPECT_FALSE(largest_faces_frame(test::unit_cube())) << "an axis-aligned cube is in its frame already";
+  EXPECT_FALSE(largest_faces_frame(Mesh())) << "no faces, no frame";
+}
+
+TEST(FaceFrame, WhatComesBackHasTheInputsCoordinatesToTheBit) {
+  const Mesh a = test::transformed(test::unit_cube(), kTurn);
+  const Mesh b = test::transformed(test::unit_cube(glm::dvec3(0.5, 1.0, 0.0)), kTurn);
+  const FaceFrame frame = *largest_faces_frame(a);
+  Mesh in = into_frame(a, frame);
+  out_of_frame(in, frame, a, b, rounding_tolerance(a, b));
+  for (auto v : a.vertices()) EXPECT_EQ(in.point(v), a.point(v));
+  Mesh lone;  // a point that is no input vertex is turned back
+  const Vec3 p(0.3, 0.2, 0.1);
+  lone.add_vertex(frame.into(p));
+  out_of_frame(lone, frame, a, b, rounding_tolerance(a, b));
+  EXPECT_LT((lone.point(Mesh::VertexHandle(0)) - p).max_abs(), 1e-15);
+}
+
+// The set of a mesh's vertex positions.
+std::set<std::array<double, 3>> positions(const Mesh& m) {
+  std::set<std::array<double, 3>> out;
+  for (auto v : m.vertices()) out.insert({m.point(v)[0], m.point(v)[1], m.point(v)[2]});
+  return out;
+}
+
+TEST(FaceFrame, BoxesFlushAndTurnedTogetherGiveThePureUnionWithTheirOwnCorners) {
+  // Two of BooleanVsCgal.BoxesSideBySideTurnedTogetherAreRightOrRefused's placements whose union was
+  // refused in world coordinates, where the shared faces are a rounding off coplanar and no snap along
+  // the world's axes finds them: a face against a face ("lie in one plane where one of them is not
+  // planar") and against half a face ("faces meet at a touching contact"). Decided in A's face frame:
+  // the pure union, and every corner of it is a corner of one of the inputs, to the bit.
+  const auto placements = test::flush_turned_placements(60, 1.0);
+  for (int pair : {27, 4}) {
+    SCOPED_TRACE("pair " + std::to_string(pair));
+    const auto& [offset, angle, axis] = placements[std::size_t(pair)];
+    const glm::dmat4 turn = glm::rotate(glm::dmat4(1.0), angle, axis);
+    const Mesh a = test::transformed(test::unit_cube(), turn), b = test::transformed(test::unit_cube(offset), turn);
+    const BooleanResults r = boolean_all(a, b);
+    ASSERT_TRUE(r.made(BooleanOp::Union)) << r.errors[0];
+    const MeshStats u = mesh_stats(r.union_of);
+    EXPECT_TRUE(u.closed && u.manifold);
+    EXPECT_NEAR(u.volume, 2.0, 1e-12);
+    auto inputs = positions(a);
+    inputs.merge(positions(b));
+    for (const auto& p : positions(r.union_of))
+      EXPECT_TRUE(inputs.count(p)) << p[0] << " " << p[1] << " " << p[2] << " is no input corner";
+    for (BooleanOp op : {BooleanOp::AMinusB, BooleanOp::BMinusA})
+      if (r.made(op)) EXPECT_NEAR(mesh_stats(r.get(op)).volume, 1.0, 1e-12) << to_string(op);
+  }
+}
+
+}  // namespace
+}  // namespace airclay
