@@ -369,14 +369,6 @@ TEST(BooleanVsCgal, BoxesSideBySideTurnedTogetherAreRightOrRefused) {
       }
       if (!ours) {
         ++refused;
-        {
-          // PROBE: un-turned by an estimated inverse (from A's own face normals).
-          const glm::dmat4 back = glm::inverse(turn);
-          const Mesh a2 = test::transformed(a, back), b2 = test::transformed(b, back);
-          std::string r2;
-          const std::optional<Mesh> again = boolean_or_refusal(a2, b2, op.op, r2);
-          std::fprintf(stderr, "PROBE pair %d %s: %s %s\n", pair, to_string(op.op), again ? "made" : "refused", again ? (std::abs(mesh_stats(*again).volume - *theirs) < 1e-9 ? "volume ok" : "VOLUME OFF") : r2.c_str());
-        }
         EXPECT_EQ(refusal.find('\n'), std::string::npos);
         continue;
       }
