@@ -1038,7 +1038,26 @@ Classified classify_with_contacts(const Mesh& a, const Mesh& b, const Reporter& 
 // mode takes over, which names every contact exactly.
 Classified classify(const Mesh& a, const Mesh& b, const Reporter& report = {}) {
   try {
-    return classify(a, b, IntersectionMode::Perturbed, report);
+    Classified c = classify(a, b, IntersectionMode::Perturbed, report);
+    // Faces that cross at an angle of a few roundings are faces meant to be coplanar (flush, turned by
+    // a general rotation): decided as given, but worth trying again where they are made one.
+    std::vector<Vec3> corners;
+    auto unit_normal = [&corners](const Mesh& m, int f) {  // the stored normals may not be up to date
+      corners.clear();
+      for (auto v : m.fv_range(Mesh::FaceHandle(f))) corners.push_back(m.point(v));
+      const Vec3 n = newell_normal(corners);
+      const double length = n.norm();
+      return length > 0 ? Vec3(n / length) : n;
+    };
+    for (const IntersectionSegment& s : c.x.segments) {
+      if (s.face_a < 0 || s.face_b < 0) continue;
+      const Vec3 na = unit_normal(a, s.face_a), nb = unit_normal(b, s.face_b);
+      if (na.sqrnorm() > 0 && nb.sqrnorm() > 0 && OpenMesh::cross(na, nb).norm() < 1e-12) {
+        c.rounding_apart = true;
+        break;
+      }
+    }
+    return c;
   } catch (const DegenerateContact&) {
     Classified c = classify_with_contacts(a, b, report);
     const Mesh* mesh[2] = {&a, &b};
@@ -1167,22 +1186,26 @@ bool attempt(const Mesh& a, const Mesh& b, std::span<const BooleanOp> ops, const
 // rounding apart made one (modelling/rounding_snap.hpp): only then, so a Boolean that succeeds
 // cleanly never pays for it. The retry's results are taken wherever it made them, the first's
 // elsewhere; where nothing can be made, the first refusal is the one reported.
-void with_snap_retry(const Mesh& a, const Mesh& b, std::span<const BooleanOp> ops, BooleanProgress* progress,
+// Returns whether the results were made from a classification that still found curve points a rounding
+// apart (faces a rounding off coplanar that the snap could not make one).
+bool with_snap_retry(const Mesh& a, const Mesh& b, std::span<const BooleanOp> ops, BooleanProgress* progress,
                      const Targets& out, Errors& errors) {
   std::exception_ptr failed;
-  auto done = [progress] {
+  bool apart = false;
+  auto done = [progress](bool apart_left) {
     if (progress) progress->fraction = 1.0;
+    return apart_left;
   };
   try {
-    const bool apart = attempt(a, b, ops, Reporter{progress}, out, errors);
-    if (!apart && std::all_of(ops.begin(), ops.end(), [&](BooleanOp op) { return errors[int(op)].empty(); })) return done();
+    apart = attempt(a, b, ops, Reporter{progress}, out, errors);
+    if (!apart && std::all_of(ops.begin(), ops.end(), [&](BooleanOp op) { return errors[int(op)].empty(); })) return done(false);
   } catch (const DegenerateContact&) {
     failed = std::current_exception();
   }
   const std::optional<RoundingSnap> snap = snap_rounding_apart(a, b);
   if (!snap) {
     if (failed) std::rethrow_exception(failed);
-    return done();
+    return done(apart);
   }
   // A result not made goes straight to its place; one made (its curve had points a rounding apart)
   // is built beside it and copied over only if the retry makes it.
@@ -1190,14 +1213,15 @@ void with_snap_retry(const Mesh& a, const Mesh& b, std::span<const BooleanOp> op
   Targets to{};
   for (BooleanOp op : ops) to[int(op)] = failed || !errors[int(op)].empty() ? out[int(op)] : &beside[int(op)];
   Errors again;
+  bool apart_again = false;
   try {
     // On from where the first stopped: the bar does not run back.
-    attempt(snap->a, snap->b, ops, Reporter{progress, progress ? progress->fraction.load() : 0.0, 1.0}, to, again);
+    apart_again = attempt(snap->a, snap->b, ops, Reporter{progress, progress ? progress->fraction.load() : 0.0, 1.0}, to, again);
   } catch (const DegenerateContact&) {
     if (failed) std::rethrow_exception(failed);
-    return done();  // nothing was assembled: the first's results stand
+    return done(apart);  // nothing was assembled: the first's results stand
   }
-  done();
+  done(apart_again);
   for (BooleanOp op : ops) {
     const int k = int(op);
     if (to[k] == out[k]) {
@@ -1207,23 +1231,26 @@ void with_snap_retry(const Mesh& a, const Mesh& b, std::span<const BooleanOp> op
       *out[k] = *to[k];
     }
   }
+  return apart_again;
 }
 
-// What the inputs as given (and snapped) leave unmade is tried once more in A's face frame
-// (modelling/face_frame.hpp): faces flush under a general rotation are axis planes there. The results
-// made there are carried back to the inputs' coordinates; where nothing is made there either, the first
-// refusal is the one reported.
+// What the inputs as given (and snapped) leave unmade, or made from faces still a rounding off
+// coplanar, is tried once more in A's face frame (modelling/face_frame.hpp): faces flush under a general
+// rotation are axis planes there. The results made there are carried back to the inputs' coordinates
+// (one made before is replaced only by one whose contact was settled there); where nothing is made
+// there either, the first refusal is the one reported.
 void with_retry(const Mesh& a, const Mesh& b, std::span<const BooleanOp> ops, BooleanProgress* progress, const Targets& out,
                 Errors& errors) {
   std::exception_ptr failed;
+  bool unsettled = false;
   try {
-    with_snap_retry(a, b, ops, progress, out, errors);
+    unsettled = with_snap_retry(a, b, ops, progress, out, errors);
   } catch (const DegenerateContact&) {
     failed = std::current_exception();
   }
   std::vector<BooleanOp> unmade;
   for (BooleanOp op : ops)
-    if (failed || !errors[int(op)].empty()) unmade.push_back(op);
+    if (failed || unsettled || !errors[int(op)].empty()) unmade.push_back(op);
   if (unmade.empty()) return;
   const std::optional<FaceFrame> frame = largest_faces_frame(a);
   if (!frame) {
@@ -1235,8 +1262,9 @@ void with_retry(const Mesh& a, const Mesh& b, std::span<const BooleanOp> ops, Bo
   Targets to{};
   for (BooleanOp op : unmade) to[int(op)] = &beside[int(op)];
   Errors again;
+  bool unsettled_there = false;
   try {
-    with_snap_retry(fa, fb, unmade, progress, to, again);
+    unsettled_there = with_snap_retry(fa, fb, unmade, progress, to, again);
   } catch (const DegenerateContact&) {
     if (failed) std::rethrow_exception(failed);
     return;  // the first's results and reasons stand
@@ -1244,7 +1272,8 @@ void with_retry(const Mesh& a, const Mesh& b, std::span<const BooleanOp> ops, Bo
   const double tolerance = rounding_tolerance(fa, fb);
   for (BooleanOp op : unmade) {
     const int k = int(op);
-    if (again[k].empty()) {
+    const bool made_before = !failed && errors[k].empty();
+    if (again[k].empty() && !(made_before && unsettled_there)) {
       out_of_frame(beside[k], *frame, a, b, tolerance);
       *out[k] = beside[k];
       errors[k].clear();

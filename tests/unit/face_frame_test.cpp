@@ -78,7 +78,29 @@ TEST(FaceFrame, BoxesFlushAndTurnedTogetherGiveThePureUnionWithTheirOwnCorners) 
     for (const auto& p : positions(r.union_of))
       EXPECT_TRUE(inputs.count(p)) << p[0] << " " << p[1] << " " << p[2] << " is no input corner";
     for (BooleanOp op : {BooleanOp::AMinusB, BooleanOp::BMinusA})
-      if (r.made(op)) EXPECT_NEAR(mesh_stats(r.get(op)).volume, 1.0, 1e-12) << to_string(op);
+      if (r.made(op)) {
+        EXPECT_NEAR(mesh_stats(r.get(op)).volume, 1.0, 1e-12) << to_string(op);
+      }
+  }
+}
+
+TEST(FaceFrame, ACubeTwistedOnAnothersTopAndBothTurnedGiveThePureUnion) {
+  // Turned separately: B twisted about the vertical on A's top, then both turned in the air, as files
+  // would bring them. Only the contact's normal has to be one of A's face frame's axes.
+  for (double twist : {0.3, 0.5236, 1.1}) {
+    SCOPED_TRACE("twist " + std::to_string(twist));
+    const glm::dmat4 on_top = glm::translate(glm::dmat4(1.0), glm::dvec3(0.5, 0.5, 1.0)) *
+                              glm::rotate(glm::dmat4(1.0), twist, glm::dvec3(0, 0, 1)) *
+                              glm::translate(glm::dmat4(1.0), glm::dvec3(-0.5, -0.5, 0.0));
+    const Mesh a = test::transformed(test::unit_cube(), kTurn), b = test::transformed(test::unit_cube(), kTurn * on_top);
+    const BooleanResults r = boolean_all(a, b);
+    ASSERT_TRUE(r.made(BooleanOp::Union)) << r.errors[0];
+    const MeshStats u = mesh_stats(r.union_of);
+    EXPECT_TRUE(u.closed && u.manifold);
+    EXPECT_NEAR(u.volume, 2.0, 1e-12);
+    EXPECT_EQ(u.faces, 5u + 5u + 4u + 4u) << "five sides each, the four corners of A's top and of B's bottom";
+    ASSERT_TRUE(r.made(BooleanOp::AMinusB)) << r.errors[2];
+    EXPECT_NEAR(mesh_stats(r.a_minus_b).volume, 1.0, 1e-12);
   }
 }
 
