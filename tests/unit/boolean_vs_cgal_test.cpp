@@ -5,6 +5,7 @@
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
@@ -344,6 +345,32 @@ TEST(BooleanVsCgal, McutPairsWeRefuseCgalRefusesToo) {
   EXPECT_GE(compared, 40);
 }
 
+// Boxes that only touch: every vertex of a result is a corner of one of them or lies on an edge of
+// each (where their edges cross in the contact plane). A crossing point a rounding off where it
+// belongs, or a point inside a face, keeps the volume and closedness right but fails this.
+int vertices_off_the_edges(const Mesh& result, const Mesh& a, const Mesh& b, double tolerance) {
+  auto on_an_edge = [tolerance](const Mesh& m, const Vec3& p) {
+    for (auto e : m.edges()) {
+      const auto h = m.halfedge_handle(e, 0);
+      const Vec3 u = m.point(m.from_vertex_handle(h)), v = m.point(m.to_vertex_handle(h));
+      const double t = std::clamp(OpenMesh::dot(p - u, v - u) / (v - u).sqrnorm(), 0.0, 1.0);
+      if ((u + (v - u) * t - p).norm() <= tolerance) return true;
+    }
+    return false;
+  };
+  auto is_corner = [tolerance](const Mesh& m, const Vec3& p) {
+    for (auto v : m.vertices())
+      if ((m.point(v) - p).norm() <= tolerance) return true;
+    return false;
+  };
+  int off = 0;
+  for (auto v : result.vertices()) {
+    const Vec3& p = result.point(v);
+    off += !(is_corner(a, p) || is_corner(b, p) || (on_an_edge(a, p) && on_an_edge(b, p)));
+  }
+  return off;
+}
+
 // Two unit boxes side by side (a face against a face, half-unit offsets) turned together by a general
 // rotation: no face is axis-aligned, so the contact is a rounding off coplanar everywhere and the
 // coordinates lie on no grid the snap could restore in the world's axes. Tried again in A's face frame
@@ -352,7 +379,7 @@ TEST(BooleanVsCgal, McutPairsWeRefuseCgalRefusesToo) {
 // (Measured 2026-12-17: before the face frame 189 of 240 right, 35 refused where CGAL makes them with
 // slivers; with it 221 right, 3 refused; 16 refused by CGAL.)
 TEST(BooleanVsCgal, BoxesSideBySideTurnedTogetherAreRightOrRefused) {
-  int right = 0, refused = 0, cgal_refused = 0;
+  int right = 0, refused = 0, cgal_refused = 0, sliver = 0;
   const auto placements = test::flush_turned_placements(60, 1.0);
   for (int pair = 0; pair < 60; ++pair) {
     const auto& [offset, angle, axis] = placements[std::size_t(pair)];
@@ -375,14 +402,20 @@ TEST(BooleanVsCgal, BoxesSideBySideTurnedTogetherAreRightOrRefused) {
       const MeshStats st = mesh_stats(*ours);
       EXPECT_TRUE(ours->n_faces() == 0 || (st.closed && st.manifold && st.isolated_vertices == 0));
       EXPECT_NEAR(st.volume, *theirs, 1e-9);
+      sliver += vertices_off_the_edges(*ours, a, b, 1e-9) > 0;
       ++right;
     }
   }
   std::cout << right << " turned side-by-side results match CGAL, " << refused << " refused by us, " << cgal_refused
-            << " refused by CGAL\n";
-  // 189 and 35 before the retry in A's face frame (session 12); 221 and 3 with it.
+            << " refused by CGAL; " << sliver << " of ours keep vertices neither corners nor where edges cross\n";
+  // 189 and 35 before the retry in A's face frame (session 12); 221 and 3 with it. Of the 221, the four
+  // of one placement (pair 12: a face against half a face) keep a sliver (the intersection 6 faces of
+  // volume 4e-17): decided as given, a rounding off coplanar; the near-parallel test does not send
+  // them to the face frame, or the frame does not settle them (not found out, session 12). A known
+  // gap, held here so that it does not grow.
   EXPECT_GE(right, 218);
   EXPECT_LE(refused, 6);
+  EXPECT_LE(sliver, 4);
 }
 
 }  // namespace
