@@ -11,6 +11,8 @@ namespace airclay {
 
 // The Newell normal of a polygon: its area vector, robust for non-planar and concave polygons.
 Vec3 newell_normal(const std::vector<Vec3>& corners);
+// The same of a mesh face's corners (the same sums in the same order), without copying them out.
+Vec3 newell_normal(const Mesh& mesh, Mesh::FaceHandle f);
 
 // The axis (0, 1, 2) a normal is most along: dropping it projects a polygon onto the coordinate
 // plane that keeps it largest.

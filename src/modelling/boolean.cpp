@@ -386,9 +386,7 @@ class Splitter {
   };
 
   FacePlane face_plane(Mesh::FaceHandle f) const {
-    std::vector<Vec3> face_points;
-    for (auto v : mesh_.fv_range(f)) face_points.push_back(mesh_.point(v));
-    const Vec3 n = newell_normal(face_points);
+    const Vec3 n = newell_normal(mesh_, f);
     const int k = dominant_axis(n);
     return {(k + 1) % 3, (k + 2) % 3, n[k] < 0 ? -1.0 : 1.0};
   }
@@ -1041,11 +1039,8 @@ Classified classify(const Mesh& a, const Mesh& b, const Reporter& report = {}) {
     Classified c = classify(a, b, IntersectionMode::Perturbed, report);
     // Faces that cross at an angle of a few roundings are faces meant to be coplanar (flush, turned by
     // a general rotation): decided as given, but worth trying again where they are made one.
-    std::vector<Vec3> corners;
-    auto unit_normal = [&corners](const Mesh& m, int f) {  // the stored normals may not be up to date
-      corners.clear();
-      for (auto v : m.fv_range(Mesh::FaceHandle(f))) corners.push_back(m.point(v));
-      const Vec3 n = newell_normal(corners);
+    auto unit_normal = [](const Mesh& m, int f) {  // the stored normals may not be up to date
+      const Vec3 n = newell_normal(m, Mesh::FaceHandle(f));
       const double length = n.norm();
       return length > 0 ? Vec3(n / length) : n;
     };
@@ -1248,10 +1243,10 @@ void with_retry(const Mesh& a, const Mesh& b, std::span<const BooleanOp> ops, Bo
   } catch (const DegenerateContact&) {
     failed = std::current_exception();
   }
-  std::vector<BooleanOp> unmade;
+  std::vector<BooleanOp> retried;  // unmade, or made from faces still a rounding off coplanar
   for (BooleanOp op : ops)
-    if (failed || unsettled || !errors[int(op)].empty()) unmade.push_back(op);
-  if (unmade.empty()) return;
+    if (failed || unsettled || !errors[int(op)].empty()) retried.push_back(op);
+  if (retried.empty()) return;
   const std::optional<FaceFrame> frame = largest_faces_frame(a);
   if (!frame) {
     if (failed) std::rethrow_exception(failed);
@@ -1260,17 +1255,17 @@ void with_retry(const Mesh& a, const Mesh& b, std::span<const BooleanOp> ops, Bo
   const Mesh fa = into_frame(a, *frame), fb = into_frame(b, *frame);
   std::array<Mesh, 4> beside;
   Targets to{};
-  for (BooleanOp op : unmade) to[int(op)] = &beside[int(op)];
+  for (BooleanOp op : retried) to[int(op)] = &beside[int(op)];
   Errors again;
   bool unsettled_there = false;
   try {
-    unsettled_there = with_snap_retry(fa, fb, unmade, progress, to, again);
+    unsettled_there = with_snap_retry(fa, fb, retried, progress, to, again);
   } catch (const DegenerateContact&) {
     if (failed) std::rethrow_exception(failed);
     return;  // the first's results and reasons stand
   }
   const double tolerance = rounding_tolerance(fa, fb);
-  for (BooleanOp op : unmade) {
+  for (BooleanOp op : retried) {
     const int k = int(op);
     const bool made_before = !failed && errors[k].empty();
     if (again[k].empty() && !(made_before && unsettled_there)) {

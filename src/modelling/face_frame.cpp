@@ -11,20 +11,15 @@
 namespace airclay {
 
 std::optional<FaceFrame> largest_faces_frame(const Mesh& m) {
-  std::vector<Vec3> corners;
-  auto area_normal = [&](Mesh::FaceHandle f) {  // twice the area, along the normal
-    corners.clear();
-    for (auto v : m.fv_range(f)) corners.push_back(m.point(v));
-    return newell_normal(corners);
-  };
+  // Newell normals: twice the face's area, along its normal.
   Vec3 first(0, 0, 0);
   for (auto f : m.faces())
-    if (const Vec3 n = area_normal(f); n.sqrnorm() > first.sqrnorm()) first = n;
+    if (const Vec3 n = newell_normal(m, f); n.sqrnorm() > first.sqrnorm()) first = n;
   if (!(first.sqrnorm() > 0) || !std::isfinite(first.sqrnorm())) return std::nullopt;
   first.normalize();
   Vec3 second(0, 0, 0);
   for (auto f : m.faces()) {
-    const Vec3 n = area_normal(f);
+    const Vec3 n = newell_normal(m, f);
     const double length = n.norm();
     if (length > second.norm() && std::abs(OpenMesh::dot(n, first)) < 1e-6 * length) second = n;
   }
