@@ -1183,24 +1183,24 @@ bool attempt(const Mesh& a, const Mesh& b, std::span<const BooleanOp> ops, const
 // elsewhere; where nothing can be made, the first refusal is the one reported.
 // Returns whether the results were made from a classification that still found curve points a rounding
 // apart (faces a rounding off coplanar that the snap could not make one).
+// Each try reports into what is left of the bar, on from where the one before stopped: it never runs
+// back (with_retry puts it at the end).
+Reporter rest_of_bar(BooleanProgress* progress) { return Reporter{progress, progress ? progress->fraction.load() : 0.0, 1.0}; }
+
 bool with_snap_retry(const Mesh& a, const Mesh& b, std::span<const BooleanOp> ops, BooleanProgress* progress,
                      const Targets& out, Errors& errors) {
   std::exception_ptr failed;
   bool apart = false;
-  auto done = [progress](bool apart_left) {
-    if (progress) progress->fraction = 1.0;
-    return apart_left;
-  };
   try {
-    apart = attempt(a, b, ops, Reporter{progress}, out, errors);
-    if (!apart && std::all_of(ops.begin(), ops.end(), [&](BooleanOp op) { return errors[int(op)].empty(); })) return done(false);
+    apart = attempt(a, b, ops, rest_of_bar(progress), out, errors);
+    if (!apart && std::all_of(ops.begin(), ops.end(), [&](BooleanOp op) { return errors[int(op)].empty(); })) return false;
   } catch (const DegenerateContact&) {
     failed = std::current_exception();
   }
   const std::optional<RoundingSnap> snap = snap_rounding_apart(a, b);
   if (!snap) {
     if (failed) std::rethrow_exception(failed);
-    return done(apart);
+    return apart;
   }
   // A result not made goes straight to its place; one made (its curve had points a rounding apart)
   // is built beside it and copied over only if the retry makes it.
@@ -1210,13 +1210,11 @@ bool with_snap_retry(const Mesh& a, const Mesh& b, std::span<const BooleanOp> op
   Errors again;
   bool apart_again = false;
   try {
-    // On from where the first stopped: the bar does not run back.
-    apart_again = attempt(snap->a, snap->b, ops, Reporter{progress, progress ? progress->fraction.load() : 0.0, 1.0}, to, again);
+    apart_again = attempt(snap->a, snap->b, ops, rest_of_bar(progress), to, again);
   } catch (const DegenerateContact&) {
     if (failed) std::rethrow_exception(failed);
-    return done(apart);  // nothing was assembled: the first's results stand
+    return apart;  // nothing was assembled: the first's results stand
   }
-  done(apart_again);
   for (BooleanOp op : ops) {
     const int k = int(op);
     if (to[k] == out[k]) {
@@ -1236,6 +1234,12 @@ bool with_snap_retry(const Mesh& a, const Mesh& b, std::span<const BooleanOp> op
 // there either, the first refusal is the one reported.
 void with_retry(const Mesh& a, const Mesh& b, std::span<const BooleanOp> ops, BooleanProgress* progress, const Targets& out,
                 Errors& errors) {
+  struct BarAtTheEnd {  // however the tries end
+    BooleanProgress* progress;
+    ~BarAtTheEnd() {
+      if (progress) progress->fraction = 1.0;
+    }
+  } bar_at_the_end{progress};
   std::exception_ptr failed;
   bool unsettled = false;
   try {

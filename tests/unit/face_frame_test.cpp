@@ -3,7 +3,12 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <map>
 #include <set>
+#include <thread>
 
 #include "core/mesh_checks.hpp"
 #include "modelling/boolean.hpp"
@@ -102,6 +107,65 @@ TEST(FaceFrame, ACubeTwistedOnAnothersTopAndBothTurnedGiveThePureUnion) {
     ASSERT_TRUE(r.made(BooleanOp::AMinusB)) << r.errors[2];
     EXPECT_NEAR(mesh_stats(r.a_minus_b).volume, 1.0, 1e-12);
   }
+}
+
+// A second, far-off cube whose sides are n x n grids of quads, added to m: it meets nothing, but
+// makes each try of a Boolean last long enough to watch.
+void add_far_grid_cube(Mesh& m, int n) {
+  std::map<std::array<int, 3>, Mesh::VertexHandle> at;
+  auto grid_point = [&](int axis, int high, int i, int j) {
+    std::array<int, 3> g{};
+    g[axis] = high * n, g[(axis + 1) % 3] = i, g[(axis + 2) % 3] = j;
+    auto [it, fresh] = at.emplace(g, Mesh::VertexHandle());
+    if (fresh) it->second = m.add_vertex(Vec3(g[0], g[1], g[2]) / double(n) + Vec3(-1.5, 0, 0));
+    return it->second;
+  };
+  for (int axis = 0; axis < 3; ++axis)
+    for (int high = 0; high < 2; ++high)
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+          std::vector<Mesh::VertexHandle> quad{grid_point(axis, high, i, j), grid_point(axis, high, i + 1, j),
+                                               grid_point(axis, high, i + 1, j + 1), grid_point(axis, high, i, j + 1)};
+          if (!high) std::reverse(quad.begin(), quad.end());  // outward
+          m.add_face(quad);
+        }
+  m.update_normals();
+}
+
+TEST(FaceFrame, TheRetryInTheFrameCarriesTheProgressOn) {
+  // Pair 4's union is refused in world coordinates (the other results made): tried again in the face
+  // frame once the first try has ended. Watched from another thread the bar never runs back (it
+  // did: from 0.96 to 0). Each try takes milliseconds (the far cube): run several, each watched from
+  // before it starts.
+  const auto placements = test::flush_turned_placements(60, 1.0);
+  const auto& [offset, angle, axis] = placements[4];
+  const glm::dmat4 turn = glm::rotate(glm::dmat4(1.0), angle, axis);
+  Mesh b = test::unit_cube(offset);
+  add_far_grid_cube(b, 20);
+  b = test::transformed(b, turn);
+  const Mesh a = test::transformed(test::unit_cube(), turn);
+  int ran_back = 0;
+  for (int run = 0; run < 5; ++run) {
+    BooleanProgress progress;
+    std::atomic<bool> watching{false}, finished{false}, back{false};
+    std::thread watch([&] {
+      double last = 0;
+      watching = true;
+      while (!finished) {
+        const double now = progress.fraction.load();
+        if (now < last) back = true;
+        last = now;
+      }
+    });
+    while (!watching) std::this_thread::yield();
+    const BooleanResults r = boolean_all(a, b, &progress);
+    finished = true;
+    watch.join();
+    ASSERT_TRUE(r.made(BooleanOp::Union)) << r.errors[0];
+    EXPECT_EQ(progress.fraction.load(), 1.0);
+    ran_back += back;
+  }
+  EXPECT_EQ(ran_back, 0) << "of 5 runs";
 }
 
 }  // namespace
