@@ -14,6 +14,9 @@ Vec3 newell_normal(const std::vector<Vec3>& corners);
 // The same of a mesh face's corners (the same sums in the same order), without copying them out.
 Vec3 newell_normal(const Mesh& mesh, Mesh::FaceHandle f);
 
+// The point of triangle abc nearest to p.
+Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c);
+
 // The axis (0, 1, 2) a normal is most along: dropping it projects a polygon onto the coordinate
 // plane that keeps it largest.
 int dominant_axis(const Vec3& normal);

@@ -15,6 +15,7 @@
 #include <iostream>
 #include <set>
 
+#include "unit/faces_within_inputs.hpp"
 #include "unit/test_meshes.hpp"
 #include "unit/test_paths.hpp"
 
@@ -78,7 +79,10 @@ void expect_volume_identities(const Mesh& a, const Mesh& b) {
   EXPECT_NEAR((vu + vi) / scale, (va + vb) / scale, 1e-9);
   EXPECT_NEAR(vab / scale, (va - vi) / scale, 1e-9);
   EXPECT_NEAR(vba / scale, (vb - vi) / scale, 1e-9);
-  for (const Mesh* m : {&r.union_of, &r.intersection, &r.a_minus_b, &r.b_minus_a}) expect_closed_manifold(*m, "result");
+  for (const Mesh* m : {&r.union_of, &r.intersection, &r.a_minus_b, &r.b_minus_a}) {
+    expect_closed_manifold(*m, "result");
+    EXPECT_EQ(test::faces_outside_every_input_face(*m, a, b, test::in_face_tolerance(a, b)), 0) << "result faces in no one input face";
+  }
 }
 
 // A closed mesh turned inside out bounds no solid: refused before any work, naming which input; the
@@ -202,7 +206,11 @@ TEST(Boolean, TheQuadHorseAgainstItselfMovedGivesClosedResults) {
     const double tolerance = 1e-12;
     EXPECT_NEAR((vu + vi) / va, (va + vb) / va, tolerance);
     EXPECT_NEAR(mesh_stats(r.a_minus_b).volume / va, (va - vi) / va, tolerance);
-    for (const Mesh* m : {&r.union_of, &r.intersection, &r.a_minus_b, &r.b_minus_a}) expect_closed_manifold(*m, "result");
+    for (const Mesh* m : {&r.union_of, &r.intersection, &r.a_minus_b, &r.b_minus_a}) {
+      expect_closed_manifold(*m, "result");
+      EXPECT_EQ(test::faces_outside_every_input_face(*m, *horse, moved, test::in_face_tolerance(*horse, moved)), 0)
+          << "result faces in no one input face";
+    }
     if (!planar) {
       EXPECT_GT(mesh_stats(r.union_of).face_degrees.at(4), mesh_stats(r.union_of).faces / 2) << "mostly quads still";
     }

@@ -17,6 +17,7 @@
 #include "modelling/boolean.hpp"
 #include "modelling/rounding_snap.hpp"
 #include "peer/cgal_mesh.hpp"
+#include "unit/faces_within_inputs.hpp"
 #include "unit/test_meshes.hpp"
 
 namespace airclay {
@@ -63,6 +64,8 @@ void expect_volumes_match_cgal(const Mesh& a, const Mesh& b) {
     ASSERT_TRUE(theirs) << to_string(op.op);
     EXPECT_TRUE(ours.made(op.op)) << to_string(op.op) << ": " << ours.errors[int(op.op)];
     EXPECT_NEAR(mesh_stats(ours.get(op.op)).volume / scale, *theirs / scale, 1e-6) << to_string(op.op);
+    EXPECT_EQ(test::faces_outside_every_input_face(ours.get(op.op), a, b, test::in_face_tolerance(a, b)), 0)
+        << to_string(op.op) << ": result faces in no one input face";
   }
 }
 
@@ -117,7 +120,7 @@ struct SweepTally {
 };
 
 // One result against CGAL's: both refuse it (it could not be a manifold), or ours is a closed manifold
-// (or empty) with CGAL's volume.
+// (or empty) with CGAL's volume and every face inside one input face.
 void expect_result_matches_cgal(const Mesh& a, const Mesh& b, const CgalOp& op, double scale, SweepTally& tally) {
   const std::optional<double> theirs = cgal_volume(a, b, op);
   std::string refusal;
@@ -130,6 +133,8 @@ void expect_result_matches_cgal(const Mesh& a, const Mesh& b, const CgalOp& op, 
   const MeshStats st = mesh_stats(*ours);
   EXPECT_NEAR(st.volume / scale, *theirs / scale, 1e-9);
   EXPECT_TRUE(ours->n_faces() == 0 || (st.closed && st.manifold && st.isolated_vertices == 0));
+  const int outside = test::faces_outside_every_input_face(*ours, a, b, test::in_face_tolerance(a, b));
+  EXPECT_EQ(outside, 0) << "result faces in no one input face";
   tally.overlapping += op.op == BooleanOp::Intersection && st.volume > 0;
   ++tally.matched;
 }
@@ -195,7 +200,8 @@ TEST(BooleanVsCgal, CornerPolyAgainstItselfOnAHalfUnitGrid) {
 
 // Nearly coplanar: the same kind of placements with B turned by a rotation matrix (quarter turns
 // about z leave 1e-16 residues), against CGAL, whose exact predicates see general position there.
-// Each of our results is refused or named in one line, or matches CGAL's volume as a closed manifold.
+// Each of our results is refused or named in one line, or matches CGAL's volume as a closed manifold
+// with every face inside one input face.
 TEST(BooleanVsCgal, NearlyCoplanarPlacementsAreRightOrRefused) {
   const Mesh quad = test::unit_cube();
   const Mesh l = read_mesh(test::cgal("corner_poly.off"));
@@ -249,6 +255,8 @@ TEST(BooleanVsCgal, NearlyCoplanarPlacementsAreRightOrRefused) {
         ++made_from_snapped;
       }
       EXPECT_NEAR(st.volume / scale, *expected / scale, 1e-9);
+      const int outside = test::faces_outside_every_input_face(*ours, a, b, test::in_face_tolerance(a, b));
+      EXPECT_EQ(outside, 0) << "result faces in no one input face";
       ++matched;
     }
   }
@@ -260,8 +268,28 @@ TEST(BooleanVsCgal, NearlyCoplanarPlacementsAreRightOrRefused) {
   EXPECT_EQ(cgal_refused, 0) << "results that would touch themselves along a line are refused, as CGAL does";
 }
 
+// The in-face check the sweeps below run sees what it is for: a union of offset cubes passes, the
+// same with one vertex where the curve crosses moved a millionth off its faces fails there, and the
+// union turned a little about the vertical fails everywhere.
+TEST(BooleanVsCgal, TheInFaceCheckFindsAFaceOffItsInputFace) {
+  const Mesh a = test::unit_cube(), b = test::unit_cube({0.5, 0.5, 0.5});
+  const Mesh u = boolean(a, b, BooleanOp::Union);
+  const double tolerance = test::in_face_tolerance(a, b);
+  EXPECT_EQ(test::faces_outside_every_input_face(u, a, b, tolerance), 0);
+  Mesh moved = u;
+  for (auto v : moved.vertices())
+    if (moved.point(v) == Vec3(1, 1, 0.5)) moved.set_point(v, Vec3(1, 1, 0.5) + Vec3(1e-6, 0, 0));
+  EXPECT_EQ(test::faces_outside_every_input_face(moved, a, b, tolerance), 2) << "the two faces at (1, 1, 0.5) on x = 1";
+  const Mesh turned = test::transformed(u, glm::translate(glm::dmat4(1.0), glm::dvec3(0.75)) *
+                                               glm::rotate(glm::dmat4(1.0), 0.3, glm::dvec3(0, 0, 1)) *
+                                               glm::translate(glm::dmat4(1.0), glm::dvec3(-0.75)));
+  EXPECT_EQ(test::faces_outside_every_input_face(turned, a, b, tolerance), int(u.n_faces()))
+      << "the top and bottom too: in their planes, but their corners out of the input faces";
+}
+
 // CGAL's own corefinement suite (shared/data/boolean/cgal-coref/pairs.txt) with CGAL's expected
-// success flags: where CGAL succeeds we do, with CGAL's volume for closed inputs and a closed manifold;
+// success flags: where CGAL succeeds we do, every face inside one input face, with CGAL's volume for
+// closed inputs and a closed manifold;
 // where CGAL reports that a result cannot be a manifold we refuse it too: all 56. (Until session 8,
 // edge_tangent_to_cube's A \\ B was the one difference: B touches A's top from inside along an edge,
 // and we made a mesh that touches itself there, combinatorially manifold since the touching line is
@@ -293,6 +321,8 @@ TEST(BooleanVsCgal, CgalCorefinementSuiteWithItsExpectedFlags) {
       if (!ours || !closed) continue;
       const MeshStats st = mesh_stats(*ours);
       EXPECT_TRUE(ours->n_faces() == 0 || (st.closed && st.manifold && st.isolated_vertices == 0));
+      const int outside = test::faces_outside_every_input_face(*ours, a, b, test::in_face_tolerance(a, b));
+      EXPECT_EQ(outside, 0) << "result faces in no one input face";
       const std::optional<double> theirs = cgal_volume(a, b, op);
       ASSERT_TRUE(theirs);
       EXPECT_NEAR(st.volume / scale, *theirs / scale, 1e-6);
@@ -306,8 +336,9 @@ TEST(BooleanVsCgal, CgalCorefinementSuiteWithItsExpectedFlags) {
 
 // mcut's 64 benchmark pairs (many touching, coplanar, open or crossing themselves) against CGAL: every
 // result we refuse, CGAL refuses too (as not a manifold, or its inputs cross themselves: CGAL's
-// corefinement then returns false or throws), and where both make one of two closed inputs the
-// volumes agree. (Measured 2026-12-17: 23 results refused by us, all 23 by CGAL.)
+// corefinement then returns false or throws), every face of ours lies inside one input face (the
+// float32 boxes' non-planar faces included, read as the intersection reads them), and where both make
+// one of two closed inputs the volumes agree. (Measured 2026-12-17: 23 results refused by us, all 23 by CGAL.)
 TEST(BooleanVsCgal, McutPairsWeRefuseCgalRefusesToo) {
   int ours_refused = 0, compared = 0;
   for (int i = 0; i < 64; ++i) {
@@ -335,6 +366,8 @@ TEST(BooleanVsCgal, McutPairsWeRefuseCgalRefusesToo) {
         EXPECT_FALSE(theirs) << "we refused what CGAL makes: " << error;
         continue;
       }
+      const int outside = test::faces_outside_every_input_face(r.get(op.op), a, b, test::in_face_tolerance(a, b));
+      EXPECT_EQ(outside, 0) << "result faces in no one input face";
       if (!theirs || !sa.closed || !sb.closed) continue;
       const double scale = std::max(std::abs(sa.volume), std::abs(sb.volume));
       EXPECT_NEAR(mesh_stats(r.get(op.op)).volume / scale, *theirs / scale, 1e-6);
@@ -375,7 +408,8 @@ int vertices_off_the_edges(const Mesh& result, const Mesh& a, const Mesh& b, dou
 // rotation: no face is axis-aligned, so the contact is a rounding off coplanar everywhere and the
 // coordinates lie on no grid the snap could restore in the world's axes. Tried again in A's face frame
 // (modelling/face_frame.hpp), where the shared faces are axis planes to a rounding and the snap makes
-// them one. Every result made is closed with CGAL's volume; the others are refused in one line.
+// them one. Every result made is closed with CGAL's volume, every face inside one input face; the
+// others are refused in one line.
 // (Measured 2026-12-17: before the face frame 189 of 240 right, 35 refused where CGAL makes them with
 // slivers; with it 221 right, 3 refused; 16 refused by CGAL.)
 TEST(BooleanVsCgal, BoxesSideBySideTurnedTogetherAreRightOrRefused) {
@@ -403,6 +437,8 @@ TEST(BooleanVsCgal, BoxesSideBySideTurnedTogetherAreRightOrRefused) {
       EXPECT_TRUE(ours->n_faces() == 0 || (st.closed && st.manifold && st.isolated_vertices == 0));
       EXPECT_NEAR(st.volume, *theirs, 1e-9);
       sliver += vertices_off_the_edges(*ours, a, b, 1e-9) > 0;
+      const int outside = test::faces_outside_every_input_face(*ours, a, b, test::in_face_tolerance(a, b));
+      EXPECT_EQ(outside, 0) << "result faces in no one input face";
       ++right;
     }
   }
