@@ -1030,6 +1030,30 @@ Classified classify_with_contacts(const Mesh& a, const Mesh& b, const Reporter& 
   return c;
 }
 
+// Whether a crossing point lies a rounding from an end of its edge, not at it (at it, it is a contact
+// the perturbation decides): a vertex meant to be on the other mesh's face.
+bool crossing_a_rounding_from_a_vertex(const MeshIntersection& x, const Mesh& a, const Mesh& b) {
+  const Mesh* mesh[2] = {&a, &b};
+  const double tolerance = rounding_tolerance(a, b);
+  for (const IntersectionPoint& p : x.points) {
+    if (p.edge < 0) continue;
+    const Mesh& m = *mesh[p.edge_mesh];
+    int ends[2];
+    if (p.edge < int(m.n_edges())) {
+      const auto h = m.halfedge_handle(Mesh::EdgeHandle(p.edge), 0);
+      ends[0] = m.from_vertex_handle(h).idx(), ends[1] = m.to_vertex_handle(h).idx();
+    } else {
+      const VirtualEdge& v = x.virtual_edges[p.edge_mesh][std::size_t(p.edge) - m.n_edges()];
+      ends[0] = v.from, ends[1] = v.to;
+    }
+    for (int end : ends) {
+      const double d = (p.position - m.point(Mesh::VertexHandle(end))).norm();
+      if (d > 0 && d <= tolerance) return true;
+    }
+  }
+  return false;
+}
+
 // The perturbed intersection first (the fast path, and every contact it can decide); where it
 // cannot — coplanar faces, or contacts the perturbation moves apart so that the curve would end
 // inside a face or meet itself (tangent surfaces, open meshes ending on the other's edges) — contact
@@ -1052,6 +1076,9 @@ Classified classify(const Mesh& a, const Mesh& b, const Reporter& report = {}) {
         break;
       }
     }
+    // So are faces that meet a rounding past flush: the other's faces then cross the one's edges a
+    // rounding from their ends (a sliver of a solid, 1e-17 thick, where the faces overlap).
+    if (!c.rounding_apart) c.rounding_apart = crossing_a_rounding_from_a_vertex(c.x, a, b);
     return c;
   } catch (const DegenerateContact&) {
     Classified c = classify_with_contacts(a, b, report);

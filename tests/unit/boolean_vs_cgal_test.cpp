@@ -444,14 +444,14 @@ TEST(BooleanVsCgal, BoxesSideBySideTurnedTogetherAreRightOrRefused) {
   }
   std::cout << right << " turned side-by-side results match CGAL, " << refused << " refused by us, " << cgal_refused
             << " refused by CGAL; " << sliver << " of ours keep vertices neither corners nor where edges cross\n";
-  // 189 and 35 before the retry in A's face frame (session 12); 221 and 3 with it. Of the 221, the four
-  // of one placement (pair 12: a face against half a face) keep a sliver (the intersection 6 faces of
-  // volume 4e-17): decided as given, a rounding off coplanar; the near-parallel test does not send
-  // them to the face frame, or the frame does not settle them (not found out, session 12). A known
-  // gap, held here so that it does not grow.
+  // 189 and 35 before the retry in A's face frame (session 12); 221 and 3 with it. Until session 13
+  // the four of one placement (pair 12: a face against half a face, B a rounding into A) kept a sliver
+  // (the intersection 6 faces of volume 4e-17): the faces that cross there are at right angles, so the
+  // near-parallel test did not send them to the frame; now a crossing a rounding from its edge's end
+  // does, and the frame gives the pure union.
   EXPECT_GE(right, 218);
   EXPECT_LE(refused, 6);
-  EXPECT_LE(sliver, 4);
+  EXPECT_EQ(sliver, 0);
 }
 
 }  // namespace
