@@ -409,9 +409,9 @@ int vertices_off_the_edges(const Mesh& result, const Mesh& a, const Mesh& b, dou
 // coordinates lie on no grid the snap could restore in the world's axes. Tried again in A's face frame
 // (modelling/face_frame.hpp), where the shared faces are axis planes to a rounding and the snap makes
 // them one. Every result made is closed with CGAL's volume, every face inside one input face; the
-// others are refused in one line.
+// others are refused in one line, and only where the placement unturned is refused too.
 // (Measured 2026-12-17: before the face frame 189 of 240 right, 35 refused where CGAL makes them with
-// slivers; with it 221 right, 3 refused; 16 refused by CGAL.)
+// slivers; with it 221 right, 3 refused (boxes sharing an edge); 16 refused by CGAL.)
 TEST(BooleanVsCgal, BoxesSideBySideTurnedTogetherAreRightOrRefused) {
   int right = 0, refused = 0, cgal_refused = 0, sliver = 0;
   const auto placements = test::flush_turned_placements(60, 1.0);
@@ -431,6 +431,11 @@ TEST(BooleanVsCgal, BoxesSideBySideTurnedTogetherAreRightOrRefused) {
       if (!ours) {
         ++refused;
         EXPECT_EQ(refusal.find('\n'), std::string::npos);
+        // Only what cannot be a manifold: the same placement unturned is refused too (boxes that
+        // share only an edge), where CGAL sees the turned boxes a rounding apart or overlapping.
+        std::string unturned_refusal;
+        EXPECT_FALSE(boolean_or_refusal(test::unit_cube(), test::unit_cube(offset), op.op, unturned_refusal))
+            << "refused turned, made unturned: " << refusal;
         continue;
       }
       const MeshStats st = mesh_stats(*ours);
@@ -444,13 +449,14 @@ TEST(BooleanVsCgal, BoxesSideBySideTurnedTogetherAreRightOrRefused) {
   }
   std::cout << right << " turned side-by-side results match CGAL, " << refused << " refused by us, " << cgal_refused
             << " refused by CGAL; " << sliver << " of ours keep vertices neither corners nor where edges cross\n";
-  // 189 and 35 before the retry in A's face frame (session 12); 221 and 3 with it. Until session 13
+  // 189 and 35 before the retry in A's face frame (session 12); 221 and 3 with it, the 3 unions of
+  // boxes that share only an edge (refused unturned too, as CGAL refuses them there). Until session 13
   // the four of one placement (pair 12: a face against half a face, B a rounding into A) kept a sliver
   // (the intersection 6 faces of volume 4e-17): the faces that cross there are at right angles, so the
   // near-parallel test did not send them to the frame; now a crossing a rounding from its edge's end
   // does, and the frame gives the pure union.
   EXPECT_GE(right, 218);
-  EXPECT_LE(refused, 6);
+  EXPECT_LE(refused, 3);
   EXPECT_EQ(sliver, 0);
 }
 
