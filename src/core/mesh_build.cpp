@@ -13,7 +13,8 @@ namespace {
 // from its vertex (faces.corners()[k]) to the next corner's (to[k]).
 struct Pairing {
   HugeVector<int> to;
-  HugeVector<int> out_start, out_corners;  // per vertex: its outgoing corners (a table, not a search)
+  HugeVector<int> out_start, out_corners;  // per vertex: its outgoing corners (a table, not a search;
+                                            // freed once paired: out_start still gives the degrees)
   HugeVector<int> twin;                     // per corner: its twin corner, or -1 on the boundary
   std::size_t edges = 0;
 };
@@ -56,6 +57,7 @@ bool pair_corners(const PolygonFaces& faces, int vertices, Pairing& p) {
         break;
       }
   }
+  HugeVector<int>().swap(p.out_corners);  // the connectivity's own table of a corner each takes its place
   return true;
 }
 
@@ -105,10 +107,12 @@ bool write_connectivity(Mesh& out, const PolygonFaces& faces, const Pairing& p) 
   }
   auto handle = [](int h) { return Mesh::HalfedgeHandle(h); };
   HugeVector<int> boundary_out(out.n_vertices(), -1);  // per vertex: its outgoing boundary halfedge
+  HugeVector<int> first_out(out.n_vertices(), -1);  // per vertex: its first outgoing corner's halfedge
   for (std::size_t f = 0, k = 0; f < faces.size(); ++f) {
     const std::size_t first = k, n = faces[f].size();
     for (; k < first + n; ++k) {
       const auto h = handle(halfedge[k]);
+      if (first_out[from[k]] < 0) first_out[from[k]] = halfedge[k];
       out.set_vertex_handle(h, Mesh::VertexHandle(p.to[k]));
       out.set_face_handle(h, Mesh::FaceHandle(int(f)));
       out.set_next_halfedge_handle(h, handle(halfedge[k + 1 < first + n ? k + 1 : first]));
@@ -134,7 +138,7 @@ bool write_connectivity(Mesh& out, const PolygonFaces& faces, const Pairing& p) 
   for (int u = 0; u < int(out.n_vertices()); ++u) {
     const int degree = p.out_start[u + 1] - p.out_start[u];
     if (degree == 0) continue;
-    const auto first = handle(boundary_out[u] >= 0 ? boundary_out[u] : halfedge[p.out_corners[p.out_start[u]]]);
+    const auto first = handle(boundary_out[u] >= 0 ? boundary_out[u] : first_out[u]);
     out.set_halfedge_handle(Mesh::VertexHandle(u), first);
     // One fan: turning round u from its first halfedge meets all the others.
     int seen = 0;

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <future>
+#include <thread>
 #include <map>
 #include <optional>
 #include <set>
@@ -672,6 +673,10 @@ void assemble(Mesh& out, const std::vector<Part>& parts, const Mesh* mesh[2], co
     for (std::size_t v = 0; v < removable.size(); ++v) removable[v] = removable[v] && !needed[v];
     remove_straight_vertices(held, removable, out);
   }
+  // The node tables are done with: free them before the mesh's own tables are built (four results
+  // assembled side by side would hold them all at once).
+  HugeVector<int>().swap(vertex);
+  std::unordered_map<Vec3, int, PositionHash>().swap(crossing_at);
   if (contact_mode) {  // solids touching at a point keep one vertex each there
     for (int v : split_pinched_vertices(held, int(out.n_vertices()))) {
       const Vec3 at = out.point(Mesh::VertexHandle(v));  // a copy: adding a vertex may move the points
@@ -1186,8 +1191,9 @@ bool attempt(const Mesh& a, const Mesh& b, std::span<const BooleanOp> ops, const
   const Classified c = checked_classify(a, b, report);
   report.at(0.8);
   const QuietOpenMesh quiet;
-  // The assemblies only read what classify() made: build them side by side (most of the cost of
-  // four results is making four meshes). One that cannot be a manifold is named, not made.
+  // The assemblies only read what classify() made: build them side by side, one lane per core (most
+  // of the cost of four results is making four meshes; more lanes than cores would only hold more
+  // of their temporary tables at once). One that cannot be a manifold is named, not made.
   auto make = [&](BooleanOp op) {
     try {
       assemble_op(*out[int(op)], op, c, a, b);
@@ -1196,9 +1202,13 @@ bool attempt(const Mesh& a, const Mesh& b, std::span<const BooleanOp> ops, const
       errors[int(op)] = e.what();
     }
   };
+  const std::size_t lanes = std::min<std::size_t>(ops.size(), std::max(1u, std::thread::hardware_concurrency()));
+  auto lane = [&](std::size_t first) {
+    for (std::size_t k = first; k < ops.size(); k += lanes) make(ops[k]);
+  };
   std::vector<std::future<void>> others;
-  for (std::size_t k = 1; k < ops.size(); ++k) others.push_back(std::async(std::launch::async, make, ops[k]));
-  make(ops[0]);
+  for (std::size_t l = 1; l < lanes; ++l) others.push_back(std::async(std::launch::async, lane, l));
+  lane(0);
   for (auto& f : others) f.get();
   return c.rounding_apart;
 }

@@ -7,6 +7,7 @@
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 
+#include <array>
 #include <cmath>
 #include <functional>
 
@@ -105,6 +106,29 @@ void BM_CgalCorefineUnion_Triangles(benchmark::State& state) {
   });
 }
 
+// The peer for all four results: CGAL's corefinement asked for the four outputs at once (one
+// corefinement, four meshes), for its time and its peak beside ours.
+void cgal_all_four(CgalMesh& a, CgalMesh& b) {
+  CgalMesh out[4];
+  const std::array<boost::optional<CgalMesh*>, 4> outputs{&out[0], &out[1], &out[2], &out[3]};
+  const std::array<bool, 4> made = PMP::corefine_and_compute_boolean_operations(a, b, outputs);
+  benchmark::DoNotOptimize(made);
+}
+
+void BM_CgalCorefineAllFour_Triangles(benchmark::State& state) {
+  const int n = side_for(state.range(0));
+  const CgalMesh a = to_cgal(cube_sphere(n, Vec3(0, 0, 0), true)), b = to_cgal(cube_sphere(n, Vec3(0.5, 0.3, 0.2), true));
+  for (auto _ : state) {
+    state.PauseTiming();
+    CgalMesh a2 = a, b2 = b;  // corefinement changes its inputs
+    state.ResumeTiming();
+    cgal_all_four(a2, b2);
+  }
+  state.counters["faces_each"] = double(a.number_of_faces());
+  CgalMesh a2 = a, b2 = b;
+  peak_memory(state, [&] { cgal_all_four(a2, b2); });
+}
+
 void BM_AirclayBooleanAllFour_Quads(benchmark::State& state) {
   const int n = int(std::lround(std::sqrt(double(state.range(0)) / 6.0)));
   const Mesh a = cube_sphere(n, Vec3(0, 0, 0), false), b = cube_sphere(n, Vec3(0.5, 0.3, 0.2), false);
@@ -121,26 +145,34 @@ void BM_AirclayUnion_Quads(benchmark::State& state) {
   peak_memory(state, [&] { benchmark::DoNotOptimize(boolean(a, b, BooleanOp::Union)); });
 }
 
-void BM_CgalTriangulateAndCorefineUnion_Quads(benchmark::State& state) {
+// CGAL works on triangles: the triangulation is part of its cost on the quad spheres.
+void cgal_triangulated_quads(benchmark::State& state, const std::function<void(CgalMesh&, CgalMesh&)>& boolean) {
   const int n = int(std::lround(std::sqrt(double(state.range(0)) / 6.0)));
   const CgalMesh a = to_cgal(cube_sphere(n, Vec3(0, 0, 0), false)), b = to_cgal(cube_sphere(n, Vec3(0.5, 0.3, 0.2), false));
+  auto run = [&](CgalMesh& a2, CgalMesh& b2) {
+    PMP::triangulate_faces(a2);
+    PMP::triangulate_faces(b2);
+    boolean(a2, b2);
+  };
   for (auto _ : state) {
     state.PauseTiming();
-    CgalMesh a2 = a, b2 = b, out;
+    CgalMesh a2 = a, b2 = b;
     state.ResumeTiming();
-    PMP::triangulate_faces(a2);  // CGAL works on triangles: the triangulation is part of its cost here
-    PMP::triangulate_faces(b2);
-    benchmark::DoNotOptimize(PMP::corefine_and_compute_union(a2, b2, out));
+    run(a2, b2);
   }
   state.counters["faces_each"] = double(a.number_of_faces());
   CgalMesh a2 = a, b2 = b;
-  peak_memory(state, [&] {
+  peak_memory(state, [&] { run(a2, b2); });
+}
+
+void BM_CgalTriangulateAndCorefineUnion_Quads(benchmark::State& state) {
+  cgal_triangulated_quads(state, [](CgalMesh& a, CgalMesh& b) {
     CgalMesh out;
-    PMP::triangulate_faces(a2);
-    PMP::triangulate_faces(b2);
-    benchmark::DoNotOptimize(PMP::corefine_and_compute_union(a2, b2, out));
+    benchmark::DoNotOptimize(PMP::corefine_and_compute_union(a, b, out));
   });
 }
+
+void BM_CgalTriangulateAndCorefineAllFour_Quads(benchmark::State& state) { cgal_triangulated_quads(state, cgal_all_four); }
 
 // What a Boolean the inputs leave undecided pays before it is tried again: coordinates a rounding
 // apart made one (modelling/rounding_snap.hpp). Here nothing moves: every coordinate is looked at.
@@ -163,9 +195,11 @@ BENCHMARK(BM_SelfIntersectionCheck_Triangles)->Arg(131072)->Unit(benchmark::kMil
 BENCHMARK(BM_AirclayBooleanAllFour_Triangles)->Arg(8192)->Arg(32768)->Arg(131072)->Arg(524288)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AirclayUnion_Triangles)->Arg(8192)->Arg(32768)->Arg(131072)->Arg(524288)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CgalCorefineUnion_Triangles)->Arg(8192)->Arg(32768)->Arg(131072)->Arg(524288)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CgalCorefineAllFour_Triangles)->Arg(8192)->Arg(32768)->Arg(131072)->Arg(524288)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AirclayBooleanAllFour_Quads)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AirclayUnion_Quads)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CgalTriangulateAndCorefineUnion_Quads)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CgalTriangulateAndCorefineAllFour_Quads)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace airclay
