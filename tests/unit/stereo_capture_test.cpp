@@ -116,7 +116,13 @@ TEST(StereoCapture, FramesOfTheWrongSizeAreCountedAndSkipped) {
   o.left = o.right = (dir / "small_%d.png").string();
   o.pace_fps = 100;
   StereoCapture capture(o);
-  std::this_thread::sleep_for(std::chrono::milliseconds(150));
+  // Five frames at 100 a second: 50 ms, given up to 5 s (the suite's other tests load both cores,
+  // and the capture thread opens the video module first).
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (capture.corrupt() < 4u && std::chrono::steady_clock::now() < until) {
+    EXPECT_FALSE(capture.take_pair());
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
   EXPECT_FALSE(capture.take_pair());
   EXPECT_GE(capture.corrupt(), 4u);
 }
