@@ -2,11 +2,9 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <future>
-#include <thread>
 #include <map>
 #include <optional>
 #include <set>
@@ -674,10 +672,6 @@ void assemble(Mesh& out, const std::vector<Part>& parts, const Mesh* mesh[2], co
     for (std::size_t v = 0; v < removable.size(); ++v) removable[v] = removable[v] && !needed[v];
     remove_straight_vertices(held, removable, out);
   }
-  // The node tables are done with: free them before the mesh's own tables are built (four results
-  // assembled side by side would hold them all at once).
-  HugeVector<int>().swap(vertex);
-  std::unordered_map<Vec3, int, PositionHash>().swap(crossing_at);
   if (contact_mode) {  // solids touching at a point keep one vertex each there
     for (int v : split_pinched_vertices(held, int(out.n_vertices()))) {
       const Vec3 at = out.point(Mesh::VertexHandle(v));  // a copy: adding a vertex may move the points
@@ -1101,40 +1095,18 @@ Classified classify(const Mesh& a, const Mesh& b, const Reporter& report = {}) {
 // Which polygons each result takes (table 4.2). A coplanar contact is kept once where both solids
 // are on one side of it (union, intersection) and by the difference whose solid it bounds where they
 // are on opposite sides; the pure union keeps nothing of it.
-std::vector<Part> parts_of(BooleanOp op, const Classified& c) {
-  const SplitMesh* s = c.split;
-  //                        Outside, Inside, ContactSame, ContactOpposite
-  constexpr std::array<bool, 4> outside{true, false, false, false}, inside{false, true, false, false};
-  switch (op) {
-    case BooleanOp::Union: return {{&s[0], {true, false, true, false}}, {&s[1], outside}};
-    case BooleanOp::Intersection: return {{&s[0], {false, true, true, false}}, {&s[1], inside}};
-    case BooleanOp::AMinusB: return {{&s[0], {true, false, false, true}}, {&s[1], inside, true}};
-    case BooleanOp::BMinusA: return {{&s[1], {true, false, false, true}}, {&s[0], inside, true}};
-  }
-  return {};
-}
-
-// The asked results, largest first (by the polygons each takes): the order the assembly lanes take
-// them in, so that the last to finish is a small one.
-std::vector<BooleanOp> largest_first(std::span<const BooleanOp> ops, const Classified& c) {
-  std::array<std::array<std::size_t, 4>, 2> by_place{};  // per side: polygons per Place
-  for (int side = 0; side < 2; ++side)
-    for (Place p : c.split[side].place) ++by_place[side][std::size_t(p)];
-  auto size = [&](BooleanOp op) {
-    std::size_t n = 0;
-    for (const Part& part : parts_of(op, c))
-      for (std::size_t p = 0; p < 4; ++p) n += part.take[p] ? by_place[part.split == &c.split[0] ? 0 : 1][p] : 0;
-    return n;
-  };
-  std::vector<BooleanOp> out(ops.begin(), ops.end());
-  std::stable_sort(out.begin(), out.end(), [&](BooleanOp x, BooleanOp y) { return size(x) > size(y); });
-  return out;
-}
-
 void assemble_op(Mesh& out, BooleanOp op, const Classified& c, const Mesh& a, const Mesh& b) {
   const Mesh* mesh[2] = {&a, &b};
   const SplitMesh* s = c.split;
-  const std::vector<Part> parts = parts_of(op, c);
+  //                        Outside, Inside, ContactSame, ContactOpposite
+  constexpr std::array<bool, 4> outside{true, false, false, false}, inside{false, true, false, false};
+  std::vector<Part> parts;
+  switch (op) {
+    case BooleanOp::Union: parts = {{&s[0], {true, false, true, false}}, {&s[1], outside}}; break;
+    case BooleanOp::Intersection: parts = {{&s[0], {false, true, true, false}}, {&s[1], inside}}; break;
+    case BooleanOp::AMinusB: parts = {{&s[0], {true, false, false, true}}, {&s[1], inside, true}}; break;
+    case BooleanOp::BMinusA: parts = {{&s[1], {true, false, false, true}}, {&s[0], inside, true}}; break;
+  }
   for (const auto& line : c.touching) {
     bool takes[2] = {false, false};
     for (const Part& part : parts) {
@@ -1214,10 +1186,8 @@ bool attempt(const Mesh& a, const Mesh& b, std::span<const BooleanOp> ops, const
   const Classified c = checked_classify(a, b, report);
   report.at(0.8);
   const QuietOpenMesh quiet;
-  // The assemblies only read what classify() made: build them side by side, one lane per core (most
-  // of the cost of four results is making four meshes; more lanes than cores would only hold more
-  // of their temporary tables at once), each lane taking the next largest result left. One that
-  // cannot be a manifold is named, not made.
+  // The assemblies only read what classify() made: build them side by side (most of the cost of
+  // four results is making four meshes). One that cannot be a manifold is named, not made.
   auto make = [&](BooleanOp op) {
     try {
       assemble_op(*out[int(op)], op, c, a, b);
@@ -1226,15 +1196,9 @@ bool attempt(const Mesh& a, const Mesh& b, std::span<const BooleanOp> ops, const
       errors[int(op)] = e.what();
     }
   };
-  const std::vector<BooleanOp> order = ops.size() > 1 ? largest_first(ops, c) : std::vector<BooleanOp>(ops.begin(), ops.end());
-  const std::size_t lanes = std::min<std::size_t>(ops.size(), std::max(1u, std::thread::hardware_concurrency()));
-  std::atomic<std::size_t> next{0};
-  auto lane = [&] {
-    for (std::size_t k; (k = next++) < order.size();) make(order[k]);
-  };
   std::vector<std::future<void>> others;
-  for (std::size_t l = 1; l < lanes; ++l) others.push_back(std::async(std::launch::async, lane));
-  lane();
+  for (std::size_t k = 1; k < ops.size(); ++k) others.push_back(std::async(std::launch::async, make, ops[k]));
+  make(ops[0]);
   for (auto& f : others) f.get();
   return c.rounding_apart;
 }
