@@ -1198,6 +1198,9 @@ bool attempt(const Mesh& a, const Mesh& b, std::span<const BooleanOp> ops, const
   };
   std::vector<std::future<void>> others;
   for (std::size_t k = 1; k < ops.size(); ++k) others.push_back(std::async(std::launch::async, make, ops[k]));
+  // The first asked (the union, with all four) here: the calling thread's heap is kept between calls,
+  // a worker's gives its memory back, so the largest result's pages are not fresh each time. Fewer
+  // threads than results (lanes) held less memory but were slower (docs/architecture.md).
   make(ops[0]);
   for (auto& f : others) f.get();
   return c.rounding_apart;
