@@ -57,7 +57,9 @@ bool pair_corners(const PolygonFaces& faces, int vertices, Pairing& p) {
         break;
       }
   }
-  HugeVector<int>().swap(p.out_corners);  // the connectivity's own table of a corner each takes its place
+  // Freed now, before the connectivity's per-corner halfedge table is allocated: the two would
+  // otherwise be held at once (the connectivity finds each vertex's first halfedge by itself).
+  HugeVector<int>().swap(p.out_corners);
   return true;
 }
 

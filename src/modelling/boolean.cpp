@@ -44,6 +44,17 @@ bool inside_even_odd(const std::vector<std::array<double, 2>>& c, std::array<dou
   return in;
 }
 
+// The two vertices of an edge the intersection names: one of the mesh's own (id < n_edges) or, id
+// n_edges + k, the k-th virtual edge (a non-planar face's diagonal) of mesh `side`.
+std::array<int, 2> edge_ends(const Mesh& mesh, const MeshIntersection& x, int side, int edge) {
+  if (edge < int(mesh.n_edges())) {
+    const auto h = mesh.halfedge_handle(Mesh::EdgeHandle(edge), 0);
+    return {mesh.from_vertex_handle(h).idx(), mesh.to_vertex_handle(h).idx()};
+  }
+  const VirtualEdge& e = x.virtual_edges[side][std::size_t(edge - int(mesh.n_edges()))];
+  return {e.from, e.to};
+}
+
 class Splitter {
  public:
   Splitter(const Mesh& mesh, const Mesh& other, int side, const MeshIntersection& x, bool contacts)
@@ -196,14 +207,7 @@ class Splitter {
     if (p.edge_of(side_) != edge) return std::nullopt;
     const int other_edge = p.edge_of(other_side);
     if (other_edge >= 0) {
-      int u = -1, v = -1;
-      if (other_edge < int(other_.n_edges())) {
-        const auto h = other_.halfedge_handle(Mesh::EdgeHandle(other_edge), 0);
-        u = other_.from_vertex_handle(h).idx(), v = other_.to_vertex_handle(h).idx();
-      } else {
-        const VirtualEdge& e = x_.virtual_edges[other_side][std::size_t(other_edge - int(other_.n_edges()))];
-        u = e.from, v = e.to;
-      }
+      const auto [u, v] = edge_ends(other_, x_, other_side, other_edge);
       return OnSegment{OnSegment::Line, other_.point(Mesh::VertexHandle(u)), other_.point(Mesh::VertexHandle(v))};
     }
     if (p.face < 0) return std::nullopt;
@@ -1038,15 +1042,7 @@ bool crossing_a_rounding_from_a_vertex(const MeshIntersection& x, const Mesh& a,
   for (const IntersectionPoint& p : x.points) {
     if (p.edge < 0) continue;
     const Mesh& m = *mesh[p.edge_mesh];
-    int ends[2];
-    if (p.edge < int(m.n_edges())) {
-      const auto h = m.halfedge_handle(Mesh::EdgeHandle(p.edge), 0);
-      ends[0] = m.from_vertex_handle(h).idx(), ends[1] = m.to_vertex_handle(h).idx();
-    } else {
-      const VirtualEdge& v = x.virtual_edges[p.edge_mesh][std::size_t(p.edge) - m.n_edges()];
-      ends[0] = v.from, ends[1] = v.to;
-    }
-    for (int end : ends) {
+    for (int end : edge_ends(m, x, p.edge_mesh, p.edge)) {
       const double d = (p.position - m.point(Mesh::VertexHandle(end))).norm();
       if (d > 0 && d <= tolerance) return true;
     }
@@ -1206,6 +1202,10 @@ bool attempt(const Mesh& a, const Mesh& b, std::span<const BooleanOp> ops, const
   return c.rounding_apart;
 }
 
+// Each try reports into what is left of the bar, on from where the one before stopped: it never runs
+// back (with_retry puts it at the end).
+Reporter rest_of_bar(BooleanProgress* progress) { return Reporter{progress, progress ? progress->fraction.load() : 0.0, 1.0}; }
+
 // Where the inputs as given leave a result undecided, or their classification found curve points a
 // rounding apart (faces a rounding off coplanar), the Boolean is tried once more with coordinates a
 // rounding apart made one (modelling/rounding_snap.hpp): only then, so a Boolean that succeeds
@@ -1213,10 +1213,6 @@ bool attempt(const Mesh& a, const Mesh& b, std::span<const BooleanOp> ops, const
 // elsewhere; where nothing can be made, the first refusal is the one reported.
 // Returns whether the results were made from a classification that still found curve points a rounding
 // apart (faces a rounding off coplanar that the snap could not make one).
-// Each try reports into what is left of the bar, on from where the one before stopped: it never runs
-// back (with_retry puts it at the end).
-Reporter rest_of_bar(BooleanProgress* progress) { return Reporter{progress, progress ? progress->fraction.load() : 0.0, 1.0}; }
-
 bool with_snap_retry(const Mesh& a, const Mesh& b, std::span<const BooleanOp> ops, BooleanProgress* progress,
                      const Targets& out, Errors& errors) {
   std::exception_ptr failed;

@@ -60,8 +60,8 @@ inline double non_planarity(const std::vector<Vec3>& c) {
 
 // The tolerance the check reads positions to: 1e-9 of the inputs' size (at least 1e-9).
 inline double in_face_tolerance(const Mesh& a, const Mesh& b) {
-  Bounds box = mesh_stats(a).bbox;
-  const Bounds bb = mesh_stats(b).bbox;
+  Bounds box = mesh_bounds(a);
+  const Bounds bb = mesh_bounds(b);
   box.extend(bb.min), box.extend(bb.max);
   return 1e-9 * std::max(1.0, box.size().norm());
 }
