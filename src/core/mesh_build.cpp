@@ -3,6 +3,7 @@
 #include <sys/mman.h>
 
 #include <cstdint>
+#include <limits>
 
 #include "core/parallel.hpp"
 
@@ -10,21 +11,26 @@ namespace airclay {
 namespace {
 
 // The polygons' corners paired into edges before any goes into the mesh. Corner k is the halfedge
-// from its vertex (faces.corners()[k]) to the next corner's (to[k]).
+// from its vertex (faces.corners()[k]) to the next corner's in its face.
 struct Pairing {
-  HugeVector<int> to;
-  HugeVector<int> out_start, out_corners;  // per vertex: its outgoing corners (a table, not a search;
-                                            // freed once paired: out_start still gives the degrees)
-  HugeVector<int> twin;                     // per corner: its twin corner, or -1 on the boundary
+  HugeVector<int> out_start;  // per vertex: where its outgoing corners start (kept: the degrees)
+  HugeVector<int> halfedge;   // per corner: its halfedge, ~ it where the edge has no twin (a boundary)
   std::size_t edges = 0;
 };
 
+constexpr int kUnpaired = std::numeric_limits<int>::min();
+
+// A corner's halfedge, and whether its edge is on the boundary (its other halfedge has no face).
+int halfedge_of(const Pairing& p, int corner) { return p.halfedge[corner] < 0 ? ~p.halfedge[corner] : p.halfedge[corner]; }
+bool on_boundary(const Pairing& p, int corner) { return p.halfedge[corner] < 0; }
+
 // False where the polygons are not well formed (too few corners, a corner twice in one face, a vertex
-// out of range) or an edge is used twice the same way.
+// out of range) or an edge is used twice the same way. Edges are numbered in the order of their first
+// corner, which is their halfedge 0 (its twin, or the boundary, halfedge 1): as add_face numbers them.
 bool pair_corners(const PolygonFaces& faces, int vertices, Pairing& p) {
   const HugeVector<int>& from = faces.corners();
   const int corners = int(from.size());
-  p.to.resize(corners);
+  HugeVector<int> to(corners);  // per corner: the vertex its halfedge goes to
   HugeVector<int> last_face(vertices, -1);
   for (std::size_t f = 0, k = 0; f < faces.size(); ++f) {
     const auto c = faces[f];
@@ -33,33 +39,32 @@ bool pair_corners(const PolygonFaces& faces, int vertices, Pairing& p) {
       const int u = c[i];
       if (u < 0 || u >= vertices || last_face[u] == int(f)) return false;
       last_face[u] = int(f);
-      p.to[k] = c[(i + 1) % c.size()];
+      to[k] = c[(i + 1) % c.size()];
     }
   }
   p.out_start.assign(vertices + 1, 0);
   for (int u : from) ++p.out_start[u + 1];
   for (int v = 0; v < vertices; ++v) p.out_start[v + 1] += p.out_start[v];
-  p.out_corners.resize(corners);
-  HugeVector<int>& fill = last_face;  // reused: where each vertex's next outgoing corner goes
+  HugeVector<int> out_corners(corners);  // per vertex: its outgoing corners (a table, not a search)
+  HugeVector<int>& fill = last_face;     // reused: where each vertex's next outgoing corner goes
   fill.assign(p.out_start.begin(), p.out_start.end() - 1);
-  for (int k = 0; k < corners; ++k) p.out_corners[fill[from[k]]++] = k;
-  p.twin.assign(corners, -1);
+  for (int k = 0; k < corners; ++k) out_corners[fill[from[k]]++] = k;
+  HugeVector<int>().swap(last_face);
+  p.halfedge.assign(corners, kUnpaired);
   for (int k = 0; k < corners; ++k) {
-    const int u = from[k], v = p.to[k];
+    const int u = from[k], v = to[k];
     for (int i = p.out_start[u]; i < p.out_start[u + 1]; ++i)
-      if (p.out_corners[i] != k && p.to[p.out_corners[i]] == v) return false;  // an edge used twice alike
-    if (p.twin[k] >= 0) continue;
-    ++p.edges;
+      if (out_corners[i] != k && to[out_corners[i]] == v) return false;  // an edge used twice alike
+    if (p.halfedge[k] != kUnpaired) continue;  // its twin came first
+    const int h = 2 * int(p.edges++);
+    p.halfedge[k] = ~h;
     for (int i = p.out_start[v]; i < p.out_start[v + 1]; ++i)
-      if (p.to[p.out_corners[i]] == u) {
-        p.twin[k] = p.out_corners[i];
-        p.twin[p.out_corners[i]] = k;
+      if (to[out_corners[i]] == u) {
+        p.halfedge[k] = h;
+        p.halfedge[out_corners[i]] = h + 1;
         break;
       }
   }
-  // Freed now, before the connectivity's per-corner halfedge table is allocated: the two would
-  // otherwise be held at once (the connectivity finds each vertex's first halfedge by itself).
-  HugeVector<int>().swap(p.out_corners);
   return true;
 }
 
@@ -78,12 +83,26 @@ void advise_huge_pages(const std::vector<T, A>& v) {
   advise_huge_pages(v.data(), v.capacity() * sizeof(T));
 }
 
+// Room for a mesh of this size, its large property arrays (points, normals, status flags: most of a
+// mesh's memory) on huge pages.
+void reserve_on_huge_pages(Mesh& mesh, std::size_t vertices, std::size_t edges, std::size_t faces) {
+  mesh.reserve(vertices, edges, faces);
+  advise_huge_pages(mesh.property(mesh.points_pph()).data_vector());
+  advise_huge_pages(mesh.property(mesh.vertex_normals_pph()).data_vector());
+  advise_huge_pages(mesh.property(mesh.face_normals_pph()).data_vector());
+  advise_huge_pages(mesh.property(mesh.vertex_status_pph()).data_vector());
+  advise_huge_pages(mesh.property(mesh.halfedge_status_pph()).data_vector());
+  advise_huge_pages(mesh.property(mesh.edge_status_pph()).data_vector());
+  advise_huge_pages(mesh.property(mesh.face_status_pph()).data_vector());
+}
+
 // OpenMesh's own edge array (two halfedges of 16 bytes per edge: a million-face mesh's largest, 64
 // MiB) is private, but its storage is reachable through its first element once it has one: reserved,
-// grown to one edge, advised, before the rest is written. Likewise its faces.
+// grown to one edge, advised, before the rest is written. Likewise its faces. Reserved only now, with
+// the pairing's tables freed: the two are not held at once.
 void reserve_kernel_on_huge_pages(Mesh& out, std::size_t edges, std::size_t faces) {
   if (edges == 0 || faces == 0) return;
-  out.reserve(out.n_vertices(), edges, faces);
+  reserve_on_huge_pages(out, out.n_vertices(), edges, faces);
   out.resize(out.n_vertices(), 1, 1);
   const auto& first_edge = out.edge(Mesh::EdgeHandle(0));
   const auto& first_face = out.face(Mesh::FaceHandle(0));
@@ -98,40 +117,32 @@ bool write_connectivity(Mesh& out, const PolygonFaces& faces, const Pairing& p) 
   const int corners = int(from.size());
   reserve_kernel_on_huge_pages(out, p.edges, faces.size());
   out.resize(out.n_vertices(), p.edges, faces.size());
-  // An edge per corner without an earlier twin, in corner order: the corner is its halfedge 0.
-  HugeVector<int> halfedge(corners);
-  int edge = 0;
-  for (int k = 0; k < corners; ++k) {
-    if (p.twin[k] >= 0 && p.twin[k] < k) continue;
-    halfedge[k] = 2 * edge;
-    if (p.twin[k] >= 0) halfedge[p.twin[k]] = 2 * edge + 1;
-    ++edge;
-  }
   auto handle = [](int h) { return Mesh::HalfedgeHandle(h); };
   HugeVector<int> boundary_out(out.n_vertices(), -1);  // per vertex: its outgoing boundary halfedge
   HugeVector<int> first_out(out.n_vertices(), -1);  // per vertex: its first outgoing corner's halfedge
   for (std::size_t f = 0, k = 0; f < faces.size(); ++f) {
     const std::size_t first = k, n = faces[f].size();
     for (; k < first + n; ++k) {
-      const auto h = handle(halfedge[k]);
-      if (first_out[from[k]] < 0) first_out[from[k]] = halfedge[k];
-      out.set_vertex_handle(h, Mesh::VertexHandle(p.to[k]));
+      const int to = k + 1 < first + n ? from[k + 1] : from[first];
+      const auto h = handle(halfedge_of(p, int(k)));
+      if (first_out[from[k]] < 0) first_out[from[k]] = h.idx();
+      out.set_vertex_handle(h, Mesh::VertexHandle(to));
       out.set_face_handle(h, Mesh::FaceHandle(int(f)));
-      out.set_next_halfedge_handle(h, handle(halfedge[k + 1 < first + n ? k + 1 : first]));
-      if (p.twin[k] < 0) {  // its twin, halfedge 1 of its edge, is on the boundary, from to[k] back
+      out.set_next_halfedge_handle(h, handle(halfedge_of(p, int(k + 1 < first + n ? k + 1 : first))));
+      if (on_boundary(p, int(k))) {  // its twin, halfedge 1 of its edge, is on the boundary, from `to` back
         const auto b = out.opposite_halfedge_handle(h);
         out.set_vertex_handle(b, Mesh::VertexHandle(from[k]));
-        int& at = boundary_out[p.to[k]];
+        int& at = boundary_out[to];
         if (at >= 0) return false;
         at = b.idx();
       }
     }
     // A face starts where add_face starts it: its halfedge runs from its last corner to its first.
-    out.set_halfedge_handle(Mesh::FaceHandle(int(f)), handle(halfedge[k - 1]));
+    out.set_halfedge_handle(Mesh::FaceHandle(int(f)), handle(halfedge_of(p, int(k - 1))));
   }
   for (int k = 0; k < corners; ++k)
-    if (p.twin[k] < 0) {
-      const auto b = out.opposite_halfedge_handle(handle(halfedge[k]));
+    if (on_boundary(p, k)) {
+      const auto b = out.opposite_halfedge_handle(handle(halfedge_of(p, k)));
       const int next = boundary_out[from[k]];
       if (next < 0) return false;
       out.set_next_halfedge_handle(b, handle(next));
@@ -157,23 +168,31 @@ bool write_connectivity(Mesh& out, const PolygonFaces& faces, const Pairing& p) 
 // Newell's normal, summed from the face's first corner as OpenMesh's calc_face_normal does (so the
 // normals are update_normals' to the bit; tested). Not calc_face_normal itself: with its virtual call
 // and circulators the whole build was 10-50 % slower at 28k faces and 5-30 % at 1M (BM_FacesInOnePass,
-// the fastest of 3, the two binaries alternating three times).
-Vec3 face_normal(const Mesh& out, std::span<const int> c) {
+// the fastest of 3, the two binaries alternating three times). Read from the mesh's own halfedges,
+// so that the polygon list can be freed first.
+Vec3 face_normal(const Mesh& out, Mesh::FaceHandle f) {
   Vec3 n(0, 0, 0);
-  for (std::size_t i = 0; i < c.size(); ++i) {
-    const Vec3& p = out.point(Mesh::VertexHandle(c[i]));
-    const Vec3& q = out.point(Mesh::VertexHandle(c[(i + 1) % c.size()]));
+  const Mesh::HalfedgeHandle first = out.halfedge_handle(f);  // runs to the face's first corner
+  Mesh::HalfedgeHandle h = first;
+  do {
+    const Mesh::HalfedgeHandle next = out.next_halfedge_handle(h);
+    const Vec3& p = out.point(out.to_vertex_handle(h));
+    const Vec3& q = out.point(out.to_vertex_handle(next));
     const Vec3 a = p - q, b = p + q;
     n += Vec3(a[1] * b[2], a[2] * b[0], a[0] * b[1]);
-  }
+    h = next;
+  } while (h != first);
   const double length = n.norm();
   return length != 0 ? n * (1.0 / length) : Vec3(0, 0, 0);
 }
 
 // The normals on all cores: each range writes only its own faces' or vertices'.
-void write_normals(Mesh& out, const PolygonFaces& faces) {
-  parallel_ranges(faces.size(), [&](std::size_t begin, std::size_t end) {
-    for (std::size_t f = begin; f < end; ++f) out.set_normal(Mesh::FaceHandle(int(f)), face_normal(out, faces[f]));
+void write_normals(Mesh& out) {
+  parallel_ranges(out.n_faces(), [&](std::size_t begin, std::size_t end) {
+    for (std::size_t f = begin; f < end; ++f) {
+      const auto face = Mesh::FaceHandle(int(f));
+      out.set_normal(face, face_normal(out, face));
+    }
   });
   parallel_ranges(out.n_vertices(), [&](std::size_t begin, std::size_t end) {
     for (std::size_t v = begin; v < end; ++v) {
@@ -196,6 +215,7 @@ bool well_formed(const Mesh& out, std::span<const int> c) {
 }
 
 FacesAdded add_one_by_one(Mesh& out, const PolygonFaces& faces) {
+  out.reserve(out.n_vertices(), out.n_edges() + faces.corner_count() / 2, out.n_faces() + faces.size());
   bool all = true;
   std::vector<Mesh::VertexHandle> corners;
   for (std::size_t f = 0; f < faces.size(); ++f) {
@@ -225,24 +245,20 @@ PolygonFaces polygon_faces_of(const Mesh& mesh) {
   return faces;
 }
 
-void reserve_on_huge_pages(Mesh& mesh, std::size_t vertices, std::size_t edges, std::size_t faces) {
-  mesh.reserve(vertices, edges, faces);
-  advise_huge_pages(mesh.property(mesh.points_pph()).data_vector());
-  advise_huge_pages(mesh.property(mesh.vertex_normals_pph()).data_vector());
-  advise_huge_pages(mesh.property(mesh.face_normals_pph()).data_vector());
-  advise_huge_pages(mesh.property(mesh.vertex_status_pph()).data_vector());
-  advise_huge_pages(mesh.property(mesh.halfedge_status_pph()).data_vector());
-  advise_huge_pages(mesh.property(mesh.edge_status_pph()).data_vector());
-  advise_huge_pages(mesh.property(mesh.face_status_pph()).data_vector());
-}
+void reserve_vertices_on_huge_pages(Mesh& mesh, std::size_t vertices) { reserve_on_huge_pages(mesh, vertices, 0, 0); }
 
-FacesAdded add_polygon_faces(Mesh& out, const PolygonFaces& faces) {
+namespace {
+
+// `handed_over`, where given, is `faces` itself, freed once the connectivity is written.
+FacesAdded add_faces(Mesh& out, const PolygonFaces& faces, PolygonFaces* handed_over) {
   if (out.n_faces() > 0 || out.n_edges() > 0) return add_one_by_one(out, faces);
   {
     Pairing p;
     if (pair_corners(faces, int(out.n_vertices()), p)) {
       if (write_connectivity(out, faces, p)) {
-        write_normals(out, faces);
+        p = Pairing();  // neither held beside the normals
+        if (handed_over) *handed_over = PolygonFaces();
+        write_normals(out);
         return FacesAdded::InOnePass;
       }
       // Undo the edges and faces written (rare: a vertex where fans meet); the vertices stay.
@@ -254,5 +270,11 @@ FacesAdded add_polygon_faces(Mesh& out, const PolygonFaces& faces) {
   }
   return add_one_by_one(out, faces);
 }
+
+}  // namespace
+
+FacesAdded add_polygon_faces(Mesh& out, const PolygonFaces& faces) { return add_faces(out, faces, nullptr); }
+
+FacesAdded add_polygon_faces(Mesh& out, PolygonFaces&& faces) { return add_faces(out, faces, &faces); }
 
 }  // namespace airclay

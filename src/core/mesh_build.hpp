@@ -40,10 +40,12 @@ class PolygonFaces {
 // A mesh's faces as polygons (its vertex indices, in each face's order).
 PolygonFaces polygon_faces_of(const Mesh& mesh);
 
-// Reserves room for a mesh of this size and asks the kernel to back its large property arrays
-// (points, normals, status flags: most of a mesh's memory) with huge pages, so that filling them
-// faults once per 2 MiB, not once per 4 KiB (on a virtual machine a fault costs microseconds).
-void reserve_on_huge_pages(Mesh& mesh, std::size_t vertices, std::size_t edges, std::size_t faces);
+// Reserves room for this many vertices and asks the kernel to back their large property arrays
+// (points, normals, status flags) with huge pages, so that filling them faults once per 2 MiB, not
+// once per 4 KiB (on a virtual machine a fault costs microseconds). The edges and faces are reserved
+// so by add_polygon_faces, once it has paired the corners and freed its tables: a caller reserving
+// them first would hold both at once (at a million faces, about 8 bytes a corner more at the peak).
+void reserve_vertices_on_huge_pages(Mesh& mesh, std::size_t vertices);
 
 enum class FacesAdded {
   InOnePass,  // a manifold: built in one pass
@@ -56,5 +58,8 @@ enum class FacesAdded {
 // way, every vertex's faces one fan); otherwise one by one with add_face, which may refuse some:
 // then out holds the faces it took.
 FacesAdded add_polygon_faces(Mesh& out, const PolygonFaces& faces);
+// The same, the polygons handed over: freed as soon as the connectivity is written, before the
+// normals (a Boolean builds four results side by side, each holding its list until then).
+FacesAdded add_polygon_faces(Mesh& out, PolygonFaces&& faces);
 
 }  // namespace airclay

@@ -62,7 +62,7 @@ Mesh read_mesh(const std::filesystem::path& path) {
 
 // An OFF or OBJ file as the scan parsed it: its points in full precision, its faces in one pass.
 void build_scanned(const std::filesystem::path& path, const DeclaredContent& declared, Mesh& mesh) {
-  reserve_on_huge_pages(mesh, declared.points.size(), declared.polygons.corner_count() / 2 + 8, declared.faces);
+  reserve_vertices_on_huge_pages(mesh, declared.points.size());
   for (const auto& q : declared.points) mesh.add_vertex(Vec3(q[0], q[1], q[2]));
   if (add_polygon_faces(mesh, declared.polygons) == FacesAdded::SomeRefused) throw_faces_dropped(path, declared, mesh);
 }

@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <future>
 #include <map>
 #include <optional>
@@ -11,6 +13,7 @@
 #include <span>
 #include <unordered_map>
 #include <unordered_set>
+#include <utility>
 
 #include <OpenMesh/Core/System/omstream.hh>
 
@@ -570,10 +573,11 @@ struct Part {
   bool takes(std::size_t polygon) const { return take[split->place[polygon]]; }
 };
 
+// A result's vertices, added to out, and its faces over them: all that it takes from the split meshes.
 // `on_diagonal` (contact mode, concave faces cut for it): per curve point, whether it is there only
 // because a diagonal was crossed; a result vertex made of such points alone goes where it is not needed.
-void assemble(Mesh& out, const std::vector<Part>& parts, const Mesh* mesh[2], const MeshIntersection& x,
-              const NodeIds& ids, bool contact_mode, const std::vector<char>& on_diagonal) {
+PolygonFaces collect(Mesh& out, const std::vector<Part>& parts, const Mesh* mesh[2], const MeshIntersection& x,
+                     const NodeIds& ids, bool contact_mode, const std::vector<char>& on_diagonal) {
   // Contact mode names every point by the input elements it is, so one place is one node — except
   // that a point which is an input vertex is that vertex, and a vertex of A and one of B may be one
   // point: such nodes share the first of them (A's vertex, else B's, else the point). No position is
@@ -611,7 +615,7 @@ void assemble(Mesh& out, const std::vector<Part>& parts, const Mesh* mesh[2], co
           v = cut ? kAtCutFace : std::min(v, kUsed);
         }
       }
-  reserve_on_huge_pages(out, nodes_used, corners_total / 2, faces);  // edges: exact where closed
+  reserve_vertices_on_huge_pages(out, nodes_used);  // the edges and faces: add_polygon_faces
   // Perturbed mode: at a touching contact crossing points land exactly on each other or on an input
   // vertex: they are one vertex of the result (their zero-length edges disappear, and so do faces left
   // with < 3 corners).
@@ -683,7 +687,12 @@ void assemble(Mesh& out, const std::vector<Part>& parts, const Mesh* mesh[2], co
     }
     for (const auto& face : held) faces_out.add(face);
   }
-  if (add_polygon_faces(out, faces_out) == FacesAdded::SomeRefused)
+  return faces_out;
+}
+
+// The result's faces over the vertices collect() added.
+void build_faces(Mesh& out, PolygonFaces&& faces) {
+  if (add_polygon_faces(out, std::move(faces)) == FacesAdded::SomeRefused)
     throw DegenerateContact("a result would not be a manifold (faces meet at a touching contact)");
   // Vertices only collapsed faces used are left over: drop them (rare: only then is the mesh compacted).
   bool isolated = false;
@@ -756,6 +765,13 @@ struct Classified {
   // Contact mode: two curve points at distinct places lie a rounding apart (faces a rounding off
   // coplanar): the results are worth trying again with such coordinates made one.
   bool rounding_apart = false;
+  // What the results are assembled from, once all have taken what they need (closed stays).
+  void free_what_results_read() {
+    x = MeshIntersection();
+    for (SplitMesh& m : split) m = SplitMesh();
+    on_diagonal = {};
+    touching = {};
+  }
 };
 
 // Whether p lies inside the polygon, seen along the dominant axis of its face's normal (floating
@@ -1091,7 +1107,9 @@ Classified classify(const Mesh& a, const Mesh& b, const Reporter& report = {}) {
 // Which polygons each result takes (table 4.2). A coplanar contact is kept once where both solids
 // are on one side of it (union, intersection) and by the difference whose solid it bounds where they
 // are on opposite sides; the pure union keeps nothing of it.
-void assemble_op(Mesh& out, BooleanOp op, const Classified& c, const Mesh& a, const Mesh& b) {
+// `read` is called once the result has taken what it needs from c (before its mesh is built).
+void assemble_op(Mesh& out, BooleanOp op, const Classified& c, const Mesh& a, const Mesh& b,
+                 const std::function<void()>& read) {
   const Mesh* mesh[2] = {&a, &b};
   const SplitMesh* s = c.split;
   //                        Outside, Inside, ContactSame, ContactOpposite
@@ -1112,7 +1130,9 @@ void assemble_op(Mesh& out, BooleanOp op, const Classified& c, const Mesh& a, co
     if (takes[0] && takes[1])  // as CGAL refuses it: the result would touch itself along that line
       throw DegenerateContact("a result would not be a manifold (it would touch itself along a line where the surfaces touch)");
   }
-  assemble(out, parts, mesh, c.x, c.ids, c.contact_mode, c.on_diagonal);
+  PolygonFaces faces = collect(out, parts, mesh, c.x, c.ids, c.contact_mode, c.on_diagonal);
+  read();
+  build_faces(out, std::move(faces));
   // A guard, not a repair: from two closed inputs an open result is wrong. Where points a rounding
   // apart (faces nearly coplanar or nearly touching) were placed inconsistently, the result is named
   // as not made rather than handed out.
@@ -1179,18 +1199,29 @@ using Errors = std::array<std::string, 4>;
 // rounding apart.
 bool attempt(const Mesh& a, const Mesh& b, std::span<const BooleanOp> ops, const Reporter& report, const Targets& out,
              Errors& errors) {
-  const Classified c = checked_classify(a, b, report);
+  Classified c = checked_classify(a, b, report);
+  for (SplitMesh& m : c.split) HugeVector<int>().swap(m.patch);  // the places are decided
+  const bool rounding_apart = c.rounding_apart;
   report.at(0.8);
   const QuietOpenMesh quiet;
   // The assemblies only read what classify() made: build them side by side (most of the cost of
-  // four results is making four meshes). One that cannot be a manifold is named, not made.
+  // four results is making four meshes). One that cannot be a manifold is named, not made. The
+  // last to have read the classification frees it, so that it is not held while the meshes are
+  // built (at 524k triangles each, 38 MiB of the peak of all four).
+  std::atomic<int> reading{int(ops.size())};
   auto make = [&](BooleanOp op) {
+    bool read = false;
+    auto done_reading = [&] {
+      if (std::exchange(read, true)) return;
+      if (reading.fetch_sub(1) == 1) c.free_what_results_read();
+    };
     try {
-      assemble_op(*out[int(op)], op, c, a, b);
+      assemble_op(*out[int(op)], op, c, a, b, done_reading);
     } catch (const DegenerateContact& e) {
       *out[int(op)] = Mesh();
       errors[int(op)] = e.what();
     }
+    done_reading();
   };
   std::vector<std::future<void>> others;
   for (std::size_t k = 1; k < ops.size(); ++k) others.push_back(std::async(std::launch::async, make, ops[k]));
@@ -1199,7 +1230,7 @@ bool attempt(const Mesh& a, const Mesh& b, std::span<const BooleanOp> ops, const
   // threads than results (lanes) held less memory but were slower (docs/architecture.md).
   make(ops[0]);
   for (auto& f : others) f.get();
-  return c.rounding_apart;
+  return rounding_apart;
 }
 
 // Each try reports into what is left of the bar, on from where the one before stopped: it never runs

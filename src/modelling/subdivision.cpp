@@ -65,9 +65,9 @@ Mesh subdivide_catmull_clark(const Mesh& mesh, const SubdivisionOptions& options
     const Far::ConstIndexArray fv = last.GetFaceVertices(f);
     faces.add(std::span<const int>(&fv[0], std::size_t(fv.size())));
   }
-  reserve_on_huge_pages(out, std::size_t(last.GetNumVertices()), std::size_t(last.GetNumEdges()), faces.size());
+  reserve_vertices_on_huge_pages(out, std::size_t(last.GetNumVertices()));
   for (int i = 0; i < last.GetNumVertices(); ++i) out.add_vertex(Vec3(src[i].p[0], src[i].p[1], src[i].p[2]));
-  if (add_polygon_faces(out, faces) == FacesAdded::SomeRefused)
+  if (add_polygon_faces(out, std::move(faces)) == FacesAdded::SomeRefused)
     throw std::invalid_argument("the subdivided faces do not join into a mesh (non-manifold input?)");
   return out;
 }

@@ -73,6 +73,21 @@ TEST_P(MeshBuildOnCgalData, OnePassBuildsWhatAddFaceBuilds) {
   expect_same_as_add_face(built, reference);
 }
 
+// Handed over, the polygons build the same mesh and are freed once it is built (a Boolean's four
+// results are built side by side, none holding its list past its connectivity).
+TEST_P(MeshBuildOnCgalData, HandedOverPolygonsBuildTheSameMeshAndAreFreed) {
+  Mesh reference = read_mesh(test::cgal(GetParam()));
+  reference.update_normals();
+  const PolygonFaces faces = polygon_faces_of(reference);
+  PolygonFaces handed = faces;
+  Mesh built = with_points_of(reference);
+  ASSERT_EQ(add_polygon_faces(built, std::move(handed)), FacesAdded::InOnePass);
+  EXPECT_EQ(handed.size(), 0u);
+  EXPECT_EQ(handed.corner_count(), 0u);
+  expect_consistent(built, faces);
+  expect_same_as_add_face(built, reference);
+}
+
 TEST(MeshBuild, FacesAddedToAMeshWithFacesGoThroughAddFace) {
   const Mesh cube = read_mesh(test::cgal("cube_quad.off"));
   Mesh built = with_points_of(cube);
@@ -106,7 +121,8 @@ TEST(MeshBuild, TwoFansMeetingAtAVertexGoThroughAddFace) {
   faces.add(std::vector<int>{0, 1, 2});
   faces.add(std::vector<int>{0, 3, 4});
   Mesh built = points(5);
-  EXPECT_EQ(add_polygon_faces(built, faces), FacesAdded::OneByOne);
+  PolygonFaces handed = faces;  // handed over: the fallback still reads them, after the one pass undid its work
+  EXPECT_EQ(add_polygon_faces(built, std::move(handed)), FacesAdded::OneByOne);
   Mesh reference = points(5);
   reference.add_face({Mesh::VertexHandle(0), Mesh::VertexHandle(1), Mesh::VertexHandle(2)});
   reference.add_face({Mesh::VertexHandle(0), Mesh::VertexHandle(3), Mesh::VertexHandle(4)});
