@@ -14,7 +14,7 @@ namespace {
 // from its vertex (faces.corners()[k]) to the next corner's in its face.
 struct Pairing {
   HugeVector<int> out_start;  // per vertex: where its outgoing corners start (kept: the degrees)
-  HugeVector<int> halfedge;   // per corner: its halfedge, ~ it where the edge has no twin (a boundary)
+  HugeVector<int> halfedge;   // per corner: its halfedge h, or ~h where its edge has no twin (a boundary)
   std::size_t edges = 0;
 };
 
