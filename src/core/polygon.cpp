@@ -1,5 +1,6 @@
 #include "core/polygon.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace airclay {
@@ -109,25 +110,34 @@ std::vector<uint32_t> triangulate_polygon(const std::vector<Vec3>& corners) {
   return out;
 }
 
-// Ericson, Real-Time Collision Detection, 5.1.5.
+namespace {
+
+Vec3 closest_on_segment(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const Vec3 ab = b - a;
+  const double length_sq = ab.sqrnorm();
+  if (length_sq == 0) return a;
+  return a + ab * std::clamp(OpenMesh::dot(p - a, ab) / length_sq, 0.0, 1.0);
+}
+
+}  // namespace
+
+// p dropped onto the plane where it falls inside, else the nearest of the three edges'. Each side's
+// test is a cross product of two differences (an error of a rounding of the edge times the distance),
+// not the differences of products of dot products of Ericson's regions (5.1.5), which cancel on a
+// needle (a triangle 14 long and 3e-5 wide put interior points 9e-5 off it).
 Vec3 closest_on_triangle(const Vec3& p, const Vec3& a, const Vec3& b, const Vec3& c) {
-  const Vec3 ab = b - a, ac = c - a, ap = p - a;
-  const double d1 = OpenMesh::dot(ab, ap), d2 = OpenMesh::dot(ac, ap);
-  if (d1 <= 0 && d2 <= 0) return a;
-  const Vec3 bp = p - b;
-  const double d3 = OpenMesh::dot(ab, bp), d4 = OpenMesh::dot(ac, bp);
-  if (d3 >= 0 && d4 <= d3) return b;
-  const double vc = d1 * d4 - d3 * d2;
-  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + ab * (d1 / (d1 - d3));
-  const Vec3 cp = p - c;
-  const double d5 = OpenMesh::dot(ab, cp), d6 = OpenMesh::dot(ac, cp);
-  if (d6 >= 0 && d5 <= d6) return c;
-  const double vb = d5 * d2 - d1 * d6;
-  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + ac * (d2 / (d2 - d6));
-  const double va = d3 * d6 - d5 * d4;
-  if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
-  const double denom = 1.0 / (va + vb + vc);
-  return a + ab * (vb * denom) + ac * (vc * denom);
+  const Vec3 n = OpenMesh::cross(b - a, c - a);
+  const double n_sq = n.sqrnorm();
+  if (n_sq > 0) {
+    const Vec3 q = p - n * (OpenMesh::dot(p - a, n) / n_sq);
+    if (OpenMesh::dot(OpenMesh::cross(b - a, q - a), n) >= 0 && OpenMesh::dot(OpenMesh::cross(c - b, q - b), n) >= 0 &&
+        OpenMesh::dot(OpenMesh::cross(a - c, q - c), n) >= 0)
+      return q;
+  }
+  Vec3 best = closest_on_segment(p, a, b);
+  for (const Vec3& q : {closest_on_segment(p, b, c), closest_on_segment(p, c, a)})
+    if ((q - p).sqrnorm() < (best - p).sqrnorm()) best = q;
+  return best;
 }
 
 }  // namespace airclay
