@@ -119,12 +119,22 @@ class Splitter {
         for (std::vector<Node>& chord : chords(f.idx(), seg->second, boundary, loops)) {
           if (chord.front() == chord.back()) {  // pinned to the boundary: bridged like a loop, in turn
             chord.pop_back();
-            bridge(f, regions, std::move(chord));
+            bridge(f, regions, std::move(chord), {});
           } else {
             cut(f, regions, chord);
           }
         }
-        for (const std::vector<Node>& loop : loops) bridge(f, regions, loop);
+        // Largest first: a loop that holds others (a bowl's rim and its inside, cut flat) is bridged
+        // before them, so each later one lies wholly inside one region; the bridges of each keep
+        // clear of the loops still to come.
+        const FacePlane plane = face_plane(f);
+        std::vector<std::pair<double, std::size_t>> by_area;
+        for (std::size_t k = 0; k < loops.size(); ++k) by_area.emplace_back(-std::abs(plane_area(plane, loops[k])), k);
+        std::sort(by_area.begin(), by_area.end());
+        std::vector<std::vector<Node>> pending;
+        for (const auto& [area, k] : by_area) pending.push_back(std::move(loops[k]));
+        for (std::size_t k = 0; k < pending.size(); ++k)
+          bridge(f, regions, pending[k], std::span<const std::vector<Node>>(pending).subspan(k + 1));
       }
       if (auto d = diagonals_.find(f.idx()); d != diagonals_.end() && visibly_non_planar(f))
         for (int edge : d->second) cut_along_diagonal(f, regions, edge);
@@ -398,6 +408,16 @@ class Splitter {
     return {(k + 1) % 3, (k + 2) % 3, n[k] < 0 ? -1.0 : 1.0};
   }
 
+  // The signed area of a polygon of nodes in the face's plane (positive: the face's turn).
+  double plane_area(const FacePlane& plane, const std::vector<Node>& c) const {
+    double a = 0;
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      const auto p = plane.p2(at(c[i])), q = plane.p2(at(c[(i + 1) % c.size()]));
+      a += p[0] * q[1] - q[0] * p[1];
+    }
+    return a / 2;
+  }
+
   bool inside(const FacePlane& plane, const std::vector<Node>& c, std::array<double, 2> w) const {
     std::vector<std::array<double, 2>> corners;
     for (const Node& n : c) corners.push_back(plane.p2(at(n)));
@@ -408,17 +428,12 @@ class Splitter {
   // polygon with a hole, two simple polygons joined to the loop by two bridge edges (no new vertex).
   // The bridges are chosen in the face's plane (floating point: they shape the output polygons, they
   // decide nothing about inside and outside).
-  void bridge(Mesh::FaceHandle f, std::vector<std::vector<Node>>& regions, std::vector<Node> loop) {
+  // `later`: the face's loops still to be bridged, which the bridges must not cross either.
+  void bridge(Mesh::FaceHandle f, std::vector<std::vector<Node>>& regions, std::vector<Node> loop,
+              std::span<const std::vector<Node>> later) {
     const FacePlane plane = face_plane(f);
     auto p2 = [&](const Node& node) { return plane.p2(at(node)); };
-    auto area = [&](const std::vector<Node>& c) {
-      double a = 0;
-      for (std::size_t i = 0; i < c.size(); ++i) {
-        const auto p = p2(c[i]), q = p2(c[(i + 1) % c.size()]);
-        a += p[0] * q[1] - q[0] * p[1];
-      }
-      return a / 2;
-    };
+    auto area = [&](const std::vector<Node>& c) { return plane_area(plane, c); };
     auto crosses = [&](std::array<double, 2> a, std::array<double, 2> b, std::array<double, 2> c, std::array<double, 2> d) {
       auto o = [](std::array<double, 2> p, std::array<double, 2> q, std::array<double, 2> r) {
         return (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]);
@@ -442,13 +457,18 @@ class Splitter {
     // A bridge from loop vertex li to outer vertex oj that crosses no edge of either.
     auto clear = [&](std::size_t li, std::size_t oj, const std::array<double, 2>* other_a, const std::array<double, 2>* other_b) {
       const auto a = p2(loop[li]), b = p2(outer[oj]);
-      for (const std::vector<Node>* c : {static_cast<const std::vector<Node>*>(&loop), &outer})
-        for (std::size_t i = 0; i < c->size(); ++i) {
-          const Node& u = (*c)[i];
-          const Node& v = (*c)[(i + 1) % c->size()];
+      auto crosses_one = [&](const std::vector<Node>& c) {
+        for (std::size_t i = 0; i < c.size(); ++i) {
+          const Node& u = c[i];
+          const Node& v = c[(i + 1) % c.size()];
           if (u == loop[li] || v == loop[li] || u == outer[oj] || v == outer[oj]) continue;
-          if (crosses(a, b, p2(u), p2(v))) return false;
+          if (crosses(a, b, p2(u), p2(v))) return true;
         }
+        return false;
+      };
+      if (crosses_one(loop) || crosses_one(outer)) return false;
+      for (const std::vector<Node>& c : later)
+        if (crosses_one(c)) return false;
       return !(other_a && crosses(a, b, *other_a, *other_b));
     };
     auto nearest = [&](std::size_t li, const std::array<double, 2>* oa, const std::array<double, 2>* ob, std::size_t skip) {
@@ -462,13 +482,32 @@ class Splitter {
       }
       return best;
     };
+    // Two bridges that cross nothing and meet neither each other's ends: the second from the loop
+    // vertex farthest round from the first's where it can, else from the next nearest round (in a
+    // concave face the opposite one may see no corner of the outline); the first from each loop
+    // vertex in turn until a second is found.
     const bool pinned = pin < loop.size();
-    const std::size_t l1 = pinned ? pin : 0, l2 = (l1 + loop.size() / 2) % loop.size();
-    const std::size_t o1 = pinned ? std::size_t(std::find(outer.begin(), outer.end(), loop[pin]) - outer.begin())
-                                  : nearest(l1, nullptr, nullptr, outer.size());
-    if (o1 == outer.size()) throw DegenerateContact("no bridge from a crossing loop to its face's boundary");
-    const auto a1 = p2(loop[l1]), b1 = p2(outer[o1]);
-    const std::size_t o2 = nearest(l2, pinned ? nullptr : &a1, pinned ? nullptr : &b1, o1);
+    std::size_t l1 = 0, l2 = 0, o1 = outer.size(), o2 = outer.size();
+    bool any_first = false;
+    for (std::size_t first = 0; first < loop.size() && o2 == outer.size(); ++first) {
+      if (pinned && first > 0) break;
+      l1 = pinned ? pin : first;
+      o1 = pinned ? std::size_t(std::find(outer.begin(), outer.end(), loop[pin]) - outer.begin())
+                  : nearest(l1, nullptr, nullptr, outer.size());
+      if (o1 == outer.size()) continue;
+      any_first = true;
+      const auto a1 = p2(loop[l1]), b1 = p2(outer[o1]);
+      const std::size_t half = loop.size() / 2;
+      for (std::size_t step = 0; step < loop.size() && o2 == outer.size(); ++step) {
+        // offsets from l1: half, half + 1, half - 1, half + 2, ... (never 0: the bridges' loop ends differ)
+        const std::size_t away = step % 2 == 0 ? step / 2 : step / 2 + 1;
+        const long offset = step % 2 == 0 ? long(half) + long(away) : long(half) - long(away);
+        if (offset <= 0 || offset >= long(loop.size())) continue;
+        l2 = (l1 + std::size_t(offset)) % loop.size();
+        o2 = nearest(l2, pinned ? nullptr : &a1, pinned ? nullptr : &b1, o1);
+      }
+    }
+    if (!any_first) throw DegenerateContact("no bridge from a crossing loop to its face's boundary");
     if (o2 == outer.size()) throw DegenerateContact("no second bridge from a crossing loop to its face's boundary");
     // Outer boundary o1 -> o2 forward, bridge to l2, the loop backwards to l1, bridge back to o1; and
     // the same from o2 round to o1.

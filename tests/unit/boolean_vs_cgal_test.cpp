@@ -7,15 +7,18 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <sstream>
 #include <optional>
+#include <random>
+#include <sstream>
 
 #include "core/mesh_checks.hpp"
 #include "core/mesh_io.hpp"
 #include "modelling/boolean.hpp"
 #include "modelling/rounding_snap.hpp"
+#include "modelling/self_intersection.hpp"
 #include "peer/cgal_mesh.hpp"
 #include "unit/faces_within_inputs.hpp"
 #include "unit/test_meshes.hpp"
@@ -54,6 +57,23 @@ std::optional<Mesh> boolean_or_refusal(const Mesh& a, const Mesh& b, BooleanOp o
     refusal = e.what();
     return std::nullopt;
   }
+}
+
+// All four results, or the one refusal of them all.
+struct AllFourOrRefusal {
+  BooleanResults results;
+  std::string thrown;
+  std::string error(BooleanOp op) const { return thrown.empty() ? results.errors[int(op)] : thrown; }
+};
+
+AllFourOrRefusal all_four_or_refusal(const Mesh& a, const Mesh& b) {
+  AllFourOrRefusal out;
+  try {
+    out.results = boolean_all(a, b);
+  } catch (const DegenerateContact& e) {
+    out.thrown = e.what();
+  }
+  return out;
 }
 
 void expect_volumes_match_cgal(const Mesh& a, const Mesh& b) {
@@ -346,13 +366,7 @@ TEST(BooleanVsCgal, McutPairsWeRefuseCgalRefusesToo) {
     if (!paths) continue;
     const Mesh a = read_mesh((*paths)[0]), b = read_mesh((*paths)[1]);
     const MeshStats sa = mesh_stats(a), sb = mesh_stats(b);
-    BooleanResults r;
-    std::string thrown;
-    try {
-      r = boolean_all(a, b);
-    } catch (const DegenerateContact& e) {
-      thrown = e.what();
-    }
+    const AllFourOrRefusal r = all_four_or_refusal(a, b);
     for (const CgalOp& op : kOps) {
       SCOPED_TRACE("mcut pair " + std::to_string(i) + " " + to_string(op.op));
       std::optional<double> theirs;
@@ -360,22 +374,111 @@ TEST(BooleanVsCgal, McutPairsWeRefuseCgalRefusesToo) {
         theirs = cgal_volume(a, b, op);
       } catch (const std::exception&) {  // CGAL's preconditions (inputs that cross themselves)
       }
-      const std::string error = thrown.empty() ? r.errors[int(op.op)] : thrown;
+      const std::string error = r.error(op.op);
       if (!error.empty()) {
         ++ours_refused;
         EXPECT_FALSE(theirs) << "we refused what CGAL makes: " << error;
         continue;
       }
-      const int outside = test::faces_outside_every_input_face(r.get(op.op), a, b, test::in_face_tolerance(a, b));
+      const int outside = test::faces_outside_every_input_face(r.results.get(op.op), a, b, test::in_face_tolerance(a, b));
       EXPECT_EQ(outside, 0) << "result faces in no one input face";
       if (!theirs || !sa.closed || !sb.closed) continue;
       const double scale = std::max(std::abs(sa.volume), std::abs(sb.volume));
-      EXPECT_NEAR(mesh_stats(r.get(op.op)).volume / scale, *theirs / scale, 1e-6);
+      EXPECT_NEAR(mesh_stats(r.results.get(op.op)).volume / scale, *theirs / scale, 1e-6);
       ++compared;
     }
   }
   std::cout << ours_refused << " mcut results refused by us (and by CGAL), " << compared << " closed results compared with CGAL\n";
   EXPECT_GE(compared, 40);
+}
+
+// Found by the sweep below (an earlier mesh list): a loop wholly inside one of corner_poly's concave
+// faces, whose vertex opposite the first bridge sees no corner of the face; the second bridge now
+// comes from the next vertex round that sees one ("no second bridge" before).
+TEST(BooleanVsCgal, ALoopInAConcaveFaceIsBridgedFromAVertexThatSeesItsOutline) {
+  const glm::dmat4 placed(glm::dvec4(0.19313924105279084, 0.13897243012920477, -0.23808263534045335, 0),
+                          glm::dvec4(-0.23788981639770726, 0.23091391230639141, -0.058194882753910195, 0),
+                          glm::dvec4(0.13930223559202892, 0.20165533166385538, 0.23071510221856609, 0),
+                          glm::dvec4(0.11257300177676835, -0.24561232625139603, -0.024928411457262711, 1));
+  expect_volumes_match_cgal(read_mesh(test::cgal("anchor.off")), test::transformed(read_mesh(test::cgal("corner_poly.off")), placed));
+}
+
+// Found by the sweep below: the femur crosses a face of corner.off in loops one inside another (a
+// bowl cut flat). Bridged smallest first, the outer loop crossed the inner one's bridges (edges used
+// twice alike: "faces meet at a touching contact"); now the largest goes first and bridges keep
+// clear of the loops still to come.
+TEST(BooleanVsCgal, LoopsOneInsideAnotherInOneFaceAreBridgedOutsideIn) {
+  const glm::dmat4 placed(glm::dvec4(1.8933530101309386, 0.62222219715544691, 0.74346836463289601, 0),
+                          glm::dvec4(-0.33036121793500101, 1.9476786379343001, -0.78873359370172835, 0),
+                          glm::dvec4(-0.91146428209083841, 0.58658226491787879, 1.8302582882673131, 0),
+                          glm::dvec4(1.4645262840827951, 0.76292496266768794, 0.8981308184393022, 1));
+  expect_volumes_match_cgal(read_mesh(test::cgal("corner.off")), test::transformed(read_mesh(test::cgal("femur.off")), placed));
+}
+
+// CGAL's sample meshes that are closed, one piece, free of self-crossings and planar-faced (CGAL
+// triangulates a non-planar face otherwise than the intersection reads it, so volumes would differ
+// by that), at most 20k faces: pairs drawn at random, B scaled to A's size, turned about a random axis
+// and put near A's centre. Wherever CGAL makes a result we make it too, closed, with CGAL's volume
+// and every face inside one input face; where CGAL refuses one, so may we.
+TEST(BooleanVsCgal, CgalSamplesPairedUnderRandomRigidMotions) {
+  std::vector<std::pair<std::string, Mesh>> meshes;
+  std::vector<std::filesystem::path> paths;
+  for (const auto& entry : std::filesystem::directory_iterator(test::cgal(""))) paths.push_back(entry.path());
+  std::sort(paths.begin(), paths.end());  // the draw does not depend on the directory's order
+  for (const auto& path : paths) {
+    if (path.extension() != ".off" || std::filesystem::file_size(path) > 2'000'000) continue;
+    Mesh m;
+    try {
+      m = read_mesh(path);
+    } catch (const std::exception&) {
+      continue;  // the sample set holds files our reader refuses (non-manifold, empty)
+    }
+    const MeshStats st = mesh_stats(m);
+    if (!st.closed || st.components != 1 || st.faces > 20000 || st.volume <= 0 || find_self_intersection(m)) continue;
+    const double size = (st.bbox.max - st.bbox.min).norm();
+    bool planar = true;
+    for (auto f : m.faces())
+      planar = planar && (m.valence(f) == 3 || test::detail::non_planarity(test::detail::corners_of(m, f)) <= 1e-12 * size);
+    if (planar) meshes.emplace_back(path.filename().string(), std::move(m));
+  }
+  ASSERT_GE(meshes.size(), 50u);
+  std::mt19937 draw(1);
+  auto uniform = [&] { return std::uniform_real_distribution<double>(-1, 1)(draw); };
+  int made = 0, both_refused = 0;
+  for (int trial = 0; trial < 120; ++trial) {
+    const auto& [name_a, a] = meshes[draw() % meshes.size()];
+    const auto& [name_b, b0] = meshes[draw() % meshes.size()];
+    const Bounds ba = mesh_bounds(a), bb = mesh_bounds(b0);
+    const double size_a = (ba.max - ba.min).norm(), size_b = (bb.max - bb.min).norm();
+    const Vec3 ca = (ba.max + ba.min) * 0.5, cb = (bb.max + bb.min) * 0.5;
+    glm::dvec3 axis(uniform(), uniform(), uniform());
+    if (glm::length(axis) < 1e-3) axis = {0, 0, 1};
+    const glm::dvec3 offset = glm::dvec3(uniform(), uniform(), uniform()) * (0.25 * size_a);
+    const double angle = uniform() * 3.14159;
+    const glm::dmat4 placed = glm::translate(glm::dmat4(1.0), glm::dvec3(ca[0], ca[1], ca[2]) + offset) *
+                              glm::rotate(glm::dmat4(1.0), angle, axis) * glm::scale(glm::dmat4(1.0), glm::dvec3(0.8 * size_a / size_b)) *
+                              glm::translate(glm::dmat4(1.0), glm::dvec3(-cb[0], -cb[1], -cb[2]));
+    const Mesh b = test::transformed(b0, placed);
+    SCOPED_TRACE("trial " + std::to_string(trial) + ": " + name_a + " and " + name_b);
+    const AllFourOrRefusal ours = all_four_or_refusal(a, b);
+    const double scale = std::max(mesh_stats(a).volume, mesh_stats(b).volume);
+    for (const CgalOp& op : kOps) {
+      const std::optional<double> theirs = cgal_volume(a, b, op);
+      const std::string error = ours.error(op.op);
+      if (!error.empty()) {
+        EXPECT_FALSE(theirs) << to_string(op.op) << ": we refused what CGAL makes: " << error;
+        both_refused += !theirs;
+        continue;
+      }
+      const Mesh& result = ours.results.get(op.op);
+      ++made;
+      EXPECT_TRUE(result.n_faces() == 0 || mesh_stats(result).closed) << to_string(op.op);
+      if (theirs) EXPECT_NEAR(mesh_stats(result).volume / scale, *theirs / scale, 1e-6) << to_string(op.op);
+      EXPECT_EQ(test::faces_outside_every_input_face(result, a, b, test::in_face_tolerance(a, b)), 0) << to_string(op.op);
+    }
+  }
+  std::cout << meshes.size() << " sample meshes, 120 pairs: " << made << " results made, " << both_refused
+            << " refused by both\n";
 }
 
 // Boxes that only touch: every vertex of a result is a corner of one of them or lies on an edge of
