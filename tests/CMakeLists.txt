@@ -60,7 +60,7 @@ file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test-output)
 
 airclay_test(unit_core
   SOURCES unit/mesh_io_test.cpp unit/mesh_checks_test.cpp unit/bad_input_test.cpp unit/bvh_test.cpp unit/mesh_build_test.cpp
-          unit/memory_policy_test.cpp unit/closest_point_test.cpp
+          unit/memory_policy_test.cpp unit/polygon_test.cpp
   LIBS airclay_core)
 airclay_test(unit_modelling
   SOURCES unit/local_edits_test.cpp unit/mesh_intersection_test.cpp unit/boolean_test.cpp

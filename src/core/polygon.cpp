@@ -85,24 +85,35 @@ std::vector<uint32_t> triangulate_polygon(const std::vector<Vec3>& corners) {
   std::vector<uint32_t> ring(n);
   for (uint32_t i = 0; i < n; ++i) ring[i] = i;
   size_t guard = 0;
+  // A corner whose sides are in line but for roundings (a face with a corner in the middle of a
+  // straight side) is not an ear while another is: its triangle would have no area, and the
+  // intersection, which cuts non-planar faces along these triangles, would find the curve crossing
+  // two of its sides at one point.
+  auto flat = [&](uint32_t a, uint32_t b, uint32_t c) {
+    const double ab = std::hypot(x[b] - x[a], y[b] - y[a]), bc = std::hypot(x[c] - x[b], y[c] - y[b]);
+    return cross2(a, b, c) <= 1e-12 * ab * bc;
+  };
   while (ring.size() > 3 && guard++ < n * n) {
     bool clipped = false;
-    for (size_t i = 0; i < ring.size(); ++i) {
-      const uint32_t a = ring[(i + ring.size() - 1) % ring.size()], b = ring[i], c = ring[(i + 1) % ring.size()];
-      if (cross2(a, b, c) <= 0) continue;  // reflex or degenerate corner (the ring is counter-clockwise)
-      bool inside = false;
-      for (uint32_t p : ring) {
-        if (p == a || p == b || p == c) continue;
-        if (cross2(a, b, p) >= 0 && cross2(b, c, p) >= 0 && cross2(c, a, p) >= 0) {
-          inside = true;
-          break;
+    for (int pass = 0; pass < 2 && !clipped; ++pass) {  // flat corners only where no other is an ear
+      for (size_t i = 0; i < ring.size(); ++i) {
+        const uint32_t a = ring[(i + ring.size() - 1) % ring.size()], b = ring[i], c = ring[(i + 1) % ring.size()];
+        if (cross2(a, b, c) <= 0) continue;  // reflex or degenerate corner (the ring is counter-clockwise)
+        if (pass == 0 && flat(a, b, c)) continue;
+        bool inside = false;
+        for (uint32_t p : ring) {
+          if (p == a || p == b || p == c) continue;
+          if (cross2(a, b, p) >= 0 && cross2(b, c, p) >= 0 && cross2(c, a, p) >= 0) {
+            inside = true;
+            break;
+          }
         }
+        if (inside) continue;
+        out.insert(out.end(), {a, b, c});
+        ring.erase(ring.begin() + long(i));
+        clipped = true;
+        break;
       }
-      if (inside) continue;
-      out.insert(out.end(), {a, b, c});
-      ring.erase(ring.begin() + long(i));
-      clipped = true;
-      break;
     }
     if (!clipped) return fan();
   }

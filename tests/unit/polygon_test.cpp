@@ -1,5 +1,6 @@
-// The nearest point of a triangle (core/polygon), in each of its regions and on a needle, where the
-// differences of products of Ericson's regions cancel.
+// Polygon helpers (core/polygon): the nearest point of a triangle, in each of its regions and on a
+// needle, where the differences of products of Ericson's regions cancel; ear clipping that leaves no
+// triangle without area where a corner lies in the middle of a straight side.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -54,6 +55,31 @@ TEST(ClosestOnTriangle, NeverFartherThanASampledPointOfTheTriangle) {
       for (int j = 0; i + j <= n; ++j) sampled = std::min(sampled, (a + (b - a) * (double(i) / n) + (c - a) * (double(j) / n) - p).norm());
     ASSERT_LE((q - p).norm(), sampled + 1e-12) << "trial " << trial;
   }
+}
+
+// A quad with a fifth corner in the middle of one side, in line but for roundings (CGAL's mpi.off
+// has such faces): no triangle of the clipping is flat while another ear exists. A flat one made the
+// intersection of a non-planar face find the curve crossing two of its diagonals at one point.
+TEST(Triangulate, ACornerInLineWithItsSidesIsNotClippedAsAFlatEar) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int flat_corners = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const Vec3 a(u(rng), u(rng), u(rng)), d(u(rng), u(rng), u(rng)), e = OpenMesh::cross(d, Vec3(u(rng), u(rng), u(rng)));
+    const double t = 0.2 + 0.6 * (u(rng) + 1) / 2;
+    const Vec3 mid = a + d * t, c = a + d;
+    const std::vector<Vec3> corners{mid, c, c + e, a + e, a};  // the corner in line first: the first tried
+    const Vec3 n = OpenMesh::cross(c - mid, a - mid);
+    flat_corners += n.norm() != 0;  // in line but for roundings, not exactly
+    const std::vector<uint32_t> t3 = triangulate_polygon(corners);
+    ASSERT_EQ(t3.size(), 9u);
+    for (std::size_t k = 0; k < t3.size(); k += 3) {
+      const Vec3 p = corners[t3[k]], q = corners[t3[k + 1]], r = corners[t3[k + 2]];
+      const double area = OpenMesh::cross(q - p, r - p).norm();
+      ASSERT_GT(area, 1e-9 * (q - p).norm() * (r - p).norm()) << "trial " << trial << ": a flat triangle";
+    }
+  }
+  EXPECT_GT(flat_corners, 100);  // the case the test is about did come up
 }
 
 }  // namespace
