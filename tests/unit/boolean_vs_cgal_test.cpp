@@ -419,7 +419,8 @@ TEST(BooleanVsCgal, LoopsOneInsideAnotherInOneFaceAreBridgedOutsideIn) {
 // triangulates a non-planar face otherwise than the intersection reads it, so volumes would differ
 // by that), at most 20k faces: pairs drawn at random, B scaled to A's size, turned about a random axis
 // and put near A's centre. Wherever CGAL makes a result we make it too, closed, with CGAL's volume
-// and every face inside one input face; where CGAL refuses one, so may we.
+// and every face inside one input face; where CGAL refuses one, so may we. Where all four are made,
+// the volume identities hold within 1e-9.
 TEST(BooleanVsCgal, CgalSamplesPairedUnderRandomRigidMotions) {
   std::vector<std::pair<std::string, Mesh>> meshes;
   std::vector<std::filesystem::path> paths;
@@ -475,6 +476,13 @@ TEST(BooleanVsCgal, CgalSamplesPairedUnderRandomRigidMotions) {
       EXPECT_TRUE(result.n_faces() == 0 || mesh_stats(result).closed) << to_string(op.op);
       if (theirs) EXPECT_NEAR(mesh_stats(result).volume / scale, *theirs / scale, 1e-6) << to_string(op.op);
       EXPECT_EQ(test::faces_outside_every_input_face(result, a, b, test::in_face_tolerance(a, b)), 0) << to_string(op.op);
+    }
+    if (ours.thrown.empty() && std::all_of(std::begin(kOps), std::end(kOps), [&](const CgalOp& op) { return ours.results.made(op.op); })) {
+      auto volume = [&](BooleanOp op) { return mesh_stats(ours.results.get(op)).volume; };
+      const double va = mesh_stats(a).volume, vb = mesh_stats(b).volume, vi = volume(BooleanOp::Intersection);
+      EXPECT_NEAR((volume(BooleanOp::Union) + vi) / scale, (va + vb) / scale, 1e-9);
+      EXPECT_NEAR(volume(BooleanOp::AMinusB) / scale, (va - vi) / scale, 1e-9);
+      EXPECT_NEAR(volume(BooleanOp::BMinusA) / scale, (vb - vi) / scale, 1e-9);
     }
   }
   std::cout << meshes.size() << " sample meshes, 120 pairs: " << made << " results made, " << both_refused
