@@ -434,6 +434,16 @@ class Splitter {
     const FacePlane plane = face_plane(f);
     auto p2 = [&](const Node& node) { return plane.p2(at(node)); };
     auto area = [&](const std::vector<Node>& c) { return plane_area(plane, c); };
+    // A non-planar face is cut along its diagonals afterwards, so that every piece lies in one of its
+    // virtual triangles: a bridge across a diagonal would leave a piece spanning two (its volume then
+    // not the face's share; a torus's quads, 3e-7 of their size off planar, broke the identities by
+    // 9e-8).
+    std::vector<std::vector<Node>> diagonals;
+    if (auto d = diagonals_.find(f.idx()); d != diagonals_.end() && visibly_non_planar(f))
+      for (int edge : d->second) {
+        const auto [u, v] = edge_ends(mesh_, x_, side_, edge);
+        diagonals.push_back({Node{side_, u}, Node{side_, v}});
+      }
     auto crosses = [&](std::array<double, 2> a, std::array<double, 2> b, std::array<double, 2> c, std::array<double, 2> d) {
       auto o = [](std::array<double, 2> p, std::array<double, 2> q, std::array<double, 2> r) {
         return (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]);
@@ -469,6 +479,8 @@ class Splitter {
       if (crosses_one(loop) || crosses_one(outer)) return false;
       for (const std::vector<Node>& c : later)
         if (crosses_one(c)) return false;
+      for (const std::vector<Node>& d : diagonals)
+        if (crosses_one(d)) return false;
       return !(other_a && crosses(a, b, *other_a, *other_b));
     };
     auto nearest = [&](std::size_t li, const std::array<double, 2>* oa, const std::array<double, 2>* ob, std::size_t skip) {
