@@ -436,8 +436,8 @@ class Splitter {
     auto area = [&](const std::vector<Node>& c) { return plane_area(plane, c); };
     // A non-planar face is cut along its diagonals afterwards, so that every piece lies in one of its
     // virtual triangles: a bridge across a diagonal would leave a piece spanning two (its volume then
-    // not the face's share; a torus's quads, 3e-7 of their size off planar, broke the identities by
-    // 9e-8).
+    // not the face's share; a torus's quads, 3e-7 of their size off planar, broke the volume
+    // identities by 1.7e-8).
     std::vector<std::vector<Node>> diagonals;
     if (auto d = diagonals_.find(f.idx()); d != diagonals_.end() && visibly_non_planar(f))
       for (int edge : d->second) {
