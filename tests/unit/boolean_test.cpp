@@ -18,6 +18,7 @@
 #include "unit/faces_within_inputs.hpp"
 #include "unit/test_meshes.hpp"
 #include "unit/test_paths.hpp"
+#include "unit/volume_identities.hpp"
 
 namespace airclay {
 namespace {
@@ -71,14 +72,8 @@ TEST(Boolean, OffsetUnitCubesGiveTheFacesTheIssueStates) {
 void expect_volume_identities(const Mesh& a, const Mesh& b) {
   const BooleanResults r = boolean_all(a, b);
   for (const std::string& e : r.errors) EXPECT_TRUE(e.empty()) << e;
-  const double va = mesh_stats(a).volume, vb = mesh_stats(b).volume;
-  const double vu = mesh_stats(r.union_of).volume, vi = mesh_stats(r.intersection).volume;
-  const double vab = mesh_stats(r.a_minus_b).volume, vba = mesh_stats(r.b_minus_a).volume;
-  const double scale = std::max(va, vb);
-  EXPECT_GT(vi, 0.0);
-  EXPECT_NEAR((vu + vi) / scale, (va + vb) / scale, 1e-9);
-  EXPECT_NEAR(vab / scale, (va - vi) / scale, 1e-9);
-  EXPECT_NEAR(vba / scale, (vb - vi) / scale, 1e-9);
+  EXPECT_GT(mesh_stats(r.intersection).volume, 0.0);
+  test::expect_volume_identities(r, a, b);
   for (const Mesh* m : {&r.union_of, &r.intersection, &r.a_minus_b, &r.b_minus_a}) {
     expect_closed_manifold(*m, "result");
     EXPECT_EQ(test::faces_outside_every_input_face(*m, a, b, test::in_face_tolerance(a, b)), 0) << "result faces in no one input face";
@@ -277,6 +272,18 @@ TEST(Boolean, AnOpenPlaneCutsTheElephantIntoTwoClosedParts) {
     EXPECT_GT(back, 0.05 * v);
     EXPECT_NEAR((front + back) / v, 1.0, 1e-9);
   }
+}
+
+// Found by the CGAL sample sweep (boolean_vs_cgal_test) run over the non-planar samples too: a loop
+// inside one of 3torus.off's quads (3e-7 of their size off planar) was bridged across the quad's
+// diagonal, leaving a piece that spans both of its virtual triangles; the identities were off by
+// 1.7e-8. Bridges now keep clear of a non-planar face's diagonals.
+TEST(Boolean, ABridgeInANonPlanarQuadKeepsClearOfItsDiagonal) {
+  const glm::dmat4 placed(glm::dvec4(1.1529936981655984, 0.28110850158977502, -0.051186950613046733, 0),
+                          glm::dvec4(-0.27628336689481559, 1.1511036977375559, 0.098307374193820851, 0),
+                          glm::dvec4(0.072866966153228546, -0.083515561289921547, 1.1826885126079256, 0),
+                          glm::dvec4(-1.1377114317404771, -0.069080706292675487, -0.76331496027371482, 1));
+  expect_volume_identities(read_mesh(test::cgal("3torus.off")), test::transformed(read_mesh(test::cgal("corner.off")), placed));
 }
 
 // mcut's 64 benchmark pairs (many touching, coplanar or open): every pair either gives four results

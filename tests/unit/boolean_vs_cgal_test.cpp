@@ -22,6 +22,7 @@
 #include "peer/cgal_mesh.hpp"
 #include "unit/faces_within_inputs.hpp"
 #include "unit/test_meshes.hpp"
+#include "unit/volume_identities.hpp"
 
 namespace airclay {
 namespace {
@@ -415,31 +416,6 @@ TEST(BooleanVsCgal, LoopsOneInsideAnotherInOneFaceAreBridgedOutsideIn) {
   expect_volumes_match_cgal(read_mesh(test::cgal("corner.off")), test::transformed(read_mesh(test::cgal("femur.off")), placed));
 }
 
-// Found by the sweep below run over the non-planar samples too: a loop inside one of 3torus.off's
-// quads (3e-7 of their size off planar) was bridged across the quad's diagonal, leaving a piece that
-// spans both of its virtual triangles; the identities were off by 1.7e-8. Bridges now keep clear of a
-// non-planar face's diagonals. (CGAL triangulates these quads its own way: its volumes are not ours to
-// 1e-6 here, so the identities are the check.)
-TEST(BooleanVsCgal, ABridgeInANonPlanarQuadKeepsClearOfItsDiagonal) {
-  const glm::dmat4 placed(glm::dvec4(1.1529936981655984, 0.28110850158977502, -0.051186950613046733, 0),
-                          glm::dvec4(-0.27628336689481559, 1.1511036977375559, 0.098307374193820851, 0),
-                          glm::dvec4(0.072866966153228546, -0.083515561289921547, 1.1826885126079256, 0),
-                          glm::dvec4(-1.1377114317404771, -0.069080706292675487, -0.76331496027371482, 1));
-  const Mesh a = read_mesh(test::cgal("3torus.off")), b = test::transformed(read_mesh(test::cgal("corner.off")), placed);
-  const BooleanResults r = boolean_all(a, b);
-  for (const CgalOp& op : kOps) {
-    ASSERT_TRUE(r.made(op.op)) << to_string(op.op) << ": " << r.errors[int(op.op)];
-    EXPECT_TRUE(mesh_stats(r.get(op.op)).closed) << to_string(op.op);
-    EXPECT_EQ(test::faces_outside_every_input_face(r.get(op.op), a, b, test::in_face_tolerance(a, b)), 0) << to_string(op.op);
-  }
-  auto volume = [&](BooleanOp op) { return mesh_stats(r.get(op)).volume; };
-  const double va = mesh_stats(a).volume, vb = mesh_stats(b).volume, vi = volume(BooleanOp::Intersection);
-  const double scale = std::max(va, vb);
-  EXPECT_NEAR((volume(BooleanOp::Union) + vi) / scale, (va + vb) / scale, 1e-9);
-  EXPECT_NEAR(volume(BooleanOp::AMinusB) / scale, (va - vi) / scale, 1e-9);
-  EXPECT_NEAR(volume(BooleanOp::BMinusA) / scale, (vb - vi) / scale, 1e-9);
-}
-
 // CGAL's sample meshes that are closed, one piece, free of self-crossings and planar-faced (CGAL
 // triangulates a non-planar face otherwise than the intersection reads it, so volumes would differ
 // by that), at most 20k faces: pairs drawn at random, B scaled to A's size, turned about a random axis
@@ -502,13 +478,8 @@ TEST(BooleanVsCgal, CgalSamplesPairedUnderRandomRigidMotions) {
       if (theirs) EXPECT_NEAR(mesh_stats(result).volume / scale, *theirs / scale, 1e-6) << to_string(op.op);
       EXPECT_EQ(test::faces_outside_every_input_face(result, a, b, test::in_face_tolerance(a, b)), 0) << to_string(op.op);
     }
-    if (ours.thrown.empty() && std::all_of(std::begin(kOps), std::end(kOps), [&](const CgalOp& op) { return ours.results.made(op.op); })) {
-      auto volume = [&](BooleanOp op) { return mesh_stats(ours.results.get(op)).volume; };
-      const double va = mesh_stats(a).volume, vb = mesh_stats(b).volume, vi = volume(BooleanOp::Intersection);
-      EXPECT_NEAR((volume(BooleanOp::Union) + vi) / scale, (va + vb) / scale, 1e-9);
-      EXPECT_NEAR(volume(BooleanOp::AMinusB) / scale, (va - vi) / scale, 1e-9);
-      EXPECT_NEAR(volume(BooleanOp::BMinusA) / scale, (vb - vi) / scale, 1e-9);
-    }
+    if (ours.thrown.empty() && std::all_of(std::begin(kOps), std::end(kOps), [&](const CgalOp& op) { return ours.results.made(op.op); }))
+      test::expect_volume_identities(ours.results, a, b);
   }
   std::cout << meshes.size() << " sample meshes, 120 pairs: " << made << " results made, " << both_refused
             << " refused by both\n";
