@@ -83,26 +83,18 @@ void advise_huge_pages(const std::vector<T, A>& v) {
   advise_huge_pages(v.data(), v.capacity() * sizeof(T));
 }
 
-// Room for a mesh of this size, its large property arrays (points, normals, status flags: most of a
-// mesh's memory) on huge pages.
-void reserve_on_huge_pages(Mesh& mesh, std::size_t vertices, std::size_t edges, std::size_t faces) {
-  mesh.reserve(vertices, edges, faces);
-  advise_huge_pages(mesh.property(mesh.points_pph()).data_vector());
-  advise_huge_pages(mesh.property(mesh.vertex_normals_pph()).data_vector());
-  advise_huge_pages(mesh.property(mesh.face_normals_pph()).data_vector());
-  advise_huge_pages(mesh.property(mesh.vertex_status_pph()).data_vector());
-  advise_huge_pages(mesh.property(mesh.halfedge_status_pph()).data_vector());
-  advise_huge_pages(mesh.property(mesh.edge_status_pph()).data_vector());
-  advise_huge_pages(mesh.property(mesh.face_status_pph()).data_vector());
-}
-
-// OpenMesh's own edge array (two halfedges of 16 bytes per edge: a million-face mesh's largest, 64
-// MiB) is private, but its storage is reachable through its first element once it has one: reserved,
-// grown to one edge, advised, before the rest is written. Likewise its faces. Reserved only now, with
-// the pairing's tables freed: the two are not held at once.
-void reserve_kernel_on_huge_pages(Mesh& out, std::size_t edges, std::size_t faces) {
+// The edges' and faces' arrays on huge pages, reserved only now, with the pairing's tables freed:
+// the two are not held at once. OpenMesh's own edge array (two halfedges of 16 bytes per edge: a
+// million-face mesh's largest, 64 MiB) is private, but its storage is reachable through its first
+// element once it has one: reserved, grown to one edge, advised, before the rest is written.
+// Likewise its faces.
+void reserve_edges_and_faces_on_huge_pages(Mesh& out, std::size_t edges, std::size_t faces) {
   if (edges == 0 || faces == 0) return;
-  reserve_on_huge_pages(out, out.n_vertices(), edges, faces);
+  out.reserve(out.n_vertices(), edges, faces);  // the vertices' arrays were reserved and advised first
+  advise_huge_pages(out.property(out.face_normals_pph()).data_vector());
+  advise_huge_pages(out.property(out.halfedge_status_pph()).data_vector());
+  advise_huge_pages(out.property(out.edge_status_pph()).data_vector());
+  advise_huge_pages(out.property(out.face_status_pph()).data_vector());
   out.resize(out.n_vertices(), 1, 1);
   const auto& first_edge = out.edge(Mesh::EdgeHandle(0));
   const auto& first_face = out.face(Mesh::FaceHandle(0));
@@ -115,7 +107,7 @@ void reserve_kernel_on_huge_pages(Mesh& out, std::size_t edges, std::size_t face
 bool write_connectivity(Mesh& out, const PolygonFaces& faces, const Pairing& p) {
   const HugeVector<int>& from = faces.corners();
   const int corners = int(from.size());
-  reserve_kernel_on_huge_pages(out, p.edges, faces.size());
+  reserve_edges_and_faces_on_huge_pages(out, p.edges, faces.size());
   out.resize(out.n_vertices(), p.edges, faces.size());
   auto handle = [](int h) { return Mesh::HalfedgeHandle(h); };
   HugeVector<int> boundary_out(out.n_vertices(), -1);  // per vertex: its outgoing boundary halfedge
@@ -245,7 +237,12 @@ PolygonFaces polygon_faces_of(const Mesh& mesh) {
   return faces;
 }
 
-void reserve_vertices_on_huge_pages(Mesh& mesh, std::size_t vertices) { reserve_on_huge_pages(mesh, vertices, 0, 0); }
+void reserve_vertices_on_huge_pages(Mesh& mesh, std::size_t vertices) {
+  mesh.reserve(vertices, mesh.n_edges(), mesh.n_faces());
+  advise_huge_pages(mesh.property(mesh.points_pph()).data_vector());
+  advise_huge_pages(mesh.property(mesh.vertex_normals_pph()).data_vector());
+  advise_huge_pages(mesh.property(mesh.vertex_status_pph()).data_vector());
+}
 
 namespace {
 
