@@ -94,7 +94,7 @@ double signed_volume(const Mesh& mesh) {
   const Vec3 centre = volume_centre(mesh_bounds(mesh));
   double six = 0;
   for (auto f : mesh.faces())
-    for_each_fan_triangle(mesh, f, [&](const Vec3& a, const Vec3& b, const Vec3& c) { six += six_volume(a, b, c, centre); });
+    for_each_surface_triangle(mesh, f, [&](const Vec3& a, const Vec3& b, const Vec3& c) { six += six_volume(a, b, c, centre); });
   return six / 6.0;
 }
 
@@ -108,7 +108,7 @@ MeshStats mesh_stats(const Mesh& mesh) {
   double six = 0;
   for (auto f : mesh.faces()) {
     ++s.face_degrees[mesh.valence(f)];
-    for_each_fan_triangle(mesh, f, [&](const Vec3& a, const Vec3& b, const Vec3& c) {
+    for_each_surface_triangle(mesh, f, [&](const Vec3& a, const Vec3& b, const Vec3& c) {
       s.area += 0.5 * OpenMesh::cross(b - a, c - a).norm();
       six += six_volume(a, b, c, centre);
     });

@@ -103,7 +103,14 @@ std::vector<uint32_t> triangulate_polygon(const std::vector<Vec3>& corners) {
         bool inside = false;
         for (uint32_t p : ring) {
           if (p == a || p == b || p == c) continue;
-          if (cross2(a, b, p) >= 0 && cross2(b, c, p) >= 0 && cross2(c, a, p) >= 0) {
+          // On the first pass a corner a rounding off the ear's sides blocks it too: a diagonal
+          // through a corner (mpi.off has three corners of one face on one line) would leave a
+          // triangle of no area, and the two beside it overlapping the face's other triangles.
+          auto side = [&](uint32_t u, uint32_t w) {
+            const double slack = pass == 0 ? 1e-12 * std::hypot(x[w] - x[u], y[w] - y[u]) * std::hypot(x[p] - x[u], y[p] - y[u]) : 0;
+            return cross2(u, w, p) >= -slack;
+          };
+          if (side(a, b) && side(b, c) && side(c, a)) {
             inside = true;
             break;
           }
@@ -118,6 +125,45 @@ std::vector<uint32_t> triangulate_polygon(const std::vector<Vec3>& corners) {
     if (!clipped) return fan();
   }
   if (ring.size() == 3) out.insert(out.end(), {ring[0], ring[1], ring[2]});
+  return out;
+}
+
+void surface_triangles(const std::vector<Vec3>& corners, std::vector<uint32_t>& out) {
+  out.clear();
+  const std::size_t n = corners.size();
+  if (n < 3) return;
+  if (n == 3) {
+    out.insert(out.end(), {0, 1, 2});
+    return;
+  }
+  // Decided from the least corner (lexicographically), towards the lesser of its two neighbours:
+  // the same place and way round however the face's corners are listed.
+  auto less = [](const Vec3& p, const Vec3& q) { return std::lexicographical_compare(p.data(), p.data() + 3, q.data(), q.data() + 3); };
+  std::size_t least = 0;
+  for (std::size_t k = 1; k < n; ++k)
+    if (less(corners[k], corners[least])) least = k;
+  const bool forward = !less(corners[(least + n - 1) % n], corners[(least + 1) % n]);
+  auto listed = [&](uint32_t j) { return uint32_t(forward ? (least + j) % n : (least + n - j) % n); };
+  thread_local std::vector<Vec3> s;
+  s.clear();
+  for (uint32_t j = 0; j < n; ++j) s.push_back(corners[listed(j)]);
+  const Vec3 normal = newell_normal(s);
+  // A concave face's fan may not fold and still leave the face (mpi.off's 10-gon, 7 off planar in 20,
+  // whose fan crossed its neighbour): ear clipping for those too.
+  bool fan = is_convex(s, normal);
+  for (std::size_t k = 1; k + 1 < n && fan; ++k) fan = !turns_against_or_flat(s[0], s[k], s[k + 1], normal);
+  std::vector<uint32_t> t;
+  if (!fan) t = triangulate_polygon(s);
+  else
+    for (uint32_t k = 1; k + 1 < n; ++k) t.insert(t.end(), {0, k, k + 1});
+  for (std::size_t k = 0; k + 2 < t.size(); k += 3)  // turned back where decided the other way round
+    if (forward) out.insert(out.end(), {listed(t[k]), listed(t[k + 1]), listed(t[k + 2])});
+    else out.insert(out.end(), {listed(t[k]), listed(t[k + 2]), listed(t[k + 1])});
+}
+
+std::vector<uint32_t> surface_triangles(const std::vector<Vec3>& corners) {
+  std::vector<uint32_t> out;
+  surface_triangles(corners, out);
   return out;
 }
 

@@ -91,8 +91,7 @@ class Splitter {
       boundary.clear();
       bool touched = false;
       // From the face's first vertex (OpenMesh's face halfedge runs from the last corner to it), so a
-      // polygon that comes through starts where the input face does: a non-planar face keeps the fan
-      // its volume is counted by.
+      // face that comes through is listed as the input face is.
       sides.clear();
       for (auto h : mesh_.fh_range(f)) sides.push_back(h);
       std::rotate(sides.begin(), sides.begin() + 1, sides.end());
@@ -327,8 +326,8 @@ class Splitter {
   }
 
   // A non-planar face that the curve cuts is also cut along its virtual triangles' diagonals, so that
-  // every piece is planar, in one of them: the pieces then add up to the face's volume exactly (its fan
-  // from the first corner, which mesh volumes count and the virtual triangles follow where they can).
+  // every piece is planar, in one of them: the pieces then add up to the face's volume exactly (its
+  // surface triangles, core/polygon, which mesh volumes count and the virtual triangles are).
   // A diagonal runs corner to corner through the curve points on it; each stretch between two of them
   // splits the region it lies in.
   void cut_along_diagonal(Mesh::FaceHandle f, std::vector<std::vector<Node>>& regions, int edge) {
@@ -788,8 +787,8 @@ const Mesh& BooleanResults::get(BooleanOp op) const {
 
 double winding_number(const Mesh& mesh, const Vec3& p) {
   double total = 0;
-  for (auto f : mesh.faces())  // a fan: any triangulation gives the same solid angle sum
-    for_each_fan_triangle(mesh, f, [&](const Vec3& pa, const Vec3& pb, const Vec3& pc) {
+  for (auto f : mesh.faces())  // the surface the intersection cut, as the volumes count it
+    for_each_surface_triangle(mesh, f, [&](const Vec3& pa, const Vec3& pb, const Vec3& pc) {
       const Vec3 a = pa - p, b = pb - p, c = pc - p;
       const double la = a.norm(), lb = b.norm(), lc = c.norm();
       const double det = OpenMesh::dot(a, OpenMesh::cross(b, c));
@@ -1087,14 +1086,55 @@ Classified classify(const Mesh& a, const Mesh& b, IntersectionMode mode, const R
   return c;
 }
 
+// Whether a curve point lies on a diagonal of a face planar but for roundings, where that face is
+// flush (to a rounding) with a face of the other mesh it meets there: its two virtual triangles are
+// bent by a rounding, so the other face crosses it along the diagonal, and the curve runs where the
+// solids only touch (boxes flush under a general rotation: a cut from a corner to the middle of an
+// edge). Worth trying again where the snap makes such faces planar.
+bool crossing_a_flush_faces_diagonal(const MeshIntersection& x, const Mesh& a, const Mesh& b) {
+  const Mesh* mesh[2] = {&a, &b};
+  auto unit_normal = [&](int side, int f) {
+    const Vec3 n = newell_normal(*mesh[side], Mesh::FaceHandle(f));
+    const double length = n.norm();
+    return length > 0 ? Vec3(n / length) : n;
+  };
+  auto corners = [&](int side, int f) {
+    std::vector<Vec3> c;
+    for (auto v : mesh[side]->fv_range(Mesh::FaceHandle(f))) c.push_back(mesh[side]->point(v));
+    return c;
+  };
+  for (const IntersectionPoint& p : x.points)
+    for (int side = 0; side < 2; ++side) {
+      const int e = p.edge_of(side), real = int(mesh[side]->n_edges());
+      if (e < real) continue;
+      const int face = x.virtual_edges[side][std::size_t(e - real)].face;
+      if (visibly_non_planar(corners(side, face))) continue;
+      std::vector<int> others;  // the other mesh's faces at the point: the one crossed, or an edge's two
+      if (p.edge_mesh == side) others.push_back(p.face);
+      if (const int o = p.edge_of(1 - side); o >= 0 && o < int(mesh[1 - side]->n_edges()))
+        for (int k = 0; k < 2; ++k) others.push_back(mesh[1 - side]->face_handle(mesh[1 - side]->halfedge_handle(Mesh::EdgeHandle(o), k)).idx());
+      const Vec3 n = unit_normal(side, face);
+      for (int f : others)
+        if (f >= 0 && OpenMesh::cross(n, unit_normal(1 - side, f)).norm() < 1e-12) return true;
+    }
+  return false;
+}
+
 // Contact mode decides convex faces: concave planar faces near the other mesh are cut into
 // triangles for it (modelling/contact_triangulation.hpp), and their pieces joined back after the
 // classification, so every result sees the input's faces again.
 Classified classify_with_contacts(const Mesh& a, const Mesh& b, const Reporter& report) {
   const TriangulatedCopy cut[2] = {triangulate_for_contact_mode(a, mesh_bounds(b)), triangulate_for_contact_mode(b, mesh_bounds(a))};
-  if (cut[0].cut_faces == 0 && cut[1].cut_faces == 0) return classify(a, b, IntersectionMode::Contacts, report);
+  if (cut[0].cut_faces == 0 && cut[1].cut_faces == 0) {
+    Classified c = classify(a, b, IntersectionMode::Contacts, report);
+    c.rounding_apart = crossing_a_flush_faces_diagonal(c.x, a, b);
+    return c;
+  }
   const TriangulatedCopy* copies[2] = {cut[0].cut_faces ? &cut[0] : nullptr, cut[1].cut_faces ? &cut[1] : nullptr};
-  Classified c = classify(copies[0] ? copies[0]->mesh : a, copies[1] ? copies[1]->mesh : b, IntersectionMode::Contacts, report);
+  const Mesh& used_a = copies[0] ? copies[0]->mesh : a;
+  const Mesh& used_b = copies[1] ? copies[1]->mesh : b;
+  Classified c = classify(used_a, used_b, IntersectionMode::Contacts, report);
+  c.rounding_apart = crossing_a_flush_faces_diagonal(c.x, used_a, used_b);  // the curve names the copies' edges
   for (int side = 0; side < 2; ++side)
     if (copies[side]) join_diagonal_pieces(c.split[side], side, *copies[side], c.x);
   c.on_diagonal = points_on_diagonals(c.x, copies);
@@ -1141,7 +1181,7 @@ Classified classify(const Mesh& a, const Mesh& b, const Reporter& report = {}) {
     }
     // So are faces that meet a rounding past flush: the other's faces then cross the one's edges a
     // rounding from their ends (a sliver of a solid, 1e-17 thick, where the faces overlap).
-    if (!c.rounding_apart) c.rounding_apart = crossing_a_rounding_from_a_vertex(c.x, a, b);
+    if (!c.rounding_apart) c.rounding_apart = crossing_a_rounding_from_a_vertex(c.x, a, b) || crossing_a_flush_faces_diagonal(c.x, a, b);
     return c;
   } catch (const DegenerateContact&) {
     Classified c = classify_with_contacts(a, b, report);
@@ -1150,7 +1190,7 @@ Classified classify(const Mesh& a, const Mesh& b, const Reporter& report = {}) {
     std::vector<Vec3> at;
     at.reserve(c.x.points.size());
     for (const IntersectionPoint& p : c.x.points) at.push_back(p.position);
-    c.rounding_apart = points_a_rounding_apart(at, rounding_tolerance(a, b));
+    c.rounding_apart = c.rounding_apart || points_a_rounding_apart(at, rounding_tolerance(a, b));
     return c;
   }
 }

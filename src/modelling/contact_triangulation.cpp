@@ -59,19 +59,16 @@ std::optional<std::vector<std::array<int, 3>>> concave_triangles(const std::vect
   return ear_clip(at, i, j, normal[k] > 0 ? 1 : -1);
 }
 
-// The fan from the first corner of a visibly non-planar face (its virtual triangles, as mesh volumes
-// count it), or nothing: planar, or the fan folds (a triangle turned against the face's normal).
-std::optional<std::vector<std::array<int, 3>>> non_planar_fan(const std::vector<Vec3>& points, const std::vector<int>& corners) {
+// The surface triangles of a visibly non-planar face (core/polygon: as mesh volumes count it and the
+// intersection reads it), or nothing where it is planar.
+std::optional<std::vector<std::array<int, 3>>> non_planar_surface(const std::vector<Vec3>& points, const std::vector<int>& corners) {
   std::vector<Vec3> at;
   for (int c : corners) at.push_back(points[c]);
   if (!visibly_non_planar(at)) return std::nullopt;
-  const Vec3 normal = newell_normal(at);
-  std::vector<std::array<int, 3>> fan;
-  for (int k = 1; k + 1 < int(at.size()); ++k) {
-    if (OpenMesh::dot(OpenMesh::cross(at[k] - at[0], at[k + 1] - at[0]), normal) <= 0) return std::nullopt;
-    fan.push_back({0, k, k + 1});
-  }
-  return fan;
+  const std::vector<uint32_t> t = surface_triangles(at);
+  std::vector<std::array<int, 3>> out;
+  for (std::size_t k = 0; k + 2 < t.size(); k += 3) out.push_back({int(t[k]), int(t[k + 1]), int(t[k + 2])});
+  return out;
 }
 
 std::uint64_t key(const Node& n) { return std::uint64_t(n.side) << 32 | std::uint32_t(n.index); }
@@ -143,7 +140,7 @@ TriangulatedCopy triangulate_for_contact_mode(const Mesh& mesh, const Bounds& ne
     bool non_planar = false;
     if (corners.size() > 3 && box.meets(near)) {
       triangles = concave_triangles(points, corners);
-      if (!triangles) triangles = non_planar_fan(points, corners), non_planar = bool(triangles);
+      if (!triangles) triangles = non_planar_surface(points, corners), non_planar = bool(triangles);
     }
     if (!triangles) {
       faces.add(corners);

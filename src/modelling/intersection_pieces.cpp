@@ -7,22 +7,6 @@
 
 namespace airclay::intersection {
 
-std::vector<uint32_t> virtual_triangles(const std::vector<Vec3>& at) {
-  // The fan a mesh's volume counts the face by (core/polygon for_each_fan_triangle: from its first
-  // vertex in OpenMesh's order, the corner after the first halfedge's start, here corner 1), so that
-  // the pieces a Boolean cuts from the face, split along these diagonals, add up to its volume
-  // exactly; ear clipping where that fan folds (a triangle turned against the face's normal).
-  const Vec3 normal = newell_normal(at);
-  const uint32_t n = uint32_t(at.size());
-  std::vector<uint32_t> fan;
-  for (uint32_t k = 2; k < n; ++k) {
-    const uint32_t b = k, c = (k + 1) % n;
-    if (OpenMesh::dot(OpenMesh::cross(at[b] - at[1], at[c] - at[1]), normal) <= 0) return triangulate_polygon(at);
-    fan.insert(fan.end(), {1, b, c});
-  }
-  return fan;
-}
-
 Prepared prepare(const Mesh& mesh) {
   Prepared m;
   m.points.reserve(mesh.n_vertices());
@@ -66,7 +50,9 @@ void prepare_face(Prepared& m, const Mesh& mesh, int face) {
   }
   std::vector<Vec3> at;
   for (int c : corners) at.push_back(m.points[c]);
-  const std::vector<uint32_t> tri = planar ? triangulate_polygon(at) : virtual_triangles(at);
+  // A non-planar face's virtual triangles are its surface triangles, which its volume counts: the
+  // pieces a Boolean cuts from it along their diagonals then add up to it exactly.
+  const std::vector<uint32_t> tri = planar ? triangulate_polygon(at) : surface_triangles(at);
   if (planar) {
     Piece p;
     p.face = face;

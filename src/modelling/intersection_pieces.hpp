@@ -43,10 +43,6 @@ struct Prepared {
   std::vector<int> virtual_faces;  // per virtual edge, in id order: the face it is a diagonal of
 };
 
-// A non-planar face's virtual triangles (index triples into its corners, which start at its first
-// halfedge's start): the fan mesh volumes count it by where that does not fold, else ear clipping.
-std::vector<uint32_t> virtual_triangles(const std::vector<Vec3>& corners);
-
 // The virtual edges, for the intersection's output (MeshIntersection::virtual_edges).
 std::vector<VirtualEdge> virtual_edges_of(const Prepared& m, int real_edges);
 

@@ -28,15 +28,10 @@ std::optional<std::pair<int, int>> find_self_intersection(const Mesh& mesh) {
       c.push_back(v[h.idx()]);
       at.push_back(mesh.point(h));
     }
-    // A concave face's fan leaves the face (and would cross its neighbours): ear clipping instead.
-    if (c.size() > 3 && !is_convex(at, newell_normal(at))) {
-      const std::vector<uint32_t> tri = triangulate_polygon(at);
-      for (std::size_t k = 0; k + 2 < tri.size(); k += 3)
-        if (t.add_face(c[tri[k]], c[tri[k + 1]], c[tri[k + 2]]) != Triangles::null_face()) face_of.push_back(f.idx());
-      continue;
-    }
-    for (std::size_t k = 1; k + 1 < c.size(); ++k)
-      if (t.add_face(c[0], c[k], c[k + 1]) != Triangles::null_face()) face_of.push_back(f.idx());
+    // The surface the Booleans read (core/polygon): a concave face's fan would leave the face.
+    const std::vector<uint32_t> tri = surface_triangles(at);
+    for (std::size_t k = 0; k + 2 < tri.size(); k += 3)
+      if (t.add_face(c[tri[k]], c[tri[k + 1]], c[tri[k + 2]]) != Triangles::null_face()) face_of.push_back(f.idx());
   }
   std::vector<std::pair<Triangles::Face_index, Triangles::Face_index>> pairs;
   CGAL::Polygon_mesh_processing::self_intersections(t, std::back_inserter(pairs));

@@ -245,18 +245,6 @@ TEST(Boolean, ALoopInsideOneNGonSplitsItIntoSimplePolygons) {
 namespace airclay {
 namespace {
 
-// Whether every face is exactly planar: the volume of a non-planar polygon depends on how it is
-// triangulated, so splitting one changes its measured volume slightly.
-bool all_faces_planar(const Mesh& m) {
-  for (auto f : m.faces()) {
-    std::vector<Vec3> c;
-    for (auto v : m.fv_range(f)) c.push_back(m.point(v));
-    for (std::size_t k = 3; k < c.size(); ++k)
-      if (orient3d(c[0], c[1], c[2], c[k]) != 0) return false;
-  }
-  return true;
-}
-
 // Figure 4.15: an open surface cuts a closed one. CGAL's elephant cut by the three planes of its
 // corefinement suite: A \\ B and A ∩ B are the two closed halves, and their volumes add up to A's.
 TEST(Boolean, AnOpenPlaneCutsTheElephantIntoTwoClosedParts) {
@@ -304,12 +292,9 @@ TEST(Boolean, McutBenchmarkPairsGiveResultsOrAClearRefusal) {
         continue;
       }
       ++results;
-      const MeshStats sa = mesh_stats(a), sb = mesh_stats(b);
-      if (!sa.closed || !sb.closed) continue;
-      const double vi = mesh_stats(r.intersection).volume, scale = std::max(std::abs(sa.volume), std::abs(sb.volume));
-      const double tolerance = all_faces_planar(a) && all_faces_planar(b) ? 1e-9 : 1e-6;
-      EXPECT_NEAR((mesh_stats(r.union_of).volume + vi) / scale, (sa.volume + sb.volume) / scale, tolerance) << i;
-      EXPECT_NEAR(mesh_stats(r.a_minus_b).volume / scale, (sa.volume - vi) / scale, tolerance) << i;
+      if (!mesh_stats(a).closed || !mesh_stats(b).closed) continue;
+      SCOPED_TRACE("pair " + std::to_string(i));
+      test::expect_volume_identities(r, a, b);  // non-planar faces too: one surface rule (core/polygon)
       ++identities_checked;
     } catch (const DegenerateContact& e) {
       ++refused;

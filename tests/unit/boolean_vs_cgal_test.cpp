@@ -416,13 +416,9 @@ TEST(BooleanVsCgal, LoopsOneInsideAnotherInOneFaceAreBridgedOutsideIn) {
   expect_volumes_match_cgal(read_mesh(test::cgal("corner.off")), test::transformed(read_mesh(test::cgal("femur.off")), placed));
 }
 
-// CGAL's sample meshes that are closed, one piece, free of self-crossings and planar-faced (CGAL
-// triangulates a non-planar face otherwise than the intersection reads it, so volumes would differ
-// by that), at most 20k faces: pairs drawn at random, B scaled to A's size, turned about a random axis
-// and put near A's centre. Wherever CGAL makes a result we make it too, closed, with CGAL's volume
-// and every face inside one input face; where CGAL refuses one, so may we. Where all four are made,
-// the volume identities hold within 1e-9.
-TEST(BooleanVsCgal, CgalSamplesPairedUnderRandomRigidMotions) {
+// CGAL's sample meshes that are closed, one piece, free of self-crossings, at most 20k faces, and
+// planar-faced or not as asked.
+std::vector<std::pair<std::string, Mesh>> closed_samples(bool non_planar) {
   std::vector<std::pair<std::string, Mesh>> meshes;
   std::vector<std::filesystem::path> paths;
   for (const auto& entry : std::filesystem::directory_iterator(test::cgal(""))) paths.push_back(entry.path());
@@ -441,13 +437,20 @@ TEST(BooleanVsCgal, CgalSamplesPairedUnderRandomRigidMotions) {
     bool planar = true;
     for (auto f : m.faces())
       planar = planar && (m.valence(f) == 3 || test::detail::non_planarity(test::detail::corners_of(m, f)) <= 1e-12 * size);
-    if (planar) meshes.emplace_back(path.filename().string(), std::move(m));
+    if (planar != non_planar) meshes.emplace_back(path.filename().string(), std::move(m));
   }
-  ASSERT_GE(meshes.size(), 50u);
-  std::mt19937 draw(1);
+  return meshes;
+}
+
+// Pairs of the meshes drawn at random, B scaled to A's size, turned about a random axis and put near
+// A's centre. Wherever CGAL makes a result we make it too, closed, with CGAL's volume and every face
+// inside one input face; where CGAL refuses one, so may we. Where all four are made, the volume
+// identities hold within 1e-9.
+void expect_random_pairs_match_cgal(const std::vector<std::pair<std::string, Mesh>>& meshes, int pairs, unsigned seed) {
+  std::mt19937 draw(seed);
   auto uniform = [&] { return std::uniform_real_distribution<double>(-1, 1)(draw); };
   int made = 0, both_refused = 0;
-  for (int trial = 0; trial < 120; ++trial) {
+  for (int trial = 0; trial < pairs; ++trial) {
     const auto& [name_a, a] = meshes[draw() % meshes.size()];
     const auto& [name_b, b0] = meshes[draw() % meshes.size()];
     const Bounds ba = mesh_bounds(a), bb = mesh_bounds(b0);
@@ -481,8 +484,25 @@ TEST(BooleanVsCgal, CgalSamplesPairedUnderRandomRigidMotions) {
     if (ours.thrown.empty() && std::all_of(std::begin(kOps), std::end(kOps), [&](const CgalOp& op) { return ours.results.made(op.op); }))
       test::expect_volume_identities(ours.results, a, b);
   }
-  std::cout << meshes.size() << " sample meshes, 120 pairs: " << made << " results made, " << both_refused
+  std::cout << meshes.size() << " sample meshes, " << pairs << " pairs: " << made << " results made, " << both_refused
             << " refused by both\n";
+}
+
+TEST(BooleanVsCgal, CgalSamplesPairedUnderRandomRigidMotions) {
+  const auto meshes = closed_samples(false);
+  ASSERT_GE(meshes.size(), 50u);
+  expect_random_pairs_match_cgal(meshes, 120, 1);
+}
+
+// The samples with non-planar faces (mpi.off's concave n-gons, whose fans fold, 3torus', the
+// double torus'), among themselves. CGAL gets each face as its surface triangles (peer/cgal_mesh.hpp),
+// the solid we read. The identities broke here (by up to 2.4e-6) while the intersection read a face
+// whose fan folds by ear clipping and volumes counted the fan, and while a face turned round by a
+// difference was ear-clipped otherwise.
+TEST(BooleanVsCgal, CgalNonPlanarSamplesPairedUnderRandomRigidMotions) {
+  const auto meshes = closed_samples(true);
+  ASSERT_GE(meshes.size(), 4u);
+  expect_random_pairs_match_cgal(meshes, 60, 1);
 }
 
 // Boxes that only touch: every vertex of a result is a corner of one of them or lies on an edge of
@@ -561,7 +581,10 @@ TEST(BooleanVsCgal, BoxesSideBySideTurnedTogetherAreRightOrRefused) {
   // the four of one placement (pair 12: a face against half a face, B a rounding into A) kept a sliver
   // (the intersection 6 faces of volume 4e-17): the faces that cross there are at right angles, so the
   // near-parallel test did not send them to the frame; now a crossing a rounding from its edge's end
-  // does, and the frame gives the pure union.
+  // does, and the frame gives the pure union. Since session 15 (faces' surface triangles from their
+  // least corner; CGAL given them too) 226 right, 1 refused, 13 refused by CGAL: pair 55's B \ A kept
+  // a cut along A's diagonal (A's face bent by a rounding, crossed by B's along it) until such a
+  // crossing asked for the snap.
   EXPECT_GE(right, 218);
   EXPECT_LE(refused, 3);
   EXPECT_EQ(sliver, 0);

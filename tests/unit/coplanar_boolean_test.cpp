@@ -397,12 +397,13 @@ TEST(CoplanarBoolean, ConcaveAndConvexFacesOverlappingInAPlane) {
   EXPECT_NEAR(area_in_plane_z(r.union_of, 1.0), 3.0 - 0.75 + 0.25, 1e-12);
 }
 
-// The unit cube with its bottom corner (1, 1, 0) lifted to (1, 1, h): the bottom quad is non-planar,
-// listed from (0, 1, 0) so that its fan's second triangle, (0, 1, 0) (1, 0, 0) (0, 0, 0), lies in
-// the plane z = 0 and the first is tilted. Its volume (the bottom counted by that fan): 1 - h / 6.
+// The unit cube with its bottom corner (1, 0, 0) lifted to (1, 0, h): the bottom quad is non-planar.
+// Its surface (core/polygon) is the fan from its least corner, (0, 0, 0), so the diagonal runs to
+// (1, 1, 0): the triangle (0, 0, 0) (1, 1, 0) (0, 1, 0), over y >= x, lies in the plane z = 0 and the
+// other, under which z = h (x - y), is tilted. Its volume: 1 - h / 6.
 Mesh cube_with_a_lifted_corner(double h) {
   Mesh m;
-  const Vec3 at[8] = {{0, 0, 0}, {1, 0, 0}, {1, 1, h}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
+  const Vec3 at[8] = {{0, 0, 0}, {1, 0, h}, {1, 1, 0}, {0, 1, 0}, {0, 0, 1}, {1, 0, 1}, {1, 1, 1}, {0, 1, 1}};
   std::vector<Mesh::VertexHandle> v;
   for (const Vec3& p : at) v.push_back(m.add_vertex(p));
   const int faces[6][4] = {{3, 2, 1, 0}, {4, 5, 6, 7}, {0, 1, 5, 4}, {3, 7, 6, 2}, {0, 4, 7, 3}, {1, 2, 6, 5}};
@@ -413,15 +414,15 @@ Mesh cube_with_a_lifted_corner(double h) {
 TEST(CoplanarBoolean, ABoxAgainstTheFlatTriangleOfANonPlanarFace) {
   // A box under the cube, its top in z = 0 against the bottom quad's flat virtual triangle: a
   // coplanar contact with a non-planar face (refused until session 9: "lie in one plane where one of
-  // them is not planar"). Contact mode cuts that face into its fan for the contact and joins what
-  // the curve did not cut. The solids touch face to face: the pure union, nothing shared.
+  // them is not planar"). Contact mode cuts that face into its surface triangles for the contact and
+  // joins what the curve did not cut. The solids touch face to face: the pure union, nothing shared.
   const double h = 0.25;
-  const Mesh a = cube_with_a_lifted_corner(h), b = test::unit_cube({-0.6, -0.6, -1.0});  // contact [0, 0.4]^2
+  const Mesh a = cube_with_a_lifted_corner(h), b = test::unit_cube({-0.6, 0.5, -1.0});  // contact [0, 0.4] x [0.5, 1]
   ASSERT_NEAR(mesh_stats(a).volume, 1.0 - h / 6, 1e-15);
   const BooleanResults r = boolean_all(a, b);
   for (BooleanOp op : kBooleanOps) ASSERT_TRUE(r.made(op)) << to_string(op) << ": " << r.errors[int(op)];
   expect_solid(r.union_of, 2.0 - h / 6, "union");
-  EXPECT_NEAR(area_in_plane_z(r.union_of, 0.0), 0.5 - 0.16 + 1.0 - 0.16, 1e-12) << "the contact is gone from both";
+  EXPECT_NEAR(area_in_plane_z(r.union_of, 0.0), 0.5 - 0.2 + 1.0 - 0.2, 1e-12) << "the contact is gone from both";
   expect_empty(r.intersection, "intersection");
   expect_solid(r.a_minus_b, 1.0 - h / 6, "A \\ B");
   expect_solid(r.b_minus_a, 1.0, "B \\ A");
@@ -432,20 +433,20 @@ TEST(CoplanarBoolean, ABoxAgainstTheFlatTriangleOfANonPlanarFace) {
   for (auto f : r.a_minus_b.faces()) {
     std::set<std::array<double, 3>> corners;
     for (auto v : r.a_minus_b.fv_range(f)) corners.insert({r.a_minus_b.point(v)[0], r.a_minus_b.point(v)[1], r.a_minus_b.point(v)[2]});
-    tilted += corners == std::set<std::array<double, 3>>{{0, 1, 0}, {1, 1, h}, {1, 0, 0}};
+    tilted += corners == std::set<std::array<double, 3>>{{0, 0, 0}, {1, 0, h}, {1, 1, 0}};
   }
   EXPECT_EQ(tilted, 1);
 }
 
 TEST(CoplanarBoolean, ABoxCrossingANonPlanarFaceWhereItIsFlat) {
   // The box raised into the cube through the flat triangle: a crossing, not a contact, of the same
-  // non-planar face; with the box's top 0.25 up, the shared part is 0.5 x 0.5 x 0.25 (below the
-  // tilted triangle, which rises from the diagonal x + y = 1 on).
+  // non-planar face; with the box's top 0.25 up, the shared part is 0.5 x 0.4 x 0.25 (above the
+  // flat triangle, which holds x <= 0.5 < 0.6 <= y).
   const double h = 0.25;
-  const Mesh a = cube_with_a_lifted_corner(h), b = test::unit_cube({-0.5, -0.5, -0.75});
+  const Mesh a = cube_with_a_lifted_corner(h), b = test::unit_cube({-0.5, 0.6, -0.75});
   const BooleanResults r = boolean_all(a, b);
   for (BooleanOp op : kBooleanOps) ASSERT_TRUE(r.made(op)) << to_string(op) << ": " << r.errors[int(op)];
-  const double shared = 0.5 * 0.5 * 0.25, va = 1.0 - h / 6;
+  const double shared = 0.5 * 0.4 * 0.25, va = 1.0 - h / 6;
   expect_solid(r.intersection, shared, "intersection");
   expect_solid(r.union_of, va + 1.0 - shared, "union");
   expect_solid(r.a_minus_b, va - shared, "A \\ B");

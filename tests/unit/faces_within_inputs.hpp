@@ -1,8 +1,8 @@
 // Issue 5's "every output face lies inside one input face", checkable on any pair: the Boolean only
 // splits faces, so each face of a result lies in one face of A or of B. A result face is inside an
 // input face when its corners and a point inside each of its triangles are within `tolerance` of it
-// (of one of its triangles: ear-clipped, right for concave faces, or its fan from the first corner, as
-// the intersection reads a non-planar face). A crossing point a rounding off, a sliver folded out of
+// (of one of its triangles: ear-clipped, right for concave faces, or its surface triangles, as the
+// intersection reads a non-planar face). A crossing point a rounding off, a sliver folded out of
 // its face or a face made across two input faces fails it, though volume and closedness hold.
 #pragma once
 
@@ -26,12 +26,11 @@ inline std::vector<Vec3> corners_of(const Mesh& m, Mesh::FaceHandle f) {
 }
 
 // Triangles (as corner index triples) that cover the face whichever way the intersection reads it:
-// ear-clipped from corner 0 (planar faces, and non-planar ones whose fan folds) or the fan from
-// corner 1 (modelling/intersection_pieces' virtual triangles of a non-planar face).
+// ear-clipped from corner 0 (planar faces) or its surface triangles (core/polygon; the virtual
+// triangles of a non-planar face).
 inline std::vector<uint32_t> covering_triangles(const std::vector<Vec3>& c) {
   std::vector<uint32_t> t = triangulate_polygon(c);
-  const uint32_t n = uint32_t(c.size());
-  for (uint32_t k = 2; k < n; ++k) t.insert(t.end(), {1u, k, (k + 1) % n});
+  for (uint32_t k : surface_triangles(c)) t.push_back(k);
   return t;
 }
 

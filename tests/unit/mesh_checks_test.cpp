@@ -1,6 +1,8 @@
 // Mesh measures on shapes whose answers are known in closed form.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "core/mesh_checks.hpp"
 #include "core/mesh_io.hpp"
 #include "unit/test_paths.hpp"
@@ -49,6 +51,28 @@ TEST(MeshStats, InvertedOrientationGivesNegativeVolume) {
     flipped.add_face(vs);
   }
   EXPECT_DOUBLE_EQ(mesh_stats(flipped).volume, -8.0);
+}
+
+// mpi.off's faces are non-planar n-gons, 22 of them concave so that a fan folds: its volume depends
+// on which triangles are its surface (core/polygon's rule), and these must not change when the faces
+// are listed from other corners or turned round, or a Boolean's difference (which turns faces round)
+// breaks the volume identities (by 2.8e-7 of mpi's volume when they changed).
+TEST(MeshStats, NonPlanarFacesListedOtherwiseOrTurnedRoundKeepTheVolume) {
+  const Mesh mesh = read_mesh(test::cgal("mpi.off"));
+  Mesh shifted, turned;
+  for (auto v : mesh.vertices()) shifted.add_vertex(mesh.point(v)), turned.add_vertex(mesh.point(v));
+  for (auto f : mesh.faces()) {
+    std::vector<Mesh::VertexHandle> vs;
+    for (auto v : mesh.fv_range(f)) vs.push_back(v);
+    std::rotate(vs.begin(), vs.begin() + long(vs.size() / 2), vs.end());
+    shifted.add_face(vs);
+    std::reverse(vs.begin() + 1, vs.end());  // about the first corner, as the Boolean turns faces round
+    turned.add_face(vs);
+  }
+  const double volume = mesh_stats(mesh).volume;
+  EXPECT_NEAR(mesh_stats(shifted).volume / volume, 1.0, 1e-14);
+  EXPECT_NEAR(mesh_stats(turned).volume / volume, -1.0, 1e-14);
+  EXPECT_NEAR(mesh_stats(shifted).area / mesh_stats(mesh).area, 1.0, 1e-14);
 }
 
 TEST(MeshStats, BowTieVertexIsNotManifold) {

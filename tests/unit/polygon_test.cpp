@@ -1,10 +1,16 @@
 // Polygon helpers (core/polygon): the nearest point of a triangle, in each of its regions and on a
 // needle, where the differences of products of Ericson's regions cancel; ear clipping that leaves no
-// triangle without area where a corner lies in the middle of a straight side.
+// triangle without area where a corner lies in the middle of a straight side; a face's surface
+// triangles (the one rule volumes, winding numbers and the Boolean's virtual triangles share).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <random>
+#include <set>
 
+#include "core/mesh_checks.hpp"
 #include "core/polygon.hpp"
 
 namespace airclay {
@@ -80,6 +86,113 @@ TEST(Triangulate, ACornerInLineWithItsSidesIsNotClippedAsAFlatEar) {
     }
   }
   EXPECT_GT(flat_corners, 100);  // the case the test is about did come up
+}
+
+// mpi.off's face 15, from each of its corners: 66, 89 and 30 lie on one line (not one after another;
+// 89 is the top of a slit), so the diagonal from 66 to 30 runs through 89, a rounding to one side of
+// it in the face's plane. That ear left a triangle of no area and two beside it overlapping the
+// face's others (its surface crossed itself). The triangles must tile the face: their areas add up
+// to its area, with none of no area.
+TEST(Triangulate, ADiagonalThroughACornerIsNotCut) {
+  const std::vector<Vec3> face{{-6.0240600000000004, -10.012, 4.0160400000000003}, {-6.0192600000000001, -6.0192600000000001, 4.0128399999999997},
+                               {-6.0192600000000001, -6.0192600000000001, 5.0160499999999999}, {-6.01823, -5.1587800000000001, 4.0121500000000001},
+                               {-6.0130499999999998, -0.85634999999999994, 4.0087000000000002}, {-6.0192600000000001, -6.0192600000000001, 10.0321},
+                               {-6.0240499999999999, -9.9999400000000005, 10.0321}};
+  const Vec3 normal = newell_normal(face);
+  for (std::size_t start = 0; start < face.size(); ++start) {
+    std::vector<Vec3> c(face.begin() + long(start), face.end());
+    c.insert(c.end(), face.begin(), face.begin() + long(start));
+    const std::vector<uint32_t> t = triangulate_polygon(c);
+    ASSERT_EQ(t.size(), 15u);
+    double area = 0;
+    for (std::size_t k = 0; k < t.size(); k += 3) {
+      const double twice = OpenMesh::dot(OpenMesh::cross(c[t[k + 1]] - c[t[k]], c[t[k + 2]] - c[t[k]]), normal.normalized());
+      EXPECT_GT(twice, 1e-3) << "from corner " << start << ", triangle " << k / 3;
+      area += std::abs(twice);
+    }
+    EXPECT_NEAR(area, normal.norm(), 1e-9 * normal.norm()) << "from corner " << start << ": triangles overlap";
+  }
+}
+
+// Twice the signed area vector of the triangles (index triples into corners).
+Vec3 area_vector(const std::vector<Vec3>& corners, const std::vector<uint32_t>& t) {
+  Vec3 sum(0, 0, 0);
+  for (std::size_t k = 0; k + 2 < t.size(); k += 3) sum += OpenMesh::cross(corners[t[k + 1]] - corners[t[k]], corners[t[k + 2]] - corners[t[k]]);
+  return sum;
+}
+
+// The triangles as index triples, each from its least index, in order: compared whatever order and
+// first corner they come in.
+std::set<std::array<uint32_t, 3>> triples(const std::vector<uint32_t>& t) {
+  std::set<std::array<uint32_t, 3>> out;
+  for (std::size_t k = 0; k + 2 < t.size(); k += 3) {
+    std::array<uint32_t, 3> x{t[k], t[k + 1], t[k + 2]};
+    std::rotate(x.begin(), std::min_element(x.begin(), x.end()), x.end());
+    out.insert(x);
+  }
+  return out;
+}
+
+// The fan from the least corner, listed first or not, where it does not fold.
+TEST(SurfaceTriangles, AFanThatDoesNotFoldIsTheSurface) {
+  const std::vector<Vec3> quad{{0, 0, 0}, {1, 0, 0.1}, {1, 1, 0}, {0, 1, 0.1}};  // non-planar, convex
+  const std::set<std::array<uint32_t, 3>> fan{{0, 1, 2}, {0, 2, 3}};
+  EXPECT_EQ(triples(surface_triangles(quad)), fan);
+  const std::vector<Vec3> from_second{quad[1], quad[2], quad[3], quad[0]};  // the same diagonal, 0-2
+  EXPECT_EQ(triples(surface_triangles(from_second)), (std::set<std::array<uint32_t, 3>>{{0, 1, 3}, {1, 2, 3}}));
+}
+
+// A square with a notch, from the corner beside the notch: its fan's first triangle turns against
+// the face, so the surface is the ear clipping, every triangle turned the face's way; the fan counted
+// the notch's triangle's area as well as taking it away.
+TEST(SurfaceTriangles, AFoldingFanIsEarClipped) {
+  const std::vector<Vec3> notched{{2, 2, 0}, {1, 1, 0}, {0, 2, 0}, {0, 0, 0}, {2, 0, 0}};
+  const std::vector<uint32_t> t = surface_triangles(notched);
+  ASSERT_EQ(t.size(), 9u);
+  for (std::size_t k = 0; k < t.size(); k += 3)
+    EXPECT_FALSE(turns_against_or_flat(notched[t[k]], notched[t[k + 1]], notched[t[k + 2]], Vec3(0, 0, 1))) << k / 3;
+  EXPECT_NEAR(area_vector(notched, t)[2], 6.0, 1e-15);
+  Mesh mesh;
+  std::vector<Mesh::VertexHandle> v;
+  for (const Vec3& p : notched) v.push_back(mesh.add_vertex(p));
+  mesh.add_face(v);
+  EXPECT_NEAR(mesh_stats(mesh).area, 3.0, 1e-15) << "the fan's area counts the notch twice (5)";
+}
+
+// A face turned round (as a Boolean's difference turns faces) and listed from another corner has the
+// same surface, turned: its volume is the same negated. Ear clipping a polygon one way and the other
+// picks other ears, so the rule decides on one listing; turning mpi.off's faces round about their
+// first corners changed its volume by 2.8e-7 of it when it did not.
+TEST(SurfaceTriangles, AFaceTurnedRoundHasTheSameTrianglesTurned) {
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0, 1);
+  int folding = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<Vec3> star;  // a star-shaped, concave, slightly non-planar polygon
+    const int n = 5 + int(u(rng) * 8);
+    for (int k = 0; k < n; ++k) {
+      const double angle = 2 * M_PI * (k + 0.4 * u(rng)) / n, r = 0.3 + u(rng);
+      star.emplace_back(r * std::cos(angle), r * std::sin(angle), 0.02 * u(rng));
+    }
+    std::vector<Vec3> turned(star.rbegin(), star.rend());
+    std::rotate(turned.begin(), turned.begin() + int(u(rng) * n), turned.end());
+    const std::vector<uint32_t> t = surface_triangles(star), w = surface_triangles(turned);
+    bool fan = true;
+    for (std::size_t k = 0; k < t.size(); k += 3) fan = fan && t[k] == 0;
+    folding += !fan;
+    std::multiset<std::array<double, 9>> ours, theirs;  // each triangle from its least corner, turned for w
+    auto add = [](std::multiset<std::array<double, 9>>& into, const Vec3& a, const Vec3& b, const Vec3& c) {
+      std::array<Vec3, 3> p{a, b, c};
+      std::rotate(p.begin(), std::min_element(p.begin(), p.end(), [](const Vec3& x, const Vec3& y) {
+        return std::lexicographical_compare(x.data(), x.data() + 3, y.data(), y.data() + 3);
+      }), p.end());
+      into.insert({p[0][0], p[0][1], p[0][2], p[1][0], p[1][1], p[1][2], p[2][0], p[2][1], p[2][2]});
+    };
+    for (std::size_t k = 0; k < t.size(); k += 3) add(ours, star[t[k]], star[t[k + 1]], star[t[k + 2]]);
+    for (std::size_t k = 0; k < w.size(); k += 3) add(theirs, turned[w[k]], turned[w[k + 2]], turned[w[k + 1]]);
+    ASSERT_EQ(ours, theirs) << "trial " << trial;
+  }
+  EXPECT_GT(folding, 50);  // the ear clipping was tried, not only fans
 }
 
 }  // namespace
