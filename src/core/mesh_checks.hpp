@@ -23,6 +23,13 @@ struct Bounds {
       if (max[k] < o.min[k] || o.max[k] < min[k]) return false;
     return true;
   }
+  // Whether p lies in the box (on its sides counts).
+  bool contains(const Vec3& p) const {
+    if (empty) return false;
+    for (int k = 0; k < 3; ++k)
+      if (p[k] < min[k] || max[k] < p[k]) return false;
+    return true;
+  }
 };
 
 struct MeshStats {
@@ -42,7 +49,7 @@ struct MeshStats {
   Bounds bbox;
 };
 
-// Computes all measures; polygons are measured through a fan of triangles from their first vertex.
+// Computes all measures; polygons are measured through their surface triangles (core/polygon).
 MeshStats mesh_stats(const Mesh& mesh);
 
 // The volume the faces enclose, signed: positive for a closed mesh whose faces look outwards.

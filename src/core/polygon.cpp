@@ -130,35 +130,9 @@ std::vector<uint32_t> triangulate_polygon(const std::vector<Vec3>& corners) {
 
 void surface_triangles(const std::vector<Vec3>& corners, std::vector<uint32_t>& out) {
   out.clear();
-  const std::size_t n = corners.size();
-  if (n < 3) return;
-  if (n == 3) {
-    out.insert(out.end(), {0, 1, 2});
-    return;
-  }
-  // Decided from the least corner (lexicographically), towards the lesser of its two neighbours:
-  // the same place and way round however the face's corners are listed.
-  auto less = [](const Vec3& p, const Vec3& q) { return std::lexicographical_compare(p.data(), p.data() + 3, q.data(), q.data() + 3); };
-  std::size_t least = 0;
-  for (std::size_t k = 1; k < n; ++k)
-    if (less(corners[k], corners[least])) least = k;
-  const bool forward = !less(corners[(least + n - 1) % n], corners[(least + 1) % n]);
-  auto listed = [&](uint32_t j) { return uint32_t(forward ? (least + j) % n : (least + n - j) % n); };
-  thread_local std::vector<Vec3> s;
-  s.clear();
-  for (uint32_t j = 0; j < n; ++j) s.push_back(corners[listed(j)]);
-  const Vec3 normal = newell_normal(s);
-  // A concave face's fan may not fold and still leave the face (mpi.off's 10-gon, 7 off planar in 20,
-  // whose fan crossed its neighbour): ear clipping for those too.
-  bool fan = is_convex(s, normal);
-  for (std::size_t k = 1; k + 1 < n && fan; ++k) fan = !turns_against_or_flat(s[0], s[k], s[k + 1], normal);
-  std::vector<uint32_t> t;
-  if (!fan) t = triangulate_polygon(s);
-  else
-    for (uint32_t k = 1; k + 1 < n; ++k) t.insert(t.end(), {0, k, k + 1});
-  for (std::size_t k = 0; k + 2 < t.size(); k += 3)  // turned back where decided the other way round
-    if (forward) out.insert(out.end(), {listed(t[k]), listed(t[k + 1]), listed(t[k + 2])});
-    else out.insert(out.end(), {listed(t[k]), listed(t[k + 2]), listed(t[k + 1])});
+  if (corners.size() == 3) out.insert(out.end(), {0, 1, 2});
+  if (corners.size() <= 3) return;
+  detail::emit_surface_triangles(corners.data(), corners.size(), [&](uint32_t i, uint32_t j, uint32_t k) { out.insert(out.end(), {i, j, k}); });
 }
 
 std::vector<uint32_t> surface_triangles(const std::vector<Vec3>& corners) {

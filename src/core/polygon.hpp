@@ -2,6 +2,8 @@
 // triangles of non-planar faces, inside tests of concave ones).
 #pragma once
 
+#include <algorithm>
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -33,7 +35,8 @@ std::vector<uint32_t> triangulate_polygon(const std::vector<Vec3>& corners);
 // of a straight side, seen from one end of it): a fan holding one folds, or holds a sliver along the
 // face's side that crosses the neighbour face there.
 inline bool turns_against_or_flat(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& normal) {
-  return OpenMesh::dot(OpenMesh::cross(b - a, c - a), normal) <= 1e-12 * (b - a).norm() * (c - a).norm() * normal.norm();
+  const double along = OpenMesh::dot(OpenMesh::cross(b - a, c - a), normal);  // squared below: no roots
+  return along <= 0 || along * along <= 1e-24 * (b - a).sqrnorm() * (c - a).sqrnorm() * normal.sqrnorm();
 }
 
 // The triangles a face's surface is, wherever it is measured, tested or cut (volumes, areas, winding
@@ -48,23 +51,73 @@ inline bool turns_against_or_flat(const Vec3& a, const Vec3& b, const Vec3& c, c
 void surface_triangles(const std::vector<Vec3>& corners, std::vector<uint32_t>& out);
 std::vector<uint32_t> surface_triangles(const std::vector<Vec3>& corners);
 
+namespace detail {
+
+// surface_triangles' rule on the n >= 4 corners at c: emit(i, j, k) for each triangle. Nothing is
+// allocated where the surface is the fan (volumes and winding numbers visit every face).
+template <class Emit>
+void emit_surface_triangles(const Vec3* c, std::size_t n, Emit&& emit) {
+  auto less = [](const Vec3& p, const Vec3& q) { return p[0] != q[0] ? p[0] < q[0] : p[1] != q[1] ? p[1] < q[1] : p[2] < q[2]; };
+  std::size_t least = 0;
+  for (std::size_t k = 1; k < n; ++k)
+    if (less(c[k], c[least])) least = k;
+  // Listed from the least corner towards the lesser of its neighbours: the same place and way round
+  // however the face's corners are listed.
+  const bool forward = !less(c[least == 0 ? n - 1 : least - 1], c[least + 1 == n ? 0 : least + 1]);
+  std::array<uint32_t, 12> small_index;
+  std::vector<uint32_t> large_index;
+  uint32_t* listed = n <= small_index.size() ? small_index.data() : (large_index.resize(n), large_index.data());
+  for (std::size_t j = 0, k = least; j < n; ++j) {
+    listed[j] = uint32_t(k);
+    k = forward ? (k + 1 == n ? 0 : k + 1) : (k == 0 ? n - 1 : k - 1);
+  }
+  auto at = [&](std::size_t j) -> const Vec3& { return c[listed[j < n ? j : j - n]]; };
+  Vec3 normal(0, 0, 0);  // the Newell normal, summed in the listed order
+  for (std::size_t j = 0; j < n; ++j) {
+    const Vec3& a = at(j);
+    const Vec3& b = at(j + 1);
+    normal += Vec3((a[1] - b[1]) * (a[2] + b[2]), (a[2] - b[2]) * (a[0] + b[0]), (a[0] - b[0]) * (a[1] + b[1]));
+  }
+  // The fan where the face is convex and no fan triangle turns back or is flat. A concave face's fan
+  // may not fold and still leave the face (mpi.off's 10-gon, 7 off planar in 20, whose fan crossed
+  // its neighbour): ear clipping for those.
+  bool fan = true;
+  for (std::size_t j = 0; j < n && fan; ++j) fan = OpenMesh::dot(OpenMesh::cross(at(j + 1) - at(j), at(j + 2) - at(j + 1)), normal) > 0;
+  for (std::size_t k = 1; k + 1 < n && fan; ++k) fan = !turns_against_or_flat(at(0), at(k), at(k + 1), normal);
+  auto turned_back = [&](uint32_t i, uint32_t j, uint32_t k) {  // facing the corners' way
+    if (forward) emit(listed[i], listed[j], listed[k]);
+    else emit(listed[i], listed[k], listed[j]);
+  };
+  if (fan) {
+    for (uint32_t k = 1; k + 1 < n; ++k) turned_back(0, k, k + 1);
+    return;
+  }
+  std::vector<Vec3> s;
+  for (std::size_t j = 0; j < n; ++j) s.push_back(at(j));
+  const std::vector<uint32_t> t = triangulate_polygon(s);
+  for (std::size_t k = 0; k + 2 < t.size(); k += 3) turned_back(t[k], t[k + 1], t[k + 2]);
+}
+
+}  // namespace detail
+
 // Calls fn(a, b, c) with the points of each of the face's surface triangles (surface_triangles of
 // its corners, in the same order).
 template <class Fn>
 void for_each_surface_triangle(const Mesh& mesh, Mesh::FaceHandle f, Fn&& fn) {
-  if (mesh.valence(f) == 3) {
-    auto it = mesh.cfv_iter(f);
-    const Vec3 a = mesh.point(*it++);
-    const Vec3 b = mesh.point(*it++);
-    fn(a, b, mesh.point(*it));
-    return;
+  std::array<Vec3, 12> small;  // most faces: no allocation
+  thread_local std::vector<Vec3> large;
+  std::size_t n = 0;
+  for (auto v : mesh.fv_range(f)) {
+    if (n < small.size()) small[n] = mesh.point(v);
+    else {
+      if (n == small.size()) large.assign(small.begin(), small.end());
+      large.push_back(mesh.point(v));
+    }
+    ++n;
   }
-  thread_local std::vector<Vec3> corners;  // reused: volumes and winding numbers visit every face
-  thread_local std::vector<uint32_t> t;
-  corners.clear();
-  for (auto v : mesh.fv_range(f)) corners.push_back(mesh.point(v));
-  surface_triangles(corners, t);
-  for (std::size_t k = 0; k + 2 < t.size(); k += 3) fn(corners[t[k]], corners[t[k + 1]], corners[t[k + 2]]);
+  const Vec3* c = n <= small.size() ? small.data() : large.data();
+  if (n == 3) fn(c[0], c[1], c[2]);
+  else if (n > 3) detail::emit_surface_triangles(c, n, [&](uint32_t i, uint32_t j, uint32_t k) { fn(c[i], c[j], c[k]); });
 }
 
 }  // namespace airclay

@@ -787,14 +787,33 @@ const Mesh& BooleanResults::get(BooleanOp op) const {
 
 double winding_number(const Mesh& mesh, const Vec3& p) {
   double total = 0;
-  for (auto f : mesh.faces())  // the surface the intersection cut, as the volumes count it
-    for_each_surface_triangle(mesh, f, [&](const Vec3& pa, const Vec3& pb, const Vec3& pc) {
-      const Vec3 a = pa - p, b = pb - p, c = pc - p;
-      const double la = a.norm(), lb = b.norm(), lc = c.norm();
-      const double det = OpenMesh::dot(a, OpenMesh::cross(b, c));
-      const double den = la * lb * lc + OpenMesh::dot(a, b) * lc + OpenMesh::dot(a, c) * lb + OpenMesh::dot(b, c) * la;
-      total += 2.0 * std::atan2(det, den);
-    });
+  auto add = [&](const Vec3& pa, const Vec3& pb, const Vec3& pc) {
+    const Vec3 a = pa - p, b = pb - p, c = pc - p;
+    const double la = a.norm(), lb = b.norm(), lc = c.norm();
+    const double det = OpenMesh::dot(a, OpenMesh::cross(b, c));
+    const double den = la * lb * lc + OpenMesh::dot(a, b) * lc + OpenMesh::dot(a, c) * lb + OpenMesh::dot(b, c) * la;
+    total += 2.0 * std::atan2(det, den);
+  };
+  for (auto f : mesh.faces()) {
+    // The surface the intersection cut (core/polygon), as the volumes count it. Seen from outside the
+    // box of its corners, any triangulation of a face subtends the same solid angle (two of them
+    // bound solids inside that box): there the fan as listed, which is cheaper.
+    Bounds box;
+    for (auto v : mesh.fv_range(f)) box.extend(mesh.point(v));
+    const bool near = box.contains(p);
+    if (near) {
+      for_each_surface_triangle(mesh, f, add);
+      continue;
+    }
+    auto it = mesh.cfv_iter(f);
+    const Vec3 first = mesh.point(*it);
+    Vec3 previous = mesh.point(*++it);
+    for (++it; it.is_valid(); ++it) {
+      const Vec3 next = mesh.point(*it);
+      add(first, previous, next);
+      previous = next;
+    }
+  }
   return total / (4.0 * M_PI);
 }
 
