@@ -319,11 +319,7 @@ class Splitter {
     return out;
   }
 
-  bool visibly_non_planar(Mesh::FaceHandle f) const {
-    std::vector<Vec3> corners;
-    for (auto v : mesh_.fv_range(f)) corners.push_back(mesh_.point(v));
-    return airclay::visibly_non_planar(corners);
-  }
+  bool visibly_non_planar(Mesh::FaceHandle f) const { return airclay::visibly_non_planar(mesh_, f); }
 
   // A non-planar face that the curve cuts is also cut along its virtual triangles' diagonals, so that
   // every piece is planar, in one of them: the pieces then add up to the face's volume exactly (its
@@ -1105,6 +1101,13 @@ Classified classify(const Mesh& a, const Mesh& b, IntersectionMode mode, const R
   return c;
 }
 
+// A face's unit normal from its corners (the stored normals may not be up to date).
+Vec3 unit_face_normal(const Mesh& m, int f) {
+  const Vec3 n = newell_normal(m, Mesh::FaceHandle(f));
+  const double length = n.norm();
+  return length > 0 ? Vec3(n / length) : n;
+}
+
 // Whether a curve point lies on a diagonal of a face planar but for roundings, where that face is
 // flush (to a rounding) with a face of the other mesh it meets there: its two virtual triangles are
 // bent by a rounding, so the other face crosses it along the diagonal, and the curve runs where the
@@ -1112,22 +1115,13 @@ Classified classify(const Mesh& a, const Mesh& b, IntersectionMode mode, const R
 // edge). Worth trying again where the snap makes such faces planar.
 bool crossing_a_flush_faces_diagonal(const MeshIntersection& x, const Mesh& a, const Mesh& b) {
   const Mesh* mesh[2] = {&a, &b};
-  auto unit_normal = [&](int side, int f) {
-    const Vec3 n = newell_normal(*mesh[side], Mesh::FaceHandle(f));
-    const double length = n.norm();
-    return length > 0 ? Vec3(n / length) : n;
-  };
-  auto corners = [&](int side, int f) {
-    std::vector<Vec3> c;
-    for (auto v : mesh[side]->fv_range(Mesh::FaceHandle(f))) c.push_back(mesh[side]->point(v));
-    return c;
-  };
+  auto unit_normal = [&](int side, int f) { return unit_face_normal(*mesh[side], f); };
   for (const IntersectionPoint& p : x.points)
     for (int side = 0; side < 2; ++side) {
       const int e = p.edge_of(side), real = int(mesh[side]->n_edges());
       if (e < real) continue;
       const int face = x.virtual_edges[side][std::size_t(e - real)].face;
-      if (visibly_non_planar(corners(side, face))) continue;
+      if (visibly_non_planar(*mesh[side], Mesh::FaceHandle(face))) continue;
       std::vector<int> others;  // the other mesh's faces at the point: the one crossed, or an edge's two
       if (p.edge_mesh == side) others.push_back(p.face);
       if (const int o = p.edge_of(1 - side); o >= 0 && o < int(mesh[1 - side]->n_edges()))
@@ -1185,14 +1179,9 @@ Classified classify(const Mesh& a, const Mesh& b, const Reporter& report = {}) {
     Classified c = classify(a, b, IntersectionMode::Perturbed, report);
     // Faces that cross at an angle of a few roundings are faces meant to be coplanar (flush, turned by
     // a general rotation): decided as given, but worth trying again where they are made one.
-    auto unit_normal = [](const Mesh& m, int f) {  // the stored normals may not be up to date
-      const Vec3 n = newell_normal(m, Mesh::FaceHandle(f));
-      const double length = n.norm();
-      return length > 0 ? Vec3(n / length) : n;
-    };
     for (const IntersectionSegment& s : c.x.segments) {
       if (s.face_a < 0 || s.face_b < 0) continue;
-      const Vec3 na = unit_normal(a, s.face_a), nb = unit_normal(b, s.face_b);
+      const Vec3 na = unit_face_normal(a, s.face_a), nb = unit_face_normal(b, s.face_b);
       if (na.sqrnorm() > 0 && nb.sqrnorm() > 0 && OpenMesh::cross(na, nb).norm() < 1e-12) {
         c.rounding_apart = true;
         break;

@@ -63,4 +63,10 @@ bool visibly_non_planar(const std::vector<Vec3>& corners) {
   return off > 1e-10 * size;
 }
 
+bool visibly_non_planar(const Mesh& mesh, Mesh::FaceHandle f) {
+  std::vector<Vec3> corners;
+  for (auto v : mesh.fv_range(f)) corners.push_back(mesh.point(v));
+  return visibly_non_planar(corners);
+}
+
 }  // namespace airclay

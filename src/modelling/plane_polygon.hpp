@@ -35,5 +35,6 @@ PointPlace place(const Polygon2& poly, const Vec3& w);
 // doubles is non-planar by a rounding (its virtual triangles are needed for the exact tests), but its
 // pieces need no diagonal: their volume is off by no more than that.
 bool visibly_non_planar(const std::vector<Vec3>& corners);
+bool visibly_non_planar(const Mesh& mesh, Mesh::FaceHandle f);
 
 }  // namespace airclay
