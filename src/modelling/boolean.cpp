@@ -355,7 +355,27 @@ class Splitter {
       if (std::find(regions[r].begin(), regions[r].end(), chord.front()) != regions[r].end() &&
           std::find(regions[r].begin(), regions[r].end(), chord.back()) != regions[r].end())
         holding.push_back(r);
-    if (holding.size() > 1) {
+    if (holding.size() > 1 && chord.size() == 2) {
+      // A diagonal's stretch: the region whose corner at its first end opens towards the other end.
+      // Not the stretch's middle inside a region: the curve may run a rounding beside the diagonal
+      // between the two ends (mpi.off against 3torus.off), and the middle then fell in the region on
+      // the curve's other side, which was cut into a piece of no area along the diagonal.
+      const FacePlane plane = face_plane(f);
+      auto turn = [&](const Node& a, const Node& b, const Node& c) {
+        const auto pa = plane.p2(at(a)), pb = plane.p2(at(b)), pc = plane.p2(at(c));
+        return (pb[0] - pa[0]) * (pc[1] - pa[1]) - (pb[1] - pa[1]) * (pc[0] - pa[0]);
+      };
+      std::erase_if(holding, [&](std::size_t r) {
+        const std::vector<Node>& c = regions[r];
+        const std::size_t i = std::size_t(std::find(c.begin(), c.end(), chord[0]) - c.begin()), n = c.size();
+        const Node& before = c[(i + n - 1) % n];
+        const Node& after = c[(i + 1) % n];
+        const Node& u = chord[0];
+        const Node& w = chord[1];
+        if (turn(before, u, after) >= 0) return !(turn(u, w, before) > 0 && turn(w, u, after) > 0);  // convex corner
+        return turn(u, w, after) >= 0 && turn(w, u, before) >= 0;                                      // reflex corner
+      });
+    } else if (holding.size() > 1) {
       const FacePlane plane = face_plane(f);
       const auto step = plane.p2((at(chord[0]) + at(chord[1])) / 2.0);
       std::erase_if(holding, [&](std::size_t r) { return !inside(plane, regions[r], step); });

@@ -416,6 +416,30 @@ TEST(BooleanVsCgal, LoopsOneInsideAnotherInOneFaceAreBridgedOutsideIn) {
   expect_volumes_match_cgal(read_mesh(test::cgal("corner.off")), test::transformed(read_mesh(test::cgal("femur.off")), placed));
 }
 
+// Found by a sweep over all the closed samples (by hand): the curve crosses a diagonal of one of
+// mpi.off's concave non-planar 9-gons at two points and runs a rounding beside it between them. The
+// stretch of diagonal between the two was cut into the region on the curve's far side (its middle
+// fell there): a piece of no area along the diagonal in A \ B, and the near region left spanning two
+// virtual triangles, the identities off by 1.03e-9. Now the region whose corner at the stretch's
+// first end opens towards the other end is cut.
+TEST(BooleanVsCgal, ADiagonalStretchBesideTheCurveCutsTheRegionItRunsThrough) {
+  const glm::dmat4 placed(glm::dvec4(2.6664217245453483, -1.8661576825490234, -5.329156941823852, 0),
+                          glm::dvec4(-5.4743180283697654, 0.58972379331898395, -2.9455612354376077, 0),
+                          glm::dvec4(1.383582426526107, 5.9297507849242876, -1.3842031344970296, 0),
+                          glm::dvec4(-5.4916284631246608, -6.3482577636845168, 0.043693108002051562, 1));
+  const Mesh a = read_mesh(test::cgal("mpi.off")), b = test::transformed(read_mesh(test::cgal("3torus.off")), placed);
+  expect_volumes_match_cgal(a, b);
+  const BooleanResults r = boolean_all(a, b);
+  test::expect_volume_identities(r, a, b);
+  const Bounds box = mesh_bounds(a);
+  const double size = (box.max - box.min).norm();
+  for (const CgalOp& op : kOps) {
+    int flat = 0;
+    for (auto f : r.get(op.op).faces()) flat += newell_normal(r.get(op.op), f).norm() <= 1e-12 * size * size;
+    EXPECT_EQ(flat, 0) << to_string(op.op) << ": faces of no area";
+  }
+}
+
 // CGAL's sample meshes that are closed, one piece, free of self-crossings, at most 20k faces, and
 // planar-faced or not as asked.
 std::vector<std::pair<std::string, Mesh>> closed_samples(bool non_planar) {
