@@ -24,20 +24,9 @@ int dominant_axis(const Vec3& n) {
   return k;
 }
 
-namespace {
-
-// One side's term of the Newell sum: from corner a to the next, b.
-void add_newell_term(Vec3& n, const Vec3& a, const Vec3& b) {
-  n[0] += (a[1] - b[1]) * (a[2] + b[2]);
-  n[1] += (a[2] - b[2]) * (a[0] + b[0]);
-  n[2] += (a[0] - b[0]) * (a[1] + b[1]);
-}
-
-}  // namespace
-
 Vec3 newell_normal(const std::vector<Vec3>& p) {
   Vec3 n(0, 0, 0);
-  for (size_t i = 0; i < p.size(); ++i) add_newell_term(n, p[i], p[(i + 1) % p.size()]);
+  for (size_t i = 0; i < p.size(); ++i) detail::add_newell_term(n, p[i], p[(i + 1) % p.size()]);
   return n;
 }
 
@@ -49,10 +38,10 @@ Vec3 newell_normal(const Mesh& mesh, Mesh::FaceHandle f) {
   Vec3 previous = first;
   for (++it; it.is_valid(); ++it) {
     const Vec3 corner = mesh.point(*it);
-    add_newell_term(n, previous, corner);
+    detail::add_newell_term(n, previous, corner);
     previous = corner;
   }
-  add_newell_term(n, previous, first);
+  detail::add_newell_term(n, previous, first);
   return n;
 }
 

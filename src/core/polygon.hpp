@@ -44,14 +44,20 @@ inline bool turns_against_or_flat(const Vec3& a, const Vec3& b, const Vec3& c, c
 // cuts from a non-planar face along these triangles add up to the face. The fan from the face's least
 // corner (lexicographically), towards the lesser of its neighbours, where the face is convex and no
 // triangle of the fan turns against the Newell normal or is flat; else the ear clipping of the
-// corners listed from there. Decided so, a
-// face's surface does not depend on where its listing starts nor on which way round it runs (a
-// Boolean's difference turns faces round): turned round, it is the same triangles turned. Index
-// triples into corners.
+// corners listed from there. Decided so, a face's surface does not depend on where its listing
+// starts nor on which way round it runs (a Boolean's difference turns faces round): turned round, it
+// is the same triangles turned. Index triples into corners.
 void surface_triangles(const std::vector<Vec3>& corners, std::vector<uint32_t>& out);
 std::vector<uint32_t> surface_triangles(const std::vector<Vec3>& corners);
 
 namespace detail {
+
+// One side's term of the Newell sum: from corner a to the next, b.
+inline void add_newell_term(Vec3& n, const Vec3& a, const Vec3& b) {
+  n[0] += (a[1] - b[1]) * (a[2] + b[2]);
+  n[1] += (a[2] - b[2]) * (a[0] + b[0]);
+  n[2] += (a[0] - b[0]) * (a[1] + b[1]);
+}
 
 // surface_triangles' rule on the n >= 4 corners at c: emit(i, j, k) for each triangle. Nothing is
 // allocated where the surface is the fan (volumes and winding numbers visit every face).
@@ -73,11 +79,7 @@ void emit_surface_triangles(const Vec3* c, std::size_t n, Emit&& emit) {
   }
   auto at = [&](std::size_t j) -> const Vec3& { return c[listed[j < n ? j : j - n]]; };
   Vec3 normal(0, 0, 0);  // the Newell normal, summed in the listed order
-  for (std::size_t j = 0; j < n; ++j) {
-    const Vec3& a = at(j);
-    const Vec3& b = at(j + 1);
-    normal += Vec3((a[1] - b[1]) * (a[2] + b[2]), (a[2] - b[2]) * (a[0] + b[0]), (a[0] - b[0]) * (a[1] + b[1]));
-  }
+  for (std::size_t j = 0; j < n; ++j) add_newell_term(normal, at(j), at(j + 1));
   // The fan where the face is convex and no fan triangle turns back or is flat. A concave face's fan
   // may not fold and still leave the face (mpi.off's 10-gon, 7 off planar in 20, whose fan crossed
   // its neighbour): ear clipping for those.
