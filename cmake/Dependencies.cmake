@@ -15,6 +15,9 @@ set_target_properties(OpenSubdiv::osdCPU PROPERTIES IMPORTED_LOCATION ${OSD_CPU_
                                                     INTERFACE_INCLUDE_DIRECTORIES ${OSD_INCLUDE_DIR})
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d videoio)
 find_package(nlohmann_json 3.10 REQUIRED)
+# tinygltf 2.7 (libtinygltf-dev): glTF 2.0 in and out (core/gltf_io.cpp only). Chosen over assimp: it
+# reads and writes glTF exactly as stored (docs/architecture.md, "glTF"); assimp reads the tests' copies.
+find_package(TinyGLTF REQUIRED)
 # CGAL 5.5 (header-only): exact geometric predicates for the Booleans (modelling/exact_predicates.cpp
 # only); its corefinement is the Boolean peer in tests and benchmarks.
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)

@@ -13,10 +13,12 @@ packages=(
   libglm-dev libeigen3-dev libopenmesh-dev libosd-dev
   # input devices
   libopencv-dev libhidapi-dev libopenxr-dev
-  # text formats and CLI
-  nlohmann-json3-dev libcli11-dev
+  # text formats and CLI; glTF
+  nlohmann-json3-dev libcli11-dev libtinygltf-dev
   # tests, benchmarks, sample meshes; CGAL for exact predicates (Booleans)
   libgtest-dev libgmock-dev libbenchmark-dev libcgal-demo libcgal-dev libgmp-dev libmpfr-dev
+  # tests: a second glTF reader, and the Khronos glTF sample models
+  libassimp-dev assimp-testmodels
 )
 
 missing=()

@@ -76,6 +76,12 @@ airclay_test(boolean_vs_cgal
 airclay_test(deformation_vs_cgal
   SOURCES unit/deformation_vs_cgal_test.cpp
   LIBS airclay_modelling CGAL::CGAL)
+# glTF in and out, read back by a second reader (assimp, a test-only dependency) and tried on the
+# Khronos samples of Debian's assimp-testmodels and on Blender's own export.
+find_package(assimp REQUIRED)
+airclay_test(gltf_tests
+  SOURCES unit/gltf_test.cpp
+  LIBS airclay_scene assimp::assimp)
 airclay_test(unit_scene
   SOURCES unit/registry_test.cpp unit/commands_test.cpp unit/scene_file_test.cpp unit/picking_test.cpp
   LIBS airclay_scene)
@@ -99,7 +105,7 @@ airclay_test(render_tests
   LIBS airclay_render airclay_interaction)
 add_dependencies(render_tests airclay)
 airclay_test(cli_tests
-  SOURCES cli/cli_test.cpp
+  SOURCES cli/cli_test.cpp cli/cli_files_test.cpp
   LIBS airclay_scene)
 add_dependencies(cli_tests airclay)
 

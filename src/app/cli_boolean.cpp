@@ -8,6 +8,7 @@
 #include "core/error.hpp"
 #include "core/mesh_checks.hpp"
 #include "core/mesh_io.hpp"
+#include "core/output_paths.hpp"
 #include "modelling/boolean.hpp"
 #include "modelling/self_intersection.hpp"
 
@@ -43,6 +44,12 @@ int run_boolean(const BooleanCliOptions& options) {
     if (all || options.op == name) ops.push_back(op);
   if (ops.empty())
     throw UsageError("--op must be union, intersection, a-minus-b, b-minus-a or all, not '" + options.op + "'");
+  namespace fs = std::filesystem;
+  const std::string ext = output_extension(options.a);
+  auto output_file = [&](BooleanOp op) {
+    return all ? fs::path(options.output) / (std::string(to_string(op)) + ext) : fs::path(options.output);
+  };
+  for (BooleanOp op : ops) refuse_output_over_inputs(output_file(op), {options.a, options.b});
   const Mesh a = read_mesh(options.a), b = read_mesh(options.b);
   // Both inputs are checked for crossings beside the Boolean, each on a thread of its own (on two cores
   // the wait is about half their sum); a crossing found is reported before anything the Boolean threw,
@@ -77,8 +84,6 @@ int run_boolean(const BooleanCliOptions& options) {
                        std::to_string(crossing->faces.first) + " and " + std::to_string(crossing->faces.second) +
                        "); a Boolean of it would carry the crossing along (--allow-self-intersections to go on anyway)");
   if (failed) std::rethrow_exception(failed);
-  namespace fs = std::filesystem;
-  const std::string ext = output_extension(options.a);
   if (all) fs::create_directories(options.output);
   nlohmann::json j{{"a", options.a}, {"b", options.b}, {"results", nlohmann::json::object()}};
   int not_made = 0;
@@ -90,7 +95,7 @@ int run_boolean(const BooleanCliOptions& options) {
       ++not_made;
       continue;
     }
-    const fs::path file = all ? fs::path(options.output) / (std::string(to_string(op)) + ext) : fs::path(options.output);
+    const fs::path file = output_file(op);
     write_mesh(result(op), file);
     j["results"][to_string(op)] = describe(result(op), file.string());
   }

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
+#include "core/output_paths.hpp"
 #include "core/deformation_files.hpp"
 #include "core/error.hpp"
 #include "core/mesh_checks.hpp"
@@ -130,6 +131,7 @@ int run_deform(const DeformCliOptions& options) {
   const CliMotion handle_motion = motion("--transform", options.transform);
   const CliMotion fixed_motion = options.fixed_transform.empty() ? CliMotion{} : motion("--fixed-transform", options.fixed_transform);
   const glm::dmat4 t = handle_motion.matrix, fixed_t = fixed_motion.matrix;
+  refuse_output_over_inputs(options.output, {options.mesh});
   Mesh mesh = read_mesh(options.mesh);
   const std::vector<int> fixed = region("--fixed", options.fixed, mesh), handle = region("--handle", options.handle, mesh);
   const auto t0 = std::chrono::steady_clock::now();

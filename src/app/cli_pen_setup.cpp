@@ -7,13 +7,15 @@
 
 #include "app/commands.hpp"
 #include "core/error.hpp"
+#include "core/output_paths.hpp"
 #include "input/pen/pen_setup.hpp"
 
 namespace airclay::app {
 namespace {
 
 // The recording and its camera series; a recording without a sensor stream cannot do either step.
-std::pair<PenRecording, CameraSeries> open_recording(const std::string& folder, const char* step) {
+std::pair<PenRecording, CameraSeries> open_recording(const std::string& folder, const std::string& output, const char* step) {
+  refuse_output_over_inputs(output, {folder});
   PenRecording r = read_pen_recording(folder);
   if (r.inertial.empty()) throw InputError(folder + ": has no sensors.jsonl (the " + std::string(step) + " needs the sensor unit)");
   CameraSeries s = track_cameras(r);
@@ -24,7 +26,7 @@ std::pair<PenRecording, CameraSeries> open_recording(const std::string& folder, 
 }  // namespace
 
 int run_pen_align(const PenSetupCliOptions& options) {
-  auto [recording, series] = open_recording(options.recording, "alignment");
+  auto [recording, series] = open_recording(options.recording, options.output, "alignment");
   const std::vector<AxisPair> pairs = still_axis_pairs(series);
   const auto a = align_cameras_to_world(pairs);
   if (!a)
@@ -45,7 +47,7 @@ int run_pen_tip(const PenSetupCliOptions& options) {
   if (options.line && !(options.offset_mm > 0 && options.offset_mm < 200))
     throw UsageError("--line needs --offset: the bent tip's distance from the pen's axis in mm (above 0, under 200)");
   if (!options.line && options.offset_mm != 0) throw UsageError("--offset goes with --line (the pivot finds the offset itself)");
-  auto [recording, series] = open_recording(options.recording, "bent-tip calibration");
+  auto [recording, series] = open_recording(options.recording, options.output, "bent-tip calibration");
   const std::vector<PivotSample> samples = pivot_samples(series);
   nlohmann::json report{{"output", options.output}, {"frames", samples.size()}};
   BentTip tip;

@@ -7,12 +7,16 @@
 #include "app/commands.hpp"
 #include "app/pen_config.hpp"
 #include "core/error.hpp"
+#include "core/output_paths.hpp"
 #include "input/pen/pen_tuning.hpp"
 
 namespace airclay::app {
 
 int run_pen_tune(const PenTuneCliOptions& options) {
   if (options.still.empty()) throw UsageError("pen-tune needs at least one --still recording (the pen in a stand)");
+  std::vector<std::filesystem::path> recordings(options.still.begin(), options.still.end());
+  recordings.insert(recordings.end(), options.moving.begin(), options.moving.end());
+  refuse_output_over_inputs(options.output, recordings);
   auto series = [](const std::vector<std::string>& folders) {
     std::vector<CameraSeries> out;
     for (const std::string& f : folders) {

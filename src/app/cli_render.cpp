@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
+#include "core/output_paths.hpp"
 #include "render/frame.hpp"
 #include "input/hand_recording.hpp"
 #include "render/png.hpp"
@@ -15,7 +16,11 @@ namespace airclay::app {
 int run_render(const RenderCliOptions& options) {
   const Size size = parse_size(options.size);
   const auto start = std::chrono::steady_clock::now();
+  image_format_from_path(options.output);  // an unknown extension is refused before the work
   const Scene scene = load_scene(options.input);
+  std::vector<std::filesystem::path> inputs = mesh_sources(scene);
+  inputs.insert(inputs.end(), {options.input, options.hands});
+  refuse_output_over_inputs(options.output, inputs);
   const double aspect = double(size.width) / size.height;
   CameraState camera = default_camera(scene, aspect);
   if (!options.camera.empty()) camera = parse_camera(options.camera, camera);
@@ -31,7 +36,7 @@ int run_render(const RenderCliOptions& options) {
   const HandFrame* frame = hands ? hands->at(options.at) : nullptr;
   HeadlessRenderer renderer({{size.width, size.height}, options.samples, options.device});
   const RgbaImage image = renderer.render(scene, camera, render, view, frame);
-  write_png(image, options.output);
+  write_image(image, options.output);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (options.json) {
     nlohmann::json j{{"output", options.output},

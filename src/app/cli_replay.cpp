@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
+#include "core/output_paths.hpp"
 #include "input/hand_recording.hpp"
 #include "interaction/hand_tools.hpp"
 #include "render/frame.hpp"
@@ -13,7 +14,13 @@
 namespace airclay::app {
 
 int run_replay(const ReplayOptions& options) {
+  if (!options.snapshot.empty()) image_format_from_path(options.snapshot);
   Scene scene = load_scene(options.scene);
+  std::vector<std::filesystem::path> inputs = mesh_sources(scene);
+  inputs.insert(inputs.end(), {options.scene, options.session});
+  refuse_output_over_inputs(options.output, inputs);
+  refuse_output_over_inputs(options.snapshot, inputs, "--snapshot");
+  refuse_output_over_inputs(options.snapshot, {options.output}, "--snapshot");
   const HandRecording recording = read_hand_recording(options.session);
   CommandStack commands;
   HandTools grabs;
@@ -47,7 +54,7 @@ int run_replay(const ReplayOptions& options) {
     const ViewSettings view = resolve_view_settings(scene, options.view);
     HeadlessRenderer renderer({{size.width, size.height}, 4, ""});
     const CameraState camera = default_camera(scene, double(size.width) / size.height);
-    write_png(renderer.render(scene, camera, RenderOptions{}, view, last_frame, links, grabs.shapes()),
+    write_image(renderer.render(scene, camera, RenderOptions{}, view, last_frame, links, grabs.shapes()),
               options.snapshot);
     validation = renderer.context().validation_messages();
   }

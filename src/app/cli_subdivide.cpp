@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
+#include "core/output_paths.hpp"
 #include "core/error.hpp"
 #include "core/mesh_checks.hpp"
 #include "core/mesh_io.hpp"
@@ -14,6 +15,7 @@ int run_subdivide(const SubdivideCliOptions& options) {
   if (options.levels < 1 || options.levels > kMaxSubdivisionLevels)
     throw UsageError("--levels must be 1 to " + std::to_string(kMaxSubdivisionLevels) + ", not " +
                      std::to_string(options.levels));
+  refuse_output_over_inputs(options.output, {options.mesh});
   const Mesh mesh = read_mesh(options.mesh);
   Mesh out;
   try {

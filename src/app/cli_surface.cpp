@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
+#include "core/output_paths.hpp"
 #include "core/error.hpp"
 #include "core/mesh_checks.hpp"
 #include "core/mesh_io.hpp"
@@ -22,6 +23,14 @@ int run_surface(const SurfaceCliOptions& options) {
     throw UsageError("--levels must be 0 to " + std::to_string(kMaxSurfaceLevels) + ", not " + std::to_string(options.levels));
   if (options.segments < 2 || options.segments % 2 != 0 || options.segments > 64)
     throw UsageError("--segments must be even, 2 to 64, not " + std::to_string(options.segments));
+  const std::vector<std::string> outputs{options.output, options.polyline_mesh, options.base_mesh, options.network_output};
+  const char* option_names[] = {"-o", "--polyline-mesh", "--base-mesh", "--save-network"};
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    refuse_output_over_inputs(outputs[i], {options.curves}, option_names[i]);
+    for (std::size_t k = 0; k < i; ++k)
+      if (!outputs[i].empty() && same_file(outputs[i], outputs[k]))
+        throw UsageError(std::string(option_names[i]) + " " + outputs[i] + ": is also " + option_names[k] + "'s file");
+  }
   const CurveNetwork network = read_curve_network(options.curves);
   SketchSurface s;
   try {

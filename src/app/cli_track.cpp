@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
+#include "core/output_paths.hpp"
 #include "app/pen_config.hpp"
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
@@ -56,6 +57,7 @@ double rms_error(const std::vector<PenSample>& samples, const PenRecording& r, b
 }  // namespace
 
 int run_track(const TrackCliOptions& options) {
+  refuse_output_over_inputs(options.output, {options.recording});
   const PenRecording recording = read_pen_recording(options.recording);
   TrackReport report;
   const std::vector<PenSample> samples = track_recording(recording, load_config_pen_settings().track, &report);
@@ -137,6 +139,8 @@ int run_calibrate(const CalibrateCliOptions& options) {
   const ChessboardSpec board = board_of(options.board, options.square);
   if (!std::filesystem::is_directory(options.folder))
     throw InputError(options.folder + ": not a folder of chessboard pairs (left_*.png and right_*.png)");
+  refuse_output_over_inputs(options.output, {options.folder});
+  refuse_output_over_inputs(options.config, {options.folder, options.output}, "--config");
   std::vector<std::filesystem::path> lefts;
   for (const auto& entry : std::filesystem::directory_iterator(options.folder)) {
     const std::string name = entry.path().filename().string();

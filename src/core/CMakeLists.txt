@@ -2,6 +2,7 @@ add_library(airclay_core STATIC
   atomic_file.cpp
   bvh.cpp
   deformation_files.cpp
+  gltf_io.cpp
   log.cpp
   math.cpp
   memory_policy.cpp
@@ -9,7 +10,8 @@ add_library(airclay_core STATIC
   mesh_checks.cpp
   mesh_file_scan.cpp
   mesh_io.cpp
+  output_paths.cpp
   polygon.cpp)
 target_include_directories(airclay_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(airclay_core PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_ENABLE_EXPERIMENTAL)
-target_link_libraries(airclay_core PUBLIC OpenMeshCore glm::glm)
+target_link_libraries(airclay_core PUBLIC OpenMeshCore glm::glm PRIVATE TinyGLTF::TinyGLTF)

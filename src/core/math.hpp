@@ -17,4 +17,9 @@ inline Vec3 to_vec3(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
 glm::dvec3 rotation_vector(const glm::dquat& q);
 glm::dquat rotation_from_vector(const glm::dvec3& v);
 
+// An affine matrix as translation * rotation * scale (a mirror as a negative x scale). False where no
+// such product makes it to 1e-9 of its size (a shear, a perspective row, a zero scale): files from
+// other tools carry such matrices, the scene's transforms cannot.
+bool decompose_trs(const glm::dmat4& m, glm::dvec3& translation, glm::dquat& rotation, glm::dvec3& scale);
+
 }  // namespace airclay

@@ -2,6 +2,8 @@
 
 #include <sys/mman.h>
 
+#include <OpenMesh/Core/System/omstream.hh>
+
 #include <cstdint>
 #include <limits>
 
@@ -207,6 +209,7 @@ bool well_formed(const Mesh& out, std::span<const int> c) {
 }
 
 FacesAdded add_one_by_one(Mesh& out, const PolygonFaces& faces) {
+  silence_openmesh_messages();
   out.reserve(out.n_vertices(), out.n_edges() + faces.corner_count() / 2, out.n_faces() + faces.size());
   bool all = true;
   std::vector<Mesh::VertexHandle> corners;
@@ -224,6 +227,15 @@ FacesAdded add_one_by_one(Mesh& out, const PolygonFaces& faces) {
 }
 
 }  // namespace
+
+void silence_openmesh_messages() {
+  static const bool done = [] {
+    omerr().disable();
+    omlog().disable();
+    return true;
+  }();
+  (void)done;
+}
 
 PolygonFaces polygon_faces_of(const Mesh& mesh) {
   PolygonFaces faces;

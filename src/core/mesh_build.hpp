@@ -37,6 +37,10 @@ class PolygonFaces {
   HugeVector<std::uint32_t> start_{0};
 };
 
+// OpenMesh reports rejected faces and unreadable files on its own streams; airclay reports them
+// itself, in one line. Called before any reading or one-by-one adding of faces.
+void silence_openmesh_messages();
+
 // A mesh's faces as polygons (its vertex indices, in each face's order).
 PolygonFaces polygon_faces_of(const Mesh& mesh);
 

@@ -365,7 +365,7 @@ MeshFormat mesh_format_from_path(const fs::path& path) {
   if (ext == ".obj") return MeshFormat::Obj;
   if (ext == ".ply") return MeshFormat::Ply;
   if (ext == ".stl") return MeshFormat::Stl;
-  throw InputError(path.string() + ": unknown mesh format '" + ext + "' (expected .off, .obj, .ply or .stl)");
+  throw InputError(path.string() + ": unknown mesh format '" + ext + "' (expected .off, .obj, .ply, .stl, .gltf or .glb)");
 }
 
 DeclaredContent scan_mesh_file(const fs::path& path) {

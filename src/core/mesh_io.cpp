@@ -7,21 +7,13 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/gltf_io.hpp"
+#include "core/log.hpp"
 #include "core/mesh_build.hpp"
 #include "core/mesh_file_scan.hpp"
 
 namespace airclay {
 namespace {
-
-// OpenMesh reports rejected faces on its own error stream; airclay reports them itself, in one line.
-void silence_openmesh() {
-  static const bool done = [] {
-    omerr().disable();
-    omlog().disable();
-    return true;
-  }();
-  (void)done;
-}
 
 // OpenMesh 9's ASCII OFF and OBJ writers convert points to single precision; these keep all 17
 // significant digits so a write-read round trip is exact (docs/architecture.md).
@@ -68,7 +60,13 @@ void build_scanned(const std::filesystem::path& path, const DeclaredContent& dec
 }
 
 void read_mesh(const std::filesystem::path& path, Mesh& mesh) {
-  silence_openmesh();
+  silence_openmesh_messages();
+  if (is_gltf_path(path)) {  // a glTF scene read as one mesh: every object's faces where the scene puts them
+    const GltfScene scene = read_gltf(path);
+    for (const std::string& note : scene.notes) log::warn(path.string() + ": " + note);
+    mesh = merged_mesh(scene);
+    return;
+  }
   const DeclaredContent declared = scan_mesh_file(path);
   mesh.clear();
   if (declared.format == MeshFormat::Off || declared.format == MeshFormat::Obj) {
@@ -107,7 +105,14 @@ void read_mesh(const std::filesystem::path& path, Mesh& mesh) {
 }
 
 void write_mesh(const Mesh& mesh, const std::filesystem::path& path) {
-  silence_openmesh();
+  silence_openmesh_messages();
+  if (is_gltf_path(path)) {
+    GltfScene scene;
+    scene.meshes.push_back(mesh);
+    scene.objects.push_back({path.stem().string(), 0, glm::dmat4(1.0), glm::vec3(0.8f)});
+    write_gltf(scene, path);
+    return;
+  }
   const MeshFormat format = mesh_format_from_path(path);
   OpenMesh::IO::Options options;
   if (format == MeshFormat::Stl) {

@@ -1,5 +1,6 @@
 // Reading and writing meshes (OFF, OBJ, PLY, STL) through OpenMesh's I/O, with a strict scan first
-// (mesh_file_scan.hpp) and a check afterwards that OpenMesh read everything the file declares.
+// (mesh_file_scan.hpp) and a check afterwards that OpenMesh read everything the file declares; glTF
+// (.gltf, .glb) through core/gltf_io, its objects merged into one mesh in the file's world frame.
 #pragma once
 
 #include <filesystem>

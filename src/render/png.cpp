@@ -1,5 +1,7 @@
 #include "render/png.hpp"
 
+#include <cctype>
+
 #include <stb_image.h>
 #include <stb_image_write.h>
 
@@ -12,6 +14,24 @@ void write_png(const RgbaImage& image, const std::filesystem::path& path) {
   write_atomically(path, [&](const std::filesystem::path& tmp) {
     return stbi_write_png(tmp.c_str(), int(image.width), int(image.height), 4, image.pixels.data(),
                           int(image.width * 4)) != 0;
+  });
+}
+
+ImageFormat image_format_from_path(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".png") return ImageFormat::Png;
+  if (ext == ".jpg" || ext == ".jpeg") return ImageFormat::Jpeg;
+  throw UsageError(path.string() + ": unknown image format '" + ext + "' (expected .png, .jpg or .jpeg)");
+}
+
+void write_image(const RgbaImage& image, const std::filesystem::path& path) {
+  if (image_format_from_path(path) == ImageFormat::Png) return write_png(image, path);
+  std::vector<uint8_t> rgb(std::size_t(image.width) * image.height * 3);
+  for (std::size_t i = 0, n = std::size_t(image.width) * image.height; i < n; ++i)
+    for (int c = 0; c < 3; ++c) rgb[i * 3 + c] = image.pixels[i * 4 + c];
+  write_atomically(path, [&](const std::filesystem::path& tmp) {
+    return stbi_write_jpg(tmp.c_str(), int(image.width), int(image.height), 3, rgb.data(), 92) != 0;
   });
 }
 

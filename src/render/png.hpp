@@ -1,4 +1,5 @@
-// PNG files for headless renders and golden images (stb). Pixels are 8-bit RGBA, rows top to bottom.
+// Image files for headless renders and golden images (stb): PNG, and JPEG for renders. Pixels are
+// 8-bit RGBA, rows top to bottom.
 #pragma once
 
 #include <cstdint>
@@ -16,6 +17,13 @@ struct RgbaImage {
 
 // Writes through a temporary file and a rename. Throws InputError on failure.
 void write_png(const RgbaImage& image, const std::filesystem::path& path);
+
+enum class ImageFormat { Png, Jpeg };
+// The format the path's extension names (.png, .jpg, .jpeg, any case); throws UsageError for any other,
+// so that `-o x.bmp` is refused before anything is rendered instead of writing PNG bytes under that name.
+ImageFormat image_format_from_path(const std::filesystem::path& path);
+// Writes the image in the format its extension names (JPEG: quality 92, alpha dropped), atomically.
+void write_image(const RgbaImage& image, const std::filesystem::path& path);
 // Throws InputError if the file is missing or not a PNG.
 RgbaImage read_png(const std::filesystem::path& path);
 

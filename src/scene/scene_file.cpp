@@ -1,12 +1,16 @@
 #include "scene/scene_file.hpp"
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <set>
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/gltf_io.hpp"
+#include "core/log.hpp"
 #include "core/mesh_io.hpp"
+#include "core/output_paths.hpp"
 
 namespace airclay {
 namespace {
@@ -38,12 +42,65 @@ std::string sanitised(const std::string& name) {
   return out.empty() ? "object" : out;
 }
 
+// A glTF file's objects: their meshes shared as the file shares them, each transform as translation,
+// rotation and scale where it is one, else baked into a copy of the mesh (a shear from a parent's
+// uneven scale). The meshes have no source file: saving a scene writes them beside it.
+Scene load_gltf_scene(const fs::path& path) {
+  Scene scene;
+  const GltfScene gltf = read_gltf(path);
+  for (const std::string& note : gltf.notes) log::warn(path.string() + ": " + note);
+  std::vector<MeshAssetPtr> assets(gltf.meshes.size());
+  for (const GltfObject& o : gltf.objects) {
+    ObjectSpec spec;
+    spec.name = o.name;
+    spec.color = o.color;
+    Transform t;
+    if (decompose_trs(o.transform, t.translation, t.rotation, t.scale)) {
+      spec.transform = t;
+      if (!assets[o.mesh]) {
+        assets[o.mesh] = std::make_shared<MeshAsset>();
+        assets[o.mesh]->mesh = gltf.meshes[o.mesh];
+      }
+      spec.mesh = assets[o.mesh];
+    } else {
+      spec.mesh = std::make_shared<MeshAsset>();
+      GltfScene one;
+      one.meshes.push_back(gltf.meshes[o.mesh]);
+      one.objects.push_back({o.name, 0, o.transform, o.color});
+      spec.mesh->mesh = merged_mesh(one);
+    }
+    assign_object(scene.registry, scene.registry.create(), spec);
+  }
+  return scene;
+}
+
+void save_gltf_scene(const Scene& scene, const fs::path& path) {
+  GltfScene gltf;
+  std::map<const MeshAsset*, std::size_t> index;
+  for (Entity e : scene.objects()) {
+    const ObjectSpec spec = snapshot_object(scene.registry, e);
+    auto [it, added] = index.emplace(spec.mesh.get(), gltf.meshes.size());
+    if (added) gltf.meshes.push_back(spec.mesh->mesh);
+    gltf.objects.push_back({spec.name, it->second, model_matrix(scene.registry, e), spec.color});
+  }
+  write_gltf(gltf, path);
+}
+
 }  // namespace
 
 bool is_scene_path(const fs::path& path) { return path.extension() == ".json"; }
 
+std::vector<fs::path> mesh_sources(const Scene& scene) {
+  std::vector<fs::path> out;
+  for (Entity e : scene.objects())
+    if (const auto* m = scene.registry.get<MeshComponent>(e); m && m->asset && !m->asset->source.empty())
+      out.push_back(m->asset->source);
+  return out;
+}
+
 Scene load_scene(const fs::path& path) {
   Scene scene;
+  if (is_gltf_path(path)) return load_gltf_scene(path);
   if (!is_scene_path(path)) {
     auto asset = std::make_shared<MeshAsset>();
     read_mesh(path, asset->mesh);
@@ -106,11 +163,30 @@ Scene load_scene(const fs::path& path) {
 }
 
 void save_scene(const Scene& scene, const fs::path& path) {
+  if (is_gltf_path(path)) return save_gltf_scene(scene, path);
+  const fs::path base = fs::absolute(path.has_parent_path() ? path.parent_path() : fs::path("."));
+  std::set<std::string> used_names;
+  const std::vector<fs::path> sources = mesh_sources(scene);
+  // A changed mesh is written beside the scene under a name of its own, never over a file the scene
+  // reads (another object's source).
+  auto taken = [&](const std::string& file) {
+    if (!used_names.insert(file).second) return true;
+    const fs::path target = base / (file + ".off");
+    return std::any_of(sources.begin(), sources.end(), [&](const fs::path& s) { return same_file(target, s); });
+  };
+  save_scene(scene, path, [&](const MeshAssetPtr& mesh, const std::string& object) {
+    std::string file = path.stem().string() + "-" + sanitised(object);
+    while (taken(file)) file += "_";
+    write_mesh(mesh->mesh, base / (file + ".off"));
+    return file + ".off";
+  });
+}
+
+void save_scene(const Scene& scene, const fs::path& path, const MeshPlacer& place) {
   const fs::path base = fs::absolute(path.has_parent_path() ? path.parent_path() : fs::path("."));
   json doc;
   doc["objects"] = json::array();
   std::map<const MeshAsset*, std::string> written;
-  std::set<std::string> used_names;
   for (Entity e : scene.objects()) {
     const ObjectSpec spec = snapshot_object(scene.registry, e);
     std::string& rel = written[spec.mesh.get()];
@@ -119,10 +195,7 @@ void save_scene(const Scene& scene, const fs::path& path) {
         rel = spec.mesh->source.lexically_relative(base).string();
         if (rel.empty()) rel = spec.mesh->source.string();
       } else {
-        std::string file = path.stem().string() + "-" + sanitised(spec.name);
-        while (!used_names.insert(file).second) file += "_";
-        rel = file + ".off";
-        write_mesh(spec.mesh->mesh, base / rel);
+        rel = place(spec.mesh, spec.name);
       }
     }
     json o;
