@@ -8,7 +8,7 @@ packages=(
   # Vulkan: loader, headers, lavapipe, validation layer, glslang shader compiler
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools glslang-tools
   # window and UI
-  libglfw3-dev libimgui-dev libstb-dev xvfb xauth xdotool
+  libglfw3-dev libimgui-dev libstb-dev xvfb xauth xdotool libx11-dev
   # maths, geometry
   libglm-dev libeigen3-dev libopenmesh-dev libosd-dev
   # input devices

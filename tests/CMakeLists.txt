@@ -19,7 +19,8 @@ set(AIRCLAY_TEST_ENV
   "VK_ICD_FILENAMES=/usr/share/vulkan/icd.d/lvp_icd.x86_64.json"
   "AIRCLAY_VALIDATION=1"
   "XDG_RUNTIME_DIR=${CMAKE_BINARY_DIR}/xdg-runtime"
-  "XDG_CONFIG_HOME=${CMAKE_BINARY_DIR}/test-output/config-home")
+  "XDG_CONFIG_HOME=${CMAKE_BINARY_DIR}/test-output/config-home"
+  "XDG_STATE_HOME=${CMAKE_BINARY_DIR}/test-output/state-home")
 file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/xdg-runtime)
 file(CHMOD ${CMAKE_BINARY_DIR}/xdg-runtime DIRECTORY_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE)
 
@@ -83,7 +84,7 @@ airclay_test(gltf_tests
   SOURCES unit/gltf_test.cpp
   LIBS airclay_scene assimp::assimp)
 airclay_test(unit_scene
-  SOURCES unit/registry_test.cpp unit/commands_test.cpp unit/scene_file_test.cpp unit/picking_test.cpp
+  SOURCES unit/registry_test.cpp unit/commands_test.cpp unit/scene_file_test.cpp unit/picking_test.cpp unit/autosave_test.cpp
   LIBS airclay_scene)
 airclay_test(unit_render
   SOURCES unit/camera_test.cpp unit/mesh_geometry_test.cpp unit/stereo_camera_test.cpp unit/hands_test.cpp
@@ -97,7 +98,7 @@ airclay_test(unit_interaction
           unit/deform_hands_test.cpp unit/sketch_tool_test.cpp
   LIBS airclay_interaction)
 airclay_test(unit_app
-  SOURCES unit/view_controls_test.cpp unit/config_file_test.cpp
+  SOURCES unit/view_controls_test.cpp unit/config_file_test.cpp unit/document_test.cpp
   LIBS airclay_app)
 airclay_test(render_tests
   SOURCES render/render_test.cpp render/stereo_render_test.cpp render/cues_render_test.cpp render/image_compare.cpp
@@ -148,11 +149,23 @@ if(XVFB_RUN)
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24 -noreset" ${CMAKE_CURRENT_SOURCE_DIR}/window/sketch_test.sh
                    $<TARGET_FILE:airclay>)
   set_tests_properties(window.sketch_strokes_mouse_and_undo PROPERTIES ENVIRONMENT "${AIRCLAY_TEST_ENV}" TIMEOUT 120)
+  # The document: unsaved changes and the quit prompt, Save As on a shipped scene, Open / Import /
+  # Export through the in-window dialog, recovery after SIGKILL. close_window presses the close button.
+  find_package(X11 REQUIRED)
+  add_executable(airclay_close_window window/close_window.cpp)
+  target_link_libraries(airclay_close_window PRIVATE X11::X11)
+  foreach(t quit save_as files recovery)
+    add_test(NAME window.document_${t}
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24 -noreset" ${CMAKE_CURRENT_SOURCE_DIR}/window/document_${t}_test.sh
+                     $<TARGET_FILE:airclay> $<TARGET_FILE:airclay_close_window>)
+    set_tests_properties(window.document_${t} PROPERTIES ENVIRONMENT "${AIRCLAY_TEST_ENV}" TIMEOUT 180)
+  endforeach()
   # xvfb-run -a picks a free display by looking, so two starting at once can pick the same one: the
   # window tests take turns.
   set_tests_properties(window.starts_draws_and_exits window.plays_recorded_hands window.survives_resizing
                        window.sensor_fallback_and_recording window.boolean_preview_and_apply
                        window.pen_recording_and_missing_devices window.sketch_strokes_mouse_and_undo
+                       window.document_quit window.document_save_as window.document_files window.document_recovery
                        PROPERTIES RESOURCE_LOCK xvfb)
 else()
   message(WARNING "xvfb-run not found: the window test is not registered (install xvfb)")

@@ -14,11 +14,14 @@ add_library(airclay_app STATIC
   pen_config.cpp
   common.cpp
   config_file.cpp
+  document.cpp
   cli_progress.cpp
   panel.cpp
   view_controls.cpp
   view_options.cpp
-  window_app.cpp)
+  file_dialog.cpp
+  window_app.cpp
+  window_document.cpp)
 target_link_libraries(airclay_app PUBLIC airclay_render airclay_interaction airclay_input glfw CLI11::CLI11 PkgConfig::IMGUI)
 target_compile_definitions(airclay_app PRIVATE AIRCLAY_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
                                                AIRCLAY_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")

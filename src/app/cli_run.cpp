@@ -10,6 +10,7 @@
 #include "core/error.hpp"
 #include "render/frame.hpp"
 #include "render/png.hpp"
+#include "scene/autosave.hpp"
 #include "scene/scene_file.hpp"
 #include "scene/systems.hpp"
 
@@ -66,8 +67,21 @@ int run_headless(const Scene& loaded, const RunOptions& options, const Size& siz
 int run_app(RunOptions options) {
   const Size size = parse_size(options.size);
   if (options.frames < -1 || options.frames == 0) throw UsageError("--frames: expected a positive number of frames");
-  if (options.scene.empty()) options.scene = default_scene_path();
-  Scene scene = load_scene(options.scene);
+  std::optional<Recoverable> recovered;
+  Scene scene;
+  if (options.recover) {
+    // The newest work a crashed window left, taken without asking.
+    if (!options.scene.empty()) throw UsageError("--recover takes no scene: it opens the work the last crash left");
+    const std::vector<Recoverable> left = find_recoverable(autosave_root());
+    if (left.empty()) throw InputError("nothing to recover: no autosave of a crashed airclay in " + autosave_root().string());
+    recovered = left.front();
+    scene = recover_scene(*recovered);
+    std::cerr << "airclay: recovered the work autosaved at " << recovered->info.saved_at << " ("
+              << (recovered->info.document.empty() ? "not saved as a scene yet" : recovered->info.document.string()) << ")\n";
+  } else {
+    if (options.scene.empty()) options.scene = default_scene_path();
+    scene = load_scene(options.scene);
+  }
   if (!options.headless && !has_display()) {
     std::cerr << "airclay: no display (DISPLAY is not set): rendering headlessly instead\n";
     options.headless = true;
@@ -80,7 +94,8 @@ int run_app(RunOptions options) {
   if (options.headless && !options.sketch.empty()) throw UsageError("--sketch draws in the window; it does nothing with --headless");
   if (options.headless) return run_headless(scene, options, size);
   WindowOptions window;
-  window.scene_path = is_scene_path(options.scene) ? options.scene : "airclay-scene.json";
+  window.opened = options.scene;
+  window.recovered = recovered;
   window.width = size.width;
   window.height = size.height;
   window.frames = options.frames;

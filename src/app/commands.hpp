@@ -156,6 +156,7 @@ struct RunOptions {
   std::string record;  // where to write the session's hand frames, empty: nowhere
   std::string pen;     // "live": the pen's cameras and sensor unit; a pen recording folder; empty: none
   std::string sketch;  // a curve network file whose strokes are drawn in the sketch tool, one every 10 frames
+  bool recover = false;  // open the work a crashed window left (its autosave) instead of a scene
 };
 int run_app(RunOptions options);
 

@@ -166,6 +166,8 @@ int dispatch(int argc, char** argv) {
                       "(falls back to the simulated hand)");
   run_cmd->add_option("--record", run.record, "write the hand frames of the session to this recording (.jsonl)");
   run_cmd->add_option("--sketch", run.sketch, "sketch: draw this curve network file's strokes (and curves) in the sketch tool, one every 10 frames");
+  run_cmd->add_flag("--recover", run.recover,
+                    "open the unsaved work the last crashed window left (its autosave), without asking");
   run_cmd->add_option("--pen", run.pen, "the pen: 'live' (its cameras and sensor unit, from the config) or a pen recording folder");
 
   app::ReplayOptions replay;

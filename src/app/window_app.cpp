@@ -18,6 +18,8 @@
 #include "app/panel.hpp"
 #include "app/view_controls.hpp"
 #include "app/view_options.hpp"
+#include "app/window_document.hpp"
+#include "app/window_state.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "render/frame.hpp"
@@ -47,11 +49,13 @@ const char* window_bindings_help() {
          "       left click selects the object under the cursor (shift adds), click on empty space clears.\n"
          "Keys:  F frame all, W outlines on/off, P vertex points on/off, G grid on/off, Y curvature colours on/off,\n"
          "       Ctrl+A selects all, Delete removes the selection, Ctrl+Z undo, Ctrl+Y or Ctrl+Shift+Z redo,\n"
-         "       Ctrl+S save the scene (with its view settings), Esc or Q quit.\n"
+         "Files: Ctrl+O open, Ctrl+S save (with its view settings), Ctrl+Shift+S save as, Ctrl+I import into the scene,\n"
+         "       Ctrl+E export the selection (or the scene) as glTF, OFF, OBJ, PLY or STL; Esc, Q or Ctrl+Q quit\n"
+         "       (unsaved changes are asked about; the work is autosaved and offered back after a crash).\n"
          "View:  M / Shift+M next / previous output mode (mono, anaglyphs, side-by-side, top-bottom, interlaced),\n"
          "       L layout (single, ortho-cues), C converge on the selection (nothing selected: automatic),\n"
          "       [ and ] eye separation, V multiview / two passes, X swap eyes, B parallax budget on/off,\n"
-         "       Ctrl+Shift+S save the view settings as your default (user config), Tab panel on/off.\n"
+         "       Ctrl+Alt+S save the view settings as your default (user config), Tab panel on/off.\n"
          "Hand:  H the simulated hand on/off: the mouse moves its fingertip, the wheel moves it in depth,\n"
          "       1 pointing, 2 fist, 3 four fingers, 4 open hand, 5 two fingers, arrows tilt the palm,\n"
          "       Space captures / releases the object the fingertip is in, A aligns it to the open hand,\n"
@@ -85,34 +89,6 @@ std::string tool_hint(const HandTools& tools) {
   if (tools.tool() == Tool::Deform) return "R: selection fixed, Enter: handle, fist drags; " + tools.deform().status();
   return "";
 }
-
-struct WindowState {
-  Scene scene;
-  CommandStack commands;
-  Picker picker;
-  OrbitCamera camera;
-  RenderOptions render;
-  ViewSettings view;
-  FrameInfo last_frame;
-  bool show_panel = true;
-  bool simulated_hand = false;
-  bool recorded_hands = false;
-  SimulatedHandState hand;
-  std::vector<std::string> hand_keys;  // tool keys pressed since the last hand frame
-  BooleanTool boolean;                 // J: a Boolean of the two selected objects, previewed
-  std::optional<Scene> boolean_preview;
-  BooleanOp previewed = BooleanOp::Union;
-  SketchTool sketch;                   // I: strokes to a curve network and its surface
-  bool sketching = false;
-  bool mouse_drawing = false;
-  double plane_depth = 0;              // mm beyond the view's centre the drawing plane lies (shift + wheel)
-  double clock_start = 0;              // glfwGetTime() when the frame clock (hand frames' t) was 0
-  SwapchainTarget* target = nullptr;
-  std::string scene_path;
-  double last_x = 0, last_y = 0, press_x = 0, press_y = 0;
-  bool orbiting = false, panning = false, moved = false;
-  unsigned width = 1, height = 1;
-};
 
 WindowState& state_of(GLFWwindow* w) { return *static_cast<WindowState*>(glfwGetWindowUserPointer(w)); }
 
@@ -153,11 +129,29 @@ glm::dvec3 on_drawing_plane(const WindowState& s, double x, double y) {
 bool ui_wants_mouse() { return ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse; }
 bool ui_wants_keyboard() { return ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureKeyboard; }
 
+// The file keys (Ctrl with O, S, Shift+S, I, E, Q); true when the key was one.
+bool on_file_key(WindowState& s, int key, bool ctrl, bool shift, bool alt) {
+  if (!ctrl || alt) return false;
+  if (key == GLFW_KEY_O && !shift) request_open(s);
+  else if (key == GLFW_KEY_S && shift) request_save_as(s);
+  else if (key == GLFW_KEY_S) request_save(s);
+  else if (key == GLFW_KEY_I && !shift) request_import(s);
+  else if (key == GLFW_KEY_E && !shift) request_export(s);
+  else if (key == GLFW_KEY_Q && !shift) request_quit(s);
+  else return false;
+  return true;
+}
+
 void on_key(GLFWwindow* w, int key, int, int action, int mods) {
   if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
-  if (ui_wants_keyboard()) return;
   WindowState& s = state_of(w);
-  const bool ctrl = mods & GLFW_MOD_CONTROL, shift = mods & GLFW_MOD_SHIFT;
+  if (s.document.modal()) {  // the dialog or the question on screen takes the keys
+    if (action == GLFW_PRESS) s.document.keys.push_back(key);
+    return;
+  }
+  if (ui_wants_keyboard()) return;
+  const bool ctrl = mods & GLFW_MOD_CONTROL, shift = mods & GLFW_MOD_SHIFT, alt = mods & GLFW_MOD_ALT;
+  if (action == GLFW_PRESS && on_file_key(s, key, ctrl, shift, alt)) return;
   if (s.boolean.state() != BooleanTool::State::Idle) {  // a Boolean is on screen: its keys come first
     if (key == GLFW_KEY_ESCAPE) {
       s.boolean.cancel();
@@ -206,7 +200,7 @@ void on_key(GLFWwindow* w, int key, int, int action, int mods) {
     s.sketch.cancel_stroke();
     return;
   }
-  if (key == GLFW_KEY_ESCAPE || (key == GLFW_KEY_Q && !ctrl)) glfwSetWindowShouldClose(w, GLFW_TRUE);
+  if (key == GLFW_KEY_ESCAPE || (key == GLFW_KEY_Q && !ctrl)) request_quit(s);
   else if (key == GLFW_KEY_F) frame_all(s);
   else if (key == GLFW_KEY_W && !ctrl) s.render.outlines = !s.render.outlines;
   else if (key == GLFW_KEY_P) s.render.points = !s.render.points;
@@ -251,27 +245,19 @@ void on_key(GLFWwindow* w, int key, int, int action, int mods) {
   else if (s.simulated_hand && key == GLFW_KEY_RIGHT) s.hand.yaw -= 0.1;
   else if (s.simulated_hand && key == GLFW_KEY_UP) s.hand.pitch += 0.1;
   else if (s.simulated_hand && key == GLFW_KEY_DOWN) s.hand.pitch -= 0.1;
-  else if (ctrl && shift && key == GLFW_KEY_S) {
+  else if (ctrl && alt && key == GLFW_KEY_S) {
     try {
       save_user_view_settings(s.view);
       log::info("saved the view settings to " + user_config_path());
     } catch (const std::exception& e) {
       log::warn(std::string("could not save the config: ") + e.what());
     }
-  } else if (ctrl && key == GLFW_KEY_S) {
-    try {
-      s.scene.camera = s.camera.state();
-      s.scene.settings["view"] = to_json(s.view);
-      save_scene(s.scene, s.scene_path);
-      log::info("saved " + s.scene_path);
-    } catch (const std::exception& e) {
-      log::warn(std::string("could not save: ") + e.what());
-    }
   }
 }
 
 void on_mouse_button(GLFWwindow* w, int button, int action, int mods) {
   WindowState& s = state_of(w);
+  if (s.document.modal() && action == GLFW_PRESS) return;
   double x, y;
   glfwGetCursorPos(w, &x, &y);
   if (action == GLFW_PRESS && ui_wants_mouse()) return;
@@ -333,6 +319,7 @@ void on_cursor(GLFWwindow* w, double x, double y) {
 void on_scroll(GLFWwindow* w, double, double dy) {
   if (ui_wants_mouse()) return;
   WindowState& s = state_of(w);
+  if (s.document.modal()) return;
   const bool shift = glfwGetKey(w, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS || glfwGetKey(w, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
   if (s.simulated_hand) s.hand.tip.z = std::clamp(s.hand.tip.z - 10.0 * dy, -200.0, 200.0);
   else if (s.sketching && shift) s.plane_depth -= 5.0 * dy;  // the drawing plane nearer or farther
@@ -343,10 +330,10 @@ void on_resize(GLFWwindow* w, int, int) {
   if (state_of(w).target) state_of(w).target->request_resize();
 }
 
-std::string title(const WindowState& s) {
-  std::string t = "airclay — " + s.scene_path + "   [" + to_string(s.view.stereo.mode) + ", " + to_string(s.view.layout) + "]";
-  if (s.commands.can_undo()) t += "   (undo: " + s.commands.undo_name() + ")";
-  return t;
+// The close button asks like Q does: the window stays open until the user has decided.
+void on_close(GLFWwindow* w) {
+  glfwSetWindowShouldClose(w, GLFW_FALSE);
+  request_quit(state_of(w));
 }
 
 }  // namespace
@@ -363,8 +350,24 @@ int run_window(Scene scene, const WindowOptions& options) {
 
   WindowState s;
   s.scene = std::move(scene);
-  s.scene_path = options.scene_path;
   s.view = options.view;
+  if (const std::filesystem::path root = autosave_root(); !root.empty())
+    s.document.autosave = std::make_unique<AutosaveSlot>(root);
+  if (options.recovered) {  // run --recover: the work a crash left, not yet in any file of the user's
+    s.document.file.path = options.recovered->info.document;
+    s.document.file.opened = options.recovered->info.opened;
+    s.commands.mark_unsaved();
+    s.document.recovered = true;
+    s.document.adopted = options.recovered->folder;
+  } else {
+    if (!options.opened.empty()) s.document.file = document_for(options.opened);
+    const std::vector<Recoverable> left = find_recoverable(autosave_root(), s.document.autosave ? s.document.autosave->folder() : "");
+    if (!left.empty()) {
+      s.document.offered = left.front();
+      log::warn("airclay did not close properly: unsaved work autosaved at " + left.front().info.saved_at +
+                " is offered in the window (airclay run --recover takes it without asking)");
+    }
+  }
   s.width = options.width;
   s.height = options.height;
   s.camera = OrbitCamera(default_camera(s.scene, double(options.width) / options.height));
@@ -422,6 +425,7 @@ int run_window(Scene scene, const WindowOptions& options) {
   glfwSetCursorPosCallback(window, on_cursor);
   glfwSetScrollCallback(window, on_scroll);
   glfwSetFramebufferSizeCallback(window, on_resize);
+  glfwSetWindowCloseCallback(window, on_close);
 
   vk::ContextCreateInfo info;
   info.device_name = options.device;
@@ -464,7 +468,7 @@ int run_window(Scene scene, const WindowOptions& options) {
     imgui.overlay = std::make_unique<UiOverlay>(context, target.format().color, 3);
     ImDrawData* draw_data = nullptr;
     viewer.set_overlay([&](VkCommandBuffer cmd, VkImageView output, VkExtent2D extent) {
-      if (s.show_panel) imgui.overlay->record(cmd, output, extent, draw_data);
+      if (s.show_panel || s.document.modal()) imgui.overlay->record(cmd, output, extent, draw_data);
     });
     double frame_ms = 0;
     SystemSchedule systems;
@@ -476,10 +480,20 @@ int run_window(Scene scene, const WindowOptions& options) {
     s.clock_start = glfwGetTime();  // the hand frames' clock starts now too
     std::optional<HandFrame> hand_frame;
     std::string shown_title;
-    while (!glfwWindowShouldClose(window) && (options.frames < 0 || frames < options.frames)) {
+    // Opening a file or recovering replaces the scene: the tools let go of the old one first.
+    s.before_scene_replaced = [&] {
+      grabs.release_all(s.scene, s.commands, glfwGetTime() - s.clock_start);
+      s.boolean.cancel();
+      s.boolean_preview.reset();
+      s.sketch.forget();
+      s.sketching = s.mouse_drawing = false;
+      hand_frame.reset();
+    };
+    while (!s.document.quit && (options.frames < 0 || frames < options.frames)) {
       glfwPollEvents();
       const auto now = std::chrono::steady_clock::now();
       systems.run(s.scene, std::chrono::duration<double>(now - last).count());
+      autosave_if_changed(s, glfwGetTime());
       last = now;
       std::vector<CueLink> links;
       const double t_now = std::chrono::duration<double>(now - started).count();
@@ -599,7 +613,7 @@ int run_window(Scene scene, const WindowOptions& options) {
             case SketchPanelAction::CloseHoles: s.sketch.close_holes(s.scene, s.commands); break;
             case SketchPanelAction::Flip: s.sketch.flip(s.scene, s.commands); break;
             case SketchPanelAction::Save: {
-              const std::string path = std::filesystem::path(s.scene_path).replace_extension(".curves.json").string();
+              const std::string path = s.document.file.suggested_path().replace_extension(".curves.json").string();
               try {
                 write_curve_network(s.sketch.network(), path);
                 log::info("sketch: saved the curve network to " + path);
@@ -631,6 +645,8 @@ int run_window(Scene scene, const WindowOptions& options) {
           }
         }
       }
+      // Last: ImGui 1.86 asserts when a window first appears after a modal opened in the same frame.
+      draw_document_windows(s);
       ImGui::Render();
       draw_data = ImGui::GetDrawData();
       const auto frame_start = std::chrono::steady_clock::now();
@@ -641,11 +657,12 @@ int run_window(Scene scene, const WindowOptions& options) {
                                    hand_frame ? &*hand_frame : nullptr, links, shapes);
       frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start).count();
       if (s.last_frame.drawn) ++frames;
-      if (const std::string t = title(s); t != shown_title) {
+      if (const std::string t = document_title(s); t != shown_title) {
         glfwSetWindowTitle(window, t.c_str());
         shown_title = t;
       }
     }
+    end_document(s);
     context.wait_idle();
     messages = context.validation_messages();
     if (!options.record.empty()) {

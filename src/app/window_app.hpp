@@ -1,15 +1,18 @@
 // The interactive application window: GLFW, a Vulkan swapchain, the mouse camera, picking, undo.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "render/view_settings.hpp"
+#include "scene/autosave.hpp"
 #include "scene/scene.hpp"
 
 namespace airclay::app {
 
 struct WindowOptions {
-  std::string scene_path;  // where Ctrl+S saves
+  std::string opened;  // the file the scene was read from (a scene, a mesh, a glTF file); empty: none
+  std::optional<Recoverable> recovered;  // the scene is this autosave's work (airclay run --recover)
   unsigned width = 1280, height = 720;
   int frames = -1;  // quit after this many frames; -1: run until closed
   bool vsync = true;

@@ -48,6 +48,23 @@ SketchTool::~SketchTool() {
 
 void SketchTool::begin_stroke() { stroke_.clear(); }
 
+void SketchTool::forget() {
+  if (job_.valid()) job_.wait();
+  job_ = {};
+  builder_ = std::make_unique<SurfaceBuilder>();
+  network_ = CurveNetwork{};
+  built_revision_ = ++revision_;
+  surface_.reset();
+  entity_ = kNoEntity;
+  stroke_.clear();
+  selected_ = -1;
+  recent_loops_.clear();
+  ++loops_revision_;
+  show_ = false;
+  error_.clear();
+  tubes_ = Tubes{};
+}
+
 void SketchTool::add_point(const glm::dvec3& p) {
   if (stroke_.empty() || glm::length(p - stroke_.back()) > 0.5) stroke_.push_back(p);
 }

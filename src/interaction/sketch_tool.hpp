@@ -67,6 +67,10 @@ class SketchTool {
   // mouse would draw (if given).
   Scene preview(const Scene& scene, const std::optional<glm::dvec3>& drawing_point = std::nullopt) const;
 
+  // The scene was replaced (a file opened, work recovered): the network, its surface and the scene
+  // object that showed it belong to the old one and are forgotten.
+  void forget();
+
   Modes modes;
   const CurveNetwork& network() const { return network_; }
   void set_network(const CurveNetwork& network);  // for the commands' undo and redo

@@ -1,4 +1,5 @@
 add_library(airclay_scene STATIC
+  autosave.cpp
   command.cpp
   edit_commands.cpp
   picking.cpp

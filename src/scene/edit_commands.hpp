@@ -32,6 +32,7 @@ class SetVertexSelectionCommand : public Command {
   void apply(Scene& scene) override;
   void undo(Scene& scene) override;
   std::string name() const override { return to_.empty() ? "clear vertex selection" : "select vertices"; }
+  bool changes_document() const override { return false; }  // a tool's state: scene files do not hold it
 
  private:
   Entity entity_;
@@ -47,6 +48,7 @@ class SetDeformationRegionsCommand : public Command {
   void apply(Scene& scene) override;
   void undo(Scene& scene) override;
   std::string name() const override { return "set deformation regions"; }
+  bool changes_document() const override { return false; }  // a tool's state: scene files do not hold it
 
  private:
   Entity entity_;
@@ -61,6 +63,11 @@ class CommandGroup : public Command {
   void add(std::unique_ptr<Command> command) { commands_.push_back(std::move(command)); }
   bool empty() const { return commands_.empty(); }
   void apply(Scene& scene) override;
+  bool changes_document() const override {
+    for (const auto& c : commands_)
+      if (c->changes_document()) return true;
+    return false;
+  }
   void undo(Scene& scene) override;
   std::string name() const override { return name_; }
 

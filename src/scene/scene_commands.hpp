@@ -70,6 +70,7 @@ class SelectCommand : public Command {
   void apply(Scene& scene) override;
   void undo(Scene& scene) override;
   std::string name() const override { return "select"; }
+  bool changes_document() const override { return false; }
 
  private:
   std::set<Entity> to_, from_;
@@ -82,6 +83,7 @@ class SetCameraCommand : public Command {
   void apply(Scene& scene) override { scene.camera = to_; }
   void undo(Scene& scene) override { scene.camera = from_; }
   std::string name() const override { return "navigate"; }
+  bool changes_document() const override { return false; }
 
  private:
   std::optional<CameraState> from_;

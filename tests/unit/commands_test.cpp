@@ -106,3 +106,47 @@ TEST(BoundsSystem, FollowsMeshRevisions) {
 
 }  // namespace
 }  // namespace airclay
+
+namespace airclay {
+namespace {
+
+TEST(UnsavedChanges, TheStackKnowsWhetherTheSceneDiffersFromWhatWasSaved) {
+  Scene scene;
+  CommandStack stack;
+  EXPECT_FALSE(stack.dirty()) << "as loaded";
+  stack.execute(std::make_unique<AddObjectCommand>(spec("a")), scene);
+  EXPECT_TRUE(stack.dirty());
+  stack.mark_saved();
+  EXPECT_FALSE(stack.dirty());
+  const Entity e = scene.objects()[0];
+  // Selecting, or a hand's flight, changes no content.
+  stack.execute(std::make_unique<SelectCommand>(std::set<Entity>{e}), scene);
+  stack.execute(std::make_unique<SetCameraCommand>(std::nullopt, CameraState{}), scene);
+  EXPECT_FALSE(stack.dirty());
+  Transform moved;
+  moved.translation = {5, 0, 0};
+  stack.execute(std::make_unique<SetTransformCommand>(e, moved), scene);
+  EXPECT_TRUE(stack.dirty());
+  stack.undo(scene);
+  EXPECT_FALSE(stack.dirty()) << "back where it was saved";
+  stack.undo(scene);
+  stack.undo(scene);
+  stack.undo(scene);
+  EXPECT_TRUE(stack.dirty()) << "undone past the save: the object is gone";
+  stack.redo(scene);
+  EXPECT_FALSE(stack.dirty());
+  // A new command after undoing past the save drops the saved state with the redo branch.
+  stack.undo(scene);
+  stack.execute(std::make_unique<AddObjectCommand>(spec("b")), scene);
+  stack.undo(scene);
+  EXPECT_TRUE(stack.dirty()) << "the saved state cannot come back";
+  const std::uint64_t revision = stack.revision();
+  stack.redo(scene);
+  EXPECT_GT(stack.revision(), revision) << "every execute, undo and redo counts";
+  stack.mark_unsaved();
+  stack.undo(scene);
+  EXPECT_TRUE(stack.dirty());
+}
+
+}  // namespace
+}  // namespace airclay

@@ -161,10 +161,18 @@ TEST(Gltf, KhronosSampleModelsReadAsAssimpReadsThem) {
                            "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_11.gltf",
                            "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_12.gltf",
                            "glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_15.gltf"};
+  const auto dir = test::output_dir("gltf_samples");
   for (const char* sample : samples) {
     const fs::path file = kSamples / sample;
     SCOPED_TRACE(file.string());
     const Mesh mesh = read_mesh(file);
+    // Written by airclay and read again: the same vertices and faces.
+    const fs::path again = dir / (fs::path(sample).stem().string() + ".glb");
+    write_mesh(mesh, again);
+    const Mesh back = read_mesh(again);
+    EXPECT_EQ(back.n_vertices(), mesh.n_vertices());
+    EXPECT_EQ(back.n_faces(), mesh.n_faces());
+    EXPECT_NEAR(mesh_stats(back).area, mesh_stats(mesh).area, 1e-5 * mesh_stats(mesh).area);
     const AssimpReading r = read_with_assimp(file);
     const MeshStats s = mesh_stats(mesh);
     // The same surface where both put it: area (faces without any dropped change nothing) and box.

@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Runs inside xvfb-run: Export (Ctrl+E), Import (Ctrl+I) and Open (Ctrl+O) through the in-window file
+# dialog; Open with unsaved changes asks first; a file opened from glTF saves as a scene beside it.
+source "$(dirname "$0")/document_helpers.sh"
+write_two_objects "$dir/two.json"
+start "$dir/two.json"
+wait_title "two.json "
+key ctrl+e
+type_text "$dir/both.glb"
+key Return
+wait_log "exported 2 object(s) to $dir/both.glb"
+"$airclay" info "$dir/both.glb" --json | grep -q '"closed":true' || fail "the exported glTF does not read back closed"
+# A path that cannot be taken is said in the dialog, which stays open.
+key ctrl+i
+type_text "$dir/missing.obj"
+key Return
+key Escape
+grep -q "imported" "$log" && fail "a missing file was imported"
+key ctrl+i
+type_text "$assets/torus.obj"
+key Return
+wait_log "imported 1 object(s) from $assets/torus.obj"
+wait_title 'two.json\*'
+# Open with the import unsaved: asked first; Discard, then the dialog.
+key ctrl+o
+key d
+type_text "$dir/both.glb"
+key Return
+wait_log "opened $dir/both.glb"
+wait_title "both.glb (not saved as a scene) "
+key ctrl+s
+wait_log "choose where (Save As)"
+key Return
+wait_log "saved $dir/both.json"
+key Escape
+wait_exit
+[ "$(grep -c '"name"' "$dir/both.json")" = 2 ] || fail "both.json does not hold the two exported objects"
+grep -q "torus" "$dir/two.json" && fail "the discarded import was saved"
+grep -q "\"$dir/both.glb\"" "$XDG_CONFIG_HOME/airclay/config.json" || fail "the recent files do not hold both.glb"
+echo "files ok"
