@@ -480,6 +480,7 @@ int run_window(Scene scene, const WindowOptions& options) {
     s.clock_start = glfwGetTime();  // the hand frames' clock starts now too
     std::optional<HandFrame> hand_frame;
     std::string shown_title;
+    adopt_saved_sketch(s);
     // Opening a file or recovering replaces the scene: the tools let go of the old one first.
     s.before_scene_replaced = [&] {
       grabs.release_all(s.scene, s.commands, glfwGetTime() - s.clock_start);

@@ -13,6 +13,7 @@
 #include "core/mesh_build.hpp"
 #include "core/mesh_io.hpp"
 #include "core/output_paths.hpp"
+#include "modelling/sketch/network_file.hpp"
 #include "scene/edit_commands.hpp"
 #include "scene/scene_commands.hpp"
 #include "scene/scene_file.hpp"
@@ -56,9 +57,17 @@ void fail(WindowState& s, const std::string& what) {
   s.document.error = what;
 }
 
+// The sketch tool's network goes with the scene into its file (settings.sketch), so that saving,
+// autosave and recovery keep the curves, not only their surface.
+void keep_sketch_in_settings(WindowState& s) {
+  if (s.sketch.network().curves().empty()) s.scene.settings.erase("sketch");
+  else s.scene.settings["sketch"] = nlohmann::json::parse(curve_network_json(s.sketch.network()));
+}
+
 void replace_scene(WindowState& s, Scene scene, Document file) {
   if (s.before_scene_replaced) s.before_scene_replaced();
   s.scene = std::move(scene);
+  adopt_saved_sketch(s);
   s.commands.clear();
   s.commands.mark_saved();
   s.document.file = std::move(file);
@@ -74,6 +83,7 @@ bool write_document(WindowState& s, const fs::path& path) {
   try {
     s.scene.camera = s.camera.state();
     s.scene.settings["view"] = to_json(s.view);
+    keep_sketch_in_settings(s);
     save_scene(s.scene, path);
   } catch (const std::exception& e) {
     fail(s, "could not save " + path.string() + ": " + e.what());
@@ -341,6 +351,20 @@ void request_export(WindowState& s) {
                "Export", true, suggested, kExportable, {}, refuse_sources(s.scene)});
 }
 
+void adopt_saved_sketch(WindowState& s) {
+  if (!s.scene.settings.contains("sketch")) return;
+  try {
+    const CurveNetwork network = parse_curve_network(s.scene.settings["sketch"].dump(), "the scene's sketch");
+    Entity shown_in = kNoEntity;
+    for (Entity e : s.scene.objects())
+      if (const auto* n = s.scene.registry.get<Name>(e); n && n->value == "sketch") shown_in = e;
+    s.sketch.adopt(network, shown_in);
+    log::info("sketch: the scene's " + std::to_string(network.curves().size()) + " curves (I sketches on)");
+  } catch (const std::exception& e) {
+    log::warn(std::string("the scene's sketch is not read: ") + e.what());
+  }
+}
+
 void adopt_recovered(WindowState& s, const Recoverable& r) {
   Scene scene;
   try {
@@ -386,6 +410,7 @@ void autosave_if_changed(WindowState& s, double now) {
   const std::size_t now_signature = signature(s.scene);
   if (s.commands.revision() == d.autosaved_revision && now_signature == d.autosaved_signature) return;
   if (now - d.autosaved_at < 0.25) return;
+  keep_sketch_in_settings(s);
   d.autosave->write(s.scene, {d.file.path, d.file.opened, ""});
   d.autosaved_revision = s.commands.revision();
   d.autosaved_signature = now_signature;

@@ -52,6 +52,11 @@ void request_open(WindowState& s);
 void request_import(WindowState& s);
 void request_export(WindowState& s);  // the selected objects, or all
 
+// The scene's sketch (settings.sketch: the curve network as its file holds it) into the sketch tool,
+// its surface shown in the scene's "sketch" object; called whenever a scene is opened. A network that
+// cannot be read is said once and left in the settings.
+void adopt_saved_sketch(WindowState& s);
+
 // The recovered scene of a crash's autosave as the window's document (unsaved changes).
 void adopt_recovered(WindowState& s, const Recoverable& r);
 

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <limits>
 #include <span>
+#include <unordered_map>
 #include <map>
 #include <optional>
 
@@ -217,12 +218,25 @@ Unwelded add_faces_unwelding(Mesh& mesh, const PolygonFaces& faces) {
   return u;
 }
 
+// A position's bits hashed: welding finds equal positions, not near ones.
+struct PositionHash {
+  std::size_t operator()(const std::array<double, 3>& q) const {
+    std::size_t h = 0;
+    for (double x : q) {
+      std::uint64_t bits;
+      std::memcpy(&bits, &x, sizeof bits);
+      h ^= std::hash<std::uint64_t>()(bits) + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2);
+    }
+    return h;
+  }
+};
+
 // One glTF mesh's primitives as one polygon mesh, equal positions welded.
 void build_mesh(const tinygltf::Model& model, std::size_t index, const fs::path& path, Mesh& mesh,
                 std::vector<std::string>& notes) {
   const tinygltf::Mesh& source = model.meshes[index];
   const std::string name = "mesh " + std::to_string(index) + (source.name.empty() ? "" : " ('" + source.name + "')");
-  std::map<std::array<double, 3>, int> welded;
+  std::unordered_map<std::array<double, 3>, int, PositionHash> welded;
   PolygonFaces faces;
   std::size_t skipped = 0, degenerate = 0;
   for (std::size_t p = 0; p < source.primitives.size(); ++p) {
@@ -236,11 +250,12 @@ void build_mesh(const tinygltf::Model& model, std::size_t index, const fs::path&
       continue;
     }
     const AccessorReader points(model, position->second, TINYGLTF_TYPE_VEC3, path, where + ": POSITION");
+    welded.reserve(welded.size() + points.size());
     std::vector<int> vertex(points.size());
     for (std::size_t v = 0; v < points.size(); ++v) {
       std::array<double, 3> q;
       for (int k = 0; k < 3; ++k) {
-        q[std::size_t(k)] = points.component(v, k) * kMillimetresPerUnit;
+        q[std::size_t(k)] = points.component(v, k) * kMillimetresPerUnit + 0.0;  // -0 welds with +0
         if (!std::isfinite(q[std::size_t(k)])) points.bad("has a non-finite coordinate at vertex " + std::to_string(v));
       }
       auto [it, added] = welded.emplace(q, int(mesh.n_vertices()));
@@ -628,6 +643,7 @@ void write_gltf(const GltfScene& scene, const fs::path& path) {
 }
 
 Mesh merged_mesh(const GltfScene& scene) {
+  if (scene.objects.size() == 1 && scene.objects[0].transform == glm::dmat4(1.0)) return scene.meshes[scene.objects[0].mesh];
   Mesh out;
   PolygonFaces faces;
   std::vector<int> corners;

@@ -48,6 +48,12 @@ SketchTool::~SketchTool() {
 
 void SketchTool::begin_stroke() { stroke_.clear(); }
 
+void SketchTool::adopt(const CurveNetwork& network, Entity shown_in) {
+  forget();
+  set_network(network);
+  entity_ = shown_in;
+}
+
 void SketchTool::forget() {
   if (job_.valid()) job_.wait();
   job_ = {};

@@ -70,6 +70,10 @@ class SketchTool {
   // The scene was replaced (a file opened, work recovered): the network, its surface and the scene
   // object that showed it belong to the old one and are forgotten.
   void forget();
+  // A network that was saved with the scene, its surface shown in `shown_in` (the scene's "sketch"
+  // object, if it has one): rebuilt from the network on the next poll. Not a command: it is the
+  // scene as opened.
+  void adopt(const CurveNetwork& network, Entity shown_in);
 
   Modes modes;
   const CurveNetwork& network() const { return network_; }

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Runs inside xvfb-run: Export (Ctrl+E), Import (Ctrl+I) and Open (Ctrl+O) through the in-window file
-# dialog; Open with unsaved changes asks first; a file opened from glTF saves as a scene beside it.
+# dialog; Open with unsaved changes asks first; a file opened from glTF saves as a scene beside it;
+# a sketch's curves are saved with the scene and come back with it.
 source "$(dirname "$0")/document_helpers.sh"
 write_two_objects "$dir/two.json"
 start "$dir/two.json"
@@ -37,4 +38,21 @@ wait_exit
 [ "$(grep -c '"name"' "$dir/both.json")" = 2 ] || fail "both.json does not hold the two exported objects"
 grep -q "torus" "$dir/two.json" && fail "the discarded import was saved"
 grep -q "\"$dir/both.glb\"" "$XDG_CONFIG_HOME/airclay/config.json" || fail "the recent files do not hold both.glb"
+
+# A sketch is part of its scene: the curves are saved with it and come back when it is opened.
+echo '{"objects": [], "settings": {}}' >"$dir/sketched.json"
+start "$dir/sketched.json" --sketch "$assets/sketch/box-sharp.json"
+wait_log "sketch: surface updated: 12 curves, 6 faces" 60
+wait_title 'sketched.json\*'
+key ctrl+s
+wait_log "saved $dir/sketched.json"
+key Escape
+wait_exit
+grep -q '"sketch"' "$dir/sketched.json" || fail "the sketch's curves were not saved with the scene"
+start "$dir/sketched.json"
+wait_log "sketch: the scene's 12 curves"
+wait_log "sketch: surface updated: 12 curves, 6 faces" 30
+title | grep -q '\*' && fail "a sketched scene just opened shows unsaved changes"
+key Escape
+wait_exit
 echo "files ok"

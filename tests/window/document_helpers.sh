@@ -39,8 +39,8 @@ wait_title() {  # $1: a grep pattern the title must come to match
   for _ in $(seq 100); do title | grep -q -- "$1" && return 0; sleep 0.1; done
   fail "the title never matched '$1' (it is '$(title)')"
 }
-wait_log() {  # $1: a grep pattern
-  for _ in $(seq 100); do grep -q -- "$1" "$log" && return 0; sleep 0.1; done
+wait_log() {  # $1: a grep pattern, $2: seconds (default 10)
+  for _ in $(seq $((${2:-10} * 10))); do grep -q -- "$1" "$log" && return 0; sleep 0.1; done
   fail "the log never said '$1'"
 }
 wait_log_count() {  # $1: a grep pattern, $2: how many lines must match
