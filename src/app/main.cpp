@@ -24,7 +24,7 @@ void add_device_options(CLI::App& cmd, std::string& device, unsigned& samples) {
 
 int dispatch(int argc, char** argv) {
   CLI::App cli{"airclay: immersive 3D modelling for people who have never used CAD.\n\n" +
-               std::string(app::window_bindings_help()) + "\n"};
+               app::window_bindings_help() + "\n"};
   cli.require_subcommand(0, 1);
   cli.failure_message(CLI::FailureMessage::simple);
 

@@ -19,6 +19,7 @@
 #include "app/view_controls.hpp"
 #include "app/view_options.hpp"
 #include "app/window_document.hpp"
+#include "app/window_keys.hpp"
 #include "app/window_state.hpp"
 #include "core/error.hpp"
 #include "core/log.hpp"
@@ -44,38 +45,16 @@
 
 namespace airclay::app {
 
-const char* window_bindings_help() {
+std::string window_bindings_help() {
   return "Mouse: left drag orbits, right or middle drag (or shift + left drag) pans, wheel zooms,\n"
          "       left click selects the object under the cursor (shift adds), click on empty space clears.\n"
-         "Keys:  F frame all, W outlines on/off, P vertex points on/off, G grid on/off, Y curvature colours on/off,\n"
-         "       Ctrl+A selects all, Delete removes the selection, Ctrl+Z undo, Ctrl+Y or Ctrl+Shift+Z redo,\n"
-         "Files: Ctrl+O open, Ctrl+S save (with its view settings), Ctrl+Shift+S save as, Ctrl+I import into the scene,\n"
-         "       Ctrl+E export the selection (or the scene) as glTF, OFF, OBJ, PLY or STL; Esc, Q or Ctrl+Q quit\n"
-         "       (unsaved changes are asked about; the work is autosaved and offered back after a crash).\n"
-         "View:  M / Shift+M next / previous output mode (mono, anaglyphs, side-by-side, top-bottom, interlaced),\n"
-         "       L layout (single, ortho-cues), C converge on the selection (nothing selected: automatic),\n"
-         "       [ and ] eye separation, V multiview / two passes, X swap eyes, B parallax budget on/off,\n"
-         "       Ctrl+Alt+S save the view settings as your default (user config), Tab panel on/off.\n"
-         "Hand:  H the simulated hand on/off: the mouse moves its fingertip, the wheel moves it in depth,\n"
-         "       1 pointing, 2 fist, 3 four fingers, 4 open hand, 5 two fingers, arrows tilt the palm,\n"
-         "       Space captures / releases the object the fingertip is in, A aligns it to the open hand,\n"
-         "       T taps (a key tap), O / Shift+O draws a clockwise / anticlockwise circle (scale, sphere size).\n"
-         "Tools (with a hand): F1 grab, F2 navigate, F3 select by plane, F4 select by sphere, F5 patch transform,\n"
-         "       F6 sculpt, F7 extrude, F8 three-finger grasp (the thesis's first design); Enter selects (plane: the palm's side; sphere: held, paints),\n"
-         "       U clears the vertex selection, K cuts the selected faces out, D splits them off as an object.\n"
-         "Boolean: select two objects, J computes union, intersection and both differences in the background;\n"
-         "       J shows the next, Enter applies the one shown (undoable), Esc cancels. With a hand, F9: point\n"
-         "       at an object and tap to select it, a circle computes (then shows the next), a tap applies, a swipe cancels.\n"
-         "Deform (F10, with a hand): select vertices (F3, F4), then R makes them the fixed region (red), Enter the\n"
-         "       handle (blue); a fist drags and turns the handle, the mesh follows (undoable); N next energy, E detail / linear.\n"
-         "Sketch: I on/off. Left drag draws a curve on the plane facing you through the view's centre (orbit:\n"
-         "       right drag; pan, which moves the plane: middle drag; shift + wheel moves it nearer or farther;\n"
-         "       a small marker shows it at the cursor), or draw with the pen's tip switch down;\n"
-         "       shift + click picks a curve (the panel makes it sharp or smooth, Delete removes it), ctrl + click\n"
-         "       opens the face under the cursor (a face guessed wrong; the panel closes holes, flips sides); a stroke\n"
-         "       drawn along a curve from one of its points to another redraws that part; alt + click into a hole\n"
-         "       or near a face's middle picks it as a loop to skin (the last two loops, drawn or picked, are orange).\n"
-         "       The surface follows each curve; Ctrl+Z undoes a curve. The panel: sharp, hole, symmetry, skin, clear, save.";
+         "Sketch (I): left drag draws a curve on the plane facing you through the view's centre (orbit: right\n"
+         "       drag; pan, which moves the plane: middle drag; shift + wheel moves it nearer or farther), or draw\n"
+         "       with the pen's tip switch down; shift + click picks a curve, ctrl + click opens the face under the\n"
+         "       cursor, alt + click into a hole or near a face's middle picks it as a loop to skin.\n"
+         "Deform (F10, with a hand): select vertices (F3, F4), R makes them the fixed region, Enter the handle;\n"
+         "       a fist drags and turns the handle, the mesh follows.\n\n"
+         "Keys (? in the window lists them too):\n" + key_help_text();
 }
 
 namespace {
@@ -92,9 +71,6 @@ std::string tool_hint(const HandTools& tools) {
 
 WindowState& state_of(GLFWwindow* w) { return *static_cast<WindowState*>(glfwGetWindowUserPointer(w)); }
 
-void frame_all(WindowState& s) {
-  s.camera.set_state(frame_bounds(scene_bounds(s.scene), s.camera.state().fov_deg, double(s.width) / s.height));
-}
 
 // The ray under the cursor: from the near plane to the far one.
 std::pair<glm::dvec3, glm::dvec3> cursor_ray(const WindowState& s, double x, double y) {
@@ -129,19 +105,6 @@ glm::dvec3 on_drawing_plane(const WindowState& s, double x, double y) {
 bool ui_wants_mouse() { return ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse; }
 bool ui_wants_keyboard() { return ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureKeyboard; }
 
-// The file keys (Ctrl with O, S, Shift+S, I, E, Q); true when the key was one.
-bool on_file_key(WindowState& s, int key, bool ctrl, bool shift, bool alt) {
-  if (!ctrl || alt) return false;
-  if (key == GLFW_KEY_O && !shift) request_open(s);
-  else if (key == GLFW_KEY_S && shift) request_save_as(s);
-  else if (key == GLFW_KEY_S) request_save(s);
-  else if (key == GLFW_KEY_I && !shift) request_import(s);
-  else if (key == GLFW_KEY_E && !shift) request_export(s);
-  else if (key == GLFW_KEY_Q && !shift) request_quit(s);
-  else return false;
-  return true;
-}
-
 void on_key(GLFWwindow* w, int key, int, int action, int mods) {
   if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
   WindowState& s = state_of(w);
@@ -150,109 +113,7 @@ void on_key(GLFWwindow* w, int key, int, int action, int mods) {
     return;
   }
   if (ui_wants_keyboard()) return;
-  const bool ctrl = mods & GLFW_MOD_CONTROL, shift = mods & GLFW_MOD_SHIFT, alt = mods & GLFW_MOD_ALT;
-  if (action == GLFW_PRESS && on_file_key(s, key, ctrl, shift, alt)) return;
-  if (s.boolean.state() != BooleanTool::State::Idle) {  // a Boolean is on screen: its keys come first
-    if (key == GLFW_KEY_ESCAPE) {
-      s.boolean.cancel();
-      s.boolean_preview.reset();
-      return;
-    }
-    if (s.boolean.state() == BooleanTool::State::Ready && (key == GLFW_KEY_ENTER || key == GLFW_KEY_KP_ENTER)) {
-      log::info(std::string("Boolean: applied the ") + to_string(s.boolean.shown()) + " (" +
-                std::to_string(s.boolean.result(s.boolean.shown()).n_faces()) + " faces); Ctrl+Z undoes it");
-      s.boolean.apply(s.scene, s.commands);
-      s.boolean_preview.reset();
-      return;
-    }
-    if (s.boolean.state() == BooleanTool::State::Ready && key == GLFW_KEY_J) {
-      s.boolean.show_next();
-      return;
-    }
-  }
-  if (ctrl && key == GLFW_KEY_A) {  // select all
-    std::set<Entity> all;
-    for (Entity e : s.scene.objects()) all.insert(e);
-    if (all != selected_entities(s.scene)) s.commands.execute(std::make_unique<SelectCommand>(all), s.scene);
-    return;
-  }
-  if (key == GLFW_KEY_J && s.boolean.state() == BooleanTool::State::Idle) {
-    const std::set<Entity> picked = selected_entities(s.scene);
-    if (picked.size() != 2) {
-      log::warn("Boolean: select exactly two objects (click, then shift-click), then press J");
-      return;
-    }
-    s.boolean.start(s.scene, *picked.begin(), *picked.rbegin());
-    log::info("Boolean: computing...");
-    return;
-  }
-  if (key == GLFW_KEY_I && !ctrl) {
-    s.sketching = !s.sketching;
-    s.sketch.cancel_stroke();
-    log::info(s.sketching ? "sketch: on (left drag draws; I leaves)" : "sketch: off");
-    return;
-  }
-  if (s.sketching && s.sketch.selected() >= 0 && (key == GLFW_KEY_DELETE || key == GLFW_KEY_BACKSPACE)) {
-    s.sketch.delete_selected(s.scene, s.commands);
-    return;
-  }
-  if (key == GLFW_KEY_ESCAPE && s.sketching && s.sketch.drawing()) {
-    s.sketch.cancel_stroke();
-    return;
-  }
-  if (key == GLFW_KEY_ESCAPE || (key == GLFW_KEY_Q && !ctrl)) request_quit(s);
-  else if (key == GLFW_KEY_F) frame_all(s);
-  else if (key == GLFW_KEY_W && !ctrl) s.render.outlines = !s.render.outlines;
-  else if (key == GLFW_KEY_P) s.render.points = !s.render.points;
-  else if (key == GLFW_KEY_G) s.render.grid = !s.render.grid;
-  else if (key == GLFW_KEY_Y) s.render.curvature = !s.render.curvature;
-  else if (ctrl && key == GLFW_KEY_Z && !shift) s.commands.undo(s.scene);
-  else if (ctrl && (key == GLFW_KEY_Y || (key == GLFW_KEY_Z && shift))) s.commands.redo(s.scene);
-  else if (key == GLFW_KEY_DELETE || key == GLFW_KEY_BACKSPACE) {
-    for (Entity e : selected_entities(s.scene)) s.commands.execute(std::make_unique<RemoveObjectCommand>(e), s.scene);
-  } else if (key == GLFW_KEY_M) cycle_output_mode(s.view, shift ? -1 : 1);
-  else if (key == GLFW_KEY_L) toggle_layout(s.view);
-  else if (key == GLFW_KEY_C) focus_convergence(s.view, s.scene, s.camera.state());
-  else if (key == GLFW_KEY_LEFT_BRACKET) scale_eye_separation(s.view, s.last_frame, 1 / 1.25);
-  else if (key == GLFW_KEY_RIGHT_BRACKET) scale_eye_separation(s.view, s.last_frame, 1.25);
-  else if (key == GLFW_KEY_V) s.view.stereo.multiview = !s.view.stereo.multiview;
-  else if (key == GLFW_KEY_X) s.view.stereo.swap_eyes = !s.view.stereo.swap_eyes;
-  else if (key == GLFW_KEY_B) s.view.stereo.parallax_budget = !s.view.stereo.parallax_budget;
-  else if (key == GLFW_KEY_TAB) s.show_panel = !s.show_panel;
-  else if (key == GLFW_KEY_H) s.simulated_hand = !s.simulated_hand;
-  else if ((s.simulated_hand || s.recorded_hands) && key >= GLFW_KEY_F1 && key <= GLFW_KEY_F10)
-    s.hand_keys.push_back("f" + std::to_string(key - GLFW_KEY_F1 + 1));
-  else if ((s.simulated_hand || s.recorded_hands) && key == GLFW_KEY_R) s.hand_keys.push_back(kFixedRegionKey);
-  else if ((s.simulated_hand || s.recorded_hands) && key == GLFW_KEY_N) s.hand_keys.push_back(kNextEnergyKey);
-  else if ((s.simulated_hand || s.recorded_hands) && key == GLFW_KEY_E) s.hand_keys.push_back(kDetailKey);
-  else if ((s.simulated_hand || s.recorded_hands) && (key == GLFW_KEY_ENTER || key == GLFW_KEY_KP_ENTER))
-    s.hand_keys.push_back(kSelectKey);
-  else if ((s.simulated_hand || s.recorded_hands) && key == GLFW_KEY_U) s.hand_keys.push_back(kClearSelectionKey);
-  else if ((s.simulated_hand || s.recorded_hands) && key == GLFW_KEY_K) s.hand_keys.push_back(kCutRemoveKey);
-  else if ((s.simulated_hand || s.recorded_hands) && key == GLFW_KEY_D) s.hand_keys.push_back(kCutSplitKey);
-  else if (s.simulated_hand && key >= GLFW_KEY_1 && key <= GLFW_KEY_5) {
-    const HandPose poses[] = {HandPose::Pointing, HandPose::Fist, HandPose::FourFingers, HandPose::OpenHand,
-                              HandPose::TwoFingers};
-    s.hand.pose = poses[key - GLFW_KEY_1];
-  } else if (s.simulated_hand && key == GLFW_KEY_SPACE) s.hand.keys.push_back("space");
-  else if (s.simulated_hand && key == GLFW_KEY_A) s.hand.keys.push_back("a");
-  else if (s.simulated_hand && key == GLFW_KEY_T) s.hand.tap_started = glfwGetTime() - s.clock_start;
-  else if (s.simulated_hand && key == GLFW_KEY_O) {
-    s.hand.circle_started = glfwGetTime() - s.clock_start;
-    s.hand.circle_clockwise = !shift;
-  }
-  else if (s.simulated_hand && key == GLFW_KEY_LEFT) s.hand.yaw += 0.1;
-  else if (s.simulated_hand && key == GLFW_KEY_RIGHT) s.hand.yaw -= 0.1;
-  else if (s.simulated_hand && key == GLFW_KEY_UP) s.hand.pitch += 0.1;
-  else if (s.simulated_hand && key == GLFW_KEY_DOWN) s.hand.pitch -= 0.1;
-  else if (ctrl && alt && key == GLFW_KEY_S) {
-    try {
-      save_user_view_settings(s.view);
-      log::info("saved the view settings to " + user_config_path());
-    } catch (const std::exception& e) {
-      log::warn(std::string("could not save the config: ") + e.what());
-    }
-  }
+  if (const KeyBinding* b = binding_for(s, key, mods, action == GLFW_REPEAT)) b->act(s);
 }
 
 void on_mouse_button(GLFWwindow* w, int button, int action, int mods) {
@@ -468,7 +329,7 @@ int run_window(Scene scene, const WindowOptions& options) {
     imgui.overlay = std::make_unique<UiOverlay>(context, target.format().color, 3);
     ImDrawData* draw_data = nullptr;
     viewer.set_overlay([&](VkCommandBuffer cmd, VkImageView output, VkExtent2D extent) {
-      if (s.show_panel || s.document.modal()) imgui.overlay->record(cmd, output, extent, draw_data);
+      if (s.show_panel || s.show_help || s.document.modal()) imgui.overlay->record(cmd, output, extent, draw_data);
     });
     double frame_ms = 0;
     SystemSchedule systems;
@@ -646,6 +507,7 @@ int run_window(Scene scene, const WindowOptions& options) {
           }
         }
       }
+      if (s.show_help) draw_key_help(s.show_help);
       // Last: ImGui 1.86 asserts when a window first appears after a modal opened in the same frame.
       draw_document_windows(s);
       ImGui::Render();

@@ -29,6 +29,6 @@ struct WindowOptions {
 int run_window(Scene scene, const WindowOptions& options);
 
 // The key and mouse bindings, as shown by --help and the README.
-const char* window_bindings_help();
+std::string window_bindings_help();
 
 }  // namespace airclay::app

@@ -33,6 +33,7 @@ struct WindowState {
   ViewSettings view;
   FrameInfo last_frame;
   bool show_panel = true;
+  bool show_help = false;  // ?: the list of keys
   bool simulated_hand = false;
   bool recorded_hands = false;
   SimulatedHandState hand;
