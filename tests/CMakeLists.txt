@@ -99,6 +99,7 @@ airclay_test(unit_interaction
   LIBS airclay_interaction)
 airclay_test(unit_app
   SOURCES unit/view_controls_test.cpp unit/config_file_test.cpp unit/document_test.cpp unit/window_keys_test.cpp
+          unit/modal_transform_test.cpp
   LIBS airclay_app)
 airclay_test(render_tests
   SOURCES render/render_test.cpp render/stereo_render_test.cpp render/cues_render_test.cpp render/image_compare.cpp
@@ -158,6 +159,10 @@ if(XVFB_RUN)
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24 -noreset" ${CMAKE_CURRENT_SOURCE_DIR}/window/keys_test.sh
                    $<TARGET_FILE:airclay> $<TARGET_FILE:airclay_close_window>)
   set_tests_properties(window.keys_from_one_table PROPERTIES ENVIRONMENT "${AIRCLAY_TEST_ENV}" TIMEOUT 120)
+  add_test(NAME window.move_turn_scale_with_mouse_and_keys
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24 -noreset" ${CMAKE_CURRENT_SOURCE_DIR}/window/transform_test.sh
+                   $<TARGET_FILE:airclay> $<TARGET_FILE:airclay_close_window>)
+  set_tests_properties(window.move_turn_scale_with_mouse_and_keys PROPERTIES ENVIRONMENT "${AIRCLAY_TEST_ENV}" TIMEOUT 120)
   foreach(t quit save_as files recovery)
     add_test(NAME window.document_${t}
              COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24 -noreset" ${CMAKE_CURRENT_SOURCE_DIR}/window/document_${t}_test.sh
@@ -170,7 +175,7 @@ if(XVFB_RUN)
                        window.sensor_fallback_and_recording window.boolean_preview_and_apply
                        window.pen_recording_and_missing_devices window.sketch_strokes_mouse_and_undo
                        window.document_quit window.document_save_as window.document_files window.document_recovery
-                       window.keys_from_one_table
+                       window.keys_from_one_table window.move_turn_scale_with_mouse_and_keys
                        PROPERTIES RESOURCE_LOCK xvfb)
 else()
   message(WARNING "xvfb-run not found: the window test is not registered (install xvfb)")

@@ -11,7 +11,8 @@ namespace airclay::app {
 bool draw_view_panel(ViewSettings& view, const PanelContext& c) {
   bool save = false;
   // Bottom left, where neither the orthographic row nor the middle of the perspective view is.
-  ImGui::SetNextWindowPos(ImVec2(10, ImGui::GetIO().DisplaySize.y - 10), ImGuiCond_FirstUseEver, ImVec2(0, 1));
+  // Above the status line.
+  ImGui::SetNextWindowPos(ImVec2(10, ImGui::GetIO().DisplaySize.y - 36), ImGuiCond_FirstUseEver, ImVec2(0, 1));
   ImGui::SetNextWindowSize(ImVec2(390, 0), ImGuiCond_FirstUseEver);
   ImGui::Begin("View (Tab hides)");
   ImGui::Text("%s  %.1f ms", c.device.c_str(), c.frame_ms);
@@ -152,6 +153,18 @@ SketchPanelAction draw_sketch_panel(SketchTool& tool, double plane_depth) {
                       "alt + click picks a loop to skin; right orbits, middle pans; Ctrl+Z undoes; I leaves");
   ImGui::End();
   return action;
+}
+
+void draw_status_line(const std::string& text) {
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(0, display.y), ImGuiCond_Always, ImVec2(0, 1));
+  ImGui::SetNextWindowSize(ImVec2(display.x, 0), ImGuiCond_Always);
+  ImGui::SetNextWindowBgAlpha(0.6f);
+  ImGui::Begin("##status", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoInputs | ImGuiWindowFlags_NoSavedSettings |
+                   ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoBringToFrontOnFocus);
+  ImGui::TextUnformatted(text.c_str());
+  ImGui::End();
 }
 
 }  // namespace airclay::app

@@ -28,6 +28,9 @@ struct PanelContext {
 // Returns true when the user asked to save the view settings as the default.
 bool draw_view_panel(ViewSettings& view, const PanelContext& context);
 
+// A line along the window's bottom edge (what is under way, the selection's size, the grid).
+void draw_status_line(const std::string& text);
+
 // The Boolean window while one is under way: progress, the four results to choose from, apply/cancel.
 enum class BooleanPanelAction { None, Apply, Cancel };
 BooleanPanelAction draw_boolean_panel(BooleanTool& tool);

@@ -24,6 +24,7 @@
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "render/frame.hpp"
+#include "render/grid.hpp"
 #include "render/swapchain_target.hpp"
 #include "render/ui_overlay.hpp"
 #include "app/pen_config.hpp"
@@ -106,8 +107,12 @@ bool ui_wants_mouse() { return ImGui::GetCurrentContext() && ImGui::GetIO().Want
 bool ui_wants_keyboard() { return ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureKeyboard; }
 
 void on_key(GLFWwindow* w, int key, int, int action, int mods) {
-  if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
   WindowState& s = state_of(w);
+  if (s.transform && (key == GLFW_KEY_LEFT_CONTROL || key == GLFW_KEY_RIGHT_CONTROL)) {  // snapping on or off
+    s.transform->set_snap(action != GLFW_RELEASE);
+    show_transform(s);
+  }
+  if (action != GLFW_PRESS && action != GLFW_REPEAT) return;
   if (s.document.modal()) {  // the dialog or the question on screen takes the keys
     if (action == GLFW_PRESS) s.document.keys.push_back(key);
     return;
@@ -119,6 +124,12 @@ void on_key(GLFWwindow* w, int key, int, int action, int mods) {
 void on_mouse_button(GLFWwindow* w, int button, int action, int mods) {
   WindowState& s = state_of(w);
   if (s.document.modal() && action == GLFW_PRESS) return;
+  if (s.transform) {  // a move, turn or scale: left click keeps it, right click puts it back
+    if (action == GLFW_PRESS && button == GLFW_MOUSE_BUTTON_LEFT) confirm_transform(s);
+    else if (action == GLFW_PRESS && button == GLFW_MOUSE_BUTTON_RIGHT) cancel_transform(s);
+    s.moved = true;  // the release that follows selects nothing
+    return;
+  }
   double x, y;
   glfwGetCursorPos(w, &x, &y);
   if (action == GLFW_PRESS && ui_wants_mouse()) return;
@@ -167,6 +178,12 @@ void on_cursor(GLFWwindow* w, double x, double y) {
   s.last_x = x;
   s.last_y = y;
   if (std::abs(x - s.press_x) + std::abs(y - s.press_y) > 3) s.moved = true;
+  if (s.transform) {
+    s.transform->set_mouse({x, y});
+    s.transform->set_snap(glfwGetKey(w, GLFW_KEY_LEFT_CONTROL) == GLFW_PRESS || glfwGetKey(w, GLFW_KEY_RIGHT_CONTROL) == GLFW_PRESS);
+    show_transform(s);
+    return;
+  }
   if (s.simulated_hand) {
     // The window spans the working volume: 400 mm across, 450 mm from the sensor up.
     s.hand.tip.x = (x / std::max(1u, s.width) - 0.5) * 400.0;
@@ -189,6 +206,32 @@ void on_scroll(GLFWwindow* w, double, double dy) {
 
 void on_resize(GLFWwindow* w, int, int) {
   if (state_of(w).target) state_of(w).target->request_resize();
+}
+
+// The line at the bottom: the move, turn or scale under way, else the selection's size and the grid.
+std::string status_line(const WindowState& s) {
+  if (s.transform) return s.transform->status();
+  std::string line;
+  const std::set<Entity> selected = selected_entities(s.scene);
+  Bounds box;
+  for (Entity e : selected)
+    if (const Bounds b = world_bounds(s.scene.registry, e); !b.empty) {
+      box.extend(b.min);
+      box.extend(b.max);
+    }
+  char text[160];
+  if (!box.empty) {
+    const Vec3 size = box.size();
+    const auto* name = selected.size() == 1 ? s.scene.registry.get<Name>(*selected.begin()) : nullptr;
+    std::snprintf(text, sizeof text, "%s: %.1f x %.1f x %.1f mm   ",
+                  name ? name->value.c_str() : (std::to_string(selected.size()) + " objects").c_str(), size[0], size[1], size[2]);
+    line += text;
+  }
+  if (s.render.grid) {
+    std::snprintf(text, sizeof text, "grid: %g mm squares   ", build_grid(scene_bounds(s.scene)).spacing);
+    line += text;
+  }
+  return line + "? lists the keys";
 }
 
 // The close button asks like Q does: the window stays open until the user has decided.
@@ -329,7 +372,7 @@ int run_window(Scene scene, const WindowOptions& options) {
     imgui.overlay = std::make_unique<UiOverlay>(context, target.format().color, 3);
     ImDrawData* draw_data = nullptr;
     viewer.set_overlay([&](VkCommandBuffer cmd, VkImageView output, VkExtent2D extent) {
-      if (s.show_panel || s.show_help || s.document.modal()) imgui.overlay->record(cmd, output, extent, draw_data);
+      if (s.show_panel || s.show_help || s.transform || s.document.modal()) imgui.overlay->record(cmd, output, extent, draw_data);
     });
     double frame_ms = 0;
     SystemSchedule systems;
@@ -360,6 +403,7 @@ int run_window(Scene scene, const WindowOptions& options) {
       std::vector<CueLink> links;
       const double t_now = std::chrono::duration<double>(now - started).count();
       grabs.set_view_camera(s.camera.state());
+      s.hand_tool = grabs.tool();
       auto drive = [&](HandFrame& frame) {
         frame.keys.insert(frame.keys.end(), s.hand_keys.begin(), s.hand_keys.end());
         s.hand_keys.clear();  // a key press counts in one frame
@@ -508,6 +552,7 @@ int run_window(Scene scene, const WindowOptions& options) {
         }
       }
       if (s.show_help) draw_key_help(s.show_help);
+      draw_status_line(status_line(s));
       // Last: ImGui 1.86 asserts when a window first appears after a modal opened in the same frame.
       draw_document_windows(s);
       ImGui::Render();

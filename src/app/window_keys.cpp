@@ -14,6 +14,8 @@
 #include "core/log.hpp"
 #include "input/hand_pose.hpp"
 #include "interaction/tools.hpp"
+#include "render/grid.hpp"
+#include "scene/edit_commands.hpp"
 #include "scene/scene_commands.hpp"
 
 namespace airclay::app {
@@ -76,6 +78,45 @@ Act hand_key(const char* name) {
 
 bool boolean_ready(const WindowState& s) { return s.boolean.state() == BooleanTool::State::Ready; }
 
+// G, R, S: the selection (or, with nothing selected, the object under the mouse) starts to move,
+// turn or scale with the mouse.
+void start_transform(WindowState& s, TransformKind kind) {
+  std::set<Entity> picked = selected_entities(s.scene);
+  const ViewOnScreen view = view_on_screen(s);
+  const glm::dvec2 mouse(s.last_x, s.last_y);
+  if (picked.empty()) {
+    const auto [a, b] = view.ray(mouse);
+    if (auto hit = s.picker.pick(s.scene, a, b - a)) {
+      picked.insert(hit->entity);
+      s.commands.execute(std::make_unique<SelectCommand>(picked), s.scene);
+    }
+  }
+  ModalTransform::Objects start;
+  Bounds box;
+  for (Entity e : picked)
+    if (const auto* t = s.scene.registry.get<Transform>(e)) {
+      start.emplace_back(e, *t);
+      if (const Bounds b = world_bounds(s.scene.registry, e); !b.empty) {
+        box.extend(b.min);
+        box.extend(b.max);
+      }
+    }
+  if (start.empty()) {
+    log::warn("move, turn, scale: select an object first (click it), or point at one and press the key");
+    return;
+  }
+  const glm::dvec3 pivot = box.empty ? start.front().second.translation : to_glm(box.center());
+  s.transform.emplace(kind, std::move(start), pivot, mouse, view, build_grid(scene_bounds(s.scene)).spacing);
+  log::info(s.transform->status());
+}
+
+Act typed(char c) {
+  return [c](WindowState& s) {
+    s.transform->type(c);
+    show_transform(s);
+  };
+}
+
 std::vector<KeyBinding> make_bindings() {
   std::vector<KeyBinding> b;
   auto add = [&](int key, int mods, KeyContext c, std::string label, std::string help, Act act, Applies applies = {},
@@ -83,6 +124,29 @@ std::vector<KeyBinding> make_bindings() {
     b.push_back({key, mods, c, std::move(label), std::move(help), std::move(act), std::move(applies), repeats});
   };
   using C = KeyContext;
+
+  // A move, turn or scale under way.
+  for (int k = 0; k < 3; ++k)
+    add(GLFW_KEY_X + k, 0, C::Transform, std::string(1, char('X' + k)), std::string("constrain to the ") + char('X' + k) +
+        " axis (again: the object's own; a third time: free)", [k](WindowState& s) {
+          s.transform->constrain(k);
+          show_transform(s);
+        });
+  for (int k = 0; k < 10; ++k) {
+    add(GLFW_KEY_0 + k, 0, C::Transform, "0-9", "type the amount (mm, degrees, factor)", typed(char('0' + k)), {}, true);
+    add(GLFW_KEY_KP_0 + k, 0, C::Transform, "0-9", "type the amount (mm, degrees, factor)", typed(char('0' + k)), {}, true);
+  }
+  add(GLFW_KEY_PERIOD, 0, C::Transform, ".", "the typed amount's decimal point", typed('.'));
+  add(GLFW_KEY_KP_DECIMAL, 0, C::Transform, ".", "the typed amount's decimal point", typed('.'));
+  add(GLFW_KEY_MINUS, 0, C::Transform, "-", "the typed amount's sign", typed('-'));
+  add(GLFW_KEY_KP_SUBTRACT, 0, C::Transform, "-", "the typed amount's sign", typed('-'));
+  add(GLFW_KEY_BACKSPACE, 0, C::Transform, "Backspace", "take back the last typed character", [](WindowState& s) {
+    s.transform->erase();
+    show_transform(s);
+  }, {}, true);
+  add(GLFW_KEY_ENTER, 0, C::Transform, "Enter", "confirm (one undoable step)", confirm_transform);
+  add(GLFW_KEY_KP_ENTER, 0, C::Transform, "Enter", "confirm (one undoable step)", confirm_transform);
+  add(GLFW_KEY_ESCAPE, 0, C::Transform, "Esc", "cancel: everything back where it was", cancel_transform);
 
   // A Boolean on screen: its keys come first.
   add(GLFW_KEY_ESCAPE, 0, C::Boolean, "Esc", "cancel the Boolean", [](WindowState& s) {
@@ -135,13 +199,17 @@ std::vector<KeyBinding> make_bindings() {
   for (int k = 0; k < 10; ++k)
     add(GLFW_KEY_F1 + k, 0, C::Hand, "F" + std::to_string(k + 1), std::string("hand tool: ") + to_string(Tool(k)),
         hand_key(kToolKeys[k]));
-  add(GLFW_KEY_ENTER, 0, C::Hand, "Enter", "select (plane: the palm's side; sphere: held, paints); deform: the handle",
-      hand_key(kSelectKey));
-  add(GLFW_KEY_KP_ENTER, 0, C::Hand, "Enter", "select (plane: the palm's side; sphere: held, paints); deform: the handle",
-      hand_key(kSelectKey));
-  add(GLFW_KEY_R, 0, C::Hand, "R", "deform: the selected vertices are the fixed region", hand_key(kFixedRegionKey));
-  add(GLFW_KEY_N, 0, C::Hand, "N", "deform: the next energy", hand_key(kNextEnergyKey));
-  add(GLFW_KEY_E, 0, C::Hand, "E", "deform: detail-preserving or linear constraints", hand_key(kDetailKey));
+  const Applies selecting = [](const WindowState& s) {
+    return s.hand_tool == Tool::SelectPlane || s.hand_tool == Tool::SelectSphere || s.hand_tool == Tool::Deform;
+  };
+  const Applies deforming = [](const WindowState& s) { return s.hand_tool == Tool::Deform; };
+  add(GLFW_KEY_ENTER, 0, C::Hand, "Enter", "select (F3: the palm's side; F4: held, paints); deform (F10): the handle",
+      hand_key(kSelectKey), selecting);
+  add(GLFW_KEY_KP_ENTER, 0, C::Hand, "Enter", "select (F3: the palm's side; F4: held, paints); deform (F10): the handle",
+      hand_key(kSelectKey), selecting);
+  add(GLFW_KEY_R, 0, C::Hand, "R", "deform (F10): the selected vertices are the fixed region", hand_key(kFixedRegionKey), deforming);
+  add(GLFW_KEY_N, 0, C::Hand, "N", "deform (F10): the next energy", hand_key(kNextEnergyKey), deforming);
+  add(GLFW_KEY_E, 0, C::Hand, "E", "deform (F10): detail-preserving or linear constraints", hand_key(kDetailKey), deforming);
   add(GLFW_KEY_U, 0, C::Hand, "U", "clear the vertex selection", hand_key(kClearSelectionKey));
   add(GLFW_KEY_K, 0, C::Hand, "K", "cut the wholly selected faces out", hand_key(kCutRemoveKey));
   add(GLFW_KEY_D, 0, C::Hand, "D", "split the wholly selected faces off as an object", hand_key(kCutSplitKey));
@@ -168,7 +236,13 @@ std::vector<KeyBinding> make_bindings() {
   add(GLFW_KEY_F, 0, C::Window, "F", "frame all objects", frame_all);
   add(GLFW_KEY_W, 0, C::Window, "W", "polygon outlines on or off", [](WindowState& s) { s.render.outlines = !s.render.outlines; });
   add(GLFW_KEY_P, 0, C::Window, "P", "vertex points on or off", [](WindowState& s) { s.render.points = !s.render.points; });
-  add(GLFW_KEY_G, 0, C::Window, "G", "ground grid on or off", [](WindowState& s) { s.render.grid = !s.render.grid; });
+  add(GLFW_KEY_G, 0, C::Window, "G", "move the selection with the mouse (X, Y, Z constrain; type mm; Ctrl snaps to the grid)",
+      [](WindowState& s) { start_transform(s, TransformKind::Move); });
+  add(GLFW_KEY_R, 0, C::Window, "R", "turn the selection with the mouse (X, Y, Z constrain; type degrees; Ctrl snaps to 15)",
+      [](WindowState& s) { start_transform(s, TransformKind::Rotate); });
+  add(GLFW_KEY_S, 0, C::Window, "S", "scale the selection with the mouse (X, Y, Z constrain; type a factor; Ctrl snaps to 0.1)",
+      [](WindowState& s) { start_transform(s, TransformKind::Scale); });
+  add(GLFW_KEY_G, kShift, C::Window, "Shift+G", "ground grid on or off", [](WindowState& s) { s.render.grid = !s.render.grid; });
   add(GLFW_KEY_Y, 0, C::Window, "Y", "Gaussian-curvature colours on or off (red positive, blue saddles)",
       [](WindowState& s) { s.render.curvature = !s.render.curvature; });
   add(GLFW_KEY_M, 0, C::Window, "M", "next output mode (mono, anaglyphs, side-by-side, top-bottom, interlaced)",
@@ -199,6 +273,7 @@ std::vector<KeyBinding> make_bindings() {
 
 const char* describe(KeyContext context) {
   switch (context) {
+    case KeyContext::Transform: return "Moving, turning or scaling (G, R, S)";
     case KeyContext::Boolean: return "With a Boolean on screen";
     case KeyContext::Sketch: return "Sketching (I)";
     case KeyContext::SimulatedHand: return "The simulated hand (H)";
@@ -208,13 +283,45 @@ const char* describe(KeyContext context) {
   return "";
 }
 
+ViewOnScreen view_on_screen(const WindowState& s) {
+  const CameraView view = make_camera_view(s.camera.state(), double(s.width) / s.height, scene_bounds(s.scene));
+  return {view.view_projection(), double(s.width), double(s.height), s.camera.state().forward()};
+}
+
+void show_transform(WindowState& s) {
+  for (const auto& [e, t] : s.transform->current())
+    if (auto* now = s.scene.registry.get<Transform>(e)) *now = t;
+}
+
+void confirm_transform(WindowState& s) {
+  show_transform(s);
+  auto group = std::make_unique<CommandGroup>(s.transform->name());
+  const ModalTransform::Objects now = s.transform->current();
+  for (std::size_t k = 0; k < now.size(); ++k)
+    if (!(now[k].second == s.transform->start()[k].second))
+      group->add(std::make_unique<SetTransformCommand>(now[k].first, s.transform->start()[k].second, now[k].second,
+                                                       s.transform->name()));
+  log::info(s.transform->summary() + ": done; Ctrl+Z undoes it");
+  if (!group->empty()) s.commands.execute(std::move(group), s.scene);
+  s.transform.reset();
+}
+
+void cancel_transform(WindowState& s) {
+  for (const auto& [e, t] : s.transform->start())
+    if (auto* now = s.scene.registry.get<Transform>(e)) *now = t;
+  s.transform.reset();
+  log::info("move, turn, scale: cancelled");
+}
+
 const std::vector<KeyBinding>& window_key_bindings() {
   static const std::vector<KeyBinding> bindings = make_bindings();
   return bindings;
 }
 
 bool context_active(const WindowState& s, KeyContext context) {
+  if (s.transform) return context == KeyContext::Transform;  // it takes every key until it ends
   switch (context) {
+    case KeyContext::Transform: return false;
     case KeyContext::Boolean: return s.boolean.state() != BooleanTool::State::Idle;
     case KeyContext::Sketch: return s.sketching;
     case KeyContext::SimulatedHand: return s.simulated_hand;
@@ -226,7 +333,8 @@ bool context_active(const WindowState& s, KeyContext context) {
 
 const KeyBinding* binding_for(const WindowState& s, int key, int mods, bool repeat) {
   mods &= kShift | kCtrl | kAlt | GLFW_MOD_SUPER;  // Caps Lock and Num Lock change nothing
-  for (KeyContext c : {KeyContext::Boolean, KeyContext::Sketch, KeyContext::SimulatedHand, KeyContext::Hand, KeyContext::Window}) {
+  for (KeyContext c : {KeyContext::Transform, KeyContext::Boolean, KeyContext::Sketch, KeyContext::SimulatedHand,
+                       KeyContext::Hand, KeyContext::Window}) {
     if (!context_active(s, c)) continue;
     for (const KeyBinding& b : window_key_bindings())
       if (b.context == c && b.key == key && b.mods == mods && (!b.applies || b.applies(s)))
@@ -241,7 +349,8 @@ namespace {
 // help (Enter and the keypad's Enter) are one line.
 std::vector<std::pair<KeyContext, std::vector<std::pair<std::string, std::string>>>> by_context() {
   std::vector<std::pair<KeyContext, std::vector<std::pair<std::string, std::string>>>> out;
-  for (KeyContext c : {KeyContext::Window, KeyContext::Boolean, KeyContext::Sketch, KeyContext::SimulatedHand, KeyContext::Hand}) {
+  for (KeyContext c : {KeyContext::Window, KeyContext::Transform, KeyContext::Boolean, KeyContext::Sketch,
+                       KeyContext::SimulatedHand, KeyContext::Hand}) {
     auto& lines = out.emplace_back(c, std::vector<std::pair<std::string, std::string>>{}).second;
     for (const KeyBinding& b : window_key_bindings())
       if (b.context == c && std::find(lines.begin(), lines.end(), std::pair{b.label, b.help}) == lines.end())

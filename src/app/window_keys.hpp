@@ -9,12 +9,15 @@
 #include <string>
 #include <vector>
 
+#include "app/modal_transform.hpp"
+
 namespace airclay::app {
 
 struct WindowState;
 
-// Asked in this order: the narrower context first.
-enum class KeyContext { Boolean, Sketch, SimulatedHand, Hand, Window };
+// Asked in this order: the narrower context first. While a move, turn or scale is under way
+// (Transform) no other context takes keys.
+enum class KeyContext { Transform, Boolean, Sketch, SimulatedHand, Hand, Window };
 const char* describe(KeyContext context);  // "with a Boolean on screen", ...
 
 struct KeyBinding {
@@ -33,6 +36,14 @@ bool context_active(const WindowState& s, KeyContext context);
 
 // The binding a press takes (nullptr: none). `repeat`: the key is held (GLFW_REPEAT).
 const KeyBinding* binding_for(const WindowState& s, int key, int mods, bool repeat);
+
+// The window's camera as it maps the world to its pixels now.
+ViewOnScreen view_on_screen(const WindowState& s);
+// The transform under way ends: kept as one undoable step, or put back.
+void confirm_transform(WindowState& s);
+void cancel_transform(WindowState& s);
+// Shows the transform under way as it is now (its objects' transforms set live).
+void show_transform(WindowState& s);
 
 // The table as text, by context: for `airclay --help`.
 std::string key_help_text();

@@ -7,10 +7,12 @@
 #include <string>
 #include <vector>
 
+#include "app/modal_transform.hpp"
 #include "app/window_document.hpp"
 #include "input/simulated_hand.hpp"
 #include "interaction/boolean_tool.hpp"
 #include "interaction/sketch_tool.hpp"
+#include "interaction/tools.hpp"
 #include "render/camera.hpp"
 #include "render/frame.hpp"
 #include "render/scene_renderer.hpp"
@@ -34,6 +36,8 @@ struct WindowState {
   FrameInfo last_frame;
   bool show_panel = true;
   bool show_help = false;  // ?: the list of keys
+  std::optional<ModalTransform> transform;  // G, R, S: a move, turn or scale under way
+  Tool hand_tool = Tool::Grab;              // the hand tool in use (its keys apply to it)
   bool simulated_hand = false;
   bool recorded_hands = false;
   SimulatedHandState hand;

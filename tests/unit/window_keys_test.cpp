@@ -39,10 +39,21 @@ TEST(WindowKeys, TheNarrowerContextWins) {
   s.simulated_hand = true;
   EXPECT_EQ(press(s, GLFW_KEY_1)->context, KeyContext::SimulatedHand);
   EXPECT_EQ(press(s, GLFW_KEY_D)->context, KeyContext::Hand);
+  EXPECT_EQ(press(s, GLFW_KEY_ENTER), nullptr) << "Enter selects only with a selection tool";
+  EXPECT_EQ(press(s, GLFW_KEY_R)->help.find("turn"), 0u) << "R turns the selection unless the tool is F10";
+  s.hand_tool = Tool::SelectSphere;
   EXPECT_EQ(press(s, GLFW_KEY_ENTER)->context, KeyContext::Hand);
+  s.hand_tool = Tool::Deform;
+  EXPECT_EQ(press(s, GLFW_KEY_R)->context, KeyContext::Hand);
   s.sketching = true;
   EXPECT_EQ(press(s, GLFW_KEY_ESCAPE)->context, KeyContext::Window) << "no stroke under way: Esc quits";
   EXPECT_EQ(press(s, GLFW_KEY_DELETE)->context, KeyContext::Window) << "no curve picked: Delete removes objects";
+  // A move under way takes every key: X constrains it, H does nothing, Esc cancels it.
+  s.transform.emplace(TransformKind::Move, ModalTransform::Objects{}, glm::dvec3(0.0), glm::dvec2(0.0), ViewOnScreen{}, 20.0);
+  EXPECT_EQ(press(s, GLFW_KEY_X)->context, KeyContext::Transform);
+  EXPECT_EQ(press(s, GLFW_KEY_H), nullptr);
+  EXPECT_EQ(press(s, GLFW_KEY_1)->label, "0-9");
+  EXPECT_NE(press(s, GLFW_KEY_ESCAPE)->help.find("cancel"), std::string::npos);
 }
 
 // The backticked keys of the first column of the README's "In the window" table.
