@@ -86,24 +86,29 @@ bool draw_view_panel(ViewSettings& view, const PanelContext& c) {
   return save;
 }
 
-BooleanPanelAction draw_boolean_panel(BooleanTool& tool) {
+BooleanPanelAction draw_boolean_panel(BooleanTool& tool, const std::string& a, const std::string& b) {
   if (tool.state() == BooleanTool::State::Idle) return BooleanPanelAction::None;
   BooleanPanelAction action = BooleanPanelAction::None;
   ImGui::SetNextWindowPos(ImVec2(10, 10), ImGuiCond_FirstUseEver);
   ImGui::Begin("Boolean", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+  ImGui::Text("A: %s (picked first)   B: %s", a.c_str(), b.c_str());
   if (tool.state() == BooleanTool::State::Computing) {
     ImGui::ProgressBar(float(tool.fraction_done()), ImVec2(220, 0));
     ImGui::Text("computing, %.1f s", tool.seconds_running());
     if (ImGui::Button("cancel (Esc)")) action = BooleanPanelAction::Cancel;
   } else if (tool.state() == BooleanTool::State::Ready) {
     for (BooleanOp op : kBooleanOps) {
-      char label[96];
+      char label[256];
+      const std::string what = op == BooleanOp::Union          ? a + " and " + b
+                               : op == BooleanOp::Intersection ? "what " + a + " and " + b + " share"
+                               : op == BooleanOp::AMinusB      ? a + " minus " + b
+                                                               : b + " minus " + a;
       if (!tool.made(op)) {  // e.g. two objects sharing only an edge: their union is no manifold
-        ImGui::TextDisabled("%s: not a manifold", to_string(op));
+        ImGui::TextDisabled("%s (%s): not a manifold", to_string(op), what.c_str());
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tool.why_not(op).c_str());
         continue;
       }
-      std::snprintf(label, sizeof label, "%s (%zu faces)", to_string(op), std::size_t(tool.result(op).n_faces()));
+      std::snprintf(label, sizeof label, "%s: %s (%zu faces)", to_string(op), what.c_str(), std::size_t(tool.result(op).n_faces()));
       if (ImGui::RadioButton(label, tool.shown() == op)) tool.show(op);
     }
     ImGui::TextDisabled("J: next result");

@@ -33,7 +33,8 @@ void draw_status_line(const std::string& text);
 
 // The Boolean window while one is under way: progress, the four results to choose from, apply/cancel.
 enum class BooleanPanelAction { None, Apply, Cancel };
-BooleanPanelAction draw_boolean_panel(BooleanTool& tool);
+// `a`, `b`: the two objects' names, A picked first.
+BooleanPanelAction draw_boolean_panel(BooleanTool& tool, const std::string& a, const std::string& b);
 
 }  // namespace airclay::app
 

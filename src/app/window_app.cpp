@@ -86,9 +86,12 @@ std::pair<glm::dvec3, glm::dvec3> cursor_ray(const WindowState& s, double x, dou
 void select_at(WindowState& s, double x, double y, bool add) {
   const auto [a, b] = cursor_ray(s, x, y);
   std::set<Entity> selection = add ? selected_entities(s.scene) : std::set<Entity>{};
+  if (!add) s.pick_order.clear();
   if (auto hit = s.picker.pick(s.scene, a, b - a)) {
     if (add && selection.count(hit->entity)) selection.erase(hit->entity);
     else selection.insert(hit->entity);
+    std::erase(s.pick_order, hit->entity);
+    if (selection.count(hit->entity)) s.pick_order.push_back(hit->entity);
   }
   if (selection != selected_entities(s.scene))
     s.commands.execute(std::make_unique<SelectCommand>(selection), s.scene);
@@ -531,7 +534,11 @@ int run_window(Scene scene, const WindowOptions& options) {
             default: break;
           }
         }
-        switch (draw_boolean_panel(s.boolean)) {
+        auto name_of = [&](Entity e) {
+          const auto* n = s.scene.registry.alive(e) ? s.scene.registry.get<Name>(e) : nullptr;
+          return n ? n->value : std::string("?");
+        };
+        switch (draw_boolean_panel(s.boolean, name_of(s.boolean.a()), name_of(s.boolean.b()))) {
           case BooleanPanelAction::Apply:
             s.boolean.apply(s.scene, s.commands);
             s.boolean_preview.reset();

@@ -26,8 +26,41 @@ constexpr int kShift = GLFW_MOD_SHIFT, kCtrl = GLFW_MOD_CONTROL, kAlt = GLFW_MOD
 using Act = std::function<void(WindowState&)>;
 using Applies = std::function<bool(const WindowState&)>;
 
-void frame_all(WindowState& s) {
-  s.camera.set_state(frame_bounds(scene_bounds(s.scene), s.camera.state().fov_deg, double(s.width) / s.height));
+// The camera moved to see the box whole, looking the way it looks now.
+void frame(WindowState& s, const Bounds& box) {
+  if (box.empty) return;
+  const CameraState now = s.camera.state();
+  CameraState framed = frame_bounds(box, now.fov_deg, double(s.width) / s.height, now.eye - now.target);
+  framed.orthographic = now.orthographic;
+  s.camera.set_state(framed);
+}
+
+void frame_all(WindowState& s) { frame(s, scene_bounds(s.scene)); }
+
+void frame_selection(WindowState& s) {
+  Bounds box;
+  for (Entity e : selected_entities(s.scene))
+    if (const Bounds b = world_bounds(s.scene.registry, e); !b.empty) {
+      box.extend(b.min);
+      box.extend(b.max);
+    }
+  if (box.empty) log::info("frame the selection: nothing is selected (Home frames all)");
+  frame(s, box);
+}
+
+// Numpad 1, 3, 7: looking from the front, the right, the top (opposite: from behind, the left,
+// below), at the same target and distance.
+void look_from(WindowState& s, const glm::dvec3& direction) {
+  CameraState c = s.camera.state();
+  c.eye = c.target + direction * glm::length(c.eye - c.target);
+  s.camera.set_state(c);
+}
+
+void toggle_orthographic(WindowState& s) {
+  CameraState c = s.camera.state();
+  c.orthographic = !c.orthographic;
+  s.camera.set_state(c);
+  log::info(c.orthographic ? "view: orthographic (numpad 5: perspective)" : "view: perspective (numpad 5: orthographic)");
 }
 
 void select_all(WindowState& s) {
@@ -46,7 +79,11 @@ void start_boolean(WindowState& s) {
     log::warn("Boolean: select exactly two objects (click, then shift-click), then press J");
     return;
   }
-  s.boolean.start(s.scene, *picked.begin(), *picked.rbegin());
+  // A is the object picked first (Ctrl+A: the one made first).
+  Entity a = *picked.begin(), b = *picked.rbegin();
+  const auto first = std::find_if(s.pick_order.begin(), s.pick_order.end(), [&](Entity e) { return picked.count(e) > 0; });
+  if (first != s.pick_order.end() && *first == b) std::swap(a, b);
+  s.boolean.start(s.scene, a, b);
   log::info("Boolean: computing...");
 }
 
@@ -233,7 +270,17 @@ std::vector<KeyBinding> make_bindings() {
   add(GLFW_KEY_J, 0, C::Window, "J", "the Boolean of the two selected objects (computed in the background)", start_boolean);
   add(GLFW_KEY_I, 0, C::Window, "I", "sketching on or off", toggle_sketching);
   add(GLFW_KEY_H, 0, C::Window, "H", "the simulated hand on or off", [](WindowState& s) { s.simulated_hand = !s.simulated_hand; });
-  add(GLFW_KEY_F, 0, C::Window, "F", "frame all objects", frame_all);
+  add(GLFW_KEY_F, 0, C::Window, "F", "frame all objects, looking the way the view looks", frame_all);
+  add(GLFW_KEY_HOME, 0, C::Window, "Home", "frame all objects, looking the way the view looks", frame_all);
+  add(GLFW_KEY_KP_DECIMAL, 0, C::Window, "Numpad .", "frame the selection", frame_selection);
+  add(GLFW_KEY_PERIOD, 0, C::Window, ".", "frame the selection", frame_selection);
+  add(GLFW_KEY_KP_1, 0, C::Window, "Numpad 1", "look from the front", [](WindowState& s) { look_from(s, {0, 0, 1}); });
+  add(GLFW_KEY_KP_1, kCtrl, C::Window, "Ctrl+Numpad 1", "look from behind", [](WindowState& s) { look_from(s, {0, 0, -1}); });
+  add(GLFW_KEY_KP_3, 0, C::Window, "Numpad 3", "look from the right", [](WindowState& s) { look_from(s, {1, 0, 0}); });
+  add(GLFW_KEY_KP_3, kCtrl, C::Window, "Ctrl+Numpad 3", "look from the left", [](WindowState& s) { look_from(s, {-1, 0, 0}); });
+  add(GLFW_KEY_KP_7, 0, C::Window, "Numpad 7", "look from the top", [](WindowState& s) { look_from(s, {0, 1, 0}); });
+  add(GLFW_KEY_KP_7, kCtrl, C::Window, "Ctrl+Numpad 7", "look from below", [](WindowState& s) { look_from(s, {0, -1, 0}); });
+  add(GLFW_KEY_KP_5, 0, C::Window, "Numpad 5", "perspective or orthographic", toggle_orthographic);
   add(GLFW_KEY_W, 0, C::Window, "W", "polygon outlines on or off", [](WindowState& s) { s.render.outlines = !s.render.outlines; });
   add(GLFW_KEY_P, 0, C::Window, "P", "vertex points on or off", [](WindowState& s) { s.render.points = !s.render.points; });
   add(GLFW_KEY_G, 0, C::Window, "G", "move the selection with the mouse (X, Y, Z constrain; type mm; Ctrl snaps to the grid)",

@@ -37,6 +37,7 @@ struct WindowState {
   bool show_panel = true;
   bool show_help = false;  // ?: the list of keys
   std::optional<ModalTransform> transform;  // G, R, S: a move, turn or scale under way
+  std::vector<Entity> pick_order;           // the objects clicked into the selection, first first
   Tool hand_tool = Tool::Grab;              // the hand tool in use (its keys apply to it)
   bool simulated_hand = false;
   bool recorded_hands = false;

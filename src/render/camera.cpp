@@ -33,7 +33,13 @@ CameraView make_camera_view(const CameraState& camera, double aspect, const Boun
   const glm::dvec3 up = std::abs(forward.y) > 0.999 ? glm::dvec3(0, 0, -1) : glm::dvec3(0, 1, 0);
   v.view = glm::lookAt(camera.eye, camera.eye + forward, up);
   const DepthRange range = depth_range(camera, visible);
-  v.projection = glm::perspective(glm::radians(camera.fov_deg), aspect, range.near_plane, range.far_plane);
+  if (camera.orthographic) {
+    // As wide at the target as the perspective view: switching keeps the model's size on screen.
+    const double half_h = glm::length(camera.target - camera.eye) * std::tan(glm::radians(camera.fov_deg) * 0.5);
+    v.projection = glm::ortho(-half_h * aspect, half_h * aspect, -half_h, half_h, range.near_plane, range.far_plane);
+  } else {
+    v.projection = glm::perspective(glm::radians(camera.fov_deg), aspect, range.near_plane, range.far_plane);
+  }
   v.projection[1][1] *= -1.0;  // Vulkan clip space has y pointing down
   return v;
 }
@@ -103,6 +109,7 @@ OrbitCamera::OrbitCamera(const CameraState& state) { set_state(state); }
 void OrbitCamera::set_state(const CameraState& state) {
   target_ = state.target;
   fov_deg_ = state.fov_deg;
+  orthographic_ = state.orthographic;
   const glm::dvec3 offset = state.eye - state.target;
   distance_ = std::max(glm::length(offset), 1e-3);
   const glm::dvec3 d = offset / distance_;  // from target to eye
@@ -114,6 +121,7 @@ CameraState OrbitCamera::state() const {
   CameraState s;
   s.target = target_;
   s.fov_deg = fov_deg_;
+  s.orthographic = orthographic_;
   const glm::dvec3 d{std::cos(pitch_) * std::sin(yaw_), std::sin(pitch_), std::cos(pitch_) * std::cos(yaw_)};
   s.eye = target_ + d * distance_;
   return s;

@@ -52,6 +52,7 @@ class OrbitCamera {
   double yaw_ = 0;    // about +y, 0 looks along -z
   double pitch_ = 0;  // positive looks down
   double fov_deg_ = 50;
+  bool orthographic_ = false;
 };
 
 }  // namespace airclay

@@ -17,6 +17,8 @@ struct CameraState {
   glm::dvec3 eye{0.0, 150.0, 600.0};
   glm::dvec3 target{0.0};
   double fov_deg = 50.0;
+  // An orthographic view as wide at the target as the perspective one (numpad 5 switches).
+  bool orthographic = false;
   // The unit view direction; looking along -z when eye and target coincide.
   glm::dvec3 forward() const {
     const glm::dvec3 d = target - eye;

@@ -156,6 +156,10 @@ Scene load_scene(const fs::path& path) {
     camera.target = read_vec3(path, "camera.target", c.value("target", json()), camera.target);
     camera.fov_deg = c.value("fov", camera.fov_deg);
     if (!(camera.fov_deg > 1 && camera.fov_deg < 179)) bad(path, "camera.fov", "must be between 1 and 179 degrees");
+    if (c.contains("orthographic")) {
+      if (!c["orthographic"].is_boolean()) bad(path, "camera.orthographic", "expected true or false");
+      camera.orthographic = c["orthographic"].get<bool>();
+    }
     scene.camera = camera;
   }
   if (doc.contains("settings") && doc["settings"].is_object()) scene.settings = doc["settings"];
@@ -213,6 +217,7 @@ void save_scene(const Scene& scene, const fs::path& path, const MeshPlacer& plac
     doc["camera"] = {{"eye", write_vec3(scene.camera->eye)},
                      {"target", write_vec3(scene.camera->target)},
                      {"fov", scene.camera->fov_deg}};
+    if (scene.camera->orthographic) doc["camera"]["orthographic"] = true;
   }
   doc["settings"] = scene.settings;
   write_text_atomically(path, doc.dump(2) + "\n");
