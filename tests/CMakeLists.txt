@@ -167,6 +167,10 @@ if(XVFB_RUN)
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24 -noreset" ${CMAKE_CURRENT_SOURCE_DIR}/window/views_test.sh
                    $<TARGET_FILE:airclay> $<TARGET_FILE:airclay_close_window>)
   set_tests_properties(window.numpad_views_and_framing PROPERTIES ENVIRONMENT "${AIRCLAY_TEST_ENV}" TIMEOUT 120)
+  add_test(NAME window.simulated_hand_circle_at_ten_frames_a_second
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24 -noreset" ${CMAKE_CURRENT_SOURCE_DIR}/window/hand_circle_test.sh
+                   $<TARGET_FILE:airclay> $<TARGET_FILE:airclay_close_window>)
+  set_tests_properties(window.simulated_hand_circle_at_ten_frames_a_second PROPERTIES ENVIRONMENT "${AIRCLAY_TEST_ENV}" TIMEOUT 120)
   foreach(t quit save_as files recovery)
     add_test(NAME window.document_${t}
              COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24 -noreset" ${CMAKE_CURRENT_SOURCE_DIR}/window/document_${t}_test.sh
@@ -180,7 +184,7 @@ if(XVFB_RUN)
                        window.pen_recording_and_missing_devices window.sketch_strokes_mouse_and_undo
                        window.document_quit window.document_save_as window.document_files window.document_recovery
                        window.keys_from_one_table window.move_turn_scale_with_mouse_and_keys
-                       window.numpad_views_and_framing
+                       window.numpad_views_and_framing window.simulated_hand_circle_at_ten_frames_a_second
                        PROPERTIES RESOURCE_LOCK xvfb)
 else()
   message(WARNING "xvfb-run not found: the window test is not registered (install xvfb)")

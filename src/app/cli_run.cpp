@@ -100,6 +100,7 @@ int run_app(RunOptions options) {
   window.height = size.height;
   window.frames = options.frames;
   window.vsync = !options.no_vsync;
+  window.max_fps = options.max_fps;
   window.samples = options.samples;
   window.device = options.device;
   window.view = resolve_view_settings(scene, options.view);

@@ -150,6 +150,7 @@ struct RunOptions {
   std::string device;
   unsigned samples = 4;
   bool no_vsync = false;
+  double max_fps = 0;  // > 0: the window draws at most this many frames a second
   bool json = false;
   ViewCliOptions view;
   std::string hands;  // a hand recording to play in the window (looping): its hands grab and show cues

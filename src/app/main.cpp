@@ -158,6 +158,8 @@ int dispatch(int argc, char** argv) {
   run_cmd->add_option("--out", run.out, "folder for headless frames (default airclay-frames)");
   run_cmd->add_option("--size", run.size, "WIDTHxHEIGHT (default 1280x720)");
   run_cmd->add_flag("--no-vsync", run.no_vsync, "present without waiting for vertical sync");
+  run_cmd->add_option("--max-fps", run.max_fps, "draw at most this many frames a second (saves power; tests a slow machine)")
+      ->check(CLI::Range(1.0, 1000.0));
   run_cmd->add_flag("--json", run.json, "headless: one JSON object on stdout");
   add_device_options(*run_cmd, run.device, run.samples);
   app::add_view_options(*run_cmd, run.view);

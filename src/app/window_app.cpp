@@ -7,6 +7,7 @@
 #include <imgui.h>
 
 #include <chrono>
+#include <thread>
 #include <algorithm>
 #include <cmath>
 #include <memory>
@@ -386,6 +387,7 @@ int run_window(Scene scene, const WindowOptions& options) {
     const auto started = last;
     s.clock_start = glfwGetTime();  // the hand frames' clock starts now too
     std::optional<HandFrame> hand_frame;
+    double simulated_until = -1;  // the simulated hand's frames were given up to this time
     std::string shown_title;
     adopt_saved_sketch(s);
     // Opening a file or recovering replaces the scene: the tools let go of the old one first.
@@ -414,14 +416,21 @@ int run_window(Scene scene, const WindowOptions& options) {
         grabs.update(frame, s.scene, s.commands);
       };
       if (s.simulated_hand) {
-        hand_frame = simulated_hand_frame(s.hand, t_now);
+        // The frames a 120 Hz sensor would give between two of the window's: a tap or a circle is
+        // seen whole however slowly the window draws.
+        for (HandFrame& f : simulated_hand_frames(s.hand, simulated_until, t_now)) {
+          hand_frame = std::move(f);
+          drive(*hand_frame);
+        }
+        simulated_until = t_now;
         s.hand.keys.clear();
-        drive(*hand_frame);
         for (const auto& h : grabs.held()) links.push_back({h.entity, h.palm});
       } else if (hands) {
-        hand_frame = hands->poll(t_now);
-        if (hand_frame) {
-          drive(*hand_frame);
+        if (std::optional<std::vector<HandFrame>> frames = hands->poll_all(t_now)) {
+          for (HandFrame& f : *frames) {  // every frame since the last, so gestures are seen whole
+            hand_frame = std::move(f);
+            drive(*hand_frame);
+          }
         } else {
           grabs.release_all(s.scene, s.commands, t_now);  // the source stopped: let go where things are
           if (sensor) {
@@ -436,6 +445,7 @@ int run_window(Scene scene, const WindowOptions& options) {
         if (hand_frame) grabs.release_all(s.scene, s.commands, t_now);  // the simulated hand was switched off
         hand_frame.reset();
       }
+      if (!s.simulated_hand) simulated_until = -1;
       for (const std::string& n : grabs.take_notices()) log::warn(n);
       std::vector<ToolShape> shapes = hand_frame ? grabs.shapes() : std::vector<ToolShape>{};
       std::optional<glm::dvec3> drawing_point;  // where the mouse draws, marked in the sketch's preview
@@ -571,6 +581,9 @@ int run_window(Scene scene, const WindowOptions& options) {
       s.last_frame = viewer.render(target, shown_scene, s.camera.state(), s.view, s.render,
                                    hand_frame ? &*hand_frame : nullptr, links, shapes);
       frame_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start).count();
+      if (options.max_fps > 0)  // --max-fps: the rest of the frame's time asleep
+        std::this_thread::sleep_until(now + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                std::chrono::duration<double>(1.0 / options.max_fps)));
       if (s.last_frame.drawn) ++frames;
       if (const std::string t = document_title(s); t != shown_title) {
         glfwSetWindowTitle(window, t.c_str());

@@ -16,6 +16,7 @@ struct WindowOptions {
   unsigned width = 1280, height = 720;
   int frames = -1;  // quit after this many frames; -1: run until closed
   bool vsync = true;
+  double max_fps = 0;  // > 0: at most this many frames a second
   unsigned samples = 4;
   std::string device;
   ViewSettings view;

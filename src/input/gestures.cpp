@@ -4,7 +4,10 @@
 
 namespace airclay {
 namespace {
-constexpr int kSmoothing = 5;            // samples averaged for the smoothed tip
+// Everything is decided by time, not by counting samples, so that a gesture is the same at 5 frames a
+// second as at 300 (a window on a software renderer drives the simulated hand at 10).
+constexpr double kSmoothing = 1.0 / 60;  // s of raw tips averaged for the smoothed tip (the newest always)
+constexpr std::size_t kCircleMinSamples = 5;  // a plane and a turn need a few points, at any rate
 constexpr double kVelocityWindow = 0.03;  // s, over which speeds are measured
 constexpr double kTapReturn = 2.0;        // mm back from the deepest point that ends a tap
 constexpr double kTapRefractory = 0.15;   // s after a tap before the next can start
@@ -28,7 +31,7 @@ std::vector<Gesture> GestureRecognizer::update(const HandFrame& frame) {
     if (!index) continue;
     Track track = tracks_.count(h.id) ? std::move(tracks_[h.id]) : Track{};
     track.raw.push_back({frame.t, index->tip});
-    while (track.raw.size() > kSmoothing) track.raw.pop_front();
+    while (track.raw.size() > 1 && track.raw.front().t < frame.t - kSmoothing) track.raw.pop_front();
     glm::dvec3 mean(0.0);
     for (const Sample& r : track.raw) mean += r.p;
     const Sample s{frame.t, mean / double(track.raw.size())};
@@ -156,7 +159,7 @@ void GestureRecognizer::swipe(Track& track, const Sample& s, const Sample& windo
 void GestureRecognizer::circle(Track& track, const Sample& s, const glm::dvec3& finger_direction, int hand,
                                std::vector<Gesture>& out) const {
   const auto& h = track.path;
-  if (h.size() < 16) return;
+  if (h.size() < kCircleMinSamples) return;
   glm::dvec3 c(0.0);
   for (const Sample& x : h) c += x.p;
   c /= double(h.size());

@@ -1,8 +1,9 @@
 // Gesture recognisers on raw hand frames, so every source (recording, simulated hand, OpenXR,
 // Ultraleap) gets them: circle (radius, turns, direction relative to the finger), key tap (a tap
 // downwards), screen tap (a tap forwards, towards the screen) and swipe (thesis figure 3.3). They
-// follow each hand's index fingertip, smoothed over a few samples so sensor noise of about a
-// millimetre does not start or break a gesture.
+// follow each hand's index fingertip, smoothed over a sixtieth of a second so sensor noise of about a
+// millimetre does not start or break a gesture; every threshold is a time or a distance, never a
+// number of samples, so a gesture is recognised the same at any frame rate that resolves it.
 #pragma once
 
 #include <deque>

@@ -30,4 +30,23 @@ std::optional<HandFrame> RecordingSource::poll(double now) {
   return frame;
 }
 
+std::optional<std::vector<HandFrame>> RecordingSource::poll_all(double now) {
+  if (recording_.frames.empty()) return std::nullopt;
+  const double start = recording_.frames.front().t;
+  const double length = std::max(recording_.duration(), 1e-3);
+  std::vector<HandFrame> out;
+  while (loop_ || lap_ == 0) {
+    const HandFrame& f = recording_.frames[next_];
+    if (f.t - start + lap_ * length > now) break;
+    out.push_back(f);
+    out.back().t += lap_ * length;  // time keeps increasing for the recognisers
+    if (++next_ == recording_.frames.size()) {
+      next_ = 0;
+      lap_ += 1;
+    }
+  }
+  if (out.empty() && !loop_ && lap_ > 0) return std::nullopt;  // played to its end
+  return out;
+}
+
 }  // namespace airclay

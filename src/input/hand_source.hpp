@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "input/hand_recording.hpp"
 
@@ -16,6 +17,14 @@ class HandSource {
   // The newest frame at time `now` (seconds since the source started); nullopt when the source has
   // stopped (a recording that ended, a sensor unplugged). Callers release what the hands held then.
   virtual std::optional<HandFrame> poll(double now) = 0;
+  // Every frame since the last call up to `now`, oldest first (none: nothing new), so that the
+  // recognisers see a gesture whole whatever the window's frame rate; nullopt when the source has
+  // stopped. Sources that keep only their newest frame give that.
+  virtual std::optional<std::vector<HandFrame>> poll_all(double now) {
+    std::optional<HandFrame> f = poll(now);
+    if (!f) return std::nullopt;
+    return std::vector<HandFrame>{std::move(*f)};
+  }
   virtual std::string name() const = 0;
 };
 
@@ -26,6 +35,7 @@ class RecordingSource : public HandSource {
  public:
   RecordingSource(HandRecording recording, bool loop) : recording_(std::move(recording)), loop_(loop) {}
   std::optional<HandFrame> poll(double now) override;
+  std::optional<std::vector<HandFrame>> poll_all(double now) override;
   std::string name() const override { return "recording"; }
 
  private:

@@ -1,5 +1,6 @@
 #include "input/simulated_hand.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace airclay {
@@ -59,6 +60,18 @@ HandFrame simulated_hand_frame(const SimulatedHandState& state, double t) {
   }
   frame.hands.push_back(h);
   return frame;
+}
+
+std::vector<HandFrame> simulated_hand_frames(const SimulatedHandState& state, double from, double to, double rate) {
+  std::vector<HandFrame> frames;
+  if (from >= 0 && to > from) {
+    const double first = std::max(from, to - 1.0);
+    const int steps = int(std::ceil((to - first) * rate - 1e-9));
+    for (int k = steps - 1; k >= 1; --k) frames.push_back(simulated_hand_frame(state, to - k / rate));
+  }
+  frames.push_back(simulated_hand_frame(state, to));
+  for (std::size_t k = 1; k < frames.size(); ++k) frames[k].keys.clear();  // a key press counts once
+  return frames;
 }
 
 }  // namespace airclay

@@ -31,4 +31,9 @@ inline constexpr double kSimulatedCircleRadius = 30.0, kSimulatedCircleDuration 
 // The frame the simulated right hand (id 100) shows at time t, with any tap or circle under way.
 HandFrame simulated_hand_frame(const SimulatedHandState& state, double t);
 
+// The frames a sensor running at `rate` would have given after `from` up to `to` (the last at `to`
+// itself; at most a second of them), the keys in the first: a window drawing 10 frames a second
+// still hands the recognisers a tap's whole dip. `from` < 0: just the frame at `to`.
+std::vector<HandFrame> simulated_hand_frames(const SimulatedHandState& state, double from, double to, double rate = 120);
+
 }  // namespace airclay

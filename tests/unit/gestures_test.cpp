@@ -9,6 +9,7 @@
 
 #include "input/gestures.hpp"
 #include "input/hand_pose.hpp"
+#include "input/simulated_hand.hpp"
 #include "unit/test_paths.hpp"
 
 namespace airclay {
@@ -145,6 +146,80 @@ TEST(Circle, LinesTinyCirclesAndHalfTurnsAreNot) {
   EXPECT_EQ(count(run(circle(3, 1.5, 1.0, true), 1.2), GestureType::Circle), 0u) << "below the minimum radius";
   EXPECT_EQ(count(run(circle(30, 0.6, 1.0, true), 1.2), GestureType::Circle), 0u) << "not a full turn";
   EXPECT_EQ(count(run(circle(30, 2.2, 1.4, true), 1.5), GestureType::Circle), 2u) << "two turns, two circles";
+}
+
+// A gesture recorded at the sensor's 300 Hz, then resampled at a window's frame rate (the newest
+// recorded frame at each frame's time, from an offset into the first frame): what a window drawing
+// at that rate hands the recogniser.
+std::vector<Gesture> resampled(const std::function<glm::dvec3(double)>& tip, double duration, double rate, double offset) {
+  std::vector<HandFrame> recorded;
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0, 0.5);
+  for (int i = 0; i <= int(duration * kRate); ++i)
+    recorded.push_back(frame(i / kRate, tip(i / kRate) + glm::dvec3(noise(rng), noise(rng), noise(rng))));
+  GestureRecognizer recognizer;
+  std::vector<Gesture> all;
+  for (double t = offset / rate; t <= duration; t += 1 / rate) {
+    const HandFrame& f = recorded[std::size_t(t * kRate)];
+    for (const Gesture& g : recognizer.update(f)) all.push_back(g);
+  }
+  return all;
+}
+
+TEST(GestureRates, TheSameRecordedGestureIsRecognisedAtFiveToAHundredAndTwentyFramesASecond) {
+  // A circle of one and a third turns in 1.2 s and a swipe of 300 mm in 0.35 s, as a person makes
+  // them in front of a window: the same at 5, 10, 30 and 120 frames a second, from any phase.
+  const auto round = circle(40, 1.35, 1.2, false);
+  const auto sweep = stroke({300, 0, 0}, 0.35);
+  for (double rate : {5.0, 10.0, 30.0, 120.0})
+    for (double offset : {0.0, 0.35, 0.7}) {
+      SCOPED_TRACE(std::to_string(rate) + " Hz, offset " + std::to_string(offset));
+      const auto c = resampled(round, 1.6, rate, offset);
+      ASSERT_EQ(count(c, GestureType::Circle), 1u);
+      const Gesture& g = *std::find_if(c.begin(), c.end(), [](const Gesture& g) { return g.type == GestureType::Circle; });
+      EXPECT_TRUE(g.clockwise);
+      EXPECT_NEAR(g.radius, 40, 4);
+      const auto s = resampled(sweep, 1.0, rate, offset);
+      EXPECT_EQ(count(s, GestureType::Swipe), 1u);
+      EXPECT_EQ(count(s, GestureType::Circle), 0u);
+    }
+  // A key tap lasts a fifth of a second: frames 0.2 s apart cannot show it (the window feeds the
+  // recognisers at the sensor's rate instead, below); from 30 frames a second it is seen.
+  for (double rate : {30.0, 120.0})
+    for (double offset : {0.0, 0.35, 0.7}) {
+      SCOPED_TRACE(std::to_string(rate) + " Hz, offset " + std::to_string(offset));
+      const auto k = resampled(key_tap(15, 0.2), 0.8, rate, offset);
+      EXPECT_EQ(count(k, GestureType::KeyTap), 1u);
+      EXPECT_EQ(count(k, GestureType::Swipe) + count(k, GestureType::Circle), 0u);
+    }
+}
+
+TEST(GestureRates, TheSimulatedHandDrawnAtFiveFramesASecondStillTapsAndCircles) {
+  // The window hands the recognisers the frames a 120 Hz sensor would have given between two of its
+  // own frames: drawn at 5 frames a second, a tap and a circle are still one tap and one circle.
+  for (double window_rate : {5.0, 10.0, 60.0}) {
+    SCOPED_TRACE(std::to_string(window_rate) + " frames a second");
+    SimulatedHandState s;
+    s.tap_started = 0.5;
+    s.circle_started = 1.5;
+    GestureRecognizer recognizer;
+    std::vector<Gesture> all;
+    double last = -1;
+    for (double t = 0; t < 3.5; t += 1 / window_rate) {
+      for (const HandFrame& f : simulated_hand_frames(s, last, t))
+        for (const Gesture& g : recognizer.update(f)) all.push_back(g);
+      last = t;
+    }
+    EXPECT_EQ(count(all, GestureType::KeyTap), 1u);
+    EXPECT_EQ(count(all, GestureType::Circle), 1u);
+  }
+  SimulatedHandState pressed;
+  pressed.keys = {"space"};
+  const std::vector<HandFrame> frames = simulated_hand_frames(pressed, 1.0, 1.2);
+  ASSERT_EQ(frames.size(), 24u);
+  EXPECT_DOUBLE_EQ(frames.back().t, 1.2);
+  EXPECT_EQ(frames.front().keys, std::vector<std::string>{"space"}) << "a key press goes with one frame";
+  EXPECT_TRUE(frames.back().keys.empty());
 }
 
 TEST(Poses, FromExtendedFingers) {
