@@ -124,7 +124,8 @@ bool wants_cues(const Scene& scene, const HandFrame* hands, const std::vector<Cu
   return false;
 }
 
-glm::vec4 disk_color(size_t i) {
+glm::vec4 disk_color(const Registry& registry, Entity e, size_t i) {
+  if (const auto* m = registry.get<Material>(e)) return {m->color, 0.35f};
   static const glm::vec4 palette[] = {{0.95f, 0.2f, 0.2f, 0.35f}, {0.2f, 0.85f, 0.3f, 0.35f}, {0.25f, 0.45f, 1.0f, 0.35f},
                                       {0.95f, 0.55f, 0.1f, 0.35f}, {0.7f, 0.3f, 0.95f, 0.35f}, {0.1f, 0.8f, 0.85f, 0.35f}};
   return palette[i % (sizeof palette / sizeof palette[0])];
@@ -164,7 +165,7 @@ Cues build_cues(const Scene& scene, const HandFrame* hands, double yaw, const Gr
     for (const CueLink& link : links) s.touched |= link.entity == e;
     CueBatch batch;
     batch.kind = CueBatch::Kind::Triangles;
-    batch.color = s.touched ? kTouchedDiskColor : disk_color(index);
+    batch.color = s.touched ? kTouchedDiskColor : disk_color(scene.registry, e, index);
     const double r = s.touched ? s.radius * kTouchedDiskScale : s.radius;
     for (const Plane& plane : planes) {
       glm::dvec3 u, w;

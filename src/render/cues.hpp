@@ -66,7 +66,8 @@ inline constexpr glm::vec4 kToolActiveColor{1.0f, 0.35f, 0.2f, 0.45f};
 inline constexpr glm::vec4 kTipColor{1.0f, 0.85f, 0.1f, 1.0f};
 inline constexpr glm::vec4 kTouchedDiskColor{1.0f, 0.95f, 0.35f, 0.6f};
 inline constexpr double kTouchedDiskScale = 1.2;
-// The disk colour of the i-th object.
-glm::vec4 disk_color(size_t object_index);
+// The disk colour of an object: its own colour, translucent, so a disk is found with its object; the
+// i-th colour of a palette for an object without one.
+glm::vec4 disk_color(const Registry& registry, Entity e, size_t object_index);
 
 }  // namespace airclay

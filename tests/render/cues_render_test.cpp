@@ -164,7 +164,7 @@ TEST_F(CueLayout, DiskHighlightsExactlyWhenTheTipIsInsideTheCaptureSphere) {
     const VkRect2D around{{int32_t(c.x) - half, int32_t(c.y) - half}, {uint32_t(2 * half), uint32_t(2 * half)}};
     // Pixels of exactly the disk's colour (blended over black, sRGB-encoded), not its anti-aliased rim
     // nor the lines over it.
-    const glm::vec4 disk = k < 1 ? kTouchedDiskColor : disk_color(0);
+    const glm::vec4 disk = k < 1 ? kTouchedDiskColor : disk_color(scene.registry, scene.objects()[0], 0);
     const int want[3] = {test::srgb8(disk.r * disk.a), test::srgb8(disk.g * disk.a), test::srgb8(disk.b * disk.a)};
     const Blob b = blob(img, around, [&](const uint8_t* p) {
       return std::abs(p[0] - want[0]) <= 3 && std::abs(p[1] - want[1]) <= 3 && std::abs(p[2] - want[2]) <= 3;
@@ -307,7 +307,10 @@ TEST_F(CueLayout, DeformationRegionsShowFixedRedAndHandleBlue) {
       }
     return n;
   };
+  // Without: regions with no vertex in them, so the cues (the object's capture disk) are drawn in both.
+  scene.registry.emplace(e, DeformationRegions{{}, {}, r.vertex_count});
   const RgbaImage without = renderer_->render(scene, camera, RenderOptions{}, ViewSettings{}, nullptr, {}, {});
+  scene.registry.remove<DeformationRegions>(e);
   CommandStack commands;
   commands.execute(std::make_unique<SetDeformationRegionsCommand>(e, r), scene);
   const RgbaImage with = renderer_->render(scene, camera, RenderOptions{}, ViewSettings{}, nullptr, {}, {});
