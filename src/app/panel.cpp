@@ -172,4 +172,65 @@ void draw_status_line(const std::string& text) {
   ImGui::End();
 }
 
+namespace {
+
+// What the poses and gesture keys do in each tool, as the legend says it.
+std::vector<std::pair<const char*, const char*>> tool_legend(Tool tool) {
+  switch (tool) {
+    case Tool::Grab:
+      return {{"1 pointing", "touch an object (its disk turns yellow); Space captures or lets go"},
+              {"2 fist", "move what is held"},
+              {"3 four fingers", "turn what is held (tilt the palm: arrows)"},
+              {"4 open hand", "A aligns what is held to the palm"},
+              {"5 two fingers", "a circle scales along the fingers' axis"},
+              {"O / Shift+O", "a circle: scale up / down what is held"}};
+    case Tool::Navigate:
+      return {{"1 pointing", "fly where the finger points"}, {"4 open hand", "zoom: the wheel moves the hand in depth"}};
+    case Tool::SelectPlane:
+      return {{"4 open hand", "the plane on the palm (arrows tilt it)"}, {"Enter", "select the vertices on the palm's side"}};
+    case Tool::SelectSphere:
+    case Tool::Sculpt:
+    case Tool::Extrude:
+      return {{"1 pointing", tool == Tool::SelectSphere ? "the sphere on the fingertip; Enter (held) paints"
+                                                        : tool == Tool::Sculpt ? "the fingertip sphere pushes the surface in"
+                                                                               : "the fingertip sphere pulls the surface out"},
+              {"O / Shift+O", "a circle: a larger / smaller sphere"}};
+    case Tool::Patch:
+      return {{"2 fist", "move the selected vertices"}, {"3 four fingers", "turn them"}, {"O / Shift+O", "scale them"}};
+    case Tool::Grasp:
+      return {{"(three fingertips)", "the simulated hand cannot grasp: use F1"}};
+    case Tool::Boolean:
+      return {{"1 pointing + T", "pick an object (twice: A, then B)"}, {"O", "compute, then show the next result"},
+              {"T", "apply the one shown"}};
+    case Tool::Deform:
+      return {{"F3, F4", "select vertices; R makes them fixed, Enter the handle"}, {"2 fist", "drag and turn the handle"}};
+  }
+  return {};
+}
+
+}  // namespace
+
+void draw_simulated_hand_legend(Tool tool, HandPose pose, const std::vector<std::string>& holding) {
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(display.x - 10, 10), ImGuiCond_Always, ImVec2(1, 0));  // top right, clear of the view panel
+  ImGui::SetNextWindowBgAlpha(0.75f);
+  ImGui::Begin("Simulated hand (H)", nullptr,
+               ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
+                   ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoMove);
+  ImGui::Text("pose: %s    tool: F%d %s", to_string(pose), int(tool) + 1, to_string(tool));
+  if (!holding.empty()) {
+    std::string held;
+    for (const std::string& h : holding) held += (held.empty() ? "" : ", ") + h;
+    ImGui::TextColored(ImVec4(1.f, 0.9f, 0.3f, 1.f), "holding: %s", held.c_str());
+  }
+  ImGui::Separator();
+  for (const auto& [keys, does] : tool_legend(tool)) {
+    ImGui::TextUnformatted(keys);
+    ImGui::SameLine(130);
+    ImGui::TextUnformatted(does);
+  }
+  ImGui::TextDisabled("mouse: the fingertip; wheel: depth; T taps; F1-F10 tools; ? all keys");
+  ImGui::End();
+}
+
 }  // namespace airclay::app

@@ -2,8 +2,11 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
+#include "input/hand_pose.hpp"
 #include "interaction/boolean_tool.hpp"
+#include "interaction/tools.hpp"
 #include "interaction/sketch_tool.hpp"
 #include "render/frame.hpp"
 #include "render/view_settings.hpp"
@@ -27,6 +30,10 @@ struct PanelContext {
 // Builds the panel for this frame (between ImGui::NewFrame and ImGui::Render), changing view in place.
 // Returns true when the user asked to save the view settings as the default.
 bool draw_view_panel(ViewSettings& view, const PanelContext& context);
+
+// The simulated hand's legend (while H has it on): its pose, what each pose and key does in the tool
+// in use, and what the hand holds.
+void draw_simulated_hand_legend(Tool tool, HandPose pose, const std::vector<std::string>& holding);
 
 // A line along the window's bottom edge (what is under way, the selection's size, the grid).
 void draw_status_line(const std::string& text);

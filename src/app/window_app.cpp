@@ -569,6 +569,13 @@ int run_window(Scene scene, const WindowOptions& options) {
         }
       }
       if (s.show_help) draw_key_help(s.show_help);
+      if (s.simulated_hand && s.show_panel) {
+        std::vector<std::string> holding;
+        for (const auto& h : grabs.held())
+          if (const auto* n = s.scene.registry.alive(h.entity) ? s.scene.registry.get<Name>(h.entity) : nullptr)
+            holding.push_back(n->value);
+        draw_simulated_hand_legend(grabs.tool(), s.hand.pose, holding);
+      }
       draw_status_line(status_line(s));
       // Last: ImGui 1.86 asserts when a window first appears after a modal opened in the same frame.
       draw_document_windows(s);
