@@ -150,41 +150,33 @@ if(XVFB_RUN)
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24 -noreset" ${CMAKE_CURRENT_SOURCE_DIR}/window/sketch_test.sh
                    $<TARGET_FILE:airclay>)
   set_tests_properties(window.sketch_strokes_mouse_and_undo PROPERTIES ENVIRONMENT "${AIRCLAY_TEST_ENV}" TIMEOUT 120)
-  # The document: unsaved changes and the quit prompt, Save As on a shipped scene, Open / Import /
-  # Export through the in-window dialog, recovery after SIGKILL. close_window presses the close button.
+  # The windows a person meets, driven by xdotool (tests/window/document_helpers.sh): the document
+  # (unsaved changes and the quit prompt, Save As on a shipped scene, Open / Import / Export through
+  # the in-window dialog, recovery after SIGKILL; close_window presses the close button), the keys
+  # from one table, moving with mouse and keys, the numpad's views, the simulated hand at 10 frames a
+  # second, the sketch panel off the drawing area.
   find_package(X11 REQUIRED)
   add_executable(airclay_close_window window/close_window.cpp)
   target_link_libraries(airclay_close_window PRIVATE X11::X11)
-  add_test(NAME window.keys_from_one_table
-           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24 -noreset" ${CMAKE_CURRENT_SOURCE_DIR}/window/keys_test.sh
-                   $<TARGET_FILE:airclay> $<TARGET_FILE:airclay_close_window>)
-  set_tests_properties(window.keys_from_one_table PROPERTIES ENVIRONMENT "${AIRCLAY_TEST_ENV}" TIMEOUT 120)
-  add_test(NAME window.move_turn_scale_with_mouse_and_keys
-           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24 -noreset" ${CMAKE_CURRENT_SOURCE_DIR}/window/transform_test.sh
-                   $<TARGET_FILE:airclay> $<TARGET_FILE:airclay_close_window>)
-  set_tests_properties(window.move_turn_scale_with_mouse_and_keys PROPERTIES ENVIRONMENT "${AIRCLAY_TEST_ENV}" TIMEOUT 120)
-  add_test(NAME window.numpad_views_and_framing
-           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24 -noreset" ${CMAKE_CURRENT_SOURCE_DIR}/window/views_test.sh
-                   $<TARGET_FILE:airclay> $<TARGET_FILE:airclay_close_window>)
-  set_tests_properties(window.numpad_views_and_framing PROPERTIES ENVIRONMENT "${AIRCLAY_TEST_ENV}" TIMEOUT 120)
-  add_test(NAME window.simulated_hand_circle_at_ten_frames_a_second
-           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24 -noreset" ${CMAKE_CURRENT_SOURCE_DIR}/window/hand_circle_test.sh
-                   $<TARGET_FILE:airclay> $<TARGET_FILE:airclay_close_window>)
-  set_tests_properties(window.simulated_hand_circle_at_ten_frames_a_second PROPERTIES ENVIRONMENT "${AIRCLAY_TEST_ENV}" TIMEOUT 120)
-  foreach(t quit save_as files recovery)
-    add_test(NAME window.document_${t}
-             COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24 -noreset" ${CMAKE_CURRENT_SOURCE_DIR}/window/document_${t}_test.sh
+  function(airclay_window_test name script)
+    add_test(NAME window.${name}
+             COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x720x24 -noreset" ${CMAKE_CURRENT_SOURCE_DIR}/window/${script}
                      $<TARGET_FILE:airclay> $<TARGET_FILE:airclay_close_window>)
-    set_tests_properties(window.document_${t} PROPERTIES ENVIRONMENT "${AIRCLAY_TEST_ENV}" TIMEOUT 180)
+    set_tests_properties(window.${name} PROPERTIES ENVIRONMENT "${AIRCLAY_TEST_ENV}" TIMEOUT 180 RESOURCE_LOCK xvfb)
+  endfunction()
+  foreach(t quit save_as files recovery)
+    airclay_window_test(document_${t} document_${t}_test.sh)
   endforeach()
+  airclay_window_test(keys_from_one_table keys_test.sh)
+  airclay_window_test(move_turn_scale_with_mouse_and_keys transform_test.sh)
+  airclay_window_test(numpad_views_and_framing views_test.sh)
+  airclay_window_test(simulated_hand_circle_at_ten_frames_a_second hand_circle_test.sh)
+  airclay_window_test(sketch_panel_keeps_off_the_drawing_area sketch_panel_test.sh)
   # xvfb-run -a picks a free display by looking, so two starting at once can pick the same one: the
   # window tests take turns.
   set_tests_properties(window.starts_draws_and_exits window.plays_recorded_hands window.survives_resizing
                        window.sensor_fallback_and_recording window.boolean_preview_and_apply
                        window.pen_recording_and_missing_devices window.sketch_strokes_mouse_and_undo
-                       window.document_quit window.document_save_as window.document_files window.document_recovery
-                       window.keys_from_one_table window.move_turn_scale_with_mouse_and_keys
-                       window.numpad_views_and_framing window.simulated_hand_circle_at_ten_frames_a_second
                        PROPERTIES RESOURCE_LOCK xvfb)
 else()
   message(WARNING "xvfb-run not found: the window test is not registered (install xvfb)")

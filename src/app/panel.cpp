@@ -126,25 +126,33 @@ namespace airclay::app {
 
 SketchPanelAction draw_sketch_panel(SketchTool& tool, double plane_depth) {
   SketchPanelAction action = SketchPanelAction::None;
-  ImGui::SetNextWindowPos(ImVec2(ImGui::GetIO().DisplaySize.x - 10, 10), ImGuiCond_FirstUseEver, ImVec2(1, 0));
-  ImGui::Begin("Sketch", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+  // Docked along the left edge, above the status line: it never sits on the drawing area, and a drag
+  // that starts on it is the panel's.
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(0, 0), ImGuiCond_Always);
+  ImGui::SetNextWindowSize(ImVec2(kSketchPanelWidth, display.y - 30), ImGuiCond_Always);
+  ImGui::Begin("Sketch (I leaves)", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                                                 ImGuiWindowFlags_NoSavedSettings);
   ImGui::TextWrapped("%s", tool.status().c_str());
-  ImGui::Text("drawing plane: %+.0f mm from the view's centre (shift + wheel)", plane_depth);
+  ImGui::TextWrapped("drawing plane: %+.0f mm from the view's centre (shift + wheel)", plane_depth);
   ImGui::Checkbox("sharp curves", &tool.modes.sharp);
   ImGui::Checkbox("symmetry (x = 0)", &tool.modes.symmetry);
-  ImGui::Checkbox("hole: the next loop opens one", &tool.modes.hole);
-  ImGui::Checkbox("guide: the next stroke skins the last two loops along it", &tool.modes.guide);
-  ImGui::SliderInt("levels", &tool.modes.levels, 0, 4);
-  ImGui::Text("loops to skin: %zu of 2 (loops drawn; alt + click picks one)", tool.loops_for_skinning());
-  if (ImGui::Button("skin the last two loops")) action = SketchPanelAction::Skin;
+  ImGui::Checkbox("hole", &tool.modes.hole);
   ImGui::SameLine();
+  ImGui::TextDisabled("the next loop opens one");
+  ImGui::Checkbox("guide", &tool.modes.guide);
+  ImGui::SameLine();
+  ImGui::TextDisabled("the next stroke skins");
+  ImGui::SetNextItemWidth(kSketchPanelWidth - 80);
+  ImGui::SliderInt("levels", &tool.modes.levels, 0, 4);
+  ImGui::TextWrapped("loops to skin: %zu of 2 (loops drawn; alt + click picks one)", tool.loops_for_skinning());
+  if (ImGui::Button("skin the last two loops")) action = SketchPanelAction::Skin;
   if (ImGui::Button("clear")) action = SketchPanelAction::Clear;
   ImGui::SameLine();
   if (ImGui::Button("save curves")) action = SketchPanelAction::Save;
   if (tool.selected() >= 0) {
     if (ImGui::Button(tool.network().curve(tool.selected()).sharp ? "make the curve smooth" : "make the curve sharp"))
       action = SketchPanelAction::ToggleSharp;
-    ImGui::SameLine();
     if (ImGui::Button("delete the curve (Delete)")) action = SketchPanelAction::Delete;
   }
   if (!tool.network().holes().empty()) {
@@ -154,8 +162,10 @@ SketchPanelAction draw_sketch_panel(SketchTool& tool, double plane_depth) {
     ImGui::SameLine();
   }
   if (ImGui::Button("flip the surface")) action = SketchPanelAction::Flip;
-  ImGui::TextDisabled("left drag draws, shift + click picks a curve, ctrl + click opens a face,\n"
-                      "alt + click picks a loop to skin; right orbits, middle pans; Ctrl+Z undoes; I leaves");
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped("left drag draws, shift + click picks a curve, ctrl + click opens a face, alt + click picks a loop "
+                     "to skin; right orbits, middle pans; Ctrl+Z undoes; I leaves");
+  ImGui::PopStyleColor();
   ImGui::End();
   return action;
 }

@@ -49,7 +49,9 @@ namespace airclay::app {
 
 // The sketch window while sketching: the network and surface, the modes, the tools.
 enum class SketchPanelAction { None, Skin, Clear, Save, ToggleSharp, Delete, CloseHoles, Flip };
+// Docked along the window's left edge, this wide, so that it never covers the drawing area.
 // `plane_depth`: how far beyond the view's centre the mouse's drawing plane lies (mm).
+inline constexpr float kSketchPanelWidth = 250;
 SketchPanelAction draw_sketch_panel(SketchTool& tool, double plane_depth);
 
 }  // namespace airclay::app

@@ -137,6 +137,9 @@ void on_mouse_button(GLFWwindow* w, int button, int action, int mods) {
   double x, y;
   glfwGetCursorPos(w, &x, &y);
   if (action == GLFW_PRESS && ui_wants_mouse()) return;
+  // Sketching, the docked panel's strip is the panel's, whatever ImGui saw last frame (a mouse that
+  // jumped onto it and pressed at once would otherwise start a stroke).
+  if (action == GLFW_PRESS && s.sketching && s.show_panel && x < kSketchPanelWidth) return;
   if (action == GLFW_PRESS) {
     s.last_x = s.press_x = x;
     s.last_y = s.press_y = y;
@@ -559,7 +562,7 @@ int run_window(Scene scene, const WindowOptions& options) {
             break;
           default: break;
         }
-        if (draw_view_panel(s.view, pc)) {
+        if (!s.sketching && draw_view_panel(s.view, pc)) {  // sketching: the drawing area is the sketch panel's only
           try {
             save_user_view_settings(s.view);
             log::info("saved the view settings to " + user_config_path());
