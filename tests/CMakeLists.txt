@@ -172,6 +172,7 @@ if(XVFB_RUN)
   airclay_window_test(numpad_views_and_framing views_test.sh)
   airclay_window_test(simulated_hand_circle_at_ten_frames_a_second hand_circle_test.sh)
   airclay_window_test(sketch_panel_keeps_off_the_drawing_area sketch_panel_test.sh)
+  airclay_window_test(object_panel_numbers object_panel_test.sh)
   # xvfb-run -a picks a free display by looking, so two starting at once can pick the same one: the
   # window tests take turns.
   set_tests_properties(window.starts_draws_and_exits window.plays_recorded_hands window.survives_resizing

@@ -243,4 +243,43 @@ void draw_simulated_hand_legend(Tool tool, HandPose pose, const std::vector<std:
   ImGui::End();
 }
 
+ObjectEdit draw_object_panel(const std::string& name, const Transform& now, const Vec3& size, std::optional<Transform>& from) {
+  const ImVec2 display = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(display.x - 10, 10), ImGuiCond_FirstUseEver, ImVec2(1, 0));
+  ImGui::Begin("Object", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoSavedSettings);
+  ImGui::Text("%s: %.1f x %.1f x %.1f mm", name.c_str(), size[0], size[1], size[2]);
+  Transform t = now;
+  glm::dvec3 degrees = glm::degrees(glm::eulerAngles(now.rotation)) + glm::dvec3(0.0);  // no "-0.0"
+  bool changed = false, activated = false, finished = false;
+  auto row = [&](const char* label, double* values, const char* format) {
+    ImGui::PushID(label);
+    for (int k = 0; k < 3; ++k) {
+      ImGui::PushID(k);
+      ImGui::SetNextItemWidth(72);
+      changed |= ImGui::InputDouble("##v", &values[k], 0, 0, format);
+      activated |= ImGui::IsItemActivated();
+      finished |= ImGui::IsItemDeactivatedAfterEdit();
+      ImGui::PopID();
+      ImGui::SameLine();
+    }
+    ImGui::TextUnformatted(label);
+    ImGui::PopID();
+  };
+  row("position mm", &t.translation.x, "%.2f");
+  row("rotation deg", &degrees.x, "%.1f");
+  row("scale", &t.scale.x, "%.3f");
+  ImGui::TextDisabled("type a value, Enter keeps it (one undoable step)");
+  ImGui::End();
+  if (activated && !from) from = now;
+  ObjectEdit edit;
+  if (changed || finished) {
+    t.rotation = glm::normalize(glm::dquat(glm::radians(degrees)));
+    for (int k = 0; k < 3; ++k)
+      if (!std::isfinite(t.translation[k]) || !std::isfinite(t.scale[k]) || t.scale[k] == 0) return edit;  // not a transform
+    edit.live = t;
+  }
+  edit.done = finished;
+  return edit;
+}
+
 }  // namespace airclay::app

@@ -1,6 +1,7 @@
 // The view panel (Dear ImGui): output mode, layout, stereo parameters, the parallax range in use.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,16 @@ bool draw_view_panel(ViewSettings& view, const PanelContext& context);
 // The simulated hand's legend (while H has it on): its pose, what each pose and key does in the tool
 // in use, and what the hand holds.
 void draw_simulated_hand_legend(Tool tool, HandPose pose, const std::vector<std::string>& holding);
+
+// The selected object's position (mm), rotation (degrees about X, Y, Z in turn) and scale as numbers
+// to type, and its size. While a field is edited the transform shown is `live`; when the edit ends
+// (Enter, Tab, a click elsewhere) `done` says to keep it as one step from `from`, the transform the
+// edit began on (kept by the caller between frames).
+struct ObjectEdit {
+  std::optional<Transform> live;
+  bool done = false;
+};
+ObjectEdit draw_object_panel(const std::string& name, const Transform& now, const Vec3& size, std::optional<Transform>& from);
 
 // A line along the window's bottom edge (what is under way, the selection's size, the grid).
 void draw_status_line(const std::string& text);

@@ -5,6 +5,7 @@
 #include <backends/imgui_impl_glfw.h>
 #include <backends/imgui_impl_vulkan.h>
 #include <imgui.h>
+#include <imgui_internal.h>
 
 #include <chrono>
 #include <thread>
@@ -108,6 +109,18 @@ glm::dvec3 on_drawing_plane(const WindowState& s, double x, double y) {
 }
 
 bool ui_wants_mouse() { return ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureMouse; }
+
+// Whether a panel was drawn where the mouse is now. ImGui's WantCaptureMouse is a frame late: a mouse
+// that jumps onto a panel and clicks within one frame (a quick flick, xdotool) would reach the scene
+// too, and a click in a field would also clear the selection behind it.
+bool ui_under(double x, double y) {
+  if (!ImGui::GetCurrentContext()) return false;
+  for (const ImGuiWindow* w : GImGui->Windows)
+    if (w->WasActive && !w->Hidden && !(w->Flags & ImGuiWindowFlags_NoInputs) && w->ParentWindow == nullptr &&
+        w->Rect().Contains(ImVec2(float(x), float(y))))
+      return true;
+  return false;
+}
 bool ui_wants_keyboard() { return ImGui::GetCurrentContext() && ImGui::GetIO().WantCaptureKeyboard; }
 
 void on_key(GLFWwindow* w, int key, int, int action, int mods) {
@@ -136,10 +149,7 @@ void on_mouse_button(GLFWwindow* w, int button, int action, int mods) {
   }
   double x, y;
   glfwGetCursorPos(w, &x, &y);
-  if (action == GLFW_PRESS && ui_wants_mouse()) return;
-  // Sketching, the docked panel's strip is the panel's, whatever ImGui saw last frame (a mouse that
-  // jumped onto it and pressed at once would otherwise start a stroke).
-  if (action == GLFW_PRESS && s.sketching && s.show_panel && x < kSketchPanelWidth) return;
+  if (action == GLFW_PRESS && (ui_wants_mouse() || ui_under(x, y))) return;
   if (action == GLFW_PRESS) {
     s.last_x = s.press_x = x;
     s.last_y = s.press_y = y;
@@ -561,6 +571,22 @@ int run_window(Scene scene, const WindowOptions& options) {
             s.boolean_preview.reset();
             break;
           default: break;
+        }
+        if (const std::set<Entity> selected = selected_entities(s.scene); !s.sketching && selected.size() == 1 && !s.transform) {
+          const Entity e = *selected.begin();
+          if (Transform* now = s.scene.registry.get<Transform>(e)) {
+            const auto* name = s.scene.registry.get<Name>(e);
+            const ObjectEdit edit =
+                draw_object_panel(name ? name->value : "object", *now, world_bounds(s.scene.registry, e).size(), s.object_edit_from);
+            if (edit.live) *now = *edit.live;
+            if (edit.done && s.object_edit_from) {
+              if (!(*s.object_edit_from == *now))
+                s.commands.execute(std::make_unique<SetTransformCommand>(e, *s.object_edit_from, *now, "set the transform"), s.scene);
+              s.object_edit_from.reset();
+            }
+          }
+        } else {
+          s.object_edit_from.reset();
         }
         if (!s.sketching && draw_view_panel(s.view, pc)) {  // sketching: the drawing area is the sketch panel's only
           try {

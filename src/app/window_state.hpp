@@ -38,6 +38,7 @@ struct WindowState {
   bool show_help = false;  // ?: the list of keys
   std::optional<ModalTransform> transform;  // G, R, S: a move, turn or scale under way
   std::vector<Entity> pick_order;           // the objects clicked into the selection, first first
+  std::optional<Transform> object_edit_from;  // the Object panel's edit under way began on this
   Tool hand_tool = Tool::Grab;              // the hand tool in use (its keys apply to it)
   bool simulated_hand = false;
   bool recorded_hands = false;
