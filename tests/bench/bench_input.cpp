@@ -7,6 +7,7 @@
 #include "bench/synthetic_mesh.hpp"
 #include "input/gestures.hpp"
 #include "input/hand_pose.hpp"
+#include "input/simulated_hand.hpp"
 #include "interaction/hand_tools.hpp"
 #include "modelling/magnet.hpp"
 #include "scene/scene_file.hpp"
@@ -101,6 +102,38 @@ void BM_HandToolsPerFrame(benchmark::State& state) {
   state.counters["held"] = double(tools.held().size());
 }
 BENCHMARK(BM_HandToolsPerFrame)->Unit(benchmark::kMicrosecond);
+
+// One frame of a window drawing 10 frames a second with the simulated hand holding the cube in a
+// fist and moving it: the frames a 120 Hz sensor would give in that tenth of a second (12), each
+// through the recognisers and the hand tools (issue 29's budget: 0.5 ms a window frame).
+void BM_WindowFrameOfSimulatedHandAtTenFramesASecond(benchmark::State& state) {
+  Scene scene = load_scene(std::string(AIRCLAY_ASSET_DIR) + "/default_scene.json");
+  update_bounds_system(scene, 0);
+  CommandStack commands;
+  HandTools tools;
+  tools.set_view_camera(CameraState{});
+  SimulatedHandState hand;
+  hand.tip = {-120, 230, 10};  // inside the default scene's cube
+  hand.keys = {"space"};
+  double t = 0;
+  for (const HandFrame& f : simulated_hand_frames(hand, -1, t)) tools.update(f, scene, commands);
+  hand.keys.clear();
+  hand.pose = HandPose::Fist;
+  for (int k = 0; k < 5; ++k, t += 0.1)
+    for (const HandFrame& f : simulated_hand_frames(hand, t, t + 0.1)) tools.update(f, scene, commands);
+  if (tools.held().size() != 1) state.SkipWithError("the simulated hand did not capture the cube");
+  std::size_t frames = 0;
+  for (auto _ : state) {
+    hand.tip.x = -120 + 20 * std::sin(t);
+    for (const HandFrame& f : simulated_hand_frames(hand, t, t + 0.1)) {
+      tools.update(f, scene, commands);
+      ++frames;
+    }
+    t += 0.1;
+  }
+  state.counters["hand_frames_per_window_frame"] = double(frames) / double(state.iterations());
+}
+BENCHMARK(BM_WindowFrameOfSimulatedHandAtTenFramesASecond)->Unit(benchmark::kMicrosecond);
 
 // One sculpt update on a mesh of about 100k vertices: the magnet over every vertex, then the normals
 // of what moved. The sphere slides along the surface so every update carves something.
