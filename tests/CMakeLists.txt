@@ -99,7 +99,7 @@ airclay_test(unit_interaction
   LIBS airclay_interaction)
 airclay_test(unit_app
   SOURCES unit/view_controls_test.cpp unit/config_file_test.cpp unit/document_test.cpp unit/window_keys_test.cpp
-          unit/modal_transform_test.cpp
+          unit/modal_transform_test.cpp unit/stereo_ui_test.cpp
   LIBS airclay_app)
 airclay_test(render_tests
   SOURCES render/render_test.cpp render/stereo_render_test.cpp render/cues_render_test.cpp render/image_compare.cpp

@@ -23,7 +23,8 @@ add_library(airclay_app STATIC
   window_app.cpp
   window_document.cpp
   window_keys.cpp
-  modal_transform.cpp)
+  modal_transform.cpp
+  stereo_ui.cpp)
 target_link_libraries(airclay_app PUBLIC airclay_render airclay_interaction airclay_input glfw CLI11::CLI11 PkgConfig::IMGUI)
 target_compile_definitions(airclay_app PRIVATE AIRCLAY_ASSET_DIR="${PROJECT_SOURCE_DIR}/assets"
                                                AIRCLAY_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")

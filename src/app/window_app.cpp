@@ -18,6 +18,7 @@
 
 #include "app/commands.hpp"
 #include "app/panel.hpp"
+#include "app/stereo_ui.hpp"
 #include "app/view_controls.hpp"
 #include "app/view_options.hpp"
 #include "app/window_document.hpp"
@@ -113,11 +114,12 @@ bool ui_wants_mouse() { return ImGui::GetCurrentContext() && ImGui::GetIO().Want
 // Whether a panel was drawn where the mouse is now. ImGui's WantCaptureMouse is a frame late: a mouse
 // that jumps onto a panel and clicks within one frame (a quick flick, xdotool) would reach the scene
 // too, and a click in a field would also clear the selection behind it.
-bool ui_under(double x, double y) {
+bool ui_under(const WindowState& s, double x, double y) {
   if (!ImGui::GetCurrentContext()) return false;
+  const ImVec2 p = s.ui_split.fold(ImVec2(float(x), float(y)));  // either eye's copy of a panel
   for (const ImGuiWindow* w : GImGui->Windows)
     if (w->WasActive && !w->Hidden && !(w->Flags & ImGuiWindowFlags_NoInputs) && w->ParentWindow == nullptr &&
-        w->Rect().Contains(ImVec2(float(x), float(y))))
+        w->Rect().Contains(p))
       return true;
   return false;
 }
@@ -149,7 +151,7 @@ void on_mouse_button(GLFWwindow* w, int button, int action, int mods) {
   }
   double x, y;
   glfwGetCursorPos(w, &x, &y);
-  if (action == GLFW_PRESS && (ui_wants_mouse() || ui_under(x, y))) return;
+  if (action == GLFW_PRESS && (ui_wants_mouse() || ui_under(s, x, y))) return;
   if (action == GLFW_PRESS) {
     s.last_x = s.press_x = x;
     s.last_y = s.press_y = y;
@@ -530,6 +532,9 @@ int run_window(Scene scene, const WindowOptions& options) {
       s.height = unsigned(h);
       ImGui_ImplVulkan_NewFrame();
       ImGui_ImplGlfw_NewFrame();
+      const UiSplit split = ui_split(s.view, s.width, s.height);
+      s.ui_split = split;
+      fit_ui_to_half(split);
       ImGui::NewFrame();
       if (s.show_panel) {
         const bool hand_on = s.simulated_hand || s.recorded_hands;
@@ -610,6 +615,7 @@ int run_window(Scene scene, const WindowOptions& options) {
       draw_document_windows(s);
       ImGui::Render();
       draw_data = ImGui::GetDrawData();
+      draw_ui_in_both_halves(split, draw_data);  // side-by-side, top-bottom: each eye sees the panels
       const auto frame_start = std::chrono::steady_clock::now();
       std::optional<Scene> sketch_preview;
       if (s.sketching && !s.boolean_preview) sketch_preview = s.sketch.preview(s.scene, drawing_point);

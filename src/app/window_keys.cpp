@@ -425,16 +425,20 @@ void draw_key_help(bool& open) {
     ImGui::End();
     return;
   }
-  ImGui::TextDisabled("Mouse: left drag orbits, right or middle drag pans, wheel zooms, click selects (shift adds).");
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextWrapped("Mouse: left drag orbits, right or middle drag pans, wheel zooms, click selects (shift adds).");
+  ImGui::PopStyleColor();
   for (const auto& [context, lines] : by_context()) {
     if (!ImGui::CollapsingHeader(describe(context), ImGuiTreeNodeFlags_DefaultOpen)) continue;
-    if (ImGui::BeginTable(describe(context), 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
+    if (ImGui::BeginTable(describe(context), 2, ImGuiTableFlags_RowBg)) {
+      ImGui::TableSetupColumn("key", ImGuiTableColumnFlags_WidthFixed, ImGui::CalcTextSize("Ctrl+Numpad 7 ").x);
+      ImGui::TableSetupColumn("does", ImGuiTableColumnFlags_WidthStretch);
       for (const auto& [label, help] : lines) {
         ImGui::TableNextRow();
         ImGui::TableSetColumnIndex(0);
         ImGui::TextUnformatted(label.c_str());
         ImGui::TableSetColumnIndex(1);
-        ImGui::TextUnformatted(help.c_str());
+        ImGui::TextWrapped("%s", help.c_str());  // never clipped, however narrow the window
       }
       ImGui::EndTable();
     }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "app/modal_transform.hpp"
+#include "app/stereo_ui.hpp"
 #include "app/window_document.hpp"
 #include "input/simulated_hand.hpp"
 #include "interaction/boolean_tool.hpp"
@@ -39,6 +40,7 @@ struct WindowState {
   std::optional<ModalTransform> transform;  // G, R, S: a move, turn or scale under way
   std::vector<Entity> pick_order;           // the objects clicked into the selection, first first
   std::optional<Transform> object_edit_from;  // the Object panel's edit under way began on this
+  UiSplit ui_split;                            // side-by-side, top-bottom: the panels in both halves
   Tool hand_tool = Tool::Grab;              // the hand tool in use (its keys apply to it)
   bool simulated_hand = false;
   bool recorded_hands = false;
