@@ -25,10 +25,10 @@ bool pressed(const std::vector<int>& keys, int glfw_key) { return std::count(key
 
 }  // namespace
 
-void FileDialog::set_typed(std::string text) {
+void FileDialog::set_typed(std::string text, bool focus) {
   typed_ = std::move(text);
   ++field_generation_;
-  focus_ = true;
+  focus_ = focus_ || focus;
 }
 
 void FileDialog::open(Request request) {
@@ -145,17 +145,18 @@ std::optional<fs::path> FileDialog::draw(const std::vector<int>& keys) {
       }
     for (const fs::path& f : files_) {
       const std::string file = f.filename().string();
-      if (ImGui::Selectable(file.c_str(), typed_ == file, ImGuiSelectableFlags_AllowDoubleClick)) {
-        set_typed(file);
-        if (ImGui::IsMouseDoubleClicked(0)) chosen = take(f);
-      }
+      // A click picks the file (the path field keeps no focus, so a second click can land); a double
+      // click takes it.
+      if (ImGui::Selectable(file.c_str(), typed_ == file, ImGuiSelectableFlags_AllowDoubleClick) && typed_ != file)
+        set_typed(file, false);
+      if (ImGui::IsItemHovered() && ImGui::IsMouseDoubleClicked(0)) chosen = take(f);
     }
     ImGui::EndChild();
     if (!request_.recent.empty()) {
       ImGui::SetNextItemWidth(-1);
       if (ImGui::BeginCombo("##recent", "recent files")) {
         for (const fs::path& r : request_.recent)
-          if (ImGui::Selectable(r.string().c_str())) set_typed(r.string());
+          if (ImGui::Selectable(r.string().c_str())) set_typed(r.string(), false);
         ImGui::EndCombo();
       }
     }

@@ -39,7 +39,7 @@ class FileDialog {
   void list_folder();
   std::optional<std::filesystem::path> take(const std::filesystem::path& typed);
   bool shown(const std::filesystem::path& file) const;
-  void set_typed(std::string text);
+  void set_typed(std::string text, bool focus = true);  // the path field's text, set here (not typed)
 
   Request request_;
   bool open_ = false, focus_ = false;

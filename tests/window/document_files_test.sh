@@ -6,6 +6,17 @@ source "$(dirname "$0")/document_helpers.sh"
 write_two_objects "$dir/two.json"
 start "$dir/two.json"
 wait_title "two.json "
+# The mouse: Open's dialog lists the scene's folder, where two.json is the only file (the first row of
+# the listing in an 800 x 600 window, screenshot-measured); a double click on it opens it.
+eval "$(xdotool getwindowgeometry --shell "$wid")"
+key ctrl+o
+sleep 0.6
+xdotool mousemove $((X + 105)) $((Y + 142))
+sleep 0.6
+if [ -n "${AIRCLAY_SCREENSHOTS:-}" ] && command -v import >/dev/null; then import -window root "$AIRCLAY_SCREENSHOTS/open_dialog.png"; fi
+# Clicks 0.15 s apart: inside ImGui's 0.3 s double-click time, each in a frame of its own.
+xdotool click --repeat 2 --delay 150 1
+wait_log "opened $dir/two.json"
 key ctrl+e
 type_text "$dir/both.glb"
 key Return
