@@ -7,10 +7,8 @@
 #include <functional>
 
 #include "app/window_state.hpp"
-#include "core/error.hpp"
 #include "core/gltf_io.hpp"
 #include "core/log.hpp"
-#include "core/mesh_build.hpp"
 #include "core/mesh_io.hpp"
 #include "core/output_paths.hpp"
 #include "modelling/sketch/network_file.hpp"
