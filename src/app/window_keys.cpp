@@ -69,8 +69,15 @@ void select_all(WindowState& s) {
   if (all != selected_entities(s.scene)) s.commands.execute(std::make_unique<SelectCommand>(all), s.scene);
 }
 
+// The selected objects removed as one undoable step.
 void remove_selection(WindowState& s) {
-  for (Entity e : selected_entities(s.scene)) s.commands.execute(std::make_unique<RemoveObjectCommand>(e), s.scene);
+  const std::set<Entity> selected = selected_entities(s.scene);
+  if (selected.empty()) return;
+  const auto* name = s.scene.registry.get<Name>(*selected.begin());
+  auto group = std::make_unique<CommandGroup>(selected.size() == 1 && name ? "remove " + name->value
+                                                                          : "remove " + std::to_string(selected.size()) + " objects");
+  for (Entity e : selected) group->add(std::make_unique<RemoveObjectCommand>(e));
+  s.commands.execute(std::move(group), s.scene);
 }
 
 void start_boolean(WindowState& s) {

@@ -8,16 +8,17 @@ start "$dir/two.json"
 wait_title "two.json "
 key ctrl+a
 key Delete
-wait_title "(undo: remove right)"
+wait_title "(undo: remove 2 objects)"
 key ctrl+z
-wait_title "(undo: remove left)"
+wait_title 'two.json   \[mono, single\]   (undo: select)'
 key y
 sleep 0.5
-title | grep -q "(undo: remove left)" || fail "Y changed the history: $(title)"
+title | grep -q "(undo: select)" || fail "Y changed the history: $(title)"
 key ctrl+y
-wait_title "(undo: remove right)"
-key ctrl+shift+z
+wait_title "(undo: remove 2 objects)"
 key ctrl+z
+key ctrl+shift+z
+wait_title "(undo: remove 2 objects)"
 key ctrl+z
 wait_title 'two.json   '
 key question
