@@ -166,3 +166,56 @@ TEST(SketchSurface, NonConvexFacesAreTriquadrifiedWithoutFolding) {
 
 }  // namespace
 }  // namespace airclay
+
+namespace airclay {
+namespace {
+
+// A rectangle of four strokes split by a fifth whose ends meet the long sides as a hand draws them:
+// exactly, 2 mm past, 2 mm short; with tremor; the split drawn last or first.
+TEST(SketchTJunctions, AStrokeEndingOnACurveSplitsItInOneNodeInAnyOrder) {
+  const test::Tremor hand{0.6, 0.15, 3};
+  const std::vector<std::pair<glm::dvec3, glm::dvec3>> splits = {
+      {{50, 0, 0}, {50, 60, 0}}, {{50, -2, 0}, {50, 62, 0}}, {{50, 2, 0}, {50, 58, 0}}, {{48, -3, 0}, {53, 63, 0}}};
+  for (std::size_t k = 0; k < splits.size(); ++k)
+    for (bool split_first : {false, true}) {
+      SCOPED_TRACE("split " + std::to_string(k) + (split_first ? ", drawn first" : ", drawn last"));
+      std::vector<std::vector<glm::dvec3>> strokes = {
+          test::line_stroke({0, 0, 0}, {100, 0, 0}, hand), test::line_stroke({100, 0, 0}, {100, 60, 0}, hand),
+          test::line_stroke({100, 60, 0}, {0, 60, 0}, hand), test::line_stroke({0, 60, 0}, {0, 0, 0}, hand)};
+      const auto split = test::line_stroke(splits[k].first, splits[k].second, hand);
+      strokes.insert(split_first ? strokes.begin() : strokes.end(), split);
+      CurveNetwork network;
+      for (const auto& s : strokes) add_stroke(network, s, false);
+      EXPECT_EQ(network.nodes().size(), 6u) << "four corners and the two T-junctions";
+      EXPECT_EQ(network.curves().size(), 7u);
+      const SketchSurface surface = surface_network(network);
+      ASSERT_EQ(surface.faces.faces.size(), 2u) << "the two halves; the border is no face";
+      for (const NetworkFace& f : surface.faces.faces) EXPECT_EQ(f.sides.size(), 4u);
+      const MeshStats stats = mesh_stats(surface.surface);
+      EXPECT_TRUE(stats.manifold);
+      EXPECT_FALSE(stats.closed) << "an open sheet keeps its border";
+      EXPECT_EQ(stats.boundary_loops, 1u);
+      EXPECT_FALSE(find_self_intersection(surface.surface).has_value());
+      EXPECT_LT(surface.max_interpolation_error_mm, 1.5);
+    }
+}
+
+TEST(SketchTJunctions, AGridOfStrokesIsAnOpenSheetOfItsCells) {
+  // Three by two cells: the outline's four strokes and three crossing lines, each ending on the outline.
+  CurveNetwork network;
+  const test::Tremor hand{0.5, 0.1, 9};
+  for (const auto& [a, b] : std::vector<std::pair<glm::dvec3, glm::dvec3>>{
+           {{0, 0, 0}, {150, 0, 0}}, {{150, 0, 0}, {150, 80, 0}}, {{150, 80, 0}, {0, 80, 0}}, {{0, 80, 0}, {0, 0, 0}},
+           {{50, -2, 0}, {50, 82, 0}}, {{100, 82, 0}, {100, -2, 0}}, {{-2, 40, 0}, {152, 40, 0}}})
+    add_stroke(network, test::line_stroke(a, b, hand), false);
+  EXPECT_EQ(network.nodes().size(), 12u);
+  const SketchSurface surface = surface_network(network);
+  EXPECT_EQ(surface.faces.faces.size(), 6u);
+  const MeshStats stats = mesh_stats(surface.surface);
+  EXPECT_FALSE(stats.closed);
+  EXPECT_EQ(stats.boundary_loops, 1u);
+  EXPECT_FALSE(find_self_intersection(surface.surface).has_value());
+}
+
+}  // namespace
+}  // namespace airclay

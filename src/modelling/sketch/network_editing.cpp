@@ -79,6 +79,31 @@ Attachment attach_end(const CurveNetwork& network, const glm::dvec3& p, double a
   return a;
 }
 
+// An end that met a node or a curve is cut where the stroke comes nearest it within twice the snap
+// distance of that end: a stroke drawn past the curve it ends on loses the overshoot (bent back, it
+// would hook), and the node on the curve goes where the stroke crosses it, not below its tip.
+void trim_to_contact(const CurveNetwork& network, const std::vector<glm::dvec3>& stroke, Attachment& a, bool at_start, double snap) {
+  if (a.node < 0 && a.curve < 0) return;
+  double along = 0, best = std::numeric_limits<double>::infinity();
+  const double length = polyline_length(stroke);
+  for (std::size_t i = 0; i < stroke.size(); ++i) {
+    if (i > 0) along += glm::length(stroke[i] - stroke[i - 1]);
+    if (at_start ? along > 2 * snap : along < length - 2 * snap) continue;
+    double d = 0, curve_along = 0;
+    if (a.node >= 0) {
+      d = glm::length(stroke[i] - network.nodes()[std::size_t(a.node)]);
+    } else {
+      const PolylineProjection q = project_to_polyline(network.curve(a.curve).points, stroke[i]);
+      d = q.distance, curve_along = q.along;
+    }
+    if (d < best - 1e-9) {
+      best = d;
+      a.along = along;
+      if (a.node < 0) a.curve_along = curve_along;
+    }
+  }
+}
+
 // A point on curve c becomes a node there, or the end node when that is within snap.
 Attachment on_curve(const CurveNetwork& network, int c, double curve_along, double stroke_along, double snap) {
   const NetworkCurve& curve = network.curve(c);
@@ -89,7 +114,9 @@ Attachment on_curve(const CurveNetwork& network, int c, double curve_along, doub
 }
 
 // The stroke's crossings with the curves: the closest point of each run of stroke points nearer
-// than snap to a curve, away from the stroke's ends (those snap on their own).
+// than snap to a curve. A run that reaches into either end's snap distance is that end meeting the
+// curve (a T-junction, drawn a little short of the curve or past it), which the end's own snap
+// makes one node of: it is no crossing, or the curve would get two nodes a few millimetres apart.
 std::vector<Attachment> crossings(const CurveNetwork& network, const std::vector<glm::dvec3>& stroke, double snap, bool closed) {
   std::vector<double> along(stroke.size(), 0.0);
   for (std::size_t i = 1; i < stroke.size(); ++i) along[i] = along[i - 1] + glm::length(stroke[i] - stroke[i - 1]);
@@ -100,14 +127,16 @@ std::vector<Attachment> crossings(const CurveNetwork& network, const std::vector
     double best = std::numeric_limits<double>::infinity();
     PolylineProjection best_q;
     double best_along = 0;
+    bool at_an_end = false;
     auto close_run = [&] {
-      if (std::isfinite(best)) out.push_back(on_curve(network, int(c), best_q.along, best_along, snap));
+      if (std::isfinite(best) && !at_an_end) out.push_back(on_curve(network, int(c), best_q.along, best_along, snap));
       best = std::numeric_limits<double>::infinity();
+      at_an_end = false;
     };
     for (std::size_t i = 0; i < stroke.size(); ++i) {
-      const bool near_end = !closed && (along[i] < snap || along[i] > length - snap);
-      const PolylineProjection q = near_end ? PolylineProjection{0, snap, {}} : project_to_polyline(points, stroke[i]);
+      const PolylineProjection q = project_to_polyline(points, stroke[i]);
       if (q.distance < snap) {
+        at_an_end = at_an_end || (!closed && (along[i] < snap || along[i] > length - snap));
         if (q.distance < best) best = q.distance, best_q = q, best_along = along[i];
       } else {
         close_run();
@@ -206,12 +235,14 @@ StrokeEdit add_fitted(CurveNetwork& network, std::vector<glm::dvec3> stroke, boo
     if (attachments.empty()) attachments.push_back({0.0});
   } else {
     Attachment start = attach_end(network, stroke.front(), 0, snap);
-    if (start.node >= 0) settle_node(network, start.node, stroke.front(), snap);
-    if (start.node < 0 && start.curve >= 0) start = on_curve(network, start.curve, start.curve_along, 0, snap);
+    trim_to_contact(network, stroke, start, true, snap);
+    if (start.node >= 0) settle_node(network, start.node, polyline_point(stroke, start.along), snap);
+    if (start.node < 0 && start.curve >= 0) start = on_curve(network, start.curve, start.curve_along, start.along, snap);
     attachments.push_back(start);
     Attachment end = attach_end(network, stroke.back(), length, snap);
-    if (end.node >= 0 && end.node != start.node) settle_node(network, end.node, stroke.back(), snap);
-    if (end.node < 0 && end.curve >= 0) end = on_curve(network, end.curve, end.curve_along, length, snap);
+    trim_to_contact(network, stroke, end, false, snap);
+    if (end.node >= 0 && end.node != start.node) settle_node(network, end.node, polyline_point(stroke, end.along), snap);
+    if (end.node < 0 && end.curve >= 0) end = on_curve(network, end.curve, end.curve_along, end.along, snap);
     attachments.push_back(end);
   }
   std::sort(attachments.begin(), attachments.end(), by_along);

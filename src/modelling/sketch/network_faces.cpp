@@ -114,6 +114,55 @@ std::vector<NetworkFace> enclosing_outwards(RotationSystem& rotation, std::vecto
   return turned ? rotation.trace() : traced;
 }
 
+// An open sheet of several faces is traced as a sphere: its border is a face too, the sheet's far
+// side, folded back onto the others along every curve of it. Such a face is found by its folds: where
+// two faces share a curve, each reaches away from it on its own side, unless one is folded back onto
+// the other (both reach the same way). A face folded back along every side is the border of an open
+// sheet, not a face to fill.
+std::vector<char> folded_back(const CurveNetwork& network, const std::vector<NetworkFace>& faces) {
+  std::vector<glm::dvec3> centroid;
+  for (const NetworkFace& f : faces) {
+    const std::vector<glm::dvec3> loop = face_loop(network, f);
+    glm::dvec3 c(0.0);
+    for (const glm::dvec3& p : loop) c += p;
+    centroid.push_back(c / double(std::max<std::size_t>(1, loop.size())));
+  }
+  std::map<int, std::vector<std::size_t>> faces_of;
+  for (std::size_t f = 0; f < faces.size(); ++f)
+    for (const FaceSide& s : faces[f].sides) faces_of[s.curve].push_back(f);
+  // Which way a face reaches from the middle of one of its curves: towards its centroid, across the curve.
+  auto reach = [&](std::size_t f, int curve) {
+    const std::vector<glm::dvec3>& p = network.curve(curve).points;
+    const glm::dvec3 middle = polyline_point(p, 0.5 * polyline_length(p));
+    const glm::dvec3 along = glm::normalize(p.back() - p.front() + glm::dvec3(1e-12));
+    glm::dvec3 towards = centroid[f] - middle;
+    towards -= along * glm::dot(towards, along);
+    return glm::length(towards) > 1e-9 ? glm::normalize(towards) : glm::dvec3(0.0);
+  };
+  std::vector<char> folded(faces.size(), 0);
+  std::vector<std::vector<std::size_t>> across(faces.size());
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    bool all = faces[f].sides.size() >= 2;
+    for (const FaceSide& s : faces[f].sides) {
+      const std::vector<std::size_t>& both = faces_of[s.curve];
+      if (both.size() != 2 || both[0] == both[1]) {
+        all = false;
+        break;
+      }
+      const std::size_t other = both[0] == f ? both[1] : both[0];
+      across[f].push_back(other);
+      all = all && glm::dot(reach(f, s.curve), reach(other, s.curve)) > std::cos(glm::radians(45.0));
+    }
+    folded[f] = all;
+  }
+  // The border is folded onto faces that are not borders themselves: a single loop's two sides are
+  // each folded onto the other, and stay (one of them is kept as the patch).
+  std::vector<char> out(faces.size(), 0);
+  for (std::size_t f = 0; f < faces.size(); ++f)
+    out[f] = folded[f] && std::none_of(across[f].begin(), across[f].end(), [&](std::size_t g) { return folded[g] != 0; });
+  return out;
+}
+
 }  // namespace
 
 std::vector<glm::dvec3> face_loop(const CurveNetwork& network, const NetworkFace& face) {
@@ -282,9 +331,11 @@ NetworkFaces find_faces(const CurveNetwork& network) {
     return glm::dot(loop_area(face_loop(network, f)), normal);
   };
   std::map<std::vector<int>, std::size_t> by_curves;
-  for (NetworkFace f : traced) {
+  const std::vector<char> border = folded_back(network, traced);
+  for (std::size_t t = 0; t < traced.size(); ++t) {
+    NetworkFace f = traced[t];
     const std::vector<int> key = f.curve_set();
-    if (network.has_hole(key)) {
+    if (network.has_hole(key) || border[t]) {  // a hole, or the border of an open sheet: left open
       if (std::none_of(result.holes.begin(), result.holes.end(), [&](const NetworkFace& h) { return h.curve_set() == key; }))
         result.holes.push_back(f);
       continue;
