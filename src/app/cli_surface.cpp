@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
@@ -7,10 +8,10 @@
 #include "core/error.hpp"
 #include "core/mesh_checks.hpp"
 #include "core/mesh_io.hpp"
-#include "modelling/self_intersection.hpp"
 #include "modelling/sketch/network_file.hpp"
 #include "modelling/sketch/network_surface.hpp"
 #include "modelling/sketch/polyline_mesh.hpp"
+#include "modelling/sketch/surface_defects.hpp"
 
 namespace airclay::app {
 
@@ -38,6 +39,13 @@ int run_surface(const SurfaceCliOptions& options) {
   } catch (const InputError& e) {
     throw InputError(options.curves + ": " + e.what());
   }
+  // A surface that crosses itself, has a 2-sided face or misses its curves is no result: said in one
+  // line, and written only when asked for.
+  const std::vector<SurfaceDefect> defects = surface_defects(network, s);
+  if (!defects.empty() && !options.allow_defects)
+    throw InputError(options.curves + ": the surface is not sound: " + describe_defects(defects) +
+                     " (nothing written; --allow-defects writes it anyway)");
+  if (!defects.empty()) std::cerr << "airclay: warning: " << options.curves << ": " << describe_defects(defects) << '\n';
   write_mesh(s.surface, options.output);
   if (!options.polyline_mesh.empty()) write_mesh(polyline_mesh(network, s.faces.faces, options.segments), options.polyline_mesh);
   if (!options.base_mesh.empty()) write_mesh(s.base, options.base_mesh);
@@ -58,7 +66,7 @@ int run_surface(const SurfaceCliOptions& options) {
         {"closed", stats.closed},
         {"manifold", stats.manifold},
         {"volume", stats.volume},
-        {"self_intersecting", find_self_intersection(s.surface).has_value()},
+        {"self_intersecting", std::any_of(defects.begin(), defects.end(), [](const SurfaceDefect& d) { return d.what == "surface crosses itself"; })},
         {"crease_edges", s.crease_edges},
         {"interpolation_error_mm", {{"max", s.max_interpolation_error_mm}, {"rms", s.rms_interpolation_error_mm}}},
         {"network",
@@ -69,7 +77,11 @@ int run_surface(const SurfaceCliOptions& options) {
           {"face_sides", sides},
           {"holes", network.holes().size()},
           {"dangling_curves", s.faces.dangling.size()}}}};
-    std::cout << out.dump() << '\n';
+    nlohmann::json listed = nlohmann::json::array();
+    for (const SurfaceDefect& d : defects) listed.push_back({{"what", d.what}, {"where", {d.where.x, d.where.y, d.where.z}}});
+    nlohmann::json with_defects = out;
+    with_defects["defects"] = listed;
+    std::cout << with_defects.dump() << '\n';
   }
   return 0;
 }

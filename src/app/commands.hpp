@@ -107,6 +107,7 @@ struct SurfaceCliOptions {
   std::string polyline_mesh;           // also write the polyline mesh (the network's faces) here
   std::string base_mesh;               // also write the base mesh here
   std::string network_output;          // also write the network as built (strokes fitted) here
+  bool allow_defects = false;          // write a surface that crosses itself, has 2-sided faces, misses curves
   bool json = false;
 };
 int run_surface(const SurfaceCliOptions& options);

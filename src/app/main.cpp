@@ -127,6 +127,9 @@ int dispatch(int argc, char** argv) {
   surface_cmd->add_option("--polyline-mesh", surface.polyline_mesh, "also write the polyline mesh (one polygon a network face)");
   surface_cmd->add_option("--base-mesh", surface.base_mesh, "also write the base mesh before subdivision");
   surface_cmd->add_option("--save-network", surface.network_output, "also write the network as built (strokes fitted and joined)");
+  surface_cmd->add_flag("--allow-defects", surface.allow_defects,
+                        "write the surface even when it crosses itself, has a face of fewer than three sides or misses "
+                        "its curves by more than 2 mm (it is refused otherwise, exit 1)");
   surface_cmd->add_flag("--json", surface.json, "one JSON object on stdout");
 
   app::InfoOptions info;

@@ -134,6 +134,11 @@ SketchPanelAction draw_sketch_panel(SketchTool& tool, double plane_depth) {
   ImGui::Begin("Sketch (I leaves)", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
                                                  ImGuiWindowFlags_NoSavedSettings);
   ImGui::TextWrapped("%s", tool.status().c_str());
+  if (!tool.defects().empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.f, 0.35f, 0.3f, 1.f));
+    ImGui::TextWrapped("not sound: %s (marked in red)", describe_defects(tool.defects()).c_str());
+    ImGui::PopStyleColor();
+  }
   ImGui::TextWrapped("drawing plane: %+.0f mm from the view's centre (shift + wheel)", plane_depth);
   ImGui::Checkbox("sharp curves", &tool.modes.sharp);
   ImGui::Checkbox("symmetry (x = 0)", &tool.modes.symmetry);

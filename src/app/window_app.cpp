@@ -463,6 +463,14 @@ int run_window(Scene scene, const WindowOptions& options) {
       if (!s.simulated_hand) simulated_until = -1;
       for (const std::string& n : grabs.take_notices()) log::warn(n);
       std::vector<ToolShape> shapes = hand_frame ? grabs.shapes() : std::vector<ToolShape>{};
+      if (s.sketching)  // the places the sketch's surface is not sound, in red
+        for (const SurfaceDefect& d : s.sketch.defects()) {
+          ToolShape mark;
+          mark.center = d.where;
+          mark.radius = 10;
+          mark.warning = true;
+          shapes.push_back(mark);
+        }
       std::optional<glm::dvec3> drawing_point;  // where the mouse draws, marked in the sketch's preview
       if (s.sketching && !s.simulated_hand) {
         double x = 0, y = 0;

@@ -61,6 +61,7 @@ void SketchTool::forget() {
   network_ = CurveNetwork{};
   built_revision_ = ++revision_;
   surface_.reset();
+  defects_.clear();
   entity_ = kNoEntity;
   stroke_.clear();
   selected_ = -1;
@@ -245,13 +246,17 @@ void SketchTool::clear(Scene& scene, CommandStack& commands) {
 void SketchTool::poll(Scene& scene) {
   if (job_.valid() && job_.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
     try {
-      surface_ = job_.get();
+      Built built = job_.get();
+      surface_ = std::move(built.surface);
+      defects_ = std::move(built.defects);
       error_.clear();
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - job_started_).count();
       notices_.push_back("surface updated: " + status() + " in " + std::to_string(int(ms)) + " ms (" +
                          std::to_string(builder_->faces_rebuilt()) + " faces rebuilt)");
+      if (!defects_.empty()) notices_.push_back("the surface is not sound: " + describe_defects(defects_));
     } catch (const std::exception& e) {  // bad input, and anything else: the window goes on
       surface_.reset();
+      defects_.clear();
       error_ = e.what();
       notices_.push_back("no surface: " + error_);
     }
@@ -263,12 +268,15 @@ void SketchTool::poll(Scene& scene) {
     if (network_.curves().empty()) {
       if (surface_ || entity_ != kNoEntity) notices_.push_back("no curves");
       surface_.reset();
+      defects_.clear();
       show_ = true;
     } else {
       job_started_ = std::chrono::steady_clock::now();
       // One job at a time uses the builder: it keeps the faces the change did not reach.
       job_ = std::async(std::launch::async, [network = network_, levels = modes.levels, builder = builder_.get()] {
-        return builder->update(network, {levels, 4});
+        Built built{builder->update(network, {levels, 4}), {}};
+        built.defects = surface_defects(network, built.surface);
+        return built;
       });
     }
   }

@@ -15,6 +15,7 @@
 #include "modelling/sketch/curve_network.hpp"
 #include "modelling/sketch/network_editing.hpp"
 #include "modelling/sketch/network_surface.hpp"
+#include "modelling/sketch/surface_defects.hpp"
 #include "scene/command.hpp"
 
 namespace airclay {
@@ -82,6 +83,9 @@ class SketchTool {
   std::vector<std::string> take_notices();        // rebuilds finished and errors since the last call
   bool computing() const { return job_.valid(); }
   const std::optional<SketchSurface>& surface() const { return surface_; }
+  // What is wrong with the surface shown (it crosses itself, a 2-sided face, a curve missed), found
+  // with it in the background; the window marks each place and the panel says what.
+  const std::vector<SurfaceDefect>& defects() const { return defects_; }
 
  private:
   void change(Scene& scene, CommandStack& commands, CurveNetwork after, const std::string& name);
@@ -101,7 +105,12 @@ class SketchTool {
   std::vector<RecentLoop> recent_loops_;
   std::uint64_t loops_revision_ = 0;
   std::unique_ptr<SurfaceBuilder> builder_;
-  std::future<SketchSurface> job_;
+  struct Built {
+    SketchSurface surface;
+    std::vector<SurfaceDefect> defects;
+  };
+  std::future<Built> job_;
+  std::vector<SurfaceDefect> defects_;
   std::optional<SketchSurface> surface_;
   // surface_ when it is the network's as it is now (the face indices of a stale one would be wrong).
   const SketchSurface* current_surface() const;

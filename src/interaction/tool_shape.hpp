@@ -12,6 +12,7 @@ struct ToolShape {
   glm::dvec3 normal{0, 1, 0};  // plane: the side it selects
   double radius = 0;           // sphere: its radius; plane: half the side of the square drawn
   bool active = false;         // acting this frame (selecting, carving)
+  bool warning = false;        // a place something is wrong (a sketch's surface crossing itself): red
 };
 
 }  // namespace airclay

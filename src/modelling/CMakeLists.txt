@@ -28,6 +28,7 @@ add_library(airclay_modelling STATIC
   sketch/network_faces.cpp
   sketch/network_file.cpp
   sketch/network_surface.cpp
+  sketch/surface_defects.cpp
   sketch/network_tools.cpp
   sketch/polyline.cpp
   sketch/polyline_mesh.cpp

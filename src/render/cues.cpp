@@ -64,7 +64,7 @@ void circle(std::vector<float>& lines, const glm::dvec3& c, const glm::dvec3& u,
 void tool_cues(Cues& cues, const ToolShape& shape) {
   CueBatch fill, outline;
   fill.kind = CueBatch::Kind::Triangles;
-  fill.color = shape.active ? kToolActiveColor : kToolColor;
+  fill.color = shape.warning ? kWarningColor : shape.active ? kToolActiveColor : kToolColor;
   outline.color = glm::vec4(glm::vec3(fill.color), 1.0f);
   const glm::dvec3 n = glm::length(shape.normal) > 0 ? glm::normalize(shape.normal) : glm::dvec3(0, 1, 0);
   const glm::dvec3 u = perpendicular(n), w = glm::cross(n, u);

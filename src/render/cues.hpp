@@ -63,6 +63,7 @@ inline constexpr glm::vec4 kHandleRegionColor{0.15f, 0.35f, 1.0f, 1.0f};
 inline constexpr float kSelectedVertexSize = 5.f;                           // pixels
 inline constexpr glm::vec4 kToolColor{1.0f, 0.62f, 0.3f, 0.3f};             // light orange (figure 3.10)
 inline constexpr glm::vec4 kToolActiveColor{1.0f, 0.35f, 0.2f, 0.45f};
+inline constexpr glm::vec4 kWarningColor{1.0f, 0.05f, 0.05f, 0.55f};  // where something is wrong
 inline constexpr glm::vec4 kTipColor{1.0f, 0.85f, 0.1f, 1.0f};
 inline constexpr glm::vec4 kTouchedDiskColor{1.0f, 0.95f, 0.35f, 0.6f};
 inline constexpr double kTouchedDiskScale = 1.2;

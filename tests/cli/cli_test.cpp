@@ -709,6 +709,46 @@ TEST(CliSurface, SurfacesANetworkWritesItsMeshesAndReportsTheMeasures) {
   EXPECT_EQ(nlohmann::json::parse(again.out)["volume"], j["volume"]);
 }
 
+TEST(CliSurface, AnUnsoundSurfaceIsRefusedUnlessDefectsAreAllowed) {
+  // A rectangle drawn as one closed stroke and split by a second: the loop's nodes fall where the
+  // rectangle has none of its corners, and the surface crosses itself near a corner.
+  const auto dir = test::output_dir("cli_surface_defects");
+  std::string rect, split;
+  auto point = [](double x, double y) { return "[" + std::to_string(x) + "," + std::to_string(y) + ",0]"; };
+  const double corners[5][2] = {{0, 0}, {100, 0}, {100, 60}, {0, 60}, {0, 0}};
+  for (int side = 0; side < 4; ++side)
+    for (int i = side == 0 ? 0 : 1; i <= 30; ++i) {
+      const double t = i / 30.0;
+      rect += (rect.empty() ? "" : ",") + point(corners[side][0] + t * (corners[side + 1][0] - corners[side][0]),
+                                                 corners[side][1] + t * (corners[side + 1][1] - corners[side][1]));
+    }
+  for (int i = 0; i <= 30; ++i) split += (split.empty() ? "" : ",") + point(50, -2 + 64 * i / 30.0);
+  const auto file = dir / "unsound.json";
+  std::ofstream(file) << R"({"strokes": [{"points": [)" << rect << R"(]}, {"points": [)" << split << "]}]}";
+  const Result refused = run("surface " + file.string() + " -o " + (dir / "out.off").string());
+  EXPECT_EQ(refused.status, 1);
+  EXPECT_EQ(lines(refused.err), 1u) << refused.err;
+  EXPECT_NE(refused.err.find("crosses itself at ("), std::string::npos) << refused.err;
+  EXPECT_NE(refused.err.find("--allow-defects"), std::string::npos) << refused.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out.off"));
+  const Result allowed = run("surface " + file.string() + " -o " + (dir / "out.off").string() + " --allow-defects --json");
+  EXPECT_EQ(allowed.status, 0) << allowed.err;
+  EXPECT_TRUE(std::filesystem::exists(dir / "out.off"));
+  EXPECT_NE(allowed.err.find("warning"), std::string::npos);
+  const auto j = nlohmann::json::parse(allowed.out);
+  ASSERT_FALSE(j["defects"].empty());
+  EXPECT_EQ(j["defects"][0]["what"], "surface crosses itself");
+  EXPECT_TRUE(j["self_intersecting"].get<bool>());
+  // Every network of the gallery is sound.
+  for (const char* name : {"box-round", "box-sharp", "box-tremor", "l-block", "submarine", "truncated-cube", "vase-handle",
+                           "vase-symmetry"}) {
+    const Result r = run("surface " + test::asset(std::string("sketch/") + name + ".json").string() + " -o " +
+                         (dir / (std::string(name) + ".off")).string() + " --json");
+    ASSERT_EQ(r.status, 0) << name << ": " << r.err;
+    EXPECT_TRUE(nlohmann::json::parse(r.out)["defects"].empty()) << name << ": " << r.out;
+  }
+}
+
 TEST(CliSurface, BadNetworksAndOptionsAreOneLineErrorsAndWriteNothing) {
   const auto dir = test::output_dir("cli_surface_bad");
   auto write = [&](const std::string& name, const std::string& text) {

@@ -12,6 +12,7 @@
 #include "modelling/sketch/network_editing.hpp"
 #include "modelling/sketch/network_faces.hpp"
 #include "modelling/sketch/network_surface.hpp"
+#include "modelling/sketch/surface_defects.hpp"
 #include "sketch_strokes.hpp"
 #include "test_paths.hpp"
 
@@ -215,6 +216,40 @@ TEST(SketchTJunctions, AGridOfStrokesIsAnOpenSheetOfItsCells) {
   EXPECT_FALSE(stats.closed);
   EXPECT_EQ(stats.boundary_loops, 1u);
   EXPECT_FALSE(find_self_intersection(surface.surface).has_value());
+}
+
+}  // namespace
+}  // namespace airclay
+
+namespace airclay {
+namespace {
+
+TEST(SurfaceDefects, TwoSidedFacesCrossingsAndMissedCurvesAreNamedWithTheirPlace) {
+  // A lens: two arcs between the same two nodes, one face of two sides.
+  CurveNetwork lens;
+  std::vector<glm::dvec3> upper, lower;
+  for (int i = 0; i <= 50; ++i) {
+    const double x = 2.0 * i, bulge = 20 * std::sin(M_PI * i / 50);
+    upper.push_back({x, bulge, 0});
+    lower.push_back({x, -bulge, 0});
+  }
+  add_exact_curve(lens, upper, false, 8);
+  add_exact_curve(lens, lower, false, 8);
+  const SketchSurface surface = surface_network(lens);
+  std::vector<SurfaceDefect> defects = surface_defects(lens, surface);
+  ASSERT_FALSE(defects.empty());
+  EXPECT_EQ(defects.front().what, "2-sided face");
+  EXPECT_NEAR(std::min(glm::length(defects.front().where), glm::length(defects.front().where - glm::dvec3(100, 0, 0))), 0, 1e-9)
+      << "at one of its corners";
+  EXPECT_NE(describe_defects(defects).find("2-sided face at ("), std::string::npos) << describe_defects(defects);
+  // The box is sound; asked to meet its curves to a micrometre it is not.
+  CurveNetwork box;
+  for (const auto& stroke : test::box_edges({0, 0, 0}, {100, 80, 60})) add_stroke(box, stroke, true);
+  const SketchSurface box_surface = surface_network(box);
+  EXPECT_TRUE(surface_defects(box, box_surface).empty()) << describe_defects(surface_defects(box, box_surface));
+  defects = surface_defects(box, box_surface, 0.001);
+  ASSERT_EQ(defects.size(), 1u);
+  EXPECT_EQ(defects.front().what.rfind("curve missed by", 0), 0u) << defects.front().what;
 }
 
 }  // namespace

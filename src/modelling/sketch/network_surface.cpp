@@ -381,7 +381,10 @@ SketchSurface SurfaceBuilder::update(const CurveNetwork& network, const SurfaceO
     for (auto i = std::size_t(std::lower_bound(s.begin(), s.end(), e.from) - s.begin()); i < s.size() && s[i] <= e.to; ++i) {
       const double t = glm::dot(d, d) > 0 ? std::clamp(glm::dot(curve.points[i] - a, d) / glm::dot(d, d), 0.0, 1.0) : 0.0;
       const double error = glm::length(curve.points[i] - (a + d * t));
-      out.max_interpolation_error_mm = std::max(out.max_interpolation_error_mm, error);
+      if (error > out.max_interpolation_error_mm) {
+        out.max_interpolation_error_mm = error;
+        out.worst_interpolated_point = curve.points[i];
+      }
       sum2 += error * error, ++count;
     }
   }

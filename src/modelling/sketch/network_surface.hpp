@@ -40,6 +40,7 @@ struct SketchSurface {
   std::vector<CurveEdge> curve_edges;      // the surface's edges along the curves
   std::vector<int> face_of;                // per surface face: the network face it lies in
   double max_interpolation_error_mm = 0;   // of the curves' points from the surface's curve edges
+  glm::dvec3 worst_interpolated_point{0.0};  // the curve point that is that far
   double rms_interpolation_error_mm = 0;
 };
 
