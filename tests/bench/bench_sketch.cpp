@@ -3,6 +3,8 @@
 // stroke added across a face, the surface brought up to date. The network's parts timed apart.
 #include <benchmark/benchmark.h>
 
+#include "core/error.hpp"
+
 #include "modelling/sketch/network_editing.hpp"
 #include "modelling/sketch/network_faces.hpp"
 #include "modelling/sketch/network_surface.hpp"
@@ -81,6 +83,36 @@ void BM_SketchFindFaces(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(find_faces(network));
 }
 BENCHMARK(BM_SketchFindFaces)->Unit(benchmark::kMillisecond);
+
+// Issue 30's bound: a thousand scribbled strokes (thousands of curves, faces through their nodes
+// many times) are surfaced or refused within about a second, never searched for minutes.
+void BM_SketchScribbleRefused(benchmark::State& state) {
+  CurveNetwork network;
+  for (const auto& stroke : test::scribble_strokes(int(state.range(0)), 3)) add_stroke(network, stroke, false);
+  bool refused = false;
+  for (auto _ : state) {
+    try {
+      benchmark::DoNotOptimize(find_faces(network));
+    } catch (const InputError&) {
+      refused = true;
+    }
+  }
+  state.counters["curves"] = double(network.curves().size());
+  state.counters["refused"] = refused;
+}
+BENCHMARK(BM_SketchScribbleRefused)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+void BM_SketchScribbleStrokes(benchmark::State& state) {
+  const auto strokes = test::scribble_strokes(int(state.range(0)), 3);
+  std::size_t curves = 0;
+  for (auto _ : state) {
+    CurveNetwork network;
+    for (const auto& stroke : strokes) add_stroke(network, stroke, false);
+    curves = network.curves().size();
+  }
+  state.counters["curves"] = double(curves);
+}
+BENCHMARK(BM_SketchScribbleStrokes)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 }  // namespace airclay

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <random>
 
 #include "core/error.hpp"
 #include "core/mesh_checks.hpp"
@@ -11,6 +12,7 @@
 #include "modelling/sketch/network_file.hpp"
 #include "modelling/sketch/network_tools.hpp"
 #include "modelling/sketch/polyline.hpp"
+#include "modelling/sketch/rotation_system.hpp"
 #include "sketch_strokes.hpp"
 #include "test_paths.hpp"
 
@@ -214,6 +216,46 @@ TEST(SketchTools, SkinnedLoopsKeepTheirOrderWhateverTheSurfaceTheHolesWereLaidOn
   const MeshStats stats = mesh_stats(surface_network(network, {2, 4}).surface);
   EXPECT_TRUE(stats.closed);
   EXPECT_EQ(stats.genus, 1);
+}
+
+// The face search scores a trial by the faces through the nodes it changes: their score moves by
+// exactly as much as the whole embedding's, whatever order is tried.
+TEST(FaceSearch, TheFacesThroughChangedNodesScoreTheChangeOfTheWhole) {
+  CurveNetwork network;
+  for (const auto& stroke : test::globe_strokes(80, 6, 4)) add_stroke(network, stroke, false);
+  add_stroke(network, line_stroke({-100, 10, 30}, {100, 10, 30}), false);  // through the globe: faces change shape
+  RotationSystem rotation(network, std::vector<char>(network.curves().size(), 1));
+  std::mt19937 rng(5);
+  int tried = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<int> nodes{int(rng() % rotation.ends().size()), int(rng() % rotation.ends().size())};
+    const long whole_before = embedding_score(rotation.trace()), local_before = embedding_score(rotation.trace_through(nodes));
+    for (int n : nodes) std::shuffle(rotation.ends()[std::size_t(n)].begin(), rotation.ends()[std::size_t(n)].end(), rng);
+    const long whole_after = embedding_score(rotation.trace()), local_after = embedding_score(rotation.trace_through(nodes));
+    EXPECT_EQ(whole_after - whole_before, local_after - local_before) << "trial " << trial;
+    tried += whole_after != whole_before;
+  }
+  EXPECT_GT(tried, 50);  // most shuffles change the score: the check is not of zero against zero
+}
+
+// A thousand scribbled strokes make thousands of curves whose faces cannot be untangled: the
+// search stops at its work limit (about a second) and says so, where it once ran for minutes.
+TEST(FaceSearch, AThousandScribblesAreRefusedAtTheWorkLimit) {
+  CurveNetwork network;
+  for (const auto& stroke : test::scribble_strokes(1000, 3)) add_stroke(network, stroke, false);
+  ASSERT_GT(network.curves().size(), 1000u);
+  RotationSystem rotation(network, std::vector<char>(network.curves().size(), 1));
+  rotation.set_step_limit(1'000'000);
+  bool stopped = false;
+  search_embedding(rotation, &stopped);
+  EXPECT_TRUE(stopped);
+  EXPECT_LT(rotation.steps(), 1'000'000 + 4 * long(network.curves().size()) * 10);  // a few whole traces past it at most
+  try {
+    find_faces(network);
+    ADD_FAILURE() << "the scribble's faces were accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cross too often"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

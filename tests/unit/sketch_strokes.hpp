@@ -84,4 +84,21 @@ inline std::vector<std::vector<glm::dvec3>> globe_strokes(double r, int meridian
   return out;
 }
 
+// `count` scribbles: smooth random strokes 60 to 200 mm long, each a wandering arc through a
+// 200 mm box, sampled every millimetre. Hundreds of them cross everywhere, as no model is drawn.
+inline std::vector<std::vector<glm::dvec3>> scribble_strokes(int count, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> in_box(-100.0, 100.0), unit(-1.0, 1.0), length(60.0, 200.0);
+  std::vector<std::vector<glm::dvec3>> out;
+  for (int s = 0; s < count; ++s) {
+    glm::dvec3 p(in_box(rng), in_box(rng), in_box(rng));
+    glm::dvec3 heading = glm::normalize(glm::dvec3(unit(rng), unit(rng), unit(rng)) + glm::dvec3(1e-3));
+    const glm::dvec3 bend = 0.02 * glm::dvec3(unit(rng), unit(rng), unit(rng));
+    std::vector<glm::dvec3> stroke{p};
+    for (int i = 0, n = int(length(rng)); i < n; ++i) stroke.push_back(p += (heading = glm::normalize(heading + bend)));
+    out.push_back(std::move(stroke));
+  }
+  return out;
+}
+
 }  // namespace airclay::test

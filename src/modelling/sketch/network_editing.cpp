@@ -73,6 +73,7 @@ Attachment attach_end(const CurveNetwork& network, const glm::dvec3& p, double a
   if ((a.node = nearest_node(network, p, snap)) >= 0) return a;
   double best = snap;
   for (std::size_t c = 0; c < network.curves().size(); ++c) {
+    if (!polyline_bounds(network.curves()[c].points).near(p, best)) continue;
     const PolylineProjection q = project_to_polyline(network.curves()[c].points, p);
     if (q.distance < best) best = q.distance, a.curve = int(c), a.curve_along = q.along;
   }
@@ -121,9 +122,12 @@ std::vector<Attachment> crossings(const CurveNetwork& network, const std::vector
   std::vector<double> along(stroke.size(), 0.0);
   for (std::size_t i = 1; i < stroke.size(); ++i) along[i] = along[i - 1] + glm::length(stroke[i] - stroke[i - 1]);
   const double length = along.back();
+  const PolylineBounds stroke_bounds = polyline_bounds(stroke);
   std::vector<Attachment> out;
   for (std::size_t c = 0; c < network.curves().size(); ++c) {
     const auto& points = network.curves()[c].points;
+    const PolylineBounds bounds = polyline_bounds(points);
+    if (!bounds.near(stroke_bounds, snap)) continue;
     double best = std::numeric_limits<double>::infinity();
     PolylineProjection best_q;
     double best_along = 0;
@@ -134,7 +138,7 @@ std::vector<Attachment> crossings(const CurveNetwork& network, const std::vector
       at_an_end = false;
     };
     for (std::size_t i = 0; i < stroke.size(); ++i) {
-      const PolylineProjection q = project_to_polyline(points, stroke[i]);
+      const PolylineProjection q = bounds.near(stroke[i], snap) ? project_to_polyline(points, stroke[i]) : PolylineProjection{0, snap, {}};
       if (q.distance < snap) {
         at_an_end = at_an_end || (!closed && (along[i] < snap || along[i] > length - snap));
         if (q.distance < best) best = q.distance, best_q = q, best_along = along[i];
@@ -178,6 +182,8 @@ int try_oversketch(CurveNetwork& network, const std::vector<glm::dvec3>& stroke,
   const double stroke_length = polyline_length(stroke);
   for (std::size_t c = 0; c < network.curves().size(); ++c) {
     const auto& points = network.curves()[c].points;
+    const PolylineBounds bounds = polyline_bounds(points);
+    if (!bounds.near(stroke.front(), snap) || !bounds.near(stroke.back(), snap)) continue;
     const PolylineProjection a = project_to_polyline(points, stroke.front()), b = project_to_polyline(points, stroke.back());
     if (a.distance > snap || b.distance > snap || std::abs(a.along - b.along) < 2 * snap) continue;
     const double along_limit = std::max(3 * snap, 0.2 * stroke_length);

@@ -7,6 +7,7 @@
 #include <map>
 #include <queue>
 
+#include "core/error.hpp"
 #include "core/mesh_checks.hpp"
 #include "core/polygon.hpp"
 #include "modelling/sketch/polyline.hpp"
@@ -182,6 +183,13 @@ glm::dvec3 loop_area(const std::vector<glm::dvec3>& loop) {
 }
 
 int NetworkFace::repeated_corner() const {
+  if (corners.size() <= 16) {  // the usual face: no allocation (the face search asks for every trial)
+    int least = -1;
+    for (std::size_t i = 0; i < corners.size(); ++i)
+      for (std::size_t j = i + 1; j < corners.size(); ++j)
+        if (corners[i] == corners[j] && (least < 0 || corners[i] < least)) least = corners[i];
+    return least;
+  }
   std::vector<int> sorted = corners;
   std::sort(sorted.begin(), sorted.end());
   const auto twice = std::adjacent_find(sorted.begin(), sorted.end());
@@ -312,7 +320,12 @@ NetworkFaces find_faces(const CurveNetwork& network) {
     std::stable_sort(at.begin(), at.end(), [&](const NodeEnd& a, const NodeEnd& b) { return angle(a) < angle(b); });
   }
 
-  const std::vector<NetworkFace> traced = enclosing_outwards(rotation, search_embedding(rotation));
+  bool stopped = false;
+  const std::vector<NetworkFace> searched = search_embedding(rotation, &stopped);
+  if (stopped && embedding_score(searched) < long(searched.size()))
+    throw InputError("the network's " + std::to_string(curve_count) +
+                     " curves cross too often for the face search to untangle (it stopped at its work limit); draw fewer crossing strokes");
+  const std::vector<NetworkFace> traced = enclosing_outwards(rotation, searched);
   // A node's normal turns the way its order goes round.
   for (std::size_t n = 0; n < node_count; ++n) {
     const std::vector<NodeEnd>& at = ends[n];

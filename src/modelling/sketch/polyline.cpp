@@ -39,6 +39,22 @@ PolylineProjection project_to_polyline(const std::vector<glm::dvec3>& points, co
   return best;
 }
 
+bool PolylineBounds::near(const glm::dvec3& p, double within) const {
+  return glm::all(glm::greaterThanEqual(p, lo - within)) && glm::all(glm::lessThanEqual(p, hi + within));
+}
+
+bool PolylineBounds::near(const PolylineBounds& other, double within) const {
+  return glm::all(glm::greaterThanEqual(other.hi, lo - within)) && glm::all(glm::lessThanEqual(other.lo, hi + within));
+}
+
+PolylineBounds polyline_bounds(const std::vector<glm::dvec3>& points) {
+  PolylineBounds b;
+  if (points.empty()) return b;
+  b.lo = b.hi = points.front();
+  for (const glm::dvec3& p : points) b.lo = glm::min(b.lo, p), b.hi = glm::max(b.hi, p);
+  return b;
+}
+
 std::vector<glm::dvec3> polyline_part(const std::vector<glm::dvec3>& points, double from, double to) {
   std::vector<glm::dvec3> out{polyline_point(points, from)};
   double along = 0;

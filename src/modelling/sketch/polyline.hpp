@@ -21,6 +21,15 @@ struct PolylineProjection {
 };
 PolylineProjection project_to_polyline(const std::vector<glm::dvec3>& points, const glm::dvec3& query);
 
+// The points' axis-aligned box: a query outside it grown by `within` is farther than `within` from
+// the polyline, so snapping tests pass over most curves of a large network without projecting.
+struct PolylineBounds {
+  glm::dvec3 lo{0.0}, hi{0.0};
+  bool near(const glm::dvec3& p, double within) const;
+  bool near(const PolylineBounds& other, double within) const;
+};
+PolylineBounds polyline_bounds(const std::vector<glm::dvec3>& points);
+
 // The part between `from` and `to` mm along (from < to), ends interpolated.
 std::vector<glm::dvec3> polyline_part(const std::vector<glm::dvec3>& points, double from, double to);
 

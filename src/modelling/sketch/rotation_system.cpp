@@ -35,38 +35,48 @@ class Acceptance {
   std::set<std::vector<int>> visited_;
 };
 
+// The score of the faces through these nodes: the whole embedding's score changes by as much as
+// this does when only their orders change.
+long local_score(const RotationSystem& rotation, const std::vector<int>& nodes) {
+  return embedding_score(rotation.trace_through(nodes));
+}
+
 // Tries each other cyclic order of one node's ends (the first kept in place); keeps the best.
 bool improve_node(RotationSystem& rotation, std::size_t n, std::vector<NetworkFace>& traced) {
   std::vector<NodeEnd>& at = rotation.ends()[n];
-  if (at.size() < 3 || at.size() > 6) return false;
+  if (at.size() < 3 || at.size() > 6 || rotation.out_of_steps()) return false;
+  const std::vector<int> nodes{int(n)};
   const std::vector<NodeEnd> kept = at;
   std::vector<std::size_t> order(at.size());
   for (std::size_t k = 0; k < order.size(); ++k) order[k] = k;
   std::vector<NodeEnd> best = kept;
+  long best_score = local_score(rotation, nodes);
   bool better = false;
-  while (std::next_permutation(order.begin() + 1, order.end())) {
+  while (!rotation.out_of_steps() && std::next_permutation(order.begin() + 1, order.end())) {
     for (std::size_t k = 0; k < order.size(); ++k) at[k] = kept[order[k]];
-    std::vector<NetworkFace> tried = rotation.trace();
-    if (embedding_score(tried) > embedding_score(traced)) traced = std::move(tried), best = at, better = true;
+    if (const long tried = local_score(rotation, nodes); tried > best_score) best_score = tried, best = at, better = true;
   }
   at = best;
+  if (better) traced = rotation.trace();
   return better;
 }
 
 // A loop's nodes wrong together (a tube's end, signed from far away) come right together: each
 // face's nodes turned over at once.
 bool improve_face(RotationSystem& rotation, std::vector<NetworkFace>& traced, Acceptance& acceptance) {
+  const long current = embedding_score(traced);
   for (const NetworkFace& f : std::vector<NetworkFace>(traced)) {
+    if (rotation.out_of_steps()) return false;
     std::vector<int> corners = f.corners;
     std::sort(corners.begin(), corners.end());
     corners.erase(std::unique(corners.begin(), corners.end()), corners.end());
     auto turn_over = [&] {
       for (int n : corners) std::reverse(rotation.ends()[std::size_t(n)].begin(), rotation.ends()[std::size_t(n)].end());
     };
+    const long before = local_score(rotation, corners);
     turn_over();
-    std::vector<NetworkFace> tried = rotation.trace();
-    if (acceptance.takes(rotation, embedding_score(tried), embedding_score(traced))) {
-      traced = std::move(tried);
+    if (acceptance.takes(rotation, current - before + local_score(rotation, corners), current)) {
+      traced = rotation.trace();
       return true;
     }
     turn_over();
@@ -78,10 +88,14 @@ bool improve_face(RotationSystem& rotation, std::vector<NetworkFace>& traced, Ac
 bool improve_pair(RotationSystem& rotation, const CurveNetwork& network, const std::vector<char>& active,
                   std::vector<NetworkFace>& traced, Acceptance& acceptance) {
   auto& ends = rotation.ends();
+  const long current = embedding_score(traced);
   for (std::size_t c = 0; c < network.curves().size(); ++c) {
     if (!active[c]) continue;
+    if (rotation.out_of_steps()) return false;
     const std::size_t n0 = std::size_t(network.curve(int(c)).from), n1 = std::size_t(network.curve(int(c)).to);
     if (n0 == n1 || ends[n0].size() < 3 || ends[n1].size() < 3 || ends[n0].size() > 5 || ends[n1].size() > 5) continue;
+    const std::vector<int> nodes{int(n0), int(n1)};
+    const long before = local_score(rotation, nodes);
     const std::vector<NodeEnd> kept0 = ends[n0], kept1 = ends[n1];
     std::vector<std::size_t> o0(kept0.size());
     for (std::size_t k = 0; k < o0.size(); ++k) o0[k] = k;
@@ -91,9 +105,8 @@ bool improve_pair(RotationSystem& rotation, const CurveNetwork& network, const s
       for (std::size_t k = 0; k < o1.size(); ++k) o1[k] = k;
       do {
         for (std::size_t k = 0; k < o1.size(); ++k) ends[n1][k] = kept1[o1[k]];
-        std::vector<NetworkFace> tried = rotation.trace();
-        if (acceptance.takes(rotation, embedding_score(tried), embedding_score(traced))) {
-          traced = std::move(tried);
+        if (acceptance.takes(rotation, current - before + local_score(rotation, nodes), current)) {
+          traced = rotation.trace();
           return true;
         }
       } while (std::next_permutation(o1.begin() + 1, o1.end()));
@@ -116,21 +129,22 @@ RotationSystem::RotationSystem(const CurveNetwork& network, const std::vector<ch
 }
 
 // Half-edge 2c walks curve c forwards, 2c + 1 backwards.
-std::vector<NetworkFace> RotationSystem::trace() const {
-  const std::size_t curve_count = network_.curves().size();
+std::vector<NetworkFace> RotationSystem::trace_from(const std::vector<std::size_t>& starts) const {
   auto end_index = [&](int node, int curve, bool at_start) {
     const auto& at = ends_[std::size_t(node)];
     for (std::size_t k = 0; k < at.size(); ++k)
       if (at[k].curve == curve && at[k].at_start == at_start) return int(k);
     return -1;
   };
-  std::vector<char> used(2 * curve_count, 0);
+  used_.resize(2 * network_.curves().size(), 0);
+  std::vector<std::size_t> walked;
   std::vector<NetworkFace> traced;
-  for (std::size_t start = 0; start < 2 * curve_count; ++start) {
-    if (!active_[start / 2] || used[start]) continue;
+  for (std::size_t start : starts) {
+    if (!active_[start / 2] || used_[start]) continue;
     NetworkFace face;
-    for (std::size_t h = start; !used[h];) {
-      used[h] = 1;
+    for (std::size_t h = start; !used_[h];) {
+      used_[h] = 1;
+      walked.push_back(h);
       const int c = int(h / 2);
       const bool reversed = h % 2 == 1;
       const NetworkCurve& curve = network_.curve(c);
@@ -144,7 +158,22 @@ std::vector<NetworkFace> RotationSystem::trace() const {
     }
     traced.push_back(std::move(face));
   }
+  for (std::size_t h : walked) used_[h] = 0;
+  steps_ += long(walked.size());
   return traced;
+}
+
+std::vector<NetworkFace> RotationSystem::trace() const {
+  std::vector<std::size_t> all(2 * network_.curves().size());
+  for (std::size_t h = 0; h < all.size(); ++h) all[h] = h;
+  return trace_from(all);
+}
+
+std::vector<NetworkFace> RotationSystem::trace_through(const std::vector<int>& nodes) const {
+  std::vector<std::size_t> leaving;
+  for (int n : nodes)
+    for (const NodeEnd& e : ends_[std::size_t(n)]) leaving.push_back(2 * std::size_t(e.curve) + (e.at_start ? 0 : 1));
+  return trace_from(leaving);
 }
 
 std::vector<int> RotationSystem::parts(int* count) const {
@@ -180,12 +209,27 @@ bool RotationSystem::spheres(const std::vector<NetworkFace>& faces) const {
 }
 
 long embedding_score(const std::vector<NetworkFace>& faces) {
+  // Each node stamped with the last face through it (stamps never reused, so never cleared): the
+  // search scores every trial, and a scribble's faces run through hundreds of nodes.
+  thread_local std::vector<unsigned long> stamp;
+  thread_local unsigned long face_stamp = 0;
   long twice = 0;
-  for (const NetworkFace& f : faces) twice += f.repeated_corner() >= 0;
+  for (const NetworkFace& f : faces) {
+    ++face_stamp;
+    bool repeats = false;
+    for (int n : f.corners) {
+      if (std::size_t(n) >= stamp.size()) stamp.resize(std::size_t(n) + 1, 0);
+      repeats = repeats || stamp[std::size_t(n)] == face_stamp;
+      stamp[std::size_t(n)] = face_stamp;
+    }
+    twice += repeats;
+  }
   return long(faces.size()) - 1000 * twice;
 }
 
-std::vector<NetworkFace> search_embedding(RotationSystem& rotation) {
+namespace {
+
+std::vector<NetworkFace> search_orders(RotationSystem& rotation) {
   std::vector<NetworkFace> traced = rotation.trace();
   if (rotation.spheres(traced) && embedding_score(traced) == long(traced.size())) return traced;
   Acceptance strict(false);
@@ -219,6 +263,15 @@ std::vector<NetworkFace> search_embedding(RotationSystem& rotation) {
   }
   rotation.ends() = best;
   return rotation.trace();
+}
+
+
+}  // namespace
+
+std::vector<NetworkFace> search_embedding(RotationSystem& rotation, bool* stopped) {
+  std::vector<NetworkFace> faces = search_orders(rotation);
+  if (stopped) *stopped = rotation.out_of_steps();
+  return faces;
 }
 
 }  // namespace airclay

@@ -25,6 +25,9 @@ class RotationSystem {
   std::vector<std::vector<NodeEnd>>& ends() { return ends_; }
   const std::vector<std::vector<NodeEnd>>& ends() const { return ends_; }
   std::vector<NetworkFace> trace() const;
+  // The faces through any of these nodes. Changing only their orders changes only these faces
+  // (the rest keep their half-edges), so a trial is scored by them alone.
+  std::vector<NetworkFace> trace_through(const std::vector<int>& nodes) const;
   // Each node's connected part (-1 for a node without active curves), and how many there are.
   std::vector<int> parts(int* count = nullptr) const;
   // Every connected part a sphere (V - E + F = 2; an open patch's border is one of its faces).
@@ -32,10 +35,21 @@ class RotationSystem {
   const CurveNetwork& network() const { return network_; }
   const std::vector<char>& active() const { return active_; }
 
+  // The search's work: half-edges walked by all traces so far, and the most it may walk. The limit
+  // bounds the search's time on any drawing (a scribble of a thousand crossing strokes too).
+  long steps() const { return steps_; }
+  bool out_of_steps() const { return steps_ > step_limit_; }
+  void set_step_limit(long limit) { step_limit_ = limit; }
+  static constexpr long kDefaultStepLimit = 30'000'000;
+
  private:
   const CurveNetwork& network_;
   std::vector<char> active_;
   std::vector<std::vector<NodeEnd>> ends_;
+  std::vector<NetworkFace> trace_from(const std::vector<std::size_t>& starts) const;
+  mutable long steps_ = 0;
+  mutable std::vector<char> used_;  // per half-edge, cleared after each trace
+  long step_limit_ = kDefaultStepLimit;
 };
 
 // Higher is better: each face through a node twice costs 1000, each face counts 1.
@@ -43,7 +57,8 @@ long embedding_score(const std::vector<NetworkFace>& faces);
 
 // Unless the traced faces are already simple spheres, changes the orders while the score grows:
 // each node's other cyclic orders (up to six ends), a face's nodes turned over together, the orders
-// of two nodes joined by a curve together. Returns the faces of the orders it leaves.
-std::vector<NetworkFace> search_embedding(RotationSystem& rotation);
+// of two nodes joined by a curve together. Returns the faces of the orders it leaves; `stopped`
+// says whether it ran out of steps before it was done.
+std::vector<NetworkFace> search_embedding(RotationSystem& rotation, bool* stopped = nullptr);
 
 }  // namespace airclay
