@@ -3,6 +3,8 @@
 // is, the curves interpolated, creases on sharp curves only.
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include "core/error.hpp"
 #include "core/mesh_checks.hpp"
 #include "core/mesh_io.hpp"
@@ -250,6 +252,46 @@ TEST(SurfaceDefects, TwoSidedFacesCrossingsAndMissedCurvesAreNamedWithTheirPlace
   defects = surface_defects(box, box_surface, 0.001);
   ASSERT_EQ(defects.size(), 1u);
   EXPECT_EQ(defects.front().what.rfind("curve missed by", 0), 0u) << defects.front().what;
+}
+
+}  // namespace
+}  // namespace airclay
+
+namespace airclay {
+namespace {
+
+// A globe drawn as a hand closes loops: every ring starts on a meridian and runs 4 mm past its
+// start, so its seam lies on a crossing and overlaps itself. Twelve meridians are 21 mm apart at
+// the first ring and meet within 3 mm near the poles, closer than the snap: each crossing is still
+// one node, and a meridian drawn pole to pole beside the last is a curve of its own.
+TEST(SketchGlobes, MeridiansAndRingsCloserThanTheSnapKeepANodeAtEveryCrossing) {
+  for (const auto& [meridians, rings] : {std::pair{6, 4}, std::pair{12, 10}}) {
+    SCOPED_TRACE(std::to_string(meridians) + " meridians, " + std::to_string(rings) + " rings");
+    const double r = 80;
+    CurveNetwork network;
+    for (int m = 0; m < meridians; ++m) {
+      const double a = 2 * M_PI * m / meridians;
+      add_stroke(network, test::arc_stroke({0, 0, 0}, {0, -1, 0}, {std::cos(a), 0, std::sin(a)}, r, 0, M_PI), false);
+    }
+    for (int k = 1; k <= rings; ++k) {
+      const double lat = -M_PI / 2 + M_PI * k / (rings + 1), ring = r * std::cos(lat);
+      add_stroke(network, test::arc_stroke({0, r * std::sin(lat), 0}, {1, 0, 0}, {0, 0, 1}, ring, 0, 2 * M_PI + 4 / ring), false);
+    }
+    EXPECT_EQ(network.nodes().size(), std::size_t(meridians * rings + 2));
+    EXPECT_EQ(network.curves().size(), std::size_t(meridians * (rings + 1) + rings * meridians));
+    const SketchSurface surface = surface_network(network);
+    const auto sides = [&] {
+      std::map<std::size_t, int> out;
+      for (const NetworkFace& f : surface.faces.faces) ++out[f.sides.size()];
+      return out;
+    }();
+    EXPECT_EQ(sides, (std::map<std::size_t, int>{{3, 2 * meridians}, {4, meridians * (rings - 1)}}));
+    const MeshStats stats = mesh_stats(surface.surface);
+    EXPECT_TRUE(stats.closed);
+    EXPECT_TRUE(stats.manifold);
+    EXPECT_GT(signed_volume(surface.surface), 0.9 * 4.0 / 3.0 * M_PI * r * r * r) << "the outside out, and round";
+    EXPECT_TRUE(surface_defects(network, surface).empty()) << describe_defects(surface_defects(network, surface));
+  }
 }
 
 }  // namespace

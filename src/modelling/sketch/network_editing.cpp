@@ -36,6 +36,7 @@ struct Attachment {
   int node = -1;
   int curve = -1;
   double curve_along = 0;
+  double miss = 0;  // how far the stroke passes from the curve there (a crossing's)
 };
 
 // A stroke's end joining a node pulls it toward itself: the node goes to the mean of the ends that
@@ -114,6 +115,23 @@ Attachment on_curve(const CurveNetwork& network, int c, double curve_along, doub
   return {stroke_along, -1, c, curve_along};
 }
 
+// Where the stroke passes nearest the curve around its point i, between its points: each of the
+// two projected onto the other a few times. The stroke's points are a couple of millimetres apart,
+// as are curves drawn near each other (meridians near a pole), so the points alone would misplace
+// and merge their crossings.
+void refine_crossing(const std::vector<glm::dvec3>& stroke, const std::vector<double>& along, std::size_t i,
+                     const std::vector<glm::dvec3>& curve, PolylineProjection& on_curve_point, double& stroke_along, double& miss) {
+  const std::size_t lo = i > 0 ? i - 1 : 0, hi = std::min(stroke.size() - 1, i + 1);
+  const std::vector<glm::dvec3> window(stroke.begin() + long(lo), stroke.begin() + long(hi) + 1);
+  if (window.size() < 2) return;
+  for (int step = 0; step < 4; ++step) {
+    const PolylineProjection s = project_to_polyline(window, on_curve_point.point);
+    const PolylineProjection q = project_to_polyline(curve, s.point);
+    if (q.distance > miss + 1e-12) break;
+    on_curve_point = q, stroke_along = along[lo] + s.along, miss = q.distance;
+  }
+}
+
 // The stroke's crossings with the curves: the closest point of each run of stroke points nearer
 // than snap to a curve. A run that reaches into either end's snap distance is that end meeting the
 // curve (a T-junction, drawn a little short of the curve or past it), which the end's own snap
@@ -131,17 +149,30 @@ std::vector<Attachment> crossings(const CurveNetwork& network, const std::vector
     double best = std::numeric_limits<double>::infinity();
     PolylineProjection best_q;
     double best_along = 0;
+    std::size_t best_i = 0;
     bool at_an_end = false;
     auto close_run = [&] {
-      if (std::isfinite(best) && !at_an_end) out.push_back(on_curve(network, int(c), best_q.along, best_along, snap));
+      if (std::isfinite(best) && !at_an_end) {
+        refine_crossing(stroke, along, best_i, points, best_q, best_along, best);
+        out.push_back(on_curve(network, int(c), best_q.along, best_along, snap));
+        out.back().miss = best;
+      }
       best = std::numeric_limits<double>::infinity();
       at_an_end = false;
     };
+    std::vector<PolylineProjection> projected(stroke.size());
+    std::size_t first = 0;  // a closed stroke's runs go round its seam: they start after a point far from the curve
     for (std::size_t i = 0; i < stroke.size(); ++i) {
-      const PolylineProjection q = bounds.near(stroke[i], snap) ? project_to_polyline(points, stroke[i]) : PolylineProjection{0, snap, {}};
+      projected[i] = bounds.near(stroke[i], snap) ? project_to_polyline(points, stroke[i]) : PolylineProjection{0, snap, {}};
+      if (closed && projected[i].distance >= snap && projected[first].distance < snap) first = i;
+    }
+    if (closed && projected[first].distance < snap) continue;  // all of the loop along the curve: no crossing
+    for (std::size_t k = 0; k < stroke.size(); ++k) {
+      const std::size_t i = (first + k) % stroke.size();
+      const PolylineProjection& q = projected[i];
       if (q.distance < snap) {
         at_an_end = at_an_end || (!closed && (along[i] < snap || along[i] > length - snap));
-        if (q.distance < best) best = q.distance, best_q = q, best_along = along[i];
+        if (q.distance < best) best = q.distance, best_q = q, best_along = along[i], best_i = i;
       } else {
         close_run();
       }
@@ -186,14 +217,17 @@ int try_oversketch(CurveNetwork& network, const std::vector<glm::dvec3>& stroke,
     if (!bounds.near(stroke.front(), snap) || !bounds.near(stroke.back(), snap)) continue;
     const PolylineProjection a = project_to_polyline(points, stroke.front()), b = project_to_polyline(points, stroke.back());
     if (a.distance > snap || b.distance > snap || std::abs(a.along - b.along) < 2 * snap) continue;
-    const double along_limit = std::max(3 * snap, 0.2 * stroke_length);
+    // A stroke from one end of a curve to the other is a second curve between its nodes (a globe's
+    // next meridian, 30 degrees over) unless it hugs the first; a redrawn part may bulge more.
+    const double length = polyline_length(points);
+    const bool whole = std::min(a.along, b.along) < snap && std::max(a.along, b.along) > length - snap;
+    const double along_limit = whole ? std::max(snap, 0.05 * stroke_length) : std::max(3 * snap, 0.2 * stroke_length);
     bool alongside = true;
     for (const glm::dvec3& p : stroke) alongside = alongside && project_to_polyline(points, p).distance < along_limit;
     if (!alongside) continue;
     std::vector<glm::dvec3> middle = stroke;
     double from = a.along, to = b.along;
     if (from > to) std::swap(from, to), std::reverse(middle.begin(), middle.end());
-    const double length = polyline_length(points);
     middle = bend_ends(middle, polyline_point(points, from), polyline_point(points, to), 4 * snap);
     std::vector<glm::dvec3> redrawn = from > 1e-9 ? polyline_part(points, 0, from) : std::vector<glm::dvec3>{};
     if (!redrawn.empty()) redrawn.pop_back();
@@ -208,6 +242,23 @@ int try_oversketch(CurveNetwork& network, const std::vector<glm::dvec3>& stroke,
   return -1;
 }
 
+// A loop drawn past its start overlaps itself: each end is cut at the foot of the other end on it
+// (within twice the snap distance of the end), so the loop closes without a hook at its seam and
+// its points go round in order (a crossing near the seam stays one run of points).
+std::vector<glm::dvec3> close_loop(std::vector<glm::dvec3> stroke, double snap) {
+  for (int pass = 0; pass < 2; ++pass) {
+    const double length = polyline_length(stroke);
+    if (length > 4 * snap) {
+      const std::vector<glm::dvec3> tail = polyline_part(stroke, length - 2 * snap, length);
+      const PolylineProjection foot = project_to_polyline(tail, stroke.front());
+      const double cut = length - 2 * snap + foot.along;
+      if (cut < length - 1e-6) stroke = polyline_part(stroke, 0, cut);
+    }
+    std::reverse(stroke.begin(), stroke.end());  // the other end next, and back the way it was drawn after two
+  }
+  return stroke;
+}
+
 bool same_place(const Attachment& a, const Attachment& b, double snap) {
   if (a.node >= 0 || b.node >= 0) return a.node == b.node;
   return a.curve >= 0 && a.curve == b.curve && std::abs(a.curve_along - b.curve_along) < snap;
@@ -217,6 +268,7 @@ StrokeEdit add_fitted(CurveNetwork& network, std::vector<glm::dvec3> stroke, boo
   const double snap = options.snap_mm;
   double length = polyline_length(stroke);
   const bool closed = is_closed_stroke(stroke, snap);
+  if (closed) stroke = close_loop(stroke, snap), length = polyline_length(stroke);
   StrokeEdit edit;
   if (!closed && (edit.redrawn = try_oversketch(network, stroke, snap)) >= 0) return edit;
 
@@ -252,10 +304,15 @@ StrokeEdit add_fitted(CurveNetwork& network, std::vector<glm::dvec3> stroke, boo
     attachments.push_back(end);
   }
   std::sort(attachments.begin(), attachments.end(), by_along);
-  // Attachments closer along the stroke than half the snap distance are one (a node wins).
+  // Attachments closer along the stroke than half the snap distance are one (a node wins), unless
+  // the stroke crosses two curves each nearer than half the way between the crossings: curves
+  // drawn close on purpose (meridians near a pole) keep a node each.
+  auto distinct = [](const Attachment& a, const Attachment& b) {
+    return a.curve >= 0 && b.curve >= 0 && a.curve != b.curve && std::max(a.miss, b.miss) < (b.along - a.along) / 2;
+  };
   std::vector<Attachment> merged;
   for (const Attachment& a : attachments) {
-    if (!merged.empty() && a.along - merged.back().along < snap / 2) {
+    if (!merged.empty() && a.along - merged.back().along < snap / 2 && !distinct(merged.back(), a)) {
       if (merged.back().node < 0 && a.node >= 0) merged.back().node = a.node, merged.back().curve = -1;
       continue;
     }

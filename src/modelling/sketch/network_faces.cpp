@@ -65,7 +65,10 @@ NodeNormal estimate_normal(const std::vector<NodeEnd>& ends) {
   out.defined = true;
   const Eigen::Vector3d e0 = eigen.eigenvectors().col(0);
   out.normal = {e0(0), e0(1), e0(2)};
-  if (glm::length(sum) > 1e-6 && ends.size() >= 3) {
+  // Ends that lie near a plane (its least eigenvalue small: a crossing on a gently curved surface)
+  // are ordered around its normal: a tilted axis could spread uneven gaps more evenly, and win.
+  const bool planar = l(0) < 0.05 * l(2);
+  if (!planar && glm::length(sum) > 1e-6 && ends.size() >= 3) {
     const glm::dvec3 mean = -glm::normalize(sum);
     // Ties go to the mean: at a box's corner the plane's normal is any direction at all.
     if (smallest_gap(ends, mean) >= smallest_gap(ends, out.normal) - 1e-3) {
