@@ -24,6 +24,7 @@ add_library(airclay_modelling STATIC
   vertex_selection.cpp
   sketch/base_mesh.cpp
   sketch/curve_network.cpp
+  sketch/free_nodes.cpp
   sketch/network_editing.cpp
   sketch/network_faces.cpp
   sketch/network_file.cpp

@@ -710,21 +710,19 @@ TEST(CliSurface, SurfacesANetworkWritesItsMeshesAndReportsTheMeasures) {
 }
 
 TEST(CliSurface, AnUnsoundSurfaceIsRefusedUnlessDefectsAreAllowed) {
-  // A rectangle drawn as one closed stroke and split by a second: the loop's nodes fall where the
-  // rectangle has none of its corners, and the surface crosses itself near a corner.
+  // A five-pointed star drawn as one closed stroke that crosses itself: the network does not split
+  // a stroke where it crosses itself, so the loop's one face folds over itself.
   const auto dir = test::output_dir("cli_surface_defects");
-  std::string rect, split;
-  auto point = [](double x, double y) { return "[" + std::to_string(x) + "," + std::to_string(y) + ",0]"; };
-  const double corners[5][2] = {{0, 0}, {100, 0}, {100, 60}, {0, 60}, {0, 0}};
-  for (int side = 0; side < 4; ++side)
-    for (int i = side == 0 ? 0 : 1; i <= 30; ++i) {
-      const double t = i / 30.0;
-      rect += (rect.empty() ? "" : ",") + point(corners[side][0] + t * (corners[side + 1][0] - corners[side][0]),
-                                                 corners[side][1] + t * (corners[side + 1][1] - corners[side][1]));
+  std::string star;
+  for (int k = 0; k < 5; ++k)
+    for (int i = 0; i < 30; ++i) {
+      const double a = 4 * M_PI * k / 5, b = 4 * M_PI * (k + 1) / 5, t = i / 30.0;
+      star += (star.empty() ? "[" : ",[") + std::to_string(60 * ((1 - t) * std::cos(a) + t * std::cos(b))) + "," +
+              std::to_string(60 * ((1 - t) * std::sin(a) + t * std::sin(b))) + ",0]";
     }
-  for (int i = 0; i <= 30; ++i) split += (split.empty() ? "" : ",") + point(50, -2 + 64 * i / 30.0);
+  star += ",[60,0,0]";
   const auto file = dir / "unsound.json";
-  std::ofstream(file) << R"({"strokes": [{"points": [)" << rect << R"(]}, {"points": [)" << split << "]}]}";
+  std::ofstream(file) << R"({"strokes": [{"points": [)" << star << "]}]}";
   const Result refused = run("surface " + file.string() + " -o " + (dir / "out.off").string());
   EXPECT_EQ(refused.status, 1);
   EXPECT_EQ(lines(refused.err), 1u) << refused.err;

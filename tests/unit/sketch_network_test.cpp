@@ -2,6 +2,7 @@
 // deletion, the faces found from the rotation system, the file read back identically.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <random>
 
@@ -58,10 +59,15 @@ TEST(CurveNetwork, CrossingStrokesMeetAtANodeAndAnEndSnapsOntoACurve) {
   add_stroke(network, line_stroke({50, -50, 3}, {50, 50, 3}), false);  // passes 3 mm above
   EXPECT_EQ(network.nodes().size(), 5u);
   EXPECT_EQ(network.curves().size(), 4u);
-  // The existing curve keeps its shape; the crossing node is on it.
-  bool found = false;
-  for (const glm::dvec3& n : network.nodes()) found = found || glm::length(n - glm::dvec3(50, 0, 0)) < 0.5;
-  EXPECT_TRUE(found);
+  // The crossing node is halfway between the two, whichever was drawn first.
+  for (bool swapped : {false, true}) {
+    CurveNetwork crossing;
+    add_stroke(crossing, swapped ? line_stroke({50, -50, 3}, {50, 50, 3}) : line_stroke({0, 0, 0}, {100, 0, 0}), false);
+    add_stroke(crossing, swapped ? line_stroke({0, 0, 0}, {100, 0, 0}) : line_stroke({50, -50, 3}, {50, 50, 3}), false);
+    bool found = false;
+    for (const glm::dvec3& n : crossing.nodes()) found = found || glm::length(n - glm::dvec3(50, 0, 1.5)) < 0.1;
+    EXPECT_TRUE(found) << (swapped ? "the second line drawn first" : "the first line drawn first");
+  }
   // A T: a stroke ending 5 mm short of the first curve at x = 20.
   add_stroke(network, line_stroke({20, 60, 0}, {20, 5, 0}), false);
   EXPECT_EQ(network.nodes().size(), 7u);
@@ -76,7 +82,7 @@ TEST(CurveNetwork, OversketchingRedrawsThePartOfACurveBetweenTheStrokesEnds) {
   for (int i = 0; i <= 100; ++i) bump.push_back({50 + i, 10 * std::sin(M_PI * i / 100.0), 0});
   const StrokeEdit edit = add_stroke(network, bump, false);
   EXPECT_EQ(edit.redrawn, 0);
-  EXPECT_TRUE(edit.added.empty());
+  EXPECT_EQ(edit.added, 0);
   ASSERT_EQ(network.curves().size(), 1u);
   const auto& points = network.curve(0).points;
   EXPECT_LT(project_to_polyline(points, {100, 10, 0}).distance, 0.5);
@@ -255,6 +261,110 @@ TEST(FaceSearch, AThousandScribblesAreRefusedAtTheWorkLimit) {
     ADD_FAILURE() << "the scribble's faces were accepted";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("cross too often"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace airclay
+
+namespace airclay {
+namespace {
+
+// What a drawing order may not change: the nodes (each within 2 mm of its place in the first order:
+// a node is the mean of the ends and crossings that made it, the ends drawn up to 3 mm off), the
+// curves between them and the faces' sides.
+struct NetworkShape {
+  std::vector<glm::dvec3> nodes;
+  std::map<std::size_t, int> face_sides;
+  std::size_t curves = 0;
+};
+
+NetworkShape drawn_in_order(const std::vector<std::vector<glm::dvec3>>& strokes) {
+  CurveNetwork network;
+  for (const auto& s : strokes) add_stroke(network, s, false);
+  return {network.nodes(), side_counts(find_faces(network)), network.curves().size()};
+}
+
+void expect_same_shape(const NetworkShape& a, const NetworkShape& b) {
+  ASSERT_EQ(a.nodes.size(), b.nodes.size());
+  EXPECT_EQ(a.curves, b.curves);
+  EXPECT_EQ(a.face_sides, b.face_sides);
+  for (const glm::dvec3& p : a.nodes) {
+    double nearest = 1e9;
+    for (const glm::dvec3& q : b.nodes) nearest = std::min(nearest, glm::length(p - q));
+    EXPECT_LT(nearest, 2.0) << "no node near (" << p.x << ", " << p.y << ", " << p.z << ")";
+  }
+}
+
+// Each order also draws some strokes backwards.
+std::vector<std::vector<glm::dvec3>> shuffled(std::vector<std::vector<glm::dvec3>> strokes, std::mt19937& rng) {
+  std::shuffle(strokes.begin(), strokes.end(), rng);
+  for (auto& s : strokes)
+    if (rng() % 2) std::reverse(s.begin(), s.end());
+  return strokes;
+}
+
+TEST(DrawingOrder, ARectangleSplitTwiceGivesOneNetworkInEveryOrder) {
+  // The outline and two splits, one ending short of the outline and one past it: all 720 orders,
+  // some strokes drawn backwards.
+  const test::Tremor hand{0.6, 0.15, 3};
+  std::vector<std::vector<glm::dvec3>> strokes = {
+      line_stroke({0, 0, 0}, {100, 0, 0}, hand),    line_stroke({100, 0, 0}, {100, 60, 0}, hand),
+      line_stroke({100, 60, 0}, {0, 60, 0}, hand),  line_stroke({0, 60, 0}, {0, 0, 0}, hand),
+      line_stroke({35, 2, 0}, {35, 62, 0}, hand), line_stroke({-3, 30, 0}, {35, 30, 0}, hand)};
+  std::vector<int> order = {0, 1, 2, 3, 4, 5};
+  const NetworkShape first = drawn_in_order(strokes);
+  EXPECT_EQ(first.nodes.size(), 8u);
+  EXPECT_EQ(first.face_sides, (std::map<std::size_t, int>{{4, 2}, {5, 1}}));
+  int orders = 0;
+  while (std::next_permutation(order.begin(), order.end())) {
+    std::vector<std::vector<glm::dvec3>> reordered;
+    ++orders;
+    for (int i : order) reordered.push_back(strokes[std::size_t(i)]);
+    for (std::size_t i = 0; i < reordered.size(); ++i)  // some backwards too
+      if ((orders >> i) & 1) std::reverse(reordered[i].begin(), reordered[i].end());
+    SCOPED_TRACE("order " + std::to_string(orders));
+    expect_same_shape(first, drawn_in_order(reordered));
+    if (HasFailure()) break;
+  }
+}
+
+// Loops drawn before the curves that cross them, or after: the nodes are where curves meet them.
+TEST(DrawingOrder, LoopsGetNodesOnlyWhereCurvesMeetThemInAnyOrder) {
+  const test::Tremor hand{0.6, 0.15, 3};
+  // A box with a section round its middle drawn as one closed stroke with corners.
+  std::vector<std::vector<glm::dvec3>> box = box_edges({0, 0, 0}, {100, 80, 60}, hand);
+  std::vector<glm::dvec3> section;
+  for (const auto& [a, b] : std::vector<std::pair<glm::dvec3, glm::dvec3>>{
+           {{50, 0, 0}, {50, 80, 0}}, {{50, 80, 0}, {50, 80, 60}}, {{50, 80, 60}, {50, 0, 60}}, {{50, 0, 60}, {50, 0, 3}}}) {
+    const auto side = line_stroke(a, b, hand);
+    section.insert(section.end(), side.begin(), side.end());
+  }
+  box.push_back(section);
+  const struct {
+    const char* name;
+    std::vector<std::vector<glm::dvec3>> strokes;
+    std::size_t nodes;
+    std::map<std::size_t, int> face_sides;
+  } shapes[] = {
+      {"box with a section", box, 12, {{4, 10}}},
+      {"torus, 8 by 4", test::torus_strokes(60, 20, 8, 4, hand), 32, {{4, 32}}},
+      {"globe, 6 by 4", [&] {
+         auto strokes = test::globe_strokes(80, 6, 4);
+         for (auto& s : strokes) s = test::drawn(s, hand);
+         return strokes;
+       }(), 26, {{3, 12}, {4, 18}}},
+  };
+  std::mt19937 rng(11);
+  for (const auto& shape : shapes) {
+    SCOPED_TRACE(shape.name);
+    const NetworkShape first = drawn_in_order(shape.strokes);
+    EXPECT_EQ(first.nodes.size(), shape.nodes);
+    EXPECT_EQ(first.face_sides, shape.face_sides);
+    for (int k = 0; k < 12; ++k) {
+      SCOPED_TRACE("random order " + std::to_string(k));
+      expect_same_shape(first, drawn_in_order(shuffled(shape.strokes, rng)));
+    }
   }
 }
 

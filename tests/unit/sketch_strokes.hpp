@@ -101,4 +101,23 @@ inline std::vector<std::vector<glm::dvec3>> scribble_strokes(int count, unsigned
   return out;
 }
 
+// A torus about the y axis (radii `major` and `minor`): `meridians` circles round the tube, each
+// started 0.2 rad round and drawn 0.1 rad past its start, and `rings` circles round the axis, each
+// drawn 0.05 rad past its start, with the hand's tremor.
+inline std::vector<std::vector<glm::dvec3>> torus_strokes(double major, double minor, int meridians, int rings, const Tremor& tremor) {
+  std::vector<std::vector<glm::dvec3>> out;
+  for (int m = 0; m < meridians; ++m) {
+    const double a = 2 * M_PI * m / meridians;
+    const glm::dvec3 radial(std::cos(a), 0, std::sin(a));
+    out.push_back(drawn(arc_stroke(major * radial, radial, {0, 1, 0}, minor, 0.2, 0.2 + 2 * M_PI + 0.1), tremor));
+  }
+  for (int k = 0; k < rings; ++k) {
+    const double b = 2 * M_PI * k / rings + 0.3;
+    out.push_back(drawn(arc_stroke({0, minor * std::sin(b), 0}, {1, 0, 0}, {0, 0, 1}, major + minor * std::cos(b), 0.05,
+                                   0.05 + 2 * M_PI + 0.05),
+                        tremor));
+  }
+  return out;
+}
+
 }  // namespace airclay::test

@@ -8,12 +8,21 @@
 
 namespace airclay {
 
-glm::dvec3 leaving_direction(const NetworkCurve& curve, bool at_start) {
+namespace {
+// Toward the curve's point 30 % along it, `reach` mm at most.
+glm::dvec3 direction_from_end(const NetworkCurve& curve, bool at_start, double reach) {
   const double length = polyline_length(curve.points);
-  const double probe = std::min(0.3 * length, 15.0);
+  const double probe = std::min(0.3 * length, reach);
   const glm::dvec3 node = at_start ? curve.points.front() : curve.points.back();
   const glm::dvec3 d = polyline_point(curve.points, at_start ? probe : length - probe) - node;
   return glm::length(d) > 1e-12 ? glm::normalize(d) : glm::dvec3(0.0);
+}
+}  // namespace
+
+glm::dvec3 leaving_direction(const NetworkCurve& curve, bool at_start) { return direction_from_end(curve, at_start, 15.0); }
+
+bool runs_on(const NetworkCurve& a, const NetworkCurve& b, int n) {
+  return glm::dot(direction_from_end(a, a.from == n, 4.0), direction_from_end(b, b.from == n, 4.0)) < -0.85;
 }
 
 bool operator==(const NetworkCurve& a, const NetworkCurve& b) {
@@ -81,8 +90,7 @@ bool CurveNetwork::dissolve_node(int n) {
   if (a.from == a.to || b.from == b.to) return false;
   if ((a.from == n ? a.to : a.from) == (b.from == n ? b.to : b.from)) return false;  // would close a loop
   // Only where one runs on into the other (a crossing taken away), not at a corner.
-  if (glm::dot(leaving_direction(a, a.from == n), leaving_direction(b, b.from == n)) > -0.85)
-    return false;  // bent by more than about 30 degrees
+  if (!runs_on(a, b, n)) return false;  // bent by more than about 30 degrees
   // a runs into n, b out of it.
   std::vector<glm::dvec3> first = a.points, second = b.points;
   int start = a.from, end = b.to;

@@ -20,6 +20,10 @@ struct NetworkCurve {
 // (unit; zero for a curve of no length).
 glm::dvec3 leaving_direction(const NetworkCurve& curve, bool at_start);
 
+// Whether two curves at node n run on into each other there: their tangents at the node (4 mm in,
+// so a small loop's curves count) within about 30 degrees of straight.
+bool runs_on(const NetworkCurve& a, const NetworkCurve& b, int n);
+
 struct SymmetryPlane {
   glm::dvec3 point{0.0};
   glm::dvec3 normal{1, 0, 0};  // unit

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/error.hpp"
+#include "modelling/sketch/free_nodes.hpp"
 #include "modelling/sketch/polyline.hpp"
 
 namespace airclay {
@@ -37,33 +38,60 @@ struct Attachment {
   int curve = -1;
   double curve_along = 0;
   double miss = 0;  // how far the stroke passes from the curve there (a crossing's)
+  bool crossing = false;
+  glm::dvec3 curve_point{0.0};  // a crossing's nearest point on the curve
 };
+
+// A crossing this near a free node takes it (a split there would leave a curve too short to have
+// a direction); the curves' points are 2 mm apart.
+constexpr double kAtAFreeNodeMm = 2.0;
+
+// The node moves and the curves' ends there bend to follow.
+void move_node_bending(CurveNetwork& network, int node, const glm::dvec3& to, double snap) {
+  const std::vector<int> at = network.curves_at(node);
+  std::vector<std::vector<glm::dvec3>> bent;
+  for (int c : at) {
+    const NetworkCurve& curve = network.curve(c);
+    bent.push_back(bend_ends(curve.points, curve.from == node ? to : curve.points.front(), curve.to == node ? to : curve.points.back(), 4 * snap));
+  }
+  network.move_node(node, to);
+  for (std::size_t k = 0; k < at.size(); ++k) network.set_points(at[k], std::move(bent[k]));
+}
 
 // A stroke's end joining a node pulls it toward itself: the node goes to the mean of the ends that
 // met there (the curves already there bend to follow), so a corner drawn a little off each time
 // lands near where it was meant, not where the first stroke happened to end. An end within a
 // millimetre (the fit's tolerance) leaves the node alone.
 void settle_node(CurveNetwork& network, int node, const glm::dvec3& end, double snap) {
-  const std::vector<int> at = network.curves_at(node);
+  const std::size_t curves = network.curves_at(node).size();
   const glm::dvec3 p = network.nodes()[std::size_t(node)];
-  if (at.empty() || glm::length(end - p) < 1.0) return;  // within the fit's tolerance: leave it be
-  const glm::dvec3 moved = p + (end - p) / double(at.size() + 1);
-  std::vector<std::vector<glm::dvec3>> bent;
-  for (int c : at) {
-    const NetworkCurve& curve = network.curve(c);
-    bent.push_back(bend_ends(curve.points, curve.from == node ? moved : curve.points.front(),
-                             curve.to == node ? moved : curve.points.back(), 4 * snap));
-  }
-  network.move_node(node, moved);
-  for (std::size_t k = 0; k < at.size(); ++k) network.set_points(at[k], std::move(bent[k]));
+  if (curves == 0 || glm::length(end - p) < 1.0) return;  // within the fit's tolerance: leave it be
+  move_node_bending(network, node, p + (end - p) / double(curves + 1), snap);
 }
 
-int nearest_node(const CurveNetwork& network, const glm::dvec3& p, double within) {
+// Where the stroke crosses a curve (or a free node on it) the node goes to the middle between the
+// two, where it passes a dangling end (a T-junction drawn before the curve it stops at) the end
+// comes onto the stroke, and a node where k curves pass already moves 1/(k+1) of the way: each is
+// where the same strokes drawn in another order put it.
+void settle_crossings(CurveNetwork& network, const std::vector<Attachment>& attachments, const std::vector<std::size_t>& through,
+                      const std::vector<bool>& was_free, const std::vector<glm::dvec3>& stroke, double snap) {
+  for (std::size_t k = 0; k < attachments.size(); ++k) {
+    const Attachment& a = attachments[k];
+    if (!a.crossing || a.node < 0) continue;
+    const glm::dvec3 on_stroke = polyline_point(stroke, a.along), p = network.nodes()[std::size_t(a.node)];
+    if (a.curve >= 0) move_node_bending(network, a.node, 0.5 * (p + on_stroke), snap);
+    else if (was_free[k]) move_node_bending(network, a.node, 0.5 * (a.curve_point + on_stroke), snap);
+    else if (through[k] == 1) move_node_bending(network, a.node, on_stroke, snap);
+    else move_node_bending(network, a.node, p + (on_stroke - p) / (std::ceil(double(through[k]) / 2) + 1), snap);
+  }
+}
+
+int nearest_node(const CurveNetwork& network, const glm::dvec3& p, double within, double snap_for_free = -1) {
   int best = -1;
   double best_distance = within;
   for (std::size_t n = 0; n < network.nodes().size(); ++n) {
     const double d = glm::length(network.nodes()[n] - p);
-    if (d < best_distance) best_distance = d, best = int(n);
+    if (d < best_distance && !(snap_for_free > 0 && is_free_node(network, int(n), snap_for_free))) best_distance = d, best = int(n);
   }
   return best;
 }
@@ -71,7 +99,7 @@ int nearest_node(const CurveNetwork& network, const glm::dvec3& p, double within
 // The stroke's end at `p`: a node within snap, else a curve within snap, else free.
 Attachment attach_end(const CurveNetwork& network, const glm::dvec3& p, double along, double snap) {
   Attachment a{along};
-  if ((a.node = nearest_node(network, p, snap)) >= 0) return a;
+  if ((a.node = nearest_node(network, p, snap, snap)) >= 0) return a;  // a free node is only the curve through it
   double best = snap;
   for (std::size_t c = 0; c < network.curves().size(); ++c) {
     if (!polyline_bounds(network.curves()[c].points).near(p, best)) continue;
@@ -110,8 +138,11 @@ void trim_to_contact(const CurveNetwork& network, const std::vector<glm::dvec3>&
 Attachment on_curve(const CurveNetwork& network, int c, double curve_along, double stroke_along, double snap) {
   const NetworkCurve& curve = network.curve(c);
   const double length = polyline_length(curve.points);
-  if (curve_along < snap) return {stroke_along, curve.from};
-  if (curve_along > length - snap) return {stroke_along, curve.to};
+  // A free node is taken only where the stroke meets the curve at it (it then moves there).
+  const double from_snap = is_free_node(network, curve.from, snap) ? kAtAFreeNodeMm : snap;
+  const double to_snap = is_free_node(network, curve.to, snap) ? kAtAFreeNodeMm : snap;
+  if (curve_along < from_snap) return {stroke_along, curve.from};
+  if (curve_along > length - to_snap) return {stroke_along, curve.to};
   return {stroke_along, -1, c, curve_along};
 }
 
@@ -136,6 +167,8 @@ void refine_crossing(const std::vector<glm::dvec3>& stroke, const std::vector<do
 // than snap to a curve. A run that reaches into either end's snap distance is that end meeting the
 // curve (a T-junction, drawn a little short of the curve or past it), which the end's own snap
 // makes one node of: it is no crossing, or the curve would get two nodes a few millimetres apart.
+// Nor is a run that comes no nearer than half the snap distance: a ring between two meridians
+// near a pole runs within the snap of both without crossing either.
 std::vector<Attachment> crossings(const CurveNetwork& network, const std::vector<glm::dvec3>& stroke, double snap, bool closed) {
   std::vector<double> along(stroke.size(), 0.0);
   for (std::size_t i = 1; i < stroke.size(); ++i) along[i] = along[i - 1] + glm::length(stroke[i] - stroke[i - 1]);
@@ -152,10 +185,12 @@ std::vector<Attachment> crossings(const CurveNetwork& network, const std::vector
     std::size_t best_i = 0;
     bool at_an_end = false;
     auto close_run = [&] {
-      if (std::isfinite(best) && !at_an_end) {
-        refine_crossing(stroke, along, best_i, points, best_q, best_along, best);
+      if (std::isfinite(best) && !at_an_end) refine_crossing(stroke, along, best_i, points, best_q, best_along, best);
+      if (best < snap / 2 && !at_an_end) {
         out.push_back(on_curve(network, int(c), best_q.along, best_along, snap));
         out.back().miss = best;
+        out.back().crossing = true;
+        out.back().curve_point = best_q.point;
       }
       best = std::numeric_limits<double>::infinity();
       at_an_end = false;
@@ -270,6 +305,7 @@ StrokeEdit add_fitted(CurveNetwork& network, std::vector<glm::dvec3> stroke, boo
   const bool closed = is_closed_stroke(stroke, snap);
   if (closed) stroke = close_loop(stroke, snap), length = polyline_length(stroke);
   StrokeEdit edit;
+  const std::size_t curves_before = network.curves().size();
   if (!closed && (edit.redrawn = try_oversketch(network, stroke, snap)) >= 0) return edit;
 
   auto by_along = [](const Attachment& a, const Attachment& b) { return a.along < b.along; };
@@ -304,16 +340,27 @@ StrokeEdit add_fitted(CurveNetwork& network, std::vector<glm::dvec3> stroke, boo
     attachments.push_back(end);
   }
   std::sort(attachments.begin(), attachments.end(), by_along);
-  // Attachments closer along the stroke than half the snap distance are one (a node wins), unless
-  // the stroke crosses two curves each nearer than half the way between the crossings: curves
-  // drawn close on purpose (meridians near a pole) keep a node each.
-  auto distinct = [](const Attachment& a, const Attachment& b) {
-    return a.curve >= 0 && b.curve >= 0 && a.curve != b.curve && std::max(a.miss, b.miss) < (b.along - a.along) / 2;
+  // Attachments closer along the stroke than half the snap distance are one, unless the stroke
+  // crosses two curves (not two pieces of one) each nearer than half the way between the
+  // crossings: curves drawn close on purpose (meridians near a pole) keep a node each.
+  auto distinct = [&](const Attachment& a, const Attachment& b) {
+    if (a.curve < 0 || b.curve < 0 || a.curve == b.curve || std::max(a.miss, b.miss) >= (b.along - a.along) / 2) return false;
+    // Two pieces of one line (running on into each other at a node) are the same crossing.
+    const NetworkCurve &p = network.curve(a.curve), &q = network.curve(b.curve);
+    for (int n : {p.from, p.to})
+      if ((n == q.from || n == q.to) && runs_on(p, q, n)) return false;
+    return true;
+  };
+  // A node wins over a point on a curve, but a free node loses to a crossing: the curve past a free
+  // node passes the stroke there too, where it really crosses.
+  auto wins = [&](const Attachment& x, const Attachment& over) {
+    if (x.node >= 0 && over.node < 0) return !(over.curve >= 0 && is_free_node(network, x.node, snap));
+    return x.curve >= 0 && over.node >= 0 && is_free_node(network, over.node, snap);
   };
   std::vector<Attachment> merged;
   for (const Attachment& a : attachments) {
     if (!merged.empty() && a.along - merged.back().along < snap / 2 && !distinct(merged.back(), a)) {
-      if (merged.back().node < 0 && a.node >= 0) merged.back().node = a.node, merged.back().curve = -1;
+      if (wins(a, merged.back())) merged.back() = a;
       continue;
     }
     merged.push_back(a);
@@ -331,15 +378,24 @@ StrokeEdit add_fitted(CurveNetwork& network, std::vector<glm::dvec3> stroke, boo
       std::sort(merged.begin(), merged.end(), by_along);
     }
   }
+  std::vector<std::size_t> through;  // the curve ends at each attachment's node before the stroke
+  std::vector<bool> was_free;
+  for (const Attachment& a : merged) {
+    through.push_back(a.node >= 0 ? network.curves_at(a.node).size() : 0);
+    was_free.push_back(a.node >= 0 && is_free_node(network, a.node, snap));
+  }
   resolve(network, merged, stroke);
+  settle_crossings(network, merged, through, was_free, stroke, snap);
   if (closed) merged.push_back({length, merged.front().node});
   for (std::size_t k = 0; k + 1 < merged.size(); ++k) {
     const Attachment &a = merged[k], &b = merged[k + 1];
     if (a.node == b.node || b.along - a.along < 1e-9) continue;
     std::vector<glm::dvec3> piece = polyline_part(stroke, a.along, b.along);
     piece = bend_ends(std::move(piece), network.nodes()[std::size_t(a.node)], network.nodes()[std::size_t(b.node)], 4 * snap);
-    edit.added.push_back(network.add_curve(a.node, b.node, std::move(piece), sharp));
+    network.add_curve(a.node, b.node, std::move(piece), sharp);
   }
+  settle_free_nodes(network, snap);
+  edit.added = int(network.curves().size()) - int(curves_before);
   return edit;
 }
 
@@ -363,7 +419,7 @@ StrokeEdit add_stroke(CurveNetwork& network, const std::vector<glm::dvec3>& stro
   std::vector<glm::dvec3> mirrored;
   for (const glm::dvec3& p : polyline) mirrored.push_back(plane->mirror(p));
   const StrokeEdit mirror = add_fitted(network, mirrored, sharp, options);
-  edit.added.insert(edit.added.end(), mirror.added.begin(), mirror.added.end());
+  edit.added += mirror.added;
   return edit;
 }
 

@@ -18,8 +18,10 @@ struct SketchOptions {
 };
 
 struct StrokeEdit {
-  std::vector<int> added;   // curves made from the stroke (and its mirror)
-  int redrawn = -1;         // the curve an oversketch changed, or -1
+  // Curves the network gained (the stroke's pieces, and its mirror's, less those joined where it
+  // settled free nodes): the pieces' indices do not outlive that.
+  int added = 0;
+  int redrawn = -1;  // the curve an oversketch changed, or -1
 };
 
 // A stroke that closes on itself: its ends within `snap_mm`, and at least four times that long.
