@@ -44,6 +44,7 @@ void add_display_object(Scene& scene, const std::string& name, const std::shared
 SketchTool::SketchTool() : builder_(std::make_unique<SurfaceBuilder>()) {}
 SketchTool::~SketchTool() {
   if (job_.valid()) job_.wait();
+  if (check_.valid()) check_.wait();
 }
 
 void SketchTool::begin_stroke() { stroke_.clear(); }
@@ -56,7 +57,10 @@ void SketchTool::adopt(const CurveNetwork& network, Entity shown_in) {
 
 void SketchTool::forget() {
   if (job_.valid()) job_.wait();
+  if (check_.valid()) check_.wait();
   job_ = {};
+  check_ = {};
+  checked_.reset();
   builder_ = std::make_unique<SurfaceBuilder>();
   network_ = CurveNetwork{};
   built_revision_ = ++revision_;
@@ -106,7 +110,7 @@ void SketchTool::toggle_sharp_selected(Scene& scene, CommandStack& commands) {
 
 const SketchSurface* SketchTool::current_surface() const {
   // Built from the network as it is: no rebuild under way and none due.
-  return surface_ && !computing() && built_revision_ == revision_ ? &*surface_ : nullptr;
+  return surface_ && !rebuilding() && built_revision_ == revision_ ? &surface_->surface : nullptr;
 }
 
 void SketchTool::open_face_at(Scene& scene, CommandStack& commands, const glm::dvec3& origin, const glm::dvec3& direction) {
@@ -246,14 +250,12 @@ void SketchTool::clear(Scene& scene, CommandStack& commands) {
 void SketchTool::poll(Scene& scene) {
   if (job_.valid() && job_.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
     try {
-      Built built = job_.get();
-      surface_ = std::move(built.surface);
-      defects_ = std::move(built.defects);
+      surface_ = std::make_shared<const Built>(job_.get());
+      defects_.clear();
       error_.clear();
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - job_started_).count();
       notices_.push_back("surface updated: " + status() + " in " + std::to_string(int(ms)) + " ms (" +
                          std::to_string(builder_->faces_rebuilt()) + " faces rebuilt)");
-      if (!defects_.empty()) notices_.push_back("the surface is not sound: " + describe_defects(defects_));
     } catch (const std::exception& e) {  // bad input, and anything else: the window goes on
       surface_.reset();
       defects_.clear();
@@ -262,6 +264,24 @@ void SketchTool::poll(Scene& scene) {
     }
     show_ = true;
   }
+  if (check_.valid() && check_.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
+    Check check = check_.get();
+    if (check.of == surface_) {  // not replaced while it was checked
+      defects_ = std::move(check.defects);
+      checked_ = check.of;
+      if (!defects_.empty()) notices_.push_back("the surface is not sound: " + describe_defects(defects_));
+    }
+  }
+  if (!check_.valid() && surface_ && checked_ != surface_)
+    check_ = std::async(std::launch::async, [built = surface_] {
+      Check check{built, {}};
+      try {
+        check.defects = surface_defects(built->network, built->surface);
+      } catch (const std::exception& e) {  // a check that cannot finish says so as a defect
+        check.defects.push_back({std::string("not checked: ") + e.what(), glm::dvec3(0.0)});
+      }
+      return check;
+    });
   if (!job_.valid() && (built_revision_ != revision_ || built_levels_ != modes.levels)) {
     built_revision_ = revision_;
     built_levels_ = modes.levels;
@@ -274,8 +294,7 @@ void SketchTool::poll(Scene& scene) {
       job_started_ = std::chrono::steady_clock::now();
       // One job at a time uses the builder: it keeps the faces the change did not reach.
       job_ = std::async(std::launch::async, [network = network_, levels = modes.levels, builder = builder_.get()] {
-        Built built{builder->update(network, {levels, 4}), {}};
-        built.defects = surface_defects(network, built.surface);
+        Built built{builder->update(network, {levels, 4}), network};
         return built;
       });
     }
@@ -290,7 +309,7 @@ void SketchTool::poll(Scene& scene) {
     return;
   }
   auto asset = std::make_shared<MeshAsset>();
-  asset->mesh = surface_->surface;
+  asset->mesh = surface_->surface.surface;
   if (MeshComponent* mesh = alive ? scene.registry.get<MeshComponent>(entity_) : nullptr) {
     mesh->asset = asset;
     return;
@@ -357,8 +376,9 @@ std::vector<std::string> SketchTool::take_notices() {
 
 std::string SketchTool::status() const {
   std::string s = std::to_string(network_.curves().size()) + " curves";
-  if (surface_) s += ", " + std::to_string(surface_->faces.faces.size()) + " faces, surface " + std::to_string(surface_->surface.n_faces()) + " quads";
-  if (computing()) s += " (updating...)";
+  if (surface_) s += ", " + std::to_string(surface_->surface.faces.faces.size()) + " faces, surface " + std::to_string(surface_->surface.surface.n_faces()) + " quads";
+  if (rebuilding()) s += " (updating...)";
+  else if (surface_ && !checked()) s += " (checking...)";
   if (selected_ >= 0) s += "; curve " + std::to_string(selected_) + (network_.curve(selected_).sharp ? " (sharp)" : "") + " selected";
   if (!error_.empty()) s += "; " + error_;
   return s;

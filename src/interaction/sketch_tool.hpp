@@ -1,8 +1,10 @@
 // Sketching in the application (issue 8): strokes from the mouse (on a drawing plane that faces the
 // camera through its target) or the pen (tip switch down) go into the curve network as they end;
 // each stroke is one undoable step; the surface is rebuilt in the background after every change (the
-// window keeps drawing) and shown as the scene object "sketch". The network and the stroke under
-// way are drawn as tubes (smooth curves blue, sharp red) in a preview of the scene.
+// window keeps drawing) and shown as the scene object "sketch" as soon as it is built; its check
+// (does it cross itself, miss its curves) follows in the background, and its defects are shown when
+// it ends. The network and the stroke under way are drawn as tubes (smooth curves blue, sharp red)
+// in a preview of the scene.
 #pragma once
 
 #include <chrono>
@@ -62,7 +64,8 @@ class SketchTool {
   void delete_selected(Scene& scene, CommandStack& commands);
 
   // Call once a frame: starts a rebuild when the network changed and picks up a finished one,
-  // putting the surface into the scene's "sketch" object (made when first needed).
+  // putting the surface into the scene's "sketch" object (made when first needed); then starts
+  // the check of a surface shown and picks up its defects.
   void poll(Scene& scene);
   // The scene with the network and the stroke under way drawn in, and a small marker where the
   // mouse would draw (if given).
@@ -81,11 +84,14 @@ class SketchTool {
   void set_network(const CurveNetwork& network);  // for the commands' undo and redo
   std::string status() const;                     // one line for the panel
   std::vector<std::string> take_notices();        // rebuilds finished and errors since the last call
-  bool computing() const { return job_.valid(); }
-  const std::optional<SketchSurface>& surface() const { return surface_; }
+  bool computing() const { return job_.valid() || check_.valid(); }  // a rebuild or a check under way
+  bool rebuilding() const { return job_.valid(); }
+  const SketchSurface* surface() const { return surface_ ? &surface_->surface : nullptr; }
   // What is wrong with the surface shown (it crosses itself, a 2-sided face, a curve missed), found
-  // with it in the background; the window marks each place and the panel says what.
+  // after it in the background (empty until then: checked() says); the window marks each place and
+  // the panel says what.
   const std::vector<SurfaceDefect>& defects() const { return defects_; }
+  bool checked() const { return surface_ && checked_ == surface_; }
 
  private:
   void change(Scene& scene, CommandStack& commands, CurveNetwork after, const std::string& name);
@@ -107,11 +113,17 @@ class SketchTool {
   std::unique_ptr<SurfaceBuilder> builder_;
   struct Built {
     SketchSurface surface;
-    std::vector<SurfaceDefect> defects;
+    CurveNetwork network;  // it was built from
   };
   std::future<Built> job_;
+  std::shared_ptr<const Built> surface_;
+  struct Check {
+    std::shared_ptr<const Built> of;
+    std::vector<SurfaceDefect> defects;
+  };
+  std::future<Check> check_;
+  std::shared_ptr<const Built> checked_;  // the surface defects_ belong to
   std::vector<SurfaceDefect> defects_;
-  std::optional<SketchSurface> surface_;
   // surface_ when it is the network's as it is now (the face indices of a stale one would be wrong).
   const SketchSurface* current_surface() const;
   std::string error_;

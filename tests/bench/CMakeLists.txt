@@ -35,7 +35,7 @@ target_include_directories(bench_deform PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(bench_deform PRIVATE AIRCLAY_CGAL_DATA="${CGAL_DATA_DIR}" AIRCLAY_SHARED_DATA="${SHARED_DATA_DIR}")
 
 add_executable(bench_sketch bench_sketch.cpp)
-target_link_libraries(bench_sketch PRIVATE airclay_modelling benchmark::benchmark)
+target_link_libraries(bench_sketch PRIVATE airclay_interaction benchmark::benchmark)
 target_include_directories(bench_sketch PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 foreach(bench bench_core bench_render bench_stereo bench_input bench_pen bench_boolean bench_deform bench_sketch)

@@ -3,7 +3,11 @@
 // stroke added across a face, the surface brought up to date. The network's parts timed apart.
 #include <benchmark/benchmark.h>
 
+#include <chrono>
+#include <thread>
+
 #include "core/error.hpp"
+#include "interaction/sketch_tool.hpp"
 
 #include "modelling/sketch/network_editing.hpp"
 #include "modelling/sketch/network_faces.hpp"
@@ -66,6 +70,53 @@ void BM_SketchAddCurveIncremental(benchmark::State& state) {
   state.counters["faces_rebuilt"] = double(rebuilt);
 }
 BENCHMARK(BM_SketchAddCurveIncremental)->Arg(3)->Unit(benchmark::kMillisecond);
+
+// The window's own path for the same curve: the stroke ends in the sketch tool (one command), the
+// tool's background rebuild is polled for as each window frame polls, the surface goes into the
+// scene and the preview's tubes are made again (range 1 = 0: timed to there, what the user waits
+// for); then the tool's check of that surface (self-crossings, 2-sided faces, missed curves)
+// follows in the background (range 1 = 1: timed until its defects are in too). What the window adds
+// past this is drawing and uploading the mesh.
+void draw_in(SketchTool& tool, Scene& scene, CommandStack& commands, const std::vector<glm::dvec3>& stroke) {
+  tool.begin_stroke();
+  for (const glm::dvec3& p : stroke) tool.add_point(p);
+  tool.end_stroke(scene, commands);
+}
+
+void poll_while(SketchTool& tool, Scene& scene, bool (SketchTool::*busy)() const) {
+  tool.poll(scene);
+  while ((tool.*busy)()) {
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+    tool.poll(scene);
+  }
+}
+
+void BM_SketchToolAddCurveAsTheWindowDoes(benchmark::State& state) {
+  Scene scene;
+  CommandStack commands;
+  SketchTool tool;
+  tool.modes.levels = int(state.range(0));
+  const bool until_checked = state.range(1) != 0;
+  for (const auto& stroke : test::globe_strokes(80, 6, 4)) draw_in(tool, scene, commands, stroke);
+  poll_while(tool, scene, &SketchTool::computing);
+  const std::size_t curves = tool.network().curves().size();
+  const std::vector<glm::dvec3> stroke = diagonal();
+  for (auto _ : state) {
+    draw_in(tool, scene, commands, stroke);
+    poll_while(tool, scene, &SketchTool::rebuilding);
+    benchmark::DoNotOptimize(tool.preview(scene));
+    if (until_checked) poll_while(tool, scene, &SketchTool::computing);
+    state.PauseTiming();
+    poll_while(tool, scene, &SketchTool::computing);
+    if (!tool.surface() || !tool.checked() || !tool.defects().empty()) state.SkipWithError("the globe's surface is missing or not sound");
+    commands.undo(scene);
+    poll_while(tool, scene, &SketchTool::computing);
+    benchmark::DoNotOptimize(tool.preview(scene));
+    state.ResumeTiming();
+  }
+  state.counters["curves"] = double(curves);
+}
+BENCHMARK(BM_SketchToolAddCurveAsTheWindowDoes)->ArgNames({"levels", "checked"})->Args({3, 0})->Args({3, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_SketchAddStroke(benchmark::State& state) {
   const CurveNetwork start = globe();
