@@ -3,6 +3,7 @@
 // is, the curves interpolated, creases on sharp curves only.
 #include <gtest/gtest.h>
 
+#include <iostream>
 #include <map>
 
 #include "core/error.hpp"
@@ -113,8 +114,10 @@ TEST(SketchSurface, AddingACurveRebuildsOnlyTheFacesAroundIt) {
   // Near what a rebuild from nothing gives (the far faces did not relax again).
   EXPECT_NEAR(stats.volume, mesh_stats(surface_network(network, {2, 4}).surface).volume, 0.005 * stats.volume);
   // Beyond the faces the change reached and their neighbours (faces here are some 60 mm across) the
-  // surface is exactly as it was: every point of the old one more than 120 mm from the new curve
-  // lies on the new one. (Fitting afresh everywhere would move them by a few tenths of a micrometre.)
+  // surface stays as it was: every point of the old one more than 120 mm from the new curve lies
+  // within a nanometre of the new one (the curves' fit carries the control net a few rings beyond
+  // the faces it refits, by less than that there; fitting afresh everywhere would move them by a
+  // few tenths of a micrometre).
   const FaceBvh new_surface(after.surface);
   double far_moved = 0, near_moved = 0;
   for (auto v : before.surface.vertices()) {
@@ -123,7 +126,7 @@ TEST(SketchSurface, AddingACurveRebuildsOnlyTheFacesAroundIt) {
     double& m = project_to_polyline(across, p).distance > 120 ? far_moved : near_moved;
     m = std::max(m, moved);
   }
-  EXPECT_LT(far_moved, 1e-9);
+  EXPECT_LT(far_moved, 1e-6);
   EXPECT_GT(near_moved, 0.5);  // and near it, it did change
 }
 
@@ -292,6 +295,56 @@ TEST(SketchGlobes, MeridiansAndRingsCloserThanTheSnapKeepANodeAtEveryCrossing) {
     EXPECT_GT(signed_volume(surface.surface), 0.9 * 4.0 / 3.0 * M_PI * r * r * r) << "the outside out, and round";
     EXPECT_TRUE(surface_defects(network, surface).empty()) << describe_defects(surface_defects(network, surface));
   }
+}
+
+}  // namespace
+}  // namespace airclay
+
+namespace airclay {
+namespace {
+
+// A soap bar (|x/60|^4 + |y/40|^4 + |z/25|^4 = 1) drawn as its sections in the three axis planes and
+// two rings at z = -16 and 16: a smooth shape whose faces 0.6 mm apart turn by a degree or two.
+// Across its smooth curves the surface must not ridge: moving only the curves' control points gave
+// 35 degrees at level 3 (along the equator, where the bar is widest); carrying the control net
+// beside them gives 18. Issue 30 asks for a few degrees: this holds the ground gained.
+TEST(SketchSmoothness, ASoapBarRidgesLessAlongItsSmoothCurves) {
+  auto on_bar = [](const glm::dvec3& d) {
+    return d * std::pow(std::pow(std::abs(d.x / 60), 4) + std::pow(std::abs(d.y / 40), 4) + std::pow(std::abs(d.z / 25), 4), -0.25);
+  };
+  auto loop = [&](const glm::dvec3& u, const glm::dvec3& v, double scale, double z) {
+    std::vector<glm::dvec3> out;
+    for (int i = 0; i <= 400; ++i) {
+      const double t = 2 * M_PI * i / 400 + 0.05;
+      const glm::dvec3 p = on_bar(std::cos(t) * u + std::sin(t) * v);
+      out.push_back(scale == 1 ? p : glm::dvec3(p.x * scale, p.y * scale, z));
+    }
+    return out;
+  };
+  CurveNetwork network;
+  add_stroke(network, loop({1, 0, 0}, {0, 0, 1}, 1, 0), false);
+  add_stroke(network, loop({0, 1, 0}, {0, 0, 1}, 1, 0), false);
+  add_stroke(network, loop({1, 0, 0}, {0, 1, 0}, 1, 0), false);
+  for (const double z : {-16.0, 16.0}) add_stroke(network, loop({1, 0, 0}, {0, 1, 0}, std::pow(1 - std::pow(16.0 / 25, 4), 0.25), z), false);
+  const SketchSurface surface = surface_network(network);
+  ASSERT_EQ(surface.faces.faces.size(), 16u);
+  std::map<std::pair<int, int>, bool> on_curve;
+  for (const auto& e : surface.curve_edges) on_curve[{std::min(e.a, e.b), std::max(e.a, e.b)}] = true;
+  const Mesh& mesh = surface.surface;
+  double across_curves = 0;
+  for (auto e : mesh.edges()) {
+    const auto h = mesh.halfedge_handle(e, 0);
+    const int a = mesh.from_vertex_handle(h).idx(), b = mesh.to_vertex_handle(h).idx();
+    if (!on_curve.count({std::min(a, b), std::max(a, b)})) continue;
+    bool near_node = false;  // where three or four curves meet no smooth surface passes all at once
+    for (const glm::dvec3& n : network.nodes()) near_node = near_node || glm::length(to_glm(mesh.point(mesh.from_vertex_handle(h))) - n) < 6;
+    if (near_node) continue;
+    const Vec3 na = mesh.calc_face_normal(mesh.face_handle(h)), nb = mesh.calc_face_normal(mesh.opposite_face_handle(h));
+    across_curves = std::max(across_curves, std::acos(std::clamp(OpenMesh::dot(na, nb) / (na.norm() * nb.norm()), -1.0, 1.0)) * 180 / M_PI);
+  }
+  std::cout << "  largest bend across a smooth curve: " << across_curves << " degrees\n";
+  EXPECT_LT(across_curves, 20);
+  EXPECT_TRUE(surface_defects(network, surface).empty()) << describe_defects(surface_defects(network, surface));
 }
 
 }  // namespace

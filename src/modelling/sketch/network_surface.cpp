@@ -17,6 +17,11 @@
 namespace airclay {
 namespace {
 
+// How far the fit of the curves carries the control net beside them (rings at the last level but
+// one): 4 took the soap bar's ridge along a smooth curve from 35 to 18 degrees at level 3; more
+// rings gain little (16.3 at 8).
+constexpr int kSpreadRings = 4;
+
 namespace Far = OpenSubdiv::Far;
 
 // An edge lying on a network curve: its vertices (a at `from`) and the stretch of curve it spans.
@@ -145,15 +150,48 @@ std::shared_ptr<const Far::TopologyRefiner> refiner_of(TaggedMesh& mesh, const C
 }
 
 // Control points given in `frozen` stay as given (an unchanged part's, from the last update).
+// With `spread` > 0 the fit of the curve vertices carries the control net beside them: each
+// off-curve control point moves by the curve points' moves smoothed out over `spread` rings (each
+// ring the mean of its neighbours'), so the limit stays smooth across a curve (moving the curve's
+// control points alone raised a ridge along it, higher at each level). The moves are a function of
+// the curve points' alone, so an unchanged part whose curve points are frozen comes out the same.
 std::vector<glm::dvec3> fit_limit(TaggedMesh& mesh, const CurveNetwork& network, bool all_vertices,
-                                  const std::vector<std::optional<glm::dvec3>>& frozen = {}) {
+                                  const std::vector<std::optional<glm::dvec3>>& frozen = {}, int spread = 0) {
   const std::shared_ptr<const Far::TopologyRefiner> refiner = refiner_of(mesh, network);
   const Far::PrimvarRefinerReal<double> primvar(*refiner);
   std::vector<OsdPoint> control = osd_points(mesh.positions, mesh.positions.size()), limit(mesh.positions.size());
   const std::vector<glm::dvec3> target = mesh.positions;
   for (std::size_t v = 0; v < frozen.size(); ++v)
     if (frozen[v]) control[v] = {{frozen[v]->x, frozen[v]->y, frozen[v]->z}};
+  std::vector<std::vector<int>> neighbours;
+  if (spread > 0) {
+    neighbours.resize(control.size());
+    for (const auto& f : mesh.faces)
+      for (std::size_t k = 0; k < f.size(); ++k) {
+        const int a = f[k], b = f[(k + 1) % f.size()];
+        neighbours[std::size_t(a)].push_back(b), neighbours[std::size_t(b)].push_back(a);
+      }
+  }
+  std::vector<glm::dvec3> moved(control.size()), next;
+  auto carry = [&] {
+    for (std::size_t v = 0; v < control.size(); ++v)
+      moved[v] = mesh.on_curve[v] ? glm::dvec3(control[v].p[0], control[v].p[1], control[v].p[2]) - target[v] : glm::dvec3(0.0);
+    for (int ring = 0; ring < spread; ++ring) {
+      next = moved;
+      for (std::size_t v = 0; v < control.size(); ++v) {
+        if (mesh.on_curve[v] || neighbours[v].empty()) continue;
+        glm::dvec3 sum(0.0);
+        for (int w : neighbours[v]) sum += moved[std::size_t(w)];
+        next[v] = sum / double(neighbours[v].size());
+      }
+      moved.swap(next);
+    }
+    for (std::size_t v = 0; v < control.size(); ++v)
+      if (!mesh.on_curve[v])
+        for (int k = 0; k < 3; ++k) control[v].p[k] = target[v][k] + moved[v][k];
+  };
   for (int iteration = 0; iteration < 50; ++iteration) {
+    if (spread > 0) carry();
     primvar.Limit(control, limit);
     double worst = 0;
     for (std::size_t v = 0; v < control.size(); ++v) {
@@ -167,6 +205,7 @@ std::vector<glm::dvec3> fit_limit(TaggedMesh& mesh, const CurveNetwork& network,
     }
     if (worst < 1e-3) break;  // a micrometre
   }
+  if (spread > 0) carry();
   primvar.Limit(control, limit);
   std::vector<glm::dvec3> out;
   for (std::size_t v = 0; v < control.size(); ++v) {
@@ -352,7 +391,7 @@ SketchSurface SurfaceBuilder::update(const CurveNetwork& network, const SurfaceO
       if ((at_from && region_node[std::size_t(curve.from)]) || (at_to && region_node[std::size_t(curve.to)])) continue;
       if (const auto it = level_control_.find(key(mesh.curve_at[v])); it != level_control_.end()) level_frozen[v] = it->second;
     }
-    fit_limit(mesh, network, false, level_frozen);
+    fit_limit(mesh, network, false, level_frozen, kSpreadRings);
     level_control_.clear();
     for (std::size_t v = 0; v < mesh.positions.size(); ++v)
       if (mesh.curve_at[v].first >= 0) level_control_[key(mesh.curve_at[v])] = mesh.positions[v];
