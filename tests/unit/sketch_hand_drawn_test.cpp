@@ -1,5 +1,6 @@
 // Networks drawn as a hand draws them, from shapes whose truth is known: a globe, a torus, a box
-// with sections drawn as closed strokes, a house with gables, a curved open sheet of T-junctions.
+// with sections drawn as closed strokes, a house with gables, a curved open sheet of T-junctions,
+// and a car's body drawn in half with the symmetry plane on.
 // Every stroke wobbles (0.6 mm) and is noisy (0.15 mm a sample); straight edges end up to 3 mm
 // short of or past their corners; each network is drawn in three orders (as listed, backwards with
 // every stroke reversed, shuffled). Each must come out as the faces meant, closed (or open with
@@ -9,6 +10,7 @@
 #include <algorithm>
 #include <functional>
 #include <map>
+#include <optional>
 #include <random>
 
 #include "core/bvh.hpp"
@@ -31,9 +33,11 @@ struct HandDrawn {
   std::map<std::size_t, int> face_sides;  // sides -> faces
   bool closed = true;
   long genus = 0;
-  // Distance of a point from the shape drawn, and how far the surface may stray from it.
+  // Distance of a point from the shape drawn, and how far the surface may stray from it (none for
+  // a shape known only by its curves: its box is held to the drawn strokes' instead).
   std::function<double(const glm::dvec3&)> distance;
   double within_mm;
+  std::optional<SymmetryPlane> symmetry = std::nullopt;
 };
 
 // A straight edge from p to q drawn as a hand does: each end up to 3 mm short or past.
@@ -135,6 +139,31 @@ HandDrawn curved_sheet() {
           [r](const glm::dvec3& p) { return std::abs(glm::length(glm::dvec2(p.x, p.y)) - r); }, 2.0};
 }
 
+// A car's body drawn as a designer draws one, with the symmetry plane x = 0 on: five half
+// sections from the bottom's centre line out and up over the shoulder to the roof's (each drawn
+// 2 mm past the plane), and three lines along it (bottom, shoulder, roof), the roof rising to the
+// middle. The mirror closes each section and doubles the shoulder.
+HandDrawn car() {
+  auto height = [](double z) { return 45 + 15 * std::sin(M_PI * z / 200); };
+  Strokes strokes;
+  unsigned seed = 80;
+  for (const double z : {0.0, 50.0, 100.0, 150.0, 200.0}) {
+    std::vector<glm::dvec3> half;
+    for (int i = 0; i <= 120; ++i) {
+      const double t = -M_PI / 2 + M_PI * i / 120, c = std::cos(t), s = std::sin(t);
+      half.push_back({40 * std::sqrt(std::abs(c)), height(z) / 2 * (1 + std::copysign(std::sqrt(std::abs(s)), s)), z});
+    }
+    half.front().x = half.back().x = -2;
+    strokes.push_back(test::drawn(half, hand(++seed)));
+  }
+  for (const auto& [x, y] : std::vector<std::pair<double, double>>{{0, 0}, {40, 0.5}, {0, 1}}) {
+    std::vector<glm::dvec3> line;
+    for (int z = -2; z <= 202; ++z) line.push_back({x, y * height(z), double(z)});
+    strokes.push_back(test::drawn(line, hand(++seed)));
+  }
+  return {"car with a symmetry plane", strokes, false, {{4, 18}}, true, 0, {}, 0, SymmetryPlane{{0, 0, 0}, {1, 0, 0}}};
+}
+
 std::vector<Strokes> three_orders(const Strokes& strokes) {
   Strokes backwards(strokes.rbegin(), strokes.rend());
   for (auto& s : backwards) std::reverse(s.begin(), s.end());
@@ -147,11 +176,12 @@ std::vector<Strokes> three_orders(const Strokes& strokes) {
 TEST(HandDrawnNetworks, EachShapeComesOutAsTheFacesMeantInEveryOrder) {
   // The surface may stray from the shape by the hand's wobble and where faces between curves
   // sag toward their chords (the globe's, 45 degrees wide on a sphere of 80 mm, most).
-  for (const HandDrawn& shape : {globe(), torus(), box_with_sections(), house(), curved_sheet()}) {
+  for (const HandDrawn& shape : {globe(), torus(), box_with_sections(), house(), curved_sheet(), car()}) {
     int order = 0;
     for (const Strokes& strokes : three_orders(shape.strokes)) {
       SCOPED_TRACE(shape.name + ", order " + std::to_string(order++));
       CurveNetwork network;
+      network.set_symmetry(shape.symmetry);
       for (const auto& s : strokes) add_stroke(network, s, shape.sharp);
       const SketchSurface surface = surface_network(network);
       std::map<std::size_t, int> sides;
@@ -165,10 +195,30 @@ TEST(HandDrawnNetworks, EachShapeComesOutAsTheFacesMeantInEveryOrder) {
       EXPECT_TRUE(surface_defects(network, surface).empty()) << describe_defects(surface_defects(network, surface));
       EXPECT_LT(surface.max_interpolation_error_mm, 1.5);
       double farthest = 0;
-      for (auto v : surface.surface.vertices()) farthest = std::max(farthest, shape.distance(to_glm(surface.surface.point(v))));
-      EXPECT_LT(farthest, shape.within_mm) << "the surface strays " << farthest << " mm from the shape drawn";
-      std::cout << "  " << shape.name << ", order " << order - 1 << ": " << farthest << " mm from the shape at most, curves missed by "
-                << surface.max_interpolation_error_mm << " mm at most\n";
+      if (shape.distance) {
+        for (auto v : surface.surface.vertices()) farthest = std::max(farthest, shape.distance(to_glm(surface.surface.point(v))));
+        EXPECT_LT(farthest, shape.within_mm) << "the surface strays " << farthest << " mm from the shape drawn";
+      } else {
+        Bounds drawn;
+        for (const auto& s : strokes)
+          for (const glm::dvec3& p : s) {
+            drawn.extend(to_vec3(p));
+            if (shape.symmetry) drawn.extend(to_vec3(shape.symmetry->mirror(p)));
+          }
+        // Across the body (x, y) the box is the strokes'; along it (z) the caps round outward from
+        // the smooth end sections (measured 6.3 mm past them; the lines' ends run 2 mm past).
+        for (int k = 0; k < 3; ++k)
+          farthest = std::max({farthest, std::abs(stats.bbox.min[k] - drawn.min[k]), std::abs(stats.bbox.max[k] - drawn.max[k])});
+        for (int k = 0; k < 2; ++k) {
+          EXPECT_NEAR(stats.bbox.min[k], drawn.min[k], 3.0) << "axis " << k;
+          EXPECT_NEAR(stats.bbox.max[k], drawn.max[k], 3.0) << "axis " << k;
+        }
+        EXPECT_NEAR(stats.bbox.min[2], drawn.min[2], 8.0);
+        EXPECT_NEAR(stats.bbox.max[2], drawn.max[2], 8.0);
+      }
+      std::cout << "  " << shape.name << ", order " << order - 1 << ": " << farthest
+                << (shape.distance ? " mm from the shape at most" : " mm between the surface's box and the strokes' at most")
+                << ", curves missed by " << surface.max_interpolation_error_mm << " mm at most\n";
     }
   }
 }
