@@ -3,8 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <map>
+#include <numeric>
 #include <random>
+#include <set>
 
 #include "core/error.hpp"
 #include "core/mesh_checks.hpp"
@@ -364,6 +367,74 @@ TEST(DrawingOrder, LoopsGetNodesOnlyWhereCurvesMeetThemInAnyOrder) {
     for (int k = 0; k < 12; ++k) {
       SCOPED_TRACE("random order " + std::to_string(k));
       expect_same_shape(first, drawn_in_order(shuffled(shape.strokes, rng)));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace airclay
+
+namespace airclay {
+namespace {
+
+// The same network with its nodes and curves numbered otherwise (holes and node axes following).
+CurveNetwork renumbered(const CurveNetwork& network, std::mt19937& rng) {
+  std::vector<int> nodes(network.nodes().size()), curves(network.curves().size());
+  std::iota(nodes.begin(), nodes.end(), 0);
+  std::iota(curves.begin(), curves.end(), 0);
+  std::shuffle(nodes.begin(), nodes.end(), rng);
+  std::shuffle(curves.begin(), curves.end(), rng);
+  std::vector<int> node_to(nodes.size()), curve_to(curves.size());
+  CurveNetwork out;
+  for (int old : nodes) {
+    node_to[std::size_t(old)] = out.add_node(network.nodes()[std::size_t(old)]);
+    out.set_node_axis(node_to[std::size_t(old)], network.node_axis(old));
+  }
+  for (int old : curves) {
+    const NetworkCurve& c = network.curve(old);
+    curve_to[std::size_t(old)] = out.add_curve(node_to[std::size_t(c.from)], node_to[std::size_t(c.to)], c.points, c.sharp);
+  }
+  for (std::vector<int> hole : network.holes()) {
+    for (int& c : hole) c = curve_to[std::size_t(c)];
+    std::sort(hole.begin(), hole.end());
+    out.add_hole(hole);
+  }
+  out.set_symmetry(network.symmetry());
+  out.set_flipped(network.flipped());
+  return out;
+}
+
+// The faces are a function of the network, not of the order its nodes and curves were made in:
+// the gallery's networks and a box with three holes, two of them skinned, each renumbered 20 times.
+TEST(FaceSearch, TheFacesDoNotDependOnHowNodesAndCurvesAreNumbered) {
+  std::vector<std::pair<std::string, CurveNetwork>> networks;
+  for (const char* name : {"box-round", "l-block", "submarine", "truncated-cube", "vase-handle", "vase-symmetry"})
+    networks.emplace_back(name, read_curve_network(test::asset(std::string("sketch/") + name + ".json")));
+  CurveNetwork holes = box_network(false);
+  for (double x : {20.0, 50.0, 80.0}) cut_hole(holes, test::arc_stroke({x, 80, 30}, {1, 0, 0}, {0, 0, 1}, 7, 0, 2 * M_PI));
+  skin_loops(holes, cycle_near(holes, {20, 80, 30}), cycle_near(holes, {80, 80, 30}), {});
+  networks.emplace_back("box with three holes, two skinned", holes);
+  std::mt19937 rng(21);
+  for (const auto& [name, network] : networks) {
+    SCOPED_TRACE(name);
+    const NetworkFaces first = find_faces(network);
+    // Each face by its corners' places, sorted.
+    auto places = [](const CurveNetwork& n, const NetworkFaces& faces) {
+      std::multiset<std::vector<std::array<double, 3>>> out;
+      for (const NetworkFace& f : faces.faces) {
+        std::vector<std::array<double, 3>> p;
+        for (int c : f.corners) p.push_back({n.nodes()[std::size_t(c)].x, n.nodes()[std::size_t(c)].y, n.nodes()[std::size_t(c)].z});
+        std::sort(p.begin(), p.end());
+        out.insert(p);
+      }
+      return out;
+    };
+    const auto expected = places(network, first);
+    for (int k = 0; k < 20; ++k) {
+      const CurveNetwork other = renumbered(network, rng);
+      const NetworkFaces faces = find_faces(other);
+      EXPECT_EQ(faces.holes.size(), first.holes.size());
+      EXPECT_TRUE(places(other, faces) == expected) << "renumbering " << k << " found other faces";
     }
   }
 }

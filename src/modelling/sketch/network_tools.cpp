@@ -113,7 +113,8 @@ std::vector<int> cut_hole(CurveNetwork& network, const std::vector<glm::dvec3>& 
     double mismatch = 0;
     for (std::size_t i = 0; i < k; ++i) {
       const std::size_t j = (first + i * loop.size() / k) % loop.size();
-      mismatch += std::abs(std::remainder(angle(loop[j]) - angle(network.nodes()[std::size_t(face.corners[i])]), 2 * M_PI));
+      const double off = std::remainder(angle(loop[j]) - angle(network.nodes()[std::size_t(face.corners[i])]), 2 * M_PI);
+      mismatch += off * off;  // squared: the sum of distances is flat between corners, and ties turned the nodes
     }
     if (mismatch < best) {
       best = mismatch;
