@@ -223,5 +223,31 @@ TEST(HandDrawnNetworks, EachShapeComesOutAsTheFacesMeantInEveryOrder) {
   }
 }
 
+
+// Globes drawn with a larger wobble: 2 mm (0.3 mm noise) on a 6 x 4 globe, where crossings then
+// miss by up to 5-6 mm (a crossing had to come within half the snap distance before: one or two
+// were lost, and faces of 6 to 14 sides came out), and 1.5 mm on an 8 x 7 globe. Each is the globe
+// meant, and sound.
+TEST(HandDrawnNetworks, GlobesWithALargerWobbleKeepEveryCrossing) {
+  const struct {
+    int meridians, rings;
+    double wobble;
+    std::map<std::size_t, int> sides;
+  } globes[] = {{6, 4, 2.0, {{3, 12}, {4, 18}}}, {8, 7, 1.5, {{3, 16}, {4, 48}}}};
+  for (const auto& g : globes)
+    for (unsigned seed : {1u, 2u, 3u}) {
+      SCOPED_TRACE(std::to_string(g.meridians) + " x " + std::to_string(g.rings) + ", seed " + std::to_string(seed));
+      CurveNetwork network;
+      unsigned s = seed * 100;
+      for (const auto& stroke : test::globe_strokes(80, g.meridians, g.rings)) add_stroke(network, test::drawn(stroke, {g.wobble, 0.3, ++s}), false);
+      EXPECT_EQ(network.nodes().size(), std::size_t(g.meridians * g.rings + 2));
+      const SketchSurface surface = surface_network(network);
+      std::map<std::size_t, int> sides;
+      for (const NetworkFace& f : surface.faces.faces) ++sides[f.sides.size()];
+      EXPECT_EQ(sides, g.sides);
+      EXPECT_TRUE(surface_defects(network, surface).empty()) << describe_defects(surface_defects(network, surface));
+    }
+}
+
 }  // namespace
 }  // namespace airclay

@@ -46,6 +46,11 @@ struct Attachment {
 // a direction); the curves' points are 2 mm apart.
 constexpr double kAtAFreeNodeMm = 2.0;
 
+// A run of stroke points is a crossing only where it comes nearer the curve than this part of the
+// snap distance: a ring between two meridians near a pole runs for a while just inside the snap of
+// both without crossing either, while a hand's wobble of 2 mm leaves real crossings 5-6 mm apart.
+constexpr double kCrossingDepth = 0.75;
+
 // The node moves and the curves' ends there bend to follow.
 void move_node_bending(CurveNetwork& network, int node, const glm::dvec3& to, double snap) {
   const std::vector<int> at = network.curves_at(node);
@@ -167,8 +172,7 @@ void refine_crossing(const std::vector<glm::dvec3>& stroke, const std::vector<do
 // than snap to a curve. A run that reaches into either end's snap distance is that end meeting the
 // curve (a T-junction, drawn a little short of the curve or past it), which the end's own snap
 // makes one node of: it is no crossing, or the curve would get two nodes a few millimetres apart.
-// Nor is a run that comes no nearer than half the snap distance: a ring between two meridians
-// near a pole runs within the snap of both without crossing either.
+// Nor is a run that comes no nearer than kCrossingDepth of the snap distance.
 std::vector<Attachment> crossings(const CurveNetwork& network, const std::vector<glm::dvec3>& stroke, double snap, bool closed) {
   std::vector<double> along(stroke.size(), 0.0);
   for (std::size_t i = 1; i < stroke.size(); ++i) along[i] = along[i - 1] + glm::length(stroke[i] - stroke[i - 1]);
@@ -186,7 +190,7 @@ std::vector<Attachment> crossings(const CurveNetwork& network, const std::vector
     bool at_an_end = false;
     auto close_run = [&] {
       if (std::isfinite(best) && !at_an_end) refine_crossing(stroke, along, best_i, points, best_q, best_along, best);
-      if (best < snap / 2 && !at_an_end) {
+      if (best < kCrossingDepth * snap && !at_an_end) {
         out.push_back(on_curve(network, int(c), best_q.along, best_along, snap));
         out.back().miss = best;
         out.back().crossing = true;
