@@ -113,7 +113,7 @@ add_dependencies(cli_tests airclay)
 
 # The window: the application starts under a virtual X server, draws frames, exits 0. The server is
 # told not to reset when its last client goes (-noreset): a test that starts a second airclay after
-# the first exited could meet the server mid-reset ("GLFW could not initialise", session 12).
+# the first exited could meet the server mid-reset ("GLFW could not initialise", 2026-12-17).
 find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)
   add_test(NAME window.starts_draws_and_exits

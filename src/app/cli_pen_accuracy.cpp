@@ -283,7 +283,7 @@ int run_pen_accuracy(const PenAccuracyCliOptions& options) {
     md << "### Pairs on the pivot over seeds 1-8 at 45, 55 and 65 cm\n\n"
        << "Each run renders the motion three times (four LEDs, LEDs 1-2, LEDs 3-4), aided tips from 1.2 s on, as\n"
        << "multiples of four LEDs' in the same run. Seeds 1-4 are the ones the carry's weighting was chosen on\n"
-       << "(docs/architecture.md, session 11); 5-8 were not looked at then.\n\n"
+       << "(docs/architecture.md, 2026-12-17); 5-8 were not looked at then.\n\n"
        << "| depth | seeds | four LEDs (mm, mean) | LEDs 1-2 / four: mean, worst | LEDs 3-4 / four: mean, worst |\n"
        << "|---|---|---|---|---|\n";
     struct Ratios {
@@ -315,7 +315,7 @@ int run_pen_accuracy(const PenAccuracyCliOptions& options) {
       }
     md << "\nWorst over the 24 runs: LEDs 1-2 " << mm(worst_near) << "x four, LEDs 3-4 (their tip 128 mm from their\n"
        << "centre) " << mm(worst_far) << "x: the issue's target (twice) is "
-       << (std::max(worst_near, worst_far) <= 2 ? "met" : "not met") << " on every run of this motion. Session 10's\n"
+       << (std::max(worst_near, worst_far) <= 2 ? "met" : "not met") << " on every run of this motion. The 2026-12-17\n"
        << "carry (the whole turn charged the orientation's error, gravity not corrected) reached 1.99x and 2.51x\n"
        << "on seeds 1-4. `PenFusion.OnAPenRollingAndPivotingBothPairsAreWithinTwiceFour` checks two runs.\n\n";
   }

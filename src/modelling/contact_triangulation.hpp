@@ -32,7 +32,7 @@ struct TriangulatedCopy {
 // Cuts every exactly planar, non-convex face of `mesh` whose bounding box meets `near` into triangles
 // (ear clipping decided by exact orientations), and every visibly non-planar one (corners off its
 // plane by more than 1e-10 of its size) into the fan from its first corner: its virtual triangles,
-// which may lie in another face's plane (session 9; such a contact was refused before). A face that
+// which may lie in another face's plane (2026-12-17; such a contact was refused before). A face that
 // cannot be cut (it touches itself, or its fan folds) stays whole. cut_faces is 0 where nothing
 // needed cutting; then `mesh` is left empty.
 TriangulatedCopy triangulate_for_contact_mode(const Mesh& mesh, const Bounds& near);

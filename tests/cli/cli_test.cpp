@@ -341,7 +341,7 @@ TEST(CliBoolean, ConcaveFacesInACoplanarContact) {
 TEST(CliBoolean, ModelsTurnedByARotationMatrixMeetAsBuilt) {
   // CGAL's corner_poly.off against a copy turned a quarter turn by a rotation matrix and moved, as
   // another tool writes it: -0.99999999999999989 where it meant -1, 1.5000000000000002 for 1.5. Their
-  // side faces meet a rounding off coplanar. Until session 9 the union and B \ A were refused ("crosses
+  // side faces meet a rounding off coplanar. Until 2026-12-17 the union and B \ A were refused ("crosses
   // the other mesh where the two touch in a plane"); now the Boolean is tried again with coordinates a
   // rounding apart made one, and all four are made with the volumes of the blocks as built.
   const auto dir = test::output_dir("cli_boolean_turned");

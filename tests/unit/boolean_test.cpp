@@ -176,7 +176,7 @@ TEST(SelfIntersection, TwoCubesInOneMeshCrossEachOtherCleanMeshesDoNot) {
 // libigl's quad horse against itself turned and moved. Its quads are far from planar; a non-planar
 // face counts by the fan from its first vertex, and the Boolean cuts such a face along that fan's
 // diagonals where the curve crosses it, so the identities hold to rounding on the quads as on the
-// same horse triangulated (before session 8 the cut pieces spanned another surface: 2.3e-3 off).
+// same horse triangulated (before 2026-12-16 the cut pieces spanned another surface: 2.3e-3 off).
 // The results are closed manifolds and still mostly quads.
 TEST(Boolean, TheQuadHorseAgainstItselfMovedGivesClosedResults) {
   const Mesh quads = read_mesh(test::shared("boolean/libigl/horse_quad.obj"));  // about 0.18 long

@@ -285,7 +285,7 @@ TEST(BooleanVsCgal, NearlyCoplanarPlacementsAreRightOrRefused) {
             << " on the inputs snapped, which CGAL refuses as given), " << refused << " refused by us (" << both_refused
             << " by CGAL too), " << cgal_refused
             << " made by us where CGAL refused\n";
-  EXPECT_GE(matched, 520) << "fewer than session 8 made (542 of 640)";
+  EXPECT_GE(matched, 520) << "fewer than were made on 2026-12-16 (542 of 640)";
   EXPECT_EQ(cgal_refused, 0) << "results that would touch themselves along a line are refused, as CGAL does";
 }
 
@@ -311,7 +311,7 @@ TEST(BooleanVsCgal, TheInFaceCheckFindsAFaceOffItsInputFace) {
 // CGAL's own corefinement suite (shared/data/boolean/cgal-coref/pairs.txt) with CGAL's expected
 // success flags: where CGAL succeeds we do, every face inside one input face, with CGAL's volume for
 // closed inputs and a closed manifold;
-// where CGAL reports that a result cannot be a manifold we refuse it too: all 56. (Until session 8,
+// where CGAL reports that a result cannot be a manifold we refuse it too: all 56. (Until 2026-12-16,
 // edge_tangent_to_cube's A \\ B was the one difference: B touches A's top from inside along an edge,
 // and we made a mesh that touches itself there, combinatorially manifold since the touching line is
 // no edge of A's face; now a result that would touch itself along such a line is refused, as CGAL
@@ -600,12 +600,12 @@ TEST(BooleanVsCgal, BoxesSideBySideTurnedTogetherAreRightOrRefused) {
   }
   std::cout << right << " turned side-by-side results match CGAL, " << refused << " refused by us, " << cgal_refused
             << " refused by CGAL; " << sliver << " of ours keep vertices neither corners nor where edges cross\n";
-  // 189 and 35 before the retry in A's face frame (session 12); 221 and 3 with it, the 3 unions of
-  // boxes that share only an edge (refused unturned too, as CGAL refuses them there). Until session 13
+  // 189 and 35 before the retry in A's face frame (2026-12-17); 221 and 3 with it, the 3 unions of
+  // boxes that share only an edge (refused unturned too, as CGAL refuses them there). Until 2026-12-17
   // the four of one placement (pair 12: a face against half a face, B a rounding into A) kept a sliver
   // (the intersection 6 faces of volume 4e-17): the faces that cross there are at right angles, so the
   // near-parallel test did not send them to the frame; now a crossing a rounding from its edge's end
-  // does, and the frame gives the pure union. Since session 15 (faces' surface triangles from their
+  // does, and the frame gives the pure union. Since 2026-12-17 (faces' surface triangles from their
   // least corner; CGAL given them too) 226 right, 1 refused, 13 refused by CGAL: pair 55's B \ A kept
   // a cut along A's diagonal (A's face bent by a rounding, crossed by B's along it) until such a
   // crossing asked for the snap.

@@ -262,7 +262,7 @@ TEST(CoplanarBoolean, LBlocksInEveryPlacementOnAHalfUnitGrid) {
   // mode cuts them into triangles and joins the pieces back). Each result is a closed manifold whose
   // volume is the footprints' overlap (counted on a quarter-unit grid) times the heights' overlap,
   // with the inputs' kind of faces; one that would not be a manifold (blocks touching along an edge)
-  // is named, as CGAL does. Session 7's imprint of concave faces passed three hand-made cases and gave
+  // is named, as CGAL does. The 2026-12-16 imprint of concave faces passed three hand-made cases and gave
   // wrong volumes here, and was taken back.
   int made = 0, not_manifold = 0;
   for (int quarter = 0; quarter < 4; ++quarter)
@@ -300,9 +300,9 @@ TEST(CoplanarBoolean, LBlocksTurnedByARotationMatrixAreAsTurnedExactly) {
   // rounding apart. Every result its twin turned exactly has is made too, a closed manifold with the
   // volume (to 1e-9) and no trace of the triangles concave faces are cut into; where the twin cannot
   // be a manifold (blocks touching along an edge), the turned blocks' edges miss by a rounding and a
-  // result may be made: it is checked the same way. Before session 8 some came out open or with wrong
-  // volumes and no error; in session 8, 15 of the 81 placements were refused and 225 results made;
-  // since session 9 a Boolean the inputs as given leave undecided, or whose curve has points a
+  // result may be made: it is checked the same way. Before 2026-12-16 some came out open or with wrong
+  // volumes and no error; on 2026-12-16, 15 of the 81 placements were refused and 225 results made;
+  // since 2026-12-17 a Boolean the inputs as given leave undecided, or whose curve has points a
   // rounding apart, is tried again with coordinates a rounding apart made one
   // (modelling/rounding_snap.hpp).
   int results = 0, beyond_twin = 0;
@@ -413,7 +413,7 @@ Mesh cube_with_a_lifted_corner(double h) {
 
 TEST(CoplanarBoolean, ABoxAgainstTheFlatTriangleOfANonPlanarFace) {
   // A box under the cube, its top in z = 0 against the bottom quad's flat virtual triangle: a
-  // coplanar contact with a non-planar face (refused until session 9: "lie in one plane where one of
+  // coplanar contact with a non-planar face (refused until 2026-12-17: "lie in one plane where one of
   // them is not planar"). Contact mode cuts that face into its surface triangles for the contact and
   // joins what the curve did not cut. The solids touch face to face: the pure union, nothing shared.
   const double h = 0.25;

@@ -1,5 +1,5 @@
 // The memory policy (core/memory_policy.hpp). What it buys is measured, not tested: the benchmarks run
-// under it (docs/benchmarks.md, session 12: the 1M-quad Boolean's four results); glibc's trimming
+// under it (docs/benchmarks.md, 2026-12-17: the 1M-quad Boolean's four results); glibc's trimming
 // depends on the heap's history too much for a synthetic fill to show it reliably.
 #include <gtest/gtest.h>
 

@@ -202,7 +202,7 @@ TEST(PenFusion, OnAPenRollingAndPivotingBothPairsAreWithinTwiceFour) {
   // (the straight tip swings round the bent one), and a turn's share of the orientation's error is by
   // how far it swings the pen. Measured (aided tip over four LEDs', 45-65 cm, 12 runs each): seeds 1-4
   // LEDs 1-2 mean 1.26x, worst 1.66x, LEDs 3-4 1.58x / 1.97x; seeds 5-8 (not tuned on) 1.22x / 1.42x and
-  // 1.53x / 1.88x. Before those two (session 10) the far pair reached 2.4-2.5x.
+  // 1.53x / 1.88x. Before those two (2026-12-17) the far pair reached 2.4-2.5x.
   for (const auto& [depth, seed] : {std::pair{550.0, 1u}, std::pair{450.0, 2u}}) {
     RigPath four;
     four.kind = "pivot", four.depth = depth, four.seconds = 5, four.seed = seed, four.hide_after = 1.0;

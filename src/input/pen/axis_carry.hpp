@@ -34,7 +34,7 @@ class AxisCarry {
   // be off by more than its noise (its two blobs' shapes), and a long spell of pairs must not drift
   // away from the axes seen before. Not longer: the fit's bias model is first order, and on a pen that
   // rolls all the time an anchor's carry turns through radians (LEDs 3-4 on the rig's pivot at 45 cm:
-  // 2.4-2.7x four with 5 s, 2.1-2.3x with 3 s; 1.5 s lets a long spell of pairs drift, session 4).
+  // 2.4-2.7x four with 5 s, 2.1-2.3x with 3 s; 1.5 s lets a long spell of pairs drift, 2026-12-16).
   void seen(const Seen& s);
   void clear() { window_.clear(); }
 
