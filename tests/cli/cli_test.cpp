@@ -710,19 +710,27 @@ TEST(CliSurface, SurfacesANetworkWritesItsMeshesAndReportsTheMeasures) {
 }
 
 TEST(CliSurface, AnUnsoundSurfaceIsRefusedUnlessDefectsAreAllowed) {
-  // A five-pointed star drawn as one closed stroke that crosses itself: the network does not split
-  // a stroke where it crosses itself, so the loop's one face folds over itself.
+  // Two boxes drawn into each other (their edges pass through each other's faces, nowhere near each
+  // other's edges): two closed surfaces that cross each other.
   const auto dir = test::output_dir("cli_surface_defects");
-  std::string star;
-  for (int k = 0; k < 5; ++k)
-    for (int i = 0; i < 30; ++i) {
-      const double a = 4 * M_PI * k / 5, b = 4 * M_PI * (k + 1) / 5, t = i / 30.0;
-      star += (star.empty() ? "[" : ",[") + std::to_string(60 * ((1 - t) * std::cos(a) + t * std::cos(b))) + "," +
-              std::to_string(60 * ((1 - t) * std::sin(a) + t * std::sin(b))) + ",0]";
-    }
-  star += ",[60,0,0]";
+  std::string strokes;
+  const double boxes[2][2][3] = {{{0, 0, 0}, {100, 100, 100}}, {{50, 20, 20}, {150, 80, 80}}};
+  for (const auto& box : boxes)
+    for (int a = 0; a < 8; ++a)
+      for (int axis = 0; axis < 3; ++axis) {
+        if (a & (1 << axis)) continue;
+        std::string points;
+        for (int i = 0; i <= 40; ++i) {
+          points += points.empty() ? "[" : ",[";
+          for (int k = 0; k < 3; ++k) {
+            const double at = (a >> k) & 1 ? box[1][k] : box[0][k];
+            points += std::to_string(k == axis ? at + (box[1][k] - box[0][k]) * i / 40.0 : at) + (k < 2 ? "," : "]");
+          }
+        }
+        strokes += std::string(strokes.empty() ? "" : ",") + R"({"sharp": true, "points": [)" + points + "]}";
+      }
   const auto file = dir / "unsound.json";
-  std::ofstream(file) << R"({"strokes": [{"points": [)" << star << "]}]}";
+  std::ofstream(file) << R"({"strokes": [)" << strokes << "]}";
   const Result refused = run("surface " + file.string() + " -o " + (dir / "out.off").string());
   EXPECT_EQ(refused.status, 1);
   EXPECT_EQ(lines(refused.err), 1u) << refused.err;

@@ -349,3 +349,41 @@ TEST(SketchSmoothness, ASoapBarRidgesLessAlongItsSmoothCurves) {
 
 }  // namespace
 }  // namespace airclay
+
+namespace airclay {
+namespace {
+
+// A stroke that crosses itself meets itself in a node: a five-pointed star drawn in one go is a
+// pentagon and five triangles (each tip gets a node of its own, so no face has two sides); a figure
+// eight, two sheets that touch at one point, is refused in one line.
+TEST(SketchSelfCrossing, AStarDrawnInOneGoIsAPentagonAndFiveTriangles) {
+  std::vector<glm::dvec3> star;
+  for (int k = 0; k < 5; ++k)
+    for (int i = 0; i < 30; ++i) {
+      const double a = 4 * M_PI * k / 5, b = 4 * M_PI * (k + 1) / 5, t = i / 30.0;
+      star.push_back(60.0 * glm::dvec3((1 - t) * std::cos(a) + t * std::cos(b), (1 - t) * std::sin(a) + t * std::sin(b), 0));
+    }
+  star.push_back(star.front());
+  CurveNetwork network;
+  add_stroke(network, test::drawn(star, {0.4, 0.1, 5}), false);
+  EXPECT_EQ(network.nodes().size(), 10u) << "five crossings and five tips";
+  const SketchSurface surface = surface_network(network);
+  std::map<std::size_t, int> sides;
+  for (const NetworkFace& f : surface.faces.faces) ++sides[f.sides.size()];
+  EXPECT_EQ(sides, (std::map<std::size_t, int>{{3, 5}, {5, 1}}));
+  const MeshStats stats = mesh_stats(surface.surface);
+  EXPECT_EQ(stats.boundary_loops, 1u);
+  EXPECT_TRUE(surface_defects(network, surface).empty()) << describe_defects(surface_defects(network, surface));
+
+  CurveNetwork eight;
+  std::vector<glm::dvec3> lemniscate;
+  for (int i = 0; i <= 300; ++i) {
+    const double t = 2 * M_PI * i / 300, d = 1 + std::sin(t) * std::sin(t);
+    lemniscate.push_back({60 * std::cos(t) / d, 60 * std::sin(t) * std::cos(t) / d, 0});
+  }
+  add_stroke(eight, lemniscate, false);
+  EXPECT_THROW(surface_network(eight), InputError);
+}
+
+}  // namespace
+}  // namespace airclay

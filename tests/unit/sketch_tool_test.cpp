@@ -226,19 +226,14 @@ TEST(SketchTool, PickedLoopsAreTheOnesSkinned) {
 
 
 // The surface goes into the scene as soon as it is built; its check follows, and a surface that
-// crosses itself (a star drawn as one closed stroke) is then said to be unsound.
+// crosses itself (two boxes drawn into each other) is then said to be unsound.
 TEST(SketchTool, TheSurfaceIsShownAtOnceAndItsDefectsFollowItsCheck) {
   Scene scene;
   CommandStack commands;
   SketchTool tool;
-  std::vector<glm::dvec3> star;
-  for (int k = 0; k < 5; ++k)
-    for (int i = 0; i < 30; ++i) {
-      const double a = 4 * M_PI * k / 5, b = 4 * M_PI * (k + 1) / 5, t = i / 30.0;
-      star.push_back(60.0 * glm::dvec3((1 - t) * std::cos(a) + t * std::cos(b), (1 - t) * std::sin(a) + t * std::sin(b), 0));
-    }
-  star.push_back(star.front());
-  draw(tool, scene, commands, star);
+  tool.modes.sharp = true;
+  for (const auto& stroke : test::box_edges({0, 0, 0}, {100, 100, 100})) draw(tool, scene, commands, stroke);
+  for (const auto& stroke : test::box_edges({50, 20, 20}, {150, 80, 80})) draw(tool, scene, commands, stroke);
   for (int i = 0; i < 400 && (tool.poll(scene), tool.rebuilding()); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   ASSERT_TRUE(tool.surface());
   EXPECT_NE(sketch_object(scene), kNoEntity) << "shown before its check ends";
@@ -248,11 +243,12 @@ TEST(SketchTool, TheSurfaceIsShownAtOnceAndItsDefectsFollowItsCheck) {
   ASSERT_FALSE(tool.defects().empty());
   EXPECT_EQ(tool.defects().front().what, "surface crosses itself");
   EXPECT_EQ(tool.status().find("checking"), std::string::npos) << tool.status();
-  // Undone, nothing is left to be unsound.
-  commands.undo(scene);
+  // The second box undone, nothing is left to be unsound.
+  for (int k = 0; k < 12; ++k) commands.undo(scene);
   settle(tool, scene);
-  EXPECT_FALSE(tool.surface());
-  EXPECT_TRUE(tool.defects().empty());
+  ASSERT_TRUE(tool.surface());
+  EXPECT_TRUE(tool.checked());
+  EXPECT_TRUE(tool.defects().empty()) << describe_defects(tool.defects());
 }
 
 }  // namespace

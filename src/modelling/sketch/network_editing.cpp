@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 
 #include "core/error.hpp"
 #include "modelling/sketch/free_nodes.hpp"
@@ -40,6 +41,7 @@ struct Attachment {
   double miss = 0;  // how far the stroke passes from the curve there (a crossing's)
   bool crossing = false;
   glm::dvec3 curve_point{0.0};  // a crossing's nearest point on the curve
+  int self = -1;                // where the stroke crosses itself: both passes share this number
 };
 
 // A crossing this near a free node takes it (a split there would leave a curve too short to have
@@ -221,8 +223,68 @@ std::vector<Attachment> crossings(const CurveNetwork& network, const std::vector
   return out;
 }
 
+// Where the stroke crosses itself (a figure eight, a star drawn in one go): pairs of its points
+// nearer than half the snap distance that lie more than four snap distances apart along it (round
+// a loop's seam too), the nearest pair of each such meeting. Both passes become one node.
+std::vector<std::pair<double, double>> self_crossings(const std::vector<glm::dvec3>& stroke, double snap, bool closed) {
+  std::vector<double> along(stroke.size(), 0.0);
+  for (std::size_t i = 1; i < stroke.size(); ++i) along[i] = along[i - 1] + glm::length(stroke[i] - stroke[i - 1]);
+  const double length = along.back();
+  struct Candidate {
+    double distance;
+    std::size_t i, j;
+  };
+  std::vector<Candidate> candidates;
+  // Pairs within snap / 2 found by a sweep along x (a long stroke has thousands of points).
+  std::vector<std::size_t> by_x(stroke.size());
+  for (std::size_t i = 0; i < by_x.size(); ++i) by_x[i] = i;
+  std::sort(by_x.begin(), by_x.end(), [&](std::size_t a, std::size_t b) { return stroke[a].x < stroke[b].x; });
+  for (std::size_t u = 0; u < by_x.size(); ++u)
+    for (std::size_t w = u + 1; w < by_x.size() && stroke[by_x[w]].x - stroke[by_x[u]].x < snap / 2; ++w) {
+      const std::size_t i = std::min(by_x[u], by_x[w]), j = std::max(by_x[u], by_x[w]);
+      const double apart = along[j] - along[i];
+      if (apart <= 4 * snap || (closed && length - apart <= 4 * snap)) continue;
+      const double d = glm::length(stroke[j] - stroke[i]);
+      if (d < snap / 2) candidates.push_back({d, i, j});
+    }
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) { return a.distance < b.distance; });
+  std::vector<std::pair<double, double>> out;
+  for (const Candidate& c : candidates) {
+    bool known = false;
+    for (const auto& [a, b] : out) known = known || (std::abs(a - along[c.i]) < 2 * snap && std::abs(b - along[c.j]) < 2 * snap);
+    if (!known) out.push_back({along[c.i], along[c.j]});
+  }
+  return out;
+}
+
+// A piece of a stroke as curves: one, or where it comes back to its node (the loop of a figure
+// eight) or joins two nodes another piece joins already (a star's tip beside its inner side) cut
+// by free nodes (at its thirds; or the longer of the two at its middle) so that no face has fewer
+// than three sides.
+void add_piece(CurveNetwork& network, int from, int to, std::vector<glm::dvec3> piece, bool sharp, std::size_t first_piece) {
+  const double length = polyline_length(piece);
+  int joined = -1;  // among the stroke's own pieces (two strokes drawn between the same ends are the user's lens)
+  for (std::size_t c = first_piece; c < network.curves().size(); ++c) {
+    const NetworkCurve& curve = network.curves()[c];
+    if ((curve.from == from && curve.to == to) || (curve.from == to && curve.to == from)) joined = int(c);
+  }
+  std::vector<double> cuts;
+  if (from == to) cuts = {length / 3, 2 * length / 3};
+  else if (joined >= 0 && network.length(joined) <= length) cuts = {length / 2};
+  else if (joined >= 0) network.split_curve(joined, network.length(joined) / 2);  // the longer of the two is cut
+  int at = from;
+  double done = 0;
+  for (double cut : cuts) {
+    const int node = network.add_node(polyline_point(piece, cut));
+    network.add_curve(at, node, polyline_part(piece, done, cut), sharp);
+    at = node, done = cut;
+  }
+  network.add_curve(at, to, cuts.empty() ? std::move(piece) : polyline_part(piece, done, length), sharp);
+}
+
 // Splits the curves the attachments lie on (each curve from its far end back, so the earlier
-// alongs stay valid) and gives every attachment a node.
+// alongs stay valid) and gives every attachment a node; the two passes of a self-crossing one
+// between them.
 void resolve(CurveNetwork& network, std::vector<Attachment>& attachments, const std::vector<glm::dvec3>& stroke) {
   std::vector<Attachment*> on_curves;
   for (Attachment& a : attachments)
@@ -231,6 +293,14 @@ void resolve(CurveNetwork& network, std::vector<Attachment>& attachments, const 
     return a->curve != b->curve ? a->curve < b->curve : a->curve_along > b->curve_along;
   });
   for (Attachment* a : on_curves) a->node = network.split_curve(a->curve, a->curve_along);
+  for (Attachment& a : attachments) {
+    if (a.node >= 0 || a.self < 0) continue;
+    Attachment* twin = nullptr;
+    for (Attachment& b : attachments)
+      if (&b != &a && b.self == a.self) twin = &b;
+    if (!twin) continue;
+    a.node = twin->node = network.add_node(0.5 * (polyline_point(stroke, a.along) + polyline_point(stroke, twin->along)));
+  }
   for (Attachment& a : attachments)
     if (a.node < 0) a.node = network.add_node(polyline_point(stroke, a.along));
 }
@@ -343,6 +413,11 @@ StrokeEdit add_fitted(CurveNetwork& network, std::vector<glm::dvec3> stroke, boo
     if (end.node < 0 && end.curve >= 0) end = on_curve(network, end.curve, end.curve_along, end.along, snap);
     attachments.push_back(end);
   }
+  int self = 0;
+  for (const auto& [a, b] : self_crossings(stroke, snap, closed)) {
+    attachments.push_back(Attachment{a, -1, -1, 0, 0, false, glm::dvec3(0.0), self});
+    attachments.push_back(Attachment{b, -1, -1, 0, 0, false, glm::dvec3(0.0), self++});
+  }
   std::sort(attachments.begin(), attachments.end(), by_along);
   // Attachments closer along the stroke than half the snap distance are one, unless the stroke
   // crosses two curves (not two pieces of one) each nearer than half the way between the
@@ -369,6 +444,13 @@ StrokeEdit add_fitted(CurveNetwork& network, std::vector<glm::dvec3> stroke, boo
     }
     merged.push_back(a);
   }
+  // A self-crossing merged into another meeting on one of its passes is none: its other pass goes.
+  std::map<int, int> passes;
+  for (const Attachment& a : merged)
+    if (a.self >= 0 && a.node < 0 && a.curve < 0) ++passes[a.self];
+  merged.erase(std::remove_if(merged.begin(), merged.end(),
+                              [&](const Attachment& a) { return a.self >= 0 && a.node < 0 && a.curve < 0 && passes[a.self] < 2; }),
+               merged.end());
   if (closed) {
     // A loop gets at least four nodes (its cap is then a four-sided face): free ones in the longest gaps.
     while (merged.size() < 4) {
@@ -391,12 +473,13 @@ StrokeEdit add_fitted(CurveNetwork& network, std::vector<glm::dvec3> stroke, boo
   resolve(network, merged, stroke);
   settle_crossings(network, merged, through, was_free, stroke, snap);
   if (closed) merged.push_back({length, merged.front().node});
+  const std::size_t first_piece = network.curves().size();
   for (std::size_t k = 0; k + 1 < merged.size(); ++k) {
     const Attachment &a = merged[k], &b = merged[k + 1];
-    if (a.node == b.node || b.along - a.along < 1e-9) continue;
+    if (b.along - a.along < 1e-9 || (a.node == b.node && b.along - a.along < 4 * snap)) continue;
     std::vector<glm::dvec3> piece = polyline_part(stroke, a.along, b.along);
     piece = bend_ends(std::move(piece), network.nodes()[std::size_t(a.node)], network.nodes()[std::size_t(b.node)], 4 * snap);
-    network.add_curve(a.node, b.node, std::move(piece), sharp);
+    add_piece(network, a.node, b.node, std::move(piece), sharp, first_piece);
   }
   settle_free_nodes(network, snap);
   edit.added = int(network.curves().size()) - int(curves_before);
