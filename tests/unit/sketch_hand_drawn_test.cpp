@@ -224,16 +224,21 @@ TEST(HandDrawnNetworks, EachShapeComesOutAsTheFacesMeantInEveryOrder) {
 }
 
 
-// Globes drawn with a larger wobble: 2 mm (0.3 mm noise) on a 6 x 4 globe, where crossings then
-// miss by up to 5-6 mm (a crossing had to come within half the snap distance before: one or two
-// were lost, and faces of 6 to 14 sides came out), and 1.5 mm on an 8 x 7 globe. Each is the globe
+// Globes drawn with a larger wobble (0.3 mm noise): 2 mm on 6 x 4 and 8 x 7 globes, where crossings
+// then miss by up to 5-6 mm (a crossing had to come within half the snap distance before: one or two
+// were lost, and faces of 6 to 14 sides came out), and 1.5 mm on 8 x 7 and 12 x 10 globes, where
+// near the poles 8 or 12 wobbling curves meet within a few millimetres (two of the three 12 x 10
+// folded beside a pole before the curves' ends were tidied at their nodes). Each is the globe
 // meant, and sound.
 TEST(HandDrawnNetworks, GlobesWithALargerWobbleKeepEveryCrossing) {
   const struct {
     int meridians, rings;
     double wobble;
     std::map<std::size_t, int> sides;
-  } globes[] = {{6, 4, 2.0, {{3, 12}, {4, 18}}}, {8, 7, 1.5, {{3, 16}, {4, 48}}}};
+  } globes[] = {{6, 4, 2.0, {{3, 12}, {4, 18}}},
+                {8, 7, 2.0, {{3, 16}, {4, 48}}},
+                {8, 7, 1.5, {{3, 16}, {4, 48}}},
+                {12, 10, 1.5, {{3, 24}, {4, 108}}}};
   for (const auto& g : globes)
     for (unsigned seed : {1u, 2u, 3u}) {
       SCOPED_TRACE(std::to_string(g.meridians) + " x " + std::to_string(g.rings) + ", seed " + std::to_string(seed));

@@ -32,6 +32,27 @@ std::vector<glm::dvec3> bend_ends(std::vector<glm::dvec3> points, const glm::dve
   return points;
 }
 
+// A new curve's first and last `reach` mm are replaced by the quadratic Bezier from its node to
+// its point at reach, leaving along its direction there. A hand's wobble near a stroke's end (and
+// the fit's end, steadied by nothing beyond it) made curves that meet at a node with many others
+// (a pole) cross each other beside it, unseen (within the snap of the node): the surface folded.
+void tidy_ends(std::vector<glm::dvec3>& points, double reach) {
+  for (int side = 0; side < 2; ++side) {
+    if (polyline_length(points) > 4 * reach) {
+      const glm::dvec3 n = points.front(), p = polyline_point(points, reach), q = polyline_point(points, reach + 2);
+      const glm::dvec3 c = p - glm::normalize(q - p) * (0.5 * glm::length(p - n));
+      double along = 0;
+      for (std::size_t i = 1; i < points.size(); ++i) {
+        along += glm::length(points[i] - points[i - 1]);
+        if (along >= reach) break;
+        const double t = along / reach;
+        points[i] = (1 - t) * (1 - t) * n + 2 * t * (1 - t) * c + t * t * p;
+      }
+    }
+    std::reverse(points.begin(), points.end());
+  }
+}
+
 // Where a stroke meets the network: a node, a point on a curve, or nothing (a new node).
 struct Attachment {
   double along = 0;  // on the stroke
@@ -479,6 +500,7 @@ StrokeEdit add_fitted(CurveNetwork& network, std::vector<glm::dvec3> stroke, boo
     if (b.along - a.along < 1e-9 || (a.node == b.node && b.along - a.along < 4 * snap)) continue;
     std::vector<glm::dvec3> piece = polyline_part(stroke, a.along, b.along);
     piece = bend_ends(std::move(piece), network.nodes()[std::size_t(a.node)], network.nodes()[std::size_t(b.node)], 4 * snap);
+    tidy_ends(piece, 1.5 * snap);
     add_piece(network, a.node, b.node, std::move(piece), sharp, first_piece);
   }
   settle_free_nodes(network, snap);

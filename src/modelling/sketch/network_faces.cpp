@@ -123,6 +123,9 @@ std::vector<NetworkFace> enclosing_outwards(RotationSystem& rotation, std::vecto
 // two faces share a curve, each reaches away from it on its own side, unless one is folded back onto
 // the other (both reach the same way). A face folded back along every side is the border of an open
 // sheet, not a face to fill.
+// How much of the faces across it a border spans (by the fans of their loops from their centroids):
+// 1.0 for every open sheet tried, 0.46 for the lower face of a handle leaving a box at a shallow angle.
+constexpr double kBorderShare = 0.7;
 std::vector<char> folded_back(const CurveNetwork& network, const std::vector<NetworkFace>& faces) {
   std::vector<glm::dvec3> centroid;
   for (const NetworkFace& f : faces) {
@@ -160,10 +163,26 @@ std::vector<char> folded_back(const CurveNetwork& network, const std::vector<Net
     folded[f] = all;
   }
   // The border is folded onto faces that are not borders themselves: a single loop's two sides are
-  // each folded onto the other, and stay (one of them is kept as the patch).
+  // each folded onto the other, and stay (one of them is kept as the patch). And it spans the sheet:
+  // its area is about that of all the faces across it together, where a handle's face that leaves
+  // its body at a shallow angle (folded by the centroids' test at every side, as an arched face
+  // misleads it) is a small part of its neighbours'.
+  std::vector<double> area(faces.size());
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    const std::vector<glm::dvec3> loop = face_loop(network, faces[f]);
+    for (std::size_t i = 0; i < loop.size(); ++i)
+      area[f] += 0.5 * glm::length(glm::cross(loop[i] - centroid[f], loop[(i + 1) % loop.size()] - centroid[f]));
+  }
   std::vector<char> out(faces.size(), 0);
-  for (std::size_t f = 0; f < faces.size(); ++f)
-    out[f] = folded[f] && std::none_of(across[f].begin(), across[f].end(), [&](std::size_t g) { return folded[g] != 0; });
+  for (std::size_t f = 0; f < faces.size(); ++f) {
+    std::vector<std::size_t> distinct = across[f];
+    std::sort(distinct.begin(), distinct.end());
+    distinct.erase(std::unique(distinct.begin(), distinct.end()), distinct.end());
+    double neighbours = 0;
+    for (std::size_t g : distinct) neighbours += area[g];
+    out[f] = folded[f] && std::none_of(across[f].begin(), across[f].end(), [&](std::size_t g) { return folded[g] != 0; }) &&
+             area[f] >= kBorderShare * neighbours;
+  }
   return out;
 }
 
