@@ -307,7 +307,8 @@ namespace {
 // two rings at z = -16 and 16: a smooth shape whose faces 0.6 mm apart turn by a degree or two.
 // Across its smooth curves the surface must not ridge: moving only the curves' control points gave
 // 35 degrees at level 3 (along the equator, where the bar is widest); carrying the control net
-// beside them gives 18. Issue 30 asks for a few degrees: this holds the ground gained.
+// beside them, fading from the curve, 18; carried in full beside the curve and fading beyond (by
+// half near the nodes), 7.3. Issue 30 asks for a few degrees: this holds the ground gained.
 TEST(SketchSmoothness, ASoapBarRidgesLessAlongItsSmoothCurves) {
   auto on_bar = [](const glm::dvec3& d) {
     return d * std::pow(std::pow(std::abs(d.x / 60), 4) + std::pow(std::abs(d.y / 40), 4) + std::pow(std::abs(d.z / 25), 4), -0.25);
@@ -343,7 +344,7 @@ TEST(SketchSmoothness, ASoapBarRidgesLessAlongItsSmoothCurves) {
     across_curves = std::max(across_curves, std::acos(std::clamp(OpenMesh::dot(na, nb) / (na.norm() * nb.norm()), -1.0, 1.0)) * 180 / M_PI);
   }
   std::cout << "  largest bend across a smooth curve: " << across_curves << " degrees\n";
-  EXPECT_LT(across_curves, 20);
+  EXPECT_LT(across_curves, 10);
   EXPECT_TRUE(surface_defects(network, surface).empty()) << describe_defects(surface_defects(network, surface));
 }
 

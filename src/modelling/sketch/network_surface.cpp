@@ -18,9 +18,10 @@ namespace airclay {
 namespace {
 
 // How far the fit of the curves carries the control net beside them (rings at the last level but
-// one): 4 took the soap bar's ridge along a smooth curve from 35 to 18 degrees at level 3; more
-// rings gain little (16.3 at 8).
-constexpr int kSpreadRings = 4;
+// one; the base's curves have 4 segments, so 8 rings there is a base edge and a half at level 3).
+// Against 4 rings, 8 lowered the largest bends away from the curves (the submarine's 40 -> 31
+// degrees, the soap bar's 28 -> 22) for 0.7 ms more at 54 curves.
+constexpr int kSpreadRings = 8;
 
 namespace Far = OpenSubdiv::Far;
 
@@ -151,10 +152,11 @@ std::shared_ptr<const Far::TopologyRefiner> refiner_of(TaggedMesh& mesh, const C
 
 // Control points given in `frozen` stay as given (an unchanged part's, from the last update).
 // With `spread` > 0 the fit of the curve vertices carries the control net beside them: each
-// off-curve control point moves by the curve points' moves smoothed out over `spread` rings (each
-// ring the mean of its neighbours'), so the limit stays smooth across a curve (moving the curve's
-// control points alone raised a ridge along it, higher at each level). The moves are a function of
-// the curve points' alone, so an unchanged part whose curve points are frozen comes out the same.
+// off-curve control point within `spread` rings moves as the curve points nearest it do, in full
+// beside the curve and fading out (a half cosine), so the limit stays smooth across a curve.
+// Moving the curve's control points alone raised a ridge along it, higher at each level; a move
+// that fades from the curve itself (a tent) still left one. The moves are a function of the curve
+// points' alone, so an unchanged part whose curve points are frozen comes out the same.
 std::vector<glm::dvec3> fit_limit(TaggedMesh& mesh, const CurveNetwork& network, bool all_vertices,
                                   const std::vector<std::optional<glm::dvec3>>& frozen = {}, int spread = 0) {
   const std::shared_ptr<const Far::TopologyRefiner> refiner = refiner_of(mesh, network);
@@ -163,32 +165,66 @@ std::vector<glm::dvec3> fit_limit(TaggedMesh& mesh, const CurveNetwork& network,
   const std::vector<glm::dvec3> target = mesh.positions;
   for (std::size_t v = 0; v < frozen.size(); ++v)
     if (frozen[v]) control[v] = {{frozen[v]->x, frozen[v]->y, frozen[v]->z}};
-  std::vector<std::vector<int>> neighbours;
+  // Off-curve vertices by rings out from the curves (ring 1 touches a curve vertex), each with its
+  // neighbours one ring in: a curve point's move is handed out ring by ring, in full to the first
+  // (so the curve and the vertices beside it move together: no kink across the curve) and fading
+  // to nothing past `spread` rings.
+  std::vector<int> ring(control.size(), -1);
+  std::vector<std::vector<int>> inward(control.size());
+  std::vector<std::vector<int>> by_ring(std::size_t(std::max(spread, 0)) + 1);
+  std::vector<std::vector<int>> neighbours(spread > 0 ? control.size() : 0);
   if (spread > 0) {
-    neighbours.resize(control.size());
     for (const auto& f : mesh.faces)
       for (std::size_t k = 0; k < f.size(); ++k) {
         const int a = f[k], b = f[(k + 1) % f.size()];
         neighbours[std::size_t(a)].push_back(b), neighbours[std::size_t(b)].push_back(a);
       }
+    for (std::size_t v = 0; v < control.size(); ++v)
+      if (mesh.on_curve[v]) ring[v] = 0, by_ring[0].push_back(int(v));
+    for (int r = 1; r <= spread; ++r)
+      for (int u : by_ring[std::size_t(r - 1)])
+        for (int w : neighbours[std::size_t(u)]) {
+          if (ring[std::size_t(w)] < 0) ring[std::size_t(w)] = r, by_ring[std::size_t(r)].push_back(w);
+          if (ring[std::size_t(w)] == r && std::find(inward[std::size_t(w)].begin(), inward[std::size_t(w)].end(), u) == inward[std::size_t(w)].end())
+            inward[std::size_t(w)].push_back(u);
+        }
   }
-  std::vector<glm::dvec3> moved(control.size()), next;
-  auto carry = [&] {
-    for (std::size_t v = 0; v < control.size(); ++v)
-      moved[v] = mesh.on_curve[v] ? glm::dvec3(control[v].p[0], control[v].p[1], control[v].p[2]) - target[v] : glm::dvec3(0.0);
-    for (int ring = 0; ring < spread; ++ring) {
-      next = moved;
-      for (std::size_t v = 0; v < control.size(); ++v) {
-        if (mesh.on_curve[v] || neighbours[v].empty()) continue;
-        glm::dvec3 sum(0.0);
-        for (int w : neighbours[v]) sum += moved[std::size_t(w)];
-        next[v] = sum / double(neighbours[v].size());
-      }
-      moved.swap(next);
+  // Rings from the nodes (curve vertices with other than two curve neighbours): near a corner the
+  // curves' moves are large and pull every way, and carried in full they folded a rounded box's
+  // corner; there the carry goes from half at the node to full `spread` rings away.
+  std::vector<double> near_node(control.size(), 1.0);
+  if (spread > 0) {
+    const std::vector<std::vector<int>>& around = neighbours;
+    std::vector<int> hops(control.size(), -1), frontier;
+    for (std::size_t v = 0; v < control.size(); ++v) {
+      if (!mesh.on_curve[v]) continue;
+      std::vector<int> on;
+      for (int w : around[v])
+        if (mesh.on_curve[std::size_t(w)] && std::find(on.begin(), on.end(), w) == on.end()) on.push_back(w);
+      if (on.size() != 2) hops[v] = 0, frontier.push_back(int(v));
     }
-    for (std::size_t v = 0; v < control.size(); ++v)
-      if (!mesh.on_curve[v])
-        for (int k = 0; k < 3; ++k) control[v].p[k] = target[v][k] + moved[v][k];
+    for (int h = 1; h <= spread && !frontier.empty(); ++h) {
+      std::vector<int> next;
+      for (int u : frontier)
+        for (int w : around[std::size_t(u)])
+          if (hops[std::size_t(w)] < 0) hops[std::size_t(w)] = h, next.push_back(w);
+      frontier.swap(next);
+    }
+    for (std::size_t v = 0; v < control.size(); ++v) near_node[v] = hops[v] < 0 ? 1.0 : std::max(0.5, double(hops[v]) / spread);
+  }
+  std::vector<glm::dvec3> moved(control.size());
+  auto carry = [&] {
+    for (int v : by_ring[0]) moved[std::size_t(v)] = glm::dvec3(control[std::size_t(v)].p[0], control[std::size_t(v)].p[1], control[std::size_t(v)].p[2]) - target[std::size_t(v)];
+    for (int r = 1; r <= spread; ++r) {
+      const double fade = 0.5 * (1 + std::cos(M_PI * (r - 1) / spread));
+      for (int v : by_ring[std::size_t(r)]) {
+        glm::dvec3 sum(0.0);
+        for (int u : inward[std::size_t(v)]) sum += moved[std::size_t(u)];
+        moved[std::size_t(v)] = sum / double(inward[std::size_t(v)].size());  // unfaded, for the next ring
+        const double w = fade * near_node[std::size_t(v)];
+        for (int k = 0; k < 3; ++k) control[std::size_t(v)].p[k] = target[std::size_t(v)][k] + w * moved[std::size_t(v)][k];
+      }
+    }
   };
   for (int iteration = 0; iteration < 50; ++iteration) {
     if (spread > 0) carry();
