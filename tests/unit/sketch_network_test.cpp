@@ -351,6 +351,11 @@ TEST(DrawingOrder, LoopsGetNodesOnlyWhereCurvesMeetThemInAnyOrder) {
     std::map<std::size_t, int> face_sides;
   } shapes[] = {
       {"box with a section", box, 12, {{4, 10}}},
+      {"box with a section and a ring beside it", [&] {
+         auto strokes = box;  // the ring first: its free nodes are the network's first
+         strokes.insert(strokes.begin(), test::arc_stroke({250, 40, 30}, {1, 0, 0}, {0, 1, 0}, 30, 0, 2 * M_PI, hand));
+         return strokes;
+       }(), 16, {{4, 11}}},
       {"torus, 8 by 4", test::torus_strokes(60, 20, 8, 4, hand), 32, {{4, 32}}},
       {"globe, 6 by 4", [&] {
          auto strokes = test::globe_strokes(80, 6, 4);

@@ -4,8 +4,6 @@
 #include <cmath>
 #include <map>
 
-#include "modelling/sketch/polyline.hpp"
-
 namespace airclay {
 namespace {
 
@@ -20,8 +18,8 @@ Adjacency curves_at_nodes(const CurveNetwork& network) {
   return out;
 }
 
-bool is_free(const CurveNetwork& network, const Adjacency& adjacency, int n, double snap) {
-  const std::vector<int>& at = adjacency[std::size_t(n)];
+// Node n with the curves `at` it.
+bool is_free(const CurveNetwork& network, const std::vector<int>& at, int n, double snap) {
   if (at.size() != 2) return false;
   const NetworkCurve &a = network.curve(at[0]), &b = network.curve(at[1]);
   if (a.from == a.to || b.from == b.to || a.sharp != b.sharp) return false;
@@ -38,14 +36,16 @@ struct Chain {
   std::vector<int> curves;
   std::vector<bool> forward;  // curve runs from the chain's start toward its end
   std::vector<int> free;      // the free nodes between, in order
-  bool cycle = false;         // free nodes all round: nothing to place them by
+  bool cycle = false;         // free nodes all round (`free` holds them): nothing to place them by
 };
 
 Chain walk(const CurveNetwork& network, const Adjacency& adjacency, const std::vector<bool>& free, int start_free) {
   // Back from the free node to a node that is not, then forward to the next.
   int node = start_free, came = adjacency[std::size_t(start_free)][0];
+  std::vector<int> passed;
   for (std::size_t steps = 0; free[std::size_t(node)]; ++steps) {
-    if (steps > network.curves().size()) return Chain{.cycle = true};
+    if ((node == start_free && steps > 0) || steps > network.curves().size()) return Chain{.free = passed, .cycle = true};
+    passed.push_back(node);
     const NetworkCurve& c = network.curve(came);
     node = c.from == node ? c.to : c.from;
     if (!free[std::size_t(node)]) break;
@@ -70,14 +70,10 @@ Chain walk(const CurveNetwork& network, const Adjacency& adjacency, const std::v
   return chain;
 }
 
-std::vector<glm::dvec3> chain_points(const CurveNetwork& network, const Chain& chain) {
-  std::vector<glm::dvec3> out;
-  for (std::size_t k = 0; k < chain.curves.size(); ++k) {
-    std::vector<glm::dvec3> p = network.curve(chain.curves[k]).points;
-    if (!chain.forward[k]) std::reverse(p.begin(), p.end());
-    out.insert(out.end(), p.begin() + (out.empty() ? 0 : 1), p.end());
-  }
-  return out;
+double chain_length(const CurveNetwork& network, const Chain& chain) {
+  double length = 0;
+  for (int c : chain.curves) length += network.length(c);
+  return length;
 }
 
 // One step toward the chain's free nodes at `targets` (mm along it): a split where a target has
@@ -111,9 +107,7 @@ bool place_free_nodes(CurveNetwork& network, const Chain& chain, const std::vect
 }  // namespace
 
 bool is_free_node(const CurveNetwork& network, int n, double snap_mm) {
-  Adjacency adjacency(network.nodes().size());
-  adjacency[std::size_t(n)] = network.curves_at(n);
-  return is_free(network, adjacency, n, snap_mm);
+  return is_free(network, network.curves_at(n), n, snap_mm);
 }
 
 void settle_free_nodes(CurveNetwork& network, double snap_mm) {
@@ -121,19 +115,14 @@ void settle_free_nodes(CurveNetwork& network, double snap_mm) {
   for (std::size_t round = 0; round < 4 * network.curves().size() + 8; ++round) {
     const Adjacency adjacency = curves_at_nodes(network);
     std::vector<bool> free(network.nodes().size());
-    for (std::size_t n = 0; n < free.size(); ++n) free[n] = is_free(network, adjacency, int(n), snap_mm);
+    for (std::size_t n = 0; n < free.size(); ++n) free[n] = is_free(network, adjacency[n], int(n), snap_mm);
     std::vector<Chain> chains;
     std::vector<bool> seen(free.size());
     for (std::size_t n = 0; n < free.size(); ++n) {
       if (!free[n] || seen[n]) continue;
       Chain chain = walk(network, adjacency, free, int(n));
-      if (chain.cycle) {
-        // A loop of free nodes only: mark them all seen.
-        for (std::size_t m = 0; m < free.size(); ++m) seen[m] = seen[m] || free[m];
-        continue;
-      }
       for (int f : chain.free) seen[std::size_t(f)] = true;
-      chains.push_back(std::move(chain));
+      if (!chain.cycle) chains.push_back(std::move(chain));
     }
     // How many curves or chains join each pair of nodes (a plain curve counts once).
     std::map<std::pair<int, int>, int> joining;
@@ -143,7 +132,7 @@ void settle_free_nodes(CurveNetwork& network, double snap_mm) {
     for (const Chain& chain : chains) ++joining[key(chain.from, chain.to)];
     bool changed = false;
     for (const Chain& chain : chains) {
-      const double length = polyline_length(chain_points(network, chain));
+      const double length = chain_length(network, chain);
       std::vector<double> targets;
       if (chain.from == chain.to) targets = {length / 3, 2 * length / 3};
       else if (joining[key(chain.from, chain.to)] > 1) targets = {length / 2};
