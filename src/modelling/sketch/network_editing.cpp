@@ -197,8 +197,7 @@ void refine_crossing(const std::vector<glm::dvec3>& stroke, const std::vector<do
 // makes one node of: it is no crossing, or the curve would get two nodes a few millimetres apart.
 // Nor is a run that comes no nearer than kCrossingDepth of the snap distance.
 std::vector<Attachment> crossings(const CurveNetwork& network, const std::vector<glm::dvec3>& stroke, double snap, bool closed) {
-  std::vector<double> along(stroke.size(), 0.0);
-  for (std::size_t i = 1; i < stroke.size(); ++i) along[i] = along[i - 1] + glm::length(stroke[i] - stroke[i - 1]);
+  const std::vector<double> along = polyline_alongs(stroke);
   const double length = along.back();
   const PolylineBounds stroke_bounds = polyline_bounds(stroke);
   std::vector<Attachment> out;
@@ -248,8 +247,7 @@ std::vector<Attachment> crossings(const CurveNetwork& network, const std::vector
 // nearer than half the snap distance that lie more than four snap distances apart along it (round
 // a loop's seam too), the nearest pair of each such meeting. Both passes become one node.
 std::vector<std::pair<double, double>> self_crossings(const std::vector<glm::dvec3>& stroke, double snap, bool closed) {
-  std::vector<double> along(stroke.size(), 0.0);
-  for (std::size_t i = 1; i < stroke.size(); ++i) along[i] = along[i - 1] + glm::length(stroke[i] - stroke[i - 1]);
+  const std::vector<double> along = polyline_alongs(stroke);
   const double length = along.back();
   struct Candidate {
     double distance;

@@ -127,12 +127,13 @@ std::vector<NetworkFace> enclosing_outwards(RotationSystem& rotation, std::vecto
 // 1.0 for every open sheet tried, 0.46 for the lower face of a handle leaving a box at a shallow angle.
 constexpr double kBorderShare = 0.7;
 std::vector<char> folded_back(const CurveNetwork& network, const std::vector<NetworkFace>& faces) {
+  std::vector<std::vector<glm::dvec3>> loops;
   std::vector<glm::dvec3> centroid;
   for (const NetworkFace& f : faces) {
-    const std::vector<glm::dvec3> loop = face_loop(network, f);
+    loops.push_back(face_loop(network, f));
     glm::dvec3 c(0.0);
-    for (const glm::dvec3& p : loop) c += p;
-    centroid.push_back(c / double(std::max<std::size_t>(1, loop.size())));
+    for (const glm::dvec3& p : loops.back()) c += p;
+    centroid.push_back(c / double(std::max<std::size_t>(1, loops.back().size())));
   }
   std::map<int, std::vector<std::size_t>> faces_of;
   for (std::size_t f = 0; f < faces.size(); ++f)
@@ -169,7 +170,7 @@ std::vector<char> folded_back(const CurveNetwork& network, const std::vector<Net
   // misleads it) is a small part of its neighbours'.
   std::vector<double> area(faces.size());
   for (std::size_t f = 0; f < faces.size(); ++f) {
-    const std::vector<glm::dvec3> loop = face_loop(network, faces[f]);
+    const std::vector<glm::dvec3>& loop = loops[f];
     for (std::size_t i = 0; i < loop.size(); ++i)
       area[f] += 0.5 * glm::length(glm::cross(loop[i] - centroid[f], loop[(i + 1) % loop.size()] - centroid[f]));
   }

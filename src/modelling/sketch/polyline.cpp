@@ -11,6 +11,12 @@ double polyline_length(const std::vector<glm::dvec3>& points) {
   return length;
 }
 
+std::vector<double> polyline_alongs(const std::vector<glm::dvec3>& points) {
+  std::vector<double> along(points.size(), 0.0);
+  for (std::size_t i = 1; i < points.size(); ++i) along[i] = along[i - 1] + glm::length(points[i] - points[i - 1]);
+  return along;
+}
+
 glm::dvec3 polyline_point(const std::vector<glm::dvec3>& points, double along) {
   if (points.empty()) return glm::dvec3(0.0);
   if (along <= 0) return points.front();

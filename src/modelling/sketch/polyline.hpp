@@ -10,6 +10,8 @@
 namespace airclay {
 
 double polyline_length(const std::vector<glm::dvec3>& points);
+// Each point's distance from the first along the polyline (the last is its length).
+std::vector<double> polyline_alongs(const std::vector<glm::dvec3>& points);
 
 // The point at `along` mm from the first point (clamped to the ends).
 glm::dvec3 polyline_point(const std::vector<glm::dvec3>& points, double along);
