@@ -18,9 +18,8 @@ namespace airclay {
 namespace {
 
 // How far the fit of the curves carries the control net beside them (rings at the last level but
-// one; the base's curves have 4 segments, so 8 rings there is a base edge and a half at level 3).
-// Against 4 rings, 8 lowered the largest bends away from the curves (the submarine's 40 -> 31
-// degrees, the soap bar's 28 -> 22) for 0.7 ms more at 54 curves.
+// one; the base's curves have 4 segments, so 8 rings there is a base edge and a half at level 3;
+// docs/sketching.md has the bends it gives).
 constexpr int kSpreadRings = 8;
 
 namespace Far = OpenSubdiv::Far;
@@ -142,21 +141,89 @@ TaggedMesh refine(const TaggedMesh& mesh, const CurveNetwork& network, int level
   return out;
 }
 
-// The control points of the vertices on curves moved until the limit surface passes through their
-// places (progressive iterative approximation: each step adds the residual; it converges because a
-// limit point weighs its own control point most). Returns the limit positions.
 std::shared_ptr<const Far::TopologyRefiner> refiner_of(TaggedMesh& mesh, const CurveNetwork& network) {
   if (!mesh.refiner) mesh.refiner = new_refiner(mesh, network);
   return mesh.refiner;
 }
 
-// Control points given in `frozen` stay as given (an unchanged part's, from the last update).
-// With `spread` > 0 the fit of the curve vertices carries the control net beside them: each
-// off-curve control point within `spread` rings moves as the curve points nearest it do, in full
-// beside the curve and fading out (a half cosine), so the limit stays smooth across a curve.
-// Moving the curve's control points alone raised a ridge along it, higher at each level; a move
-// that fades from the curve itself (a tent) still left one. The moves are a function of the curve
-// points' alone, so an unchanged part whose curve points are frozen comes out the same.
+// The fit of the curve vertices carrying the control net beside them: each off-curve control point
+// within `spread` rings of a curve moves as the curve points nearest it do, in full beside the curve
+// and fading out (a half cosine), so the limit stays smooth across a curve. Moving the curve's
+// control points alone raised a ridge along it, higher at each level; a move that fades from the
+// curve itself (a tent) still left one. Within `spread` rings of a node (a curve vertex with other
+// than two curve neighbours) the carry goes from half at the node to full: near a corner the
+// curves' moves are large and pull every way, and carried in full they folded a rounded box's
+// corner. The moves are a function of the curve points' alone, so an unchanged part whose curve
+// points are frozen comes out the same.
+class CarryBesideCurves {
+ public:
+  CarryBesideCurves(const TaggedMesh& mesh, int spread) : spread_(spread), inward_(mesh.positions.size()), by_ring_(std::size_t(spread) + 1),
+                                                          near_node_(mesh.positions.size(), 1.0), moved_(mesh.positions.size()) {
+    const std::size_t n = mesh.positions.size();
+    std::vector<std::vector<int>> neighbours(n);
+    for (const auto& f : mesh.faces)
+      for (std::size_t k = 0; k < f.size(); ++k) {
+        const int a = f[k], b = f[(k + 1) % f.size()];
+        neighbours[std::size_t(a)].push_back(b), neighbours[std::size_t(b)].push_back(a);
+      }
+    // Off-curve vertices by rings out from the curves, each with its neighbours one ring in.
+    std::vector<int> ring(n, -1);
+    for (std::size_t v = 0; v < n; ++v)
+      if (mesh.on_curve[v]) ring[v] = 0, by_ring_[0].push_back(int(v));
+    for (int r = 1; r <= spread; ++r)
+      for (int u : by_ring_[std::size_t(r - 1)])
+        for (int w : neighbours[std::size_t(u)]) {
+          if (ring[std::size_t(w)] < 0) ring[std::size_t(w)] = r, by_ring_[std::size_t(r)].push_back(w);
+          std::vector<int>& in = inward_[std::size_t(w)];
+          if (ring[std::size_t(w)] == r && std::find(in.begin(), in.end(), u) == in.end()) in.push_back(u);
+        }
+    // Rings from the nodes.
+    std::vector<int> hops(n, -1), frontier;
+    for (std::size_t v = 0; v < n; ++v) {
+      if (!mesh.on_curve[v]) continue;
+      std::vector<int> on;
+      for (int w : neighbours[v])
+        if (mesh.on_curve[std::size_t(w)] && std::find(on.begin(), on.end(), w) == on.end()) on.push_back(w);
+      if (on.size() != 2) hops[v] = 0, frontier.push_back(int(v));
+    }
+    for (int h = 1; h <= spread && !frontier.empty(); ++h) {
+      std::vector<int> next;
+      for (int u : frontier)
+        for (int w : neighbours[std::size_t(u)])
+          if (hops[std::size_t(w)] < 0) hops[std::size_t(w)] = h, next.push_back(w);
+      frontier.swap(next);
+    }
+    for (std::size_t v = 0; v < n; ++v) near_node_[v] = hops[v] < 0 ? 1.0 : std::max(0.5, double(hops[v]) / spread);
+  }
+
+  // The off-curve control points moved as the curve points' controls (against `rest`) say.
+  void apply(std::vector<OsdPoint>& control, const std::vector<glm::dvec3>& rest) {
+    for (int v : by_ring_[0])
+      moved_[std::size_t(v)] = glm::dvec3(control[std::size_t(v)].p[0], control[std::size_t(v)].p[1], control[std::size_t(v)].p[2]) - rest[std::size_t(v)];
+    for (int r = 1; r <= spread_; ++r) {
+      const double fade = 0.5 * (1 + std::cos(M_PI * (r - 1) / spread_));
+      for (int v : by_ring_[std::size_t(r)]) {
+        glm::dvec3 sum(0.0);
+        for (int u : inward_[std::size_t(v)]) sum += moved_[std::size_t(u)];
+        moved_[std::size_t(v)] = sum / double(inward_[std::size_t(v)].size());  // unfaded, for the next ring
+        const double w = fade * near_node_[std::size_t(v)];
+        for (int k = 0; k < 3; ++k) control[std::size_t(v)].p[k] = rest[std::size_t(v)][k] + w * moved_[std::size_t(v)][k];
+      }
+    }
+  }
+
+ private:
+  int spread_;
+  std::vector<std::vector<int>> inward_, by_ring_;
+  std::vector<double> near_node_;
+  std::vector<glm::dvec3> moved_;
+};
+
+// The control points of the vertices on curves moved until the limit surface passes through their
+// places (progressive iterative approximation: each step adds the residual; it converges because a
+// limit point weighs its own control point most). Returns the limit positions.
+// Control points given in `frozen` stay as given (an unchanged part's, from the last update); with
+// `spread` > 0 the fit carries the control net beside the curves that many rings (above).
 std::vector<glm::dvec3> fit_limit(TaggedMesh& mesh, const CurveNetwork& network, bool all_vertices,
                                   const std::vector<std::optional<glm::dvec3>>& frozen = {}, int spread = 0) {
   const std::shared_ptr<const Far::TopologyRefiner> refiner = refiner_of(mesh, network);
@@ -165,69 +232,10 @@ std::vector<glm::dvec3> fit_limit(TaggedMesh& mesh, const CurveNetwork& network,
   const std::vector<glm::dvec3> target = mesh.positions;
   for (std::size_t v = 0; v < frozen.size(); ++v)
     if (frozen[v]) control[v] = {{frozen[v]->x, frozen[v]->y, frozen[v]->z}};
-  // Off-curve vertices by rings out from the curves (ring 1 touches a curve vertex), each with its
-  // neighbours one ring in: a curve point's move is handed out ring by ring, in full to the first
-  // (so the curve and the vertices beside it move together: no kink across the curve) and fading
-  // to nothing past `spread` rings.
-  std::vector<int> ring(control.size(), -1);
-  std::vector<std::vector<int>> inward(control.size());
-  std::vector<std::vector<int>> by_ring(std::size_t(std::max(spread, 0)) + 1);
-  std::vector<std::vector<int>> neighbours(spread > 0 ? control.size() : 0);
-  if (spread > 0) {
-    for (const auto& f : mesh.faces)
-      for (std::size_t k = 0; k < f.size(); ++k) {
-        const int a = f[k], b = f[(k + 1) % f.size()];
-        neighbours[std::size_t(a)].push_back(b), neighbours[std::size_t(b)].push_back(a);
-      }
-    for (std::size_t v = 0; v < control.size(); ++v)
-      if (mesh.on_curve[v]) ring[v] = 0, by_ring[0].push_back(int(v));
-    for (int r = 1; r <= spread; ++r)
-      for (int u : by_ring[std::size_t(r - 1)])
-        for (int w : neighbours[std::size_t(u)]) {
-          if (ring[std::size_t(w)] < 0) ring[std::size_t(w)] = r, by_ring[std::size_t(r)].push_back(w);
-          if (ring[std::size_t(w)] == r && std::find(inward[std::size_t(w)].begin(), inward[std::size_t(w)].end(), u) == inward[std::size_t(w)].end())
-            inward[std::size_t(w)].push_back(u);
-        }
-  }
-  // Rings from the nodes (curve vertices with other than two curve neighbours): near a corner the
-  // curves' moves are large and pull every way, and carried in full they folded a rounded box's
-  // corner; there the carry goes from half at the node to full `spread` rings away.
-  std::vector<double> near_node(control.size(), 1.0);
-  if (spread > 0) {
-    const std::vector<std::vector<int>>& around = neighbours;
-    std::vector<int> hops(control.size(), -1), frontier;
-    for (std::size_t v = 0; v < control.size(); ++v) {
-      if (!mesh.on_curve[v]) continue;
-      std::vector<int> on;
-      for (int w : around[v])
-        if (mesh.on_curve[std::size_t(w)] && std::find(on.begin(), on.end(), w) == on.end()) on.push_back(w);
-      if (on.size() != 2) hops[v] = 0, frontier.push_back(int(v));
-    }
-    for (int h = 1; h <= spread && !frontier.empty(); ++h) {
-      std::vector<int> next;
-      for (int u : frontier)
-        for (int w : around[std::size_t(u)])
-          if (hops[std::size_t(w)] < 0) hops[std::size_t(w)] = h, next.push_back(w);
-      frontier.swap(next);
-    }
-    for (std::size_t v = 0; v < control.size(); ++v) near_node[v] = hops[v] < 0 ? 1.0 : std::max(0.5, double(hops[v]) / spread);
-  }
-  std::vector<glm::dvec3> moved(control.size());
-  auto carry = [&] {
-    for (int v : by_ring[0]) moved[std::size_t(v)] = glm::dvec3(control[std::size_t(v)].p[0], control[std::size_t(v)].p[1], control[std::size_t(v)].p[2]) - target[std::size_t(v)];
-    for (int r = 1; r <= spread; ++r) {
-      const double fade = 0.5 * (1 + std::cos(M_PI * (r - 1) / spread));
-      for (int v : by_ring[std::size_t(r)]) {
-        glm::dvec3 sum(0.0);
-        for (int u : inward[std::size_t(v)]) sum += moved[std::size_t(u)];
-        moved[std::size_t(v)] = sum / double(inward[std::size_t(v)].size());  // unfaded, for the next ring
-        const double w = fade * near_node[std::size_t(v)];
-        for (int k = 0; k < 3; ++k) control[std::size_t(v)].p[k] = target[std::size_t(v)][k] + w * moved[std::size_t(v)][k];
-      }
-    }
-  };
+  std::optional<CarryBesideCurves> carry;
+  if (spread > 0) carry.emplace(mesh, spread);
   for (int iteration = 0; iteration < 50; ++iteration) {
-    if (spread > 0) carry();
+    if (carry) carry->apply(control, target);
     primvar.Limit(control, limit);
     double worst = 0;
     for (std::size_t v = 0; v < control.size(); ++v) {
@@ -241,7 +249,7 @@ std::vector<glm::dvec3> fit_limit(TaggedMesh& mesh, const CurveNetwork& network,
     }
     if (worst < 1e-3) break;  // a micrometre
   }
-  if (spread > 0) carry();
+  if (carry) carry->apply(control, target);
   primvar.Limit(control, limit);
   std::vector<glm::dvec3> out;
   for (std::size_t v = 0; v < control.size(); ++v) {
