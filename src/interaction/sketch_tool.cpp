@@ -60,12 +60,11 @@ void SketchTool::forget() {
   if (check_.valid()) check_.wait();
   job_ = {};
   check_ = {};
-  checked_.reset();
+  checked_ = {};
   builder_ = std::make_unique<SurfaceBuilder>();
   network_ = CurveNetwork{};
   built_revision_ = ++revision_;
   surface_.reset();
-  defects_.clear();
   entity_ = kNoEntity;
   stroke_.clear();
   selected_ = -1;
@@ -251,28 +250,22 @@ void SketchTool::poll(Scene& scene) {
   if (job_.valid() && job_.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
     try {
       surface_ = std::make_shared<const Built>(job_.get());
-      defects_.clear();
       error_.clear();
       const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - job_started_).count();
       notices_.push_back("surface updated: " + status() + " in " + std::to_string(int(ms)) + " ms (" +
                          std::to_string(builder_->faces_rebuilt()) + " faces rebuilt)");
     } catch (const std::exception& e) {  // bad input, and anything else: the window goes on
       surface_.reset();
-      defects_.clear();
       error_ = e.what();
       notices_.push_back("no surface: " + error_);
     }
     show_ = true;
   }
   if (check_.valid() && check_.wait_for(std::chrono::seconds(0)) == std::future_status::ready) {
-    Check check = check_.get();
-    if (check.of == surface_) {  // not replaced while it was checked
-      defects_ = std::move(check.defects);
-      checked_ = check.of;
-      if (!defects_.empty()) notices_.push_back("the surface is not sound: " + describe_defects(defects_));
-    }
+    checked_ = check_.get();
+    if (checked() && !checked_.defects.empty()) notices_.push_back("the surface is not sound: " + describe_defects(checked_.defects));
   }
-  if (!check_.valid() && surface_ && checked_ != surface_)
+  if (!check_.valid() && surface_ && !checked())
     check_ = std::async(std::launch::async, [built = surface_] {
       Check check{built, {}};
       try {
@@ -288,14 +281,12 @@ void SketchTool::poll(Scene& scene) {
     if (network_.curves().empty()) {
       if (surface_ || entity_ != kNoEntity) notices_.push_back("no curves");
       surface_.reset();
-      defects_.clear();
       show_ = true;
     } else {
       job_started_ = std::chrono::steady_clock::now();
       // One job at a time uses the builder: it keeps the faces the change did not reach.
       job_ = std::async(std::launch::async, [network = network_, levels = modes.levels, builder = builder_.get()] {
-        Built built{builder->update(network, {levels, 4}), network};
-        return built;
+        return Built{builder->update(network, {levels, 4}), network};
       });
     }
   }
@@ -372,6 +363,11 @@ std::vector<std::string> SketchTool::take_notices() {
   std::vector<std::string> out = std::move(notices_);
   notices_.clear();
   return out;
+}
+
+const std::vector<SurfaceDefect>& SketchTool::defects() const {
+  static const std::vector<SurfaceDefect> none;
+  return checked() ? checked_.defects : none;
 }
 
 std::string SketchTool::status() const {

@@ -90,8 +90,8 @@ class SketchTool {
   // What is wrong with the surface shown (it crosses itself, a 2-sided face, a curve missed), found
   // after it in the background (empty until then: checked() says); the window marks each place and
   // the panel says what.
-  const std::vector<SurfaceDefect>& defects() const { return defects_; }
-  bool checked() const { return surface_ && checked_ == surface_; }
+  const std::vector<SurfaceDefect>& defects() const;
+  bool checked() const { return surface_ && checked_.of == surface_; }
 
  private:
   void change(Scene& scene, CommandStack& commands, CurveNetwork after, const std::string& name);
@@ -122,8 +122,7 @@ class SketchTool {
     std::vector<SurfaceDefect> defects;
   };
   std::future<Check> check_;
-  std::shared_ptr<const Built> checked_;  // the surface defects_ belong to
-  std::vector<SurfaceDefect> defects_;
+  Check checked_;  // the last check to finish (its surface may have been replaced since)
   // surface_ when it is the network's as it is now (the face indices of a stale one would be wrong).
   const SketchSurface* current_surface() const;
   std::string error_;

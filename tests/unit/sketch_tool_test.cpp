@@ -224,7 +224,6 @@ TEST(SketchTool, PickedLoopsAreTheOnesSkinned) {
   EXPECT_TRUE(stats.manifold);
 }
 
-
 // The surface goes into the scene as soon as it is built; its check follows, and a surface that
 // crosses itself (two boxes drawn into each other) is then said to be unsound.
 TEST(SketchTool, TheSurfaceIsShownAtOnceAndItsDefectsFollowItsCheck) {
@@ -237,7 +236,9 @@ TEST(SketchTool, TheSurfaceIsShownAtOnceAndItsDefectsFollowItsCheck) {
   for (int i = 0; i < 400 && (tool.poll(scene), tool.rebuilding()); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   ASSERT_TRUE(tool.surface());
   EXPECT_NE(sketch_object(scene), kNoEntity) << "shown before its check ends";
-  if (!tool.checked()) EXPECT_NE(tool.status().find("checking"), std::string::npos) << tool.status();
+  if (!tool.checked()) {
+    EXPECT_NE(tool.status().find("checking"), std::string::npos) << tool.status();
+  }
   settle(tool, scene);
   ASSERT_TRUE(tool.checked());
   ASSERT_FALSE(tool.defects().empty());
