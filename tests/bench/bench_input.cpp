@@ -82,12 +82,20 @@ HandFrame two_holding_hands(int i) {
   return f;
 }
 
-void BM_HandToolsPerFrame(benchmark::State& state) {
+// The hand tools over the default scene, seen from the default camera.
+struct HandToolsOnTheDefaultScene {
   Scene scene = load_scene(std::string(AIRCLAY_ASSET_DIR) + "/default_scene.json");
-  update_bounds_system(scene, 0);
   CommandStack commands;
   HandTools tools;
-  tools.set_view_camera(CameraState{});
+  HandToolsOnTheDefaultScene() {
+    update_bounds_system(scene, 0);
+    tools.set_view_camera(CameraState{});
+  }
+};
+
+void BM_HandToolsPerFrame(benchmark::State& state) {
+  HandToolsOnTheDefaultScene bench;
+  auto& [scene, commands, tools] = bench;
   std::vector<HandFrame> frames;
   for (int i = 0; i < 3000; ++i) frames.push_back(two_holding_hands(i));
   for (int i = 0; i < 40; ++i) tools.update(frames[i], scene, commands);  // capture
@@ -107,11 +115,8 @@ BENCHMARK(BM_HandToolsPerFrame)->Unit(benchmark::kMicrosecond);
 // fist and moving it: the frames a 120 Hz sensor would give in that tenth of a second (12), each
 // through the recognisers and the hand tools (issue 29's budget: 0.5 ms a window frame).
 void BM_WindowFrameOfSimulatedHandAtTenFramesASecond(benchmark::State& state) {
-  Scene scene = load_scene(std::string(AIRCLAY_ASSET_DIR) + "/default_scene.json");
-  update_bounds_system(scene, 0);
-  CommandStack commands;
-  HandTools tools;
-  tools.set_view_camera(CameraState{});
+  HandToolsOnTheDefaultScene bench;
+  auto& [scene, commands, tools] = bench;
   SimulatedHandState hand;
   hand.tip = {-120, 230, 10};  // inside the default scene's cube
   hand.keys = {"space"};
