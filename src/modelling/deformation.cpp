@@ -1,6 +1,7 @@
 #include "modelling/deformation.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "modelling/curvature.hpp"
 #include "modelling/nearest_rotation.hpp"
@@ -32,6 +33,11 @@ const char* to_string(DeformationSolver s) {
 }
 
 namespace {
+
+// The thickness of the shell whose stretching the membrane terms stand for, as a share of the square
+// root of the surface's area (2 %: CGAL's elephant lifted keeps its volume within 1 % of CGAL's ARAP,
+// 4 % let the camel swell by 11 %, 1 % did not converge on the survey's 135-degree bar twist).
+constexpr double kShellThickness = 0.02;
 
 bool symmetric(DeformationEnergy e) { return e != DeformationEnergy::TotalThesis; }
 
@@ -86,18 +92,27 @@ Eigen::SparseMatrix<double> weighted_membrane(const Laplacian& l, const Eigen::V
   return out;
 }
 
+// The weight of the stretch term beside the total curvature's (DeformationOptions::stretch): with
+// detail constraints only, where its rotations make it blind to turning (linear, it would resist the
+// turn a bend needs).
+double stretch_weight(const DeformationOptions& o, double membrane_scale) {
+  return o.energy == DeformationEnergy::Total && o.detail && !o.similarity ? o.stretch * membrane_scale : 0.0;
+}
+
 // The energy's matrix A: membrane -C, bending C M^-1 C (symmetric positive semi-definite), combined
-// their weighted sum; total: C M^-1 C + 2 (-C_G), the G-weighted membrane term (symmetric); the
-// thesis's total C M^-1 C - 2 C G (M times L² - 2 L G: not symmetric).
-Eigen::SparseMatrix<double> energy_matrix(const Laplacian& l, const Eigen::VectorXd& g, const DeformationOptions& o) {
+// their weighted sum (the membrane's times `membrane_scale`, so both scale alike); total:
+// C M^-1 C + 2 (-C_G), the G-weighted membrane term (symmetric), and with details the stretch term;
+// the thesis's total C M^-1 C - 2 C G (M times L² - 2 L G: not symmetric).
+Eigen::SparseMatrix<double> energy_matrix(const Laplacian& l, const Eigen::VectorXd& g, const DeformationOptions& o,
+                                          double membrane_scale) {
   const Eigen::SparseMatrix<double> membrane = -l.stiffness;
   if (o.energy == DeformationEnergy::Membrane) return membrane;
   const Eigen::VectorXd inverse_area = inverse(l.area);
   const Eigen::SparseMatrix<double> bending = l.stiffness * inverse_area.asDiagonal() * l.stiffness;
   if (o.energy == DeformationEnergy::Bending) return bending;
-  if (o.energy == DeformationEnergy::Total) return bending + 2.0 * weighted_membrane(l, g);
+  if (o.energy == DeformationEnergy::Total) return bending + 2.0 * weighted_membrane(l, g) + stretch_weight(o, membrane_scale) * membrane;
   if (o.energy == DeformationEnergy::TotalThesis) return bending - 2.0 * Eigen::SparseMatrix<double>(l.stiffness * g.asDiagonal());
-  return o.k_membrane * membrane + o.k_bending * bending;
+  return o.k_membrane * membrane_scale * membrane + o.k_bending * bending;
 }
 
 void check_region(const Mesh& mesh, const std::vector<int>& r, const char* what) {
@@ -129,6 +144,12 @@ Deformer::Deformer(const Mesh& mesh, std::vector<int> fixed, std::vector<int> ha
   for (int v = 0; v < n; ++v) rest_matrix_.row(v) << rest_[v][0], rest_[v][1], rest_[v][2];
   laplacian_ = cotangent_laplacian(mesh);
   size_ = std::max(mesh_diagonal(rest_), 1e-300);
+  // Membrane terms beside bending as a shell's: stretching over bending goes as 1 / thickness², and a
+  // thickness that is a share of the surface's size keeps the shape the same at any scale and any
+  // resolution (per mean vertex area instead, CGAL's elephant and its 16 times finer refinement
+  // differed, and the survey's 120-degree cylinder bend did not converge).
+  const double area = laplacian_.area.sum();
+  membrane_scale_ = area > 0 ? 1.0 / (kShellThickness * kShellThickness * area) : 1.0;
   if (options_.detail) {
     delta_ = inverse(laplacian_.area).asDiagonal() * (laplacian_.stiffness * rest_matrix_);
     ring_start_.assign(std::size_t(n) + 1, 0);
@@ -151,10 +172,15 @@ Deformer::Deformer(const Mesh& mesh, std::vector<int> fixed, std::vector<int> ha
     if (constrained_slot_[v] < 0) slot_[v] = int(free_.size()), free_.push_back(v);
   if (options_.energy == DeformationEnergy::Total || options_.energy == DeformationEnergy::TotalThesis)
     anisotropy_ = anisotropy(mesh, laplacian_);
-  const Eigen::SparseMatrix<double> a = energy_matrix(laplacian_, anisotropy_, options_);
-  if (options_.soft_weight > 0) {  // (A + λ S) d = λ S t over all vertices
+  Eigen::SparseMatrix<double> a = energy_matrix(laplacian_, anisotropy_, options_, membrane_scale_);
+  // A vertex on no face has no energy to move it: it stays where it is (its row left empty, the
+  // factorisation failed).
+  for (auto v : mesh.vertices())
+    if (mesh.is_isolated(v)) a.coeffRef(v.idx(), v.idx()) += 1.0;
+  if (options_.soft_weight > 0) {  // (A + λ S) d = λ S t over all vertices, λ relative to A's diagonal
     system_ = a;
-    for (int v : constrained_) system_.coeffRef(v, v) += options_.soft_weight;
+    soft_weight_ = options_.soft_weight * a.diagonal().cwiseAbs().mean();
+    for (int v : constrained_) system_.coeffRef(v, v) += soft_weight_;
   } else {  // A_ff d_f = -A_fc d_c
     split_free(a, system_, coupling_);
   }
@@ -208,6 +234,12 @@ Eigen::MatrixXd Deformer::targets(const glm::dmat4& transform, const glm::dmat4&
     moved = glm::dvec3((k >= fixed_.size() ? transform : fixed) * glm::dvec4(moved, 1.0));
     for (int c = 0; c < 3; ++c) d(Eigen::Index(k), c) = moved[c] - p[c];
   }
+  // Beyond a billion times the mesh's size doubles no longer hold its shape (a translation by 1e155
+  // put every vertex at one point, or NaN).
+  const double farthest = d.size() ? d.cwiseAbs().maxCoeff() : 0.0;
+  if (!(farthest <= 1e9 * size_))
+    throw DeformationError("the motion moves its region more than a billion times the mesh's size: too far to keep "
+                           "the mesh's shape");
   return d;
 }
 
@@ -237,7 +269,7 @@ Eigen::MatrixXd Deformer::solve(const Eigen::MatrixXd& dc, const Eigen::MatrixXd
   Eigen::MatrixXd d = Eigen::MatrixXd::Zero(n, 3);
   if (options_.soft_weight > 0) {  // (A + λ S) d = λ S t + b
     Eigen::MatrixXd rhs = b;
-    for (std::size_t k = 0; k < constrained_.size(); ++k) rhs.row(constrained_[k]) += options_.soft_weight * dc.row(Eigen::Index(k));
+    for (std::size_t k = 0; k < constrained_.size(); ++k) rhs.row(constrained_[k]) += soft_weight_ * dc.row(Eigen::Index(k));
     return system_solve(rhs, guess, report);
   }
   for (std::size_t k = 0; k < constrained_.size(); ++k) d.row(constrained_[k]) = dc.row(Eigen::Index(k));
@@ -258,8 +290,11 @@ Eigen::MatrixXd Deformer::detail_rhs(const Eigen::MatrixXd& d) const {
   const Eigen::Index n = Eigen::Index(rest_.size());
   using Rows = Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>;  // one vertex a row, contiguous
   const Rows x = rest_matrix_ + d;
-  // Per vertex: the rotation and isotropic scale taking its rest edges to its current ones (cotan
-  // weights, their size: obtuse corners give negative ones).
+  // Per vertex: the rotation taking its rest edges nearest its current ones (cotan weights, their
+  // size: obtuse corners give negative ones); with `similarity` times the isotropic scale between
+  // them, as the thesis has it (4.16). Not by default: a fitted scale makes any stretch natural, so a
+  // lift that stretches a leg swells it all round, and the alternation lets that grow (CGAL's elephant
+  // lifted by a fifth of its height: volume x1.49, CGAL's ARAP x1.07).
   std::vector<Eigen::Matrix3d> turn(std::size_t(n), Eigen::Matrix3d::Identity());
   for (Eigen::Index i = 0; i < n; ++i) {
     Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
@@ -273,21 +308,24 @@ Eigen::MatrixXd Deformer::detail_rhs(const Eigen::MatrixXd& d) const {
       length += w * f.squaredNorm();
     }
     if (rest_length <= 0) continue;
-    turn[std::size_t(i)] = std::sqrt(length / rest_length) * nearest_rotation(covariance);
+    turn[std::size_t(i)] = (options_.similarity ? std::sqrt(length / rest_length) : 1.0) * nearest_rotation(covariance);
   }
   Rows b = Rows::Zero(n, 3);
   const DeformationEnergy e = options_.energy;
   const bool combined = e == DeformationEnergy::Combined, total = e == DeformationEnergy::Total;
   const bool membrane = e == DeformationEnergy::Membrane || combined || total;
   const bool bending = e != DeformationEnergy::Membrane;  // bending, combined, both totals
-  const double ks = combined ? options_.k_membrane : 1.0, kb = combined ? options_.k_bending : 1.0;
+  const double ks = combined ? options_.k_membrane * membrane_scale_ : 1.0, kb = combined ? options_.k_bending : 1.0;
+  const double stretch = stretch_weight(options_, membrane_scale_);
   // ARAP: -C d = sum_j w_ij ((T_i + T_j)/2 - I)(x_i - x_j), and x_i - x_j = -e_ij; the total energy's
-  // G-weighted membrane term has the weights w_ij (G_i + G_j) (twice the mean G).
+  // G-weighted membrane term has the weights w_ij (G_i + G_j) (twice the mean G), its stretch term w_ij
+  // times its weight.
   if (membrane)
     for (Eigen::Index i = 0; i < n; ++i)
       for (int k = ring_start_[std::size_t(i)]; k < ring_start_[std::size_t(i) + 1]; ++k) {
         const int j = ring_vertex_[std::size_t(k)];
-        const double w = total ? std::max(ring_weight_[std::size_t(k)], 0.0) * (anisotropy_[i] + anisotropy_[j])
+        const double w = total ? std::max(ring_weight_[std::size_t(k)], 0.0) * (anisotropy_[i] + anisotropy_[j]) +
+                                     ring_weight_[std::size_t(k)] * stretch
                                : ring_weight_[std::size_t(k)] * ks;
         const Eigen::Vector3d& rest_edge = ring_edge_[std::size_t(k)];
         const Eigen::Vector3d turned = 0.5 * (turn[std::size_t(i)] * rest_edge + turn[std::size_t(j)] * rest_edge) - rest_edge;
@@ -302,15 +340,60 @@ Eigen::MatrixXd Deformer::detail_rhs(const Eigen::MatrixXd& d) const {
   return b;
 }
 
+// Anderson acceleration (Walker and Ni 2011; for local/global alternations Peng et al. 2018) of the
+// fixed point d = step(d): the next iterate mixes the last few steps' results so that their
+// residuals cancel in least squares. Where a mixture does worse than the iterate before it (a larger
+// residual), the plain step from that iterate is taken and the history starts again. Plain, the
+// alternation took 225-1000 steps to converge on CGAL's elephant and camel.
 void Deformer::alternate(const Eigen::MatrixXd& dc, Eigen::MatrixXd& d, int alternations, double tolerance,
                          DeformationReport& report) const {
+  constexpr std::size_t kMemory = 6;
+  using Vector = Eigen::Map<const Eigen::VectorXd>;
+  std::vector<Eigen::VectorXd> residual_steps, result_steps;  // differences of f = step(d) - d and of step(d)
+  Eigen::VectorXd last_f, last_g;
+  Eigen::MatrixXd plain;  // step(d) of the last iterate
+  double last_norm = 0;
   for (int it = 0; it < alternations; ++it) {
-    Eigen::MatrixXd next = solve(dc, detail_rhs(d), d, report);
+    Eigen::MatrixXd g = solve(dc, detail_rhs(d), d, report);
     ++report.iterations;
-    report.last_change = (next - d).rowwise().norm().maxCoeff() / size_;
-    d = std::move(next);
-    if (report.last_change < tolerance) break;
+    const Eigen::MatrixXd f = g - d;
+    report.last_change = f.rowwise().norm().maxCoeff() / size_;
+    const double norm = f.norm();
+    if (report.last_change < tolerance) {
+      plain = std::move(g);
+      break;
+    }
+    if (!residual_steps.empty() && norm > last_norm) {  // the mixture did worse: the plain step instead
+      d = plain;
+      residual_steps.clear(), result_steps.clear();
+      last_f.resize(0);
+      continue;
+    }
+    const Vector fv(f.data(), f.size()), gv(g.data(), g.size());
+    if (last_f.size()) {
+      residual_steps.push_back(fv - last_f), result_steps.push_back(gv - last_g);
+      if (residual_steps.size() > kMemory) residual_steps.erase(residual_steps.begin()), result_steps.erase(result_steps.begin());
+    }
+    last_f = fv, last_g = gv, last_norm = norm;
+    plain = g;
+    if (residual_steps.empty()) {
+      d = std::move(g);
+      continue;
+    }
+    const Eigen::Index m = Eigen::Index(residual_steps.size());
+    Eigen::MatrixXd normal(m, m);
+    Eigen::VectorXd rhs(m);
+    for (Eigen::Index a = 0; a < m; ++a) {
+      rhs[a] = residual_steps[std::size_t(a)].dot(fv);
+      for (Eigen::Index b = 0; b <= a; ++b) normal(a, b) = normal(b, a) = residual_steps[std::size_t(a)].dot(residual_steps[std::size_t(b)]);
+    }
+    normal.diagonal().array() += 1e-12 * normal.trace() + 1e-300;  // steps nearly alike: a tiny ridge
+    const Eigen::VectorXd gamma = normal.ldlt().solve(rhs);
+    Eigen::VectorXd mixed = gv;
+    for (Eigen::Index a = 0; a < m; ++a) mixed -= gamma[a] * result_steps[std::size_t(a)];
+    d = Eigen::Map<const Eigen::MatrixXd>(mixed.data(), g.rows(), g.cols());
   }
+  if (plain.size()) d = std::move(plain);
 }
 
 glm::dvec3 Deformer::rest_barycentre(const std::vector<int>& region) const {

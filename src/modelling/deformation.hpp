@@ -62,9 +62,21 @@ const char* to_string(DeformationSolver s);
 
 struct DeformationOptions {
   DeformationEnergy energy = DeformationEnergy::Total;
-  double k_membrane = 1.0, k_bending = 1.0;  // the combined energy's weights
-  double soft_weight = 0;                    // > 0: F and H as soft constraints of this weight (λ1)
+  // The combined energy's weights; the membrane's is per squared shell thickness, a share of the
+  // surface's size (k_s / t² · E_S + k_b E_B), so the same weights give the same shape at any scale
+  // and resolution of the mesh.
+  double k_membrane = 1.0, k_bending = 1.0;
+  // The default energy with detail constraints resists stretching too: an as-rigid-as-possible term
+  // of this weight per squared shell thickness beside the total curvature's (0: the total curvature
+  // alone).
+  double stretch = 1.0;
+  // > 0: F and H as soft constraints of this weight (λ1) times the system's mean diagonal (scale-free).
+  double soft_weight = 0;
   bool detail = false;                       // detail-preserving constraints (non-linear)
+  // Detail: fit each vertex a rotation and an isotropic scale, as the thesis does (4.16), rather than a
+  // rotation alone. Bends a tube more evenly, but any stretch swells the surface round it (a lift of
+  // CGAL's elephant: volume x1.49); the stretch term is then left out, as the thesis has none.
+  bool similarity = false;
   double tolerance = 1e-4;                   // detail: stop when no vertex moves more than this x the size
   int max_iterations = 50;                   // detail: at most this many alternations per step
   int steps = 1;                             // detail: reach the handle's transform in this many steps
@@ -164,6 +176,8 @@ class Deformer {
   std::vector<double> ring_weight_;
   std::vector<Eigen::Vector3d> ring_edge_;
   double size_ = 1;                             // bounding-box diagonal
+  double membrane_scale_ = 1;                   // membrane terms beside bending: 1 / (shell thickness)²
+  double soft_weight_ = 0;                      // λ as the system sees it                         // 1 / the mean vertex area: scales membrane terms beside bending
   std::vector<int> fixed_, handle_, free_, constrained_;  // constrained_ = fixed_ then handle_
   std::vector<int> slot_;                                 // vertex -> index among free_ (or -1)
   std::vector<int> constrained_slot_;                     // vertex -> index among constrained_ (or -1)

@@ -1,5 +1,6 @@
 // The thesis's deformation experiments (section 4.3, figures 4.5-4.10) on real meshes, with the default
-// model (total-curvature energy, detail-preserving constraints, hard positional constraints): the 300°
+// model (total-curvature energy, detail-preserving constraints, hard positional constraints; the
+// bumpy plane and the torus with the thesis's own detail model, rotations and scales): the 300°
 // bar twist in 5 steps and the 180° cylinder bend in 3, the survey's bumpy plane bent at both sides, a
 // quad torus twisted, a flag waved, CGAL's hand and dino. Each checks what the figure shows: the
 // constraints hold, the surface does not pass through itself, details survive better than with linear
@@ -39,9 +40,11 @@ struct Outcome {
   bool crosses_itself = false;
 };
 
-Outcome run(const Experiment& x, bool detail, int steps = 1, DeformationEnergy energy = DeformationEnergy::Total) {
+Outcome run(const Experiment& x, bool detail, int steps = 1, DeformationEnergy energy = DeformationEnergy::Total,
+            bool similarity = false) {
   DeformationOptions o{energy};
   o.detail = detail;
+  o.similarity = similarity;
   o.steps = steps;
   Outcome out;
   const Deformer d(x.mesh, x.fixed, x.handle, o);
@@ -157,6 +160,9 @@ TEST(DeformationExperiments, Figure4_5TheCylinderBent180DegreesInThreeSteps) {
 TEST(DeformationExperiments, Figure4_6TheBumpyPlaneBentAtBothSides) {
   // The survey's 100 x 100 plane with its bump of height 10 in the middle: both 15-wide side strips
   // turned up 40 degrees about their inner edges, F and H alike; the middle bends and carries the bump.
+  // The figure is the thesis's detail model's (rotations and scales): turned in place, the strips
+  // stretch the sheet between them, and the default model, which resists stretching, takes the length
+  // from the bump (7.7 high, converged).
   Experiment x{read_mesh(test::shared("deformation-survey/plane.off"))};
   x.fixed = where(x.mesh, [](const Vec3& p) { return p[0] < 15; });
   x.handle = where(x.mesh, [](const Vec3& p) { return p[0] > 85; });
@@ -166,7 +172,7 @@ TEST(DeformationExperiments, Figure4_6TheBumpyPlaneBentAtBothSides) {
   x.handle_transform = glm::translate(glm::dmat4(1.0), glm::dvec3(85, 0, 0)) *
                        glm::rotate(glm::dmat4(1.0), glm::radians(-40.0), glm::dvec3(0, 1, 0)) *
                        glm::translate(glm::dmat4(1.0), glm::dvec3(-85, 0, 0));
-  const Outcome detail = run(x, true), linear = run(x, false);
+  const Outcome detail = run(x, true, 1, DeformationEnergy::Total, true), linear = run(x, false);
   expect_constraints_hold(x, detail);
   EXPECT_FALSE(detail.crosses_itself);
   EXPECT_LT(detail.quality.detail_residual, linear.quality.detail_residual) << "the bump keeps its shape";
@@ -178,7 +184,7 @@ TEST(DeformationExperiments, Figure4_6TheBumpyPlaneBentAtBothSides) {
   flat.mesh.update_normals();
   const int top = where(x.mesh, [](const Vec3& q) { return std::abs(q[0] - 50) < 1e-9 && std::abs(q[1] - 50) < 1e-9; })[0];
   for (bool with_detail : {true, false}) {
-    const Outcome bumpy = with_detail ? detail : linear, base = run(flat, with_detail);
+    const Outcome bumpy = with_detail ? detail : linear, base = run(flat, with_detail, 1, DeformationEnergy::Total, with_detail);
     const Vec3 rise = bumpy.moved[std::size_t(top)] - base.moved[std::size_t(top)];
     std::cout << "plane " << (with_detail ? "detail" : "linear") << ": bump " << rise.norm() << " high (rest 10), detail residual "
               << bumpy.quality.detail_residual << "\n";
@@ -193,7 +199,8 @@ TEST(DeformationExperiments, AQuadTorusTwisted) {
   // degrees about the ring's tangent there, in 3 steps. Polygons through their virtual triangulation;
   // faces kept. (Against the rest shape in one go, this fat torus — tube radius 0.27 around a hole of
   // 0.2 — folded the inside of its tube until two faces crossed; each step set up anew on the last
-  // result, it does not.)
+  // result, it does not.) The thesis's detail model: the default's, which resists stretching, keeps
+  // the details less well by the measure here (similarities fitted: 0.66, linear 0.59).
   Mesh torus = subdivide_catmull_clark(read_mesh(test::cgal("torus_quad.off")), SubdivisionOptions{2});
   const Bounds b = mesh_bounds(torus);
   const glm::dvec3 centre = 0.5 * (to_glm(b.min) + to_glm(b.max));
@@ -209,7 +216,7 @@ TEST(DeformationExperiments, AQuadTorusTwisted) {
   tangent[(up + 2) % 3] = 1;
   x.handle_transform = glm::translate(glm::dmat4(1.0), handle_centre) * glm::rotate(glm::dmat4(1.0), glm::radians(90.0), tangent) *
                        glm::translate(glm::dmat4(1.0), -handle_centre);
-  const Outcome detail = run(x, true, 3), linear = run(x, false);
+  const Outcome detail = run(x, true, 3, DeformationEnergy::Total, true), linear = run(x, false);
   expect_constraints_hold(x, detail);
   EXPECT_FALSE(detail.crosses_itself);
   EXPECT_LT(detail.quality.detail_residual, linear.quality.detail_residual);

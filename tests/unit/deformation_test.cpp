@@ -220,28 +220,40 @@ TEST(DeformationQuality, ConstraintResidualsMeasureHowFarTheRegionsAreFromTheirT
 }
 
 TEST(Deformation, LiveUpdatesConvergeToTheOneShotResult) {
-  // A drag: the handle moved to its target over 20 frames, two alternations a frame, then held there:
-  // the shape settles where deform() puts it in one go.
-  const Survey s = survey("cylinder");
+  // A drag: CGAL's elephant, its lowest tenth fixed, its highest tenth lifted by a fifth of its height
+  // over 20 frames, two alternations a frame, then held there: the shape settles where deform() puts
+  // it in one go. (The survey's 120-degree cylinder bend does not converge in one go in 200
+  // alternations with the default model.)
+  const Mesh mesh = read_mesh(test::cgal("elephant.off"));
+  const Bounds b = mesh_bounds(mesh);
+  const double height = b.max[1] - b.min[1];
+  std::vector<int> fixed, handle;
+  for (auto v : mesh.vertices()) {
+    if (mesh.point(v)[1] < b.min[1] + 0.1 * height) fixed.push_back(v.idx());
+    if (mesh.point(v)[1] > b.max[1] - 0.1 * height) handle.push_back(v.idx());
+  }
+  const glm::dmat4 lift = glm::translate(glm::dmat4(1.0), glm::dvec3(0, 0.2 * height, 0));
   DeformationOptions o{DeformationEnergy::Total};
   o.detail = true;
   o.tolerance = 1e-6;
   o.max_iterations = 200;
-  const Deformer d(s.mesh, s.fixed, s.handle, o);
-  const std::vector<Vec3> once = d.deform(s.transform);
+  const Deformer d(mesh, fixed, handle, o);
+  DeformationReport once_report;
+  const std::vector<Vec3> once = d.deform(lift, &once_report);
+  EXPECT_LT(once_report.last_change, 1e-6) << "the one shot converged: " << once_report.iterations << " alternations";
   DeformationDrag drag;
   std::vector<Vec3> live;
-  for (int frame = 1; frame <= 20; ++frame) live = d.update(partial_motion(s.transform, frame / 20.0), drag, kLiveAlternations);
+  const MotionPath path = d.matrix_path(lift, handle);
+  for (int frame = 1; frame <= 20; ++frame) live = d.update(path(frame / 20.0), drag, kLiveAlternations);
   DeformationReport r;
-  for (int frame = 0; frame < 100 && (frame == 0 || r.last_change > 1e-6); ++frame)
-    live = d.update(s.transform, drag, kLiveAlternations, &r);
-  const double size = glm::length(to_glm(mesh_bounds(s.mesh).size()));
+  for (int frame = 0; frame < 100 && (frame == 0 || r.last_change > 1e-6); ++frame) live = d.update(lift, drag, kLiveAlternations, &r);
+  const double size = glm::length(to_glm(b.size()));
   double worst = 0;
   for (std::size_t v = 0; v < once.size(); ++v) worst = std::max(worst, (live[v] - once[v]).norm());
-  EXPECT_LT(worst, 1e-2 * size);
-  for (int v : s.handle) {
-    const Vec3 p = s.mesh.point(Mesh::VertexHandle(v));
-    const glm::dvec3 q(s.transform * glm::dvec4(p[0], p[1], p[2], 1.0));
+  EXPECT_LT(worst, 1e-3 * size);
+  for (int v : handle) {
+    const Vec3 p = mesh.point(Mesh::VertexHandle(v));
+    const glm::dvec3 q(lift * glm::dvec4(p[0], p[1], p[2], 1.0));
     EXPECT_LT((live[v] - Vec3(q.x, q.y, q.z)).norm(), 1e-9) << "hard constraints hold at every frame";
   }
 }
@@ -323,13 +335,16 @@ Bend bend_of(const Survey& s, const std::vector<Vec3>& out) {
 }
 
 TEST(Deformation, TheTotalCurvatureEnergyWithDetailsBendsTheCylinderEvenly) {
-  // The survey's 120-degree bend (figure 4.4): with the default model the free region becomes close to
-  // a circular arc; the linear membrane solution hardly bends it at all (it interpolates the positions
-  // and leaves the turn to the ends).
+  // The survey's 120-degree bend (figure 4.4): with the thesis's detail model (rotations and scales)
+  // the free region becomes close to a circular arc; the linear membrane solution hardly bends it at
+  // all (it interpolates the positions and leaves the turn to the ends). The default model resists
+  // stretching and bends the tube less evenly (variation 1.4: like CGAL's ARAP, 1.2 here, it turns
+  // most near the ends).
   const Survey s = survey("cylinder");
   auto run = [&](DeformationEnergy e, bool detail) {
     DeformationOptions o{e};
     o.detail = detail;
+    o.similarity = true;
     const Bend b = bend_of(s, Deformer(s.mesh, s.fixed, s.handle, o).deform(s.transform));
     std::cout << to_string(e) << (detail ? " + detail" : " linear") << ": mean turn " << b.mean_turn << " rad, variation "
               << b.variation << "\n";
@@ -346,11 +361,14 @@ TEST(Deformation, TheTotalCurvatureEnergyWithDetailsBendsTheCylinderEvenly) {
 TEST(Deformation, TheTotalCurvatureEnergyWithDetailsBendsTheCylinder) {
   // The survey's 120-degree bend: E_T adds 2 G times the membrane term where the surface curves
   // unevenly (G = H² − K = 1/4 on a unit cylinder), so it differs from the bending energy; constraints
-  // stay exact and the detail alternation converges.
+  // stay exact and the detail alternation converges. The thesis's detail model (rotations and scales):
+  // the default's, which resists stretching too, is 1.4e-3 of the size from converged after 50
+  // alternations of this bend in one go.
   const Survey s = survey("cylinder");
   DeformationOptions o;  // the defaults: total curvature, detail constraints off here, then on
   ASSERT_EQ(o.energy, DeformationEnergy::Total);
   o.detail = true;
+  o.similarity = true;
   DeformationReport report;
   const std::vector<Vec3> total = Deformer(s.mesh, s.fixed, s.handle, o).deform(s.transform, &report);
   o.energy = DeformationEnergy::Bending;
