@@ -15,6 +15,7 @@
 #include "core/mesh_io.hpp"
 #include "modelling/deformation.hpp"
 #include "modelling/deformation_quality.hpp"
+#include "modelling/self_intersection.hpp"
 #include "modelling/vertex_selection.hpp"
 
 namespace airclay::app {
@@ -116,16 +117,21 @@ double ms_since(std::chrono::steady_clock::time_point t) {
 }  // namespace
 
 int run_deform(const DeformCliOptions& options) {
-  if (options.constraints != "linear" && options.constraints != "detail")
-    throw UsageError("--constraints must be linear or detail, not '" + options.constraints + "'");
-  if (options.soft < 0) throw UsageError("--soft must be positive");
+  if (options.constraints != "linear" && options.constraints != "detail" && options.constraints != "detail-thesis")
+    throw UsageError("--constraints must be linear, detail or detail-thesis, not '" + options.constraints + "'");
+  if (!(options.soft >= 0) || !std::isfinite(options.soft)) throw UsageError("--soft must be a positive number");
+  if (!(options.tolerance > 0) || !std::isfinite(options.tolerance)) throw UsageError("--tolerance must be a positive number");
+  if (options.max_iterations < 1 || options.max_iterations > 100000) throw UsageError("--max-iterations must be 1 to 100000");
   if (options.steps < 1 || options.steps > 1000) throw UsageError("--steps must be 1 to 1000");
   if (options.solver != "direct" && options.solver != "cg")
     throw UsageError("--solver must be direct or cg, not '" + options.solver + "'");
   DeformationOptions o;
   o.energy = energy_of(options.energy);
   o.soft_weight = options.soft;
-  o.detail = options.constraints == "detail";
+  o.detail = options.constraints != "linear";
+  o.similarity = options.constraints == "detail-thesis";
+  o.tolerance = options.tolerance;
+  o.max_iterations = options.max_iterations;
   o.steps = options.steps;
   o.solver = options.solver == "cg" ? DeformationSolver::ConjugateGradient : DeformationSolver::Direct;
   const CliMotion handle_motion = motion("--transform", options.transform);
@@ -151,6 +157,24 @@ int run_deform(const DeformCliOptions& options) {
     throw InputError(options.mesh + ": " + e.what());
   }
   const double total_ms = ms_since(t0);
+  // Never a NaN written: a motion too large for doubles, or a system that broke down.
+  for (const Vec3& p : moved)
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+      throw InputError(options.mesh + ": the deformation gives no finite mesh (is the transform too large?); nothing written");
+  const bool converged = !o.detail || report.last_change < o.tolerance;
+  if (!converged && !options.allow_defects)
+    throw InputError(options.mesh + ": the deformation did not converge in " + std::to_string(report.iterations) +
+                     " alternations (last change " + std::to_string(report.last_change) + " of the size, tolerance " +
+                     std::to_string(o.tolerance) + "); more --steps or --max-iterations, or --allow-defects; nothing written");
+  // A result that crosses itself where the rest shape did not is no success (many turns in many steps
+  // wound the elephant's legs through each other).
+  const bool rest_crosses = find_self_intersection(mesh).has_value();
+  Mesh result = mesh;
+  for (auto v : result.vertices()) result.set_point(v, moved[std::size_t(v.idx())]);
+  const auto crossing = rest_crosses ? std::nullopt : find_self_intersection(result);
+  if (crossing && !options.allow_defects)
+    throw InputError(options.mesh + ": the deformed mesh crosses itself (faces " + std::to_string(crossing->first) + " and " +
+                     std::to_string(crossing->second) + "); fewer turns, more --steps, or --allow-defects; nothing written");
   const double volume_before = mesh_stats(mesh).volume;
   const DeformationTargets targets{fixed, handle, fixed_t, t};
   const DeformationQuality quality = deformation_quality(mesh, moved, &targets);
@@ -166,9 +190,14 @@ int run_deform(const DeformCliOptions& options) {
                                 {"handle", handle.size()},
                                 {"free", free_count},
                                 {"detail", o.detail},
+                                {"detail_model", o.detail ? (o.similarity ? "rotations and scales" : "rotations, stretching resisted") : "none"},
                                 {"steps", o.detail ? o.steps : 1},
                                 {"iterations", report.iterations},
                                 {"last_change", report.last_change},
+                                {"tolerance", o.tolerance},
+                                {"converged", converged},
+                                {"crosses_itself", crossing.has_value()},
+                                {"rest_crosses_itself", rest_crosses},
                                 {"solver", to_string(o.solver)},
                                 {"cg_iterations", report.cg_iterations},
                                 {"cg_residual", report.cg_residual},

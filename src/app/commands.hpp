@@ -30,10 +30,13 @@ struct DeformCliOptions {
   std::string mesh, fixed, handle, transform, output;
   std::string fixed_transform;           // empty: F stays; else F moved too (same forms as transform)
   std::string energy = "total";          // membrane | bending | combined | total | total-thesis
-  std::string constraints = "detail";    // linear | detail
+  std::string constraints = "detail";    // linear | detail | detail-thesis (rotations and scales)
   double soft = 0;                       // > 0: soft positional constraints of this weight
   int steps = 1;                         // detail: the transform reached in this many steps
   std::string solver = "direct";         // direct (prefactored) or cg (conjugate gradients, residual 1e-4)
+  double tolerance = 1e-5;               // detail: converged when no vertex moves more than this x the size
+  int max_iterations = 500;              // detail: alternations per step at most
+  bool allow_defects = false;        // write the result and exit 0 even when it did not converge
   bool json = false;
 };
 int run_deform(const DeformCliOptions& options);

@@ -447,14 +447,67 @@ TEST(CliDeform, TheSurveysBarWithItsSelectionAndTransformFiles) {
   EXPECT_FALSE(std::filesystem::exists(dir / "x.off"));
 }
 
+// CGAL's elephant (2 775 vertices, 1 high): the lowest tenth fixed, the highest tenth lifted by a
+// fifth of its height. The default keeps its volume as CGAL's ARAP does (x1.065 there; the thesis's
+// rotations and scales gave x1.49), converges and says so; bad motions and weights are refused in one
+// line and nothing is written; a vertex on no face stays where it is.
+TEST(CliDeform, ALiftKeepsTheElephantsVolumeAndBadInputIsRefused) {
+  const auto dir = test::output_dir("cli_deform_elephant");
+  const std::string elephant = "deform " + test::cgal("elephant.off").string() + " --fixed plane:0,-1,0,0.4 --handle plane:0,1,0,0.4";
+  const Result lift = run(elephant + " --transform translate:0,0.2,0 -o " + (dir / "lift.off").string() + " --json");
+  ASSERT_EQ(lift.status, 0) << lift.err;
+  const auto j = nlohmann::json::parse(lift.out);
+  EXPECT_TRUE(j["converged"].get<bool>());
+  EXPECT_LT(j["last_change"].get<double>(), j["tolerance"].get<double>());
+  EXPECT_LT(j["iterations"].get<int>(), 150);
+  const double ratio = j["volume_after"].get<double>() / j["volume_before"].get<double>();
+  EXPECT_GT(ratio, 0.97);
+  EXPECT_LT(ratio, 1.10);
+  EXPECT_FALSE(j["crosses_itself"].get<bool>());
+  // Stopped short of converging: refused unless asked for.
+  const Result short_run = run(elephant + " --transform translate:0,0.2,0 --max-iterations 3 -o " + (dir / "short.off").string());
+  EXPECT_EQ(short_run.status, 1);
+  EXPECT_EQ(lines(short_run.err), 1u) << short_run.err;
+  EXPECT_NE(short_run.err.find("did not converge"), std::string::npos) << short_run.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "short.off"));
+  EXPECT_EQ(run(elephant + " --transform translate:0,0.2,0 --max-iterations 3 --allow-defects -o " + (dir / "short.off").string()).status, 0);
+  for (const std::string& bad : {std::string(" --transform translate:0,1e155,0"), std::string(" --transform translate:0,0.2,0 --soft nan"),
+                                 std::string(" --transform translate:0,0.2,0 --tolerance -1")}) {
+    const Result r = run(elephant + bad + " -o " + (dir / "bad.off").string());
+    EXPECT_NE(r.status, 0) << bad;
+    EXPECT_EQ(lines(r.err), 1u) << bad << ": " << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "bad.off")) << bad;
+  }
+  // A mesh with a vertex on no face: the vertex stays, the rest deforms.
+  {
+    std::ofstream(dir / "lonely.off") << "OFF\n9 4 0\n0 0 0\n1 0 0\n2 0 0\n0 1 0\n1 1 0\n2 1 0\n0 2 0\n1 2 0\n7 7 7\n"
+                                         "4 0 1 4 3\n4 1 2 5 4\n3 3 4 7\n3 3 7 6\n";
+  }
+  const Result lonely = run("deform " + (dir / "lonely.off").string() + " --fixed plane:0,-1,0,-0.5 --handle plane:0,1,0,1.5 "
+                            "--transform translate:0,0,0.5 -o " + (dir / "lonely_out.off").string());
+  ASSERT_EQ(lonely.status, 0) << lonely.err;
+  std::ifstream in(dir / "lonely_out.off");
+  std::string line, last_vertex;
+  for (int k = 0; k < 11 && std::getline(in, line); ++k) last_vertex = line;
+  EXPECT_EQ(last_vertex.substr(0, 5), "7 7 7") << last_vertex;
+}
+
 TEST(CliDeform, SolverFixedTransformAndTurnsBeyondHalfATurn) {
   const auto dir = test::output_dir("cli_deform_more");
   const std::string survey = test::shared("deformation-survey").string();
   const std::string bar = "deform " + survey + "/bar.off --fixed sel:" + survey + "/bar.sel:0 --handle sel:" + survey + "/bar.sel:2";
-  // Conjugate gradients to a relative residual of 1e-4, reported.
-  const Result cg = run(bar + " --transform def:" + survey + "/bar.def --energy bending --constraints linear --solver cg -o " +
-                        (dir / "cg.off").string() + " --json");
+  // Conjugate gradients to a relative residual of 1e-4, reported. The linear solve of the survey's
+  // 135-degree twist crosses itself: refused, unless asked for.
+  const std::string linear_cg = bar + " --transform def:" + survey + "/bar.def --energy bending --constraints linear --solver cg -o " +
+                                (dir / "cg.off").string() + " --json";
+  const Result refused = run(linear_cg);
+  EXPECT_EQ(refused.status, 1);
+  EXPECT_EQ(lines(refused.err), 1u) << refused.err;
+  EXPECT_NE(refused.err.find("crosses itself"), std::string::npos) << refused.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "cg.off"));
+  const Result cg = run(linear_cg + " --allow-defects");
   ASSERT_EQ(cg.status, 0) << cg.err;
+  EXPECT_TRUE(nlohmann::json::parse(cg.out)["crosses_itself"].get<bool>());
   const auto j = nlohmann::json::parse(cg.out);
   EXPECT_EQ(j["solver"], "cg");
   EXPECT_GT(j["cg_iterations"].get<int>(), 0);
