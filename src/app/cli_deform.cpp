@@ -211,6 +211,10 @@ int run_deform(const DeformCliOptions& options) {
                                 {"mean_strain", quality.mean_strain},
                                 {"max_strain", quality.max_strain},
                                 {"mean_dihedral_change", quality.mean_dihedral_change},
+                                {"volume_ratio", quality.volume_ratio},
+                                {"area_ratio", quality.area_ratio},
+                                {"mean_angle_change", quality.mean_angle_change},
+                                {"flipped_faces", quality.flipped_faces},
                                 {"detail_residual", quality.detail_residual},
                                 {"total_curvature", quality.total_curvature},
                                 {"rest_total_curvature", quality.rest_total_curvature}}

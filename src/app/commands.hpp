@@ -33,7 +33,7 @@ struct DeformCliOptions {
   std::string constraints = "detail";    // linear | detail | detail-thesis (rotations and scales)
   double soft = 0;                       // > 0: soft positional constraints of this weight
   int steps = 1;                         // detail: the transform reached in this many steps
-  std::string solver = "direct";         // direct (prefactored) or cg (conjugate gradients, residual 1e-4)
+  std::string solver = "direct";         // direct (prefactored) or cg (conjugate gradients, residual 1e-10)
   double tolerance = 1e-5;               // detail: converged when no vertex moves more than this x the size
   int max_iterations = 500;              // detail: alternations per step at most
   bool allow_defects = false;        // write the result and exit 0 even when it did not converge

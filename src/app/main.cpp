@@ -48,7 +48,7 @@ int dispatch(int argc, char** argv) {
   deform_cmd->add_option("--constraints", deform.constraints, "detail (default: details keep their orientation, stretching resisted), detail-thesis (the thesis's rotations and scales) or linear");
   deform_cmd->add_option("--fixed-transform", deform.fixed_transform, "move F too (same forms as --transform): e.g. a sheet bent at both sides");
   deform_cmd->add_option("--steps", deform.steps, "detail: reach the transform in this many steps (large twists and bends)");
-  deform_cmd->add_option("--solver", deform.solver, "direct (prefactored, the default) or cg (conjugate gradients to a relative residual of 1e-4)");
+  deform_cmd->add_option("--solver", deform.solver, "direct (prefactored, the default) or cg (conjugate gradients to a relative residual of 1e-10: slower, for comparison)");
   deform_cmd->add_option("--soft", deform.soft, "soft positional constraints of this weight (relative to the system's diagonal) instead of hard ones");
   deform_cmd->add_option("--tolerance", deform.tolerance, "detail: converged when no vertex moves more than this share of the mesh's size in an alternation (default 1e-5)");
   deform_cmd->add_option("--max-iterations", deform.max_iterations, "detail: at most this many alternations a step (default 500)");

@@ -28,11 +28,12 @@
 // both totals are the bending energy.
 //
 // Two ways to solve: the prefactored direct solvers above (the default: each solve is two triangular
-// solves), or Krylov iterations to a relative residual |A d - b| / |b| of 1e-4 as the thesis does
-// (4.25): conjugate gradients (incomplete-Cholesky preconditioned) on the symmetric energies, BiCGSTAB
-// (incomplete LU) on the non-symmetric total-curvature one. (The thesis runs CG on the least-squares
-// form; measured on the survey bar, least-squares CG stopping at 1e-4 on the normal equations ends 17 %
-// of the mesh's size away from the solution, BiCGSTAB at 1e-4 on the system itself 0.6 %.)
+// solves), or Krylov iterations to a relative residual |A d - b| / |b| of 1e-10: conjugate gradients
+// (incomplete-Cholesky preconditioned) on the symmetric energies, BiCGSTAB (incomplete LU) on the
+// non-symmetric total-curvature one. Not the thesis's 1e-4 (4.25): a fourth-order system's
+// conditioning turned that into an error of 1.5 % of the size on the survey's bar and half the size on
+// CGAL's camel; at 1e-10 the two agree within 1e-6 of the size (tested), at some hundred times the
+// direct solve's cost (the camel's bending lift: 1 934 iterations, 390 ms against 1 ms).
 // CG needs no factorisation (set-up is only the matrix) and starts from the last solution, which is
 // what a live drag has; a direct solve does not get cheaper with a good guess.
 //
@@ -81,7 +82,7 @@ struct DeformationOptions {
   int max_iterations = 50;                   // detail: at most this many alternations per step
   int steps = 1;                             // detail: reach the handle's transform in this many steps
   DeformationSolver solver = DeformationSolver::Direct;
-  double cg_tolerance = 1e-4;                // conjugate gradients: relative residual (4.25)
+  double cg_tolerance = 1e-10;               // conjugate gradients: relative residual
 };
 
 struct DeformationReport {

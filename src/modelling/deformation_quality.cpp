@@ -47,6 +47,24 @@ double largest_miss(const std::vector<Vec3>& moved, const Mesh& rest, const std:
   return worst;
 }
 
+// Per face of `m` at positions `p`: area vector (fan from the first corner) and the corner angles.
+struct FaceMeasures {
+  Vec3 area_vector{0, 0, 0};
+  std::vector<double> angles;
+};
+FaceMeasures face_measures(const Mesh& m, Mesh::FaceHandle f, const std::vector<Vec3>& p) {
+  std::vector<Vec3> c;
+  for (auto v : m.fv_range(f)) c.push_back(p[std::size_t(v.idx())]);
+  FaceMeasures out;
+  for (std::size_t k = 1; k + 1 < c.size(); ++k) out.area_vector += 0.5 * OpenMesh::cross(c[k] - c[0], c[k + 1] - c[0]);
+  for (std::size_t k = 0; k < c.size(); ++k) {
+    const Vec3 u = c[(k + c.size() - 1) % c.size()] - c[k], w = c[(k + 1) % c.size()] - c[k];
+    const double l = u.norm() * w.norm();
+    out.angles.push_back(l > 0 ? std::acos(std::clamp(OpenMesh::dot(u, w) / l, -1.0, 1.0)) : 0.0);
+  }
+  return out;
+}
+
 }  // namespace
 
 DeformationQuality deformation_quality(const Mesh& rest, const std::vector<Vec3>& moved,
@@ -72,6 +90,24 @@ DeformationQuality deformation_quality(const Mesh& rest, const std::vector<Vec3>
     ++interior;
   }
   if (edges) q.mean_strain /= double(edges);
+  std::vector<Vec3> rest_points;
+  for (auto v : rest.vertices()) rest_points.push_back(rest.point(v));
+  double volume0 = 0, volume1 = 0, area0 = 0, area1 = 0;
+  std::size_t corners = 0;
+  for (auto f : rest.faces()) {
+    const FaceMeasures a = face_measures(rest, f, rest_points), b = face_measures(rest, f, moved);
+    const int first = rest.cfv_begin(f)->idx();
+    const Vec3 first0 = rest_points[std::size_t(first)], first1 = moved[std::size_t(first)];
+    volume0 += OpenMesh::dot(first0, a.area_vector) / 3, volume1 += OpenMesh::dot(first1, b.area_vector) / 3;
+    area0 += a.area_vector.norm(), area1 += b.area_vector.norm();
+    if (OpenMesh::dot(a.area_vector, b.area_vector) < 0) ++q.flipped_faces;
+    for (std::size_t k = 0; k < a.angles.size(); ++k) q.mean_angle_change += std::abs(b.angles[k] - a.angles[k]), ++corners;
+  }
+  if (corners) q.mean_angle_change /= double(corners);
+  if (area0 > 0) q.area_ratio = area1 / area0;
+  bool closed = true;
+  for (auto h : rest.halfedges()) closed = closed && !rest.is_boundary(h);
+  if (closed && std::abs(volume0) > 1e-12 * std::pow(area0, 1.5)) q.volume_ratio = volume1 / volume0;
   if (interior) q.mean_dihedral_change /= double(interior);
   const Laplacian l = cotangent_laplacian(rest);
   const Eigen::Index n = Eigen::Index(rest.n_vertices());

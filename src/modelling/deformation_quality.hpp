@@ -14,6 +14,10 @@ struct DeformationQuality {
   double mean_strain = 0;      // mean over edges of | |e'| − |e| | / |e|
   double max_strain = 0;
   double mean_dihedral_change = 0;  // radians, mean over interior edges
+  double volume_ratio = 1;          // enclosed volume after / before (closed meshes; 1 for open ones)
+  double area_ratio = 1;            // surface area after / before
+  double mean_angle_change = 0;     // radians, mean over the faces' corners
+  int flipped_faces = 0;            // faces whose normal turned by more than 90 degrees from its rest one
   // ‖L x' − T δ‖ / ‖δ‖ (area-weighted): how far the result's differential coordinates are from the rest
   // ones turned and scaled by the similarity T_i fitted per vertex (4.16): 0 when details are kept.
   double detail_residual = 0;

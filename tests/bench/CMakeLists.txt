@@ -34,6 +34,12 @@ target_link_libraries(bench_deform PRIVATE airclay_modelling CGAL::CGAL benchmar
 target_include_directories(bench_deform PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(bench_deform PRIVATE AIRCLAY_CGAL_DATA="${CGAL_DATA_DIR}" AIRCLAY_SHARED_DATA="${SHARED_DATA_DIR}")
 
+# The deformation quality table beside CGAL's ARAP (docs/deformation.md), run by hand.
+add_executable(deform_table deform_table.cpp)
+target_link_libraries(deform_table PRIVATE airclay_modelling airclay_core CGAL::CGAL)
+target_include_directories(deform_table PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_compile_definitions(deform_table PRIVATE AIRCLAY_CGAL_DATA="${CGAL_DATA_DIR}")
+
 add_executable(bench_sketch bench_sketch.cpp)
 target_link_libraries(bench_sketch PRIVATE airclay_interaction benchmark::benchmark)
 target_include_directories(bench_sketch PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -461,6 +461,8 @@ TEST(CliDeform, ALiftKeepsTheElephantsVolumeAndBadInputIsRefused) {
   EXPECT_LT(j["last_change"].get<double>(), j["tolerance"].get<double>());
   EXPECT_LT(j["iterations"].get<int>(), 150);
   const double ratio = j["volume_after"].get<double>() / j["volume_before"].get<double>();
+  EXPECT_NEAR(j["volume_ratio"].get<double>(), ratio, 1e-9);
+  EXPECT_EQ(j["flipped_faces"].get<int>(), 0);
   EXPECT_GT(ratio, 0.97);
   EXPECT_LT(ratio, 1.10);
   EXPECT_FALSE(j["crosses_itself"].get<bool>());
@@ -496,7 +498,7 @@ TEST(CliDeform, SolverFixedTransformAndTurnsBeyondHalfATurn) {
   const auto dir = test::output_dir("cli_deform_more");
   const std::string survey = test::shared("deformation-survey").string();
   const std::string bar = "deform " + survey + "/bar.off --fixed sel:" + survey + "/bar.sel:0 --handle sel:" + survey + "/bar.sel:2";
-  // Conjugate gradients to a relative residual of 1e-4, reported. The linear solve of the survey's
+  // Conjugate gradients to a relative residual of 1e-10, reported. The linear solve of the survey's
   // 135-degree twist crosses itself: refused, unless asked for.
   const std::string linear_cg = bar + " --transform def:" + survey + "/bar.def --energy bending --constraints linear --solver cg -o " +
                                 (dir / "cg.off").string() + " --json";
@@ -511,7 +513,7 @@ TEST(CliDeform, SolverFixedTransformAndTurnsBeyondHalfATurn) {
   const auto j = nlohmann::json::parse(cg.out);
   EXPECT_EQ(j["solver"], "cg");
   EXPECT_GT(j["cg_iterations"].get<int>(), 0);
-  EXPECT_LE(j["cg_residual"].get<double>(), 1e-4);
+  EXPECT_LE(j["cg_residual"].get<double>(), 1e-10);
   EXPECT_GT(j["detail_residual"].get<double>(), 0.0);
   EXPECT_GT(j["rest_total_curvature"].get<double>(), 0.0);
   // F moved too: both regions land on their targets.

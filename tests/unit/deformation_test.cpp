@@ -190,7 +190,30 @@ TEST(DeformationQuality, NothingForTheRestShapeOrARigidMotion) {
     EXPECT_LT(q.mean_dihedral_change, 1e-6);
     EXPECT_LT(q.detail_residual, 1e-9) << "a rigid motion turns the details, and only that";
     EXPECT_NEAR(q.total_curvature, q.rest_total_curvature, 1e-9 * std::abs(q.rest_total_curvature));
+    EXPECT_NEAR(q.volume_ratio, 1.0, 1e-12);
+    EXPECT_NEAR(q.area_ratio, 1.0, 1e-12);
+    EXPECT_LT(q.mean_angle_change, 1e-9);
+    EXPECT_EQ(q.flipped_faces, 0);
   }
+}
+
+TEST(DeformationQuality, VolumeAreaAndFlippedFacesOfAClosedMesh) {
+  // CGAL's sphere twice as large: 8 times the volume, 4 times the area, the same angles; mirrored
+  // through its equator's plane, the faces whose normals point up or down turn over.
+  const Mesh sphere = read_mesh(test::cgal("sphere.off"));
+  std::vector<Vec3> bigger, mirrored;
+  for (auto v : sphere.vertices()) {
+    const Vec3 p = sphere.point(v);
+    bigger.push_back(p * 2.0), mirrored.push_back(Vec3(p[0], p[1], -p[2]));
+  }
+  const DeformationQuality q = deformation_quality(sphere, bigger);
+  EXPECT_NEAR(q.volume_ratio, 8.0, 1e-9);
+  EXPECT_NEAR(q.area_ratio, 4.0, 1e-9);
+  EXPECT_LT(q.mean_angle_change, 1e-9);
+  EXPECT_EQ(q.flipped_faces, 0);
+  const DeformationQuality m = deformation_quality(sphere, mirrored);
+  EXPECT_NEAR(m.volume_ratio, -1.0, 1e-9) << "inside out";
+  EXPECT_GT(m.flipped_faces, int(sphere.n_faces()) / 2);
 }
 
 TEST(DeformationQuality, TheTotalCurvatureOfASphereIsEightPi) {
@@ -258,22 +281,25 @@ TEST(Deformation, LiveUpdatesConvergeToTheOneShotResult) {
   }
 }
 
-TEST(Deformation, IterativeSolvesReachTheDirectSolutionToTheirResidual) {
-  const Survey s = survey("bar");
-  const double size = glm::length(to_glm(mesh_bounds(s.mesh).size()));
-  for (DeformationEnergy e : {DeformationEnergy::Membrane, DeformationEnergy::Bending, DeformationEnergy::Total}) {
-    DeformationOptions o{e};
-    const std::vector<Vec3> direct = Deformer(s.mesh, s.fixed, s.handle, o).deform(s.transform);
-    o.solver = DeformationSolver::ConjugateGradient;
-    DeformationReport r;
-    const std::vector<Vec3> cg = Deformer(s.mesh, s.fixed, s.handle, o).deform(s.transform, &r);
-    EXPECT_GT(r.cg_iterations, 0) << to_string(e);
-    EXPECT_LE(r.cg_residual, 1e-4) << to_string(e);
-    double worst = 0;
-    for (std::size_t v = 0; v < cg.size(); ++v) worst = std::max(worst, (cg[v] - direct[v]).norm());
-    // A fourth-order system's condition number turns a 1e-4 residual into an error of a few percent
-    // (measured: membrane 6e-5, bending 1.5e-2, total 6e-3 of the size).
-    EXPECT_LT(worst, (e == DeformationEnergy::Membrane ? 1e-3 : 3e-2) * size) << to_string(e) << ": CG stops at a relative residual of 1e-4, not at the solution";
+TEST(Deformation, IterativeSolvesAgreeWithTheDirectSolution) {
+  // Conjugate gradients (BiCGSTAB for the thesis's total) run to a relative residual of 1e-10: at the
+  // thesis's 1e-4 a fourth-order system's conditioning left the bending solution 1.5e-2 of the size
+  // off (the camel: half its size). Now within 1e-6 of the size, on the survey's bar and cylinder.
+  for (const char* name : {"bar", "cylinder"}) {
+    const Survey s = survey(name);
+    const double size = glm::length(to_glm(mesh_bounds(s.mesh).size()));
+    for (DeformationEnergy e : {DeformationEnergy::Membrane, DeformationEnergy::Bending, DeformationEnergy::Total}) {
+      DeformationOptions o{e};
+      const std::vector<Vec3> direct = Deformer(s.mesh, s.fixed, s.handle, o).deform(s.transform);
+      o.solver = DeformationSolver::ConjugateGradient;
+      DeformationReport r;
+      const std::vector<Vec3> cg = Deformer(s.mesh, s.fixed, s.handle, o).deform(s.transform, &r);
+      EXPECT_GT(r.cg_iterations, 0) << name << " " << to_string(e);
+      EXPECT_LE(r.cg_residual, 1e-10) << name << " " << to_string(e);
+      double worst = 0;
+      for (std::size_t v = 0; v < cg.size(); ++v) worst = std::max(worst, (cg[v] - direct[v]).norm());
+      EXPECT_LT(worst, 1e-6 * size) << name << " " << to_string(e);
+    }
   }
 }
 
