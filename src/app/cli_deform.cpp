@@ -134,17 +134,39 @@ int run_deform(const DeformCliOptions& options) {
   o.max_iterations = options.max_iterations;
   o.steps = options.steps;
   o.solver = options.solver == "cg" ? DeformationSolver::ConjugateGradient : DeformationSolver::Direct;
-  const CliMotion handle_motion = motion("--transform", options.transform);
+  if (options.handles.empty() || options.handles.size() != options.transforms.size())
+    throw UsageError("each --handle needs its --transform (" + std::to_string(options.handles.size()) + " handles, " +
+                     std::to_string(options.transforms.size()) + " transforms)");
+  std::vector<CliMotion> handle_motions;
+  for (const std::string& spec : options.transforms) handle_motions.push_back(motion("--transform", spec));
   const CliMotion fixed_motion = options.fixed_transform.empty() ? CliMotion{} : motion("--fixed-transform", options.fixed_transform);
-  const glm::dmat4 t = handle_motion.matrix, fixed_t = fixed_motion.matrix;
+  const glm::dmat4 fixed_t = fixed_motion.matrix;
   refuse_output_over_inputs(options.output, {options.mesh});
   Mesh mesh = read_mesh(options.mesh);
-  const std::vector<int> fixed = region("--fixed", options.fixed, mesh), handle = region("--handle", options.handle, mesh);
+  const std::vector<int> fixed = region("--fixed", options.fixed, mesh);
+  // The handles' union, each vertex knowing whose it is; a vertex in two handles has no one motion.
+  std::vector<std::vector<int>> handles;
+  std::vector<int> owner(mesh.n_vertices(), -1);
+  for (std::size_t k = 0; k < options.handles.size(); ++k) {
+    handles.push_back(region("--handle", options.handles[k], mesh));
+    for (int v : handles.back()) {
+      if (v < 0 || std::size_t(v) >= owner.size()) continue;  // the Deformer names it
+      if (owner[std::size_t(v)] >= 0 && owner[std::size_t(v)] != int(k))
+        throw UsageError("--handle: vertex " + std::to_string(v) + " lies in handles " + std::to_string(owner[std::size_t(v)] + 1) +
+                         " and " + std::to_string(k + 1) + "; handles must not overlap");
+      owner[std::size_t(v)] = int(k);
+    }
+  }
+  std::vector<int> handle;
+  for (const auto& h : handles) handle.insert(handle.end(), h.begin(), h.end());
+  std::sort(handle.begin(), handle.end());
+  handle.erase(std::unique(handle.begin(), handle.end()), handle.end());
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<Vec3> moved;
   double setup_ms = 0;
   std::size_t free_count = 0;
   DeformationReport report;
+  std::vector<glm::dmat4> matrices;
   try {
     const Deformer deformer(mesh, fixed, handle, o);
     setup_ms = ms_since(t0);
@@ -152,10 +174,18 @@ int run_deform(const DeformCliOptions& options) {
     auto path = [&](const CliMotion& m, const std::vector<int>& region) {
       return m.path ? m.path : deformer.matrix_path(m.matrix, region);
     };
-    moved = deformer.deform_along(path(handle_motion, handle), path(fixed_motion, fixed), &report);
+    if (handles.size() == 1) {
+      moved = deformer.deform_along(path(handle_motions[0], handle), path(fixed_motion, fixed), &report);
+    } else {
+      Deformer::HandleMotions motions;
+      for (int v : deformer.handle()) motions.group.push_back(owner[std::size_t(v)]);
+      for (std::size_t k = 0; k < handles.size(); ++k) motions.paths.push_back(path(handle_motions[k], handles[k]));
+      moved = deformer.deform_handles(motions, path(fixed_motion, fixed), &report);
+    }
   } catch (const DeformationError& e) {
     throw InputError(options.mesh + ": " + e.what());
   }
+  for (const CliMotion& m : handle_motions) matrices.push_back(m.matrix);
   const double total_ms = ms_since(t0);
   // Never a NaN written: a motion too large for doubles, or a system that broke down.
   for (const Vec3& p : moved)
@@ -176,8 +206,13 @@ int run_deform(const DeformCliOptions& options) {
     throw InputError(options.mesh + ": the deformed mesh crosses itself (faces " + std::to_string(crossing->first) + " and " +
                      std::to_string(crossing->second) + "); fewer turns, more --steps, or --allow-defects; nothing written");
   const double volume_before = mesh_stats(mesh).volume;
-  const DeformationTargets targets{fixed, handle, fixed_t, t};
-  const DeformationQuality quality = deformation_quality(mesh, moved, &targets);
+  const DeformationTargets targets{fixed, handles[0], fixed_t, matrices[0]};
+  DeformationQuality quality = deformation_quality(mesh, moved, &targets);
+  for (std::size_t k = 1; k < handles.size(); ++k)
+    for (int v : handles[k]) {
+      const glm::dvec3 p = to_glm(mesh.point(Mesh::VertexHandle(v)));
+      quality.handle_residual = std::max(quality.handle_residual, glm::length(glm::dvec3(matrices[k] * glm::dvec4(p, 1.0)) - to_glm(moved[std::size_t(v)])));
+    }
   for (auto v : mesh.vertices()) mesh.set_point(v, moved[v.idx()]);
   mesh.update_normals();
   write_mesh(mesh, options.output);
@@ -188,6 +223,7 @@ int run_deform(const DeformCliOptions& options) {
                                 {"vertices", mesh.n_vertices()},
                                 {"fixed", fixed.size()},
                                 {"handle", handle.size()},
+                                {"handles", handles.size()},
                                 {"free", free_count},
                                 {"detail", o.detail},
                                 {"detail_model", o.detail ? (o.similarity ? "rotations and scales" : "rotations, stretching resisted") : "none"},

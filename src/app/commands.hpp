@@ -27,7 +27,8 @@ struct BooleanCliOptions {
 int run_boolean(const BooleanCliOptions& options);
 
 struct DeformCliOptions {
-  std::string mesh, fixed, handle, transform, output;
+  std::string mesh, fixed, output;
+  std::vector<std::string> handles, transforms;  // several handles, each with its own motion, in order
   std::string fixed_transform;           // empty: F stays; else F moved too (same forms as transform)
   std::string energy = "total";          // membrane | bending | combined | total | total-thesis
   std::string constraints = "detail";    // linear | detail | detail-thesis (rotations and scales)

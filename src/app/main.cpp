@@ -42,8 +42,8 @@ int dispatch(int argc, char** argv) {
   auto* deform_cmd = cli.add_subcommand("deform", "variational deformation: fix a region, move a handle, the rest follows");
   deform_cmd->add_option("mesh", deform.mesh, "mesh file")->required();
   deform_cmd->add_option("--fixed", deform.fixed, "the region that stays: sphere:x,y,z,r | plane:nx,ny,nz,d | indices:FILE | sel:FILE:LABEL")->required();
-  deform_cmd->add_option("--handle", deform.handle, "the region moved, in the same forms")->required();
-  deform_cmd->add_option("--transform", deform.transform, "the handle's motion: translate:x,y,z | rotate:ax,ay,az,deg[,cx,cy,cz] | def:FILE")->required();
+  deform_cmd->add_option("--handle", deform.handles, "a region moved, in the same forms (repeat for several handles, each with its --transform)")->required()->take_all()->expected(1)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  deform_cmd->add_option("--transform", deform.transforms, "a handle's motion, in the order of the handles: translate:x,y,z | rotate:ax,ay,az,deg[,cx,cy,cz] | def:FILE")->required()->expected(1)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   deform_cmd->add_option("--energy", deform.energy, "membrane, bending, combined, total (default: total curvature, symmetrised) or total-thesis (the thesis's L² − 2LG)");
   deform_cmd->add_option("--constraints", deform.constraints, "detail (default: details keep their orientation, stretching resisted), detail-thesis (the thesis's rotations and scales) or linear");
   deform_cmd->add_option("--fixed-transform", deform.fixed_transform, "move F too (same forms as --transform): e.g. a sheet bent at both sides");

@@ -227,11 +227,18 @@ void Deformer::split_free(const Eigen::SparseMatrix<double>& a, Eigen::SparseMat
 }
 
 Eigen::MatrixXd Deformer::targets(const glm::dmat4& transform, const glm::dmat4& fixed) const {
+  return targets(std::vector<glm::dmat4>{transform}, {}, fixed);
+}
+
+Eigen::MatrixXd Deformer::targets(const std::vector<glm::dmat4>& transforms, const std::vector<int>& group,
+                                  const glm::dmat4& fixed) const {
   Eigen::MatrixXd d(Eigen::Index(constrained_.size()), 3);  // displacements of the constrained vertices
   for (std::size_t k = 0; k < constrained_.size(); ++k) {
     const Vec3& p = rest_[constrained_[k]];
     glm::dvec3 moved(p[0], p[1], p[2]);
-    moved = glm::dvec3((k >= fixed_.size() ? transform : fixed) * glm::dvec4(moved, 1.0));
+    const std::size_t h = k - fixed_.size();  // among the handle's vertices
+    const glm::dmat4& t = k < fixed_.size() ? fixed : transforms[group.empty() ? 0 : std::size_t(group[h])];
+    moved = glm::dvec3(t * glm::dvec4(moved, 1.0));
     for (int c = 0; c < 3; ++c) d(Eigen::Index(k), c) = moved[c] - p[c];
   }
   // Beyond a billion times the mesh's size doubles no longer hold its shape (a translation by 1e155
@@ -479,8 +486,46 @@ std::vector<Vec3> Deformer::deform_along(const MotionPath& handle, const MotionP
 
 std::vector<Vec3> Deformer::update(const glm::dmat4& transform, DeformationDrag& drag, int alternations,
                                    DeformationReport* report, const glm::dmat4& fixed_transform) const {
+  return update_to(targets(transform, fixed_transform), drag, alternations, report);
+}
+
+std::vector<Vec3> Deformer::deform_handles(const HandleMotions& handles, const MotionPath& fixed, DeformationReport* report) const {
+  if (handles.group.size() != handle_.size())
+    throw DeformationError("the handles' groups name " + std::to_string(handles.group.size()) + " vertices for a handle of " +
+                           std::to_string(handle_.size()));
+  for (int g : handles.group)
+    if (g < 0 || std::size_t(g) >= handles.paths.size()) throw DeformationError("a handle vertex's group has no motion");
   DeformationReport r;
-  const Eigen::MatrixXd dc = targets(transform, fixed_transform);
+  const int steps = options_.detail ? std::max(1, options_.steps) : 1;
+  DeformationOptions one = options_;
+  one.steps = 1;
+  Mesh current = mesh_;
+  std::vector<Vec3> out = rest_;
+  for (int step = 1; step <= steps; ++step) {
+    // Each step a motion of the last step's result, set up anew on it (as deform_along), started from
+    // its linear solution: the harmonic share of one motion does not say how several mix.
+    const double f = double(step) / steps, before = double(step - 1) / steps;
+    std::vector<glm::dmat4> moves;
+    for (const MotionPath& path : handles.paths) moves.push_back(path(f) * glm::inverse(path(before)));
+    std::unique_ptr<Deformer> moved;
+    if (step > 1) moved = std::make_unique<Deformer>(current, fixed_, handle_, one);
+    const Deformer& d = step == 1 ? *this : *moved;
+    DeformationDrag drag;
+    DeformationReport step_report;
+    out = d.update_to(d.targets(moves, handles.group, fixed(f) * glm::inverse(fixed(before))), drag, options_.max_iterations, &step_report);
+    r.iterations += step_report.iterations;
+    r.last_change = step_report.last_change;
+    r.cg_iterations += step_report.cg_iterations;
+    r.cg_residual = std::max(r.cg_residual, step_report.cg_residual);
+    for (auto v : current.vertices()) current.set_point(v, out[std::size_t(v.idx())]);
+  }
+  if (report) *report = r;
+  return out;
+}
+
+std::vector<Vec3> Deformer::update_to(const Eigen::MatrixXd& dc, DeformationDrag& drag, int alternations,
+                                      DeformationReport* report) const {
+  DeformationReport r;
   if (drag.displacement.size() == 0 || !options_.detail) {
     drag.displacement = solve(dc, Eigen::MatrixXd::Zero(Eigen::Index(rest_.size()), 3), drag.displacement, r);
     ++r.iterations;

@@ -139,6 +139,14 @@ class Deformer {
   std::vector<Vec3> update(const glm::dmat4& transform, DeformationDrag& drag, int alternations,
                            DeformationReport* report = nullptr, const glm::dmat4& fixed_transform = glm::dmat4(1.0)) const;
 
+  // Several handles, each with its own motion: handle()[k] follows paths[group[k]] (the handle given to
+  // the constructor is their union). In options.steps steps, each set up anew on the last result.
+  struct HandleMotions {
+    std::vector<int> group;
+    std::vector<MotionPath> paths;
+  };
+  std::vector<Vec3> deform_handles(const HandleMotions& handles, const MotionPath& fixed, DeformationReport* report = nullptr) const;
+
   std::size_t free_count() const { return free_.size(); }
   glm::dvec3 rest_barycentre(const std::vector<int>& region) const;
   // A matrix as a path: its fractions about the region's rest barycentre (partial_motion), the matrix
@@ -150,6 +158,9 @@ class Deformer {
 
  private:
   Eigen::MatrixXd targets(const glm::dmat4& handle, const glm::dmat4& fixed) const;  // constrained displacements
+  Eigen::MatrixXd targets(const std::vector<glm::dmat4>& handles, const std::vector<int>& group, const glm::dmat4& fixed) const;
+  // update() toward the constrained displacements dc.
+  std::vector<Vec3> update_to(const Eigen::MatrixXd& dc, DeformationDrag& drag, int alternations, DeformationReport* report) const;
   // The displacement solving the system with right-hand side b (n x 3, zero for the linear energies);
   // `guess` (a displacement, or empty) starts conjugate gradients.
   Eigen::MatrixXd solve(const Eigen::MatrixXd& constrained, const Eigen::MatrixXd& b, const Eigen::MatrixXd& guess,

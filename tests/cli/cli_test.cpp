@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 
 #include "cli/cli_support.hpp"
+#include "core/mesh_io.hpp"
 #include "unit/test_paths.hpp"
 
 namespace airclay {
@@ -492,6 +493,38 @@ TEST(CliDeform, ALiftKeepsTheElephantsVolumeAndBadInputIsRefused) {
   std::string line, last_vertex;
   for (int k = 0; k < 11 && std::getline(in, line); ++k) last_vertex = line;
   EXPECT_EQ(last_vertex.substr(0, 5), "7 7 7") << last_vertex;
+}
+
+// Several handles, each with its own motion: the survey's cylinder (radius 1, 12 long) held at its
+// foot, its top moved 2 sideways and a patch of its side 1 the same way; both land exactly. A handle
+// without its transform, or two handles sharing vertices, are refused in one line.
+TEST(CliDeform, SeveralHandlesEachWithItsOwnMotion) {
+  const auto dir = test::output_dir("cli_deform_handles");
+  const std::string cylinder = "deform " + test::shared("deformation-survey/cylinder.off").string() + " --fixed plane:0,0,-1,-1";
+  const std::string top = " --handle plane:0,0,1,11 --transform translate:2,0,0";
+  const Result two = run(cylinder + top + " --handle sphere:1,0,6,0.6 --transform translate:1,0,0 -o " + (dir / "two.off").string() + " --json");
+  ASSERT_EQ(two.status, 0) << two.err;
+  const auto j = nlohmann::json::parse(two.out);
+  EXPECT_EQ(j["handles"].get<int>(), 2);
+  EXPECT_LT(j["handle_residual"].get<double>(), 1e-9);
+  EXPECT_EQ(j["fixed_residual"].get<double>(), 0.0);
+  EXPECT_TRUE(j["converged"].get<bool>());
+  const Mesh out = read_mesh(dir / "two.off");
+  const Mesh rest = read_mesh(test::shared("deformation-survey/cylinder.off"));
+  double side = 0, top_shift = 0;
+  for (auto v : rest.vertices()) {
+    const Vec3 p = rest.point(v), q = out.point(v);
+    if (p[2] > 11) top_shift = std::max(top_shift, std::abs(q[0] - p[0] - 2));
+    if ((p - Vec3(1, 0, 6)).norm() < 0.6) side = std::max(side, std::abs(q[0] - p[0] - 1));
+  }
+  EXPECT_LT(top_shift, 1e-9);
+  EXPECT_LT(side, 1e-9);
+  for (const std::string& bad : {top + " --handle sphere:1,0,6,0.6", top + " --handle plane:0,0,1,10 --transform translate:1,0,0"}) {
+    const Result r = run(cylinder + bad + " -o " + (dir / "bad.off").string());
+    EXPECT_EQ(r.status, 2) << bad;
+    EXPECT_EQ(lines(r.err), 1u) << bad << ": " << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "bad.off"));
+  }
 }
 
 TEST(CliDeform, SolverFixedTransformAndTurnsBeyondHalfATurn) {
