@@ -39,6 +39,14 @@ namespace {
 // 4 % let the camel swell by 11 %, 1 % did not converge on the survey's 135-degree bar twist).
 constexpr double kShellThickness = 0.02;
 
+// A step's report added to the whole motion's: its work summed, its last change the last step's.
+void add_step(DeformationReport& whole, const DeformationReport& step) {
+  whole.iterations += step.iterations;
+  whole.last_change = step.last_change;
+  whole.cg_iterations += step.cg_iterations;
+  whole.cg_residual = std::max(whole.cg_residual, step.cg_residual);
+}
+
 bool symmetric(DeformationEnergy e) { return e != DeformationEnergy::TotalThesis; }
 
 double mesh_diagonal(const std::vector<Vec3>& p) {
@@ -474,10 +482,7 @@ std::vector<Vec3> Deformer::deform_along(const MotionPath& handle, const MotionP
     }
     DeformationReport step_report;
     out = d.update(dh, drag, options_.max_iterations, &step_report, df);
-    r.iterations += step_report.iterations;
-    r.last_change = step_report.last_change;
-    r.cg_iterations += step_report.cg_iterations;
-    r.cg_residual = std::max(r.cg_residual, step_report.cg_residual);
+    add_step(r, step_report);
     for (auto v : current.vertices()) current.set_point(v, out[std::size_t(v.idx())]);
   }
   if (report) *report = r;
@@ -513,10 +518,7 @@ std::vector<Vec3> Deformer::deform_handles(const HandleMotions& handles, const M
     DeformationDrag drag;
     DeformationReport step_report;
     out = d.update_to(d.targets(moves, handles.group, fixed(f) * glm::inverse(fixed(before))), drag, options_.max_iterations, &step_report);
-    r.iterations += step_report.iterations;
-    r.last_change = step_report.last_change;
-    r.cg_iterations += step_report.cg_iterations;
-    r.cg_residual = std::max(r.cg_residual, step_report.cg_residual);
+    add_step(r, step_report);
     for (auto v : current.vertices()) current.set_point(v, out[std::size_t(v.idx())]);
   }
   if (report) *report = r;
