@@ -1,7 +1,8 @@
 // Deformation against the named peer, CGAL 5.5's Surface_mesh_deformation (ARAP, cotangent weights), in
 // the same run: set-up (factorisation) and the work per handle position, on the deformation survey's
-// bar, cylinder, cactus and plane (their .sel regions and .def transforms) and CGAL's dino (the 15 %
-// lowest in x fixed, the 15 % highest the handle, moved up by a tenth of its size).
+// bar, cylinder, cactus and plane (their .sel regions and .def transforms), CGAL's dino (the 15 %
+// lowest in x fixed, the 15 % highest the handle, moved up by a tenth of its size), elephant and camel
+// (the lowest tenth of the height fixed, the highest lifted by a fifth of it).
 #include <benchmark/benchmark.h>
 
 #include <CGAL/Surface_mesh_deformation.h>
@@ -29,11 +30,22 @@ struct Case {
   glm::dmat4 transform{1.0};
 };
 
-const char* kNames[] = {"bar", "cylinder", "cactus", "plane", "dino"};
+const char* kNames[] = {"bar", "cylinder", "cactus", "plane", "dino", "elephant", "camel"};
 
 Case load(int which) {
   Case c;
   const std::string name = kNames[which];
+  if (name == "elephant" || name == "camel") {  // the lowest tenth of the height fixed, the highest lifted by a fifth
+    c.mesh = read_mesh(std::string(AIRCLAY_CGAL_DATA) + "/" + name + ".off");
+    const Bounds b = mesh_bounds(c.mesh);
+    const double h = b.max[1] - b.min[1];
+    for (auto v : c.mesh.vertices()) {
+      const double y = c.mesh.point(v)[1];
+      c.labels.push_back(y < b.min[1] + 0.1 * h ? 0 : y > b.max[1] - 0.1 * h ? 2 : 1);
+    }
+    c.transform = glm::translate(glm::dmat4(1.0), glm::dvec3(0, 0.2 * h, 0));
+    return c;
+  }
   if (name == "dino") {
     c.mesh = read_mesh(std::string(AIRCLAY_CGAL_DATA) + "/dino.off");
     const Bounds b = mesh_bounds(c.mesh);
@@ -160,13 +172,51 @@ void BM_CgalArapDeform10(benchmark::State& state) {
   state.SetLabel(kNames[state.range(0)]);
 }
 
-BENCHMARK(BM_AirclaySetup)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_CgalArapSetup)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
+// To convergence from rest (set-up excluded): ours to a largest vertex move of 1e-5 of the size, CGAL's
+// ARAP to its relative energy change of 1e-6; the alternations it took are a counter.
+void BM_AirclayConverged(benchmark::State& state) {
+  const Case c = load(int(state.range(0)));
+  DeformationOptions o;
+  o.detail = true;
+  o.tolerance = 1e-5;
+  o.max_iterations = 500;
+  const Deformer d(c.mesh, with_label(c, 0), with_label(c, 2), o);
+  DeformationReport report;
+  for (auto _ : state) benchmark::DoNotOptimize(d.deform(c.transform, &report));
+  state.counters["alternations"] = report.iterations;
+  state.SetLabel(kNames[state.range(0)]);
+}
+
+void BM_CgalArapConverged(benchmark::State& state) {
+  const Case c = load(int(state.range(0)));
+  CgalMesh m = peer::to_cgal(c.mesh, false);
+  CgalDeformation d(m);
+  cgal_regions(c, d);
+  d.preprocess();
+  for (std::size_t v = 0; v < c.labels.size(); ++v)
+    if (c.labels[v] == 2) {
+      const Vec3 p = c.mesh.point(Mesh::VertexHandle(int(v)));
+      const glm::dvec3 q(c.transform * glm::dvec4(p[0], p[1], p[2], 1.0));
+      d.set_target_position(CgalMesh::Vertex_index(std::uint32_t(v)), peer::Kernel::Point_3(q.x, q.y, q.z));
+    }
+  for (auto _ : state) {
+    d.deform(500, 1e-6);
+    state.PauseTiming();
+    d.reset();
+    state.ResumeTiming();
+  }
+  state.SetLabel(kNames[state.range(0)]);
+}
+
+BENCHMARK(BM_AirclayConverged)->DenseRange(4, 6)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CgalArapConverged)->DenseRange(4, 6)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AirclaySetup)->DenseRange(0, 6)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CgalArapSetup)->DenseRange(0, 6)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AirclayLinearUpdate)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AirclayDetailUpdate10)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_CgalArapDeform10)->DenseRange(0, 4)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_CgalArapDeform10)->DenseRange(0, 6)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AirclayTotalSetup)->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1}})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_AirclayLiveUpdate)->ArgsProduct({{0, 1, 2, 3, 4}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_AirclayLiveUpdate)->ArgsProduct({{0, 1, 2, 3, 4, 5, 6}, {0}})->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace airclay
