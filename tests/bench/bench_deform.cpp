@@ -140,6 +140,15 @@ void cgal_regions(const Case& c, CgalDeformation& d) {
     if (c.labels[v] == 2) d.insert_control_vertex(CgalMesh::Vertex_index(std::uint32_t(v)));
 }
 
+void set_targets(const Case& c, CgalDeformation& d) {
+  for (std::size_t v = 0; v < c.labels.size(); ++v)
+    if (c.labels[v] == 2) {
+      const Vec3 p = c.mesh.point(Mesh::VertexHandle(int(v)));
+      const glm::dvec3 q(c.transform * glm::dvec4(p[0], p[1], p[2], 1.0));
+      d.set_target_position(CgalMesh::Vertex_index(std::uint32_t(v)), peer::Kernel::Point_3(q.x, q.y, q.z));
+    }
+}
+
 void BM_CgalArapSetup(benchmark::State& state) {
   const Case c = load(int(state.range(0)));
   CgalMesh m = peer::to_cgal(c.mesh, false);
@@ -157,12 +166,7 @@ void BM_CgalArapDeform10(benchmark::State& state) {
   CgalDeformation d(m);
   cgal_regions(c, d);
   d.preprocess();
-  for (std::size_t v = 0; v < c.labels.size(); ++v)
-    if (c.labels[v] == 2) {
-      const Vec3 p = c.mesh.point(Mesh::VertexHandle(int(v)));
-      const glm::dvec3 q(c.transform * glm::dvec4(p[0], p[1], p[2], 1.0));
-      d.set_target_position(CgalMesh::Vertex_index(std::uint32_t(v)), peer::Kernel::Point_3(q.x, q.y, q.z));
-    }
+  set_targets(c, d);
   for (auto _ : state) {
     d.deform(10, 0.0);
     state.PauseTiming();
@@ -193,12 +197,7 @@ void BM_CgalArapConverged(benchmark::State& state) {
   CgalDeformation d(m);
   cgal_regions(c, d);
   d.preprocess();
-  for (std::size_t v = 0; v < c.labels.size(); ++v)
-    if (c.labels[v] == 2) {
-      const Vec3 p = c.mesh.point(Mesh::VertexHandle(int(v)));
-      const glm::dvec3 q(c.transform * glm::dvec4(p[0], p[1], p[2], 1.0));
-      d.set_target_position(CgalMesh::Vertex_index(std::uint32_t(v)), peer::Kernel::Point_3(q.x, q.y, q.z));
-    }
+  set_targets(c, d);
   for (auto _ : state) {
     d.deform(500, 1e-6);
     state.PauseTiming();
