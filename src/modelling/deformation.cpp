@@ -361,13 +361,11 @@ Eigen::MatrixXd Deformer::detail_rhs(const Eigen::MatrixXd& d) const {
 // residual), the plain step from that iterate is taken and the history starts again. Plain, the
 // alternation took 225-1000 steps to converge on CGAL's elephant and camel.
 void Deformer::alternate(const Eigen::MatrixXd& dc, Eigen::MatrixXd& d, int alternations, double tolerance,
-                         DeformationReport& report) const {
+                         DeformationReport& report, AlternationHistory& h) const {
   constexpr std::size_t kMemory = 6;
   using Vector = Eigen::Map<const Eigen::VectorXd>;
-  std::vector<Eigen::VectorXd> residual_steps, result_steps;  // differences of f = step(d) - d and of step(d)
-  Eigen::VectorXd last_f, last_g;
+  if (h.targets.rows() != dc.rows() || h.targets != dc) h = AlternationHistory{dc};  // other targets: other fixed point
   Eigen::MatrixXd plain;  // step(d) of the last iterate
-  double last_norm = 0;
   for (int it = 0; it < alternations; ++it) {
     Eigen::MatrixXd g = solve(dc, detail_rhs(d), d, report);
     ++report.iterations;
@@ -378,34 +376,33 @@ void Deformer::alternate(const Eigen::MatrixXd& dc, Eigen::MatrixXd& d, int alte
       plain = std::move(g);
       break;
     }
-    if (!residual_steps.empty() && norm > last_norm) {  // the mixture did worse: the plain step instead
+    if (!h.residual_steps.empty() && norm > h.last_norm && plain.size()) {  // the mixture did worse: the plain step instead
       d = plain;
-      residual_steps.clear(), result_steps.clear();
-      last_f.resize(0);
+      h = AlternationHistory{dc};
       continue;
     }
     const Vector fv(f.data(), f.size()), gv(g.data(), g.size());
-    if (last_f.size()) {
-      residual_steps.push_back(fv - last_f), result_steps.push_back(gv - last_g);
-      if (residual_steps.size() > kMemory) residual_steps.erase(residual_steps.begin()), result_steps.erase(result_steps.begin());
+    if (h.last_f.size() == fv.size()) {
+      h.residual_steps.push_back(fv - h.last_f), h.result_steps.push_back(gv - h.last_g);
+      if (h.residual_steps.size() > kMemory) h.residual_steps.erase(h.residual_steps.begin()), h.result_steps.erase(h.result_steps.begin());
     }
-    last_f = fv, last_g = gv, last_norm = norm;
+    h.last_f = fv, h.last_g = gv, h.last_norm = norm;
     plain = g;
-    if (residual_steps.empty()) {
+    if (h.residual_steps.empty()) {
       d = std::move(g);
       continue;
     }
-    const Eigen::Index m = Eigen::Index(residual_steps.size());
+    const Eigen::Index m = Eigen::Index(h.residual_steps.size());
     Eigen::MatrixXd normal(m, m);
     Eigen::VectorXd rhs(m);
     for (Eigen::Index a = 0; a < m; ++a) {
-      rhs[a] = residual_steps[std::size_t(a)].dot(fv);
-      for (Eigen::Index b = 0; b <= a; ++b) normal(a, b) = normal(b, a) = residual_steps[std::size_t(a)].dot(residual_steps[std::size_t(b)]);
+      rhs[a] = h.residual_steps[std::size_t(a)].dot(fv);
+      for (Eigen::Index b = 0; b <= a; ++b) normal(a, b) = normal(b, a) = h.residual_steps[std::size_t(a)].dot(h.residual_steps[std::size_t(b)]);
     }
     normal.diagonal().array() += 1e-12 * normal.trace() + 1e-300;  // steps nearly alike: a tiny ridge
     const Eigen::VectorXd gamma = normal.ldlt().solve(rhs);
     Eigen::VectorXd mixed = gv;
-    for (Eigen::Index a = 0; a < m; ++a) mixed -= gamma[a] * result_steps[std::size_t(a)];
+    for (Eigen::Index a = 0; a < m; ++a) mixed -= gamma[a] * h.result_steps[std::size_t(a)];
     d = Eigen::Map<const Eigen::MatrixXd>(mixed.data(), g.rows(), g.cols());
   }
   if (plain.size()) d = std::move(plain);
@@ -532,7 +529,7 @@ std::vector<Vec3> Deformer::update_to(const Eigen::MatrixXd& dc, DeformationDrag
     drag.displacement = solve(dc, Eigen::MatrixXd::Zero(Eigen::Index(rest_.size()), 3), drag.displacement, r);
     ++r.iterations;
   }
-  if (options_.detail) alternate(dc, drag.displacement, alternations, options_.tolerance, r);
+  if (options_.detail) alternate(dc, drag.displacement, alternations, options_.tolerance, r, drag.history);
   if (report) *report = r;
   return positions(drag.displacement);
 }

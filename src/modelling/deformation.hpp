@@ -95,9 +95,21 @@ struct DeformationReport {
 // Detail alternations a frame of a live drag runs (the deformation tool; its benchmark).
 inline constexpr int kLiveAlternations = 2;
 
-// A drag in progress: the displacement (n x 3) the last update reached; empty before the first.
+// The alternation's recent steps (Anderson acceleration): differences of the residuals f = step(d) - d
+// and of the steps' results, the last iterate's f and step(d), and the targets they were taken toward.
+struct AlternationHistory {
+  Eigen::MatrixXd targets;
+  std::vector<Eigen::VectorXd> residual_steps, result_steps;
+  Eigen::VectorXd last_f, last_g;
+  double last_norm = 0;
+};
+
+// A drag in progress: the displacement (n x 3) the last update reached, empty before the first; and
+// the alternation's history, which carries over while the handle holds still (so holding still
+// converges as fast as one long solve).
 struct DeformationDrag {
   Eigen::MatrixXd displacement;
+  AlternationHistory history;
 };
 
 // The fraction f in [0, 1] of a rigid motion, about `centre`: the rotation slerped about it, the
@@ -169,7 +181,7 @@ class Deformer {
   Eigen::MatrixXd detail_rhs(const Eigen::MatrixXd& d) const;
   // `alternations` detail alternations from d toward the constraints dc; returns the last change.
   void alternate(const Eigen::MatrixXd& dc, Eigen::MatrixXd& d, int alternations, double tolerance,
-                 DeformationReport& report) const;
+                 DeformationReport& report, AlternationHistory& history) const;
   // The free rows of a vertex-by-vertex matrix: free x free and free x constrained (fixed_ then handle_).
   void split_free(const Eigen::SparseMatrix<double>& a, Eigen::SparseMatrix<double>& ff,
                   Eigen::SparseMatrix<double>& fc) const;

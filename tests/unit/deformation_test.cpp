@@ -244,8 +244,10 @@ TEST(DeformationQuality, ConstraintResidualsMeasureHowFarTheRegionsAreFromTheirT
 
 TEST(Deformation, LiveUpdatesConvergeToTheOneShotResult) {
   // A drag: CGAL's elephant, its lowest tenth fixed, its highest tenth lifted by a fifth of its height
-  // over 20 frames, two alternations a frame, then held there: the shape settles where deform() puts
-  // it in one go. (The survey's 120-degree cylinder bend does not converge in one go in 200
+  // over 60 frames, two alternations a frame, then held there for 30 frames (half a second at 60 Hz):
+  // the shape is where deform() puts it in one go, within a thousandth of its size (measured 4e-6; 1 %
+  // when it stopped; without the alternation's history kept while the handle holds still, 0.26 %
+  // after the 30 frames). (The survey's 120-degree cylinder bend does not converge in one go in 200
   // alternations with the default model.)
   const Mesh mesh = read_mesh(test::cgal("elephant.off"));
   const Bounds b = mesh_bounds(mesh);
@@ -267,9 +269,8 @@ TEST(Deformation, LiveUpdatesConvergeToTheOneShotResult) {
   DeformationDrag drag;
   std::vector<Vec3> live;
   const MotionPath path = d.matrix_path(lift, handle);
-  for (int frame = 1; frame <= 20; ++frame) live = d.update(path(frame / 20.0), drag, kLiveAlternations);
-  DeformationReport r;
-  for (int frame = 0; frame < 100 && (frame == 0 || r.last_change > 1e-6); ++frame) live = d.update(lift, drag, kLiveAlternations, &r);
+  for (int frame = 1; frame <= 60; ++frame) live = d.update(path(frame / 60.0), drag, kLiveAlternations);
+  for (int frame = 0; frame < 30; ++frame) live = d.update(lift, drag, kLiveAlternations);
   const double size = glm::length(to_glm(b.size()));
   double worst = 0;
   for (std::size_t v = 0; v < once.size(); ++v) worst = std::max(worst, (live[v] - once[v]).norm());
