@@ -282,6 +282,31 @@ TEST(Deformation, LiveUpdatesConvergeToTheOneShotResult) {
   }
 }
 
+TEST(Deformation, TheShapeDoesNotDependOnTheMeshsUnits) {
+  // The survey's cylinder and the same in units a hundred times smaller (x100), the handle's motion
+  // scaled alike: every energy and soft constraints give the same shape, scaled (the combined energy's
+  // and the soft constraints' weights were per unit before: x100 gave another shape).
+  const Survey s = survey("cylinder");
+  Mesh big = s.mesh;
+  for (auto v : big.vertices()) big.set_point(v, big.point(v) * 100.0);
+  const glm::dmat4 scale = glm::scale(glm::dmat4(1.0), glm::dvec3(100.0));
+  const glm::dmat4 big_transform = scale * s.transform * glm::inverse(scale);
+  const double size = glm::length(to_glm(mesh_bounds(s.mesh).size()));
+  for (DeformationEnergy e : {DeformationEnergy::Total, DeformationEnergy::Combined, DeformationEnergy::Bending})
+    for (double soft : {0.0, 10.0}) {
+      DeformationOptions o{e};
+      o.detail = true;
+      o.soft_weight = soft;
+      o.tolerance = 1e-9;
+      o.max_iterations = 20;  // the same alternations on both: converging is not the point here
+      const std::vector<Vec3> small_out = Deformer(s.mesh, s.fixed, s.handle, o).deform(s.transform);
+      const std::vector<Vec3> big_out = Deformer(big, s.fixed, s.handle, o).deform(big_transform);
+      double worst = 0;
+      for (std::size_t v = 0; v < small_out.size(); ++v) worst = std::max(worst, (big_out[v] / 100.0 - small_out[v]).norm());
+      EXPECT_LT(worst, 1e-8 * size) << to_string(e) << (soft > 0 ? " soft" : " hard");
+    }
+}
+
 TEST(Deformation, IterativeSolvesAgreeWithTheDirectSolution) {
   // Conjugate gradients (BiCGSTAB for the thesis's total) run to a relative residual of 1e-10: at the
   // thesis's 1e-4 a fourth-order system's conditioning left the bending solution 1.5e-2 of the size
