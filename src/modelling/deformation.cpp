@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/parallel.hpp"
 #include "modelling/curvature.hpp"
 #include "modelling/nearest_rotation.hpp"
 
@@ -46,6 +47,9 @@ void add_step(DeformationReport& whole, const DeformationReport& step) {
   whole.cg_iterations += step.cg_iterations;
   whole.cg_residual = std::max(whole.cg_residual, step.cg_residual);
 }
+
+// Below this many vertices a part, the detail fit runs on one thread (starting threads costs more).
+constexpr std::size_t kParallelVertices = 1024;
 
 bool symmetric(DeformationEnergy e) { return e != DeformationEnergy::TotalThesis; }
 
@@ -310,21 +314,25 @@ Eigen::MatrixXd Deformer::detail_rhs(const Eigen::MatrixXd& d) const {
   // them, as the thesis has it (4.16). Not by default: a fitted scale makes any stretch natural, so a
   // lift that stretches a leg swells it all round, and the alternation lets that grow (CGAL's elephant
   // lifted by a fifth of its height: volume x1.49, CGAL's ARAP x1.07).
+  // Each vertex's fit and row of the right-hand side are its own: split over the cores (the fit was
+  // four fifths of a live frame).
   std::vector<Eigen::Matrix3d> turn(std::size_t(n), Eigen::Matrix3d::Identity());
-  for (Eigen::Index i = 0; i < n; ++i) {
-    Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
-    double rest_length = 0, length = 0;
-    for (int k = ring_start_[std::size_t(i)]; k < ring_start_[std::size_t(i) + 1]; ++k) {
-      const Eigen::Vector3d& e = ring_edge_[std::size_t(k)];
-      const Eigen::Vector3d f = (x.row(ring_vertex_[std::size_t(k)]) - x.row(i)).transpose();
-      const double w = std::abs(ring_weight_[std::size_t(k)]);
-      covariance.noalias() += w * f * e.transpose();
-      rest_length += w * e.squaredNorm();
-      length += w * f.squaredNorm();
+  parallel_ranges(std::size_t(n), [&](std::size_t first, std::size_t end) {
+    for (auto i = Eigen::Index(first); i < Eigen::Index(end); ++i) {
+      Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+      double rest_length = 0, length = 0;
+      for (int k = ring_start_[std::size_t(i)]; k < ring_start_[std::size_t(i) + 1]; ++k) {
+        const Eigen::Vector3d& e = ring_edge_[std::size_t(k)];
+        const Eigen::Vector3d f = (x.row(ring_vertex_[std::size_t(k)]) - x.row(i)).transpose();
+        const double w = std::abs(ring_weight_[std::size_t(k)]);
+        covariance.noalias() += w * f * e.transpose();
+        rest_length += w * e.squaredNorm();
+        length += w * f.squaredNorm();
+      }
+      if (rest_length <= 0) continue;
+      turn[std::size_t(i)] = (options_.similarity ? std::sqrt(length / rest_length) : 1.0) * nearest_rotation(covariance);
     }
-    if (rest_length <= 0) continue;
-    turn[std::size_t(i)] = (options_.similarity ? std::sqrt(length / rest_length) : 1.0) * nearest_rotation(covariance);
-  }
+  }, kParallelVertices);
   Rows b = Rows::Zero(n, 3);
   const DeformationEnergy e = options_.energy;
   const bool combined = e == DeformationEnergy::Combined, total = e == DeformationEnergy::Total;
@@ -336,16 +344,18 @@ Eigen::MatrixXd Deformer::detail_rhs(const Eigen::MatrixXd& d) const {
   // G-weighted membrane term has the weights w_ij (G_i + G_j) (twice the mean G), its stretch term w_ij
   // times its weight.
   if (membrane)
-    for (Eigen::Index i = 0; i < n; ++i)
-      for (int k = ring_start_[std::size_t(i)]; k < ring_start_[std::size_t(i) + 1]; ++k) {
-        const int j = ring_vertex_[std::size_t(k)];
-        const double w = total ? std::max(ring_weight_[std::size_t(k)], 0.0) * (anisotropy_[i] + anisotropy_[j]) +
-                                     ring_weight_[std::size_t(k)] * stretch
-                               : ring_weight_[std::size_t(k)] * ks;
-        const Eigen::Vector3d& rest_edge = ring_edge_[std::size_t(k)];
-        const Eigen::Vector3d turned = 0.5 * (turn[std::size_t(i)] * rest_edge + turn[std::size_t(j)] * rest_edge) - rest_edge;
-        b.row(i) -= w * turned.transpose();
-      }
+    parallel_ranges(std::size_t(n), [&](std::size_t first, std::size_t end) {
+      for (auto i = Eigen::Index(first); i < Eigen::Index(end); ++i)
+        for (int k = ring_start_[std::size_t(i)]; k < ring_start_[std::size_t(i) + 1]; ++k) {
+          const int j = ring_vertex_[std::size_t(k)];
+          const double w = total ? std::max(ring_weight_[std::size_t(k)], 0.0) * (anisotropy_[i] + anisotropy_[j]) +
+                                       ring_weight_[std::size_t(k)] * stretch
+                                 : ring_weight_[std::size_t(k)] * ks;
+          const Eigen::Vector3d& rest_edge = ring_edge_[std::size_t(k)];
+          const Eigen::Vector3d turned = 0.5 * (turn[std::size_t(i)] * rest_edge + turn[std::size_t(j)] * rest_edge) - rest_edge;
+          b.row(i) -= w * turned.transpose();
+        }
+    }, kParallelVertices);
   if (bending) {  // Laplacian editing: C M^-1 C d = C (T delta - delta)
     Eigen::MatrixXd turned(n, 3);
     for (Eigen::Index i = 0; i < n; ++i)
