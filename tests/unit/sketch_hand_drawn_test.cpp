@@ -15,11 +15,14 @@
 
 #include "core/bvh.hpp"
 #include "core/mesh_checks.hpp"
+#include "core/mesh_io.hpp"
 #include "modelling/self_intersection.hpp"
 #include "modelling/sketch/network_editing.hpp"
 #include "modelling/sketch/network_surface.hpp"
+#include "modelling/sketch/network_tools.hpp"
 #include "modelling/sketch/surface_defects.hpp"
 #include "sketch_strokes.hpp"
+#include "unit/test_paths.hpp"
 
 namespace airclay {
 namespace {
@@ -252,6 +255,71 @@ TEST(HandDrawnNetworks, GlobesWithALargerWobbleKeepEveryCrossing) {
       EXPECT_EQ(sides, g.sides);
       EXPECT_TRUE(surface_defects(network, surface).empty()) << describe_defects(surface_defects(network, surface));
     }
+}
+
+}  // namespace
+}  // namespace airclay
+
+namespace airclay {
+namespace {
+
+// A mug drawn by hand: three rings (bottom, middle, rim, 40 mm round, 90 high), four profiles from
+// the bottom to the rim and two diameters across the bottom, every stroke wobbling; two holes cut in
+// one side band each (7 mm round, the loop drawn by hand too) and a handle skinned between them along
+// a guide drawn 30 mm out. The face search closes the rim with a lid, as it closes any cycle; the
+// user opens it (ctrl + click in the window), here by its cycle. In three drawing orders of the body:
+// a genus-1 surface with the rim as its one border, sound, the handle's apex as far out as the guide
+// and the tube's radius say.
+TEST(HandDrawnNetworks, AMugWithAHandleSkinnedBetweenTwoHoles) {
+  const double radius = 40, height = 90;
+  Strokes body;
+  unsigned seed = 300;
+  for (const double y : {0.0, 45.0, 90.0})
+    body.push_back(test::arc_stroke({0, y, 0}, {1, 0, 0}, {0, 0, 1}, radius, 0.3, 0.3 + 2 * M_PI + 4 / radius, hand(++seed)));
+  for (int k = 0; k < 4; ++k) {
+    const double a = M_PI / 2 * k;
+    const glm::dvec3 out(std::cos(a), 0, std::sin(a));
+    body.push_back(test::line_stroke(out * radius + glm::dvec3(0, -2, 0), out * radius + glm::dvec3(0, height + 2, 0), hand(++seed)));
+  }
+  for (int k = 0; k < 2; ++k) {
+    const double a = M_PI / 2 * k;
+    const glm::dvec3 out(std::cos(a), 0, std::sin(a));
+    body.push_back(test::line_stroke(-out * (radius + 2), out * (radius + 2), hand(++seed)));
+  }
+  const glm::dvec3 side(std::cos(M_PI / 4), 0, std::sin(M_PI / 4)), across(-std::sin(M_PI / 4), 0, std::cos(M_PI / 4));
+  const auto out = test::output_dir("mug");
+  int order = 0;
+  for (const Strokes& strokes : three_orders(body)) {
+    SCOPED_TRACE("order " + std::to_string(order++));
+    CurveNetwork network;
+    for (const auto& s : strokes) add_stroke(network, s, false);
+    network.add_hole(cycle_near(network, {0, height, 0}, false).curve_set());
+    std::vector<glm::dvec3> ends;
+    for (const double y : {22.0, 67.0}) {
+      const glm::dvec3 centre = side * radius + glm::dvec3(0, y, 0);
+      ends.push_back(centre);
+      cut_hole(network, test::arc_stroke(centre, across, {0, 1, 0}, 7, 0, 2 * M_PI, hand(++seed)));
+    }
+    SkinOptions skin;
+    for (int i = 0; i <= 40; ++i) {
+      const double t = i / 40.0, s = (1 - std::cos(M_PI * t)) / 2;
+      skin.guide.push_back((1 - s) * ends[0] + s * ends[1] + std::sin(M_PI * t) * 30.0 * side);
+    }
+    skin_loops(network, cycle_near(network, ends[0]), cycle_near(network, ends[1]), skin);
+    const SketchSurface surface = surface_network(network);
+    const MeshStats stats = mesh_stats(surface.surface);
+    EXPECT_TRUE(stats.manifold);
+    EXPECT_FALSE(stats.closed);
+    EXPECT_EQ(stats.boundary_loops, 1u) << "the rim";
+    EXPECT_EQ(stats.genus, 1) << "the handle";
+    EXPECT_TRUE(surface_defects(network, surface).empty()) << describe_defects(surface_defects(network, surface));
+    double apex = 0;  // how far the handle reaches out from the axis along `side`
+    for (auto v : surface.surface.vertices()) apex = std::max(apex, glm::dot(to_glm(surface.surface.point(v)), side));
+    EXPECT_NEAR(apex, radius + 30 + 7, 3.0);
+    write_mesh(surface.surface, out / ("mug_" + std::to_string(order - 1) + ".off"));  // to look at
+    std::cout << "  mug, order " << order - 1 << ": " << surface.faces.faces.size() << " faces, handle's apex " << apex - radius
+              << " mm out, curves missed by " << surface.max_interpolation_error_mm << " mm at most\n";
+  }
 }
 
 }  // namespace
