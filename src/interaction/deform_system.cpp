@@ -160,14 +160,21 @@ void DeformSystem::finish(Scene& scene, CommandStack& commands) {
     working = editable_copy(*s->shown);
   }
   // Converge where the hand let go, then one undoable step from the mesh the drag began on.
-  write_positions(working->mesh, s->deformer->update(s->handle, s->drag, kReleaseAlternations));
+  DeformationReport report;
+  write_positions(working->mesh, s->deformer->update(s->handle, s->drag, kReleaseAlternations, &report));
   working->mesh.update_normals();
   ++working->revision;
   scene.registry.emplace(s->entity, MeshComponent{s->shown});  // the command applies the edit
   commands.execute(std::make_unique<SetMeshCommand>(s->entity, s->shown, working, "deform"), scene);
   s->shown = working;
-  char line[160];
-  std::snprintf(line, sizeof line, "deformed %s (%.1f ms a live update)", name_of(scene, s->entity).c_str(), update_ms_);
+  // Whether the release's alternations reached the tolerance, said rather than hidden.
+  const bool converged = !s->options.detail || report.last_change < s->options.tolerance;
+  char line[200];
+  if (converged)
+    std::snprintf(line, sizeof line, "deformed %s (%.1f ms a live update)", name_of(scene, s->entity).c_str(), update_ms_);
+  else
+    std::snprintf(line, sizeof line, "deformed %s (%.1f ms a live update; not converged: %.1e of its size a step)",
+                  name_of(scene, s->entity).c_str(), update_ms_, report.last_change);
   last_ = line;
 }
 

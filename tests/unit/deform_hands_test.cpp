@@ -90,6 +90,8 @@ TEST(DeformHands, RegionsFromSelectionsFistDragsTheHandleUndoable) {
   s.drag({0, 40, 0});  // the handle 40 mm up
   for (auto& n : s.tools.take_notices()) ADD_FAILURE() << n;
   EXPECT_EQ(s.commands.size(), before + 1) << "one drag, one undo step";
+  EXPECT_NE(s.tools.deform().status().find("deformed"), std::string::npos) << s.tools.deform().status();
+  EXPECT_EQ(s.tools.deform().status().find("not converged"), std::string::npos) << "the release converges: " << s.tools.deform().status();
   EXPECT_EQ(s.commands.undo_name(), "deform");
   double worst_fixed = 0, least_handle = 1e9, most_handle = 0, moved_free = 0;
   for (int v : s.fixed) worst_fixed = std::max(worst_fixed, s.world_shift(v, rest).norm());
