@@ -457,7 +457,6 @@ Eigen::VectorXd Deformer::harmonic_weights() const {
 }
 
 std::vector<Vec3> Deformer::deform_along(const MotionPath& handle, const MotionPath& fixed, DeformationReport* report) const {
-  DeformationReport r;
   const int steps = options_.detail ? std::max(1, options_.steps) : 1;
   if (steps == 1) {  // a fresh drag's update: the linear solution, then the alternation to convergence
     DeformationDrag drag;
@@ -468,16 +467,8 @@ std::vector<Vec3> Deformer::deform_along(const MotionPath& handle, const MotionP
   // a long twist pile up next to H and, past half a turn there, take the short way back: measured on
   // the survey bar, 300 degrees in 5 steps unwound to -60). Each step starts from its free region
   // carried along by the step's motion of H (and of F) in its harmonic share, and alternates from there.
-  DeformationOptions one = options_;
-  one.steps = 1;
-  Mesh current = mesh_;
-  std::vector<Vec3> out = rest_;
-  for (int step = 1; step <= steps; ++step) {
-    const double f = double(step) / steps, before = double(step - 1) / steps;
+  return in_steps(steps, [&](const Deformer& d, double before, double f, DeformationReport& step_report) {
     const glm::dmat4 dh = handle(f) * glm::inverse(handle(before)), df = fixed(f) * glm::inverse(fixed(before));
-    std::unique_ptr<Deformer> moved;
-    if (step > 1) moved = std::make_unique<Deformer>(current, fixed_, handle_, one);
-    const Deformer& d = step == 1 ? *this : *moved;
     const Eigen::VectorXd weight = d.harmonic_weights();
     const glm::dvec3 ch = d.rest_barycentre(handle_), cf = d.rest_barycentre(fixed_);
     DeformationDrag drag;
@@ -487,12 +478,25 @@ std::vector<Vec3> Deformer::deform_along(const MotionPath& handle, const MotionP
       const glm::dvec3 q(partial_motion(df, 1 - weight[v], cf) * (partial_motion(dh, weight[v], ch) * p));
       for (int c = 0; c < 3; ++c) drag.displacement(v, c) = q[c] - p[c];
     }
+    return d.update(dh, drag, options_.max_iterations, &step_report, df);
+  }, report);
+}
+
+std::vector<Vec3> Deformer::in_steps(int steps, const StepFunction& step, DeformationReport* report) const {
+  DeformationOptions one = options_;
+  one.steps = 1;
+  Mesh current = mesh_;
+  std::vector<Vec3> out = rest_;
+  DeformationReport whole;
+  for (int k = 1; k <= steps; ++k) {
+    std::unique_ptr<Deformer> moved;
+    if (k > 1) moved = std::make_unique<Deformer>(current, fixed_, handle_, one);
     DeformationReport step_report;
-    out = d.update(dh, drag, options_.max_iterations, &step_report, df);
-    add_step(r, step_report);
+    out = step(k == 1 ? *this : *moved, double(k - 1) / steps, double(k) / steps, step_report);
+    add_step(whole, step_report);
     for (auto v : current.vertices()) current.set_point(v, out[std::size_t(v.idx())]);
   }
-  if (report) *report = r;
+  if (report) *report = whole;
   return out;
 }
 
@@ -507,29 +511,15 @@ std::vector<Vec3> Deformer::deform_handles(const HandleMotions& handles, const M
                            std::to_string(handle_.size()));
   for (int g : handles.group)
     if (g < 0 || std::size_t(g) >= handles.paths.size()) throw DeformationError("a handle vertex's group has no motion");
-  DeformationReport r;
+  // Each step a motion of the last step's result, set up anew on it (as deform_along), started from
+  // its linear solution: the harmonic share of one motion does not say how several mix.
   const int steps = options_.detail ? std::max(1, options_.steps) : 1;
-  DeformationOptions one = options_;
-  one.steps = 1;
-  Mesh current = mesh_;
-  std::vector<Vec3> out = rest_;
-  for (int step = 1; step <= steps; ++step) {
-    // Each step a motion of the last step's result, set up anew on it (as deform_along), started from
-    // its linear solution: the harmonic share of one motion does not say how several mix.
-    const double f = double(step) / steps, before = double(step - 1) / steps;
+  return in_steps(steps, [&](const Deformer& d, double before, double f, DeformationReport& step_report) {
     std::vector<glm::dmat4> moves;
     for (const MotionPath& path : handles.paths) moves.push_back(path(f) * glm::inverse(path(before)));
-    std::unique_ptr<Deformer> moved;
-    if (step > 1) moved = std::make_unique<Deformer>(current, fixed_, handle_, one);
-    const Deformer& d = step == 1 ? *this : *moved;
     DeformationDrag drag;
-    DeformationReport step_report;
-    out = d.update_to(d.targets(moves, handles.group, fixed(f) * glm::inverse(fixed(before))), drag, options_.max_iterations, &step_report);
-    add_step(r, step_report);
-    for (auto v : current.vertices()) current.set_point(v, out[std::size_t(v.idx())]);
-  }
-  if (report) *report = r;
-  return out;
+    return d.update_to(d.targets(moves, handles.group, fixed(f) * glm::inverse(fixed(before))), drag, options_.max_iterations, &step_report);
+  }, report);
 }
 
 std::vector<Vec3> Deformer::update_to(const Eigen::MatrixXd& dc, DeformationDrag& drag, int alternations,

@@ -171,6 +171,11 @@ class Deformer {
  private:
   Eigen::MatrixXd targets(const glm::dmat4& handle, const glm::dmat4& fixed) const;  // constrained displacements
   Eigen::MatrixXd targets(const std::vector<glm::dmat4>& handles, const std::vector<int>& group, const glm::dmat4& fixed) const;
+  // A motion in `steps` steps, each on the last step's result: step(d, before, f, report) moves from
+  // fraction `before` of the motion to `f` with d, this Deformer first, then one set up anew on the
+  // last result; the steps' reports are summed into `report`.
+  using StepFunction = std::function<std::vector<Vec3>(const Deformer&, double before, double f, DeformationReport&)>;
+  std::vector<Vec3> in_steps(int steps, const StepFunction& step, DeformationReport* report) const;
   // update() toward the constrained displacements dc.
   std::vector<Vec3> update_to(const Eigen::MatrixXd& dc, DeformationDrag& drag, int alternations, DeformationReport* report) const;
   // The displacement solving the system with right-hand side b (n x 3, zero for the linear energies);
