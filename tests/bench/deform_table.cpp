@@ -4,8 +4,6 @@
 // centre. Each method run to convergence: ours to a largest vertex move of 1e-5 of the size (at most
 // 500 alternations), CGAL's to its relative energy change of 1e-6 (at most 500 iterations).
 // Run by hand: build/tests/bench/deform_table [--all-energies] > table.md
-#include <CGAL/Surface_mesh_deformation.h>
-
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <chrono>
@@ -18,7 +16,7 @@
 #include "modelling/deformation.hpp"
 #include "modelling/deformation_quality.hpp"
 #include "modelling/self_intersection.hpp"
-#include "peer/cgal_mesh.hpp"
+#include "peer/cgal_arap.hpp"
 
 namespace airclay {
 namespace {
@@ -59,27 +57,10 @@ double ms_since(Clock::time_point t) { return std::chrono::duration<double, std:
 
 Run cgal_arap(const Case& c) {
   const auto t0 = Clock::now();
-  peer::CgalMesh m = peer::to_cgal(c.mesh, false);
-  CGAL::Surface_mesh_deformation<peer::CgalMesh, CGAL::Default, CGAL::Default, CGAL::ORIGINAL_ARAP> d(m);
-  std::vector<bool> fixed(c.mesh.n_vertices(), false);
-  for (int v : c.fixed) fixed[std::size_t(v)] = true;
-  for (std::size_t v = 0; v < fixed.size(); ++v)
-    if (!fixed[v]) d.insert_roi_vertex(peer::CgalMesh::Vertex_index(std::uint32_t(v)));
-  for (int v : c.handle) d.insert_control_vertex(peer::CgalMesh::Vertex_index(std::uint32_t(v)));
-  d.preprocess();
-  for (int v : c.handle) {
-    const Vec3 p = c.mesh.point(Mesh::VertexHandle(v));
-    const glm::dvec3 q(c.transform * glm::dvec4(p[0], p[1], p[2], 1.0));
-    d.set_target_position(peer::CgalMesh::Vertex_index(std::uint32_t(v)), peer::Kernel::Point_3(q.x, q.y, q.z));
-  }
-  d.deform(500, 1e-6);
   Run r;
+  r.moved = peer::cgal_arap(c.mesh, c.fixed, c.handle, c.transform, 500, 1e-6).moved;
   r.ms = ms_since(t0);
   r.iterations = -1;  // CGAL does not say
-  for (std::size_t v = 0; v < c.mesh.n_vertices(); ++v) {
-    const auto& p = m.point(peer::CgalMesh::Vertex_index(std::uint32_t(v)));
-    r.moved.push_back(Vec3(p.x(), p.y(), p.z()));
-  }
   return r;
 }
 

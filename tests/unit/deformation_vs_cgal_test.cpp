@@ -4,8 +4,6 @@
 // test-output/deformation_vs_cgal.md.
 #include <gtest/gtest.h>
 
-#include <CGAL/Surface_mesh_deformation.h>
-
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <cstdio>
@@ -19,7 +17,7 @@
 #include "core/mesh_io.hpp"
 #include "modelling/deformation.hpp"
 #include "modelling/deformation_quality.hpp"
-#include "peer/cgal_mesh.hpp"
+#include "peer/cgal_arap.hpp"
 #include "unit/test_paths.hpp"
 
 namespace airclay {
@@ -58,30 +56,11 @@ Case dino() {  // the 15 % lowest in x fixed, the 15 % highest the handle, lifte
   return c;
 }
 
-using CgalMesh = peer::CgalMesh;
-
 template <CGAL::Deformation_algorithm_tag Tag>
 std::vector<Vec3> cgal_deform(const Case& c) {
-  CgalMesh m = peer::to_cgal(c.mesh, false);
-  CGAL::Surface_mesh_deformation<CgalMesh, CGAL::Default, CGAL::Default, Tag> d(m);
-  std::vector<bool> fixed(c.mesh.n_vertices(), false);
-  for (int v : c.fixed) fixed[std::size_t(v)] = true;
-  for (std::size_t v = 0; v < fixed.size(); ++v)
-    if (!fixed[v]) d.insert_roi_vertex(CgalMesh::Vertex_index(std::uint32_t(v)));
-  for (int v : c.handle) d.insert_control_vertex(CgalMesh::Vertex_index(std::uint32_t(v)));
-  EXPECT_TRUE(d.preprocess()) << c.name;
-  for (int v : c.handle) {
-    const Vec3 p = c.mesh.point(Mesh::VertexHandle(v));
-    const glm::dvec3 q(c.transform * glm::dvec4(p[0], p[1], p[2], 1.0));
-    d.set_target_position(CgalMesh::Vertex_index(std::uint32_t(v)), peer::Kernel::Point_3(q.x, q.y, q.z));
-  }
-  d.deform(50, 1e-4);
-  std::vector<Vec3> out;
-  for (std::size_t v = 0; v < c.mesh.n_vertices(); ++v) {
-    const auto& p = m.point(CgalMesh::Vertex_index(std::uint32_t(v)));
-    out.push_back(Vec3(p.x(), p.y(), p.z()));
-  }
-  return out;
+  peer::CgalArapResult r = peer::cgal_arap<Tag>(c.mesh, c.fixed, c.handle, c.transform, 50, 1e-4);
+  EXPECT_TRUE(r.preprocessed) << c.name;
+  return std::move(r.moved);
 }
 
 std::vector<Vec3> ours(const Case& c, DeformationEnergy energy, bool detail) {
