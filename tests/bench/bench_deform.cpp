@@ -160,7 +160,9 @@ void BM_CgalArapSetup(benchmark::State& state) {
   state.SetLabel(kNames[state.range(0)]);
 }
 
-void BM_CgalArapDeform10(benchmark::State& state) {
+// CGAL's ARAP from the rest shape each run, `iterations` at most or to its relative energy change
+// `tolerance`: the set-up and the reset are outside the time.
+void time_cgal_deform(benchmark::State& state, unsigned iterations, double tolerance) {
   const Case c = load(int(state.range(0)));
   CgalMesh m = peer::to_cgal(c.mesh, false);
   CgalDeformation d(m);
@@ -168,13 +170,15 @@ void BM_CgalArapDeform10(benchmark::State& state) {
   d.preprocess();
   set_targets(c, d);
   for (auto _ : state) {
-    d.deform(10, 0.0);
+    d.deform(iterations, tolerance);
     state.PauseTiming();
     d.reset();  // back to the rest shape, so every run does the same work
     state.ResumeTiming();
   }
   state.SetLabel(kNames[state.range(0)]);
 }
+
+void BM_CgalArapDeform10(benchmark::State& state) { time_cgal_deform(state, 10, 0.0); }
 
 // To convergence from rest (set-up excluded): ours to a largest vertex move of 1e-5 of the size, CGAL's
 // ARAP to its relative energy change of 1e-6; the alternations it took are a counter.
@@ -191,21 +195,7 @@ void BM_AirclayConverged(benchmark::State& state) {
   state.SetLabel(kNames[state.range(0)]);
 }
 
-void BM_CgalArapConverged(benchmark::State& state) {
-  const Case c = load(int(state.range(0)));
-  CgalMesh m = peer::to_cgal(c.mesh, false);
-  CgalDeformation d(m);
-  cgal_regions(c, d);
-  d.preprocess();
-  set_targets(c, d);
-  for (auto _ : state) {
-    d.deform(500, 1e-6);
-    state.PauseTiming();
-    d.reset();
-    state.ResumeTiming();
-  }
-  state.SetLabel(kNames[state.range(0)]);
-}
+void BM_CgalArapConverged(benchmark::State& state) { time_cgal_deform(state, 500, 1e-6); }
 
 BENCHMARK(BM_AirclayConverged)->DenseRange(4, 6)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_CgalArapConverged)->DenseRange(4, 6)->Unit(benchmark::kMillisecond);
