@@ -213,9 +213,8 @@ int run_deform(const DeformCliOptions& options) {
       const glm::dvec3 p = to_glm(mesh.point(Mesh::VertexHandle(v)));
       quality.handle_residual = std::max(quality.handle_residual, glm::length(glm::dvec3(matrices[k] * glm::dvec4(p, 1.0)) - to_glm(moved[std::size_t(v)])));
     }
-  for (auto v : mesh.vertices()) mesh.set_point(v, moved[v.idx()]);
-  mesh.update_normals();
-  write_mesh(mesh, options.output);
+  result.update_normals();
+  write_mesh(result, options.output);
   if (options.json)
     std::cout << nlohmann::json{{"output", options.output},
                                 {"energy", to_string(o.energy)},
@@ -242,7 +241,7 @@ int run_deform(const DeformCliOptions& options) {
                                 {"fixed_residual", quality.fixed_residual},
                                 {"handle_residual", quality.handle_residual},
                                 {"volume_before", volume_before},
-                                {"volume_after", mesh_stats(mesh).volume},
+                                {"volume_after", mesh_stats(result).volume},
                                 {"arap_energy", quality.arap_energy},
                                 {"mean_strain", quality.mean_strain},
                                 {"max_strain", quality.max_strain},
