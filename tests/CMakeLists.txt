@@ -65,7 +65,7 @@ airclay_test(unit_core
   LIBS airclay_core)
 airclay_test(unit_modelling
   SOURCES unit/local_edits_test.cpp unit/mesh_intersection_test.cpp unit/boolean_test.cpp
-          unit/coplanar_boolean_test.cpp unit/rounding_snap_test.cpp unit/face_frame_test.cpp unit/deformation_test.cpp unit/deformation_experiments_test.cpp
+          unit/coplanar_boolean_test.cpp unit/rounding_snap_test.cpp unit/face_frame_test.cpp unit/deformation_test.cpp unit/deformation_proxy_test.cpp unit/deformation_experiments_test.cpp
           unit/subdivision_test.cpp unit/stroke_fit_test.cpp unit/sketch_network_test.cpp unit/sketch_surface_test.cpp unit/sketch_assets_test.cpp unit/sketch_hand_drawn_test.cpp unit/triquadrify_test.cpp
   LIBS airclay_modelling)
 # Against the peer: CGAL's corefinement, a test-only dependency (its own binary: CGAL's Boolean headers

@@ -79,20 +79,39 @@ DeformSystem::Session* DeformSystem::session_for(Entity e, Scene& scene) {
                         return std::make_shared<const Deformer>(rest->mesh, fixed, handle, o);
                       })
                .share();
+  if (s->rest->mesh.n_vertices() > kProxyAbove && options_.detail)  // linear solves are cheap at any size
+    s->proxy_job = std::async(std::launch::async,
+                              [rest = s->rest, fixed = regions->fixed, handle = regions->handle, o = options_] {
+                                return std::make_shared<const ProxyDeformer>(rest->mesh, fixed, handle, o);
+                              })
+                       .share();
   sessions_.push_back(std::move(s));
   return sessions_.back().get();
 }
 
-bool DeformSystem::ready(Session& s) {
-  if (s.deformer) return true;
-  if (!s.job.valid() || s.job.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return false;
+namespace {
+
+// The job's result once it is done; a failure said once (the job is then dropped: tried again when the
+// regions or options change).
+template <class T>
+void take(std::shared_future<std::shared_ptr<const T>>& job, std::shared_ptr<const T>& out, std::vector<std::string>& notices) {
+  if (out || !job.valid() || job.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
   try {
-    s.deformer = s.job.get();
+    out = job.get();
   } catch (const DeformationError& e) {
-    notices_.push_back("deform: " + std::string(e.what()));
-    s.job = {};  // failed: says so once, tries again when the regions or options change
+    notices.push_back("deform: " + std::string(e.what()));
+    job = {};
   }
-  return s.deformer != nullptr;
+}
+
+}  // namespace
+
+bool DeformSystem::ready(Session& s) {
+  take(s.job, s.deformer, notices_);
+  take(s.proxy_job, s.proxy, notices_);
+  if (!s.live && (s.proxy || (s.deformer && !s.proxy_job.valid()))) s.live = std::make_unique<LiveDrag>(s.proxy, s.deformer);
+  if (s.live && s.deformer && !s.live->has_full()) s.live->set_full(s.deformer);
+  return s.live != nullptr;
 }
 
 void DeformSystem::set_region(bool fixed, Scene& scene, CommandStack& commands) {
@@ -141,9 +160,10 @@ void DeformSystem::show(Scene& scene) {
     working_ = editable_copy(*s.shown);
     scene.registry.emplace(s.entity, MeshComponent{working_});
     last_ = "dragging the handle of " + name_of(scene, s.entity);
+    if (s.proxy) last_ += " (frames on a proxy of " + std::to_string(s.proxy->coarse_vertex_count()) + " vertices)";
   }
   const auto t0 = std::chrono::steady_clock::now();
-  write_positions(working_->mesh, s.deformer->update(s.handle, s.drag, kLiveAlternations));
+  write_positions(working_->mesh, s.live->frame(s.handle));
   update_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   ++working_->revision;
 }
@@ -153,15 +173,21 @@ void DeformSystem::finish(Scene& scene, CommandStack& commands) {
   Session* s = std::exchange(dragging_, nullptr);
   MeshAssetPtr working = std::exchange(working_, nullptr);
   if (!s || !scene.registry.alive(s->entity)) return;
-  if (!working) {  // let go before the system was ready: wait for it, so the drag is not lost
-    if (s->handle == grip_handle_ || !s->job.valid()) return;
+  if (!working && s->handle == grip_handle_) return;  // let go before anything moved
+  // The full system converges the drag: wait for it if it is still being prepared, so the drag is not lost.
+  if (!s->deformer) {
+    if (!s->job.valid()) return;
     s->job.wait();
-    if (!ready(*s)) return;
-    working = editable_copy(*s->shown);
+    ready(*s);
+    if (!s->deformer) return;
   }
-  // Converge where the hand let go, then one undoable step from the mesh the drag began on.
+  if (!working) working = editable_copy(*s->shown);
+  // Converge where the hand let go, then one undoable step from the mesh the drag began on. (Let go
+  // before the proxy was ready: from the full system's own start.)
   DeformationReport report;
-  write_positions(working->mesh, s->deformer->update(s->handle, s->drag, kReleaseAlternations, &report));
+  LiveDrag direct(nullptr, s->deformer);
+  LiveDrag& live = s->live ? *s->live : direct;
+  write_positions(working->mesh, live.converge(s->handle, kReleaseAlternations, &report));
   working->mesh.update_normals();
   ++working->revision;
   scene.registry.emplace(s->entity, MeshComponent{s->shown});  // the command applies the edit
@@ -171,10 +197,11 @@ void DeformSystem::finish(Scene& scene, CommandStack& commands) {
   const bool converged = !s->options.detail || report.last_change < s->options.tolerance;
   char line[200];
   if (converged)
-    std::snprintf(line, sizeof line, "deformed %s (%.1f ms a live update)", name_of(scene, s->entity).c_str(), update_ms_);
+    std::snprintf(line, sizeof line, "deformed %s (%.1f ms a live update%s)", name_of(scene, s->entity).c_str(), update_ms_,
+                  s->proxy ? " on its proxy" : "");
   else
-    std::snprintf(line, sizeof line, "deformed %s (%.1f ms a live update; not converged: %.1e of its size a step)",
-                  name_of(scene, s->entity).c_str(), update_ms_, report.last_change);
+    std::snprintf(line, sizeof line, "deformed %s (%.1f ms a live update%s; not converged: %.1e of its size a step)",
+                  name_of(scene, s->entity).c_str(), update_ms_, s->proxy ? " on its proxy" : "", report.last_change);
   last_ = line;
 }
 

@@ -8,7 +8,9 @@
 // hand's motion since the fist. Drags accumulate on
 // one rest shape (the mesh the regions were set on): the second drag goes on from where the first left
 // H, so repeated small drags give the same shape as one long one, not a pile-up of distortions. Each
-// frame of a drag runs a few warm-started detail alternations; when the fist opens the shape is
+// frame of a drag runs a few warm-started detail alternations (modelling/live_drag.hpp); on a mesh of
+// more than kProxyAbove vertices they run on a coarse proxy, also prepared on a thread, and the full
+// mesh converges in the background whenever the hand holds still. When the fist opens the shape is
 // converged and committed as one undoable step.
 #pragma once
 
@@ -21,6 +23,8 @@
 #include "input/gestures.hpp"
 #include "input/hand_pose.hpp"
 #include "modelling/deformation.hpp"
+#include "modelling/deformation_proxy.hpp"
+#include "modelling/live_drag.hpp"
 #include "scene/edit_commands.hpp"
 
 namespace airclay {
@@ -43,7 +47,8 @@ class DeformSystem {
   std::vector<std::string> take_notices() { return std::exchange(notices_, {}); }
 
  private:
-  // A deformation set up for one object: the rest mesh, the factorised system (or its job), where H is.
+  // A deformation set up for one object: the rest mesh, the factorised system (or its job), its proxy
+  // (or its job) on a large mesh, the drag, where H is.
   struct Session {
     Entity entity = kNoEntity;
     MeshAssetPtr rest;       // the asset the regions were set on
@@ -52,12 +57,14 @@ class DeformSystem {
     DeformationOptions options;
     std::shared_future<std::shared_ptr<const Deformer>> job;
     std::shared_ptr<const Deformer> deformer;  // once the job is done
+    std::shared_future<std::shared_ptr<const ProxyDeformer>> proxy_job;  // meshes above kProxyAbove
+    std::shared_ptr<const ProxyDeformer> proxy;
+    std::unique_ptr<LiveDrag> live;  // once the proxy or the full system is ready
     glm::dmat4 handle{1.0};  // H's transform from rest, object space, as committed
-    DeformationDrag drag;
   };
   // The session for e's current mesh, regions and options: the one there is or a new one (job started).
   Session* session_for(Entity e, Scene& scene);
-  bool ready(Session& s);
+  bool ready(Session& s);  // whether a drag can show frames (the proxy's or the full system's)
   void set_region(bool fixed, Scene& scene, CommandStack& commands);
   void follow(const Hand& hand, double yaw, const Scene& scene);  // H where the hand has taken it
   void show(Scene& scene);                                         // the live shape for H there

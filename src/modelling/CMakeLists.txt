@@ -6,11 +6,15 @@ add_library(airclay_modelling STATIC
   curvature.cpp
   cut_out.cpp
   deformation.cpp
+  decimation.cpp
+  deformation_proxy.cpp
   deformation_quality.cpp
+  detail_transfer.cpp
   exact_predicates.cpp
   face_frame.cpp
   intersection_pieces.cpp
   laplacian.cpp
+  live_drag.cpp
   mesh_intersection.cpp
   local_normals.cpp
   magnet.cpp
@@ -36,4 +40,4 @@ add_library(airclay_modelling STATIC
   sketch/rotation_system.cpp
   sketch/stroke_fit.cpp
   sketch/triquadrify.cpp)
-target_link_libraries(airclay_modelling PUBLIC airclay_core Eigen3::Eigen PRIVATE CGAL::CGAL OpenSubdiv::osdCPU nlohmann_json::nlohmann_json)
+target_link_libraries(airclay_modelling PUBLIC airclay_core Eigen3::Eigen PRIVATE OpenMeshTools CGAL::CGAL OpenSubdiv::osdCPU nlohmann_json::nlohmann_json)

@@ -375,6 +375,9 @@ void Deformer::alternate(const Eigen::MatrixXd& dc, Eigen::MatrixXd& d, int alte
   constexpr std::size_t kMemory = 6;
   using Vector = Eigen::Map<const Eigen::VectorXd>;
   if (h.targets.rows() != dc.rows() || h.targets != dc) h = AlternationHistory{dc};  // other targets: other fixed point
+  // Called again on the step it returned: go on from the mixture computed after it.
+  if (h.next.size() == d.size() && h.last_g.size() == d.size() && Vector(d.data(), d.size()) == h.last_g) d = h.next;
+  h.next.resize(0, 0);
   Eigen::MatrixXd plain;  // step(d) of the last iterate
   for (int it = 0; it < alternations; ++it) {
     Eigen::MatrixXd g = solve(dc, detail_rhs(d), d, report);
@@ -415,7 +418,10 @@ void Deformer::alternate(const Eigen::MatrixXd& dc, Eigen::MatrixXd& d, int alte
     for (Eigen::Index a = 0; a < m; ++a) mixed -= gamma[a] * h.result_steps[std::size_t(a)];
     d = Eigen::Map<const Eigen::MatrixXd>(mixed.data(), g.rows(), g.cols());
   }
-  if (plain.size()) d = std::move(plain);
+  if (plain.size()) {
+    if (plain.size() == d.size() && Vector(plain.data(), plain.size()) == h.last_g) h.next = std::move(d);
+    d = std::move(plain);
+  }
 }
 
 glm::dvec3 Deformer::rest_barycentre(const std::vector<int>& region) const {

@@ -96,12 +96,15 @@ struct DeformationReport {
 inline constexpr int kLiveAlternations = 2;
 
 // The alternation's recent steps (Anderson acceleration): differences of the residuals f = step(d) - d
-// and of the steps' results, the last iterate's f and step(d), and the targets they were taken toward.
+// and of the steps' results, the last iterate's f and step(d), and the targets they were taken toward;
+// and the mixed iterate the next alternation starts from (what is shown is the plain step before it,
+// so a caller continuing from that step, unchanged, goes on from the mixture).
 struct AlternationHistory {
   Eigen::MatrixXd targets;
   std::vector<Eigen::VectorXd> residual_steps, result_steps;
   Eigen::VectorXd last_f, last_g;
   double last_norm = 0;
+  Eigen::MatrixXd next;
 };
 
 // A drag in progress: the displacement (n x 3) the last update reached, empty before the first; and
@@ -164,6 +167,7 @@ class Deformer {
   // A matrix as a path: its fractions about the region's rest barycentre (partial_motion), the matrix
   // itself at the end. What deform() takes its transforms as.
   MotionPath matrix_path(const glm::dmat4& transform, const std::vector<int>& region) const;
+  const std::vector<Vec3>& rest() const { return rest_; }
   const std::vector<int>& fixed() const { return fixed_; }
   const std::vector<int>& handle() const { return handle_; }
   const DeformationOptions& options() const { return options_; }

@@ -30,7 +30,7 @@ target_include_directories(bench_boolean PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 
 # Deformation against CGAL's Surface_mesh_deformation (ARAP) in one binary.
 add_executable(bench_deform bench_deform.cpp)
-target_link_libraries(bench_deform PRIVATE airclay_modelling CGAL::CGAL benchmark::benchmark)
+target_link_libraries(bench_deform PRIVATE airclay_modelling OpenMeshTools CGAL::CGAL benchmark::benchmark)
 target_include_directories(bench_deform PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_compile_definitions(bench_deform PRIVATE AIRCLAY_CGAL_DATA="${CGAL_DATA_DIR}" AIRCLAY_SHARED_DATA="${SHARED_DATA_DIR}")
 

@@ -8,7 +8,9 @@
 #include <thread>
 
 #include "core/deformation_files.hpp"
+#include "core/mesh_checks.hpp"
 #include "core/mesh_io.hpp"
+#include <glm/gtc/matrix_transform.hpp>
 #include "input/simulated_hand.hpp"
 #include "interaction/hand_tools.hpp"
 #include "unit/replay_helpers.hpp"
@@ -22,15 +24,19 @@ constexpr double kScale = 30;  // the unit cylinder shown 30 times its size (mm)
 struct Session : test::SimulatedSession {
   Entity cylinder = kNoEntity;
   std::vector<int> fixed, handle, free;  // the survey's labels 0, 2, 1
+  double scale = kScale;
 
-  Session() {
+  Session()
+      : Session(read_mesh(test::shared("deformation-survey/cylinder.off")),
+                read_vertex_labels(test::shared("deformation-survey/cylinder.sel")), kScale) {}
+  // Any mesh, its vertices labelled 0 (fixed), 1 (free), 2 (handle), shown `scale` times its size.
+  Session(Mesh mesh, const std::vector<int>& labels, double shown_scale) : scale(shown_scale) {
     auto asset = std::make_shared<MeshAsset>();
-    asset->mesh = read_mesh(test::shared("deformation-survey/cylinder.off"));
-    const std::vector<int> labels = read_vertex_labels(test::shared("deformation-survey/cylinder.sel"));
+    asset->mesh = std::move(mesh);
     for (std::size_t v = 0; v < labels.size(); ++v) (labels[v] == 0 ? fixed : labels[v] == 2 ? handle : free).push_back(int(v));
     ObjectSpec spec{"cylinder", asset, Transform{}, {0.8f, 0.8f, 0.8f}, false};
     spec.transform.translation = glm::dvec3(0, 50, -40);
-    spec.transform.scale = glm::dvec3(kScale);
+    spec.transform.scale = glm::dvec3(scale);
     cylinder = scene.registry.create();
     assign_object(scene.registry, cylinder, spec);
   }
@@ -63,7 +69,7 @@ struct Session : test::SimulatedSession {
     play(0.3);
   }
   Vec3 world_shift(int v, const Mesh& rest) const {
-    return (mesh().point(Mesh::VertexHandle(v)) - rest.point(Mesh::VertexHandle(v))) * kScale;
+    return (mesh().point(Mesh::VertexHandle(v)) - rest.point(Mesh::VertexHandle(v))) * scale;
   }
 };
 
@@ -114,6 +120,41 @@ TEST(DeformHands, RegionsFromSelectionsFistDragsTheHandleUndoable) {
   ASSERT_TRUE(s.commands.undo(s.scene));
   for (auto v : rest.vertices()) ASSERT_EQ(s.mesh().point(v), rest.point(v)) << "undo puts back the very mesh";
   EXPECT_TRUE(s.tools.take_notices().empty());
+}
+
+TEST(DeformHands, ALargeMeshDragsThroughItsProxyAndCommitsTheFullSolve) {
+  // CGAL's armadillo (26k vertices, above kProxyAbove), shown at its size (mm): the lowest tenth of the
+  // height fixed, the highest the handle, lifted 20 mm by the fist. The frames run on the proxy; the
+  // release commits the full mesh's solve, which is where the full system alone takes it.
+  Mesh mesh = read_mesh(test::cgal("armadillo.off"));
+  const Bounds b = mesh_bounds(mesh);
+  const double height = b.max[1] - b.min[1], size = glm::length(to_glm(b.size()));
+  std::vector<int> labels;
+  for (auto v : mesh.vertices()) {
+    const double y = mesh.point(v)[1];
+    labels.push_back(y < b.min[1] + 0.1 * height ? 0 : y > b.max[1] - 0.1 * height ? 2 : 1);
+  }
+  ASSERT_GT(mesh.n_vertices(), kProxyAbove);
+  Session s(mesh, labels, 1.0);
+  const Mesh rest = s.mesh();
+  s.press("f10");
+  s.select(s.fixed);
+  s.press(kFixedRegionKey);
+  s.select(s.handle);
+  s.press(kSelectKey);
+  s.drag({0, 20, 0});
+  for (auto& n : s.tools.take_notices()) ADD_FAILURE() << n;
+  EXPECT_NE(s.tools.deform().status().find("proxy"), std::string::npos) << s.tools.deform().status();
+  EXPECT_EQ(s.tools.deform().status().find("not converged"), std::string::npos) << s.tools.deform().status();
+  EXPECT_EQ(s.commands.undo_name(), "deform");
+  DeformationOptions o;
+  o.detail = true;
+  const std::vector<Vec3> expected = Deformer(rest, s.fixed, s.handle, o).deform(glm::translate(glm::dmat4(1.0), glm::dvec3(0, 20, 0)));
+  double worst = 0;
+  for (auto v : rest.vertices()) worst = std::max(worst, (s.mesh().point(v) - expected[std::size_t(v.idx())]).norm());
+  EXPECT_LT(worst, 0.01 * size) << "the committed shape is the full solve's, to the tool's tolerance";
+  for (int v : s.fixed) EXPECT_EQ(s.mesh().point(Mesh::VertexHandle(v)), rest.point(Mesh::VertexHandle(v)));
+  for (int v : s.handle) EXPECT_NEAR(s.world_shift(v, rest)[1], 20, 0.2);
 }
 
 TEST(DeformHands, TheRecordedSessionBendsTheBallsTopSideways) {
