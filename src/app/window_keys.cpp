@@ -251,6 +251,10 @@ std::vector<KeyBinding> make_bindings() {
       hand_key(kSelectKey), selecting);
   add(GLFW_KEY_KP_ENTER, 0, C::Hand, "Enter", "select (F3: the palm's side; F4: held, paints); deform (F10): the handle",
       hand_key(kSelectKey), selecting);
+  add(GLFW_KEY_ENTER, kShift, C::Hand, "Shift+Enter", "deform (F10): the selected vertices are one more handle",
+      hand_key(kAddHandleKey), deforming);
+  add(GLFW_KEY_KP_ENTER, kShift, C::Hand, "Shift+Enter", "deform (F10): the selected vertices are one more handle",
+      hand_key(kAddHandleKey), deforming);
   add(GLFW_KEY_R, 0, C::Hand, "R", "deform (F10): the selected vertices are the fixed region", hand_key(kFixedRegionKey), deforming);
   add(GLFW_KEY_N, 0, C::Hand, "N", "deform (F10): the next energy", hand_key(kNextEnergyKey), deforming);
   add(GLFW_KEY_E, 0, C::Hand, "E", "deform (F10): detail-preserving or linear constraints", hand_key(kDetailKey), deforming);

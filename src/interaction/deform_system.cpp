@@ -33,6 +33,18 @@ glm::dmat3 palm_frame(const Hand& hand, double yaw) {
   return glm::dmat3(d, n, glm::cross(d, n));
 }
 
+// Handles numbered 0, 1, ... in order of first appearance of their numbers, none empty; one handle
+// as no groups at all.
+void compact_groups(DeformationRegions& r) {
+  if (r.handle_group.empty()) return;
+  std::vector<int> renumber(std::size_t(*std::max_element(r.handle_group.begin(), r.handle_group.end())) + 1, -1);
+  int next = 0;
+  for (int g : r.handle_group)
+    if (renumber[std::size_t(g)] < 0) renumber[std::size_t(g)] = next++;
+  for (int& g : r.handle_group) g = renumber[std::size_t(g)];
+  if (next <= 1) r.handle_group.clear();
+}
+
 VertexSelection minus(const VertexSelection& a, const VertexSelection& b) {
   VertexSelection out;
   std::set_difference(a.begin(), a.end(), b.begin(), b.end(), std::back_inserter(out));
@@ -74,6 +86,7 @@ DeformSystem::Session* DeformSystem::session_for(Entity e, Scene& scene) {
   s->rest = s->shown = *asset;
   s->regions = *regions;
   s->options = options_;
+  s->handles.assign(std::size_t(regions->handle_count()), glm::dmat4(1.0));
   s->job = std::async(std::launch::async,
                       [rest = s->rest, fixed = regions->fixed, handle = regions->handle, o = options_] {
                         return std::make_shared<const Deformer>(rest->mesh, fixed, handle, o);
@@ -109,13 +122,15 @@ void take(std::shared_future<std::shared_ptr<const T>>& job, std::shared_ptr<con
 bool DeformSystem::ready(Session& s) {
   take(s.job, s.deformer, notices_);
   take(s.proxy_job, s.proxy, notices_);
-  if (!s.live && (s.proxy || (s.deformer && !s.proxy_job.valid()))) s.live = std::make_unique<LiveDrag>(s.proxy, s.deformer);
+  if (!s.live && (s.proxy || (s.deformer && !s.proxy_job.valid())))
+    s.live = std::make_unique<LiveDrag>(s.proxy, s.deformer, s.regions.handle_group);
   if (s.live && s.deformer && !s.live->has_full()) s.live->set_full(s.deformer);
   return s.live != nullptr;
 }
 
-void DeformSystem::set_region(bool fixed, Scene& scene, CommandStack& commands) {
-  auto group = std::make_unique<CommandGroup>(fixed ? "set fixed region" : "set handle region");
+void DeformSystem::set_region(Region kind, Scene& scene, CommandStack& commands) {
+  const bool fixed = kind == Region::Fixed;
+  auto group = std::make_unique<CommandGroup>(fixed ? "set fixed region" : kind == Region::Handle ? "set handle region" : "add a handle");
   for (Entity e : scene.objects()) {
     const VertexSelection* selection = selected_vertices(scene.registry, e);
     if (!selection) continue;
@@ -124,18 +139,41 @@ void DeformSystem::set_region(bool fixed, Scene& scene, CommandStack& commands) 
     r.vertex_count = (*asset_of(scene, e))->mesh.n_vertices();
     if (fixed) {
       r.fixed = *selection;
-      r.handle = minus(r.handle, *selection);
-    } else {
+      const DeformationRegions before = r;
+      r.handle.clear(), r.handle_group.clear();
+      for (std::size_t k = 0; k < before.handle.size(); ++k)  // the handles keep what the fixed region does not take
+        if (!std::binary_search(selection->begin(), selection->end(), before.handle[k])) {
+          r.handle.push_back(before.handle[k]);
+          if (!before.handle_group.empty()) r.handle_group.push_back(before.handle_group[k]);
+        }
+      compact_groups(r);
+    } else if (kind == Region::Handle || r.handle.empty()) {
       r.handle = *selection;
+      r.handle_group.clear();
       r.fixed = minus(r.fixed, *selection);
+    } else {  // another handle: the selection, taken from the fixed region and from the other handles
+      const int added = r.handle_count();
+      std::vector<std::pair<int, int>> vertex_group;
+      for (std::size_t k = 0; k < r.handle.size(); ++k)
+        if (!std::binary_search(selection->begin(), selection->end(), r.handle[k]))
+          vertex_group.emplace_back(r.handle[k], r.handle_group.empty() ? 0 : r.handle_group[k]);
+      for (int v : *selection) vertex_group.emplace_back(v, added);
+      std::sort(vertex_group.begin(), vertex_group.end());
+      r.handle.clear(), r.handle_group.clear();
+      for (const auto& [v, g] : vertex_group) r.handle.push_back(v), r.handle_group.push_back(g);
+      r.fixed = minus(r.fixed, *selection);
+      compact_groups(r);
     }
+    const std::string what = kind == Region::Fixed                              ? "fixed region"
+                             : kind == Region::Handle || r.handle_count() == 1 ? "handle region"
+                                                                               : "handle " + std::to_string(r.handle_count());
+    last_ = what + ": " + std::to_string(selection->size()) + " vertices of " + name_of(scene, e);
     group->add(std::make_unique<SetDeformationRegionsCommand>(e, std::move(r)));
     group->add(std::make_unique<SetVertexSelectionCommand>(e, VertexSelection{}));  // the next one starts empty
-    last_ = std::string(fixed ? "fixed" : "handle") + " region: " + std::to_string(selection->size()) + " vertices of " +
-            name_of(scene, e);
   }
   if (group->empty()) {
-    notices_.push_back("deform: select vertices first (F3 or F4), then R makes them the fixed region, Enter the handle");
+    notices_.push_back("deform: select vertices first (F3 or F4), then R makes them the fixed region, Enter the handle "
+                       "(Shift+Enter another handle)");
     return;
   }
   commands.execute(std::move(group), scene);
@@ -146,12 +184,12 @@ void DeformSystem::follow(const Hand& hand, double yaw, const Scene& scene) {
   // The palm's motion and turn since the grip, about H's barycentre where the grip found it (world).
   const glm::dvec3 palm = device_to_scene(hand.palm_position, yaw);
   const glm::dmat4 model = model_matrix(scene.registry, s.entity);
-  const glm::dvec3 rest_centre = selection_barycentre(s.rest->mesh, s.regions.handle);
+  const glm::dvec3 rest_centre = handle_rest_centre(s, grip_group_);
   const glm::dvec3 centre(model * grip_handle_ * glm::dvec4(rest_centre, 1.0));
   const glm::dmat3 turn = palm_frame(hand, yaw) * glm::transpose(grip_frame_);
   const glm::dmat4 world = glm::translate(glm::dmat4(1.0), centre + (palm - grip_palm_)) * glm::dmat4(turn) *
                            glm::translate(glm::dmat4(1.0), -centre);
-  s.handle = glm::inverse(model) * world * model * grip_handle_;
+  s.handles[std::size_t(grip_group_)] = glm::inverse(model) * world * model * grip_handle_;
 }
 
 void DeformSystem::show(Scene& scene) {
@@ -163,7 +201,7 @@ void DeformSystem::show(Scene& scene) {
     if (s.proxy) last_ += " (frames on a proxy of " + std::to_string(s.proxy->coarse_vertex_count()) + " vertices)";
   }
   const auto t0 = std::chrono::steady_clock::now();
-  write_positions(working_->mesh, s.live->frame(s.handle));
+  write_positions(working_->mesh, s.live->frame(s.handles));
   update_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   ++working_->revision;
 }
@@ -173,7 +211,7 @@ void DeformSystem::finish(Scene& scene, CommandStack& commands) {
   Session* s = std::exchange(dragging_, nullptr);
   MeshAssetPtr working = std::exchange(working_, nullptr);
   if (!s || !scene.registry.alive(s->entity)) return;
-  if (!working && s->handle == grip_handle_) return;  // let go before anything moved
+  if (!working && s->handles[std::size_t(grip_group_)] == grip_handle_) return;  // let go before anything moved
   // The full system converges the drag: wait for it if it is still being prepared, so the drag is not lost.
   if (!s->deformer) {
     if (!s->job.valid()) return;
@@ -187,7 +225,7 @@ void DeformSystem::finish(Scene& scene, CommandStack& commands) {
   DeformationReport report;
   LiveDrag direct(nullptr, s->deformer);
   LiveDrag& live = s->live ? *s->live : direct;
-  write_positions(working->mesh, live.converge(s->handle, kReleaseAlternations, &report));
+  write_positions(working->mesh, live.converge(s->handles, kReleaseAlternations, &report));
   working->mesh.update_normals();
   ++working->revision;
   scene.registry.emplace(s->entity, MeshComponent{s->shown});  // the command applies the edit
@@ -207,12 +245,13 @@ void DeformSystem::finish(Scene& scene, CommandStack& commands) {
 
 void DeformSystem::update(const HandFrame& frame, const PoseTracker& poses, Scene& scene, CommandStack& commands) {
   const bool energy = frame.pressed(kNextEnergyKey), detail = frame.pressed(kDetailKey);
-  const bool fixed = frame.pressed(kFixedRegionKey), handle = frame.pressed(kSelectKey);
-  if (energy || detail || fixed || handle) finish(scene, commands);
+  const bool fixed = frame.pressed(kFixedRegionKey), handle = frame.pressed(kSelectKey), another = frame.pressed(kAddHandleKey);
+  if (energy || detail || fixed || handle || another) finish(scene, commands);
   if (energy) options_.energy = next_energy(options_.energy);
   if (detail) options_.detail = !options_.detail;
-  if (fixed) set_region(true, scene, commands);
-  if (handle) set_region(false, scene, commands);
+  if (fixed) set_region(Region::Fixed, scene, commands);
+  if (handle) set_region(Region::Handle, scene, commands);
+  if (another) set_region(Region::AnotherHandle, scene, commands);
   // Factorise for every object with both regions now, so a fist finds the system ready.
   for (Entity e : scene.objects())
     if (!(dragging_ && dragging_->entity == e))  // a drag shows its working copy, not a committed mesh
@@ -237,13 +276,29 @@ void DeformSystem::update(const HandFrame& frame, const PoseTracker& poses, Scen
     // made meanwhile is not lost (and a replayed session ends the same whatever the machine's speed).
     grip_palm_ = palm;
     grip_frame_ = palm_frame(*hand, yaw);
-    if (dragging_) grip_handle_ = dragging_->handle;
+    if (dragging_) {  // of its handles, the one whose centre is nearest the palm
+      const glm::dmat4 model = model_matrix(scene.registry, dragging_->entity);
+      grip_group_ = 0;
+      double nearest = 1e300;
+      for (std::size_t g = 0; g < dragging_->handles.size(); ++g) {
+        const glm::dvec3 centre(model * dragging_->handles[g] * glm::dvec4(handle_rest_centre(*dragging_, int(g)), 1.0));
+        if (glm::length(centre - palm) < nearest) nearest = glm::length(centre - palm), grip_group_ = int(g);
+      }
+      grip_handle_ = dragging_->handles[std::size_t(grip_group_)];
+    }
     if (!dragging_)
       notices_.push_back("deform: no object has both regions; select vertices, R makes them fixed, Enter the handle");
   }
   if (!dragging_) return;
   follow(*hand, yaw, scene);
   if (ready(*dragging_)) show(scene);
+}
+
+glm::dvec3 DeformSystem::handle_rest_centre(const Session& s, int group) const {
+  VertexSelection vertices;
+  for (std::size_t k = 0; k < s.regions.handle.size(); ++k)
+    if (s.regions.handle_group.empty() ? group == 0 : s.regions.handle_group[k] == group) vertices.push_back(s.regions.handle[k]);
+  return selection_barycentre(s.rest->mesh, vertices);
 }
 
 std::string DeformSystem::status() const {

@@ -60,12 +60,14 @@ class DeformSystem {
     std::shared_future<std::shared_ptr<const ProxyDeformer>> proxy_job;  // meshes above kProxyAbove
     std::shared_ptr<const ProxyDeformer> proxy;
     std::unique_ptr<LiveDrag> live;  // once the proxy or the full system is ready
-    glm::dmat4 handle{1.0};  // H's transform from rest, object space, as committed
+    std::vector<glm::dmat4> handles;  // each handle's transform from rest, object space, as committed
   };
   // The session for e's current mesh, regions and options: the one there is or a new one (job started).
   Session* session_for(Entity e, Scene& scene);
   bool ready(Session& s);  // whether a drag can show frames (the proxy's or the full system's)
-  void set_region(bool fixed, Scene& scene, CommandStack& commands);
+  enum class Region { Fixed, Handle, AnotherHandle };
+  void set_region(Region kind, Scene& scene, CommandStack& commands);
+  glm::dvec3 handle_rest_centre(const Session& s, int group) const;
   void follow(const Hand& hand, double yaw, const Scene& scene);  // H where the hand has taken it
   void show(Scene& scene);                                         // the live shape for H there
 
@@ -80,6 +82,7 @@ class DeformSystem {
   glm::dvec3 grip_palm_{0.0};
   glm::dmat3 grip_frame_{1.0};
   glm::dmat4 grip_handle_{1.0};
+  int grip_group_ = 0;  // which of the session's handles the fist holds
   double update_ms_ = 0;
 };
 

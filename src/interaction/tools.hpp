@@ -24,9 +24,11 @@ inline constexpr const char* kSelectKey = "enter";
 inline constexpr const char* kClearSelectionKey = "u";  // unselect
 inline constexpr const char* kCutRemoveKey = "k";       // knife: cut the selection out and drop it
 inline constexpr const char* kCutSplitKey = "d";        // detach: cut it out as an object of its own
-// The deformation tool's: the selection becomes the fixed region (red; Enter: the handle, blue); the
-// next energy; detail-preserving or linear constraints.
+// The deformation tool's: the selection becomes the fixed region (red; Enter: the handle, blue;
+// Shift+Enter: one more handle, dragged on its own); the next energy; detail-preserving or linear
+// constraints.
 inline constexpr const char* kFixedRegionKey = "r";
+inline constexpr const char* kAddHandleKey = "shift+enter";  // the selection becomes another handle
 inline constexpr const char* kNextEnergyKey = "n";
 inline constexpr const char* kDetailKey = "e";
 

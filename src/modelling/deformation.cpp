@@ -511,6 +511,18 @@ std::vector<Vec3> Deformer::update(const glm::dmat4& transform, DeformationDrag&
   return update_to(targets(transform, fixed_transform), drag, alternations, report);
 }
 
+std::vector<Vec3> Deformer::update(const std::vector<glm::dmat4>& transforms, const std::vector<int>& group,
+                                   DeformationDrag& drag, int alternations, DeformationReport* report,
+                                   const glm::dmat4& fixed_transform) const {
+  if (!group.empty() && group.size() != handle_.size())
+    throw DeformationError("the handles' groups name " + std::to_string(group.size()) + " vertices for a handle of " +
+                           std::to_string(handle_.size()));
+  for (int g : group)
+    if (g < 0 || std::size_t(g) >= transforms.size()) throw DeformationError("a handle vertex's group has no motion");
+  if (transforms.empty()) throw DeformationError("no handle motion");
+  return update_to(targets(transforms, group, fixed_transform), drag, alternations, report);
+}
+
 std::vector<Vec3> Deformer::deform_handles(const HandleMotions& handles, const MotionPath& fixed, DeformationReport* report) const {
   if (handles.group.size() != handle_.size())
     throw DeformationError("the handles' groups name " + std::to_string(handles.group.size()) + " vertices for a handle of " +

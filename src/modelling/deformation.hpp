@@ -154,6 +154,12 @@ class Deformer {
   std::vector<Vec3> update(const glm::dmat4& transform, DeformationDrag& drag, int alternations,
                            DeformationReport* report = nullptr, const glm::dmat4& fixed_transform = glm::dmat4(1.0)) const;
 
+  // The same with several handles: handle()[k] moved by transforms[group[k]] (group empty: all by
+  // transforms[0]).
+  std::vector<Vec3> update(const std::vector<glm::dmat4>& transforms, const std::vector<int>& group, DeformationDrag& drag,
+                           int alternations, DeformationReport* report = nullptr,
+                           const glm::dmat4& fixed_transform = glm::dmat4(1.0)) const;
+
   // Several handles, each with its own motion: handle()[k] follows paths[group[k]] (the handle given to
   // the constructor is their union). In options.steps steps, each set up anew on the last result.
   struct HandleMotions {

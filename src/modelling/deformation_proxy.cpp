@@ -1,5 +1,7 @@
 #include "modelling/deformation_proxy.hpp"
 
+#include <algorithm>
+
 namespace airclay {
 namespace {
 
@@ -22,6 +24,8 @@ Vec3 moved(const glm::dmat4& t, const Vec3& p) {
 ProxyDeformer::ProxyDeformer(const Mesh& mesh, std::vector<int> fixed, std::vector<int> handle,
                              const DeformationOptions& options, std::size_t coarse_vertices)
     : fixed_(std::move(fixed)), handle_(std::move(handle)) {
+  std::sort(fixed_.begin(), fixed_.end());
+  std::sort(handle_.begin(), handle_.end());  // as the Deformer's: the groups follow this order
   const std::size_t n = mesh.n_vertices();
   for (auto v : mesh.vertices()) rest_.push_back(mesh.point(v));
   for (int v : fixed_)
@@ -34,16 +38,33 @@ ProxyDeformer::ProxyDeformer(const Mesh& mesh, std::vector<int> fixed, std::vect
   decimation_ = decimate(mesh, labels, coarse_vertices ? coarse_vertices : proxy_vertices(n));
   DeformationOptions coarse = options;
   coarse.tolerance *= kProxyTolerance;
-  coarse_ = std::make_unique<Deformer>(decimation_.coarse, coarse_region(fixed_, decimation_.fine_vertex, n),
-                                       coarse_region(handle_, decimation_.fine_vertex, n), coarse);
+  const std::vector<int> coarse_handle = coarse_region(handle_, decimation_.fine_vertex, n);
+  coarse_ = std::make_unique<Deformer>(decimation_.coarse, coarse_region(fixed_, decimation_.fine_vertex, n), coarse_handle, coarse);
+  // Where each coarse handle vertex is among the fine handle's (for its group).
+  for (int c : coarse_handle) {
+    const auto at = std::lower_bound(handle_.begin(), handle_.end(), decimation_.fine_vertex[std::size_t(c)]);
+    coarse_handle_fine_.push_back(int(at - handle_.begin()));
+  }
   transfer_ = std::make_unique<DetailTransfer>(rest_, decimation_.coarse, decimation_.representative);
 }
 
 std::vector<Vec3> ProxyDeformer::update(const glm::dmat4& transform, DeformationDrag& drag, int alternations,
                                         DeformationReport* report, const glm::dmat4& fixed_transform) const {
-  std::vector<Vec3> out = transfer_->apply(coarse_->update(transform, drag, alternations, report, fixed_transform));
+  return update(std::vector<glm::dmat4>{transform}, {}, drag, alternations, report, fixed_transform);
+}
+
+std::vector<Vec3> ProxyDeformer::update(const std::vector<glm::dmat4>& transforms, const std::vector<int>& group,
+                                        DeformationDrag& drag, int alternations, DeformationReport* report,
+                                        const glm::dmat4& fixed_transform) const {
+  if (!group.empty() && group.size() != handle_.size()) throw DeformationError("the handles' groups do not match the handle");
+  std::vector<int> coarse_group;
+  if (!group.empty())
+    for (int k : coarse_handle_fine_) coarse_group.push_back(group[std::size_t(k)]);
+  std::vector<Vec3> out =
+      transfer_->apply(coarse_->update(transforms, coarse_group, drag, alternations, report, fixed_transform));
   for (int v : fixed_) out[std::size_t(v)] = moved(fixed_transform, rest_[std::size_t(v)]);
-  for (int v : handle_) out[std::size_t(v)] = moved(transform, rest_[std::size_t(v)]);
+  for (std::size_t k = 0; k < handle_.size(); ++k)
+    out[std::size_t(handle_[k])] = moved(transforms[group.empty() ? 0 : std::size_t(group[k])], rest_[std::size_t(handle_[k])]);
   return out;
 }
 

@@ -37,9 +37,13 @@ class ProxyDeformer {
   ProxyDeformer(const Mesh& mesh, std::vector<int> fixed, std::vector<int> handle, const DeformationOptions& options,
                 std::size_t coarse_vertices = 0);
 
-  // One live update, as Deformer::update, on the proxy; the whole mesh's positions.
+  // One live update, as Deformer::update, on the proxy; the whole mesh's positions. With several
+  // handles: the handle's k-th vertex moved by transforms[group[k]] (group empty: all by the first).
   std::vector<Vec3> update(const glm::dmat4& transform, DeformationDrag& drag, int alternations,
                            DeformationReport* report = nullptr, const glm::dmat4& fixed_transform = glm::dmat4(1.0)) const;
+  std::vector<Vec3> update(const std::vector<glm::dmat4>& transforms, const std::vector<int>& group, DeformationDrag& drag,
+                           int alternations, DeformationReport* report = nullptr,
+                           const glm::dmat4& fixed_transform = glm::dmat4(1.0)) const;
 
   const std::vector<Vec3>& rest() const { return rest_; }
   const DeformationOptions& options() const { return coarse_->options(); }
@@ -49,6 +53,7 @@ class ProxyDeformer {
  private:
   std::vector<Vec3> rest_;
   std::vector<int> fixed_, handle_;
+  std::vector<int> coarse_handle_fine_;  // the coarse handle's vertices as the fine handle's indices
   Decimation decimation_;
   std::unique_ptr<Deformer> coarse_;
   std::unique_ptr<DetailTransfer> transfer_;

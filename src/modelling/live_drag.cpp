@@ -4,8 +4,8 @@
 
 namespace airclay {
 
-LiveDrag::LiveDrag(std::shared_ptr<const ProxyDeformer> proxy, std::shared_ptr<const Deformer> full)
-    : proxy_(std::move(proxy)), full_(std::move(full)) {
+LiveDrag::LiveDrag(std::shared_ptr<const ProxyDeformer> proxy, std::shared_ptr<const Deformer> full, std::vector<int> group)
+    : proxy_(std::move(proxy)), full_(std::move(full)), group_(std::move(group)) {
   if (!proxy_ && !full_) throw DeformationError("a live drag needs a deformer");
   const std::vector<Vec3>& rest = proxy_ ? proxy_->rest() : full_->rest();
   glm::dvec3 lo(1e300), hi(-1e300);
@@ -14,10 +14,13 @@ LiveDrag::LiveDrag(std::shared_ptr<const ProxyDeformer> proxy, std::shared_ptr<c
   size_ = rest.empty() ? 1.0 : std::max(glm::length(hi - lo), 1e-300);
 }
 
-bool LiveDrag::moves(const glm::dmat4& transform) const {
-  for (const glm::dvec3& c : corners_)
-    if (glm::length(glm::dvec3(transform * glm::dvec4(c, 1.0)) - glm::dvec3(transform_ * glm::dvec4(c, 1.0))) > kStillShare * size_)
-      return true;
+bool LiveDrag::moves(const std::vector<glm::dmat4>& transforms) const {
+  if (transforms.size() != transforms_.size()) return true;
+  for (std::size_t g = 0; g < transforms.size(); ++g)
+    for (const glm::dvec3& c : corners_)
+      if (glm::length(glm::dvec3(transforms[g] * glm::dvec4(c, 1.0)) - glm::dvec3(transforms_[g] * glm::dvec4(c, 1.0))) >
+          kStillShare * size_)
+        return true;
   return false;
 }
 
@@ -29,22 +32,22 @@ void LiveDrag::collect(bool wait) {
   if (!job_.valid()) return;
   if (!wait && job_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
   Step step = job_.get();
-  if (job_transform_ != transform_) return;  // the handle moved on meanwhile
+  if (job_transforms_ != transforms_) return;  // the handle moved on meanwhile
   full_drag_ = std::move(step.drag);
   shown_ = std::move(step.positions);
   full_current_ = true;
   full_settled_ = step.report.last_change < full_->options().tolerance;
 }
 
-const std::vector<Vec3>& LiveDrag::frame(const glm::dmat4& transform) {
+const std::vector<Vec3>& LiveDrag::frame(const std::vector<glm::dmat4>& transforms) {
   if (!proxy_) {
-    shown_ = full_->update(transform, full_drag_, kLiveAlternations);
+    shown_ = full_->update(transforms, group_, full_drag_, kLiveAlternations);
     return shown_;
   }
-  const bool moved = !started_ || moves(transform);
+  const bool moved = !started_ || moves(transforms);
   started_ = true;
   if (moved) {
-    transform_ = transform;
+    transforms_ = transforms;
     full_current_ = full_settled_ = proxy_settled_ = false;
     still_frames_ = 0;
   } else {
@@ -53,17 +56,17 @@ const std::vector<Vec3>& LiveDrag::frame(const glm::dmat4& transform) {
   collect(false);
   if (!full_current_ && !proxy_settled_) {
     DeformationReport report;
-    shown_ = proxy_->update(transform_, proxy_drag_, moved ? kProxyAlternations : kProxySettleAlternations, &report);
+    shown_ = proxy_->update(transforms_, group_, proxy_drag_, moved ? kProxyAlternations : kProxySettleAlternations, &report);
     proxy_settled_ = !moved && report.last_change < proxy_->options().tolerance;
   }
   const bool start_full = !moved && full_ && !job_.valid() && !full_settled_ &&
                           (proxy_settled_ || full_current_ || still_frames_ >= kProxySettleFrames);
   if (start_full) {
     DeformationDrag start = full_current_ ? full_drag_ : drag_from(proxy_->rest(), shown_);
-    job_transform_ = transform_;
-    job_ = std::async(std::launch::async, [full = full_, start = std::move(start), transform = transform_]() mutable {
+    job_transforms_ = transforms_;
+    job_ = std::async(std::launch::async, [full = full_, start = std::move(start), transforms = transforms_, group = group_]() mutable {
       Step step;
-      step.positions = full->update(transform, start, 1, &step.report);
+      step.positions = full->update(transforms, group, start, 1, &step.report);
       step.drag = std::move(start);
       return step;
     });
@@ -71,14 +74,14 @@ const std::vector<Vec3>& LiveDrag::frame(const glm::dmat4& transform) {
   return shown_;
 }
 
-std::vector<Vec3> LiveDrag::converge(const glm::dmat4& transform, int alternations, DeformationReport* report) {
+std::vector<Vec3> LiveDrag::converge(const std::vector<glm::dmat4>& transforms, int alternations, DeformationReport* report) {
   if (!full_) throw DeformationError("the full system is not ready");
   collect(true);
-  const bool here = started_ && transform == transform_;
+  const bool here = started_ && transforms == transforms_;
   if (proxy_ && !(here && full_current_)) full_drag_ = shown_.empty() ? DeformationDrag{} : drag_from(proxy_->rest(), shown_);
-  transform_ = transform;
+  transforms_ = transforms;
   started_ = true;
-  shown_ = full_->update(transform, full_drag_, alternations, report);
+  shown_ = full_->update(transforms, group_, full_drag_, alternations, report);
   full_current_ = true;
   return shown_;
 }

@@ -28,8 +28,9 @@ inline constexpr int kProxySettleFrames = 15;
 class LiveDrag {
  public:
   // proxy may be null (the full mesh dragged directly); full may be null until its factorisation is
-  // ready (set_full), but not both.
-  LiveDrag(std::shared_ptr<const ProxyDeformer> proxy, std::shared_ptr<const Deformer> full);
+  // ready (set_full), but not both. Several handles: group[k] is the motion of the handle's k-th vertex
+  // (in sorted order; empty: one motion for all).
+  LiveDrag(std::shared_ptr<const ProxyDeformer> proxy, std::shared_ptr<const Deformer> full, std::vector<int> group = {});
   ~LiveDrag();
   LiveDrag(const LiveDrag&) = delete;
   LiveDrag& operator=(const LiveDrag&) = delete;
@@ -37,11 +38,16 @@ class LiveDrag {
   void set_full(std::shared_ptr<const Deformer> full) { full_ = std::move(full); }
   bool has_full() const { return full_ != nullptr; }
 
-  // The shape to show this frame with the handle at `transform` (the fixed part at rest).
-  const std::vector<Vec3>& frame(const glm::dmat4& transform);
+  // The shape to show this frame with the handle at `transform` (the fixed part at rest); with
+  // several handles, one transform per group.
+  const std::vector<Vec3>& frame(const glm::dmat4& transform) { return frame(std::vector<glm::dmat4>{transform}); }
+  const std::vector<Vec3>& frame(const std::vector<glm::dmat4>& transforms);
   // The full solve from where the drag is, to its tolerance or at most `alternations` (waits for a
   // job under way). Needs the full deformer.
-  std::vector<Vec3> converge(const glm::dmat4& transform, int alternations, DeformationReport* report = nullptr);
+  std::vector<Vec3> converge(const glm::dmat4& transform, int alternations, DeformationReport* report = nullptr) {
+    return converge(std::vector<glm::dmat4>{transform}, alternations, report);
+  }
+  std::vector<Vec3> converge(const std::vector<glm::dmat4>& transforms, int alternations, DeformationReport* report = nullptr);
   // Whether the last frame showed a step of the full solve (not the proxy's shape).
   bool showing_full() const { return full_current_; }
 
@@ -52,21 +58,22 @@ class LiveDrag {
     DeformationReport report;
   };
   void collect(bool wait);  // a finished job's step, kept if its handle is still where it was taken
-  bool moves(const glm::dmat4& transform) const;  // from transform_, more than kStillShare
+  bool moves(const std::vector<glm::dmat4>& transforms) const;  // from transforms_, more than kStillShare
 
   std::shared_ptr<const ProxyDeformer> proxy_;
   std::shared_ptr<const Deformer> full_;
+  std::vector<int> group_;
   DeformationDrag proxy_drag_, full_drag_;
-  glm::dmat4 transform_{1.0};  // where the frames converge toward
+  std::vector<glm::dmat4> transforms_;  // where the frames converge toward
   bool started_ = false;
   std::vector<glm::dvec3> corners_;  // of the rest mesh's bounding box
   double size_ = 1;
   std::vector<Vec3> shown_;
-  bool full_current_ = false;  // full_drag_ and shown_ are the full solve's, for transform_
+  bool full_current_ = false;  // full_drag_ and shown_ are the full solve's, for transforms_
   bool full_settled_ = false, proxy_settled_ = false;
   int still_frames_ = 0;
   std::future<Step> job_;
-  glm::dmat4 job_transform_{1.0};
+  std::vector<glm::dmat4> job_transforms_;
 };
 
 }  // namespace airclay

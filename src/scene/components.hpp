@@ -2,6 +2,8 @@
 // carry a revision counter so the renderer re-uploads only meshes that changed.
 #pragma once
 
+#include <algorithm>
+
 #include <cstdint>
 #include <filesystem>
 #include <memory>
@@ -63,9 +65,13 @@ struct SelectedVertices {
 // is moved by the hand (drawn blue); the vertices between follow. Indices of the object's mesh, like
 // SelectedVertices; both sorted, disjoint. The vertex count of the mesh they were made on tells them
 // apart from a mesh whose connectivity changed since (a cut), where the indices mean other vertices.
+// Several handles, each dragged on its own: handle_group[k] numbers the handle of handle[k] (0, 1, ...);
+// empty: one handle.
 struct DeformationRegions {
   VertexSelection fixed, handle;
   std::size_t vertex_count = 0;
+  std::vector<int> handle_group;
+  int handle_count() const { return handle_group.empty() ? (handle.empty() ? 0 : 1) : *std::max_element(handle_group.begin(), handle_group.end()) + 1; }
   bool operator==(const DeformationRegions&) const = default;
 };
 

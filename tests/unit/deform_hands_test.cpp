@@ -157,6 +157,50 @@ TEST(DeformHands, ALargeMeshDragsThroughItsProxyAndCommitsTheFullSolve) {
   for (int v : s.handle) EXPECT_NEAR(s.world_shift(v, rest)[1], 20, 0.2);
 }
 
+TEST(DeformHands, TwoHandlesEachDraggedOnItsOwn) {
+  // The cylinder's handle split in two by x: Enter makes the first half the handle, Shift+Enter the
+  // second half another; a fist near each half drags that half only, the other staying where it was.
+  Session s;
+  const Mesh rest = s.mesh();
+  double middle = 0;
+  for (int v : s.handle) middle += rest.point(Mesh::VertexHandle(v))[0] / double(s.handle.size());
+  std::vector<int> left, right;
+  for (int v : s.handle) (rest.point(Mesh::VertexHandle(v))[0] < middle ? left : right).push_back(v);
+  ASSERT_FALSE(left.empty());
+  ASSERT_FALSE(right.empty());
+  s.press("f10");
+  s.select(s.fixed);
+  s.press(kFixedRegionKey);
+  s.select(left);
+  s.press(kSelectKey);
+  s.select(right);
+  s.press(kAddHandleKey);
+  const DeformationRegions* regions = deformation_regions(s.scene.registry, s.cylinder);
+  ASSERT_NE(regions, nullptr);
+  EXPECT_EQ(regions->handle_count(), 2);
+  EXPECT_EQ(regions->handle.size(), s.handle.size());
+  EXPECT_NE(s.tools.deform().status().find("handle 2"), std::string::npos) << s.tools.deform().status();
+  auto centre_x = [&](const std::vector<int>& vs) {  // world
+    double x = 0;
+    for (int v : vs) x += (s.mesh().point(Mesh::VertexHandle(v))[0] * s.scale) / double(vs.size());
+    return x;
+  };
+  s.hand.tip.x = centre_x(left) - 20;  // nearer the left half
+  s.drag({0, 30, 0});
+  for (int v : left) EXPECT_NEAR(s.world_shift(v, rest)[1], 30, 0.5);
+  for (int v : right) EXPECT_LT(s.world_shift(v, rest).norm(), 1e-9) << "the other handle stays";
+  s.hand.tip = glm::dvec3(centre_x(right) + 20, 250, 0);
+  s.drag({0, 0, 25});
+  for (int v : left) EXPECT_NEAR(s.world_shift(v, rest)[1], 30, 0.5) << "the first handle stays where it was left";
+  for (int v : right) {
+    EXPECT_NEAR(s.world_shift(v, rest)[2], 25, 0.5);
+    EXPECT_NEAR(s.world_shift(v, rest)[1], 0, 0.5);
+  }
+  for (int v : s.fixed) EXPECT_EQ(s.world_shift(v, rest).norm(), 0);
+  EXPECT_EQ(s.commands.undo_name(), "deform");
+  for (auto& n : s.tools.take_notices()) ADD_FAILURE() << n;
+}
+
 TEST(DeformHands, TheRecordedSessionBendsTheBallsTopSideways) {
   // assets/sessions/deform_ball.jsonl: below y = 20 fixed, above y = 80 the handle, a fist 40 mm right.
   // Replayed faster than real time, so the fist opens before the system is ready: the drag still

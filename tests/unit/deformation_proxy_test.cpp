@@ -145,6 +145,34 @@ TEST(ProxyDeformer, ALiftIsWithinAPercentOfTheFullSolve) {
   for (int v : lift.handle) EXPECT_LT((rough[std::size_t(v)] - exact[std::size_t(v)]).norm(), 1e-12 * lift.size);
 }
 
+TEST(ProxyDeformer, TwoHandlesEachWithItsMotion) {
+  // The armadillo held at its middle (a tenth of the height), its top tenth lifted and its bottom
+  // tenth lowered by a tenth of the height: the proxy follows the full solve's grouped update within a
+  // percent of the size (measured 0.4 %), each handle exactly on its own target.
+  Mesh mesh = read_mesh(test::cgal("armadillo.off"));
+  const Bounds b = mesh_bounds(mesh);
+  const double height = b.max[1] - b.min[1], size = glm::length(to_glm(b.size()));
+  std::vector<int> fixed, handle, group;
+  for (auto v : mesh.vertices()) {
+    const double y = (mesh.point(v)[1] - b.min[1]) / height;
+    if (std::abs(y - 0.5) < 0.05) fixed.push_back(v.idx());
+    if (y > 0.9 || y < 0.1) handle.push_back(v.idx()), group.push_back(y > 0.9 ? 0 : 1);
+  }
+  const glm::dmat4 up = glm::translate(glm::dmat4(1.0), glm::dvec3(0, 0.1 * height, 0));
+  const std::vector<glm::dmat4> motions{up, glm::inverse(up)};
+  const DeformationOptions o = converging(1e-5);
+  DeformationDrag full_drag, proxy_drag;
+  const std::vector<Vec3> exact = Deformer(mesh, fixed, handle, o).update(motions, group, full_drag, 300);
+  const std::vector<Vec3> rough = ProxyDeformer(mesh, fixed, handle, o).update(motions, group, proxy_drag, 300);
+  EXPECT_LT(largest_distance(exact, rough), 0.01 * size) << largest_distance(exact, rough) / size;
+  for (std::size_t k = 0; k < handle.size(); ++k) {
+    const Vec3 p = mesh.point(Mesh::VertexHandle(handle[k]));
+    const glm::dvec3 target(motions[std::size_t(group[k])] * glm::dvec4(to_glm(p), 1.0));
+    EXPECT_LT(glm::length(to_glm(rough[std::size_t(handle[k])]) - target), 1e-9 * size);
+    EXPECT_LT(glm::length(to_glm(exact[std::size_t(handle[k])]) - target), 1e-9 * size);
+  }
+}
+
 TEST(LiveDrag, HoldingStillConvergesTheFullMeshInTheBackground) {
   // A drag of 40 frames through the proxy, then the handle held (trembling): the full solve starts from the
   // proxy's shape on its own thread and its steps are shown, ending where the full solve converges.
