@@ -173,6 +173,46 @@ int run_pen_accuracy(const PenAccuracyCliOptions& options) {
      << "mm/s^2). The sensor unit alone cannot correct its tilt during a stroke (no quiet moment); the Kalman\n"
      << "filter, which carries the orientation's error in its state, corrects it from the cameras' axis and\n"
      << "positions up to the moment they go blind (next table).\n\n";
+  md << "## In a room: lamps, glints, a half-covered LED (the square at 60 cm)\n\n"
+     << "The room's other infrared light on the rig (`RigOptions`): lamps both cameras see 1.2-2.1 m away\n"
+     << "(spots of 8 mm), glints only one camera sees (1.5 px), the LEDs dimmer than the lamps (peak 160\n"
+     << "against 250, so they rank last among the blobs), an LED half hidden (its right half, in both\n"
+     << "frames). Every blob pair on each other's epipolar lines is a candidate, the LEDs are found among\n"
+     << "them by their spacings, still lights are learnt, a partial LED is left out (docs/architecture.md,\n"
+     << "pen tracking). Frames tracked of 120; RMS tip error from 0.5 s on (mm).\n\n"
+     << "| room | tracked | raw | cameras-only filter | with sensors |\n|---|---|---|---|---|\n";
+  {
+    auto lamps = [](int n) {
+      std::vector<AmbientSpot> out;
+      for (int k = 0; k < n; ++k)
+        out.push_back({glm::dvec3(-350 + 700.0 * (k + 0.5) / n, (k % 3 - 1) * 180.0, 1200 + 300 * (k % 4)), 8.0, 250});
+      return out;
+    };
+    RigPath square;
+    square.kind = "square", square.depth = 600, square.seconds = 4;
+    std::vector<std::pair<std::string, RigPath>> rooms{{"none (the rig)", square}};
+    RigPath two = square;
+    two.room.ambient = lamps(2);
+    rooms.emplace_back("two lamps", two);
+    RigPath ten = square;
+    ten.room.ambient = lamps(10), ten.room.peak = 160;
+    rooms.emplace_back("ten lamps, brighter than the LEDs", ten);
+    RigPath glints = square;
+    glints.room.ambient = lamps(3);
+    for (int k = 0; k < 6; ++k) glints.room.glints.push_back({k % 2, cv::Point2d(60 + 90 * k, 420 - 50 * k), 1.5, 230});
+    rooms.emplace_back("three lamps, six glints", glints);
+    RigPath covered = square;
+    covered.half_covered[1] = true;
+    rooms.emplace_back("LED 2 half covered", covered);
+    for (const auto& [name, path] : rooms) {
+      const Run r = play(path, track);
+      md << "| " << name << " | " << r.tracked << " of " << r.frames << " | " << mm(r.raw_rms) << " | " << mm(r.filtered_rms)
+         << " | " << mm(r.fused_rms) << " |\n";
+    }
+  }
+  md << "\nBefore 2026-12-25 two lamps stopped the tracking (0 of 60 frames: at most four points were taken)\n"
+     << "and ten brighter ones too (the eight brightest blobs were kept); a half-covered LED put the tip\n"
+     << "1.4 mm off, unflagged (`tests/unit/pen_room_test.cpp` measures it with and without the check).\n\n";
   md << "## The orientation: the sensor unit alone and in the Kalman filter\n\n"
      << "RMS from 0.5 s on, against the rig's truth (mrad): the pen's axis (body z), the tilt (gravity's\n"
      << "direction seen in the body frame: what leaks gravity into the acceleration) and the roll about the\n"

@@ -3,6 +3,8 @@
 // blobs in one frame, the rest (matching, triangulation, identification, tip).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+
 #include <random>
 
 #include "input/pen/axis_carry.hpp"
@@ -27,6 +29,25 @@ void BM_PenFramePair(benchmark::State& state) {
   PenTracker tracker(StereoCameras::example(), PenGeometry{});
   for (auto _ : state) benchmark::DoNotOptimize(tracker.track(f));
   state.counters["pairs_per_s"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+// The same pose in a room: ten lamps both cameras see and six glints (tests/unit/pen_room_test.cpp).
+void BM_PenFramePairTenLamps(benchmark::State& state) {
+  std::mt19937 rng(1);
+  PenPose pose;
+  pose.tip = {-20, 50, 500};
+  pose.axis = glm::normalize(glm::dvec3(0.3, -1.0, 0.25));
+  RigOptions room;
+  for (int k = 0; k < 10; ++k)
+    room.ambient.push_back({glm::dvec3(-350 + 70.0 * k + 35, (k % 3 - 1) * 180.0, 1200 + 300 * (k % 4)), 8.0, 250});
+  for (int k = 0; k < 6; ++k) room.glints.push_back({k % 2, cv::Point2d(60 + 90 * k, 420 - 50 * k), 1.5, 230});
+  const FramePair f = render_pen_frames(StereoCameras::example(), PenGeometry{}, pose, room, rng);
+  PenTracker tracker(StereoCameras::example(), PenGeometry{});
+  for (auto _ : state) benchmark::DoNotOptimize(tracker.track(f));
+  state.counters["pairs_per_s"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["candidates"] = double(tracker.last_candidate_count());
+  const auto tip = tracker.track(f);
+  state.counters["leds"] = tip ? double(std::count(tip->visible.begin(), tip->visible.end(), true)) : 0.0;
 }
 
 void BM_PenBlobsOneFrame(benchmark::State& state) {
@@ -129,5 +150,6 @@ BENCHMARK(airclay::BM_PenKalmanAxis);
 BENCHMARK(airclay::BM_PenKalmanGravityNorth);
 BENCHMARK(airclay::BM_PenOrientation);
 BENCHMARK(airclay::BM_PenFramePair)->Unit(benchmark::kMillisecond);
+BENCHMARK(airclay::BM_PenFramePairTenLamps)->Unit(benchmark::kMillisecond);
 BENCHMARK(airclay::BM_PenBlobsOneFrame)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -40,6 +40,13 @@ TEST(PenTip, ExactFromAnyTwoOrMoreExactLeds) {
   EXPECT_LT(glm::length(estimate_tip(leds, extended)->tip - (tip - 40.0 * axis)), 1e-9);
 }
 
+// Points as candidates, each from blobs of its own.
+std::vector<LedCandidate> as_candidates(const std::vector<glm::dvec3>& points) {
+  std::vector<LedCandidate> out;
+  for (std::size_t i = 0; i < points.size(); ++i) out.push_back({points[i], int(i), int(i)});
+  return out;
+}
+
 TEST(PenTip, LedsAreToldApartByTheirSpacings) {
   const PenGeometry pen;
   const glm::dvec3 tip(0, 0, 500), axis = tilted_axis();
@@ -61,20 +68,22 @@ TEST(PenTip, LedsAreToldApartByTheirSpacings) {
       std::sort(out.begin(), out.end());
       return out;
     };
-    // A pair alone cannot tell its direction (nothing without the last known axis); three or more can.
-    const auto without_prior = identify_leds(points, pen);
-    const auto found = identify_leds(points, pen, axis);
+    // A pair alone is not taken without the pen's last pose (nor its direction told); three or more are.
+    const auto without_prior = identify_pen_leds(as_candidates(points), pen).reading;
+    const auto found = identify_pen_leds(as_candidates(points), pen, PenPrior{tip, axis}).reading;
     ASSERT_TRUE(found) << mask;
-    EXPECT_EQ(identities(*found), expected) << mask;
-    EXPECT_EQ(found->front().led, expected.front()) << "ordered from the tip";
+    EXPECT_EQ(identities(found->leds), expected) << mask;
+    EXPECT_EQ(found->leds.front().led, expected.front()) << "ordered from the tip";
     if (points.size() == 2) {
       EXPECT_FALSE(without_prior) << mask;
     } else {
       ASSERT_TRUE(without_prior) << mask;
-      EXPECT_EQ(identities(*without_prior), expected) << mask;
+      EXPECT_EQ(identities(without_prior->leds), expected) << mask;
     }
   }
-  EXPECT_FALSE(identify_leds({tip, tip + 30.0 * axis, tip + 50.0 * axis}, pen)) << "spacings no LEDs have";
+  const auto odd = identify_pen_leds(as_candidates({tip, tip + 30.0 * axis, tip + 50.0 * axis}), pen);
+  EXPECT_FALSE(odd.reading) << "spacings no LEDs have";
+  EXPECT_FALSE(odd.why.empty());
 }
 
 TEST(LedBlobs, CentresToATenthOfAPixel) {

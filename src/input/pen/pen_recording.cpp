@@ -187,6 +187,7 @@ PenPose rig_pose(const RigPath& path, double t, const glm::dmat3& world_to_camer
   PenPose pose;
   pose.axis = glm::normalize(glm::dvec3(0.2, -1.0, 0.3));
   if (t >= path.hide_after) pose.lit = path.lit;
+  pose.half_covered = path.half_covered;
   pose.tip = glm::dvec3(-20, 40, path.depth);
   if (path.kind == "square") {  // 60 mm sides, four times round in the recording's length
     // Each side a minimum-jerk stroke (10u^3 - 15u^4 + 6u^5, Flash and Hogan's model of a hand's point

@@ -65,6 +65,8 @@ struct RigPath {
   double hide_after = 0;  // s: the LEDs that `lit` hides are all lit before this (the pen came into view)
   unsigned seed = 1;
   BentTip bent_tip{25.0, 0.6981317007977318};  // "pivot": 25 mm at 40 degrees
+  RigOptions room;                   // the LEDs' brightness, the room's lamps and glints (none by default)
+  std::array<bool, 4> half_covered{};  // LEDs half hidden throughout
 };
 // The pose at time t; the turning paths need the cameras' world_to_camera (the rig's by default).
 PenPose rig_pose(const RigPath& path, double t);

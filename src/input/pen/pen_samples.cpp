@@ -227,12 +227,12 @@ CameraSeries track_rig(const RigPath& path, const StereoCameras& cameras, const 
   std::mt19937 rng(path.seed);
   RigPath all = path;
   all.lit = {true, true, true, true};
-  tracker.track(render_pen_frames(cameras, pen, rig_pose(all, 0, cameras.world_to_camera), RigOptions{}, rng));
+  tracker.track(render_pen_frames(cameras, pen, rig_pose(all, 0, cameras.world_to_camera), path.room, rng));
   const int count = int(std::lround(path.seconds * path.fps));
   for (int i = 0; i < count; ++i) {
     const double t = i / path.fps;
     series.t.push_back(t);
-    series.seen.push_back(tracker.track(render_pen_frames(cameras, pen, rig_pose(path, t, cameras.world_to_camera), RigOptions{}, rng)));
+    series.seen.push_back(tracker.track(render_pen_frames(cameras, pen, rig_pose(path, t, cameras.world_to_camera), path.room, rng)));
   }
   return series;
 }

@@ -41,20 +41,12 @@ struct TipEstimate {
   glm::dvec3 centroid{0.0};  // C', the visible LEDs' mean position
   double lever_mm = 0;       // C + d1 + extension
   double spread_mm2 = 0;     // sum (l_i - C)^2: the axis's variance is the LEDs' over this
+  // LEDs seen but left out of the estimate: their blob merged with another light or partly covered
+  // (its area off the others'), so its centre is off (the pen's video chain sets it).
+  std::array<bool, 4> partial{};
 };
 
 // The tip from two or more identified LEDs (2.5-2.7); nothing with fewer than two.
 std::optional<TipEstimate> estimate_tip(const std::vector<VisibleLed>& leds, const PenGeometry& pen);
-
-// Which LEDs a set of triangulated points are: the points (unordered, any 2-4, roughly collinear) are
-// ordered along their line and matched to the LED subset whose known spacings fit theirs best; nothing
-// when no subset fits within `tolerance_mm` per spacing, or when the next best fits within `margin_mm`
-// of the best (LEDs 3-4 are 62.5 apart, LEDs 1-3 65: 2.5 mm tell them apart). Three or four
-// points tell their direction by their spacings (all different); two do not (a pair 42.5 apart is LEDs
-// 2-3 either way round), so for two the pen's last known axis (from the tip toward the LEDs) decides,
-// and without one nothing is returned.
-std::optional<std::vector<VisibleLed>> identify_leds(const std::vector<glm::dvec3>& points, const PenGeometry& pen,
-                                                      const std::optional<glm::dvec3>& prior_axis = std::nullopt,
-                                                      double tolerance_mm = 6.0, double margin_mm = 1.0);
 
 }  // namespace airclay

@@ -1,7 +1,8 @@
 // A synthetic stereo rig with ground truth: the two infrared frames a pen at a known pose gives through
 // known cameras, so the tracking chain's accuracy is measured, not guessed. Each visible LED is a
 // Gaussian spot whose size shrinks with its distance from the camera; the sensor adds grey-level noise;
-// LEDs can be occluded one by one, and an LED outside a frame is simply not in it.
+// LEDs can be occluded one by one, and an LED outside a frame is simply not in it. A room's clutter
+// (lamps, glints; a blinking source is one the caller adds every other frame) comes in the options.
 #pragma once
 
 #include <opencv2/core.hpp>
@@ -9,6 +10,7 @@
 #include <array>
 #include <optional>
 #include <random>
+#include <vector>
 
 #include "input/pen/pen_tip.hpp"
 #include "input/pen/stereo_cameras.hpp"
@@ -20,15 +22,32 @@ struct PenPose {
   glm::dvec3 axis{0, -1, 0};     // unit, from the tip toward the LEDs (a pen held upright: LEDs above,
                                  // and the camera's y axis points down)
   std::array<bool, 4> lit{true, true, true, true};  // false: that LED is occluded
+  std::array<bool, 4> half_covered{};                // true: that LED's right half is hidden (a finger's edge)
   // The pen's body frame (z along the pen, as the sensor unit's) in the world, when the path turns the
   // pen; otherwise body x is level (what synthetic_inertial takes for a pen that does not turn).
   std::optional<glm::dquat> body_to_world;
+};
+
+// A room's other infrared light: a lamp or any bright thing both cameras see (a point in camera 1's
+// frame, mm), or a glint that only one camera sees (a reflection off a shiny surface seen from one side).
+struct AmbientSpot {
+  glm::dvec3 position{0.0};
+  double radius_mm = 6;  // as an LED's: the spot's standard deviation at its depth
+  double peak = 250;
+};
+struct Glint {
+  int camera = 0;
+  cv::Point2d centre;
+  double sigma_px = 1.5;
+  double peak = 250;
 };
 
 struct RigOptions {
   double led_radius_mm = 2.5;  // the spot's standard deviation is this many mm seen at the LED's depth
   double peak = 250;           // grey level at a spot's centre
   double noise_sigma = 2.0;    // sensor noise, grey levels
+  std::vector<AmbientSpot> ambient;
+  std::vector<Glint> glints;
 };
 
 struct FramePair {
