@@ -61,22 +61,30 @@ int run_track(const TrackCliOptions& options) {
   const PenRecording recording = read_pen_recording(options.recording);
   TrackReport report;
   const std::vector<PenSample> samples = track_recording(recording, load_config_pen_settings().track, &report);
+  // Nothing tracked is a failed run: said, nothing written, no error statistics over no frames.
+  if (report.tracked == 0)
+    throw InputError(options.recording + ": the pen was not found in any of its " + std::to_string(report.frames) +
+                     " frame pairs (nothing written)");
   std::ostringstream lines;
   for (const PenSample& s : samples) lines << sample_json(s).dump() << '\n';
   write_text_atomically(options.output, lines.str());
+  if (report.dropped_sensor_samples)
+    std::cerr << "airclay: warning: " << report.dropped_sensor_samples
+              << " sensor samples dropped (not finite, out of order, saturated or an impossible jump)\n";
   if (report.unreadable)
     std::cerr << "airclay: warning: " << report.unreadable << " frame pairs could not be read (first: " << report.first_unreadable
               << "); their samples are predicted or lost\n";
   if (options.json) {
     nlohmann::json j{{"output", options.output}, {"frames", report.frames}, {"tracked", report.tracked},
-                     {"predicted", report.predicted}, {"lost", report.lost}, {"unreadable", report.unreadable}};
+                     {"predicted", report.predicted}, {"lost", report.lost}, {"unreadable", report.unreadable},
+                     {"dropped_sensor_samples", report.dropped_sensor_samples}};
     if (!recording.truth.empty()) {
       j["rms_error_camera_mm"] = rms_error(samples, recording, false);
       j["rms_error_filtered_mm"] = rms_error(samples, recording, true);
     }
     std::cout << j.dump() << '\n';
   }
-  return report.tracked > 0 ? 0 : 1;
+  return 0;
 }
 
 int run_pen_rig(const PenRigCliOptions& options) {
@@ -127,7 +135,7 @@ ChessboardSpec board_of(const std::string& board, double square) {
   std::istringstream in(board);
   if (!(in >> w >> x >> h) || x != 'x' || w < 2 || h < 2 || w > 50 || h > 50)
     throw UsageError("--board must be COLSxROWS of inner corners, e.g. 9x6, not '" + board + "'");
-  if (!(square > 0)) throw UsageError("--square must be positive (mm)");
+  if (!(square > 0) || !std::isfinite(square)) throw UsageError("--square must be a positive number of mm");
   spec.inner_corners = cv::Size(w, h);
   spec.square_mm = square;
   return spec;
@@ -152,6 +160,10 @@ int run_calibrate(const CalibrateCliOptions& options) {
     const auto right = left.parent_path() / ("right_" + left.filename().string().substr(5));
     FramePair p{opencv_io::read_image(left, cv::IMREAD_GRAYSCALE), opencv_io::read_image(right, cv::IMREAD_GRAYSCALE)};
     if (p.left.empty() || p.right.empty()) throw InputError((p.left.empty() ? left : right).string() + ": cannot be read");
+    const cv::Mat& first = pairs.empty() ? p.left : pairs.front().left;
+    auto size = [](const cv::Mat& m) { return std::to_string(m.cols) + " x " + std::to_string(m.rows); };
+    if (p.left.size() != first.size()) throw InputError(left.string() + ": " + size(p.left) + ", not the first pair's " + size(first));
+    if (p.right.size() != p.left.size()) throw InputError(right.string() + ": " + size(p.right) + ", not its left image's " + size(p.left));
     pairs.push_back(std::move(p));
   }
   std::string why;

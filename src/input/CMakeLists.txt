@@ -28,6 +28,7 @@ add_library(airclay_input STATIC
   pen/pen_setup.cpp
   pen/pen_tip.cpp
   pen/led_identification.cpp
+  pen/sensor_gate.cpp
   pen/pen_tracker.cpp
   pen/stereo_calibration.cpp
   pen/stereo_cameras.cpp

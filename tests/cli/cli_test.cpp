@@ -5,6 +5,7 @@
 
 #include <cstdlib>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <sys/wait.h>
 
@@ -607,10 +608,14 @@ TEST(CliTrack, TheSyntheticRigsRecordingGivesThePensSamples) {
   EXPECT_EQ(nlohmann::json::parse(gap.out)["unreadable"], 1);
   EXPECT_EQ(nlohmann::json::parse(gap.out)["predicted"], 1);
   EXPECT_EQ(lines(gap.err), 1u) << gap.err;
-  // All LEDs hidden: nothing tracked, exit 1, the samples still written (all lost).
+  // All LEDs hidden: nothing tracked, a failed run: one line, exit 1, nothing written (no RMS of 0).
   const Result hidden = run("pen-rig -o " + (dir / "hidden").string() + " --occlude 1,2,3,4 --seconds 0.2");
   ASSERT_EQ(hidden.status, 0) << hidden.err;
-  EXPECT_EQ(run("track " + (dir / "hidden").string() + " -o " + (dir / "hidden.jsonl").string()).status, 1);
+  const Result none = run("track " + (dir / "hidden").string() + " -o " + (dir / "hidden.jsonl").string() + " --json");
+  EXPECT_EQ(none.status, 1);
+  EXPECT_EQ(lines(none.err), 1u) << none.err;
+  EXPECT_NE(none.err.find("not found in any"), std::string::npos) << none.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "hidden.jsonl"));
 
   // Bad input: one line naming the file, no output.
   std::ofstream(dir / "square" / "frames.jsonl", std::ios::app) << "{\"t\": 0.5, \"left\": \"a.png\"}\n";
@@ -622,6 +627,41 @@ TEST(CliTrack, TheSyntheticRigsRecordingGivesThePensSamples) {
   EXPECT_EQ(run("track " + (dir / "nowhere").string() + " -o " + (dir / "x.jsonl").string()).status, 1);
   EXPECT_EQ(run("pen-rig -o " + (dir / "x").string() + " --occlude 5").status, 2);
   EXPECT_EQ(run("pen-rig -o " + (dir / "x").string() + " --path circle").status, 2);
+}
+
+TEST(CliTrack, BadCameraFilesAndFramePathsAreRefusedInOneLine) {
+  // Each fault of a recording's cameras.json or frames.jsonl: exit 1, one line naming the file and the
+  // fault, nothing written (before: OpenCV assertions, or a run that tracked nothing and said nothing).
+  const auto dir = test::output_dir("cli_track_bad_cameras");
+  const std::string rec = (dir / "rec").string();
+  ASSERT_EQ(run("pen-rig -o " + rec + " --seconds 0.2").status, 0);
+  std::ifstream in(dir / "rec" / "cameras.json");
+  const nlohmann::json good = nlohmann::json::parse(in);
+  EXPECT_EQ(good["version"], 1);
+  auto refused = [&](const std::string& what, const std::function<void(nlohmann::json&)>& spoil, const std::string& says) {
+    nlohmann::json j = good;
+    spoil(j);
+    std::ofstream(dir / "rec" / "cameras.json") << j.dump();
+    const Result r = run("track " + rec + " -o " + (dir / "out.jsonl").string());
+    EXPECT_EQ(r.status, 1) << what;
+    EXPECT_EQ(lines(r.err), 1u) << what << ": " << r.err;
+    EXPECT_NE(r.err.find("cameras.json"), std::string::npos) << what << ": " << r.err;
+    EXPECT_NE(r.err.find(says), std::string::npos) << what << ": " << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "out.jsonl")) << what;
+  };
+  refused("3 distortion coefficients", [](auto& j) { j["distortion"][0] = {0.1, 0.0, 0.0}; }, "3 coefficients");
+  refused("20 distortion coefficients", [](auto& j) { j["distortion"][1] = std::vector<double>(20, 0.0); }, "20 coefficients");
+  refused("a zero camera matrix", [](auto& j) { j["camera_matrix"][0] = std::vector<double>(9, 0.0); }, "camera matrix");
+  refused("a zero pen spacing", [](auto& j) { j["pen"]["spacing"][2] = 0.0; }, "spacings");
+  refused("cameras at one place", [](auto& j) { j["translation"] = {0.0, 0.0, 0.0}; }, "translation");
+  refused("a version from the future", [](auto& j) { j["version"] = 2; }, "version 2");
+  std::ofstream(dir / "rec" / "cameras.json") << good.dump();
+  std::ofstream(dir / "rec" / "frames.jsonl", std::ios::app) << "{\"t\": 9, \"left\": \"../../x.png\", \"right\": \"frames/b.png\"}\n";
+  const Result outside = run("track " + rec + " -o " + (dir / "out.jsonl").string());
+  EXPECT_EQ(outside.status, 1);
+  EXPECT_NE(outside.err.find("leaves the recording"), std::string::npos) << outside.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "out.jsonl"));
+  EXPECT_EQ(run("calibrate " + rec + " --board 9x6 --square inf -o " + (dir / "c.json").string()).status, 2);
 }
 
 TEST(CliCalibrate, ChessboardPairsGiveTheCamerasARecordingThenTracksWith) {

@@ -94,7 +94,9 @@ TEST(Decimation, KeepsTheRegionsOutlinesAndNoSlivers) {
         << "collapsed only into its own region";
     bool border = false;
     for (auto w : lift.mesh.vv_range(v)) border |= lift.labels[std::size_t(w.idx())] != lift.labels[std::size_t(v.idx())];
-    if (border) EXPECT_EQ(coarse_of[std::size_t(v.idx())], r) << "a region's outline is kept";
+    if (border) {
+      EXPECT_EQ(coarse_of[std::size_t(v.idx())], r) << "a region's outline is kept";
+    }
   }
   const double widest = widest_corner(d.coarse);
   EXPECT_LT(widest, glm::radians(165.0)) << "no sliver (quadrics alone left 81 corners above 160 degrees); the input's widest: "

@@ -59,8 +59,50 @@ void for_each_line(const std::filesystem::path& file, bool required, Each&& each
   }
 }
 
+// The camera file's format: 1 (files without a version are read as 1).
+constexpr int kCameraFileVersion = 1;
+
+// What a camera file must hold for the chain to track with it: said in one line, not found later as an
+// OpenCV assertion or a tracker that tracks nothing.
+void check_cameras(const StereoCameras& c, const PenGeometry& pen) {
+  auto finite = [](const auto& values) {
+    for (double v : values)
+      if (!std::isfinite(v)) return false;
+    return true;
+  };
+  for (int k = 0; k < 2; ++k) {
+    const cv::Matx33d& m = c.camera_matrix[k];
+    const std::string which = k ? "the second camera's" : "the first camera's";
+    if (!finite(std::vector<double>(m.val, m.val + 9)) || !(m(0, 0) > 0) || !(m(1, 1) > 0) || m(1, 0) != 0 || m(2, 0) != 0 ||
+        m(2, 1) != 0 || m(2, 2) != 1)
+      throw std::invalid_argument(which + " camera matrix is not fx s cx / 0 fy cy / 0 0 1 with fx, fy > 0");
+    const int n = c.distortion[k].cols;
+    if (n != 0 && n != 4 && n != 5 && n != 8 && n != 12 && n != 14)
+      throw std::invalid_argument(which + " distortion has " + std::to_string(n) + " coefficients (OpenCV takes 4, 5, 8, 12 or 14)");
+    for (int i = 0; i < n; ++i)
+      if (!std::isfinite(c.distortion[k].at<double>(0, i))) throw std::invalid_argument(which + " distortion is not finite");
+  }
+  const cv::Matx33d r = c.rotation;
+  if (!finite(std::vector<double>(r.val, r.val + 9)) || cv::norm(r * r.t() - cv::Matx33d::eye()) > 1e-6 || cv::determinant(r) < 0)
+    throw std::invalid_argument("'rotation' is not a rotation");
+  if (!finite(std::vector<double>{c.translation[0], c.translation[1], c.translation[2]}) || !(cv::norm(c.translation) > 1))
+    throw std::invalid_argument("'translation' puts the cameras less than 1 mm apart (or is not finite)");
+  for (double s : pen.spacing)
+    if (!(s > 0) || !std::isfinite(s)) throw std::invalid_argument("the pen's spacings must be positive (mm)");
+  if (!std::isfinite(pen.tip_extension)) throw std::invalid_argument("the pen's tip extension is not finite");
+}
+
+// A frame's file, inside the recording's folder: relative, no "..".
+void check_frame_path(const std::string& path) {
+  const std::filesystem::path p(path);
+  if (path.empty() || p.is_absolute() || p.has_root_name()) throw std::invalid_argument("'" + path + "' is not a path inside the recording");
+  for (const auto& part : p)
+    if (part == "..") throw std::invalid_argument("'" + path + "' leaves the recording's folder");
+}
+
 json cameras_json(const StereoCameras& c, const PenGeometry& pen) {
   json j;
+  j["version"] = kCameraFileVersion;
   j["size"] = {c.size.width, c.size.height};
   for (int k = 0; k < 2; ++k) {
     json m = json::array(), d = json::array();
@@ -84,6 +126,8 @@ void read_cameras(const std::filesystem::path& file, PenRecording& r) {
   if (!in) throw InputError(file.string() + ": cannot be read (a pen recording needs its cameras)");
   try {
     const json j = json::parse(in);
+    if (j.contains("version") && j["version"] != kCameraFileVersion)
+      throw std::invalid_argument("version " + j["version"].dump() + " (this airclay reads version " + std::to_string(kCameraFileVersion) + ")");
     r.cameras.size = cv::Size(j.at("size").at(0).get<int>(), j.at("size").at(1).get<int>());
     for (int k = 0; k < 2; ++k) {
       const json& m = j.at("camera_matrix").at(std::size_t(k));
@@ -108,6 +152,7 @@ void read_cameras(const std::filesystem::path& file, PenRecording& r) {
       r.pen.spacing = j["pen"].at("spacing").get<std::array<double, 4>>();
       r.pen.tip_extension = j["pen"].value("tip_extension", 0.0);
     }
+    check_cameras(r.cameras, r.pen);
   } catch (const std::exception& e) {
     throw InputError(file.string() + ": " + reason(e));
   }
@@ -131,6 +176,11 @@ PenRecording read_pen_recording(const std::filesystem::path& folder) {
   double last = -1e300;
   for_each_line(folder / "frames.jsonl", true, [&](const json& j, std::size_t n) {
     PenRecording::Frames f{j.at("t").get<double>(), j.at("left").get<std::string>(), j.at("right").get<std::string>()};
+    try {
+      check_frame_path(f.left), check_frame_path(f.right);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(where(folder / "frames.jsonl", n) + ": " + e.what());
+    }
     if (!std::isfinite(f.t) || f.t < last)
       throw InputError(where(folder / "frames.jsonl", n) + ": time " + std::to_string(f.t) + " is not after the last");
     last = f.t;

@@ -25,6 +25,7 @@ const char* to_string(PenQuality q) {
 }
 
 void PenFusion::inertial(const InertialSample& in) {
+  if (!gate_.admit(in)) return;
   buttons_ = in.buttons;
   // Still by the sensor unit and not moving by the cameras: a slow, smooth stroke (80 mm in 3 s
   // accelerates 0.05 m/s^2, the accelerometer's noise) looks still to the sensors alone, and the
@@ -258,6 +259,7 @@ std::vector<PenSample> replay(const CameraSeries& series, const TrackOptions& op
     ++(s.quality == PenQuality::Tracked ? r.tracked : s.quality == PenQuality::Predicted ? r.predicted : r.lost);
     out.push_back(s);
   }
+  r.dropped_sensor_samples = fusion.dropped_samples();
   if (report) *report = r;
   if (cost) *cost = sum;
   return out;

@@ -17,6 +17,7 @@
 #include "input/pen/camera_acceleration.hpp"
 #include "input/pen/pen_kalman.hpp"
 #include "input/pen/pen_recording.hpp"
+#include "input/pen/sensor_gate.hpp"
 #include "input/pen/still_detector.hpp"
 
 namespace airclay {
@@ -50,6 +51,7 @@ struct TrackOptions {
   // pen.sensor_unit.offset_mm). The cameras' acceleration taken off its accelerometer is of that point:
   // a pen turning at 2 rad/s accelerates a point 80 mm up it 0.3 m/s^2 more than its tip.
   double sensor_offset_mm = 0;
+  SensorLimits sensor_limits;  // samples beyond them are dropped (sensor_gate)
 };
 
 // The fusion behind the samples, for a caller with its own frames (the accuracy report, live devices):
@@ -57,8 +59,11 @@ struct TrackOptions {
 class PenFusion {
  public:
   PenFusion(const StereoCameras& cameras, const TrackOptions& options = {})
-      : world_to_camera_(cameras.world_to_camera), options_(options), kalman_(options.kalman), still_(options.still) {}
+      : world_to_camera_(cameras.world_to_camera), options_(options), kalman_(options.kalman), gate_(options.sensor_limits),
+        still_(options.still) {}
   void inertial(const InertialSample& s);
+  // Sensor samples dropped so far (not finite, back in time, saturated, an impossible jump).
+  std::size_t dropped_samples() const { return gate_.dropped(); }
   PenSample frame(double t, const std::optional<TipEstimate>& seen);
   // The Kalman filter's innovation cost of the last frame's camera tip (0 when it had none).
   double innovation_cost() const { return innovation_cost_; }
@@ -70,6 +75,7 @@ class PenFusion {
   glm::dmat3 world_to_camera_;
   TrackOptions options_;
   PenKalman kalman_;
+  SensorGate gate_;
   OrientationFilter orientation_;
   StillDetector still_;
   bool still_now_ = false;
@@ -96,6 +102,7 @@ class PenFusion {
 
 struct TrackReport {
   std::size_t frames = 0, tracked = 0, predicted = 0, lost = 0, unreadable = 0;
+  std::size_t dropped_sensor_samples = 0;  // by the sensor gate
   std::string first_unreadable;  // the first frame file that could not be read
 };
 
