@@ -170,6 +170,15 @@ int run_calibrate(const CalibrateCliOptions& options) {
   const auto c = calibrate_stereo(pairs, board, &why);
   if (!c) throw InputError(options.folder + ": " + (pairs.empty() ? "no left_*.png / right_*.png pairs" : why));
   write_camera_file(options.output, c->cameras);
+  // The views left out, named (pairs in file-name order).
+  nlohmann::json rejected = nlohmann::json::array();
+  std::string names;
+  for (const auto& v : c->rejected_views) {
+    const std::string name = lefts[std::size_t(v.pair)].filename().string();
+    rejected.push_back({{"left", name}, {"rms_px", v.rms_px}});
+    names += (names.empty() ? "" : ", ") + name + " (" + std::to_string(v.rms_px).substr(0, 4) + " px)";
+  }
+  if (!names.empty()) std::cerr << "airclay: warning: views left out for their reprojection error: " << names << "\n";
   if (!options.config.empty()) {
     save_pen_calibration(options.config, std::filesystem::absolute(options.output));
     std::cerr << "airclay: " << options.config << ": the live cameras now use " << options.output << "\n";
@@ -178,7 +187,7 @@ int run_calibrate(const CalibrateCliOptions& options) {
     std::cout << nlohmann::json{{"output", options.output},       {"pairs", pairs.size()},  {"pairs_used", c->pairs_used},
                                 {"rms_left_px", c->rms_left},     {"rms_right_px", c->rms_right},
                                 {"rms_stereo_px", c->rms_stereo}, {"baseline_mm", cv::norm(c->cameras.translation)},
-                                {"rectified_row_rms_px", c->rectified_row_rms}}
+                                {"rectified_row_rms_px", c->rectified_row_rms}, {"rejected", rejected}}
                      .dump()
               << '\n';
   else

@@ -193,10 +193,32 @@ TEST(StereoCalibration, RecoversTheRigsCamerasFromChessboardPairs) {
   const glm::dvec3 p(15, -30, 520);
   const glm::dvec3 q = c->cameras.triangulate(truth.project(0, p), truth.project(1, p));
   EXPECT_LT(glm::length(q - p), 3.0);
-  // Blank frames: no board, a reason.
+  EXPECT_TRUE(c->rejected_views.empty()) << c->rejected_views.front().pair;
+  // Blank frames: no board, a reason (the fast check: before, four such pairs took minutes).
   std::vector<FramePair> blank(4, FramePair{cv::Mat::zeros(480, 640, CV_8UC1), cv::Mat::zeros(480, 640, CV_8UC1)});
   EXPECT_FALSE(calibrate_stereo(blank, board, &why));
   EXPECT_NE(why.find("0 pairs"), std::string::npos) << why;
+}
+
+TEST(StereoCalibration, AViewThatDoesNotFitIsLeftOutAndNamed) {
+  // One left image's lower half shifted 4 px sideways (a board that bent, or a frame torn by the
+  // sensor's readout): its corners fit no view of a flat board, so that pair is left out and named,
+  // and the calibration is as good as without it.
+  const StereoCameras truth = StereoCameras::example();
+  const ChessboardSpec board;
+  std::vector<FramePair> views = chessboard_views(truth, board, 20);
+  cv::Mat& torn = views[7].left;
+  const cv::Mat lower = torn.rowRange(torn.rows / 2, torn.rows).clone();
+  lower.colRange(0, lower.cols - 4).copyTo(torn.rowRange(torn.rows / 2, torn.rows).colRange(4, lower.cols));
+  std::string why;
+  const auto c = calibrate_stereo(views, board, &why);
+  ASSERT_TRUE(c) << why;
+  ASSERT_EQ(c->rejected_views.size(), 1u);
+  EXPECT_EQ(c->rejected_views[0].pair, 7);
+  EXPECT_GT(c->rejected_views[0].rms_px, kRejectViewPx);
+  EXPECT_EQ(c->pairs_used, 19);
+  EXPECT_LT(c->rms_stereo, 0.5);
+  EXPECT_NEAR(c->cameras.camera_matrix[0](0, 0), truth.camera_matrix[0](0, 0), 0.01 * truth.camera_matrix[0](0, 0));
 }
 
 }  // namespace

@@ -26,8 +26,16 @@ struct StereoCalibration {
   // After cv::stereoRectify, how far each corner's row in the left view is from its row in the right
   // (RMS, px): what rectified matching would rely on, a check of the whole calibration.
   double rectified_row_rms = 0;
-  int pairs_used = 0;                                   // pairs where both images showed the board
+  int pairs_used = 0;                                   // pairs whose board took part
+  // Pairs left out: a view's corners reprojected worse than kRejectViewPx and 3x the median view (in
+  // either camera); their index among the pairs given and that error (px).
+  struct RejectedView {
+    int pair = 0;
+    double rms_px = 0;
+  };
+  std::vector<RejectedView> rejected_views;
 };
+inline constexpr double kRejectViewPx = 0.5;
 
 // Nothing (and `why` says why) when fewer than 3 pairs show the whole board in both images.
 std::optional<StereoCalibration> calibrate_stereo(const std::vector<FramePair>& pairs, const ChessboardSpec& board,
