@@ -250,6 +250,8 @@ PenPose rig_pose(const RigPath& path, double t, const glm::dmat3& world_to_camer
     const glm::dvec3 corner[4] = {{-30, -10, 0}, {30, -10, 0}, {30, 50, 0}, {-30, 50, 0}};
     pose.tip = glm::dvec3(0, 0, path.depth) + corner[edge] + (corner[(edge + 1) % 4] - corner[edge]) * (u / side);
   }
+  if (path.kind == "drift")  // a slow, steady stroke along x after `rest_seconds` still (eased in over 0.2 s)
+    pose.tip.x += path.drift_mm_s * std::max(0.0, t - path.rest_seconds - 0.1 + 0.1 * std::exp(-std::max(0.0, t - path.rest_seconds) / 0.1));
   const glm::dmat3 camera_to_world = glm::transpose(world_to_camera);
   const glm::dvec3 base = glm::normalize(camera_to_world * pose.axis);  // the default direction, world
   // A direction 25 degrees off the base, toward azimuth k (of five) about it.

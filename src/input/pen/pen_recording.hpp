@@ -66,6 +66,7 @@ struct RigPath {
   unsigned seed = 1;
   BentTip bent_tip{25.0, 0.6981317007977318};  // "pivot": 25 mm at 40 degrees
   RigOptions room;                   // the LEDs' brightness, the room's lamps and glints (none by default)
+  double drift_mm_s = 2;             // "drift": the tip's speed along x
   std::array<bool, 4> half_covered{};  // LEDs half hidden throughout
 };
 // The pose at time t; the turning paths need the cameras' world_to_camera (the rig's by default).

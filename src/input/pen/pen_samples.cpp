@@ -158,7 +158,25 @@ bool PenFusion::cameras_see_motion(double t) const {
   // The last camera tip against the first of the window, if the window is recent (frames stopped:
   // nothing to tell by).
   if (recent_tips_.size() < 2 || t - recent_tips_.back().first > kMotionWindowSeconds) return false;
-  return glm::length(recent_tips_.back().second - recent_tips_.front().second) > kMotionMm;
+  if (glm::length(recent_tips_.back().second - recent_tips_.front().second) > kMotionMm) return true;
+  const std::size_t n = recent_tips_.size();
+  if (n < 6) return false;
+  double mean_t = 0;
+  glm::dvec3 mean_p(0.0);
+  for (const auto& [time, p] : recent_tips_) mean_t += time, mean_p += p;
+  mean_t /= double(n), mean_p /= double(n);
+  double spread = 0;
+  glm::dvec3 slope(0.0);
+  for (const auto& [time, p] : recent_tips_) spread += (time - mean_t) * (time - mean_t), slope += (time - mean_t) * (p - mean_p);
+  if (!(spread > 0)) return false;
+  slope /= spread;
+  double residual = 0;  // mm^2, summed over the axes
+  for (const auto& [time, p] : recent_tips_) {
+    const glm::dvec3 off = p - (mean_p + slope * (time - mean_t));
+    residual += glm::dot(off, off);
+  }
+  const double speed_sigma = std::sqrt(residual / (3.0 * double(n - 2)) / spread * 3.0);  // of |slope|, 3 axes
+  return glm::length(slope) > std::max(kMotionSpeed, 5 * speed_sigma);
 }
 
 PenSample PenFusion::frame(double t, const std::optional<TipEstimate>& seen_raw) {

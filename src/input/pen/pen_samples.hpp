@@ -85,9 +85,12 @@ class PenFusion {
   // The axes seen lately (three or more LEDs, and pairs): with only two LEDs the axis is the noisy part
   // of the tip, and the one the gyroscope carries from them is blended in by inverse variances.
   AxisCarry axis_carry_;
-  // The camera tips of the last 0.3 s: moving more than 1.5 mm (5 mm/s; a still pen's tips scatter
-  // 0.1-0.3 mm at 60 cm) over it is motion, whatever the sensor unit's still detector says.
-  static constexpr double kMotionWindowSeconds = 0.3, kMotionMm = 1.5;
+  // The camera tips of the last 0.5 s: moving more than 1.5 mm over it, or at a steady speed the
+  // tips' own scatter cannot make (a least-squares line through them: above 0.5 mm/s and five times
+  // the speed's uncertainty from the line's residual), is motion, whatever the sensor unit's still
+  // detector says. (By the displacement alone, a 2 mm/s stroke looked still and the zero-velocity
+  // updates held the tip 0.8 mm behind it.)
+  static constexpr double kMotionWindowSeconds = 0.5, kMotionMm = 1.5, kMotionSpeed = 0.5;
   std::deque<std::pair<double, glm::dvec3>> recent_tips_;
   CameraAcceleration camera_acceleration_;  // the hand's, for the orientation filter's gravity
   static constexpr double kGravityDelaySeconds = 0.1;
