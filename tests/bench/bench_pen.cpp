@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cmath>
 
 #include <random>
 
@@ -29,6 +30,28 @@ void BM_PenFramePair(benchmark::State& state) {
   PenTracker tracker(StereoCameras::example(), PenGeometry{});
   for (auto _ : state) benchmark::DoNotOptimize(tracker.track(f));
   state.counters["pairs_per_s"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+// The other cameras: 1280 x 800, 80 mm apart, strong barrel distortion; the live path's cost
+// (frames in memory) against its target of 240 pairs a second on one core.
+void BM_PenFramePair1280x800(benchmark::State& state) {
+  StereoCameras cameras = StereoCameras::example();
+  cameras.size = cv::Size(1280, 800);
+  const double f = 0.5 * 1280 / std::tan(0.5 * 70.0 * CV_PI / 180.0);
+  for (int k = 0; k < 2; ++k) {
+    cameras.camera_matrix[k] = cv::Matx33d(f, 0, 639.5, 0, f, 399.5, 0, 0, 1);
+    cameras.distortion[k] = (cv::Mat_<double>(1, 5) << -0.25, 0.08, 0.0, 0.0, 0.0);
+  }
+  cameras.translation = cv::Vec3d(-80.0, 0, 0);
+  std::mt19937 rng(1);
+  PenPose pose;
+  pose.tip = {-20, 50, 500};
+  pose.axis = glm::normalize(glm::dvec3(0.3, -1.0, 0.25));
+  const FramePair f2 = render_pen_frames(cameras, PenGeometry{}, pose, RigOptions{}, rng);
+  PenTracker tracker(cameras, PenGeometry{});
+  for (auto _ : state) benchmark::DoNotOptimize(tracker.track(f2));
+  state.counters["pairs_per_s"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
+  state.counters["tracked"] = tracker.track(f2) ? 1.0 : 0.0;
 }
 
 // The same pose in a room: ten lamps both cameras see and six glints (tests/unit/pen_room_test.cpp).
@@ -151,5 +174,6 @@ BENCHMARK(airclay::BM_PenKalmanGravityNorth);
 BENCHMARK(airclay::BM_PenOrientation);
 BENCHMARK(airclay::BM_PenFramePair)->Unit(benchmark::kMillisecond);
 BENCHMARK(airclay::BM_PenFramePairTenLamps)->Unit(benchmark::kMillisecond);
+BENCHMARK(airclay::BM_PenFramePair1280x800)->Unit(benchmark::kMillisecond);
 BENCHMARK(airclay::BM_PenBlobsOneFrame)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
