@@ -692,6 +692,21 @@ TEST(CliCalibrate, ChessboardPairsGiveTheCamerasARecordingThenTracksWith) {
   EXPECT_EQ(lines(none.err), 1u) << none.err;
   EXPECT_EQ(run("calibrate " + rec + "/calibration -o " + (dir / "x.json").string() + " --board 9").status, 2);
   EXPECT_FALSE(std::filesystem::exists(dir / "x.json"));
+  // A right image of another size (a 960 x 720 picture among 640 x 480 pairs): named, nothing written.
+  const auto mixed = dir / "mixed";
+  std::filesystem::remove_all(mixed);
+  std::filesystem::copy(rec + "/calibration", mixed);
+  std::filesystem::path right;
+  for (const auto& entry : std::filesystem::directory_iterator(mixed))
+    if (entry.path().filename().string().rfind("right_", 0) == 0) right = entry.path();
+  ASSERT_FALSE(right.empty());
+  const auto other = std::filesystem::path(__FILE__).parent_path().parent_path() / "golden" / "ortho_cues_t0.png";
+  std::filesystem::copy_file(other, right, std::filesystem::copy_options::overwrite_existing);
+  const Result sizes = run("calibrate " + mixed.string() + " -o " + (dir / "x.json").string());
+  EXPECT_EQ(sizes.status, 1);
+  EXPECT_EQ(lines(sizes.err), 1u) << sizes.err;
+  EXPECT_NE(sizes.err.find("960 x 720"), std::string::npos) << sizes.err;
+  EXPECT_FALSE(std::filesystem::exists(dir / "x.json"));
 }
 
 TEST(CliPenSetup, AlignTheCamerasAndCalibrateTheBentTipFromRecordings) {
