@@ -18,31 +18,20 @@ struct Hypothesis {
 
 bool shares_blob(const LedCandidate& a, const LedCandidate& b) { return a.left == b.left || a.right == b.right; }
 
-// The line p = o + l axis through the assigned points by least squares in (o, axis), l the LEDs'
-// distances along the pen; the largest distance of a point from its place on it.
-void fit(Hypothesis& h, const std::vector<LedCandidate>& candidates, const PenGeometry& pen) {
-  glm::dvec3 mean_p(0.0);
-  double mean_l = 0;
+// The pen's line through the assigned points (estimate_tip's least-squares fit, the tip it gives) and
+// the largest distance of a point from its place on that line.
+bool fit(Hypothesis& h, const std::vector<LedCandidate>& candidates, const PenGeometry& pen) {
+  std::vector<VisibleLed> leds;
   for (int led = 0; led < 4; ++led)
-    if (h.candidate[std::size_t(led)] >= 0)
-      mean_p += candidates[std::size_t(h.candidate[std::size_t(led)])].position, mean_l += pen.cumulative(led);
-  mean_p /= double(h.count), mean_l /= double(h.count);
-  glm::dvec3 axis(0.0);
-  double spread = 0;
-  for (int led = 0; led < 4; ++led)
-    if (h.candidate[std::size_t(led)] >= 0) {
-      const double dl = pen.cumulative(led) - mean_l;
-      axis += dl * (candidates[std::size_t(h.candidate[std::size_t(led)])].position - mean_p), spread += dl * dl;
-    }
-  axis /= spread;
-  const glm::dvec3 origin = mean_p - mean_l * axis;  // LED 1
+    if (h.candidate[std::size_t(led)] >= 0) leds.push_back({led, candidates[std::size_t(h.candidate[std::size_t(led)])].position});
+  const std::optional<TipEstimate> e = estimate_tip(leds, pen);
+  if (!e) return false;
+  const double mean_l = e->lever_mm - pen.spacing[0] - pen.tip_extension;  // C
   h.residual = 0;
-  for (int led = 0; led < 4; ++led)
-    if (h.candidate[std::size_t(led)] >= 0)
-      h.residual = std::max(h.residual, glm::length(candidates[std::size_t(h.candidate[std::size_t(led)])].position -
-                                                    (origin + pen.cumulative(led) * axis)));
-  h.axis = glm::normalize(axis);
-  h.tip = origin - (pen.spacing[0] + pen.tip_extension) * h.axis;
+  for (const VisibleLed& l : leds)
+    h.residual = std::max(h.residual, glm::length(l.position - (e->centroid + (pen.cumulative(l.led) - mean_l) * e->scale * e->axis)));
+  h.axis = e->axis, h.tip = e->tip;
+  return true;
 }
 
 }  // namespace
@@ -80,8 +69,7 @@ LedIdentification identify_pen_leds(const std::vector<LedCandidate>& candidates,
             }
             if (nearest >= 0) h.candidate[std::size_t(k)] = nearest, ++h.count;
           }
-          fit(h, candidates, pen);
-          if (!(h.residual <= tol)) continue;
+          if (!fit(h, candidates, pen) || !(h.residual <= tol)) continue;
           h.cost = h.residual;
           if (prior) {
             const double off = glm::length(h.tip - prior->tip);

@@ -37,6 +37,7 @@ std::optional<TipEstimate> estimate_tip(const std::vector<VisibleLed>& leds, con
   }
   if (s <= 0 || glm::length(v) <= 0) return std::nullopt;
   e.axis = glm::normalize(v);
+  e.scale = glm::length(v) / s;  // the slope v / s
   // (2.7): from the centroid back along the axis by C plus the tip's distance before LED 1.
   e.tip = centroid - e.axis * (c + pen.spacing[0] + pen.tip_extension);
   e.centroid = centroid, e.lever_mm = c + pen.spacing[0] + pen.tip_extension, e.spread_mm2 = s;

@@ -41,6 +41,7 @@ struct TipEstimate {
   glm::dvec3 centroid{0.0};  // C', the visible LEDs' mean position
   double lever_mm = 0;       // C + d1 + extension
   double spread_mm2 = 0;     // sum (l_i - C)^2: the axis's variance is the LEDs' over this
+  double scale = 1;          // |v| of the fitted line: mm between the points per mm of the LEDs' spacing
   // LEDs seen but left out of the estimate: their blob merged with another light or partly covered
   // (its area off the others'), so its centre is off (the pen's video chain sets it).
   std::array<bool, 4> partial{};
