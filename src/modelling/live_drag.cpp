@@ -44,8 +44,7 @@ const std::vector<Vec3>& LiveDrag::frame(const std::vector<glm::dmat4>& transfor
     shown_ = full_->update(transforms, group_, full_drag_, kLiveAlternations);
     return shown_;
   }
-  const bool moved = !started_ || moves(transforms);
-  started_ = true;
+  const bool moved = moves(transforms);  // the first frame too: no transforms yet
   if (moved) {
     transforms_ = transforms;
     full_current_ = full_settled_ = proxy_settled_ = false;
@@ -77,10 +76,9 @@ const std::vector<Vec3>& LiveDrag::frame(const std::vector<glm::dmat4>& transfor
 std::vector<Vec3> LiveDrag::converge(const std::vector<glm::dmat4>& transforms, int alternations, DeformationReport* report) {
   if (!full_) throw DeformationError("the full system is not ready");
   collect(true);
-  const bool here = started_ && transforms == transforms_;
+  const bool here = transforms == transforms_;
   if (proxy_ && !(here && full_current_)) full_drag_ = shown_.empty() ? DeformationDrag{} : drag_from(proxy_->rest(), shown_);
   transforms_ = transforms;
-  started_ = true;
   shown_ = full_->update(transforms, group_, full_drag_, alternations, report);
   full_current_ = true;
   return shown_;

@@ -64,8 +64,7 @@ class LiveDrag {
   std::shared_ptr<const Deformer> full_;
   std::vector<int> group_;
   DeformationDrag proxy_drag_, full_drag_;
-  std::vector<glm::dmat4> transforms_;  // where the frames converge toward
-  bool started_ = false;
+  std::vector<glm::dmat4> transforms_;  // where the frames converge toward; empty before the first
   std::vector<glm::dvec3> corners_;  // of the rest mesh's bounding box
   double size_ = 1;
   std::vector<Vec3> shown_;
