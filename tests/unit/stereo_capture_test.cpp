@@ -23,7 +23,7 @@ std::filesystem::path rig_frames(const std::string& name) {
   const auto dir = test::output_dir(name);
   RigPath path;
   path.depth = 500, path.seconds = 0.5;
-  write_synthetic_recording(dir, path, StereoCameras::example(), {}, {}, false);
+  write_synthetic_recording(dir, path, StereoCameras::example(), {}, false);
   return dir;
 }
 

@@ -333,7 +333,7 @@ std::vector<InertialSample> synthetic_inertial(const RigPath& path, const Stereo
 }
 
 void write_synthetic_recording(const std::filesystem::path& folder, const RigPath& path, const StereoCameras& cameras,
-                               const PenGeometry& pen, const RigOptions& options, bool sensors) {
+                               const PenGeometry& pen, bool sensors) {
   std::error_code error;
   std::filesystem::create_directories(folder / "frames", error);
   if (error) throw InputError(folder.string() + ": cannot be created (" + error.message() + ")");
@@ -343,7 +343,7 @@ void write_synthetic_recording(const std::filesystem::path& folder, const RigPat
   for (int i = 0; i < count; ++i) {
     const double t = i / path.fps;
     const PenPose pose = rig_pose(path, t, cameras.world_to_camera);
-    const FramePair pair = render_pen_frames(cameras, pen, pose, options, rng);
+    const FramePair pair = render_pen_frames(cameras, pen, pose, path.room, rng);
     char name[64];
     std::snprintf(name, sizeof name, "frames/%06d_", i);
     const std::string left = std::string(name) + "left.png", right = std::string(name) + "right.png";

@@ -95,6 +95,6 @@ std::vector<InertialSample> synthetic_inertial(const RigPath& path, const Stereo
 // written.
 void write_synthetic_recording(const std::filesystem::path& folder, const RigPath& path,
                                const StereoCameras& cameras = StereoCameras::example(), const PenGeometry& pen = {},
-                               const RigOptions& options = {}, bool sensors = true);
+                               bool sensors = true);
 
 }  // namespace airclay
