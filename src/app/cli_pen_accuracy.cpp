@@ -182,24 +182,17 @@ int run_pen_accuracy(const PenAccuracyCliOptions& options) {
      << "pen tracking). Frames tracked of 120; RMS tip error from 0.5 s on (mm).\n\n"
      << "| room | tracked | raw | cameras-only filter | with sensors |\n|---|---|---|---|---|\n";
   {
-    auto lamps = [](int n) {
-      std::vector<AmbientSpot> out;
-      for (int k = 0; k < n; ++k)
-        out.push_back({glm::dvec3(-350 + 700.0 * (k + 0.5) / n, (k % 3 - 1) * 180.0, 1200 + 300 * (k % 4)), 8.0, 250});
-      return out;
-    };
     RigPath square;
     square.kind = "square", square.depth = 600, square.seconds = 4;
     std::vector<std::pair<std::string, RigPath>> rooms{{"none (the rig)", square}};
     RigPath two = square;
-    two.room.ambient = lamps(2);
+    two.room.ambient = room_lamps(2);
     rooms.emplace_back("two lamps", two);
     RigPath ten = square;
-    ten.room.ambient = lamps(10), ten.room.peak = 160;
+    ten.room.ambient = room_lamps(10), ten.room.peak = 160;
     rooms.emplace_back("ten lamps, brighter than the LEDs", ten);
     RigPath glints = square;
-    glints.room.ambient = lamps(3);
-    for (int k = 0; k < 6; ++k) glints.room.glints.push_back({k % 2, cv::Point2d(60 + 90 * k, 420 - 50 * k), 1.5, 230});
+    glints.room.ambient = room_lamps(3), glints.room.glints = room_glints(6);
     rooms.emplace_back("three lamps, six glints", glints);
     RigPath covered = square;
     covered.half_covered[1] = true;

@@ -61,9 +61,7 @@ void BM_PenFramePairTenLamps(benchmark::State& state) {
   pose.tip = {-20, 50, 500};
   pose.axis = glm::normalize(glm::dvec3(0.3, -1.0, 0.25));
   RigOptions room;
-  for (int k = 0; k < 10; ++k)
-    room.ambient.push_back({glm::dvec3(-350 + 70.0 * k + 35, (k % 3 - 1) * 180.0, 1200 + 300 * (k % 4)), 8.0, 250});
-  for (int k = 0; k < 6; ++k) room.glints.push_back({k % 2, cv::Point2d(60 + 90 * k, 420 - 50 * k), 1.5, 230});
+  room.ambient = room_lamps(10), room.glints = room_glints(6);
   const FramePair f = render_pen_frames(StereoCameras::example(), PenGeometry{}, pose, room, rng);
   PenTracker tracker(StereoCameras::example(), PenGeometry{});
   for (auto _ : state) benchmark::DoNotOptimize(tracker.track(f));

@@ -55,20 +55,10 @@ Outcome run(int frames, Room room, RigOptions base = {}, PenTracker* use = nullp
   return r;
 }
 
-// Lamps a metre or two away, inside both cameras' views.
-std::vector<AmbientSpot> lamps(int n, double peak = 250) {
-  std::vector<AmbientSpot> out;
-  for (int k = 0; k < n; ++k) {
-    const double x = -350 + 700.0 * (k + 0.5) / n, y = (k % 3 - 1) * 180.0, z = 1200 + 300 * (k % 4);
-    out.push_back({glm::dvec3(x, y, z), 8.0, peak});
-  }
-  return out;
-}
-
 TEST(PenRoom, TwoLampsSeenByBothCameras) {
   // Before: 0 of 60 frames (at most four points were taken, and one stray dropped).
   const Outcome clean = run(60, [](int, RigOptions&) {});
-  const Outcome room = run(60, [](int, RigOptions& o) { o.ambient = lamps(2); });
+  const Outcome room = run(60, [](int, RigOptions& o) { o.ambient = room_lamps(2); });
   std::cout << "two lamps: " << room.tracked << " of 60, tip RMS " << room.rms << " mm (clean " << clean.rms << ")\n";
   EXPECT_EQ(clean.tracked, 60);
   EXPECT_EQ(room.tracked, 60) << room.last_failure;
@@ -82,7 +72,7 @@ TEST(PenRoom, TwelveBrighterBlobsThanTheLeds) {
   dim.peak = 160;
   const StereoCameras cameras = StereoCameras::example();
   PenTracker tracker(cameras, PenGeometry{});
-  const Outcome room = run(240, [](int, RigOptions& o) { o.ambient = lamps(10); }, dim, &tracker);
+  const Outcome room = run(240, [](int, RigOptions& o) { o.ambient = room_lamps(10); }, dim, &tracker);
   std::cout << "ten lamps, dim LEDs: " << room.tracked << " of 240, tip RMS " << room.rms << " mm, worst " << room.worst
             << "; " << tracker.ambient_count() << " lights learnt\n";
   EXPECT_GE(room.tracked, 236) << room.last_failure;
@@ -95,7 +85,7 @@ TEST(PenRoom, GlintsInOneCameraAndABlinkingSource) {
   std::mt19937 where(5);
   std::uniform_real_distribution<double> u(0, 1);
   const Outcome room = run(120, [&](int f, RigOptions& o) {
-    o.ambient = lamps(3);
+    o.ambient = room_lamps(3);
     for (int k = 0; k < 6; ++k)  // reflections that come and go, each seen by one camera
       o.glints.push_back({k % 2, cv::Point2d(40 + 560 * u(where), 40 + 400 * u(where)), 1.5, 230});
     if (f % 2) o.ambient.push_back({glm::dvec3(120, -60, 900), 5.0, 250});  // blinking

@@ -26,6 +26,19 @@ void splat(cv::Mat& image, const cv::Point2d& centre, double sigma, double peak,
 
 }  // namespace
 
+std::vector<AmbientSpot> room_lamps(int n) {
+  std::vector<AmbientSpot> out;
+  for (int k = 0; k < n; ++k)
+    out.push_back({glm::dvec3(-350 + 700.0 * (k + 0.5) / n, (k % 3 - 1) * 180.0, 1200 + 300 * (k % 4)), 8.0, 250});
+  return out;
+}
+
+std::vector<Glint> room_glints(int n) {
+  std::vector<Glint> out;
+  for (int k = 0; k < n; ++k) out.push_back({k % 2, cv::Point2d(60 + 90 * k, 420 - 50 * k), 1.5, 230});
+  return out;
+}
+
 FramePair render_pen_frames(const StereoCameras& cameras, const PenGeometry& pen, const PenPose& pose,
                             const RigOptions& options, std::mt19937& rng) {
   FramePair out;

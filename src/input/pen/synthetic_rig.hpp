@@ -54,6 +54,11 @@ struct FramePair {
   cv::Mat left, right;  // 8-bit grey
 };
 
+// A room's lights for the rig's tests and reports: n lamps of 8 mm spread across both cameras' views
+// 1.2-2.1 m away, and n glints (alternately in each camera) across the lower frame.
+std::vector<AmbientSpot> room_lamps(int n);
+std::vector<Glint> room_glints(int n);
+
 // The frames of one pose; `rng` draws the sensor noise.
 FramePair render_pen_frames(const StereoCameras& cameras, const PenGeometry& pen, const PenPose& pose,
                             const RigOptions& options, std::mt19937& rng);
