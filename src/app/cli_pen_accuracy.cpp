@@ -206,6 +206,45 @@ int run_pen_accuracy(const PenAccuracyCliOptions& options) {
   md << "\nBefore 2026-12-25 two lamps stopped the tracking (0 of 60 frames: at most four points were taken)\n"
      << "and ten brighter ones too (the eight brightest blobs were kept); a half-covered LED put the tip\n"
      << "1.4 mm off, unflagged (`tests/unit/pen_room_test.cpp` measures it with and without the check).\n\n";
+  md << "## Cameras exposing apart (the square at 60 cm)\n\n"
+     << "Two cameras that are not synchronised expose at different times (the recording's `t_left` and\n"
+     << "`t_right`); the right camera here exposes later by the offset. The tracker triangulates each LED\n"
+     << "with the cameras moved by how far it moves between its exposure and the pair's time (its velocity\n"
+     << "from the last readings), and the Kalman filter takes the tip with what its own velocity says of\n"
+     << "the rest (H = [I skew 0 0]). Frames tracked of 120; RMS tip error from 0.5 s on (mm).\n\n"
+     << "| right camera later by | tracked | raw | cameras-only filter | with sensors |\n|---|---|---|---|---|\n";
+  for (double offset_ms : {0.0, 2.0, 5.0, 10.0}) {
+    RigPath p;
+    p.kind = "square", p.depth = 600, p.seconds = 4, p.camera_offset_s = offset_ms / 1000;
+    const Run r = play(p, track);
+    md << "| " << offset_ms << " ms | " << r.tracked << " of " << r.frames << " | " << mm(r.raw_rms) << " | "
+       << mm(r.filtered_rms) << " | " << mm(r.fused_rms) << " |\n";
+  }
+  md << "\nTaken as one instant (before 2026-12-25), 8 ms apart put the raw tip 8.4 mm off on the square at 50 cm and\n"
+     << "lost a quarter of the frames (`tests/unit/pen_timing_test.cpp`). The cameras-only filter's velocity\n"
+     << "lags the stroke as the tracker's does; the sensor unit's acceleration keeps it.\n\n";
+  md << "## Slow strokes: a steady drift along x at 60 cm, after 1 s at rest\n\n"
+     << "The still detector's zero-velocity updates are for a pen at rest; the cameras' tips over half a\n"
+     << "second that move, or move at a steady speed their scatter cannot make, are motion. RMS from 1 s\n"
+     << "into the stroke (mm), and how far the fused tip trails on average.\n\n"
+     << "| speed | raw | with sensors | trailing |\n|---|---|---|---|\n";
+  for (double speed : {1.0, 2.0, 5.0}) {
+    RigPath p;
+    p.kind = "drift", p.depth = 600, p.seconds = 6, p.rest_seconds = 1, p.drift_mm_s = speed, p.seed = 21;
+    const std::vector<PenSample> samples = replay(track_rig(p), track);
+    double raw = 0, fused = 0, behind = 0;
+    int n = 0;
+    for (const PenSample& s : samples) {
+      if (s.t < 2.0 || !s.camera_tip || s.quality != PenQuality::Tracked) continue;
+      const glm::dvec3 truth = rig_pose(p, s.t).tip;
+      raw += std::pow(glm::length(*s.camera_tip - truth), 2), fused += std::pow(glm::length(s.tip - truth), 2);
+      behind += truth.x - s.tip.x, ++n;
+    }
+    n = std::max(n, 1);
+    md << "| " << speed << " mm/s | " << mm(std::sqrt(raw / n)) << " | " << mm(std::sqrt(fused / n)) << " | "
+       << mm(behind / n) << " |\n";
+  }
+  md << "\nBefore 2026-12-25 the tip trailed a 2 mm/s stroke by 1.4 mm (the zero-velocity updates held it).\n\n";
   md << "## The orientation: the sensor unit alone and in the Kalman filter\n\n"
      << "RMS from 0.5 s on, against the rig's truth (mrad): the pen's axis (body z), the tilt (gravity's\n"
      << "direction seen in the body frame: what leaks gravity into the acceleration) and the roll about the\n"

@@ -57,6 +57,7 @@ struct PenRigCliOptions {
   double rest = 0;              // s
   std::string occlude;          // LED numbers, e.g. "1,3"
   int chessboards = 0;          // > 0: also this many chessboard pairs in OUTPUT/calibration
+  double camera_offset_ms = 0;  // the right camera exposes this long after the left
   bool json = false;
 };
 int run_pen_rig(const PenRigCliOptions& options);

@@ -637,7 +637,7 @@ TEST(CliTrack, BadCameraFilesAndFramePathsAreRefusedInOneLine) {
   ASSERT_EQ(run("pen-rig -o " + rec + " --seconds 0.2").status, 0);
   std::ifstream in(dir / "rec" / "cameras.json");
   const nlohmann::json good = nlohmann::json::parse(in);
-  EXPECT_EQ(good["version"], 1);
+  EXPECT_EQ(good["version"], 2);
   auto refused = [&](const std::string& what, const std::function<void(nlohmann::json&)>& spoil, const std::string& says) {
     nlohmann::json j = good;
     spoil(j);
@@ -654,9 +654,9 @@ TEST(CliTrack, BadCameraFilesAndFramePathsAreRefusedInOneLine) {
   refused("a zero camera matrix", [](auto& j) { j["camera_matrix"][0] = std::vector<double>(9, 0.0); }, "camera matrix");
   refused("a zero pen spacing", [](auto& j) { j["pen"]["spacing"][2] = 0.0; }, "spacings");
   refused("cameras at one place", [](auto& j) { j["translation"] = {0.0, 0.0, 0.0}; }, "translation");
-  refused("a version from the future", [](auto& j) { j["version"] = 2; }, "version 2");
+  refused("a version from the future", [](auto& j) { j["version"] = 3; }, "version 3");
   std::ofstream(dir / "rec" / "cameras.json") << good.dump();
-  std::ofstream(dir / "rec" / "frames.jsonl", std::ios::app) << "{\"t\": 9, \"left\": \"../../x.png\", \"right\": \"frames/b.png\"}\n";
+  std::ofstream(dir / "rec" / "frames.jsonl", std::ios::app) << "{\"t_left\": 9, \"t_right\": 9, \"left\": \"../../x.png\", \"right\": \"frames/b.png\"}\n";
   const Result outside = run("track " + rec + " -o " + (dir / "out.jsonl").string());
   EXPECT_EQ(outside.status, 1);
   EXPECT_NE(outside.err.find("leaves the recording"), std::string::npos) << outside.err;

@@ -40,7 +40,9 @@ TEST(PenDrift, TheFilterFollowsSlowStrokes) {
     const Lag l = drift(speed);
     std::cout << speed << " mm/s: camera tip " << l.camera_rms << " mm RMS, filtered " << l.filtered_rms << " (trailing by "
               << l.filtered_mean_lag << " on average)\n";
-    if (speed >= 2) EXPECT_LT(l.filtered_rms, 2 * l.camera_rms) << speed << " mm/s";
+    if (speed >= 2) {
+      EXPECT_LT(l.filtered_rms, 2 * l.camera_rms) << speed << " mm/s";
+    }
     EXPECT_LT(l.filtered_mean_lag, 0.2) << speed << " mm/s";
   }
 }

@@ -61,8 +61,11 @@ void PenKalman::predict(double t, const Eigen::Vector3d& u, const Eigen::Vector3
   p_ = f * p_ * f.transpose() + q;
 }
 
-double PenKalman::measure_position(double t, const glm::dvec3& tip) {
-  const Eigen::Vector3d z = to_eigen(tip);
+double PenKalman::measure_position(double t, const glm::dvec3& tip) { return *measure_position(t, Position{tip}); }
+
+std::optional<double> PenKalman::measure_position(double t, const Position& seen, double gate) {
+  const Eigen::Vector3d z = to_eigen(seen.tip);
+  last_distance2_ = 0;
   if (!started_) {
     // theta as it was kept, or unknown the first time.
     coast_orientation(t);
@@ -85,13 +88,24 @@ double PenKalman::measure_position(double t, const glm::dvec3& tip) {
     return 0;
   }
   predict(t, acceleration_, specific_force_, motion_);
-  // H = [I 0 0 0].
-  Eigen::Matrix3d s = p_.block<3, 3>(0, 0);
+  // H = [I skew 0 0].
+  Eigen::Matrix3d skew;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) skew(r, c) = seen.skew[c][r];  // glm is column-major
+  Eigen::Matrix<double, 3, kStates> h = Eigen::Matrix<double, 3, kStates>::Zero();
+  h.block<3, 3>(0, 0).setIdentity();
+  h.block<3, 3>(0, 3) = skew;
+  const Eigen::Matrix<double, kStates, 3> p_ht = p_ * h.transpose();
+  Eigen::Matrix3d s = h * p_ht;
   for (int k = 0; k < 3; ++k) s(k, k) += std::pow(options_.measurement_sigma[k], 2);
   const Eigen::Matrix3d s_inverse = s.inverse();
-  const Eigen::Vector3d innovation = z - x_.head<3>();
-  correct_block(0, innovation, s_inverse);
-  return innovation.dot(s_inverse * innovation) + std::log(s.determinant());
+  const Eigen::Vector3d innovation = z - x_.head<3>() - skew * (x_.segment<3>(3) - to_eigen(seen.assumed_velocity));
+  last_distance2_ = innovation.dot(s_inverse * innovation);
+  if (!(last_distance2_ <= gate)) return std::nullopt;
+  const Eigen::Matrix<double, kStates, 3> gain = p_ht * s_inverse;
+  x_ += gain * innovation;
+  p_ -= gain * h * p_;
+  return last_distance2_ + std::log(s.determinant());
 }
 
 void PenKalman::correct_block(int first, const Eigen::Vector3d& innovation, const Eigen::Matrix3d& s_inverse) {

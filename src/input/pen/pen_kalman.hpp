@@ -19,6 +19,9 @@
 
 #include <Eigen/Dense>
 
+#include <limits>
+#include <optional>
+
 #include "core/math.hpp"
 
 namespace airclay {
@@ -58,6 +61,18 @@ class PenKalman {
   // innovation's negative log-likelihood, nu^T S^-1 nu + log det S (0 for the first, which starts the
   // filter): summed over a recording, what offline tuning of Q and R minimises.
   double measure_position(double t, const glm::dvec3& tip);
+  // The same with what the cameras' exposures add: two cameras exposing apart see a moving tip at
+  // two times, and the tracker aligns them to the pair's time with the velocity it assumed; the tip is
+  // then off by skew (v - assumed_velocity) for the pen's true velocity v, which the state holds
+  // (H = [I skew 0 0]). A tip whose innovation's squared Mahalanobis distance is above `gate` is not
+  // taken (the filter only predicts to t): nothing is returned, and last_distance2() says how far.
+  struct Position {
+    glm::dvec3 tip{0.0};
+    glm::dmat3 skew{0.0};
+    glm::dvec3 assumed_velocity{0.0};
+  };
+  std::optional<double> measure_position(double t, const Position& seen, double gate = std::numeric_limits<double>::infinity());
+  double last_distance2() const { return last_distance2_; }
   // The pen's acceleration (mm/s^2, cameras' frame, gravity removed) at time t, and the specific force
   // it was made from (the same frame and unit, gravity in): predict to t with it.
   void measure_acceleration(double t, const glm::dvec3& acceleration, const glm::dvec3& specific_force);
@@ -117,6 +132,7 @@ class PenKalman {
   Motion motion_ = Motion::Unsensed;
   double t_ = 0;
   bool started_ = false, orientation_started_ = false;
+  double last_distance2_ = 0;
   // While the positions are not started: theta's uncertainty grows to time t.
   void coast_orientation(double t);
 };

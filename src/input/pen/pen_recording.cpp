@@ -59,8 +59,9 @@ void for_each_line(const std::filesystem::path& file, bool required, Each&& each
   }
 }
 
-// The camera file's format: 1 (files without a version are read as 1).
-constexpr int kCameraFileVersion = 1;
+// The pen files' format: 2 (each camera's own frame time, frames.jsonl's t_left and t_right); 1 (one
+// time a frame pair) is still read, and files without a version are read as 1.
+constexpr int kPenFormatVersion = 2;
 
 // What a camera file must hold for the chain to track with it: said in one line, not found later as an
 // OpenCV assertion or a tracker that tracks nothing.
@@ -102,7 +103,7 @@ void check_frame_path(const std::string& path) {
 
 json cameras_json(const StereoCameras& c, const PenGeometry& pen) {
   json j;
-  j["version"] = kCameraFileVersion;
+  j["version"] = kPenFormatVersion;
   j["size"] = {c.size.width, c.size.height};
   for (int k = 0; k < 2; ++k) {
     json m = json::array(), d = json::array();
@@ -126,8 +127,9 @@ void read_cameras(const std::filesystem::path& file, PenRecording& r) {
   if (!in) throw InputError(file.string() + ": cannot be read (a pen recording needs its cameras)");
   try {
     const json j = json::parse(in);
-    if (j.contains("version") && j["version"] != kCameraFileVersion)
-      throw std::invalid_argument("version " + j["version"].dump() + " (this airclay reads version " + std::to_string(kCameraFileVersion) + ")");
+    if (j.contains("version") && !(j["version"] == 1 || j["version"] == kPenFormatVersion))
+      throw std::invalid_argument("version " + j["version"].dump() + " (this airclay reads versions 1 to " +
+                                  std::to_string(kPenFormatVersion) + ")");
     r.cameras.size = cv::Size(j.at("size").at(0).get<int>(), j.at("size").at(1).get<int>());
     for (int k = 0; k < 2; ++k) {
       const json& m = j.at("camera_matrix").at(std::size_t(k));
@@ -175,7 +177,14 @@ PenRecording read_pen_recording(const std::filesystem::path& folder) {
   read_cameras(folder / "cameras.json", r);
   double last = -1e300;
   for_each_line(folder / "frames.jsonl", true, [&](const json& j, std::size_t n) {
-    PenRecording::Frames f{j.at("t").get<double>(), j.at("left").get<std::string>(), j.at("right").get<std::string>()};
+    // Version 2: each camera's time; version 1: one for both.
+    const bool apart = j.contains("t_left") || j.contains("t_right");
+    const double t_left = j.at(apart ? "t_left" : "t").get<double>(), t_right = j.at(apart ? "t_right" : "t").get<double>();
+    PenRecording::Frames f{0.5 * (t_left + t_right), t_left, t_right, j.at("left").get<std::string>(), j.at("right").get<std::string>()};
+    if (!std::isfinite(t_left) || !std::isfinite(t_right) || std::abs(t_left - t_right) > kMaxExposureApart)
+      throw InputError(where(folder / "frames.jsonl", n) + ": the cameras' times " + std::to_string(t_left) + " and " +
+                       std::to_string(t_right) + " are not of one frame pair (more than " +
+                       std::to_string(int(kMaxExposureApart * 1000)) + " ms apart)");
     try {
       check_frame_path(f.left), check_frame_path(f.right);
     } catch (const std::invalid_argument& e) {
@@ -341,15 +350,16 @@ void write_synthetic_recording(const std::filesystem::path& folder, const RigPat
   std::string frames, truth;
   const int count = std::max(1, int(std::lround(path.seconds * path.fps)));
   for (int i = 0; i < count; ++i) {
-    const double t = i / path.fps;
+    const double t_left = i / path.fps, t_right = t_left + path.camera_offset_s, t = 0.5 * (t_left + t_right);
     const PenPose pose = rig_pose(path, t, cameras.world_to_camera);
-    const FramePair pair = render_pen_frames(cameras, pen, pose, path.room, rng);
+    const FramePair pair = render_pen_frames(cameras, pen, rig_pose(path, t_left, cameras.world_to_camera),
+                                             rig_pose(path, t_right, cameras.world_to_camera), path.room, rng);
     char name[64];
     std::snprintf(name, sizeof name, "frames/%06d_", i);
     const std::string left = std::string(name) + "left.png", right = std::string(name) + "right.png";
     if (!opencv_io::write_image(folder / left, pair.left) || !opencv_io::write_image(folder / right, pair.right))
       throw InputError((folder / left).string() + ": cannot be written");
-    frames += json{{"t", t}, {"left", left}, {"right", right}}.dump() + "\n";
+    frames += json{{"t_left", t_left}, {"t_right", t_right}, {"left", left}, {"right", right}}.dump() + "\n";
     truth += json{{"t", t}, {"tip", to_json(pose.tip)}}.dump() + "\n";
   }
   write_camera_file(folder / "cameras.json", cameras, pen);

@@ -24,7 +24,8 @@ struct PenRecording {
   PenGeometry pen;
   std::optional<BentTip> bent_tip;  // cameras.json "bent_tip": {"offset_mm", "angle_deg"}
   struct Frames {
-    double t = 0;
+    double t = 0;                       // the pair's: halfway between its cameras' times
+    double t_left = 0, t_right = 0;     // each camera's exposure
     std::filesystem::path left, right;  // relative to the folder
   };
   std::vector<Frames> frames;            // in time order
@@ -39,6 +40,8 @@ struct PenRecording {
 // Reads a recording's lists (not the images). Throws InputError naming the file (and line) for a
 // missing folder or file, bad JSON, a missing field, times going backwards.
 PenRecording read_pen_recording(const std::filesystem::path& folder);
+// Two cameras' frames further apart than this are not one pair (s).
+constexpr double kMaxExposureApart = 0.1;
 
 // Reads a cameras.json alone (the live cameras' calibration): cameras, pen and bent tip filled in.
 PenRecording read_pen_camera_file(const std::filesystem::path& file);
@@ -68,6 +71,7 @@ struct RigPath {
   RigOptions room;                   // the LEDs' brightness, the room's lamps and glints (none by default)
   double drift_mm_s = 2;             // "drift": the tip's speed along x
   std::array<bool, 4> half_covered{};  // LEDs half hidden throughout
+  double camera_offset_s = 0;          // the right camera exposes this long after the left
 };
 // The pose at time t; the turning paths need the cameras' world_to_camera (the rig's by default).
 PenPose rig_pose(const RigPath& path, double t);

@@ -190,7 +190,7 @@ PenSample PenFusion::frame(double t, const std::optional<TipEstimate>& seen_raw)
     const glm::dvec3 tip = options_.bent_tip && orientation_.started()
                                ? options_.bent_tip->apply(seen->tip, orientation(), world_to_camera_)
                                : seen->tip;
-    innovation_cost_ = kalman_.measure_position(t, tip);
+    innovation_cost_ = *kalman_.measure_position(t, PenKalman::Position{tip, seen->exposure_skew, seen->assumed_velocity});
     // Three or more LEDs: their axis measures the orientation across the pen (pairs' axes are partly
     // the carried one, made from the orientation).
     const int leds = int(std::count(seen->visible.begin(), seen->visible.end(), true));
@@ -231,7 +231,7 @@ CameraSeries track_cameras(const PenRecording& recording) {
     if (left.empty() || right.empty() || left.size() != recording.cameras.size || right.size() != recording.cameras.size) {
       if (series.unreadable++ == 0) series.first_unreadable = (recording.folder / (left.empty() ? f.left : f.right)).string();
     } else {
-      seen = tracker.track({left, right});
+      seen = tracker.track({left, right, f.t_left, f.t_right});
     }
     series.t.push_back(f.t);
     series.seen.push_back(seen);
@@ -249,9 +249,12 @@ CameraSeries track_rig(const RigPath& path, const StereoCameras& cameras, const 
   tracker.track(render_pen_frames(cameras, pen, rig_pose(all, 0, cameras.world_to_camera), path.room, rng));
   const int count = int(std::lround(path.seconds * path.fps));
   for (int i = 0; i < count; ++i) {
-    const double t = i / path.fps;
-    series.t.push_back(t);
-    series.seen.push_back(tracker.track(render_pen_frames(cameras, pen, rig_pose(path, t, cameras.world_to_camera), path.room, rng)));
+    const double t_left = i / path.fps, t_right = t_left + path.camera_offset_s;
+    FramePair frames = render_pen_frames(cameras, pen, rig_pose(path, t_left, cameras.world_to_camera),
+                                         rig_pose(path, t_right, cameras.world_to_camera), path.room, rng);
+    frames.t_left = t_left, frames.t_right = t_right;
+    series.t.push_back(frames.t());
+    series.seen.push_back(tracker.track(frames));
   }
   return series;
 }

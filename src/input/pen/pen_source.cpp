@@ -71,9 +71,11 @@ std::vector<PenSample> LivePenSource::poll(double) {
   std::size_t fed = 0;
   while (auto pair = capture_.take_pair()) {
     // The sensor samples up to this pair first, in their order.
-    for (; fed < inertial_.size() && inertial_[fed].t <= pair->t; ++fed) fusion_.inertial(inertial_[fed]);
+    // The tip is the pen's at the pair's time, between its two cameras' times.
+    const double t_pair = pair->frames.t();
+    for (; fed < inertial_.size() && inertial_[fed].t <= t_pair; ++fed) fusion_.inertial(inertial_[fed]);
     const std::optional<TipEstimate> seen = tracker_.track(pair->frames);
-    out.push_back(fusion_.frame(pair->t, seen));
+    out.push_back(fusion_.frame(t_pair, seen));
     last_pair_ = pair->t;
   }
   const double t = steady_seconds();

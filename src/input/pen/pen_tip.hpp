@@ -45,6 +45,12 @@ struct TipEstimate {
   // LEDs seen but left out of the estimate: their blob merged with another light or partly covered
   // (its area off the others'), so its centre is off (the pen's video chain sets it).
   std::array<bool, 4> partial{};
+  // Cameras that exposed apart: the LEDs were aligned to the pair's time with `assumed_velocity` (mm/s,
+  // their mean), and the tip is off by exposure_skew * (v - assumed_velocity) for the pen's true
+  // velocity v (mm per mm/s; zero when the cameras exposed together). What the Kalman filter, which
+  // knows v better, corrects.
+  glm::dmat3 exposure_skew{0.0};
+  glm::dvec3 assumed_velocity{0.0};
 };
 
 // The tip from two or more identified LEDs (2.5-2.7); nothing with fewer than two.

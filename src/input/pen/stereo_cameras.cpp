@@ -46,9 +46,17 @@ double StereoCameras::depth(int which, const glm::dvec3& point) const {
 }
 
 glm::dvec3 StereoCameras::triangulate(const cv::Point2d& left, const cv::Point2d& right) const {
-  const cv::Matx34d p1(1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0);
-  const cv::Matx34d p2(rotation(0, 0), rotation(0, 1), rotation(0, 2), translation[0], rotation(1, 0), rotation(1, 1),
-                       rotation(1, 2), translation[1], rotation(2, 0), rotation(2, 1), rotation(2, 2), translation[2]);
+  return triangulate(left, right, glm::dvec3(0.0), glm::dvec3(0.0));
+}
+
+glm::dvec3 StereoCameras::triangulate(const cv::Point2d& left, const cv::Point2d& right, const glm::dvec3& left_shift,
+                                      const glm::dvec3& right_shift) const {
+  // Camera 1 moved by d1: x1' = x1 - d1; camera 2 by d2: x2 = R (x1 - d2) + T.
+  const cv::Vec3d d1(left_shift.x, left_shift.y, left_shift.z), d2(right_shift.x, right_shift.y, right_shift.z);
+  const cv::Vec3d t2 = translation - rotation * d2;
+  const cv::Matx34d p1(1, 0, 0, -d1[0], 0, 1, 0, -d1[1], 0, 0, 1, -d1[2]);
+  const cv::Matx34d p2(rotation(0, 0), rotation(0, 1), rotation(0, 2), t2[0], rotation(1, 0), rotation(1, 1),
+                       rotation(1, 2), t2[1], rotation(2, 0), rotation(2, 1), rotation(2, 2), t2[2]);
   const cv::Point2d a = normalised(*this, 0, left), b = normalised(*this, 1, right);
   cv::Mat x;
   cv::triangulatePoints(p1, p2, std::vector<cv::Point2d>{a}, std::vector<cv::Point2d>{b}, x);

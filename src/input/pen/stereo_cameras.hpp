@@ -35,6 +35,11 @@ struct StereoCameras {
   // The point two pixel positions (left in camera 0, right in camera 1) see, by linear triangulation
   // of the undistorted rays.
   glm::dvec3 triangulate(const cv::Point2d& left, const cv::Point2d& right) const;
+  // The same for a point that moved between the two exposures: the left view saw it `left_shift` (mm,
+  // camera 1's frame) before the instant wanted, the right view `right_shift` before. Moving a camera
+  // with the point sees what the still camera saw, so each camera is moved by its shift.
+  glm::dvec3 triangulate(const cv::Point2d& left, const cv::Point2d& right, const glm::dvec3& left_shift,
+                         const glm::dvec3& right_shift) const;
   // How far (px) `right` lies from the epipolar line of `left` in camera 1 (distorted pixels:
   // undistorted first).
   double epipolar_distance(const cv::Point2d& left, const cv::Point2d& right) const;

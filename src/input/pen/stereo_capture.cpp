@@ -130,7 +130,8 @@ std::optional<TimedPair> StereoCapture::take_pair() {
     return std::nullopt;
   }
   taken_ = {l.serial, r.serial};
-  return TimedPair{std::max(l.t, r.t), FramePair{l.frame.clone(), r.frame.clone()}};
+  // Each camera's own time: the tracker aligns a moving pen's two views to the pair's time between them.
+  return TimedPair{std::max(l.t, r.t), FramePair{l.frame.clone(), r.frame.clone(), l.t, r.t}};
 }
 
 }  // namespace airclay

@@ -38,7 +38,7 @@ struct StereoCaptureOptions {
 
 struct TimedPair {
   double t = 0;  // the later of the two frames' arrival times
-  FramePair frames;
+  FramePair frames;  // with each frame's arrival time (t_left, t_right)
 };
 
 class StereoCapture {

@@ -41,9 +41,15 @@ std::vector<Glint> room_glints(int n) {
 
 FramePair render_pen_frames(const StereoCameras& cameras, const PenGeometry& pen, const PenPose& pose,
                             const RigOptions& options, std::mt19937& rng) {
+  return render_pen_frames(cameras, pen, pose, pose, options, rng);
+}
+
+FramePair render_pen_frames(const StereoCameras& cameras, const PenGeometry& pen, const PenPose& left_pose,
+                            const PenPose& right_pose, const RigOptions& options, std::mt19937& rng) {
   FramePair out;
   cv::RNG noise(std::uniform_int_distribution<std::uint64_t>()(rng));  // OpenCV's fills a frame at once
   for (int which = 0; which < 2; ++which) {
+    const PenPose& pose = which == 0 ? left_pose : right_pose;
     cv::Mat light = cv::Mat::zeros(cameras.size, CV_32F);
     auto spot = [&](const glm::dvec3& p, double radius_mm, double peak, bool half = false) {
       const double z = cameras.depth(which, p);

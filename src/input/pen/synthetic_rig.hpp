@@ -52,6 +52,10 @@ struct RigOptions {
 
 struct FramePair {
   cv::Mat left, right;  // 8-bit grey
+  // When each camera exposed (s, one clock): cameras that are not synchronised expose apart, and a
+  // moving pen is somewhere else for each. Equal (both 0 when unknown): one instant.
+  double t_left = 0, t_right = 0;
+  double t() const { return 0.5 * (t_left + t_right); }  // the pair's time: what the tracker's tip is at
 };
 
 // A room's lights for the rig's tests and reports: n lamps of 8 mm spread across both cameras' views
@@ -62,5 +66,8 @@ std::vector<Glint> room_glints(int n);
 // The frames of one pose; `rng` draws the sensor noise.
 FramePair render_pen_frames(const StereoCameras& cameras, const PenGeometry& pen, const PenPose& pose,
                             const RigOptions& options, std::mt19937& rng);
+// Each camera's frame of its own pose (cameras exposing at different times).
+FramePair render_pen_frames(const StereoCameras& cameras, const PenGeometry& pen, const PenPose& left_pose,
+                            const PenPose& right_pose, const RigOptions& options, std::mt19937& rng);
 
 }  // namespace airclay

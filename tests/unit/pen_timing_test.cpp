@@ -1,0 +1,123 @@
+// Cameras that expose apart: each camera's time in the recording (format version 2, version 1 still
+// read), the tracker aligning a moving pen's two views to the pair's time, and the Kalman filter taking
+// what is left through its velocity. The rig's square (a hand's stroke: up to 450 mm/s, 5 m/s^2) with
+// the right camera 0-10 ms after the left.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "core/error.hpp"
+#include "input/pen/pen_samples.hpp"
+#include "input/pen/pen_tracker.hpp"
+#include "test_paths.hpp"
+
+namespace airclay {
+namespace {
+
+TEST(PenTiming, TriangulationWithMovedCamerasFindsThePointAtTheWantedTime) {
+  const StereoCameras cameras = StereoCameras::example();
+  const glm::dvec3 p(-20, 40, 500), v(300, -150, 80);  // mm/s
+  const double t_left = -0.004, t_right = 0.004;
+  const cv::Point2d a = cameras.project(0, p + v * t_left), b = cameras.project(1, p + v * t_right);
+  EXPECT_GT(glm::length(cameras.triangulate(a, b) - p), 5.0);  // as if one instant: far off in depth
+  EXPECT_LT(glm::length(cameras.triangulate(a, b, -v * t_left, -v * t_right) - p), 1e-6);
+}
+
+double rms_camera_tip(const RigPath& path, bool tell_times) {
+  const StereoCameras cameras = StereoCameras::example();
+  PenTracker tracker(cameras, PenGeometry{});
+  std::mt19937 rng(path.seed);
+  double sum = 0;
+  int n = 0;
+  for (int i = 0; i < int(path.seconds * path.fps); ++i) {
+    const double t_left = i / path.fps, t_right = t_left + path.camera_offset_s;
+    FramePair frames = render_pen_frames(cameras, tracker.pen(), rig_pose(path, t_left), rig_pose(path, t_right), path.room, rng);
+    if (tell_times) frames.t_left = t_left, frames.t_right = t_right;
+    const auto tip = tracker.track(frames);
+    if (!tip) continue;
+    sum += std::pow(glm::length(tip->tip - rig_pose(path, 0.5 * (t_left + t_right)).tip), 2);
+    ++n;
+  }
+  // Told the times, every pair is tracked; as one instant the LEDs off their epipolar lines are lost.
+  if (tell_times) EXPECT_EQ(n, int(path.seconds * path.fps));
+  return std::sqrt(sum / std::max(n, 1));
+}
+
+TEST(PenTiming, TheTrackerAlignsTheTwoExposures) {
+  RigPath path;
+  path.kind = "square", path.seconds = 4, path.camera_offset_s = 0.008;
+  const double told = rms_camera_tip(path, true), untold = rms_camera_tip(path, false);
+  path.camera_offset_s = 0;
+  const double together = rms_camera_tip(path, true);
+  std::cout << "camera tip RMS on the square, right camera 8 ms late: " << untold << " mm as one instant, " << told
+            << " mm aligned (exposed together: " << together << ")\n";
+  EXPECT_GT(untold, 4.0);
+  EXPECT_LT(told, 0.2 * untold);
+}
+
+double rms_filtered(const RigPath& path, bool sensors) {
+  const std::vector<PenSample> samples = replay(track_rig(path, StereoCameras::example(), PenGeometry{}, sensors));
+  double sum = 0;
+  int n = 0;
+  for (const PenSample& s : samples)
+    if (s.quality == PenQuality::Tracked) sum += std::pow(glm::length(s.tip - rig_pose(path, s.t).tip), 2), ++n;
+  return std::sqrt(sum / std::max(n, 1));
+}
+
+TEST(PenTiming, TheFusedTipIsAsGoodApartAsTogether) {
+  RigPath path;
+  path.kind = "square", path.seconds = 4;
+  const double together = rms_filtered(path, true);
+  for (double offset : {0.002, 0.005, 0.010}) {
+    path.camera_offset_s = offset;
+    const double apart = rms_filtered(path, true);
+    std::cout << "fused tip RMS, right camera " << offset * 1000 << " ms late: " << apart << " mm (together " << together << ")\n";
+    EXPECT_LT(apart, 1.5 * together) << offset;
+  }
+}
+
+TEST(PenTiming, RecordingsKeepEachCamerasTimeAndVersionOneIsRead) {
+  const auto dir = test::output_dir("pen_timing_recording");
+  RigPath path;
+  path.kind = "square", path.seconds = 1, path.camera_offset_s = 0.006;
+  write_synthetic_recording(dir, path);
+  const PenRecording r = read_pen_recording(dir);
+  ASSERT_EQ(r.frames.size(), 30u);
+  EXPECT_NEAR(r.frames[3].t_right - r.frames[3].t_left, 0.006, 1e-9);
+  EXPECT_NEAR(r.frames[3].t, 0.1 + 0.003, 1e-9);
+  TrackReport report;
+  const std::vector<PenSample> samples = track_recording(r, {}, &report);
+  EXPECT_EQ(report.tracked, 30u);
+  EXPECT_NEAR(samples[3].t, 0.103, 1e-9);
+
+  // Version 1: one time a pair.
+  {
+    std::ofstream frames(dir / "frames.jsonl");
+    frames << R"({"t": 0.0, "left": "frames/000000_left.png", "right": "frames/000000_right.png"})" << '\n';
+    frames << R"({"t": 0.5, "left": "frames/000001_left.png", "right": "frames/000001_right.png"})" << '\n';
+  }
+  nlohmann::json cameras = nlohmann::json::parse(std::ifstream(dir / "cameras.json"));
+  EXPECT_EQ(cameras["version"], 2);
+  cameras["version"] = 1;
+  std::ofstream(dir / "cameras.json") << cameras.dump();
+  const PenRecording old = read_pen_recording(dir);
+  ASSERT_EQ(old.frames.size(), 2u);
+  EXPECT_EQ(old.frames[1].t_left, 0.5);
+  EXPECT_EQ(old.frames[1].t_right, 0.5);
+
+  // A pair whose cameras are further apart than one frame pair can be.
+  std::ofstream(dir / "frames.jsonl") << R"({"t_left": 0.0, "t_right": 0.25, "left": "a.png", "right": "b.png"})" << '\n';
+  try {
+    read_pen_recording(dir);
+    FAIL() << "a pair 250 ms apart was read";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("frames.jsonl:1"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("not of one frame pair"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace airclay
