@@ -223,6 +223,69 @@ int run_pen_accuracy(const PenAccuracyCliOptions& options) {
   md << "\nTaken as one instant (before 2026-12-25), 8 ms apart put the raw tip 8.4 mm off on the square at 50 cm and\n"
      << "lost a quarter of the frames (`tests/unit/pen_timing_test.cpp`). The cameras-only filter's velocity\n"
      << "lags the stroke as the tracker's does; the sensor unit's acceleration keeps it.\n\n";
+  md << "## Faults: sensor samples and camera tips that are not the pen (the square at 60 cm)\n\n"
+     << "One fault at a time, against the same run without it: the largest difference of the fused tip\n"
+     << "(tracked samples) and what the gates did. The sensor gate drops samples beyond the unit's range,\n"
+     << "not finite or an impossible jump from the last; the Kalman filter leaves out a camera tip beyond\n"
+     << "20 innovation sigmas and 15 mm of its prediction (a second in a row restarts it from the cameras).\n\n"
+     << "| fault | largest tip difference (mm) | sensor samples dropped | camera tips left out |\n|---|---|---|---|\n";
+  {
+    RigPath p;
+    p.kind = "square", p.depth = 600, p.seconds = 4, p.seed = 3;
+    const CameraSeries series = track_rig(p);
+    const std::vector<PenSample> clean = replay(series, track);
+    auto nearest = [&](double t) {
+      return std::size_t(std::min_element(series.inertial.begin(), series.inertial.end(), [&](const auto& a, const auto& b) {
+                           return std::abs(a.t - t) < std::abs(b.t - t);
+                         }) - series.inertial.begin());
+    };
+    auto row = [&](const std::string& name, const CameraSeries& faulty) {
+      TrackReport report;
+      const std::vector<PenSample> out = replay(faulty, track, &report);
+      double worst = 0;
+      for (std::size_t i = 0; i < out.size(); ++i)
+        if (out[i].quality == PenQuality::Tracked && clean[i].quality == PenQuality::Tracked)
+          worst = std::max(worst, glm::length(out[i].tip - clean[i].tip));
+      md << "| " << name << " | " << mm(worst) << " | " << report.dropped_sensor_samples << " | " << report.rejected_camera_tips << " |\n";
+    };
+    CameraSeries saturated = series;
+    saturated.inertial[nearest(2.0)].gyro = glm::dvec3(34.9, -34.9, 34.9);
+    saturated.inertial[nearest(2.0)].accel = glm::dvec3(156.9, 156.9, -156.9);
+    row("one saturated sample (2000 deg/s, 16 g)", saturated);
+    CameraSeries absurd = series;
+    absurd.inertial[nearest(3.0)].gyro = glm::dvec3(1e308, 0, 0);
+    absurd.inertial[nearest(3.2)].accel = glm::dvec3(NAN, 0, 0);
+    row("a gyroscope at 1e308, an accelerometer NaN", absurd);
+    CameraSeries misread = series;
+    if (misread.seen[60]) misread.seen[60]->tip += glm::dvec3(0, 25, 40);
+    row("one camera tip 47 mm off (LEDs misread)", misread);
+  }
+  md << "\n## Between camera frames: a sample at each sensor sample (`track --sensor-rate`)\n\n"
+     << "The square at 60 cm, cameras at 30 Hz, the sensor unit at 120: three samples between each two\n"
+     << "frames, the filter's position carried by the unit's acceleration since the last frame. RMS error\n"
+     << "from 0.5 s on (mm); a consumer of the frames alone holding the last is behind by the last column.\n\n"
+     << "| samples | at frames | between frames | the last frame held, at those times |\n|---|---|---|---|\n";
+  {
+    RigPath p;
+    p.kind = "square", p.depth = 600, p.seconds = 4;
+    TrackOptions rate = track;
+    rate.sensor_rate_samples = true;
+    const std::vector<PenSample> out = replay(track_rig(p), rate);
+    double at = 0, between = 0, held = 0;
+    int n_at = 0, n_between = 0;
+    std::optional<glm::dvec3> last;
+    for (const PenSample& s : out) {
+      if (s.t < 0.5 || s.quality != PenQuality::Tracked) continue;
+      const glm::dvec3 truth = rig_pose(p, s.t).tip;
+      if (!s.between_frames) {
+        at += std::pow(glm::length(s.tip - truth), 2), ++n_at, last = s.tip;
+      } else if (last) {
+        between += std::pow(glm::length(s.tip - truth), 2), held += std::pow(glm::length(*last - truth), 2), ++n_between;
+      }
+    }
+    md << "| " << out.size() << " | " << mm(std::sqrt(at / std::max(n_at, 1))) << " | "
+       << mm(std::sqrt(between / std::max(n_between, 1))) << " | " << mm(std::sqrt(held / std::max(n_between, 1))) << " |\n\n";
+  }
   md << "## Slow strokes: a steady drift along x at 60 cm, after 1 s at rest\n\n"
      << "The still detector's zero-velocity updates are for a pen at rest; the cameras' tips over half a\n"
      << "second that move, or move at a steady speed their scatter cannot make, are motion. RMS from 1 s\n"

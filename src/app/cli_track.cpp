@@ -27,7 +27,8 @@ namespace {
 nlohmann::json to_json(const glm::dvec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); }
 
 nlohmann::json sample_json(const PenSample& s) {
-  nlohmann::json j{{"t", s.t}, {"quality", to_string(s.quality)}, {"leds", s.leds}, {"buttons", s.buttons}};
+  nlohmann::json j{{"t", s.t}, {"quality", to_string(s.quality)}, {"leds", s.leds}, {"buttons", s.buttons},
+                   {"rejected", s.rejected}, {"between_frames", s.between_frames}};
   j["tip"] = s.quality == PenQuality::Lost ? nlohmann::json(nullptr) : to_json(s.tip);
   j["camera_tip"] = s.camera_tip ? to_json(*s.camera_tip) : nlohmann::json(nullptr);
   auto quaternion = [](const std::optional<glm::dquat>& q) {
@@ -60,7 +61,9 @@ int run_track(const TrackCliOptions& options) {
   refuse_output_over_inputs(options.output, {options.recording});
   const PenRecording recording = read_pen_recording(options.recording);
   TrackReport report;
-  const std::vector<PenSample> samples = track_recording(recording, load_config_pen_settings().track, &report);
+  TrackOptions track = load_config_pen_settings().track;
+  track.sensor_rate_samples |= options.sensor_rate;
+  const std::vector<PenSample> samples = track_recording(recording, track, &report);
   // Nothing tracked is a failed run: said, nothing written, no error statistics over no frames.
   if (report.tracked == 0)
     throw InputError(options.recording + ": the pen was not found in any of its " + std::to_string(report.frames) +
@@ -71,13 +74,17 @@ int run_track(const TrackCliOptions& options) {
   if (report.dropped_sensor_samples)
     std::cerr << "airclay: warning: " << report.dropped_sensor_samples
               << " sensor samples dropped (not finite, out of order, saturated or an impossible jump)\n";
+  if (report.rejected_camera_tips)
+    std::cerr << "airclay: warning: " << report.rejected_camera_tips
+              << " camera tips left out, too far from the filter's prediction to be the pen (their samples are predicted)\n";
   if (report.unreadable)
     std::cerr << "airclay: warning: " << report.unreadable << " frame pairs could not be read (first: " << report.first_unreadable
               << "); their samples are predicted or lost\n";
   if (options.json) {
     nlohmann::json j{{"output", options.output}, {"frames", report.frames}, {"tracked", report.tracked},
                      {"predicted", report.predicted}, {"lost", report.lost}, {"unreadable", report.unreadable},
-                     {"dropped_sensor_samples", report.dropped_sensor_samples}};
+                     {"dropped_sensor_samples", report.dropped_sensor_samples},
+                     {"rejected_camera_tips", report.rejected_camera_tips}, {"between_frames", report.between_frames}};
     if (!recording.truth.empty()) {
       j["rms_error_camera_mm"] = rms_error(samples, recording, false);
       j["rms_error_filtered_mm"] = rms_error(samples, recording, true);

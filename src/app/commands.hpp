@@ -44,6 +44,7 @@ int run_deform(const DeformCliOptions& options);
 
 struct TrackCliOptions {
   std::string recording, output;
+  bool sensor_rate = false;  // a sample at each sensor sample between frames too
   bool json = false;
 };
 int run_track(const TrackCliOptions& options);

@@ -60,6 +60,7 @@ int dispatch(int argc, char** argv) {
   auto* track_cmd = cli.add_subcommand("track", "the pen's samples (tip, orientation, quality) from a pen recording");
   track_cmd->add_option("recording", track.recording, "recording folder (cameras.json, frames.jsonl, sensors.jsonl)")->required();
   track_cmd->add_option("-o,--output", track.output, "JSON Lines file of PenSamples to write")->required();
+  track_cmd->add_flag("--sensor-rate", track.sensor_rate, "a sample at each sensor sample between camera frames too (config pen.sensor_rate_samples)");
   track_cmd->add_flag("--json", track.json, "one JSON object on stdout: counts, and errors against truth.jsonl if present");
 
   app::PenRigCliOptions rig;

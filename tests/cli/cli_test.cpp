@@ -601,6 +601,17 @@ TEST(CliTrack, TheSyntheticRigsRecordingGivesThePensSamples) {
   EXPECT_EQ(n, 60u);
   EXPECT_GT(oriented, 50u);
 
+  // At the sensor unit's rate: three more samples between each two frames, measured against the truth
+  // at their times too (this square is twice the report's speed, and the first half second's
+  // orientation filter is settling: 0.63 mm RMS over all, 0.30 between frames after 0.5 s; the last
+  // frame held would be millimetres behind).
+  const Result rate = run("track " + square + " -o " + (dir / "rate.jsonl").string() + " --sensor-rate --json");
+  ASSERT_EQ(rate.status, 0) << rate.err;
+  const auto r = nlohmann::json::parse(rate.out);
+  EXPECT_GE(r["between_frames"].get<int>(), 3 * 59 - 3);
+  EXPECT_LT(r["rms_error_filtered_mm"].get<double>(), 1.0);
+  EXPECT_EQ(r["rejected_camera_tips"], 0);
+
   // A lost frame file: warned about once, its sample predicted from the filter; the rest tracked.
   std::filesystem::remove(dir / "square" / "frames" / "000030_left.png");
   const Result gap = run("track " + square + " -o " + (dir / "gap.jsonl").string() + " --json");

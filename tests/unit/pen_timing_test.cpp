@@ -79,10 +79,47 @@ TEST(PenTiming, TheFusedTipIsAsGoodApartAsTogether) {
   }
 }
 
+TEST(PenTiming, SamplesAtTheSensorsRateBetweenFrames) {
+  // The square at 60 cm, sensors at 120 Hz, cameras at 30: three samples between each two frames,
+  // carried by the sensor unit's acceleration, about as close to the truth as the frames' own; a
+  // consumer of the frames alone holding the last one is millimetres behind at those times.
+  RigPath path;
+  path.kind = "square", path.depth = 600, path.seconds = 4;
+  TrackOptions options;
+  options.sensor_rate_samples = true;
+  TrackReport report;
+  const std::vector<PenSample> samples = replay(track_rig(path), options, &report);
+  EXPECT_EQ(report.frames, 120u);
+  EXPECT_GE(report.between_frames, 3u * 119u - 3u);
+  EXPECT_EQ(samples.size(), report.frames + report.between_frames);
+  double frames = 0, between = 0, held = 0;
+  int n_frames = 0, n_between = 0;
+  const PenSample* last_frame = nullptr;
+  for (std::size_t i = 0; i < samples.size(); ++i) {
+    if (i > 0) EXPECT_GT(samples[i].t, samples[i - 1].t);
+    const PenSample& s = samples[i];
+    const glm::dvec3 truth = rig_pose(path, s.t).tip;
+    if (s.t < 0.5 || s.quality != PenQuality::Tracked) continue;
+    if (!s.between_frames) {
+      frames += std::pow(glm::length(s.tip - truth), 2), ++n_frames;
+      last_frame = &s;
+      continue;
+    }
+    EXPECT_FALSE(s.camera_tip);
+    between += std::pow(glm::length(s.tip - truth), 2), ++n_between;
+    if (last_frame) held += std::pow(glm::length(last_frame->tip - truth), 2);
+  }
+  frames = std::sqrt(frames / n_frames), between = std::sqrt(between / n_between), held = std::sqrt(held / n_between);
+  std::cout << "between frames: " << between << " mm RMS (frames " << frames << ", the last frame held " << held << ")\n";
+  EXPECT_LT(between, 2 * frames);
+  EXPECT_LT(between, 0.2);
+  EXPECT_GT(held, 10 * between);
+}
+
 TEST(PenTiming, RecordingsKeepEachCamerasTimeAndVersionOneIsRead) {
   const auto dir = test::output_dir("pen_timing_recording");
   RigPath path;
-  path.kind = "square", path.seconds = 1, path.camera_offset_s = 0.006;
+  path.kind = "line", path.seconds = 1, path.camera_offset_s = 0.006;
   write_synthetic_recording(dir, path);
   const PenRecording r = read_pen_recording(dir);
   ASSERT_EQ(r.frames.size(), 30u);

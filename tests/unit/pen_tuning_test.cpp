@@ -137,6 +137,12 @@ TEST(PenSettings, ReadBackWhatTheTuningWritesAndRefuseBadValues) {
   EXPECT_EQ(message(R"({"cameras": 3})"), "pen.cameras: must be an object");
   EXPECT_EQ(pen_settings_from_json(nlohmann::json::parse(R"({"sensor_unit": {"offset_mm": 80}})"), {}, "pen").track.sensor_offset_mm, 80);
   EXPECT_EQ(message(R"({"sensor_unit": {"offset_mm": 500}})"), "pen.sensor_unit.offset_mm: must be a number from -100 to 300");
+  const PenSettings gated = pen_settings_from_json(nlohmann::json::parse(R"({"gate_sigmas": 30, "gate_mm": 8, "sensor_rate_samples": true})"), {}, "pen");
+  EXPECT_EQ(gated.track.gate_sigmas, 30);
+  EXPECT_EQ(gated.track.gate_mm, 8);
+  EXPECT_TRUE(gated.track.sensor_rate_samples);
+  EXPECT_EQ(message(R"({"sensor_rate_samples": 1})"), "pen.sensor_rate_samples: must be true or false");
+  EXPECT_EQ(message(R"({"gate_mm": 0})"), "pen.gate_mm: must be a positive number");
 }
 
 }  // namespace

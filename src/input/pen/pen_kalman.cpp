@@ -61,9 +61,9 @@ void PenKalman::predict(double t, const Eigen::Vector3d& u, const Eigen::Vector3
   p_ = f * p_ * f.transpose() + q;
 }
 
-double PenKalman::measure_position(double t, const glm::dvec3& tip) { return *measure_position(t, Position{tip}); }
+double PenKalman::measure_position(double t, const glm::dvec3& tip) { return *measure_position(t, Position{tip}, Gate{}); }
 
-std::optional<double> PenKalman::measure_position(double t, const Position& seen, double gate) {
+std::optional<double> PenKalman::measure_position(double t, const Position& seen, const Gate& gate) {
   const Eigen::Vector3d z = to_eigen(seen.tip);
   last_distance2_ = 0;
   if (!started_) {
@@ -101,7 +101,7 @@ std::optional<double> PenKalman::measure_position(double t, const Position& seen
   const Eigen::Matrix3d s_inverse = s.inverse();
   const Eigen::Vector3d innovation = z - x_.head<3>() - skew * (x_.segment<3>(3) - to_eigen(seen.assumed_velocity));
   last_distance2_ = innovation.dot(s_inverse * innovation);
-  if (!(last_distance2_ <= gate)) return std::nullopt;
+  if (!(last_distance2_ <= gate.distance2) && !(innovation.norm() <= gate.mm)) return std::nullopt;
   const Eigen::Matrix<double, kStates, 3> gain = p_ht * s_inverse;
   x_ += gain * innovation;
   p_ -= gain * h * p_;

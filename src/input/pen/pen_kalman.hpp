@@ -64,14 +64,20 @@ class PenKalman {
   // The same with what the cameras' exposures add: two cameras exposing apart see a moving tip at
   // two times, and the tracker aligns them to the pair's time with the velocity it assumed; the tip is
   // then off by skew (v - assumed_velocity) for the pen's true velocity v, which the state holds
-  // (H = [I skew 0 0]). A tip whose innovation's squared Mahalanobis distance is above `gate` is not
-  // taken (the filter only predicts to t): nothing is returned, and last_distance2() says how far.
+  // (H = [I skew 0 0]). A tip beyond `gate` is not taken (the filter only predicts to t): nothing is
+  // returned, and last_distance2() says how far it was.
   struct Position {
     glm::dvec3 tip{0.0};
     glm::dmat3 skew{0.0};
     glm::dvec3 assumed_velocity{0.0};
   };
-  std::optional<double> measure_position(double t, const Position& seen, double gate = std::numeric_limits<double>::infinity());
+  // Beyond the gate: the innovation's squared Mahalanobis distance above `distance2` and its length
+  // above `mm` (the filter's own uncertainty is no floor: early in a stroke it is overconfident).
+  struct Gate {
+    double distance2 = std::numeric_limits<double>::infinity();
+    double mm = 0;
+  };
+  std::optional<double> measure_position(double t, const Position& seen, const Gate& gate);
   double last_distance2() const { return last_distance2_; }
   // The pen's acceleration (mm/s^2, cameras' frame, gravity removed) at time t, and the specific force
   // it was made from (the same frame and unit, gravity in): predict to t with it.

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -348,10 +349,10 @@ void write_synthetic_recording(const std::filesystem::path& folder, const RigPat
   if (error) throw InputError(folder.string() + ": cannot be created (" + error.message() + ")");
   std::mt19937 rng(path.seed);
   std::string frames, truth;
+  std::vector<double> truth_times;  // the frame pairs' and the sensor samples'
   const int count = std::max(1, int(std::lround(path.seconds * path.fps)));
   for (int i = 0; i < count; ++i) {
-    const double t_left = i / path.fps, t_right = t_left + path.camera_offset_s, t = 0.5 * (t_left + t_right);
-    const PenPose pose = rig_pose(path, t, cameras.world_to_camera);
+    const double t_left = i / path.fps, t_right = t_left + path.camera_offset_s;
     const FramePair pair = render_pen_frames(cameras, pen, rig_pose(path, t_left, cameras.world_to_camera),
                                              rig_pose(path, t_right, cameras.world_to_camera), path.room, rng);
     char name[64];
@@ -360,14 +361,20 @@ void write_synthetic_recording(const std::filesystem::path& folder, const RigPat
     if (!opencv_io::write_image(folder / left, pair.left) || !opencv_io::write_image(folder / right, pair.right))
       throw InputError((folder / left).string() + ": cannot be written");
     frames += json{{"t_left", t_left}, {"t_right", t_right}, {"left", left}, {"right", right}}.dump() + "\n";
-    truth += json{{"t", t}, {"tip", to_json(pose.tip)}}.dump() + "\n";
+    truth_times.push_back(0.5 * (t_left + t_right));
   }
+  const std::vector<InertialSample> inertial = sensors ? synthetic_inertial(path, cameras) : std::vector<InertialSample>{};
+  for (const InertialSample& s : inertial) truth_times.push_back(s.t);
+  std::sort(truth_times.begin(), truth_times.end());
+  truth_times.erase(std::unique(truth_times.begin(), truth_times.end(), [](double a, double b) { return b - a < 1e-9; }),
+                    truth_times.end());
+  for (double t : truth_times) truth += json{{"t", t}, {"tip", to_json(rig_pose(path, t, cameras.world_to_camera).tip)}}.dump() + "\n";
   write_camera_file(folder / "cameras.json", cameras, pen);
   write_text_atomically(folder / "frames.jsonl", frames);
   write_text_atomically(folder / "truth.jsonl", truth);
   if (sensors) {
     std::string lines;
-    for (const InertialSample& s : synthetic_inertial(path, cameras))
+    for (const InertialSample& s : inertial)
       lines += json{{"t", s.t}, {"gyro", to_json(s.gyro)}, {"accel", to_json(s.accel)}, {"mag", to_json(s.mag)}}.dump() + "\n";
     write_text_atomically(folder / "sensors.jsonl", lines);
   } else {

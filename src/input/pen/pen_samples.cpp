@@ -24,8 +24,8 @@ const char* to_string(PenQuality q) {
   return "?";
 }
 
-void PenFusion::inertial(const InertialSample& in) {
-  if (!gate_.admit(in)) return;
+std::optional<PenSample> PenFusion::inertial(const InertialSample& in) {
+  if (!gate_.admit(in)) return std::nullopt;
   buttons_ = in.buttons;
   // Still by the sensor unit and not moving by the cameras: a slow, smooth stroke (80 mm in 3 s
   // accelerates 0.05 m/s^2, the accelerometer's noise) looks still to the sensors alone, and the
@@ -54,14 +54,22 @@ void PenFusion::inertial(const InertialSample& in) {
   }
   if (still) {  // standing still: a zero-velocity update, no acceleration to integrate
     kalman_.measure_still(in.t);
-    return;
+  } else if (orientation_.started()) {
+    // The hand's acceleration: the specific force turned into the world, gravity taken off, into the
+    // cameras' frame, in mm/s^2 - the Kalman filter's control input between camera frames.
+    const glm::dvec3 force = orientation_.orientation() * in.accel;
+    kalman_.measure_acceleration(in.t, world_to_camera_ * (force - glm::dvec3(0, 0, 9.81)) * 1000.0,
+                                 world_to_camera_ * force * 1000.0);
   }
-  if (!orientation_.started()) return;
-  // The hand's acceleration: the specific force turned into the world, gravity taken off, into the
-  // cameras' frame, in mm/s^2 - the Kalman filter's control input between camera frames.
-  const glm::dvec3 force = orientation_.orientation() * in.accel;
-  kalman_.measure_acceleration(in.t, world_to_camera_ * (force - glm::dvec3(0, 0, 9.81)) * 1000.0,
-                               world_to_camera_ * force * 1000.0);
+  if (!kalman_.started() || in.t - last_seen_ > options_.coast_seconds || in.t < last_seen_) return std::nullopt;
+  PenSample s;
+  s.t = in.t;
+  // Tracked while the cameras saw the pen a moment ago (a frame or two at 30 Hz), then predicted.
+  s.quality = in.t - last_seen_ <= kBetweenFramesSeconds ? PenQuality::Tracked : PenQuality::Predicted;
+  s.tip = kalman_.position_at(in.t);
+  s.buttons = buttons_, s.still = still_now_, s.between_frames = true;
+  if (orientation_.started()) s.orientation = orientation(), s.sensor_orientation = orientation_.orientation();
+  return s;
 }
 
 glm::dquat PenFusion::orientation() const {
@@ -190,20 +198,33 @@ PenSample PenFusion::frame(double t, const std::optional<TipEstimate>& seen_raw)
     const glm::dvec3 tip = options_.bent_tip && orientation_.started()
                                ? options_.bent_tip->apply(seen->tip, orientation(), world_to_camera_)
                                : seen->tip;
-    innovation_cost_ = *kalman_.measure_position(t, PenKalman::Position{tip, seen->exposure_skew, seen->assumed_velocity});
-    // Three or more LEDs: their axis measures the orientation across the pen (pairs' axes are partly
-    // the carried one, made from the orientation).
-    const int leds = int(std::count(seen->visible.begin(), seen->visible.end(), true));
-    if (leds >= 3 && orientation_.started() && seen->spread_mm2 > 0)
-      kalman_.measure_axis(t, seen->axis, sensor_axis(), axis_variance(*seen));
-    last_seen_ = t;
-    camera_acceleration_.add(t, seen->tip + seen->axis * options_.sensor_offset_mm);  // the sensor unit
-    recent_tips_.emplace_back(t, tip);
-    while (recent_tips_.front().first < t - kMotionWindowSeconds) recent_tips_.pop_front();
-    s.quality = PenQuality::Tracked;
+    const PenKalman::Position position{tip, seen->exposure_skew, seen->assumed_velocity};
+    const PenKalman::Gate gate{options_.gate_sigmas * options_.gate_sigmas, options_.gate_mm};
+    std::optional<double> cost = kalman_.measure_position(t, position, gate);
+    if (!cost && rejected_last_) {  // two in a row: the filter lost the pen
+      kalman_.reset();
+      cost = kalman_.measure_position(t, position, PenKalman::Gate{});
+    }
+    rejected_last_ = !cost;
     s.camera_tip = tip;
     s.leds = seen->visible;
-    s.tip = kalman_.position();
+    if (!cost) {
+      ++rejected_;
+      s.quality = PenQuality::Predicted, s.tip = kalman_.position_at(t), s.rejected = true;
+    } else {
+      innovation_cost_ = *cost;
+      // Three or more LEDs: their axis measures the orientation across the pen (pairs' axes are partly
+      // the carried one, made from the orientation).
+      const int leds = int(std::count(seen->visible.begin(), seen->visible.end(), true));
+      if (leds >= 3 && orientation_.started() && seen->spread_mm2 > 0)
+        kalman_.measure_axis(t, seen->axis, sensor_axis(), axis_variance(*seen));
+      last_seen_ = t;
+      camera_acceleration_.add(t, seen->tip + seen->axis * options_.sensor_offset_mm);  // the sensor unit
+      recent_tips_.emplace_back(t, tip);
+      while (recent_tips_.front().first < t - kMotionWindowSeconds) recent_tips_.pop_front();
+      s.quality = PenQuality::Tracked;
+      s.tip = kalman_.position();
+    }
   } else if (kalman_.started() && t - last_seen_ <= options_.coast_seconds) {
     s.quality = PenQuality::Predicted;
     s.tip = kalman_.position_at(t);
@@ -272,15 +293,19 @@ std::vector<PenSample> replay(const CameraSeries& series, const TrackOptions& op
   for (std::size_t i = 0; i < series.t.size(); ++i) {
     // The sensor samples up to this frame, in their order (the faster stream).
     // (within a microsecond: streams clocked at 30 and 120 Hz meet at the same instants)
-    for (; next_inertial < series.inertial.size() && series.inertial[next_inertial].t <= series.t[i] + 1e-6; ++next_inertial)
-      fusion.inertial(series.inertial[next_inertial]);
+    for (; next_inertial < series.inertial.size() && series.inertial[next_inertial].t <= series.t[i] + 1e-6; ++next_inertial) {
+      const std::optional<PenSample> between = fusion.inertial(series.inertial[next_inertial]);
+      if (between && options.sensor_rate_samples && between->t < series.t[i] - 1e-6) out.push_back(*between);
+    }
     ++r.frames;
     const PenSample s = fusion.frame(series.t[i], series.seen[i]);
     sum += fusion.innovation_cost();
     ++(s.quality == PenQuality::Tracked ? r.tracked : s.quality == PenQuality::Predicted ? r.predicted : r.lost);
     out.push_back(s);
+    r.between_frames = out.size() - r.frames;
   }
   r.dropped_sensor_samples = fusion.dropped_samples();
+  r.rejected_camera_tips = fusion.rejected_tips();
   if (report) *report = r;
   if (cost) *cost = sum;
   return out;

@@ -1,4 +1,5 @@
-// The pen's output stream: one `PenSample` per camera frame pair, what the sketching tool consumes.
+// The pen's output stream: one `PenSample` per camera frame pair (and, when asked, one per sensor
+// sample between them), what the sketching tool consumes.
 // `track_recording` runs the whole chain over a recording: each frame pair through the PenTracker
 // (thesis section 2.3.2), the sensor unit's samples through the orientation filter as their times come,
 // the tip through the Kalman filter (2.1-2.4). A frame pair that cannot be read, or shows fewer than two
@@ -36,6 +37,8 @@ struct PenSample {
   // fused one has been pulled toward the cameras' present alignment).
   std::optional<glm::dquat> orientation, sensor_orientation;
   std::array<bool, 4> leds{};              // which LEDs this frame identified
+  bool rejected = false;                   // camera_tip was beyond the filter's gate: left out
+  bool between_frames = false;             // a sensor sample's time between camera frames (no camera_tip)
   unsigned buttons = 0;                    // the sensor unit's last report (bit 0 tip switch, bit 1 side)
   bool still = false;                      // at rest, by the sensor unit and the cameras (its last sample)
 };
@@ -52,6 +55,15 @@ struct TrackOptions {
   // a pen turning at 2 rad/s accelerates a point 80 mm up it 0.3 m/s^2 more than its tip.
   double sensor_offset_mm = 0;
   SensorLimits sensor_limits;  // samples beyond them are dropped (sensor_gate)
+  // A camera tip further from the filter's prediction than both of these (innovation sigmas, mm) is
+  // left out: a misread the identification let through, not the pen (a hand trembling 1 mm at 8 Hz
+  // is 9 mm from the cameras-only prediction at most, and early in a stroke the filter's sigmas are
+  // overconfident up to 37, where the tip is a few mm off). The next tip beyond them too means the filter lost the pen, not the
+  // cameras: it starts again from that one.
+  double gate_sigmas = 20, gate_mm = 15;
+  // A sample at each sensor sample's time between camera frames too (the filter's position, carried
+  // by the sensor unit's acceleration since the last frame): the sensor's rate, not the cameras'.
+  bool sensor_rate_samples = false;
 };
 
 // The fusion behind the samples, for a caller with its own frames (the accuracy report, live devices):
@@ -61,9 +73,13 @@ class PenFusion {
   PenFusion(const StereoCameras& cameras, const TrackOptions& options = {})
       : world_to_camera_(cameras.world_to_camera), options_(options), kalman_(options.kalman), gate_(options.sensor_limits),
         still_(options.still) {}
-  void inertial(const InertialSample& s);
+  // A sensor sample; the pen's sample at its time while the filter follows the pen (nothing when the
+  // sample is dropped or the pen is lost).
+  std::optional<PenSample> inertial(const InertialSample& s);
   // Sensor samples dropped so far (not finite, back in time, saturated, an impossible jump).
   std::size_t dropped_samples() const { return gate_.dropped(); }
+  // Camera tips left out so far, beyond the filter's gate.
+  std::size_t rejected_tips() const { return rejected_; }
   PenSample frame(double t, const std::optional<TipEstimate>& seen);
   // The Kalman filter's innovation cost of the last frame's camera tip (0 when it had none).
   double innovation_cost() const { return innovation_cost_; }
@@ -81,6 +97,9 @@ class PenFusion {
   bool still_now_ = false;
   double last_seen_ = -1e300;
   double innovation_cost_ = 0;
+  static constexpr double kBetweenFramesSeconds = 0.1;
+  std::size_t rejected_ = 0;
+  bool rejected_last_ = false;  // the last camera tip was beyond the gate
   unsigned buttons_ = 0;
   // The axes seen lately (three or more LEDs, and pairs): with only two LEDs the axis is the noisy part
   // of the tip, and the one the gyroscope carries from them is blended in by inverse variances.
@@ -106,6 +125,8 @@ class PenFusion {
 struct TrackReport {
   std::size_t frames = 0, tracked = 0, predicted = 0, lost = 0, unreadable = 0;
   std::size_t dropped_sensor_samples = 0;  // by the sensor gate
+  std::size_t rejected_camera_tips = 0;    // beyond the filter's gate (their samples are "predicted")
+  std::size_t between_frames = 0;          // samples at sensor times between frames (sensor_rate_samples)
   std::string first_unreadable;  // the first frame file that could not be read
 };
 

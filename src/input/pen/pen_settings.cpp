@@ -75,6 +75,12 @@ PenSettings pen_settings_from_json(const json& j, PenSettings s, const std::stri
     read_positive(k, "window_seconds", s.track.still.window_seconds, at);
   }
   if (j.contains("coast_seconds")) read_positive(j, "coast_seconds", s.track.coast_seconds, where);
+  read_positive(j, "gate_sigmas", s.track.gate_sigmas, where);
+  read_positive(j, "gate_mm", s.track.gate_mm, where);
+  if (j.contains("sensor_rate_samples")) {
+    if (!j["sensor_rate_samples"].is_boolean()) throw InputError(where + ".sensor_rate_samples: must be true or false");
+    s.track.sensor_rate_samples = j["sensor_rate_samples"].get<bool>();
+  }
   if (j.contains("sensor_unit")) {
     const json& k = j["sensor_unit"];
     const std::string at = where + ".sensor_unit";

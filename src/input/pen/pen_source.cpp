@@ -44,6 +44,7 @@ LivePenSource::LivePenSource(StereoCameras cameras, PenGeometry pen, const Track
     : tracker_(cameras, pen),
       fusion_(cameras, options),
       coast_seconds_(options.coast_seconds),
+      sensor_rate_samples_(options.sensor_rate_samples),
       capture_(std::move(capture), steady_seconds),
       sensor_(std::move(sensor), sensor_options, steady_seconds),
       last_pair_(steady_seconds()) {}
@@ -73,7 +74,10 @@ std::vector<PenSample> LivePenSource::poll(double) {
     // The sensor samples up to this pair first, in their order.
     // The tip is the pen's at the pair's time, between its two cameras' times.
     const double t_pair = pair->frames.t();
-    for (; fed < inertial_.size() && inertial_[fed].t <= t_pair; ++fed) fusion_.inertial(inertial_[fed]);
+    for (; fed < inertial_.size() && inertial_[fed].t <= t_pair; ++fed) {
+      const std::optional<PenSample> between = fusion_.inertial(inertial_[fed]);
+      if (between && sensor_rate_samples_ && between->t < t_pair - 1e-6) out.push_back(*between);
+    }
     const std::optional<TipEstimate> seen = tracker_.track(pair->frames);
     out.push_back(fusion_.frame(t_pair, seen));
     last_pair_ = pair->t;

@@ -76,6 +76,7 @@ class LivePenSource final : public PenSource {
   PenTracker tracker_;
   PenFusion fusion_;
   double coast_seconds_;
+  bool sensor_rate_samples_;
   StereoCapture capture_;
   SensorUnit sensor_;
   std::vector<InertialSample> inertial_;  // taken from the unit, not yet fed (newer than the last pair)
