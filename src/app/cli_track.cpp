@@ -114,7 +114,8 @@ int run_pen_rig(const PenRigCliOptions& options) {
   if (options.chessboards < 0 || options.chessboards > 100) throw UsageError("--chessboards must be 0 to 100");
   if (!(std::abs(options.camera_offset_ms) <= 50)) throw UsageError("--camera-offset-ms must be -50 to 50");
   path.camera_offset_s = options.camera_offset_ms / 1000;
-  write_synthetic_recording(options.output, path);
+  if (options.frames != "png" && options.frames != "pgm") throw UsageError("--frames must be png or pgm, not '" + options.frames + "'");
+  write_synthetic_recording(options.output, path, StereoCameras::example(), {}, true, options.frames);
   if (options.chessboards > 0) {
     const std::filesystem::path folder = std::filesystem::path(options.output) / "calibration";
     std::filesystem::create_directories(folder);

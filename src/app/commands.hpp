@@ -59,6 +59,7 @@ struct PenRigCliOptions {
   std::string occlude;          // LED numbers, e.g. "1,3"
   int chessboards = 0;          // > 0: also this many chessboard pairs in OUTPUT/calibration
   double camera_offset_ms = 0;  // the right camera exposes this long after the left
+  std::string frames = "png";   // png | pgm
   bool json = false;
 };
 int run_pen_rig(const PenRigCliOptions& options);

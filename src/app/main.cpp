@@ -76,6 +76,7 @@ int dispatch(int argc, char** argv) {
   rig_cmd->add_option("--rest", rig.rest, "square: seconds held still at the first corner before it is traced (default 0)");
   rig_cmd->add_option("--occlude", rig.occlude, "LEDs hidden, e.g. 1,3");
   rig_cmd->add_option("--chessboards", rig.chessboards, "also write this many chessboard pairs (9x6, 25 mm) into OUTPUT/calibration");
+  rig_cmd->add_option("--frames", rig.frames, "the frames' image format: png (default) or pgm (uncompressed: decodes 20x faster, 2.2x larger)");
   rig_cmd->add_option("--camera-offset-ms", rig.camera_offset_ms, "the right camera exposes this long after the left (default 0, at most 50)");
   rig_cmd->add_flag("--json", rig.json, "one JSON object on stdout");
 

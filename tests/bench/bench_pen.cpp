@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include <random>
 
@@ -12,6 +13,7 @@
 #include "input/pen/camera_acceleration.hpp"
 #include "input/pen/orientation_filter.hpp"
 #include "input/pen/pen_kalman.hpp"
+#include "input/pen/pen_samples.hpp"
 #include "input/pen/pen_tracker.hpp"
 
 namespace airclay {
@@ -32,9 +34,8 @@ void BM_PenFramePair(benchmark::State& state) {
   state.counters["pairs_per_s"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-// The other cameras: 1280 x 800, 80 mm apart, strong barrel distortion; the live path's cost
-// (frames in memory) against its target of 240 pairs a second on one core.
-void BM_PenFramePair1280x800(benchmark::State& state) {
+// The other cameras: 1280 x 800, 80 mm apart, strong barrel distortion.
+StereoCameras other_cameras() {
   StereoCameras cameras = StereoCameras::example();
   cameras.size = cv::Size(1280, 800);
   const double f = 0.5 * 1280 / std::tan(0.5 * 70.0 * CV_PI / 180.0);
@@ -43,6 +44,13 @@ void BM_PenFramePair1280x800(benchmark::State& state) {
     cameras.distortion[k] = (cv::Mat_<double>(1, 5) << -0.25, 0.08, 0.0, 0.0, 0.0);
   }
   cameras.translation = cv::Vec3d(-80.0, 0, 0);
+  return cameras;
+}
+
+// The live path's cost (frames in memory) at 1280 x 800 against its target of 240 pairs a second on
+// one core.
+void BM_PenFramePair1280x800(benchmark::State& state) {
+  const StereoCameras cameras = other_cameras();
   std::mt19937 rng(1);
   PenPose pose;
   pose.tip = {-20, 50, 500};
@@ -52,6 +60,26 @@ void BM_PenFramePair1280x800(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(tracker.track(f2));
   state.counters["pairs_per_s"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["tracked"] = tracker.track(f2) ? 1.0 : 0.0;
+}
+
+// A recording replayed from its files at 1280 x 800 (the square, 30 pairs): decoding and tracking, the
+// images decoded ahead on other threads. Argument 0: PNG frames, 1: PGM (against the target of 60 pairs
+// a second, faster than real time).
+void BM_PenReplay1280x800(benchmark::State& state) {
+  const std::string format = state.range(0) == 0 ? "png" : "pgm";
+  const std::filesystem::path folder = std::filesystem::temp_directory_path() / ("airclay_bench_replay_" + format);
+  RigPath path;
+  path.kind = "square", path.seconds = 1;
+  write_synthetic_recording(folder, path, other_cameras(), {}, false, format);
+  const PenRecording recording = read_pen_recording(folder);
+  std::size_t tracked = 0;
+  for (auto _ : state) {
+    const CameraSeries series = track_cameras(recording);
+    tracked = std::size_t(std::count_if(series.seen.begin(), series.seen.end(), [](const auto& s) { return bool(s); }));
+  }
+  state.counters["pairs_per_s"] = benchmark::Counter(double(state.iterations() * recording.frames.size()), benchmark::Counter::kIsRate);
+  state.counters["tracked"] = double(tracked);
+  std::filesystem::remove_all(folder);
 }
 
 // The same pose in a room: ten lamps both cameras see and six glints (tests/unit/pen_room_test.cpp).
@@ -173,5 +201,6 @@ BENCHMARK(airclay::BM_PenOrientation);
 BENCHMARK(airclay::BM_PenFramePair)->Unit(benchmark::kMillisecond);
 BENCHMARK(airclay::BM_PenFramePairTenLamps)->Unit(benchmark::kMillisecond);
 BENCHMARK(airclay::BM_PenFramePair1280x800)->Unit(benchmark::kMillisecond);
+BENCHMARK(airclay::BM_PenReplay1280x800)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(airclay::BM_PenBlobsOneFrame)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

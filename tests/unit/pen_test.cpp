@@ -4,6 +4,9 @@
 // millimetre or two at 40 and 60 cm, with 4, 3 and 2 visible LEDs.
 #include <gtest/gtest.h>
 
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <random>
@@ -102,6 +105,65 @@ TEST(LedBlobs, CentresToATenthOfAPixel) {
     EXPECT_LT(nearest, 0.1) << "LED " << led + 1;
   }
   EXPECT_THROW(find_led_blobs(cv::Mat::zeros(4, 4, CV_32F)), std::invalid_argument);
+}
+
+// The whole frame labelled at once: what find_led_blobs must agree with, blob for blob.
+std::vector<LedBlob> blobs_of_whole_frame(const cv::Mat& frame, const BlobOptions& options) {
+  cv::Mat binary, labels, stats, centroids;
+  cv::threshold(frame, binary, options.threshold, 255, cv::THRESH_BINARY);
+  const int n = cv::connectedComponentsWithStats(binary, labels, stats, centroids, 8, CV_32S);
+  std::vector<LedBlob> out;
+  for (int label = 1; label < n; ++label) {
+    const int area = stats.at<int>(label, cv::CC_STAT_AREA);
+    if (area < options.min_area || area > options.max_area) continue;
+    double sx = 0, sy = 0, sw = 0;
+    const int x0 = stats.at<int>(label, cv::CC_STAT_LEFT), y0 = stats.at<int>(label, cv::CC_STAT_TOP);
+    for (int y = y0; y < y0 + stats.at<int>(label, cv::CC_STAT_HEIGHT); ++y)
+      for (int x = x0; x < x0 + stats.at<int>(label, cv::CC_STAT_WIDTH); ++x)
+        if (labels.at<int>(y, x) == label) {
+          const double w = double(frame.at<unsigned char>(y, x)) - options.threshold + 1;
+          sx += w * x, sy += w * y, sw += w;
+        }
+    out.push_back({cv::Point2d(sx / sw, sy / sw), area});
+  }
+  return out;
+}
+
+TEST(LedBlobs, TiledLabellingFindsWhatTheWholeFrameHas) {
+  // The rig's room (lamps, glints), noise thresholded low (hundreds of specks, groups whose bounding
+  // boxes interleave), a floodlight larger than any LED, blobs on the edges of a frame whose size is
+  // no multiple of the tile.
+  std::mt19937 rng(3);
+  RigOptions room;
+  room.ambient = room_lamps(10), room.glints = room_glints(6);
+  PenPose pose;
+  pose.tip = {-20, 40, 600};
+  std::vector<std::pair<cv::Mat, BlobOptions>> cases;
+  const FramePair lit = render_pen_frames(StereoCameras::example(), PenGeometry{}, pose, room, rng);
+  cases.push_back({lit.left, {}});
+  cases.push_back({lit.right, {}});
+  cv::Mat noise(803, 1281, CV_8U);
+  cv::randu(noise, 0, 256);
+  cases.push_back({noise, BlobOptions{250, 1, 4000}});
+  cv::Mat flood = cv::Mat::zeros(803, 1281, CV_8U);
+  cv::circle(flood, {640, 400}, 60, 255, -1);
+  cv::circle(flood, {0, 0}, 5, 200, -1), cv::circle(flood, {1280, 802}, 4, 180, -1), cv::circle(flood, {1275, 10}, 3, 230, -1);
+  cv::line(flood, {100, 700}, {600, 100}, 150, 1);  // one thin diagonal light across many tiles
+  cases.push_back({flood, {}});
+  for (std::size_t c = 0; c < cases.size(); ++c) {
+    const auto& [frame, options] = cases[c];
+    std::vector<LedBlob> tiled = find_led_blobs(frame, options), whole = blobs_of_whole_frame(frame, options);
+    ASSERT_EQ(tiled.size(), whole.size()) << "case " << c;
+    auto by_position = [](const LedBlob& a, const LedBlob& b) {
+      return a.centre.y != b.centre.y ? a.centre.y < b.centre.y : a.centre.x < b.centre.x;
+    };
+    std::sort(tiled.begin(), tiled.end(), by_position), std::sort(whole.begin(), whole.end(), by_position);
+    for (std::size_t i = 0; i < tiled.size(); ++i) {
+      EXPECT_EQ(tiled[i].area, whole[i].area) << "case " << c << ", blob " << i;
+      EXPECT_LT(cv::norm(tiled[i].centre - whole[i].centre), 1e-9) << "case " << c << ", blob " << i;
+    }
+    if (c == 2) EXPECT_GT(whole.size(), 100u) << "the noise case has many specks";
+  }
 }
 
 // RMS tip error (mm) over frames of one static pose with sensor noise, and how many frames gave a tip.

@@ -343,7 +343,8 @@ std::vector<InertialSample> synthetic_inertial(const RigPath& path, const Stereo
 }
 
 void write_synthetic_recording(const std::filesystem::path& folder, const RigPath& path, const StereoCameras& cameras,
-                               const PenGeometry& pen, bool sensors) {
+                               const PenGeometry& pen, bool sensors, const std::string& frame_format) {
+  if (frame_format != "png" && frame_format != "pgm") throw InputError("frame format '" + frame_format + "': png or pgm");
   std::error_code error;
   std::filesystem::create_directories(folder / "frames", error);
   if (error) throw InputError(folder.string() + ": cannot be created (" + error.message() + ")");
@@ -357,7 +358,7 @@ void write_synthetic_recording(const std::filesystem::path& folder, const RigPat
                                              rig_pose(path, t_right, cameras.world_to_camera), path.room, rng);
     char name[64];
     std::snprintf(name, sizeof name, "frames/%06d_", i);
-    const std::string left = std::string(name) + "left.png", right = std::string(name) + "right.png";
+    const std::string left = std::string(name) + "left." + frame_format, right = std::string(name) + "right." + frame_format;
     if (!opencv_io::write_image(folder / left, pair.left) || !opencv_io::write_image(folder / right, pair.right))
       throw InputError((folder / left).string() + ": cannot be written");
     frames += json{{"t_left", t_left}, {"t_right", t_right}, {"left", left}, {"right", right}}.dump() + "\n";

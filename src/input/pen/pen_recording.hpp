@@ -95,10 +95,11 @@ std::vector<InertialSample> synthetic_inertial(const RigPath& path, const Stereo
                                                const SensorOptions& options = {});
 
 // Writes a synthetic recording of `path` into `folder` (created; its files replaced), with the sensor
-// unit's stream (sensors.jsonl) unless `sensors` is false. Throws InputError when the folder cannot be
-// written.
+// unit's stream (sensors.jsonl) unless `sensors` is false, its frames as `frame_format` images ("png",
+// or "pgm": uncompressed, 2.2x the size of the rig's noisy PNGs, decoded 20x faster). Throws
+// InputError when the folder cannot be written.
 void write_synthetic_recording(const std::filesystem::path& folder, const RigPath& path,
                                const StereoCameras& cameras = StereoCameras::example(), const PenGeometry& pen = {},
-                               bool sensors = true);
+                               bool sensors = true, const std::string& frame_format = "png");
 
 }  // namespace airclay

@@ -9,6 +9,8 @@
 #include <cmath>
 #include <filesystem>
 #include <random>
+#include <deque>
+#include <future>
 
 #include "input/pen/opencv_io.hpp"
 #include "input/pen/pen_tracker.hpp"
@@ -237,6 +239,10 @@ PenSample PenFusion::frame(double t, const std::optional<TipEstimate>& seen_raw)
   return s;
 }
 
+namespace {
+constexpr std::size_t kFramesAhead = 3;  // frame pairs decoding while one is tracked
+}  // namespace
+
 CameraSeries track_cameras(const PenRecording& recording) {
   CameraSeries series{recording.cameras, recording.bent_tip, {}, {}, recording.inertial, 0, {}};
   PenTracker tracker(recording.cameras, recording.pen);
@@ -246,8 +252,21 @@ CameraSeries track_cameras(const PenRecording& recording) {
     const std::filesystem::path path = recording.folder / file;
     return std::filesystem::is_regular_file(path) ? opencv_io::read_image(path, cv::IMREAD_GRAYSCALE) : cv::Mat();
   };
+  // The images are decoded ahead, each on a thread of its own, while the tracker works through the
+  // pairs in order: decoding is most of a replay (a 1280 x 800 PNG takes 6 ms, tracking the pair 2).
+  using Decoding = std::array<std::future<cv::Mat>, 2>;
+  std::deque<Decoding> ahead;
+  std::size_t next = 0;
+  auto decode_ahead = [&] {
+    for (; next < recording.frames.size() && ahead.size() < kFramesAhead; ++next) {
+      const PenRecording::Frames& f = recording.frames[next];
+      ahead.push_back({std::async(std::launch::async, read_grey, f.left), std::async(std::launch::async, read_grey, f.right)});
+    }
+  };
   for (const PenRecording::Frames& f : recording.frames) {
-    const cv::Mat left = read_grey(f.left), right = read_grey(f.right);
+    decode_ahead();
+    const cv::Mat left = ahead.front()[0].get(), right = ahead.front()[1].get();
+    ahead.pop_front();
     std::optional<TipEstimate> seen;
     if (left.empty() || right.empty() || left.size() != recording.cameras.size || right.size() != recording.cameras.size) {
       if (series.unreadable++ == 0) series.first_unreadable = (recording.folder / (left.empty() ? f.left : f.right)).string();
