@@ -90,7 +90,7 @@ airclay_test(unit_render
   SOURCES unit/camera_test.cpp unit/mesh_geometry_test.cpp unit/stereo_camera_test.cpp unit/hands_test.cpp
   LIBS airclay_render)
 airclay_test(unit_input
-  SOURCES unit/gestures_test.cpp unit/openxr_test.cpp unit/leapc_test.cpp unit/pen_test.cpp unit/pen_room_test.cpp unit/sensor_gate_test.cpp unit/pen_drift_test.cpp unit/pen_timing_test.cpp unit/pen_outlier_test.cpp unit/pen_filter_test.cpp unit/pen_tuning_test.cpp unit/sensor_unit_test.cpp unit/stereo_capture_test.cpp unit/pen_setup_test.cpp
+  SOURCES unit/gestures_test.cpp unit/openxr_test.cpp unit/leapc_test.cpp unit/pen_test.cpp unit/pen_room_test.cpp unit/sensor_gate_test.cpp unit/pen_drift_test.cpp unit/pen_timing_test.cpp unit/pen_outlier_test.cpp unit/pen_other_cameras_test.cpp unit/pen_filter_test.cpp unit/pen_tuning_test.cpp unit/sensor_unit_test.cpp unit/stereo_capture_test.cpp unit/pen_setup_test.cpp
   LIBS airclay_input nlohmann_json::nlohmann_json opencv_imgcodecs)
 add_dependencies(unit_input airclay_fake_xr_runtime airclay_fake_leapc)
 airclay_test(unit_interaction

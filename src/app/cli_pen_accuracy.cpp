@@ -223,6 +223,49 @@ int run_pen_accuracy(const PenAccuracyCliOptions& options) {
   md << "\nTaken as one instant (before 2026-12-25), 8 ms apart put the raw tip 8.4 mm off on the square at 50 cm and\n"
      << "lost a quarter of the frames (`tests/unit/pen_timing_test.cpp`). The cameras-only filter's velocity\n"
      << "lags the stroke as the tracker's does; the sensor unit's acceleration keeps it.\n\n";
+  md << "## Other cameras: 1280 x 800, 80 mm apart, strong distortion; the sensor unit at 200 Hz\n\n"
+     << "`StereoCameras::other_example` (70 degrees across, k1 = -0.25, k2 = 0.08) instead of the rig's, and a\n"
+     << "sensor unit at 200 Hz with twice the rig's gyroscope bias (0.02 rad/s) and noise. The square at 50 cm\n"
+     << "unless said. Frames tracked of 120; RMS tip error from 0.5 s on (mm).\n\n"
+     << "| case | tracked | raw | with sensors |\n|---|---|---|---|\n";
+  {
+    const StereoCameras other = StereoCameras::other_example();
+    SensorOptions unit;
+    unit.rate = 200, unit.gyro_bias = 0.02, unit.gyro_noise = 0.01, unit.accel_noise = 0.1;
+    RigPath square;
+    square.kind = "square", square.depth = 500, square.seconds = 4;
+    std::vector<std::pair<std::string, RigPath>> cases{{"the square", square}};
+    RigPath room = square;
+    room.room.ambient = room_lamps(2), room.room.glints = room_glints(4);
+    cases.emplace_back("two lamps, four glints", room);
+    RigPath late = square;
+    late.camera_offset_s = 0.008;
+    cases.emplace_back("right camera 8 ms late", late);
+    RigPath far = square;
+    far.depth = 800;
+    cases.emplace_back("the square at 80 cm", far);
+    RigPath line = square;
+    line.kind = "line";
+    cases.emplace_back("the bent tip's line", line);
+    for (const auto& [name, path] : cases) {
+      CameraSeries series = track_rig(path, other, PenGeometry{}, false);
+      series.inertial = synthetic_inertial(path, other, unit);
+      const std::vector<PenSample> out = replay(series, track);
+      double raw = 0, fused = 0;
+      int n = 0, tracked = 0;
+      for (const PenSample& s : out) {
+        if (!s.camera_tip || s.quality != PenQuality::Tracked) continue;
+        ++tracked;
+        if (s.t < 0.5) continue;
+        const glm::dvec3 truth = rig_pose(path, s.t, other.world_to_camera).tip;
+        raw += std::pow(glm::length(*s.camera_tip - truth), 2), fused += std::pow(glm::length(s.tip - truth), 2), ++n;
+      }
+      n = std::max(n, 1);
+      md << "| " << name << " | " << tracked << " of " << out.size() << " | " << mm(std::sqrt(raw / n)) << " | "
+         << mm(std::sqrt(fused / n)) << " |\n";
+    }
+  }
+  md << "\nThe rig's synthetic frames all the same: no recordings from real cameras of another maker exist here.\n\n";
   md << "## Faults: sensor samples and camera tips that are not the pen (the square at 60 cm)\n\n"
      << "One fault at a time, against the same run without it: the largest difference of the fused tip\n"
      << "(tracked samples) and what the gates did. The sensor gate drops samples beyond the unit's range,\n"

@@ -34,23 +34,11 @@ void BM_PenFramePair(benchmark::State& state) {
   state.counters["pairs_per_s"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
 }
 
-// The other cameras: 1280 x 800, 80 mm apart, strong barrel distortion.
-StereoCameras other_cameras() {
-  StereoCameras cameras = StereoCameras::example();
-  cameras.size = cv::Size(1280, 800);
-  const double f = 0.5 * 1280 / std::tan(0.5 * 70.0 * CV_PI / 180.0);
-  for (int k = 0; k < 2; ++k) {
-    cameras.camera_matrix[k] = cv::Matx33d(f, 0, 639.5, 0, f, 399.5, 0, 0, 1);
-    cameras.distortion[k] = (cv::Mat_<double>(1, 5) << -0.25, 0.08, 0.0, 0.0, 0.0);
-  }
-  cameras.translation = cv::Vec3d(-80.0, 0, 0);
-  return cameras;
-}
-
-// The live path's cost (frames in memory) at 1280 x 800 against its target of 240 pairs a second on
+// The other cameras (StereoCameras::other_example): the live path's cost (frames in memory) at
+// 1280 x 800 against its target of 240 pairs a second on
 // one core.
 void BM_PenFramePair1280x800(benchmark::State& state) {
-  const StereoCameras cameras = other_cameras();
+  const StereoCameras cameras = StereoCameras::other_example();
   std::mt19937 rng(1);
   PenPose pose;
   pose.tip = {-20, 50, 500};
@@ -70,7 +58,7 @@ void BM_PenReplay1280x800(benchmark::State& state) {
   const std::filesystem::path folder = std::filesystem::temp_directory_path() / ("airclay_bench_replay_" + format);
   RigPath path;
   path.kind = "square", path.seconds = 1;
-  write_synthetic_recording(folder, path, other_cameras(), {}, false, format);
+  write_synthetic_recording(folder, path, StereoCameras::other_example(), {}, false, format);
   const PenRecording recording = read_pen_recording(folder);
   std::size_t tracked = 0;
   for (auto _ : state) {

@@ -90,19 +90,30 @@ std::optional<TipEstimate> PenTracker::track(const FramePair& frames) {
   if (int(right.size()) > options_.max_blobs) right.resize(std::size_t(options_.max_blobs));
   // Every pair on each other's epipolar line, in front of the cameras and within reach.
   std::vector<LedCandidate> all, candidates;
-  const double tolerance = options_.epipolar_tolerance_px + exposure_slack_px(frames);
-  for (std::size_t l = 0; l < left.size(); ++l)
-    for (std::size_t r = 0; r < right.size(); ++r) {
-      if (cameras_.epipolar_distance(left[l].centre, right[r].centre) > tolerance) continue;
-      const glm::dvec3 p = cameras_.triangulate(left[l].centre, right[r].centre);
-      if (!(p.z > 0 && p.z < options_.max_depth_mm)) continue;
-      all.push_back({p, int(l), int(r)});
-    }
-  for (const LedCandidate& c : all)
-    if (!is_ambient(c.position)) candidates.push_back(c);
-  last_candidates_ = candidates.size();
+  auto pair_blobs = [&](double tolerance) {
+    all.clear(), candidates.clear();
+    for (std::size_t l = 0; l < left.size(); ++l)
+      for (std::size_t r = 0; r < right.size(); ++r) {
+        if (cameras_.epipolar_distance(left[l].centre, right[r].centre) > tolerance) continue;
+        const glm::dvec3 p = cameras_.triangulate(left[l].centre, right[r].centre);
+        if (!(p.z > 0 && p.z < options_.max_depth_mm)) continue;
+        all.push_back({p, int(l), int(r)});
+      }
+    for (const LedCandidate& c : all)
+      if (!is_ambient(c.position)) candidates.push_back(c);
+  };
+  pair_blobs(options_.epipolar_tolerance_px + exposure_slack_px(frames));
   if (last_ && ++since_seen_ > options_.prior_frames) last_.reset();  // too long ago to guide
-  const LedIdentification found = identify_pen_leds(candidates, pen_, last_, options_.identification);
+  LedIdentification found = identify_pen_leds(candidates, pen_, last_, options_.identification);
+  // Cameras apart and the LEDs' velocity not known (the pen came into view, or was lost while moving
+  // fast): the LEDs may lie as far off their epipolar lines as the fastest stroke takes them.
+  const double exposures_apart = std::abs(frames.t_right - frames.t_left);
+  if (!found.reading && exposures_apart > 0) {
+    pair_blobs(options_.epipolar_tolerance_px +
+               cameras_.camera_matrix[0](0, 0) * options_.fastest_mm_s * exposures_apart / options_.nearest_mm);
+    found = identify_pen_leds(candidates, pen_, last_, options_.identification);
+  }
+  last_candidates_ = candidates.size();
   if (!found.reading) {
     failure_ = found.why;
     return std::nullopt;

@@ -37,8 +37,11 @@ struct PenTrackerOptions {
   // area is partial (merged with another light, or half covered): left out when two others remain.
   // (A pen's LEDs at half a metre: 0.87-1.1 of their median; half covered 0.42-0.6.)
   double partial_area_high = 1.5, partial_area_low = 0.7;
-  // Exposures apart: an LED's velocity is taken from its last reading this recent (s).
+  // Exposures apart: an LED's velocity is taken from its last reading this recent (s); without one, a
+  // frame that finds no pen is tried again with the epipolar tolerance an LED this fast (mm/s) this
+  // near (mm) would need.
   double velocity_seconds = 0.2;
+  double fastest_mm_s = 1000, nearest_mm = 300;
 };
 
 class PenTracker {

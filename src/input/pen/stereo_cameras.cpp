@@ -29,6 +29,18 @@ StereoCameras StereoCameras::example() {
   return c;
 }
 
+StereoCameras StereoCameras::other_example() {
+  StereoCameras c;
+  c.size = cv::Size(1280, 800);
+  const double f = 0.5 * c.size.width / std::tan(0.5 * 70.0 * CV_PI / 180.0);
+  for (int k = 0; k < 2; ++k) {
+    c.camera_matrix[k] = cv::Matx33d(f, 0, 639.5, 0, f, 399.5, 0, 0, 1);
+    c.distortion[k] = (cv::Mat_<double>(1, 5) << -0.25, 0.08, 0.0, 0.0, 0.0);
+  }
+  c.translation = cv::Vec3d(-80.0, 0, 0);
+  return c;
+}
+
 cv::Point2d StereoCameras::project(int which, const glm::dvec3& point) const {
   const cv::Matx33d r = which == 0 ? cv::Matx33d::eye() : rotation;
   const cv::Vec3d t = which == 0 ? cv::Vec3d(0, 0, 0) : translation;

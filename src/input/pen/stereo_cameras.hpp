@@ -27,6 +27,9 @@ struct StereoCameras {
   // A pair 120 mm apart, parallel, 60 degrees across (f = 554 px at 640 x 480), mild distortion:
   // what the synthetic rig and the tests use.
   static StereoCameras example();
+  // Other cameras, as another maker's: 1280 x 800, 70 degrees across, 80 mm apart, strong barrel
+  // distortion (k1 = -0.25, k2 = 0.08).
+  static StereoCameras other_example();
 
   // Pixel position of a point (mm, camera 1's frame) in camera `which` (0 or 1).
   cv::Point2d project(int which, const glm::dvec3& point) const;
