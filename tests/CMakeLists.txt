@@ -61,7 +61,7 @@ file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/test-output)
 
 airclay_test(unit_core
   SOURCES unit/mesh_io_test.cpp unit/mesh_checks_test.cpp unit/bad_input_test.cpp unit/bvh_test.cpp unit/mesh_build_test.cpp
-          unit/memory_policy_test.cpp unit/polygon_test.cpp
+          unit/memory_policy_test.cpp unit/polygon_test.cpp unit/safe_write_test.cpp
   LIBS airclay_core)
 airclay_test(unit_modelling
   SOURCES unit/local_edits_test.cpp unit/mesh_intersection_test.cpp unit/boolean_test.cpp
@@ -107,7 +107,7 @@ airclay_test(render_tests
   LIBS airclay_render airclay_interaction)
 add_dependencies(render_tests airclay)
 airclay_test(cli_tests
-  SOURCES cli/cli_test.cpp cli/cli_files_test.cpp
+  SOURCES cli/cli_test.cpp cli/cli_files_test.cpp cli/cli_reliability_test.cpp
   LIBS airclay_scene)
 add_dependencies(cli_tests airclay)
 

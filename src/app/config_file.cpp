@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "core/atomic_file.hpp"
+#include "core/json_text.hpp"
 #include "core/error.hpp"
 
 namespace airclay::app {
@@ -25,12 +26,7 @@ std::vector<fs::path> config_files() {
 nlohmann::json read_config_object(const fs::path& path) {
   std::ifstream in(path);
   if (!in) return nlohmann::json::object();
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(path.string() + ": not valid JSON (byte " + std::to_string(e.byte) + ")");
-  }
+  const nlohmann::json j = parse_json(in, path.string());
   if (!j.is_object()) throw InputError(path.string() + ": not a JSON object");
   return j;
 }

@@ -8,6 +8,7 @@
 #include "app/commands.hpp"
 #include "app/window_app.hpp"
 #include "core/error.hpp"
+#include "core/message_text.hpp"
 #include "core/memory_policy.hpp"
 #include "render/vk/check.hpp"
 #include "render/vk/context.hpp"
@@ -231,19 +232,24 @@ int dispatch(int argc, char** argv) {
 
 int main(int argc, char** argv) {
   airclay::keep_freed_memory_for_reuse();
+  // Messages carry text from files and arguments: printed escaped and cut to one sane line.
+  auto say = [](const std::string& prefix, const char* what) { std::cerr << "airclay: " << prefix << airclay::printable(what, 1000) << '\n'; };
   try {
     return dispatch(argc, argv);
   } catch (const airclay::UsageError& e) {
-    std::cerr << "airclay: " << e.what() << '\n';
+    say("", e.what());
     return 2;
   } catch (const airclay::InputError& e) {
-    std::cerr << "airclay: " << e.what() << '\n';
+    say("", e.what());
     return 1;
   } catch (const airclay::vk::VulkanError& e) {
-    std::cerr << "airclay: vulkan: " << e.what() << '\n';
+    say("vulkan: ", e.what());
+    return 1;
+  } catch (const std::bad_alloc&) {
+    say("", "out of memory: the input asks for more than this machine has");
     return 1;
   } catch (const std::exception& e) {
-    std::cerr << "airclay: internal error: " << e.what() << '\n';
+    say("internal error: ", e.what());
     return 1;
   }
 }

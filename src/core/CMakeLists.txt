@@ -3,6 +3,7 @@ add_library(airclay_core STATIC
   bvh.cpp
   deformation_files.cpp
   gltf_io.cpp
+  json_text.cpp
   log.cpp
   math.cpp
   memory_policy.cpp
@@ -10,6 +11,7 @@ add_library(airclay_core STATIC
   mesh_checks.cpp
   mesh_file_scan.cpp
   mesh_io.cpp
+  message_text.cpp
   output_paths.cpp
   polygon.cpp)
 target_include_directories(airclay_core PUBLIC ${PROJECT_SOURCE_DIR}/src)

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/atomic_file.hpp"
+#include "core/json_text.hpp"
 #include "core/error.hpp"
 
 namespace airclay {
@@ -95,7 +96,7 @@ HandRecording read_hand_recording(const std::filesystem::path& path) {
     ++number;
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     try {
-      HandFrame f = parse_frame(json::parse(line));
+      HandFrame f = parse_frame(parse_json(line, path.string() + ":" + std::to_string(number)));
       if (!rec.frames.empty() && f.t < rec.frames.back().t) throw Bad{"time goes backwards"};
       rec.frames.push_back(std::move(f));
     } catch (const json::parse_error&) {

@@ -20,7 +20,9 @@ inline GridCell grid_cell(const Vec3& p, double width) {
 
 struct GridCellHash {
   std::size_t operator()(const GridCell& c) const {
-    return std::size_t(c[0] * 73856093) ^ std::size_t(c[1] * 19349663) ^ std::size_t(c[2] * 83492791);
+    // In unsigned arithmetic: the products of large cells wrap, which for signed ones is undefined.
+    return std::size_t(std::uint64_t(c[0]) * 73856093u) ^ std::size_t(std::uint64_t(c[1]) * 19349663u) ^
+           std::size_t(std::uint64_t(c[2]) * 83492791u);
   }
 };
 

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "core/atomic_file.hpp"
+#include "core/json_text.hpp"
 #include "core/error.hpp"
 #include "core/mesh_io.hpp"
 #include "scene/scene_file.hpp"
@@ -188,7 +189,7 @@ std::vector<Recoverable> find_recoverable(const fs::path& root, const fs::path& 
     Recoverable r{folder, {}};
     try {
       std::ifstream in(folder / kSession);
-      const nlohmann::json j = nlohmann::json::parse(in);
+      const nlohmann::json j = parse_json(in, (folder / kSession).string());
       r.info.document = j.value("document", "");
       r.info.opened = j.value("opened", "");
       r.info.saved_at = j.value("saved_at", "");

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "core/atomic_file.hpp"
+#include "core/json_text.hpp"
 #include "core/error.hpp"
 #include "core/gltf_io.hpp"
 #include "core/log.hpp"
@@ -98,7 +99,8 @@ std::vector<fs::path> mesh_sources(const Scene& scene) {
   return out;
 }
 
-Scene load_scene(const fs::path& path) {
+namespace {
+Scene load_checked_scene(const fs::path& path) {
   Scene scene;
   if (is_gltf_path(path)) return load_gltf_scene(path);
   if (!is_scene_path(path)) {
@@ -111,12 +113,7 @@ Scene load_scene(const fs::path& path) {
   }
   std::ifstream in(path);
   if (!in) throw InputError(path.string() + ": " + (fs::exists(path) ? "cannot open the file" : "no such file"));
-  json doc;
-  try {
-    doc = json::parse(in);
-  } catch (const json::parse_error& e) {
-    throw InputError(path.string() + ": not valid JSON (byte " + std::to_string(e.byte) + ")");
-  }
+  const json doc = parse_json(in, path.string());
   if (!doc.is_object() || !doc.contains("objects") || !doc["objects"].is_array())
     bad(path, "top level", "expected an object with an \"objects\" array");
   const fs::path base = path.has_parent_path() ? path.parent_path() : fs::path(".");
@@ -135,17 +132,20 @@ Scene load_scene(const fs::path& path) {
     }
     ObjectSpec spec;
     spec.mesh = asset;
+    if (o.contains("name") && !o["name"].is_string()) bad(path, where + ".name", "expected a string");
     spec.name = o.value("name", mesh_path.stem().string());
     spec.transform.translation = read_vec3(path, where + ".translation", o.value("translation", json()), glm::dvec3(0.0));
     spec.transform.scale = read_vec3(path, where + ".scale", o.value("scale", json()), glm::dvec3(1.0));
     if (o.contains("rotation")) {
       const json& r = o["rotation"];
-      if (!r.is_array() || r.size() != 4) bad(path, where + ".rotation", "expected [w, x, y, z]");
+      if (!r.is_array() || r.size() != 4 || !std::all_of(r.begin(), r.end(), [](const json& v) { return v.is_number(); }))
+        bad(path, where + ".rotation", "expected [w, x, y, z]");
       glm::dquat q(r[0].get<double>(), r[1].get<double>(), r[2].get<double>(), r[3].get<double>());
       if (glm::length(q) < 1e-12) bad(path, where + ".rotation", "zero quaternion");
       spec.transform.rotation = glm::normalize(q);
     }
     if (o.contains("color")) spec.color = glm::vec3(read_vec3(path, where + ".color", o["color"], glm::dvec3(0.8)));
+    if (o.contains("selected") && !o["selected"].is_boolean()) bad(path, where + ".selected", "expected true or false");
     spec.selected = o.value("selected", false);
     assign_object(scene.registry, scene.registry.create(), spec);
   }
@@ -154,6 +154,7 @@ Scene load_scene(const fs::path& path) {
     CameraState camera;
     camera.eye = read_vec3(path, "camera.eye", c.value("eye", json()), camera.eye);
     camera.target = read_vec3(path, "camera.target", c.value("target", json()), camera.target);
+    if (c.contains("fov") && !c["fov"].is_number()) bad(path, "camera.fov", "expected a number");
     camera.fov_deg = c.value("fov", camera.fov_deg);
     if (!(camera.fov_deg > 1 && camera.fov_deg < 179)) bad(path, "camera.fov", "must be between 1 and 179 degrees");
     if (c.contains("orthographic")) {
@@ -162,8 +163,21 @@ Scene load_scene(const fs::path& path) {
     }
     scene.camera = camera;
   }
-  if (doc.contains("settings") && doc["settings"].is_object()) scene.settings = doc["settings"];
+  if (doc.contains("settings")) {
+    if (!doc["settings"].is_object()) bad(path, "settings", "expected an object");
+    scene.settings = doc["settings"];
+  }
   return scene;
+}
+
+}  // namespace
+
+Scene load_scene(const fs::path& path) {
+  try {
+    return load_checked_scene(path);
+  } catch (const json::exception& e) {  // a value of a kind no check expected: still the file's fault
+    throw InputError(path.string() + ": a value of the wrong kind (" + e.what() + ")");
+  }
 }
 
 void save_scene(const Scene& scene, const fs::path& path) {

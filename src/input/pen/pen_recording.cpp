@@ -9,6 +9,7 @@
 #include <random>
 
 #include "core/atomic_file.hpp"
+#include "core/json_text.hpp"
 #include "core/error.hpp"
 #include "input/pen/opencv_io.hpp"
 
@@ -51,7 +52,7 @@ void for_each_line(const std::filesystem::path& file, bool required, Each&& each
   for (std::size_t n = 1; std::getline(in, text); ++n) {
     if (text.find_first_not_of(" \t\r") == std::string::npos) continue;
     try {
-      each(json::parse(text), n);
+      each(parse_json(text, where(file, n)), n);
     } catch (const InputError&) {
       throw;
     } catch (const std::exception& e) {
@@ -127,7 +128,7 @@ void read_cameras(const std::filesystem::path& file, PenRecording& r) {
   std::ifstream in(file);
   if (!in) throw InputError(file.string() + ": cannot be read (a pen recording needs its cameras)");
   try {
-    const json j = json::parse(in);
+    const json j = parse_json(in, file.string());
     if (j.contains("version") && !(j["version"] == 1 || j["version"] == kPenFormatVersion))
       throw std::invalid_argument("version " + j["version"].dump() + " (this airclay reads versions 1 to " +
                                   std::to_string(kPenFormatVersion) + ")");

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/atomic_file.hpp"
+#include "core/json_text.hpp"
 #include "core/error.hpp"
 #include "modelling/sketch/network_tools.hpp"
 
@@ -42,12 +43,7 @@ bool read_sharp(const json& j, const std::string& where) {
 }
 
 json parse_document(const std::string& text, const std::string& where) {
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    throw InputError(where + ": not JSON (" + std::string(e.what()) + ")");
-  }
+  const json doc = parse_json(text, where);
   if (!doc.is_object()) throw InputError(where + ": a curve network must be a JSON object");
   return doc;
 }
@@ -62,7 +58,9 @@ std::string read_text(const std::filesystem::path& path) {
 
 }  // namespace
 
-CurveNetwork parse_curve_network(const std::string& text, const std::string& where, SketchOptions options) {
+namespace {
+
+CurveNetwork parse_checked_network(const std::string& text, const std::string& where, SketchOptions options) {
   const json doc = parse_document(text, where);
   if (doc.contains("version") && doc["version"] != 1) throw InputError(where + ": unsupported curve network version " + doc["version"].dump());
   if (doc.contains("snap_mm")) {
@@ -77,6 +75,7 @@ CurveNetwork parse_curve_network(const std::string& text, const std::string& whe
   CurveNetwork network;
   if (doc.contains("symmetry")) {
     const json& s = doc["symmetry"];
+    if (!s.is_object()) throw InputError(where + ": \"symmetry\" must be an object with \"point\" and \"normal\"");
     SymmetryPlane plane;
     plane.point = read_point(s.value("point", json()), where + ": symmetry.point");
     plane.normal = read_point(s.value("normal", json()), where + ": symmetry.normal");
@@ -176,6 +175,16 @@ CurveNetwork parse_curve_network(const std::string& text, const std::string& whe
     }
   }
   return network;
+}
+
+}  // namespace
+
+CurveNetwork parse_curve_network(const std::string& text, const std::string& where, SketchOptions options) {
+  try {
+    return parse_checked_network(text, where, options);
+  } catch (const json::exception& e) {  // a value of a kind no check above expected: still the file's fault
+    throw InputError(where + ": a value of the wrong kind (" + e.what() + ")");
+  }
 }
 
 CurveNetwork read_curve_network(const std::filesystem::path& path, SketchOptions options) {
