@@ -49,7 +49,24 @@ int run_boolean(const BooleanCliOptions& options) {
   auto output_file = [&](BooleanOp op) {
     return all ? fs::path(options.output) / (std::string(to_string(op)) + ext) : fs::path(options.output);
   };
-  for (BooleanOp op : ops) refuse_output_over_inputs(output_file(op), {options.a, options.b});
+  // --op all writes into a folder: made first, so its results' paths are checked like any output,
+  // and removed again if the run writes nothing into it.
+  struct FolderMade {
+    fs::path folder;
+    ~FolderMade() {
+      std::error_code ec;
+      if (!folder.empty()) fs::remove(folder, ec);  // only when still empty
+    }
+  } made_folder;
+  const fs::path folder(options.output);
+  std::error_code ec;
+  if (all && !fs::exists(folder, ec) && fs::is_directory(folder.has_parent_path() ? folder.parent_path() : ".", ec) &&
+      fs::create_directory(folder, ec))
+    made_folder.folder = folder;
+  for (BooleanOp op : ops) {
+    refuse_output_over_inputs(output_file(op), {options.a, options.b});
+    check_mesh_output(output_file(op));
+  }
   const Mesh a = read_mesh(options.a), b = read_mesh(options.b);
   // Both inputs are checked for crossings beside the Boolean, each on a thread of its own (on two cores
   // the wait is about half their sum); a crossing found is reported before anything the Boolean threw,
@@ -85,6 +102,7 @@ int run_boolean(const BooleanCliOptions& options) {
                        "); a Boolean of it would carry the crossing along (--allow-self-intersections to go on anyway)");
   if (failed) std::rethrow_exception(failed);
   if (all) fs::create_directories(options.output);
+  made_folder.folder.clear();  // results are written now: the folder stays whatever comes
   nlohmann::json j{{"a", options.a}, {"b", options.b}, {"results", nlohmann::json::object()}};
   int not_made = 0;
   for (BooleanOp op : ops) {

@@ -142,6 +142,7 @@ int run_deform(const DeformCliOptions& options) {
   const CliMotion fixed_motion = options.fixed_transform.empty() ? CliMotion{} : motion("--fixed-transform", options.fixed_transform);
   const glm::dmat4 fixed_t = fixed_motion.matrix;
   refuse_output_over_inputs(options.output, {options.mesh});
+  check_mesh_output(options.output);
   Mesh mesh = read_mesh(options.mesh);
   const std::vector<int> fixed = region("--fixed", options.fixed, mesh);
   // The handles' union, each vertex knowing whose it is; a vertex in two handles has no one motion.

@@ -1,3 +1,4 @@
+#include <cmath>
 #include <iostream>
 
 #include <nlohmann/json.hpp>
@@ -10,13 +11,25 @@
 #include "modelling/subdivision.hpp"
 
 namespace airclay::app {
+namespace {
+constexpr double kMaxSubdividedFaces = 50e6;  // about 5 GB as an OpenMesh mesh
+}  // namespace
 
 int run_subdivide(const SubdivideCliOptions& options) {
   if (options.levels < 1 || options.levels > kMaxSubdivisionLevels)
     throw UsageError("--levels must be 1 to " + std::to_string(kMaxSubdivisionLevels) + ", not " +
                      std::to_string(options.levels));
   refuse_output_over_inputs(options.output, {options.mesh});
+  check_mesh_output(options.output);
   const Mesh mesh = read_mesh(options.mesh);
+  // Each level makes a face of every corner: estimated before the work, refused past the bound.
+  double faces = 0;
+  for (auto f : mesh.faces()) faces += double(mesh.valence(f));
+  for (int level = 1; level < options.levels; ++level) faces *= 4;
+  if (faces > kMaxSubdividedFaces)
+    throw InputError(options.mesh + ": " + std::to_string(options.levels) + " levels would make about " +
+                     std::to_string(std::llround(faces / 1e6)) + " million faces, more than the " +
+                     std::to_string(std::llround(kMaxSubdividedFaces / 1e6)) + " million a result may have (try fewer levels)");
   Mesh out;
   try {
     out = subdivide_catmull_clark(mesh, {options.levels, options.crease_angle});

@@ -28,6 +28,7 @@ int run_surface(const SurfaceCliOptions& options) {
   const char* option_names[] = {"-o", "--polyline-mesh", "--base-mesh", "--save-network"};
   for (std::size_t i = 0; i < outputs.size(); ++i) {
     refuse_output_over_inputs(outputs[i], {options.curves}, option_names[i]);
+    if (i < 3 && !outputs[i].empty()) check_mesh_output(outputs[i]);  // the meshes: a format we write
     for (std::size_t k = 0; k < i; ++k)
       if (!outputs[i].empty() && same_file(outputs[i], outputs[k]))
         throw UsageError(std::string(option_names[i]) + " " + outputs[i] + ": is also " + option_names[k] + "'s file");

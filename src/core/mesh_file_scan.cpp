@@ -8,6 +8,7 @@
 #include <cstring>
 #include <fstream>
 #include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "core/error.hpp"
@@ -129,6 +130,11 @@ DeclaredContent scan_off(const fs::path& path, const std::string& text) {
   if (counts.size() < 2 || !parse_long(counts[0], nv) || !parse_long(counts[1], nf) || nv < 0 || nf < 0)
     fail_at(path, lines[next - 1].number, "malformed OFF counts line (expected: vertices faces edges)");
   if (nv == 0) fail(path, "file declares no vertices");
+  // A vertex or face a line: counts beyond the lines there are are refused before anything is allocated.
+  const std::size_t left = lines.size() - next;
+  if (std::size_t(nv) > left || std::size_t(nf) > left - std::min(left, std::size_t(nv)))
+    fail_at(path, lines[next - 1].number, "declares " + std::to_string(nv) + " vertices and " + std::to_string(nf) +
+                                              " faces, but the file holds " + std::to_string(left) + " lines after the counts");
   std::vector<std::array<double, 3>> points;
   points.reserve(std::size_t(nv));
   std::size_t vertices_seen = 0;
@@ -216,12 +222,19 @@ DeclaredContent scan_obj(const fs::path& path, const std::string& text) {
 }
 
 // ---- PLY ------------------------------------------------------------------------------------------
+struct PlyProperty {
+  std::string name;
+  std::string type;        // a scalar's type, or a list's item type
+  std::string count_type;  // a list's count type; empty for a scalar
+};
+
 struct PlyElement {
   std::string name;
   std::size_t count = 0;
-  std::vector<std::string> properties;  // names; "list" properties are named by their last word
-  bool has_list = false;
-  std::size_t fixed_bytes = 0;  // bytes per record for elements without lists (binary)
+  std::vector<PlyProperty> properties;
+  bool has_list() const {
+    return std::any_of(properties.begin(), properties.end(), [](const PlyProperty& p) { return !p.count_type.empty(); });
+  }
 };
 
 std::size_t ply_type_size(const std::string& type) {
@@ -231,6 +244,64 @@ std::size_t ply_type_size(const std::string& type) {
     return 4;
   if (type == "double" || type == "float64") return 8;
   return 0;
+}
+
+bool ply_type_is_integer(const std::string& type) { return type != "float" && type != "float32" && type != "double" && type != "float64"; }
+bool ply_type_is_signed(const std::string& type) { return type == "char" || type == "int8" || type == "short" || type == "int16" || type == "int" || type == "int32"; }
+
+// An integer of a PLY type at `at` (its size checked by the caller).
+long long read_ply_integer(const char* at, const std::string& type, bool big_endian) {
+  const std::size_t size = ply_type_size(type);
+  unsigned char b[8] = {};
+  std::memcpy(b, at, size);
+  if (big_endian) std::reverse(b, b + size);
+  std::uint64_t u = 0;
+  for (std::size_t i = 0; i < size; ++i) u |= std::uint64_t(b[i]) << (8 * i);
+  if (ply_type_is_signed(type) && (u >> (8 * size - 1)) & 1u) return static_cast<long long>(u) - (1ll << (8 * size));
+  return static_cast<long long>(u);
+}
+
+// The most corners a face may list: more is a corrupt count, not a polygon.
+constexpr long long kMaxFaceCorners = 1 << 16;
+
+// Every record of a binary body, in order: each list's count within the bytes left, each face's
+// corners inside the vertex list (OpenMesh's reader loops for ever on a count of -1 and allocates
+// what any count asks).
+void walk_binary_ply(const fs::path& path, std::string_view body, const std::vector<PlyElement>& elements, bool big_endian,
+                     std::size_t vertices) {
+  std::size_t at = 0;
+  for (const PlyElement& e : elements) {
+    const bool is_face = e.name == "face";
+    for (std::size_t i = 0; i < e.count; ++i) {
+      for (const PlyProperty& p : e.properties) {
+        const std::size_t item = ply_type_size(p.type);
+        if (p.count_type.empty()) {
+          if (body.size() - at < item)
+            fail(path, "truncated: binary PLY ends in " + e.name + " " + std::to_string(i) + " of " + std::to_string(e.count));
+          at += item;
+          continue;
+        }
+        const std::size_t count_size = ply_type_size(p.count_type);
+        if (body.size() - at < count_size)
+          fail(path, "truncated: binary PLY ends in " + e.name + " " + std::to_string(i) + " of " + std::to_string(e.count));
+        const long long n = read_ply_integer(body.data() + at, p.count_type, big_endian);
+        at += count_size;
+        if (n < 0 || n > kMaxFaceCorners || std::size_t(n) * item > body.size() - at)
+          fail(path, e.name + " " + std::to_string(i) + ": a list of " + std::to_string(n) + " is corrupt (" +
+                         std::to_string(body.size() - at) + " bytes are left)");
+        const bool corners = is_face && (p.name == "vertex_indices" || p.name == "vertex_index");
+        if (corners && n < 3) fail(path, "face " + std::to_string(i) + " has " + std::to_string(n) + " corners");
+        if (corners && ply_type_is_integer(p.type))
+          for (long long k = 0; k < n; ++k) {
+            const long long index = read_ply_integer(body.data() + at + std::size_t(k) * item, p.type, big_endian);
+            if (index < 0 || index >= static_cast<long long>(vertices))
+              fail(path, "face " + std::to_string(i) + " uses vertex index " + std::to_string(index) + ", past the " +
+                             std::to_string(vertices) + " vertices");
+          }
+        at += std::size_t(n) * item;
+      }
+    }
+  }
 }
 
 DeclaredContent scan_ply(const fs::path& path, const std::string& text) {
@@ -244,22 +315,27 @@ DeclaredContent scan_ply(const fs::path& path, const std::string& text) {
   std::vector<PlyElement> elements;
   for (const Line& line : header) {
     auto tok = tokens(line.text);
-    if (tok[0] == "format" && tok.size() >= 2) format = tok[1];
-    else if (tok[0] == "element" && tok.size() >= 3) {
+    if (tok[0] == "format") {
+      if (tok.size() != 3 || tok[2] != "1.0") fail_at(path, line.number, "a PLY format line is 'format <kind> 1.0'");
+      format = tok[1];
+    } else if (tok[0] == "element") {
       long long n = 0;
-      if (!parse_long(tok[2], n) || n < 0) fail_at(path, line.number, "malformed element count");
-      elements.push_back({std::string(tok[1]), std::size_t(n), {}, false, 0});
-    } else if (tok[0] == "property" && !elements.empty() && tok.size() >= 3) {
-      auto& e = elements.back();
-      if (tok[1] == "list") {
-        e.has_list = true;
-        e.properties.emplace_back(tok.back());
+      if (tok.size() != 3 || !parse_long(tok[2], n) || n < 0) fail_at(path, line.number, "malformed element line");
+      elements.push_back({std::string(tok[1]), std::size_t(n), {}});
+    } else if (tok[0] == "property") {
+      if (elements.empty()) fail_at(path, line.number, "a property before any element");
+      PlyProperty property;
+      if (tok.size() == 5 && tok[1] == "list") {
+        property = {std::string(tok[4]), std::string(tok[3]), std::string(tok[2])};
+        if (ply_type_size(property.count_type) == 0 || !ply_type_is_integer(property.count_type))
+          fail_at(path, line.number, "a PLY list's count must be of an integer type, not '" + property.count_type + "'");
+      } else if (tok.size() == 3 && tok[1] != "list") {
+        property = {std::string(tok[2]), std::string(tok[1]), ""};
       } else {
-        const std::size_t size = ply_type_size(std::string(tok[1]));
-        if (size == 0) fail_at(path, line.number, "unknown PLY property type '" + std::string(tok[1]) + "'");
-        e.fixed_bytes += size;
-        e.properties.emplace_back(tok[2]);
+        fail_at(path, line.number, "malformed property line");
       }
+      if (ply_type_size(property.type) == 0) fail_at(path, line.number, "unknown PLY property type '" + property.type + "'");
+      elements.back().properties.push_back(property);
     }
   }
   if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
@@ -273,6 +349,21 @@ DeclaredContent scan_ply(const fs::path& path, const std::string& text) {
   const PlyElement* face = find("face");
   if (!vertex || vertex->count == 0) fail(path, "PLY file declares no vertices");
   const std::size_t nv = vertex->count, nf = face ? face->count : 0;
+  for (const char* axis : {"x", "y", "z"})
+    if (std::none_of(vertex->properties.begin(), vertex->properties.end(), [&](const PlyProperty& p) { return p.name == axis; }))
+      fail(path, std::string("PLY vertex has no '") + axis + "' property");
+  // Every record takes a line (ASCII) or a byte (binary) at least: a count beyond that is corrupt,
+  // refused before anything is allocated for it.
+  const std::size_t data_bytes = text.size() - body;
+  const std::size_t limit =
+      format == "ascii" ? std::size_t(std::count(text.begin() + std::ptrdiff_t(body), text.end(), '\n')) + 1 : data_bytes;
+  std::size_t records = 0;
+  for (const auto& e : elements) {
+    records += e.count;
+    if (e.count > limit || records > limit)
+      fail(path, "declares " + std::to_string(e.count) + " " + e.name + " records, more than the file's " +
+                     std::to_string(data_bytes) + " bytes of data can hold");
+  }
 
   if (format == "ascii") {
     const auto lines = content_lines(std::string_view(text).substr(body), false);
@@ -287,8 +378,7 @@ DeclaredContent scan_ply(const fs::path& path, const std::string& text) {
         auto tok = tokens(line.text);
         if (&e == vertex) {
           for (const char* axis : {"x", "y", "z"}) {
-            auto it = std::find(e.properties.begin(), e.properties.end(), axis);
-            if (it == e.properties.end()) fail(path, std::string("PLY vertex has no '") + axis + "' property");
+            const auto it = std::find_if(e.properties.begin(), e.properties.end(), [&](const PlyProperty& p) { return p.name == axis; });
             const std::size_t k = std::size_t(it - e.properties.begin());
             double v = 0;
             if (k >= tok.size() || !parse_double(tok[k], v))
@@ -298,32 +388,63 @@ DeclaredContent scan_ply(const fs::path& path, const std::string& text) {
           }
         } else if (&e == face) {
           long long degree = 0;
-          if (tok.empty() || !parse_long(tok[0], degree) || degree < 3 || tok.size() < std::size_t(degree) + 1)
+          if (tok.empty() || !parse_long(tok[0], degree) || degree < 3 || degree > kMaxFaceCorners ||
+              tok.size() < std::size_t(degree) + 1)
             fail_at(path, line.number, "face " + std::to_string(i) + " is malformed");
           for (long long k = 1; k <= degree; ++k) {
             long long index = -1;
-            if (!parse_long(tok[k], index) || index < 0 || index >= static_cast<long long>(nv))
-              fail_at(path, line.number, "face " + std::to_string(i) + " uses vertex index " + std::string(tok[k]) +
+            if (!parse_long(tok[std::size_t(k)], index) || index < 0 || index >= static_cast<long long>(nv))
+              fail_at(path, line.number, "face " + std::to_string(i) + " uses vertex index " + std::string(tok[std::size_t(k)]) +
                                              ", past the " + std::to_string(nv) + " vertices");
           }
         }
       }
     }
   } else {
-    // Binary: fixed-size elements before the faces must fit; the face lists are checked after reading.
-    std::size_t needed = 0;
-    for (const auto& e : elements) {
-      if (e.has_list) break;
-      needed += e.count * e.fixed_bytes;
-    }
-    if (text.size() - body < needed)
-      fail(path, "truncated: binary PLY body holds " + std::to_string(text.size() - body) + " bytes, the vertices need " +
-                     std::to_string(needed));
+    walk_binary_ply(path, std::string_view(text).substr(body), elements, format == "binary_big_endian", nv);
   }
   return {MeshFormat::Ply, nv, nf, {}, {}};
 }
 
 // ---- STL ------------------------------------------------------------------------------------------
+// An STL's triangles as a soup whose corners at one position (in single precision, as the format
+// stores them) are one vertex, as OpenMesh's reader merges them.
+class TriangleSoup {
+ public:
+  explicit TriangleSoup(std::size_t triangles) : out_{MeshFormat::Stl, std::nullopt, triangles, {}, {}} {
+    out_.polygons.reserve(triangles, 3 * triangles);
+  }
+  void add(const std::array<std::array<float, 3>, 3>& corners) {
+    std::array<int, 3> index{};
+    for (std::size_t c = 0; c < 3; ++c) index[c] = vertex(corners[c]);
+    out_.polygons.add(index);
+  }
+  DeclaredContent done() {
+    out_.vertices = out_.points.size();
+    return std::move(out_);
+  }
+  DeclaredContent& content() { return out_; }
+
+ private:
+  int vertex(const std::array<float, 3>& q) {
+    std::uint32_t bits[3];
+    std::memcpy(bits, q.data(), sizeof bits);
+    const std::uint64_t key = (std::uint64_t(bits[0]) * 0x9E3779B97F4A7C15ull) ^ (std::uint64_t(bits[1]) * 0xC2B2AE3D27D4EB4Full) ^ bits[2];
+    std::vector<int>& same = at_position_[key];
+    for (int v : same) {
+      const auto& p = out_.points[std::size_t(v)];
+      if (float(p[0]) == q[0] && float(p[1]) == q[1] && float(p[2]) == q[2]) return v;
+    }
+    same.push_back(int(out_.points.size()));
+    out_.points.push_back({double(q[0]), double(q[1]), double(q[2])});
+    return same.back();
+  }
+  DeclaredContent out_;
+  std::unordered_map<std::uint64_t, std::vector<int>> at_position_;  // a hash of a corner's bits -> its vertices
+};
+
+// STL is parsed here (OpenMesh's reader took a binary file with bytes after its triangles for ASCII
+// and read none of them).
 DeclaredContent scan_stl(const fs::path& path, const std::string& text) {
   const bool looks_ascii = text.rfind("solid", 0) == 0 && text.find("facet") != std::string::npos &&
                            text.find('\0') == std::string::npos;
@@ -335,26 +456,44 @@ DeclaredContent scan_stl(const fs::path& path, const std::string& text) {
     if (text.size() < expected)
       fail(path, "truncated: binary STL declares " + std::to_string(count) + " triangles (" + std::to_string(expected) +
                      " bytes) but has " + std::to_string(text.size()) + " bytes");
-    for (std::uint32_t t = 0; t < count; ++t) {
-      float xyz[9];
-      std::memcpy(xyz, text.data() + 84 + 50ull * t + 12, sizeof xyz);
-      for (float v : xyz)
-        if (!std::isfinite(v)) fail(path, "triangle " + std::to_string(t) + " has a non-finite coordinate");
-    }
     if (count == 0) fail(path, "STL file holds no triangles");
-    return {MeshFormat::Stl, std::nullopt, count, {}, {}};
+    TriangleSoup soup(count);
+    for (std::uint32_t t = 0; t < count; ++t) {
+      std::array<std::array<float, 3>, 3> corners;
+      std::memcpy(corners.data(), text.data() + 84 + 50ull * t + 12, sizeof corners);
+      for (const auto& q : corners)
+        if (!std::isfinite(q[0]) || !std::isfinite(q[1]) || !std::isfinite(q[2]))
+          fail(path, "triangle " + std::to_string(t) + " has a non-finite coordinate");
+      soup.add(corners);
+    }
+    const std::uint64_t extra = text.size() - expected;
+    if (extra) soup.content().notes.push_back(std::to_string(extra) + (extra == 1 ? " byte" : " bytes") + " after the " +
+                                              std::to_string(count) + " triangles ignored");
+    return soup.done();
   }
   const auto lines = content_lines(text, false);
   std::size_t facets = 0, vertices = 0;
   for (const Line& line : lines) {
     auto tok = tokens(line.text);
     if (tok[0] == "facet") ++facets;
-    else if (tok[0] == "vertex") check_coordinates(path, line, tok, 1, vertices++);
+    else if (tok[0] == "vertex") ++vertices;
   }
   if (facets == 0) fail(path, "STL file holds no triangles");
   if (vertices != 3 * facets)
     fail(path, "truncated or malformed: " + std::to_string(facets) + " facets but " + std::to_string(vertices) + " vertices");
-  return {MeshFormat::Stl, std::nullopt, facets, {}, {}};
+  TriangleSoup soup(facets);
+  std::array<std::array<float, 3>, 3> corners{};
+  std::size_t corner = 0, vertex = 0;
+  for (const Line& line : lines) {
+    auto tok = tokens(line.text);
+    if (tok[0] == "facet") corner = 0;
+    if (tok[0] != "vertex") continue;
+    if (corner >= 3) fail_at(path, line.number, "a facet with more than three vertices");
+    const std::array<double, 3> q = check_coordinates(path, line, tok, 1, vertex++);
+    corners[corner++] = {float(q[0]), float(q[1]), float(q[2])};
+    if (corner == 3) soup.add(corners);
+  }
+  return soup.done();
 }
 
 }  // namespace
@@ -373,6 +512,10 @@ DeclaredContent scan_mesh_file(const fs::path& path) {
   std::error_code ec;
   if (!fs::exists(path, ec)) fail(path, "no such file");
   if (fs::is_directory(path, ec)) fail(path, "is a folder, not a mesh file");
+  if (!fs::is_regular_file(path, ec)) fail(path, "is not a regular file (a device, pipe or socket): not read");
+  if (fs::file_size(path, ec) > kMaxMeshFileBytes)
+    fail(path, "is " + std::to_string(fs::file_size(path, ec) >> 20) + " MiB, more than the " +
+                   std::to_string(kMaxMeshFileBytes >> 20) + " MiB a mesh file may be");
   std::ifstream in(path, std::ios::binary);
   if (!in) fail(path, "cannot open the file for reading");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());

@@ -2,6 +2,7 @@
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -59,6 +60,35 @@ void build_scanned(const std::filesystem::path& path, const DeclaredContent& dec
   if (add_polygon_faces(mesh, declared.polygons) == FacesAdded::SomeRefused) throw_faces_dropped(path, declared, mesh);
 }
 
+// A binary STL as the scan parsed it: a triangle soup whose corners at one position were merged. A
+// triangle the merged vertices cannot take (an edge used twice the same way, where soups of several
+// shells touch) gets copies of its corners, as OpenMesh's own STL reader does; one with a repeated
+// corner has no area and is left out (said once).
+void build_triangle_soup(const std::filesystem::path& path, const DeclaredContent& declared, Mesh& mesh) {
+  reserve_vertices_on_huge_pages(mesh, declared.points.size());
+  for (const auto& q : declared.points) mesh.add_vertex(Vec3(q[0], q[1], q[2]));
+  std::size_t degenerate = 0, copied = 0;
+  for (std::size_t f = 0; f < declared.polygons.size(); ++f) {
+    const std::span<const int> c = declared.polygons[f];
+    if (c[0] == c[1] || c[1] == c[2] || c[0] == c[2]) {
+      ++degenerate;
+      continue;
+    }
+    std::array<Mesh::VertexHandle, 3> corners{Mesh::VertexHandle(c[0]), Mesh::VertexHandle(c[1]), Mesh::VertexHandle(c[2])};
+    if (mesh.add_face(corners.data(), 3).is_valid()) continue;
+    for (auto& v : corners) v = mesh.add_vertex(mesh.point(v));
+    mesh.add_face(corners.data(), 3);
+    ++copied;
+  }
+  if (degenerate)
+    log::warn(path.string() + ": " + std::to_string(degenerate) + " triangles with a repeated corner (no area) left out");
+  if (degenerate || copied) {  // corners only those triangles had are left without a face
+    mesh.delete_isolated_vertices();
+    mesh.garbage_collection();
+  }
+  mesh.update_normals();
+}
+
 void read_mesh(const std::filesystem::path& path, Mesh& mesh) {
   silence_openmesh_messages();
   if (is_gltf_path(path)) {  // a glTF scene read as one mesh: every object's faces where the scene puts them
@@ -69,7 +99,12 @@ void read_mesh(const std::filesystem::path& path, Mesh& mesh) {
   }
   const DeclaredContent declared = scan_mesh_file(path);
   mesh.clear();
-  if (declared.format == MeshFormat::Off || declared.format == MeshFormat::Obj) {
+  for (const std::string& note : declared.notes) log::warn(path.string() + ": " + note);
+  if (declared.format == MeshFormat::Stl && !declared.points.empty()) {
+    build_triangle_soup(path, declared, mesh);
+    return;
+  }
+  if (!declared.points.empty()) {  // parsed by the scan
     build_scanned(path, declared, mesh);
     return;
   }
@@ -104,8 +139,20 @@ void read_mesh(const std::filesystem::path& path, Mesh& mesh) {
   mesh.update_normals();
 }
 
+void check_mesh_output(const std::filesystem::path& path) {
+  if (!is_gltf_path(path)) mesh_format_from_path(path);
+}
+
 void write_mesh(const Mesh& mesh, const std::filesystem::path& path) {
   silence_openmesh_messages();
+  check_mesh_output(path);
+  // A result with a non-finite point is broken, never written as if it were one.
+  for (auto v : mesh.vertices()) {
+    const auto& p = mesh.point(v);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+      throw InputError(path.string() + ": not written: vertex " + std::to_string(v.idx()) + " of the result is not finite (" +
+                       std::to_string(p[0]) + ", " + std::to_string(p[1]) + ", " + std::to_string(p[2]) + ")");
+  }
   if (is_gltf_path(path)) {
     GltfScene scene;
     scene.meshes.push_back(mesh);

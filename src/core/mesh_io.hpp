@@ -18,7 +18,10 @@ Mesh read_mesh(const std::filesystem::path& path);
 void read_mesh(const std::filesystem::path& path, Mesh& out);
 
 // Writes a mesh in the format of the path's extension, through a temporary file that is renamed onto
-// path, so a failed write never leaves a partial file. Face normals are updated. Throws InputError.
+// path, so a failed write never leaves a partial file. Face normals are updated. Throws InputError, also
+// for a mesh with a non-finite point (nothing written).
 void write_mesh(const Mesh& mesh, const std::filesystem::path& path);
+// Throws InputError when write_mesh could not write `path`'s format: for a verb to call before its work.
+void check_mesh_output(const std::filesystem::path& path);
 
 }  // namespace airclay

@@ -33,6 +33,11 @@ bool inside_folder(const fs::path& output, const fs::path& folder) {
 
 void refuse_output_over_inputs(const fs::path& output, const std::vector<fs::path>& inputs, const std::string& option) {
   if (output.empty()) return;
+  std::error_code ec;
+  if (fs::is_directory(output, ec)) throw InputError(option + " " + output.string() + ": is a folder, not a file to write");
+  const fs::path folder = output.has_parent_path() ? output.parent_path() : fs::path(".");
+  if (!fs::is_directory(folder, ec))
+    throw InputError(option + " " + output.string() + ": output folder '" + folder.string() + "' does not exist");
   for (const fs::path& input : inputs) {
     if (input.empty()) continue;
     if (same_file(output, input))

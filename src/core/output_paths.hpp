@@ -14,7 +14,8 @@ namespace airclay {
 bool same_file(const std::filesystem::path& a, const std::filesystem::path& b);
 
 // Throws UsageError, one line naming the option, when output is one of the inputs, or an existing file
-// inside an input that is a folder (a recording: its frames and logs are inputs too).
+// inside an input that is a folder (a recording: its frames and logs are inputs too); InputError when
+// output is a folder or its folder does not exist - before any work, not after it.
 void refuse_output_over_inputs(const std::filesystem::path& output, const std::vector<std::filesystem::path>& inputs,
                                const std::string& option = "-o");
 

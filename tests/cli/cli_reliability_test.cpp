@@ -59,6 +59,23 @@ TEST(CliReliability, AnOutputThatIsAFolderIsSaidSo) {
   EXPECT_EQ(r.err.find("Success"), std::string::npos) << r.err;
 }
 
+TEST(CliReliability, OutputsAreCheckedBeforeTheWorkAndBrokenResultsNeverWritten) {
+  const auto dir = test::output_dir("cli_outputs_first");
+  // An auxiliary output of a format surface cannot write: refused before the surface is made, and the
+  // main output not written (it was, before).
+  const std::string curves = test::asset("sketch/box.json").string();
+  const Result aux = run("surface " + curves + " -o " + (dir / "s.obj").string() + " --base-mesh " + (dir / "b.xyz").string());
+  expect_clean_failure(aux, "unknown mesh format", "--base-mesh .xyz");
+  EXPECT_FALSE(fs::exists(dir / "s.obj"));
+  expect_clean_failure(run("subdivide " + test::asset("cube.obj").string() + " -o " + (dir / "none" / "s.obj").string()),
+                       "output folder", "a missing folder");
+  // Six levels of the bunny (about 70 000 triangles) would make about 215 million faces: refused
+  // from the estimate before any is made (the 5-million-face mesh ran to bad_alloc).
+  const Result many = run("subdivide " + test::cgal("bunny00.off").string() + " --levels 6 -o " + (dir / "b.off").string());
+  expect_clean_failure(many, "million faces, more than the 50 million", "subdivide --levels 6 of the bunny");
+  EXPECT_FALSE(fs::exists(dir / "b.off"));
+}
+
 TEST(CliReliability, EscapesInFileNamesAreShownEscaped) {
   const auto dir = test::output_dir("cli_escapes");
   const Result r = run("subdivide '" + (dir / "\x1b[2J.obj").string() + "' --levels 1 -o " + (dir / "out.obj").string());

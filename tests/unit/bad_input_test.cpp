@@ -1,6 +1,8 @@
 // Every kind of bad mesh file gives one InputError line naming the file and what is wrong.
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cstdint>
 #include <fstream>
 #include <functional>
 #include <random>
@@ -140,6 +142,91 @@ TEST(BadInput, SurveyFilesWithWrongContent) {
   expect_survey_error([] { read_vertex_labels(write_file("labels.sel", "# labels\n0\n3\n")); }, "label 3");
   expect_survey_error([] { read_vertex_labels(write_file("word.sel", "0\nfixed\n")); }, ":2: 'fixed'");
   EXPECT_EQ(read_vertex_labels(write_file("ok.sel", "# per vertex status\n0\n1\n2\n")), (std::vector<int>{0, 1, 2}));
+}
+
+// Issue 33's fuzzing reproducers: each crashed, hung or ran out of memory inside OpenMesh's readers or
+// in allocations the counts asked for. The scan refuses them first, in one line.
+std::string binary_ply_header(const std::string& format, long long vertices, long long faces) {
+  return "ply\nformat " + format + " 1.0\nelement vertex " + std::to_string(vertices) +
+         "\nproperty float x\nproperty float y\nproperty float z\nelement face " + std::to_string(faces) +
+         "\nproperty list uchar int vertex_indices\nend_header\n";
+}
+std::string binary_triangle_ply(signed char corners, int index) {
+  std::string text = binary_ply_header("binary_little_endian", 3, 1);
+  const float xyz[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  text.append(reinterpret_cast<const char*>(xyz), sizeof xyz);
+  text.push_back(char(corners));
+  for (int i : {0, 1, index}) text.append(reinterpret_cast<const char*>(&i), 4);
+  return text;
+}
+
+TEST(BadInput, PlyThatCrashedOrHungOpenMesh) {
+  expect_input_error(write_file("property_first.ply", "ply\nformat ascii 1.0\nproperty float x\nelement vertex 1\nend_header\n0\n"),
+                     {":3:", "a property before any element"});
+  expect_input_error(write_file("version.ply", "ply\nformat ascii 1.0.\nelement vertex 1\nproperty float x\nend_header\n0\n"),
+                     {":2:", "format <kind> 1.0"});
+  expect_input_error(write_file("wrapped.ply", binary_ply_header("binary_little_endian", 4294967297ll, 0) + std::string(36, '\0')),
+                     {"declares 4294967297 vertex records", "can hold"});
+  expect_input_error(write_file("two_billion.ply", binary_ply_header("binary_little_endian", 3, 2000000000) + std::string(36, '\0')),
+                     {"declares 2000000000 face records"});
+  // A list count of -1 read as a signed char, as 255 unsigned: past the bytes either way.
+  std::string minus_one = binary_triangle_ply(-1, 2);
+  expect_input_error(write_file("minus_one.ply", minus_one), {"face 0", "a list of 255 is corrupt"});
+  std::string text = binary_triangle_ply(3, 7);
+  expect_input_error(write_file("index.ply", text), {"face 0 uses vertex index 7"});
+  EXPECT_EQ(read_mesh(write_file("triangle.ply", binary_triangle_ply(3, 2))).n_faces(), 1u) << "the good one reads";
+}
+
+TEST(BadInput, CountsThatAskForMoreThanTheFileHolds) {
+  expect_input_error(write_file("huge.off", "OFF\n1099511627776 1 0\n0 0 0\n3 0 0 0\n"), {":2:", "1099511627776 vertices"});
+  expect_input_error(write_file("llong.off", "OFF\n9223372036854775807 9223372036854775807 0\n0 0 0\n"), {":2:"});
+}
+
+TEST(BadInput, BinaryStlWithATrailingByteKeepsItsFaces) {
+  // OpenMesh took a binary STL one byte longer than its triangles for ASCII and read no faces.
+  const Mesh cube = read_mesh(write_file("cube_for_stl.off", kCube));
+  const auto stl = test::output_dir("bad_input") / "cube.stl";
+  write_mesh(cube, stl);
+  std::string bytes = read_text(stl);
+  const Mesh plain = read_mesh(stl);
+  bytes.push_back('\n');
+  const Mesh padded = read_mesh(write_file("padded.stl", bytes));
+  EXPECT_EQ(plain.n_faces(), 12u);
+  EXPECT_EQ(plain.n_vertices(), 8u) << "corners at one position are one vertex";
+  EXPECT_EQ(padded.n_faces(), 12u);
+  EXPECT_EQ(padded.n_vertices(), 8u);
+}
+
+TEST(BadInput, StlSoupsKeepEveryTriangleWithArea) {
+  // Three triangles on one edge (a complex edge: OpenMesh's reader gives the third copies of its
+  // corners, and so does ours) and one with a repeated corner (no area: left out, said).
+  auto binary_stl = [](const std::vector<std::array<float, 9>>& triangles) {
+    std::string bytes(80, ' ');
+    const std::uint32_t n = std::uint32_t(triangles.size());
+    bytes.append(reinterpret_cast<const char*>(&n), 4);
+    for (const auto& t : triangles) {
+      bytes.append(12, '\0');
+      bytes.append(reinterpret_cast<const char*>(t.data()), 36);
+      bytes.append(2, '\0');
+    }
+    return bytes;
+  };
+  const Mesh fan = read_mesh(write_file("fan.stl", binary_stl({{0, 0, 0, 1, 0, 0, 0, 1, 0},
+                                                              {0, 0, 0, 1, 0, 0, 0, -1, 0},
+                                                              {0, 0, 0, 1, 0, 0, 0, 0, 1},
+                                                              {0, 0, 0, 0, 0, 0, 5, 5, 5}})));
+  EXPECT_EQ(fan.n_faces(), 3u);
+  // The second and third triangle use the first's edge the same way round: each gets copies of its
+  // three corners, and no vertex is left without a face (the degenerate one's, the originals only
+  // those two used).
+  EXPECT_EQ(fan.n_vertices(), 3u + 3u + 3u);
+}
+
+TEST(BadInput, ADeviceIsNotReadAsAMesh) {
+  const auto link = test::output_dir("bad_input") / "zero.off";
+  std::filesystem::remove(link);
+  std::filesystem::create_symlink("/dev/zero", link);
+  expect_input_error(link, {"not a regular file"});
 }
 
 TEST(LaxHeaders, CountsOnTheMagicLine) {

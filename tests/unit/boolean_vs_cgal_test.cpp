@@ -502,7 +502,9 @@ void expect_random_pairs_match_cgal(const std::vector<std::pair<std::string, Mes
       const Mesh& result = ours.results.get(op.op);
       ++made;
       EXPECT_TRUE(result.n_faces() == 0 || mesh_stats(result).closed) << to_string(op.op);
-      if (theirs) EXPECT_NEAR(mesh_stats(result).volume / scale, *theirs / scale, 1e-6) << to_string(op.op);
+      if (theirs) {
+        EXPECT_NEAR(mesh_stats(result).volume / scale, *theirs / scale, 1e-6) << to_string(op.op);
+      }
       EXPECT_EQ(test::faces_outside_every_input_face(result, a, b, test::in_face_tolerance(a, b)), 0) << to_string(op.op);
     }
     if (ours.thrown.empty() && std::all_of(std::begin(kOps), std::end(kOps), [&](const CgalOp& op) { return ours.results.made(op.op); }))

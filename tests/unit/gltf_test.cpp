@@ -288,13 +288,17 @@ TEST(Gltf, BlendersExportIsBlendersScene) {
       }
       const glm::vec3 c = scene.registry.get<Material>(e)->color;
       EXPECT_NEAR(glm::length(c - colours.at(object)), 0.f, 1e-3f);
-      if (object != "Suzanne") EXPECT_TRUE(mesh_stats(local).closed);
+      if (object != "Suzanne") {
+        EXPECT_TRUE(mesh_stats(local).closed);
+      }
     }
   }
   // The cone's shear is baked into its mesh, its transform the identity.
   const Scene scene = load_scene(test::test_data("blender/scene.glb"));
   for (Entity e : scene.objects())
-    if (scene.registry.get<Name>(e)->value == "Cone") EXPECT_EQ(*scene.registry.get<Transform>(e), Transform{});
+    if (scene.registry.get<Name>(e)->value == "Cone") {
+      EXPECT_EQ(*scene.registry.get<Transform>(e), Transform{});
+    }
 }
 
 TEST(Gltf, SceneRoundTripKeepsObjectsTransformsColoursAndPolygons) {

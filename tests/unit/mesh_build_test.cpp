@@ -40,7 +40,9 @@ void expect_consistent(const Mesh& m, const PolygonFaces& faces) {
     int edges = 0;
     for (auto e : m.edges())
       if (m.to_vertex_handle(m.halfedge_handle(e, 0)) == v || m.from_vertex_handle(m.halfedge_handle(e, 0)) == v) ++edges;
-    if (v.idx() % 97 == 0) ASSERT_EQ(around, edges) << "vertex " << v.idx();  // the full scan on a sample
+    if (v.idx() % 97 == 0) {  // the full scan on a sample
+      ASSERT_EQ(around, edges) << "vertex " << v.idx();
+    }
   }
 }
 

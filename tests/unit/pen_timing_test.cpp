@@ -4,12 +4,16 @@
 // the right camera 0-10 ms after the left.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>  // its flags only
 
 #include "core/error.hpp"
+#include "input/pen/opencv_io.hpp"
 #include "input/pen/pen_samples.hpp"
 #include "input/pen/pen_tracker.hpp"
 #include "test_paths.hpp"
@@ -154,6 +158,35 @@ TEST(PenTiming, RecordingsKeepEachCamerasTimeAndVersionOneIsRead) {
     EXPECT_NE(std::string(e.what()).find("frames.jsonl:1"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("not of one frame pair"), std::string::npos) << e.what();
   }
+}
+
+// A PNG whose header declares 30000 x 30000 (its data a few rows): OpenCV's default bound of a
+// gigapixel let two of them decode for two minutes to an out-of-memory in `calibrate`; airclay's bound
+// of 64 Mpx refuses it at the header.
+std::uint32_t crc32(const unsigned char* data, std::size_t n) {
+  std::uint32_t c = 0xffffffffu;
+  for (std::size_t i = 0; i < n; ++i) {
+    c ^= data[i];
+    for (int k = 0; k < 8; ++k) c = (c >> 1) ^ (0xedb88320u & (0u - (c & 1u)));
+  }
+  return ~c;
+}
+
+TEST(PenFrames, AnImageDeclaringAHugeSizeIsRefusedAtItsHeader) {
+  const auto dir = test::output_dir("pen_huge_png");
+  ASSERT_TRUE(opencv_io::write_image(dir / "small.png", cv::Mat::zeros(10, 10, CV_8U)));
+  std::ifstream in(dir / "small.png", std::ios::binary);
+  std::vector<unsigned char> png((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(png.size(), 33u);
+  // IHDR's width and height (big-endian) at bytes 16-23, its CRC over type and data at 29-32.
+  for (int k = 0; k < 2; ++k)
+    for (int b = 0; b < 4; ++b) png[std::size_t(16 + 4 * k + b)] = (30000u >> (8 * (3 - b))) & 0xffu;
+  const std::uint32_t crc = crc32(png.data() + 12, 17);
+  for (int b = 0; b < 4; ++b) png[std::size_t(29 + b)] = (crc >> (8 * (3 - b))) & 0xffu;
+  std::ofstream(dir / "huge.png", std::ios::binary).write(reinterpret_cast<const char*>(png.data()), std::streamsize(png.size()));
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_TRUE(opencv_io::read_image(dir / "huge.png", cv::IMREAD_GRAYSCALE).empty());
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 2.0);
 }
 
 }  // namespace

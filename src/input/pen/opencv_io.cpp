@@ -2,6 +2,7 @@
 
 #include <dlfcn.h>
 
+#include <cstdlib>
 #include <mutex>
 #include <vector>
 
@@ -37,7 +38,13 @@ const Table& table() {
   static std::mutex mutex;
   static const Table* loaded = nullptr;
   const std::lock_guard lock(mutex);
-  if (!loaded) loaded = load();  // a failure throws and is tried again on the next call
+  if (!loaded) {
+    // OpenCV reads its bound on an image's pixels when imgcodecs loads: 64 Mpx (8192 x 8192, far above
+    // any camera's), not its default of a gigapixel - two small PNGs declaring 30000 x 30000 decoded
+    // for two minutes to an out-of-memory. A bound the user set is kept.
+    ::setenv("OPENCV_IO_MAX_IMAGE_PIXELS", "67108864", 0);
+    loaded = load();  // a failure throws and is tried again on the next call
+  }
   return *loaded;
 }
 

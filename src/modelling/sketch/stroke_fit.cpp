@@ -71,6 +71,11 @@ std::vector<glm::dvec3> resample_stroke(const std::vector<glm::dvec3>& points, d
   if (distinct.size() < 2) return distinct;
   double length = 0;
   for (std::size_t i = 1; i < distinct.size(); ++i) length += glm::length(distinct[i] - distinct[i - 1]);
+  // A stroke is drawn within reach: one asking for more samples than a kilometre's is corrupt, said
+  // before anything is allocated for it (a 1e9 mm stroke ran 13 s to bad_alloc).
+  if (!(length / spacing <= kMaxStrokeSamples))
+    throw InputError("a stroke " + std::to_string(std::llround(length)) + " mm long would take more than " +
+                     std::to_string(kMaxStrokeSamples) + " samples at " + std::to_string(spacing) + " mm");
   const int steps = std::max(1, int(std::ceil(length / spacing)));
   const double step = length / steps;
   std::vector<glm::dvec3> out{distinct.front()};

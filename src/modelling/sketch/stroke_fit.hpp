@@ -38,8 +38,10 @@ struct StrokeFit {
 };
 
 // Evenly spaced points along the polyline through `points` (first and last kept), consecutive
-// duplicates dropped. Throws InputError for a non-finite coordinate.
+// duplicates dropped. Throws InputError for a non-finite coordinate, or a stroke that would take more
+// than kMaxStrokeSamples samples.
 std::vector<glm::dvec3> resample_stroke(const std::vector<glm::dvec3>& points, double spacing_mm);
+constexpr int kMaxStrokeSamples = 1'000'000;
 
 // Throws InputError for fewer than two distinct points or a non-finite coordinate.
 StrokeFit fit_stroke(const std::vector<glm::dvec3>& points, const StrokeFitOptions& options = {});
