@@ -19,6 +19,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev libcgal-demo libcgal-dev libgmp-dev libmpfr-dev
   # tests: a second glTF reader, and the Khronos glTF sample models
   libassimp-dev assimp-testmodels
+  # fuzzing the readers (scripts/fuzz): clang's libFuzzer and sanitizers
+  clang libclang-rt-14-dev
 )
 
 missing=()

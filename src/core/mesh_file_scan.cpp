@@ -305,16 +305,36 @@ void walk_binary_ply(const fs::path& path, std::string_view body, const std::vec
 }
 
 DeclaredContent scan_ply(const fs::path& path, const std::string& text) {
-  if (text.rfind("ply", 0) != 0) fail(path, "not a PLY file (no 'ply' magic)");
-  const std::size_t header_end = text.find("end_header");
-  if (header_end == std::string::npos) fail(path, "truncated: PLY header has no end_header");
-  std::size_t body = text.find('\n', header_end);
+  if (text.rfind("ply\n", 0) != 0 && text.rfind("ply\r\n", 0) != 0) fail(path, "not a PLY file (no 'ply' line first)");
+  // The first line that is end_header and nothing else (OpenMesh's reader looks for the word and read
+  // for ever past "end_header1", logging each line).
+  std::size_t header_end = text.find("\nend_header");
+  while (header_end != std::string::npos) {
+    const std::size_t after = header_end + 11;
+    const std::size_t line_end = std::min(text.find('\n', after), text.size());
+    if (text.find_first_not_of(" \t\r", after) >= line_end) break;
+    header_end = text.find("\nend_header", after);
+  }
+  if (header_end == std::string::npos) fail(path, "truncated: PLY header has no end_header line");
+  // The header is text of a few known keywords (OpenMesh's reader hung on one with bytes it did not
+  // expect): anything else is refused by its line.
+  for (std::size_t i = 0; i < header_end; ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if ((c < 0x20 && c != '\n' && c != '\r' && c != '\t') || c >= 0x7f)
+      fail_at(path, std::size_t(std::count(text.begin(), text.begin() + std::ptrdiff_t(i), '\n')) + 1,
+              "a byte that is not text in the PLY header");
+  }
+  std::size_t body = text.find('\n', header_end + 1);  // the end of the end_header line
   body = body == std::string::npos ? text.size() : body + 1;
   const auto header = content_lines(std::string_view(text).substr(0, header_end), false);
   std::string format;
   std::vector<PlyElement> elements;
   for (const Line& line : header) {
     auto tok = tokens(line.text);
+    if (tok[0] != "ply" && tok[0] != "format" && tok[0] != "comment" && tok[0] != "obj_info" && tok[0] != "element" &&
+        tok[0] != "property")
+      fail_at(path, line.number, "'" + std::string(tok[0].substr(0, 20)) + "' is no PLY header keyword");
+    if (tok[0] == "ply" && line.number != 1) fail_at(path, line.number, "a second 'ply' line");
     if (tok[0] == "format") {
       if (tok.size() != 3 || tok[2] != "1.0") fail_at(path, line.number, "a PLY format line is 'format <kind> 1.0'");
       format = tok[1];

@@ -76,7 +76,10 @@ void build_triangle_soup(const std::filesystem::path& path, const DeclaredConten
     }
     std::array<Mesh::VertexHandle, 3> corners{Mesh::VertexHandle(c[0]), Mesh::VertexHandle(c[1]), Mesh::VertexHandle(c[2])};
     if (mesh.add_face(corners.data(), 3).is_valid()) continue;
-    for (auto& v : corners) v = mesh.add_vertex(mesh.point(v));
+    for (auto& v : corners) {
+      const Vec3 p = mesh.point(v);  // a copy: adding a vertex may move the points
+      v = mesh.add_vertex(p);
+    }
     mesh.add_face(corners.data(), 3);
     ++copied;
   }

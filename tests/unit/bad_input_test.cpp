@@ -175,6 +175,16 @@ TEST(BadInput, PlyThatCrashedOrHungOpenMesh) {
   std::string text = binary_triangle_ply(3, 7);
   expect_input_error(write_file("index.ply", text), {"face 0 uses vertex index 7"});
   EXPECT_EQ(read_mesh(write_file("triangle.ply", binary_triangle_ply(3, 2))).n_faces(), 1u) << "the good one reads";
+  // Found by scripts/fuzz: OpenMesh read for ever past an "end_header1" line, and past header bytes
+  // that are not text (tests/fuzz/corpus/mesh_reader/ply_*).
+  std::string end_header1 = binary_triangle_ply(3, 2);
+  end_header1.replace(end_header1.find("end_header\n"), 11, "end_header1\n");
+  expect_input_error(write_file("end_header1.ply", end_header1), {"no end_header line"});
+  std::string bytes = binary_triangle_ply(3, 2);
+  bytes[bytes.find("element face")] = '\0';
+  expect_input_error(write_file("header_bytes.ply", bytes), {":7:", "not text in the PLY header"});
+  expect_input_error(write_file("keyword.ply", "ply\nformat ascii 1.0\nelemant vertex 1\nend_header\n0 0 0\n"),
+                     {":3:", "'elemant' is no PLY header keyword"});
 }
 
 TEST(BadInput, CountsThatAskForMoreThanTheFileHolds) {
