@@ -79,7 +79,9 @@ TEST(Cues, DisksSitUnderTheirObjectsAndLightUpWhenATipIsInside) {
   size_t touched = 0;
   for (const CaptureSphere& s : after.spheres) {
     touched += s.touched;
-    if (s.touched) EXPECT_EQ(scene.registry.get<Name>(s.entity)->value, "cube");
+    if (s.touched) {
+      EXPECT_EQ(scene.registry.get<Name>(s.entity)->value, "cube");
+    }
   }
   EXPECT_EQ(touched, 1u);
   // Each object's disk batch: three disks (floor, front, side) centred on the sphere's projections.

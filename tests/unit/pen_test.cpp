@@ -162,7 +162,9 @@ TEST(LedBlobs, TiledLabellingFindsWhatTheWholeFrameHas) {
       EXPECT_EQ(tiled[i].area, whole[i].area) << "case " << c << ", blob " << i;
       EXPECT_LT(cv::norm(tiled[i].centre - whole[i].centre), 1e-9) << "case " << c << ", blob " << i;
     }
-    if (c == 2) EXPECT_GT(whole.size(), 100u) << "the noise case has many specks";
+    if (c == 2) {
+      EXPECT_GT(whole.size(), 100u) << "the noise case has many specks";
+    }
   }
 }
 

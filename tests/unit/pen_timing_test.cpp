@@ -46,7 +46,9 @@ double rms_camera_tip(const RigPath& path, bool tell_times) {
     ++n;
   }
   // Told the times, every pair is tracked; as one instant the LEDs off their epipolar lines are lost.
-  if (tell_times) EXPECT_EQ(n, int(path.seconds * path.fps));
+  if (tell_times) {
+    EXPECT_EQ(n, int(path.seconds * path.fps));
+  }
   return std::sqrt(sum / std::max(n, 1));
 }
 
@@ -100,7 +102,9 @@ TEST(PenTiming, SamplesAtTheSensorsRateBetweenFrames) {
   int n_frames = 0, n_between = 0;
   const PenSample* last_frame = nullptr;
   for (std::size_t i = 0; i < samples.size(); ++i) {
-    if (i > 0) EXPECT_GT(samples[i].t, samples[i - 1].t);
+    if (i > 0) {
+      EXPECT_GT(samples[i].t, samples[i - 1].t);
+    }
     const PenSample& s = samples[i];
     const glm::dvec3 truth = rig_pose(path, s.t).tip;
     if (s.t < 0.5 || s.quality != PenQuality::Tracked) continue;

@@ -90,8 +90,12 @@ TEST(OffAxis, ParallaxFollowsTheFormulaAndItsSign) {
     const glm::dvec3 q{40, -25, 800 - z};
     const double measured = (ndc(v.eye[1], q).x - ndc(v.eye[0], q).x) * width_px / 2;  // right minus left
     EXPECT_NEAR(measured, parallax_pixels(p, z, width_px), 1e-9) << z;
-    if (z < p.convergence) EXPECT_LT(measured, 0) << "crossed in front of the screen";
-    if (z > p.convergence) EXPECT_GT(measured, 0) << "uncrossed behind it";
+    if (z < p.convergence) {
+      EXPECT_LT(measured, 0) << "crossed in front of the screen";
+    }
+    if (z > p.convergence) {
+      EXPECT_GT(measured, 0) << "uncrossed behind it";
+    }
   }
 }
 

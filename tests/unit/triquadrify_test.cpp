@@ -48,7 +48,9 @@ void expect_partition(const Triquadrified& t, int n) {
     units += int(p.size()) - 2;
     for (std::size_t k = 0; k < p.size(); ++k) {
       ++seen[std::size_t(p[k])];
-      if (k > 0) EXPECT_LT(p[k - 1], p[k]);
+      if (k > 0) {
+        EXPECT_LT(p[k - 1], p[k]);
+      }
     }
   }
   EXPECT_EQ(units, n - 2);
