@@ -101,7 +101,6 @@ int run_boolean(const BooleanCliOptions& options) {
                        std::to_string(crossing->faces.first) + " and " + std::to_string(crossing->faces.second) +
                        "); a Boolean of it would carry the crossing along (--allow-self-intersections to go on anyway)");
   if (failed) std::rethrow_exception(failed);
-  if (all) fs::create_directories(options.output);
   made_folder.folder.clear();  // results are written now: the folder stays whatever comes
   nlohmann::json j{{"a", options.a}, {"b", options.b}, {"results", nlohmann::json::object()}};
   int not_made = 0;

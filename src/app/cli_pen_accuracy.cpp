@@ -9,6 +9,7 @@
 #include <fstream>
 #include <future>
 #include <iostream>
+#include <optional>
 #include <sstream>
 
 #include "app/commands.hpp"
@@ -57,10 +58,13 @@ struct PlayOptions {
   double gap_from = -1, gap_to = -1;
   double from = 0.5;
   bool truth_trembles = false;
+  StereoCameras cameras = StereoCameras::example();
+  std::optional<SensorOptions> sensors;  // the sensor unit, when not the rig's default one
 };
 Run play(const RigPath& path, const TrackOptions& options, const PenGeometry& pen = {}, const PlayOptions& how = {}) {
   const double gap_from = how.gap_from, gap_to = how.gap_to;
-  CameraSeries fused_series = track_rig(path, StereoCameras::example(), pen);
+  CameraSeries fused_series = track_rig(path, how.cameras, pen, !how.sensors);
+  if (how.sensors) fused_series.inertial = synthetic_inertial(path, how.cameras, *how.sensors);
   for (std::size_t i = 0; i < fused_series.t.size(); ++i)
     if (fused_series.t[i] >= gap_from && fused_series.t[i] < gap_to) fused_series.seen[i].reset();
   CameraSeries cameras_series = fused_series;
@@ -74,7 +78,7 @@ Run play(const RigPath& path, const TrackOptions& options, const PenGeometry& pe
   for (std::size_t i = 0; i < fused.size(); ++i) {
     ++r.frames;
     const double t = fused[i].t;
-    const glm::dvec3 truth = rig_pose(steady, t).tip;  // where the hand means the tip to be
+    const glm::dvec3 truth = rig_pose(steady, t, how.cameras.world_to_camera).tip;  // where the hand means the tip to be
     if (t >= gap_from && t < gap_to) {
       r.gap_fused = std::max(r.gap_fused, glm::length(fused[i].tip - truth));
       r.gap_cameras = std::max(r.gap_cameras, glm::length(alone[i].tip - truth));
@@ -229,9 +233,10 @@ int run_pen_accuracy(const PenAccuracyCliOptions& options) {
      << "unless said. Frames tracked of 120; RMS tip error from 0.5 s on (mm).\n\n"
      << "| case | tracked | raw | with sensors |\n|---|---|---|---|\n";
   {
-    const StereoCameras other = StereoCameras::other_example();
-    SensorOptions unit;
-    unit.rate = 200, unit.gyro_bias = 0.02, unit.gyro_noise = 0.01, unit.accel_noise = 0.1;
+    PlayOptions other;
+    other.cameras = StereoCameras::other_example();
+    other.sensors = SensorOptions{};
+    other.sensors->rate = 200, other.sensors->gyro_bias = 0.02, other.sensors->gyro_noise = 0.01, other.sensors->accel_noise = 0.1;
     RigPath square;
     square.kind = "square", square.depth = 500, square.seconds = 4;
     std::vector<std::pair<std::string, RigPath>> cases{{"the square", square}};
@@ -248,21 +253,8 @@ int run_pen_accuracy(const PenAccuracyCliOptions& options) {
     line.kind = "line";
     cases.emplace_back("the bent tip's line", line);
     for (const auto& [name, path] : cases) {
-      CameraSeries series = track_rig(path, other, PenGeometry{}, false);
-      series.inertial = synthetic_inertial(path, other, unit);
-      const std::vector<PenSample> out = replay(series, track);
-      double raw = 0, fused = 0;
-      int n = 0, tracked = 0;
-      for (const PenSample& s : out) {
-        if (!s.camera_tip || s.quality != PenQuality::Tracked) continue;
-        ++tracked;
-        if (s.t < 0.5) continue;
-        const glm::dvec3 truth = rig_pose(path, s.t, other.world_to_camera).tip;
-        raw += std::pow(glm::length(*s.camera_tip - truth), 2), fused += std::pow(glm::length(s.tip - truth), 2), ++n;
-      }
-      n = std::max(n, 1);
-      md << "| " << name << " | " << tracked << " of " << out.size() << " | " << mm(std::sqrt(raw / n)) << " | "
-         << mm(std::sqrt(fused / n)) << " |\n";
+      const Run r = play(path, track, {}, other);
+      md << "| " << name << " | " << r.tracked << " of " << r.frames << " | " << mm(r.raw_rms) << " | " << mm(r.fused_rms) << " |\n";
     }
   }
   md << "\nThe rig's synthetic frames all the same: no recordings from real cameras of another maker exist here.\n\n";

@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
@@ -53,6 +54,16 @@ Mesh read_mesh(const std::filesystem::path& path) {
                    " faces dropped: non-manifold (complex) edges, repeated or degenerate vertices");
 }
 
+namespace {
+std::optional<Mesh::VertexHandle> first_non_finite_vertex(const Mesh& mesh) {
+  for (auto v : mesh.vertices()) {
+    const Vec3& p = mesh.point(v);
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) return v;
+  }
+  return std::nullopt;
+}
+}  // namespace
+
 // An OFF or OBJ file as the scan parsed it: its points in full precision, its faces in one pass.
 void build_scanned(const std::filesystem::path& path, const DeclaredContent& declared, Mesh& mesh) {
   reserve_vertices_on_huge_pages(mesh, declared.points.size());
@@ -60,7 +71,7 @@ void build_scanned(const std::filesystem::path& path, const DeclaredContent& dec
   if (add_polygon_faces(mesh, declared.polygons) == FacesAdded::SomeRefused) throw_faces_dropped(path, declared, mesh);
 }
 
-// A binary STL as the scan parsed it: a triangle soup whose corners at one position were merged. A
+// An STL as the scan parsed it: a triangle soup whose corners at one position were merged. A
 // triangle the merged vertices cannot take (an edge used twice the same way, where soups of several
 // shells touch) gets copies of its corners, as OpenMesh's own STL reader does; one with a repeated
 // corner has no area and is left out (said once).
@@ -103,15 +114,15 @@ void read_mesh(const std::filesystem::path& path, Mesh& mesh) {
   const DeclaredContent declared = scan_mesh_file(path);
   mesh.clear();
   for (const std::string& note : declared.notes) log::warn(path.string() + ": " + note);
-  if (declared.format == MeshFormat::Stl && !declared.points.empty()) {
+  if (declared.format == MeshFormat::Stl) {
     build_triangle_soup(path, declared, mesh);
     return;
   }
-  if (!declared.points.empty()) {  // parsed by the scan
+  if (declared.format != MeshFormat::Ply) {  // OFF and OBJ, parsed by the scan
     build_scanned(path, declared, mesh);
     return;
   }
-  // PLY and STL: OpenMesh reads them, and what it read is checked against what the scan found.
+  // PLY: OpenMesh reads it, and what it read is checked against what the scan found.
   OpenMesh::IO::Options options;
   if (!OpenMesh::IO::read_mesh(mesh, path.string(), options))
     throw InputError(path.string() + ": OpenMesh could not read the file");
@@ -134,11 +145,8 @@ void read_mesh(const std::filesystem::path& path, Mesh& mesh) {
     throw InputError(path.string() + ": read " + std::to_string(mesh.n_vertices()) + " of the " +
                      std::to_string(*declared.vertices) + " vertices the file declares");
   if (mesh.n_faces() != declared.faces) throw_faces_dropped(path, declared, mesh);
-  for (auto v : mesh.vertices()) {
-    const auto& p = mesh.point(v);
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
-      throw InputError(path.string() + ": vertex " + std::to_string(v.idx()) + " has a non-finite coordinate");
-  }
+  if (const auto v = first_non_finite_vertex(mesh))
+    throw InputError(path.string() + ": vertex " + std::to_string(v->idx()) + " has a non-finite coordinate");
   mesh.update_normals();
 }
 
@@ -148,13 +156,11 @@ void check_mesh_output(const std::filesystem::path& path) {
 
 void write_mesh(const Mesh& mesh, const std::filesystem::path& path) {
   silence_openmesh_messages();
-  check_mesh_output(path);
   // A result with a non-finite point is broken, never written as if it were one.
-  for (auto v : mesh.vertices()) {
-    const auto& p = mesh.point(v);
-    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
-      throw InputError(path.string() + ": not written: vertex " + std::to_string(v.idx()) + " of the result is not finite (" +
-                       std::to_string(p[0]) + ", " + std::to_string(p[1]) + ", " + std::to_string(p[2]) + ")");
+  if (const auto v = first_non_finite_vertex(mesh)) {
+    const Vec3& p = mesh.point(*v);
+    throw InputError(path.string() + ": not written: vertex " + std::to_string(v->idx()) + " of the result is not finite (" +
+                     std::to_string(p[0]) + ", " + std::to_string(p[1]) + ", " + std::to_string(p[2]) + ")");
   }
   if (is_gltf_path(path)) {
     GltfScene scene;

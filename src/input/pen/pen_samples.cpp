@@ -7,10 +7,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <random>
 #include <deque>
+#include <filesystem>
 #include <future>
+#include <random>
 
 #include "input/pen/opencv_io.hpp"
 #include "input/pen/pen_tracker.hpp"
@@ -321,8 +321,8 @@ std::vector<PenSample> replay(const CameraSeries& series, const TrackOptions& op
     sum += fusion.innovation_cost();
     ++(s.quality == PenQuality::Tracked ? r.tracked : s.quality == PenQuality::Predicted ? r.predicted : r.lost);
     out.push_back(s);
-    r.between_frames = out.size() - r.frames;
   }
+  r.between_frames = out.size() - r.frames;
   r.dropped_sensor_samples = fusion.dropped_samples();
   r.rejected_camera_tips = fusion.rejected_tips();
   if (report) *report = r;

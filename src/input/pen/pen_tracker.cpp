@@ -33,6 +33,10 @@ void PenTracker::learn_ambient(const std::vector<LedCandidate>& unused) {
   });
 }
 
+bool PenTracker::recent(const LedSeen& seen, double t) const {
+  return seen.known && t - seen.t > 0 && t - seen.t <= options_.velocity_seconds;
+}
+
 double PenTracker::exposure_slack_px(const FramePair& frames) const {
   const double apart = std::abs(frames.t_right - frames.t_left);
   if (apart <= 0) return 0;
@@ -63,7 +67,7 @@ glm::dvec3 PenTracker::align_exposures(LedReading& reading, const std::vector<Le
   glm::dvec3 assumed(0.0);
   for (std::size_t i = 0; i < reading.leds.size(); ++i) {
     const LedSeen& before = led_seen_[std::size_t(reading.leds[i].led)];
-    if (!before.known || !(t - before.t > 0 && t - before.t <= options_.velocity_seconds)) continue;
+    if (!recent(before, t)) continue;
     const LedCandidate& c = candidates[std::size_t(reading.candidates[i])];
     // The velocity at the pair's time: the mean over the last interval (from the LED's last position
     // to where it is now) plus half the interval's change of it, from the interval before (a hand's
@@ -108,7 +112,8 @@ std::optional<TipEstimate> PenTracker::track(const FramePair& frames) {
   // Cameras apart and the LEDs' velocity not known (the pen came into view, or was lost while moving
   // fast): the LEDs may lie as far off their epipolar lines as the fastest stroke takes them.
   const double exposures_apart = std::abs(frames.t_right - frames.t_left);
-  if (!found.reading && exposures_apart > 0) {
+  const bool apart = exposures_apart > 0;
+  if (!found.reading && apart) {
     pair_blobs(options_.epipolar_tolerance_px +
                cameras_.camera_matrix[0](0, 0) * options_.fastest_mm_s * exposures_apart / options_.nearest_mm);
     found = identify_pen_leds(candidates, pen_, last_, options_.identification);
@@ -121,7 +126,6 @@ std::optional<TipEstimate> PenTracker::track(const FramePair& frames) {
   // Partial LEDs: a blob merged with a lamp's (an LED passing within a few pixels of it put the tip
   // 1-3 mm off) or half covered is larger or smaller than the pen's other LEDs at about the same depth.
   LedReading reading = *found.reading;
-  const bool apart = frames.t_right != frames.t_left;
   const glm::dvec3 assumed_velocity = apart ? align_exposures(reading, candidates, left, right, frames) : glm::dvec3(0.0);
   std::vector<char> partial(reading.leds.size(), 0);
   if (reading.leds.size() >= 3) {
@@ -156,9 +160,9 @@ std::optional<TipEstimate> PenTracker::track(const FramePair& frames) {
   since_seen_ = 0;
   for (const VisibleLed& led : reading.leds) {
     LedSeen& s = led_seen_[std::size_t(led.led)];
-    const bool recent = s.known && frames.t() - s.t > 0 && frames.t() - s.t <= options_.velocity_seconds;
-    s.velocity = recent ? (led.position - s.position) / (frames.t() - s.t) : glm::dvec3(0.0);
-    s = {frames.t(), led.position, s.velocity, true, recent};
+    const bool moving = recent(s, frames.t());
+    const glm::dvec3 velocity = moving ? (led.position - s.position) / (frames.t() - s.t) : glm::dvec3(0.0);
+    s = {frames.t(), led.position, velocity, true, moving};
   }
   // What the pen is not, while it is tracked: the room's lights (and ghosts) that stay put are learnt.
   std::vector<LedCandidate> unused;

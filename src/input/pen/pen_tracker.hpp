@@ -90,6 +90,8 @@ class PenTracker {
     bool known = false, moving = false;  // moving: velocity is known
   };
   std::array<LedSeen, 4> led_seen_{};
+  // Whether `seen` is recent enough at time t to give a velocity from (and not of this instant).
+  bool recent(const LedSeen& seen, double t) const;
   std::string failure_;
   std::size_t last_candidates_ = 0;
 };
