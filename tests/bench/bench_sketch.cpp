@@ -10,6 +10,7 @@
 #include "interaction/sketch_tool.hpp"
 
 #include "modelling/sketch/network_editing.hpp"
+#include "modelling/sketch/stroke_fit.hpp"
 #include "modelling/sketch/network_faces.hpp"
 #include "modelling/sketch/network_surface.hpp"
 #include "unit/sketch_strokes.hpp"
@@ -134,6 +135,23 @@ void BM_SketchFindFaces(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(find_faces(network));
 }
 BENCHMARK(BM_SketchFindFaces)->Unit(benchmark::kMillisecond);
+
+// A stroke's P-spline fit, `samples` 2 mm steps of a wandering 3D stroke with a 0.5 mm tremor, to
+// 0.2 mm, through the banded normal equations (docs/benchmarks.md: against the dense m x n system
+// they replaced, one fit each on 2026-12-25, 12 to 19 times faster).
+void BM_SketchFitStroke(benchmark::State& state) {
+  std::vector<glm::dvec3> points;
+  for (int i = 0; i <= int(state.range(0)); ++i) {
+    const double s = i * 2.0, a = s / 40.0;
+    points.push_back({s * 0.3 + 30 * std::cos(a), 30 * std::sin(a), 20 * std::sin(a / 3) + 0.5 * std::sin(s / 3)});
+  }
+  StrokeFitOptions options;
+  options.tolerance_mm = 0.2;
+  std::size_t control = 0;
+  for (auto _ : state) control = fit_stroke(points, options).curve.control_points().size();
+  state.counters["control_points"] = double(control);
+}
+BENCHMARK(BM_SketchFitStroke)->Arg(500)->Arg(2000)->Arg(8000)->Arg(32000)->Unit(benchmark::kMillisecond);
 
 // Issue 30's bound: a thousand scribbled strokes (thousands of curves, faces through their nodes
 // many times) are surfaced or refused within about a second, never searched for minutes.

@@ -90,7 +90,7 @@ TEST(CurveNetwork, OversketchingRedrawsThePartOfACurveBetweenTheStrokesEnds) {
   const auto& points = network.curve(0).points;
   EXPECT_LT(project_to_polyline(points, {100, 10, 0}).distance, 0.5);
   EXPECT_LT(project_to_polyline(points, {20, 0, 0}).distance, 1e-9);
-  EXPECT_EQ(points.front(), glm::dvec3(0, 0, 0));
+  EXPECT_LT(glm::length(points.front() - glm::dvec3(0, 0, 0)), 1e-9) << "the start kept (to the fit's rounding)";
 }
 
 TEST(CurveNetwork, DeletingACurveDissolvesTheNodesItLeavesBetweenTwoCurves) {

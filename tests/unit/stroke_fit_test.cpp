@@ -2,6 +2,8 @@
 // tolerance, denoising of a trembling stroke, bad input.
 #include <gtest/gtest.h>
 
+#include <Eigen/Dense>
+
 #include <cmath>
 #include <iostream>
 #include <random>
@@ -66,6 +68,54 @@ TEST(StrokeFit, TheCurveIsAPartitionOfUnityAndInterpolatesItsEnds) {
   for (auto& p : shifted) p += glm::dvec3(5, -1, 2);
   const StrokeCurve s(shifted);
   for (double u : {0.1, 0.33, 0.5, 0.77, 0.99}) EXPECT_LT(glm::length(s.at(u) - c.at(u) - glm::dvec3(5, -1, 2)), 1e-12) << u;
+}
+
+// The fit's banded normal equations against the dense least-squares system they stand for
+// (A^T A + lambda D^T D) c = A^T p, built here row by row from the curve's own basis.
+TEST(StrokeFit, TheBandedSolveIsTheDenseLeastSquaresSolution) {
+  std::vector<glm::dvec3> drawn;
+  for (int i = 0; i < 300; ++i) {
+    const double a = 2 * M_PI * i / 299;
+    drawn.push_back({40 * std::cos(a) + 0.4 * std::sin(9 * a), 40 * std::sin(a), 10 * std::sin(3 * a)});
+  }
+  StrokeFitOptions options;
+  options.tolerance_mm = 0.05;  // several doublings
+  const StrokeFit f = fit_stroke(drawn, options);
+  const std::vector<glm::dvec3> samples = resample_stroke(drawn, options.spacing_mm);
+  const int m = int(samples.size()), n = int(f.curve.control_points().size());
+  ASSERT_GT(n, 16);
+  // Column j of A: the curve through the unit control point j, at each sample's parameter.
+  Eigen::MatrixXd a(m, n), p(m, 3);
+  for (int j = 0; j < n; ++j) {
+    std::vector<glm::dvec3> unit(std::size_t(n), glm::dvec3(0.0));
+    unit[std::size_t(j)] = {1, 0, 0};
+    const StrokeCurve basis(unit);
+    for (int i = 0; i < m; ++i) a(i, j) = basis.at(double(i) / (m - 1)).x;
+  }
+  for (int i = 0; i < m; ++i) p.row(i) << samples[std::size_t(i)].x, samples[std::size_t(i)].y, samples[std::size_t(i)].z;
+  Eigen::MatrixXd d = Eigen::MatrixXd::Zero(n - 2, n);
+  for (int r = 0; r + 2 < n; ++r) d(r, r) = 1, d(r, r + 1) = -2, d(r, r + 2) = 1;
+  const double lambda = options.smoothing * double(m) / n;
+  const Eigen::MatrixXd dense = (a.transpose() * a + lambda * d.transpose() * d).ldlt().solve(a.transpose() * p);
+  double worst = 0;
+  for (int j = 0; j < n; ++j)
+    worst = std::max(worst, glm::length(f.curve.control_points()[std::size_t(j)] - glm::dvec3(dense(j, 0), dense(j, 1), dense(j, 2))));
+  EXPECT_LT(worst, 1e-8) << n << " control points";
+}
+
+// Strokes nobody draws within reach are refused before anything is allocated for them: a spike to 198 m
+// (a fuzzed network's, which took minutes and gigabytes) and a point a billion kilometres away.
+TEST(StrokeFit, StrokesBeyondReachAreRefused) {
+  try {
+    fit_stroke({{0, 0, 0}, {0, 0, 198'000}, {0, 0, 1}});
+    ADD_FAILURE() << "a 396 m stroke was fitted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("396 m long"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(fit_stroke({{0, 0, 0}, {1e15, 0, 0}}), InputError);
+  EXPECT_THROW(fit_stroke({{1e12, 0, 0}, {1e12, 1, 0}}), InputError);
+  const StrokeFit long_one = fit_stroke({{0, 0, 0}, {150'000, 0, 0}});  // 150 m: long, but within the bound
+  EXPECT_LT(long_one.max_deviation_mm, 1e-6);
 }
 
 TEST(StrokeFit, BadStrokesAreRefused) {

@@ -4,10 +4,12 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <unordered_map>
 
 #include "core/error.hpp"
 #include "modelling/sketch/free_nodes.hpp"
 #include "modelling/sketch/polyline.hpp"
+#include "modelling/tolerance_grid.hpp"
 
 namespace airclay {
 namespace {
@@ -246,6 +248,8 @@ std::vector<Attachment> crossings(const CurveNetwork& network, const std::vector
 // Where the stroke crosses itself (a figure eight, a star drawn in one go): pairs of its points
 // nearer than half the snap distance that lie more than four snap distances apart along it (round
 // a loop's seam too), the nearest pair of each such meeting. Both passes become one node.
+constexpr std::size_t kMaxSelfCrossingPairs = 4'000'000;
+
 std::vector<std::pair<double, double>> self_crossings(const std::vector<glm::dvec3>& stroke, double snap, bool closed) {
   const std::vector<double> along = polyline_alongs(stroke);
   const double length = along.back();
@@ -254,24 +258,48 @@ std::vector<std::pair<double, double>> self_crossings(const std::vector<glm::dve
     std::size_t i, j;
   };
   std::vector<Candidate> candidates;
-  // Pairs within snap / 2 found by a sweep along x (a long stroke has thousands of points).
-  std::vector<std::size_t> by_x(stroke.size());
-  for (std::size_t i = 0; i < by_x.size(); ++i) by_x[i] = i;
-  std::sort(by_x.begin(), by_x.end(), [&](std::size_t a, std::size_t b) { return stroke[a].x < stroke[b].x; });
-  for (std::size_t u = 0; u < by_x.size(); ++u)
-    for (std::size_t w = u + 1; w < by_x.size() && stroke[by_x[w]].x - stroke[by_x[u]].x < snap / 2; ++w) {
-      const std::size_t i = std::min(by_x[u], by_x[w]), j = std::max(by_x[u], by_x[w]);
-      const double apart = along[j] - along[i];
-      if (apart <= 4 * snap || (closed && length - apart <= 4 * snap)) continue;
-      const double d = glm::length(stroke[j] - stroke[i]);
-      if (d < snap / 2) candidates.push_back({d, i, j});
-    }
-  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) { return a.distance < b.distance; });
+  // Pairs within snap / 2 found through cells that wide: each point meets only its neighbours' points,
+  // also when the stroke runs along an axis (a sweep along x met every point of a stroke along z).
+  const double cell = snap / 2;
+  std::unordered_map<GridCell, std::vector<std::size_t>, GridCellHash> cells;
+  auto cell_of = [&](const glm::dvec3& p) { return grid_cell(Vec3(p.x, p.y, p.z), cell); };
+  for (std::size_t i = 0; i < stroke.size(); ++i) cells[cell_of(stroke[i])].push_back(i);
+  for (std::size_t j = 0; j < stroke.size(); ++j)
+    for_each_neighbour_cell(cell_of(stroke[j]), [&](const GridCell& c) {
+      const auto found = cells.find(c);
+      if (found == cells.end()) return;
+      for (std::size_t i : found->second) {
+        if (i >= j) continue;
+        const double apart = along[j] - along[i];
+        if (apart <= 4 * snap || (closed && length - apart <= 4 * snap)) continue;
+        const double d = glm::length(stroke[j] - stroke[i]);
+        if (d < snap / 2) candidates.push_back({d, i, j});
+      }
+      // A stroke wound round one small place thousands of times: refused, not searched for hours.
+      if (candidates.size() > kMaxSelfCrossingPairs)
+        throw InputError("a stroke passes near itself more than " + std::to_string(kMaxSelfCrossingPairs) +
+                         " times (drawn over and over in one place)");
+    });
+  std::sort(candidates.begin(), candidates.end(), [](const Candidate& a, const Candidate& b) {
+    return a.distance < b.distance || (a.distance == b.distance && std::make_pair(a.i, a.j) < std::make_pair(b.i, b.j));
+  });
+  // The nearest pair of each meeting, the others within 2 snap along both passes of it dropped; the
+  // kept ones in cells 2 snap wide on the (along i, along j) plane, so each check looks at nine cells.
   std::vector<std::pair<double, double>> out;
+  std::unordered_map<GridCell, std::vector<std::size_t>, GridCellHash> kept;
+  auto plane_cell = [&](double a, double b) { return grid_cell(Vec3(a, b, 0), 2 * snap); };
   for (const Candidate& c : candidates) {
+    const double a = along[c.i], b = along[c.j];
+    const GridCell at = plane_cell(a, b);
     bool known = false;
-    for (const auto& [a, b] : out) known = known || (std::abs(a - along[c.i]) < 2 * snap && std::abs(b - along[c.j]) < 2 * snap);
-    if (!known) out.push_back({along[c.i], along[c.j]});
+    for (std::int64_t dx = -1; dx <= 1 && !known; ++dx)
+      for (std::int64_t dy = -1; dy <= 1 && !known; ++dy)
+        if (const auto found = kept.find(GridCell{at[0] + dx, at[1] + dy, at[2]}); found != kept.end())
+          for (std::size_t k : found->second)
+            known = known || (std::abs(out[k].first - a) < 2 * snap && std::abs(out[k].second - b) < 2 * snap);
+    if (known) continue;
+    kept[at].push_back(out.size());
+    out.push_back({a, b});
   }
   return out;
 }

@@ -1,6 +1,7 @@
 #include "modelling/sketch/stroke_fit.hpp"
 
 #include <Eigen/Dense>
+#include <Eigen/Sparse>
 
 #include <algorithm>
 #include <cmath>
@@ -38,9 +39,14 @@ int basis(int n, double u, double w[4]) {
   return span;  // control points span .. span + 3
 }
 
+// Finite, and within a thousand kilometres: a drawing's cells and lengths stay well inside a double's
+// and an index's range.
 void check_finite(const std::vector<glm::dvec3>& points) {
-  for (const glm::dvec3& p : points)
+  for (const glm::dvec3& p : points) {
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) throw InputError("a stroke point is not a finite number");
+    if (std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}) > kMaxStrokeCoordinate)
+      throw InputError("a stroke point is more than 1000 km from the origin");
+  }
 }
 
 }  // namespace
@@ -71,11 +77,11 @@ std::vector<glm::dvec3> resample_stroke(const std::vector<glm::dvec3>& points, d
   if (distinct.size() < 2) return distinct;
   double length = 0;
   for (std::size_t i = 1; i < distinct.size(); ++i) length += glm::length(distinct[i] - distinct[i - 1]);
-  // A stroke is drawn within reach: one asking for more samples than a kilometre's is corrupt, said
+  // A stroke is drawn within reach: one asking for more samples than 200 m of it is corrupt, said
   // before anything is allocated for it (a 1e9 mm stroke ran 13 s to bad_alloc).
   if (!(length / spacing <= kMaxStrokeSamples))
-    throw InputError("a stroke " + std::to_string(std::llround(length)) + " mm long would take more than " +
-                     std::to_string(kMaxStrokeSamples) + " samples at " + std::to_string(spacing) + " mm");
+    throw InputError("a stroke " + std::to_string(std::llround(length / 1000)) + " m long would take more than " +
+                     std::to_string(kMaxStrokeSamples) + " samples (strokes are drawn within reach)");
   const int steps = std::max(1, int(std::ceil(length / spacing)));
   const double step = length / steps;
   std::vector<glm::dvec3> out{distinct.front()};
@@ -100,23 +106,49 @@ StrokeFit fit_stroke(const std::vector<glm::dvec3>& points, const StrokeFitOptio
   for (int i = 1; i < m; ++i) fit.length_mm += glm::length(samples[std::size_t(i)] - samples[std::size_t(i - 1)]);
   Eigen::MatrixXd p(m, 3);
   for (int i = 0; i < m; ++i) p.row(i) << samples[std::size_t(i)].x, samples[std::size_t(i)].y, samples[std::size_t(i)].z;
-  // Evenly resampled: the samples' parameters are evenly spaced too (chord length).
+  // Evenly resampled: the samples' parameters are evenly spaced too (chord length). Each sample
+  // touches four control points, so the normal equations are banded (seven diagonals): assembled and
+  // solved in O(samples + control points) a round, where the dense m x n system took O(m n^2) time
+  // and m n memory (a 400 m stroke asked for 800 MB).
+  struct Row {
+    int first;
+    double w[4];
+  };
+  std::vector<Row> rows(std::size_t(m), Row{});
   for (int n = 4;; n = std::min(2 * n, options.max_control_points)) {
-    Eigen::MatrixXd a = Eigen::MatrixXd::Zero(m, n);
+    Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(n, 3);
+    std::vector<Eigen::Triplet<double>> entries;
+    entries.reserve(std::size_t(16 * m + 9 * n));
     for (int i = 0; i < m; ++i) {
-      double w[4];
-      const int first = basis(n, m > 1 ? double(i) / (m - 1) : 0.0, w);
-      for (int j = 0; j < 4; ++j) a(i, first + j) = w[j];
+      Row& r = rows[std::size_t(i)];
+      r.first = basis(n, m > 1 ? double(i) / (m - 1) : 0.0, r.w);
+      for (int a = 0; a < 4; ++a) {
+        rhs.row(r.first + a) += r.w[a] * p.row(i);
+        for (int b = 0; b < 4; ++b) entries.emplace_back(r.first + a, r.first + b, r.w[a] * r.w[b]);
+      }
     }
-    Eigen::MatrixXd d = Eigen::MatrixXd::Zero(std::max(0, n - 2), n);
-    for (int r = 0; r + 2 < n; ++r) d(r, r) = 1, d(r, r + 1) = -2, d(r, r + 2) = 1;
-    const double lambda = options.smoothing * double(m) / n;
-    const Eigen::MatrixXd c = (a.transpose() * a + lambda * d.transpose() * d).ldlt().solve(a.transpose() * p);
+    // The penalty: lambda |D c|^2 with D's rows the second differences (1, -2, 1).
+    const double lambda = options.smoothing * double(m) / n, second[3] = {1, -2, 1};
+    for (int r = 0; r + 2 < n; ++r)
+      for (int a = 0; a < 3; ++a)
+        for (int b = 0; b < 3; ++b) entries.emplace_back(r + a, r + b, lambda * second[a] * second[b]);
+    Eigen::SparseMatrix<double> normal(n, n);
+    normal.setFromTriplets(entries.begin(), entries.end());
+    const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(normal);
+    if (solver.info() != Eigen::Success) throw InputError("a stroke could not be fitted (its samples are degenerate)");
+    const Eigen::MatrixXd c = solver.solve(rhs);
     std::vector<glm::dvec3> control(std::size_t(n), glm::dvec3(0.0));
     for (int j = 0; j < n; ++j) control[std::size_t(j)] = {c(j, 0), c(j, 1), c(j, 2)};
-    const Eigen::MatrixXd residual = a * c - p;
-    fit.max_deviation_mm = residual.rowwise().norm().maxCoeff();
-    fit.rms_deviation_mm = std::sqrt(residual.rowwise().squaredNorm().mean());
+    double worst = 0, squares = 0;
+    for (int i = 0; i < m; ++i) {
+      const Row& r = rows[std::size_t(i)];
+      glm::dvec3 on(0.0);
+      for (int a = 0; a < 4; ++a) on += r.w[a] * control[std::size_t(r.first + a)];
+      const double d2 = glm::dot(on - samples[std::size_t(i)], on - samples[std::size_t(i)]);
+      worst = std::max(worst, d2), squares += d2;
+    }
+    fit.max_deviation_mm = std::sqrt(worst);
+    fit.rms_deviation_mm = std::sqrt(squares / m);
     fit.curve = StrokeCurve(std::move(control));
     // n past m would interpolate noise; the tolerance or the cap ends it.
     if (fit.max_deviation_mm <= options.tolerance_mm || n >= options.max_control_points || n >= m) return fit;

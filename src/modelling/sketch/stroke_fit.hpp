@@ -38,10 +38,12 @@ struct StrokeFit {
 };
 
 // Evenly spaced points along the polyline through `points` (first and last kept), consecutive
-// duplicates dropped. Throws InputError for a non-finite coordinate, or a stroke that would take more
-// than kMaxStrokeSamples samples.
+// duplicates dropped. Throws InputError for a non-finite coordinate or one past kMaxStrokeCoordinate,
+// or a stroke that would take more than kMaxStrokeSamples samples (200 m at the default spacing: a
+// stroke is drawn within reach).
 std::vector<glm::dvec3> resample_stroke(const std::vector<glm::dvec3>& points, double spacing_mm);
-constexpr int kMaxStrokeSamples = 1'000'000;
+constexpr int kMaxStrokeSamples = 100'000;
+constexpr double kMaxStrokeCoordinate = 1e9;  // mm
 
 // Throws InputError for fewer than two distinct points or a non-finite coordinate.
 StrokeFit fit_stroke(const std::vector<glm::dvec3>& points, const StrokeFitOptions& options = {});
