@@ -4,6 +4,7 @@
 #include <fstream>
 
 #include "core/atomic_file.hpp"
+#include "core/input_file.hpp"
 #include "core/json_text.hpp"
 #include "core/error.hpp"
 
@@ -24,8 +25,8 @@ std::vector<fs::path> config_files() {
 }
 
 nlohmann::json read_config_object(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) return nlohmann::json::object();
+  if (!fs::exists(path)) return nlohmann::json::object();
+  std::ifstream in = open_input_file(path, "a config file");
   const nlohmann::json j = parse_json(in, path.string());
   if (!j.is_object()) throw InputError(path.string() + ": not a JSON object");
   return j;

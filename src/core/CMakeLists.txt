@@ -3,6 +3,7 @@ add_library(airclay_core STATIC
   bvh.cpp
   deformation_files.cpp
   gltf_io.cpp
+  input_file.cpp
   json_text.cpp
   log.cpp
   math.cpp

@@ -6,14 +6,14 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 
 namespace airclay {
 namespace {
 
 // Every number of the file, in order, skipping # comments.
 std::vector<double> numbers(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path.string() + ": cannot open it");
+  std::ifstream in = open_input_file(path, "a selection or transform file");
   std::vector<double> out;
   std::string line;
   for (int n = 1; std::getline(in, line); ++n) {

@@ -15,6 +15,8 @@
 
 #include "core/atomic_file.hpp"
 #include "core/error.hpp"
+#include "core/input_file.hpp"
+#include "core/mesh_file_scan.hpp"
 #include "core/mesh_build.hpp"
 #include "core/polygon.hpp"
 
@@ -46,12 +48,7 @@ bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, in
 }
 
 tinygltf::Model load_model(const fs::path& path) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) fail(path, "no such file");
-  if (fs::is_directory(path, ec)) fail(path, "is a folder, not a glTF file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, "cannot open the file for reading");
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string text = read_input_file(path, "a glTF file", kMaxMeshFileBytes, std::ios::binary);
   if (text.empty()) fail(path, "file is empty");
   for (const char* compression : {"KHR_draco_mesh_compression", "EXT_meshopt_compression"})
     if (text.find(compression) != std::string::npos)

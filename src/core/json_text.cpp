@@ -19,13 +19,24 @@ nlohmann::json parse_bounded(Input&& input, const std::string& where) {
   try {
     return nlohmann::json::parse(std::forward<Input>(input), bounded);
   } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(where + ": not valid JSON (" + e.what() + ")");
+    throw InputError(where + ": not valid JSON (" + json_error_text(e) + ")");
   } catch (const nlohmann::json::out_of_range& e) {
-    throw InputError(where + ": a number out of range (" + e.what() + ")");
+    throw InputError(where + ": a number out of range (" + json_error_text(e) + ")");
   }
 }
 
 }  // namespace
+
+std::string json_error_text(const std::exception& e) {
+  std::string what = e.what();
+  if (what.rfind("[json.exception.", 0) == 0)
+    if (const auto end = what.find("] "); end != std::string::npos) what.erase(0, end + 2);
+  // JSON_DIAGNOSTICS puts the path in parentheses first; an empty "()" is the document itself.
+  if (what.rfind("(", 0) == 0)
+    if (const auto close = what.find(") "); close != std::string::npos)
+      what = (close == 1 ? std::string("the document") : what.substr(1, close - 1)) + ": " + what.substr(close + 2);
+  return what;
+}
 
 nlohmann::json parse_json(const std::string& text, const std::string& where) { return parse_bounded(text, where); }
 

@@ -17,4 +17,8 @@ constexpr int kMaxJsonDepth = 64;
 nlohmann::json parse_json(const std::string& text, const std::string& where);
 nlohmann::json parse_json(std::istream& in, const std::string& where);
 
+// An nlohmann exception's message as a reader's: without the "[json.exception.type_error.302] " tag,
+// with the value's JSON path first ("/objects/0/rotation: type must be array, but is string").
+std::string json_error_text(const std::exception& e);
+
 }  // namespace airclay

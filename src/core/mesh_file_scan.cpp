@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 
 namespace airclay {
 namespace {
@@ -529,16 +530,7 @@ MeshFormat mesh_format_from_path(const fs::path& path) {
 
 DeclaredContent scan_mesh_file(const fs::path& path) {
   const MeshFormat format = mesh_format_from_path(path);
-  std::error_code ec;
-  if (!fs::exists(path, ec)) fail(path, "no such file");
-  if (fs::is_directory(path, ec)) fail(path, "is a folder, not a mesh file");
-  if (!fs::is_regular_file(path, ec)) fail(path, "is not a regular file (a device, pipe or socket): not read");
-  if (fs::file_size(path, ec) > kMaxMeshFileBytes)
-    fail(path, "is " + std::to_string(fs::file_size(path, ec) >> 20) + " MiB, more than the " +
-                   std::to_string(kMaxMeshFileBytes >> 20) + " MiB a mesh file may be");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) fail(path, "cannot open the file for reading");
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::string text = read_input_file(path, "a mesh file", kMaxMeshFileBytes, std::ios::binary);
   if (text.empty()) fail(path, "file is empty");
   switch (format) {
     case MeshFormat::Off: return scan_off(path, text);

@@ -119,7 +119,7 @@ std::vector<uint32_t> triangulate_polygon(const std::vector<Vec3>& corners) {
 
 void surface_triangles(const std::vector<Vec3>& corners, std::vector<uint32_t>& out) {
   out.clear();
-  if (corners.size() == 3) out.insert(out.end(), {0, 1, 2});
+  if (corners.size() == 3) out = {0, 1, 2};
   if (corners.size() <= 3) return;
   detail::emit_surface_triangles(corners.data(), corners.size(), [&](uint32_t i, uint32_t j, uint32_t k) { out.insert(out.end(), {i, j, k}); });
 }

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/atomic_file.hpp"
+#include "core/input_file.hpp"
 #include "core/json_text.hpp"
 #include "core/error.hpp"
 
@@ -34,7 +35,8 @@ glm::dvec3 vec3(const json& j, const char* key) {
 HandFrame parse_frame(const json& j) {
   if (!j.is_object()) throw Bad{"expected a JSON object"};
   HandFrame f;
-  if (!j.contains("t") || !j["t"].is_number()) throw Bad{"missing time \"t\""};
+  if (!j.contains("t")) throw Bad{"missing time \"t\""};
+  if (!j["t"].is_number()) throw Bad{"time \"t\" is not a number"};
   f.t = j["t"].get<double>();
   if (j.contains("keys")) {
     if (!j["keys"].is_array()) throw Bad{"\"keys\" must be an array of key names"};
@@ -87,8 +89,7 @@ const HandFrame* HandRecording::at(double t) const {
 }
 
 HandRecording read_hand_recording(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path.string() + ": " + (std::filesystem::exists(path) ? "cannot open the file" : "no such file"));
+  std::ifstream in = open_input_file(path, "a hand recording");
   HandRecording rec;
   std::string line;
   std::size_t number = 0;
@@ -102,7 +103,7 @@ HandRecording read_hand_recording(const std::filesystem::path& path) {
     } catch (const json::parse_error&) {
       throw InputError(path.string() + ":" + std::to_string(number) + ": not valid JSON");
     } catch (const json::type_error& e) {
-      throw InputError(path.string() + ":" + std::to_string(number) + ": wrong type of value");
+      throw InputError(path.string() + ":" + std::to_string(number) + ": " + json_error_text(e));
     } catch (const Bad& e) {
       throw InputError(path.string() + ":" + std::to_string(number) + ": " + e.what);
     }

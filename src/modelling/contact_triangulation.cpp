@@ -208,7 +208,8 @@ void join_diagonal_pieces(split::SplitMesh& m, int side, const TriangulatedCopy&
   std::map<int, int> triangles;  // per non-planar cut face: its triangles in the copy
   for (int origin : copy.origin)
     if (copy.non_planar.count(origin)) ++triangles[origin];
-  for (auto& [origin, list] : pieces) {
+  for (auto& [origin, pieces_of_origin] : pieces) {
+    const auto& list = pieces_of_origin;  // a reference, not a binding: clang 14 cannot capture bindings
     for (int p : list) cycle[p].assign(m.polygons[p].nodes.begin(), m.polygons[p].nodes.end());
     if (copy.non_planar.count(origin)) {  // whole again only where no triangle of it was cut
       const bool one_place = std::all_of(list.begin(), list.end(), [&](int p) { return m.place[p] == m.place[list[0]]; });

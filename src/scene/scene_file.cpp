@@ -6,6 +6,7 @@
 #include <set>
 
 #include "core/atomic_file.hpp"
+#include "core/input_file.hpp"
 #include "core/json_text.hpp"
 #include "core/error.hpp"
 #include "core/gltf_io.hpp"
@@ -111,8 +112,7 @@ Scene load_checked_scene(const fs::path& path) {
                   ObjectSpec{path.stem().string(), asset, Transform{}, {0.8f, 0.8f, 0.8f}, false});
     return scene;
   }
-  std::ifstream in(path);
-  if (!in) throw InputError(path.string() + ": " + (fs::exists(path) ? "cannot open the file" : "no such file"));
+  std::ifstream in = open_input_file(path, "a scene file");
   const json doc = parse_json(in, path.string());
   if (!doc.is_object() || !doc.contains("objects") || !doc["objects"].is_array())
     bad(path, "top level", "expected an object with an \"objects\" array");
@@ -176,7 +176,7 @@ Scene load_scene(const fs::path& path) {
   try {
     return load_checked_scene(path);
   } catch (const json::exception& e) {  // a value of a kind no check expected: still the file's fault
-    throw InputError(path.string() + ": a value of the wrong kind (" + e.what() + ")");
+    throw InputError(path.string() + ": " + json_error_text(e));
   }
 }
 

@@ -5,6 +5,8 @@
 
 #include <fstream>
 
+#include <nlohmann/json.hpp>
+
 #include "cli/cli_support.hpp"
 
 namespace airclay {
@@ -49,6 +51,42 @@ TEST(CliReliability, ValuesOfTheWrongKindNameTheFileAndTheField) {
   std::ofstream(dir / "symmetry.json") << R"({"curves": [{"points": [[0, 0, 0], [9, 0, 0]]}], "symmetry": 5})";
   expect_clean_failure(run("surface " + (dir / "symmetry.json").string() + " -o " + (dir / "out.obj").string()),
                        "symmetry.json: \"symmetry\" must be an object", "symmetry");
+  // A field no check expected a kind for (a hand's side) is named by its JSON path, in its line.
+  std::ofstream(dir / "hands.jsonl") << R"({"t": 0, "hands": [{"id": 1, "side": 7, "palm": {"position": [0, 250, 0]}}]})" << "\n";
+  expect_clean_failure(run("replay " + (dir / "hands.jsonl").string() + " --scene " + test::asset("cube.obj").string() + " -o " +
+                           (dir / "out.json").string()),
+                       "hands.jsonl:1: /hands/0/side: type must be string, but is number", "side");
+  EXPECT_FALSE(fs::exists(dir / "out.json"));
+}
+
+// The curve-network fuzzer's first find: the L block with one point of one stroke 198 m up. It took
+// 107 s and gigabytes (a dense fit of 198 000 samples, every pair of a stroke along one axis met).
+TEST(CliReliability, AStrokeBeyondReachIsRefusedByItsIndexAtOnce) {
+  const auto dir = test::output_dir("cli_stroke_beyond_reach");
+  std::ifstream in(test::asset("sketch/l-block.json"));
+  nlohmann::json network = nlohmann::json::parse(in);
+  network["strokes"][11]["points"][14][2] = 197894.0;
+  std::ofstream(dir / "spike.json") << network.dump();
+  expect_clean_failure(run("surface " + (dir / "spike.json").string() + " -o " + (dir / "out.obj").string()),
+                       "spike.json: strokes[11]: a stroke 396 m long", "spike");
+  EXPECT_FALSE(fs::exists(dir / "out.obj"));
+}
+
+// A device or a link to one given where a text file belongs: before, each of these read /dev/zero
+// until killed.
+TEST(CliReliability, DevicesAreNotReadAsInputFiles) {
+  const auto dir = test::output_dir("cli_device_inputs");
+  fs::remove(dir / "scene.json");
+  fs::create_symlink("/dev/zero", dir / "scene.json");
+  const std::string cube = test::asset("cube.obj").string(), out = (dir / "out").string();
+  const std::pair<std::string, std::string> runs[] = {
+      {"surface /dev/zero -o " + out + ".obj", "/dev/zero: is not a regular file"},
+      {"replay /dev/zero --scene " + cube + " -o " + out + ".json", "/dev/zero: is not a regular file"},
+      {"deform " + cube + " --fixed indices:/dev/zero --handle sphere:0,0,0,1 --transform translate:1,0,0 -o " + out + ".obj",
+       "/dev/zero: is not a regular file"},
+      {"render " + (dir / "scene.json").string() + " -o " + out + ".png", "scene.json: is not a regular file"}};
+  for (const auto& [command, says] : runs) expect_clean_failure(run(command), says, command);
+  for (const char* ext : {".obj", ".json", ".png"}) EXPECT_FALSE(fs::exists(out + ext)) << ext;
 }
 
 TEST(CliReliability, AnOutputThatIsAFolderIsSaidSo) {

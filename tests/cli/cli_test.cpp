@@ -666,6 +666,7 @@ TEST(CliTrack, BadCameraFilesAndFramePathsAreRefusedInOneLine) {
   refused("a zero pen spacing", [](auto& j) { j["pen"]["spacing"][2] = 0.0; }, "spacings");
   refused("cameras at one place", [](auto& j) { j["translation"] = {0.0, 0.0, 0.0}; }, "translation");
   refused("a version from the future", [](auto& j) { j["version"] = 3; }, "version 3");
+  refused("a coefficient as text", [](auto& j) { j["distortion"][1][2] = "x"; }, "/distortion/1/2: type must be number");
   std::ofstream(dir / "rec" / "cameras.json") << good.dump();
   std::ofstream(dir / "rec" / "frames.jsonl", std::ios::app) << "{\"t_left\": 9, \"t_right\": 9, \"left\": \"../../x.png\", \"right\": \"frames/b.png\"}\n";
   const Result outside = run("track " + rec + " -o " + (dir / "out.jsonl").string());

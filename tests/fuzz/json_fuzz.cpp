@@ -1,10 +1,8 @@
-// libFuzzer harness: any bytes as a JSON file through parse_json (every reader's parser): a bad file
-// must end in InputError, a good one in a value no deeper than the bound.
-#include <cstdint>
-#include <string>
-
+// libFuzzer harness: any bytes through parse_json (every JSON reader's parser); a good document must
+// come back no deeper than the bound.
 #include "core/error.hpp"
 #include "core/json_text.hpp"
+#include "fuzz_input.hpp"
 
 namespace {
 int depth(const nlohmann::json& j) {
@@ -17,7 +15,7 @@ int depth(const nlohmann::json& j) {
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   try {
-    const nlohmann::json j = airclay::parse_json(std::string(reinterpret_cast<const char*>(data), size), "fuzz.json");
+    const nlohmann::json j = airclay::parse_json(std::string(airclay::fuzz::as_text(data, size)), "fuzz.json");
     if (depth(j) > airclay::kMaxJsonDepth + 1) __builtin_trap();
   } catch (const airclay::InputError&) {
   }

@@ -71,7 +71,7 @@ TEST(BooleanHands, PointTapCircleAndTapAgainApplyTheIntersection) {
   s.tap();
   EXPECT_EQ(selected_entities(s.scene), (std::set<Entity>{objects[0], objects[1]}));
   s.circle();
-  for (int i = 0; i < 500 && s.tools.boolean().poll() == BooleanTool::State::Computing; ++i)
+  for (int i = 0; i < 500 * test::slowdown() && s.tools.boolean().poll() == BooleanTool::State::Computing; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   ASSERT_EQ(s.tools.boolean().state(), BooleanTool::State::Ready) << s.tools.boolean().error();
   EXPECT_EQ(s.tools.boolean().shown(), BooleanOp::Union);
@@ -103,7 +103,7 @@ TEST(BooleanHands, ATapOnASelectedObjectLetsItGoAndASwipeCancels) {
   s.aim_at_x(60);
   s.tap();
   s.circle();
-  for (int i = 0; i < 500 && s.tools.boolean().poll() == BooleanTool::State::Computing; ++i)
+  for (int i = 0; i < 500 * test::slowdown() && s.tools.boolean().poll() == BooleanTool::State::Computing; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   ASSERT_EQ(s.tools.boolean().state(), BooleanTool::State::Ready);
   s.swipe();

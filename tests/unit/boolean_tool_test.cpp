@@ -34,7 +34,7 @@ Scene two_cubes(glm::dvec3 offset) {
 }
 
 BooleanTool::State wait(BooleanTool& tool) {
-  for (int i = 0; i < 1000 && tool.poll() == BooleanTool::State::Computing; ++i)
+  for (int i = 0; i < 1000 * test::slowdown() && tool.poll() == BooleanTool::State::Computing; ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(10));
   return tool.state();
 }

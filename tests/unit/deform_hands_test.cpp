@@ -54,7 +54,7 @@ struct Session : test::SimulatedSession {
   void drag(const glm::dvec3& by) {
     hand.pose = HandPose::Fist;
     // The system is factorised on a thread while the hand waits (real time: the frames here are faster).
-    for (int i = 0; i < 1000 && tools.deform().status().find("dragging") == std::string::npos; ++i) {
+    for (int i = 0; i < 1000 * test::slowdown() && tools.deform().status().find("dragging") == std::string::npos; ++i) {
       std::this_thread::sleep_for(std::chrono::milliseconds(10));
       play(1.0 / 60);
     }

@@ -11,6 +11,7 @@
 #include "modelling/self_intersection.hpp"
 #include "scene/components.hpp"
 #include "unit/sketch_strokes.hpp"
+#include "unit/test_paths.hpp"
 
 namespace airclay {
 namespace {
@@ -23,7 +24,7 @@ void draw(SketchTool& tool, Scene& scene, CommandStack& commands, const std::vec
 
 // Polls until the background rebuild is done and shown.
 void settle(SketchTool& tool, Scene& scene) {
-  for (int i = 0; i < 400; ++i) {
+  for (int i = 0; i < 400 * test::slowdown(); ++i) {
     tool.poll(scene);
     if (!tool.computing()) {
       tool.poll(scene);
@@ -233,7 +234,7 @@ TEST(SketchTool, TheSurfaceIsShownAtOnceAndItsDefectsFollowItsCheck) {
   tool.modes.sharp = true;
   for (const auto& stroke : test::box_edges({0, 0, 0}, {100, 100, 100})) draw(tool, scene, commands, stroke);
   for (const auto& stroke : test::box_edges({50, 20, 20}, {150, 80, 80})) draw(tool, scene, commands, stroke);
-  for (int i = 0; i < 400 && (tool.poll(scene), tool.rebuilding()); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  for (int i = 0; i < 400 * test::slowdown() && (tool.poll(scene), tool.rebuilding()); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   ASSERT_TRUE(tool.surface());
   EXPECT_NE(sketch_object(scene), kNoEntity) << "shown before its check ends";
   if (!tool.checked()) {

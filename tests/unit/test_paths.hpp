@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 
@@ -29,6 +30,14 @@ inline std::filesystem::path output_dir(const std::string& name) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
+}
+
+// How many times longer the tests wait for background work: AIRCLAY_TEST_SLOWDOWN (scripts/sanitize
+// sets 10: the sanitizers slow the work, not the clock), 1 when unset.
+inline int slowdown() {
+  const char* v = std::getenv("AIRCLAY_TEST_SLOWDOWN");
+  const int n = v ? std::atoi(v) : 1;
+  return n > 0 ? n : 1;
 }
 
 }  // namespace airclay::test

@@ -11,19 +11,13 @@
 #include "core/atomic_file.hpp"
 #include "core/json_text.hpp"
 #include "core/error.hpp"
+#include "core/input_file.hpp"
 #include "input/pen/opencv_io.hpp"
 
 namespace airclay {
 namespace {
 
 using nlohmann::json;
-
-// nlohmann's messages start "[json.exception.type.N] ": the rest is the reader's.
-std::string reason(const std::exception& e) {
-  const std::string what = e.what();
-  const auto end = what.find("] ");
-  return what.rfind("[json.", 0) == 0 && end != std::string::npos ? what.substr(end + 2) : what;
-}
 
 std::string where(const std::filesystem::path& file, std::size_t line) {
   // Appended, not `":" + to_string(line)`: GCC 12 warns falsely (-Wrestrict) on that operator+.
@@ -43,11 +37,8 @@ json to_json(const glm::dvec3& v) { return json::array({v.x, v.y, v.z}); }
 // Each non-empty line of a JSON Lines file, parsed, with its line number.
 template <typename Each>
 void for_each_line(const std::filesystem::path& file, bool required, Each&& each) {
-  std::ifstream in(file);
-  if (!in) {
-    if (required) throw InputError(file.string() + ": cannot be read");
-    return;
-  }
+  if (!required && !std::filesystem::exists(file)) return;
+  std::ifstream in = open_input_file(file, "a pen recording's " + file.filename().string());
   std::string text;
   for (std::size_t n = 1; std::getline(in, text); ++n) {
     if (text.find_first_not_of(" \t\r") == std::string::npos) continue;
@@ -56,7 +47,7 @@ void for_each_line(const std::filesystem::path& file, bool required, Each&& each
     } catch (const InputError&) {
       throw;
     } catch (const std::exception& e) {
-      throw InputError(where(file, n) + ": " + reason(e));
+      throw InputError(where(file, n) + ": " + json_error_text(e));
     }
   }
 }
@@ -125,8 +116,8 @@ json cameras_json(const StereoCameras& c, const PenGeometry& pen) {
 }
 
 void read_cameras(const std::filesystem::path& file, PenRecording& r) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string() + ": cannot be read (a pen recording needs its cameras)");
+  if (!std::filesystem::exists(file)) throw InputError(file.string() + ": no such file (a pen recording needs its cameras)");
+  std::ifstream in = open_input_file(file, "a camera file");
   try {
     const json j = parse_json(in, file.string());
     if (j.contains("version") && !(j["version"] == 1 || j["version"] == kPenFormatVersion))
@@ -158,7 +149,7 @@ void read_cameras(const std::filesystem::path& file, PenRecording& r) {
     }
     check_cameras(r.cameras, r.pen);
   } catch (const std::exception& e) {
-    throw InputError(file.string() + ": " + reason(e));
+    throw InputError(file.string() + ": " + json_error_text(e));
   }
   if (r.cameras.size.width <= 0 || r.cameras.size.height <= 0) throw InputError(file.string() + ": the image size is not positive");
 }

@@ -73,7 +73,8 @@ void SensorUnit::run() {
   std::optional<std::uint8_t> last_sequence;
   std::uint64_t device_us = 0;       // unwrapped
   std::uint32_t last_raw = 0;
-  std::optional<double> anchor;      // host time of device time 0
+  double anchor = 0;                 // host time of device time 0
+  bool anchored = false;
   double last_report = 0;
   std::uint8_t buffer[64];
   while (!stop_) {
@@ -86,7 +87,7 @@ void SensorUnit::run() {
       }
       ++connections_;
       status_ = SensorStatus::Connected;
-      last_sequence.reset(), anchor.reset();
+      last_sequence.reset(), anchored = false;
       last_report = clock_();
     }
     const int n = transport_->read(buffer, sizeof buffer, 50);
@@ -110,14 +111,14 @@ void SensorUnit::run() {
     status_ = SensorStatus::Connected;
     if (last_sequence) dropped_ += std::uint8_t(report->sequence - *last_sequence - 1);
     last_sequence = report->sequence;
-    if (!anchor) device_us = report->device_us;
+    if (!anchored) device_us = report->device_us;
     else device_us += std::uint32_t(report->device_us - last_raw);  // modulo 2^32: the wrap unwrapped
     last_raw = report->device_us;
     const double device_seconds = double(device_us) * 1e-6;
     // The two clocks drift apart (100 ppm is 0.1 s in 17 minutes): follow slowly, jump only when far.
-    if (!anchor || std::abs(*anchor + device_seconds - now) > 0.1) anchor = now - device_seconds;
-    else *anchor += 0.001 * (now - (*anchor + device_seconds));
-    InertialSample s{*anchor + device_seconds, report->gyro, report->accel, report->mag, report->buttons};
+    if (!anchored || std::abs(anchor + device_seconds - now) > 0.1) anchor = now - device_seconds, anchored = true;
+    else anchor += 0.001 * (now - (anchor + device_seconds));
+    InertialSample s{anchor + device_seconds, report->gyro, report->accel, report->mag, report->buttons};
     std::lock_guard lock(mutex_);
     if (pending_.size() >= max_pending) pending_.erase(pending_.begin());
     pending_.push_back(s);

@@ -28,6 +28,7 @@ struct SymmetryPlane {
   glm::dvec3 point{0.0};
   glm::dvec3 normal{1, 0, 0};  // unit
   glm::dvec3 mirror(const glm::dvec3& p) const { return p - 2.0 * glm::dot(p - point, normal) * normal; }
+  bool operator==(const SymmetryPlane&) const = default;
 };
 
 class CurveNetwork {
@@ -88,6 +89,5 @@ class CurveNetwork {
 };
 
 bool operator==(const NetworkCurve& a, const NetworkCurve& b);
-inline bool operator==(const SymmetryPlane& a, const SymmetryPlane& b) { return a.point == b.point && a.normal == b.normal; }
 
 }  // namespace airclay

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/atomic_file.hpp"
+#include "core/input_file.hpp"
 #include "core/json_text.hpp"
 #include "core/error.hpp"
 #include "modelling/sketch/network_tools.hpp"
@@ -48,13 +49,7 @@ json parse_document(const std::string& text, const std::string& where) {
   return doc;
 }
 
-std::string read_text(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path.string() + ": cannot open the curve network");
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+std::string read_text(const std::filesystem::path& path) { return read_input_file(path, "a curve network"); }
 
 }  // namespace
 
@@ -120,7 +115,12 @@ CurveNetwork parse_checked_network(const std::string& text, const std::string& w
   for (std::size_t s = 0; s < strokes.size(); ++s) {
     const std::string at = where + ": strokes[" + std::to_string(s) + "]";
     if (!strokes[s].is_object()) throw InputError(at + " must be an object");
-    add_stroke(network, read_points(strokes[s].value("points", json()), at), read_sharp(strokes[s], at), options);
+    const std::vector<glm::dvec3> points = read_points(strokes[s].value("points", json()), at);
+    try {
+      add_stroke(network, points, read_sharp(strokes[s], at), options);
+    } catch (const InputError& e) {  // a stroke too long, or wound round one place: which one
+      throw InputError(at + ": " + e.what());
+    }
   }
   const json holes = doc.value("holes", json::array());
   if (!holes.is_array()) throw InputError(where + ": \"holes\" must be a list");
@@ -183,7 +183,7 @@ CurveNetwork parse_curve_network(const std::string& text, const std::string& whe
   try {
     return parse_checked_network(text, where, options);
   } catch (const json::exception& e) {  // a value of a kind no check above expected: still the file's fault
-    throw InputError(where + ": a value of the wrong kind (" + e.what() + ")");
+    throw InputError(where + ": " + json_error_text(e));
   }
 }
 
