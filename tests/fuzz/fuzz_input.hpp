@@ -13,6 +13,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/error.hpp"
+
 namespace airclay::fuzz {
 
 inline const std::filesystem::path& scratch_folder() {
@@ -32,6 +34,16 @@ inline std::filesystem::path write_input(const std::string& name, std::string_vi
 
 inline std::string_view as_text(const std::uint8_t* data, std::size_t size) {
   return {reinterpret_cast<const char*>(data), size};
+}
+
+// Runs `read`: a bad file may end it with InputError, anything else it throws is left to libFuzzer as
+// a finding.
+template <class Read>
+void read_or_refuse(Read&& read) {
+  try {
+    read();
+  } catch (const InputError&) {
+  }
 }
 
 // One input holding several files (a recording's), cut at each line "--": the parts in order, as many

@@ -1,6 +1,5 @@
 // libFuzzer harness: any bytes through parse_json (every JSON reader's parser); a good document must
 // come back no deeper than the bound.
-#include "core/error.hpp"
 #include "core/json_text.hpp"
 #include "fuzz_input.hpp"
 
@@ -14,10 +13,9 @@ int depth(const nlohmann::json& j) {
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  try {
+  airclay::fuzz::read_or_refuse([&] {
     const nlohmann::json j = airclay::parse_json(std::string(airclay::fuzz::as_text(data, size)), "fuzz.json");
     if (depth(j) > airclay::kMaxJsonDepth + 1) __builtin_trap();
-  } catch (const airclay::InputError&) {
-  }
+  });
   return 0;
 }

@@ -1,6 +1,5 @@
 // libFuzzer harness: any bytes as a scene file, beside two small meshes its objects may name
 // ("cube.obj", "prism.off").
-#include "core/error.hpp"
 #include "fuzz_input.hpp"
 #include "scene/scene_file.hpp"
 
@@ -13,9 +12,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }();
   (void)meshes;
   const auto file = airclay::fuzz::write_input("scene.json", airclay::fuzz::as_text(data, size));
-  try {
-    airclay::load_scene(file);
-  } catch (const airclay::InputError&) {
-  }
+  airclay::fuzz::read_or_refuse([&] { airclay::load_scene(file); });
   return 0;
 }

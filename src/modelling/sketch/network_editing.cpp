@@ -245,11 +245,12 @@ std::vector<Attachment> crossings(const CurveNetwork& network, const std::vector
   return out;
 }
 
+// Near pairs of points one stroke may have before it is refused (see self_crossings).
+constexpr std::size_t kMaxSelfCrossingPairs = 4'000'000;
+
 // Where the stroke crosses itself (a figure eight, a star drawn in one go): pairs of its points
 // nearer than half the snap distance that lie more than four snap distances apart along it (round
 // a loop's seam too), the nearest pair of each such meeting. Both passes become one node.
-constexpr std::size_t kMaxSelfCrossingPairs = 4'000'000;
-
 std::vector<std::pair<double, double>> self_crossings(const std::vector<glm::dvec3>& stroke, double snap, bool closed) {
   const std::vector<double> along = polyline_alongs(stroke);
   const double length = along.back();

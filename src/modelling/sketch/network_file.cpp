@@ -4,7 +4,6 @@
 
 #include <cmath>
 #include <fstream>
-#include <sstream>
 
 #include "core/atomic_file.hpp"
 #include "core/input_file.hpp"
